@@ -1,0 +1,25 @@
+# Every third-party dependency is found here, once. All are Debian packages installed by
+# scripts/install-deps.sh; nothing is downloaded at configure or build time.
+find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Protobuf REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(yaml-cpp REQUIRED)          # bookworm 0.7: target `yaml-cpp`
+find_package(PkgConfig REQUIRED)
+
+# HDF5 has no CMake config package on Debian: module mode, wrapped once as an INTERFACE target.
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT TARGET itraj_hdf5)
+  add_library(itraj_hdf5 INTERFACE)
+  target_include_directories(itraj_hdf5 SYSTEM INTERFACE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+  target_link_libraries(itraj_hdf5 INTERFACE ${HDF5_C_LIBRARIES})
+  target_compile_definitions(itraj_hdf5 INTERFACE ${HDF5_C_DEFINITIONS})
+  install(TARGETS itraj_hdf5 EXPORT interacttrajTargets)
+endif()
+
+# libgd (PNG + animated GIF) has a pkg-config file.
+pkg_check_modules(GD REQUIRED IMPORTED_TARGET gdlib)
+
+if(ITRAJ_WITH_TORCH)
+  find_package(Torch REQUIRED)
+endif()

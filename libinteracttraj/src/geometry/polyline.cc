@@ -1,0 +1,58 @@
+#include "interacttraj/geometry/polyline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "interacttraj/core/error.h"
+
+namespace itraj::geometry {
+
+double polyline_length(const std::vector<Vec2>& pts) {
+  double len = 0.0;
+  for (size_t i = 1; i < pts.size(); ++i) len += distance(pts[i - 1], pts[i]);
+  return len;
+}
+
+std::optional<PolylineProjection> project_onto(const std::vector<Vec2>& pts, Vec2 p) {
+  if (pts.size() < 2) return std::nullopt;
+  PolylineProjection best;
+  best.distance_m = std::numeric_limits<double>::infinity();
+  double s0 = 0.0;
+  for (size_t i = 0; i + 1 < pts.size(); ++i) {
+    const Vec2 a = pts[i], d = pts[i + 1] - pts[i];
+    const double len2 = d.squared_norm();
+    const double len = std::sqrt(len2);
+    const double t = len2 > 0 ? std::clamp(dot(p - a, d) / len2, 0.0, 1.0) : 0.0;
+    const Vec2 foot = a + d * t;
+    const double dist = distance(p, foot);
+    if (dist < best.distance_m) {
+      best.distance_m = dist;
+      best.arc_length_m = s0 + t * len;
+      best.heading_rad = std::atan2(d.y, d.x);
+      const double side = len > 0 ? cross(d, p - a) / len : 0.0;
+      best.lateral_m = side >= 0 ? dist : -dist;
+      best.segment = static_cast<int>(i);
+    }
+    s0 += len;
+  }
+  return best;
+}
+
+PolylinePose interpolate_at(const std::vector<Vec2>& pts, double s_m) {
+  ITRAJ_ASSERT(pts.size() >= 2);
+  double s0 = 0.0;
+  for (size_t i = 0; i + 1 < pts.size(); ++i) {
+    const Vec2 d = pts[i + 1] - pts[i];
+    const double len = d.norm();
+    const bool last = i + 2 == pts.size();
+    if (s_m <= s0 + len || last) {
+      const double t = len > 0 ? std::clamp((s_m - s0) / len, 0.0, 1.0) : 0.0;
+      return {pts[i] + d * t, std::atan2(d.y, d.x)};
+    }
+    s0 += len;
+  }
+  return {pts.back(), 0.0};
+}
+
+}  // namespace itraj::geometry

@@ -1,0 +1,242 @@
+#include "interacttraj/scene/window.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "interacttraj/core/error.h"
+
+namespace itraj::scene {
+
+using geometry::Transform2d;
+
+void WindowOptions::validate() const {
+  ITRAJ_CHECK(window_s > 0 && std::isfinite(window_s), "window options: window_s must be > 0, found %g", window_s);
+  ITRAJ_CHECK(stride_s > 0 && std::isfinite(stride_s), "window options: stride_s must be > 0, found %g", stride_s);
+  ITRAJ_CHECK(max_vehicles >= 1, "window options: max_vehicles must be >= 1, found %d", max_vehicles);
+  ITRAJ_CHECK(range_m > 0 && std::isfinite(range_m), "window options: range_m must be > 0, found %g", range_m);
+  ITRAJ_CHECK(start_s >= 0, "window options: start_s must be >= 0, found %g", start_s);
+}
+
+namespace {
+
+int32_t steps_of(double seconds, double dt) {
+  return static_cast<int32_t>(std::lround(seconds / dt));
+}
+
+std::vector<Vec2> transform_points(const std::vector<Vec2>& pts, const Transform2d& tf) {
+  std::vector<Vec2> out;
+  out.reserve(pts.size());
+  for (const Vec2& p : pts) out.push_back(tf.apply_point(p));
+  return out;
+}
+
+bool any_inside(const std::vector<Vec2>& pts, double range) {
+  for (const Vec2& p : pts) {
+    if (std::fabs(p.x) <= range && std::fabs(p.y) <= range) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+Scene transform_scene(const Scene& scene, const Transform2d& tf) {
+  Scene out = scene;
+  for (Agent& a : out.agents) {
+    for (AgentState& s : a.states) {
+      if (!s.valid) continue;
+      const Vec2 p = tf.apply_point(s.position());
+      const Vec2 v = tf.apply_vector(s.velocity());
+      s.x_m = p.x;
+      s.y_m = p.y;
+      s.vx_mps = v.x;
+      s.vy_mps = v.y;
+      s.heading_rad = tf.apply_heading(s.heading_rad);
+    }
+  }
+  for (Lane& l : out.map.lanes) l.centerline = transform_points(l.centerline, tf);
+  for (RoadLine& l : out.map.road_lines) l.polyline = transform_points(l.polyline, tf);
+  for (RoadEdge& e : out.map.road_edges) e.polyline = transform_points(e.polyline, tf);
+  for (Area& a : out.map.areas) a.polygon = transform_points(a.polygon, tf);
+  for (StopSign& s : out.map.stop_signs) s.position = tf.apply_point(s.position);
+  for (auto& step : out.signals) {
+    for (SignalLaneState& s : step) s.stop_point = tf.apply_point(s.stop_point);
+  }
+  return out;
+}
+
+std::vector<int32_t> window_starts(const Scene& source, const WindowOptions& options) {
+  options.validate();
+  const int32_t len = steps_of(options.window_s, source.dt_s);
+  const int32_t stride = std::max<int32_t>(1, steps_of(options.stride_s, source.dt_s));
+  const int32_t first = steps_of(options.start_s, source.dt_s);
+  std::vector<int32_t> starts;
+  if (source.agents.empty()) return starts;
+  const Agent& ego = source.ego();
+  for (int32_t s = first; s + len <= source.num_steps; s += stride) {
+    if (ego.states[static_cast<size_t>(s)].valid) starts.push_back(s);
+  }
+  return starts;
+}
+
+Scene cut_window(const Scene& source, int32_t start, const WindowOptions& options, int32_t ego) {
+  options.validate();
+  if (ego < 0) ego = source.ego_index;
+  const int32_t len = steps_of(options.window_s, source.dt_s);
+  ITRAJ_CHECK(len >= 1, "window: window_s %g is shorter than one step of %g s", options.window_s,
+              source.dt_s);
+  ITRAJ_CHECK(start >= 0 && start + len <= source.num_steps,
+              "scenario '%s': window [%d, %d) does not fit in %d steps",
+              source.provenance.scenario_id.c_str(), start, start + len, source.num_steps);
+  ITRAJ_CHECK(ego >= 0 && ego < static_cast<int32_t>(source.agents.size()),
+              "scenario '%s': ego index %d out of range [0, %zu)",
+              source.provenance.scenario_id.c_str(), ego, source.agents.size());
+  const AgentState& e0 = source.agents[static_cast<size_t>(ego)].states[static_cast<size_t>(start)];
+  ITRAJ_CHECK(e0.valid, "scenario '%s': ego (agent %d) is not valid at window start step %d",
+              source.provenance.scenario_id.c_str(), ego, start);
+  const Transform2d tf = Transform2d::into_frame(e0.position(), e0.heading_rad);
+  const double range = options.range_m;
+
+  // Select agents by their step-0 position in the ego frame.
+  struct Candidate {
+    int32_t index;
+    double dist2;
+  };
+  std::vector<Candidate> vehicles, others;
+  for (int32_t i = 0; i < static_cast<int32_t>(source.agents.size()); ++i) {
+    if (i == ego) continue;
+    const Agent& a = source.agents[static_cast<size_t>(i)];
+    const AgentState& s = a.states[static_cast<size_t>(start)];
+    if (!s.valid) continue;
+    const Vec2 p = tf.apply_point(s.position());
+    if (std::fabs(p.x) > range || std::fabs(p.y) > range) continue;
+    (a.is_vehicle() ? vehicles : others).push_back({i, p.squared_norm()});
+  }
+  auto nearest_first = [](const Candidate& a, const Candidate& b) {
+    return a.dist2 != b.dist2 ? a.dist2 < b.dist2 : a.index < b.index;
+  };
+  std::stable_sort(vehicles.begin(), vehicles.end(), nearest_first);
+  std::stable_sort(others.begin(), others.end(), nearest_first);
+  if (static_cast<int>(vehicles.size()) > options.max_vehicles - 1) {
+    vehicles.resize(static_cast<size_t>(options.max_vehicles - 1));
+  }
+  std::vector<int32_t> picked = {ego};
+  for (const auto& c : vehicles) picked.push_back(c.index);
+  for (const auto& c : others) picked.push_back(c.index);
+  std::vector<int32_t> source_to_window(source.agents.size(), -1);
+  for (size_t k = 0; k < picked.size(); ++k) source_to_window[static_cast<size_t>(picked[k])] = static_cast<int32_t>(k);
+
+  Scene w;
+  w.dt_s = source.dt_s;
+  w.num_steps = len;
+  if (!source.timestamps_s.empty()) {
+    w.timestamps_s.assign(source.timestamps_s.begin() + start, source.timestamps_s.begin() + start + len);
+  }
+  w.ego_index = 0;
+  w.current_time_index = 0;
+  for (int32_t idx : picked) {
+    const Agent& a = source.agents[static_cast<size_t>(idx)];
+    Agent b = a;
+    b.states.assign(a.states.begin() + start, a.states.begin() + start + len);
+    w.agents.push_back(std::move(b));
+  }
+  for (int32_t idx : source.tracks_to_predict) {
+    const int32_t k = source_to_window[static_cast<size_t>(idx)];
+    if (k >= 0) w.tracks_to_predict.push_back(k);
+  }
+  w.objects_of_interest = source.objects_of_interest;
+  if (!source.signals.empty()) {
+    w.signals.assign(source.signals.begin() + start, source.signals.begin() + start + len);
+  }
+
+  // Labels: keep those that touch the window and whose agents are in it; shift steps.
+  auto in_window = [&](int32_t step) { return step >= start && step < start + len; };
+  auto map_agent = [&](int32_t a) {
+    return a >= 0 && a < static_cast<int32_t>(source_to_window.size()) ? source_to_window[static_cast<size_t>(a)] : -1;
+  };
+  for (const auto& l : source.labels.lane_changes) {
+    const int32_t a = map_agent(l.agent);
+    if (a < 0 || !in_window(l.step)) continue;
+    LaneChangeLabel m = l;
+    m.agent = a;
+    m.step -= start;
+    w.labels.lane_changes.push_back(m);
+  }
+  for (const auto& l : source.labels.junction_passages) {
+    const int32_t a = map_agent(l.agent);
+    if (a < 0 || l.exit_step < start || l.enter_step >= start + len) continue;
+    JunctionPassageLabel m = l;
+    m.agent = a;
+    m.enter_step -= start;
+    m.exit_step -= start;
+    w.labels.junction_passages.push_back(m);
+  }
+  for (const auto& l : source.labels.follows) {
+    const int32_t f = map_agent(l.follower), ld = map_agent(l.leader);
+    if (f < 0 || ld < 0 || l.end_step < start || l.start_step >= start + len) continue;
+    FollowLabel m = l;
+    m.follower = f;
+    m.leader = ld;
+    m.start_step = std::max(l.start_step, start) - start;
+    m.end_step = std::min(l.end_step, start + len - 1) - start;
+    w.labels.follows.push_back(m);
+  }
+  for (const auto& l : source.labels.conflicts) {
+    const int32_t a = map_agent(l.agent_a), b = map_agent(l.agent_b);
+    if (a < 0 || b < 0 || !in_window(l.step)) continue;
+    ConflictLabel m = l;
+    m.agent_a = a;
+    m.agent_b = b;
+    m.first_agent = l.first_agent >= 0 ? map_agent(l.first_agent) : -1;
+    m.step -= start;
+    w.labels.conflicts.push_back(m);
+  }
+
+  // Map features that touch the box (tested in the ego frame).
+  const Scene src_map_only = [&] {
+    Scene m;
+    m.map = source.map;
+    return transform_scene(m, tf);
+  }();
+  for (const Lane& l : src_map_only.map.lanes) {
+    if (any_inside(l.centerline, range)) w.map.lanes.push_back(l);
+  }
+  for (const RoadLine& l : src_map_only.map.road_lines) {
+    if (any_inside(l.polyline, range)) w.map.road_lines.push_back(l);
+  }
+  for (const RoadEdge& e : src_map_only.map.road_edges) {
+    if (any_inside(e.polyline, range)) w.map.road_edges.push_back(e);
+  }
+  for (const Area& a : src_map_only.map.areas) {
+    if (any_inside(a.polygon, range)) w.map.areas.push_back(a);
+  }
+  for (const StopSign& s : src_map_only.map.stop_signs) {
+    if (any_inside({s.position}, range)) w.map.stop_signs.push_back(s);
+  }
+
+  // Agents and signals into the ego frame (the map is already there).
+  Scene moved = transform_scene([&] {
+    Scene t = w;
+    t.map = Map{};
+    return t;
+  }(), tf);
+  moved.map = std::move(w.map);
+  moved.labels = std::move(w.labels);
+  moved.frame = FrameKind::kEgoAtWindowStart;
+  moved.provenance = source.provenance;
+  moved.provenance.window_start = start;
+  // The ego sits exactly at the origin heading +x at step 0 (remove rounding noise).
+  AgentState& s0 = moved.agents[0].states[0];
+  s0.x_m = 0.0;
+  s0.y_m = 0.0;
+  s0.heading_rad = 0.0;
+  return moved;
+}
+
+std::vector<Scene> make_windows(const Scene& source, const WindowOptions& options) {
+  std::vector<Scene> out;
+  for (int32_t s : window_starts(source, options)) out.push_back(cut_window(source, s, options));
+  return out;
+}
+
+}  // namespace itraj::scene

@@ -1,0 +1,24 @@
+# One gtest binary per module (tests/<module>/*_test.cc), registered with ctest.
+# Labels: unit (pure, fast), data (reads ../shared/fixtures; skips with a message when absent),
+# sumo (runs the SUMO binaries), torch, install.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(itraj_test_util STATIC test_util/scene_builder.cc test_util/paths.cc)
+target_include_directories(itraj_test_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(itraj_test_util PUBLIC interacttraj::scene GTest::gtest)
+
+itraj_add_test(core     DEPS interacttraj::core)
+itraj_add_test(geometry DEPS interacttraj::geometry)
+itraj_add_test(scene    DEPS interacttraj::scene)
+foreach(m IN ITEMS io sources viz codes metrics text llm mapgen generate pipeline apps tensor)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/tests.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${m}/tests.cmake)
+  endif()
+endforeach()
+
+# find_package(interacttraj) from an installed tree, built by a separate CMake project.
+add_test(NAME install.find_package_consumer
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer_test.cmake)
+set_tests_properties(install.find_package_consumer PROPERTIES LABELS install TIMEOUT 600)

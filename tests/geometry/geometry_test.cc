@@ -1,0 +1,89 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "interacttraj/geometry/polygon.h"
+#include "interacttraj/geometry/polyline.h"
+#include "interacttraj/geometry/vec2.h"
+
+using namespace itraj::geometry;
+
+TEST(WrapAngle, MapsIntoHalfOpenInterval) {
+  EXPECT_NEAR(wrap_angle(3 * kPi / 2), -kPi / 2, 1e-12);
+  EXPECT_NEAR(wrap_angle(-3 * kPi / 2), kPi / 2, 1e-12);
+  EXPECT_NEAR(wrap_angle(kPi), -kPi, 1e-12);  // [-pi, pi): +pi maps to -pi
+  EXPECT_NEAR(wrap_angle(0.25 + 20 * kPi), 0.25, 1e-9);
+}
+
+TEST(Transform2d, IntoFrameMovesOriginAndRotatesHeading) {
+  // Frame at (10, 5) looking along +y (heading pi/2). The world point (10, 8) is 3 m straight
+  // ahead -> (3, 0); the world point (8, 5) is 2 m to the frame's left -> (0, 2).
+  const Transform2d tf = Transform2d::into_frame({10, 5}, kPi / 2);
+  const Vec2 a = tf.apply_point({10, 8}), b = tf.apply_point({8, 5});
+  EXPECT_NEAR(a.x, 3, 1e-12);
+  EXPECT_NEAR(a.y, 0, 1e-12);
+  EXPECT_NEAR(b.x, 0, 1e-12);
+  EXPECT_NEAR(b.y, 2, 1e-12);
+  // A velocity along world +y points along the frame's +x.
+  const Vec2 v = tf.apply_vector({0, 7});
+  EXPECT_NEAR(v.x, 7, 1e-12);
+  EXPECT_NEAR(v.y, 0, 1e-12);
+  EXPECT_NEAR(tf.apply_heading(kPi / 2), 0, 1e-12);
+  // inverse() undoes it.
+  const Vec2 back = tf.inverse().apply_point(a);
+  EXPECT_NEAR(back.x, 10, 1e-12);
+  EXPECT_NEAR(back.y, 8, 1e-12);
+}
+
+TEST(OrientedBox, CornersOfAHeadingNinetyBox) {
+  // 4 m long, 2 m wide, pointing +y at the origin: front-right corner is (1, 2).
+  const OrientedBox b{{0, 0}, kPi / 2, 4, 2};
+  const auto c = b.corners();
+  EXPECT_NEAR(c[0].x, 1, 1e-12);
+  EXPECT_NEAR(c[0].y, 2, 1e-12);
+  EXPECT_NEAR(c[2].x, -1, 1e-12);
+  EXPECT_NEAR(c[2].y, -2, 1e-12);
+  EXPECT_NEAR(signed_area({c.begin(), c.end()}), 8, 1e-12);  // counter-clockwise, 4 x 2
+}
+
+TEST(BoxIou, IdenticalBoxesGiveOne) {
+  const OrientedBox b{{3, 4}, 0.7, 4.5, 2};
+  EXPECT_NEAR(box_iou(b, b), 1.0, 1e-12);
+}
+
+TEST(BoxIou, HalfLengthShiftGivesOneThird) {
+  // Two 4x2 boxes, one shifted by 2 m along its length: intersection 2x2 = 4, union 8+8-4 = 12.
+  const OrientedBox a{{0, 0}, 0, 4, 2}, b{{2, 0}, 0, 4, 2};
+  EXPECT_NEAR(box_iou(a, b), 4.0 / 12.0, 1e-12);
+}
+
+TEST(BoxIou, SquareRotatedFortyFiveDegrees) {
+  // Unit-area square (side 1) and the same square rotated by 45 deg about the same centre:
+  // the intersection is a regular octagon of area 2(sqrt2 - 1) = 0.828427; union = 2 - 0.828427.
+  const OrientedBox a{{0, 0}, 0, 1, 1}, b{{0, 0}, kPi / 4, 1, 1};
+  const double inter = 2 * (std::sqrt(2.0) - 1);
+  EXPECT_NEAR(box_iou(a, b), inter / (2 - inter), 1e-12);
+}
+
+TEST(BoxIou, DisjointBoxesGiveZero) {
+  const OrientedBox a{{0, 0}, 0, 4, 2}, b{{10, 0}, 1.0, 4, 2};
+  EXPECT_EQ(box_iou(a, b), 0.0);
+}
+
+TEST(Polyline, ProjectionGivesArcLengthAndSide) {
+  // L-shaped polyline (0,0) -> (10,0) -> (10,10). The point (12, 4) projects onto the second
+  // segment at (10, 4): distance 2, arc length 10 + 4 = 14, and it lies to the right of the
+  // segment direction (+y), so lateral = -2.
+  const std::vector<Vec2> pts = {{0, 0}, {10, 0}, {10, 10}};
+  EXPECT_NEAR(polyline_length(pts), 20, 1e-12);
+  const auto p = project_onto(pts, {12, 4});
+  ASSERT_TRUE(p.has_value());
+  EXPECT_NEAR(p->distance_m, 2, 1e-12);
+  EXPECT_NEAR(p->arc_length_m, 14, 1e-12);
+  EXPECT_NEAR(p->lateral_m, -2, 1e-12);
+  EXPECT_NEAR(p->heading_rad, kPi / 2, 1e-12);
+  const auto pose = interpolate_at(pts, 15);
+  EXPECT_NEAR(pose.point.x, 10, 1e-12);
+  EXPECT_NEAR(pose.point.y, 5, 1e-12);
+  EXPECT_FALSE(project_onto({{1, 1}}, {0, 0}).has_value());
+}

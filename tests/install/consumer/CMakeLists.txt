@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.20)
+project(itraj_consumer LANGUAGES C CXX)
+find_package(interacttraj 0.1 REQUIRED)
+add_executable(consumer consumer.cc)
+target_link_libraries(consumer PRIVATE interacttraj::interacttraj)
