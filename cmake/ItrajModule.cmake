@@ -61,8 +61,9 @@ function(itraj_add_test name)
   if(NOT T_LABELS)
     set(T_LABELS unit)
   endif()
+  string(REPLACE ";" "\\;" T_LABELS "${T_LABELS}")  # a list survives PROPERTIES only escaped
   gtest_discover_tests(${name}_test
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "ITRAJ_SOURCE_DIR=${PROJECT_SOURCE_DIR};ITRAJ_BINARY_DIR=${PROJECT_BINARY_DIR}"
+    PROPERTIES LABELS "${T_LABELS}"
     DISCOVERY_MODE PRE_TEST)
 endfunction()

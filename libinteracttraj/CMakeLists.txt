@@ -23,16 +23,24 @@ add_custom_command(
 find_package(EXPAT REQUIRED)
 find_package(SQLite3 REQUIRED)
 pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)
-itraj_add_module(sources  DEPS interacttraj::scene interacttraj::io
+# The readers only produce scene::Scene values; writing shards is the caller's business, so
+# `sources` does not depend on `io` (it sits beside it in L3).
+itraj_add_module(sources  DEPS interacttraj::scene
                  PRIVATE_DEPS protobuf::libprotobuf ZLIB::ZLIB EXPAT::EXPAT SQLite::SQLite3 PkgConfig::PROJ
                               nlohmann_json::nlohmann_json
                  EXTRA_SOURCES ${ITRAJ_PROTO_OUT}/womd_scenario.pb.cc)
-target_include_directories(itraj_sources SYSTEM PRIVATE ${ITRAJ_PROTO_OUT})
-# protoc's generated code trips -Wextra; keep our warnings for our files only.
-set_source_files_properties(${ITRAJ_PROTO_OUT}/womd_scenario.pb.cc PROPERTIES COMPILE_OPTIONS "-w")
+if(TARGET itraj_sources)
+  target_include_directories(itraj_sources SYSTEM PRIVATE ${ITRAJ_PROTO_OUT})
+  # protoc's generated code trips -Wextra; keep our warnings for our files only.
+  set_source_files_properties(${ITRAJ_PROTO_OUT}/womd_scenario.pb.cc PROPERTIES COMPILE_OPTIONS "-w")
+endif()
 
 # ---- L3: pictures --------------------------------------------------------------------------
 itraj_add_module(viz      DEPS interacttraj::scene PRIVATE_DEPS PkgConfig::GD)
+
+# ---- L4: source -> windows -> shards (the engine of `preprocess`) ---------------------------
+itraj_add_module(dataprep DEPS interacttraj::sources interacttraj::io
+                 PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 # ---- later layers are added by their issues (codes, metrics, text, mapgen, generate, ...) ----
 foreach(m IN ITEMS codes metrics text llm mapgen generate pipeline)

@@ -7,16 +7,7 @@ ROOT=$(pwd)
 BUILD=${ITRAJ_BUILD_DIR:-$ROOT/build}
 JOBS=${ITRAJ_JOBS:-$(nproc)}
 
-bash scripts/install-deps.sh
-
-GEN=()
-if command -v ninja >/dev/null 2>&1; then GEN=(-G Ninja); fi
-if [ ! -f "$BUILD/CMakeCache.txt" ]; then
-  cmake -S . -B "$BUILD" "${GEN[@]}" -DCMAKE_BUILD_TYPE=Release ${ITRAJ_CMAKE_ARGS:-}
-else
-  cmake -S . -B "$BUILD" ${ITRAJ_CMAKE_ARGS:-} >/dev/null
-fi
-cmake --build "$BUILD" -j "$JOBS"
+ITRAJ_BUILD_DIR="$BUILD" ITRAJ_JOBS="$JOBS" bash scripts/build.sh
 
 export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
 export ITRAJ_PROGRESS=0

@@ -4,14 +4,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(itraj_test_util STATIC test_util/scene_builder.cc test_util/paths.cc)
+find_package(SQLite3 REQUIRED)  # test_util/nuplan_fixture.cc writes synthetic nuPlan files
+add_library(itraj_test_util STATIC test_util/scene_builder.cc test_util/paths.cc test_util/nuplan_fixture.cc)
 target_include_directories(itraj_test_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(itraj_test_util PUBLIC interacttraj::scene GTest::gtest)
+target_compile_definitions(itraj_test_util PRIVATE ITRAJ_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   ITRAJ_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}")
+target_link_libraries(itraj_test_util PUBLIC interacttraj::scene GTest::gtest PRIVATE SQLite::SQLite3)
 
 itraj_add_test(core     DEPS interacttraj::core)
 itraj_add_test(geometry DEPS interacttraj::geometry)
 itraj_add_test(scene    DEPS interacttraj::scene)
-foreach(m IN ITEMS io sources viz codes metrics text llm mapgen generate pipeline apps tensor)
+foreach(m IN ITEMS io sources dataprep viz codes metrics text llm mapgen generate pipeline apps tensor)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/tests.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${m}/tests.cmake)
   endif()

@@ -10,12 +10,12 @@ namespace itraj::test {
 
 std::string source_dir() {
   const char* s = std::getenv("ITRAJ_SOURCE_DIR");
-  return s != nullptr ? s : std::filesystem::current_path().string();
+  return s != nullptr ? s : ITRAJ_TEST_SOURCE_DIR;
 }
 
 std::string binary_dir() {
   const char* s = std::getenv("ITRAJ_BINARY_DIR");
-  return s != nullptr ? s : (std::filesystem::path(source_dir()) / "build").string();
+  return s != nullptr ? s : ITRAJ_TEST_BINARY_DIR;
 }
 
 std::optional<std::string> fixture(const std::string& relative) {

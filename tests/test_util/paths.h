@@ -6,9 +6,9 @@
 
 namespace itraj::test {
 
-/// The repository root (ctest sets ITRAJ_SOURCE_DIR; falls back to the working directory).
+/// The repository root (ITRAJ_SOURCE_DIR overrides the one this build was configured from).
 [[nodiscard]] std::string source_dir();
-/// The build tree (ctest sets ITRAJ_BINARY_DIR).
+/// The build tree (ITRAJ_BINARY_DIR overrides the configured one).
 [[nodiscard]] std::string binary_dir();
 /// ../shared/fixtures/<relative> when it exists; nullopt otherwise (a user's own clone).
 [[nodiscard]] std::optional<std::string> fixture(const std::string& relative);

@@ -30,6 +30,17 @@ struct ShardInfo {
 /// Writes scenes one by one; the file is valid and readable after close() (also called by the
 /// destructor). A shard is written to "<path>.partial" and renamed on close, so a crash never
 /// leaves a half-written file under the final name.
+///
+///   * `compression_level`: deflate level in [0, 9] (with the shuffle filter); 0 = uncompressed.
+///   * An existing file at `path` is replaced on close (not before).
+///   * `info.window` is validated; an empty `info.converter_version` is recorded as
+///     itraj::kVersion (core/version.h).
+///   * write() after close() throws; close() twice is a no-op. If close() fails (disk full, ...)
+///     the data stay in "<path>.partial" and the error is thrown.
+///   * The destructor closes (and renames) like close(), except while the stack unwinds from an
+///     exception thrown after construction: then the incomplete shard is left as
+///     "<path>.partial". Errors in the destructor are printed to stderr, never thrown.
+///   * Strings (agent names, lane-change reasons, provenance) may hold any bytes except NUL.
 class ShardWriter {
  public:
   ShardWriter(const std::string& path, const ShardInfo& info, int compression_level = 4);
@@ -47,8 +58,16 @@ class ShardWriter {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Random access to the scenes of a shard. Throws itraj::Error on a missing file, a wrong magic or
-/// an unsupported schema_version (with a hint to re-run preprocess).
+/// Random access to the scenes of a shard. The constructor reads only the file attributes and
+/// the dataset shapes; read(i) reads only scene i's rows (a few chunks of each dataset).
+///
+/// Throws itraj::Error naming the file on: a missing file, a file that is not HDF5, a wrong or
+/// missing magic, a schema_version other than kShardSchemaVersion (with a hint to re-run
+/// preprocess), a shard whose writer never closed it, an inconsistent layout, and (read) an
+/// index outside [0, num_scenes()).
+///
+/// Threads: the Debian HDF5 build is thread-safe (one global lock), so concurrent read() calls
+/// are correct but serialised; use one reader per worker process for parallel loading.
 class ShardReader {
  public:
   explicit ShardReader(const std::string& path);
@@ -67,7 +86,8 @@ class ShardReader {
   std::unique_ptr<Impl> impl_;
 };
 
-/// The shard files (*.h5) of a directory, sorted by name; a file path is returned as is.
+/// The shard files (*.h5, not "*.h5.partial") directly inside a directory, sorted by name (empty
+/// when there are none); a file path is returned as is. Throws when the path does not exist.
 [[nodiscard]] std::vector<std::string> list_shards(const std::string& dir_or_file);
 
 }  // namespace itraj::io

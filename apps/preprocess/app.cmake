@@ -1,0 +1,1 @@
+itraj_add_app(preprocess DEPS interacttraj::dataprep)

@@ -1,0 +1,1 @@
+itraj_add_app(render DEPS interacttraj::viz interacttraj::io)

@@ -1,0 +1,20 @@
+# Benchmarks print their figures; they are never timed tests. docs/performance.md records each
+# figure with the command that reproduces it. itraj_add_bench(name DEPS ...): bench/<name>.cc.
+function(itraj_add_bench name)
+  cmake_parse_arguments(B "" "" "DEPS" ${ARGN})
+  _itraj_missing_deps(_missing ${B_DEPS})
+  if(_missing)
+    message(WARNING "bench '${name}' skipped: missing ${_missing}")
+    return()
+  endif()
+  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cc)
+  target_link_libraries(${name} PRIVATE ${B_DEPS})
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+endfunction()
+
+itraj_add_bench(bench_preprocess DEPS interacttraj::dataprep interacttraj::sources interacttraj::io)
+foreach(b IN ITEMS bench_codes bench_metrics bench_sumo bench_interpret)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${b}.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${b}.cmake)
+  endif()
+endforeach()

@@ -1,0 +1,92 @@
+// Preprocess throughput against a read-only baseline, measured in the same run:
+//   baseline  read + CRC-check + protobuf-parse + convert to Scene (no windowing, no writing)
+//   full      the above + windowing + HDF5 shard writing (dataprep::preprocess, one thread)
+// and the shard's bytes per scene against the raw record's bytes.
+//
+//   build/bin/bench_preprocess [--repeat N] FILE.tfrecord...
+// Prints one line per figure; docs/performance.md quotes them.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "interacttraj/io/shard.h"
+#include "interacttraj/dataprep/preprocess.h"
+#include "interacttraj/sources/tfrecord.h"
+#include "interacttraj/sources/womd_reader.h"
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+int main(int argc, char** argv) {
+  int repeat = 20;
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) {
+      repeat = std::atoi(argv[++i]);
+    } else if (std::strcmp(argv[i], "--help") == 0) {
+      std::printf("usage: bench_preprocess [--repeat N] FILE.tfrecord...\n");
+      return 0;
+    } else {
+      files.emplace_back(argv[i]);
+    }
+  }
+  if (files.empty()) {
+    std::fprintf(stderr, "bench_preprocess: give at least one WOMD .tfrecord file (--help)\n");
+    return 1;
+  }
+  int64_t bytes = 0;
+  for (const auto& f : files) bytes += static_cast<int64_t>(fs::file_size(f));
+
+  // Baseline: read, CRC-check, parse, convert.
+  int64_t records = 0;
+  const auto b0 = Clock::now();
+  for (int r = 0; r < repeat; ++r) {
+    for (const auto& f : files) {
+      itraj::sources::WomdFileReader reader(f);
+      while (auto rec = reader.next()) records += rec->ok() ? 1 : 0;
+    }
+  }
+  const double base_s = std::chrono::duration<double>(Clock::now() - b0).count();
+
+  // Full preprocess into a scratch directory.
+  const fs::path out = fs::temp_directory_path() / ("itraj-bench-" + std::to_string(getpid()));
+  int64_t full_records = 0, windows = 0;
+  const auto f0 = Clock::now();
+  for (int r = 0; r < repeat; ++r) {
+    itraj::dataprep::PreprocessOptions o;
+    o.source = "womd";
+    o.inputs = files;
+    o.output_dir = (out / std::to_string(r)).string();
+    const auto res = itraj::dataprep::preprocess(o);
+    full_records += res.records_read;
+    windows += res.scenes_written;
+  }
+  const double full_s = std::chrono::duration<double>(Clock::now() - f0).count();
+  int64_t shard_bytes = 0;
+  for (const auto& e : fs::directory_iterator(out / "0")) {
+    if (e.path().extension() == ".h5") shard_bytes += static_cast<int64_t>(e.file_size());
+  }
+  const double mb = static_cast<double>(bytes) * repeat / 1e6;
+  std::printf("input: %zu file(s), %lld bytes, %lld record(s) per pass, %d passes\n", files.size(),
+              static_cast<long long>(bytes), static_cast<long long>(records / repeat), repeat);
+  std::printf("baseline read+crc+parse+convert: %.1f records/s, %.1f MB/s\n", records / base_s,
+              mb / base_s);
+  std::printf("preprocess (windows+shards, 1 thread): %.1f records/s, %.1f MB/s, %.1f windows/s\n",
+              full_records / full_s, mb / full_s, windows / full_s);
+  const int64_t w_per_pass = windows / repeat;
+  if (w_per_pass > 0) {
+    std::printf("shard bytes per window: %.0f (raw bytes per record: %.0f; %lld windows per record)\n",
+                static_cast<double>(shard_bytes) / w_per_pass,
+                static_cast<double>(bytes) / (records / repeat),
+                static_cast<long long>(w_per_pass / std::max<int64_t>(1, records / repeat)));
+  }
+  fs::remove_all(out);
+  return 0;
+}

@@ -1,0 +1,208 @@
+// preprocess end to end on the real WOMD fixture: windows, manifest, corrupt records, exit codes.
+#include "interacttraj/dataprep/preprocess.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+
+#include "interacttraj/core/error.h"
+#include "interacttraj/io/shard.h"
+#include "interacttraj/sources/crc32c.h"
+#include "test_util/paths.h"
+
+namespace fs = std::filesystem;
+using namespace itraj;
+
+namespace {
+
+constexpr const char* kFixture = "womd/motion_data_one_scenario.tfrecord";
+
+std::string read_all(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+// Our own TFRecord framing (tfrecord.h documents it) for building multi-record test files.
+std::string frame(const std::string& payload) {
+  std::string out;
+  const uint64_t len = payload.size();
+  char len_bytes[8];
+  for (int i = 0; i < 8; ++i) len_bytes[i] = static_cast<char>((len >> (8 * i)) & 0xff);
+  auto put32 = [&out](uint32_t v) {
+    for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+  };
+  out.append(len_bytes, 8);
+  put32(sources::masked_crc32c(len_bytes, 8));
+  out += payload;
+  put32(sources::masked_crc32c(payload.data(), payload.size()));
+  return out;
+}
+
+std::string payload_of_fixture(const std::string& path) {
+  const std::string bytes = read_all(path);
+  return bytes.substr(12, bytes.size() - 16);  // header 12 bytes, trailing CRC 4 bytes
+}
+
+nlohmann::json read_manifest(const std::string& dir) {
+  std::ifstream f(fs::path(dir) / "manifest.json");
+  return nlohmann::json::parse(f);
+}
+
+}  // namespace
+
+TEST(Preprocess, FixtureGivesWindowsInTheEgoFrame) {
+  ITRAJ_REQUIRE_FIXTURE(path, kFixture);
+  const std::string out = test::make_temp_dir("pp-fixture");
+  dataprep::PreprocessOptions o;
+  o.source = "womd";
+  o.inputs = {path};
+  o.output_dir = out;
+  o.window.stride_s = 1.0;  // 91 steps, windows of 50 every 10 steps: starts 0,10,20,30,40
+  const auto r = dataprep::preprocess(o);
+  EXPECT_EQ(r.records_read, 1);
+  EXPECT_EQ(r.scenes_written, 5);
+  EXPECT_TRUE(r.skipped.empty());
+
+  const auto m = read_manifest(out);
+  EXPECT_EQ(m["records_read"], 1);
+  EXPECT_EQ(m["scenes_written"], 5);
+  ASSERT_EQ(m["shards"].size(), 1u);
+  EXPECT_TRUE(m["skipped"].empty());
+
+  io::ShardReader reader((fs::path(out) / m["shards"][0]["path"].get<std::string>()).string());
+  ASSERT_EQ(reader.num_scenes(), 5);
+  for (int64_t i = 0; i < 5; ++i) {
+    const scene::Scene w = reader.read(i);
+    SCOPED_TRACE("window " + std::to_string(i));
+    EXPECT_EQ(w.provenance.scenario_id, "637f20cafde22ff8");
+    EXPECT_EQ(w.provenance.window_start, 10 * i);
+    EXPECT_EQ(w.num_steps, 50);
+    EXPECT_EQ(w.ego_index, 0);
+    EXPECT_EQ(w.agents[0].states[0].x_m, 0.0);
+    EXPECT_EQ(w.agents[0].states[0].y_m, 0.0);
+    EXPECT_EQ(w.agents[0].states[0].heading_rad, 0.0);
+    EXPECT_LE(w.num_vehicles(), 32);
+    // Every kept agent is valid at step 0 and inside the 50 m box; vehicles nearest first.
+    double last = -1;
+    for (const auto& a : w.agents) {
+      const auto& s = a.states[0];
+      EXPECT_TRUE(s.valid);
+      EXPECT_LE(std::fabs(s.x_m), 50.0 + 1e-9);
+      EXPECT_LE(std::fabs(s.y_m), 50.0 + 1e-9);
+      if (a.is_vehicle()) {
+        const double d = std::hypot(s.x_m, s.y_m);
+        EXPECT_GE(d, last);
+        last = d;
+      }
+    }
+    // The 70 vehicles of the scenario are not all within 50 m of the SDC: the cap or the box binds.
+    EXPECT_GT(w.num_vehicles(), 1);
+    EXPECT_FALSE(w.map.lanes.empty());
+  }
+}
+
+TEST(Preprocess, CorruptRecordIsListedAndTheRestConverts) {
+  ITRAJ_REQUIRE_FIXTURE(path, kFixture);
+  const std::string dir = test::make_temp_dir("pp-corrupt");
+  const std::string payload = payload_of_fixture(path);
+  std::string bad = frame(payload);
+  bad[12 + payload.size() / 2] ^= 0x5a;  // a payload byte flipped: its stored CRC no longer matches
+  const std::string input = dir + "/two.tfrecord";
+  {
+    std::ofstream f(input, std::ios::binary);
+    f << bad << frame(payload);
+  }
+  dataprep::PreprocessOptions o;
+  o.source = "womd";
+  o.inputs = {input};
+  o.output_dir = dir + "/out";
+  const auto r = dataprep::preprocess(o);
+  EXPECT_EQ(r.records_read, 2);
+  EXPECT_EQ(r.scenes_written, 1);
+  ASSERT_EQ(r.skipped.size(), 1u);
+  EXPECT_EQ(r.skipped[0].offset, 0);
+  const auto m = read_manifest(o.output_dir);
+  ASSERT_EQ(m["skipped"].size(), 1u);
+  EXPECT_EQ(m["skipped"][0]["file"], input);
+  EXPECT_EQ(m["skipped"][0]["offset"], 0);
+  EXPECT_NE(m["skipped"][0]["reason"].get<std::string>().find("CRC"), std::string::npos)
+      << m["skipped"][0]["reason"];
+}
+
+TEST(Preprocess, TruncatedFileKeepsTheGoodRecords) {
+  ITRAJ_REQUIRE_FIXTURE(path, kFixture);
+  const std::string dir = test::make_temp_dir("pp-trunc");
+  const std::string good = frame(payload_of_fixture(path));
+  const std::string input = dir + "/trunc.tfrecord";
+  {
+    std::ofstream f(input, std::ios::binary);
+    f << good << good.substr(0, 1000);  // second record cut mid-payload
+  }
+  dataprep::PreprocessOptions o;
+  o.source = "womd";
+  o.inputs = {input};
+  o.output_dir = dir + "/out";
+  const auto r = dataprep::preprocess(o);
+  EXPECT_EQ(r.scenes_written, 1);
+  ASSERT_EQ(r.skipped.size(), 1u);
+  EXPECT_EQ(r.skipped[0].offset, static_cast<int64_t>(good.size()));
+}
+
+TEST(Preprocess, ExistingManifestIsNotOverwrittenWithoutTheFlag) {
+  ITRAJ_REQUIRE_FIXTURE(path, kFixture);
+  const std::string out = test::make_temp_dir("pp-exists");
+  {
+    std::ofstream f(out + "/manifest.json");
+    f << "{\"mine\": true}\n";
+  }
+  dataprep::PreprocessOptions o;
+  o.source = "womd";
+  o.inputs = {path};
+  o.output_dir = out;
+  EXPECT_THROW(dataprep::preprocess(o), Error);
+  EXPECT_EQ(read_all(out + "/manifest.json"), "{\"mine\": true}\n");  // untouched
+  o.overwrite = true;
+  EXPECT_EQ(dataprep::preprocess(o).scenes_written, 1);
+}
+
+TEST(Preprocess, BadOptionsAreNamed) {
+  dataprep::PreprocessOptions o;
+  o.source = "kitti";
+  o.output_dir = "x";
+  try {
+    o.validate();
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("kitti"), std::string::npos);
+  }
+  o.source = "womd";
+  o.inputs = {"/nonexistent/*.tfrecord"};
+  EXPECT_THROW(dataprep::expand_inputs(o.inputs), Error);
+}
+
+TEST(PreprocessApp, ExitStatusIsThreeWhenSomethingWasSkipped) {
+  ITRAJ_REQUIRE_FIXTURE(path, kFixture);
+  const std::string bin = test::binary_dir() + "/bin/preprocess";
+  if (!fs::exists(bin)) GTEST_SKIP() << bin << " not built";
+  const std::string dir = test::make_temp_dir("pp-app");
+  const std::string good = frame(payload_of_fixture(path));
+  {
+    std::ofstream f(dir + "/t.tfrecord", std::ios::binary);
+    f << good << good.substr(0, 5);  // truncated mid-header
+  }
+  const std::string base = bin + " --source womd --output " + dir + "/o --input ";
+  int rc = std::system((base + path + " > /dev/null 2>&1").c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 0);
+  rc = std::system((base + dir + "/t.tfrecord --overwrite > /dev/null 2>&1").c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 3);
+  rc = std::system((bin + " --source womd --output " + dir + "/p --input " + dir +
+                    "/missing.tfrecord > /dev/null 2>&1").c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  rc = std::system((bin + " --help > /dev/null 2>&1").c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 0);
+}

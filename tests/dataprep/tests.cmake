@@ -1,0 +1,1 @@
+itraj_add_test(dataprep DEPS interacttraj::dataprep interacttraj::io interacttraj::sources LABELS data)

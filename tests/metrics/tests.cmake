@@ -1,0 +1,1 @@
+itraj_add_test(metrics DEPS interacttraj::metrics)

@@ -1,0 +1,1 @@
+itraj_add_test(sources DEPS interacttraj::sources LABELS data)
