@@ -3,7 +3,10 @@
 //   full      the above + windowing + HDF5 shard writing (dataprep::preprocess, one thread)
 // and the shard's bytes per scene against the raw record's bytes.
 //
-//   build/bin/bench_preprocess [--repeat N] FILE.tfrecord...
+//   build/bin/bench_preprocess [--repeat N] [--copies K] [--stride-s S] [--level L] FILE.tfrecord...
+// --level: the shards' deflate level (preprocess's default is 4).
+// --copies K first writes a scratch file holding every record of the inputs K times (so that a
+// one-record fixture becomes a file of realistic size: shard creation is then amortised).
 // Prints one line per figure; docs/performance.md quotes them.
 #include <unistd.h>
 
@@ -13,6 +16,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -25,13 +29,20 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 int main(int argc, char** argv) {
-  int repeat = 20;
+  int repeat = 20, copies = 1, level = 4;
+  double stride_s = 5.0;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) {
       repeat = std::atoi(argv[++i]);
+    } else if (std::strcmp(argv[i], "--copies") == 0 && i + 1 < argc) {
+      copies = std::atoi(argv[++i]);
+    } else if (std::strcmp(argv[i], "--level") == 0 && i + 1 < argc) {
+      level = std::atoi(argv[++i]);
+    } else if (std::strcmp(argv[i], "--stride-s") == 0 && i + 1 < argc) {
+      stride_s = std::atof(argv[++i]);
     } else if (std::strcmp(argv[i], "--help") == 0) {
-      std::printf("usage: bench_preprocess [--repeat N] FILE.tfrecord...\n");
+      std::printf("usage: bench_preprocess [--repeat N] [--copies K] [--stride-s S] [--level L] FILE.tfrecord...\n");
       return 0;
     } else {
       files.emplace_back(argv[i]);
@@ -40,6 +51,20 @@ int main(int argc, char** argv) {
   if (files.empty()) {
     std::fprintf(stderr, "bench_preprocess: give at least one WOMD .tfrecord file (--help)\n");
     return 1;
+  }
+  const fs::path out = fs::temp_directory_path() / ("itraj-bench-" + std::to_string(getpid()));
+  fs::create_directories(out);
+  if (copies > 1) {
+    // Re-frame every record K times into one scratch file (same bytes, same CRCs).
+    const std::string big = (out / "copies.tfrecord").string();
+    std::ofstream dst(big, std::ios::binary);
+    for (int c = 0; c < copies; ++c) {
+      for (const auto& f : files) {
+        std::ifstream src(f, std::ios::binary);
+        dst << src.rdbuf();
+      }
+    }
+    files = {big};
   }
   int64_t bytes = 0;
   for (const auto& f : files) bytes += static_cast<int64_t>(fs::file_size(f));
@@ -56,7 +81,6 @@ int main(int argc, char** argv) {
   const double base_s = std::chrono::duration<double>(Clock::now() - b0).count();
 
   // Full preprocess into a scratch directory.
-  const fs::path out = fs::temp_directory_path() / ("itraj-bench-" + std::to_string(getpid()));
   int64_t full_records = 0, windows = 0;
   const auto f0 = Clock::now();
   for (int r = 0; r < repeat; ++r) {
@@ -64,6 +88,8 @@ int main(int argc, char** argv) {
     o.source = "womd";
     o.inputs = files;
     o.output_dir = (out / std::to_string(r)).string();
+    o.window.stride_s = stride_s;
+    o.compression_level = level;
     const auto res = itraj::dataprep::preprocess(o);
     full_records += res.records_read;
     windows += res.scenes_written;

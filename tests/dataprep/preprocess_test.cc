@@ -13,6 +13,7 @@
 #include "interacttraj/core/error.h"
 #include "interacttraj/io/shard.h"
 #include "interacttraj/sources/crc32c.h"
+#include "test_util/nuplan_fixture.h"
 #include "test_util/paths.h"
 
 namespace fs = std::filesystem;
@@ -205,4 +206,39 @@ TEST(PreprocessApp, ExitStatusIsThreeWhenSomethingWasSkipped) {
   EXPECT_EQ(WEXITSTATUS(rc), 2);
   rc = std::system((bin + " --help > /dev/null 2>&1").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 0);
+}
+
+// nuPlan through preprocess, on the synthetic log of tests/test_util/nuplan_fixture.h: scene A
+// is 2 s (20 steps at 10 Hz), scene B 1 s. Windows of 1.5 s (15 steps) with the default 5 s
+// stride fit once into scene A (start 0) and never into scene B.
+TEST(Preprocess, NuplanLogBecomesWindowsAroundTheEgo) {
+  const std::string dir = test::make_temp_dir("pp-nuplan");
+  test::nuplan::write_log_db(dir + "/log.db");
+  test::nuplan::write_map_gpkg(dir + "/map.gpkg");
+  dataprep::PreprocessOptions o;
+  o.source = "nuplan";
+  o.nuplan_db = dir + "/log.db";
+  o.nuplan_map = dir + "/map.gpkg";
+  o.output_dir = dir + "/out";
+  o.window.window_s = 1.5;
+  const auto r = dataprep::preprocess(o);
+  EXPECT_TRUE(r.skipped.empty()) << r.skipped[0].reason;
+  ASSERT_EQ(r.scenes_written, 1);
+  io::ShardReader reader(dir + "/out/" + r.shards.at(0).path);
+  const scene::Scene w = reader.read(0);
+  EXPECT_EQ(w.provenance.source, "nuplan");
+  EXPECT_EQ(w.num_steps, 15);
+  EXPECT_EQ(w.agents[0].states[0].x_m, 0.0);
+  // The ego's box centre is 1.461 m ahead of its rear axle (at kE0); the vehicle track is at
+  // (kE0 + 20 + 10 t, kN0 + 3.5) and the ego's rear axle at (kE0 + 5 t, kN0), both heading east.
+  // Step 0 is lidar frame 0, stamped t = -0.002 s (the fixture's jitter), so the gap is
+  // 20 + 5 * (-0.002) = 19.99 m between rear axle and vehicle: (19.99 - 1.461, 3.5).
+  bool found = false;
+  for (const auto& a : w.agents) {
+    if (a.name != test::nuplan::kTrackVehicle) continue;
+    found = true;
+    EXPECT_NEAR(a.states[0].x_m, 19.99 - 1.461, 1e-6);
+    EXPECT_NEAR(a.states[0].y_m, 3.5, 1e-6);
+  }
+  EXPECT_TRUE(found);
 }

@@ -183,7 +183,7 @@ PreprocessResult preprocess(const PreprocessOptions& o) {
   std::vector<FileOutcome> outcomes(inputs.size());
   std::vector<std::string> errors(inputs.size());
   ProgressBar bar("preprocess", o.source == "womd" ? result.bytes_read : 0,
-                  o.source == "womd" ? "B" : "scenes");
+                  o.source == "womd" ? "B" : "windows");
 
   auto convert_file = [&](size_t k) {
     const std::string& file = inputs[k];
@@ -206,14 +206,15 @@ PreprocessResult preprocess(const PreprocessOptions& o) {
         }
         bar.add(static_cast<int64_t>(fs::file_size(file)) - last);
       } else {
-        std::vector<scene::Scene> scenes = o.source == "sumo" ? read_sumo_for_preprocess(o)
-                                                               : read_nuplan_for_preprocess(o);
-        for (const scene::Scene& s : scenes) {
-          out.records += 1;
-          out.source_scenes += 1;
-          write_windows(s, o, sink, out, file);
+        const WindowSink sink_window = [&](const scene::Scene& w) {
+          sink.write(w);
+          out.windows += 1;
           bar.add(1);
-        }
+        };
+        const int64_t n = o.source == "sumo" ? convert_sumo(o, sink_window)
+                                             : convert_nuplan(o, sink_window);
+        out.records += n;
+        out.source_scenes += n;
       }
     } catch (const Error& e) {
       errors[k] = e.what();

@@ -1,0 +1,1 @@
+itraj_add_app(build-map-library DEPS interacttraj::mapgen)

@@ -1,0 +1,1 @@
+itraj_add_app(codes DEPS interacttraj::codes interacttraj::io)

@@ -1,0 +1,259 @@
+// Psi for vehicles and interactions (docs/codes.md, "Vehicle code" and "Interaction code").
+#include "interacttraj/codes/extractor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "interacttraj/core/error.h"
+#include "interacttraj/scene/window.h"
+#include "lane_match.h"
+
+namespace itraj::codes {
+
+using geometry::Vec2;
+using scene::Agent;
+using scene::AgentState;
+using scene::Scene;
+
+namespace {
+
+// Speed at step t (t must be valid): the state's velocity, or central differences of the valid
+// neighbouring positions when asked (one-sided at track ends and gaps; the state's velocity when
+// the state has no valid neighbour).
+double speed_at(const Agent& a, int32_t t, double dt_s, bool from_positions) {
+  const auto& st = a.states;
+  const AgentState& s = st[static_cast<size_t>(t)];
+  if (!from_positions) return s.speed_mps();
+  const int32_t n = static_cast<int32_t>(st.size());
+  const bool prev = t > 0 && st[static_cast<size_t>(t - 1)].valid;
+  const bool next = t + 1 < n && st[static_cast<size_t>(t + 1)].valid;
+  if (!prev && !next) return s.speed_mps();
+  const AgentState& a0 = prev ? st[static_cast<size_t>(t - 1)] : s;
+  const AgentState& a1 = next ? st[static_cast<size_t>(t + 1)] : s;
+  const double span = ((prev ? 1 : 0) + (next ? 1 : 0)) * dt_s;
+  return distance(a1.position(), a0.position()) / span;
+}
+
+}  // namespace
+
+namespace {
+TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOptions& o,
+                               const detail::LaneIndex* lanes);
+}  // namespace
+
+TrajectoryFeatures trajectory_features(const Agent& agent, double dt_s, const CodeOptions& o,
+                                       const scene::Map* map) {
+  if (!map) return features_of(agent, dt_s, o, nullptr);
+  const detail::LaneIndex index(*map);
+  return features_of(agent, dt_s, o, &index);
+}
+
+namespace {
+TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOptions& o,
+                               const detail::LaneIndex* lanes) {
+  const bool speed_from_positions = o.speed_from_positions;
+  TrajectoryFeatures f;
+  std::vector<int32_t> steps;
+  for (int32_t t = 0; t < static_cast<int32_t>(agent.states.size()); ++t) {
+    if (agent.states[static_cast<size_t>(t)].valid) steps.push_back(t);
+  }
+  f.valid_steps = static_cast<int>(steps.size());
+  if (steps.empty()) return f;
+  f.first_step = steps.front();
+  f.last_step = steps.back();
+  const AgentState& s0 = agent.states[static_cast<size_t>(f.first_step)];
+  const AgentState& s1 = agent.states[static_cast<size_t>(f.last_step)];
+
+  f.min_speed_mps = f.max_speed_mps = speed_at(agent, f.first_step, dt_s, speed_from_positions);
+  double dh = 0.0;
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const AgentState& si = agent.states[static_cast<size_t>(steps[i])];
+    const double v = speed_at(agent, steps[i], dt_s, speed_from_positions);
+    f.min_speed_mps = std::min(f.min_speed_mps, v);
+    f.max_speed_mps = std::max(f.max_speed_mps, v);
+    if (i > 0) dh += geometry::wrap_angle(si.heading_rad - agent.states[static_cast<size_t>(steps[i - 1])].heading_rad);
+    for (size_t j = i + 1; j < steps.size(); ++j) {
+      const double d2 = (agent.states[static_cast<size_t>(steps[j])].position() - si.position()).squared_norm();
+      f.diameter_m = std::max(f.diameter_m, d2);
+    }
+  }
+  f.diameter_m = std::sqrt(f.diameter_m);
+  f.heading_change_rad = dh;
+
+  const int32_t gap = std::max<int32_t>(1, o.sample_step(1, dt_s));
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  const int32_t n = static_cast<int32_t>(agent.states.size());
+  for (int32_t t = 0; t + gap < n; ++t) {
+    const AgentState& a0 = agent.states[static_cast<size_t>(t)];
+    const AgentState& a1 = agent.states[static_cast<size_t>(t + gap)];
+    if (!a0.valid || !a1.valid) continue;
+    const double v = distance(a1.position(), a0.position()) / (gap * dt_s);
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  f.stop_speed_range_mps = hi >= lo ? hi - lo : f.max_speed_mps - f.min_speed_mps;
+  if (lanes) f.lane_lateral_m = detail::route_lateral_change(*lanes, agent, o);
+
+  const Vec2 d = s1.position() - s0.position();
+  const Vec2 h0{std::cos(s0.heading_rad), std::sin(s0.heading_rad)};
+  f.longitudinal_m = dot(d, h0);
+  f.lateral_m = cross(h0, d);
+  const double hm_angle = s0.heading_rad + 0.5 * dh;
+  const Vec2 hm{std::cos(hm_angle), std::sin(hm_angle)};
+  f.lateral_bisector_m = cross(hm, d);
+  return f;
+}
+}  // namespace
+
+TrajectoryType classify_trajectory(const TrajectoryFeatures& f, const CodeOptions& o) {
+  if (f.valid_steps == 0) return TrajectoryType::kStraight;
+  if (f.diameter_m <= o.stop_max_displacement_m &&
+      f.stop_speed_range_mps <= o.stop_max_speed_change_mps &&
+      f.max_speed_mps < o.speed_gap_mps) {
+    return TrajectoryType::kStop;
+  }
+  if (f.valid_steps < 2) return TrajectoryType::kStraight;
+  const double turn_lateral = o.turn_min_lateral_lane_widths * o.lane_width_m;
+  const double lc_lateral = o.lane_change_min_lateral_lane_widths * o.lane_width_m;
+  const double dh = f.heading_change_rad;
+  if (std::fabs(dh) >= o.turn_min_heading_change_rad) {
+    if (dh > 0 && f.lateral_m >= turn_lateral) return TrajectoryType::kLeftTurn;
+    if (dh < 0 && -f.lateral_m >= turn_lateral) return TrajectoryType::kRightTurn;
+    return TrajectoryType::kStraight;
+  }
+  double lateral = 0.0;
+  if (!std::isnan(f.lane_lateral_m)) {
+    lateral = f.lane_lateral_m;  // relative to the lanes: road geometry does not count
+  } else {
+    if (std::fabs(dh) >= o.lane_change_max_heading_change_rad) return TrajectoryType::kStraight;
+    // Without lanes both lateral measures must agree: against the initial heading (the paper's)
+    // and against the mean heading (which removes a road's curvature). A path that is straight
+    // and then starts to turn has them of opposite signs; a curve followed in lane has the
+    // second near zero.
+    if ((f.lateral_m > 0) == (f.lateral_bisector_m > 0)) {
+      lateral = std::fabs(f.lateral_m) < std::fabs(f.lateral_bisector_m) ? f.lateral_m : f.lateral_bisector_m;
+    }
+  }
+  if (lateral >= lc_lateral) return TrajectoryType::kLeftLaneChange;
+  if (-lateral >= lc_lateral) return TrajectoryType::kRightLaneChange;
+  return TrajectoryType::kStraight;
+}
+
+namespace {
+
+// The scene in the frame of the ego's step-0 pose (a copy only when it is not already there).
+const Scene& in_ego_frame(const Scene& s, Scene& storage) {
+  const AgentState& e0 = s.ego().states[0];
+  if (e0.x_m == 0.0 && e0.y_m == 0.0 && e0.heading_rad == 0.0) return s;
+  storage = scene::transform_scene(s, geometry::Transform2d::into_frame(e0.position(), e0.heading_rad));
+  AgentState& z = storage.agents[static_cast<size_t>(storage.ego_index)].states[0];
+  z.x_m = z.y_m = z.heading_rad = 0.0;
+  return storage;
+}
+
+}  // namespace
+
+ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o) {
+  o.validate();
+  const std::string& sid = input.provenance.scenario_id;
+  ITRAJ_CHECK(input.ego_index >= 0 && input.ego_index < static_cast<int32_t>(input.agents.size()),
+              "scenario '%s': ego index %d out of range [0, %zu)", sid.c_str(), input.ego_index,
+              input.agents.size());
+  ITRAJ_CHECK(input.num_steps >= 1 && std::isfinite(input.dt_s) && input.dt_s > 0,
+              "scenario '%s': codes need num_steps >= 1 and dt_s > 0, found %d steps of %g s",
+              sid.c_str(), input.num_steps, input.dt_s);
+  for (size_t i = 0; i < input.agents.size(); ++i) {
+    ITRAJ_CHECK(static_cast<int32_t>(input.agents[i].states.size()) == input.num_steps,
+                "scenario '%s': agent %zu has %zu states, expected num_steps = %d", sid.c_str(), i,
+                input.agents[i].states.size(), input.num_steps);
+  }
+  ITRAJ_CHECK(input.ego().states[0].valid,
+              "scenario '%s': the ego (agent %d) is not valid at step 0; codes need it there",
+              sid.c_str(), input.ego_index);
+  Scene storage;
+  const Scene& s = in_ego_frame(input, storage);
+  const int32_t T = s.num_steps;
+
+  ExtractedCodes out;
+  // Rows: the ego, then vehicles valid at step 0, nearest first.
+  struct Cand {
+    int32_t index;
+    double d2;
+  };
+  std::vector<Cand> cands;
+  for (int32_t i = 0; i < static_cast<int32_t>(s.agents.size()); ++i) {
+    if (i == s.ego_index) continue;
+    const Agent& a = s.agents[static_cast<size_t>(i)];
+    if (!a.is_vehicle() || !a.states[0].valid) continue;
+    cands.push_back({i, a.states[0].position().squared_norm()});
+  }
+  std::stable_sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) {
+    return a.d2 != b.d2 ? a.d2 < b.d2 : a.index < b.index;
+  });
+  out.agent_indices.push_back(s.ego_index);
+  for (const Cand& c : cands) {
+    if (static_cast<int>(out.agent_indices.size()) >= o.max_vehicles) break;
+    out.agent_indices.push_back(c.index);
+  }
+
+  // Absolute sample steps, the same for every vehicle; speed samples add the last step.
+  std::array<int32_t, kNumSpeedSamples> speed_steps{};
+  for (int k = 0; k < kNumSamples; ++k) speed_steps[static_cast<size_t>(k)] = o.sample_step(k, s.dt_s);
+  speed_steps[kNumSamples] = T - 1;
+
+  const Agent& ego = s.ego();
+  const detail::LaneIndex lanes(s.map);
+  for (size_t row = 0; row < out.agent_indices.size(); ++row) {
+    const Agent& a = s.agents[static_cast<size_t>(out.agent_indices[row])];
+    const bool is_ego = row == 0;
+    const TrajectoryFeatures f = features_of(a, s.dt_s, o, s.map.lanes.empty() ? nullptr : &lanes);
+    VehicleCode v;
+    const AgentState& a0 = a.states[0];
+    if (is_ego) {
+      v.region = kEgoRegion;
+      v.distance = 0;
+      v.direction = 0;
+    } else {
+      v.region = region_of_offset(a0.position(), 0.0, o.num_regions);
+      v.distance = distance_bin(a0.position().norm(), o.vehicle_distance_gap_m, o.distance_range_m);
+      v.direction = static_cast<int>(direction_of(a0.heading_rad));
+    }
+    for (size_t k = 0; k < kNumSpeedSamples; ++k) {
+      const int32_t t = speed_steps[k];
+      v.speed[k] = (t >= 0 && t < T && a.states[static_cast<size_t>(t)].valid)
+                       ? speed_bin(speed_at(a, t, s.dt_s, o.speed_from_positions), o)
+                       : kMissing;
+    }
+    v.type = static_cast<int>(classify_trajectory(f, o));
+
+    InteractionCode ic;  // the ego row stays all zeros
+    if (!is_ego) {
+      for (size_t k = 0; k < kNumSamples; ++k) {
+        const int32_t t = speed_steps[k];
+        const bool ok = t < T && a.states[static_cast<size_t>(t)].valid &&
+                        ego.states[static_cast<size_t>(t)].valid;
+        if (!ok) {
+          ic.distance[k] = kMissing;
+          ic.region[k] = kMissing;
+          continue;
+        }
+        const AgentState& e = ego.states[static_cast<size_t>(t)];
+        const Vec2 rel = a.states[static_cast<size_t>(t)].position() - e.position();
+        ic.distance[k] = distance_bin(rel.norm(), o.interaction_distance_gap_m, o.distance_range_m);
+        ic.region[k] = region_of_offset(rel, e.heading_rad, o.num_regions);
+      }
+    }
+    out.codes.vehicles.push_back(v);
+    out.codes.interactions.push_back(ic);
+    out.features.push_back(f);
+  }
+  out.codes.map = extract_map_code(s, o, &out.map);
+  return out;
+}
+
+SceneCodes extract_codes(const Scene& scene, const CodeOptions& options) {
+  return extract_codes_detailed(scene, options).codes;
+}
+
+}  // namespace itraj::codes

@@ -1,0 +1,651 @@
+// Psi for the map code (docs/codes.md, "Map code algorithm"). Everything is in the window's ego
+// frame: the ego at the origin heading +x at step 0.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "interacttraj/codes/extractor.h"
+#include "interacttraj/core/error.h"
+#include "interacttraj/geometry/polyline.h"
+#include "lane_match.h"
+
+namespace itraj::codes {
+
+using geometry::kPi;
+using geometry::Vec2;
+using scene::Lane;
+using scene::Map;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+/// The cross-section keeps this far from either end of the reference lane (lane ends near
+/// junctions are staggered across a road).
+constexpr double kSectionEndMarginM = 5.0;
+constexpr int kMaxGraphHops = 8;
+/// Two lanes whose centrelines cross at this angle or more (up to 180 - it) cross in a junction.
+constexpr double kMinCrossingAngleRad = 20.0 * kPi / 180.0;
+constexpr int kMaxBfsLanes = 400;
+
+bool is_junction(const Lane& l) { return detail::junction_flagged(l); }
+
+Vec2 unit(double a) { return {std::cos(a), std::sin(a)}; }
+
+// Direction of the first (front) or last non-degenerate segment; nullopt for a point-like line.
+bool end_direction(const std::vector<Vec2>& pts, bool front, Vec2* dir) {
+  const size_t n = pts.size();
+  for (size_t k = 0; k + 1 < n; ++k) {
+    const size_t i = front ? k : n - 2 - k;
+    const Vec2 d = pts[i + 1] - pts[i];
+    const double len = d.norm();
+    if (len > 1e-9) {
+      *dir = d / len;
+      return true;
+    }
+  }
+  return false;
+}
+
+double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double l2 = ab.squared_norm();
+  double t = l2 > 0 ? dot(p - a, ab) / l2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return distance(p, a + ab * t);
+}
+
+bool segments_intersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+}
+
+double segment_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  if (segments_intersect(a, b, c, d)) return 0.0;
+  return std::min({point_segment_distance(a, c, d), point_segment_distance(b, c, d),
+                   point_segment_distance(c, a, b), point_segment_distance(d, a, b)});
+}
+
+struct Box {
+  double x0 = kInf, y0 = kInf, x1 = -kInf, y1 = -kInf;
+  void add(Vec2 p) {
+    x0 = std::min(x0, p.x);
+    y0 = std::min(y0, p.y);
+    x1 = std::max(x1, p.x);
+    y1 = std::max(y1, p.y);
+  }
+  void add(const Box& b) {
+    x0 = std::min(x0, b.x0);
+    y0 = std::min(y0, b.y0);
+    x1 = std::max(x1, b.x1);
+    y1 = std::max(y1, b.y1);
+  }
+  [[nodiscard]] bool near(const Box& b, double m) const {
+    return x0 - m <= b.x1 && b.x0 - m <= x1 && y0 - m <= b.y1 && b.y0 - m <= y1;
+  }
+  [[nodiscard]] double distance_to(Vec2 p) const {
+    const double dx = std::max({x0 - p.x, 0.0, p.x - x1});
+    const double dy = std::max({y0 - p.y, 0.0, p.y - y1});
+    return std::hypot(dx, dy);
+  }
+  [[nodiscard]] Vec2 center() const { return {0.5 * (x0 + x1), 0.5 * (y0 + y1)}; }
+};
+
+double polyline_distance(const std::vector<Vec2>& p, const std::vector<Vec2>& q) {
+  double best = kInf;
+  if (p.size() == 1 && q.size() == 1) return distance(p[0], q[0]);
+  if (p.size() == 1) {
+    for (size_t j = 0; j + 1 < q.size(); ++j) best = std::min(best, point_segment_distance(p[0], q[j], q[j + 1]));
+    return best;
+  }
+  if (q.size() == 1) return polyline_distance(q, p);
+  for (size_t i = 0; i + 1 < p.size(); ++i) {
+    for (size_t j = 0; j + 1 < q.size(); ++j) {
+      best = std::min(best, segment_distance(p[i], p[i + 1], q[j], q[j + 1]));
+      if (best == 0.0) return 0.0;
+    }
+  }
+  return best;
+}
+
+// The polyline with interior points dropped until consecutive points are >= kCoarseSpacingM
+// apart (ends kept). For the crossing and proximity tests only: at a 10 m curve radius the
+// coarse line is within 3^2 / (8 * 10) = 0.11 m of the original.
+constexpr double kCoarseSpacingM = 3.0;
+std::vector<Vec2> coarsen(const std::vector<Vec2>& pts) {
+  if (pts.size() <= 2) return pts;
+  std::vector<Vec2> out = {pts.front()};
+  for (size_t i = 1; i + 1 < pts.size(); ++i) {
+    if (distance(pts[i], out.back()) >= kCoarseSpacingM) out.push_back(pts[i]);
+  }
+  out.push_back(pts.back());
+  return out;
+}
+
+bool contains(const std::vector<int64_t>& v, int64_t id) {
+  return std::find(v.begin(), v.end(), id) != v.end();
+}
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(int n) : parent(static_cast<size_t>(n)) {
+    for (int i = 0; i < n; ++i) parent[static_cast<size_t>(i)] = i;
+  }
+  int find(int i) {
+    while (parent[static_cast<size_t>(i)] != i) {
+      parent[static_cast<size_t>(i)] = parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
+      i = parent[static_cast<size_t>(i)];
+    }
+    return i;
+  }
+  void unite(int a, int b) { parent[static_cast<size_t>(find(a))] = find(b); }
+};
+
+struct Crossing {
+  int lane = -1;  // index into map.lanes; -1 = the ego itself (no lane matched)
+  double s = 0.0; // lateral position along the section's normal (left > 0)
+};
+
+class MapCoder {
+ public:
+  MapCoder(const Map& map, const CodeOptions& o) : map_(map), o_(o), index_(map) {
+    for (size_t i = 0; i < map.lanes.size(); ++i) {
+      by_id_.emplace(map.lanes[i].id, static_cast<int>(i));
+      Box b;
+      for (const Vec2& p : map.lanes[i].centerline) b.add(p);
+      boxes_.push_back(b);
+      lengths_.push_back(geometry::polyline_length(map.lanes[i].centerline));
+      coarse_.push_back(coarsen(map.lanes[i].centerline));
+    }
+    find_junction_lanes();
+  }
+
+  MapCode run(MapAnalysis* an) {
+    match_ego_lane();
+    choose_section();
+    an->ego_lane_id = ego_lane_ >= 0 ? lane(ego_lane_).id : -1;
+    an->ego_in_junction = ego_lane_ >= 0 && junction(ego_lane_);
+    an->reference_lane_id = ref_lane_ >= 0 ? lane(ref_lane_).id : -1;
+    an->section_origin = P_;
+    an->section_heading_rad = heading_;
+
+    std::vector<Crossing> same, opposite;
+    take_section(&same, &opposite);
+    MapCode m;
+    int ego_pos = 0;
+    std::vector<Crossing> road = ego_road(same, &ego_pos);
+    m.same_direction_lanes = static_cast<int>(road.size());
+    m.ego_lane = ego_pos + 1;
+    for (const Crossing& c : road) an->same_direction_lanes.push_back(c.lane >= 0 ? lane(c.lane).id : -1);
+    const std::vector<Crossing> opp = opposite_road(opposite, road.front().s, road.back().s);
+    m.opposite_lanes = static_cast<int>(opp.size());
+    for (const Crossing& c : opp) an->opposite_lanes.push_back(lane(c.lane).id);
+
+    build_junctions();
+    const int j = intersection_ahead();
+    if (j >= 0) {
+      const Cluster& c = clusters_[static_cast<size_t>(j)];
+      an->has_intersection = true;
+      an->intersection_center = c.box.center();
+      for (int l : c.lanes) an->intersection_lanes.push_back(lane(l).id);
+      an->perpendicular_up = c.up;
+      an->perpendicular_down = c.down;
+      m.perpendicular_up_lanes = c.up;
+      m.perpendicular_down_lanes = c.down;
+      m.intersection_distance = distance_bin(std::max(0.0, c.box.center().x),
+                                             o_.intersection_distance_gap_m, o_.distance_range_m);
+    }
+    const int cap = o_.max_lane_count;
+    m.same_direction_lanes = std::min(m.same_direction_lanes, cap);
+    m.opposite_lanes = std::min(m.opposite_lanes, cap);
+    m.perpendicular_up_lanes = std::min(m.perpendicular_up_lanes, cap);
+    m.perpendicular_down_lanes = std::min(m.perpendicular_down_lanes, cap);
+    m.ego_lane = std::min(m.ego_lane, m.same_direction_lanes);
+    return m;
+  }
+
+ private:
+  struct Cluster {
+    std::vector<int> lanes;
+    Box box;
+    int up = 0, down = 0;
+  };
+
+  const Lane& lane(int i) const { return map_.lanes[static_cast<size_t>(i)]; }
+  bool junction(int i) const { return junction_[static_cast<size_t>(i)]; }
+
+  // 0. Junction lanes: flagged by the source (WOMD interpolating, SUMO/nuPlan junction-internal),
+  //    or crossing another lane's centreline (a proper crossing, not at an end point) at 20..160
+  //    degrees. Maps split lanes at junction boundaries (WOMD, SUMO and nuPlan do), so only lanes
+  //    inside a junction cross others; WOMD leaves most of them unflagged.
+  void find_junction_lanes() {
+    const size_t n = map_.lanes.size();
+    junction_.assign(n, false);
+    for (size_t i = 0; i < n; ++i) junction_[i] = is_junction(map_.lanes[i]);
+    // Segments bucketed in a grid; a crossing is counted in the cell that holds its point.
+    constexpr double kCell = 8.0;
+    const double min_sin = std::sin(kMinCrossingAngleRad);
+    struct Seg {
+      int lane;
+      Vec2 a, b;    // the segment (tested)
+      Vec2 pa, pb;  // the piece of it that is placed in the grid
+    };
+    std::vector<Seg> segs;
+    for (size_t i = 0; i < n; ++i) {
+      const auto& cl = coarse_[i];
+      for (size_t k = 0; k + 1 < cl.size(); ++k) {
+        if (cl[k] == cl[k + 1]) continue;
+        // Long segments (SUMO's 2-point lanes) are placed piece by piece (pieces of at most one
+        // cell), but always tested whole; a crossing found twice is harmless.
+        const int pieces = std::max(1, static_cast<int>(std::ceil(distance(cl[k], cl[k + 1]) / kCell)));
+        for (int p = 0; p < pieces; ++p) {
+          const Vec2 pa = cl[k] + (cl[k + 1] - cl[k]) * (static_cast<double>(p) / pieces);
+          const Vec2 pb = p + 1 == pieces ? cl[k + 1] : cl[k] + (cl[k + 1] - cl[k]) * (static_cast<double>(p + 1) / pieces);
+          segs.push_back({static_cast<int>(i), cl[k], cl[k + 1], pa, pb});
+        }
+      }
+    }
+    auto cell_of = [&](double v) { return static_cast<int64_t>(std::floor(v / kCell)); };
+    auto key = [](int64_t cx, int64_t cy) { return (static_cast<uint64_t>(cx) << 32) ^ static_cast<uint64_t>(cy & 0xffffffff); };
+    std::unordered_map<uint64_t, std::vector<int>> grid;
+    for (size_t k = 0; k < segs.size(); ++k) {
+      const Seg& g = segs[k];
+      const int64_t x0 = cell_of(std::min(g.pa.x, g.pb.x)), x1 = cell_of(std::max(g.pa.x, g.pb.x));
+      const int64_t y0 = cell_of(std::min(g.pa.y, g.pb.y)), y1 = cell_of(std::max(g.pa.y, g.pb.y));
+      for (int64_t cx = x0; cx <= x1; ++cx) {
+        for (int64_t cy = y0; cy <= y1; ++cy) grid[key(cx, cy)].push_back(static_cast<int>(k));
+      }
+    }
+    for (const auto& [cell, ids] : grid) {
+      for (size_t p = 0; p < ids.size(); ++p) {
+        for (size_t q = p + 1; q < ids.size(); ++q) {
+          const Seg& s1 = segs[static_cast<size_t>(ids[p])];
+          const Seg& s2 = segs[static_cast<size_t>(ids[q])];
+          if (s1.lane == s2.lane) continue;
+          if (std::max(s1.a.x, s1.b.x) < std::min(s2.a.x, s2.b.x) || std::max(s2.a.x, s2.b.x) < std::min(s1.a.x, s1.b.x) ||
+              std::max(s1.a.y, s1.b.y) < std::min(s2.a.y, s2.b.y) || std::max(s2.a.y, s2.b.y) < std::min(s1.a.y, s1.b.y)) {
+            continue;
+          }
+          if (is_junction(lane(s1.lane)) && is_junction(lane(s2.lane))) continue;  // flagged both
+          if (!segments_intersect(s1.a, s1.b, s2.a, s2.b)) continue;
+          const Vec2 d1 = s1.b - s1.a, d2 = s2.b - s2.a;
+          const double sn = cross(d1, d2) / (d1.norm() * d2.norm());
+          if (std::fabs(sn) < min_sin) continue;
+          const double t = cross(s2.a - s1.a, d2) / cross(d1, d2);
+          const Vec2 x = s1.a + d1 * t;
+          if (key(cell_of(x.x), cell_of(x.y)) != cell) continue;  // counted in its own cell
+          junction_[static_cast<size_t>(s1.lane)] = true;
+          junction_[static_cast<size_t>(s2.lane)] = true;
+          crossing_pairs_.emplace_back(s1.lane, s2.lane);
+        }
+      }
+    }
+  }
+  int index_of(int64_t id) const {
+    auto it = by_id_.find(id);
+    return it == by_id_.end() ? -1 : it->second;
+  }
+
+  // 1. The ego's lane: the centreline nearest to the ego at step 0 (within
+  //    lane_match_max_distance_m, heading within lane_match_max_heading_rad, the ego not beyond
+  //    either end), scored by distance + 2 m/rad * heading mismatch (+0.5 m for junction lanes).
+  void match_ego_lane() {
+    const detail::LaneMatch m = detail::match_lane(index_, Vec2{0, 0}, 0.0, o_, &junction_);
+    ego_lane_ = m.lane;
+    ego_arc_ = m.arc_m;
+  }
+
+  // 2. The cross-section: on the ego's lane at the ego (kept 5 m from the lane's ends); for a
+  //    junction lane, 5 m before the end of the non-junction lane that leads into it (or after
+  //    the start of the one it leads to); with no lane, at the ego's own pose.
+  void choose_section() {
+    P_ = {0, 0};
+    heading_ = 0.0;
+    ref_lane_ = -1;
+    if (ego_lane_ < 0) return;
+    int ref = ego_lane_;
+    double arc = ego_arc_;
+    if (junction(ego_lane_)) {
+      ref = walk_to_road(ego_lane_, /*backwards=*/true);
+      if (ref >= 0) {
+        arc = lengths_[static_cast<size_t>(ref)];
+      } else {
+        ref = walk_to_road(ego_lane_, /*backwards=*/false);
+        arc = 0.0;
+      }
+      if (ref < 0) return;
+    }
+    const double len = lengths_[static_cast<size_t>(ref)];
+    const double lo = std::min(kSectionEndMarginM, 0.5 * len);
+    const double hi = std::max(len - kSectionEndMarginM, 0.5 * len);
+    arc = std::clamp(arc, lo, hi);
+    const auto pose = geometry::interpolate_at(lane(ref).centerline, arc);
+    ref_lane_ = ref;
+    P_ = pose.point;
+    heading_ = pose.heading_rad;
+  }
+
+  // Nearest non-junction lane through entry (backwards) or exit links, breadth first.
+  int walk_to_road(int start, bool backwards) const {
+    std::vector<int> frontier = {start};
+    std::unordered_set<int> seen = {start};
+    for (int hop = 0; hop < kMaxGraphHops && !frontier.empty(); ++hop) {
+      std::vector<int> next;
+      for (int i : frontier) {
+        for (int64_t id : backwards ? lane(i).entry_lanes : lane(i).exit_lanes) {
+          const int j = index_of(id);
+          if (j < 0 || !seen.insert(j).second || lane(j).centerline.size() < 2) continue;
+          if (!junction(j)) return j;
+          next.push_back(j);
+        }
+      }
+      frontier = std::move(next);
+    }
+    return -1;
+  }
+
+  // 3. Where each non-junction lane crosses the section line {P + s n, |s| <= half width}
+  //    (n = left normal), classified by its heading there relative to the reference heading:
+  //    same (< 45 deg) or opposite (> 135 deg); others are ignored. One crossing per lane (the
+  //    one nearest to P); crossings closer than lane_dedupe_m are one lane.
+  void take_section(std::vector<Crossing>* same, std::vector<Crossing>* opposite) const {
+    const Vec2 u = unit(heading_), n = unit(heading_ + 0.5 * kPi);
+    for (size_t i = 0; i < map_.lanes.size(); ++i) {
+      const Lane& l = map_.lanes[i];
+      if (junction(static_cast<int>(i)) || l.centerline.size() < 2) continue;
+      if (boxes_[i].distance_to(P_) > o_.section_half_width_m) continue;
+      double best_s = kInf, best_h = 0.0;
+      for (size_t k = 0; k + 1 < l.centerline.size(); ++k) {
+        const Vec2 a = l.centerline[k], b = l.centerline[k + 1];
+        const double da = dot(a - P_, u), db = dot(b - P_, u);
+        if (da == db) continue;
+        if ((da > 0 && db > 0) || (da < 0 && db < 0)) continue;
+        const double t = da / (da - db);
+        const double s = dot(a + (b - a) * t - P_, n);
+        if (std::fabs(s) > o_.section_half_width_m || std::fabs(s) >= std::fabs(best_s)) continue;
+        best_s = s;
+        best_h = std::atan2(b.y - a.y, b.x - a.x);
+      }
+      if (best_s == kInf) continue;
+      const double rel = std::fabs(geometry::wrap_angle(best_h - heading_));
+      if (rel < 0.25 * kPi) same->push_back({static_cast<int>(i), best_s});
+      else if (rel > 0.75 * kPi) opposite->push_back({static_cast<int>(i), best_s});
+    }
+    if (ref_lane_ < 0) same->push_back({-1, 0.0});  // the ego's own (unmapped) lane
+    dedupe(same);
+    dedupe(opposite);
+  }
+
+  void dedupe(std::vector<Crossing>* v) const {
+    std::sort(v->begin(), v->end(), [](const Crossing& a, const Crossing& b) {
+      return a.s != b.s ? a.s < b.s : a.lane < b.lane;
+    });
+    std::vector<Crossing> out;
+    for (const Crossing& c : *v) {
+      if (!out.empty() && c.s - out.back().s < o_.lane_dedupe_m) {
+        // Keep the reference lane (or the ego marker) as the group's representative.
+        if (c.lane == ref_lane_) out.back() = c;
+        continue;
+      }
+      out.push_back(c);
+    }
+    *v = std::move(out);
+  }
+
+  bool neighbours(int a, int b) const {
+    if (a < 0 || b < 0) return false;
+    const Lane& la = lane(a);
+    const Lane& lb = lane(b);
+    return contains(la.left_neighbors, lb.id) || contains(la.right_neighbors, lb.id) ||
+           contains(lb.left_neighbors, la.id) || contains(lb.right_neighbors, la.id);
+  }
+
+  // 4. The ego road: from the ego's crossing outwards, same-direction crossings whose gap to the
+  //    previous one is <= max_lane_gap_m or that are neighbour-linked to it. Right to left.
+  std::vector<Crossing> ego_road(const std::vector<Crossing>& same, int* ego_pos) const {
+    int e = -1;
+    for (size_t i = 0; i < same.size(); ++i) {
+      if (same[i].lane == ref_lane_) e = static_cast<int>(i);
+    }
+    std::vector<Crossing> v = same;
+    if (e < 0) {  // defensive: the reference lane did not cross its own section
+      v.push_back({ref_lane_, 0.0});
+      std::sort(v.begin(), v.end(), [](const Crossing& a, const Crossing& b) { return a.s < b.s; });
+      for (size_t i = 0; i < v.size(); ++i) {
+        if (v[i].lane == ref_lane_ && v[i].s == 0.0) e = static_cast<int>(i);
+      }
+    }
+    auto joined = [&](int a, int b) {
+      return std::fabs(v[static_cast<size_t>(a)].s - v[static_cast<size_t>(b)].s) <= o_.max_lane_gap_m ||
+             neighbours(v[static_cast<size_t>(a)].lane, v[static_cast<size_t>(b)].lane);
+    };
+    int lo = e, hi = e;
+    while (lo - 1 >= 0 && joined(lo - 1, lo)) --lo;
+    while (hi + 1 < static_cast<int>(v.size()) && joined(hi + 1, hi)) ++hi;
+    *ego_pos = e - lo;
+    return std::vector<Crossing>(v.begin() + lo, v.begin() + hi + 1);
+  }
+
+  // 5. Opposite lanes: the opposite crossing nearest to the ego road (within max_median_width_m
+  //    of its edge, on either side), then outwards on that side while gaps <= max_lane_gap_m.
+  std::vector<Crossing> opposite_road(const std::vector<Crossing>& opp, double s_lo, double s_hi) const {
+    int seed = -1;
+    double best = kInf;
+    for (size_t i = 0; i < opp.size(); ++i) {
+      const double s = opp[i].s;
+      if (s >= s_lo && s <= s_hi) continue;  // inside the ego road's span: not an opposite road
+      const double gap = s < s_lo ? s_lo - s : s - s_hi;
+      if (gap <= o_.max_median_width_m && gap < best) {
+        best = gap;
+        seed = static_cast<int>(i);
+      }
+    }
+    if (seed < 0) return {};
+    const bool left = opp[static_cast<size_t>(seed)].s > s_hi;
+    std::vector<Crossing> out = {opp[static_cast<size_t>(seed)]};
+    if (left) {
+      for (size_t i = static_cast<size_t>(seed) + 1; i < opp.size() && opp[i].s - opp[i - 1].s <= o_.max_lane_gap_m; ++i)
+        out.push_back(opp[i]);
+    } else {
+      for (int i = seed - 1; i >= 0 && opp[static_cast<size_t>(i + 1)].s - opp[static_cast<size_t>(i)].s <= o_.max_lane_gap_m; --i)
+        out.push_back(opp[static_cast<size_t>(i)]);
+    }
+    return out;
+  }
+
+  // 6. Junctions: junction lanes (interpolating or junction-internal) joined when linked in the
+  //    lane graph or within junction_link_m of each other. A junction is an intersection when
+  //    perpendicular lanes (45..135 deg to the reference heading) end or start at it (within
+  //    arm_touch_m of its bounding box, or linked to its lanes); it has arms on both sides of
+  //    the ego road, and each arm's up / down lanes are counted at distinct positions along the
+  //    ego's direction. The counts are the maxima over the two arms.
+  void build_junctions() {
+    std::vector<int> jl;
+    for (size_t i = 0; i < map_.lanes.size(); ++i) {
+      if (junction(static_cast<int>(i)) && !map_.lanes[i].centerline.empty()) jl.push_back(static_cast<int>(i));
+    }
+    UnionFind uf(static_cast<int>(jl.size()));
+    std::unordered_map<int, int> pos;
+    for (size_t k = 0; k < jl.size(); ++k) pos.emplace(jl[k], static_cast<int>(k));
+    for (const auto& [a, b] : crossing_pairs_) uf.unite(pos.at(a), pos.at(b));
+    for (size_t k = 0; k < jl.size(); ++k) {  // graph links (cheap)
+      const Lane& l = lane(jl[k]);
+      for (const auto* ids : {&l.exit_lanes, &l.entry_lanes}) {
+        for (int64_t id : *ids) {
+          const int j = index_of(id);
+          auto it = pos.find(j);
+          if (it != pos.end()) uf.unite(static_cast<int>(k), it->second);
+        }
+      }
+    }
+    for (size_t a = 0; a < jl.size(); ++a) {
+      for (size_t b = a + 1; b < jl.size(); ++b) {
+        if (uf.find(static_cast<int>(a)) == uf.find(static_cast<int>(b))) continue;
+        if (!boxes_[static_cast<size_t>(jl[a])].near(boxes_[static_cast<size_t>(jl[b])], o_.junction_link_m)) continue;
+        if (polyline_distance(coarse_[static_cast<size_t>(jl[a])], coarse_[static_cast<size_t>(jl[b])]) <=
+            o_.junction_link_m) {
+          uf.unite(static_cast<int>(a), static_cast<int>(b));
+        }
+      }
+    }
+    std::unordered_map<int, int> root_to_cluster;
+    cluster_of_.assign(map_.lanes.size(), -1);
+    for (size_t k = 0; k < jl.size(); ++k) {
+      const int r = uf.find(static_cast<int>(k));
+      auto it = root_to_cluster.find(r);
+      if (it == root_to_cluster.end()) {
+        it = root_to_cluster.emplace(r, static_cast<int>(clusters_.size())).first;
+        clusters_.emplace_back();
+      }
+      Cluster& c = clusters_[static_cast<size_t>(it->second)];
+      c.lanes.push_back(jl[k]);
+      c.box.add(boxes_[static_cast<size_t>(jl[k])]);
+      cluster_of_[static_cast<size_t>(jl[k])] = it->second;
+    }
+    for (size_t ci = 0; ci < clusters_.size(); ++ci) count_arms(static_cast<int>(ci));
+  }
+
+  void count_arms(int ci) {
+    Cluster& c = clusters_[static_cast<size_t>(ci)];
+    const Vec2 u = unit(heading_), n = unit(heading_ + 0.5 * kPi);
+    const Vec2 centre = c.box.center();
+    std::vector<double> buckets[2][2];  // [left arm][up]
+    for (size_t i = 0; i < map_.lanes.size(); ++i) {
+      const Lane& l = map_.lanes[i];
+      if (junction(static_cast<int>(i)) || l.centerline.size() < 2) continue;
+      // Which end touches the junction: a graph link decides, else the nearer end within reach.
+      int end = -1;  // 0 = front (leaves the junction), 1 = back (enters it)
+      for (int jlane : c.lanes) {
+        const Lane& j = lane(jlane);
+        if (contains(l.exit_lanes, j.id) || contains(j.entry_lanes, l.id)) end = 1;
+        if (contains(l.entry_lanes, j.id) || contains(j.exit_lanes, l.id)) end = 0;
+        if (end >= 0) break;
+      }
+      if (end < 0) {
+        const double df = c.box.distance_to(l.centerline.front());
+        const double db = c.box.distance_to(l.centerline.back());
+        if (std::min(df, db) > o_.arm_touch_m) continue;
+        end = df <= db ? 0 : 1;
+      }
+      Vec2 dir;
+      if (!end_direction(l.centerline, end == 0, &dir)) continue;
+      const double rel = geometry::wrap_angle(std::atan2(dir.y, dir.x) - heading_);
+      const double a = std::fabs(rel);
+      if (a <= 0.25 * kPi || a >= 0.75 * kPi) continue;  // not perpendicular
+      const Vec2 q = end == 0 ? l.centerline.front() : l.centerline.back();
+      const int left_arm = dot(q - centre, n) > 0 ? 1 : 0;
+      const int up = rel > 0 ? 1 : 0;
+      buckets[left_arm][up].push_back(dot(q - centre, u));
+    }
+    int count[2][2] = {{0, 0}, {0, 0}};
+    for (int arm = 0; arm < 2; ++arm) {
+      for (int up = 0; up < 2; ++up) {
+        auto& v = buckets[arm][up];
+        std::sort(v.begin(), v.end());
+        for (size_t k = 0; k < v.size(); ++k) {
+          if (k == 0 || v[k] - v[k - 1] >= o_.lane_dedupe_m) ++count[arm][up];
+        }
+      }
+    }
+    c.up = std::max(count[0][1], count[1][1]);
+    c.down = std::max(count[0][0], count[1][0]);
+  }
+
+  bool is_intersection(int ci) const {
+    const Cluster& c = clusters_[static_cast<size_t>(ci)];
+    return c.up + c.down > 0;
+  }
+
+  // 7. The intersection ahead: the ego's own junction when it is in one; else the first one
+  //    reached along exit links from the ego's lane within distance_range_m of travel; else
+  //    (no link leads to one) the one with the smallest centre x among those whose box overlaps
+  //    the corridor 0 <= x <= distance_range_m, |y| <= corridor_half_width_m.
+  int intersection_ahead() const {
+    if (ego_lane_ >= 0) {
+      const int own = cluster_of_[static_cast<size_t>(ego_lane_)];
+      if (own >= 0 && is_intersection(own)) return own;
+      struct Item {
+        int lane;
+        double end_dist;  // travel from the ego to the end of this lane
+      };
+      std::vector<Item> queue = {{ego_lane_, lengths_[static_cast<size_t>(ego_lane_)] - ego_arc_}};
+      std::unordered_set<int> seen = {ego_lane_};
+      int best = -1;
+      double best_d = kInf;
+      for (size_t qi = 0; qi < queue.size() && qi < static_cast<size_t>(kMaxBfsLanes); ++qi) {
+        const Item it = queue[qi];
+        if (it.end_dist > o_.distance_range_m) continue;
+        for (int64_t id : lane(it.lane).exit_lanes) {
+          const int j = index_of(id);
+          if (j < 0 || !seen.insert(j).second) continue;
+          const int cj = cluster_of_[static_cast<size_t>(j)];
+          if (cj >= 0 && is_intersection(cj)) {
+            if (it.end_dist < best_d) {
+              best_d = it.end_dist;
+              best = cj;
+            }
+            continue;
+          }
+          queue.push_back({j, it.end_dist + lengths_[static_cast<size_t>(j)]});
+        }
+      }
+      if (best >= 0) return best;
+    }
+    int best = -1;
+    double best_x = kInf;
+    Box corridor;
+    corridor.add(Vec2{0.0, -o_.corridor_half_width_m});
+    corridor.add(Vec2{o_.distance_range_m, o_.corridor_half_width_m});
+    for (size_t ci = 0; ci < clusters_.size(); ++ci) {
+      if (!is_intersection(static_cast<int>(ci))) continue;
+      const Box& b = clusters_[ci].box;
+      if (!b.near(corridor, 0.0)) continue;
+      const double x = b.center().x;
+      if (x < best_x) {
+        best_x = x;
+        best = static_cast<int>(ci);
+      }
+    }
+    return best;
+  }
+
+  const Map& map_;
+  const CodeOptions& o_;
+  detail::LaneIndex index_;
+  std::unordered_map<int64_t, int> by_id_;
+  std::vector<Box> boxes_;
+  std::vector<bool> junction_;
+  std::vector<std::pair<int, int>> crossing_pairs_;  // lanes found crossing (same junction)
+  std::vector<double> lengths_;
+  std::vector<std::vector<Vec2>> coarse_;  // coarsen(centerline) per lane
+  int ego_lane_ = -1;
+  double ego_arc_ = 0.0;
+  int ref_lane_ = -1;
+  Vec2 P_;
+  double heading_ = 0.0;
+  std::vector<Cluster> clusters_;
+  std::vector<int> cluster_of_;
+};
+
+}  // namespace
+
+MapCode extract_map_code(const scene::Scene& w, const CodeOptions& options, MapAnalysis* analysis) {
+  options.validate();
+  ITRAJ_CHECK(w.ego_index >= 0 && w.ego_index < static_cast<int32_t>(w.agents.size()) &&
+                  !w.ego().states.empty() && w.ego().states[0].valid,
+              "scenario '%s': the map code needs an ego valid at step 0", w.provenance.scenario_id.c_str());
+  const auto& e0 = w.ego().states[0];
+  ITRAJ_CHECK(e0.x_m == 0.0 && e0.y_m == 0.0 && e0.heading_rad == 0.0,
+              "scenario '%s': the map code needs the ego at the origin heading +x at step 0 (a "
+              "window); found (%g, %g) heading %g rad", w.provenance.scenario_id.c_str(), e0.x_m,
+              e0.y_m, e0.heading_rad);
+  MapAnalysis local;
+  MapAnalysis* an = analysis ? analysis : &local;
+  *an = MapAnalysis{};
+  MapCoder coder(w.map, options);
+  return coder.run(an);
+}
+
+}  // namespace itraj::codes

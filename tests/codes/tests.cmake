@@ -1,0 +1,1 @@
+itraj_add_test(codes DEPS interacttraj::codes)
