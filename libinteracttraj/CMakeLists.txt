@@ -43,7 +43,7 @@ itraj_add_module(dataprep DEPS interacttraj::sources interacttraj::io
                  PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 # ---- later layers are added by their issues (codes, metrics, text, mapgen, generate, ...) ----
-foreach(m IN ITEMS codes metrics text llm mapgen generate eval pipeline)
+foreach(m IN ITEMS codes metrics llm text mapgen generate eval pipeline)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${m}/module.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/src/${m}/module.cmake)
   endif()

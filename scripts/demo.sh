@@ -1,23 +1,39 @@
 #!/usr/bin/env bash
-# The main job, on a fresh machine: installs what is missing, builds, then
-#   1. converts the real WOMD record in ../shared/fixtures into windows (HDF5 shards),
-#   2. renders the first window as a PNG and an animated GIF,
-#   3. prints the codes that Psi extracts from it (once the codes module is built).
-# Outputs go to out/demo/ (or $1).
+# The main job, on a fresh machine: installs what is missing, builds, then turns three
+# descriptions (an overtake, a merge, a yield at an intersection) into codes with the offline
+# interpreter, builds a road from each map code, drives the vehicles with the codes-only
+# baseline and draws each scene as a PNG and an animated GIF. Then it converts the real WOMD
+# record of ../shared/fixtures (when present) and draws it too. Outputs: out/demo/ (or $1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${1:-out/demo}
 bash scripts/build.sh
 BIN=build/bin
-FIXTURE=../shared/fixtures/womd/motion_data_one_scenario.tfrecord
 mkdir -p "$OUT"
+
+describe() {  # name, description
+  local name=$1 text=$2
+  echo
+  echo "== $name: \"$text\""
+  "$BIN/interpret" --text "$text" --format text | tee "$OUT/$name.codes.txt"
+  "$BIN/render" --codes "$OUT/$name.codes.txt" --procedural --output "$OUT/$name.png"
+  "$BIN/render" --codes "$OUT/$name.codes.txt" --procedural --output "$OUT/$name.gif" --width 600 > /dev/null
+}
+
+describe overtake "The ego drives in the middle lane of a three-lane road. A red car behind it on the left overtakes it and ends up in front of it."
+describe merge "On a highway with two lanes in our direction the ego drives in the right lane. A truck in the left lane ahead of the ego merges into the ego's lane in front of it."
+describe yield "The ego approaches a four-way intersection 20 meters ahead and turns left. An oncoming car goes straight through the intersection while the ego yields and waits."
+
+FIXTURE=../shared/fixtures/womd/motion_data_one_scenario.tfrecord
 if [ -f "$FIXTURE" ]; then
+  echo
+  echo "== the real WOMD record in $FIXTURE"
   "$BIN/preprocess" --source womd --input "$FIXTURE" --output "$OUT/womd" --overwrite
   SHARD=$(ls "$OUT"/womd/*.h5 | head -1)
   "$BIN/render" --input "$SHARD" --scene 0 --output "$OUT/womd_scene0.png"
-  "$BIN/render" --input "$SHARD" --scene 0 --output "$OUT/womd_scene0.gif"
-  if [ -x "$BIN/codes" ]; then "$BIN/codes" --input "$SHARD" --scene 0 --format text; fi
-  echo "demo: WOMD window rendered: $OUT/womd_scene0.png and $OUT/womd_scene0.gif"
-else
-  echo "demo: $FIXTURE is absent; skipping the WOMD part (bring your own WOMD files: see docs/datasets.md)"
+  "$BIN/codes" --input "$SHARD" --scene 0 --format text
 fi
+
+echo
+echo "demo: pictures in $OUT/:"
+ls -1 "$OUT"/*.png "$OUT"/*.gif | sed 's/^/  /'

@@ -14,7 +14,7 @@ target_link_libraries(itraj_test_util PUBLIC interacttraj::scene GTest::gtest PR
 itraj_add_test(core     DEPS interacttraj::core)
 itraj_add_test(geometry DEPS interacttraj::geometry)
 itraj_add_test(scene    DEPS interacttraj::scene)
-foreach(m IN ITEMS io sources dataprep viz codes metrics text llm mapgen generate eval pipeline apps tensor)
+foreach(m IN ITEMS io sources dataprep viz codes metrics llm text mapgen generate eval pipeline apps tensor)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/tests.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${m}/tests.cmake)
   endif()

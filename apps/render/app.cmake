@@ -1,1 +1,1 @@
-itraj_add_app(render DEPS interacttraj::viz interacttraj::io)
+itraj_add_app(render DEPS interacttraj::viz interacttraj::io interacttraj::pipeline)

@@ -2,20 +2,27 @@
 //
 //   render --input data/shards/womd-000.h5 --scene 3 --output scene3.png
 //   render --input data/shards/womd-000.h5 --scene 3 --output scene3.gif --width 600 --range-m 40
+//   render --codes overtake.txt --procedural --output overtake.png      (codes -> map -> baseline)
+//   render --codes overtake.json --map-library LIB --output overtake.gif
 //
 // The format follows the output's extension (.png or .gif). Each input mode (today: a scene of a
 // shard) is one function that produces the Scene to draw; the drawing is the library's.
+#include <cstdio>
 #include <string>
 
 #include "common/cli.h"
 #include "interacttraj/core/error.h"
 #include "interacttraj/io/shard.h"
+#include "interacttraj/pipeline/pipeline.h"
 #include "interacttraj/viz/render.h"
 
 namespace {
 
 struct Flags {
   std::string input;
+  std::string codes;
+  std::string map_library;
+  bool procedural = false;
   long long scene = 0;
   std::string output;
   int width = 900;
@@ -37,6 +44,26 @@ itraj::scene::Scene scene_from_shard(const std::string& path, long long index) {
   return reader.read(index);
 }
 
+/// Mode "codes": the scene the codes of a file imply (map from the map code, procedural or from a
+/// library; trajectories from the codes-only baseline). Prints how well Psi of the drawn scene
+/// agrees with the codes.
+itraj::scene::Scene scene_from_codes(const Flags& f) {
+  itraj::pipeline::PipelineOptions o;
+  if (!f.map_library.empty()) {
+    o.map_source = itraj::pipeline::MapSource::kLibrary;
+    o.map_library = f.map_library;
+  }
+  const auto codes = itraj::pipeline::read_codes_file(f.codes, o.codes);
+  auto r = itraj::pipeline::scene_from_codes(codes, o);
+  const auto& a = r.agreement;
+  std::printf("render: %s; %d vehicles; Psi of the drawn scene: types %d/%d, final regions %d/%d, "
+              "map code %s\n",
+              r.map_description.c_str(), a.rows, a.types_agree, a.rows, a.final_regions_agree,
+              a.interaction_rows, a.map_agrees ? "equal" : "different");
+  for (const auto& m : a.mismatches) std::printf("  %s\n", m.c_str());
+  return std::move(r.scene);
+}
+
 itraj::viz::RenderOptions render_options(const Flags& f) {
   itraj::viz::RenderOptions o;
   o.width_px = f.width;
@@ -53,12 +80,22 @@ itraj::viz::RenderOptions render_options(const Flags& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Render one scene of a shard to a PNG still (full trajectories, final boxes) or an "
+  CLI::App app{"Render one scene of a shard, or the scene a codes file implies, to a PNG still (full trajectories, final boxes) or an "
                "animated GIF that plays the window in real time. The format follows --output's "
                "extension (.png or .gif)."};
   app.name("render");
   Flags f;
-  app.add_option("--input", f.input, "shard file (.h5) written by preprocess")->required();
+  auto* input = app.add_option("--input", f.input, "shard file (.h5) written by preprocess");
+  auto* codes = app.add_option("--codes", f.codes,
+                               "codes file (the prompt's answer format, or JSON), e.g. from "
+                               "`interpret --format text`: draws the scene they imply");
+  input->excludes(codes);
+  auto* lib = app.add_option("--map-library", f.map_library,
+                             "with --codes: take the nearest map of this library (build-map-library)");
+  auto* proc = app.add_flag("--procedural", f.procedural,
+                            "with --codes: build the road from the map code (the default)");
+  lib->excludes(proc)->needs(codes);
+  proc->needs(codes);
   app.add_option("--scene", f.scene, "index of the scene in the shard")->capture_default_str();
   app.add_option("--output", f.output, "output image: FILE.png (still) or FILE.gif (animation)")
       ->required();
@@ -83,7 +120,9 @@ int main(int argc, char** argv) {
     // Fail on a bad output name or bad sizes before reading anything.
     (void)itraj::viz::format_for_path(f.output);
     const itraj::viz::RenderOptions options = render_options(f);
-    const itraj::scene::Scene scene = scene_from_shard(f.input, f.scene);
+    ITRAJ_CHECK(!f.input.empty() || !f.codes.empty(), "give --input SHARD or --codes FILE (see --help)");
+    const itraj::scene::Scene scene =
+        f.codes.empty() ? scene_from_shard(f.input, f.scene) : scene_from_codes(f);
     itraj::viz::render_file(scene, f.output, options);
     return 0;
   });

@@ -96,6 +96,25 @@ TEST(Window, KeepsMapFeaturesInsideTheBoxInTheEgoFrame) {
   EXPECT_NEAR(w.map.lanes[0].centerline[1].x, 50, 1e-9);
 }
 
+TEST(Window, KeepsALongLaneWhoseEndsAreBothOutsideTheBox) {
+  // Lane 9 runs (300, 200) -> (-100, 200) in the world: a straight two-point centreline whose
+  // ends are 200 m from the ego but which passes right through it (y = 200 is the ego's row).
+  // In the ego frame (rotation by -pi/2: (dx, dy) -> (dy, -dx)) the ends are (0, -200) and (0, 200).
+  Scene s = make_world();
+  scene::Lane l;
+  l.id = 9;
+  l.centerline = {{300, 200}, {-100, 200}};
+  s.map.lanes.push_back(l);
+  // Lane 10 is parallel to it but 60 m away: (300, 260) -> (-100, 260), ego frame x = 60.
+  l.id = 10;
+  l.centerline = {{300, 260}, {-100, 260}};
+  s.map.lanes.push_back(l);
+  const Scene w = scene::cut_window(s, 0, scene::WindowOptions{});
+  std::vector<int64_t> ids;
+  for (const auto& lane : w.map.lanes) ids.push_back(lane.id);
+  EXPECT_EQ(ids, (std::vector<int64_t>{7, 9}));
+}
+
 TEST(Window, RangeOptionShrinksTheBox) {
   scene::WindowOptions o;
   o.range_m = 20;  // vehicle 1 at 30 m is now outside

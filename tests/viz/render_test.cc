@@ -89,10 +89,16 @@ TEST(Viewport, FixedViewMapsWorldToPixelsWithYUp) {
 }
 
 TEST(Viewport, FitCoversTheAgentsWithAMargin) {
-  // Extent from the ego's step-0 position: the ego reaches x = 24.5 at step 49, plus half its
-  // 4.5-m length = 26.75 m (the furthest of all agents), plus the 6-m margin = 32.75 m.
+  // Bounding box of every valid position, each widened by half the agent's longer side:
+  //   ego 0 -> 24.5 m along y = 0 (r = 2.25), vehicle from (-20, 7) to (4.5, 7) (r = 2.25),
+  //   pedestrian standing at (20, -25) (r = 0.4):
+  //   x in [-22.25, 26.75] (49 m), y in [-25.4, 9.25] (34.65 m).
+  // Square image: half extent = max(49, 34.65) / 2 + 6 m margin = 30.5 m, centred on the box
+  // centre (2.25, -8.075).
   const Viewport vp = make_viewport(test_scene(), RenderOptions{});
-  EXPECT_NEAR(vp.pixels_per_m, 450.0 / 32.75, 1e-9);
+  EXPECT_NEAR(vp.pixels_per_m, 450.0 / 30.5, 1e-9);
+  EXPECT_NEAR(vp.center_m.x, 2.25, 1e-9);
+  EXPECT_NEAR(vp.center_m.y, -8.075, 1e-9);
 }
 
 TEST(RenderPng, DrawsEgoVehiclesPedestriansLaneAndBackground) {

@@ -31,9 +31,36 @@ std::vector<Vec2> transform_points(const std::vector<Vec2>& pts, const Transform
   return out;
 }
 
+// True when the segment [a, b] meets the box |x| <= r, |y| <= r (Liang-Barsky clipping).
+bool segment_meets_box(Vec2 a, Vec2 b, double r) {
+  double t0 = 0.0, t1 = 1.0;
+  const Vec2 d = b - a;
+  const double p[4] = {-d.x, d.x, -d.y, d.y};
+  const double q[4] = {a.x + r, r - a.x, a.y + r, r - a.y};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0.0) {
+      if (q[k] < 0.0) return false;  // parallel to this edge and outside it
+      continue;
+    }
+    const double t = q[k] / p[k];
+    if (p[k] < 0.0) {
+      t0 = std::max(t0, t);
+    } else {
+      t1 = std::min(t1, t);
+    }
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// A feature is in range when one of its points, or one of its segments, touches the box: a long
+// straight lane (SUMO nets store two points for it) crossing the box counts.
 bool any_inside(const std::vector<Vec2>& pts, double range) {
   for (const Vec2& p : pts) {
     if (std::fabs(p.x) <= range && std::fabs(p.y) <= range) return true;
+  }
+  for (size_t i = 1; i < pts.size(); ++i) {
+    if (segment_meets_box(pts[i - 1], pts[i], range)) return true;
   }
   return false;
 }

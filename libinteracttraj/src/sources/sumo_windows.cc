@@ -169,10 +169,12 @@ Scene cut_sumo_window(const Scene& source, const WindowPick& pick, const scene::
     std::unordered_set<int64_t> lanes;
     lanes.reserve(w.map.lanes.size() * 2);
     for (const auto& l : w.map.lanes) lanes.insert(l.id);
-    for (auto& step : w.signals) {
-      step.erase(std::remove_if(step.begin(), step.end(),
-                                [&](const scene::SignalLaneState& s) { return lanes.count(s.lane_id) == 0; }),
-                 step.end());
+    for (auto& step : w.signals) {  // rebuilt, not erased, so that the memory is returned
+      std::vector<scene::SignalLaneState> kept;
+      for (const auto& s : step) {
+        if (lanes.count(s.lane_id) > 0) kept.push_back(s);
+      }
+      step = std::move(kept);
     }
   }
   w.provenance.window_start = source.provenance.window_start + pick.start;

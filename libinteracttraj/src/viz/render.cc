@@ -79,18 +79,36 @@ Vec2 view_center(const Scene& scene) {
   return n > 0 ? sum / n : Vec2{};
 }
 
-double fitted_half_size(const Scene& scene, Vec2 c, const RenderOptions& o) {
-  double extent = 0.0;
+// The view fits every valid position (box radius included) of the agents whose first valid
+// position lies within fit_radius_m of the ego's: their bounding box, centred, so that vehicles
+// that drive 100 m in a window stay in the picture.
+struct Fit {
+  Vec2 center;
+  double half = 0.0;
+};
+
+Fit fitted_view(const Scene& scene, Vec2 c, const RenderOptions& o) {
+  double x0 = c.x, x1 = c.x, y0 = c.y, y1 = c.y;
   for (const Agent& a : scene.agents) {
     const AgentState* s0 = first_valid(a);
     if (!s0 || geometry::distance(s0->position(), c) > o.fit_radius_m) continue;
     const double r = 0.5 * std::max(a.length_m, a.width_m);
     for (const AgentState& s : a.states) {
       if (!s.valid) continue;
-      extent = std::max({extent, std::abs(s.x_m - c.x) + r, std::abs(s.y_m - c.y) + r});
+      x0 = std::min(x0, s.x_m - r);
+      x1 = std::max(x1, s.x_m + r);
+      y0 = std::min(y0, s.y_m - r);
+      y1 = std::max(y1, s.y_m + r);
     }
   }
-  return std::clamp(extent + 6.0, 20.0, o.fit_radius_m + 10.0);
+  Fit f;
+  f.center = {0.5 * (x0 + x1), 0.5 * (y0 + y1)};
+  const double aspect = static_cast<double>(o.width_px) / o.height_px;
+  // Half extent along the shorter image side that shows the whole box.
+  double half = std::max(0.5 * (y1 - y0), 0.5 * (x1 - x0) / aspect);
+  if (aspect < 1.0) half = std::max(0.5 * (x1 - x0), 0.5 * (y1 - y0) * aspect);
+  f.half = std::clamp(half + 6.0, 20.0, o.fit_radius_m + 60.0);
+  return f;
 }
 
 }  // namespace
@@ -102,8 +120,12 @@ Viewport make_viewport(const Scene& scene, const RenderOptions& o) {
   vp.width_px = o.width_px;
   vp.height_px = o.height_px;
   vp.center_m = view_center(scene);
-  const double half = o.view_half_size_m > 0.0 ? o.view_half_size_m
-                                               : fitted_half_size(scene, vp.center_m, o);
+  double half = o.view_half_size_m;
+  if (half <= 0.0) {
+    const Fit fit = fitted_view(scene, vp.center_m, o);
+    vp.center_m = fit.center;
+    half = fit.half;
+  }
   vp.pixels_per_m = 0.5 * std::min(o.width_px, o.height_px) / half;
   return vp;
 }

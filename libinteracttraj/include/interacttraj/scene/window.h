@@ -12,7 +12,7 @@
 //     first (ties broken by source order);
 //   * then every pedestrian, cyclist and other agent valid at the first step inside the same box,
 //     nearest first. They do not count towards max_vehicles.
-// Map features are kept when any of their points lies inside the box; their polylines are kept
+// Map features are kept when any of their points or segments touches the box; their polylines are kept
 // whole (not clipped), so lane-graph links stay meaningful. Traffic-signal states are cut to the
 // window. Labels are cut to the window and re-indexed to the window's agents.
 #pragma once

@@ -72,9 +72,10 @@ struct Palette {
 struct RenderOptions {
   int width_px = 900;              ///< output image size, in [16, 8192]
   int height_px = 900;
-  /// Half of the visible extent along the shorter image side, in metres; 0 = fit to the agents
-  /// whose first valid position lies within fit_radius_m of the view centre (clamped to
-  /// [20 m, fit_radius_m + 10 m]).
+  /// Half of the visible extent along the shorter image side, in metres, centred on the ego at
+  /// step 0; 0 = fit: the view is centred on the bounding box of every valid position of the
+  /// agents whose first valid position lies within fit_radius_m of the ego's, and shows all of
+  /// it (half extent clamped to [20 m, fit_radius_m + 60 m]).
   double view_half_size_m = 0.0;
   double fit_radius_m = 60.0;
   bool show_labels = false;        ///< agent index next to each agent

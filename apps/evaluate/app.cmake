@@ -1,0 +1,1 @@
+itraj_add_app(evaluate DEPS interacttraj::eval)

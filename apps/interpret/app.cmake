@@ -1,0 +1,1 @@
+itraj_add_app(interpret DEPS interacttraj::text interacttraj::llm interacttraj::codes)

@@ -1,0 +1,71 @@
+// interpret: an English description -> the map, vehicle and interaction codes, with the
+// validator's findings and what was not understood (docs/interpreter.md).
+//
+//   interpret --text "The ego overtakes a slow truck."                 # offline (default)
+//   interpret --text "..." --format json --seed 3 --regions 8 --distance-gap 10
+//   ITRAJ_LLM_BASE_URL=http://127.0.0.1:8080/v1 ITRAJ_LLM_MODEL=local
+//   interpret --text "..." --llm openai             # any OpenAI-compatible server (docs/llm.md)
+//
+// Exit status: 0 success, 1 bad flags, 2 an error (no server configured, network, an answer that
+// stays wrong after the repair round, an empty description).
+#include <cstdio>
+#include <string>
+
+#include "common/cli.h"
+#include "interacttraj/codes/code_book.h"
+#include "interacttraj/core/error.h"
+#include "interacttraj/llm/openai_client.h"
+#include "interacttraj/text/interpreter.h"
+#include "interacttraj/text/llm_interpreter.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Turn an English traffic-scene description into the codes of the paper's prompt (map, vehicle and "
+               "interaction codes), offline or through an OpenAI-compatible LLM."};
+  app.name("interpret");
+  std::string text, llm = "offline", fmt = "text", base_url, model;
+  uint64_t seed = 0;
+  int regions = 6;
+  double gap = 15.0;
+  bool no_examples = false;
+  app.add_option("--text", text, "the description, e.g. \"The ego overtakes a slow truck.\"")->required();
+  app.add_option("--llm", llm, "offline (rule-based, no network; the default) or openai (an OpenAI-compatible "
+                               "server from ITRAJ_LLM_BASE_URL / ITRAJ_LLM_MODEL / ITRAJ_LLM_API_KEY)")
+      ->check(CLI::IsMember({"offline", "openai"}));
+  app.add_option("--format", fmt, "text (the prompt's answer format plus findings and notes) or json")
+      ->check(CLI::IsMember({"text", "json"}));
+  app.add_option("--seed", seed, "seed of the values the text leaves open (offline)");
+  app.add_option("--regions", regions, "number of regions around the ego (paper: 6; ablation 4, 8)");
+  app.add_option("--distance-gap", gap, "interaction distance bin width in metres (paper: 15; ablation 10, 20)");
+  app.add_option("--base-url", base_url, "--llm openai: the API root (overrides ITRAJ_LLM_BASE_URL)");
+  app.add_option("--model", model, "--llm openai: the model name (overrides ITRAJ_LLM_MODEL)");
+  app.add_flag("--no-examples", no_examples, "--llm openai: send the prompt without its few-shot examples");
+  return itraj::apps::run(app, argc, argv, [&] {
+    itraj::codes::CodeOptions options;
+    options.num_regions = regions;
+    options.interaction_distance_gap_m = gap;
+    options.validate();
+    itraj::text::InterpretResult result;
+    if (llm == "offline") {
+      itraj::text::InterpretOptions io;
+      io.seed = seed;
+      result = itraj::text::interpret_offline(text, options, io);
+    } else {
+      itraj::llm::OpenAiOptions lo = itraj::llm::OpenAiOptions::from_env();
+      if (!base_url.empty()) lo.base_url = base_url;
+      if (!model.empty()) lo.model = model;
+      ITRAJ_CHECK(!lo.base_url.empty(),
+                  "--llm openai needs an OpenAI-compatible server, but no base URL is configured: set "
+                  "ITRAJ_LLM_BASE_URL (e.g. https://api.openai.com/v1 or http://127.0.0.1:8080/v1) or pass --base-url "
+                  "(docs/llm.md)");
+      ITRAJ_CHECK(!lo.model.empty(),
+                  "--llm openai needs a model name, but none is configured: set ITRAJ_LLM_MODEL (e.g. gpt-4o) or pass "
+                  "--model (docs/llm.md)");
+      lo.on_retry = [](const std::string& m) { std::fprintf(stderr, "interpret: %s\n", m.c_str()); };
+      itraj::llm::OpenAiClient client(lo);
+      result = itraj::text::interpret_with_llm(client, text, options, !no_examples);
+    }
+    const std::string out = fmt == "json" ? itraj::text::report_json(result) : itraj::text::report_text(result);
+    std::printf("%s\n", out.c_str());
+    return 0;
+  });
+}

@@ -1,0 +1,172 @@
+// Psi (codes::extract_codes) and the full metric suite on 32-vehicle, 50-step scenes,
+// single-threaded. The scenes are synthetic (a 4-lane two-way road with a crossing road, 32
+// vehicles on its lanes, some changing lanes) so the figure needs no data; a shard may be given
+// to time real windows too.
+//
+//   build/bin/bench_codes_metrics [--scenes N] [--shard FILE.h5]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "interacttraj/codes/extractor.h"
+#include "interacttraj/geometry/polygon.h"
+#include "interacttraj/io/shard.h"
+#include "interacttraj/metrics/suite.h"
+#include "interacttraj/metrics/variants.h"
+
+using namespace itraj;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+scene::Lane straight_lane(int64_t id, geometry::Vec2 a, geometry::Vec2 b) {
+  scene::Lane l;
+  l.id = id;
+  l.type = scene::LaneType::kSurfaceStreet;
+  l.speed_limit_mps = 13.9;
+  for (int k = 0; k <= 100; ++k) l.centerline.push_back(a + (b - a) * (k / 100.0));
+  return l;
+}
+
+// 32 vehicles, the ego first at the origin; 4 lanes each way along x, 2 each way along y at x=40.
+scene::Scene synthetic_scene(uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  scene::Scene s;
+  s.num_steps = 50;
+  s.dt_s = 0.1;
+  s.frame = scene::FrameKind::kEgoAtWindowStart;
+  int64_t id = 1;
+  for (int k = 0; k < 4; ++k) {
+    s.map.lanes.push_back(straight_lane(id++, {-80, -1.75 - 3.5 * (3 - k) + 3.5 * 3}, {120, -1.75 - 3.5 * (3 - k) + 3.5 * 3}));
+    s.map.lanes.push_back(straight_lane(id++, {120, 1.75 + 3.5 * k + 3.5 * 3}, {-80, 1.75 + 3.5 * k + 3.5 * 3}));
+  }
+  for (int k = 0; k < 2; ++k) {
+    s.map.lanes.push_back(straight_lane(id++, {38 - 3.5 * k, -80}, {38 - 3.5 * k, 80}));
+    s.map.lanes.push_back(straight_lane(id++, {42 + 3.5 * k, 80}, {42 + 3.5 * k, -80}));
+  }
+  for (int i = 0; i < 32; ++i) {
+    scene::Agent a;
+    a.id = i;
+    a.type = scene::AgentType::kVehicle;
+    a.length_m = 4.5;
+    a.width_m = 1.9;
+    const bool oncoming = i > 0 && u(rng) < 0.3;
+    const double y0 = i == 0 ? 0.0 : (oncoming ? 12.25 : -1.75 - 3.5 * std::floor(u(rng) * 3) + 1.75);
+    const double x0 = i == 0 ? 0.0 : -45 + 90 * u(rng);
+    const double v = 5 + 10 * u(rng);
+    const double lc = (i % 5 == 0 && i > 0) ? 3.5 : 0.0;
+    const double dir = oncoming ? -1.0 : 1.0;
+    for (int t = 0; t < s.num_steps; ++t) {
+      const double tt = t * s.dt_s;
+      const double frac = std::min(1.0, std::max(0.0, (tt - 1.0) / 3.0));
+      scene::AgentState st;
+      st.x_m = x0 + dir * v * tt;
+      st.y_m = y0 + lc * (3 * frac * frac - 2 * frac * frac * frac);
+      st.heading_rad = oncoming ? geometry::kPi * 0.999999 : 0.0;
+      st.vx_mps = dir * v;
+      st.valid = true;
+      a.states.push_back(st);
+    }
+    s.agents.push_back(a);
+  }
+  return s;
+}
+
+scene::Scene perturbed(const scene::Scene& s, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0.0, 0.5);
+  scene::Scene g = s;
+  for (auto& a : g.agents) {
+    double dx = 0, dy = 0;
+    for (auto& st : a.states) {
+      dx += 0.1 * n(rng);
+      dy += 0.05 * n(rng);
+      st.x_m += dx;
+      st.y_m += dy;
+    }
+  }
+  return g;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int n = 500;
+  std::string shard;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--scenes") && i + 1 < argc) n = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--shard") && i + 1 < argc) shard = argv[++i];
+    else if (!std::strcmp(argv[i], "--help")) {
+      std::printf("usage: bench_codes_metrics [--scenes N] [--shard FILE.h5]\n");
+      return 0;
+    }
+  }
+  std::vector<scene::Scene> real, gen;
+  for (int i = 0; i < 16; ++i) {
+    real.push_back(synthetic_scene(100 + i));
+    gen.push_back(perturbed(real.back(), 7 + i));
+  }
+  // Psi.
+  int64_t rows = 0;
+  const auto c0 = Clock::now();
+  for (int i = 0; i < n; ++i) rows += codes::extract_codes(real[i % real.size()]).num_vehicles();
+  const double psi_s = std::chrono::duration<double>(Clock::now() - c0).count();
+  std::printf("Psi, synthetic 32 vehicles x 50 steps, 10 lanes: %.0f scenes/s (%lld rows)\n",
+              n / psi_s, static_cast<long long>(rows));
+  // Full metrics: every metric of the "paper" variant (ADE/FDE/HD/SCR/MMD + Hungarian matching).
+  for (const char* variant : {"paper", "reference"}) {
+    metrics::MetricSuite suite(metrics::metric_variant(variant));
+    const auto m0 = Clock::now();
+    for (int i = 0; i < n; ++i) suite.add(real[i % real.size()], gen[i % gen.size()], {}, i);
+    const double m_s = std::chrono::duration<double>(Clock::now() - m0).count();
+    const auto r = suite.results();
+    std::printf("metrics (%s variant), 32 vehicles x 50 steps: %.0f scene pairs/s (mADE %.3f m, SCR %.3f)\n",
+                variant, n / m_s, r.values.at("mADE"), r.values.at("SCR"));
+  }
+  // Baseline in the same run: the naive SCR, exact IoU for every vehicle pair at every step with
+  // no bounding-circle reject (what a direct port of the reference's shapely loop does).
+  {
+    const auto b0 = Clock::now();
+    int64_t colliding = 0;
+    for (int i = 0; i < n; ++i) {
+      const scene::Scene& g = gen[i % gen.size()];
+      for (size_t a = 0; a < g.agents.size(); ++a) {
+        for (size_t b = a + 1; b < g.agents.size(); ++b) {
+          for (int t = 0; t < g.num_steps; ++t) {
+            const auto& sa = g.agents[a].states[t];
+            const auto& sb = g.agents[b].states[t];
+            const geometry::OrientedBox ba{sa.position(), sa.heading_rad, g.agents[a].length_m, g.agents[a].width_m};
+            const geometry::OrientedBox bb{sb.position(), sb.heading_rad, g.agents[b].length_m, g.agents[b].width_m};
+            if (geometry::box_iou(ba, bb) > 0.15) {
+              ++colliding;
+              break;
+            }
+          }
+        }
+      }
+    }
+    const double b_s = std::chrono::duration<double>(Clock::now() - b0).count();
+    std::printf("baseline: naive all-pairs all-steps exact-IoU SCR alone: %.0f scenes/s (%lld colliding pairs)\n",
+                n / b_s, static_cast<long long>(colliding));
+  }
+  if (!shard.empty()) {
+    io::ShardReader reader(shard);
+    std::vector<scene::Scene> ws;
+    for (int64_t i = 0; i < reader.num_scenes(); ++i) ws.push_back(reader.read(i));
+    const auto r0 = Clock::now();
+    for (int i = 0; i < n; ++i) (void)reader.read(i % reader.num_scenes());
+    const double r_s = std::chrono::duration<double>(Clock::now() - r0).count();
+    std::printf("baseline: reading the same windows from the shard: %.0f scenes/s\n", n / r_s);
+    const auto w0 = Clock::now();
+    for (int i = 0; i < n; ++i) (void)codes::extract_codes(ws[i % ws.size()]);
+    const double w_s = std::chrono::duration<double>(Clock::now() - w0).count();
+    std::printf("Psi on %s (%zu windows): %.0f scenes/s\n", shard.c_str(), ws.size(), n / w_s);
+  }
+  return 0;
+}

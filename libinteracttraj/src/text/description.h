@@ -1,0 +1,99 @@
+// What the parser reads out of a description (internal to the text module): the vehicles, what
+// each does and where it is, the interactions between them and the road. Everything is optional
+// or "unknown": the planner (planner.h) fills in what the text leaves open.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace itraj::text::detail {
+
+/// Index of the ego in Description::entities (always present, perhaps never mentioned).
+inline constexpr int kEgo = 0;
+
+/// Placement of a vehicle relative to a reference vehicle (normally the ego).
+enum class Rel { kNone, kAhead, kBehind, kLeft, kRight, kFrontLeft, kFrontRight, kBackLeft, kBackRight, kBeside };
+/// Heading relative to the ego. Crossing from the left = moving towards the ego's right.
+enum class Heading { kUnknown, kSame, kOpposite, kCrossing, kCrossFromLeft, kCrossFromRight };
+enum class Maneuver { kUnknown, kStationary, kStraight, kTurnLeft, kTurnRight, kTurnAny,
+                      kChangeLeft, kChangeRight, kChangeAny };
+enum class Trend { kUnknown, kConstant, kSlowDown, kSpeedUp, kStopping, kSuddenBrake, kStopAndGo };
+enum class SpeedClass { kUnknown, kSlow, kFast };
+enum class Interaction { kOvertake, kFollow, kMerge, kCutIn, kYield, kRearEnd, kCross };
+
+[[nodiscard]] const char* to_string(Rel r);
+[[nodiscard]] const char* to_string(Maneuver m);
+[[nodiscard]] const char* to_string(Interaction k);
+
+struct Entity {
+  std::string label;       ///< how the text named it: "the ego", "a slow truck", "car 2 of 'three cars'"
+  std::string noun;        ///< "car", "truck", ...; "" for the unnamed ego
+  std::vector<std::string> adjectives;  ///< descriptive words, for coreference ("red")
+  int number = 0;          ///< "vehicle 3" / "V3" -> 3
+  int group = -1;          ///< entities made from one plural mention share a group id
+  int group_rank = 0;      ///< 0, 1, 2, ... within its group
+
+  // Placement (relative to `ref`, an entity index).
+  Rel rel = Rel::kNone;
+  int ref = kEgo;
+  std::optional<double> distance_m;
+  bool close = false, far = false;
+  /// Same-direction vehicles: lanes to the left (+) / right (-) of the ego's lane. The ego:
+  /// unused (see Description::ego_lane*).
+  std::optional<int> lane_offset;
+  bool beside_unknown_side = false;  ///< "in the adjacent lane"
+  bool opposite_lane = false;        ///< "in the oncoming lane"
+
+  Heading heading = Heading::kUnknown;
+  std::optional<double> compass_rad;  ///< "northbound": CCW from east
+  int side_from = 0;                  ///< "from the left" = +1, "from the right" = -1
+
+  Maneuver maneuver = Maneuver::kUnknown;
+  Trend trend = Trend::kUnknown;
+  SpeedClass speed_class = SpeedClass::kUnknown;
+  std::optional<double> speed_mps;        ///< initial speed
+  std::optional<double> final_speed_mps;  ///< "slows down to 20 km/h"
+  int faster_than = -1, slower_than = -1, same_speed_as = -1;  ///< entity indices
+  bool moves = false;           ///< a motion verb was used (so not a parked vehicle)
+  bool proceeds_after = false;  ///< "waits ..., then goes"
+  bool returns_to_lane = false; ///< "... and returns to its lane" / "cuts back in"
+  bool at_intersection = false; ///< its action happens at the intersection
+  std::vector<std::string> evidence;  ///< phrases that set its fields (for notes)
+};
+
+struct InteractionMention {
+  Interaction kind;
+  int actor = kEgo;
+  int other = -1;    ///< -1: none named (the planner picks, normally the ego)
+  int side = 0;      ///< +1 left / -1 right when the text says ("overtakes on the left")
+  bool behind = false;  ///< "merges behind"
+  std::string phrase;
+};
+
+struct MapRequest {
+  std::optional<int> same_lanes, opposite_lanes, up_lanes, down_lanes, cross_lanes;
+  bool one_way = false, two_way = false, highway = false, straight_road = false;
+  bool intersection = false, no_intersection = false;
+  int arms = 0;                                   ///< 3 / 4 when stated
+  std::optional<double> intersection_distance_m;  ///< "an intersection 30 m ahead"
+  std::optional<int> ego_lane;                    ///< from the right, from 1
+  std::optional<int> ego_lane_from_left;          ///< "the second lane from the left"
+  std::string ego_lane_word;                      ///< "leftmost", "rightmost", "middle"
+  bool jam = false;
+  std::optional<int> total_vehicles;              ///< "a scene with four vehicles"
+};
+
+struct Description {
+  std::vector<Entity> entities;  ///< [0] is the ego
+  std::vector<InteractionMention> interactions;
+  MapRequest map;
+  bool ego_named = false;        ///< the text names the ego ("the ego", "we", "vehicle 1", ...)
+  std::vector<std::string> not_understood;
+  std::vector<std::string> notes;
+};
+
+/// Reads a description. Never throws on odd text: what it cannot read goes to not_understood.
+[[nodiscard]] Description parse_description(const std::string& text);
+
+}  // namespace itraj::text::detail

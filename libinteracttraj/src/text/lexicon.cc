@@ -1,0 +1,443 @@
+#include "lexicon.h"
+
+#include <cctype>
+#include <cstdlib>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace itraj::text::detail {
+
+namespace {
+
+// ---- Lemmas ---------------------------------------------------------------------------------
+
+struct Lemmas {
+  std::unordered_map<std::string, std::string> form_to_lemma;
+  std::unordered_set<std::string> plural_forms;
+
+  void verb(const std::string& base, std::initializer_list<const char*> irregular = {}, bool double_final = false) {
+    auto add = [&](const std::string& f) { form_to_lemma.emplace(f, base); };
+    add(base);
+    const char last = base.back();
+    const bool sibilant = last == 's' || last == 'x' || last == 'z' ||
+                          (base.size() > 1 && (base.compare(base.size() - 2, 2, "ch") == 0 ||
+                                               base.compare(base.size() - 2, 2, "sh") == 0));
+    add(sibilant || last == 'o' ? base + "es" : base + "s");
+    std::string stem = base;
+    if (last == 'e') stem.pop_back();
+    if (double_final) stem += last;
+    add(stem + "ed");
+    add(stem + "ing");
+    if (last == 'e') add(base + "d");
+    for (const char* f : irregular) add(f);
+  }
+  void noun(const std::string& base, const char* plural = nullptr) {
+    form_to_lemma.emplace(base, base);
+    std::string p;
+    if (plural) {
+      p = plural;
+    } else {
+      const char last = base.back();
+      p = (last == 's' || last == 'x' || last == 'h') ? base + "es" : base + "s";
+    }
+    form_to_lemma.emplace(p, base);
+    plural_forms.insert(p);
+  }
+
+  Lemmas() {
+    // Verbs (regular forms generated; irregular ones listed).
+    verb("overtake", {"overtook", "overtaken"});
+    verb("pass");
+    verb("follow");
+    verb("merge");
+    verb("cut", {"cutting"});
+    verb("yield");
+    verb("wait");
+    verb("stop", {}, true);
+    verb("brake");
+    verb("slow");
+    verb("speed", {"sped"});
+    verb("accelerate");
+    verb("decelerate");
+    verb("turn");
+    verb("change");
+    verb("move");
+    verb("shift");
+    verb("switch");
+    verb("swerve");
+    verb("veer");
+    verb("drift");
+    verb("drive", {"drove", "driven"});
+    verb("travel", {"travelled", "travelling"});
+    verb("go", {"went", "gone", "goes"});
+    verb("keep", {"kept"});
+    verb("continue");
+    verb("proceed");
+    verb("cross");
+    verb("approach");
+    verb("enter");
+    verb("exit");
+    verb("come", {"came"});
+    verb("crash");
+    verb("collide");
+    verb("hit", {"hitting"});
+    verb("bump", {}, false);
+    verb("smash");
+    verb("tailgate");
+    verb("trail");
+    verb("park");
+    verb("remain");
+    verb("stay");
+    verb("maintain");
+    verb("cruise");
+    verb("run", {"ran", "running"});
+    verb("let", {"letting"});
+    verb("allow");
+    verb("give", {"gave", "given"});
+    verb("make", {"made"});
+    verb("take", {"took", "taken"});
+    verb("pull");
+    verb("reduce");
+    verb("increase");
+    verb("pick");
+    verb("gain");
+    verb("begin", {"began", "begun", "beginning"});
+    verb("start");
+    verb("head");
+    verb("queue");
+    verb("creep", {"crept"});
+    verb("crawl");
+    verb("stand", {"stood"});
+    verb("idle");
+    verb("return");
+    verb("hold", {"held"});
+    verb("squeeze");
+    verb("slam", {}, true);
+    verb("have", {"has", "had", "having"});
+    verb("be", {"is", "are", "was", "were", "been", "being", "am", "'s"});
+    verb("do", {"does", "did", "done"});
+    verb("get", {"got", "gotten", "getting"});
+    verb("ride", {"rode", "ridden"});
+    verb("want");
+    verb("try", {"tries", "tried"});
+    verb("need");
+    verb("decide");
+    verb("attempt");
+    verb("complete");
+    verb("perform");
+    verb("execute");
+    verb("signal", {"signalled", "signalling"});
+    verb("prompt");
+    verb("adjust");
+    verb("react");
+    verb("remain");
+    verb("reach");
+    verb("resume");
+    verb("avoid");
+    verb("honk");
+    verb("weave");
+    verb("block");
+    verb("reverse");
+    verb("appear");
+    verb("occupy", {"occupies", "occupied"});
+    verb("sit", {"sat", "sitting"});
+    verb("see", {"saw", "seen"});
+    verb("lead", {"led"});
+    verb("hurry", {"hurries", "hurried"});
+    verb("rush");
+    verb("pull");
+    verb("end");
+    verb("close");
+    // Nouns.
+    for (const char* n : {"car", "vehicle", "truck", "van", "suv", "sedan", "motorcycle", "motorbike", "taxi",
+                          "cab", "ambulance", "firetruck", "pickup", "jeep", "coupe", "hatchback", "minivan",
+                          "trailer", "tractor", "semi", "lane", "meter", "metre", "yard", "second", "mile",
+                          "kilometer", "kilometre", "intersection", "junction", "road", "street", "highway",
+                          "freeway", "motorway", "expressway", "pedestrian", "cyclist", "bicycle", "bike",
+                          "scooter", "direction", "side", "crossroad", "roundabout", "avenue", "other",
+                          "one", "agent", "actor", "light", "signal", "limo", "limousine", "wagon", "convertible",
+                          "hour", "meter", "km", "rider", "motorcyclist", "bicyclist", "truck", "way", "arm",
+                          "ego", "friend", "neighbor", "neighbour", "participant", "automobile", "auto", "rig",
+                          "sportscar"}) {
+      noun(n);
+    }
+    noun("bus", "buses");
+    noun("lorry", "lorries");
+    noun("person", "people");
+    noun("foot", "feet");
+    noun("crossing", "crossings");
+    noun("box", "boxes");
+    noun("child", "children");
+    noun("pedestrian");
+    // Adverb / adjective forms that name the same idea.
+    form_to_lemma["slowly"] = "slow";
+    form_to_lemma["quickly"] = "quick";
+    form_to_lemma["metres"] = "meter";
+    form_to_lemma["metre"] = "meter";
+    form_to_lemma["kilometres"] = "kilometer";
+    form_to_lemma["kilometre"] = "kilometer";
+    form_to_lemma["towards"] = "toward";
+    form_to_lemma["centre"] = "center";
+    form_to_lemma["neighbouring"] = "neighboring";
+    form_to_lemma["grey"] = "gray";
+    form_to_lemma["crossroads"] = "crossroad";
+    form_to_lemma["traveling"] = "travel";
+    form_to_lemma["traveled"] = "travel";
+    form_to_lemma["leaves"] = "leave";
+    form_to_lemma["leaving"] = "leave";
+    form_to_lemma["behind"] = "behind";  // not "behind" + s
+  }
+};
+
+const Lemmas& lemmas() {
+  static const Lemmas l;
+  return l;
+}
+
+// ---- Number words -----------------------------------------------------------------------------
+
+int number_word(const std::string& w) {
+  static const std::unordered_map<std::string, int> k = {
+      {"zero", 0},      {"one", 1},        {"two", 2},       {"three", 3},    {"four", 4},
+      {"five", 5},      {"six", 6},        {"seven", 7},     {"eight", 8},    {"nine", 9},
+      {"ten", 10},      {"eleven", 11},    {"twelve", 12},   {"thirteen", 13}, {"fourteen", 14},
+      {"fifteen", 15},  {"sixteen", 16},   {"seventeen", 17}, {"eighteen", 18}, {"nineteen", 19},
+      {"twenty", 20},   {"thirty", 30},    {"forty", 40},    {"fifty", 50},   {"sixty", 60},
+      {"seventy", 70},  {"eighty", 80},    {"ninety", 90},   {"hundred", 100}, {"dozen", 12}};
+  auto it = k.find(w);
+  return it == k.end() ? -1 : it->second;
+}
+
+int ordinal_word(const std::string& w) {
+  static const std::unordered_map<std::string, int> k = {
+      {"first", 1}, {"second", 2}, {"third", 3}, {"fourth", 4}, {"fifth", 5},  {"sixth", 6},
+      {"seventh", 7}, {"eighth", 8}, {"ninth", 9}, {"tenth", 10}, {"1st", 1}, {"2nd", 2},
+      {"3rd", 3},   {"4th", 4},    {"5th", 5},   {"6th", 6},    {"7th", 7},   {"8th", 8},
+      {"9th", 9},   {"10th", 10}};
+  auto it = k.find(w);
+  return it == k.end() ? 0 : it->second;
+}
+
+bool is_word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '\''; }
+
+// Text-level rewrites before splitting: units with slashes, and "V2" style labels stay whole.
+std::string normalise(const std::string& in) {
+  std::string s;
+  s.reserve(in.size() + 16);
+  for (char c : in) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  auto replace_all = [&](const std::string& from, const std::string& to) {
+    for (size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) s.replace(p, from.size(), to);
+  };
+  // Curly quotes and dashes.
+  replace_all("\xe2\x80\x99", "'");
+  replace_all("\xe2\x80\x98", "'");
+  replace_all("\xe2\x80\x93", "-");
+  replace_all("\xe2\x80\x94", " - ");
+  replace_all("km/h", " kmh ");
+  replace_all("km / h", " kmh ");
+  replace_all("m/s", " mps ");
+  replace_all("m / s", " mps ");
+  replace_all("mi/h", " mph ");
+  return s;
+}
+
+}  // namespace
+
+std::vector<Token> tokenize(const std::string& text) {
+  const std::string s = normalise(text);
+  std::vector<Token> raw;
+  size_t i = 0;
+  while (i < s.size()) {
+    const char c = s[i];
+    if (std::isspace(static_cast<unsigned char>(c)) || c == '-' || c == '"' || c == '(' || c == ')') {
+      ++i;
+      continue;
+    }
+    // A number: digits with an optional decimal part ("2.5"). "20m" splits into "20" "m".
+    if (std::isdigit(static_cast<unsigned char>(c))) {
+      size_t j = i;
+      while (j < s.size() && (std::isdigit(static_cast<unsigned char>(s[j])) ||
+                              (s[j] == '.' && j + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[j + 1]))))) {
+        ++j;
+      }
+      // "2nd", "3rd": an ordinal.
+      size_t k = j;
+      while (k < s.size() && std::isalpha(static_cast<unsigned char>(s[k]))) ++k;
+      const std::string word = s.substr(i, k - i);
+      if (ordinal_word(word) > 0) {
+        Token t;
+        t.text = word;
+        t.lemma = word;
+        t.ordinal = ordinal_word(word);
+        raw.push_back(t);
+        i = k;
+        continue;
+      }
+      Token t;
+      t.kind = TokenKind::kNumber;
+      t.text = s.substr(i, j - i);
+      t.lemma = "#";
+      t.number = std::atof(t.text.c_str());
+      raw.push_back(t);
+      i = j;
+      continue;
+    }
+    if (is_word_char(c)) {
+      size_t j = i;
+      while (j < s.size() && is_word_char(s[j])) ++j;
+      std::string w = s.substr(i, j - i);
+      // Possessive / contraction: "ego's" -> "ego" "'s"; "doesn't" -> "does" "not".
+      std::string suffix;
+      if (w.size() > 3 && w.compare(w.size() - 3, 3, "n't") == 0) {
+        suffix = "not";
+        w.erase(w.size() - 3);
+        if (w == "ca") w = "can";
+        if (w == "wo") w = "will";
+      } else if (w.size() > 2 && w.compare(w.size() - 2, 2, "'s") == 0) {
+        suffix = "'s";
+        w.erase(w.size() - 2);
+      } else if (!w.empty() && w.back() == '\'') {
+        w.pop_back();  // "cars'"
+      }
+      while (!w.empty() && w.front() == '\'') w.erase(0, 1);
+      if (!w.empty()) {
+        Token t;
+        t.text = w;
+        raw.push_back(t);
+      }
+      if (!suffix.empty()) {
+        Token t;
+        t.text = suffix;
+        raw.push_back(t);
+      }
+      i = j;
+      continue;
+    }
+    // Punctuation we keep: clause boundaries and the slash of "20 km / h" already handled.
+    if (c == '.' || c == ',' || c == ';' || c == '!' || c == '?' || c == ':') {
+      Token t;
+      t.kind = TokenKind::kPunct;
+      t.text = std::string(1, c);
+      t.lemma = t.text;
+      raw.push_back(t);
+    }
+    ++i;
+  }
+
+  // Lemmas, number words ("twenty five" -> 25, "2 thousand" is not needed) and ordinals.
+  const Lemmas& L = lemmas();
+  std::vector<Token> out;
+  for (size_t k = 0; k < raw.size(); ++k) {
+    Token t = raw[k];
+    if (t.kind != TokenKind::kWord || !t.lemma.empty()) {
+      out.push_back(t);
+      continue;
+    }
+    const int n = number_word(t.text);
+    if (n >= 0 && t.text != "one") {
+      double value = n;
+      std::string text = t.text;
+      // "twenty five", "one hundred", "a hundred" (the "a" stays a separate token).
+      while (k + 1 < raw.size() && raw[k + 1].kind == TokenKind::kWord && number_word(raw[k + 1].text) >= 0) {
+        const int m = number_word(raw[k + 1].text);
+        if (m == 100) {
+          value *= 100;
+        } else if (value >= 20 && static_cast<int>(value) % 10 == 0 && m < 10) {
+          value += m;
+        } else {
+          break;
+        }
+        text += " " + raw[k + 1].text;
+        ++k;
+      }
+      Token num;
+      num.kind = TokenKind::kNumber;
+      num.text = text;
+      num.lemma = "#";
+      num.number = value;
+      num.number_word = true;
+      out.push_back(num);
+      continue;
+    }
+    if (t.text == "one") {
+      // "one" is a number ("one car", "one lane") or a pronoun ("the other one"); the parser
+      // decides. Keep it a number token with the word as its text.
+      Token num;
+      num.kind = TokenKind::kNumber;
+      num.text = "one";
+      num.lemma = "#";
+      num.number = 1;
+      num.number_word = true;
+      out.push_back(num);
+      continue;
+    }
+    t.ordinal = ordinal_word(t.text);
+    auto it = L.form_to_lemma.find(t.text);
+    if (it != L.form_to_lemma.end()) {
+      t.lemma = it->second;
+      t.plural = L.plural_forms.count(t.text) > 0;
+    } else {
+      t.lemma = t.text;
+    }
+    out.push_back(t);
+  }
+  return out;
+}
+
+bool is_filler(const std::string& w) {
+  static const std::unordered_set<std::string> k = {
+      "the", "a", "an", "this", "that", "these", "those", "its", "their", "his", "her", "our", "my", "your",
+      "be", "do", "have", "will", "would", "can", "could", "should", "may", "might", "must", "shall", "'s",
+      "there", "here", "than", "so", "also", "too", "very", "quite", "rather", "of", "to", "in", "on", "at",
+      "by", "for", "from", "with", "into", "onto", "over", "under", "through", "across", "along", "around",
+      "about", "as", "and", "or", "but", "nor", "while", "when", "after", "before", "until", "once",
+      "because", "since", "if", "which", "who", "whom", "whose", "what", "where", "how", "all", "both", "each",
+      "every", "some", "any", "own", "such", "up", "down", "out", "off", "away", "yet", "already", "still",
+      "now", "soon", "later", "finally", "eventually", "meanwhile", "simultaneously", "gradually", "slightly",
+      "steadily", "smoothly", "safely", "carefully", "normally", "currently", "then", "scene", "scenario",
+      "situation", "traffic", "drive", "travel", "move", "go", "head", "proceed", "continue", "ride", "run",
+      "start", "begin", "try", "want", "need", "decide", "attempt", "appear", "seem", "get", "make", "take",
+      "it", "they", "them", "itself", "themselves", "one", "same", "way", "road", "street", "avenue",
+      "just", "only", "even", "again", "it's", "time", "moment", "point", "during", "process", "manner",
+      "sudden", "suddenly", "immediately", "quickly", "quick", "accordingly", "properly", "briefly", "mean",
+      "approach", "reach", "enter", "toward", "towards", "into", "upon", "within", "behind", "ahead", "its",
+      "other", "another", "nearby", "next", "between", "among", "beyond", "past", "via", "per", "each",
+      "complete", "perform", "execute", "signal", "prompt", "adjust", "react", "speed", "position", "positions",
+      "distance", "current", "original", "normal", "usual", "regular", "typical", "somewhat", "fairly",
+      "ever", "not", "no", "please", "generate", "show", "create", "where", "whereas", "respectively",
+      "city", "urban", "downtown", "residential", "rural", "country", "busy", "quiet", "sunny", "day",
+      "night", "clear", "weather", "well", "good", "nice", "normal", "drivers", "driver", "lot",
+      "see", "occupy", "sit", "remain", "stay", "hold", "mph", "kmh", "mps", "resume", "avoid", "complete",
+      "again", "follow", "ahead", "direction", "lane", "side", "end", "lead", "like", "same", "area", "stuck",
+      "roadway", "carriageway", "keep", "going", "signal", "route", "path", "way", "lanes", "front", "accordingly", "speeds", "positions"};
+  return k.count(w) > 0;
+}
+
+bool is_vehicle_noun(const std::string& w) {
+  static const std::unordered_set<std::string> k = {
+      "car", "vehicle", "truck", "lorry", "bus", "van", "suv", "sedan", "motorcycle", "motorbike", "taxi",
+      "cab", "ambulance", "firetruck", "pickup", "jeep", "coupe", "hatchback", "minivan", "trailer", "tractor",
+      "semi", "limo", "limousine", "wagon", "convertible", "automobile", "auto", "rig", "sportscar", "agent",
+      "actor", "participant"};
+  return k.count(w) > 0;
+}
+
+bool is_non_vehicle_noun(const std::string& w) {
+  static const std::unordered_set<std::string> k = {"pedestrian", "cyclist", "bicycle", "bike", "scooter",
+                                                    "person",     "child",   "rider",   "bicyclist",
+                                                    "walker",     "jogger",  "dog",     "animal"};
+  return k.count(w) > 0;
+}
+
+bool is_descriptive_adjective(const std::string& w) {
+  static const std::unordered_set<std::string> k = {
+      "red",    "blue",    "green",   "yellow",   "white",   "black",   "gray",     "silver",  "orange",
+      "brown",  "purple",  "pink",    "gold",     "dark",    "light",   "big",      "small",   "large",
+      "little", "huge",    "heavy",   "long",     "compact", "police",  "delivery", "school",  "fire",
+      "sports", "electric", "old",    "new",      "blue",    "tall",    "tiny",     "wide",    "private",
+      "public", "city",    "garbage", "cargo",    "box",     "tow",     "passenger", "commercial", "emergency",
+      "yellow", "grey"};
+  return k.count(w) > 0;
+}
+
+}  // namespace itraj::text::detail

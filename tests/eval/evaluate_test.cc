@@ -1,0 +1,342 @@
+// The evaluation loop on a small shard written here, with figures derived by hand.
+#include "interacttraj/eval/evaluate.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "interacttraj/codes/extractor.h"
+#include "interacttraj/core/error.h"
+#include "interacttraj/eval/breakdown.h"
+#include "interacttraj/io/shard.h"
+#include "test_util/paths.h"
+#include "test_util/scene_builder.h"
+
+namespace itraj::eval {
+namespace {
+
+using geometry::Vec2;
+using nlohmann::json;
+
+// The 3-lane road of the baseline tests: lane 1 on y = 0, lane 2 on y = -3.5, lane 3 on y = +3.5.
+test::SceneBuilder road(int steps = 50) {
+  test::SceneBuilder b(steps, 0.1);
+  b.lane(1, {{-100, 0}, {200, 0}}).lane(2, {{-100, -3.5}, {200, -3.5}}).lane(3, {{-100, 3.5}, {200, 3.5}});
+  return b;
+}
+
+scene::Scene finish(scene::Scene s, const std::string& id) {
+  s.frame = scene::FrameKind::kEgoAtWindowStart;
+  s.provenance.scenario_id = id;
+  s.provenance.source = "test";
+  return s;
+}
+
+// Scene A: every vehicle exactly where and how fast the baseline puts it: the ego at the origin,
+// V2 at (22.5, 0) (front, bin 1 centre), V3 at (-22.5, 0) (back, bin 1 centre), all on lane 1 at
+// 11.25 m/s (speed bin 4 centre). Labelled like a SUMO scene: V3 (agent 2) follows the ego for
+// the whole window and changes lanes to the left at step 20 (a label only: it does not move).
+// Also a pedestrian (no code row, not compared).
+scene::Scene scene_a() {
+  scene::Scene s = road()
+                       .straight_agent({0, 0}, 0, 11.25)
+                       .straight_agent({22.5, 0}, 0, 11.25)
+                       .straight_agent({-22.5, 0}, 0, 11.25)
+                       .straight_agent({5, 8}, -geometry::kPi / 2, 1.2, scene::AgentType::kPedestrian, 0.5, 0.5)
+                       .build();
+  s.labels.follows.push_back({/*follower=*/2, /*leader=*/0, 0, 49});
+  s.labels.lane_changes.push_back({2, 20, scene::LaneChangeDirection::kLeft, "speedGain"});
+  s = finish(std::move(s), "exact");
+  s.provenance.source = "sumo";
+  return s;
+}
+
+// Scene B: V2 at (20, 0) instead of the bin centre 22.5: the baseline's V2 runs 2.5 m ahead of
+// the real one at every step (same speed): ADE = FDE = 2.5 m; the symmetric Hausdorff distance
+// is 2.5 m too (the first real point and the last generated point are 2.5 m from the other set).
+scene::Scene scene_b() {
+  return finish(road().straight_agent({0, 0}, 0, 11.25).straight_agent({20, 0}, 0, 11.25).build(), "offset");
+}
+
+std::string write_dataset() {
+  const std::string dir = test::make_temp_dir("eval");
+  std::filesystem::create_directories(dir + "/test");
+  io::ShardInfo info;
+  info.source = "test";
+  io::ShardWriter w(dir + "/test/shard-000.h5", info, 0);
+  w.write(scene_a());
+  w.write(scene_b());
+  w.close();
+  return dir;
+}
+
+EvaluateOptions options_for(const std::string& dir) {
+  EvaluateOptions o;
+  o.data = dir;
+  o.split = "test";
+  o.progress = false;
+  return o;
+}
+
+TEST(Evaluate, HandCheckedFiguresOnATwoSceneShard) {
+  const std::string dir = write_dataset();
+  const EvaluationResult r = evaluate(options_for(dir));
+  EXPECT_EQ(r.n_scenes, 2);
+  EXPECT_EQ(r.n_failed, 0);
+  EXPECT_EQ(r.generator, "baseline");
+  // Scene A: three agents with ADE 0; scene B: the ego 0 and V2 2.5 -> scene mean 1.25.
+  // mADE = (0 + 1.25) / 2; minADE = 0 in both scenes. FDE and HD the same way.
+  const auto& v = r.metrics.values;
+  EXPECT_NEAR(v.at("mADE"), 0.625, 1e-6);
+  EXPECT_NEAR(v.at("minADE"), 0.0, 1e-6);
+  EXPECT_NEAR(v.at("mFDE"), 0.625, 1e-6);
+  EXPECT_NEAR(v.at("minFDE"), 0.0, 1e-6);
+  EXPECT_NEAR(v.at("HD"), 0.625, 1e-6);
+  EXPECT_EQ(v.at("SCR"), 0.0);       // 22.5 m gaps: no box ever overlaps
+  EXPECT_EQ(v.at("SCR_real"), 0.0);
+  EXPECT_EQ(v.at("n_matched_agents"), 5.0);
+  // Psi types: all five vehicles straight; ADE mean (0, 0, 0, 0, 2.5) = 0.5.
+  ASSERT_EQ(r.per_type.size(), 6u);
+  EXPECT_EQ(r.per_type.at("straight").n_agents, 5);
+  EXPECT_NEAR(r.per_type.at("straight").ade, 0.5, 1e-6);
+  EXPECT_EQ(r.per_type.at("left-turn").n_agents, 0);
+  EXPECT_TRUE(std::isnan(r.per_type.at("left-turn").ade));
+  // Labels (scene A only): V3 has the lane-change label, the ego and V2 none.
+  EXPECT_EQ(r.per_type_label.at("left-change-lane").n_agents, 1);
+  EXPECT_EQ(r.per_type_label.at("no-label").n_agents, 2);
+  EXPECT_EQ(r.per_type_label.count("straight"), 0u);
+  // Follow: scene A the ego follows V2 (front, steady bin 1) and V3 follows the ego (back; also
+  // its label); scene B the ego follows V2. Three actors, all with ADE 0, in two scenes.
+  const GroupSummary& follow = r.per_interaction.at("follow");
+  EXPECT_EQ(follow.n_agents, 3);
+  EXPECT_EQ(follow.n_scenes, 2);
+  EXPECT_NEAR(follow.ade, 0.0, 1e-6);
+  EXPECT_NEAR(follow.scene.at("mADE"), 0.625, 1e-6);  // the scene groups are both scenes
+  EXPECT_EQ(r.per_interaction.at("overtake").n_agents, 0);
+  EXPECT_EQ(r.per_interaction.at("merge").n_agents, 0);
+  EXPECT_EQ(r.per_interaction.at("yield").n_agents, 0);
+  // The baseline keeps every bin of these scenes: consistency 1 in every field.
+  // Counts: 6 map dims x 2 scenes; 3 non-ego rows; speeds 6 x 5 rows; types 5; interactions 5 x 3.
+  EXPECT_EQ(r.consistency.fields.at("map_ego_lane").total, 2);
+  EXPECT_EQ(r.consistency.fields.at("vehicle_region").total, 3);
+  EXPECT_EQ(r.consistency.fields.at("vehicle_speed").total, 30);
+  EXPECT_EQ(r.consistency.fields.at("vehicle_type").total, 5);
+  EXPECT_EQ(r.consistency.fields.at("interaction_region").total, 15);
+  EXPECT_EQ(r.consistency.overall().agree, r.consistency.overall().total);
+  EXPECT_EQ(r.generator_counters.at("vehicles"), 5);
+  EXPECT_EQ(r.generator_counters.at("free_placements"), 0);
+  EXPECT_EQ(r.data.shards.size(), 1u);
+  EXPECT_EQ(r.data.scenes_available, 2);
+  ASSERT_EQ(r.data.sources.size(), 1u);
+  EXPECT_EQ(r.data.sources[0], "test");
+}
+
+TEST(Evaluate, JsonHasTheDocumentedKeys) {
+  const std::string dir = write_dataset();
+  EvaluateOptions o = options_for(dir);
+  o.evaluator.hungarian = true;
+  const EvaluationResult r = evaluate(o);
+  const json j = json::parse(to_json(r));
+  for (const char* k : {"mADE", "minADE", "mFDE", "minFDE", "SCR", "SCR_real", "HD", "MMD", "per_type",
+                        "per_type_label", "per_interaction", "consistency", "consistency_counts", "n_scenes",
+                        "n_failed", "failures", "generator", "generator_counters", "variant", "matching",
+                        "hungarian", "data", "seconds"}) {
+    EXPECT_TRUE(j.contains(k)) << k;
+  }
+  EXPECT_EQ(j["n_scenes"], 2);
+  EXPECT_NEAR(j["mADE"].get<double>(), 0.625, 1e-6);
+  EXPECT_TRUE(j["per_type"]["left-turn"]["ADE"].is_null());  // NaN -> null
+  EXPECT_EQ(j["per_type"]["straight"]["n_agents"], 5);
+  EXPECT_EQ(j["consistency"]["overall"], 1.0);
+  EXPECT_EQ(j["consistency_counts"]["vehicle_speed"]["total"], 30);
+  for (const char* k : {"position", "speed", "heading", "size"}) EXPECT_TRUE(j["MMD"].contains(k)) << k;
+  // Hungarian matching on initial positions pairs the same vehicles here (22.5 m apart).
+  EXPECT_NEAR(j["hungarian"]["mADE"].get<double>(), 0.625, 1e-6);
+  EXPECT_EQ(j["data"]["split"], "test");
+  const std::string table = format_table(r);
+  EXPECT_NE(table.find("mADE"), std::string::npos);
+  EXPECT_NE(table.find("per interaction"), std::string::npos);
+}
+
+TEST(Evaluate, ThreadsAndMaxScenes) {
+  const std::string dir = write_dataset();
+  EvaluateOptions o = options_for(dir);
+  o.threads = 2;
+  const EvaluationResult two = evaluate(o);
+  EXPECT_EQ(two.n_scenes, 2);
+  EXPECT_NEAR(two.metrics.values.at("mADE"), 0.625, 1e-9);
+  o.threads = 1;
+  o.max_scenes = 1;
+  const EvaluationResult one = evaluate(o);
+  EXPECT_EQ(one.n_scenes, 1);
+  EXPECT_NEAR(one.metrics.values.at("mADE"), 0.0, 1e-6);  // scene A alone
+}
+
+TEST(Evaluate, BadInputsNameTheProblem) {
+  const std::string dir = write_dataset();
+  auto message = [](const EvaluateOptions& o) {
+    try {
+      (void)evaluate(o);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EvaluateOptions o = options_for(dir + "/no-such-dir");
+  EXPECT_NE(message(o).find("no-such-dir"), std::string::npos) << message(o);
+  o = options_for(dir);
+  o.split = "validation";
+  EXPECT_NE(message(o).find("splits in"), std::string::npos) << message(o);
+  EXPECT_NE(message(o).find("test"), std::string::npos) << message(o);
+  o = options_for(dir);
+  o.generator = "magic";
+  EXPECT_NE(message(o).find("baseline"), std::string::npos) << message(o);
+  o = options_for(dir);
+  o.evaluator.variant = "nope";
+  EXPECT_NE(message(o).find("paper"), std::string::npos) << message(o);
+  // A directory without shards.
+  std::filesystem::create_directories(dir + "/empty");
+  o = options_for(dir);
+  o.split = "empty";
+  EXPECT_NE(message(o).find("no shard"), std::string::npos) << message(o);
+}
+
+TEST(Evaluate, SceneWithoutLanesFallsBackAndIsCounted) {
+  // No lanes at all: the baseline places both vehicles freely at their bin centres (the ego at
+  // the origin heading +x, V2 at (22.5, 0) heading +x), so scene B's figures come back even
+  // without a map: ADE 0 and 2.5.
+  scene::Scene s = scene_b();
+  s.map = scene::Map{};
+  SceneEvaluator ev;
+  auto g = generate::make_generator("baseline");
+  ev.add(s, *g);
+  const EvaluationResult r = ev.result();
+  EXPECT_EQ(r.n_scenes, 1);
+  EXPECT_NEAR(r.metrics.values.at("mADE"), 1.25, 1e-6);
+  EXPECT_EQ(r.generator_counters.at("free_placements"), 2);
+}
+
+TEST(Evaluate, GeneratorBreakingTheContractIsReported) {
+  // A generator that drops rows: the evaluator refuses the scene with a message.
+  class Dropper final : public generate::Generator {
+   public:
+    std::string name() const override { return "dropper"; }
+    scene::Scene generate(const codes::SceneCodes&, const scene::Map&, const scene::Scene* real) override {
+      scene::Scene s = *real;
+      s.agents.resize(1);
+      return s;
+    }
+  };
+  Dropper d;
+  SceneEvaluator ev;
+  try {
+    ev.add(scene_b(), d);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("one per row"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(ev.result().n_scenes, 0);
+}
+
+TEST(Breakdown, LabelTypesFollowTheMapping) {
+  scene::Scene s = road().straight_agent({0, 0}, 0, 10).straight_agent({10, 0}, 0, 10)
+                       .straight_agent({20, 0}, 0, 10).straight_agent({30, 0}, 0, 10).build();
+  EXPECT_EQ(label_types(s), std::vector<std::string>(4));  // no labels, not SUMO: nothing
+  s.provenance.source = "sumo";
+  s.labels.junction_passages.push_back({0, 10, 30, scene::TurnDirection::kLeft});
+  s.labels.lane_changes.push_back({0, 5, scene::LaneChangeDirection::kRight, ""});  // the turn wins
+  s.labels.junction_passages.push_back({1, 10, 30, scene::TurnDirection::kStraight});
+  s.labels.lane_changes.push_back({1, 40, scene::LaneChangeDirection::kRight, ""});  // beats 's'
+  s.labels.junction_passages.push_back({2, 45, 60, scene::TurnDirection::kRight});   // 0.5 s in window
+  const auto t = label_types(s);
+  EXPECT_EQ(t[0], "left-turn");
+  EXPECT_EQ(t[1], "right-change-lane");
+  EXPECT_EQ(t[2], "no-label");  // its passage lasts steps 45..49 only (< 1 s)
+  EXPECT_EQ(t[3], "no-label");
+}
+
+TEST(Breakdown, OvertakeMergeAndYieldRules) {
+  // Overtake: V2 starts 5 m behind the ego in the left lane at 15 m/s while the ego does
+  // 10 m/s: relative +5 m/s, at (-5, 3.5) (bearing 145 deg: back left), at 2 s at (5, 3.5)
+  // (35 deg: front left). No intersection, so no yield; not straight ahead, so no follow.
+  {
+    const scene::Scene s = road().straight_agent({0, 0}, 0, 10).straight_agent({-5, 3.5}, 0, 15).build();
+    const auto psi = codes::extract_codes_detailed(s);
+    const auto in = detect_interactions(s, psi, codes::CodeOptions{});
+    ASSERT_EQ(in.size(), 1u);
+    EXPECT_EQ(in[0].type, InteractionType::kOvertake);
+    EXPECT_EQ(in[0].actor, 1);
+    EXPECT_EQ(in[0].other, 0);
+  }
+  // Merge: V2 starts front right at (5, -3.5) (bearing -35 deg) and changes lanes left into the
+  // ego's lane (a quintic from y = -3.5 to 0 over 1..4 s) at the ego's speed: its left lane
+  // change ends in region front, 5 m ahead (bin 0). Nothing else applies (it is never straight
+  // ahead at every sample, never behind).
+  {
+    const scene::Scene s =
+        road()
+            .straight_agent({0, 0}, 0, 10)
+            .agent_from([](double t) {
+              const double u = std::clamp((t - 1.0) / 3.0, 0.0, 1.0);
+              scene::AgentState st;
+              st.x_m = 5 + 10 * t;
+              st.y_m = -3.5 + 3.5 * u * u * u * (10 - 15 * u + 6 * u * u);
+              st.heading_rad = 0;
+              return st;
+            })
+            .build();
+    const auto psi = codes::extract_codes_detailed(s);
+    ASSERT_EQ(psi.codes.vehicles[1].type, static_cast<int>(codes::TrajectoryType::kLeftLaneChange));
+    const auto in = detect_interactions(s, psi, codes::CodeOptions{});
+    ASSERT_EQ(in.size(), 1u);
+    EXPECT_EQ(in[0].type, InteractionType::kMerge);
+    EXPECT_EQ(in[0].actor, 1);
+  }
+  // Yield (labels): a CROSSING conflict that agent 1 passed first: agent 0 yielded.
+  {
+    scene::Scene s = road().straight_agent({0, 0}, 0, 10).straight_agent({30, -20}, geometry::kPi / 2, 10).build();
+    s.labels.conflicts.push_back({0, 1, scene::ConflictType::kCrossing, 20, /*first_agent=*/1, 1.5, 0.8});
+    const auto psi = codes::extract_codes_detailed(s);
+    const auto in = detect_interactions(s, psi, codes::CodeOptions{});
+    ASSERT_FALSE(in.empty());
+    EXPECT_EQ(in.back().type, InteractionType::kYield);
+    EXPECT_EQ(in.back().actor, 0);
+    EXPECT_EQ(in.back().other, 1);
+    EXPECT_TRUE(in.back().from_label);
+  }
+}
+
+TEST(EvaluateApp, WritesJsonAndRejectsBadData) {
+  const std::string bin = test::binary_dir() + "/bin/evaluate";
+  if (!std::filesystem::exists(bin)) GTEST_SKIP() << "apps not built: " << bin;
+  const std::string dir = write_dataset();
+  const std::string out = dir + "/metrics.json";
+  const std::string cmd = bin + " --generator baseline --data " + dir + " --split test --output " + out +
+                          " --no-progress > " + dir + "/stdout.txt 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream f(out);
+  const json j = json::parse(f);
+  EXPECT_EQ(j["n_scenes"], 2);
+  EXPECT_NEAR(j["mADE"].get<double>(), 0.625, 1e-6);
+  std::ifstream t(dir + "/stdout.txt");
+  std::stringstream table;
+  table << t.rdbuf();
+  EXPECT_NE(table.str().find("per type"), std::string::npos);
+  const int bad = std::system((bin + " --data " + dir + "/missing --no-progress > /dev/null 2>&1").c_str());
+  EXPECT_EQ(WEXITSTATUS(bad), 2);
+  const int unknown = std::system((bin + " --generator nope --data " + dir + " --split test > " + dir +
+                                   "/err.txt 2>&1").c_str());
+  EXPECT_EQ(WEXITSTATUS(unknown), 2);
+  std::ifstream e(dir + "/err.txt");
+  std::stringstream err;
+  err << e.rdbuf();
+  EXPECT_NE(err.str().find("baseline"), std::string::npos) << err.str();
+}
+
+}  // namespace
+}  // namespace itraj::eval

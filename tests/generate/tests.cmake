@@ -1,0 +1,1 @@
+itraj_add_test(generate DEPS interacttraj::generate)

@@ -1,0 +1,124 @@
+// The LLM path through a scripted client: a good answer, a wrong-then-right answer (the repair
+// round), a rule broken twice, a JSON answer, and a client that fails.
+#include "interacttraj/text/llm_interpreter.h"
+
+#include <gtest/gtest.h>
+
+#include "interacttraj/codes/text_format.h"
+#include "interacttraj/core/error.h"
+#include "interacttraj/llm/fake_client.h"
+#include "interacttraj/text/prompt.h"
+
+using namespace itraj;
+
+namespace {
+
+// A valid answer: the ego changes lanes to the left on 2 one-way lanes and passes V2.
+const char* kGood =
+    "Summary: two vehicles.\n"
+    "Explanation: the ego overtakes V2.\n"
+    "Vehicle Code:\n"
+    "- 'V1': [-1, 0, 0, 4, 4, 5, 5, 6, 6, 4]\n"
+    "- 'V2': [0, 0, 0, 2, 2, 2, 2, 2, 2, 1]\n"
+    "Map Code:\n"
+    "- 'Map': [2, 0, 0, 0, -1, 1]\n"
+    "Interaction Code:\n"
+    "- 'I1': [0, 0, 0, 0, 0] | [0, 0, 0, 0, 0]\n"
+    "- 'I2': [0, 0, 0, 0, 0] | [0, 0, 1, 2, 2]\n";
+
+// Breaks a rule: a left turn without an intersection (Map[4] = -1).
+const char* kTurnWithoutIntersection =
+    "Vehicle Code:\n"
+    "- 'V1': [-1, 0, 0, 4, 3, 2, 2, 3, 4, 2]\n"
+    "Map Code:\n"
+    "- 'Map': [1, 1, 0, 0, -1, 1]\n"
+    "Interaction Code:\n"
+    "- 'I1': [0, 0, 0, 0, 0] | [0, 0, 0, 0, 0]\n";
+
+}  // namespace
+
+TEST(LlmInterpreter, GoodAnswerGivesItsCodes) {
+  llm::FakeLlmClient client(std::vector<std::string>{kGood});
+  llm::RepairReport rep;
+  const auto r = text::interpret_with_llm(client, "The ego overtakes a slow truck.", {}, true, &rep);
+  EXPECT_EQ(r.codes, codes::parse_text(kGood));
+  EXPECT_TRUE(r.findings.empty());
+  EXPECT_EQ(rep.calls, 1);
+  EXPECT_FALSE(rep.repaired);
+  // The conversation sent is build_messages' (system prompt, 3 examples, the query).
+  ASSERT_EQ(client.calls().size(), 1u);
+  EXPECT_EQ(client.calls()[0], text::build_messages("The ego overtakes a slow truck."));
+  EXPECT_EQ(r.notes.front(), "codes from fake");
+}
+
+TEST(LlmInterpreter, WrongThenRightAnswerIsRepaired) {
+  // First answer: not in the format at all; second: correct.
+  llm::FakeLlmClient client(std::vector<std::string>{"Sure! The ego overtakes the truck.", kGood});
+  llm::RepairReport rep;
+  const auto r = text::interpret_with_llm(client, "The ego overtakes a slow truck.", {}, false, &rep);
+  EXPECT_EQ(r.codes, codes::parse_text(kGood));
+  EXPECT_EQ(rep.calls, 2);
+  EXPECT_TRUE(rep.repaired);
+  ASSERT_EQ(rep.first_errors.size(), 1u);
+  EXPECT_NE(rep.first_errors[0].find("the answer could not be read"), std::string::npos) << rep.first_errors[0];
+  // The repair round sent the first answer back with the errors.
+  ASSERT_EQ(client.calls().size(), 2u);
+  const auto& second = client.calls()[1];
+  ASSERT_EQ(second.size(), 2u + 2u);  // system, query, the wrong answer, the repair request
+  EXPECT_EQ(second[2].role, "assistant");
+  EXPECT_EQ(second[2].content, "Sure! The ego overtakes the truck.");
+  EXPECT_EQ(second[3].role, "user");
+  EXPECT_NE(second[3].content.find("could not be read"), std::string::npos);
+  bool noted = false;
+  for (const auto& n : r.notes) noted = noted || n.find("repaired") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
+TEST(LlmInterpreter, RuleBrokenThenFixed) {
+  llm::FakeLlmClient client(std::vector<std::string>{kTurnWithoutIntersection, kGood});
+  llm::RepairReport rep;
+  const auto r = text::interpret_with_llm(client, "x", {}, false, &rep);
+  EXPECT_TRUE(rep.repaired);
+  ASSERT_FALSE(rep.first_errors.empty());
+  EXPECT_NE(rep.first_errors[0].find("turn_needs_intersection"), std::string::npos) << rep.first_errors[0];
+  EXPECT_TRUE(r.findings.empty());
+}
+
+TEST(LlmInterpreter, RuleBrokenTwiceThrows) {
+  llm::FakeLlmClient client(std::vector<std::string>{kTurnWithoutIntersection, kTurnWithoutIntersection});
+  llm::RepairReport rep;
+  EXPECT_THROW((void)text::interpret_with_llm(client, "The ego turns left.", {}, false, &rep), Error);
+  EXPECT_EQ(rep.calls, 2);
+  EXPECT_FALSE(rep.final_errors.empty());
+}
+
+TEST(LlmInterpreter, JsonAnswerIsAccepted) {
+  const std::string json = "```json\n" + codes::to_json(codes::parse_text(kGood)) + "\n```";
+  llm::FakeLlmClient client(std::vector<std::string>{json});
+  const auto r = text::interpret_with_llm(client, "x", {}, false);
+  EXPECT_EQ(r.codes, codes::parse_text(kGood));
+}
+
+TEST(LlmInterpreter, MissingSamplesAreProblems) {
+  // -1 speed samples are Psi's marker for invalid states; an LLM must fill every sample.
+  std::string bad = kGood;
+  bad.replace(bad.find("[0, 0, 0, 2, 2, 2, 2, 2, 2, 1]"), 30, "[0, 0, 0, 2, 2, 2, -1, 2, 2, 1]");
+  EXPECT_FALSE(text::check_answer(bad).empty());
+  EXPECT_TRUE(text::check_answer(kGood).empty());
+}
+
+TEST(LlmInterpreter, ClientErrorsPassThrough) {
+  llm::FakeLlmClient client([](const std::vector<llm::ChatMessage>&) -> std::string {
+    throw Error("could not connect (is the server running, and is base_url right?)");
+  });
+  try {
+    (void)text::interpret_with_llm(client, "x");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("could not connect"), std::string::npos);
+  }
+}
+
+TEST(LlmInterpreter, FewShotAnswersPassTheirOwnCheck) {
+  for (const auto& ex : text::few_shot_examples()) EXPECT_TRUE(text::check_answer(ex.answer).empty()) << ex.answer;
+}
