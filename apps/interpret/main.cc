@@ -17,6 +17,7 @@
 #include "interacttraj/llm/openai_client.h"
 #include "interacttraj/text/interpreter.h"
 #include "interacttraj/text/llm_interpreter.h"
+#include "interacttraj/text/prompt.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"Turn an English traffic-scene description into the codes of the paper's prompt (map, vehicle and "
@@ -26,8 +27,8 @@ int main(int argc, char** argv) {
   uint64_t seed = 0;
   int regions = 6;
   double gap = 15.0;
-  bool no_examples = false;
-  app.add_option("--text", text, "the description, e.g. \"The ego overtakes a slow truck.\"")->required();
+  bool no_examples = false, show_prompt = false;
+  app.add_option("--text", text, "the description, e.g. \"The ego overtakes a slow truck.\"");
   app.add_option("--llm", llm, "offline (rule-based, no network; the default) or openai (an OpenAI-compatible "
                                "server from ITRAJ_LLM_BASE_URL / ITRAJ_LLM_MODEL / ITRAJ_LLM_API_KEY)")
       ->check(CLI::IsMember({"offline", "openai"}));
@@ -39,11 +40,21 @@ int main(int argc, char** argv) {
   app.add_option("--base-url", base_url, "--llm openai: the API root (overrides ITRAJ_LLM_BASE_URL)");
   app.add_option("--model", model, "--llm openai: the model name (overrides ITRAJ_LLM_MODEL)");
   app.add_flag("--no-examples", no_examples, "--llm openai: send the prompt without its few-shot examples");
+  app.add_flag("--show-prompt", show_prompt,
+               "print the conversation --llm openai would send (system prompt, few-shot examples, the query) and "
+               "exit; sends nothing");
   return itraj::apps::run(app, argc, argv, [&] {
     itraj::codes::CodeOptions options;
     options.num_regions = regions;
     options.interaction_distance_gap_m = gap;
     options.validate();
+    if (show_prompt) {
+      for (const auto& m : itraj::text::build_messages(text.empty() ? "<description>" : text, options, !no_examples)) {
+        std::printf("===== %s =====\n%s\n", m.role.c_str(), m.content.c_str());
+      }
+      return 0;
+    }
+    ITRAJ_CHECK(!text.empty(), "--text is required: the description to interpret, e.g. --text \"The ego turns left.\"");
     itraj::text::InterpretResult result;
     if (llm == "offline") {
       itraj::text::InterpretOptions io;

@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   itraj::sources::EgoSelectionOptions eo;
   itraj::scene::WindowOptions wo;
   std::string output, run_id, summary_path;
-  int scenes_per_shard = 5000, compression = 4;
+  int scenes_per_shard = 5000, compression = 1;
   ro.segment_s = 120.0;
   app.add_option("--net", in.net, "SUMO network (.net.xml[.gz])")->required();
   app.add_option("--fcd", in.fcd, "SUMO --fcd-output (.xml or .xml.gz)")->required();

@@ -33,7 +33,8 @@ sumo -n "$net" -r "$d/routes.rou.xml" "${add[@]}" --step-length 0.1 --end "$end_
   --lanechange.duration "$lcdur" --time-to-teleport 120 \
   --fcd-output "$d/fcd.xml" --fcd-output.attributes x,y,angle,type,speed,lane,leaderID \
   --fcd-output.max-leader-distance 50 --lanechange-output "$d/lc.xml" \
-  --device.ssm.probability 1 --device.ssm.measures "TTC DRAC PET" --device.ssm.file "$d/ssm.xml" \
+  --device.ssm.probability 1 --device.ssm.measures "TTC DRAC PET" --device.ssm.range 30 \
+  --device.ssm.extratime 1 --device.ssm.file "$d/ssm.xml" \
   --no-step-log true --no-warnings true --duration-log.disable true >>"$log" 2>&1 || fail simulation
 t2=$(now)
 ITRAJ_PROGRESS=0 "$SUMO_CORPUS" --net "$net" --fcd "$d/fcd.xml" --lanechanges "$d/lc.xml" \

@@ -12,6 +12,7 @@
 #include "interacttraj/generate/generator.h"
 #include "interacttraj/geometry/polygon.h"
 #include "interacttraj/geometry/polyline.h"
+#include "interacttraj/mapgen/builder.h"
 #include "test_util/scene_builder.h"
 
 namespace itraj::generate {
@@ -42,10 +43,16 @@ VehicleCode ego(std::array<int, 6> speed, TrajectoryType type = TrajectoryType::
   return vehicle(codes::kEgoRegion, 0, 0, speed, type);
 }
 
+// Interaction codes all kMissing (the ego row all zeros, as Psi writes it): no interaction
+// information, so only the type, overlaps, clearance and snap distance choose among candidates.
 SceneCodes make_codes(std::vector<VehicleCode> vehicles) {
   SceneCodes c;
   c.vehicles = std::move(vehicles);
   c.interactions.resize(c.vehicles.size());
+  for (size_t i = 1; i < c.interactions.size(); ++i) {
+    c.interactions[i].distance.fill(codes::kMissing);
+    c.interactions[i].region.fill(codes::kMissing);
+  }
   return c;
 }
 
@@ -72,6 +79,41 @@ scene::Map three_lane_road(bool neighbours = true) {
     m.lanes[2].right_neighbors = {1};
   }
   return m;
+}
+
+// The procedural road of map code [3, 2, 0, 0, -1, 2] (mapgen::build_map): three eastbound lanes
+// 101 (y = -3.5), 102 (y = 0, the ego's) and 103 (y = +3.5), two westbound ones at y = 7 and
+// 10.5, all from x = -80 to 120 with neighbour lists.
+scene::Map three_lane_procedural_road() {
+  return mapgen::build_map(codes::MapCode::from_array({3, 2, 0, 0, -1, 2}), CodeOptions{});
+}
+
+codes::InteractionCode interaction(std::array<int, 5> distance, std::array<int, 5> region) {
+  codes::InteractionCode ic;
+  ic.distance = distance;
+  ic.region = region;
+  return ic;
+}
+
+// Steps at which the boxes (4.5 m x 1.9 m, the baseline's) of agents a and b overlap.
+int overlapping_steps(const scene::Scene& s, size_t a, size_t b) {
+  int n = 0;
+  for (size_t t = 0; t < s.agents[a].states.size(); ++t) {
+    const auto& p = s.agents[a].states[t];
+    const auto& q = s.agents[b].states[t];
+    if (!p.valid || !q.valid) continue;
+    const geometry::OrientedBox bp{p.position(), p.heading_rad, s.agents[a].length_m, s.agents[a].width_m};
+    const geometry::OrientedBox bq{q.position(), q.heading_rad, s.agents[b].length_m, s.agents[b].width_m};
+    n += geometry::box_iou(bp, bq) > 0;
+  }
+  return n;
+}
+
+// Fraction of the samples where Psi's interaction field of row `row` equals the requested one.
+double agreement(const std::array<int, 5>& got, const std::array<int, 5>& want) {
+  int n = 0;
+  for (size_t k = 0; k < 5; ++k) n += got[k] == want[k];
+  return n / 5.0;
 }
 
 std::vector<Vec2> arc(Vec2 centre, double radius, double from_rad, double to_rad, int segments) {
@@ -306,18 +348,175 @@ TEST(Baseline, PerpendicularVehicleGoesOnTheCrossingLaneOfItsDirection) {
   EXPECT_EQ(codes::extract_codes(f).vehicles[1].direction, 3);
 }
 
-TEST(Baseline, SecondVehicleWithTheSameCodeSlidesClearOfTheFirst) {
-  // Two identical rows (front, bin 1, straight). The first takes (22.5, 0). The second's foot is
-  // the same point; sliding in 3 m steps: +3 (25.5) and -3 (19.5) leave the inflated 5.5 m boxes
-  // overlapping, +6 (28.5, still bin 1 and front) is clear.
+TEST(Baseline, SecondVehicleWithTheSameCodeStartsClearOfTheFirst) {
+  // Two identical rows (front, bin 1, straight, no interaction code). The first takes its target
+  // (22.5, 0). For the second, every candidate with the bins costs 0.01 per metre of snap; on lane
+  // 1 the slides by 1.5, 3 and 4.5 m leave the inflated 5.5 m start boxes overlapping (+0.5), +6
+  // m (28.5) is clear: 0.06. The foot on the right lane (22.5, -3.5) is clear and 3.5 m from the
+  // target: 0.035, the cheapest (the left lane ties, but comes later in the map).
   const VehicleCode v = vehicle(0, 1, 0, {4, 4, 4, 4, 4, 4}, TrajectoryType::kStraight);
   const scene::Scene s = generate_baseline(make_codes({ego({4, 4, 4, 4, 4, 4}), v, v}),
                                            three_lane_road(), CodeOptions{});
   EXPECT_NEAR(s.agents[1].states[0].x_m, 22.5, 1e-9);
-  EXPECT_NEAR(s.agents[2].states[0].x_m, 28.5, 1e-9);
-  EXPECT_NEAR(s.agents[2].states[0].y_m, 0.0, 1e-9);
+  EXPECT_NEAR(s.agents[2].states[0].x_m, 22.5, 1e-9);
+  EXPECT_NEAR(s.agents[2].states[0].y_m, -3.5, 1e-9);
+  // On a one-lane road the slide it is: +6 m, (28.5, 0), the boxes 6 m apart do not touch.
+  const scene::Map one = test::SceneBuilder().lane(1, {{-100, 0}, {200, 0}}).build().map;
+  const scene::Scene s1 = generate_baseline(make_codes({ego({4, 4, 4, 4, 4, 4}), v, v}), one, CodeOptions{});
+  EXPECT_NEAR(s1.agents[2].states[0].x_m, 28.5, 1e-9);
+  EXPECT_NEAR(s1.agents[2].states[0].y_m, 0.0, 1e-9);
   const geometry::OrientedBox a{{22.5, 0}, 0, 4.5, 1.9}, b{{28.5, 0}, 0, 4.5, 1.9};
   EXPECT_EQ(geometry::box_iou(a, b), 0.0);
+}
+
+TEST(Baseline, OvertakerOfTheInterpretExamplePassesInTheNextLaneWithoutTouchingTheEgo) {
+  // `interpret --text "The ego drives straight in the middle lane of a three-lane road. A red car
+  // behind it on the left overtakes it and ends up in front."` gives these codes. The ego drives
+  // 11.25 m/s (bin 4) along y = 0; V2 starts back (region 3) within 15 m and drives 13.75 m/s
+  // (bin 5): it gains 2.5 m/s. The code asks for regions [3, 3, 0, 0, 0] at 0..4 s, all within
+  // 15 m.
+  const scene::Map m = three_lane_procedural_road();
+  SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}),
+                             vehicle(3, 0, 0, {5, 5, 5, 5, 5, 5}, TrajectoryType::kStraight)});
+  c.interactions[1] = interaction({0, 0, 0, 0, 0}, {3, 3, 0, 0, 0});
+  BaselineReport rep;
+  const scene::Scene s = generate_baseline(c, m, CodeOptions{}, {}, &rep);
+  // On the ego's lane every start with the bins (x in [-13.5, -1.5]) runs into the ego: gap
+  // 13.5 m or less, closed at 2.5 m/s within 4.9 s, so 100 per overlapping step. On a side lane
+  // (y = -+3.5) the region of x is: 3 below -6.06 (= -3.5 / tan 30), 4 / 2 up to 0, 5 / 1 up to
+  // +6.06. Starts x0 = -7.5 + 1.5 k; x(t) = x0 + 2.5 t; cost per sample 1 for a region off by
+  // one, 1.5 off by two, 2 off by three:
+  //   x0 = -7.5:  -7.5 -5 -2.5 0 2.5   -> regions 3 4 4 4 5: 0 + 1 + 1.5 + 1.5 + 1 = 5
+  //   x0 = -9:    -9 -6.5 -4 -1.5 1    -> 3 3 4 4 5:          0 + 0 + 1.5 + 1.5 + 1 = 4
+  //   x0 = -10.5: ... -3 -0.5          -> 3 3 4 4 4:          4.5;  x0 = -12, -13.5: 5
+  // plus 0.01 per metre of snap from the target (-7.5, 0): x0 = -9 costs 4.038. The speed
+  // fractions 0.2 and 0.8 (1.75 and 3.25 m/s gained) do no better than 4.0 + 0.25. Both side
+  // lanes tie; lane 101 (right) comes first in the map: regions 3 3 2 2 1.
+  const auto& v = s.agents[1].states;
+  const auto& e = s.agents[0].states;
+  EXPECT_NEAR(v[0].x_m, -9.0, 1e-9);
+  EXPECT_NEAR(v[0].y_m, -3.5, 1e-9);
+  EXPECT_EQ(rep.vehicles[1].lane_id, 101);
+  EXPECT_EQ(rep.vehicles[1].overlap_steps, 0);
+  EXPECT_NEAR(rep.vehicles[1].cost, 4.0 + 0.01 * std::hypot(1.5, 3.5), 1e-9);
+  EXPECT_EQ(overlapping_steps(s, 0, 1), 0);
+  // In the other lane the whole time, and it does pass: behind at 0 s, level, ahead at the end.
+  int level = 0;
+  for (size_t t = 0; t < v.size(); ++t) {
+    EXPECT_NEAR(v[t].y_m - e[t].y_m, -3.5, 1e-9) << "step " << t;
+    level += std::fabs(v[t].x_m - e[t].x_m) < 4.5;
+  }
+  EXPECT_GT(level, 0);
+  EXPECT_GT(v.back().x_m, e.back().x_m);
+  // Psi of the result: the vehicle code back as requested, the interaction distances all kept,
+  // the regions [3, 3, 2, 2, 1]: 2 of 5 equal to the request, and at 4 s front right (1), i.e.
+  // it ends up ahead.
+  const SceneCodes back = codes::extract_codes(s);
+  EXPECT_EQ(back.vehicles[1], c.vehicles[1]);
+  EXPECT_EQ(back.interactions[1].distance, c.interactions[1].distance);
+  EXPECT_EQ(back.interactions[1].region, (std::array<int, 5>{3, 3, 2, 2, 1}));
+  EXPECT_DOUBLE_EQ(agreement(back.interactions[1].region, c.interactions[1].region), 0.4);
+  EXPECT_EQ(rep.vehicles[1].interaction_samples, 5);
+  EXPECT_EQ(rep.vehicles[1].interaction_mismatches, 3);
+
+  // Without the interaction codes the cheapest start is the target itself, in the ego's lane:
+  // it drives through the ego (the old baseline's picture), which the overlap term now forbids
+  // wherever another lane is free: the choice falls on the right lane's foot (-7.5, -3.5).
+  BaselineOptions no_interactions;
+  no_interactions.use_interaction_codes = false;
+  const scene::Scene n = generate_baseline(c, m, CodeOptions{}, no_interactions, &rep);
+  EXPECT_NEAR(n.agents[1].states[0].x_m, -7.5, 1e-9);
+  EXPECT_NEAR(n.agents[1].states[0].y_m, -3.5, 1e-9);
+  EXPECT_EQ(overlapping_steps(n, 0, 1), 0);
+}
+
+TEST(Baseline, OvertakerWithConsistentCodesReproducesThemExactly) {
+  // A faster overtaker: V2 at 16.25 m/s (bin 6), 5 m/s more than the ego, regions [3, 3, 4, 5, 0]
+  // (back, back, back left, front left, front) within 15 m: a pass on the left. On lane 103
+  // (y = 3.5), x0 = -12: x = -12 -7 -2 3 8 at 0..4 s: bearings 164, 153, 120, 49, 24 deg ->
+  // regions 3 3 4 5 0, all within 15 m: cost 0 + 0.01 * hypot(4.5, 3.5). x0 = -13.5 also
+  // matches (-13.5 -8.5 -3.5 1.5 6.5) but starts farther from the target; x0 = -10.5 is at
+  // -5.5 (region 4) at 1 s. On the right lane the regions would be 3 3 2 1 0.
+  const scene::Map m = three_lane_procedural_road();
+  SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}),
+                             vehicle(3, 0, 0, {6, 6, 6, 6, 6, 6}, TrajectoryType::kStraight)});
+  c.interactions[1] = interaction({0, 0, 0, 0, 0}, {3, 3, 4, 5, 0});
+  BaselineReport rep;
+  const scene::Scene s = generate_baseline(c, m, CodeOptions{}, {}, &rep);
+  EXPECT_NEAR(s.agents[1].states[0].x_m, -12.0, 1e-9);
+  EXPECT_NEAR(s.agents[1].states[0].y_m, 3.5, 1e-9);
+  EXPECT_EQ(rep.vehicles[1].lane_id, 103);
+  EXPECT_DOUBLE_EQ(rep.vehicles[1].speed_fraction, 0.5);
+  EXPECT_EQ(rep.vehicles[1].interaction_mismatches, 0);
+  EXPECT_EQ(overlapping_steps(s, 0, 1), 0);
+  const SceneCodes back = codes::extract_codes(s);
+  EXPECT_EQ(back.vehicles[1], c.vehicles[1]);
+  EXPECT_EQ(back.interactions[1], c.interactions[1]);
+  EXPECT_DOUBLE_EQ(agreement(back.interactions[1].region, c.interactions[1].region), 1.0);
+}
+
+TEST(Baseline, FollowerStaysBehindTheEgoInItsLane) {
+  // V2 back (region 3) within 15 m at the ego's speed (bin 4), interaction regions 3 and bins 0
+  // throughout: at the target (-7.5, 0), on the ego's lane, the gap stays 7.5 m (boxes 4.5 m long
+  // never touch) and every sample matches: cost 0, the cheapest of all.
+  const scene::Map m = three_lane_procedural_road();
+  SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}),
+                             vehicle(3, 0, 0, {4, 4, 4, 4, 4, 4}, TrajectoryType::kStraight)});
+  c.interactions[1] = interaction({0, 0, 0, 0, 0}, {3, 3, 3, 3, 3});
+  BaselineReport rep;
+  const scene::Scene s = generate_baseline(c, m, CodeOptions{}, {}, &rep);
+  const auto& v = s.agents[1].states;
+  const auto& e = s.agents[0].states;
+  EXPECT_EQ(rep.vehicles[1].lane_id, 102);
+  for (size_t t = 0; t < v.size(); ++t) {
+    EXPECT_NEAR(v[t].y_m, 0.0, 1e-9);
+    EXPECT_NEAR(e[t].x_m - v[t].x_m, 7.5, 1e-9);
+  }
+  EXPECT_EQ(overlapping_steps(s, 0, 1), 0);
+  EXPECT_NEAR(rep.vehicles[1].cost, 0.0, 1e-9);
+  const SceneCodes back = codes::extract_codes(s);
+  EXPECT_EQ(back.vehicles[1], c.vehicles[1]);
+  EXPECT_EQ(back.interactions[1], c.interactions[1]);
+}
+
+TEST(Baseline, WhereEveryStartCollidesTheFewestOverlappingStepsWin) {
+  // One lane, V2 back within 15 m and 2.5 m/s faster than the ego, no interaction code: every
+  // start with the bins (x0 = -13.5 .. -1.5 in 1.5 m steps) catches up with the ego. From -13.5
+  // the gap 13.5 m shrinks to 4.5 m (bumper to bumper) at 3.6 s: the boxes overlap at steps 37 to
+  // 49, 13 steps, fewer than from any other start; the report records them.
+  const scene::Map one = test::SceneBuilder().lane(1, {{-100, 0}, {200, 0}}).build().map;
+  const SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}),
+                                   vehicle(3, 0, 0, {5, 5, 5, 5, 5, 5}, TrajectoryType::kStraight)});
+  BaselineReport rep;
+  const scene::Scene s = generate_baseline(c, one, CodeOptions{}, {}, &rep);
+  EXPECT_NEAR(s.agents[1].states[0].x_m, -13.5, 1e-9);
+  EXPECT_EQ(rep.vehicles[1].overlap_steps, 13);
+  EXPECT_EQ(overlapping_steps(s, 0, 1), 13);
+  EXPECT_EQ(rep.num_overlapping_tracks(), 1);
+  EXPECT_TRUE(rep.vehicles[1].type_reproduced);
+}
+
+TEST(Baseline, RejectsOutOfRangeInteractionCodesNamingTheField) {
+  // I2 = [d0..d4 | p0..p4]: p2 = 6 is field 7 (regions are 0..5); d1 = 4 is field 1 (bins 0..3).
+  SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}),
+                             vehicle(0, 1, 0, {4, 4, 4, 4, 4, 4}, TrajectoryType::kStraight)});
+  c.interactions[1] = interaction({1, 1, 1, 1, 1}, {0, 0, 6, 0, 0});
+  try {
+    (void)generate_baseline(c, three_lane_road(), CodeOptions{});
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("I2[7]"), std::string::npos) << e.what();
+  }
+  c.interactions[1] = interaction({1, 4, 1, 1, 1}, {0, 0, 0, 0, 0});
+  try {
+    (void)generate_baseline(c, three_lane_road(), CodeOptions{});
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("I2[1]"), std::string::npos) << e.what();
+  }
+  // Fewer interaction rows than vehicles: the rows without one are placed without it.
+  c.interactions.resize(1);
+  EXPECT_NO_THROW((void)generate_baseline(c, three_lane_road(), CodeOptions{}));
 }
 
 TEST(Baseline, NoLanesFallsBackToFreeStraightMotion) {

@@ -1,1 +1,1 @@
-itraj_add_test(generate DEPS interacttraj::generate)
+itraj_add_test(generate DEPS interacttraj::generate interacttraj::mapgen)

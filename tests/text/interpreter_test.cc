@@ -182,3 +182,40 @@ TEST(Reports, DescribeCodesNamesRegionsAndBins) {
   ASSERT_EQ(d.size(), 3u);
   EXPECT_NE(d[2].find("V2: starts front, 15-30 m away, parallel same"), std::string::npos) << d[2];
 }
+
+// Every combination of a few subjects, actions and contexts (and some word salad) gives codes
+// that obey every rule of the validator, under the paper's options and its ablations.
+TEST(Interpreter, ManyCombinationsAlwaysValidate) {
+  const std::vector<std::string> subjects = {"The ego", "A truck", "Two cars", "The oncoming bus", "A car on the left",
+                                             "Vehicle 2", "A parked van", "A motorcycle behind the ego"};
+  const std::vector<std::string> actions = {
+      "turns left", "turns right", "changes lanes to the left", "changes lanes to the right", "stops",
+      "slows down", "speeds up", "overtakes the ego", "follows the ego", "merges into the ego's lane",
+      "cuts in front of the ego", "yields to the ego", "rear-ends the ego", "crosses the intersection",
+      "drives at 90 km/h", "waits", "goes straight", "makes a U-turn"};
+  const std::vector<std::string> contexts = {"", " on a one-way single-lane road", " at a T-junction 25 m ahead",
+                                             " on a highway with three lanes in each direction", " in a traffic jam",
+                                             " while a truck crosses from the right"};
+  std::vector<codes::CodeOptions> options(4);
+  options[1].num_regions = 4;
+  options[2].num_regions = 8;
+  options[3].interaction_distance_gap_m = 10;
+  int n = 0;
+  for (const auto& s : subjects) {
+    for (const auto& a : actions) {
+      for (const auto& c : contexts) {
+        const std::string d = s + " " + a + c + ".";
+        const auto& o = options[static_cast<size_t>(n % 4)];
+        const auto r = run(d, static_cast<uint64_t>(n), o);
+        ++n;
+        for (const auto& v : r.findings) ADD_FAILURE() << d << ": " << v.to_string() << "\n" << text::report_text(r);
+        ASSERT_GE(r.codes.num_vehicles(), 1);
+      }
+    }
+  }
+  for (const char* salad : {"and and the the", "left right left right", "30 m 20 km/h", "it it they", ", , .",
+                            "overtakes", "the ego the ego the ego", "12345", "a b c d e f"}) {
+    const auto r = run(salad);
+    EXPECT_TRUE(r.findings.empty()) << salad;
+  }
+}

@@ -4,11 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <sstream>
 
 #include "interacttraj/codes/text_format.h"
 #include "interacttraj/core/error.h"
 #include "interacttraj/codes/validate.h"
+#include "test_util/paths.h"
 
 using namespace itraj;
 
@@ -182,4 +184,23 @@ TEST(Messages, SystemThenExamplesThenTheQuery) {
   EXPECT_EQ(m.back().content.rfind("Query: The ego turns left.", 0), 0u);
   const auto bare = text::build_messages("x", {}, /*few_shot=*/false);
   ASSERT_EQ(bare.size(), 2u);
+}
+
+// docs/prompt.md shows the default prompt in full; it must be the one the code writes.
+TEST(Prompt, DocsShowTheCurrentDefaultPrompt) {
+  std::ifstream in(test::source_dir() + "/docs/prompt.md");
+  ASSERT_TRUE(in) << "docs/prompt.md";
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string doc = ss.str();
+  const size_t section = doc.find("## The default prompt, in full");
+  ASSERT_NE(section, std::string::npos);
+  const size_t open = doc.find("```text\n", section);
+  ASSERT_NE(open, std::string::npos);
+  const size_t close = doc.find("\n```", open + 8);
+  ASSERT_NE(close, std::string::npos);
+  const std::string shown = doc.substr(open + 8, close - open - 8);
+  std::string expected = text::build_prompt();
+  while (!expected.empty() && expected.back() == '\n') expected.pop_back();
+  EXPECT_EQ(shown, expected) << "regenerate the block with: interpret --show-prompt --text x";
 }

@@ -26,6 +26,20 @@ using scene::Map;
 
 namespace {
 
+// Cost terms of a candidate (docs/baseline.md, "Choice"). An overlapping step outweighs every
+// interaction mismatch a row can have (at most 5 samples x 2 fields x a few bins).
+constexpr double kOverlapStepCost = 100.0;
+constexpr double kMismatchCost = 1.0;        // a region or distance bin that differs ...
+constexpr double kExtraBinCost = 0.5;        // ... plus this per further region / bin apart
+constexpr double kNoNeighborCost = 5.0;      // lane change without a neighbour lane
+constexpr double kStartClearanceCost = 0.5;  // inflated start box overlaps an earlier one
+constexpr double kSpeedFractionCost = 0.25;  // speed off the bin centre (speed_bin_fraction)
+constexpr double kSnapCostPerM = 0.01;       // target to start position
+// Work limits per row (the candidates are scored lazily, cheapest lower bound first).
+constexpr size_t kMaxCandidatesPerPass = 512;  // lower bounds, in enumeration order
+constexpr int kMaxFullEvaluations = 64;       // tracks sampled and checked for overlaps
+constexpr int kMaxClassifications = 12;       // Psi type checks
+
 Vec2 unit(double heading_rad) { return {std::cos(heading_rad), std::sin(heading_rad)}; }
 
 // ---- Path: a polyline sampled by arc length, extrapolated straight beyond both ends ------------
@@ -71,6 +85,21 @@ class Path {
     return pts_[i] + (pts_[i + 1] - pts_[i]) * u;
   }
 
+  // point(s) and tangent(s) with one search.
+  void pose(double s, Vec2* p, double* heading) const {
+    if (s <= 0 || s >= length()) {
+      *p = point(s);
+      *heading = tangent(s);
+      return;
+    }
+    const size_t i = segment(s);
+    const double len = cum_[i + 1] - cum_[i];
+    const double u = len > 0 ? (s - cum_[i]) / len : 0.0;
+    *p = pts_[i] + (pts_[i + 1] - pts_[i]) * u;
+    const double a = vertex_heading_[i];
+    *heading = geometry::wrap_angle(a + u * geometry::wrap_angle(vertex_heading_[i + 1] - a));
+  }
+
   [[nodiscard]] double tangent(double s) const {
     if (s <= 0) return seg_heading_.front();
     if (s >= length()) return seg_heading_.back();
@@ -94,24 +123,52 @@ class Path {
 
 // ---- The lane graph of one map -------------------------------------------------------------------
 
+struct LanePose {
+  Vec2 point;
+  double heading_rad = 0.0;
+};
+
 struct LaneGraph {
   const Map* map = nullptr;
   std::unordered_map<int64_t, size_t> by_id;  // usable lanes only (>= 2 distinct points)
   std::vector<double> length;                 // [lanes]
   std::vector<double> end_heading;            // [lanes] heading of the last non-degenerate segment
   std::vector<double> start_heading;
+  std::vector<std::vector<double>> cum;       // [lanes][points] arc length at each point
+  std::vector<std::vector<double>> seg_heading;  // [lanes][points - 1] heading of each segment
+  std::vector<std::array<double, 4>> bbox;    // [lanes] x0, y0, x1, y1 of the centreline
 
   explicit LaneGraph(const Map& m) : map(&m) {
-    length.assign(m.lanes.size(), 0.0);
-    end_heading.assign(m.lanes.size(), 0.0);
-    start_heading.assign(m.lanes.size(), 0.0);
-    for (size_t i = 0; i < m.lanes.size(); ++i) {
+    const size_t n = m.lanes.size();
+    length.assign(n, 0.0);
+    end_heading.assign(n, 0.0);
+    start_heading.assign(n, 0.0);
+    cum.resize(n);
+    seg_heading.resize(n);
+    bbox.assign(n, {0.0, 0.0, -1.0, -1.0});
+    for (size_t i = 0; i < n; ++i) {
       const auto& c = m.lanes[i].centerline;
-      length[i] = geometry::polyline_length(c);
+      auto& acc = cum[i];
+      acc.assign(c.size(), 0.0);
+      for (size_t k = 1; k < c.size(); ++k) acc[k] = acc[k - 1] + distance(c[k - 1], c[k]);
+      length[i] = acc.empty() ? 0.0 : acc.back();
       if (c.size() < 2 || !(length[i] > 1e-6)) continue;
+      seg_heading[i].resize(c.size() - 1);
+      for (size_t k = 0; k + 1 < c.size(); ++k) {
+        const Vec2 d = c[k + 1] - c[k];
+        seg_heading[i][k] = std::atan2(d.y, d.x);
+      }
       bool finite = true;
       for (const Vec2& p : c) finite = finite && std::isfinite(p.x) && std::isfinite(p.y);
       if (!finite) continue;
+      std::array<double, 4> b{c[0].x, c[0].y, c[0].x, c[0].y};
+      for (const Vec2& p : c) {
+        b[0] = std::min(b[0], p.x);
+        b[1] = std::min(b[1], p.y);
+        b[2] = std::max(b[2], p.x);
+        b[3] = std::max(b[3], p.y);
+      }
+      bbox[i] = b;
       for (size_t k = c.size() - 1; k > 0; --k) {
         const Vec2 d = c[k] - c[k - 1];
         if (d.norm() > 1e-6) {
@@ -148,6 +205,60 @@ struct LaneGraph {
   [[nodiscard]] double turn(size_t a, size_t b) const {
     return geometry::wrap_angle(end_heading[b] - end_heading[a]);
   }
+  // Distance from p to lane i's bounding box (a lower bound of the distance to the lane).
+  [[nodiscard]] double box_distance(size_t i, Vec2 p) const {
+    const auto& b = bbox[i];
+    const double dx = std::max({b[0] - p.x, 0.0, p.x - b[2]});
+    const double dy = std::max({b[1] - p.y, 0.0, p.y - b[3]});
+    return std::sqrt(dx * dx + dy * dy);
+  }
+  // Farthest distance from p to lane i's bounding box (an upper bound of the distance to any of
+  // its points).
+  [[nodiscard]] double box_far(size_t i, Vec2 p) const {
+    const auto& b = bbox[i];
+    return std::hypot(std::max(std::fabs(b[0] - p.x), std::fabs(b[2] - p.x)),
+                      std::max(std::fabs(b[1] - p.y), std::fabs(b[3] - p.y)));
+  }
+  // The projection of p onto lane i (geometry::project_onto's result, from the cached arc lengths
+  // and headings) when the lane may pass within `reach` of p. Usable lanes only.
+  [[nodiscard]] std::optional<geometry::PolylineProjection> project(size_t i, Vec2 p, double reach) const {
+    if (box_distance(i, p) > reach) return std::nullopt;
+    const auto& c = lane(i).centerline;
+    double best = std::numeric_limits<double>::infinity(), best_t = 0.0;
+    size_t best_k = 0;
+    for (size_t k = 0; k + 1 < c.size(); ++k) {
+      const Vec2 a = c[k], d = c[k + 1] - c[k];
+      const double len2 = d.squared_norm();
+      const double t = len2 > 0 ? std::clamp(dot(p - a, d) / len2, 0.0, 1.0) : 0.0;
+      const double d2 = (p - (a + d * t)).squared_norm();
+      if (d2 < best) {
+        best = d2;
+        best_k = k;
+        best_t = t;
+      }
+    }
+    geometry::PolylineProjection out;
+    out.distance_m = std::sqrt(best);
+    out.arc_length_m = cum[i][best_k] + best_t * (cum[i][best_k + 1] - cum[i][best_k]);
+    out.heading_rad = seg_heading[i][best_k];
+    const Vec2 d = c[best_k + 1] - c[best_k];
+    out.lateral_m = cross(d, p - c[best_k]) >= 0 ? out.distance_m : -out.distance_m;
+    out.segment = static_cast<int>(best_k);
+    return out;
+  }
+  // The point at arc s of lane i (clamped to the lane) and the heading of its segment, as
+  // geometry::interpolate_at gives them (binary search on the arc lengths). Usable lanes only.
+  [[nodiscard]] LanePose pose_at(size_t i, double s) const {
+    const auto& c = lane(i).centerline;
+    const auto& acc = cum[i];
+    // The first segment k whose end arc is >= s (the last one beyond the lane).
+    size_t k = static_cast<size_t>(std::lower_bound(acc.begin() + 1, acc.end(), s) - acc.begin());
+    k = std::min(k, acc.size() - 1) - 1;
+    const Vec2 d = c[k + 1] - c[k];
+    const double len = acc[k + 1] - acc[k];
+    const double t = len > 0 ? std::clamp((s - acc[k]) / len, 0.0, 1.0) : 0.0;
+    return {c[k] + d * t, seg_heading[i][k]};
+  }
 };
 
 // +1 left, -1 right, 0 straight (wanted or measured).
@@ -162,12 +273,6 @@ int wanted_turn(int type) {
   if (type == static_cast<int>(TrajectoryType::kRightTurn)) return -1;
   return 0;
 }
-
-struct Route {
-  Path path;
-  std::vector<size_t> lanes;       // route lanes in order
-  std::vector<double> lane_start;  // arc length (on path) where each route lane starts
-};
 
 // Lane sequences from `start` that are at least `needed_m` long (or end where the graph ends),
 // the preferred first: at each fork the successor whose turn class is `want` (nearest +-90 deg)
@@ -215,39 +320,6 @@ std::vector<std::vector<size_t>> enumerate_routes(const LaneGraph& g, size_t sta
   return out;
 }
 
-// The path of a lane sequence from arc s0 of its first lane.
-Route make_route(const LaneGraph& g, const std::vector<size_t>& seq, double s0) {
-  Route r;
-  const auto& c0 = g.lane(seq.front()).centerline;
-  const auto start = geometry::interpolate_at(c0, s0);
-  r.path.add(start.point);
-  double acc = 0.0;
-  for (size_t k = 1; k < c0.size(); ++k) {
-    acc += distance(c0[k - 1], c0[k]);
-    if (acc > s0 + 1e-6) r.path.add(c0[k]);
-  }
-  r.lanes.push_back(seq.front());
-  r.lane_start.push_back(-s0);
-  double at = g.length[seq.front()] - s0;
-  for (size_t i = 1; i < seq.size(); ++i) {
-    r.lanes.push_back(seq[i]);
-    r.lane_start.push_back(at);
-    for (const Vec2& p : g.lane(seq[i]).centerline) r.path.add(p);
-    at += g.length[seq[i]];
-  }
-  if (r.path.size() < 2) r.path.add(r.path.back() + unit(start.heading_rad));
-  r.path.finish();
-  return r;
-}
-
-// A straight path from p along heading (free placement).
-Route straight_route(Vec2 p, double heading, double length) {
-  Route r;
-  r.path.add(p);
-  r.path.add(p + unit(heading) * std::max(1.0, length));
-  r.path.finish();
-  return r;
-}
 // ---- Speeds --------------------------------------------------------------------------------------
 
 // Monotone cubic Hermite interpolation (Fritsch-Carlson) of (t, v) knots, held constant outside.
@@ -315,37 +387,6 @@ double smooth_step5(double u) {
   return u * u * u * (10 + u * (-15 + 6 * u));
 }
 
-// ---- Placement -----------------------------------------------------------------------------------
-
-double direction_heading(int direction) {
-  switch (static_cast<Direction>(direction)) {
-    case Direction::kParallelSame: return 0.0;
-    case Direction::kParallelOpposite: return -kPi;
-    case Direction::kPerpendicularUp: return kPi / 2;
-    case Direction::kPerpendicularDown: return -kPi / 2;
-  }
-  return 0.0;
-}
-
-geometry::OrientedBox inflated_box(Vec2 c, double heading, const BaselineOptions& o) {
-  return {c, heading, o.length_m + o.clearance_longitudinal_m, o.width_m + o.clearance_lateral_m};
-}
-
-bool clear_of(const std::vector<geometry::OrientedBox>& placed, const geometry::OrientedBox& b) {
-  const double r = 0.5 * std::hypot(b.length_m, b.width_m);
-  for (const auto& p : placed) {
-    const double rp = 0.5 * std::hypot(p.length_m, p.width_m);
-    if (distance(p.center, b.center) > r + rp) continue;
-    if (geometry::box_iou(p, b) > 0) return false;
-  }
-  return true;
-}
-
-struct Pose {
-  Vec2 p;
-  double heading = 0.0;
-};
-
 void check_codes(const codes::SceneCodes& c, const CodeOptions& o) {
   ITRAJ_CHECK(!c.vehicles.empty(), "baseline: the codes have no vehicle row (expected at least the ego, V1)");
   for (size_t i = 0; i < c.vehicles.size(); ++i) {
@@ -369,6 +410,19 @@ void check_codes(const codes::SceneCodes& c, const CodeOptions& o) {
     ITRAJ_CHECK(v.type >= 0 && v.type < codes::kNumTrajectoryTypes,
                 "baseline: V%d[9] (trajectory type) must be in [0, 5], found %d", row, v.type);
   }
+  for (size_t i = 1; i < c.interactions.size() && i < c.vehicles.size(); ++i) {
+    const codes::InteractionCode& ic = c.interactions[i];
+    const int row = static_cast<int>(i) + 1;
+    for (int k = 0; k < codes::kNumSamples; ++k) {
+      const int d = ic.distance[static_cast<size_t>(k)], p = ic.region[static_cast<size_t>(k)];
+      ITRAJ_CHECK(d == codes::kMissing || (d >= 0 && d <= o.max_interaction_distance_bin()),
+                  "baseline: I%d[%d] (interaction distance bin d%d) must be in [0, %d] or %d (missing), found %d",
+                  row, k, k, o.max_interaction_distance_bin(), codes::kMissing, d);
+      ITRAJ_CHECK(p == codes::kMissing || (p >= 0 && p < o.num_regions),
+                  "baseline: I%d[%d] (interaction region p%d) must be in [0, %d] or %d (missing), found %d",
+                  row, codes::kNumSamples + k, k, o.num_regions - 1, codes::kMissing, p);
+    }
+  }
 }
 
 }  // namespace
@@ -390,6 +444,12 @@ void BaselineOptions::validate() const {
   non_negative("max_snap_distance_m", max_snap_distance_m);
   non_negative("ego_max_lane_distance_m", ego_max_lane_distance_m);
   positive("slide_step_m", slide_step_m);
+  ITRAJ_CHECK(max_candidate_lanes >= 1 && max_candidate_lanes <= 100,
+              "baseline options: max_candidate_lanes must be in [1, 100], found %d", max_candidate_lanes);
+  ITRAJ_CHECK(max_routes >= 1 && max_routes <= 100,
+              "baseline options: max_routes must be in [1, 100], found %d", max_routes);
+  ITRAJ_CHECK(std::isfinite(speed_fraction_spread) && speed_fraction_spread >= 0 && speed_fraction_spread <= 1,
+              "baseline options: speed_fraction_spread must be in [0, 1], found %g", speed_fraction_spread);
   positive("cell_scan_step_m", cell_scan_step_m);
   non_negative("clearance_longitudinal_m", clearance_longitudinal_m);
   non_negative("clearance_lateral_m", clearance_lateral_m);
@@ -436,6 +496,20 @@ int BaselineReport::num_types_not_reproduced() const {
   return static_cast<int>(std::count_if(vehicles.begin(), vehicles.end(),
                                         [](const auto& v) { return !v.type_reproduced; }));
 }
+int BaselineReport::num_overlapping_tracks() const {
+  return static_cast<int>(std::count_if(vehicles.begin(), vehicles.end(),
+                                        [](const auto& v) { return v.overlap_steps > 0; }));
+}
+int BaselineReport::num_interaction_samples() const {
+  int n = 0;
+  for (const auto& v : vehicles) n += v.interaction_samples;
+  return n;
+}
+int BaselineReport::num_interaction_mismatches() const {
+  int n = 0;
+  for (const auto& v : vehicles) n += v.interaction_mismatches;
+  return n;
+}
 int BaselineReport::num_bins_not_preserved() const {
   return static_cast<int>(std::count_if(vehicles.begin(), vehicles.end(),
                                         [](const auto& v) { return !v.bins_preserved; }));
@@ -451,21 +525,13 @@ struct Motion {
   std::vector<double> v, s;
   std::vector<uint8_t> valid;
   double lc_start = 0.0, lc_duration = 1.0;
-};
-
-// Where a row drives: a route (lane sequence or straight line), its start, lateral offsets.
-struct Plan {
-  bool on_lane = false;
-  double offset0 = 0.0;    // constant lateral offset from the route (the ego)
-  Route route;
-  double lc_offset = 0.0;  // signed lateral offset reached by the lane change (> 0 left)
-  bool neighbor_found = false;
-  double still_heading = 0.0;  // heading when the vehicle never moves and has no route tangent
+  double fraction = 0.5;
 };
 
 Motion motion_of(const VehicleCode& vc, int32_t T, double dt, const CodeOptions& o,
-                 const BaselineOptions& bo) {
+                 const BaselineOptions& bo, double fraction) {
   Motion m;
+  m.fraction = fraction;
   std::array<int32_t, codes::kNumSpeedSamples> steps{};
   for (int k = 0; k < codes::kNumSamples; ++k) steps[static_cast<size_t>(k)] = o.sample_step(k, dt);
   steps[codes::kNumSamples] = T - 1;
@@ -475,7 +541,7 @@ Motion motion_of(const VehicleCode& vc, int32_t T, double dt, const CodeOptions&
     const int bin = vc.speed[static_cast<size_t>(k)];
     if (bin == codes::kMissing || step < 0 || step >= T) continue;
     const double t = step * dt;
-    const double v = (bin + bo.speed_bin_fraction) * o.speed_gap_mps;
+    const double v = (bin + fraction) * o.speed_gap_mps;
     if (!knots.empty() && std::fabs(knots.back().first - t) < 1e-9) {
       knots.back().second = v;  // sample 4 and the last step coincide in a short window
     } else if (knots.empty() || t > knots.back().first) {
@@ -514,6 +580,70 @@ Motion motion_of(const VehicleCode& vc, int32_t T, double dt, const CodeOptions&
   return m;
 }
 
+struct Route {
+  Path path;
+  std::vector<size_t> lanes;       // route lanes in order (empty: a straight free route)
+  std::vector<double> lane_start;  // arc length (on path) where each route lane starts
+  double origin = 0.0;             // arc from the start of the first lane to the path's start
+};
+
+// The path of a lane sequence over the arcs [from_m, to_m] from the start of its first lane: the
+// centreline vertices there and two more on each side (so the vertex tangents, and with them the
+// positions, are those of the whole sequence's path).
+Route lane_route(const LaneGraph& g, const std::vector<size_t>& seq, double from_m, double to_m) {
+  Route r;
+  std::vector<std::pair<double, Vec2>> pts;  // arc from the first lane's start, point
+  double at = 0.0;
+  for (const size_t l : seq) {
+    r.lanes.push_back(l);
+    r.lane_start.push_back(at);
+    const auto& c = g.lane(l).centerline;
+    for (size_t k = 0; k < c.size(); ++k) pts.emplace_back(at + g.cum[l][k], c[k]);
+    at += g.length[l];
+  }
+  size_t lo = 0, hi = pts.size();
+  while (lo + 1 < pts.size() && pts[lo + 1].first <= from_m) ++lo;  // last vertex at or before from
+  for (size_t k = lo; k < pts.size(); ++k) {
+    if (pts[k].first >= to_m) {
+      hi = k + 1;
+      break;
+    }
+  }
+  lo = lo >= 2 ? lo - 2 : 0;
+  hi = std::min(pts.size(), hi + 2);
+  for (size_t k = lo; k < hi; ++k) r.path.add(pts[k].second);
+  if (r.path.size() < 2) {  // a window inside a run of repeated points: the whole sequence
+    r.path = Path();
+    lo = 0;
+    for (const auto& q : pts) r.path.add(q.second);
+  }
+  ITRAJ_ASSERT(r.path.size() >= 2);  // the first lane is usable: >= 2 distinct points
+  r.path.finish();
+  r.origin = pts[lo].first;
+  for (double& x : r.lane_start) x -= r.origin;
+  return r;
+}
+
+// A straight path from p along heading (free placement).
+Route straight_route(Vec2 p, double heading, double length) {
+  Route r;
+  r.path.add(p);
+  r.path.add(p + unit(heading) * std::max(1.0, length));
+  r.path.finish();
+  return r;
+}
+
+// Where a row drives: a route (lane sequence or straight line), its start, lateral offsets.
+struct Plan {
+  const Route* route = nullptr;
+  bool on_lane = false;
+  double s0 = 0.0;         // arc of the start on route->path
+  double offset0 = 0.0;    // constant lateral offset from the route (the ego)
+  double lc_offset = 0.0;  // signed lateral offset reached by the lane change (> 0 left)
+  bool neighbor_found = false;
+  double still_heading = 0.0;  // heading when the vehicle never moves and has no route tangent
+};
+
 // The signed offset (> 0 left) of the neighbour lane on side `sign` at the middle of the lane
 // change: the route lane's listed neighbours first, then the nearest parallel lane on that side.
 std::optional<double> neighbor_offset(const Plan& plan, const Motion& m, const LaneGraph& g,
@@ -521,15 +651,19 @@ std::optional<double> neighbor_offset(const Plan& plan, const Motion& m, const L
   const int32_t T = static_cast<int32_t>(m.s.size());
   const int32_t mid = std::clamp<int32_t>(
       static_cast<int32_t>(std::lround((m.lc_start + 0.5 * m.lc_duration) / dt)), 0, T - 1);
-  const double arc = m.s[static_cast<size_t>(mid)];
-  const double h = plan.route.path.tangent(arc);
+  const double arc = plan.s0 + m.s[static_cast<size_t>(mid)];
+  const Path& path = plan.route->path;
+  const double h = path.tangent(arc);
   const Vec2 tan = unit(h);
-  const Vec2 p = plan.route.path.point(arc) + Vec2{-tan.y, tan.x} * plan.offset0;
+  const Vec2 p = path.point(arc) + Vec2{-tan.y, tan.x} * plan.offset0;
   const Map& map = *g.map;
+  // A qualifying foot lies within 2 m along and neighbor_max_offset_m across: the lane passes
+  // within hypot(2, max offset) of p.
+  const double reach = std::hypot(2.0, bo.neighbor_max_offset_m);
   auto offset_to = [&](size_t i) -> std::optional<double> {
-    const auto proj = geometry::project_onto(map.lanes[i].centerline, p);
+    const auto proj = g.project(i, p, reach);
     if (!proj || std::fabs(geometry::wrap_angle(proj->heading_rad - h)) > kPi / 6) return std::nullopt;
-    const Vec2 d = geometry::interpolate_at(map.lanes[i].centerline, proj->arc_length_m).point - p;
+    const Vec2 d = g.pose_at(i, proj->arc_length_m).point - p;
     if (std::fabs(dot(d, tan)) > 2.0) return std::nullopt;  // p lies beyond that lane's end
     const double off = cross(tan, d);
     if (off * sign < bo.neighbor_min_offset_m || off * sign > bo.neighbor_max_offset_m) return std::nullopt;
@@ -537,10 +671,10 @@ std::optional<double> neighbor_offset(const Plan& plan, const Motion& m, const L
   };
   if (plan.on_lane) {
     size_t at = 0;
-    for (size_t i = 0; i < plan.route.lanes.size(); ++i) {
-      if (plan.route.lane_start[i] <= arc) at = i;
+    for (size_t i = 0; i < plan.route->lanes.size(); ++i) {
+      if (plan.route->lane_start[i] <= arc) at = i;
     }
-    const Lane& l = map.lanes[plan.route.lanes[at]];
+    const Lane& l = map.lanes[plan.route->lanes[at]];
     for (const int64_t id : sign > 0 ? l.left_neighbors : l.right_neighbors) {
       const auto it = g.by_id.find(id);
       if (it == g.by_id.end()) continue;
@@ -550,38 +684,51 @@ std::optional<double> neighbor_offset(const Plan& plan, const Motion& m, const L
   std::optional<double> best;
   for (size_t i = 0; i < map.lanes.size(); ++i) {
     if (!g.usable(i)) continue;
-    if (std::find(plan.route.lanes.begin(), plan.route.lanes.end(), i) != plan.route.lanes.end()) continue;
+    const auto& rl = plan.route->lanes;
+    if (std::find(rl.begin(), rl.end(), i) != rl.end()) continue;
     const auto off = offset_to(i);
     if (off && (!best || std::fabs(*off) < std::fabs(*best))) best = off;
   }
   return best;
 }
 
-// States of a plan: positions from the route at the travelled arc plus the lateral offset,
-// headings from central differences (the route tangent where the vehicle does not move).
-void sample(const Plan& plan, const Motion& m, bool is_ego, double dt, std::vector<scene::AgentState>* out) {
+// Position at step t: the route at the travelled arc plus the lateral offset (the ego starts at
+// the origin). `tangent` (optional) receives the route tangent there (still_heading off lanes).
+Vec2 position_at(const Plan& plan, const Motion& m, int32_t t, double dt, bool is_ego,
+                 double* tangent = nullptr) {
+  const size_t i = static_cast<size_t>(t);
+  double lateral = plan.offset0;
+  if (plan.lc_offset != 0.0) lateral += plan.lc_offset * smooth_step5((t * dt - m.lc_start) / m.lc_duration);
+  Vec2 p;
+  double h;
+  plan.route->path.pose(plan.s0 + m.s[i], &p, &h);
+  if (lateral != 0.0) p = p + Vec2{-std::sin(h), std::cos(h)} * lateral;
+  if (tangent) *tangent = plan.on_lane ? h : plan.still_heading;
+  if (is_ego && t == 0) p = {0.0, 0.0};
+  return p;
+}
+
+// States of a plan: position_at every step, headings from central differences (the route
+// tangent where the vehicle does not move). `buffer` is scratch space.
+void sample(const Plan& plan, const Motion& m, bool is_ego, double dt, std::vector<scene::AgentState>* out,
+            std::vector<std::pair<Vec2, double>>* buffer) {
   const int32_t T = static_cast<int32_t>(m.s.size());
-  std::vector<Vec2> pos(static_cast<size_t>(T));
-  std::vector<double> tangent(static_cast<size_t>(T));
+  auto& pt = *buffer;  // position, route tangent
+  pt.resize(static_cast<size_t>(T));
   for (int32_t t = 0; t < T; ++t) {
-    const size_t i = static_cast<size_t>(t);
-    double lateral = plan.offset0;
-    if (plan.lc_offset != 0.0) lateral += plan.lc_offset * smooth_step5((t * dt - m.lc_start) / m.lc_duration);
-    const double h = plan.route.path.tangent(m.s[i]);
-    pos[i] = plan.route.path.point(m.s[i]) + Vec2{-std::sin(h), std::cos(h)} * lateral;
-    tangent[i] = plan.on_lane ? h : plan.still_heading;
+    auto& e = pt[static_cast<size_t>(t)];
+    e.first = position_at(plan, m, t, dt, is_ego, &e.second);
   }
-  if (is_ego) pos[0] = {0.0, 0.0};
   out->assign(static_cast<size_t>(T), scene::AgentState{});
   for (int32_t t = 0; t < T; ++t) {
     const size_t i = static_cast<size_t>(t);
     if (!m.valid[i]) continue;
-    const Vec2 d = pos[static_cast<size_t>(std::min(T - 1, t + 1))] - pos[static_cast<size_t>(std::max(0, t - 1))];
-    double h = d.norm() > 1e-4 ? std::atan2(d.y, d.x) : tangent[i];
+    const Vec2 d = pt[static_cast<size_t>(std::min(T - 1, t + 1))].first - pt[static_cast<size_t>(std::max(0, t - 1))].first;
+    double h = d.norm() > 1e-4 ? std::atan2(d.y, d.x) : pt[i].second;
     if (is_ego && t == 0) h = 0.0;
     scene::AgentState& st = (*out)[i];
-    st.x_m = pos[i].x;
-    st.y_m = pos[i].y;
+    st.x_m = pt[i].first.x;
+    st.y_m = pt[i].first.y;
     st.heading_rad = geometry::wrap_angle(h);
     st.vx_mps = m.v[i] * std::cos(st.heading_rad);
     st.vy_mps = m.v[i] * std::sin(st.heading_rad);
@@ -589,11 +736,150 @@ void sample(const Plan& plan, const Motion& m, bool is_ego, double dt, std::vect
   }
 }
 
-int classify(const std::vector<scene::AgentState>& states, double dt, const CodeOptions& o, const Map& map,
+// Psi's trajectory type of the states; map nullptr: without lanes.
+int classify(const std::vector<scene::AgentState>& states, double dt, const CodeOptions& o, const Map* map,
              scene::Agent* scratch) {
   scratch->states = states;
-  const codes::TrajectoryFeatures f = codes::trajectory_features(*scratch, dt, o, map.lanes.empty() ? nullptr : &map);
+  const codes::TrajectoryFeatures f =
+      codes::trajectory_features(*scratch, dt, o, map && !map->lanes.empty() ? map : nullptr);
   return static_cast<int>(codes::classify_trajectory(f, o));
+}
+
+// ---- Boxes -------------------------------------------------------------------------------------------
+
+// An oriented box by its centre, unit axis (cos, sin of the heading) and half extents.
+struct Box {
+  Vec2 c, u;
+  double hl = 0.0, hw = 0.0;
+  double r = 0.0;  // half diagonal
+};
+
+Box make_box(Vec2 c, double heading, double length, double width) {
+  return {c, unit(heading), 0.5 * length, 0.5 * width, 0.5 * std::hypot(length, width)};
+}
+
+// Separating-axis test: true when the interiors overlap (touching boxes do not, as IoU = 0).
+bool overlap(const Box& a, const Box& b) {
+  const Vec2 d = b.c - a.c;
+  if (d.squared_norm() >= (a.r + b.r) * (a.r + b.r)) return false;
+  const Vec2 va{-a.u.y, a.u.x}, vb{-b.u.y, b.u.x};
+  for (const Vec2& axis : {a.u, va, b.u, vb}) {
+    const double pa = a.hl * std::fabs(dot(a.u, axis)) + a.hw * std::fabs(dot(va, axis));
+    const double pb = b.hl * std::fabs(dot(b.u, axis)) + b.hw * std::fabs(dot(vb, axis));
+    if (std::fabs(dot(d, axis)) >= pa + pb - 1e-9) return false;
+  }
+  return true;
+}
+
+Box inflated_box(Vec2 c, double heading, const BaselineOptions& o) {
+  return make_box(c, heading, o.length_m + o.clearance_longitudinal_m, o.width_m + o.clearance_lateral_m);
+}
+
+bool clear_of(const std::vector<Box>& placed, const Box& b) {
+  for (const Box& p : placed) {
+    if (overlap(p, b)) return false;
+  }
+  return true;
+}
+
+// A generated track: the boxes at every step (valid steps only) and their bounding box.
+struct Track {
+  std::vector<Box> box;
+  std::vector<double> heading;  // the states' headings (what Psi measures regions from)
+  std::vector<uint8_t> valid;
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+};
+
+void fill_track(const std::vector<scene::AgentState>& states, const BaselineOptions& o, Track* out) {
+  Track& tr = *out;
+  tr.box.resize(states.size());
+  tr.heading.assign(states.size(), 0.0);
+  tr.valid.assign(states.size(), 0);
+  tr.x0 = tr.y0 = std::numeric_limits<double>::infinity();
+  tr.x1 = tr.y1 = -tr.x0;
+  for (size_t t = 0; t < states.size(); ++t) {
+    const scene::AgentState& s = states[t];
+    if (!s.valid) continue;
+    tr.valid[t] = 1;
+    tr.box[t] = make_box(s.position(), s.heading_rad, o.length_m, o.width_m);
+    tr.heading[t] = s.heading_rad;
+    tr.x0 = std::min(tr.x0, s.x_m);
+    tr.y0 = std::min(tr.y0, s.y_m);
+    tr.x1 = std::max(tr.x1, s.x_m);
+    tr.y1 = std::max(tr.y1, s.y_m);
+  }
+}
+
+// Steps at which `cand` overlaps any of `tracks`.
+int overlap_steps(const Track& cand, const std::vector<Track>& tracks, const BaselineOptions& o) {
+  const double reach = std::hypot(o.length_m, o.width_m);  // two half diagonals
+  std::vector<const Track*> near;
+  for (const Track& tr : tracks) {
+    if (tr.x0 > cand.x1 + reach || cand.x0 > tr.x1 + reach || tr.y0 > cand.y1 + reach ||
+        cand.y0 > tr.y1 + reach) {
+      continue;
+    }
+    near.push_back(&tr);
+  }
+  if (near.empty()) return 0;
+  int n = 0;
+  for (size_t t = 0; t < cand.box.size(); ++t) {
+    if (!cand.valid[t]) continue;
+    for (const Track* tr : near) {
+      if (t < tr->valid.size() && tr->valid[t] && overlap(cand.box[t], tr->box[t])) {
+        ++n;
+        break;
+      }
+    }
+  }
+  return n;
+}
+
+// ---- Candidates -------------------------------------------------------------------------------------
+
+double direction_heading(int direction) {
+  switch (static_cast<Direction>(direction)) {
+    case Direction::kParallelSame: return 0.0;
+    case Direction::kParallelOpposite: return -kPi;
+    case Direction::kPerpendicularUp: return kPi / 2;
+    case Direction::kPerpendicularDown: return -kPi / 2;
+  }
+  return 0.0;
+}
+
+// A start position: on a lane (lane >= 0, arc s) or free (lane = -1, point p).
+struct Start {
+  int64_t lane = -1;  // index into map.lanes, -1 free
+  double s = 0.0;
+  double offset0 = 0.0;
+  Vec2 p;
+};
+
+// One candidate: a start, a route from it, a speed fraction; scored lazily.
+struct Candidate {
+  size_t start = 0, route = 0, motion = 0;
+  Plan plan;
+  double lb = 0.0;  // cost without the overlap term
+  double interaction_cost = 0.0;
+  double snap_m = 0.0;
+  bool start_clear = true;
+  int samples = 0, mismatches = 0;
+};
+
+// What a row must match at the interaction samples (kMissing: nothing).
+struct InteractionTarget {
+  std::array<int32_t, codes::kNumSamples> step{};
+  std::array<int, codes::kNumSamples> distance{}, region{};
+  bool any = false;
+};
+
+int region_difference(int a, int b, int n) {
+  const int d = std::abs(a - b) % n;
+  return std::min(d, n - d);
+}
+
+double mismatch_cost(int difference) {
+  return difference == 0 ? 0.0 : kMismatchCost + kExtraBinCost * (difference - 1);
 }
 
 }  // namespace
@@ -607,8 +893,6 @@ scene::Scene generate_baseline(const codes::SceneCodes& codes, const Map& map, c
   const double dt = bo.dt_s;
   const LaneGraph graph(map);
   const double turn_threshold = o.turn_min_heading_change_rad;
-  constexpr size_t kMaxLaneOptions = 6;  // candidate placements whose routes are tried
-  constexpr size_t kMaxRoutes = 8;       // routes tried per placement
 
   scene::Scene out;
   out.dt_s = dt;
@@ -623,7 +907,9 @@ scene::Scene generate_baseline(const codes::SceneCodes& codes, const Map& map, c
   for (int32_t t = 0; t < T; ++t) out.timestamps_s[static_cast<size_t>(t)] = t * dt;
 
   BaselineReport local_report;
-  std::vector<geometry::OrientedBox> placed;
+  std::vector<std::pair<Vec2, double>> sample_buffer;
+  std::vector<Box> placed;    // inflated start boxes of the rows so far
+  std::vector<Track> tracks;  // their tracks (the ego's first)
   scene::Agent scratch;
   scratch.type = scene::AgentType::kVehicle;
   scratch.length_m = bo.length_m;
@@ -643,192 +929,341 @@ scene::Scene generate_baseline(const codes::SceneCodes& codes, const Map& map, c
     rep.turn_requested = want != 0;
     rep.lane_change_requested = lane_change;
 
-    const Motion motion = motion_of(vc, T, dt, o, bo);
-    const double travel = motion.s.back();
+    // ---- What the interaction code asks for, relative to the ego's generated track.
+    InteractionTarget it;
+    if (!is_ego && bo.use_interaction_codes && row < codes.interactions.size()) {
+      const auto& ic = codes.interactions[row];
+      for (int k = 0; k < codes::kNumSamples; ++k) {
+        const size_t kk = static_cast<size_t>(k);
+        it.step[kk] = o.sample_step(k, dt);
+        const bool in_window = it.step[kk] >= 0 && it.step[kk] < T;
+        it.distance[kk] = in_window ? ic.distance[kk] : codes::kMissing;
+        it.region[kk] = in_window ? ic.region[kk] : codes::kMissing;
+        it.any = it.any || it.distance[kk] != codes::kMissing || it.region[kk] != codes::kMissing;
+      }
+    }
+
+    // ---- Speed profiles: the bin centre first, then the alternatives (interaction rows only).
+    std::vector<Motion> motions{motion_of(vc, T, dt, o, bo, bo.speed_bin_fraction)};
+    if (it.any && !is_stop && bo.speed_fraction_spread > 0) {
+      for (const double f : {bo.speed_bin_fraction - bo.speed_fraction_spread,
+                             bo.speed_bin_fraction + bo.speed_fraction_spread}) {
+        const double fc = std::clamp(f, 0.05, 0.95);
+        if (std::fabs(fc - bo.speed_bin_fraction) > 1e-9 &&
+            std::none_of(motions.begin(), motions.end(), [&](const Motion& m) { return m.fraction == fc; })) {
+          motions.push_back(motion_of(vc, T, dt, o, bo, fc));
+        }
+      }
+    }
+    double travel = 0.0;
+    for (const Motion& m : motions) travel = std::max(travel, m.s.back());
 
     // ---- Target and candidate lanes.
     Vec2 target{0, 0};
     if (!is_ego) {
       target = unit(codes::region_center_rad(vc.region, o.num_regions)) * ((vc.distance + 0.5) * o.vehicle_distance_gap_m);
     }
+    // Cheap rejections first: direction, then the distance annulus with a margin, then the exact
+    // bins.
+    const double ring_lo = std::max(0.0, vc.distance * o.vehicle_distance_gap_m - 0.01);
+    const double ring_hi = vc.distance >= o.max_vehicle_distance_bin()
+                               ? std::numeric_limits<double>::infinity()
+                               : (vc.distance + 1) * o.vehicle_distance_gap_m + 0.01;
     auto bins_ok = [&](Vec2 p, double heading) {
       if (is_ego) return true;
+      if (static_cast<int>(codes::direction_of(heading)) != vc.direction) return false;
+      const double d2 = p.squared_norm();
+      if (d2 < ring_lo * ring_lo || d2 > ring_hi * ring_hi) return false;
       return codes::region_of_offset(p, 0.0, o.num_regions) == vc.region &&
              codes::distance_bin(p.norm(), o.vehicle_distance_gap_m, o.distance_range_m) == vc.distance &&
              static_cast<int>(codes::direction_of(heading)) == vc.direction;
     };
-    struct Candidate {
+    struct LaneCand {
       size_t lane;
       double dist, s_foot, lateral;
     };
-    std::vector<Candidate> cands;
+    std::vector<LaneCand> cands;
     const double reach = is_ego ? bo.ego_max_lane_distance_m : bo.max_snap_distance_m;
-    for (size_t i = 0; i < map.lanes.size(); ++i) {
-      if (!graph.usable(i)) continue;
-      const auto proj = geometry::project_onto(map.lanes[i].centerline, target);
-      if (!proj || proj->distance_m > reach) continue;
-      if (static_cast<int>(codes::direction_of(proj->heading_rad)) != direction) continue;
+    auto add_cand = [&](size_t i, double max_dist) {
+      const auto proj = graph.project(i, target, max_dist);
+      if (!proj || proj->distance_m > max_dist) return;
+      if (static_cast<int>(codes::direction_of(proj->heading_rad)) != direction) return;
       cands.push_back({i, proj->distance_m, proj->arc_length_m, proj->lateral_m});
-    }
-    std::stable_sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return a.dist < b.dist; });
-
-    // ---- Placements on lanes: per lane the first slide that keeps the bins and is clear of the
-    // boxes placed so far; lanes where only overlapping slides keep the bins come after.
-    struct LanePlacement {
-      size_t lane;
-      double s;
-      double offset0;
-      bool overlaps;
     };
-    std::vector<LanePlacement> lane_options, overlapping;
-    for (const Candidate& c : cands) {
+    for (size_t i = 0; i < map.lanes.size(); ++i) {
+      if (graph.usable(i)) add_cand(i, reach);
+    }
+    auto by_distance = [](const LaneCand& a, const LaneCand& b) { return a.dist < b.dist; };
+    std::stable_sort(cands.begin(), cands.end(), by_distance);
+    if (!is_ego) {
+      // The listed neighbours of the two nearest lanes, a little farther than the snap reach.
+      const size_t n = std::min<size_t>(2, cands.size());
+      for (size_t c = 0; c < n; ++c) {
+        const Lane& l = map.lanes[cands[c].lane];
+        for (const auto* ids : {&l.left_neighbors, &l.right_neighbors}) {
+          for (const int64_t id : *ids) {
+            const auto f = graph.by_id.find(id);
+            if (f == graph.by_id.end()) continue;
+            if (std::any_of(cands.begin(), cands.end(), [&](const LaneCand& x) { return x.lane == f->second; })) continue;
+            add_cand(f->second, reach + bo.neighbor_max_offset_m);
+          }
+        }
+      }
+      std::stable_sort(cands.begin(), cands.end(), by_distance);
+    }
+    if (cands.size() > static_cast<size_t>(bo.max_candidate_lanes)) cands.resize(static_cast<size_t>(bo.max_candidate_lanes));
+
+    // ---- Starts: every slide on the candidate lanes that keeps the bins; else the cell scan;
+    // else the nearest foot; no lane: free starts along the class heading.
+    std::vector<Start> starts;
+    for (const LaneCand& c : cands) {
       if (is_ego) {
-        lane_options.push_back({c.lane, c.s_foot, c.lateral, false});
+        starts.push_back({static_cast<int64_t>(c.lane), c.s_foot, c.lateral, {}});
         continue;
       }
-      const auto& cl = map.lanes[c.lane].centerline;
-      std::optional<double> clear, any;
-      for (int j = 0; j <= 2 * bo.slide_steps && !clear; ++j) {
+      for (int j = 0; j <= 2 * bo.slide_steps; ++j) {
         const int k = (j + 1) / 2 * (j % 2 == 1 ? 1 : -1);  // 0, +1, -1, +2, -2, ...
         const double sc = c.s_foot + k * bo.slide_step_m;
         if (sc < 0 || sc > graph.length[c.lane]) continue;
-        const auto pose = geometry::interpolate_at(cl, sc);
-        if (!bins_ok(pose.point, pose.heading_rad)) continue;
-        if (!any) any = sc;
-        if (clear_of(placed, inflated_box(pose.point, pose.heading_rad, bo))) clear = sc;
-      }
-      if (clear) {
-        lane_options.push_back({c.lane, *clear, 0.0, false});
-      } else if (any) {
-        overlapping.push_back({c.lane, *any, 0.0, true});
+        const LanePose pose = graph.pose_at(c.lane, sc);
+        if (bins_ok(pose.point, pose.heading_rad)) starts.push_back({static_cast<int64_t>(c.lane), sc, 0.0, {}});
       }
     }
-    // Nothing near the target keeps the bins: the lane points inside the row's cell (its region,
-    // distance bin and direction), per lane the one nearest the target, nearest lanes first.
-    if (!is_ego && lane_options.empty() && overlapping.empty()) {
+    if (!is_ego && starts.empty()) {
+      // Nothing near the target keeps the bins: the lane points inside the row's cell (its region,
+      // distance bin and direction), per lane the one nearest the target and the nearest clear
+      // one, clear ones and nearest lanes first.
       struct CellHit {
         size_t lane;
         double s, dist;
         bool clear;
       };
       std::vector<CellHit> hits;
+      const double r_lo = vc.distance * o.vehicle_distance_gap_m;
+      const double r_hi = vc.distance >= o.max_vehicle_distance_bin() ? std::numeric_limits<double>::infinity()
+                                                                      : (vc.distance + 1) * o.vehicle_distance_gap_m;
       for (size_t i = 0; i < map.lanes.size(); ++i) {
         if (!graph.usable(i)) continue;
-        const auto& cl = map.lanes[i].centerline;
+        if (graph.box_distance(i, {0, 0}) > r_hi + 1e-6 || graph.box_far(i, {0, 0}) < r_lo - 1e-6) continue;
         std::optional<CellHit> best_clear, best_any;
         const int n = static_cast<int>(std::ceil(graph.length[i] / bo.cell_scan_step_m));
         for (int k = 0; k <= n; ++k) {
           const double sc = std::min(graph.length[i], k * bo.cell_scan_step_m);
-          const auto pose = geometry::interpolate_at(cl, sc);
+          const LanePose pose = graph.pose_at(i, sc);
           if (!bins_ok(pose.point, pose.heading_rad)) continue;
           const double d = distance(pose.point, target);
           if (!best_any || d < best_any->dist) best_any = CellHit{i, sc, d, false};
-          if ((!best_clear || d < best_clear->dist) &&
-              clear_of(placed, inflated_box(pose.point, pose.heading_rad, bo))) {
+          if ((!best_clear || d < best_clear->dist) && clear_of(placed, inflated_box(pose.point, pose.heading_rad, bo))) {
             best_clear = CellHit{i, sc, d, true};
           }
         }
         if (best_clear) hits.push_back(*best_clear);
-        else if (best_any) hits.push_back(*best_any);
+        if (best_any && (!best_clear || best_any->s != best_clear->s)) hits.push_back(*best_any);
       }
       std::stable_sort(hits.begin(), hits.end(), [](const CellHit& a, const CellHit& b) {
         return a.clear != b.clear ? a.clear : a.dist < b.dist;
       });
-      for (const CellHit& h : hits) (h.clear ? lane_options : overlapping).push_back({h.lane, h.s, 0.0, !h.clear});
+      if (hits.size() > 2 * static_cast<size_t>(bo.max_candidate_lanes)) hits.resize(2 * static_cast<size_t>(bo.max_candidate_lanes));
+      for (const CellHit& h : hits) starts.push_back({static_cast<int64_t>(h.lane), h.s, 0.0, {}});
     }
-    lane_options.insert(lane_options.end(), overlapping.begin(), overlapping.end());
-    if (lane_options.empty() && !cands.empty()) {
-      lane_options.push_back({cands.front().lane, cands.front().s_foot, 0.0, false});
+    if (starts.empty() && !cands.empty()) {
+      starts.push_back({static_cast<int64_t>(cands.front().lane), cands.front().s_foot, 0.0, {}});
       rep.bins_preserved = false;
       rep.note = "no position on a fitting lane keeps the code's region and distance bin";
     }
-    if (lane_options.size() > kMaxLaneOptions) lane_options.resize(kMaxLaneOptions);
-
-    // ---- Plans: for each placement its routes, preferred first. The first plan whose trajectory
-    // Psi's rules classify as the code's type (and, for a lane change, that found a neighbour
-    // lane) wins; else the first of the type; else the first plan.
-    std::optional<Plan> chosen, first, typed;
-    std::vector<scene::AgentState> states, first_states, typed_states;
-    size_t chosen_option = 0, first_option = 0, typed_option = 0;
-    for (size_t oi = 0; oi < lane_options.size() && !chosen; ++oi) {
-      const LanePlacement& lp = lane_options[oi];
-      const auto seqs = enumerate_routes(graph, lp.lane, graph.length[lp.lane] - lp.s, travel + 20.0, want,
-                                         turn_threshold, is_stop ? 1 : kMaxRoutes);
-      for (const auto& seq : seqs) {
-        Plan plan;
-        plan.on_lane = true;
-        plan.offset0 = lp.offset0;
-        plan.route = make_route(graph, seq, lp.s);
-        if (lane_change && !is_stop) {
-          const auto off = neighbor_offset(plan, motion, graph, lc_sign, dt, bo);
-          plan.neighbor_found = off.has_value();
-          plan.lc_offset = off ? *off : lc_sign * o.lane_width_m;
-        }
-        sample(plan, motion, is_ego, dt, &states);
-        const bool of_type = is_stop || classify(states, dt, o, map, &scratch) == vc.type;
-        if (!first) {
-          first = plan;
-          first_states = states;
-          first_option = oi;
-        }
-        if (of_type && (!lane_change || plan.neighbor_found)) {
-          chosen = std::move(plan);
-          chosen_option = oi;
-          break;
-        }
-        if (of_type && !typed) {
-          typed = std::move(plan);
-          typed_states = states;
-          typed_option = oi;
-        }
-      }
-    }
-    if (!chosen && typed) {
-      chosen = std::move(typed);
-      states = std::move(typed_states);
-      chosen_option = typed_option;
-    }
-    rep.type_reproduced = chosen.has_value();
-    if (!chosen && first) {
-      chosen = std::move(first);
-      states = std::move(first_states);
-      chosen_option = first_option;
-    }
-
-    if (chosen) {
-      const LanePlacement& lp = lane_options[chosen_option];
-      rep.placement = Placement::kLane;
-      rep.lane_id = map.lanes[lp.lane].id;
-      rep.overlaps_at_start = lp.overlaps;
-    } else {
-      // ---- Free placement: the target, the class heading, a straight line (slid clear if possible).
-      Plan plan;
-      plan.still_heading = is_ego ? 0.0 : direction_heading(direction);
-      Vec2 p = target;
-      for (int j = 1; j <= 2 * bo.slide_steps && !clear_of(placed, inflated_box(p, plan.still_heading, bo)); ++j) {
+    const bool free = starts.empty();
+    const double free_heading = is_ego ? 0.0 : direction_heading(direction);
+    if (free) {
+      for (int j = 0; j <= (is_ego ? 0 : 2 * bo.slide_steps); ++j) {
         const int k = (j + 1) / 2 * (j % 2 == 1 ? 1 : -1);
-        const Vec2 q = target + unit(plan.still_heading) * (k * bo.slide_step_m);
-        if (bins_ok(q, plan.still_heading) && clear_of(placed, inflated_box(q, plan.still_heading, bo))) p = q;
+        const Vec2 q = target + unit(free_heading) * (k * bo.slide_step_m);
+        if (j == 0 || bins_ok(q, free_heading)) starts.push_back({-1, 0.0, 0.0, q});
       }
-      rep.overlaps_at_start = !clear_of(placed, inflated_box(p, plan.still_heading, bo));
-      plan.route = straight_route(p, plan.still_heading, travel + 1.0);
+    }
+
+    // ---- Routes per start lane (one list per lane, from the lane's start); routes that agree
+    // over the distance driven are one.
+    std::vector<Route> routes;
+    std::vector<std::vector<size_t>> routes_of(starts.size());
+    {
+      std::vector<std::pair<int64_t, std::vector<size_t>>> lane_routes;  // lane -> route indices
+      for (size_t si = 0; si < starts.size(); ++si) {
+        const Start& st = starts[si];
+        if (st.lane < 0) {
+          routes_of[si].push_back(routes.size());
+          routes.push_back(straight_route(st.p, free_heading, travel + 1.0));
+          continue;
+        }
+        auto found = std::find_if(lane_routes.begin(), lane_routes.end(),
+                                  [&](const auto& lr) { return lr.first == st.lane; });
+        if (found == lane_routes.end()) {
+          const size_t lane = static_cast<size_t>(st.lane);
+          double s_min = graph.length[lane], s_max = 0.0;
+          for (const Start& o2 : starts) {
+            if (o2.lane != st.lane) continue;
+            s_min = std::min(s_min, o2.s);
+            s_max = std::max(s_max, o2.s);
+          }
+          const auto seqs = enumerate_routes(graph, lane, graph.length[lane] - s_max, travel + 20.0, want,
+                                             turn_threshold, is_stop ? 1 : static_cast<size_t>(bo.max_routes));
+          std::vector<std::vector<size_t>> prefixes;
+          std::vector<size_t> ids;
+          for (const auto& seq : seqs) {
+            std::vector<size_t> prefix;
+            double at = 0.0;
+            for (const size_t l : seq) {
+              if (at > s_max + travel + 1.0) break;
+              prefix.push_back(l);
+              at += graph.length[l];
+            }
+            if (std::find(prefixes.begin(), prefixes.end(), prefix) != prefixes.end()) continue;
+            // The lanes driven on and one more (the tangent at the end of the last one).
+            const std::vector<size_t> used(seq.begin(), seq.begin() + static_cast<std::ptrdiff_t>(
+                                                                 std::min(seq.size(), prefix.size() + 1)));
+            prefixes.push_back(std::move(prefix));
+            ids.push_back(routes.size());
+            routes.push_back(lane_route(graph, used, s_min, s_max + travel));
+          }
+          lane_routes.emplace_back(st.lane, std::move(ids));
+          found = lane_routes.end() - 1;
+        }
+        routes_of[si] = found->second;
+      }
+    }
+
+    // ---- Candidates and their lower bounds (everything but the overlap term).
+    const Track* ego_track = tracks.empty() ? nullptr : &tracks.front();
+    auto score_lb = [&](Candidate& c) {
+      const Start& st = starts[c.start];
+      const Motion& m = motions[c.motion];
+      Plan& plan = c.plan;
+      plan.route = &routes[c.route];
+      plan.on_lane = st.lane >= 0;
+      plan.s0 = st.s - plan.route->origin;
+      plan.offset0 = st.offset0;
+      plan.still_heading = plan.on_lane ? 0.0 : free_heading;
       if (lane_change && !is_stop) {
-        const auto off = neighbor_offset(plan, motion, graph, lc_sign, dt, bo);
+        const auto off = neighbor_offset(plan, m, graph, lc_sign, dt, bo);
         plan.neighbor_found = off.has_value();
         plan.lc_offset = off ? *off : lc_sign * o.lane_width_m;
       }
-      sample(plan, motion, is_ego, dt, &states);
-      rep.type_reproduced = is_stop || classify(states, dt, o, map, &scratch) == vc.type;
+      double h0 = 0.0;
+      const Vec2 p0 = position_at(plan, m, 0, dt, is_ego, &h0);
+      c.snap_m = is_ego ? std::fabs(st.offset0) : distance(p0, target);
+      c.start_clear = is_ego || clear_of(placed, inflated_box(p0, h0, bo));
+      double cost = kSnapCostPerM * c.snap_m + (c.start_clear ? 0.0 : kStartClearanceCost);
+      if (lane_change && !is_stop && !plan.neighbor_found) cost += kNoNeighborCost;
+      if (c.motion != 0) cost += kSpeedFractionCost;
+      if (it.any && ego_track) {
+        for (size_t k = 0; k < static_cast<size_t>(codes::kNumSamples); ++k) {
+          const int32_t t = it.step[k];
+          if (it.distance[k] == codes::kMissing && it.region[k] == codes::kMissing) continue;
+          if (!m.valid[static_cast<size_t>(t)] || !ego_track->valid[static_cast<size_t>(t)]) continue;
+          const Vec2 rel = (t == 0 ? p0 : position_at(plan, m, t, dt, is_ego)) - ego_track->box[static_cast<size_t>(t)].c;
+          ++c.samples;
+          if (it.distance[k] != codes::kMissing) {
+            const int d = codes::distance_bin(rel.norm(), o.interaction_distance_gap_m, o.distance_range_m);
+            const int diff = std::abs(d - it.distance[k]);
+            c.mismatches += diff != 0;
+            c.interaction_cost += mismatch_cost(diff);
+          }
+          if (it.region[k] != codes::kMissing) {
+            const int r = codes::region_of_offset(rel, ego_track->heading[static_cast<size_t>(t)], o.num_regions);
+            const int diff = region_difference(r, it.region[k], o.num_regions);
+            c.mismatches += diff != 0;
+            c.interaction_cost += mismatch_cost(diff);
+          }
+        }
+      }
+      c.lb = cost + c.interaction_cost;
+    };
+
+    // Lazy choice: cheapest lower bound first; full cost = lb + overlap term; the first
+    // candidate of the code's type at each cost level wins.
+    struct Best {
+      std::optional<Candidate> c;
+      double cost = std::numeric_limits<double>::infinity();
+      int overlap_steps = 0;
+    };
+    Best typed, any;
+    int full_evaluations = 0, classifications = 0;
+    std::vector<scene::AgentState> states;
+    Track cand_track;
+    auto run_pass = [&](size_t motion_begin, size_t motion_end) {
+      std::vector<Candidate> cs;
+      for (size_t mi = motion_begin; mi < motion_end; ++mi) {
+        for (size_t si = 0; si < starts.size(); ++si) {
+          for (const size_t ri : routes_of[si]) {
+            if (cs.size() >= kMaxCandidatesPerPass) break;
+            Candidate c;
+            c.start = si;
+            c.route = ri;
+            c.motion = mi;
+            score_lb(c);
+            cs.push_back(c);
+          }
+        }
+      }
+      rep.candidates += static_cast<int>(cs.size());
+      std::stable_sort(cs.begin(), cs.end(), [](const Candidate& a, const Candidate& b) { return a.lb < b.lb; });
+      for (const Candidate& c : cs) {
+        if (c.lb >= typed.cost) break;
+        if (full_evaluations >= kMaxFullEvaluations) break;
+        if (classifications >= kMaxClassifications && c.lb >= any.cost) break;
+        ++full_evaluations;
+        sample(c.plan, motions[c.motion], is_ego, dt, &states, &sample_buffer);
+        int ov = 0;
+        if (!tracks.empty()) {
+          fill_track(states, bo, &cand_track);
+          ov = overlap_steps(cand_track, tracks, bo);
+        }
+        const double cost = c.lb + kOverlapStepCost * ov;
+        if (cost >= typed.cost) continue;
+        bool of_type = is_stop;
+        if (!of_type && classifications < kMaxClassifications) {
+          ++classifications;
+          // A turn is decided without the lanes (Psi's turn rule does not read them).
+          of_type = classify(states, dt, o, want != 0 ? nullptr : &map, &scratch) == vc.type;
+        }
+        if (of_type) {
+          typed = {c, cost, ov};
+        } else if (cost < any.cost) {
+          any = {c, cost, ov};
+        }
+      }
+    };
+    run_pass(0, 1);
+    if (motions.size() > 1) {
+      const Best& so_far = typed.c ? typed : any;
+      if (!so_far.c || so_far.c->interaction_cost > 0) run_pass(1, motions.size());
+    }
+    rep.type_reproduced = typed.c.has_value();
+    const Best& best = typed.c ? typed : any;
+    ITRAJ_ASSERT(best.c.has_value());
+    const Candidate& chosen = *best.c;
+    const Start& st = starts[chosen.start];
+    sample(chosen.plan, motions[chosen.motion], is_ego, dt, &states, &sample_buffer);
+
+    if (!free) {
+      rep.placement = Placement::kLane;
+      rep.lane_id = map.lanes[static_cast<size_t>(st.lane)].id;
+      rep.overlaps_at_start = !chosen.start_clear;
+    } else {
       rep.placement = Placement::kFree;
+      rep.overlaps_at_start = !chosen.start_clear;
       if (rep.note.empty()) {
         rep.note = is_ego ? "no lane within ego_max_lane_distance_m fits the ego: straight along +x"
                           : "no lane within max_snap_distance_m fits the direction: free placement";
       }
-      chosen = std::move(plan);
     }
     rep.turn_found = want != 0 && rep.type_reproduced;
-    rep.neighbor_lane_found = chosen->neighbor_found;
-    rep.lane_change_offset_m = chosen->lc_offset;
+    rep.neighbor_lane_found = chosen.plan.neighbor_found;
+    rep.lane_change_offset_m = chosen.plan.lc_offset;
+    rep.speed_fraction = motions[chosen.motion].fraction;
+    rep.interaction_samples = chosen.samples;
+    rep.interaction_mismatches = chosen.mismatches;
+    rep.overlap_steps = best.overlap_steps;
+    rep.cost = best.cost;
     if (rep.note.empty() && !rep.type_reproduced) {
       rep.note = want != 0 ? "the lane graph offers no route with the wanted turn"
                            : "no route gives the code's trajectory type";
@@ -849,6 +1284,8 @@ scene::Scene generate_baseline(const codes::SceneCodes& codes, const Map& map, c
     rep.snap_distance_m = distance(s0.position(), target);
     if (!is_ego && rep.bins_preserved) rep.bins_preserved = bins_ok(s0.position(), s0.heading_rad);
     placed.push_back(inflated_box(s0.position(), s0.heading_rad, bo));
+    tracks.emplace_back();
+    fill_track(agent.states, bo, &tracks.back());
     out.agents.push_back(std::move(agent));
     local_report.vehicles.push_back(std::move(rep));
   }

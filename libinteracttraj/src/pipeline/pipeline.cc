@@ -105,7 +105,25 @@ CodesToScene scene_from_codes(const codes::SceneCodes& requested, const Pipeline
   const codes::ExtractedCodes drawn = codes::extract_codes_detailed(out.scene, options.codes);
   out.drawn = drawn.codes;
   out.map_code = drawn.codes.map;
-  out.agreement = compare_codes(requested, out.drawn);
+  // Psi orders rows by distance at step 0, which can differ from the requested order when two
+  // vehicles land at similar distances: compare request row i with the row of generated agent i.
+  codes::SceneCodes aligned;
+  aligned.map = drawn.codes.map;
+  for (size_t i = 0; i < requested.vehicles.size(); ++i) {
+    codes::VehicleCode v;
+    v.type = -1;  // not found by Psi (not valid at step 0)
+    codes::InteractionCode c;
+    c.region.fill(codes::kMissing);
+    c.distance.fill(codes::kMissing);
+    for (size_t k = 0; k < drawn.agent_indices.size(); ++k) {
+      if (drawn.agent_indices[k] != static_cast<int32_t>(i)) continue;
+      v = drawn.codes.vehicles[k];
+      c = drawn.codes.interactions[k];
+    }
+    aligned.vehicles.push_back(v);
+    aligned.interactions.push_back(c);
+  }
+  out.agreement = compare_codes(requested, aligned);
   return out;
 }
 

@@ -59,7 +59,6 @@ struct Entity {
   bool proceeds_after = false;  ///< "waits ..., then goes"
   bool returns_to_lane = false; ///< "... and returns to its lane" / "cuts back in"
   bool at_intersection = false; ///< its action happens at the intersection
-  std::vector<std::string> evidence;  ///< phrases that set its fields (for notes)
 };
 
 struct InteractionMention {

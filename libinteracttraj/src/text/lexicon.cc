@@ -148,6 +148,7 @@ struct Lemmas {
     verb("pull");
     verb("end");
     verb("close");
+    verb("catch", {"caught", "catches", "catching"});
     // Nouns.
     for (const char* n : {"car", "vehicle", "truck", "van", "suv", "sedan", "motorcycle", "motorbike", "taxi",
                           "cab", "ambulance", "firetruck", "pickup", "jeep", "coupe", "hatchback", "minivan",

@@ -212,13 +212,6 @@ class Planner {
     }
   }
 
-  bool has_interaction(int i, Interaction k, bool as_actor) const {
-    for (const auto& im : ints_) {
-      if (im.kind == k && (as_actor ? im.actor == i : im.other == i)) return true;
-    }
-    return false;
-  }
-
   // ---- 3. Directions ----------------------------------------------------------------------------
 
   void directions() {
@@ -339,6 +332,10 @@ class Planner {
         case Interaction::kCutIn: {
           const bool cut = im.kind == Interaction::kCutIn;
           V& va = vs_[static_cast<size_t>(a)];
+          if (va.dir != Direction::kParallelSame || (b >= 0 && vs_[static_cast<size_t>(b)].dir != Direction::kParallelSame)) {
+            note(format("'%s': only vehicles driving in the same direction merge or cut in; ignored", im.phrase.c_str()));
+            break;
+          }
           if (b < 0) {
             // Merging onto a road / into the next lane with nobody named.
             const int dir = im.side == -1 || A.side_from == -1 ? 1 : (A.side_from == 1 ? -1 : 1);
@@ -520,7 +517,6 @@ class Planner {
       S_ = std::min(std::max(need, def), o_.max_lane_count);
     }
     // The ego's lane.
-    bool ego_fixed = true;
     if (m.ego_lane) {
       L_ = *m.ego_lane;
     } else if (m.ego_lane_from_left) {
@@ -533,7 +529,6 @@ class Planner {
       L_ = (S_ + 1) / 2;
       if (S_ % 2 == 0) note(format("'middle lane' of %d lanes: lane %d from the right", S_, L_));
     } else {
-      ego_fixed = false;
       const int lo = std::min(right + 1, S_), hi = std::max(lo, S_ - left);
       L_ = lo + static_cast<int>(rng_.uniform(0, 1) * (hi - lo + 1));
       L_ = std::min(L_, hi);
@@ -548,7 +543,6 @@ class Planner {
     }
     L_ = std::max(1, L_);
     if (!m.same_lanes && S_ - L_ < left) S_ = std::min(L_ + left, o_.max_lane_count);
-    (void)ego_fixed;
     // Vehicles and lane changes that the road cannot hold (rule: no lane change off the road;
     // with one lane nobody is beside the ego).
     const int max_left = S_ - L_, max_right = L_ - 1;
@@ -608,6 +602,20 @@ class Planner {
       O_ = opp_need;
     }
     O_ = std::min(O_, o_.max_lane_count);
+    // Rule: a lane change needs a second lane in the vehicle's direction (oncoming ones too).
+    for (size_t i = 1; i < vs_.size(); ++i) {
+      V& v = vs_[i];
+      if (v.dir != Direction::kParallelOpposite || !is_change(v.e.maneuver)) continue;
+      if (v.e.maneuver == Maneuver::kChangeAny) v.e.maneuver = Maneuver::kChangeLeft;
+      if (O_ >= 2) continue;
+      if (!m.opposite_lanes && !m.one_way && 2 <= o_.max_lane_count) {
+        O_ = 2;
+        note(format("rule: %s changes lanes, so the opposite direction needs two lanes; added one", v.e.label.c_str()));
+      } else {
+        note(format("rule: no lane change off the road: %s has a single opposite lane; it goes straight", v.e.label.c_str()));
+        v.e.maneuver = Maneuver::kStraight;
+      }
+    }
     // The intersection.
     bool needs = m.intersection || m.arms > 0 || m.intersection_distance_m.has_value();
     std::string why = needs ? "the text mentions it" : "";
@@ -883,16 +891,6 @@ class Planner {
       for (size_t k = 0; k < e.v.size(); ++k) e.v[k] = clip_speed(v0 * dip[k]);
       note("rule: the ego slows down as it drives through the intersection");
     }
-  }
-
-  const InteractionMention* interaction_of(int i) const {
-    for (const auto& im : ints_) {
-      if (im.actor == i && im.other >= 0) return &im;
-    }
-    for (const auto& im : ints_) {
-      if (im.other == i && im.actor >= 0) return &im;
-    }
-    return nullptr;
   }
 
   void place(int i) {

@@ -147,10 +147,9 @@ std::string build_prompt(const codes::CodeOptions& o) {
               "codes represent the tendency of the trajectory of the vehicle relative to the ego car.",
               num(T).c_str(), times.c_str()));
   line("");
-  line(format("- The values of the first code are the distance of the vehicle to the ego car at each sample, as an index "
-              "in [0, %d]: %s. When the value is 0, the vehicle is very close to the ego car; the farther away it is, "
-              "the larger the value.",
-              di, distance_rule(o.interaction_distance_gap_m, o.distance_range_m, di, "a distance").c_str()));
+  line(format("- The values of the first code are the distance of the vehicle to the ego car at each sample: %s. When "
+              "the value is 0, the vehicle is very close to the ego car; the farther away it is, the larger the value.",
+              distance_rule(o.interaction_distance_gap_m, o.distance_range_m, di, "a distance").c_str()));
   line("");
   line(format("- The values of the second code are the region of the vehicle around the ego car at each sample, measured "
               "from the ego car's position and heading at that sample, with the same numbers as vehicle dim 0: %s.",

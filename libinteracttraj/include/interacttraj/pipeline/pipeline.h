@@ -57,7 +57,8 @@ struct CodesToScene {
   codes::MapCode map_code;       ///< Psi's map code of the map used
   std::string map_description;   ///< "procedural four-way, ..." or "library entry 12 (...)"
   scene::Scene scene;            ///< the generated window (map + trajectories)
-  codes::SceneCodes drawn;       ///< Psi of `scene`
+  codes::SceneCodes drawn;       ///< Psi of `scene` (Psi's row order: nearest first)
+  /// Request row i against Psi's row of generated agent i (the baseline draws row i as agent i).
   Agreement agreement;
   generate::BaselineReport baseline;
 };

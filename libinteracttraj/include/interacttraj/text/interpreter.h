@@ -35,8 +35,8 @@ struct InterpretOptions {
   uint64_t seed = 0;
   /// Chance of an intersection ahead when the text neither mentions one nor rules one out (the
   /// prompt: "If no intersection is mentioned, generate intersection scenario randomly with
-  /// real-world statistics"). 0 = never. A highway, a "straight road" or a stated distance-free
-  /// road never gets one.
+  /// real-world statistics"). 0 = never. Applied only when the text says nothing about the road:
+  /// a highway, a "straight road" or a described road (lane counts, one-way / two-way) gets none.
   double random_intersection_probability = 0.25;
   /// Window length [s]; the last speed sample (vehicle dim 8) is taken here. The paper's windows
   /// are 5 s (speeds at 0..4 s "including initial speed and final speed").
@@ -46,8 +46,9 @@ struct InterpretOptions {
 /// What interpret_offline (or interpret_with_llm) made of a description.
 struct InterpretResult {
   codes::SceneCodes codes;
-  /// Words and phrases of the description that were not used, in text order (e.g. "honks",
-  /// "pedestrian (not a vehicle: the codes describe vehicles only)").
+  /// What the description says that the codes cannot hold: first the phrases recognised but not
+  /// representable ("a pedestrian (not a vehicle: the codes describe vehicles only)", "u turn (no
+  /// trajectory type for a U-turn)"), then the words no rule used, in text order ("honks").
   std::vector<std::string> not_understood;
   /// What the interpreter decided, filled in or changed, one sentence each (e.g. "took 'the
   /// car' as the ego", "rule: a turn needs an intersection; added one 15-30 m ahead").

@@ -1,0 +1,1 @@
+itraj_add_app(label-agreement DEPS interacttraj::eval interacttraj::io)

@@ -1,0 +1,660 @@
+// The phrase rules of the parser: every phrase the interpreter understands, with the events it
+// emits (docs/interpreter.md has the same vocabulary as tables). Patterns match lemmas (or the
+// text as written); the longest match at a token wins, ties go to the rule added first.
+#include <algorithm>
+#include <set>
+
+#include "interacttraj/core/error.h"
+#include "interacttraj/geometry/vec2.h"
+#include "scanner.h"
+
+namespace itraj::text::detail {
+
+namespace {
+
+using geometry::kPi;
+
+Event maneuver_event(Scanner& s, const Match& m, Maneuver man) {
+  Event e = s.ev(Ev::kManeuver, m);
+  e.ival = static_cast<int>(man);
+  return e;
+}
+
+}  // namespace
+
+void Scanner::build_rules() {
+  auto& T = toks_;
+  auto emit_maneuver = [](Maneuver man) {
+    return [man](Scanner& s, const Match& m) { s.emit(maneuver_event(s, m, man)); };
+  };
+  auto turn = [&T](Scanner& s, const Match& m) {
+    const int side = side_of(T, m);
+    s.emit(maneuver_event(s, m, side > 0 ? Maneuver::kTurnLeft : side < 0 ? Maneuver::kTurnRight : Maneuver::kTurnAny));
+  };
+  auto change = [&T](Scanner& s, const Match& m) {
+    const int side = side_of(T, m);
+    s.emit(maneuver_event(s, m, side > 0 ? Maneuver::kChangeLeft : side < 0 ? Maneuver::kChangeRight : Maneuver::kChangeAny));
+  };
+  auto rel = [](Rel r, bool wants_object) {
+    return [r, wants_object](Scanner& s, const Match& m) {
+      Event e = s.ev(Ev::kRel, m);
+      e.ival = static_cast<int>(r);
+      e.wants_object = wants_object;
+      s.emit(e);
+    };
+  };
+  auto rel_side = [&T](Rel left, Rel right, bool wants_object) {
+    return [&T, left, right, wants_object](Scanner& s, const Match& m) {
+      Event e = s.ev(Ev::kRel, m);
+      e.ival = static_cast<int>(side_of(T, m) > 0 ? left : right);
+      e.wants_object = wants_object;
+      s.emit(e);
+    };
+  };
+  auto close_rel = [](Rel r, bool close) {
+    return [r, close](Scanner& s, const Match& m) {
+      Event e = s.ev(Ev::kRel, m);
+      e.ival = static_cast<int>(r);
+      e.close = close;
+      e.far = !close;
+      e.wants_object = s.in_range(m.end) && s.tokens()[m.end].lemma == "of";
+      if (e.wants_object) s.tokens()[m.end].used = true, s.extra_end = m.end + 1;
+      s.emit(e);
+    };
+  };
+  auto interaction = [&T](Interaction k, bool wants_object) {
+    return [&T, k, wants_object](Scanner& s, const Match& m) {
+      Event e = s.ev(Ev::kInteraction, m);
+      e.ival = static_cast<int>(k);
+      e.wants_object = wants_object;
+      // Passive: "is overtaken by X", "followed by X".
+      if (s.in_range(m.end) && T[m.end].lemma == "by" && !T[m.end].used) {
+        T[m.end].used = true;
+        s.extra_end = m.end + 1;
+        e.passive = true;
+        e.wants_object = true;
+      }
+      s.emit(e);
+    };
+  };
+  auto lane = [](LaneMode mode, int value = 0) {
+    return [mode, value](Scanner& s, const Match& m) {
+      Event e = s.ev(Ev::kLane, m);
+      e.mode = mode;
+      e.ival = value;
+      s.emit(e);
+    };
+  };
+  auto trend = [](Trend t) {
+    return [t](Scanner& s, const Match& m) {
+      Event e = s.ev(Ev::kTrend, m);
+      e.ival = static_cast<int>(t);
+      s.emit(e);
+    };
+  };
+  auto speed_class = [](SpeedClass c) {
+    return [c](Scanner& s, const Match& m) {
+      Event e = s.ev(Ev::kSpeedClass, m);
+      e.ival = static_cast<int>(c);
+      s.emit(e);
+    };
+  };
+  auto map_event = [](Ev k, int ival = 0) {
+    return [k, ival](Scanner& s, const Match& m) {
+      Event e = s.ev(k, m);
+      e.ival = ival;
+      s.emit(e);
+    };
+  };
+  auto heading = [](Heading h) {
+    return [h](Scanner& s, const Match& m) {
+      Event e = s.ev(Ev::kHeading, m);
+      e.ival = static_cast<int>(h);
+      s.emit(e);
+    };
+  };
+  // Words of suddenness next to a braking phrase.
+  auto mark_sudden = [&T](Scanner& s, const Match& m, Event& e) {
+    static const std::set<std::string> kSudden = {"suddenly", "sudden", "hard", "sharply", "abruptly", "harshly",
+                                                  "heavily", "emergency", "quickly", "urgently", "violently"};
+    for (size_t k = m.begin >= 2 ? m.begin - 2 : 0; k < std::min(T.size(), m.end + 2); ++k) {
+      if (kSudden.count(T[k].lemma)) {
+        e.sudden = true;
+        T[k].used = true;
+        if (k >= m.end) s.extra_end = std::max(s.extra_end, k + 1);
+      }
+    }
+  };
+
+  // -- Turns --
+  add("turn|make|take|do|perform|execute|complete @det? left|right turn", turn);
+  add("left|right turn|turning", turn);
+  add("turn|turning to? @det? left|right", turn);
+  add("take|hang @det? left|right", turn);
+  add("turn", turn);
+  add("u turn|turning", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kUnsupported, m);
+    e.word = "u-turn";
+    s.emit(e);
+  });
+  add("turn around", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kUnsupported, m);
+    e.word = "u-turn";
+    s.emit(e);
+  });
+
+  // -- Lane changes --
+  add("change|switch lane to|toward? @det? left|right", change);
+  add("change|switch|move|shift|merge|swerve|veer|pull|cut|go|steer|drift|squeeze over? to|into|onto|toward @det? left|right lane", change);
+  add("change|switch|move|shift|merge|swerve|veer|pull|cut|go|steer|drift into|to|onto @det? lane to|on @det? left|right", change);
+  add("change|switch|move|shift|swerve|veer|drift|steer over? to|toward @det? left|right side?", change);
+  add("left|right lane change|changing", change);
+  add("change|switch lane", change);
+  add("lane change|changing", change);
+  add("pull over", [](Scanner& s, const Match& m) {
+    s.emit(maneuver_event(s, m, Maneuver::kChangeRight));
+    Event e = s.ev(Ev::kTrend, m);
+    e.ival = static_cast<int>(Trend::kStopping);
+    s.emit(e);
+  });
+  add("return|go|move|merge|cut|pull|come|get|swerve back? to|into @det? original|own|previous|former|old|initial? lane",
+      map_event(Ev::kReturnLane));
+  add("return|go|move|merge|cut|pull|come|get back in|into?", map_event(Ev::kReturnLane));
+  for (const char* spec : {"return|go|move|merge|cut|pull|come|get back in? in front of",
+                           "return|go|move|merge|cut|pull|come|get back in? ahead of"}) {
+    add(spec, [](Scanner& s, const Match& m) {
+      Event e = s.ev(Ev::kReturnLane, m);
+      e.wants_object = true;  // the vehicle it ends in front of (its placement is the overtake's)
+      s.emit(e);
+    });
+  }
+
+  // -- Straight / keep lane --
+  add("go|drive|continue|keep|proceed|head|move|travel|cruise|ride|run|carry straight ahead|on?", emit_maneuver(Maneuver::kStraight));
+  add("straight ahead|on|through?", emit_maneuver(Maneuver::kStraight));
+  add("keep|stay|remain|maintain in? @det? current|own|same|original? lane", emit_maneuver(Maneuver::kStraight));
+  add("go|drive|pass|continue|proceed|cross|move|travel|head|cruise straight? through|across|into @det? intersection|junction|crossroad",
+      [](Scanner& s, const Match& m) {
+        s.emit(maneuver_event(s, m, Maneuver::kStraight));
+        s.emit(s.ev(Ev::kAtIntersection, m));
+      });
+
+  // -- Stops --
+  add("come|bring|slow|brake|decelerate|roll down? to @det? complete|full|gradual|sudden? stop|halt|standstill",
+      [mark_sudden](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kTrend, m);
+        e.ival = static_cast<int>(Trend::kStopping);
+        mark_sudden(s, m, e);
+        if (e.sudden) e.ival = static_cast<int>(Trend::kSuddenBrake);
+        s.emit(e);
+      });
+  add("stop|halt", [mark_sudden](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kStopVerb, m);
+    mark_sudden(s, m, e);
+    s.emit(e);
+  });
+  add("be|remain|stay|sit|stand stop|park|stationary|idle|still|motionless|immobile|waiting|standing",
+      emit_maneuver(Maneuver::kStationary));
+  add("park|stationary|standstill|motionless|idle|immobile", emit_maneuver(Maneuver::kStationary));
+  add("stand still", emit_maneuver(Maneuver::kStationary));
+  add("at rest", emit_maneuver(Maneuver::kStationary));
+  add("not move|moving", emit_maneuver(Maneuver::kStationary));
+  add("wait", emit_maneuver(Maneuver::kStationary));
+  add("stop and go", trend(Trend::kStopAndGo));
+
+  // -- Speed trends --
+  add("slow down?", [&T](Scanner& s, const Match& m) {
+    const Token& t = T[m.begin];
+    const bool verb = t.text == "slows" || t.text == "slowed" || t.text == "slowing" || m.end - m.begin == 2;
+    Event e = s.ev(verb ? Ev::kTrend : Ev::kSpeedClass, m);
+    e.ival = verb ? static_cast<int>(Trend::kSlowDown) : static_cast<int>(SpeedClass::kSlow);
+    s.emit(e);
+  });
+  add("decelerate|brake|braking", [mark_sudden](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kTrend, m);
+    mark_sudden(s, m, e);
+    e.ival = static_cast<int>(e.sudden ? Trend::kSuddenBrake : Trend::kSlowDown);
+    s.emit(e);
+  });
+  add("reduce|lower|drop|decrease @det? speed|velocity", trend(Trend::kSlowDown));
+  add("hit|slam|apply on? @det? brake", [mark_sudden](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kTrend, m);
+    mark_sudden(s, m, e);
+    e.ival = static_cast<int>(e.sudden || s.tok(static_cast<int>(m.begin)).lemma == "slam" ? Trend::kSuddenBrake : Trend::kSlowDown);
+    s.emit(e);
+  });
+  add("emergency|hard|sudden brake|braking|stop", trend(Trend::kSuddenBrake));
+  add("speed up", trend(Trend::kSpeedUp));
+  add("accelerate|acceleration", trend(Trend::kSpeedUp));
+  add("pick up @det? speed|pace", trend(Trend::kSpeedUp));
+  add("gain|increase|raise @det? speed|velocity", trend(Trend::kSpeedUp));
+  add("at? @det? constant|steady|stable|uniform|consistent|fixed|same|unchanged speed|velocity|pace", trend(Trend::kConstant));
+  add("maintain|keep|hold @det? speed|velocity|pace", trend(Trend::kConstant));
+  add("cruise", trend(Trend::kConstant));
+  add("at? @det? same speed|velocity|pace as", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kSameSpeedAs, m);
+    e.wants_object = true;
+    s.emit(e);
+  });
+  add("crawl|creep|inch", speed_class(SpeedClass::kSlow));
+  add("at? @det? low|slow|reduced speed", speed_class(SpeedClass::kSlow));
+  add("fast|rapidly|speeding|speedily", speed_class(SpeedClass::kFast));
+  add("at? @det? high|great|full speed", speed_class(SpeedClass::kFast));
+  add("faster|quicker than?", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kFasterThan, m);
+    e.wants_object = true;
+    s.emit(e);
+  });
+  add("slower than?", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kSlowerThan, m);
+    e.wants_object = true;
+    s.emit(e);
+  });
+  // Numeric speeds.
+  add("# @vunit", [&T](Scanner& s, const Match& m) {
+    const bool to = m.begin > 0 && (T[m.begin - 1].lemma == "to" || T[m.begin - 1].lemma == "until");
+    Event e = s.ev(to ? Ev::kFinalSpeed : Ev::kSpeed, m);
+    e.dval = to_mps(T[m.begin].number, T[m.begin + 1].lemma);
+    s.emit(e);
+  });
+  add("# meter|kilometer|km|mile per|an|a second|hour", [&T](Scanner& s, const Match& m) {
+    const bool to = m.begin > 0 && (T[m.begin - 1].lemma == "to" || T[m.begin - 1].lemma == "until");
+    Event e = s.ev(to ? Ev::kFinalSpeed : Ev::kSpeed, m);
+    const std::string u = T[m.begin + 1].lemma;
+    e.dval = u == "meter" ? T[m.begin].number : to_mps(T[m.begin].number, u == "mile" ? "mph" : "kmh");
+    s.emit(e);
+  });
+  add("from # @vunit? to # @vunit", [&T](Scanner& s, const Match& m) {
+    const std::string unit = T[m.end - 1].lemma;
+    Event a = s.ev(Ev::kSpeed, m);
+    a.dval = to_mps(T[static_cast<size_t>(m.at[1])].number, unit);
+    Event b = s.ev(Ev::kFinalSpeed, m);
+    b.dval = to_mps(T[static_cast<size_t>(m.at[4])].number, unit);
+    s.emit(a);
+    s.emit(b);
+  });
+
+  // -- Placement --
+  add("to|on|in? @det? front left|right", rel_side(Rel::kFrontLeft, Rel::kFrontRight, false));
+  add("to|on|in? @det? left|right front", rel_side(Rel::kFrontLeft, Rel::kFrontRight, false));
+  add("ahead|front on|to|and @det? left|right side?", rel_side(Rel::kFrontLeft, Rel::kFrontRight, false));
+  add("ahead and to @det? left|right", rel_side(Rel::kFrontLeft, Rel::kFrontRight, false));
+  add("in front on|to|and @det? left|right side?", rel_side(Rel::kFrontLeft, Rel::kFrontRight, false));
+  add("to|on|in|at? @det? back|rear left|right", rel_side(Rel::kBackLeft, Rel::kBackRight, false));
+  add("to|on|in|at? @det? left|right back|rear", rel_side(Rel::kBackLeft, Rel::kBackRight, false));
+  add("behind on|to|and @det? left|right side?", rel_side(Rel::kBackLeft, Rel::kBackRight, false));
+  add("behind and to @det? left|right", rel_side(Rel::kBackLeft, Rel::kBackRight, false));
+  add("to|on|in? @det? front left|right of", rel_side(Rel::kFrontLeft, Rel::kFrontRight, true));
+  add("to|on|in|at? @det? back|rear left|right of", rel_side(Rel::kBackLeft, Rel::kBackRight, true));
+  add("in front of", rel(Rel::kAhead, true));
+  add("ahead of", rel(Rel::kAhead, true));
+  add("ahead|forward", rel(Rel::kAhead, false));
+  add("in front", rel(Rel::kAhead, false));
+  add("in|at @det? front", rel(Rel::kAhead, false));
+  add("behind", rel(Rel::kBehind, true));  // takes the next mention when there is one
+  add("in|at|to @det? back|rear of", rel(Rel::kBehind, true));
+  add("at|in|to @det? back|rear", rel(Rel::kBehind, false));
+  add("from behind", rel(Rel::kBehind, false));
+  add("to|on|at|by @det? left|right side? of", rel_side(Rel::kLeft, Rel::kRight, true));
+  add("left|right of", rel_side(Rel::kLeft, Rel::kRight, true));
+  add("to|on|at|by @det? left|right side?", rel_side(Rel::kLeft, Rel::kRight, false));
+  add("on|to its|his|her|their left|right side?", rel_side(Rel::kLeft, Rel::kRight, false));
+  add("beside|alongside", rel(Rel::kBeside, true));
+  add("next to", rel(Rel::kBeside, true));
+  add("adjacent to", rel(Rel::kBeside, true));
+  add("side by side with?", rel(Rel::kBeside, true));
+  add("right behind", close_rel(Rel::kBehind, true));
+  add("right ahead", close_rel(Rel::kAhead, true));
+  add("right in front", close_rel(Rel::kAhead, true));
+  add("close|closely|directly|immediately|just|right behind", close_rel(Rel::kBehind, true));
+  add("close|closely|directly|immediately|just|right ahead", close_rel(Rel::kAhead, true));
+  add("close|closely|directly|immediately|just|right in front", close_rel(Rel::kAhead, true));
+  add("far|further|farther|way ahead", close_rel(Rel::kAhead, false));
+  add("far|further|farther|way behind", close_rel(Rel::kBehind, false));
+  add("close|closely|near|nearby|tight|tightly", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kClose, m)); });
+  add("far|distant", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kFar, m)); });
+  add("far away", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kFar, m)); });
+  add("in @det? distance", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kFar, m)); });
+  add("# @dunit", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kDistance, m);
+    e.dval = to_m(T[m.begin].number, T[m.begin + 1].lemma);
+    s.emit(e);
+  });
+  add("a|an|some? distance of # @dunit", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kDistance, m);
+    e.dval = to_m(T[m.end - 2].number, T[m.end - 1].lemma);
+    s.emit(e);
+  });
+
+  // -- Lanes (of the ego: absolute; of the others: relative to the ego's lane) --
+  add("in|into|on|from? @det? left|right lane", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kLane, m);
+    e.mode = kLaneOffset;
+    e.ival = side_of(T, m);
+    if (T[m.begin].lemma == "from") {
+      Event f = s.ev(Ev::kSideFrom, m);
+      f.ival = side_of(T, m);
+      s.emit(f);
+    }
+    s.emit(e);
+  });
+  add("in|on @det? lane to|on @det? left|right", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kLane, m);
+    e.mode = kLaneOffset;
+    e.ival = side_of(T, m);
+    e.wants_object = s.in_range(m.end) && T[m.end].lemma == "of";
+    if (e.wants_object) T[m.end].used = true, s.extra_end = m.end + 1;
+    s.emit(e);
+  });
+  add("# lane to @det? left|right", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kLane, m);
+    e.mode = kLaneOffset;
+    e.ival = side_of(T, m) * static_cast<int>(T[m.begin].number);
+    s.emit(e);
+  });
+  add("in|on @det? adjacent|next|neighboring|neighbor|other|parallel lane", lane(kLaneBesideUnknown));
+  add("in|on @det? same lane as?", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kLane, m);
+    e.mode = kLaneSame;
+    s.emit(e);
+  });
+  add("in|on our|my lane", lane(kLaneSame));
+  add("in|on @det? ego 's? lane", lane(kLaneSame));
+  add("in|on|into @det? opposite|oncoming|opposing|other lane", lane(kLaneOpposite));
+  add("in|on @det? opposite|oncoming|opposing lane of @det? road", lane(kLaneOpposite));
+  add("in|on lane #", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kLane, m);
+    e.mode = kLaneAbs;
+    e.ival = static_cast<int>(T[m.end - 1].number);
+    s.emit(e);
+  });
+  add("in|on @det? leftmost|rightmost|middle|center|central|inner|outer|fast|slow|passing|overtaking lane",
+      [&T](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kLane, m);
+        e.mode = kLaneWord;
+        for (size_t k = m.begin; k < m.end; ++k) {
+          const std::string& w = T[k].lemma;
+          if (w == "leftmost" || w == "inner" || w == "fast" || w == "passing" || w == "overtaking") e.word = "leftmost";
+          if (w == "rightmost" || w == "outer" || w == "slow") e.word = "rightmost";
+          if (w == "middle" || w == "center" || w == "central") e.word = "middle";
+        }
+        s.emit(e);
+      });
+  add("in|on @det? far left|right lane", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kLane, m);
+    e.mode = kLaneWord;
+    e.word = side_of(T, m) > 0 ? "leftmost" : "rightmost";
+    s.emit(e);
+  });
+  add("in|on @det? first|second|third|fourth|fifth|sixth|1st|2nd|3rd|4th|5th|6th lane from? @det? left|right?",
+      [&T](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kLane, m);
+        int ord = 0;
+        for (size_t k = m.begin; k < m.end; ++k) ord = std::max(ord, T[k].ordinal);
+        e.ival = ord;
+        e.mode = side_of(T, m) > 0 ? kLaneFromLeft : kLaneAbs;
+        s.emit(e);
+      });
+
+  // -- Heading --
+  add("oncoming|opposing", heading(Heading::kOpposite));
+  add("head on", heading(Heading::kOpposite));
+  add("in|from @det? opposite|other|reverse direction", heading(Heading::kOpposite));
+  add("opposite direction", heading(Heading::kOpposite));
+  add("come|drive|move|head toward|towards", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kHeading, m);
+    e.ival = static_cast<int>(Heading::kOpposite);
+    e.wants_object = true;
+    s.emit(e);
+  });
+  add("in @det? same direction", heading(Heading::kSame));
+  add("cross|crossing|perpendicular|crosswise", heading(Heading::kCrossing));
+  add("cross traffic", heading(Heading::kCrossing));
+  add("cross|crossing @det? intersection|junction|crossroad|road|street", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kHeading, m);
+    e.ival = static_cast<int>(Heading::kCrossing);
+    s.emit(e);
+    s.emit(s.ev(Ev::kAtIntersection, m));
+  });
+  add("cross|crossing|pass in front of", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kInteraction, m);
+    e.ival = static_cast<int>(Interaction::kCross);
+    e.wants_object = true;
+    s.emit(e);
+  });
+  add("from|on @det? left|right side?", [&T](Scanner& s, const Match& m) {
+    if (T[m.begin].lemma == "on") {  // "on the left" without "from": a placement
+      Event e = s.ev(Ev::kRel, m);
+      e.ival = static_cast<int>(side_of(T, m) > 0 ? Rel::kLeft : Rel::kRight);
+      s.emit(e);
+      return;
+    }
+    Event e = s.ev(Ev::kSideFrom, m);
+    e.ival = side_of(T, m);
+    s.emit(e);
+  });
+  add("from @det? north|south|east|west", [&T](Scanner& s, const Match& m) {
+    const std::string& w = T[m.end - 1].lemma;  // coming from the north = heading south
+    Event e = s.ev(Ev::kCompass, m);
+    e.dval = w == "north" ? -kPi / 2 : w == "south" ? kPi / 2 : w == "east" ? kPi : 0.0;
+    s.emit(e);
+  });
+  add("northbound|southbound|eastbound|westbound|northward|southward|eastward|westward|north|south|east|west",
+      [&T](Scanner& s, const Match& m) {
+        const std::string& w = T[m.begin].lemma;
+        Event e = s.ev(Ev::kCompass, m);
+        e.dval = w.rfind("north", 0) == 0 ? kPi / 2 : w.rfind("south", 0) == 0 ? -kPi / 2 : w.rfind("east", 0) == 0 ? 0.0 : kPi;
+        s.emit(e);
+      });
+
+  // -- Interactions --
+  add("overtake|overtaking|pass|passing", interaction(Interaction::kOvertake, true));
+  add("pass|go|drive|move|get|speed past|by", interaction(Interaction::kOvertake, true));
+  add("follow|tailgate|trail", interaction(Interaction::kFollow, true));
+  add("queue|line up? behind?", interaction(Interaction::kFollow, true));
+  add("wait in line|queue behind?", interaction(Interaction::kFollow, true));
+  add("catch|close up to|with?", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kFasterThan, m);
+    e.wants_object = true;
+    s.emit(e);
+  });
+  add("close|closing in on", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kFasterThan, m);
+    e.wants_object = true;
+    s.emit(e);
+  });
+  add("merge|merging", interaction(Interaction::kMerge, true));
+  add("merge|merging in front of", interaction(Interaction::kMerge, true));
+  add("merge|merging ahead of", interaction(Interaction::kMerge, true));
+  add("merge|merging into|in", interaction(Interaction::kMerge, true));
+  add("merge|merging into|in @det? space|gap|spot|traffic", interaction(Interaction::kMerge, false));
+  add("merge|merging behind", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kInteraction, m);
+    e.ival = static_cast<int>(Interaction::kMerge);
+    e.mode = 1;  // behind
+    e.wants_object = true;
+    s.emit(e);
+  });
+  add("merge|merging onto|into|on @det? highway|freeway|motorway|expressway|interstate|main road?",
+      [](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kInteraction, m);
+        e.ival = static_cast<int>(Interaction::kMerge);
+        e.mode = 2;  // onto a road: the merging vehicle changes lanes to the left
+        s.emit(e);
+        Event h = s.ev(Ev::kMapHighway, m);
+        s.emit(h);
+      });
+  add("from @det? on? ramp|onramp", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kSideFrom, m);
+    e.ival = -1;
+    s.emit(e);
+  });
+  add("from @det? slip road", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kSideFrom, m);
+    e.ival = -1;
+    s.emit(e);
+  });
+  add("cut|cutting in front of", interaction(Interaction::kCutIn, true));
+  add("cut|cutting|squeeze in|into", interaction(Interaction::kCutIn, true));
+  add("cut|cutting off?", interaction(Interaction::kCutIn, true));
+  add("cut in", interaction(Interaction::kCutIn, true));
+  add("yield|yielding to?", interaction(Interaction::kYield, true));
+  add("give|make way for|to", interaction(Interaction::kYield, true));
+  add("give way", interaction(Interaction::kYield, true));
+  add("wait|stop for", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kInteraction, m);
+    e.ival = static_cast<int>(Interaction::kYield);
+    e.wants_object = true;
+    e.object_becomes_subject = true;
+    s.emit(e);
+    // The waiting vehicle is stationary when it "waits"; "stops for" is a stop too.
+    Event st = s.ev(T[m.begin].lemma == "wait" ? Ev::kManeuver : Ev::kStopVerb, m);
+    st.ival = static_cast<int>(Maneuver::kStationary);
+    s.emit(st);
+  });
+  add("let|allow|letting|allowing", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kInteraction, m);
+    e.ival = static_cast<int>(Interaction::kYield);
+    e.wants_object = true;
+    e.object_becomes_subject = true;
+    s.emit(e);
+  });
+  add("rear end|ending", interaction(Interaction::kRearEnd, true));
+  add("crash|collide|smash|bump|run|slam|plow|plough into|with", interaction(Interaction::kRearEnd, true));
+  add("hit|strike", interaction(Interaction::kRearEnd, true));
+  add("rear end collision|crash", interaction(Interaction::kRearEnd, false));
+  add("traffic jam|congestion", map_event(Ev::kMapJam));
+  add("jam|congestion|congested|gridlock|gridlocked", map_event(Ev::kMapJam));
+  add("heavy|dense|slow moving? traffic", map_event(Ev::kMapJam));
+  add("bumper to bumper", map_event(Ev::kMapJam));
+  add("stop and go traffic", map_event(Ev::kMapJam));
+  add("rush hour", map_event(Ev::kMapJam));
+
+  // -- The road --
+  add("#|single|multi|multiple lane", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kMapLanes, m);
+    const Token& n = T[m.begin];
+    e.ival = n.kind == TokenKind::kNumber ? static_cast<int>(n.number) : n.lemma == "single" ? 1 : 2;
+    e.mode = n.lemma == "multi" || n.lemma == "multiple" ? kLanesMulti : kLanesPlain;
+    // Qualifiers after "N lanes": "in each direction", "per direction", "each way", "in both
+    // directions", "in our direction", "in the opposite direction", "on the cross street".
+    size_t k = m.end;
+    auto w = [&](size_t q) -> std::string { return q < T.size() && !T[q].used ? T[q].lemma : std::string(); };
+    size_t q = k;
+    if (w(q) == "in" || w(q) == "on" || w(q) == "for" || w(q) == "per" || w(q) == "each") {
+      std::vector<size_t> span;
+      while (q < T.size() && q < k + 6 && T[q].kind == TokenKind::kWord && !T[q].used) {
+        span.push_back(q);
+        const std::string& x = T[q].lemma;
+        if (x == "direction" || x == "way" || x == "side" || x == "street" || x == "road") break;
+        ++q;
+      }
+      std::string joined;
+      for (size_t z : span) joined += " " + T[z].lemma;
+      int mode = -1;
+      if (joined.find(" each") != std::string::npos || joined.find(" both") != std::string::npos ||
+          joined.find(" either") != std::string::npos || joined.find(" per") != std::string::npos) {
+        mode = kLanesEach;
+      } else if (joined.find(" opposite") != std::string::npos || joined.find(" other direction") != std::string::npos ||
+                 joined.find(" oncoming") != std::string::npos) {
+        mode = kLanesOpposite;
+      } else if (joined.find(" cross") != std::string::npos || joined.find(" side road") != std::string::npos ||
+                 joined.find(" perpendicular") != std::string::npos) {
+        mode = kLanesCross;
+      } else if (joined.find(" our") != std::string::npos || joined.find(" my") != std::string::npos ||
+                 joined.find(" ego") != std::string::npos || joined.find(" same") != std::string::npos ||
+                 joined.find(" its") != std::string::npos || joined.find(" this direction") != std::string::npos) {
+        mode = kLanesSame;
+      }
+      if (mode >= 0 && !span.empty() &&
+          (T[span.back()].lemma == "direction" || T[span.back()].lemma == "way" || T[span.back()].lemma == "side" ||
+           T[span.back()].lemma == "street" || T[span.back()].lemma == "road")) {
+        e.mode = mode;
+        for (size_t z : span) T[z].used = true;
+        s.extra_end = span.back() + 1;
+      }
+    }
+    s.emit(e);
+  });
+  add("one way", map_event(Ev::kMapOneWay));
+  add("two way", map_event(Ev::kMapTwoWay));
+  add("divided|undivided", map_event(Ev::kMapTwoWay));
+  add("dual carriageway", map_event(Ev::kMapTwoWay));
+  add("highway|freeway|motorway|expressway|interstate|autobahn", map_event(Ev::kMapHighway));
+  add("intersection|junction|crossroad", map_event(Ev::kMapIntersection, 0));
+  add("at|near|approaching|approach|toward|to|before @det? crossing", map_event(Ev::kMapIntersection, 0));
+  add("four|4 way intersection|junction|crossroad|stop?", map_event(Ev::kMapIntersection, 4));
+  add("t|three|3 way? intersection|junction|crossroad", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kMapIntersection, m);
+    const bool t = T[m.begin].lemma == "t" || T[m.begin].text == "three" || T[m.begin].text == "3";
+    e.ival = t ? 3 : 0;
+    s.emit(e);
+  });
+  add("cross street|road", map_event(Ev::kMapIntersection, 0));
+  add("on|from|along @det? cross|crossing|side|perpendicular road|street", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kHeading, m);
+    e.ival = static_cast<int>(Heading::kCrossing);
+    s.emit(e);
+    s.emit(s.ev(Ev::kMapIntersection, m));
+  });
+  add("crossing|side|perpendicular road|street", map_event(Ev::kMapIntersection, 0));
+  add("traffic light|signal", map_event(Ev::kMapIntersection, 0));
+  add("red|green|yellow|amber light|signal", map_event(Ev::kMapIntersection, 0));
+  add("stop sign", map_event(Ev::kMapIntersection, 0));
+  add("traffic circle", [](Scanner& s, const Match& m) {
+    s.emit(s.ev(Ev::kMapIntersection, m));
+    Event u = s.ev(Ev::kUnsupported, m);
+    u.word = "roundabout";
+    s.emit(u);
+  });
+  add("roundabout|rotary", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kMapIntersection, m);
+    s.emit(e);
+    Event u = s.ev(Ev::kUnsupported, m);
+    u.word = "roundabout";
+    s.emit(u);
+  });
+  add("straight road|street|highway|stretch|segment", map_event(Ev::kMapStraightRoad));
+  add("no intersection|junction|crossroad", map_event(Ev::kMapNoIntersection));
+
+  // -- Structure words --
+  add("have|with", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kHave, m)); });
+  add("force|forcing|cause|causing|prompt|prompting|compel|require|requiring", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kCause, m);
+    e.wants_object = true;
+    e.object_becomes_subject = true;
+    s.emit(e);
+  });
+  add("for", [&T](Scanner& s, const Match& m) {
+    // "waits at the light for a truck to pass": the object of a wait.
+    (void)T;
+    Event e = s.ev(Ev::kFor, m);
+    e.wants_object = true;
+    e.object_becomes_subject = true;
+    s.emit(e);
+  });
+  add("not|never|without", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });
+  add("no longer", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });
+  for (const char* spec : {"pull away", "set off", "take off", "start moving?"}) {
+    add(spec, [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kMoves, m)); });
+  }
+  add("drive|travel|move|go|head|proceed|continue|cruise|ride|run|resume|approach|enter|leave|exit|depart|come",
+      [&T](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kMoves, m);
+        // "approaches the intersection", "enters the junction"
+        if (T[m.begin].lemma == "approach" || T[m.begin].lemma == "enter") e.mode = 1;
+        s.emit(e);
+      });
+  add("back up", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kUnsupported, m);
+    e.word = "reverse";
+    s.emit(e);
+  });
+  add("reverse", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kUnsupported, m);
+    e.word = "reverse";
+    s.emit(e);
+  });
+}
+
+}  // namespace itraj::text::detail

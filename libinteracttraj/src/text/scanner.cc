@@ -1,0 +1,452 @@
+// The scanner: at each token a clause boundary, a vehicle mention, or the longest phrase rule.
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <map>
+#include <set>
+
+#include "interacttraj/core/error.h"
+#include "scanner.h"
+
+namespace itraj::text::detail {
+
+// ---- Phrase patterns ---------------------------------------------------------------------------
+
+std::vector<Elem> compile(const std::string& spec) {
+  static const std::map<std::string, std::string> kMacros = {
+      {"@det", "the|a|an|its|their|his|her|our|my|this|that|your"},
+      {"@side", "left|right"},
+      {"@dunit", "m|meter|foot|ft|yard|km|kilometer"},
+      {"@vunit", "mps|kmh|kph|mph"},
+  };
+  std::vector<Elem> out;
+  size_t i = 0;
+  while (i < spec.size()) {
+    while (i < spec.size() && spec[i] == ' ') ++i;
+    if (i >= spec.size()) break;
+    size_t j = spec.find(' ', i);
+    if (j == std::string::npos) j = spec.size();
+    std::string w = spec.substr(i, j - i);
+    Elem e;
+    if (w.back() == '?') {
+      e.optional = true;
+      w.pop_back();
+    }
+    size_t a = 0;
+    while (a <= w.size()) {
+      size_t b = w.find('|', a);
+      if (b == std::string::npos) b = w.size();
+      std::string alt = w.substr(a, b - a);
+      auto it = kMacros.find(alt);
+      if (it != kMacros.end()) {
+        const std::string& m = it->second;
+        size_t c = 0;
+        while (c <= m.size()) {
+          size_t d = m.find('|', c);
+          if (d == std::string::npos) d = m.size();
+          e.alts.push_back(m.substr(c, d - c));
+          c = d + 1;
+        }
+      } else {
+        e.alts.push_back(alt);
+      }
+      a = b + 1;
+    }
+    out.push_back(e);
+    i = j;
+  }
+  return out;
+}
+
+static bool elem_matches(const Elem& e, const Token& t) {
+  if (t.kind == TokenKind::kPunct) return false;
+  for (const auto& a : e.alts) {
+    if (a == "#" ? t.kind == TokenKind::kNumber : (a == t.lemma || a == t.text)) return true;
+  }
+  return false;
+}
+
+int match_from(const std::vector<Elem>& elems, size_t k, const std::vector<Token>& toks, size_t i,
+               std::vector<int>& at) {
+  if (k == elems.size()) return static_cast<int>(i);
+  int best = -1;
+  std::vector<int> best_at;
+  if (i < toks.size() && !toks[i].used && elem_matches(elems[k], toks[i])) {
+    std::vector<int> a = at;
+    a[k] = static_cast<int>(i);
+    const int end = match_from(elems, k + 1, toks, i + 1, a);
+    if (end > best) {
+      best = end;
+      best_at = a;
+    }
+  }
+  if (elems[k].optional) {
+    std::vector<int> a = at;
+    a[k] = -1;
+    const int end = match_from(elems, k + 1, toks, i, a);
+    if (end > best) {
+      best = end;
+      best_at = a;
+    }
+  }
+  if (best >= 0) at = best_at;
+  return best;
+}
+
+double to_mps(double v, const std::string& unit) {
+  if (unit == "kmh" || unit == "kph" || unit == "kilometer") return v / 3.6;
+  if (unit == "mph" || unit == "mile") return v * 0.44704;
+  return v;
+}
+
+double to_m(double v, const std::string& unit) {
+  if (unit == "foot" || unit == "ft") return v * 0.3048;
+  if (unit == "yard") return v * 0.9144;
+  if (unit == "km" || unit == "kilometer") return v * 1000.0;
+  return v;
+}
+
+int side_of(const std::vector<Token>& t, const Match& m) {
+  for (size_t i = m.begin; i < m.end; ++i) {
+    if (t[i].lemma == "left") return +1;
+    if (t[i].lemma == "right") return -1;
+  }
+  return 0;
+}
+
+// ---- Scanning ----------------------------------------------------------------------------------------
+
+size_t Scanner::conjunction(size_t i) {
+  const Token& t = toks_[i];
+  if (t.kind != TokenKind::kWord) return 0;
+  const std::string& w = t.lemma;
+  if (w == "and") {
+    toks_[i].used = true;
+    if (i + 1 < toks_.size() && toks_[i + 1].lemma == "then") {
+      toks_[i + 1].used = true;
+      new_clause(1);
+      return 2;
+    }
+    push_item(ItemType::kAnd);
+    return 1;
+  }
+  static const std::set<std::string> kHard = {"then", "while", "as", "when", "after", "before", "because",
+                                              "but", "so", "until", "whereas", "although", "though",
+                                              "meanwhile", "once", "whilst", "since", "whereupon"};
+  if (kHard.count(w)) {
+    // "as fast as", "the same speed as": handled by the rules (they run first for these).
+    if (w == "as" && i > 0 && (toks_[i - 1].lemma == "speed" || toks_[i - 1].lemma == "fast")) return 0;
+    // "before the intersection": a placement, not a clause.
+    if (w == "before" && i + 1 < toks_.size() &&
+        (toks_[i + 1].lemma == "the" || toks_[i + 1].lemma == "an" || toks_[i + 1].lemma == "a")) {
+      toks_[i].used = true;
+      return 1;
+    }
+    toks_[i].used = true;
+    new_clause(1);
+    return 1;
+  }
+  if ((w == "which" || w == "who" || w == "that") && i > 0 && !clauses_.back().items.empty() &&
+      clauses_.back().items.back().type == ItemType::kMention) {
+    toks_[i].used = true;
+    new_clause(2);
+    return 1;
+  }
+  return 0;
+}
+
+size_t Scanner::mention(size_t i) {
+  Mention m;
+  const size_t start = i;
+  auto word = [&](size_t k) -> const Token* { return k < toks_.size() && !toks_[k].used ? &toks_[k] : nullptr; };
+  auto finish = [&](size_t end) {
+    for (size_t k = start; k < end; ++k) toks_[k].used = true;
+    m.phrase = phrase(start, end);
+    Item it;
+    it.type = ItemType::kMention;
+    it.m = std::move(m);
+    clauses_.back().items.push_back(std::move(it));
+    return end - start;
+  };
+  const Token* t = word(i);
+  if (!t || t->kind == TokenKind::kPunct) return 0;
+  const std::string& w = t->lemma;
+
+  // Existential / scene counts: "there is", "a scene with".
+  if (w == "there" && word(i + 1) && word(i + 1)->lemma == "be") {
+    toks_[i].used = toks_[i + 1].used = true;
+    const size_t n = mention(i + 2);
+    if (n && !clauses_.back().items.empty()) clauses_.back().items.back().m.existential = true;
+    return n ? n + 2 : 2;
+  }
+  // Ego phrases.
+  auto ego = [&](size_t end) {
+    m.pron = Pron::kEgo;
+    return finish(end);
+  };
+  if (w == "ego" || w == "av") {
+    size_t e = i + 1;
+    if (word(e) && (word(e)->lemma == "car" || word(e)->lemma == "vehicle")) ++e;
+    return ego(e);
+  }
+  if ((w == "the" || w == "our" || w == "my") && word(i + 1)) {
+    const std::string& n1 = word(i + 1)->lemma;
+    if (n1 == "ego" || n1 == "av") {
+      size_t e = i + 2;
+      if (word(e) && (word(e)->lemma == "car" || word(e)->lemma == "vehicle")) ++e;
+      return ego(e);
+    }
+    if ((w == "our" || w == "my") && (n1 == "car" || n1 == "vehicle")) return ego(i + 2);
+    if (n1 == "self" && word(i + 2) && word(i + 2)->lemma == "driving" && word(i + 3) &&
+        (word(i + 3)->lemma == "car" || word(i + 3)->lemma == "vehicle")) {
+      return ego(i + 4);
+    }
+    if ((n1 == "autonomous" || n1 == "host" || n1 == "subject") && word(i + 2) &&
+        (word(i + 2)->lemma == "car" || word(i + 2)->lemma == "vehicle")) {
+      return ego(i + 3);
+    }
+  }
+  if (w == "we" || w == "us" || w == "i" || w == "me") return ego(i + 1);
+  if (w == "it" && !(word(i + 1) && word(i + 1)->lemma == "'s")) {
+    m.pron = Pron::kIt;
+    return finish(i + 1);
+  }
+  if (w == "they" || w == "them") {
+    m.pron = Pron::kThey;
+    m.plural = true;
+    return finish(i + 1);
+  }
+  // "V2", "v3".
+  if (w.size() >= 2 && w[0] == 'v' && std::all_of(w.begin() + 1, w.end(), ::isdigit)) {
+    m.number = std::atoi(w.c_str() + 1);
+    m.noun = "vehicle";
+    m.definite = true;
+    return finish(i + 1);
+  }
+
+  // Noun phrase: [det] [quantity] [adjectives] noun [number].
+  size_t k = i;
+  if (word(k) && (word(k)->lemma == "the" || word(k)->lemma == "this" || word(k)->lemma == "these" ||
+                  word(k)->lemma == "those" || word(k)->lemma == "both")) {
+    m.definite = true;
+    if (word(k)->lemma == "both") {
+      m.count = 2;
+      m.plural = true;
+      m.count_given = true;
+    }
+    ++k;
+  } else if (word(k) && (word(k)->lemma == "a" || word(k)->lemma == "an")) {
+    m.indefinite = true;
+    ++k;
+  } else if (word(k) && word(k)->lemma == "another") {
+    m.indefinite = true;
+    m.other = true;
+    ++k;
+  }
+  // Quantities.
+  auto quantity = [&](int n, size_t len, bool note) {
+    m.count = n;
+    m.count_given = true;
+    m.plural = n > 1;
+    if (note) m.modifiers.push_back([&] {
+      Event e;
+      e.kind = Ev::kUnsupported;
+      e.word = "count";
+      e.ival = n;
+      e.phrase = phrase(k, k + len);
+      return e;
+    }());
+    k += len;
+  };
+  if (word(k) && word(k)->kind == TokenKind::kNumber && word(k)->text != "one" &&
+      !(word(k + 1) && (word(k + 1)->lemma == "m" || word(k + 1)->lemma == "meter"))) {
+    quantity(static_cast<int>(word(k)->number), 1, false);
+    if (m.indefinite) m.indefinite = false;  // "a 3 ..." is odd; keep the number
+  } else if (word(k) && word(k)->text == "one" && word(k + 1) && is_vehicle_noun(word(k + 1)->lemma)) {
+    quantity(1, 1, false);
+  } else if (word(k) && word(k)->lemma == "couple" && word(k + 1) && word(k + 1)->lemma == "of") {
+    quantity(2, 2, false);
+  } else if (word(k) && word(k)->lemma == "pair" && word(k + 1) && word(k + 1)->lemma == "of") {
+    quantity(2, 2, false);
+  } else if (word(k) && (word(k)->lemma == "few" || word(k)->lemma == "several" || word(k)->lemma == "multiple")) {
+    quantity(3, 1, true);
+  } else if (word(k) && (word(k)->lemma == "many" || word(k)->lemma == "numerous")) {
+    quantity(5, 1, true);
+  } else if (word(k) && word(k)->lemma == "lot" && word(k + 1) && word(k + 1)->lemma == "of") {
+    quantity(5, 2, true);
+  } else if (word(k) && (word(k)->lemma == "group" || word(k)->lemma == "line" || word(k)->lemma == "queue" ||
+                         word(k)->lemma == "row" || word(k)->lemma == "column" || word(k)->lemma == "platoon" ||
+                         word(k)->lemma == "convoy" || word(k)->lemma == "stream" || word(k)->lemma == "string") &&
+             word(k + 1) && word(k + 1)->lemma == "of") {
+    const bool queue = word(k)->lemma != "group";
+    quantity(4, 2, true);
+    if (queue) {
+      Event e;
+      e.kind = Ev::kUnsupported;
+      e.word = "queue";
+      m.modifiers.push_back(e);
+    }
+  }
+  if (word(k) && word(k)->lemma == "other") {
+    m.other = true;
+    ++k;
+  }
+  if (word(k) && word(k)->kind == TokenKind::kNumber && !m.count_given && word(k)->text != "one") {
+    quantity(static_cast<int>(word(k)->number), 1, false);  // "the other two cars"
+  }
+  if (word(k) && word(k)->ordinal > 0 && word(k + 1) && word(k + 1)->lemma != "lane") {
+    m.ordinal = word(k)->ordinal;
+    ++k;
+  }
+  // Adjectives: descriptive (kept for coreference) and meaningful ones (events).
+  while (word(k)) {
+    const Token& a = *word(k);
+    const std::string& l = a.lemma;
+    Event e;
+    bool semantic = true;
+    if (l == "slow" && a.text != "slows" && a.text != "slowed" && a.text != "slowing") {
+      e.kind = Ev::kSpeedClass;
+      e.ival = static_cast<int>(SpeedClass::kSlow);
+    } else if (l == "fast" || a.text == "speeding") {
+      e.kind = Ev::kSpeedClass;
+      e.ival = static_cast<int>(SpeedClass::kFast);
+    } else if (a.text == "parked" || a.text == "stopped" || l == "stationary" || a.text == "waiting" ||
+               l == "idle" || a.text == "standing" || a.text == "broken") {
+      if (a.text == "broken") {
+        if (!(word(k + 1) && word(k + 1)->lemma == "down")) break;
+        toks_[k + 1].used = true;
+        ++k;
+      }
+      e.kind = Ev::kManeuver;
+      e.ival = static_cast<int>(Maneuver::kStationary);
+    } else if (l == "oncoming" || a.text == "opposing") {
+      e.kind = Ev::kHeading;
+      e.ival = static_cast<int>(Heading::kOpposite);
+    } else if (a.text == "crossing" && word(k + 1) && is_vehicle_noun(word(k + 1)->lemma)) {
+      e.kind = Ev::kHeading;
+      e.ival = static_cast<int>(Heading::kCrossing);
+    } else if (a.text == "leading" || a.text == "lead" || (l == "front" && word(k + 1) && is_vehicle_noun(word(k + 1)->lemma))) {
+      e.kind = Ev::kRel;
+      e.ival = static_cast<int>(Rel::kAhead);
+    } else if (a.text == "following" || a.text == "trailing" || (l == "rear" && word(k + 1) && is_vehicle_noun(word(k + 1)->lemma))) {
+      e.kind = Ev::kRel;
+      e.ival = static_cast<int>(Rel::kBehind);
+    } else if (a.text == "merging") {
+      e.kind = Ev::kInteraction;
+      e.ival = static_cast<int>(Interaction::kMerge);
+    } else if (a.text == "turning" && word(k + 1) && is_vehicle_noun(word(k + 1)->lemma)) {
+      e.kind = Ev::kManeuver;
+      e.ival = static_cast<int>(Maneuver::kTurnAny);
+    } else if (is_descriptive_adjective(l)) {
+      semantic = false;
+    } else {
+      break;
+    }
+    if (semantic) {
+      e.phrase = a.text;
+      m.modifiers.push_back(e);
+    } else {
+      m.adjectives.push_back(l);
+    }
+    ++k;
+  }
+  const Token* n = word(k);
+  if (!n) return 0;
+  std::string noun;
+  if (is_vehicle_noun(n->lemma)) {
+    noun = n->lemma;
+    if (noun == "agent" || noun == "actor" || noun == "participant") noun = "vehicle";
+    // "police car", "fire truck": the second noun is the head.
+    if (word(k + 1) && is_vehicle_noun(word(k + 1)->lemma) && word(k + 1)->lemma != "agent") {
+      m.adjectives.push_back(noun);
+      ++k;
+      noun = word(k)->lemma;
+      n = word(k);
+    }
+  } else if (n->text == "one" && (m.definite || m.other || !m.adjectives.empty()) && k > start) {
+    noun = "one";  // "the other one", "the red one"
+  } else if (is_non_vehicle_noun(n->lemma)) {
+    // Not a vehicle: reported, never a row of the codes.
+    for (size_t q = start; q <= k; ++q) toks_[q].used = true;
+    Event e;
+    e.kind = Ev::kUnsupported;
+    e.word = "non-vehicle";
+    e.phrase = phrase(start, k + 1);
+    emit(e);
+    return k + 1 - start;
+  } else {
+    return 0;  // not a noun phrase
+  }
+  if (n->plural) m.plural = true;
+  if (m.plural && !m.count_given) {
+    if (m.definite) {
+      m.count = 0;  // "the cars": whatever group it refers to
+    } else {
+      m.count = 2;  // bare plural: "cars are parked ..."
+      m.modifiers.push_back([&] {
+        Event e;
+        e.kind = Ev::kUnsupported;
+        e.word = "bare-plural";
+        e.phrase = n->text;
+        return e;
+      }());
+    }
+  }
+  m.noun = noun;
+  ++k;
+  // "vehicle 2", "car number 3".
+  if (word(k) && word(k)->lemma == "number" && word(k + 1) && word(k + 1)->kind == TokenKind::kNumber) ++k;
+  if (word(k) && word(k)->kind == TokenKind::kNumber && !word(k)->number_word && !m.count_given &&
+      !(word(k + 1) && (word(k + 1)->lemma == "m" || word(k + 1)->lemma == "meter" || word(k + 1)->lemma == "foot" ||
+                        word(k + 1)->lemma == "mps" || word(k + 1)->lemma == "kmh" || word(k + 1)->lemma == "mph"))) {
+    m.number = static_cast<int>(word(k)->number);
+    m.definite = true;
+    ++k;
+  } else if (word(k) && word(k)->kind == TokenKind::kNumber && word(k)->number_word && !m.count_given &&
+             word(k)->number <= 32 && (noun == "vehicle" || noun == "car") &&
+             !(word(k + 1) && (word(k + 1)->lemma == "m" || word(k + 1)->lemma == "meter"))) {
+    m.number = static_cast<int>(word(k)->number);  // "vehicle one"
+    m.definite = true;
+    ++k;
+  }
+  // "... in total", "in the scene".
+  if (word(k) && word(k)->lemma == "in" && word(k + 1) &&
+      (word(k + 1)->lemma == "total" ||
+       (word(k + 1)->lemma == "the" && word(k + 2) &&
+        (word(k + 2)->lemma == "scene" || word(k + 2)->lemma == "scenario")))) {
+    const size_t e = word(k + 1)->lemma == "total" ? k + 2 : k + 3;
+    m.total_hint = true;
+    k = e;
+  } else if (word(k) && (word(k)->lemma == "total" || word(k)->lemma == "altogether")) {
+    m.total_hint = true;
+    ++k;
+  }
+  return finish(k);
+}
+
+size_t Scanner::rule(size_t i) {
+  if (toks_[i].used) return 0;
+  int best_end = -1;
+  const Rule* best = nullptr;
+  std::vector<int> best_at;
+  for (const Rule& r : rules_) {
+    std::vector<int> at(r.elems.size(), -1);
+    const int end = match_from(r.elems, 0, toks_, i, at);
+    if (end > static_cast<int>(i) && end > best_end) {
+      best_end = end;
+      best = &r;
+      best_at = at;
+    }
+  }
+  if (!best) return 0;
+  Match m;
+  m.begin = i;
+  m.end = static_cast<size_t>(best_end);
+  m.at = best_at;
+  for (size_t k = m.begin; k < m.end; ++k) toks_[k].used = true;
+  extra_end = m.end;
+  best->fn(*this, m);
+  return extra_end - i;
+}
+
+}  // namespace itraj::text::detail

@@ -1,0 +1,217 @@
+// The scanner of the description parser (internal to the text module): tokens -> clauses of
+// vehicle mentions and events. rules.cc holds the phrase rules, scanner.cc the scanning itself,
+// parser.cc the attachment of events to vehicles.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "description.h"
+#include "lexicon.h"
+
+namespace itraj::text::detail {
+
+// ---- Events and mentions -----------------------------------------------------------------------
+
+enum class Ev {
+  kManeuver, kStopVerb, kTrend, kSpeedClass, kSpeed, kFinalSpeed, kFasterThan, kSlowerThan, kSameSpeedAs,
+  kRel, kDistance, kClose, kFar, kLane, kHeading, kSideFrom, kCompass, kInteraction, kHave, kNegate,
+  kMoves, kReturnLane, kAtIntersection, kCause, kFor,
+  kMapIntersection, kMapNoIntersection, kMapHighway, kMapOneWay, kMapTwoWay, kMapLanes, kMapJam,
+  kMapStraightRoad, kUnsupported,
+};
+
+// Lane event modes.
+enum LaneMode { kLaneOffset, kLaneBesideUnknown, kLaneSame, kLaneOpposite, kLaneAbs, kLaneFromLeft, kLaneWord };
+// kMapLanes modes.
+enum LanesMode { kLanesPlain, kLanesEach, kLanesSame, kLanesOpposite, kLanesCross, kLanesMulti };
+
+struct Event {
+  Ev kind;
+  int ival = 0;
+  double dval = 0;
+  int mode = 0;
+  bool wants_object = false;        ///< a mention right after it is its object
+  bool object_becomes_subject = false;  ///< "lets X merge": X is the subject of what follows
+  bool passive = false;             ///< "is overtaken by X"
+  bool sudden = false;
+  std::optional<double> distance_m; ///< a Rel with its distance ("20 m ahead")
+  bool close = false, far = false;
+  std::string word;                 ///< kLaneWord: "leftmost", ...; kUnsupported: the reason
+  std::string phrase;
+};
+
+enum class Pron { kNone, kIt, kThey, kEgo };
+
+struct Mention {
+  int count = 1;
+  bool count_given = false;
+  bool plural = false;
+  bool definite = false;
+  bool indefinite = false;
+  bool other = false;       ///< "another", "the other"
+  bool existential = false; ///< "there is/are ...", "a scene with ..."
+  bool total_hint = false;  ///< "... in total", "a scene with N vehicles"
+  std::string noun;
+  std::vector<std::string> adjectives;
+  int number = 0;
+  int ordinal = 0;
+  Pron pron = Pron::kNone;
+  std::vector<Event> modifiers;  ///< "slow", "oncoming", "parked", ...
+  std::string phrase;
+};
+
+enum class ItemType { kMention, kEvent, kAnd, kComma };
+
+struct Item {
+  ItemType type;
+  Mention m;
+  Event e;
+};
+
+struct Clause {
+  std::vector<Item> items;
+  /// How it started: 0 text start / sentence, 1 a conjunction ("while", "then"), 2 a relative
+  /// pronoun ("which", "that": the subject is the last mention), 3 "lets X ..." (object -> subject).
+  int start = 0;
+};
+
+// ---- Phrase patterns ---------------------------------------------------------------------------
+
+struct Elem {
+  std::vector<std::string> alts;  // lemma or text alternatives; "#" = a number
+  bool optional = false;
+};
+
+
+
+
+
+
+
+struct Match {
+  size_t begin = 0, end = 0;   // token range [begin, end)
+  std::vector<int> at;         // token index per pattern element, -1 when an optional one is absent
+};
+
+class Scanner;
+using Handler = std::function<void(Scanner&, const Match&)>;
+
+struct Rule {
+  std::vector<Elem> elems;
+  Handler fn;
+  std::string spec;
+};
+
+/// Compiles a phrase pattern: elements separated by spaces, alternatives by '|', a trailing '?'
+/// makes an element optional, '#' matches a number, and @det / @side / @dunit / @vunit expand to
+/// determiners, left|right, distance and speed units.
+[[nodiscard]] std::vector<Elem> compile(const std::string& spec);
+/// Longest match of elems[k..] at tokens[i..] (unused tokens only; lemma or text equality);
+/// fills at[k..] with token indices (-1 for an absent optional element). Returns the end, or -1.
+[[nodiscard]] int match_from(const std::vector<Elem>& elems, size_t k, const std::vector<Token>& toks, size_t i,
+                             std::vector<int>& at);
+[[nodiscard]] double to_mps(double v, const std::string& unit);
+[[nodiscard]] double to_m(double v, const std::string& unit);
+/// +1 when the matched tokens say "left", -1 for "right", 0 for neither.
+[[nodiscard]] int side_of(const std::vector<Token>& t, const Match& m);
+
+// ---- The scanner ---------------------------------------------------------------------------------
+
+/// Scans tokens into clauses. Phrase rule handlers (rules.cc) call emit() / ev().
+class Scanner {
+ public:
+  explicit Scanner(std::vector<Token> toks) : toks_(std::move(toks)) { build_rules(); }
+
+  std::vector<Clause> run() {
+    clauses_.emplace_back();
+    size_t i = 0;
+    while (i < toks_.size()) {
+      const Token& t = toks_[i];
+      if (t.kind == TokenKind::kPunct) {
+        toks_[i].used = true;
+        if (t.text == ",") {
+          push_item(ItemType::kComma);
+        } else {
+          new_clause(0);
+        }
+        ++i;
+        continue;
+      }
+      if (size_t n = conjunction(i)) {
+        i += n;
+        continue;
+      }
+      if (size_t n = mention(i)) {
+        i += n;
+        continue;
+      }
+      if (size_t n = rule(i)) {
+        i += n;
+        continue;
+      }
+      ++i;  // filler or not understood; reported later
+    }
+    return clauses_;
+  }
+
+  std::vector<Token>& tokens() { return toks_; }
+
+  // Handlers' interface.
+  void emit(Event e) {
+    Item it;
+    it.type = ItemType::kEvent;
+    it.e = std::move(e);
+    clauses_.back().items.push_back(std::move(it));
+  }
+  Event ev(Ev kind, const Match& m) const {
+    Event e;
+    e.kind = kind;
+    e.phrase = phrase(m.begin, m.end);
+    return e;
+  }
+  std::string phrase(size_t b, size_t e) const {
+    std::string s;
+    for (size_t i = b; i < e && i < toks_.size(); ++i) {
+      if (!s.empty()) s += ' ';
+      s += toks_[i].text;
+    }
+    return s;
+  }
+  const Token& tok(int i) const { return toks_[static_cast<size_t>(i)]; }
+  bool in_range(size_t i) const { return i < toks_.size(); }
+  size_t extra_end = 0;  // a handler may consume tokens past the match (e.g. "to pass")
+
+ private:
+  std::vector<Token> toks_;
+  std::vector<Clause> clauses_;
+  std::vector<Rule> rules_;
+
+  void push_item(ItemType type) {
+    Item it;
+    it.type = type;
+    clauses_.back().items.push_back(std::move(it));
+  }
+  void new_clause(int start) {
+    if (!clauses_.back().items.empty()) clauses_.emplace_back();
+    clauses_.back().start = start;
+  }
+
+  /// Clause-joining words ("and", "then", "while", "which", ...). Returns the tokens consumed
+  /// (0 = not one).
+  size_t conjunction(size_t i);
+  /// A vehicle mention ("three red cars", "vehicle 2", "V3", "it", "the ego", "there is a ...").
+  /// Returns the tokens consumed (0 = not a mention).
+  size_t mention(size_t i);
+  /// The longest phrase rule matching at i; its handler emits the events. Returns the tokens
+  /// consumed (0 = none matched).
+  size_t rule(size_t i);
+
+  void add(const std::string& spec, Handler fn) { rules_.push_back({compile(spec), std::move(fn), spec}); }
+
+  void build_rules();
+};
+
+}  // namespace itraj::text::detail

@@ -1,0 +1,29 @@
+# Smoke test of build/bin/interpret (run by ctest as text.interpret_app): exit codes and output.
+#   cmake -DEXE=path/to/interpret -P interpret_app_test.cmake
+function(run_case name expected_rc pattern)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=ITRAJ_LLM_BASE_URL --unset=OPENAI_BASE_URL
+                          --unset=ITRAJ_LLM_MODEL ${EXE} ${ARGN}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL expected_rc)
+    message(FATAL_ERROR "${name}: expected exit status ${expected_rc}, found ${rc}\nstdout:\n${out}\nstderr:\n${err}")
+  endif()
+  if(NOT "${out}${err}" MATCHES "${pattern}")
+    message(FATAL_ERROR "${name}: output does not match '${pattern}'\nstdout:\n${out}\nstderr:\n${err}")
+  endif()
+  message(STATUS "${name}: ok")
+endfunction()
+
+run_case(offline_text 0 "Vehicle Code:.*'V2': \\[0, .*Map Code:.*Interaction Code:.*Findings:.*Not understood:"
+         --text "The ego overtakes a slow truck on a two-lane one-way road." --seed 3)
+run_case(offline_json 0 "\"codes\": {\"map_code\": \\[2, 0, 0, 0, -1, 1\\]"
+         --text "The ego overtakes a slow truck on a two-lane one-way road." --format json)
+run_case(ablation_options 0 "'V2': \\[(6|7), "
+         --text "A motorcycle rides on the left of the ego." --regions 8 --distance-gap 10)
+run_case(not_understood 0 "Not understood:\n  \\* honks"
+         --text "The ego honks at the slow car ahead.")
+run_case(openai_without_base_url 2 "no base URL is configured"
+         --text "The ego turns left." --llm openai)
+run_case(missing_text 2 "--text is required" --format json)
+run_case(bad_flag 1 "" --text "x" --llm gpt)
+run_case(show_prompt 0 "===== system =====.*Query: The ego turns left"
+         --show-prompt --text "The ego turns left.")
