@@ -28,7 +28,7 @@ while [ $# -gt 0 ]; do
     --scale=*) scale=${1#*=}; shift ;;
     --jobs) jobs=$2; shift 2 ;;
     --keep-work) keep=1; shift ;;
-    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     -*) echo "make-sumo-corpus: unknown option $1 (see --help)" >&2; exit 1 ;;
     *) outdir=$1; shift ;;
   esac

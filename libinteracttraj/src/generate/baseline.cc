@@ -849,10 +849,10 @@ double direction_heading(int direction) {
 
 // A start position: on a lane (lane >= 0, arc s) or free (lane = -1, point p).
 struct Start {
-  int64_t lane = -1;  // index into map.lanes, -1 free
-  double s = 0.0;
-  double offset0 = 0.0;
-  Vec2 p;
+  int64_t lane = -1;     // index into map.lanes, -1 free
+  double s = 0.0;        // arc on the lane from its first point
+  double offset0 = 0.0;  // lateral offset kept while driving (the ego: its offset from the lane)
+  Vec2 p;                // free start
 };
 
 // One candidate: a start, a route from it, a speed fraction; scored lazily.
@@ -1209,7 +1209,8 @@ scene::Scene generate_baseline(const codes::SceneCodes& codes, const Map& map, c
       for (const Candidate& c : cs) {
         if (c.lb >= typed.cost) break;
         if (full_evaluations >= kMaxFullEvaluations) break;
-        if (classifications >= kMaxClassifications && c.lb >= any.cost) break;
+        // Past the type-check limit only an untyped best can still improve.
+        if (classifications >= kMaxClassifications && (typed.c || c.lb >= any.cost)) break;
         ++full_evaluations;
         sample(c.plan, motions[c.motion], is_ego, dt, &states, &sample_buffer);
         int ov = 0;

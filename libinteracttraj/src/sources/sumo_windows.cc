@@ -202,8 +202,9 @@ bool near(const Box& b, scene::Vec2 c, double r) {
 }
 
 // The map features that can touch a window box around `c`: every point inside the box
-// |x|, |y| <= range (in any rotation) is within range * sqrt(2) of c, so a feature whose
-// bounding box misses that square cannot be kept by cut_window.
+// |x|, |y| <= range (in any rotation) is within range * sqrt(2) of c, so a feature none of whose
+// points (vertices or points on its segments) lies in that square, i.e. whose bounding box
+// misses it, cannot be kept by cut_window.
 class MapCropper {
  public:
   explicit MapCropper(const scene::Map& m) : map_(m) {

@@ -106,7 +106,9 @@ struct SumoSegment {
 
 /// Streams the run once and calls on_segment for each segment in time order (one call for the
 /// whole run when options.segment_s == 0). Memory: the FCD records of one segment plus the
-/// overlap, and the (small) label files.
+/// overlap, and the (small) label files. An error found late in the FCD (or a label vehicle id
+/// that the FCD never lists, checked at the end) is thrown after the earlier segments were
+/// handed over: callers that write files should treat their output as incomplete then.
 void read_sumo_segments(const SumoNet& net, const SumoInputs& inputs, const SumoReadOptions& options,
                         const std::function<void(SumoSegment&&)>& on_segment,
                         SumoReadStats* stats = nullptr);
