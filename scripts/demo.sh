@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${1:-out/demo}
 bash scripts/build.sh
-BIN=build/bin
+BIN=${ITRAJ_BUILD_DIR:-build}/bin
 mkdir -p "$OUT"
 
 describe() {  # name, description
@@ -20,9 +20,9 @@ describe() {  # name, description
   "$BIN/render" --codes "$OUT/$name.codes.txt" --procedural --output "$OUT/$name.gif" --width 600 > /dev/null
 }
 
-describe overtake "The ego drives in the middle lane of a three-lane road. A red car behind it on the left overtakes it and ends up in front of it."
+describe overtake "The ego drives in the middle lane of a three-lane road. A red car behind it overtakes it and ends up in front of it."
 describe merge "On a highway with two lanes in our direction the ego drives in the right lane. A truck in the left lane ahead of the ego merges into the ego's lane in front of it."
-describe yield "The ego approaches a four-way intersection 20 meters ahead and turns left. An oncoming car goes straight through the intersection while the ego yields and waits."
+describe yield "The ego goes straight through a four-way intersection 20 m ahead. A car on the crossing road from the right stops and yields to the ego."
 
 FIXTURE=../shared/fixtures/womd/motion_data_one_scenario.tfrecord
 if [ -f "$FIXTURE" ]; then

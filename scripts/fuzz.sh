@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets with clang into build-fuzz/ and fuzzes the WOMD TFRecord reader and
-# the Scenario -> Scene conversion for SECONDS (default 600), starting from a seed corpus cut out
-# of ../shared/fixtures/womd/motion_data_one_scenario.tfrecord.
-#   scripts/fuzz.sh [SECONDS]
+# Builds the libFuzzer targets with clang into build-fuzz/ and fuzzes, for SECONDS each (default
+# 600):
+#   womd   the WOMD TFRecord reader and the Scenario -> Scene conversion, from a seed corpus cut
+#          out of ../shared/fixtures/womd/motion_data_one_scenario.tfrecord;
+#   codes  the strict parsers of the codes (the prompt's answer format and JSON), from two
+#          well-formed answers.
+#   scripts/fuzz.sh [SECONDS] [womd|codes|all]      (default: all)
 # Environment: ITRAJ_FUZZ_BUILD_DIR (default build-fuzz), ITRAJ_JOBS (build parallelism, default 2).
 # The corpus grows in $BUILD/fuzz-work/corpus across runs; crashes land in $BUILD/fuzz-work/artifacts;
 # libFuzzer's log is $BUILD/fuzz-work/fuzz-0.log. docs/fuzzing.md records past runs.
@@ -20,7 +23,9 @@ if command -v ninja >/dev/null 2>&1; then GEN=(-G Ninja); fi
 CC=clang CXX=clang++ cmake -S . -B "$BUILD" "${GEN[@]}" -DCMAKE_BUILD_TYPE=Release \
   -DITRAJ_FUZZ=ON -DITRAJ_WITH_TORCH=OFF -DITRAJ_BUILD_TESTS=OFF -DITRAJ_BUILD_APPS=OFF \
   -DITRAJ_BUILD_BENCH=OFF >/dev/null
-cmake --build "$BUILD" -j "$JOBS" --target womd_tfrecord_fuzz make_womd_seeds
+WHICH=${2:-all}
+case "$WHICH" in womd|codes|all) ;; *) echo "fuzz.sh: target must be womd, codes or all; found '$WHICH'" >&2; exit 1 ;; esac
+cmake --build "$BUILD" -j "$JOBS" --target womd_tfrecord_fuzz make_womd_seeds codes_parse_fuzz
 
 WORK=$BUILD/fuzz-work
 mkdir -p "$WORK/seeds" "$WORK/corpus" "$WORK/artifacts"
@@ -30,13 +35,33 @@ else
   echo "fuzz.sh: $FIXTURE is absent: fuzzing from an empty corpus" >&2
 fi
 
-cd "$WORK"
-echo "fuzz.sh: fuzzing for ${SECS}s; log: $WORK/fuzz-0.log"
-set +e
-"$BUILD/bin/womd_tfrecord_fuzz" corpus seeds -jobs=1 -max_total_time="$SECS" -max_len=65536 \
-  -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$WORK/artifacts/"
-rc=$?
-set -e
-crashes=$(find "$WORK/artifacts" -type f | wc -l)
-echo "fuzz.sh: libFuzzer exit status $rc; $crashes artifact(s) in $WORK/artifacts; corpus: $(ls corpus | wc -l) inputs"
+rc=0
+if [ "$WHICH" != codes ]; then
+  cd "$WORK"
+  echo "fuzz.sh: fuzzing the WOMD reader for ${SECS}s; log: $WORK/fuzz-0.log"
+  set +e
+  "$BUILD/bin/womd_tfrecord_fuzz" corpus seeds -jobs=1 -max_total_time="$SECS" -max_len=65536 \
+    -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$WORK/artifacts/"
+  rc=$?
+  set -e
+  crashes=$(find "$WORK/artifacts" -type f | wc -l)
+  echo "fuzz.sh: womd: libFuzzer exit status $rc; $crashes artifact(s) in $WORK/artifacts; corpus: $(ls corpus | wc -l) inputs"
+  cd "$ROOT"
+fi
+if [ "$WHICH" != womd ]; then
+  CW=$BUILD/fuzz-work-codes
+  mkdir -p "$CW/seeds" "$CW/corpus" "$CW/artifacts"
+  printf "Vehicle Code:\n- 'V1': [-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]\n- 'V2': [0, 1, 0, 4, 4, 4, 3, 2, 0, 0]\nMap Code:\n- 'Map': [2, 2, 1, 1, 1, 1]\nInteraction Code:\n- 'I1': [0, 0, 0, 0, 0] | [0, 0, 0, 0, 0]\n- 'I2': [1, 1, 1, 0, 0] | [0, 0, 0, 0, 0]\n" > "$CW/seeds/answer.txt"
+  printf '{"map_code": [2, 2, 0, 0, -1, 1], "vehicle_codes": [[-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]], "interaction_codes": [[0, 0, 0, 0, 0, 0, 0, 0, 0, 0]]}\n' > "$CW/seeds/answer.json"
+  cd "$CW"
+  echo "fuzz.sh: fuzzing the codes parsers for ${SECS}s; log: $CW/fuzz-0.log"
+  set +e
+  "$BUILD/bin/codes_parse_fuzz" corpus seeds -jobs=1 -max_total_time="$SECS" -max_len=8192 \
+    -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$CW/artifacts/"
+  rc2=$?
+  set -e
+  crashes=$(find "$CW/artifacts" -type f | wc -l)
+  echo "fuzz.sh: codes: libFuzzer exit status $rc2; $crashes artifact(s) in $CW/artifacts; corpus: $(ls corpus | wc -l) inputs"
+  [ "$rc" -ne 0 ] || rc=$rc2
+fi
 exit "$rc"

@@ -1,6 +1,6 @@
 // sumo-corpus: one simulated SUMO run (net + FCD + lane changes + SSM) -> interaction-rich
 // training windows -> HDF5 shards. Used by scripts/make-sumo-corpus.sh; the rules are in
-// docs/sources-sumo.md (conversion) and sources/sumo_windows.h (which windows are cut).
+// docs/data-format.md, "SUMO conversion rules" (conversion) and sources/sumo_windows.h (which windows are cut).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>

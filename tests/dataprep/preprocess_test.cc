@@ -242,3 +242,46 @@ TEST(Preprocess, NuplanLogBecomesWindowsAroundTheEgo) {
   }
   EXPECT_TRUE(found);
 }
+
+// SUMO through preprocess, on the hand-made 0.6 s run of tests/data/sumo (6 steps at 0.1 s):
+// windows of 0.5 s (5 steps), ego chosen by sources/sumo_windows.h, one 120 s segment.
+TEST(Preprocess, SumoRunBecomesWindowsWithLabels) {
+  const std::string src = test::source_dir() + "/tests/data/sumo/";
+  const std::string dir = test::make_temp_dir("pp-sumo");
+  dataprep::PreprocessOptions o;
+  o.source = "sumo";
+  o.sumo_net = src + "tiny.net.xml";
+  o.sumo_fcd = src + "tiny.fcd.xml";
+  o.sumo_lanechanges = src + "tiny.lc.xml";
+  o.sumo_ssm = src + "tiny.ssm.xml";
+  o.sumo_routes = src + "tiny.rou.xml";
+  o.output_dir = dir + "/out";
+  o.window.window_s = 0.5;
+  o.window.stride_s = 0.1;
+  const auto r = dataprep::preprocess(o);
+  EXPECT_TRUE(r.skipped.empty()) << r.skipped[0].reason;
+  EXPECT_EQ(r.records_read, 1);  // one segment
+  ASSERT_GT(r.scenes_written, 0);
+  io::ShardReader reader(dir + "/out/" + r.shards.at(0).path);
+  ASSERT_EQ(reader.num_scenes(), r.scenes_written);
+  for (int64_t i = 0; i < reader.num_scenes(); ++i) {
+    const scene::Scene w = reader.read(i);
+    EXPECT_EQ(w.provenance.source, "sumo");
+    EXPECT_EQ(w.num_steps, 5);
+    EXPECT_EQ(w.agents[0].states[0].x_m, 0.0);
+    EXPECT_EQ(w.agents[0].states[0].heading_rad, 0.0);
+    EXPECT_FALSE(w.map.lanes.empty());
+  }
+  // A missing net is named, and nothing already written is touched.
+  o.sumo_net = src + "absent.net.xml";
+  o.overwrite = true;
+  try {
+    (void)dataprep::preprocess(o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--net file '" + src + "absent.net.xml' does not exist"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(io::ShardReader(dir + "/out/" + r.shards.at(0).path).num_scenes(), r.scenes_written);
+}

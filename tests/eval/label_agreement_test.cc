@@ -86,3 +86,22 @@ TEST(LabelAgreement, MatrixCountsAndAgreement) {
             std::string::npos)
       << m.to_markdown();
 }
+
+TEST(LabelAgreement, PassageOnACurvingPathIsNotScored) {
+  // The ego turns its heading by 90 deg over steps 0-20 on a ring (no label) and then passes a
+  // junction labelled "right" over steps 30-40: SUMO's dir is the junction movement, not the
+  // window's manoeuvre, so the passage is not scored.
+  test::SceneBuilder b(50, 0.1);
+  b.agent_from([](double t) {
+    scene::AgentState s;
+    const double h = std::min(t, 2.0) / 2.0 * geometry::kPi / 2;
+    s.x_m = 10 * t;
+    s.heading_rad = h;
+    s.valid = true;
+    return s;
+  });
+  scene::Scene w = b.build();
+  w.labels.junction_passages.push_back({0, 30, 40, TurnDirection::kRight});
+  const auto c = eval::label_classes(w, codes::extract_codes_detailed(w));
+  EXPECT_EQ(c[0], eval::kUnlabelled);
+}

@@ -175,6 +175,17 @@ PreprocessResult preprocess(const PreprocessOptions& o) {
   } else {
     inputs = {o.nuplan_db};
   }
+  std::vector<std::pair<const char*, std::string>> side_inputs;
+  if (o.source == "sumo") {
+    side_inputs = {{"--net", o.sumo_net}, {"--lanechanges", o.sumo_lanechanges},
+                   {"--ssm", o.sumo_ssm}, {"--routes", o.sumo_routes}};
+  } else if (o.source == "nuplan") {
+    side_inputs = {{"--map", o.nuplan_map}};
+  }
+  for (const auto& [flag, path] : side_inputs) {
+    ITRAJ_CHECK(path.empty() || fs::exists(path), "preprocess: %s file '%s' does not exist", flag,
+                path.c_str());
+  }
   for (const auto& f : inputs) {
     ITRAJ_CHECK(fs::exists(f), "preprocess: input file '%s' does not exist", f.c_str());
     result.bytes_read += static_cast<int64_t>(fs::file_size(f));

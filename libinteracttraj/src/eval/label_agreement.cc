@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "interacttraj/core/error.h"
+#include "interacttraj/geometry/vec2.h"
 
 namespace itraj::eval {
 
@@ -37,6 +38,7 @@ std::vector<int> label_classes(const scene::Scene& w, const codes::ExtractedCode
       }
     }
     int passages = 0, inside = 0;
+    int32_t enter = -1, exit = -1;
     scene::TurnDirection dir = scene::TurnDirection::kStraight;
     for (const auto& p : w.labels.junction_passages) {
       if (p.agent != agent) continue;
@@ -44,7 +46,23 @@ std::vector<int> label_classes(const scene::Scene& w, const codes::ExtractedCode
       if (p.enter_step >= 0 && p.exit_step <= T - 1 && p.exit_step - p.enter_step + 1 >= min_passage) {
         ++inside;
         dir = p.direction;
+        enter = p.enter_step;
+        exit = p.exit_step;
       }
+    }
+    // SUMO's `dir` describes the movement through the junction only; it is the window's
+    // manoeuvre when the vehicle drives straight outside the junction. On a roundabout ring or a
+    // curved road (normal edges, no label) the heading also turns outside the junction.
+    if (inside == 1) {
+      double outside_turn = 0.0;
+      for (size_t t = 1; t < a.states.size(); ++t) {
+        const auto& s0 = a.states[t - 1];
+        const auto& s1 = a.states[t];
+        const auto step = static_cast<int32_t>(t);
+        if (!s0.valid || !s1.valid || (step > enter && step <= exit)) continue;
+        outside_turn += geometry::wrap_angle(s1.heading_rad - s0.heading_rad);
+      }
+      if (std::fabs(outside_turn) > o.max_outside_turn_rad) inside = -1;  // not scored
     }
     int c = kUnlabelled;
     if (all_valid && stationary && lane_changes == 0) {

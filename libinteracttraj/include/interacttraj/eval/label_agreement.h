@@ -6,10 +6,14 @@
 //                stationary_speed_mps at every step, and no lane-change label (SUMO's continuous
 //                lane changes move a queued vehicle sideways at zero speed);
 //   * left-turn / right-turn: one junction passage with SUMO dir l / r lying wholly inside the
-//                window (enter_step >= 0, exit_step <= T - 1) and lasting >= min_passage_s;
+//                window (enter_step >= 0, exit_step <= T - 1), lasting >= min_passage_s, with the
+//                vehicle's net heading change OUTSIDE the passage below max_outside_turn_rad
+//                (SUMO's dir describes the junction movement only: on a roundabout ring or a
+//                curved road the window's manoeuvre is something else, so it is not scored);
 //   * left-change-lane / right-change-lane: exactly one lane-change label, at a step at least
 //                edge_margin_s from both ends of the window, and no turning junction passage;
-//   * straight:  one junction passage with dir s wholly inside the window and no lane change;
+//   * straight:  one junction passage with dir s wholly inside the window (same conditions) and
+//                no lane change;
 //   * unlabelled: anything else (no label, several, a label at the window's edge, a turnaround,
 //                partly-left/right, a vehicle not valid throughout). Reported, never scored.
 // Frames: any (labels and Psi are frame-free). Rows are Psi's rows (codes/extractor.h).
@@ -30,6 +34,7 @@ struct LabelAgreementOptions {
   double edge_margin_s = 1.5;         ///< lane-change labels this close to a window end: unlabelled
   double min_passage_s = 1.0;         ///< shorter junction passages: unlabelled
   double stationary_speed_mps = 0.1;  ///< SUMO speed below this at every step: a stop
+  double max_outside_turn_rad = 0.35; ///< 20 deg: heading change allowed outside the junction
 };
 
 /// Label classes 0..5 use codes::TrajectoryType's numbering; 6 is "unlabelled".

@@ -5,7 +5,7 @@
 // which is the map's meta 'projectedCoordSystem'. Map layers are reprojected into it with PROJ
 // from the CRS of each layer (gpkg_geometry_columns.srs_id).
 //
-// What a converted Scene holds (docs/sources-nuplan.md, "nuPlan conversion rules"):
+// What a converted Scene holds (docs/data-format.md, "nuPlan conversion rules"):
 //   * time grid: dt_s = options.dt_s (0.1 s). Step k is the instant t0 + k·dt, t0 = the scene's
 //     first lidar_pc timestamp; num_steps = floor((t_last - t0) / dt) + 1. Step k takes the
 //     lidar_pc (about 20 Hz) NEAREST to its instant, if that one is less than dt/2 away; else

@@ -5,7 +5,7 @@
 // `net_offset` is SUMO's <location netOffset>, which SUMO ADDED to the original coordinates
 // (original = net - net_offset). Nothing is shifted here.
 //
-// Conversion rules (docs/sources-sumo.md, "Network"):
+// Conversion rules (docs/data-format.md, "SUMO conversion rules" / "Network"):
 //   * lanes: every <lane> of every <edge> except pedestrian-only lanes (allow="pedestrian") and
 //     the lanes of function="crossing" / "walkingarea" edges. Lane::id = its index in
 //     Map::lanes. centerline = the lane's `shape`. speed_limit_mps = `speed`.
@@ -65,7 +65,7 @@ struct SumoTlsProgram {
   [[nodiscard]] double cycle_s() const;
   /// The state string at simulation time t (static programs): cycle position
   /// p = (t - offset) mod cycle, phase k with start_k <= p < start_k + duration_k. Checked
-  /// against SUMO's SaveTLSStates output (docs/sources-sumo.md).
+  /// against SUMO's SaveTLSStates output (docs/data-format.md, "SUMO conversion rules").
   [[nodiscard]] const std::string& state_at(double t_s) const;
 };
 

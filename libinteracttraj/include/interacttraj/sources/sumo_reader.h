@@ -3,7 +3,7 @@
 //
 // SUMO TRAFFIC IS SIMULATED, not recorded: the labels are what the simulator's models did.
 //
-// Scene produced (FrameKind::kSource = SUMO's net frame, metres; docs/sources-sumo.md):
+// Scene produced (FrameKind::kSource = SUMO's net frame, metres; docs/data-format.md, "SUMO conversion rules"):
 //   * dt_s = options.dt_s (0.1). Every FCD <timestep time> must lie on that grid (simulate with
 //     --step-length 0.1); step k <-> time t0 + k*dt, t0 = the first timestep (or the segment's
 //     start); timestamps_s holds the absolute simulation times.
