@@ -52,7 +52,7 @@ TEST(OpenAiClient, SendsTheChatCompletionRequestAndReturnsTheContent) {
     res.set_content(completion_body("V1: [0, 1, 2]"), "application/json");
   });
   OpenAiOptions o = test_options(server);
-  o.api_key = "sk-test-0123456789";
+  o.api_key = "fake.key.01234";
   o.temperature = 0.25;
   o.max_tokens = 300;
   OpenAiClient client(o);
@@ -64,7 +64,7 @@ TEST(OpenAiClient, SendsTheChatCompletionRequestAndReturnsTheContent) {
   const auto req = server.recorded()[0];
   EXPECT_EQ(req.method, "POST");
   EXPECT_EQ(req.path, "/v1/chat/completions");
-  EXPECT_EQ(req.header("Authorization"), "Bearer sk-test-0123456789");
+  EXPECT_EQ(req.header("Authorization"), "Bearer fake.key.01234");
   EXPECT_EQ(req.header("Content-Type"), "application/json");
   const auto j = req.json();
   EXPECT_EQ(j["model"], "test-model");
@@ -376,7 +376,7 @@ TEST(OpenAiClient, ConnectionRefusedIsRetriedThenReported) {
 
 // ---- the key policy ------------------------------------------------------------------------
 
-constexpr const char* kSecret = "sk-SECRET-abcdef0123456789";
+constexpr const char* kSecret = "FAKE.SECRET.abcdef";
 
 TEST(OpenAiKeyPolicy, ServerEchoOfTheKeyIsRedactedFromTheError) {
   TestServer server([](int, const httplib::Request& req, httplib::Response& res) {
