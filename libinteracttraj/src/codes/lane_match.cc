@@ -10,14 +10,6 @@ namespace itraj::codes::detail {
 
 using geometry::Vec2;
 
-namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kLaneEndOvershootM = 0.5;
-constexpr double kJunctionMatchPenaltyM = 0.5;
-constexpr double kHeadingMatchWeight = 2.0;
-constexpr int kMaxRouteHops = 10;
-
 // Unit direction of the first or last non-degenerate segment.
 bool end_direction(const std::vector<Vec2>& pts, bool front, Vec2* dir) {
   const size_t n = pts.size();
@@ -32,6 +24,15 @@ bool end_direction(const std::vector<Vec2>& pts, bool front, Vec2* dir) {
   }
   return false;
 }
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kLaneEndOvershootM = 0.5;
+constexpr double kJunctionMatchPenaltyM = 0.5;
+constexpr double kHeadingMatchWeight = 2.0;
+constexpr int kMaxRouteHops = 10;
+
 
 // Is p past the end of lane i (beyond the perpendicular through its last point)?
 bool beyond_end(const scene::Lane& l, Vec2 p) {

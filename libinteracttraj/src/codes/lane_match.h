@@ -59,4 +59,8 @@ struct LaneMatch {
 [[nodiscard]] double route_lateral_change(const LaneIndex& index, const scene::Agent& agent,
                                           const CodeOptions& options);
 
+/// Unit direction of the first (front) or last non-degenerate segment of a polyline; false when
+/// every segment is shorter than 1e-9 m.
+bool end_direction(const std::vector<geometry::Vec2>& pts, bool front, geometry::Vec2* dir);
+
 }  // namespace itraj::codes::detail

@@ -33,20 +33,7 @@ bool is_junction(const Lane& l) { return detail::junction_flagged(l); }
 
 Vec2 unit(double a) { return {std::cos(a), std::sin(a)}; }
 
-// Direction of the first (front) or last non-degenerate segment; nullopt for a point-like line.
-bool end_direction(const std::vector<Vec2>& pts, bool front, Vec2* dir) {
-  const size_t n = pts.size();
-  for (size_t k = 0; k + 1 < n; ++k) {
-    const size_t i = front ? k : n - 2 - k;
-    const Vec2 d = pts[i + 1] - pts[i];
-    const double len = d.norm();
-    if (len > 1e-9) {
-      *dir = d / len;
-      return true;
-    }
-  }
-  return false;
-}
+using detail::end_direction;
 
 double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
   const Vec2 ab = b - a;
