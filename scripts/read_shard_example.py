@@ -29,8 +29,8 @@ def main():
     with h5py.File(path, "r") as f:
         if f.attrs["magic"] != "interacttraj-shard":
             sys.exit(f"{path}: not an interacttraj shard")
-        if int(f.attrs["schema_version"]) != 1:
-            sys.exit(f"{path}: schema_version {f.attrs['schema_version']}, this script reads 1")
+        if int(f.attrs["schema_version"]) != 2:
+            sys.exit(f"{path}: schema_version {f.attrs['schema_version']}, this script reads 2")
         n = int(f.attrs["num_scenes"])
         if not 0 <= i < n:
             sys.exit(f"{path}: scene index {i} out of range [0, {n})")

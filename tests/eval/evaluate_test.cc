@@ -253,11 +253,13 @@ TEST(Breakdown, LabelTypesFollowTheMapping) {
   s.labels.junction_passages.push_back({1, 10, 30, scene::TurnDirection::kStraight});
   s.labels.lane_changes.push_back({1, 40, scene::LaneChangeDirection::kRight, ""});  // beats 's'
   s.labels.junction_passages.push_back({2, 45, 60, scene::TurnDirection::kRight});   // 0.5 s in window
+  // SUMO's 'r' at a roundabout node (the merge into the ring) is not a right turn.
+  s.labels.junction_passages.push_back({3, 0, 20, scene::TurnDirection::kRight, /*roundabout=*/true});
   const auto t = label_types(s);
   EXPECT_EQ(t[0], "left-turn");
   EXPECT_EQ(t[1], "right-change-lane");
   EXPECT_EQ(t[2], "no-label");  // its passage lasts steps 45..49 only (< 1 s)
-  EXPECT_EQ(t[3], "no-label");
+  EXPECT_EQ(t[3], "roundabout");
 }
 
 TEST(Breakdown, OvertakeMergeAndYieldRules) {

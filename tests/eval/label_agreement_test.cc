@@ -105,3 +105,23 @@ TEST(LabelAgreement, PassageOnACurvingPathIsNotScored) {
   const auto c = eval::label_classes(w, codes::extract_codes_detailed(w));
   EXPECT_EQ(c[0], eval::kUnlabelled);
 }
+
+TEST(LabelAgreement, RoundaboutPassagesHaveTheirOwnUnscoredRow) {
+  // Agent 0 passes a roundabout node labelled "right" (SUMO's dir for the merge into the ring)
+  // wholly inside the window: its own class, not a right turn. Agent 2 (speed 0 throughout) has
+  // a roundabout passage too (queued at the entry): still a stop, the stop rule comes first.
+  scene::Scene w = make_window();
+  w.labels.junction_passages.push_back({0, 10, 30, TurnDirection::kRight, /*roundabout=*/true});
+  w.labels.junction_passages.push_back({2, 0, 49, TurnDirection::kRight, /*roundabout=*/true});
+  // Agent 1's lane change away from the roundabout is still scored.
+  w.labels.lane_changes.push_back({1, 25, LaneChangeDirection::kLeft, "speedGain"});
+  const auto c = eval::label_classes(w, codes::extract_codes_detailed(w));
+  EXPECT_EQ(c[0], eval::kRoundabout);
+  EXPECT_EQ(c[1], static_cast<int>(codes::TrajectoryType::kLeftLaneChange));
+  EXPECT_EQ(c[2], static_cast<int>(codes::TrajectoryType::kStop));
+  eval::ConfusionMatrix m;
+  eval::add_label_agreement(w, codes::CodeOptions{}, eval::LabelAgreementOptions{}, &m);
+  EXPECT_EQ(m.row_total(eval::kRoundabout), 1);
+  EXPECT_TRUE(std::isnan(m.agreement(eval::kRoundabout)));
+  EXPECT_NE(m.to_markdown().find("| roundabout (not scored) |"), std::string::npos) << m.to_markdown();
+}

@@ -93,6 +93,7 @@ Scene full_scene(int k) {
                                    "strategic|urgent|" + std::string(1000, 'r')});
   s.labels.lane_changes.push_back({1, 2, scene::LaneChangeDirection::kLeft, ""});
   s.labels.junction_passages.push_back({1, 3, 7, scene::TurnDirection::kPartlyLeft});
+  s.labels.junction_passages.push_back({0, 8, 9, scene::TurnDirection::kRight, /*roundabout=*/true});
   s.labels.follows.push_back({0, 1, 0, T - 1});
   s.labels.conflicts.push_back({0, 1, scene::ConflictType::kCrossing, 5, 1, 1.75, -1.0});
   s.labels.conflicts.push_back({1, 0, scene::ConflictType::kMerging, 6, -1, -1.0, 0.3});

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "interacttraj/geometry/polyline.h"
@@ -73,7 +74,10 @@ TEST_F(SumoEndToEnd, ConvertsAndCutsWindows) {
   EXPECT_GT(st.vehicle_states, 1000);
   // A signalised grid with turns: some passages turn, some vehicles follow others.
   int turns = 0;
-  for (const auto& p : src.labels.junction_passages) turns += p.direction != scene::TurnDirection::kStraight;
+  for (const auto& p : src.labels.junction_passages) {
+    turns += p.direction != scene::TurnDirection::kStraight;
+    EXPECT_FALSE(p.roundabout);  // netgenerate's grid has no <roundabout>
+  }
   EXPECT_GT(turns, 0);
   EXPECT_FALSE(src.labels.follows.empty());
   EXPECT_FALSE(src.signals.empty());
@@ -178,4 +182,35 @@ TEST_F(SumoEndToEnd, CentreIsHalfALengthBehindSumosFrontBumper) {
 }
 
 }  // namespace
+// The corpus roundabout (scripts/sumo/plain_networks.py, through netconvert, which keeps the
+// <roundabout> element): every junction passage is at a ring node and flagged, and SUMO labels the
+// entries and exits of the counter-clockwise ring 'r'.
+TEST(SumoRoundaboutEndToEnd, PassagesAtRingNodesAreFlagged) {
+  if (!have("sumo") || !have("netconvert")) GTEST_SKIP() << "sumo / netconvert not on PATH";
+  const std::string d = test::make_temp_dir("sumo-roundabout");
+  ASSERT_EQ(sh(d, "python3 '" + test::source_dir() + "/scripts/sumo/plain_networks.py' roundabout 1 pre && "
+                  "netconvert -n pre.nod.xml -e pre.edg.xml -o net.xml"), 0) << d << "/log.txt";
+  ASSERT_EQ(sh(d, "python3 $SUMO_HOME/tools/randomTrips.py -n net.xml -b 0 -e 40 -p 1.5 --seed 3 "
+                  "-o trips.xml -r routes.rou.xml"), 0) << d << "/log.txt";
+  ASSERT_EQ(sh(d, "sumo -n net.xml -r routes.rou.xml --step-length 0.1 --end 60 --seed 3 "
+                  "--fcd-output fcd.xml --fcd-output.attributes x,y,angle,type,speed,lane "
+                  "--no-step-log true --no-warnings true"), 0) << d << "/log.txt";
+  const SumoNet net = read_sumo_net(d + "/net.xml");
+  EXPECT_EQ(net.roundabout_nodes, (std::set<std::string>{"R0", "R1", "R2", "R3"}));
+  EXPECT_EQ(net.roundabout_edges, (std::set<std::string>{"ring0", "ring1", "ring2", "ring3"}));
+  EXPECT_EQ(net.lane_on_roundabout[static_cast<size_t>(net.lane_id("ring0_0"))], 1);
+  EXPECT_EQ(net.lane_on_roundabout[static_cast<size_t>(net.lane_id("O0R0_0"))], 0);  // an approach
+  SumoInputs in;
+  in.net = d + "/net.xml";
+  in.fcd = d + "/fcd.xml";
+  const scene::Scene src = read_sumo(in);
+  int right = 0;
+  for (const auto& p : src.labels.junction_passages) {
+    EXPECT_TRUE(p.roundabout);
+    right += p.direction == scene::TurnDirection::kRight;
+  }
+  EXPECT_GT(right, 0);
+  EXPECT_FALSE(src.labels.junction_passages.empty());
+}
+
 }  // namespace itraj::sources

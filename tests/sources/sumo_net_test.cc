@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
+#include <set>
 
 #include "interacttraj/core/error.h"
 #include "interacttraj/sources/sumo_net.h"
@@ -162,6 +164,42 @@ TEST(SumoNet, ProgramOffsetMatchesSumo) {
   EXPECT_EQ(p.state_at(51.9), "a");
   EXPECT_EQ(p.state_at(52.0), "b");
   EXPECT_EQ(p.state_at(55.0), "c");
+}
+
+// tiny.net.xml with a <roundabout> naming junction B and edge BD added before </net>.
+std::string with_roundabout(const std::string& dir, const std::string& element) {
+  std::ifstream in(data("tiny.net.xml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.rfind("</net>"), 6, "    " + element + "\n</net>");
+  const std::string path = dir + "/roundabout.net.xml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(SumoNet, RoundaboutMarksItsJunctionsAndRingLanes) {
+  const std::string dir = test::make_temp_dir("sumo-net-roundabout");
+  const SumoNet plain = read_sumo_net(data("tiny.net.xml"));
+  EXPECT_TRUE(plain.roundabout_nodes.empty());
+  EXPECT_EQ(plain.lane_on_roundabout, std::vector<uint8_t>(plain.map.lanes.size(), 0));
+
+  const SumoNet net = read_sumo_net(with_roundabout(dir, "<roundabout nodes=\"B\" edges=\"BD\"/>"));
+  EXPECT_EQ(net.roundabout_nodes, std::set<std::string>{"B"});
+  EXPECT_EQ(net.roundabout_edges, std::set<std::string>{"BD"});
+  auto on = [&](const char* lane) { return net.lane_on_roundabout.at(static_cast<size_t>(net.lane_id(lane))); };
+  EXPECT_EQ(on(":B_0_0"), 1);  // internal lanes of junction B
+  EXPECT_EQ(on(":B_1_1"), 1);
+  EXPECT_EQ(on("BD_1"), 1);    // the ring edge (BD_0 is a sidewalk, not converted)
+  EXPECT_EQ(on("AB_0"), 0);
+  EXPECT_EQ(on("BC_1"), 0);
+
+  // A roundabout naming a junction or an edge the net does not have.
+  std::string e = error_of([&] { (void)read_sumo_net(with_roundabout(dir, "<roundabout nodes=\"B Q\" edges=\"BD\"/>")); });
+  EXPECT_NE(e.find("roundabout.net.xml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("<roundabout nodes=...>: junction 'Q' is not in the net"), std::string::npos) << e;
+  e = error_of([&] { (void)read_sumo_net(with_roundabout(dir, "<roundabout nodes=\"B\" edges=\"ring9\"/>")); });
+  EXPECT_NE(e.find("<roundabout edges=...>: edge 'ring9' is not in the net"), std::string::npos) << e;
+  e = error_of([&] { (void)read_sumo_net(with_roundabout(dir, "<roundabout nodes=\"B\"/>")); });
+  EXPECT_NE(e.find("edges"), std::string::npos) << e;
 }
 
 TEST(SumoNet, Errors) {

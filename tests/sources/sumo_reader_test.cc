@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <iterator>
 
 #include "interacttraj/core/error.h"
 #include "interacttraj/sources/sumo_reader.h"
@@ -148,6 +149,22 @@ TEST(SumoReader, TurningVehicleJunctionPassage) {
   EXPECT_EQ(p.enter_step, 2);
   EXPECT_EQ(p.exit_step, 4);
   EXPECT_EQ(p.direction, scene::TurnDirection::kRight);
+}
+
+TEST(SumoReader, PassageAtARoundaboutNodeIsFlagged) {
+  // The same run on tiny.net.xml with junction B declared a roundabout node.
+  const std::string dir = test::make_temp_dir("sumo-reader-roundabout");
+  std::ifstream in(data("tiny.net.xml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.rfind("</net>"), 6, "<roundabout nodes=\"B\" edges=\"BD\"/>\n</net>");
+  std::ofstream(dir + "/net.xml") << text;
+  SumoInputs inputs = tiny_inputs();
+  inputs.net = dir + "/net.xml";
+  const scene::Scene s = read_sumo(inputs, short_follows());
+  ASSERT_EQ(s.labels.junction_passages.size(), 1u);
+  EXPECT_TRUE(s.labels.junction_passages[0].roundabout);
+  EXPECT_EQ(s.labels.junction_passages[0].direction, scene::TurnDirection::kRight);
+  EXPECT_FALSE(read_sumo(tiny_inputs(), short_follows()).labels.junction_passages[0].roundabout);
 }
 
 TEST(SumoReader, FollowLabelBridgesShortGaps) {

@@ -33,6 +33,10 @@ std::vector<std::string> label_types(const scene::Scene& s, double min_passage_s
   for (const auto& p : s.labels.junction_passages) {
     const int32_t a = std::max<int32_t>(p.enter_step, 0), b = std::min<int32_t>(p.exit_step, T - 1);
     if (b - a + 1 < min_steps) continue;
+    if (p.roundabout) {
+      set(p.agent, 3, "roundabout");
+      continue;
+    }
     switch (p.direction) {
       case scene::TurnDirection::kLeft: set(p.agent, 3, "left-turn"); break;
       case scene::TurnDirection::kRight: set(p.agent, 3, "right-turn"); break;

@@ -11,6 +11,7 @@ namespace itraj::eval {
 namespace {
 const char* class_name(int c) {
   if (c == kUnlabelled) return "unlabelled";
+  if (c == kRoundabout) return "roundabout (not scored)";
   return codes::to_string(static_cast<codes::TrajectoryType>(c));
 }
 }  // namespace
@@ -38,11 +39,13 @@ std::vector<int> label_classes(const scene::Scene& w, const codes::ExtractedCode
       }
     }
     int passages = 0, inside = 0;
+    bool roundabout = false;
     int32_t enter = -1, exit = -1;
     scene::TurnDirection dir = scene::TurnDirection::kStraight;
     for (const auto& p : w.labels.junction_passages) {
       if (p.agent != agent) continue;
       ++passages;
+      if (p.roundabout && p.exit_step >= 0 && p.enter_step <= T - 1) roundabout = true;
       if (p.enter_step >= 0 && p.exit_step <= T - 1 && p.exit_step - p.enter_step + 1 >= min_passage) {
         ++inside;
         dir = p.direction;
@@ -69,6 +72,8 @@ std::vector<int> label_classes(const scene::Scene& w, const codes::ExtractedCode
       c = static_cast<int>(codes::TrajectoryType::kStop);
     } else if (!all_valid) {
       c = kUnlabelled;
+    } else if (roundabout) {
+      c = kRoundabout;
     } else if (passages == 1 && inside == 1 && dir == scene::TurnDirection::kLeft) {
       c = static_cast<int>(codes::TrajectoryType::kLeftTurn);
     } else if (passages == 1 && inside == 1 && dir == scene::TurnDirection::kRight) {
@@ -107,7 +112,7 @@ int64_t ConfusionMatrix::row_total(int c) const {
 
 double ConfusionMatrix::agreement(int c) const {
   const int64_t n = row_total(c);
-  if (n == 0 || c == kUnlabelled) return std::numeric_limits<double>::quiet_NaN();
+  if (n == 0 || c == kUnlabelled || c == kRoundabout) return std::numeric_limits<double>::quiet_NaN();
   return static_cast<double>(counts[static_cast<size_t>(c)][static_cast<size_t>(c)]) /
          static_cast<double>(n);
 }

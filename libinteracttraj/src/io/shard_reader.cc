@@ -349,9 +349,10 @@ scene::Scene ShardReader::read(int64_t i) const {
     const auto enter = t.col("enter_step").read<int32_t>(b, n);
     const auto exit = t.col("exit_step").read<int32_t>(b, n);
     const auto dir = t.col("direction").read<int8_t>(b, n);
+    const auto roundabout = t.col("roundabout").read<int8_t>(b, n);
     for (size_t k = 0; k < static_cast<size_t>(n); ++k) {
       s.labels.junction_passages.push_back(
-          {agent[k], enter[k], exit[k], static_cast<scene::TurnDirection>(dir[k])});
+          {agent[k], enter[k], exit[k], static_cast<scene::TurnDirection>(dir[k]), roundabout[k] != 0});
     }
   }
   {

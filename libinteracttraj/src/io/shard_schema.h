@@ -1,4 +1,4 @@
-// The on-disk layout of a shard (schema_version 1) in one place, shared by the writer and the
+// The on-disk layout of a shard (schema_version 2) in one place, shared by the writer and the
 // reader; docs/data-format.md ("Shard layout") describes the same tables in prose.
 //
 // A shard is a set of TABLES (HDF5 groups). Each table is a set of COLUMNS (1-D or 2-D chunked
@@ -48,7 +48,7 @@ inline constexpr const char* kAttrWindowRange = "window_range_m";
 inline constexpr const char* kAttrWindowStart = "window_start_s";
 inline constexpr const char* kAttrColumns = "columns";  // on 2-D datasets
 
-/// Every table of schema_version 1, in the order the writer creates them.
+/// Every table of schema_version 2, in the order the writer creates them.
 const std::vector<TableSpec>& tables();
 
 }  // namespace itraj::io::schema

@@ -318,18 +318,20 @@ void ShardWriter::write(const scene::Scene& s) {
   }
   {
     std::vector<int32_t> agent, enter, exit;
-    std::vector<int8_t> dir;
+    std::vector<int8_t> dir, roundabout;
     for (const auto& x : s.labels.junction_passages) {
       agent.push_back(x.agent);
       enter.push_back(x.enter_step);
       exit.push_back(x.exit_step);
       dir.push_back(i8(x.direction));
+      roundabout.push_back(x.roundabout ? 1 : 0);
     }
     TableWriter& t = m.table("labels/junction_passages");
     t.col("agent").append(agent);
     t.col("enter_step").append(enter);
     t.col("exit_step").append(exit);
     t.col("direction").append(dir);
+    t.col("roundabout").append(roundabout);
   }
   {
     std::vector<int32_t> follower, leader, start, end;

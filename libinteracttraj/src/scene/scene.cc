@@ -54,8 +54,8 @@ bool operator==(const LaneChangeLabel& a, const LaneChangeLabel& b) {
          std::tie(b.agent, b.step, b.direction, b.reason);
 }
 bool operator==(const JunctionPassageLabel& a, const JunctionPassageLabel& b) {
-  return std::tie(a.agent, a.enter_step, a.exit_step, a.direction) ==
-         std::tie(b.agent, b.enter_step, b.exit_step, b.direction);
+  return std::tie(a.agent, a.enter_step, a.exit_step, a.direction, a.roundabout) ==
+         std::tie(b.agent, b.enter_step, b.exit_step, b.direction, b.roundabout);
 }
 bool operator==(const FollowLabel& a, const FollowLabel& b) {
   return std::tie(a.follower, a.leader, a.start_step, a.end_step) ==

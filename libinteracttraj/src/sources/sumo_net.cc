@@ -166,6 +166,18 @@ std::string junction_from_internal_name(const std::string& lane) {
   return s;
 }
 
+/// Space-separated ids ("a b  c") as a list; empty parts skipped.
+std::vector<std::string> split_ids(const std::string& s) {
+  std::vector<std::string> out;
+  size_t p = 0;
+  while (p < s.size()) {
+    const size_t q = std::min(s.find(' ', p), s.size());
+    if (q > p) out.push_back(s.substr(p, q - p));
+    p = q + 1;
+  }
+  return out;
+}
+
 void add_unique(std::vector<int64_t>* v, int64_t x) {
   if (std::find(v->begin(), v->end(), x) == v->end()) v->push_back(x);
 }
@@ -180,6 +192,12 @@ SumoNet read_sumo_net(const std::string& path) {
   std::vector<RawEdge> edges;
   std::vector<RawConnection> connections;
   std::unordered_map<std::string, std::string> internal_lane_junction;
+  std::set<std::string> junction_ids;
+  struct RawRoundabout {
+    std::vector<std::string> nodes, edges;
+    int64_t line = 0;
+  };
+  std::vector<RawRoundabout> roundabouts;
   std::set<std::string> tls_seen;
   bool saw_net = false, in_edge = false, in_tls = false;
   int depth = 0;
@@ -229,13 +247,17 @@ SumoNet read_sumo_net(const std::string& path) {
           const std::string type = f.str_or(a, "type", "");
           if (type == "internal") return;
           const std::string id = f.str("junction", a, "id");
-          const std::string lanes = f.str_or(a, "intLanes", "");
-          size_t p = 0;
-          while (p < lanes.size()) {
-            const size_t q = std::min(lanes.find(' ', p), lanes.size());
-            if (q > p) internal_lane_junction[lanes.substr(p, q - p)] = id;
-            p = q + 1;
-          }
+          junction_ids.insert(id);
+          for (const std::string& l : split_ids(f.str_or(a, "intLanes", ""))) internal_lane_junction[l] = id;
+        } else if (el == "roundabout") {
+          RawRoundabout r;
+          r.nodes = split_ids(f.str("roundabout", a, "nodes"));
+          r.edges = split_ids(f.str("roundabout", a, "edges"));
+          r.line = f.line();
+          ITRAJ_CHECK(!r.nodes.empty() && !r.edges.empty(),
+                      "%s: <roundabout>: 'nodes' and 'edges' must each name at least one id",
+                      f.where().c_str());
+          roundabouts.push_back(std::move(r));
         } else if (el == "connection") {
           RawConnection c;
           c.from = f.str("connection", a, "from");
@@ -445,6 +467,31 @@ SumoNet read_sumo_net(const std::string& path) {
   for (scene::Lane& l : net.map.lanes) {  // second pass for split internal lanes
     if (!l.is_junction_internal || l.entry_lanes.empty()) continue;
     l.type = net.map.lanes[static_cast<size_t>(l.entry_lanes.front())].type;
+  }
+
+  // ---- roundabouts ----
+  for (const RawRoundabout& r : roundabouts) {
+    for (const std::string& n : r.nodes) {
+      ITRAJ_CHECK(junction_ids.count(n) != 0, "%s:%lld: <roundabout nodes=...>: junction '%s' is not in the net",
+                  path.c_str(), static_cast<long long>(r.line), n.c_str());
+      net.roundabout_nodes.insert(n);
+    }
+    for (const std::string& e : r.edges) {
+      ITRAJ_CHECK(edge_lanes.count(e) != 0, "%s:%lld: <roundabout edges=...>: edge '%s' is not in the net",
+                  path.c_str(), static_cast<long long>(r.line), e.c_str());
+      net.roundabout_edges.insert(e);
+    }
+  }
+  net.lane_on_roundabout.assign(net.map.lanes.size(), 0);
+  for (const std::string& e : net.roundabout_edges) {
+    for (int64_t id : edge_lanes[e]) {
+      if (id >= 0) net.lane_on_roundabout[static_cast<size_t>(id)] = 1;
+    }
+  }
+  for (size_t i = 0; i < net.map.lanes.size(); ++i) {
+    if (net.map.lanes[i].is_junction_internal && net.roundabout_nodes.count(net.lane_junction[i]) != 0) {
+      net.lane_on_roundabout[i] = 1;
+    }
   }
   return net;
 }

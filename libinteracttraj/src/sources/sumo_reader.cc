@@ -242,6 +242,7 @@ struct Passage {
   int32_t junction = -1;
   int64_t enter = 0, last = 0;
   char dir = 0;
+  bool roundabout = false;  ///< the junction is a roundabout node
 };
 struct Follow {
   int32_t follower = 0, leader = -1;
@@ -410,6 +411,7 @@ class FcdPass {
         p.junction = junction;
         p.enter = p.last = step;
         p.dir = dir;
+        p.roundabout = net_.lane_on_roundabout[static_cast<size_t>(r.lane)] != 0;
       }
     } else {
       close_passage(&p);
@@ -632,6 +634,7 @@ class FcdPass {
       l.enter_step = static_cast<int32_t>(p.enter - start);
       l.exit_step = static_cast<int32_t>(std::min(p.last, end - 1) - start);
       l.direction = d;
+      l.roundabout = p.roundabout;
       L.junction_passages.push_back(l);
     };
     for (const Passage& p : passages_) add_passage(p);

@@ -28,8 +28,9 @@ namespace itraj::eval {
 
 /// Label type of every agent (indexed by Scene::agents), "" for all when !has_labels(s). Names
 /// (the first rule that applies wins):
-///   1. a junction passage that lasts >= min_passage_s inside the window, by SUMO's dir:
-///      l "left-turn", r "right-turn", t "turnaround", L "partly-left", R "partly-right";
+///   1. a junction passage that lasts >= min_passage_s inside the window: "roundabout" when its
+///      junction is a roundabout node (SUMO's dir there is the merge into / out of the ring), else
+///      by SUMO's dir: l "left-turn", r "right-turn", t "turnaround", L "partly-left", R "partly-right";
 ///   2. a lane-change label inside the window: "left-change-lane" / "right-change-lane";
 ///   3. a junction passage with dir s (>= min_passage_s): "straight";
 ///   4. otherwise "no-label".

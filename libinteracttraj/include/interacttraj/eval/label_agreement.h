@@ -5,6 +5,11 @@
 //   * stop:      valid at every step, SUMO's speed (the state's velocity) below
 //                stationary_speed_mps at every step, and no lane-change label (SUMO's continuous
 //                lane changes move a queued vehicle sideways at zero speed);
+//   * roundabout: any junction passage through a roundabout node (JunctionPassageLabel::roundabout)
+//                overlapping the window. SUMO's dir there is the merge into or out of the ring ('r'
+//                at every entry and exit), not the vehicle's manoeuvre, and a whole traversal does
+//                not fit in a 5 s window (the corpus rings: 30 m radius, 8.33 m/s, a quarter ring
+//                alone takes 5.7 s). Its own row, reported, never scored;
 //   * left-turn / right-turn: one junction passage with SUMO dir l / r lying wholly inside the
 //                window (enter_step >= 0, exit_step <= T - 1), lasting >= min_passage_s, with the
 //                vehicle's net heading change OUTSIDE the passage below max_outside_turn_rad
@@ -37,9 +42,11 @@ struct LabelAgreementOptions {
   double max_outside_turn_rad = 0.35; ///< 20 deg: heading change allowed outside the junction
 };
 
-/// Label classes 0..5 use codes::TrajectoryType's numbering; 6 is "unlabelled".
+/// Label classes 0..5 use codes::TrajectoryType's numbering; 6 is "unlabelled", 7 "roundabout"
+/// (neither is scored).
 inline constexpr int kUnlabelled = 6;
-inline constexpr int kNumLabelClasses = 7;
+inline constexpr int kRoundabout = 7;
+inline constexpr int kNumLabelClasses = 8;
 
 /// Label class of each Psi row of `window` (size = extracted.agent_indices.size()).
 [[nodiscard]] std::vector<int> label_classes(const scene::Scene& window,
@@ -52,7 +59,8 @@ struct ConfusionMatrix {
   int64_t windows = 0;
   void add(int label_class, int psi_type);
   void merge(const ConfusionMatrix& o);
-  /// Fraction of rows of `label_class` where Psi agrees; NaN when the row is empty.
+  /// Fraction of rows of `label_class` where Psi agrees; NaN when the row is empty or the class
+  /// is not scored (unlabelled, roundabout).
   [[nodiscard]] double agreement(int label_class) const;
   [[nodiscard]] int64_t row_total(int label_class) const;
   /// A Markdown table (rows: label classes with their totals and agreement; columns: Psi types).

@@ -17,7 +17,7 @@
 namespace itraj::io {
 
 inline constexpr const char* kShardMagic = "interacttraj-shard";
-inline constexpr int32_t kShardSchemaVersion = 1;
+inline constexpr int32_t kShardSchemaVersion = 2;  // 2: labels/junction_passages/roundabout
 
 /// What a shard records about how its scenes were made (written as file attributes).
 struct ShardInfo {

@@ -148,6 +148,9 @@ struct JunctionPassageLabel {
   int32_t enter_step = 0;  ///< first step on the junction-internal lane
   int32_t exit_step = 0;   ///< last step on it
   TurnDirection direction = TurnDirection::kStraight;
+  /// The junction is a node of a roundabout (SUMO <roundabout>): `direction` is then the merge
+  /// into or out of the ring, not the vehicle's manoeuvre through the roundabout.
+  bool roundabout = false;
 };
 struct FollowLabel {
   int32_t follower = 0;

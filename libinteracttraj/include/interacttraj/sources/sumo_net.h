@@ -32,10 +32,16 @@
 //     lane (the lane inside the junction that the signal governs; the from-lane when there is no
 //     via), with the stop point at the start of that lane. <tlLogic> programs are kept (the first
 //     program of each id); signal_states_at() evaluates static ones.
+//   * roundabouts: every <roundabout nodes="..." edges="..."> (netconvert writes one per ring it
+//     built or guessed) marks its junctions and ring edges; lane_on_roundabout flags the internal
+//     lanes of those junctions and the lanes of the ring edges. SUMO's connection `dir` there
+//     describes the merge into or out of the ring ('r' at every entry and exit of a
+//     counter-clockwise ring), not the manoeuvre a vehicle makes through the roundabout.
 #pragma once
 
 #include <cstdint>
 #include <map>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -90,6 +96,10 @@ struct SumoNet {
   std::map<std::pair<int64_t, int64_t>, char> connection_dirs;
   std::vector<SumoSignalLink> signal_links;
   std::vector<SumoTlsProgram> tls_programs;
+  std::set<std::string> roundabout_nodes;    ///< junction ids of every <roundabout>
+  std::set<std::string> roundabout_edges;    ///< ring edge ids of every <roundabout>
+  /// [lanes] 1 for an internal lane of a roundabout junction or a lane of a ring edge, else 0.
+  std::vector<uint8_t> lane_on_roundabout;
   int num_skipped_lanes = 0;        ///< lanes present but not converted (see above)
 
   /// Lane::id of a SUMO lane name, or -2 when the net has no such lane (-1: present, skipped).

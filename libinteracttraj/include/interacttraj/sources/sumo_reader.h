@@ -27,7 +27,8 @@
 //         direction = sign of `dir`: > 0 left, < 0 right; reason = SUMO's `reason`);
 //       junction_passages: maximal runs of consecutive steps on internal lanes of one junction
 //         (FCD `lane` ":J_k_i"); direction = `dir` of the connection whose via is the first
-//         internal lane of the run;
+//         internal lane of the run; roundabout = the junction is a node of a <roundabout>
+//         (sumo_net.h: SUMO's dir there is the merge into / out of the ring);
 //       follows: maximal runs of FCD `leaderID` = the same vehicle, gaps of up to
 //         follow_max_gap_steps bridged, runs shorter than follow_min_steps dropped (needs
 //         --fcd-output.max-leader-distance);
