@@ -12,9 +12,9 @@
 
 #include "interacttraj/core/error.h"
 #include "interacttraj/io/shard.h"
-#include "interacttraj/sources/crc32c.h"
 #include "test_util/nuplan_fixture.h"
 #include "test_util/paths.h"
+#include "test_util/tfrecord_writer.h"
 
 namespace fs = std::filesystem;
 using namespace itraj;
@@ -22,32 +22,6 @@ using namespace itraj;
 namespace {
 
 constexpr const char* kFixture = "womd/motion_data_one_scenario.tfrecord";
-
-std::string read_all(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
-}
-
-// Our own TFRecord framing (tfrecord.h documents it) for building multi-record test files.
-std::string frame(const std::string& payload) {
-  std::string out;
-  const uint64_t len = payload.size();
-  char len_bytes[8];
-  for (int i = 0; i < 8; ++i) len_bytes[i] = static_cast<char>((len >> (8 * i)) & 0xff);
-  auto put32 = [&out](uint32_t v) {
-    for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
-  };
-  out.append(len_bytes, 8);
-  put32(sources::masked_crc32c(len_bytes, 8));
-  out += payload;
-  put32(sources::masked_crc32c(payload.data(), payload.size()));
-  return out;
-}
-
-std::string payload_of_fixture(const std::string& path) {
-  const std::string bytes = read_all(path);
-  return bytes.substr(12, bytes.size() - 16);  // header 12 bytes, trailing CRC 4 bytes
-}
 
 nlohmann::json read_manifest(const std::string& dir) {
   std::ifstream f(fs::path(dir) / "manifest.json");
@@ -110,13 +84,13 @@ TEST(Preprocess, FixtureGivesWindowsInTheEgoFrame) {
 TEST(Preprocess, CorruptRecordIsListedAndTheRestConverts) {
   ITRAJ_REQUIRE_FIXTURE(path, kFixture);
   const std::string dir = test::make_temp_dir("pp-corrupt");
-  const std::string payload = payload_of_fixture(path);
-  std::string bad = frame(payload);
+  const std::string payload = test::single_record_payload(test::read_file_bytes(path));
+  std::string bad = test::tfrecord_frame(payload);
   bad[12 + payload.size() / 2] ^= 0x5a;  // a payload byte flipped: its stored CRC no longer matches
   const std::string input = dir + "/two.tfrecord";
   {
     std::ofstream f(input, std::ios::binary);
-    f << bad << frame(payload);
+    f << bad << test::tfrecord_frame(payload);
   }
   dataprep::PreprocessOptions o;
   o.source = "womd";
@@ -138,7 +112,7 @@ TEST(Preprocess, CorruptRecordIsListedAndTheRestConverts) {
 TEST(Preprocess, TruncatedFileKeepsTheGoodRecords) {
   ITRAJ_REQUIRE_FIXTURE(path, kFixture);
   const std::string dir = test::make_temp_dir("pp-trunc");
-  const std::string good = frame(payload_of_fixture(path));
+  const std::string good = test::tfrecord_frame(test::single_record_payload(test::read_file_bytes(path)));
   const std::string input = dir + "/trunc.tfrecord";
   {
     std::ofstream f(input, std::ios::binary);
@@ -166,7 +140,7 @@ TEST(Preprocess, ExistingManifestIsNotOverwrittenWithoutTheFlag) {
   o.inputs = {path};
   o.output_dir = out;
   EXPECT_THROW(dataprep::preprocess(o), Error);
-  EXPECT_EQ(read_all(out + "/manifest.json"), "{\"mine\": true}\n");  // untouched
+  EXPECT_EQ(test::read_file_bytes(out + "/manifest.json"), "{\"mine\": true}\n");  // untouched
   o.overwrite = true;
   EXPECT_EQ(dataprep::preprocess(o).scenes_written, 1);
 }
@@ -191,7 +165,7 @@ TEST(PreprocessApp, ExitStatusIsThreeWhenSomethingWasSkipped) {
   const std::string bin = test::binary_dir() + "/bin/preprocess";
   if (!fs::exists(bin)) GTEST_SKIP() << bin << " not built";
   const std::string dir = test::make_temp_dir("pp-app");
-  const std::string good = frame(payload_of_fixture(path));
+  const std::string good = test::tfrecord_frame(test::single_record_payload(test::read_file_bytes(path)));
   {
     std::ofstream f(dir + "/t.tfrecord", std::ios::binary);
     f << good << good.substr(0, 5);  // truncated mid-header

@@ -12,37 +12,15 @@
 #include <vector>
 
 #include "interacttraj/core/error.h"
-#include "interacttraj/sources/crc32c.h"
 #include "interacttraj/sources/womd_reader.h"
 #include "test_util/paths.h"
+#include "test_util/tfrecord_writer.h"
 
 namespace itraj::sources {
 namespace {
 
 constexpr const char* kFixture = "womd/motion_data_one_scenario.tfrecord";
 constexpr int64_t kFixtureBytes = 952963;  // one record: 12 + 952947 + 4
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
-}
-void write_bytes(const std::string& path, const std::string& bytes) {
-  std::ofstream f(path, std::ios::binary);
-  f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
-std::string le(uint64_t v, int bytes) {
-  std::string s;
-  for (int i = 0; i < bytes; ++i) s.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
-  return s;
-}
-/// The test's own TFRecord writer: length | masked crc(length) | payload | masked crc(payload).
-std::string frame(const std::string& payload) {
-  const std::string len = le(payload.size(), 8);
-  return len + le(masked_crc32c(len.data(), 8), 4) + payload +
-         le(masked_crc32c(payload.data(), payload.size()), 4);
-}
-/// The payload of the fixture's single record.
-std::string fixture_payload(const std::string& bytes) { return bytes.substr(12, bytes.size() - 16); }
 
 std::vector<WomdRecord> read_all(const std::string& path, WomdFileSummary* summary = nullptr) {
   std::vector<WomdRecord> out;
@@ -272,14 +250,14 @@ class WomdCorrupt : public ::testing::Test {
   void SetUp() override {
     const auto p = test::fixture(kFixture);
     if (!p) GTEST_SKIP() << "fixture ../shared/fixtures/" << kFixture << " is absent: skipped";
-    bytes_ = read_bytes(*p);
+    bytes_ = test::read_file_bytes(*p);
     ASSERT_EQ(static_cast<int64_t>(bytes_.size()), kFixtureBytes);
     dir_ = test::make_temp_dir("womd_corrupt");
   }
   /// Writes `bytes` to a file in the temp dir and reads every record of it.
   std::vector<WomdRecord> read_copy(const std::string& bytes, WomdFileSummary* summary = nullptr) {
     const std::string path = dir_ + "/copy" + std::to_string(n_++) + ".tfrecord";
-    write_bytes(path, bytes);
+    test::write_file_bytes(path, bytes);
     last_path_ = path;
     return read_all(path, summary);
   }
@@ -338,12 +316,12 @@ TEST_F(WomdCorrupt, TruncatedRecordIsReported) {
 }
 
 TEST_F(WomdCorrupt, SecondRecordConvertsAfterACorruptFirst) {
-  const std::string payload = fixture_payload(bytes_);
-  std::string first = frame(payload);
+  const std::string payload = test::single_record_payload(bytes_);
+  std::string first = test::tfrecord_frame(payload);
   ASSERT_EQ(first, bytes_) << "our writer must reproduce the fixture's framing byte for byte";
   first[12 + 1234] ^= 0x01;
   WomdFileSummary summary;
-  const auto recs = read_copy(first + frame(payload), &summary);
+  const auto recs = read_copy(first + test::tfrecord_frame(payload), &summary);
   ASSERT_EQ(recs.size(), 2u);
   EXPECT_FALSE(recs[0].ok());
   EXPECT_TRUE(contains(recs[0].skip_reason, "bad payload CRC"));
@@ -360,7 +338,7 @@ TEST_F(WomdCorrupt, SecondRecordConvertsAfterACorruptFirst) {
 TEST_F(WomdCorrupt, UnparsablePayloadIsSkippedAndNamed) {
   // A correctly framed record whose payload is not a protobuf (0xFF... is an invalid varint tag).
   WomdFileSummary summary;
-  const auto recs = read_copy(frame(std::string(64, '\xFF')) + frame(fixture_payload(bytes_)), &summary);
+  const auto recs = read_copy(test::tfrecord_frame(std::string(64, '\xFF')) + test::tfrecord_frame(test::single_record_payload(bytes_)), &summary);
   ASSERT_EQ(recs.size(), 2u);
   EXPECT_FALSE(recs[0].ok());
   EXPECT_TRUE(contains(recs[0].skip_reason,
@@ -372,9 +350,9 @@ TEST_F(WomdCorrupt, UnparsablePayloadIsSkippedAndNamed) {
 
 TEST_F(WomdCorrupt, BadLengthCrcLosesTheRestOfTheFile) {
   // Documented choice: no resynchronisation after a bad length; the following record is lost.
-  std::string first = frame(fixture_payload(bytes_));
+  std::string first = test::tfrecord_frame(test::single_record_payload(bytes_));
   first[3] ^= 0x01;
-  const auto recs = read_copy(first + frame(fixture_payload(bytes_)));
+  const auto recs = read_copy(first + test::tfrecord_frame(test::single_record_payload(bytes_)));
   ASSERT_EQ(recs.size(), 1u);
   EXPECT_TRUE(contains(recs[0].skip_reason, "bad length CRC"));
 }
@@ -393,14 +371,14 @@ class Pb {
     tag(field, 1);
     uint64_t u;
     std::memcpy(&u, &v, 8);
-    buf_ += le(u, 8);
+    buf_ += test::little_endian(u, 8);
     return *this;
   }
   Pb& f32(int field, float v) {
     tag(field, 5);
     uint32_t u;
     std::memcpy(&u, &v, 4);
-    buf_ += le(u, 4);
+    buf_ += test::little_endian(u, 4);
     return *this;
   }
   Pb& bytes(int field, const std::string& s) {
@@ -490,7 +468,7 @@ struct Synth {
 TEST(WomdSynthetic, ReadsA199StepScenario) {
   const std::string dir = test::make_temp_dir("womd_synth");
   const std::string path = dir + "/training_20s.tfrecord";
-  write_bytes(path, frame(Synth{}.encode()));
+  test::write_file_bytes(path, test::tfrecord_frame(Synth{}.encode()));
   const auto recs = read_all(path);
   ASSERT_EQ(recs.size(), 1u);
   ASSERT_TRUE(recs[0].ok()) << recs[0].skip_reason;

@@ -219,26 +219,39 @@ Scene cut_window(const Scene& source, int32_t start, const WindowOptions& option
     w.labels.conflicts.push_back(m);
   }
 
-  // Map features that touch the box (tested in the ego frame).
-  const Scene src_map_only = [&] {
-    Scene m;
-    m.map = source.map;
-    return transform_scene(m, tf);
-  }();
-  for (const Lane& l : src_map_only.map.lanes) {
-    if (any_inside(l.centerline, range)) w.map.lanes.push_back(l);
+  // Map features that touch the box (tested in the ego frame). Each feature's points are moved
+  // into a scratch buffer for the test and only the kept features are copied (a WOMD or SUMO
+  // source map is far larger than one window's box).
+  std::vector<Vec2> moved_pts;
+  auto touches = [&](const std::vector<Vec2>& pts) {
+    moved_pts.clear();
+    for (const Vec2& p : pts) moved_pts.push_back(tf.apply_point(p));
+    return any_inside(moved_pts, range);
+  };
+  for (const Lane& l : source.map.lanes) {
+    if (!touches(l.centerline)) continue;
+    w.map.lanes.push_back(l);
+    w.map.lanes.back().centerline = moved_pts;
   }
-  for (const RoadLine& l : src_map_only.map.road_lines) {
-    if (any_inside(l.polyline, range)) w.map.road_lines.push_back(l);
+  for (const RoadLine& l : source.map.road_lines) {
+    if (!touches(l.polyline)) continue;
+    w.map.road_lines.push_back(l);
+    w.map.road_lines.back().polyline = moved_pts;
   }
-  for (const RoadEdge& e : src_map_only.map.road_edges) {
-    if (any_inside(e.polyline, range)) w.map.road_edges.push_back(e);
+  for (const RoadEdge& e : source.map.road_edges) {
+    if (!touches(e.polyline)) continue;
+    w.map.road_edges.push_back(e);
+    w.map.road_edges.back().polyline = moved_pts;
   }
-  for (const Area& a : src_map_only.map.areas) {
-    if (any_inside(a.polygon, range)) w.map.areas.push_back(a);
+  for (const Area& a : source.map.areas) {
+    if (!touches(a.polygon)) continue;
+    w.map.areas.push_back(a);
+    w.map.areas.back().polygon = moved_pts;
   }
-  for (const StopSign& s : src_map_only.map.stop_signs) {
-    if (any_inside({s.position}, range)) w.map.stop_signs.push_back(s);
+  for (const StopSign& s : source.map.stop_signs) {
+    if (!touches({s.position})) continue;
+    w.map.stop_signs.push_back(s);
+    w.map.stop_signs.back().position = moved_pts[0];
   }
 
   // Agents and signals into the ego frame (the map is already there).
