@@ -228,26 +228,17 @@ Scene cut_window(const Scene& source, int32_t start, const WindowOptions& option
     for (const Vec2& p : pts) moved_pts.push_back(tf.apply_point(p));
     return any_inside(moved_pts, range);
   };
-  for (const Lane& l : source.map.lanes) {
-    if (!touches(l.centerline)) continue;
-    w.map.lanes.push_back(l);
-    w.map.lanes.back().centerline = moved_pts;
-  }
-  for (const RoadLine& l : source.map.road_lines) {
-    if (!touches(l.polyline)) continue;
-    w.map.road_lines.push_back(l);
-    w.map.road_lines.back().polyline = moved_pts;
-  }
-  for (const RoadEdge& e : source.map.road_edges) {
-    if (!touches(e.polyline)) continue;
-    w.map.road_edges.push_back(e);
-    w.map.road_edges.back().polyline = moved_pts;
-  }
-  for (const Area& a : source.map.areas) {
-    if (!touches(a.polygon)) continue;
-    w.map.areas.push_back(a);
-    w.map.areas.back().polygon = moved_pts;
-  }
+  auto keep = [&](const auto& features, auto points, auto* out) {
+    for (const auto& f : features) {
+      if (!touches(f.*points)) continue;
+      out->push_back(f);
+      out->back().*points = moved_pts;
+    }
+  };
+  keep(source.map.lanes, &Lane::centerline, &w.map.lanes);
+  keep(source.map.road_lines, &RoadLine::polyline, &w.map.road_lines);
+  keep(source.map.road_edges, &RoadEdge::polyline, &w.map.road_edges);
+  keep(source.map.areas, &Area::polygon, &w.map.areas);
   for (const StopSign& s : source.map.stop_signs) {
     if (!touches({s.position})) continue;
     w.map.stop_signs.push_back(s);
