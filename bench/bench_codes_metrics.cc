@@ -1,5 +1,5 @@
-// Psi (codes::extract_codes) and the full metric suite on 32-vehicle, 50-step scenes,
-// single-threaded. The scenes are synthetic (a 4-lane two-way road with a crossing road, 32
+// Psi (codes::extract_codes), the codes-only baseline generator and the full metric suite on
+// 32-vehicle, 50-step scenes, single-threaded. The scenes are synthetic (a 4-lane two-way road with a crossing road, 32
 // vehicles on its lanes, some changing lanes) so the figure needs no data; a shard may be given
 // to time real windows too.
 //
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "interacttraj/codes/extractor.h"
+#include "interacttraj/generate/baseline.h"
 #include "interacttraj/geometry/polygon.h"
 #include "interacttraj/io/shard.h"
 #include "interacttraj/metrics/suite.h"
@@ -117,8 +118,24 @@ int main(int argc, char** argv) {
   const auto c0 = Clock::now();
   for (int i = 0; i < n; ++i) rows += codes::extract_codes(real[i % real.size()]).num_vehicles();
   const double psi_s = std::chrono::duration<double>(Clock::now() - c0).count();
-  std::printf("Psi, synthetic 32 vehicles x 50 steps, 10 lanes: %.0f scenes/s (%lld rows)\n",
-              n / psi_s, static_cast<long long>(rows));
+  std::printf("Psi, synthetic 32 vehicles x 50 steps, %zu lanes: %.0f scenes/s (%lld rows)\n",
+              real[0].map.lanes.size(), n / psi_s, static_cast<long long>(rows));
+  // The codes-only baseline generator on Psi's codes of the same scenes (and their maps).
+  auto time_baseline = [&](const std::vector<scene::Scene>& scenes, const char* what) {
+    std::vector<codes::SceneCodes> cs;
+    for (const auto& sc : scenes) cs.push_back(codes::extract_codes(sc));
+    const codes::CodeOptions o;
+    const auto g0 = Clock::now();
+    size_t agents = 0;
+    for (int i = 0; i < n; ++i) {
+      const size_t k = static_cast<size_t>(i) % scenes.size();
+      agents += generate::generate_baseline(cs[k], scenes[k].map, o).agents.size();
+    }
+    const double g_s = std::chrono::duration<double>(Clock::now() - g0).count();
+    std::printf("baseline generator (codes -> trajectories), %s: %.0f scenes/s, %.2f ms/scene (%zu agents)\n",
+                what, n / g_s, 1e3 * g_s / n, agents);
+  };
+  time_baseline(real, "synthetic 32 vehicles x 50 steps");
   // Full metrics: every metric of the "paper" variant (ADE/FDE/HD/SCR/MMD + Hungarian matching).
   for (const char* variant : {"paper", "reference"}) {
     metrics::MetricSuite suite(metrics::metric_variant(variant));
@@ -167,6 +184,7 @@ int main(int argc, char** argv) {
     for (int i = 0; i < n; ++i) (void)codes::extract_codes(ws[i % ws.size()]);
     const double w_s = std::chrono::duration<double>(Clock::now() - w0).count();
     std::printf("Psi on %s (%zu windows): %.0f scenes/s\n", shard.c_str(), ws.size(), n / w_s);
+    time_baseline(ws, "the shard's windows");
   }
   return 0;
 }

@@ -27,8 +27,7 @@ struct Flags {
   long long scene = -1;
   std::string format = "text";
   bool check = false;
-  int regions = 6;
-  double gap_m = 15.0;
+  itraj::codes::CodeOptions options;  // the code book's defaults (the paper's setup)
 };
 
 std::string json_string(const std::string& s) {
@@ -58,12 +57,13 @@ int main(int argc, char** argv) {
   app.add_option("--format", f.format, "text (the prompt's answer format) or json")
       ->check(CLI::IsMember({"text", "json"}));
   app.add_flag("--check", f.check, "also report violations of the prompt's rules (stderr; exit 3 if any)");
-  app.add_option("--regions", f.regions, "number of regions around the ego (paper: 6; ablation 4, 8)");
-  app.add_option("--gap-m", f.gap_m, "interaction distance bin width in metres (paper: 15; ablation 10, 20)");
+  app.add_option("--regions", f.options.num_regions, "number of regions around the ego (ablation: 4, 8)")
+      ->capture_default_str();
+  app.add_option("--gap-m", f.options.interaction_distance_gap_m,
+                 "interaction distance bin width in metres (ablation: 10, 20)")
+      ->capture_default_str();
   return itraj::apps::run(app, argc, argv, [&] {
-    itraj::codes::CodeOptions options;
-    options.num_regions = f.regions;
-    options.interaction_distance_gap_m = f.gap_m;
+    const itraj::codes::CodeOptions& options = f.options;
     options.validate();
     const itraj::io::ShardReader reader(f.input);
     const long long n = reader.num_scenes();

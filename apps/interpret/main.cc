@@ -25,8 +25,7 @@ int main(int argc, char** argv) {
   app.name("interpret");
   std::string text, llm = "offline", fmt = "text", base_url, model;
   uint64_t seed = 0;
-  int regions = 6;
-  double gap = 15.0;
+  itraj::codes::CodeOptions options;  // the code book's defaults (the paper's setup)
   bool no_examples = false, show_prompt = false;
   app.add_option("--text", text, "the description, e.g. \"The ego overtakes a slow truck.\"");
   app.add_option("--llm", llm, "offline (rule-based, no network; the default) or openai (an OpenAI-compatible "
@@ -35,8 +34,11 @@ int main(int argc, char** argv) {
   app.add_option("--format", fmt, "text (the prompt's answer format plus findings and notes) or json")
       ->check(CLI::IsMember({"text", "json"}));
   app.add_option("--seed", seed, "seed of the values the text leaves open (offline)");
-  app.add_option("--regions", regions, "number of regions around the ego (paper: 6; ablation 4, 8)");
-  app.add_option("--distance-gap", gap, "interaction distance bin width in metres (paper: 15; ablation 10, 20)");
+  app.add_option("--regions", options.num_regions, "number of regions around the ego (ablation: 4, 8)")
+      ->capture_default_str();
+  app.add_option("--distance-gap", options.interaction_distance_gap_m,
+                 "interaction distance bin width in metres (ablation: 10, 20)")
+      ->capture_default_str();
   app.add_option("--base-url", base_url, "--llm openai: the API root (overrides ITRAJ_LLM_BASE_URL)");
   app.add_option("--model", model, "--llm openai: the model name (overrides ITRAJ_LLM_MODEL)");
   app.add_flag("--no-examples", no_examples, "--llm openai: send the prompt without its few-shot examples");
@@ -44,9 +46,6 @@ int main(int argc, char** argv) {
                "print the conversation --llm openai would send (system prompt, few-shot examples, the query) and "
                "exit; sends nothing");
   return itraj::apps::run(app, argc, argv, [&] {
-    itraj::codes::CodeOptions options;
-    options.num_regions = regions;
-    options.interaction_distance_gap_m = gap;
     options.validate();
     if (show_prompt) {
       for (const auto& m : itraj::text::build_messages(text.empty() ? "<description>" : text, options, !no_examples)) {

@@ -177,6 +177,49 @@ TEST(TextFormat, RejectsMissingDuplicateAndEmptyBlocks) {
                   "no 'Vehicle Code:' block found");
 }
 
+TEST(TextFormat, RejectsARowAfterProseThatEndedItsBlock) {
+  const std::string m = "Map Code:\n- 'Map': [2, 2, 0, 0, -1, 1]\n";
+  const std::string i = "Interaction Code:\n- 'I1': [0, 0, 0, 0, 0] | [0, 0, 0, 0, 0]\n- 'I2': [1, 1, 1, 0, 0] | [5, 5, 0, 0, 0]\n";
+  // Line 3 (prose) ends the Vehicle Code block; V2 on line 4 used to be dropped silently.
+  EXPECT_CONTAINS(text_error("Vehicle Code:\n- 'V1': [-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]\nNow the second car:\n"
+                             "- 'V2': [5, 1, 0, 3, 3, 2, 2, 3, 3, 4]\n" + m + i),
+                  "line 4: row 'V2' comes after the 'Vehicle Code:' block ended at line 3 (prose between rows is "
+                  "not allowed; keep each block's rows contiguous");
+  // Any row shape counts ('*' bullet, double quotes, no bullet): an 'I2' row on line 6 after the
+  // prose on line 4 ended the Interaction block (blank lines 3 and 5 do not end it or excuse it).
+  const std::string v = "Vehicle Code:\n- 'V1': [-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]\n";
+  EXPECT_CONTAINS(text_error("Interaction Code:\n* \"I1\": [0, 0, 0, 0, 0] | [0, 0, 0, 0, 0]\n\nThe second one:\n\n"
+                             "'I2': [1, 1, 1, 0, 0] | [5, 5, 0, 0, 0]\n" + v + m),
+                  "line 6: row 'I2' comes after the 'Interaction Code:' block ended at line 4");
+  // After the last block, a row-shaped line is an error too (line 7 ends the Map block).
+  EXPECT_CONTAINS(text_error(v + "Interaction Code:\n- 'I1': [0, 0, 0, 0, 0] | [0, 0, 0, 0, 0]\n" + m +
+                             "Map row repeated:\n- 'Map': [2, 2, 0, 0, -1, 1]\n"),
+                  "line 8: row 'Map' comes after the 'Map Code:' block ended at line 7");
+  // Still prose: bullets without a quoted row tag and ':' after a block (report_text's lists),
+  // and row-shaped lines before the first heading (e.g. the prompt's template echoed back).
+  const std::string ok = "Template:\n- 'V1': [,,,,,,,,,]\n" + v + "Notes on V1:\n- The ego drives straight.\n" + m + i +
+                         "Not understood:\n  * 'V2' is a truck\n  * V2[0] region\n- \"Map\" is fine\n";
+  EXPECT_EQ(text_error(ok), "");
+  EXPECT_EQ(parse_text(ok).vehicles.size(), 1u);
+}
+
+TEST(TextFormat, EgoOnlyCodesRoundTripThroughTextAndJson) {
+  // The smallest code set both parsers accept: one vehicle (the ego), its interaction row, a map.
+  SceneCodes c;
+  c.map = MapCode::from_array({2, 2, 0, 0, -1, 1});
+  c.vehicles.push_back(VehicleCode::from_array({-1, 0, 0, 4, 4, 4, 4, 4, 4, 1}));
+  c.interactions.push_back(InteractionCode{});
+  const std::string text = to_text(c);
+  EXPECT_EQ(text,
+            "Vehicle Code:\n- 'V1': [-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]\nMap Code:\n- 'Map': [2, 2, 0, 0, -1, 1]\n"
+            "Interaction Code:\n- 'I1': [0, 0, 0, 0, 0] | [0, 0, 0, 0, 0]\n");
+  EXPECT_EQ(parse_text(text), c);
+  EXPECT_EQ(parse_json(to_json(c)), c);
+  EXPECT_EQ(parse_json(to_json(c, /*compact=*/true)), c);
+  // Across formats: text -> codes -> JSON -> codes -> text.
+  EXPECT_EQ(to_text(parse_json(to_json(parse_text(text)))), text);
+}
+
 TEST(TextFormat, NeverEvaluatesAnything) {
   EXPECT_CONTAINS(text_error("Vehicle Code:\n- 'V1': __import__('os').system('rm -rf /')\n"),
                   "line 2: expected '[' opening the list");
@@ -229,4 +272,26 @@ TEST(JsonFormat, ToleratesFencesAndRejectsWithLineAndColumn) {
   EXPECT_CONTAINS(json_error("{\"map_code\": [1, 0, 0, 0, -1, 01]}"), "without leading zeros");
   EXPECT_CONTAINS(json_error("{\"interaction_codes\": [[0, 0, 0, 0, 0, 0, 0, 0, 0, 6]]}"),
                   "interaction_codes[0]: dim 9 (region at sample 4) must be in [0, 5]");
+}
+
+TEST(JsonFormat, RejectsEmptyRowListsAsTheTextFormatDoes) {
+  // The text format has no way to write a block without rows ("the 'Vehicle Code:' block has no
+  // rows"), and the ego's rows are required, so JSON rejects [] too, at the '[' (column 44 and 67:
+  // 1-based offsets of the two "[]" in the input).
+  const std::string none = "{\"map_code\":[2,2,0,0,-1,1],\"vehicle_codes\":[],\"interaction_codes\":[]}";
+  EXPECT_CONTAINS(json_error(none), "line 1, column 44: vehicle_codes: expected at least the ego row 'V1', found 0 rows");
+  const std::string no_interactions =
+      "{\"map_code\":[2,2,0,0,-1,1],\"vehicle_codes\":[[-1,0,0,4,4,4,4,4,4,1]],\"interaction_codes\":[]}";
+  EXPECT_CONTAINS(json_error(no_interactions),
+                  "line 1, column 89: interaction_codes: expected at least the ego row 'I1', found 0 rows");
+  // to_text of such values is exactly what parse_text rejects.
+  SceneCodes c;
+  c.map = MapCode::from_array({2, 2, 0, 0, -1, 1});
+  EXPECT_CONTAINS(text_error(to_text(c)), "line 1: the 'Vehicle Code:' block has no rows");
+  c.vehicles.push_back(VehicleCode::from_array({-1, 0, 0, 4, 4, 4, 4, 4, 4, 1}));
+  EXPECT_CONTAINS(text_error(to_text(c)), "line 5: the 'Interaction Code:' block has no rows");
+  // With the ego's rows both parse.
+  EXPECT_EQ(json_error("{\"map_code\":[2,2,0,0,-1,1],\"vehicle_codes\":[[-1,0,0,4,4,4,4,4,4,1]],"
+                       "\"interaction_codes\":[[0,0,0,0,0,0,0,0,0,0]]}"),
+            "");
 }

@@ -87,6 +87,19 @@ TEST(Validate, EgoRowAndMapConventions) {
                                                    "V2[0] other_row_region", "V3[2] opposite_needs_opposite_lane"}));
 }
 
+TEST(Validate, NoIntersectionMeansNoCrossingLanes) {
+  // Map[4] = -1 (no intersection ahead) with 1 + 1 crossing lanes left in dims 2, 3: the
+  // sentinel table says those are 0 then. The ego's right turn (V1[9] = 3) and nothing else
+  // breaks the intersection rules, so it is the only other violation.
+  SceneCodes c = valid_codes();
+  c.map.intersection_distance = -1;
+  EXPECT_EQ(rules_of(validate_codes(c)),
+            (std::vector<std::string>{"Map[2] map_no_intersection_lanes", "V1[9] turn_needs_intersection"}));
+  c.map.perpendicular_up_lanes = 0;  // only the down lanes left: named at Map[3]
+  EXPECT_EQ(rules_of(validate_codes(c)),
+            (std::vector<std::string>{"Map[3] map_no_intersection_lanes", "V1[9] turn_needs_intersection"}));
+}
+
 TEST(Validate, RangesAndMissingSamples) {
   SceneCodes c = valid_codes();
   c.vehicles[1].speed[2] = 12;
@@ -109,5 +122,5 @@ TEST(Validate, EmptyAndOversizedAnswers) {
   CodeOptions o;
   o.max_vehicles = 2;
   EXPECT_EQ(rules_of(validate_codes(valid_codes(), o)), (std::vector<std::string>{"codes vehicle_count"}));
-  EXPECT_EQ(validation_rules().size(), 18u);
+  EXPECT_EQ(validation_rules().size(), 19u);
 }

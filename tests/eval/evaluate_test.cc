@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -239,6 +241,128 @@ TEST(Evaluate, GeneratorBreakingTheContractIsReported) {
     FAIL() << "expected an error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("one per row"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(ev.result().n_scenes, 0);
+}
+
+// The baseline, except that it writes `value` into one field of one valid generated state of the
+// scene `target` (scenario id): agent `agent`, step `step`.
+class Corrupting final : public generate::Generator {
+ public:
+  enum class Field { kX, kWidth };
+  Corrupting(std::string target, size_t agent, size_t step, Field field, double value)
+      : inner_(generate::make_generator("baseline")), target_(std::move(target)), agent_(agent), step_(step),
+        field_(field), value_(value) {}
+  std::string name() const override { return "corrupting"; }
+  scene::Scene generate(const codes::SceneCodes& c, const scene::Map& m, const scene::Scene* real) override {
+    scene::Scene s = inner_->generate(c, m, real);
+    if (real->provenance.scenario_id == target_) {
+      EXPECT_TRUE(s.agents.at(agent_).states.at(step_).valid);  // else the test proves nothing
+      if (field_ == Field::kX) s.agents[agent_].states[step_].x_m = value_;
+      if (field_ == Field::kWidth) s.agents[agent_].width_m = value_;
+    }
+    return s;
+  }
+  std::map<std::string, int64_t> last_counters() const override { return inner_->last_counters(); }
+
+ private:
+  std::unique_ptr<generate::Generator> inner_;
+  std::string target_;
+  size_t agent_, step_;
+  Field field_;
+  double value_;
+};
+
+TEST(Evaluate, NonFiniteGeneratedStateFailsTheSceneAndSparesTheOthers) {
+  // A registered generator that puts a NaN into x of agent 1 at step 17 of scene A ("exact").
+  static const bool registered = [] {
+    generate::register_generator("test-nan-x", "baseline with a NaN in scene 'exact'", [](const generate::GeneratorConfig&) {
+      return std::make_unique<Corrupting>("exact", 1, 17, Corrupting::Field::kX, std::nan(""));
+    });
+    return true;
+  }();
+  ASSERT_TRUE(registered);
+  const std::string dir = write_dataset();
+  for (int threads : {1, 2}) {
+    EvaluateOptions o = options_for(dir);
+    o.generator = "test-nan-x";
+    o.threads = threads;
+    const EvaluationResult r = evaluate(o);
+    EXPECT_EQ(r.n_scenes, 1) << threads;
+    EXPECT_EQ(r.n_failed, 1) << threads;
+    ASSERT_EQ(r.failures.size(), 1u);
+    EXPECT_NE(r.failures[0].find("scenario 'exact': generator 'corrupting' returned a non-finite x_m (nan) for "
+                                 "agent 1 at step 17"),
+              std::string::npos)
+        << r.failures[0];
+    // Scene B alone (the ego 0 and V2 2.5 m): mADE = mFDE = HD = 1.25, finite, not null.
+    EXPECT_NEAR(r.metrics.values.at("mADE"), 1.25, 1e-6) << threads;
+    EXPECT_NEAR(r.metrics.values.at("mFDE"), 1.25, 1e-6);
+    EXPECT_NEAR(r.metrics.values.at("HD"), 1.25, 1e-6);
+    EXPECT_EQ(r.metrics.values.at("n_matched_agents"), 2.0);
+    // Breakdowns and consistency hold scene B only: 2 straight vehicles, ADE (0 + 2.5) / 2.
+    EXPECT_EQ(r.per_type.at("straight").n_agents, 2);
+    EXPECT_NEAR(r.per_type.at("straight").ade, 1.25, 1e-6);
+    EXPECT_EQ(r.consistency.fields.at("map_ego_lane").total, 1);
+    EXPECT_EQ(r.generator_counters.at("vehicles"), 2);
+    const json j = json::parse(to_json(r));
+    EXPECT_FALSE(j["mADE"].is_null());
+    EXPECT_EQ(j["n_failed"], 1);
+  }
+}
+
+TEST(Evaluate, RejectedGeneratedSceneLeavesTheAccumulatedFiguresAlone) {
+  SceneEvaluator ev;
+  auto g = generate::make_generator("baseline");
+  ev.add(scene_b(), *g);  // ADE 0 and 2.5: mADE 1.25
+  const EvaluationResult before = ev.result();
+  auto message = [&](generate::Generator& gen) {
+    try {
+      ev.add(scene_a(), gen);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  Corrupting inf_x("exact", 2, 49, Corrupting::Field::kX, std::numeric_limits<double>::infinity());
+  EXPECT_NE(message(inf_x).find("returned a non-finite x_m (inf) for agent 2 at step 49"), std::string::npos)
+      << message(inf_x);
+  // A zero-width box would never collide (SCR silently 0): refused as well.
+  Corrupting zero_w("exact", 0, 0, Corrupting::Field::kWidth, 0.0);
+  EXPECT_NE(message(zero_w).find("agent 0 with box length_m 4.5 width_m 0"), std::string::npos) << message(zero_w);
+  const EvaluationResult after = ev.result();
+  EXPECT_EQ(after.n_scenes, 1);
+  EXPECT_NEAR(after.metrics.values.at("mADE"), 1.25, 1e-9);
+  ASSERT_EQ(after.metrics.values.size(), before.metrics.values.size());
+  for (const auto& [k, v] : before.metrics.values) {
+    const double w = after.metrics.values.at(k);
+    EXPECT_TRUE(v == w || (std::isnan(v) && std::isnan(w))) << k << ": " << v << " then " << w;
+  }
+  EXPECT_EQ(after.per_type.at("straight").n_agents, before.per_type.at("straight").n_agents);
+  EXPECT_EQ(after.consistency.overall().total, before.consistency.overall().total);
+  EXPECT_EQ(after.generator_counters, before.generator_counters);
+}
+
+TEST(Evaluate, NonFiniteRealStateOutsidePsiIsRejectedByTheMetrics) {
+  // A real vehicle that is not valid at step 0 gets no code row (Psi never reads it), but the
+  // metric suite extracts it (SCR_real reads it): its NaN must not reach the accumulators.
+  scene::Scene s = scene_b();
+  {
+    test::SceneBuilder b(50, 0.1);
+    b.straight_agent({-40, 3.5}, 0, 11.25).invalidate(0, 3);
+    s.agents.push_back(b.build().agents[0]);
+  }
+  s.agents[2].states[30].y_m = std::nan("");
+  SceneEvaluator ev;
+  auto g = generate::make_generator("baseline");
+  try {
+    ev.add(s, *g);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("metrics: real trajectories: agent row 2 (scene agent 2) step 30: valid "
+                                         "state has a non-finite y (nan)"),
+              std::string::npos)
+        << e.what();
   }
   EXPECT_EQ(ev.result().n_scenes, 0);
 }

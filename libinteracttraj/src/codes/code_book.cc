@@ -80,8 +80,8 @@ void CodeOptions::validate() const {
 }
 
 int max_distance_bin(double gap_m, double range_m) {
-  // 1e-9 keeps 60 / 15 = 4 bins exact under rounding.
-  const int n = static_cast<int>(std::ceil(range_m / gap_m - 1e-9));
+  // kBinTolerance keeps 60 / 15 = 4 bins exact under rounding.
+  const int n = static_cast<int>(std::ceil(range_m / gap_m - kBinTolerance));
   return n >= 1 ? n - 1 : 0;
 }
 
@@ -102,7 +102,7 @@ int CodeOptions::max_intersection_distance_bin() const {
   return max_distance_bin(intersection_distance_gap_m, distance_range_m);
 }
 int CodeOptions::max_speed_bin() const {
-  return static_cast<int>(std::floor(speed_range_mps / speed_gap_mps + 1e-9));
+  return static_cast<int>(std::floor(speed_range_mps / speed_gap_mps + kBinTolerance));
 }
 
 int32_t CodeOptions::sample_step(int k, double dt_s) const {

@@ -142,6 +142,36 @@ TrajectoryType classify_trajectory(const TrajectoryFeatures& f, const CodeOption
 
 namespace {
 
+// Throws when a valid state of agent `index` in steps [0, end) holds a non-finite value (the
+// first one found, naming the step and the field). Invalid states are never read.
+void check_finite_states(const Scene& s, int32_t index, int32_t end) {
+  const Agent& a = s.agents[static_cast<size_t>(index)];
+  for (int32_t t = 0; t < end; ++t) {
+    const AgentState& st = a.states[static_cast<size_t>(t)];
+    if (!st.valid) continue;
+    double value = 0.0;
+    const char* field = scene::first_non_finite_field(st, &value);
+    ITRAJ_CHECK(field == nullptr,
+                "scenario '%s': agent %d has a non-finite %s (%g) in its valid state at step %d; "
+                "codes need finite values in every valid state they read",
+                s.provenance.scenario_id.c_str(), index, field, value, t);
+  }
+}
+
+// Throws when a lane centreline point is not finite (the map code and the lane matching read every
+// lane).
+void check_finite_lanes(const Scene& s) {
+  for (size_t i = 0; i < s.map.lanes.size(); ++i) {
+    const auto& cl = s.map.lanes[i].centerline;
+    for (size_t k = 0; k < cl.size(); ++k) {
+      ITRAJ_CHECK(std::isfinite(cl[k].x) && std::isfinite(cl[k].y),
+                  "scenario '%s': lane %zu (id %lld) has a non-finite centreline point %zu (%g, %g)",
+                  s.provenance.scenario_id.c_str(), i, static_cast<long long>(s.map.lanes[i].id), k,
+                  cl[k].x, cl[k].y);
+    }
+  }
+}
+
 // The scene in the frame of the ego's step-0 pose (a copy only when it is not already there).
 const Scene& in_ego_frame(const Scene& s, Scene& storage) {
   const AgentState& e0 = s.ego().states[0];
@@ -171,6 +201,16 @@ ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o) 
   ITRAJ_CHECK(input.ego().states[0].valid,
               "scenario '%s': the ego (agent %d) is not valid at step 0; codes need it there",
               sid.c_str(), input.ego_index);
+  // Non-finite values are rejected on the input (before the frame change spreads the ego's to
+  // every agent): every valid state of the ego, the step-0 state of every other vehicle valid at
+  // step 0 (the row ranking reads it) and, once the rows are known, every valid state of the row
+  // vehicles. Invalid states are never read and may hold anything.
+  check_finite_states(input, input.ego_index, input.num_steps);
+  for (int32_t i = 0; i < static_cast<int32_t>(input.agents.size()); ++i) {
+    const Agent& a = input.agents[static_cast<size_t>(i)];
+    if (i != input.ego_index && a.is_vehicle() && a.states[0].valid) check_finite_states(input, i, 1);
+  }
+  check_finite_lanes(input);
   Scene storage;
   const Scene& s = in_ego_frame(input, storage);
   const int32_t T = s.num_steps;
@@ -195,6 +235,9 @@ ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o) 
   for (const Cand& c : cands) {
     if (static_cast<int>(out.agent_indices.size()) >= o.max_vehicles) break;
     out.agent_indices.push_back(c.index);
+  }
+  for (size_t row = 1; row < out.agent_indices.size(); ++row) {
+    check_finite_states(input, out.agent_indices[row], input.num_steps);
   }
 
   // Absolute sample steps, the same for every vehicle; speed samples add the last step.

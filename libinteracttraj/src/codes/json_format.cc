@@ -171,6 +171,7 @@ SceneCodes parse_json(const std::string& text, const CodeOptions& options, const
   j.expect('{', "'{'");
   SceneCodes out;
   bool seen_map = false, seen_veh = false, seen_int = false;
+  size_t veh_at = 0, int_at = 0;  // where the vehicle_codes / interaction_codes arrays open
   if (!j.accept('}')) {
     for (;;) {
       const size_t key_pos = (j.skip_ws(), j.pos());
@@ -190,6 +191,7 @@ SceneCodes parse_json(const std::string& text, const CodeOptions& options, const
         const bool veh = k == "vehicle_codes";
         if (veh ? seen_veh : seen_int) j.fail_at(key_pos, "a second \"" + k + "\" key");
         (veh ? seen_veh : seen_int) = true;
+        (veh ? veh_at : int_at) = (j.skip_ws(), j.pos());
         j.expect('[', "'[' opening " + k);
         if (!j.accept(']')) {
           for (size_t row = 0;; ++row) {
@@ -227,6 +229,10 @@ SceneCodes parse_json(const std::string& text, const CodeOptions& options, const
   if (!seen_map) j.fail_at(end - 1, "the object has no \"map_code\" key");
   if (!seen_veh) j.fail_at(end - 1, "the object has no \"vehicle_codes\" key");
   if (!seen_int) j.fail_at(end - 1, "the object has no \"interaction_codes\" key");
+  // As in the text format, where a block without rows is an error: the ego's rows are required
+  // (Psi always emits them), so every value parse_json returns also prints as parseable text.
+  if (out.vehicles.empty()) j.fail_at(veh_at, "vehicle_codes: expected at least the ego row 'V1', found 0 rows");
+  if (out.interactions.empty()) j.fail_at(int_at, "interaction_codes: expected at least the ego row 'I1', found 0 rows");
   return out;
 }
 

@@ -207,6 +207,27 @@ bool looks_like_row(std::string_view line) {
   return !s.empty() && (s[0] == '-' || s[0] == '*' || s[0] == '\'' || s[0] == '"');
 }
 
+// The tag of a line that starts like a row of some block: an optional '-' / '*' bullet, a quoted
+// 'Map', 'V<n>', 'I<n>' or 'E<n>', then ':'. Used outside a block, where a prose bullet such as
+// "- The ego slows down." or "* V2 is ahead" must stay prose; nullopt when the line is not one.
+std::optional<std::string> stray_row_tag(std::string_view line) {
+  std::string_view s = trim(line);
+  if (!s.empty() && (s[0] == '-' || s[0] == '*')) s = trim(s.substr(1));
+  if (s.empty() || (s[0] != '\'' && s[0] != '"')) return std::nullopt;
+  const size_t close = s.find(s[0], 1);
+  if (close == std::string_view::npos || close == 1) return std::nullopt;
+  const std::string_view tag = s.substr(1, close - 1);
+  for (char c : tag) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) return std::nullopt;
+  }
+  bool digits = tag.size() >= 2;
+  for (size_t i = 1; i < tag.size(); ++i) digits = digits && std::isdigit(static_cast<unsigned char>(tag[i]));
+  if (!(tag == "Map" || (digits && std::strchr("VIE", tag[0])))) return std::nullopt;
+  const std::string_view rest = trim(s.substr(close + 1));
+  if (rest.empty() || rest[0] != ':') return std::nullopt;
+  return std::string(tag);
+}
+
 // "V12" -> prefix 'V', number 12; nullopt when malformed.
 std::optional<int> tag_number(const std::string& tag, const char* prefixes) {
   if (tag.size() < 2 || !std::strchr(prefixes, tag[0])) return std::nullopt;
@@ -226,6 +247,8 @@ SceneCodes parse_text(const std::string& text, const CodeOptions& options, const
   int heading_line[4] = {0, 0, 0, 0};
   int rows[4] = {0, 0, 0, 0};
   Block block = Block::kNone;
+  Block ended_by_prose = Block::kNone;  // the last block that a prose line ended, and that line
+  int ended_line = 0;
   int line_no = 0;
   auto close_block = [&]() {
     if (block != Block::kNone && rows[static_cast<int>(block)] == 0) {
@@ -257,9 +280,19 @@ SceneCodes parse_text(const std::string& text, const CodeOptions& options, const
       block = h;
       continue;
     }
-    if (block == Block::kNone) continue;  // prose
-    if (trim(line).empty()) continue;     // blank lines inside a block
-    if (!looks_like_row(line)) {          // prose ends the block
+    if (block == Block::kNone) {  // prose; a row after prose that ended a block is an error
+      const auto stray = ended_by_prose != Block::kNone ? stray_row_tag(line) : std::nullopt;
+      if (stray) {
+        ITRAJ_FAIL("codes text line %d: row '%s' comes after the '%s:' block ended at line %d (prose between rows "
+                   "is not allowed; keep each block's rows contiguous, under its heading)",
+                   line_no, shown(*stray).c_str(), block_name(ended_by_prose), ended_line);
+      }
+      continue;
+    }
+    if (trim(line).empty()) continue;  // blank lines inside a block
+    if (!looks_like_row(line)) {       // prose ends the block
+      ended_by_prose = block;
+      ended_line = line_no;
       close_block();
       continue;
     }

@@ -21,6 +21,7 @@ const char* const kRules[] = {
     "map_same_direction_lane",           // Map[0] >= 1
     "map_ego_lane",                      // 1 <= Map[5] <= Map[0]
     "map_intersection_lanes",            // an intersection has >= 1 perpendicular lane
+    "map_no_intersection_lanes",         // without one (Map[4] = -1) Map[2] = Map[3] = 0
     "ego_row",                           // V1 = [-1, 0, 0, ...]
     "other_row_region",                  // only the ego has region -1
     "interaction_ego_row",               // I1 all zeros
@@ -73,6 +74,11 @@ std::vector<Violation> validate_codes(const SceneCodes& c, const CodeOptions& o,
   if (m.has_intersection() && m.perpendicular_up_lanes + m.perpendicular_down_lanes < 1) {
     add("Map[2]", "map_intersection_lanes",
         "expected at least one perpendicular lane (up or down) at the intersection, found none");
+  }
+  if (!m.has_intersection() && (m.perpendicular_up_lanes != 0 || m.perpendicular_down_lanes != 0)) {
+    add(m.perpendicular_up_lanes != 0 ? "Map[2]" : "Map[3]", "map_no_intersection_lanes",
+        format("expected no perpendicular lanes without an intersection (Map[4] = -1), found Map[2] = %d, "
+               "Map[3] = %d", m.perpendicular_up_lanes, m.perpendicular_down_lanes));
   }
 
   // Vehicles.

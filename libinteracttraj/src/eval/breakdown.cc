@@ -122,7 +122,9 @@ bool is_parallel(int direction) {
 }
 
 // Largest distance bin whose whole range lies below `metres`.
-int bins_below(double metres, double gap) { return static_cast<int>(std::floor(metres / gap + 1e-9)) - 1; }
+int bins_below(double metres, double gap) {
+  return static_cast<int>(std::floor(metres / gap + codes::kBinTolerance)) - 1;
+}
 
 }  // namespace
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <filesystem>
 #include <memory>
@@ -37,6 +38,29 @@ metrics::MetricOptions hungarian_options(const std::string& variant) {
   return m;
 }
 
+// Throws when the generated scene holds a value the metrics cannot use: a non-finite x, y,
+// heading, vx or vy in a valid state, or a box size that is not finite and > 0 (the collision
+// rate and the size MMD read it; a zero box never collides). One NaN would otherwise turn the
+// scene's ADE and then the split's means into NaN without any failure being counted.
+void check_generated(const scene::Scene& gen, const std::string& sid, const std::string& generator) {
+  for (size_t i = 0; i < gen.agents.size(); ++i) {
+    const scene::Agent& a = gen.agents[i];
+    ITRAJ_CHECK(std::isfinite(a.length_m) && std::isfinite(a.width_m) && a.length_m > 0 && a.width_m > 0,
+                "scenario '%s': generator '%s' returned agent %zu with box length_m %g width_m %g "
+                "(finite and > 0 expected)",
+                sid.c_str(), generator.c_str(), i, a.length_m, a.width_m);
+    for (size_t t = 0; t < a.states.size(); ++t) {
+      const scene::AgentState& st = a.states[t];
+      if (!st.valid) continue;
+      double value = 0.0;
+      const char* field = scene::first_non_finite_field(st, &value);
+      ITRAJ_CHECK(field == nullptr,
+                  "scenario '%s': generator '%s' returned a non-finite %s (%g) for agent %zu at step %zu",
+                  sid.c_str(), generator.c_str(), field, value, i, t);
+    }
+  }
+}
+
 }  // namespace
 
 void SceneEvaluator::Group::merge(const Group& o) {
@@ -67,6 +91,7 @@ void SceneEvaluator::add(const scene::Scene& real, generate::Generator& generato
   ITRAJ_CHECK(gen.num_steps == real.num_steps && gen.dt_s == real.dt_s,
               "scenario '%s': generator '%s' returned %d steps of %g s, the real scene has %d of %g s",
               sid.c_str(), generator.name().c_str(), gen.num_steps, gen.dt_s, real.num_steps, real.dt_s);
+  check_generated(gen, sid, generator.name());
 
   // Match by code row: generated agent i gets the id of real agent agent_indices[i]. Real ids
   // must then be unique; when they are not, a copy of the real scene is relabelled with indices.

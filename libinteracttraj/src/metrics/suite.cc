@@ -54,6 +54,11 @@ const SceneResult& MetricSuite::add(const TrajectorySet& real, const TrajectoryS
   ITRAJ_CHECK(real.num_steps == gen.num_steps,
               "metrics: real trajectories have %d steps, generated %d: they must share the time grid",
               real.num_steps, gen.num_steps);
+  // Shapes, finite values in valid states and box sizes, before anything is accumulated: one NaN
+  // would otherwise make this scene's figures NaN and, through the running means, every total.
+  // One linear pass over A x T states, small next to the matching and the collision test.
+  real.validate("metrics: real trajectories");
+  gen.validate("metrics: generated trajectories");
   const int64_t index = scene_index >= 0 ? scene_index : next_index_++;
   const int64_t batch = index / options_.reference_batch_size;
 
@@ -158,6 +163,8 @@ void MetricSuite::accumulate(SceneStats* st) const {
 }
 
 void MetricSuite::add_value(const std::string& name, double value, const std::vector<std::string>& groups) {
+  ITRAJ_CHECK(std::isfinite(value), "metrics: add_value('%s'): expected a finite value, found %g", name.c_str(),
+              value);
   total_.extra[name].add(value);
   for (const std::string& g : groups) scene_groups_[g].extra[name].add(value);
 }

@@ -57,10 +57,19 @@ void TrajectorySet::validate(const char* where) const {
     for (int t = 0; t < num_steps; ++t) {
       const size_t i = at(a, t);
       if (!valid[i]) continue;
-      ITRAJ_CHECK(std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(heading[i]) &&
-                      std::isfinite(vx[i]) && std::isfinite(vy[i]),
-                  "%s: agent row %d step %d: valid state has a non-finite value (x %g y %g heading %g)",
-                  where, a, t, x[i], y[i], heading[i]);
+      if (std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(heading[i]) &&
+          std::isfinite(vx[i]) && std::isfinite(vy[i])) {
+        continue;
+      }
+      const struct {
+        const char* name;
+        double value;
+      } fields[] = {{"x", x[i]}, {"y", y[i]}, {"heading", heading[i]}, {"vx", vx[i]}, {"vy", vy[i]}};
+      for (const auto& f : fields) {
+        ITRAJ_CHECK(std::isfinite(f.value),
+                    "%s: agent row %d (scene agent %d) step %d: valid state has a non-finite %s (%g)",
+                    where, a, source[ua], t, f.name, f.value);
+      }
     }
   }
 }

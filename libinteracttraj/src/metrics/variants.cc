@@ -30,7 +30,7 @@ MetricOptions reference() {
   o.hausdorff.outlier_cap_m = 10.0;
   o.hausdorff.bound_m = 100.0;
   o.collision.count = CollisionCount::kAgents;
-  o.collision.iou_threshold = 0.15;
+  o.collision.iou_threshold = 0.15;  // the reference code's own constant (equal to our default today)
   o.reduction = Reduction::kReferenceBatches;
   o.reference_batch_size = 16;
   return o;

@@ -7,6 +7,22 @@
 
 namespace itraj::scene {
 
+const char* first_non_finite_field(const AgentState& s, double* value) {
+  const struct {
+    const char* name;
+    double v;
+  } fields[] = {{"x_m", s.x_m}, {"y_m", s.y_m}, {"heading_rad", s.heading_rad}, {"vx_mps", s.vx_mps},
+                {"vy_mps", s.vy_mps}};
+  for (const auto& f : fields) {
+    if (!std::isfinite(f.v)) {
+      *value = f.v;
+      return f.name;
+    }
+  }
+  return nullptr;
+}
+
+
 const char* to_string(AgentType t) {
   switch (t) {
     case AgentType::kUnset: return "unset";

@@ -58,7 +58,8 @@ struct InteractionCode {
 
 /// All codes of one scene. vehicles[0] / interactions[0] are the ego; the others are ordered
 /// nearest to the ego at step 0 first. A well-formed value has vehicles.size() ==
-/// interactions.size() >= 1 (validate_codes reports it when not; parsers do not enforce it).
+/// interactions.size() >= 1 (both parsers require at least the ego row of each block; the row counts
+/// agreeing is validate_codes's "interaction_count" rule).
 struct SceneCodes {
   MapCode map;
   std::vector<VehicleCode> vehicles;

@@ -97,8 +97,12 @@ struct ExtractedCodes {
   MapAnalysis map;
 };
 
-/// Psi. Throws itraj::Error (naming the scenario) on invalid options, an out-of-range ego index
-/// or an ego that is not valid at step 0.
+/// Psi. Throws itraj::Error (naming the scenario) on invalid options, an out-of-range ego index,
+/// an ego that is not valid at step 0, or a non-finite value that Psi would read: a NaN/inf
+/// x, y, heading, vx or vy in a valid state of the ego or of a row vehicle (any step), or of
+/// another vehicle valid at step 0 (step 0, which ranks the rows), naming the agent index, step
+/// and field; or a non-finite lane centreline point, naming the lane. Invalid states
+/// (valid == false) are never read and may hold anything.
 [[nodiscard]] ExtractedCodes extract_codes_detailed(const scene::Scene& scene,
                                                     const CodeOptions& options = {});
 [[nodiscard]] SceneCodes extract_codes(const scene::Scene& scene, const CodeOptions& options = {});

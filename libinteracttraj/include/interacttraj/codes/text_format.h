@@ -47,7 +47,9 @@ struct ParseOptions {
 ///     "[5 ints] | [5 ints]";
 ///   * any other text before, between and after the blocks.
 /// Inside a block a line that starts with '-', '*' or a quote is a row and must parse; any other
-/// non-blank line ends the block.
+/// non-blank line ends the block. After prose has ended a block, a line shaped like a row of any
+/// block (optional bullet, quoted V<n> / Map / I<n> / E<n>, ':') outside a block is an error: a
+/// block's rows are contiguous. Before the first heading such lines are prose.
 [[nodiscard]] SceneCodes parse_text(const std::string& text, const CodeOptions& options = {},
                                     const ParseOptions& parse_options = {});
 
@@ -58,6 +60,7 @@ struct ParseOptions {
 /// Parses one JSON object with exactly the keys map_code, vehicle_codes and interaction_codes
 /// (each once, any order; no other key). Integers only (no fractions or exponents). Text before
 /// the first '{' and after the object's closing '}' is ignored (e.g. a ```json fence).
+/// vehicle_codes and interaction_codes need at least one row (the ego's), as in the text format.
 [[nodiscard]] SceneCodes parse_json(const std::string& text, const CodeOptions& options = {},
                                     const ParseOptions& parse_options = {});
 

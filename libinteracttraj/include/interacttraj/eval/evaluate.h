@@ -72,8 +72,11 @@ class SceneEvaluator {
 
   /// Evaluates one real scene (a window: the ego valid at step 0) with `generator`.
   /// scene_index: its dataset index (the reference reduction batches by it), -1 = add() order.
-  /// Throws itraj::Error (nothing is accumulated then) on a scene Psi rejects or a generated scene
-  /// that breaks the generator contract (agent count, time grid).
+  /// Throws itraj::Error (nothing is accumulated then) on a scene Psi rejects, a generated scene
+  /// that breaks the generator contract (agent count, time grid, a non-finite x, y, heading, vx or
+  /// vy in a valid state, a box size not finite and > 0; the message names the scenario, the
+  /// generator, the agent, the step and the field) or a scene pair the metric suite rejects (a
+  /// non-finite value in a valid state of a real agent Psi did not read).
   void add(const scene::Scene& real, generate::Generator& generator, int64_t scene_index = -1);
   /// Records a scene that could not be evaluated (kept: the first 20 messages).
   void add_failure(const std::string& message);

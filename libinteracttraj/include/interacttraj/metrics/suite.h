@@ -82,8 +82,9 @@ class MetricSuite {
  public:
   explicit MetricSuite(MetricOptions options = {});
 
-  /// Throws itraj::Error when the scenes do not share num_steps and dt_s.
-  /// scene_index: the scene's dataset index (kReferenceBatches batching), -1 = next in add() order.
+  /// Throws itraj::Error when the scenes do not share num_steps and dt_s, or when either set fails
+  /// TrajectorySet::validate (a non-finite value in a valid state, a negative box size); nothing
+  /// is accumulated then. scene_index: the scene's dataset index (kReferenceBatches batching), -1 = next in add() order.
   /// The reference stays valid until the next add().
   const SceneResult& add(const scene::Scene& real, const scene::Scene& generated,
                          const SceneKeys& keys = {}, int64_t scene_index = -1);
@@ -92,6 +93,7 @@ class MetricSuite {
 
   /// An extra per-scene metric computed elsewhere (e.g. code consistency per field): averaged over
   /// the calls, reported under `name`, and under scene_groups[g][name] for each g in `groups`.
+  /// Throws itraj::Error on a non-finite value.
   void add_value(const std::string& name, double value, const std::vector<std::string>& groups = {});
 
   /// Throws itraj::Error when the other suite was built from a different variant name or reduction.

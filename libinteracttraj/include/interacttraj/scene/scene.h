@@ -43,6 +43,10 @@ struct AgentState {
   }
 };
 
+/// The name of the first of x_m, y_m, heading_rad, vx_mps, vy_mps that is not finite (its value in
+/// *value), or nullptr when all five are. Reads the fields whether or not the state is valid.
+[[nodiscard]] const char* first_non_finite_field(const AgentState& s, double* value);
+
 struct Agent {
   int64_t id = 0;      ///< the source's track id (WOMD Track.id, SUMO vehicle index, nuPlan track)
   std::string name;    ///< the source's own name where it has one (SUMO vehicle id, nuPlan token hex)
