@@ -20,9 +20,11 @@ describe() {  # name, description
   "$BIN/render" --codes "$OUT/$name.codes.txt" --procedural --output "$OUT/$name.gif" --width 600 > /dev/null
 }
 
-describe overtake "The ego drives in the middle lane of a three-lane road. A red car behind it overtakes it and ends up in front of it."
-describe merge "On a highway with two lanes in our direction the ego drives in the right lane. A truck in the left lane ahead of the ego merges into the ego's lane in front of it."
-describe yield "The ego goes straight through a four-way intersection 20 m ahead. A car on the crossing road from the right stops and yields to the ego."
+# The descriptions live in scripts/demo_descriptions.json (bench_interpret measures the same three).
+while IFS=$'\t' read -r name text; do
+  describe "$name" "$text" < /dev/null
+done < <(python3 -c 'import json, sys
+for c in json.load(open(sys.argv[1]))["cases"]: print(c["name"] + "\t" + c["text"])' scripts/demo_descriptions.json)
 
 FIXTURE=../shared/fixtures/womd/motion_data_one_scenario.tfrecord
 if [ -f "$FIXTURE" ]; then

@@ -37,6 +37,10 @@ struct Entity {
   // Placement (relative to `ref`, an entity index).
   Rel rel = Rel::kNone;
   int ref = kEgo;
+  /// Where it ends up ("... and ends up in front of it"), relative to end_ref; kNone when the
+  /// text does not say. Interactions (an overtake) decide the end; this is not a start placement.
+  Rel end_rel = Rel::kNone;
+  int end_ref = kEgo;
   std::optional<double> distance_m;
   bool close = false, far = false;
   /// Same-direction vehicles: lanes to the left (+) / right (-) of the ego's lane. The ego:

@@ -473,6 +473,11 @@ class Attacher {
           const Rel r = static_cast<Rel>(e.ival);
           const int ref = obj >= 0 ? obj : (have_ref_ >= 0 ? have_ref_ : kEgo);
           if (t == ref) break;
+          if (e.mode == kRelFinal) {  // "ends up in front of it": not where it starts
+            a.end_rel = r;
+            a.end_ref = ref;
+            break;
+          }
           if (t == kEgo) {
             if (obj < 0) break;  // "the ego drives ahead": nothing to place
             for (int o : object) {

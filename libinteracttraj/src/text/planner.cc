@@ -308,6 +308,11 @@ class Planner {
               if (A.maneuver == Maneuver::kChangeAny) A.maneuver = side > 0 ? Maneuver::kChangeLeft : Maneuver::kChangeRight;
             } else {
               set_rel(A, side > 0 ? Rel::kBackLeft : Rel::kBackRight, b);
+              // "A car behind it overtakes it" without a lane change: it passes in the next lane
+              // on `side`, not through the overtaken vehicle's own lane.
+              if (A.rel == Rel::kBehind && !A.lane_offset) {
+                A.lane_offset = (b == kEgo ? 0 : vs_[static_cast<size_t>(b)].e.lane_offset.value_or(0)) + side;
+              }
               if (A.returns_to_lane) set_man(A, side > 0 ? Maneuver::kChangeRight : Maneuver::kChangeLeft);
               set_man(A, Maneuver::kStraight);
             }
@@ -1017,11 +1022,18 @@ class Planner {
     switch (im.kind) {
       case Interaction::kOvertake: {
         if (v.dir != Direction::kParallelSame || B.dir != Direction::kParallelSame) return false;
-        // Starts 7-10 m behind the overtaken vehicle and ends 7-11 m ahead of it.
-        const double start = e.distance_m ? *e.distance_m : rng_.uniform(7, 10);
+        // Starts 7-10 m behind the overtaken vehicle in its lane, and ends 7-11 m ahead of it.
+        // From the next lane it starts closer, at a bearing of 135-145 deg from the overtaken
+        // vehicle's heading: its start region is then the back sector of that side (with 6
+        // regions back left / back right), so the codes say which side it passes on; 7-10 m
+        // behind it would read as plain "back".
+        v.y = lane_y(v.lane);
+        const double dy = std::fabs(v.y - B.y);
+        const double start = e.distance_m   ? *e.distance_m
+                             : dy > 0.5 * lw_ ? dy / std::tan(rng_.uniform(35, 45) * kPi / 180)
+                                              : rng_.uniform(7, 10);
         const double end = rng_.uniform(7, 11);
         v.x = B.x - start;
-        v.y = lane_y(v.lane);
         if (!e.speed_mps) {
           const double need = travelled(B.v, t4_) + start + end;
           const double v0 = clip_speed(need / t4_);

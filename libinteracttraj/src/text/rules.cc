@@ -286,6 +286,20 @@ void Scanner::build_rules() {
   add("behind and to @det? left|right", rel_side(Rel::kBackLeft, Rel::kBackRight, false));
   add("to|on|in? @det? front left|right of", rel_side(Rel::kFrontLeft, Rel::kFrontRight, true));
   add("to|on|in|at? @det? back|rear left|right of", rel_side(Rel::kBackLeft, Rel::kBackRight, true));
+  // "... and ends up in front of it": where the vehicle is at the END of the window, not where it
+  // starts (Event::mode kRelFinal; Entity::end_rel).
+  auto final_rel = [](Rel r) {
+    return [r](Scanner& s, const Match& m) {
+      Event e = s.ev(Ev::kRel, m);
+      e.ival = static_cast<int>(r);
+      e.mode = kRelFinal;
+      e.wants_object = true;
+      s.emit(e);
+    };
+  };
+  add("end|ends|ended|ending|finish|finishes|finished|finishing up? in front of", final_rel(Rel::kAhead));
+  add("end|ends|ended|ending|finish|finishes|finished|finishing up? ahead of", final_rel(Rel::kAhead));
+  add("end|ends|ended|ending|finish|finishes|finished|finishing up? behind", final_rel(Rel::kBehind));
   add("in front of", rel(Rel::kAhead, true));
   add("ahead of", rel(Rel::kAhead, true));
   add("ahead|forward", rel(Rel::kAhead, false));

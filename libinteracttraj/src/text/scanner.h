@@ -23,6 +23,8 @@ enum class Ev {
   kMapStraightRoad, kUnsupported,
 };
 
+// kRel event modes: where the vehicle starts (the default) or where it ends up.
+enum RelMode { kRelStart = 0, kRelFinal = 1 };
 // Lane event modes.
 enum LaneMode { kLaneOffset, kLaneBesideUnknown, kLaneSame, kLaneOpposite, kLaneAbs, kLaneFromLeft, kLaneWord };
 // kMapLanes modes.
