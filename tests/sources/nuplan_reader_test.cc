@@ -296,6 +296,107 @@ TEST_F(NuplanReaderTest, MapCropFollowsTheMargin) {
   EXPECT_TRUE(read_nuplan(o)[0].map.lanes.empty());
 }
 
+TEST_F(NuplanReaderTest, CrosswalksAreAreasOfTheirExteriorRing_CroppedLikeTheLanes) {
+  NuplanOptions o = options();
+  Scene a = read_nuplan(o)[0];
+  // Margin 400 m: crosswalk 1 (across the ego's path) and the near member of crosswalk 2's
+  // MultiPolygon (about 130 m away); the far member of 2, crosswalk 3 (12 km east) and the
+  // NULL crosswalk 4 are not there.
+  ASSERT_EQ(a.map.areas.size(), 2u);
+  EXPECT_EQ(a.map.areas[0].id, 1);
+  EXPECT_EQ(a.map.areas[1].id, 2);
+  for (const auto& ar : a.map.areas) EXPECT_EQ(ar.type, scene::AreaType::kCrosswalk);
+  // Crosswalk 1: the exterior ring, stored closed (5 points), becomes 4 points (first point not
+  // repeated); the hole is dropped. Expected UTM 19N coordinates from PROJ's command line tool
+  // (Debian proj-bin 9.1.1), the transformation the fixture's layers need (EPSG:4326 ->
+  // meta projectedCoordSystem epsg:32619):
+  //   printf '42.34995 -71.0517\n...' | cs2cs -d 4 EPSG:4326 EPSG:32619
+  // and cross-checked with a separate Python Krueger n-series transverse Mercator (WGS84,
+  // k0 0.9996, lon0 -69 deg, false easting 500 km), which agreed to 0.1 mm.
+  const double cw1[4][2] = {{331013.8526, 4690670.6410},   // -71.0517, 42.34995
+                            {331030.3261, 4690670.2435},   // -71.0515, 42.34995
+                            {331030.5940, 4690681.3477},   // -71.0515, 42.35005
+                            {331014.1206, 4690681.7452}};  // -71.0517, 42.35005
+  const auto& p1 = a.map.areas[0].polygon;
+  ASSERT_EQ(p1.size(), 4u);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(p1[i].x, cw1[i][0], kCm) << i;
+    EXPECT_NEAR(p1[i].y, cw1[i][1], kCm) << i;
+  }
+  // Crosswalk 2's near member: (-71.0502, 42.3490) -> (331134.8596, 4690562.1702) first.
+  const auto& p2 = a.map.areas[1].polygon;
+  ASSERT_EQ(p2.size(), 4u);
+  EXPECT_NEAR(p2[0].x, 331134.8596, kCm);
+  EXPECT_NEAR(p2[0].y, 4690562.1702, kCm);
+
+  // Margin 10 m: the box is x in [kE0 - 8.549, kE0 + 20.971], y in [kN0 - 10, kN0 + 10]
+  // (see MapCropFollowsTheMargin). Crosswalk 1 has (331013.85, 4690670.64) = (kE0 + 13.85,
+  // kN0 - 5.36) inside it; crosswalk 2's nearest point (x = kE0 + 134.3) is not.
+  o.map_margin_m = 10.0;
+  a = read_nuplan(o)[0];
+  ASSERT_EQ(a.map.areas.size(), 1u);
+  EXPECT_EQ(a.map.areas[0].id, 1);
+
+  // A negative margin keeps every crosswalk: 1, both members of 2 (each its own Area, both with
+  // id 2), 3 (big-endian with z: same 4 points). NULL geometry (4) gives none.
+  o.map_margin_m = -1.0;
+  a = read_nuplan(o)[0];
+  std::vector<int64_t> ids;
+  for (const auto& ar : a.map.areas) ids.push_back(ar.id);
+  EXPECT_EQ(ids, (std::vector<int64_t>{1, 2, 2, 3}));
+  ASSERT_EQ(a.map.areas.size(), 4u);
+  EXPECT_EQ(a.map.areas[3].polygon.size(), 4u);
+  // (-70.8995, 42.3498) -> (343549.7252, 4690362.6743) by the same cs2cs call.
+  EXPECT_NEAR(a.map.areas[3].polygon[0].x, 343549.7252, kCm);
+  EXPECT_NEAR(a.map.areas[3].polygon[0].y, 4690362.6743, kCm);
+  EXPECT_EQ(read_nuplan_map(gpkg_).areas, a.map.areas);
+}
+
+TEST_F(NuplanReaderTest, MapWithoutACrosswalksTableStillReads) {
+  NuplanOptions o = options();
+  const Scene with = read_nuplan(o)[0];
+  o.map_path = copy(gpkg_, "no_crosswalks.gpkg");
+  fx::exec_sql(o.map_path,
+               "DROP TABLE crosswalks;"
+               "DELETE FROM gpkg_geometry_columns WHERE table_name = 'crosswalks';"
+               "DELETE FROM gpkg_contents WHERE table_name = 'crosswalks';");
+  const Scene without = read_nuplan(o)[0];
+  EXPECT_TRUE(without.map.areas.empty());
+  ASSERT_EQ(with.map.areas.size(), 2u);  // so the table did make a difference
+  EXPECT_EQ(without.map.lanes, with.map.lanes);
+}
+
+TEST_F(NuplanReaderTest, CorruptCrosswalkGeometryNamesFileLayerAndFid) {
+  NuplanOptions o = options();
+  o.map_path = copy(gpkg_, "bad_crosswalk.gpkg");
+  // "GP", version 0, flags 1, srs 4326, then a Polygon WKB (LE, type 3) of 1 ring announcing 5
+  // points, then only 2 bytes of the first point.
+  fx::exec_sql(o.map_path,
+               "UPDATE crosswalks SET geom = X'47500001E6100000010300000001000000050000000000' "
+               "WHERE fid = 2");
+  std::string m = error_of(o);
+  EXPECT_NE(m.find(o.map_path), std::string::npos) << m;
+  EXPECT_NE(m.find("crosswalks fid 2"), std::string::npos) << m;
+  EXPECT_NE(m.find("truncated"), std::string::npos) << m;
+
+  // A LineString (lane 1's centreline) where a polygon belongs.
+  o.map_path = copy(gpkg_, "line_crosswalk.gpkg");
+  fx::exec_sql(o.map_path,
+               "UPDATE crosswalks SET geom = (SELECT geom FROM baseline_paths WHERE fid = 1) "
+               "WHERE fid = 3");
+  m = error_of(o);
+  EXPECT_NE(m.find(o.map_path), std::string::npos) << m;
+  EXPECT_NE(m.find("crosswalks fid 3"), std::string::npos) << m;
+  EXPECT_NE(m.find("expected a Polygon or MultiPolygon, found WKB type 2"), std::string::npos) << m;
+
+  // Text instead of a geometry BLOB.
+  o.map_path = copy(gpkg_, "text_crosswalk.gpkg");
+  fx::exec_sql(o.map_path, "UPDATE crosswalks SET geom = 'POLYGON((0 0, 1 0, 1 1))' WHERE fid = 1");
+  m = error_of(o);
+  EXPECT_NE(m.find("crosswalks fid 1"), std::string::npos) << m;
+  EXPECT_NE(m.find("not a BLOB"), std::string::npos) << m;
+}
+
 TEST_F(NuplanReaderTest, TrafficLightsPerStep) {
   const auto scenes = read_nuplan(options());
   const Scene& a = scenes[0];

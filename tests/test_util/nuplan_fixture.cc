@@ -189,6 +189,36 @@ Value multilinestring(const std::vector<std::vector<Pt>>& lines) {
   return Value::blob(gpkg_header(true, false, lines[0]) + b.str());
 }
 
+// A WKB Polygon body (byte order, type, rings), each ring given open and written closed.
+void wkb_polygon(Bytes& b, bool little, const std::vector<std::vector<Pt>>& rings_open, bool z) {
+  b.u8(little ? 1 : 0);
+  b.u32(z ? 1003 : 3);  // ISO Polygon (Z)
+  b.u32(static_cast<uint32_t>(rings_open.size()));
+  for (const auto& r : rings_open) {
+    std::vector<Pt> ring = r;
+    ring.push_back(r.front());  // WKB rings are closed
+    wkb_points(b, ring, z);
+  }
+}
+
+// A Polygon: exterior ring first, then holes (all given open).
+Value polygon(const std::vector<std::vector<Pt>>& rings_open, bool little = true,
+              bool envelope = false, bool z = false) {
+  Bytes b(little);
+  wkb_polygon(b, little, rings_open, z);
+  return Value::blob(gpkg_header(little, envelope, rings_open[0]) + b.str());
+}
+
+// A MultiPolygon of single-ring polygons (rings given open).
+Value multipolygon(const std::vector<std::vector<Pt>>& rings_open) {
+  Bytes b(true);
+  b.u8(1);
+  b.u32(6);
+  b.u32(static_cast<uint32_t>(rings_open.size()));
+  for (const auto& r : rings_open) wkb_polygon(b, true, {r}, false);
+  return Value::blob(gpkg_header(true, false, rings_open[0]) + b.str());
+}
+
 Value multipolygon_one(const std::vector<Pt>& ring_open) {
   std::vector<Pt> ring = ring_open;
   ring.push_back(ring_open.front());  // WKB rings are closed
@@ -341,9 +371,12 @@ void write_map_gpkg(const std::string& path) {
       overlap BOOLEAN, creator_id TEXT, speed_limit_mps REAL);
     CREATE TABLE intersections (fid INTEGER PRIMARY KEY AUTOINCREMENT NOT NULL,
       geom MULTIPOLYGON, intersection_type_fid MEDIUMINT, creator_id TEXT);
+    CREATE TABLE crosswalks (fid INTEGER PRIMARY KEY AUTOINCREMENT NOT NULL, geom GEOMETRY,
+      creator_id TEXT, intersection_fids TEXT);
     CREATE TABLE meta (fid INTEGER PRIMARY KEY AUTOINCREMENT NOT NULL, key TEXT, value TEXT);
   )");
-  for (const char* t : {"baseline_paths", "lanes_polygons", "lane_connectors", "intersections"})
+  for (const char* t :
+       {"baseline_paths", "lanes_polygons", "lane_connectors", "intersections", "crosswalks"})
     insert(w, "gpkg_contents", {t, "features", t, "", "2021-01-01T00:00:00.000Z", kNull, kNull,
                                 kNull, kNull, 4326});
   insert(w, "gpkg_contents", {"meta", "attributes", "meta", "", "2021-01-01T00:00:00.000Z", kNull,
@@ -352,6 +385,7 @@ void write_map_gpkg(const std::string& path) {
   insert(w, "gpkg_geometry_columns", {"lanes_polygons", "geom", "POLYGON", 4326, 0, 0});
   insert(w, "gpkg_geometry_columns", {"lane_connectors", "geom", "LINESTRING", 4326, 0, 0});
   insert(w, "gpkg_geometry_columns", {"intersections", "geom", "MULTIPOLYGON", 4326, 0, 0});
+  insert(w, "gpkg_geometry_columns", {"crosswalks", "geom", "GEOMETRY", 4326, 2, 0});
   insert(w, "meta", {1, "projectedCoordSystem", "epsg:32619"});
   insert(w, "meta", {2, "geographicCoordSystem", "epsg:4326"});
   insert(w, "meta", {3, "version", "9.12.1817"});
@@ -393,6 +427,23 @@ void write_map_gpkg(const std::string& path) {
                                                    {-71.0494, 42.3502}, {-71.0498, 42.3502},
                                                    {-71.0498, 42.3506}, {-71.0506, 42.3506}}),
                               1, "fixture"});
+  // crosswalks: fid, geom, creator_id, intersection_fids
+  insert(w, "crosswalks", {1, polygon({{{-71.0517, 42.34995}, {-71.0515, 42.34995},
+                                        {-71.0515, 42.35005}, {-71.0517, 42.35005}},
+                                       {{-71.05165, 42.34998}, {-71.05155, 42.34998},
+                                        {-71.05155, 42.35002}, {-71.05165, 42.35002}}},
+                                      true, /*envelope=*/true),
+                           "fixture", kNull});
+  insert(w, "crosswalks", {2, multipolygon({{{-71.0502, 42.3490}, {-71.0498, 42.3490},
+                                             {-71.0498, 42.3488}, {-71.0502, 42.3488}},
+                                            {{-70.9005, 42.3502}, {-70.9003, 42.3502},
+                                             {-70.9003, 42.3504}, {-70.9005, 42.3504}}}),
+                           "fixture", "1"});
+  insert(w, "crosswalks", {3, polygon({{{-70.8995, 42.3498}, {-70.8993, 42.3498},
+                                        {-70.8993, 42.3502}, {-70.8995, 42.3502}}},
+                                      /*little=*/false, false, /*z=*/true),
+                           "fixture", kNull});
+  insert(w, "crosswalks", {4, kNull, "fixture", kNull});
 }
 
 }  // namespace itraj::test::nuplan

@@ -41,6 +41,17 @@
 //   intersection 1 (MultiPolygon of one concave hexagon): (-71.0506, 42.3494) (-71.0494, 42.3494)
 //                (-71.0494, 42.3502) (-71.0498, 42.3502) (-71.0498, 42.3506) (-71.0506, 42.3506)
 //   lanes_polygons speed_limit_mps: lane 1 13.4, lane 2 13.4, lane 3 8.9, lane 4 NULL
+//   crosswalks (geometry column type GEOMETRY; rings written closed, listed here open):
+//     1: Polygon, LE, envelope: exterior (-71.0517, 42.34995) (-71.0515, 42.34995)
+//        (-71.0515, 42.35005) (-71.0517, 42.35005), across the ego's path of scene A; one
+//        hole (-71.05165, 42.34998) (-71.05155, 42.34998) (-71.05155, 42.35002)
+//        (-71.05165, 42.35002)
+//     2: MultiPolygon of two: (-71.0502, 42.3490) (-71.0498, 42.3490) (-71.0498, 42.3488)
+//        (-71.0502, 42.3488), about 130 m south-east of the ego; and (-70.9005, 42.3502)
+//        (-70.9003, 42.3502) (-70.9003, 42.3504) (-70.9005, 42.3504), 12 km east
+//     3: Polygon, BE, ISO Z: (-70.8995, 42.3498) (-70.8993, 42.3498) (-70.8993, 42.3502)
+//        (-70.8995, 42.3502), 12 km east: outside every crop
+//     4: NULL geometry
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,6 @@
 // The nuPlan map (GeoPackage) half of nuplan_reader.h: baseline_paths, lane_connectors,
-// lanes_polygons and intersections, reprojected with PROJ into meta 'projectedCoordSystem'.
+// lanes_polygons, intersections and crosswalks, reprojected with PROJ into meta
+// 'projectedCoordSystem'.
 #include <proj.h>
 
 #include <algorithm>
@@ -226,14 +227,16 @@ scene::Map read_nuplan_map(const std::string& gpkg_path) {
     }
   }
 
-  // Intersection polygons (reprojected), each as its members' rings.
-  std::vector<std::vector<std::vector<Vec2>>> intersections;
-  {
-    const Layer layer = layer_info(db, "intersections");
+  // Every Polygon / MultiPolygon member of a polygon layer, reprojected, as (fid, rings) in rowid
+  // order; a row with another geometry type is an error naming the layer and the fid.
+  auto read_polygons = [&](const std::string& table) {
+    std::vector<std::pair<int64_t, std::vector<std::vector<Vec2>>>> out;
+    const Layer layer = layer_info(db, table);
     const Reprojector* rp = reprojector(layer);
-    Stmt s(db, "SELECT rowid, \"" + layer.geometry_column + "\" FROM intersections");
+    Stmt s(db, "SELECT rowid, \"" + layer.geometry_column + "\" FROM " + table + " ORDER BY rowid");
     while (s.step()) {
-      const std::string what = "intersections fid " + std::to_string(s.int64(0));
+      const int64_t fid = s.int64(0);
+      const std::string what = table + " fid " + std::to_string(fid);
       auto g = row_geometry(s, 1, file + ": " + what);
       if (!g) continue;
       ITRAJ_CHECK(g->type == WkbType::kPolygon || g->type == WkbType::kMultiPolygon,
@@ -242,15 +245,37 @@ scene::Map read_nuplan_map(const std::string& gpkg_path) {
       for (auto& member : g->parts) {
         if (rp != nullptr)
           for (auto& ring : member) rp->apply(&ring, what);
-        intersections.push_back(std::move(member));
+        out.emplace_back(fid, std::move(member));
       }
     }
-  }
+    return out;
+  };
+
+  // Intersection polygons, each as its members' rings.
+  std::vector<std::vector<std::vector<Vec2>>> intersections;
+  for (auto& [fid, rings] : read_polygons("intersections")) intersections.push_back(std::move(rings));
   auto in_intersection = [&](Vec2 p) {
     for (const auto& rings : intersections)
       if (inside_rings(rings, p)) return true;
     return false;
   };
+
+  // Crosswalks (optional layer): the exterior ring of each Polygon / MultiPolygon member is one
+  // Area, holes dropped, the closing point dropped, id = the crosswalk's fid.
+  std::vector<scene::Area> crosswalks;
+  if (db.has_table("crosswalks")) {
+    for (auto& [fid, rings] : read_polygons("crosswalks")) {
+      if (rings.empty()) continue;  // POLYGON EMPTY
+      std::vector<Vec2> ring = std::move(rings.front());
+      if (ring.size() >= 2 && ring.front() == ring.back()) ring.pop_back();
+      if (ring.size() < 3) continue;  // degenerate, like a baseline path of one point
+      scene::Area a;
+      a.id = fid;
+      a.type = scene::AreaType::kCrosswalk;
+      a.polygon = std::move(ring);
+      crosswalks.push_back(std::move(a));
+    }
+  }
 
   std::map<int64_t, double> lane_speed;
   if (db.has_table("lanes_polygons") && db.has_column("lanes_polygons", "fid") &&
@@ -308,6 +333,7 @@ scene::Map read_nuplan_map(const std::string& gpkg_path) {
   std::sort(map.lanes.begin(), map.lanes.end(),
             [](const scene::Lane& a, const scene::Lane& b) { return a.id < b.id; });
   nuplan_detail::prune_lane_links(&map);
+  map.areas = std::move(crosswalks);
   return map;
 }
 

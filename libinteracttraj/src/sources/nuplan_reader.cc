@@ -156,7 +156,8 @@ bool segment_meets_box(Vec2 a, Vec2 b, Vec2 lo, Vec2 hi) {
   return true;
 }
 
-// The lanes of `full` whose centreline passes through [lo, hi], links pruned to them.
+// The lanes of `full` whose centreline passes through [lo, hi], links pruned to them, and the
+// areas with a polygon point inside [lo, hi].
 scene::Map crop(const scene::Map& full, Vec2 lo, Vec2 hi) {
   scene::Map out;
   for (const auto& l : full.lanes) {
@@ -166,6 +167,12 @@ scene::Map crop(const scene::Map& full, Vec2 lo, Vec2 hi) {
     if (near) out.lanes.push_back(l);
   }
   nuplan_detail::prune_lane_links(&out);
+  for (const auto& a : full.areas) {
+    const bool near = std::any_of(a.polygon.begin(), a.polygon.end(), [&](Vec2 p) {
+      return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y;
+    });
+    if (near) out.areas.push_back(a);
+  }
   return out;
 }
 

@@ -30,7 +30,10 @@
 //     (a connector goes from exit_lane_fid to entry_lane_fid); links to lanes not in the
 //     scene's map are dropped. speed_limit_mps from the layers (0 when NULL); type
 //     kSurfaceStreet. scene::Map has no intersection polygon type: intersections are carried
-//     only by the connectors' interpolating flag.
+//     only by the connectors' interpolating flag. Crosswalks: each Polygon (MultiPolygon
+//     member) of the optional 'crosswalks' layer is an Area kCrosswalk, id = its fid, polygon
+//     = the exterior ring without the closing point (holes dropped); a scene keeps those with a
+//     point in the same crop box.
 //   * signals: when the log has traffic_light_status, num_steps lists; list k holds the status
 //     of each lane connector at step k's lidar_pc (green -> kGo, yellow -> kCaution, red ->
 //     kStop, else kUnknown), stop_point = the connector's first centreline point; connectors
