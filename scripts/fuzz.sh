@@ -35,33 +35,33 @@ else
   echo "fuzz.sh: $FIXTURE is absent: fuzzing from an empty corpus" >&2
 fi
 
+# fuzz NAME BINARY DIR MAX_LEN: runs one target from DIR/seeds into DIR/corpus; sets $last.
+fuzz() {
+  local name=$1 bin=$2 dir=$3 max_len=$4
+  cd "$dir"
+  echo "fuzz.sh: fuzzing $name for ${SECS}s; log: $dir/fuzz-0.log"
+  set +e
+  "$BUILD/bin/$bin" corpus seeds -jobs=1 -max_total_time="$SECS" -max_len="$max_len" \
+    -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$dir/artifacts/"
+  last=$?
+  set -e
+  local crashes
+  crashes=$(find "$dir/artifacts" -type f | wc -l)
+  echo "fuzz.sh: $name: libFuzzer exit status $last; $crashes artifact(s) in $dir/artifacts; corpus: $(ls corpus | wc -l) inputs"
+  cd "$ROOT"
+}
+
 rc=0
 if [ "$WHICH" != codes ]; then
-  cd "$WORK"
-  echo "fuzz.sh: fuzzing the WOMD reader for ${SECS}s; log: $WORK/fuzz-0.log"
-  set +e
-  "$BUILD/bin/womd_tfrecord_fuzz" corpus seeds -jobs=1 -max_total_time="$SECS" -max_len=65536 \
-    -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$WORK/artifacts/"
-  rc=$?
-  set -e
-  crashes=$(find "$WORK/artifacts" -type f | wc -l)
-  echo "fuzz.sh: womd: libFuzzer exit status $rc; $crashes artifact(s) in $WORK/artifacts; corpus: $(ls corpus | wc -l) inputs"
-  cd "$ROOT"
+  fuzz "the WOMD reader" womd_tfrecord_fuzz "$WORK" 65536
+  rc=$last
 fi
 if [ "$WHICH" != womd ]; then
   CW=$BUILD/fuzz-work-codes
   mkdir -p "$CW/seeds" "$CW/corpus" "$CW/artifacts"
   printf "Vehicle Code:\n- 'V1': [-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]\n- 'V2': [0, 1, 0, 4, 4, 4, 3, 2, 0, 0]\nMap Code:\n- 'Map': [2, 2, 1, 1, 1, 1]\nInteraction Code:\n- 'I1': [0, 0, 0, 0, 0] | [0, 0, 0, 0, 0]\n- 'I2': [1, 1, 1, 0, 0] | [0, 0, 0, 0, 0]\n" > "$CW/seeds/answer.txt"
   printf '{"map_code": [2, 2, 0, 0, -1, 1], "vehicle_codes": [[-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]], "interaction_codes": [[0, 0, 0, 0, 0, 0, 0, 0, 0, 0]]}\n' > "$CW/seeds/answer.json"
-  cd "$CW"
-  echo "fuzz.sh: fuzzing the codes parsers for ${SECS}s; log: $CW/fuzz-0.log"
-  set +e
-  "$BUILD/bin/codes_parse_fuzz" corpus seeds -jobs=1 -max_total_time="$SECS" -max_len=8192 \
-    -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$CW/artifacts/"
-  rc2=$?
-  set -e
-  crashes=$(find "$CW/artifacts" -type f | wc -l)
-  echo "fuzz.sh: codes: libFuzzer exit status $rc2; $crashes artifact(s) in $CW/artifacts; corpus: $(ls corpus | wc -l) inputs"
-  [ "$rc" -ne 0 ] || rc=$rc2
+  fuzz "the codes parsers" codes_parse_fuzz "$CW" 8192
+  [ "$rc" -ne 0 ] || rc=$last
 fi
 exit "$rc"

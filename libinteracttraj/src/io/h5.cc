@@ -113,26 +113,27 @@ std::string read_attr_string(hid_t obj, const char* name, const std::string& whe
   return std::string(buf.data());
 }
 
-int64_t read_attr_i64(hid_t obj, const char* name, const std::string& where) {
+namespace {
+// A scalar numeric attribute of HDF5 class `cls` ("an integer", "a float"), read as `mem_type`.
+template <typename T>
+T read_numeric_attr(hid_t obj, const char* name, const std::string& where, H5T_class_t cls, hid_t mem_type,
+                    const char* expected) {
   const std::string w = where + ": attribute '" + name + "'";
   Attribute attr = open_attr(obj, name, where);
   Datatype ft(Hid(check(H5Aget_type(id(attr)), w, "H5Aget_type")));
-  ITRAJ_CHECK(H5Tget_class(id(ft)) == H5T_INTEGER, "%s: expected an integer, found another type",
-              w.c_str());
-  int64_t v = 0;
-  check(H5Aread(id(attr), H5T_NATIVE_INT64, &v), w, "H5Aread");
+  ITRAJ_CHECK(H5Tget_class(id(ft)) == cls, "%s: expected %s, found another type", w.c_str(), expected);
+  T v{};
+  check(H5Aread(id(attr), mem_type, &v), w, "H5Aread");
   return v;
+}
+}  // namespace
+
+int64_t read_attr_i64(hid_t obj, const char* name, const std::string& where) {
+  return read_numeric_attr<int64_t>(obj, name, where, H5T_INTEGER, H5T_NATIVE_INT64, "an integer");
 }
 
 double read_attr_f64(hid_t obj, const char* name, const std::string& where) {
-  const std::string w = where + ": attribute '" + name + "'";
-  Attribute attr = open_attr(obj, name, where);
-  Datatype ft(Hid(check(H5Aget_type(id(attr)), w, "H5Aget_type")));
-  ITRAJ_CHECK(H5Tget_class(id(ft)) == H5T_FLOAT, "%s: expected a float, found another type",
-              w.c_str());
-  double v = 0;
-  check(H5Aread(id(attr), H5T_NATIVE_DOUBLE, &v), w, "H5Aread");
-  return v;
+  return read_numeric_attr<double>(obj, name, where, H5T_FLOAT, H5T_NATIVE_DOUBLE, "a float");
 }
 
 }  // namespace itraj::io::h5
