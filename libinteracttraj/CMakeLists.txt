@@ -49,9 +49,20 @@ foreach(m IN ITEMS codes metrics llm text mapgen generate eval pipeline)
   endif()
 endforeach()
 
+# ---- the training config (YAML; torch-free, so tools and tests read it without LibTorch) -------
+# A bare config name is also looked up in the source tree's configs/ (compiled in).
+itraj_add_module(config DEPS interacttraj::codes PRIVATE_DEPS yaml-cpp)
+if(TARGET itraj_config)
+  target_compile_definitions(itraj_config PRIVATE ITRAJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
 # ---- torch line ----------------------------------------------------------------------------
-if(ITRAJ_WITH_TORCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/tensor/module.cmake)
+# Below: LibTorch layers. tensor (window -> tensors, loader) -> model (the decoder, losses) ->
+# train (the training loop, checkpoints).
+if(ITRAJ_WITH_TORCH)
   include(${CMAKE_CURRENT_SOURCE_DIR}/src/tensor/module.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/src/model/module.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/src/train/module.cmake)
 endif()
 
 # ---- the umbrella target and the install/export ---------------------------------------------

@@ -14,7 +14,12 @@ target_link_libraries(itraj_test_util PUBLIC interacttraj::scene GTest::gtest PR
 itraj_add_test(core     DEPS interacttraj::core)
 itraj_add_test(geometry DEPS interacttraj::geometry)
 itraj_add_test(scene    DEPS interacttraj::scene)
-foreach(m IN ITEMS io sources dataprep viz codes metrics llm text mapgen generate eval pipeline apps tensor)
+# Synthetic windows and shards for the learned-model tests (tensor, model, train).
+if(TARGET interacttraj::io)
+  add_library(itraj_test_synth STATIC test_util/synthetic_windows.cc)
+  target_link_libraries(itraj_test_synth PUBLIC itraj_test_util interacttraj::io)
+endif()
+foreach(m IN ITEMS io sources dataprep viz codes metrics llm text mapgen generate eval pipeline config apps tensor model train)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/tests.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${m}/tests.cmake)
   endif()

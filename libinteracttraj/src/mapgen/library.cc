@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "interacttraj/codes/extractor.h"
+#include "interacttraj/codes/options_io.h"
 #include "interacttraj/core/error.h"
 #include "interacttraj/core/progress.h"
 #include "interacttraj/core/version.h"
@@ -36,44 +37,45 @@ void check_weights(const MapCodeWeights& w) {
   }
 }
 
-// The map-code fields of CodeOptions, by name (the index records them).
-struct OptionField {
-  const char* name;
-  double CodeOptions::*d;
-};
-constexpr OptionField kDoubleFields[] = {
-    {"lane_width_m", &CodeOptions::lane_width_m},
-    {"intersection_distance_gap_m", &CodeOptions::intersection_distance_gap_m},
-    {"distance_range_m", &CodeOptions::distance_range_m},
-    {"lane_match_max_distance_m", &CodeOptions::lane_match_max_distance_m},
-    {"lane_match_max_heading_rad", &CodeOptions::lane_match_max_heading_rad},
-    {"section_half_width_m", &CodeOptions::section_half_width_m},
-    {"lane_dedupe_m", &CodeOptions::lane_dedupe_m},
-    {"max_lane_gap_m", &CodeOptions::max_lane_gap_m},
-    {"max_median_width_m", &CodeOptions::max_median_width_m},
-    {"junction_link_m", &CodeOptions::junction_link_m},
-    {"arm_touch_m", &CodeOptions::arm_touch_m},
-    {"corridor_half_width_m", &CodeOptions::corridor_half_width_m},
-};
-
+// The map-code fields of CodeOptions (codes/options_io.h's table), by name: the index records
+// them as JSON numbers (doubles) and integers.
 json options_to_json(const CodeOptions& o) {
   json j = json::object();
-  for (const OptionField& f : kDoubleFields) j[f.name] = o.*(f.d);
-  j["max_lane_count"] = o.max_lane_count;
+  for (const codes::CodeOptionField& f : codes::code_option_fields()) {
+    if (!f.map_code) continue;
+    switch (f.type) {
+      case codes::CodeOptionType::kDouble: j[f.name] = o.*(f.double_member); break;
+      case codes::CodeOptionType::kInt: j[f.name] = o.*(f.int_member); break;
+      case codes::CodeOptionType::kBool: j[f.name] = o.*(f.bool_member); break;
+    }
+  }
   return j;
 }
 
 CodeOptions options_from_json(const json& j, const std::string& where) {
   ITRAJ_CHECK(j.is_object(), "%s: \"code_options\" must be an object", where.c_str());
   CodeOptions o;
-  for (const OptionField& f : kDoubleFields) {
-    ITRAJ_CHECK(j.contains(f.name) && j[f.name].is_number(), "%s: code_options.%s is missing or not a number",
-                where.c_str(), f.name);
-    o.*(f.d) = j[f.name].get<double>();
+  for (const codes::CodeOptionField& f : codes::code_option_fields()) {
+    if (!f.map_code) continue;
+    const bool present = j.contains(f.name);
+    switch (f.type) {
+      case codes::CodeOptionType::kDouble:
+        ITRAJ_CHECK(present && j[f.name].is_number(), "%s: code_options.%s is missing or not a number", where.c_str(),
+                    f.name);
+        o.*(f.double_member) = j[f.name].get<double>();
+        break;
+      case codes::CodeOptionType::kInt:
+        ITRAJ_CHECK(present && j[f.name].is_number_integer(), "%s: code_options.%s is missing or not an integer",
+                    where.c_str(), f.name);
+        o.*(f.int_member) = j[f.name].get<int>();
+        break;
+      case codes::CodeOptionType::kBool:
+        ITRAJ_CHECK(present && j[f.name].is_boolean(), "%s: code_options.%s is missing or not a boolean",
+                    where.c_str(), f.name);
+        o.*(f.bool_member) = j[f.name].get<bool>();
+        break;
+    }
   }
-  ITRAJ_CHECK(j.contains("max_lane_count") && j["max_lane_count"].is_number_integer(),
-              "%s: code_options.max_lane_count is missing or not an integer", where.c_str());
-  o.max_lane_count = j["max_lane_count"].get<int>();
   try {
     o.validate();
   } catch (const Error& e) {

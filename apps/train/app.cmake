@@ -1,0 +1,1 @@
+itraj_add_app(train DEPS interacttraj::train)

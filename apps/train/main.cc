@@ -1,0 +1,59 @@
+// train: trains the code-to-trajectory decoder from a config (docs/model.md, docs/config.md).
+//
+//   train --config womd.yaml [--run-dir runs/NAME] [--resume] [--set k=v ...] [--threads N] [--device cpu|cuda]
+//
+// Exit status: 0 done; 1 bad flags; 2 bad input (config key, data path, checkpoint: named in the
+// message); 5 the loss or gradient became non-finite (the last good checkpoint is kept);
+// 130 interrupted by SIGINT after writing a checkpoint (continue with --resume).
+#include <cstdio>
+#include <filesystem>
+
+#include "common/cli.h"
+#include "interacttraj/config/train_config.h"
+#include "interacttraj/core/error.h"
+#include "interacttraj/train/trainer.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Trains the InteractTraj code-to-trajectory decoder (LibTorch, CPU) from a YAML config."};
+  app.name("train");
+  std::string config_name, run_dir, device;
+  std::vector<std::string> sets;
+  bool resume = false;
+  int threads = 0;
+  app.add_option("--config", config_name,
+                 "config file, or a bare name looked up under configs/ (womd, nuplan, sumo, ci); optional with "
+                 "--resume (the run's own config.yaml is used)");
+  app.add_option("--run-dir", run_dir, "run directory (logs, pictures, checkpoints); default runs/<config name>");
+  app.add_flag("--resume", resume, "continue from the newest checkpoint in --run-dir");
+  app.add_option("--set", sets, "override one key, e.g. --set train.lr=1e-4 (repeatable)");
+  app.add_option("--threads", threads, "intra-op threads (overrides train.threads)")->check(CLI::PositiveNumber);
+  app.add_option("--device", device, "cpu or cuda (overrides train.device)")->check(CLI::IsMember({"cpu", "cuda"}));
+  return itraj::apps::run(app, argc, argv, [&] {
+    namespace fs = std::filesystem;
+    std::string path;
+    if (config_name.empty()) {
+      ITRAJ_CHECK(resume && !run_dir.empty(), "train: --config is required (or --resume with --run-dir)");
+      path = (fs::path(run_dir) / "config.yaml").string();
+    } else {
+      path = itraj::config::resolve_config_path(config_name);
+    }
+    if (threads > 0) sets.push_back("train.threads=" + std::to_string(threads));
+    if (!device.empty()) sets.push_back("train.device=" + device);
+    const itraj::config::TrainConfig cfg = itraj::config::load_train_config(path, sets);
+    if (run_dir.empty()) run_dir = (fs::path("runs") / fs::path(path).stem()).string();
+    itraj::train::RunOptions run;
+    run.run_dir = run_dir;
+    run.resume = resume;
+    for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
+    try {
+      const itraj::train::TrainResult r = itraj::train::train(cfg, run);
+      std::printf("train: %s at step %lld in %.1f s; last loss %.4g; validation mADE %.3f m, mFDE %.3f m; checkpoint %s\n",
+                  r.interrupted ? "interrupted" : "finished", static_cast<long long>(r.step), r.wall_s, r.last_loss,
+                  r.last_validation.made_m, r.last_validation.mfde_m, r.last_checkpoint.c_str());
+      return r.interrupted ? itraj::train::kExitInterrupted : 0;
+    } catch (const itraj::train::DivergedError& e) {
+      std::fprintf(stderr, "train: error: %s\n", e.what());
+      return itraj::train::kExitDiverged;
+    }
+  });
+}

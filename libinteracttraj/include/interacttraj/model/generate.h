@@ -1,0 +1,44 @@
+// Decoder outputs -> vehicles and trajectories in the ego frame of step 0 (paper Sec. 4.3,
+// "post-processing"): each vehicle on its predicted start segment at its predicted in-segment
+// position, heading, speed and box, its future from the head of its type.
+//
+// Mixtures are decoded by their mode (the most probable component's mean) unless `sample` is
+// set, in which case one draw is taken with `generator` (docs/model.md says why modes are the
+// default: reconstruction metrics and reproducible scenes).
+#pragma once
+
+#include <torch/torch.h>
+
+#include "interacttraj/model/decoder.h"
+#include "interacttraj/tensor/batch.h"
+
+namespace itraj::model {
+
+struct DecodeOptions {
+  bool sample = false;
+  double min_box_m = 0.5;   ///< boxes are clipped below at this length and width
+};
+
+/// Shapes: B windows, N rows, T = F + 1 steps (step 0 is the start state).
+struct DecodedAgents {
+  torch::Tensor segment;     ///< [B, N] int64 start segment index
+  torch::Tensor position;    ///< [B, N, T, 2] ego frame (m)
+  torch::Tensor heading;     ///< [B, N, T] ego frame (rad, wrapped)
+  torch::Tensor velocity;    ///< [B, N, T, 2] ego frame (m/s)
+  torch::Tensor box;         ///< [B, N, 2] length, width (m)
+};
+
+[[nodiscard]] DecodedAgents decode_agents(const DecoderOutput& out, const tensor::DecoderInput& in,
+                                          const DecodeOptions& options = {},
+                                          c10::optional<torch::Generator> generator = c10::nullopt);
+
+/// Per-vehicle reconstruction errors of decoded agents against targets, in the ego frame,
+/// including the start state: ade [B, N] (mean distance over the steps valid in the target,
+/// step 0 included), fde [B, N] (distance at the last valid step), valid [B, N].
+struct ReconstructionErrors {
+  torch::Tensor ade, fde, valid;
+};
+[[nodiscard]] ReconstructionErrors reconstruction_errors(const DecodedAgents& agents, const tensor::DecoderInput& in,
+                                                         const tensor::Targets& target);
+
+}  // namespace itraj::model

@@ -1,0 +1,502 @@
+// The training loop (train/trainer.h).
+#include "interacttraj/train/trainer.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+
+#include "interacttraj/core/progress.h"
+#include "interacttraj/core/version.h"
+#include "interacttraj/model/generate.h"
+#include "interacttraj/tensor/loader.h"
+#include "interacttraj/train/checkpoint.h"
+#include "interacttraj/viz/plot.h"
+
+namespace itraj::train {
+
+namespace fs = std::filesystem;
+using torch::Tensor;
+
+namespace {
+
+std::atomic<bool> g_interrupt{false};
+extern "C" void on_sigint(int) { g_interrupt.store(true); }
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+// Keeps the header and the rows whose first column (step) is <= max_step; returns the kept text.
+void truncate_csv(const fs::path& p, int64_t max_step) {
+  if (!fs::exists(p)) return;
+  std::ifstream in(p);
+  std::string line, kept;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (header) {
+      kept += line + "\n";
+      header = false;
+      continue;
+    }
+    const auto cols = split_csv_line(line);
+    char* end = nullptr;
+    const long long step = std::strtoll(cols[0].c_str(), &end, 10);
+    if (end != cols[0].c_str() && step <= max_step) kept += line + "\n";
+  }
+  in.close();
+  std::ofstream out(p, std::ios::trunc);
+  out << kept;
+}
+
+// One column of a CSV written by this file, by header name, as (step, value) pairs.
+viz::Series read_series(const fs::path& p, const std::string& column, const std::string& name) {
+  viz::Series s;
+  s.name = name;
+  std::ifstream in(p);
+  std::string line;
+  int col = -1;
+  bool header = true;
+  while (std::getline(in, line)) {
+    const auto cols = split_csv_line(line);
+    if (header) {
+      for (size_t i = 0; i < cols.size(); ++i) {
+        if (cols[i] == column) col = static_cast<int>(i);
+      }
+      header = false;
+      if (col < 0) return s;
+      continue;
+    }
+    if (static_cast<int>(cols.size()) <= col) continue;
+    s.x.push_back(std::atof(cols[0].c_str()));
+    s.y.push_back(std::atof(cols[static_cast<size_t>(col)].c_str()));
+  }
+  return s;
+}
+
+void plot_curves(const fs::path& run) {
+  const fs::path train_csv = run / "train_log.csv", val_csv = run / "val_log.csv";
+  std::vector<viz::Series> loss = {read_series(train_csv, "loss", "train loss")};
+  if (fs::exists(val_csv)) loss.push_back(read_series(val_csv, "val_loss", "validation loss"));
+  viz::PlotOptions o;
+  o.title = "training loss (" + run.filename().string() + ")";
+  o.y_label = "loss";
+  o.log_y = false;
+  viz::plot_png(loss, (run / "loss_curve.png").string(), o);
+  if (fs::exists(val_csv)) {
+    std::vector<viz::Series> made = {read_series(val_csv, "val_made_m", "validation mADE (m)"),
+                                     read_series(val_csv, "val_mfde_m", "validation mFDE (m)")};
+    viz::PlotOptions m;
+    m.title = "validation reconstruction error (" + run.filename().string() + ")";
+    m.y_label = "metres";
+    m.log_y = false;
+    viz::plot_png(made, (run / "val_curve.png").string(), m);
+  }
+}
+
+void append_line(const fs::path& p, const std::string& header, const std::string& row) {
+  const bool fresh = !fs::exists(p) || fs::file_size(p) == 0;
+  std::ofstream f(p, std::ios::app);
+  ITRAJ_CHECK(f.good(), "train: cannot write %s", p.c_str());
+  if (fresh) f << header << "\n";
+  f << row << "\n";
+  f.flush();
+}
+
+std::string join_ids(const std::vector<std::string>& ids, size_t max) {
+  std::string s;
+  for (size_t i = 0; i < ids.size() && i < max; ++i) s += (i ? ", " : "") + ids[i];
+  if (ids.size() > max) s += format(", ... (%zu in all)", ids.size());
+  return s;
+}
+
+}  // namespace
+
+void set_threads(int threads) {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    try {
+      at::set_num_interop_threads(1);
+    } catch (const c10::Error&) {
+      // already set by someone else in this process
+    }
+  });
+  at::set_num_threads(threads);
+}
+
+model::DecoderOptions decoder_options(const config::TrainConfig& c, int num_steps) {
+  model::DecoderOptions o;
+  o.variant = model::parse_variant(c.model.variant);
+  o.d_model = c.model.d_model;
+  o.map_dim = c.model.map_dim;
+  o.mcg_layers = c.model.mcg_layers;
+  o.num_layers = c.model.num_layers;
+  o.num_heads = c.model.num_heads;
+  o.fusion_heads = c.model.fusion_heads;
+  o.ffn_dim = c.model.ffn_dim;
+  o.dropout = c.model.dropout;
+  o.pe_dim = c.model.pe_dim;
+  o.head_hidden = c.model.head_hidden;
+  o.gmm_components = c.model.gmm_components;
+  o.lctgen_modes = c.model.lctgen_modes;
+  o.slot_query = c.model.slot_query;
+  o.max_vehicles = c.codes.max_vehicles;
+  o.future_steps = num_steps - 1;
+  o.validate();
+  return o;
+}
+
+model::LossWeights loss_weights(const config::LossConfig& l) {
+  model::LossWeights w;
+  w.start_segment = l.start_segment;
+  w.position = l.position;
+  w.heading = l.heading;
+  w.box = l.box;
+  w.speed = l.speed;
+  w.velocity_heading = l.velocity_heading;
+  w.trajectory = l.trajectory;
+  w.trajectory_heading = l.trajectory_heading;
+  w.trajectory_velocity = l.trajectory_velocity;
+  w.relative_distance = l.relative_distance;
+  w.mode_classification = l.mode_classification;
+  return w;
+}
+
+tensor::SampleOptions sample_options(const config::DataConfig& d, int num_steps) {
+  tensor::SampleOptions s;
+  s.max_segments = d.max_segments;
+  s.segment_length_m = d.segment_length_m;
+  s.range_m = d.range_m;
+  s.num_steps = num_steps;
+  return s;
+}
+
+double learning_rate(const config::TrainingConfig& t, int64_t step) {
+  if (t.warmup_steps > 0 && step < t.warmup_steps) return t.lr * static_cast<double>(step + 1) / t.warmup_steps;
+  const double span = std::max<int64_t>(1, t.max_steps - t.warmup_steps);
+  const double progress = std::clamp(static_cast<double>(step - t.warmup_steps) / span, 0.0, 1.0);
+  const double cosine = 0.5 * (1.0 + std::cos(M_PI * progress));
+  return t.lr * (t.min_lr_ratio + (1.0 - t.min_lr_ratio) * cosine);
+}
+
+ValidationResult validate(model::Decoder& decoder, const std::vector<tensor::Batch>& batches,
+                          const model::LossWeights& weights) {
+  ValidationResult r;
+  const bool was_training = decoder->is_training();
+  decoder->eval();
+  torch::NoGradGuard no_grad;
+  double loss_sum = 0, ade_sum = 0, fde_sum = 0;
+  for (const tensor::Batch& b : batches) {
+    const model::DecoderOutput out = decoder(b.input);
+    const model::LossTerms lt = model::compute_loss(out, b.input, b.target, weights, decoder->options().variant);
+    const double n = static_cast<double>(b.size());
+    loss_sum += lt.total.item<double>() * n;
+    for (const auto& [k, v] : lt.terms) r.terms[k] += v.item<double>() * n;
+    const model::DecodedAgents agents = model::decode_agents(out, b.input);
+    const model::ReconstructionErrors e = model::reconstruction_errors(agents, b.input, b.target);
+    const Tensor m = e.valid.to(torch::kFloat64);
+    ade_sum += (e.ade.to(torch::kFloat64) * m).sum().item<double>();
+    fde_sum += (e.fde.to(torch::kFloat64) * m).sum().item<double>();
+    r.vehicles += e.valid.sum().item<int64_t>();
+    r.windows += b.size();
+  }
+  if (r.windows > 0) {
+    r.loss = loss_sum / r.windows;
+    for (auto& [k, v] : r.terms) v /= static_cast<double>(r.windows);
+  }
+  if (r.vehicles > 0) {
+    r.made_m = ade_sum / r.vehicles;
+    r.mfde_m = fde_sum / r.vehicles;
+  }
+  if (was_training) decoder->train();
+  return r;
+}
+
+TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
+  const double t_start = now_s();
+  ITRAJ_CHECK(!run.run_dir.empty(), "train: a run directory is required");
+  const config::TrainingConfig& tc = cfg.train;
+  const std::string where = cfg.source_path.empty() ? std::string("config") : cfg.source_path;
+  if (tc.device == "cuda") {
+    ITRAJ_CHECK(torch::cuda::is_available(),
+                "%s: train.device is 'cuda', but this LibTorch build has no CUDA device (Debian's libtorch-dev "
+                "is CPU only); use train.device=cpu",
+                where.c_str());
+  }
+  const torch::Device device(tc.device == "cuda" ? torch::kCUDA : torch::kCPU);
+  set_threads(tc.threads);
+  const fs::path run_dir(run.run_dir);
+
+  // Resume: the newest checkpoint of the run.
+  std::string resume_from;
+  if (run.resume) {
+    resume_from = latest_checkpoint(run.run_dir);
+    ITRAJ_CHECK(!resume_from.empty(), "train --resume: %s holds no checkpoint to resume from", run.run_dir.c_str());
+  } else {
+    ITRAJ_CHECK(latest_checkpoint(run.run_dir).empty(),
+                "train: %s already holds checkpoints; pass --resume to continue it or choose another --run-dir",
+                run.run_dir.c_str());
+  }
+  fs::create_directories(run_dir);
+
+  // Data.
+  const bool skip_bad = tc.on_bad_shard == "skip";
+  const std::vector<std::string> train_shards = config::expand_shards(cfg.data.train, "train", where);
+  ITRAJ_CHECK(!train_shards.empty(), "%s: data.train names no shard", where.c_str());
+  int num_steps = 0;
+  {
+    tensor::ReaderCache probe;
+    const io::ShardReader& r = probe.get(train_shards.front());
+    ITRAJ_CHECK(r.num_scenes() > 0, "%s: the first training shard %s holds no window", where.c_str(),
+                train_shards.front().c_str());
+    num_steps = r.read(0).num_steps;
+  }
+  const tensor::SampleOptions so = sample_options(cfg.data, num_steps);
+  auto train_set = std::make_shared<tensor::WindowDataset>(train_shards, so, cfg.codes, skip_bad);
+  for (const auto& s : train_set->skipped_shards()) {
+    std::fprintf(stderr, "train: skipped shard %s: %s\n", s.file.c_str(), s.reason.c_str());
+  }
+  std::vector<tensor::Batch> val_batches;
+  int64_t val_skipped = 0;
+  if (!cfg.data.val.empty() && cfg.data.val_windows > 0) {
+    const auto val_shards = config::expand_shards(cfg.data.val, "val", where);
+    tensor::WindowDataset val_set(val_shards, so, cfg.codes, skip_bad);
+    std::vector<int64_t> idx(static_cast<size_t>(val_set.size()));
+    for (size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int64_t>(i);
+    std::mt19937_64 rng(0x5eedULL);
+    for (size_t i = idx.size(); i > 1; --i) std::swap(idx[i - 1], idx[rng() % i]);
+    if (static_cast<int>(idx.size()) > cfg.data.val_windows) idx.resize(static_cast<size_t>(cfg.data.val_windows));
+    std::sort(idx.begin(), idx.end());
+    tensor::ReaderCache readers;
+    std::vector<tensor::WindowSample> samples;
+    for (int64_t i : idx) {
+      try {
+        samples.push_back(val_set.build(i, &readers));
+      } catch (const Error& e) {
+        ++val_skipped;
+        std::fprintf(stderr, "train: validation window left out: %s\n", e.what());
+      }
+    }
+    for (size_t i = 0; i < samples.size(); i += static_cast<size_t>(tc.batch_size)) {
+      std::vector<const tensor::WindowSample*> ptrs;
+      for (size_t j = i; j < std::min(samples.size(), i + static_cast<size_t>(tc.batch_size)); ++j) ptrs.push_back(&samples[j]);
+      tensor::Batch b = tensor::collate(ptrs, so.range_m);
+      b.input = b.input.to(device);
+      b.target = b.target.to(device);
+      val_batches.push_back(std::move(b));
+    }
+  }
+
+  // Model and optimizer.
+  torch::manual_seed(tc.seed);
+  model::Decoder decoder(decoder_options(cfg, num_steps));
+  decoder->to(device);
+  const model::LossWeights weights = loss_weights(cfg.loss);
+  torch::optim::AdamW optimizer(decoder->parameters(), torch::optim::AdamWOptions(tc.lr)
+                                                          .betas({tc.beta1, tc.beta2})
+                                                          .eps(tc.eps)
+                                                          .weight_decay(tc.weight_decay));
+  CheckpointMeta meta;
+  meta.model = decoder->options();
+  meta.num_steps = num_steps;
+  if (!resume_from.empty()) {
+    config::TrainConfig saved;
+    const CheckpointMeta m = read_checkpoint_meta(resume_from, &saved);
+    ITRAJ_CHECK(config::to_yaml(config::TrainConfig{"", {}, saved.codes, saved.model, {}, {}}) ==
+                    config::to_yaml(config::TrainConfig{"", {}, cfg.codes, cfg.model, {}, {}}),
+                "train --resume: the model or codes section of %s differs from the checkpoint %s (resume with the "
+                "run's own config.yaml)",
+                where.c_str(), resume_from.c_str());
+    load_checkpoint_state(resume_from, *decoder, &optimizer, /*restore_rng=*/true);
+    meta = m;
+    truncate_csv(run_dir / "train_log.csv", meta.step);
+    truncate_csv(run_dir / "val_log.csv", meta.step);
+    std::fprintf(stderr, "train: resumed from %s (step %lld)\n", resume_from.c_str(), static_cast<long long>(meta.step));
+  }
+  {
+    std::ofstream f(run_dir / "config.yaml", std::ios::trunc);
+    f << "# resolved config of this run (interacttraj " << kVersion << ")\n" << config::to_yaml(cfg);
+  }
+
+  tensor::LoaderOptions lo;
+  lo.batch_size = tc.batch_size;
+  lo.workers = cfg.data.workers;
+  lo.prefetch_batches = cfg.data.prefetch_batches;
+  lo.seed = tc.seed;
+  tensor::Loader loader(train_set, lo, meta.loader);
+
+  nlohmann::json extra = {{"train_shards", train_shards.size()},
+                          {"train_windows", train_set->size()},
+                          {"val_windows", val_batches.empty() ? 0 : cfg.data.val_windows},
+                          {"val_windows_left_out", val_skipped},
+                          {"command_line", run.command_line},
+                          {"config_file", cfg.source_path},
+                          {"parameters", model::parameter_count(*decoder)}};
+  if (const char* commit = std::getenv("ITRAJ_COMMIT")) extra["commit"] = commit;
+
+  struct sigaction old_action {};
+  if (run.handle_sigint) {
+    g_interrupt.store(false);
+    struct sigaction sa {};
+    sa.sa_handler = on_sigint;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_action);
+  }
+
+  TrainResult result;
+  decoder->train();
+  ProgressBar bar("train", tc.max_steps, "step");
+  bar.add(meta.step);
+  std::vector<std::string> term_names;
+  std::map<std::string, double> interval_sum;
+  int64_t interval_steps = 0, interval_samples = 0;
+  double interval_t0 = now_s(), grad_norm_sum = 0;
+  int64_t steps_this_process = 0;
+  double train_wall = 0;
+  if (meta.extra_json.size() > 2) {
+    const auto j = nlohmann::json::parse(meta.extra_json, nullptr, false);
+    if (j.is_object() && j.contains("train_wall_s") && j["train_wall_s"].is_number()) train_wall = j["train_wall_s"].get<double>();
+  }
+  double wall_mark = now_s();
+
+  auto save = [&](bool final_save) {
+    meta.loader = loader.position();
+    meta.model = decoder->options();
+    train_wall += now_s() - wall_mark;
+    wall_mark = now_s();
+    extra["train_wall_s"] = train_wall;
+    extra["final"] = final_save;
+    meta.extra_json = extra.dump();
+    result.last_checkpoint = write_checkpoint(run.run_dir, *decoder, &optimizer, cfg, meta);
+    prune_checkpoints(run.run_dir, tc.keep_checkpoints);
+  };
+  auto run_validation = [&] {
+    if (val_batches.empty()) return;
+    const ValidationResult v = validate(decoder, val_batches, weights);
+    result.last_validation = v;
+    std::string header = "step,val_loss,val_made_m,val_mfde_m,windows,vehicles";
+    std::string row = format("%lld,%.6g,%.6g,%.6g,%lld,%lld", static_cast<long long>(meta.step), v.loss, v.made_m,
+                             v.mfde_m, static_cast<long long>(v.windows), static_cast<long long>(v.vehicles));
+    for (const auto& [k, val] : v.terms) {
+      header += ",val_" + k;
+      row += format(",%.6g", val);
+    }
+    append_line(run_dir / "val_log.csv", header, row);
+    meta.metrics = {{"val_loss", v.loss}, {"val_made_m", v.made_m}, {"val_mfde_m", v.mfde_m}};
+    if (v.made_m < meta.best_made_m) {
+      meta.best_made_m = v.made_m;
+      meta.best_step = meta.step;
+      save(false);
+      std::ofstream(run_dir / "best", std::ios::trunc) << fs::path(result.last_checkpoint).filename().string() << "\n";
+    }
+    plot_curves(run_dir);
+  };
+
+  while (meta.step < tc.max_steps) {
+    if (g_interrupt.load() || (run.stop_after_steps > 0 && steps_this_process >= run.stop_after_steps)) {
+      result.interrupted = true;
+      break;
+    }
+    tensor::Batch batch = loader.next();
+    const tensor::DecoderInput in = batch.input.to(device);
+    const tensor::Targets tg = batch.target.to(device);
+    const double lr = learning_rate(tc, meta.step);
+    for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
+    optimizer.zero_grad();
+    const model::DecoderOutput out = decoder(in);
+    const model::LossTerms lt = model::compute_loss(out, in, tg, weights, decoder->options().variant);
+    const double loss = lt.total.item<double>();
+    const std::string last_ckpt = latest_checkpoint(run.run_dir);
+    if (!std::isfinite(loss)) {
+      std::string terms;
+      for (const auto& [k, v] : lt.terms) terms += format(" %s=%g", k.c_str(), v.item<double>());
+      throw DivergedError(format(
+          "train: the loss is %g at step %lld (terms:%s; lr %g) in the batch of windows %s; stopped; the last good "
+          "checkpoint is %s",
+          loss, static_cast<long long>(meta.step + 1), terms.c_str(), lr, join_ids(batch.scenario_ids, 16).c_str(),
+          last_ckpt.empty() ? "(none yet)" : last_ckpt.c_str()));
+    }
+    lt.total.backward();
+    double grad_norm = 0;
+    if (tc.grad_clip > 0) {
+      grad_norm = torch::nn::utils::clip_grad_norm_(decoder->parameters(), tc.grad_clip);
+    }
+    if (!std::isfinite(grad_norm)) {
+      throw DivergedError(format(
+          "train: the gradient norm is %g at step %lld (loss %g; lr %g) in the batch of windows %s; stopped; the "
+          "last good checkpoint is %s",
+          grad_norm, static_cast<long long>(meta.step + 1), loss, lr, join_ids(batch.scenario_ids, 16).c_str(),
+          last_ckpt.empty() ? "(none yet)" : last_ckpt.c_str()));
+    }
+    optimizer.step();
+    ++meta.step;
+    ++steps_this_process;
+    bar.add(1);
+    result.last_loss = loss;
+    if (term_names.empty()) {
+      for (const auto& [k, v] : lt.terms) term_names.push_back(k);
+    }
+    interval_sum["loss"] += loss;
+    for (const auto& [k, v] : lt.terms) interval_sum[k] += v.item<double>();
+    grad_norm_sum += grad_norm;
+    ++interval_steps;
+    interval_samples += batch.size();
+    if (meta.step % tc.log_every == 0 || meta.step == tc.max_steps) {
+      const double dt = std::max(1e-9, now_s() - interval_t0);
+      const double sps = interval_samples / dt;
+      std::string header = "step,epoch,lr,loss";
+      std::string row = format("%lld,%lld,%.6g,%.6g", static_cast<long long>(meta.step),
+                               static_cast<long long>(loader.position().epoch), lr, interval_sum["loss"] / interval_steps);
+      for (const std::string& k : term_names) {
+        header += "," + k;
+        row += format(",%.6g", interval_sum[k] / interval_steps);
+      }
+      header += ",grad_norm,samples_per_s";
+      row += format(",%.6g,%.4g", grad_norm_sum / interval_steps, sps);
+      append_line(run_dir / "train_log.csv", header, row);
+      bar.set_status(format("loss %.3f  %.1f samples/s", interval_sum["loss"] / interval_steps, sps));
+      interval_sum.clear();
+      grad_norm_sum = 0;
+      interval_steps = interval_samples = 0;
+      interval_t0 = now_s();
+    }
+    if (meta.step % tc.val_every == 0 || meta.step == tc.max_steps) run_validation();
+    if (meta.step % tc.checkpoint_every == 0 && latest_checkpoint(run.run_dir) != (run_dir / format("ckpt-%08lld", static_cast<long long>(meta.step))).string()) {
+      save(false);
+    }
+  }
+  bar.finish();
+  if (run.handle_sigint) sigaction(SIGINT, &old_action, nullptr);
+  const std::string this_step = (run_dir / format("ckpt-%08lld", static_cast<long long>(meta.step))).string();
+  if (latest_checkpoint(run.run_dir) != this_step) save(!result.interrupted);
+  if (!val_batches.empty() && fs::exists(run_dir / "train_log.csv")) plot_curves(run_dir);
+  result.step = meta.step;
+  result.wall_s = now_s() - t_start;
+  if (g_interrupt.load()) result.interrupted = true;
+  return result;
+}
+
+}  // namespace itraj::train

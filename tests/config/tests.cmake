@@ -1,0 +1,1 @@
+itraj_add_test(config DEPS interacttraj::config)

@@ -1,0 +1,5 @@
+itraj_add_test(train LABELS torch DEPS interacttraj::train itraj_test_synth)
+if(TARGET train_test AND TARGET train)
+  add_dependencies(train_test train)
+  target_compile_definitions(train_test PRIVATE ITRAJ_TRAIN_BIN="$<TARGET_FILE:train>")
+endif()
