@@ -4,6 +4,12 @@
 // {"cases": [{"name", "text"}, ...]}), single-threaded, offline interpreter, procedural maps.
 //
 //   build/bin/bench_interpret [--suite tests/text/descriptions.json] [--repeat N] [--seeds K]
+//   build/bin/bench_interpret --blind tests/text/blind/set1.json [--seeds K] [--quiet]
+//
+// --blind runs a blind suite instead (text/blind_suite.h): every case's predicates under seeds
+// 0..K-1 (default 5), the pass rate overall and by category, and every failure with its text, the
+// failed predicates and the codes produced (--quiet: the table only). Exit status 0 when it ran
+// (whatever the pass rate), 2 when the suite cannot be read.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +21,7 @@
 
 #include "interacttraj/codes/extractor.h"
 #include "interacttraj/pipeline/pipeline.h"
+#include "interacttraj/text/blind_suite.h"
 #include "interacttraj/text/interpreter.h"
 #include "interacttraj/viz/render.h"
 
@@ -27,17 +34,32 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 int main(int argc, char** argv) {
   std::string suite = "tests/text/descriptions.json";
+  std::string blind;
   int repeat = 3, seeds = 5;
-  bool verbose = false;
+  bool verbose = false, quiet = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--suite") && i + 1 < argc) suite = argv[++i];
+    else if (!std::strcmp(argv[i], "--blind") && i + 1 < argc) blind = argv[++i];
+    else if (!std::strcmp(argv[i], "--quiet")) quiet = true;
     else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) seeds = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--verbose")) verbose = true;
     else if (!std::strcmp(argv[i], "--help")) {
-      std::printf("usage: bench_interpret [--suite FILE.json] [--repeat N] [--seeds K] [--verbose]\n");
+      std::printf("usage: bench_interpret [--suite FILE.json] [--repeat N] [--seeds K] [--verbose]\n"
+                  "       bench_interpret --blind FILE.json [--seeds K] [--quiet]\n");
       return 0;
     }
+  }
+  if (!blind.empty()) {
+    try {
+      const auto cases = text::load_blind_suite(blind);
+      const auto results = text::run_blind_suite(cases, seeds);
+      std::printf("%s: %zu cases\n%s", blind.c_str(), cases.size(), text::blind_report(results, seeds, !quiet).c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_interpret: %s\n", e.what());
+      return 2;
+    }
+    return 0;
   }
   std::ifstream f(suite);
   if (!f) {

@@ -1,5 +1,5 @@
 # The recipe of the project's shipped model: SUMO traffic (simulated, not recorded) on a 2-core
-# CPU in about 1.5 h. A smaller decoder than the paper's (configs/womd.yaml), same architecture.
+# CPU in under an hour. A smaller decoder than the paper's (configs/womd.yaml), same architecture.
 # Keys not given here have their defaults (docs/config.md); the trainer writes the resolved
 # config, every key, into each run directory. Named on the command line as `sumo`.
 
@@ -32,9 +32,9 @@ model:
 train:
   batch_size: 32                # windows a step
   lr: 1.0e-3                    # peak learning rate (a small model takes a larger one)
-  warmup_steps: 300             # linear warm-up over the first 300 steps
-  max_steps: 6000               # about 1.5 h on 2 cores; cosine decay to the end
-  val_every: 500                # validation every 500 steps
-  checkpoint_every: 500         # a checkpoint every 500 steps
+  warmup_steps: 150             # linear warm-up over the first 150 steps
+  max_steps: 1800               # 57,600 windows (about 1.1 epochs of the full corpus): about 40 min on 2 cores
+  val_every: 300                # validation every 300 steps
+  checkpoint_every: 300         # a checkpoint every 300 steps
   threads: 2                    # intra-op threads: the 2 cores
   device: cpu                   # CPU training

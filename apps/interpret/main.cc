@@ -6,8 +6,12 @@
 //   ITRAJ_LLM_BASE_URL=http://127.0.0.1:8080/v1 ITRAJ_LLM_MODEL=local
 //   interpret --text "..." --llm openai             # any OpenAI-compatible server (docs/llm.md)
 //
+//   interpret --text "..." --strict                  # exit 3 if anything was not understood
+//
 // Exit status: 0 success, 1 bad flags, 2 an error (no server configured, network, an answer that
-// stays wrong after the repair round, an empty description).
+// stays wrong after the repair round, an empty description), 3 with --strict: the description had
+// words or phrases the interpreter did not understand or could not place, or asked for something
+// a rule forbids ("Not understood:" / "Impossible:" in the report, which is still printed).
 #include <cstdio>
 #include <string>
 
@@ -26,7 +30,7 @@ int main(int argc, char** argv) {
   std::string text, llm = "offline", fmt = "text", base_url, model;
   uint64_t seed = 0;
   itraj::codes::CodeOptions options;  // the code book's defaults (the paper's setup)
-  bool no_examples = false, show_prompt = false;
+  bool no_examples = false, show_prompt = false, strict = false;
   app.add_option("--text", text, "the description, e.g. \"The ego overtakes a slow truck.\"");
   app.add_option("--llm", llm, "offline (rule-based, no network; the default) or openai (an OpenAI-compatible "
                                "server from ITRAJ_LLM_BASE_URL / ITRAJ_LLM_MODEL / ITRAJ_LLM_API_KEY)")
@@ -41,6 +45,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--base-url", base_url, "--llm openai: the API root (overrides ITRAJ_LLM_BASE_URL)");
   app.add_option("--model", model, "--llm openai: the model name (overrides ITRAJ_LLM_MODEL)");
+  app.add_flag("--strict", strict,
+               "exit with status 3 when anything was not understood, could not be placed or breaks a rule of the "
+               "prompt (the report is printed either way)");
   app.add_flag("--no-examples", no_examples, "--llm openai: send the prompt without its few-shot examples");
   app.add_flag("--show-prompt", show_prompt,
                "print the conversation --llm openai would send (system prompt, few-shot examples, the query) and "
@@ -76,6 +83,13 @@ int main(int argc, char** argv) {
     }
     const std::string out = fmt == "json" ? itraj::text::report_json(result) : itraj::text::report_text(result);
     std::printf("%s\n", out.c_str());
+    if (strict && (!result.not_understood.empty() || !result.impossible.empty())) {
+      std::fprintf(stderr,
+                   "interpret: --strict: %zu phrase(s) not understood or not placed, %zu impossible request(s) (see the "
+                   "report)\n",
+                   result.not_understood.size(), result.impossible.size());
+      return 3;
+    }
     return 0;
   });
 }

@@ -21,6 +21,16 @@ run_case(ablation_options 0 "'V2': \\[(6|7), "
          --text "A motorcycle rides on the left of the ego." --regions 8 --distance-gap 10)
 run_case(not_understood 0 "Not understood:\n  \\* honks"
          --text "The ego honks at the slow car ahead.")
+# --strict: 0 when everything was understood, 3 (report still printed) when something was not or a
+# rule is broken.
+run_case(strict_clean 0 "Not understood:\n  \\(none\\)"
+         --text "The ego overtakes a slow truck on a two-lane one-way road." --strict)
+run_case(strict_not_understood 3 "Not understood:\n  \\* honks.*--strict: 1 phrase"
+         --text "The ego honks at the slow car ahead." --strict)
+run_case(strict_impossible 3 "Impossible:\n  \\* V1: .*lane_change_left_from_leftmost_lane"
+         --text "The ego drives in the leftmost lane of a two-lane one-way road and changes lanes to the left." --strict)
+run_case(not_strict_impossible 0 "Impossible:\n  \\* V1: .*lane_change_left_from_leftmost_lane"
+         --text "The ego drives in the leftmost lane of a two-lane one-way road and changes lanes to the left.")
 run_case(openai_without_base_url 2 "no base URL is configured"
          --text "The ego turns left." --llm openai)
 run_case(missing_text 2 "--text is required" --format json)

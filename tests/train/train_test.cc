@@ -50,7 +50,7 @@ double nonnegative_terms(const ValidationResult& v) {
 
 TEST(Train, TinyModelOverfitsEightWindows) {
   const std::string dir = test::make_temp_dir("overfit");
-  config::TrainConfig cfg = config::parse_train_config(tiny_yaml(dir, 8, 500), "overfit.yaml");
+  config::TrainConfig cfg = config::parse_train_config(tiny_yaml(dir, 8, 1000), "overfit.yaml");
   // Before: validation of the untrained model.
   RunOptions zero;
   zero.run_dir = dir + "/run0";
@@ -77,7 +77,7 @@ TEST(Train, TinyModelOverfitsEightWindows) {
   config::TrainConfig loaded_cfg;
   CheckpointMeta meta;
   model::Decoder d = load_decoder(dir + "/run", &loaded_cfg, &meta, &cfg.codes);
-  EXPECT_EQ(meta.step, 500);
+  EXPECT_EQ(meta.step, 1000);
   EXPECT_EQ(loaded_cfg.model.d_model, 64);
   tensor::WindowDataset ds({dir + "/train.h5"}, sample_options(cfg.data, 50), cfg.codes);
   tensor::ReaderCache readers;

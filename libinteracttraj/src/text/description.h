@@ -18,8 +18,8 @@ enum class Rel { kNone, kAhead, kBehind, kLeft, kRight, kFrontLeft, kFrontRight,
 enum class Heading { kUnknown, kSame, kOpposite, kCrossing, kCrossFromLeft, kCrossFromRight };
 enum class Maneuver { kUnknown, kStationary, kStraight, kTurnLeft, kTurnRight, kTurnAny,
                       kChangeLeft, kChangeRight, kChangeAny };
-enum class Trend { kUnknown, kConstant, kSlowDown, kSpeedUp, kStopping, kSuddenBrake, kStopAndGo };
-enum class SpeedClass { kUnknown, kSlow, kFast };
+enum class Trend { kUnknown, kConstant, kSlowDown, kSpeedUp, kStopping, kSuddenBrake, kStopAndGo, kFromRest };
+enum class SpeedClass { kUnknown, kSlow, kFast, kVerySlow, kHighway };
 enum class Interaction { kOvertake, kFollow, kMerge, kCutIn, kYield, kRearEnd, kCross };
 
 [[nodiscard]] const char* to_string(Rel r);
@@ -63,6 +63,8 @@ struct Entity {
   bool proceeds_after = false;  ///< "waits ..., then goes"
   bool returns_to_lane = false; ///< "... and returns to its lane" / "cuts back in"
   bool at_intersection = false; ///< its action happens at the intersection
+  int side_hint = 0;            ///< "one on each side": +1 left / -1 right for this member of a group
+  bool in_group_with_ego = false;  ///< "four cars, including ours"
 };
 
 struct InteractionMention {
@@ -85,6 +87,11 @@ struct MapRequest {
   std::string ego_lane_word;                      ///< "leftmost", "rightmost", "middle"
   bool jam = false;
   std::optional<int> total_vehicles;              ///< "a scene with four vehicles"
+  bool no_other_vehicles = false;                 ///< "there are no other vehicles"
+  int queue_position = 0;                         ///< "we are the fourth car in the queue"
+  int ramp_side = 0;                              ///< "joining from a slip road on the left": +1 / -1
+  bool ego_red_light = false;                     ///< "our light is red"
+  bool ego_lane_side_stated = false;              ///< "we're in the left lane": at least two lanes
 };
 
 struct Description {

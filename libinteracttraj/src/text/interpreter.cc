@@ -33,6 +33,11 @@ InterpretResult interpret_offline(const std::string& description, const codes::C
   r.notes = d.notes;
   r.notes.insert(r.notes.end(), plan.notes.begin(), plan.notes.end());
   r.labels = plan.labels;
+  r.impossible = plan.impossible;
+  // What it read but could not place is not understood either.
+  for (const auto& n : r.notes) {
+    if (n.size() >= 7 && n.compare(n.size() - 7, 7, "ignored") == 0) r.not_understood.push_back(n);
+  }
   r.junction_arms = plan.junction_arms;
   if (d.entities.size() == 1 && d.interactions.empty() && !d.ego_named && d.entities[0].noun.empty() &&
       !d.map.total_vehicles && !d.map.jam) {
@@ -88,6 +93,9 @@ std::string report_text(const InterpretResult& r) {
   std::vector<std::string> findings;
   for (const auto& v : r.findings) findings.push_back(v.to_string());
   list(out, "Findings", findings);
+  std::vector<std::string> impossible;
+  for (const auto& v : r.impossible) impossible.push_back(v.to_string());
+  list(out, "Impossible", impossible);
   list(out, "Not understood", r.not_understood);
   list(out, "Notes", r.notes);
   return out;
@@ -97,6 +105,12 @@ std::string report_json(const InterpretResult& r) {
   std::string s = "{\"codes\": " + codes::to_json(r.codes, true) + ",\n \"findings\": [";
   for (size_t i = 0; i < r.findings.size(); ++i) {
     const auto& v = r.findings[i];
+    s += (i ? ", " : "") + std::string("{\"where\": ") + json_string(v.where) + ", \"rule\": " + json_string(v.rule) +
+         ", \"message\": " + json_string(v.message) + "}";
+  }
+  s += "],\n \"impossible\": [";
+  for (size_t i = 0; i < r.impossible.size(); ++i) {
+    const auto& v = r.impossible[i];
     s += (i ? ", " : "") + std::string("{\"where\": ") + json_string(v.where) + ", \"rule\": " + json_string(v.rule) +
          ", \"message\": " + json_string(v.message) + "}";
   }

@@ -149,6 +149,22 @@ struct Lemmas {
     verb("end");
     verb("close");
     verb("catch", {"caught", "catches", "catching"});
+    verb("zoom");
+    verb("halt");
+    verb("race");
+    verb("whizz", {"whizzes", "whizzed", "whizzing"});
+    verb("fly", {"flies", "flew", "flown", "flying"});
+    verb("shoot", {"shot"});
+    verb("filter");
+    verb("coast");
+    verb("glide");
+    verb("ease");
+    verb("join");
+    verb("flank");
+    verb("match");
+    verb("dawdle");
+    verb("stick");
+    verb("indicate");
     // Nouns.
     for (const char* n : {"car", "vehicle", "truck", "van", "suv", "sedan", "motorcycle", "motorbike", "taxi",
                           "cab", "ambulance", "firetruck", "pickup", "jeep", "coupe", "hatchback", "minivan",
@@ -159,7 +175,7 @@ struct Lemmas {
                           "one", "agent", "actor", "light", "signal", "limo", "limousine", "wagon", "convertible",
                           "hour", "meter", "km", "rider", "motorcyclist", "bicyclist", "truck", "way", "arm",
                           "ego", "friend", "neighbor", "neighbour", "participant", "automobile", "auto", "rig",
-                          "sportscar"}) {
+                          "sportscar", "minibus", "tanker", "saloon", "coach", "hgv", "lorry", "moped"}) {
       noun(n);
     }
     noun("bus", "buses");
@@ -187,6 +203,21 @@ struct Lemmas {
     form_to_lemma["leaves"] = "leave";
     form_to_lemma["leaving"] = "leave";
     form_to_lemma["behind"] = "behind";  // not "behind" + s
+    // British / American spellings and synonyms with the same meaning.
+    for (const char* f : {"manoeuvre", "manoeuvres", "manoeuvred", "manoeuvring", "maneuver", "maneuvers",
+                          "maneuvered", "maneuvering", "maneuvre"}) {
+      form_to_lemma[f] = "move";
+    }
+    form_to_lemma["kerb"] = "curb";
+    form_to_lemma["kerbs"] = "curb";
+    form_to_lemma["colour"] = "color";
+    form_to_lemma["tyres"] = "tire";
+    form_to_lemma["tyre"] = "tire";
+    form_to_lemma["signalised"] = "signalized";
+    form_to_lemma["lorries"] = "lorry";
+    form_to_lemma["stoplight"] = "stoplight";
+    form_to_lemma["stoplights"] = "stoplight";
+    form_to_lemma["others"] = "other";
   }
 };
 
@@ -234,6 +265,11 @@ std::string normalise(const std::string& in) {
   replace_all("\xe2\x80\x98", "'");
   replace_all("\xe2\x80\x93", "-");
   replace_all("\xe2\x80\x94", " - ");
+  // "left-hand lane", "right hand side": the side.
+  replace_all("left-hand", "left");
+  replace_all("right-hand", "right");
+  replace_all("left hand ", "left ");
+  replace_all("right hand ", "right ");
   replace_all("km/h", " kmh ");
   replace_all("km / h", " kmh ");
   replace_all("m/s", " mps ");
@@ -296,6 +332,15 @@ std::vector<Token> tokenize(const std::string& text) {
         if (w == "wo") w = "will";
       } else if (w.size() > 2 && w.compare(w.size() - 2, 2, "'s") == 0) {
         suffix = "'s";
+        w.erase(w.size() - 2);
+      } else if (w.size() > 3 && (w.compare(w.size() - 3, 3, "'re") == 0 || w.compare(w.size() - 3, 3, "'ve") == 0 ||
+                                  w.compare(w.size() - 3, 3, "'ll") == 0)) {
+        // "we're" -> "we" "are", "we've" -> "we" "have", "we'll" -> "we" "will".
+        const std::string c = w.substr(w.size() - 3);
+        suffix = c == "'re" ? "are" : c == "'ve" ? "have" : "will";
+        w.erase(w.size() - 3);
+      } else if (w.size() > 2 && (w.compare(w.size() - 2, 2, "'m") == 0 || w.compare(w.size() - 2, 2, "'d") == 0)) {
+        suffix = w.back() == 'm' ? "am" : "would";  // "i'm", "we'd"
         w.erase(w.size() - 2);
       } else if (!w.empty() && w.back() == '\'') {
         w.pop_back();  // "cars'"
@@ -419,7 +464,7 @@ bool is_vehicle_noun(const std::string& w) {
       "car", "vehicle", "truck", "lorry", "bus", "van", "suv", "sedan", "motorcycle", "motorbike", "taxi",
       "cab", "ambulance", "firetruck", "pickup", "jeep", "coupe", "hatchback", "minivan", "trailer", "tractor",
       "semi", "limo", "limousine", "wagon", "convertible", "automobile", "auto", "rig", "sportscar", "agent",
-      "actor", "participant"};
+      "actor", "participant", "minibus", "tanker", "saloon", "coach", "hgv"};
   return k.count(w) > 0;
 }
 
@@ -437,7 +482,7 @@ bool is_descriptive_adjective(const std::string& w) {
       "little", "huge",    "heavy",   "long",     "compact", "police",  "delivery", "school",  "fire",
       "sports", "electric", "old",    "new",      "blue",    "tall",    "tiny",     "wide",    "private",
       "public", "city",    "garbage", "cargo",    "box",     "tow",     "passenger", "commercial", "emergency",
-      "yellow", "grey"};
+      "yellow", "grey", "estate", "articulated", "petrol", "diesel", "gas", "rental", "family", "beige", "maroon"};
   return k.count(w) > 0;
 }
 

@@ -132,6 +132,36 @@ void tidy(Clause& c) {
     it[k].e.phrase += " " + it[k + 1].e.phrase;
     it.erase(it.begin() + static_cast<long>(k + 1));
   }
+  // "merges into our lane in front of us", "squeezes in ahead of us", "merges into the gap behind
+  // us": the vehicle it merges next to (and on which side of it it ends), not a start placement.
+  for (size_t k = 0; k + 2 < it.size(); ++k) {
+    if (!is_ev(k, Ev::kInteraction)) continue;
+    const auto kind = static_cast<Interaction>(it[k].e.ival);
+    if (kind != Interaction::kMerge && kind != Interaction::kCutIn) continue;
+    if (!is_ev(k + 1, Ev::kRel) || !it[k + 1].e.wants_object || it[k + 2].type != ItemType::kMention) continue;
+    const Rel r = static_cast<Rel>(it[k + 1].e.ival);
+    if (r != Rel::kAhead && r != Rel::kBehind) continue;
+    it[k].e.wants_object = true;
+    if (r == Rel::kBehind) it[k].e.merge_behind = true;
+    it[k].e.phrase += " " + it[k + 1].e.phrase;
+    it.erase(it.begin() + static_cast<long>(k + 1));
+  }
+  // "turns into a side street on its left": the side of the turn.
+  for (size_t k = 0; k + 1 < it.size(); ++k) {
+    if (!is_ev(k, Ev::kManeuver) || static_cast<Maneuver>(it[k].e.ival) != Maneuver::kTurnAny) continue;
+    for (size_t j = k + 1; j < it.size() && j <= k + 3; ++j) {
+      if (it[j].type == ItemType::kMention) break;
+      if (is_ev(j, Ev::kRel) && !it[j].e.wants_object) {
+        const Rel r = static_cast<Rel>(it[j].e.ival);
+        if (r == Rel::kLeft || r == Rel::kRight) {
+          it[k].e.ival = static_cast<int>(r == Rel::kLeft ? Maneuver::kTurnLeft : Maneuver::kTurnRight);
+          it[k].e.phrase += " " + it[j].e.phrase;
+          it.erase(it.begin() + static_cast<long>(j));
+        }
+        break;
+      }
+    }
+  }
   // "overtakes (the truck) on the left": the side of the overtake, not a placement.
   for (size_t k = 0; k < it.size(); ++k) {
     if (!is_ev(k, Ev::kInteraction)) continue;
@@ -182,7 +212,8 @@ bool noun_matches(const std::string& wanted, const std::string& have) {
 
 class Attacher {
  public:
-  Attacher(Description& d, std::vector<Clause>& clauses) : d_(d), clauses_(clauses) {}
+  Attacher(Description& d, std::vector<Clause>& clauses, bool possessive_ego)
+      : d_(d), clauses_(clauses), possessive_ego_(possessive_ego) {}
 
   void run() {
     decide_ego_naming();
@@ -191,6 +222,7 @@ class Attacher {
       Clause& c = clauses_[ci];
       std::vector<int> inherited = prev_subject;
       if (c.start == 2 && !last_mention_.empty()) inherited = last_mention_;
+      prev_clause_subject_ = prev_subject;
       std::vector<int> subject = attach_clause(c, inherited);
       if (!subject.empty()) prev_subject = subject;
     }
@@ -204,14 +236,22 @@ class Attacher {
   std::vector<int> recency_;           // entity indices, most recent last
   int next_group_ = 0;
   bool ego_candidate_open_ = false;
+  bool possessive_ego_ = false;  // "our lane", "my car": the text speaks as the ego
+  bool first_person_ego_ = false;  // the ego is "we" / "I" / "us" / "our car"
+  std::vector<int> prev_clause_subject_;
 
   void decide_ego_naming() {
     for (size_t ci = 0; ci < clauses_.size(); ++ci) {
       for (const Item& it : clauses_[ci].items) {
         if (it.type != ItemType::kMention) continue;
         if (it.m.pron == Pron::kEgo || it.m.number == 1) d_.ego_named = true;
+        if (it.m.pron == Pron::kEgo && it.m.phrase.find("ego") == std::string::npos &&
+            it.m.phrase.find("self") == std::string::npos && it.m.phrase.find("autonomous") == std::string::npos) {
+          first_person_ego_ = true;
+        }
       }
     }
+    if (possessive_ego_) d_.ego_named = true;
     ego_candidate_open_ = !d_.ego_named;
   }
 
@@ -260,12 +300,28 @@ class Attacher {
     switch (m.pron) {
       case Pron::kEgo:
         out = {kEgo};
+        if (m.plural) {  // "we both": the ego and the vehicle mentioned last
+          for (auto it = recency_.rbegin(); it != recency_.rend(); ++it) {
+            if (*it != kEgo) {
+              out.push_back(*it);
+              break;
+            }
+          }
+        }
         if (d_.entities[kEgo].label.empty()) d_.entities[kEgo].label = m.phrase;
         ego_candidate_open_ = false;
         return out;
       case Pron::kIt: {
         if (have_mode && !subject.empty()) return {subject.front()};
-        if (!as_object && !last_subject_single_.empty()) return last_subject_single_;
+        // "I'm behind a truck; it slows down": when the ego speaks as I / we, "it" is another vehicle.
+        const bool first_person_subject = last_subject_single_.size() == 1 && last_subject_single_[0] == kEgo &&
+                                          first_person_ego_;
+        if (!as_object && !last_subject_single_.empty() && !first_person_subject) return last_subject_single_;
+        if (first_person_ego_) {
+          for (auto it = recency_.rbegin(); it != recency_.rend(); ++it) {
+            if (*it != kEgo && std::find(subject.begin(), subject.end(), *it) == subject.end()) return {*it};
+          }
+        }
         for (auto it = recency_.rbegin(); it != recency_.rend(); ++it) {
           if (std::find(subject.begin(), subject.end(), *it) == subject.end()) return {*it};
         }
@@ -350,12 +406,27 @@ class Attacher {
         note(format("'%s' was not introduced before; added it", m.phrase.c_str()));
       }
     }
-    const int count = m.count <= 0 ? 2 : m.count;
+    int count = m.count <= 0 ? 2 : m.count;
+    if (m.includes_ego) {
+      // "four cars, including ours": the ego and three others.
+      count -= 1;
+      out.push_back(kEgo);
+      ego_candidate_open_ = false;
+      d_.ego_named = true;
+      d_.notes.push_back(format("'%s': %d vehicles, the ego one of them", m.phrase.c_str(), count + 1));
+    }
     const int group = count > 1 ? next_group_++ : -1;
     for (int r = 0; r < count; ++r) {
       const int e = create(m, r, count);
-      d_.entities[static_cast<size_t>(e)].group = group;
-      d_.entities[static_cast<size_t>(e)].group_rank = r;
+      Entity& en = d_.entities[static_cast<size_t>(e)];
+      en.group = group;
+      en.group_rank = r;
+      en.in_group_with_ego = m.includes_ego;
+      if (m.ego_in_group != 0) {  // "ours at the back": the others ahead of the ego, in its lane
+        en.rel = m.ego_in_group > 0 ? Rel::kAhead : Rel::kBehind;
+        en.ref = kEgo;
+        en.lane_offset = 0;
+      }
       out.push_back(e);
       touch(e);
     }
@@ -399,6 +470,34 @@ class Attacher {
       case Ev::kUnsupported:
         unsupported(e);
         return;
+      case Ev::kEachSide:
+        // "two cars, one on each side": alternate sides within the group.
+        for (size_t r = 0; r < targets.size(); ++r) ents(targets[r]).side_hint = r % 2 == 0 ? +1 : -1;
+        return;
+      case Ev::kEgoRed:
+        d_.map.ego_red_light = true;
+        d_.map.intersection = true;
+        return;
+      case Ev::kQueuePos:
+        d_.map.queue_position = e.ival;
+        d_.map.intersection = d_.map.intersection || e.mode == 1;
+        return;
+      case Ev::kRampSide:
+        d_.map.ramp_side = e.ival;
+        return;
+      case Ev::kSameAction: {
+        // "so do I", "... too": the previous clause's action.
+        if (prev_clause_subject_.empty()) return;
+        const Entity src = ents(prev_clause_subject_.front());
+        for (int t : targets) {
+          if (std::find(prev_clause_subject_.begin(), prev_clause_subject_.end(), t) != prev_clause_subject_.end()) continue;
+          Entity& a = ents(t);
+          if (src.trend != Trend::kUnknown && a.trend == Trend::kUnknown) a.trend = src.trend;
+          if (src.maneuver != Maneuver::kUnknown && a.maneuver == Maneuver::kUnknown) a.maneuver = src.maneuver;
+          if (src.speed_class != SpeedClass::kUnknown && a.speed_class == SpeedClass::kUnknown) a.speed_class = src.speed_class;
+        }
+        return;
+      }
       default: break;
     }
     if (e.kind == Ev::kNegate) {
@@ -438,7 +537,8 @@ class Attacher {
           // stops") it is a deceleration to a standstill instead.
           if (e.sudden) {
             a.trend = Trend::kSuddenBrake;
-          } else if (a.trend == Trend::kSlowDown || a.trend == Trend::kSuddenBrake || a.speed_mps || a.moves ||
+          } else if (a.trend == Trend::kSlowDown || a.trend == Trend::kSuddenBrake || a.trend == Trend::kStopping ||
+                     a.speed_mps || a.moves ||
                      (a.maneuver != Maneuver::kUnknown && a.maneuver != Maneuver::kStationary)) {
             if (a.trend != Trend::kSuddenBrake) a.trend = Trend::kStopping;
           } else if (a.maneuver == Maneuver::kUnknown) {
@@ -468,7 +568,21 @@ class Attacher {
           break;
         case Ev::kFasterThan: a.faster_than = obj >= 0 ? obj : (t == kEgo ? -1 : kEgo); break;
         case Ev::kSlowerThan: a.slower_than = obj >= 0 ? obj : (t == kEgo ? -1 : kEgo); break;
-        case Ev::kSameSpeedAs: a.same_speed_as = obj; break;
+        case Ev::kSameSpeedAs:
+          if (obj >= 0) {
+            a.same_speed_as = obj;
+          } else if (t == kEgo && !last_mention_.empty() && last_mention_.front() != kEgo) {
+            // "with a van ahead at the same speed": the van drives at the ego's speed.
+            for (int o : last_mention_) ents(o).same_speed_as = kEgo;
+          } else {
+            for (auto it = recency_.rbegin(); it != recency_.rend(); ++it) {
+              if (*it != t) {
+                a.same_speed_as = *it;  // "we match its speed"
+                break;
+              }
+            }
+          }
+          break;
         case Ev::kRel: {
           const Rel r = static_cast<Rel>(e.ival);
           const int ref = obj >= 0 ? obj : (have_ref_ >= 0 ? have_ref_ : kEgo);
@@ -482,6 +596,7 @@ class Attacher {
             if (obj < 0) break;  // "the ego drives ahead": nothing to place
             for (int o : object) {
               Entity& b = ents(o);
+              if (r == Rel::kBeside && b.rel != Rel::kNone) continue;  // "next to it": its side is already known
               b.rel = inverse(r);
               b.ref = kEgo;
               if (e.distance_m) b.distance_m = e.distance_m;
@@ -490,6 +605,7 @@ class Attacher {
             }
             break;
           }
+          if (r == Rel::kBeside && a.rel != Rel::kNone && a.ref == ref) break;
           a.rel = r;
           a.ref = ref;
           if (e.distance_m) a.distance_m = e.distance_m;
@@ -505,7 +621,10 @@ class Attacher {
         case Ev::kLane:
           if (t == kEgo) {
             switch (e.mode) {
-              case kLaneOffset: d_.map.ego_lane_word = e.ival > 0 ? "leftmost" : "rightmost"; break;
+              case kLaneOffset:
+                d_.map.ego_lane_word = e.ival > 0 ? "leftmost" : "rightmost";
+                d_.map.ego_lane_side_stated = true;
+                break;
               case kLaneAbs: d_.map.ego_lane = e.ival; break;
               case kLaneFromLeft: d_.map.ego_lane_from_left = e.ival; break;
               case kLaneWord: d_.map.ego_lane_word = e.word; break;
@@ -550,6 +669,8 @@ class Attacher {
         case Ev::kSideFrom: a.side_from = e.ival; break;
         case Ev::kCompass: a.compass_rad = e.dval; break;
         case Ev::kInteraction: {
+          // "Following a motorbike ..., we both go straight": the object does not act on itself.
+          if (std::find(object.begin(), object.end(), t) != object.end()) break;
           if (negate) {
             d_.notes.push_back(format("'not %s': ignored", e.phrase.c_str()));
             break;
@@ -557,9 +678,12 @@ class Attacher {
           InteractionMention im;
           im.kind = static_cast<Interaction>(e.ival);
           im.phrase = e.phrase;
-          im.behind = e.mode == 1;
+          im.behind = e.mode == 1 || e.merge_behind;
           if (e.mode == 10) im.side = +1;
           if (e.mode == 11) im.side = -1;
+          // "merges left into ...": the direction of the move; for another vehicle the side it comes
+          // from is the other one.
+          if (e.mode == 20 || e.mode == 21) im.side = (e.mode == 20 ? 1 : -1) * (t == kEgo || e.passive ? 1 : -1);
           if (e.mode == 2) im.side = -1;  // merging onto a road from its right
           if (e.passive) {
             for (int o : object) {
@@ -571,6 +695,7 @@ class Attacher {
           } else {
             im.actor = t;
             im.other = obj;
+            if (e.mode == 3 && obj < 0 && t != kEgo) im.other = kEgo;  // "moves into our lane"
             if (object.size() > 1 && im.kind == Interaction::kYield) {
               for (int o : object) {
                 InteractionMention p = im;
@@ -598,6 +723,7 @@ class Attacher {
             im.kind = Interaction::kYield;
             im.actor = t;
             im.other = obj;
+            if (e.mode == 3 && obj < 0 && t != kEgo) im.other = kEgo;  // "moves into our lane"
             im.phrase = "for";
             d_.interactions.push_back(im);
           }
@@ -641,7 +767,7 @@ class Attacher {
   std::vector<int> attach_clause(Clause& c, const std::vector<int>& inherited) {
     tidy(c);
     std::vector<int> subject;
-    std::vector<const Event*> pending;
+    std::vector<std::pair<const Event*, std::vector<int>>> pending;  // events before the subject, with their objects
     bool negate = false;
     bool joined = false;       // the last item was "and" / ","
     bool any_event = false;    // an event was applied to the subject
@@ -650,6 +776,7 @@ class Attacher {
     bool after_yield = false;
     bool last_mention_is_object = false;
     std::vector<int> last_mention;
+    std::vector<int> chain;  // the mentions of the clause joined by "and" / ","
     const size_t n = c.items.size();
     bool has_mention = false;
     for (const Item& it : c.items) has_mention = has_mention || it.type == ItemType::kMention;
@@ -665,14 +792,24 @@ class Attacher {
       if (it.type == ItemType::kMention) {
         // A scene count: "there are four vehicles", "three vehicles in total" (the ego included):
         // no vehicles of its own; the planner adds what the rest of the text does not describe.
-        if ((it.m.existential || it.m.total_hint) && it.m.count >= 2 && it.m.pron == Pron::kNone) {
+        if (it.m.none) {
+          d_.map.no_other_vehicles = true;
+          d_.notes.push_back(format("'%s': no vehicle besides those described", it.m.phrase.c_str()));
+          joined = false;
+          continue;
+        }
+        const bool generic = it.m.noun == "vehicle" || it.m.noun == "car" || it.m.other;
+        if (((it.m.existential && generic) || it.m.total_hint) && it.m.count >= 2 && it.m.pron == Pron::kNone &&
+            !it.m.includes_ego) {
           const bool placed = k + 1 < n && c.items[k + 1].type == ItemType::kEvent &&
                               (c.items[k + 1].e.kind == Ev::kRel || c.items[k + 1].e.kind == Ev::kLane ||
                                c.items[k + 1].e.kind == Ev::kDistance || c.items[k + 1].e.kind == Ev::kInteraction ||
                                c.items[k + 1].e.kind == Ev::kManeuver || c.items[k + 1].e.kind == Ev::kStopVerb);
           if (!placed || it.m.total_hint) {
-            d_.map.total_vehicles = it.m.count;
-            d_.notes.push_back(format("'%s': %d vehicles in all, the ego included", it.m.phrase.c_str(), it.m.count));
+            // "three other vehicles": three besides the ego.
+            const int total = it.m.count + (it.m.other ? 1 : 0);
+            d_.map.total_vehicles = total;
+            d_.notes.push_back(format("'%s': %d vehicles in all, the ego included", it.m.phrase.c_str(), total));
             joined = false;
             continue;
           }
@@ -689,9 +826,11 @@ class Attacher {
         last_mention = ents;
         last_mention_ = ents;
         last_mention_is_object = false;
+        if (!joined) chain.clear();
+        for (int x : ents) if (std::find(chain.begin(), chain.end(), x) == chain.end()) chain.push_back(x);
         if (subject.empty()) {
           subject = ents;
-          for (const Event* p : pending) apply(*p, subject, {}, negate, subject);
+          for (const auto& p : pending) apply(*p.first, subject, p.second, negate, subject);
           if (!pending.empty()) any_event = true;
           pending.clear();
         } else if (joined && !any_event && !have_mode) {
@@ -715,8 +854,13 @@ class Attacher {
         after_yield = false;
         continue;
       }
+      if (e.kind == Ev::kGroupMark) {
+        if (chain.size() > 1) subject = chain;  // "X and Y both wait"
+        continue;
+      }
       if (e.kind == Ev::kHave) {
-        if (!subject.empty()) {
+        // "has a truck behind it"; not the auxiliary of "has passed".
+        if (!subject.empty() && k + 1 < n && c.items[k + 1].type == ItemType::kMention) {
           have_mode = true;
           have_ref_ = subject.front();
         }
@@ -726,6 +870,17 @@ class Attacher {
       const std::vector<int> mention_before = last_mention;  // the mention this event follows, if any
       const bool mention_before_is_object = last_mention_is_object;
       std::vector<int> object;
+      // "stops for a pedestrian": no vehicle to interact with (the pedestrian is reported).
+      if (e.kind == Ev::kInteraction && e.wants_object) {
+        size_t q = k + 1;
+        while (q < n && c.items[q].type == ItemType::kEvent && c.items[q].e.phrase == e.phrase) ++q;  // same phrase
+        if (q < n && c.items[q].type == ItemType::kEvent && c.items[q].e.kind == Ev::kUnsupported &&
+            c.items[q].e.word == "non-vehicle") {
+          d_.notes.push_back(format("'%s %s': not a vehicle, so no interaction", e.phrase.c_str(),
+                                    c.items[q].e.phrase.c_str()));
+          continue;
+        }
+      }
       if (e.wants_object && next_is_mention) {
         Item& next = c.items[k + 1];
         object = resolve(next.m, c, k + 1, subject, true, have_mode);
@@ -746,15 +901,44 @@ class Attacher {
                              e.kind == Ev::kHeading || e.kind == Ev::kSideFrom || e.kind == Ev::kCompass ||
                              (speed && !mention_before_is_object);
       std::vector<int> target = subject;
-      const bool prev_is_mention = k > 0 && c.items[k - (object.empty() ? 1 : 2)].type == ItemType::kMention;
-      if (placement && prev_is_mention && !mention_before.empty() && mention_before != subject) target = mention_before;
+      // "a bus coming from the right": a motion participle between the mention and its placement.
+      size_t back = k >= (object.empty() ? 1u : 2u) ? k - (object.empty() ? 1 : 2) : 0;
+      while (back > 0 && c.items[back].type == ItemType::kEvent && c.items[back].e.kind == Ev::kMoves) --back;
+      const bool prev_is_mention = k > 0 && c.items[back].type == ItemType::kMention;
+      // ... unless that mention is the ego as the object of a placement ("an SUV beside us on the
+      // right": the SUV is on the right), or the last of a joined subject ("two SUVs and a sedan
+      // ahead of us": all three are ahead).
+      const bool ego_object = mention_before_is_object && mention_before.size() == 1 && mention_before[0] == kEgo &&
+                              !(subject.size() == 1 && subject[0] == kEgo);
+      bool part_of_subject = subject.size() > mention_before.size() && !mention_before.empty();
+      for (int x : mention_before) {
+        part_of_subject = part_of_subject && std::find(subject.begin(), subject.end(), x) != subject.end();
+      }
+      // "we stay behind it in the rightmost lane": in that lane both; the subject's is what it says.
+      bool same_lane_pair = false;
+      if (e.kind == Ev::kLane && mention_before_is_object && back >= 1 && c.items[back - 1].type == ItemType::kEvent &&
+          c.items[back - 1].e.kind == Ev::kRel) {
+        const Rel pr = static_cast<Rel>(c.items[back - 1].e.ival);
+        same_lane_pair = pr == Rel::kAhead || pr == Rel::kBehind;
+      }
+      if (e.kind == Ev::kLane && mention_before_is_object && back >= 1 && c.items[back - 1].type == ItemType::kEvent &&
+          c.items[back - 1].e.kind == Ev::kInteraction &&
+          static_cast<Interaction>(c.items[back - 1].e.ival) == Interaction::kFollow) {
+        same_lane_pair = true;  // "we stay behind it in the rightmost lane"
+      }
+      if (placement && prev_is_mention && !mention_before.empty() && mention_before != subject && !ego_object &&
+          !part_of_subject && !same_lane_pair) {
+        target = mention_before;
+      }
+      // "flanked by two cars, one on each side": the group just named.
+      if (e.kind == Ev::kEachSide && mention_before.size() > 1) target = mention_before;
       // "follows the ego closely": closeness describes the subject, or the ego's partner.
       if ((e.kind == Ev::kClose || e.kind == Ev::kFar) && target.size() == 1 && target[0] == kEgo &&
           !mention_before.empty() && mention_before != subject) {
         target = mention_before;
       }
       if (target.empty()) {
-        pending.push_back(&e);
+        pending.emplace_back(&e, object);  // "Following a motorbike ..., we ..."
         continue;
       }
       apply(e, target, object, negate, subject);
@@ -766,7 +950,9 @@ class Attacher {
       }
       if (!placement || target == subject) any_event = true;
     }
-    for (const Event* p : pending) apply(*p, inherited.empty() ? std::vector<int>{kEgo} : inherited, {}, negate, subject);
+    for (const auto& p : pending) {
+      apply(*p.first, inherited.empty() ? std::vector<int>{kEgo} : inherited, p.second, negate, subject);
+    }
     if (subject.size() == 1) last_subject_single_ = subject;
     return subject;
   }
@@ -779,11 +965,17 @@ Description parse_description(const std::string& text) {
   std::vector<Clause> clauses = scanner.run();
   Description d;
   d.entities.emplace_back();  // the ego
-  Attacher attacher(d, clauses);
+  bool possessive_ego = false;
+  for (const Token& t : scanner.tokens()) {
+    possessive_ego = possessive_ego || t.lemma == "our" || t.lemma == "my" || t.lemma == "ours" || t.lemma == "mine";
+  }
+  Attacher attacher(d, clauses, possessive_ego);
   attacher.run();
   // "a two-lane road": recorded as plain lane counts for the planner (one-way vs two-way).
   for (int n : attacher.plain_lanes()) {
     MapRequest& m = d.map;
+    if (m.same_lanes && m.opposite_lanes && *m.same_lanes + *m.opposite_lanes == n) continue;  // "six-lane, three each way"
+    if (m.same_lanes && !m.one_way) continue;  // "four lanes going our way" says more than "a 4-lane road"
     if (m.one_way) {
       m.same_lanes = n;
       m.opposite_lanes = 0;

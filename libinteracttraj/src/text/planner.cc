@@ -108,6 +108,12 @@ class Planner {
   bool x_int_explicit_ = false;
 
   void note(const std::string& s) { notes_.push_back(s); }
+  /// An impossible request: the text asks for something a rule of the prompt forbids. The codes
+  /// repair it (the note says how) and the rule is reported (Plan::impossible).
+  void impossible(const std::string& where, const std::string& rule, const std::string& message) {
+    impossible_.push_back({where, rule, message});
+  }
+  std::vector<codes::Violation> impossible_;
   V& ego() { return vs_[0]; }
   const std::string& label(int i) const { return vs_[static_cast<size_t>(i)].e.label; }
 
@@ -129,6 +135,20 @@ class Planner {
     } else if (m.total_vehicles && *m.total_vehicles < n) {
       note(format("the text says %d vehicles but describes %d; kept all %d", *m.total_vehicles, n, n));
     }
+    if (m.queue_position > 1) {
+      // "we are the fourth car in the queue": three vehicles ahead of the ego in its lane.
+      for (int k = 1; k < m.queue_position && static_cast<int>(vs_.size()) < cap; ++k) {
+        const int j = add_vehicle(format("vehicle %d of the queue ahead of the ego (added)", k));
+        Entity& e = vs_[static_cast<size_t>(j)].e;
+        e.rel = Rel::kAhead;
+        e.ref = kEgo;
+        e.lane_offset = 0;
+        e.group = 1000;
+        e.group_rank = k - 1;
+        if (d_.entities[kEgo].maneuver == Maneuver::kStationary) e.maneuver = Maneuver::kStationary;
+      }
+      note(format("the ego is car %d of a queue: added %d ahead of it", m.queue_position, m.queue_position - 1));
+    }
     if (m.jam) {
       int others = static_cast<int>(vs_.size()) - 1;
       if (others < 3 && !m.total_vehicles) {
@@ -140,6 +160,9 @@ class Planner {
     }
     if (static_cast<int>(vs_.size()) > cap) {
       note(format("%zu vehicles, but the codes hold at most max_vehicles = %d; dropped the rest", vs_.size(), cap));
+      impossible("codes", "vehicle_count",
+                 format("the text asks for %zu vehicles; the codes hold at most max_vehicles = %d (dropped the rest)",
+                        vs_.size(), cap));
       vs_.resize(static_cast<size_t>(cap));
     }
   }
@@ -231,6 +254,27 @@ class Planner {
         }
       }
       if (h == Heading::kUnknown && v.e.opposite_lane) h = Heading::kOpposite;
+      bool merges = false;
+      for (const auto& im : ints_) {
+        merges = merges || ((im.kind == Interaction::kMerge || im.kind == Interaction::kCutIn) &&
+                            (im.actor == static_cast<int>(i) || im.other == static_cast<int>(i)));
+      }
+      // "a car coming from the left at the junction": from a side, at an intersection, with no
+      // lane or heading of its own: on the crossing road.
+      if (h == Heading::kUnknown && v.e.side_from != 0 && !merges && !v.e.lane_offset && !v.e.beside_unknown_side &&
+          (d_.map.intersection || v.e.at_intersection || is_turn(v.e.maneuver)) && !d_.map.highway &&
+          d_.map.ramp_side == 0) {
+        h = Heading::kCrossing;
+        note(format("%s comes from the %s at the intersection: on the crossing road", v.e.label.c_str(),
+                    v.e.side_from > 0 ? "left" : "right"));
+      }
+      // Crossing traffic placed "on the right" / "one from each side": the side it comes from.
+      if (h == Heading::kCrossing && v.e.side_from == 0) {
+        if (v.e.side_hint != 0) v.e.side_from = v.e.side_hint;
+        else if (rel_left(v.e.rel)) v.e.side_from = 1;
+        else if (rel_right(v.e.rel)) v.e.side_from = -1;
+        if (v.e.side_from != 0 && (rel_left(v.e.rel) || rel_right(v.e.rel))) v.e.rel = Rel::kNone;
+      }
       // A yield partner with no heading: crossing at an intersection, unless it merges or follows.
       if (h == Heading::kUnknown) {
         for (const auto& im : ints_) {
@@ -284,9 +328,9 @@ class Planner {
       switch (im.kind) {
         case Interaction::kOvertake: {
           Entity& B = vs_[static_cast<size_t>(b)].e;
-          const int side = im.side != 0 ? im.side : 1;
-          if (vs_[static_cast<size_t>(b)].dir == Direction::kParallelOpposite ||
-              vs_[static_cast<size_t>(a)].dir == Direction::kParallelOpposite) {
+          const int side = im.side != 0 ? im.side : A.side_hint != 0 ? A.side_hint : 1;
+          if (vs_[static_cast<size_t>(b)].dir != Direction::kParallelSame ||
+              vs_[static_cast<size_t>(a)].dir != Direction::kParallelSame) {
             // An oncoming vehicle "passes": nothing to overtake; it just goes by.
             break;
           }
@@ -339,6 +383,8 @@ class Planner {
           V& va = vs_[static_cast<size_t>(a)];
           if (va.dir != Direction::kParallelSame || (b >= 0 && vs_[static_cast<size_t>(b)].dir != Direction::kParallelSame)) {
             note(format("'%s': only vehicles driving in the same direction merge or cut in; ignored", im.phrase.c_str()));
+            impossible(A.label, "merge_same_direction",
+                       format("'%s': a merge or cut-in needs both vehicles in the same direction; ignored", im.phrase.c_str()));
             break;
           }
           if (b < 0) {
@@ -356,6 +402,7 @@ class Planner {
           if (side == 0 && A.lane_offset && *A.lane_offset != 0) side = *A.lane_offset > 0 ? 1 : -1;
           if (side == 0 && rel_left(A.rel)) side = 1;
           if (side == 0 && rel_right(A.rel)) side = -1;
+          if (side == 0 && d_.map.ramp_side != 0) side = d_.map.ramp_side;
           if (side == 0) {
             side = cut ? 1 : -1;
             note(format("%s %s from the %s (the text does not say which side)", A.label.c_str(), cut ? "cuts in" : "merges",
@@ -447,6 +494,30 @@ class Planner {
         v.role = "cross";
       }
     }
+    // "Our light is red": the ego waits, unless the text gives it its own action.
+    Entity& E0 = vs_[0].e;
+    if (d_.map.ego_red_light && E0.maneuver == Maneuver::kUnknown && E0.trend == Trend::kUnknown && !E0.speed_mps) {
+      E0.maneuver = Maneuver::kStationary;
+      note("the ego's light is red: it waits");
+    }
+    // A queue at a light: vehicles just ahead of or behind a waiting ego, in its lane, with nothing
+    // said about their own motion, wait too.
+    const bool ego_waits = E0.maneuver == Maneuver::kStationary && !E0.proceeds_after;
+    if (ego_waits && (d_.map.intersection || d_.map.queue_position > 0)) {
+      for (size_t i = 1; i < vs_.size(); ++i) {
+        V& v = vs_[i];
+        Entity& e = v.e;
+        bool involved = false;
+        for (const auto& im : ints_) involved = involved || im.actor == static_cast<int>(i) || im.other == static_cast<int>(i);
+        if (involved || v.dir != Direction::kParallelSame || e.maneuver != Maneuver::kUnknown || e.trend != Trend::kUnknown ||
+            e.speed_mps || e.speed_class != SpeedClass::kUnknown || e.moves || (e.lane_offset && *e.lane_offset != 0) ||
+            !(e.rel == Rel::kAhead || e.rel == Rel::kBehind) || e.ref != kEgo) {
+          continue;
+        }
+        e.maneuver = Maneuver::kStationary;
+        note(format("%s queues with the waiting ego: it waits too", e.label.c_str()));
+      }
+    }
     // The ego in a jam.
     if (d_.map.jam) {
       for (V& v : vs_) {
@@ -480,7 +551,7 @@ class Planner {
         v.lane = base - 1;
       } else if (e.rel == Rel::kBeside || e.beside_unknown_side) {
         // Unknown side: the left; a second member of the same group goes to the right.
-        const int side = e.group >= 0 && e.group_rank % 2 == 1 ? -1 : 1;
+        const int side = e.side_hint != 0 ? e.side_hint : e.group >= 0 && e.group_rank % 2 == 1 ? -1 : 1;
         v.lane = base + side;
         note(format("%s is beside %s; the text does not say which side: the %s", e.label.c_str(),
                     e.ref == kEgo ? "the ego" : label(e.ref).c_str(), side > 0 ? "left" : "right"));
@@ -519,6 +590,7 @@ class Planner {
       int def = highway ? (u < 0.3 ? 2 : u < 0.8 ? 3 : 4) : (u < 0.35 ? 1 : u < 0.85 ? 2 : 3);
       if (m.jam) def = std::max(def, 2);
       if (m.ego_lane_word == "middle") def = std::max(def, 3);
+      if (m.ego_lane_side_stated) def = std::max(def, 2);  // "the left lane" names one of several
       S_ = std::min(std::max(need, def), o_.max_lane_count);
     }
     // The ego's lane.
@@ -543,6 +615,7 @@ class Planner {
         S_ = std::min(L_, o_.max_lane_count);
       } else {
         note(format("the ego's lane %d does not exist on %d lanes; used lane %d", L_, S_, S_));
+        impossible("Map[5]", "map_ego_lane", format("the ego's lane %d does not exist on the text's %d lane(s); used lane %d", L_, S_, S_));
       }
       L_ = std::min(L_, S_);
     }
@@ -560,6 +633,10 @@ class Planner {
         if (v.lane > max_left || v.lane < -max_right) {
           const int was = v.lane;
           v.lane = std::clamp(v.lane, -max_right, max_left);
+          impossible(v.e.label, "vehicle_lane_on_road",
+                     format("%s is placed %d lane(s) to the %s of the ego, but the text's road has %d lane(s) with the ego "
+                            "in lane %d; moved it",
+                            v.e.label.c_str(), std::abs(was), was > 0 ? "left" : "right", S_, L_));
           note(format("rule: %d same-direction lane(s) with the ego in lane %d: %s cannot be %d lane(s) to the %s; moved "
                       "it to the ego's %s",
                       S_, L_, v.e.label.c_str(), std::abs(was), was > 0 ? "left" : "right",
@@ -583,6 +660,13 @@ class Planner {
         note(format("rule: no lane change off the road: %s has no lane to its %s (%d lane(s), ego in lane %d); it goes "
                     "straight",
                     v.e.label.c_str(), c > 0 ? "left" : "right", S_, L_));
+        const char* rule = S_ == 1 ? "lane_change_single_lane"
+                           : c > 0 ? "lane_change_left_from_leftmost_lane"
+                                   : "lane_change_right_from_rightmost_lane";
+        impossible(i == 0 ? "V1" : v.e.label, rule,
+                   format("%s changes lanes to the %s, but %s %s (%d lane(s), the ego in lane %d); it goes straight",
+                          v.e.label.c_str(), c > 0 ? "left" : "right", i == 0 ? "the ego is in the" : "it would leave the",
+                          S_ == 1 ? "road's only lane" : c > 0 ? "leftmost lane" : "rightmost lane", S_, L_));
         v.e.maneuver = Maneuver::kStraight;
       }
     }
@@ -599,6 +683,10 @@ class Planner {
       O_ = S_;
     } else {
       O_ = rng_.chance(0.7) ? S_ : std::max(1, S_ - 1);
+    }
+    if (opp_need > O_ && (m.one_way || m.opposite_lanes)) {
+      impossible("Map[1]", "opposite_needs_opposite_lane",
+                 "an oncoming vehicle needs an opposite lane, but the text's road has none; added one");
     }
     if (opp_need > O_) {
       note(m.one_way || m.opposite_lanes ? "rule: an oncoming vehicle needs an opposite lane; added one (the text's road "
@@ -618,6 +706,8 @@ class Planner {
         note(format("rule: %s changes lanes, so the opposite direction needs two lanes; added one", v.e.label.c_str()));
       } else {
         note(format("rule: no lane change off the road: %s has a single opposite lane; it goes straight", v.e.label.c_str()));
+        impossible(v.e.label, "lane_change_single_lane",
+                   format("%s changes lanes, but the text's road has a single opposite lane; it goes straight", v.e.label.c_str()));
         v.e.maneuver = Maneuver::kStraight;
       }
     }
@@ -640,6 +730,11 @@ class Planner {
     const bool road_described = m.same_lanes || m.opposite_lanes || m.one_way || m.two_way;
     if (needs && forbidden && why.rfind("rule", 0) == 0) {
       note(why + "; the text's road has none, added one anyway");
+      const bool turn = why.find("turn") != std::string::npos;
+      impossible("Map[4]", turn ? "turn_needs_intersection" : "perpendicular_needs_intersection",
+                 std::string(turn ? "a turn" : "a crossing vehicle") + " needs an intersection, but the text says " +
+                     (highway ? "it is a highway" : m.straight_road ? "the road is straight" : "there is none") +
+                     "; added one anyway");
     }
     if (needs && !forbidden && why.rfind("rule", 0) == 0) note(why + "; added one");
     if (!needs && !forbidden && !road_described && io_.random_intersection_probability > 0 &&
@@ -692,6 +787,8 @@ class Planner {
   double context_speed(const Entity& e) {
     if (e.speed_class == SpeedClass::kSlow) return rng_.uniform(2.5, 4.8);
     if (e.speed_class == SpeedClass::kFast) return rng_.uniform(15.5, 19.5);
+    if (e.speed_class == SpeedClass::kVerySlow) return rng_.uniform(0.8, 2.2);
+    if (e.speed_class == SpeedClass::kHighway) return rng_.uniform(17.8, 19.8);
     if (d_.map.jam) return rng_.uniform(1.5, 4.0);
     if (d_.map.highway) return rng_.uniform(16.0, 19.5);
     return rng_.uniform(8.0, 11.5);
@@ -710,6 +807,16 @@ class Planner {
       default: break;
     }
     if (e.trend == Trend::kSlowDown && e.proceeds_after) m = {1, 0.7, 0.5, 0.6, 0.8, 0.9};
+    // A start from a standstill ("pulls away", "sets off", "waits, then turns right").
+    const bool from_rest = e.trend == Trend::kFromRest ||
+                           (e.proceeds_after && e.trend == Trend::kUnknown && e.maneuver != Maneuver::kUnknown &&
+                            e.maneuver != Maneuver::kStationary && e.maneuver != Maneuver::kStraight);
+    if (from_rest) {
+      SpeedKnots s{};
+      const SpeedKnots r{0, 0.3, 0.55, 0.75, 0.9, 1.0};
+      for (size_t k = 0; k < s.size(); ++k) s[k] = clip_speed(v0 * r[k]);
+      return s;
+    }
     if (is_turn(e.maneuver)) {
       // Rule: slow down for the turn, re-accelerate after it.
       const SpeedKnots dip = e.trend == Trend::kSlowDown ? SpeedKnots{1, 0.7, 0.45, 0.45, 0.6, 0.75}
@@ -845,6 +952,21 @@ class Planner {
         if (b.e.speed_mps) e.e.speed_mps = b.e.speed_mps;
       }
     }
+    // The ego follows a vehicle whose speeds the text gives ("the car in front pulls away; we
+    // follow it"): the ego drives its profile.
+    for (const auto& im : ints_) {
+      if (im.actor != kEgo || im.kind != Interaction::kFollow || im.other <= 0 || e.e.speed_mps ||
+          e.e.trend != Trend::kUnknown || e.e.speed_class != SpeedClass::kUnknown || e.e.maneuver == Maneuver::kStationary) {
+        continue;
+      }
+      V& b = vs_[static_cast<size_t>(im.other)];
+      if (b.dir != Direction::kParallelSame || (b.e.trend == Trend::kUnknown && !b.e.speed_mps)) continue;
+      profile(im.other);
+      e.v = b.v;
+      e.speeds_done = true;
+      note(format("the ego follows %s at its speeds", b.e.label.c_str()));
+      break;
+    }
     profile(kEgo);
     e.x = e.y = 0;
     e.placed = true;
@@ -890,7 +1012,7 @@ class Planner {
     if (x_int_ < 0) x_int_ = rng_.uniform(12, 40);
     // Rule: slow down when approaching an intersection (going straight, nothing else said).
     if (e.e.trend == Trend::kUnknown && e.e.maneuver != Maneuver::kStationary && !is_turn(e.e.maneuver) &&
-        x_int_ < travelled(e.v, times_.back()) && !d_.map.jam) {
+        x_int_ < travelled(e.v, times_.back()) && !d_.map.jam && e.v[0] > 0.5) {
       const SpeedKnots dip{1, 0.85, 0.75, 0.8, 0.9, 1};
       const double v0 = e.v[0];
       for (size_t k = 0; k < e.v.size(); ++k) e.v[k] = clip_speed(v0 * dip[k]);
@@ -1354,6 +1476,7 @@ class Planner {
       p.labels.push_back(v.e.label.empty() ? (i == 0 ? "the ego" : "vehicle") : v.e.label);
     }
     p.notes = notes_;
+    p.impossible = impossible_;
     return p;
   }
 };

@@ -8,6 +8,7 @@
 #include "description.h"
 #include "interacttraj/codes/code_book.h"
 #include "interacttraj/codes/codes.h"
+#include "interacttraj/codes/validate.h"
 #include "interacttraj/text/interpreter.h"
 #include "sketch.h"
 
@@ -20,6 +21,7 @@ struct Plan {
   std::vector<std::string> labels;
   std::vector<std::string> notes;
   int junction_arms = 0;
+  std::vector<codes::Violation> impossible;  ///< requests a rule forbids (repaired; see notes)
 };
 
 [[nodiscard]] Plan plan_scene(const Description& d, const codes::CodeOptions& options,

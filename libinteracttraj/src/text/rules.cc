@@ -67,12 +67,25 @@ void Scanner::build_rules() {
       Event e = s.ev(Ev::kInteraction, m);
       e.ival = static_cast<int>(k);
       e.wants_object = wants_object;
-      // Passive: "is overtaken by X", "followed by X".
-      if (s.in_range(m.end) && T[m.end].lemma == "by" && !T[m.end].used) {
-        T[m.end].used = true;
-        s.extra_end = m.end + 1;
+      // Passive: "is overtaken by X", "followed by X"; also with the side between ("gets
+      // overtaken on the left by X", "passed on the right by X").
+      size_t q = m.end;
+      int side = 0;
+      if (s.in_range(q + 2) && T[q].lemma == "on" && !T[q].used) {
+        size_t r = q + 1;
+        if (T[r].lemma == "the" || T[r].lemma == "our" || T[r].lemma == "my" || T[r].lemma == "its") ++r;
+        if (s.in_range(r + 1) && (T[r].lemma == "left" || T[r].lemma == "right") && T[r + 1].lemma == "by" && !T[r + 1].used) {
+          side = T[r].lemma == "left" ? 1 : -1;
+          for (size_t z = q; z <= r; ++z) T[z].used = true;
+          q = r + 1;
+        }
+      }
+      if (s.in_range(q) && T[q].lemma == "by" && !T[q].used) {
+        T[q].used = true;
+        s.extra_end = q + 1;
         e.passive = true;
         e.wants_object = true;
+        if (side != 0) e.mode = side > 0 ? 10 : 11;
       }
       s.emit(e);
     };
@@ -144,7 +157,46 @@ void Scanner::build_rules() {
   });
 
   // -- Lane changes --
-  add("change|switch lane to|toward? @det? left|right", change);
+  add("change|switch lane further|over|back? to|toward|towards? @det? left|right", change);
+  // "moves one lane over to the right", "shifts one lane to the left", "changes one lane to the left".
+  add("change|switch|move|shift|swerve|veer|drift|steer|pull|cut|go|get|step one|a lane over? to|toward|towards @det? left|right",
+      change);
+  // "moves right into the exit lane", "pulls left into the next lane".
+  add("change|switch|move|shift|swerve|veer|drift|steer|pull|cut|go|get left|right into|onto|over", change);
+  add("make|do|perform|execute? @det? quick|fast|sudden|slow|late|smooth|gentle? lane change|changing to|toward|towards @det? left|right",
+      change);
+  add("change|switch|move|shift|swerve|veer|pull|go|steer|drift|get over|out|across into|to|onto @det? left|right lane", change);
+  // "from lane 3 to lane 2" (lanes counted from the right unless the text says from the left).
+  add("from lane # to lane #", [&T](Scanner& s, const Match& m) {
+    const int a = static_cast<int>(T[m.begin + 2].number), b = static_cast<int>(T[m.end - 1].number);
+    bool from_left = false;
+    for (size_t k = m.end; k < std::min(T.size(), m.end + 6); ++k) {
+      if (T[k].lemma == "left" && k > 0 && (T[k - 1].lemma == "the" || T[k - 1].lemma == "from")) from_left = true;
+    }
+    Event e = s.ev(Ev::kLane, m);
+    e.mode = from_left ? kLaneFromLeft : kLaneAbs;
+    e.ival = a;
+    s.emit(e);
+    if (a != b) {
+      const bool left = from_left ? b < a : b > a;
+      s.emit(maneuver_event(s, m, left ? Maneuver::kChangeLeft : Maneuver::kChangeRight));
+    }
+  });
+  add("stay|keep|remain|hold|sit in @det? left|right lane", [&T](Scanner& s, const Match& m) {
+    s.emit(maneuver_event(s, m, Maneuver::kStraight));
+    Event e = s.ev(Ev::kLane, m);
+    e.mode = kLaneOffset;
+    e.ival = side_of(T, m);
+    s.emit(e);
+  });
+  // "moves into our lane", "changes into ours": a merge into the ego's lane.
+  add("change|switch|move|shift|swerve|veer|pull|cut|come|get|go|steer|drift|squeeze over|across|back? into|in our|my|ours|mine lane?",
+      [](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kInteraction, m);
+        e.ival = static_cast<int>(Interaction::kMerge);
+        e.mode = 3;  // into the ego's lane
+        s.emit(e);
+      });
   add("change|switch|move|shift|merge|swerve|veer|pull|cut|go|steer|drift|squeeze over? to|into|onto|toward @det? left|right lane", change);
   add("change|switch|move|shift|merge|swerve|veer|pull|cut|go|steer|drift into|to|onto @det? lane to|on @det? left|right", change);
   add("change|switch|move|shift|swerve|veer|drift|steer over? to|toward @det? left|right side?", change);
@@ -157,7 +209,11 @@ void Scanner::build_rules() {
     e.ival = static_cast<int>(Trend::kStopping);
     s.emit(e);
   });
-  add("return|go|move|merge|cut|pull|come|get|swerve back? to|into @det? original|own|previous|former|old|initial? lane",
+  // A return needs "back" or "return" or the lane's own word: "merges into our lane" is a merge.
+  add("return to|into @det? original|own|previous|former|old|initial? lane", map_event(Ev::kReturnLane));
+  add("go|move|merge|cut|pull|come|get|swerve back to|into @det? original|own|previous|former|old|initial? lane",
+      map_event(Ev::kReturnLane));
+  add("go|move|merge|cut|pull|come|get|swerve to|into @det? original|own|previous|former|old|initial lane",
       map_event(Ev::kReturnLane));
   add("return|go|move|merge|cut|pull|come|get back in|into?", map_event(Ev::kReturnLane));
   for (const char* spec : {"return|go|move|merge|cut|pull|come|get back in? in front of",
@@ -180,7 +236,7 @@ void Scanner::build_rules() {
       });
 
   // -- Stops --
-  add("come|bring|slow|brake|decelerate|roll down? to @det? complete|full|gradual|sudden? stop|halt|standstill",
+  add("come|bring|slow|brake|decelerate|roll|coast|glide|ease|drift down? to @det? complete|full|gradual|gentle|smooth|sudden? stop|halt|standstill",
       [mark_sudden](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kTrend, m);
         e.ival = static_cast<int>(Trend::kStopping);
@@ -188,6 +244,39 @@ void Scanner::build_rules() {
         if (e.sudden) e.ival = static_cast<int>(Trend::kSuddenBrake);
         s.emit(e);
       });
+  // A stop that follows motion: "stop behind it", "have to stop", "stops at the line", "pulls up",
+  // "is stopped by the end".
+  auto stopping = [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kTrend, m);
+    e.ival = static_cast<int>(Trend::kStopping);
+    s.emit(e);
+  };
+  add("have|need|must to? stop|halt|brake", stopping);
+  add("stop|halt behind", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kTrend, m);
+    e.ival = static_cast<int>(Trend::kStopping);
+    s.emit(e);
+    Event r = s.ev(Ev::kRel, m);
+    r.ival = static_cast<int>(Rel::kBehind);
+    r.wants_object = true;
+    s.emit(r);
+  });
+  add("stop|halt at @det? stop? line|lights|light|signal|junction|intersection|crossroad", [&T](Scanner& s, const Match& m) {
+    // "stops at the line": comes to a stop; "stopped at the lights" (a state): waits.
+    const std::string& w = T[m.begin].text;
+    const bool state = w.size() > 2 && w.compare(w.size() - 2, 2, "ed") == 0;
+    Event e = s.ev(state ? Ev::kManeuver : Ev::kTrend, m);
+    e.ival = state ? static_cast<int>(Maneuver::kStationary) : static_cast<int>(Trend::kStopping);
+    s.emit(e);
+    s.emit(s.ev(Ev::kMapIntersection, m));
+  });
+  add("pull|draw up", stopping);
+  add("bus stop|shelter|lane", [&T](Scanner& s, const Match& m) {  // a place, not a vehicle
+    (void)s;
+    (void)T;
+    (void)m;
+  });
+  add("be stop|stationary|halted by @det? end", stopping);
   add("stop|halt", [mark_sudden](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kStopVerb, m);
     mark_sudden(s, m, e);
@@ -199,6 +288,17 @@ void Scanner::build_rules() {
   add("stand still", emit_maneuver(Maneuver::kStationary));
   add("at rest", emit_maneuver(Maneuver::kStationary));
   add("not move|moving", emit_maneuver(Maneuver::kStationary));
+  add("hold|held at|back", emit_maneuver(Maneuver::kStationary));
+  add("stay put", emit_maneuver(Maneuver::kStationary));
+  add("not move|moving at all", emit_maneuver(Maneuver::kStationary));
+  add("light|lights|signal|signals|stoplight be red", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kEgoRed, m)); });
+  // "we are the fourth car in the queue", "is first in line".
+  add("be @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth car|vehicle? in @det? queue|line",
+      [&T](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kQueuePos, m);
+        for (size_t k = m.begin; k < m.end; ++k) e.ival = std::max(e.ival, T[k].ordinal);
+        s.emit(e);
+      });
   add("wait", emit_maneuver(Maneuver::kStationary));
   add("stop and go", trend(Trend::kStopAndGo));
 
@@ -228,7 +328,7 @@ void Scanner::build_rules() {
   add("accelerate|acceleration", trend(Trend::kSpeedUp));
   add("pick up @det? speed|pace", trend(Trend::kSpeedUp));
   add("gain|increase|raise @det? speed|velocity", trend(Trend::kSpeedUp));
-  add("at? @det? constant|steady|stable|uniform|consistent|fixed|same|unchanged speed|velocity|pace", trend(Trend::kConstant));
+  add("at? @det? constant|steady|stable|uniform|consistent|fixed|unchanged speed|velocity|pace", trend(Trend::kConstant));
   add("maintain|keep|hold @det? speed|velocity|pace", trend(Trend::kConstant));
   add("cruise", trend(Trend::kConstant));
   add("at? @det? same speed|velocity|pace as", [](Scanner& s, const Match& m) {
@@ -236,7 +336,22 @@ void Scanner::build_rules() {
     e.wants_object = true;
     s.emit(e);
   });
-  add("crawl|creep|inch", speed_class(SpeedClass::kSlow));
+  add("crawl|creep|dawdle", speed_class(SpeedClass::kSlow));
+  add("inch forward|along?", speed_class(SpeedClass::kVerySlow));
+  add("barely|hardly move|moving|crawl|creep", speed_class(SpeedClass::kVerySlow));
+  add("at|doing? @det? walking|snail 's? pace|speed", speed_class(SpeedClass::kVerySlow));
+  add("at|doing? @det? leisurely|gentle|relaxed|moderate|sedate pace|speed", speed_class(SpeedClass::kSlow));
+  add("at|doing? @det? highway|motorway|freeway|cruising speed|speeds", speed_class(SpeedClass::kHighway));
+  add("match|matching @det? its|their|his|her|our speed|pace", [](Scanner& s, const Match& m) {
+    s.emit(s.ev(Ev::kSameSpeedAs, m));
+  });
+  add("at @det? same speed|velocity|pace", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kSameSpeedAs, m)); });
+  add("do|does|did", [&T](Scanner& s, const Match& m) {  // "so do I" ("so" starts the clause)
+    if (m.begin > 0 && T[m.begin - 1].lemma == "so") s.emit(s.ev(Ev::kSameAction, m));
+  });
+  add("too|also|likewise|as well", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kSameAction, m)); });
+  // "the lorry in the next lane and our car both wait": every vehicle joined by "and" acts.
+  add("both|all|together", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kGroupMark, m)); });
   add("at? @det? low|slow|reduced speed", speed_class(SpeedClass::kSlow));
   add("fast|rapidly|speeding|speedily", speed_class(SpeedClass::kFast));
   add("at? @det? high|great|full speed", speed_class(SpeedClass::kFast));
@@ -314,6 +429,7 @@ void Scanner::build_rules() {
   add("to|on|at|by @det? left|right side?", rel_side(Rel::kLeft, Rel::kRight, false));
   add("on|to its|his|her|their left|right side?", rel_side(Rel::kLeft, Rel::kRight, false));
   add("beside|alongside", rel(Rel::kBeside, true));
+  add("flank by?", rel(Rel::kBeside, true));
   add("next to", rel(Rel::kBeside, true));
   add("adjacent to", rel(Rel::kBeside, true));
   add("side by side with?", rel(Rel::kBeside, true));
@@ -380,6 +496,15 @@ void Scanner::build_rules() {
     Event e = s.ev(Ev::kLane, m);
     e.mode = kLaneAbs;
     e.ival = static_cast<int>(T[m.end - 1].number);
+    // "lane three, counting from the left"
+    for (size_t k = m.end; k < std::min(T.size(), m.end + 5); ++k) {
+      if (T[k].kind == TokenKind::kPunct && T[k].text != ",") break;
+      if (T[k].lemma == "left" && T[k - 1].lemma == "the" && k >= 2 && T[k - 2].lemma == "from") {
+        e.mode = kLaneFromLeft;
+        for (size_t z = m.end; z <= k; ++z) if (T[z].kind == TokenKind::kWord) T[z].used = true;
+        break;
+      }
+    }
     s.emit(e);
   });
   add("in|on @det? leftmost|rightmost|middle|center|central|inner|outer|fast|slow|passing|overtaking lane",
@@ -394,6 +519,26 @@ void Scanner::build_rules() {
         }
         s.emit(e);
       });
+  add("in|on|into @det? left|right turn|turning lane", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kLane, m);
+    e.mode = kLaneOffset;
+    e.ival = side_of(T, m);
+    s.emit(e);
+  });
+  add("in|on @det? left|right one", [&T](Scanner& s, const Match& m) {  // "two lanes ... we're in the left one"
+    Event e = s.ev(Ev::kLane, m);
+    e.mode = kLaneOffset;
+    e.ival = side_of(T, m);
+    s.emit(e);
+  });
+  add("in|on lane # from|counted|counting|numbered from? @det? left|right", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kLane, m);
+    int n = 0;
+    for (size_t k = m.begin; k < m.end; ++k) if (T[k].kind == TokenKind::kNumber) n = static_cast<int>(T[k].number);
+    e.ival = n;
+    e.mode = side_of(T, m) > 0 ? kLaneFromLeft : kLaneAbs;
+    s.emit(e);
+  });
   add("in|on @det? far left|right lane", [&T](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kLane, m);
     e.mode = kLaneWord;
@@ -422,6 +567,30 @@ void Scanner::build_rules() {
     s.emit(e);
   });
   add("in @det? same direction", heading(Heading::kSame));
+  add("approach|come|drive|head from @det? front", heading(Heading::kOpposite));
+  add("come|go|drive|travel|head|move? @det? other|opposite way", heading(Heading::kOpposite));
+  add("head|heading|go|going to|toward|towards our|my left|right", [&T](Scanner& s, const Match& m) {
+    // moving to our right = crossing from the left
+    Event e = s.ev(Ev::kHeading, m);
+    e.ival = static_cast<int>(side_of(T, m) < 0 ? Heading::kCrossFromLeft : Heading::kCrossFromRight);
+    s.emit(e);
+  });
+  add("cross|across|crossing @det? our|my|ego 's? path|way|lane|road", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kHeading, m);
+    e.ival = static_cast<int>(Heading::kCrossing);
+    s.emit(e);
+    Event c = s.ev(Ev::kInteraction, m);
+    c.ival = static_cast<int>(Interaction::kCross);
+    s.emit(c);
+    s.emit(s.ev(Ev::kAtIntersection, m));
+  });
+  add("from left|right to left|right", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kSideFrom, m);
+    e.ival = T[m.begin + 1].lemma == "left" ? 1 : -1;
+    s.emit(e);
+  });
+  add("one from|on each|either side|direction", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kEachSide, m)); });
+  add("one on|at each|either side", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kEachSide, m)); });
   add("cross|crossing|perpendicular|crosswise", heading(Heading::kCrossing));
   add("cross traffic", heading(Heading::kCrossing));
   add("cross|crossing @det? intersection|junction|crossroad|road|street", [](Scanner& s, const Match& m) {
@@ -463,7 +632,19 @@ void Scanner::build_rules() {
 
   // -- Interactions --
   add("overtake|overtaking|pass|passing", interaction(Interaction::kOvertake, true));
-  add("pass|go|drive|move|get|speed past|by", interaction(Interaction::kOvertake, true));
+  add("pass|go|drive|move|get|speed|filter|squeeze|weave|nip|breeze past|by", interaction(Interaction::kOvertake, true));
+  add("zoom|race|whizz|fly|shoot|rush|hurry|tear past|by", [&T](Scanner& s, const Match& m) {
+    Event f = s.ev(Ev::kSpeedClass, m);
+    f.ival = static_cast<int>(SpeedClass::kFast);
+    s.emit(f);
+    Event e = s.ev(Ev::kInteraction, m);
+    e.ival = static_cast<int>(Interaction::kOvertake);
+    e.wants_object = true;
+    (void)T;
+    s.emit(e);
+  });
+  add("go|drive|steer|move|get|swing|pull around|round", interaction(Interaction::kOvertake, true));
+  add("stick|stay|remain|keep behind", interaction(Interaction::kFollow, true));
   add("follow|tailgate|trail", interaction(Interaction::kFollow, true));
   add("queue|line up? behind?", interaction(Interaction::kFollow, true));
   add("wait in line|queue behind?", interaction(Interaction::kFollow, true));
@@ -482,6 +663,18 @@ void Scanner::build_rules() {
   add("merge|merging ahead of", interaction(Interaction::kMerge, true));
   add("merge|merging into|in", interaction(Interaction::kMerge, true));
   add("merge|merging into|in @det? space|gap|spot|traffic", interaction(Interaction::kMerge, false));
+  add("merge|merging|squeeze|cut left|right into|onto|over|across|in", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kInteraction, m);
+    e.ival = static_cast<int>(T[m.begin].lemma == "merge" ? Interaction::kMerge : Interaction::kCutIn);
+    e.mode = side_of(T, m) > 0 ? 20 : 21;  // the direction of the move
+    e.wants_object = true;
+    s.emit(e);
+  });
+  add("merge|merging point|area|zone|section", [&T](Scanner& s, const Match& m) {  // a place
+    (void)s;
+    (void)T;
+    (void)m;
+  });
   add("merge|merging behind", [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kInteraction, m);
     e.ival = static_cast<int>(Interaction::kMerge);
@@ -489,7 +682,7 @@ void Scanner::build_rules() {
     e.wants_object = true;
     s.emit(e);
   });
-  add("merge|merging onto|into|on @det? highway|freeway|motorway|expressway|interstate|main road?",
+  add("merge|merging|join|joining onto|into|on? @det? highway|freeway|motorway|expressway|interstate|main road|carriageway?",
       [](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kInteraction, m);
         e.ival = static_cast<int>(Interaction::kMerge);
@@ -498,15 +691,29 @@ void Scanner::build_rules() {
         Event h = s.ev(Ev::kMapHighway, m);
         s.emit(h);
       });
-  add("from @det? on? ramp|onramp", [](Scanner& s, const Match& m) {
+  add("down|on|along|from|in|via @det? on? ramp|onramp|sliproad", [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kSideFrom, m);
     e.ival = -1;
     s.emit(e);
   });
-  add("from @det? slip road", [](Scanner& s, const Match& m) {
+  add("from|down|on|along|via @det? slip|entry|access road|lane", [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kSideFrom, m);
     e.ival = -1;
     s.emit(e);
+  });
+  // "joining from a slip road on the left": merges in this scene come from that side.
+  add("from @det? slip|entry road|ramp|lane on|to @det? left|right", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kRampSide, m);
+    e.ival = side_of(T, m);
+    s.emit(e);
+    Event f = s.ev(Ev::kSideFrom, m);
+    f.ival = side_of(T, m);
+    s.emit(f);
+  });
+  add("from @det? left|right on|onto|ramp|onramp", [&T](Scanner& s, const Match& m) {
+    Event f = s.ev(Ev::kSideFrom, m);
+    f.ival = side_of(T, m);
+    s.emit(f);
   });
   add("cut|cutting in front of", interaction(Interaction::kCutIn, true));
   add("cut|cutting|squeeze in|into", interaction(Interaction::kCutIn, true));
@@ -521,9 +728,9 @@ void Scanner::build_rules() {
     e.wants_object = true;
     e.object_becomes_subject = true;
     s.emit(e);
-    // The waiting vehicle is stationary when it "waits"; "stops for" is a stop too.
-    Event st = s.ev(T[m.begin].lemma == "wait" ? Ev::kManeuver : Ev::kStopVerb, m);
-    st.ival = static_cast<int>(Maneuver::kStationary);
+    // The waiting vehicle is stationary when it "waits"; "stops for" comes to a stop.
+    Event st = s.ev(T[m.begin].lemma == "wait" ? Ev::kManeuver : Ev::kTrend, m);
+    st.ival = T[m.begin].lemma == "wait" ? static_cast<int>(Maneuver::kStationary) : static_cast<int>(Trend::kStopping);
     s.emit(st);
   });
   add("let|allow|letting|allowing", [](Scanner& s, const Match& m) {
@@ -555,7 +762,8 @@ void Scanner::build_rules() {
     size_t k = m.end;
     auto w = [&](size_t q) -> std::string { return q < T.size() && !T[q].used ? T[q].lemma : std::string(); };
     size_t q = k;
-    if (w(q) == "in" || w(q) == "on" || w(q) == "for" || w(q) == "per" || w(q) == "each") {
+    if (w(q) == "in" || w(q) == "on" || w(q) == "for" || w(q) == "per" || w(q) == "each" || w(q) == "go" ||
+        w(q) == "head" || w(q) == "travel" || w(q) == "move" || w(q) == "run" || w(q) == "flow") {
       std::vector<size_t> span;
       while (q < T.size() && q < k + 6 && T[q].kind == TokenKind::kWord && !T[q].used) {
         span.push_back(q);
@@ -590,6 +798,13 @@ void Scanner::build_rules() {
     }
     s.emit(e);
   });
+  // "where two lanes become one": a lane drop; the road has that many lanes in our direction.
+  add("# lane become|merge into? one|single lane?", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kMapLanes, m);
+    e.ival = static_cast<int>(T[m.begin].number);
+    e.mode = kLanesSame;
+    s.emit(e);
+  });
   add("one way", map_event(Ev::kMapOneWay));
   add("two way", map_event(Ev::kMapTwoWay));
   add("divided|undivided", map_event(Ev::kMapTwoWay));
@@ -605,7 +820,7 @@ void Scanner::build_rules() {
     s.emit(e);
   });
   add("cross street|road", map_event(Ev::kMapIntersection, 0));
-  add("on|from|along @det? cross|crossing|side|perpendicular road|street", [](Scanner& s, const Match& m) {
+  add("on|from|along|in|at|out of? @det? cross|crossing|side|perpendicular road|street", [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kHeading, m);
     e.ival = static_cast<int>(Heading::kCrossing);
     s.emit(e);
@@ -613,6 +828,7 @@ void Scanner::build_rules() {
   });
   add("crossing|side|perpendicular road|street", map_event(Ev::kMapIntersection, 0));
   add("traffic light|signal", map_event(Ev::kMapIntersection, 0));
+  add("stoplight|signalized", map_event(Ev::kMapIntersection, 0));
   add("red|green|yellow|amber light|signal", map_event(Ev::kMapIntersection, 0));
   add("stop sign", map_event(Ev::kMapIntersection, 0));
   add("traffic circle", [](Scanner& s, const Match& m) {
@@ -649,8 +865,17 @@ void Scanner::build_rules() {
   });
   add("not|never|without", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });
   add("no longer", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });
-  for (const char* spec : {"pull away", "set off", "take off", "start moving?"}) {
-    add(spec, [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kMoves, m)); });
+  // A start from a standstill.
+  add("pull out", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kMoves, m)); });
+  for (const char* spec : {"pull away|off", "set off|out", "take off", "start|begin moving|off|up|driving|rolling",
+                           "start|begin to move|drive|roll", "move|drive off|away", "get going|moving",
+                           "from @det? standstill|rest|stop|halt", "from @det? stationary position|start"}) {
+    add(spec, [](Scanner& s, const Match& m) {
+      s.emit(s.ev(Ev::kMoves, m));
+      Event e = s.ev(Ev::kTrend, m);
+      e.ival = static_cast<int>(Trend::kFromRest);
+      s.emit(e);
+    });
   }
   add("drive|travel|move|go|head|proceed|continue|cruise|ride|run|resume|approach|enter|leave|exit|depart|come",
       [&T](Scanner& s, const Match& m) {

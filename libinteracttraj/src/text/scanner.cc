@@ -146,6 +146,13 @@ size_t Scanner::conjunction(size_t i) {
     new_clause(1);
     return 1;
   }
+  // "we see the oncoming cars held at the light": what is seen is a clause of its own.
+  if ((w == "see" || w == "notice" || w == "watch" || w == "spot" || w == "observe") && i > 0 &&
+      !clauses_.back().items.empty() && clauses_.back().items.back().type == ItemType::kMention) {
+    toks_[i].used = true;
+    new_clause(1);
+    return 1;
+  }
   if ((w == "which" || w == "who" || w == "that") && i > 0 && !clauses_.back().items.empty() &&
       clauses_.back().items.back().type == ItemType::kMention) {
     toks_[i].used = true;
@@ -197,7 +204,7 @@ size_t Scanner::mention(size_t i) {
       return ego(e);
     }
     if ((w == "our" || w == "my") && (n1 == "car" || n1 == "vehicle")) return ego(i + 2);
-    if (n1 == "self" && word(i + 2) && word(i + 2)->lemma == "driving" && word(i + 3) &&
+    if (n1 == "self" && word(i + 2) && (word(i + 2)->text == "driving" || word(i + 2)->lemma == "drive") && word(i + 3) &&
         (word(i + 3)->lemma == "car" || word(i + 3)->lemma == "vehicle")) {
       return ego(i + 4);
     }
@@ -206,7 +213,63 @@ size_t Scanner::mention(size_t i) {
       return ego(i + 3);
     }
   }
-  if (w == "we" || w == "us" || w == "i" || w == "me") return ego(i + 1);
+  // "we both", "both of us": the ego and the vehicle just mentioned.
+  if (w == "we" && word(i + 1) && (word(i + 1)->lemma == "both" || word(i + 1)->lemma == "all")) {
+    m.pron = Pron::kEgo;
+    m.plural = true;
+    m.count = 2;
+    return finish(i + 2);
+  }
+  if (w == "both" && word(i + 1) && word(i + 1)->lemma == "of" && word(i + 2) &&
+      (word(i + 2)->lemma == "us" || word(i + 2)->lemma == "we")) {
+    m.pron = Pron::kEgo;
+    m.plural = true;
+    m.count = 2;
+    return finish(i + 3);
+  }
+  if (w == "we" || w == "us" || w == "i" || w == "me" || w == "ours" || w == "mine" || w == "myself" ||
+      w == "ourselves") {
+    return ego(i + 1);
+  }
+  // "no other vehicles": nobody else (creates nothing).
+  if (w == "no" && word(i + 1)) {
+    size_t k = i + 1;
+    if (word(k) && word(k)->lemma == "other") ++k;
+    if (word(k) && is_vehicle_noun(word(k)->lemma)) {
+      m.none = true;
+      m.count = 0;
+      m.noun = word(k)->lemma;
+      return finish(k + 1);
+    }
+  }
+  // "the scene has / contains three vehicles": the scene's count.
+  if ((w == "scene" || w == "scenario" || w == "picture") && word(i + 1) &&
+      (word(i + 1)->lemma == "have" || word(i + 1)->lemma == "with" || word(i + 1)->lemma == "contain" || word(i + 1)->text == "contains" ||
+       word(i + 1)->lemma == "include" || word(i + 1)->text == "includes" || word(i + 1)->text == "features" ||
+       word(i + 1)->text == "involves" || word(i + 1)->text == "shows")) {
+    toks_[i].used = toks_[i + 1].used = true;
+    const size_t n = mention(i + 2);
+    if (n && !clauses_.back().items.empty()) clauses_.back().items.back().m.total_hint = true;
+    return n ? n + 2 : 2;
+  }
+  // "cross traffic", "oncoming traffic": a vehicle of that traffic.
+  if ((w == "cross" || w == "crossing" || w == "oncoming" || w == "opposing") && word(i + 1) &&
+      word(i + 1)->lemma == "traffic") {
+    Event e;
+    e.kind = Ev::kHeading;
+    e.ival = static_cast<int>(w == "cross" || w == "crossing" ? Heading::kCrossing : Heading::kOpposite);
+    e.phrase = phrase(i, i + 2);
+    m.modifiers.push_back(e);
+    m.noun = "vehicle";
+    m.indefinite = true;
+    if (w == "cross" || w == "crossing") {
+      Event x;
+      x.kind = Ev::kMapIntersection;
+      x.phrase = e.phrase;
+      m.modifiers.push_back(x);
+    }
+    return finish(i + 2);
+  }
   if (w == "it" && !(word(i + 1) && word(i + 1)->lemma == "'s")) {
     m.pron = Pron::kIt;
     return finish(i + 1);
@@ -279,7 +342,11 @@ size_t Scanner::mention(size_t i) {
                          word(k)->lemma == "convoy" || word(k)->lemma == "stream" || word(k)->lemma == "string") &&
              word(k + 1) && word(k + 1)->lemma == "of") {
     const bool queue = word(k)->lemma != "group";
-    quantity(4, 2, true);
+    if (word(k + 2) && word(k + 2)->kind == TokenKind::kNumber) {
+      quantity(static_cast<int>(word(k + 2)->number), 3, false);  // "a queue of three cars"
+    } else {
+      quantity(4, 2, true);
+    }
     if (queue) {
       Event e;
       e.kind = Ev::kUnsupported;
@@ -307,6 +374,10 @@ size_t Scanner::mention(size_t i) {
     if (l == "slow" && a.text != "slows" && a.text != "slowed" && a.text != "slowing") {
       e.kind = Ev::kSpeedClass;
       e.ival = static_cast<int>(SpeedClass::kSlow);
+    } else if ((a.text == "faster" || a.text == "quicker" || a.text == "slower") && word(k + 1) &&
+               !(word(k + 1)->lemma == "than")) {
+      // "a faster car", "two slower cars": than the ego
+      e.kind = a.text == "slower" ? Ev::kSlowerThan : Ev::kFasterThan;
     } else if (l == "fast" || a.text == "speeding") {
       e.kind = Ev::kSpeedClass;
       e.ival = static_cast<int>(SpeedClass::kFast);
@@ -351,8 +422,19 @@ size_t Scanner::mention(size_t i) {
     ++k;
   }
   const Token* n = word(k);
-  if (!n) return 0;
+  if (!n && !(m.other && m.count_given)) return 0;
+  // "a bus stop", "the bus lane": a place.
+  if (n && n->text == "bus" && word(k + 1) &&
+      (word(k + 1)->text == "stop" || word(k + 1)->text == "lane" || word(k + 1)->text == "shelter")) {
+    return 0;
+  }
   std::string noun;
+  if (m.other && m.count_given && (!n || !is_vehicle_noun(n->lemma))) {
+    // "the ego and six others": vehicles.
+    m.noun = "vehicle";
+    m.plural = m.count > 1;
+    return finish(k);
+  }
   if (is_vehicle_noun(n->lemma)) {
     noun = n->lemma;
     if (noun == "agent" || noun == "actor" || noun == "participant") noun = "vehicle";
@@ -420,6 +502,74 @@ size_t Scanner::mention(size_t i) {
   } else if (word(k) && (word(k)->lemma == "total" || word(k)->lemma == "altogether")) {
     m.total_hint = true;
     ++k;
+  }
+  // "four cars, including ours", "six cars, ours among them", "five vehicles, ours at the back":
+  // the ego is one of the count.
+  if (m.count_given && m.count >= 2) {
+    size_t p = k;
+    if (p < toks_.size() && toks_[p].kind == TokenKind::kPunct && toks_[p].text == ",") ++p;
+    auto ego_len = [&](size_t q) -> size_t {
+      const Token* a = word(q);
+      if (!a) return 0;
+      const std::string& l = a->lemma;
+      if (l == "ours" || l == "us" || l == "me" || l == "mine" || l == "we") return 1;
+      const Token* b = word(q + 1);
+      if ((l == "the" || l == "our" || l == "my") && b && (b->lemma == "ego" || b->lemma == "av")) {
+        return word(q + 2) && (word(q + 2)->lemma == "car" || word(q + 2)->lemma == "vehicle") ? 3 : 2;
+      }
+      if (l == "ego") return word(q + 1) && (word(q + 1)->lemma == "car" || word(q + 1)->lemma == "vehicle") ? 2 : 1;
+      if ((l == "our" || l == "my") && b && (b->lemma == "car" || b->lemma == "vehicle")) return 2;
+      if (l == "the" && b && b->lemma == "self" && word(q + 2) && word(q + 3) &&
+          (word(q + 3)->lemma == "car" || word(q + 3)->lemma == "vehicle")) {
+        return 4;
+      }
+      return 0;
+    };
+    const Token* a = word(p);
+    size_t end = 0;
+    // "two cars besides ours", "three trucks apart from us": others, the ego not among them.
+    if (a && (a->text == "besides" || a->text == "except" || a->text == "excluding" || a->text == "plus") &&
+        ego_len(p + 1)) {
+      const size_t e2 = p + 1 + ego_len(p + 1);
+      for (size_t z = k; z < e2; ++z) toks_[z].used = true;
+      k = e2;
+      a = nullptr;
+    } else if (a && (a->text == "apart" || a->text == "other") && word(p + 1) &&
+               (word(p + 1)->lemma == "from" || word(p + 1)->lemma == "than") && ego_len(p + 2)) {
+      const size_t e2 = p + 2 + ego_len(p + 2);
+      for (size_t z = k; z < e2; ++z) toks_[z].used = true;
+      k = e2;
+      a = nullptr;
+    }
+    if (a && (a->text == "including" || a->text == "counting" || a->text == "incl" || a->lemma == "with")) {
+      if (const size_t n2 = ego_len(p + 1)) {
+        end = p + 1 + n2;
+        // "with us among them"
+        if (a->lemma == "with" && !(word(end) && word(end)->text == "among")) end = 0;
+        if (end && word(end) && word(end)->text == "among" && word(end + 1) && word(end + 1)->lemma == "them") end += 2;
+      }
+    } else if (const size_t n2 = ego_len(p)) {
+      const size_t q = p + n2;
+      const Token* b = word(q);
+      if (b && b->text == "among" && word(q + 1) && word(q + 1)->lemma == "them") {
+        end = q + 2;
+      } else if (b && b->text == "included") {
+        end = q + 1;
+      } else if (b && b->text == "being" && word(q + 1) && word(q + 1)->text == "one" && word(q + 2) &&
+                 word(q + 2)->lemma == "of" && word(q + 3) && word(q + 3)->lemma == "them") {
+        end = q + 4;
+      } else if (b && (b->lemma == "at" || b->lemma == "in") && word(q + 1) && word(q + 1)->lemma == "the" && word(q + 2) &&
+                 (word(q + 2)->lemma == "back" || word(q + 2)->lemma == "rear" || word(q + 2)->lemma == "end" ||
+                  word(q + 2)->lemma == "front" || word(q + 2)->lemma == "head")) {
+        end = q + 3;
+        m.ego_in_group = word(q + 2)->lemma == "front" || word(q + 2)->lemma == "head" ? -1 : +1;
+      }
+    }
+    if (end) {
+      m.includes_ego = true;
+      for (size_t z = k; z < end; ++z) toks_[z].used = true;
+      k = end;
+    }
   }
   return finish(k);
 }

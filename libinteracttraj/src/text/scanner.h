@@ -20,7 +20,7 @@ enum class Ev {
   kRel, kDistance, kClose, kFar, kLane, kHeading, kSideFrom, kCompass, kInteraction, kHave, kNegate,
   kMoves, kReturnLane, kAtIntersection, kCause, kFor,
   kMapIntersection, kMapNoIntersection, kMapHighway, kMapOneWay, kMapTwoWay, kMapLanes, kMapJam,
-  kMapStraightRoad, kUnsupported,
+  kMapStraightRoad, kUnsupported, kSameAction, kEachSide, kEgoRed, kQueuePos, kRampSide, kGroupMark,
 };
 
 // kRel event modes: where the vehicle starts (the default) or where it ends up.
@@ -39,6 +39,7 @@ struct Event {
   bool object_becomes_subject = false;  ///< "lets X merge": X is the subject of what follows
   bool passive = false;             ///< "is overtaken by X"
   bool sudden = false;
+  bool merge_behind = false;        ///< a merge "... behind X" (its side stays in mode)
   std::optional<double> distance_m; ///< a Rel with its distance ("20 m ahead")
   bool close = false, far = false;
   std::string word;                 ///< kLaneWord: "leftmost", ...; kUnsupported: the reason
@@ -56,6 +57,9 @@ struct Mention {
   bool other = false;       ///< "another", "the other"
   bool existential = false; ///< "there is/are ...", "a scene with ..."
   bool total_hint = false;  ///< "... in total", "a scene with N vehicles"
+  bool includes_ego = false;  ///< "four cars, including ours": the ego is one of the count
+  int ego_in_group = 0;       ///< "ours at the back" +1 (the others ahead), "at the front" -1
+  bool none = false;          ///< "no other vehicles": no vehicle at all
   std::string noun;
   std::vector<std::string> adjectives;
   int number = 0;
@@ -137,6 +141,13 @@ class Scanner {
         if (t.text == ",") {
           push_item(ItemType::kComma);
         } else {
+          // "Three vehicles: us, a bus and a motorbike." A bare count of vehicles before a colon
+          // is the scene's count, the ego included.
+          auto& items = clauses_.back().items;
+          if (t.text == ":" && items.size() == 1 && items[0].type == ItemType::kMention && items[0].m.count_given &&
+              items[0].m.count >= 2 && (items[0].m.noun == "vehicle" || items[0].m.noun == "car")) {
+            items[0].m.total_hint = true;
+          }
           new_clause(0);
         }
         ++i;

@@ -46,15 +46,24 @@ struct InterpretOptions {
 /// What interpret_offline (or interpret_with_llm) made of a description.
 struct InterpretResult {
   codes::SceneCodes codes;
-  /// What the description says that the codes cannot hold: first the phrases recognised but not
-  /// representable ("a pedestrian (not a vehicle: the codes describe vehicles only)", "u turn (no
-  /// trajectory type for a U-turn)"), then the words no rule used, in text order ("honks").
+  /// What the description says that the codes cannot hold or the interpreter could not place:
+  /// first the phrases recognised but not representable ("a pedestrian (not a vehicle: the codes
+  /// describe vehicles only)", "u turn (no trajectory type for a U-turn)"), then the words no rule
+  /// used, in text order ("honks"), then every phrase it read but ignored (the notes that end
+  /// "ignored", e.g. "'lane 2' for a truck: lanes of other vehicles are read relative to the ego's
+  /// lane; ignored").
   std::vector<std::string> not_understood;
   /// What the interpreter decided, filled in or changed, one sentence each (e.g. "took 'the
   /// car' as the ego", "rule: a turn needs an intersection; added one 15-30 m ahead").
   std::vector<std::string> notes;
   /// codes::validate_codes of the codes (empty for the offline interpreter unless a bug).
   std::vector<codes::Violation> findings;
+  /// Requests a rule of the prompt forbids, each with the rule it breaks (`rule`, the validator's
+  /// identifier where it has one: "lane_change_left_from_leftmost_lane", "turn_needs_intersection",
+  /// ...), where (a row, a map dim or the vehicle's name) and what was done instead. The codes
+  /// never break the rule (they are repaired, and `notes` says how); this list says that the text
+  /// asked for it. Empty when the text is consistent.
+  std::vector<codes::Violation> impossible;
   /// Row -> the vehicle's name in the text ("the ego", "the red truck", "car 2 of 'three cars'").
   std::vector<std::string> labels;
   /// Arms of the intersection the text asked for: 0 none or unknown, 3 a T-junction, 4 a four-way
@@ -70,10 +79,11 @@ struct InterpretResult {
                                                 const InterpretOptions& interpret = {});
 
 /// Human-readable report: the codes in the prompt's answer format (parse_text reads it back),
-/// then "Findings:", "Not understood:" and "Notes:" lists.
+/// then "Findings:", "Impossible:", "Not understood:" and "Notes:" lists.
 [[nodiscard]] std::string report_text(const InterpretResult& result);
 /// The same as one JSON object: {"codes": {...codes::to_json...}, "findings": [{"where", "rule",
-/// "message"}], "not_understood": [...], "notes": [...], "labels": [...], "junction_arms": n}.
+/// "message"}], "impossible": [{"where", "rule", "message"}], "not_understood": [...], "notes":
+/// [...], "labels": [...], "junction_arms": n}.
 [[nodiscard]] std::string report_json(const InterpretResult& result);
 
 /// One line per row in words, e.g. "V2: front left, 0-15 m, parallel same, straight, speed
