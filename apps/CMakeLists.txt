@@ -18,7 +18,7 @@ function(itraj_add_app name)
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 
-foreach(app IN ITEMS preprocess render codes evaluate interpret build-map-library corpus-report sumo-corpus label-agreement train)
+foreach(app IN ITEMS preprocess render codes evaluate interpret build-map-library corpus-report sumo-corpus label-agreement train generate)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/app.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${app}/app.cmake)
   endif()

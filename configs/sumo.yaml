@@ -32,9 +32,9 @@ model:
 train:
   batch_size: 32                # windows a step
   lr: 1.0e-3                    # peak learning rate (a small model takes a larger one)
-  warmup_steps: 150             # linear warm-up over the first 150 steps
-  max_steps: 1800               # 57,600 windows (about 1.1 epochs of the full corpus): about 40 min on 2 cores
-  val_every: 300                # validation every 300 steps
-  checkpoint_every: 300         # a checkpoint every 300 steps
+  warmup_steps: 100             # linear warm-up over the first 100 steps
+  max_steps: 1000               # 32,000 windows (0.6 epochs of the full corpus): about 35 min on 2 cores
+  val_every: 250                # validation every 250 steps
+  checkpoint_every: 250         # a checkpoint every 250 steps
   threads: 2                    # intra-op threads: the 2 cores
   device: cpu                   # CPU training

@@ -58,11 +58,12 @@ endif()
 
 # ---- torch line ----------------------------------------------------------------------------
 # Below: LibTorch layers. tensor (window -> tensors, loader) -> model (the decoder, losses) ->
-# train (the training loop, checkpoints).
+# train (the training loop, checkpoints) -> inference (the decoder as a generator).
 if(ITRAJ_WITH_TORCH)
   include(${CMAKE_CURRENT_SOURCE_DIR}/src/tensor/module.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/src/model/module.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/src/train/module.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/src/inference/module.cmake)
 endif()
 
 # ---- the umbrella target and the install/export ---------------------------------------------

@@ -1,13 +1,16 @@
 // evaluate: Psi(real) -> codes -> generator -> metrics over the scenes of a split
 // (docs/evaluation.md).
 //
+//   evaluate --split test                      # the shipped model (data/models/default) on data/sumo
 //   evaluate --generator baseline --data data/sumo --split test --output metrics.json
+//   evaluate --checkpoint runs/sumo --split test   # another trained decoder
 //   evaluate --data data/womd/validation/womd-000.h5 --max-scenes 100 --variant reference
 //
 // Prints a table on stdout and writes the JSON (keys in docs/evaluation.md) to --output.
 // Exit status: 0 every scene evaluated, 3 some scenes failed (listed in the JSON and the table),
 // 1 bad flags, 2 bad input (unknown generator or variant, missing data, ...).
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -17,13 +20,22 @@
 #include "interacttraj/eval/evaluate.h"
 #include "interacttraj/generate/generator.h"
 #include "interacttraj/metrics/variants.h"
+#ifdef ITRAJ_HAVE_DECODER
+#include "interacttraj/inference/decoder_generator.h"
+#endif
 
 int main(int argc, char** argv) {
+#ifdef ITRAJ_HAVE_DECODER
+  itraj::inference::register_decoder_generator();
+#endif
   CLI::App app{"Evaluate a generator: for every scene, Psi(real) -> codes -> generator(codes, real map), "
                "then ADE/FDE/HD/SCR/MMD against the real scene, per-type and per-interaction "
                "breakdowns and code consistency.",
                "evaluate"};
   itraj::eval::EvaluateOptions o;
+#ifdef ITRAJ_HAVE_DECODER
+  o.generator = "decoder";  // the shipped model (data/models/default) unless --checkpoint names another
+#endif
   std::string output;
   std::vector<std::string> params;
   bool quiet = false, no_progress = false;
@@ -34,7 +46,10 @@ int main(int argc, char** argv) {
                                                   return s;
                                                 }() + ")")
       ->capture_default_str();
-  app.add_option("--data", o.data, "dataset directory (with --split), a directory of shards, or one shard")->required();
+  o.data = "data/sumo";
+  app.add_option("--data", o.data, "dataset directory (with --split), a directory of shards, or one shard; default: "
+                                   "the SUMO corpus data/sumo (made by scripts/make-sumo-corpus.sh --scale full data/sumo)")
+      ->capture_default_str();
   app.add_option("--split", o.split, "split subdirectory of --data, e.g. test");
   app.add_option("--output", output, "write the metrics JSON here");
   app.add_option("--variant", o.evaluator.variant, "metric variant: paper, reference, lctgen, appendix_literal")
@@ -48,6 +63,8 @@ int main(int argc, char** argv) {
   app.add_option("--gap-m", o.evaluator.codes.interaction_distance_gap_m,
                  "interaction distance bin width in metres (paper: 15; ablation 10, 20)")->capture_default_str();
   app.add_option("--param", params, "generator parameter KEY=VALUE (repeatable)");
+  std::string checkpoint;
+  app.add_option("--checkpoint", checkpoint, "the decoder's checkpoint, run or model directory (= --param checkpoint=DIR)");
   app.add_flag("--quiet", quiet, "do not print the table");
   app.add_flag("--no-progress", no_progress, "no progress bar");
 
@@ -56,6 +73,11 @@ int main(int argc, char** argv) {
       const auto eq = p.find('=');
       ITRAJ_CHECK(eq != std::string::npos && eq > 0, "--param '%s': expected KEY=VALUE", p.c_str());
       o.generator_params[p.substr(0, eq)] = p.substr(eq + 1);
+    }
+    if (!checkpoint.empty()) o.generator_params["checkpoint"] = checkpoint;
+    if (o.data == "data/sumo" && !std::filesystem::exists(o.data)) {
+      ITRAJ_FAIL("evaluate: the default data directory data/sumo does not exist; make it with "
+                 "scripts/make-sumo-corpus.sh --scale full data/sumo, or name one with --data");
     }
     o.progress = !no_progress;
     const itraj::eval::EvaluationResult r = itraj::eval::evaluate(o);

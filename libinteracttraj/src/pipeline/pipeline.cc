@@ -1,5 +1,7 @@
 #include "interacttraj/pipeline/pipeline.h"
 
+#include "interacttraj/generate/generator.h"
+
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -98,8 +100,16 @@ CodesToScene scene_from_codes(const codes::SceneCodes& requested, const Pipeline
                                         options.map_library.c_str(),
                                         static_cast<long long>(r.index), r.distance);
   }
-  out.scene = generate::generate_baseline(requested, map, options.codes, options.baseline,
-                                          &out.baseline);
+  out.generator = options.generator;
+  if (options.generator == "baseline" && options.generator_params.empty()) {
+    out.scene = generate::generate_baseline(requested, map, options.codes, options.baseline, &out.baseline);
+  } else {
+    generate::GeneratorConfig gc;
+    gc.codes = options.codes;
+    gc.params = options.generator_params;
+    const std::unique_ptr<generate::Generator> g = generate::make_generator(options.generator, gc);
+    out.scene = g->generate(requested, map, nullptr);
+  }
   out.scene.provenance.source = "generated";
   out.scene.provenance.scenario_id = "codes";
   const codes::ExtractedCodes drawn = codes::extract_codes_detailed(out.scene, options.codes);

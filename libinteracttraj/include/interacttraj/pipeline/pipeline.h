@@ -7,10 +7,12 @@
 // Frame of every scene here: FrameKind::kEgoAtWindowStart (the ego at the origin heading +x at
 // step 0), the frame the codes assume. Units: SI.
 //
-// The trajectories come from the codes-only baseline (generate/baseline.h) until a learned
-// decoder is registered under another generator name (generate/generator.h).
+// The trajectories come from the generator named in PipelineOptions::generator: the codes-only
+// baseline (generate/baseline.h) or the trained decoder ("decoder", registered by the apps that
+// link the LibTorch layers).
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,11 @@ struct PipelineOptions {
   mapgen::BuildOptions build;           ///< procedural map knobs (the junction shape is chosen
                                         ///< from the text's "T-junction" when it says so)
   generate::BaselineOptions baseline;
+  /// The generator that draws the trajectories, by registry name (generate/generator.h):
+  /// "baseline" (always there) or "decoder" (registered by apps built with the LibTorch layers,
+  /// inference/decoder_generator.h), with its parameters (e.g. checkpoint=DIR).
+  std::string generator = "baseline";
+  std::map<std::string, std::string> generator_params;
   /// Throws itraj::Error naming the bad option (e.g. kLibrary without a library path).
   void validate() const;
 };
@@ -60,7 +67,8 @@ struct CodesToScene {
   codes::SceneCodes drawn;       ///< Psi of `scene` (Psi's row order: nearest first)
   /// Request row i against Psi's row of generated agent i (the baseline draws row i as agent i).
   Agreement agreement;
-  generate::BaselineReport baseline;
+  generate::BaselineReport baseline;  ///< filled when the generator is the baseline
+  std::string generator;              ///< the generator's name
 };
 
 /// Map for the codes (procedural or retrieved), then the baseline's trajectories on it.
