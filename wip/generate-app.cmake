@@ -1,0 +1,4 @@
+itraj_add_app(generate DEPS interacttraj::inference interacttraj::pipeline)
+if(TARGET generate)
+  target_link_libraries(generate PRIVATE nlohmann_json::nlohmann_json)
+endif()
