@@ -134,11 +134,11 @@ TEST(TrainConfig, ShippedConfigsHoldTheirRecipes) {
   EXPECT_EQ(sumo.model.head_hidden, 256);
   EXPECT_EQ(sumo.model.pe_dim, 16);
   EXPECT_EQ(sumo.train.batch_size, 32);
-  EXPECT_EQ(sumo.train.max_steps, 6000);
-  EXPECT_EQ(sumo.train.warmup_steps, 300);
+  EXPECT_EQ(sumo.train.max_steps, 1000);
+  EXPECT_EQ(sumo.train.warmup_steps, 100);
   EXPECT_EQ(sumo.train.lr, 1e-3);
-  EXPECT_EQ(sumo.train.val_every, 500);
-  EXPECT_EQ(sumo.train.checkpoint_every, 500);
+  EXPECT_EQ(sumo.train.val_every, 250);
+  EXPECT_EQ(sumo.train.checkpoint_every, 250);
   EXPECT_EQ(sumo.train.threads, 2);
   EXPECT_EQ(sumo.data.val_windows, 256);
   EXPECT_EQ(sumo.data.max_segments, 256);
