@@ -3,12 +3,20 @@
 // vehicles on its lanes, some changing lanes) so the figure needs no data; a shard may be given
 // to time real windows too.
 //
-//   build/bin/bench_codes_metrics [--scenes N] [--shard FILE.h5]
+// Psi per window with its lane index (LaneSearch::kIndexed) against the scan of every lane and
+// segment that Psi did before it (LaneSearch::kScan), in the same run, interleaved: on each window
+// of the shard (e.g. the WOMD fixture's five) and on a synthetic 32-vehicle town window with ~640
+// lanes (tests/codes/town_map.h). Each figure is this thread's CPU time per window, the median over
+// --rounds rounds of --psi-reps calls; the codes of both searches are compared too.
+//
+//   build/bin/bench_codes_metrics [--scenes N] [--shard FILE.h5] [--psi-only] [--psi-reps N] [--rounds N]
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <random>
 #include <string>
 #include <vector>
@@ -19,6 +27,7 @@
 #include "interacttraj/io/shard.h"
 #include "interacttraj/metrics/suite.h"
 #include "interacttraj/metrics/variants.h"
+#include "../tests/codes/town_map.h"
 
 using namespace itraj;
 using Clock = std::chrono::steady_clock;
@@ -95,18 +104,92 @@ scene::Scene perturbed(const scene::Scene& s, uint32_t seed) {
   return g;
 }
 
+// This thread's CPU time in seconds (the build machine is shared: wall time counts the other
+// jobs' slices too).
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Microseconds of CPU time per extract_codes_detailed call on `s` with each lane search: the
+// median over `rounds` rounds, each timing `reps` calls of one search and then of the other.
+struct PsiTiming {
+  double scan_us = 0.0, indexed_us = 0.0;
+  bool identical = true;
+};
+PsiTiming time_psi(const scene::Scene& s, int reps, int rounds) {
+  PsiTiming out;
+  std::vector<double> scan, indexed;
+  int64_t sink = 0;
+  for (int r = 0; r < rounds; ++r) {
+    for (const codes::LaneSearch search : {codes::LaneSearch::kScan, codes::LaneSearch::kIndexed}) {
+      const double t0 = thread_cpu_s();
+      for (int k = 0; k < reps; ++k) sink += codes::extract_codes_detailed(s, {}, search).codes.num_vehicles();
+      const double us = 1e6 * (thread_cpu_s() - t0) / reps;
+      (search == codes::LaneSearch::kScan ? scan : indexed).push_back(us);
+    }
+  }
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  out.scan_us = median(scan);
+  out.indexed_us = median(indexed);
+  const auto a = codes::extract_codes_detailed(s, {}, codes::LaneSearch::kScan);
+  const auto b = codes::extract_codes_detailed(s, {}, codes::LaneSearch::kIndexed);
+  out.identical = a.codes == b.codes && sink > 0;
+  return out;
+}
+
+void print_psi(const char* what, size_t lanes, size_t rows, const PsiTiming& t) {
+  std::printf("Psi per window (CPU time), %s (%zu lanes, %zu rows): scan %.1f us, indexed %.1f us: %.1fx%s\n", what, lanes, rows,
+              t.scan_us, t.indexed_us, t.scan_us / t.indexed_us, t.identical ? "" : "  CODES DIFFER");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int n = 500;
+  int psi_reps = 50, rounds = 7;
+  bool psi_only = false;
   std::string shard;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--scenes") && i + 1 < argc) n = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--shard") && i + 1 < argc) shard = argv[++i];
+    else if (!std::strcmp(argv[i], "--psi-reps") && i + 1 < argc) psi_reps = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc) rounds = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--psi-only")) psi_only = true;
     else if (!std::strcmp(argv[i], "--help")) {
-      std::printf("usage: bench_codes_metrics [--scenes N] [--shard FILE.h5]\n");
+      std::printf("usage: bench_codes_metrics [--scenes N] [--shard FILE.h5] [--psi-only] [--psi-reps N] [--rounds N]\n");
       return 0;
     }
+  }
+  // Psi per window, the lane index against the scan, same run.
+  {
+    std::vector<scene::Scene> ws;
+    if (!shard.empty()) {
+      io::ShardReader reader(shard);
+      for (int64_t i = 0; i < reader.num_scenes(); ++i) ws.push_back(reader.read(i));
+    }
+    double scan_sum = 0.0, indexed_sum = 0.0;
+    bool identical = true;
+    for (size_t i = 0; i < ws.size(); ++i) {
+      const PsiTiming t = time_psi(ws[i], psi_reps, rounds);
+      const std::string what = "shard window " + std::to_string(i);
+      print_psi(what.c_str(), ws[i].map.lanes.size(), codes::extract_codes(ws[i]).vehicles.size(), t);
+      scan_sum += t.scan_us;
+      indexed_sum += t.indexed_us;
+      identical = identical && t.identical;
+    }
+    if (!ws.empty()) {
+      std::printf("Psi per window (CPU time), mean over the shard's %zu windows: scan %.1f us, indexed %.1f us: %.1fx%s\n", ws.size(),
+                  scan_sum / ws.size(), indexed_sum / ws.size(), scan_sum / indexed_sum, identical ? "" : "  CODES DIFFER");
+    }
+    const scene::Scene town = test::town::make_town();
+    print_psi("synthetic town, 32 vehicles", town.map.lanes.size(), codes::extract_codes(town).vehicles.size(),
+              time_psi(town, std::max(1, psi_reps / 5), rounds));
+    if (psi_only) return 0;
   }
   std::vector<scene::Scene> real, gen;
   for (int i = 0; i < 16; ++i) {

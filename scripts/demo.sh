@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The main job, on a fresh machine: installs what is missing, builds, then turns three
 # descriptions (an overtake, a merge, a yield at an intersection) into codes with the offline
-# interpreter, builds a road from each map code, drives the vehicles with the codes-only
-# baseline and draws each scene as a PNG and an animated GIF. Then it converts the real WOMD
-# record of ../shared/fixtures (when present) and draws it too. Outputs: out/demo/ (or $1).
+# interpreter, builds a road from each map code, drives the vehicles with the shipped learned
+# model (data/models/default: trained on SUMO traffic, which is simulated) and writes each scene
+# as a PNG, an animated GIF, scene.json (ScenarioNet's fields) and Psi's check against the codes;
+# the codes-only baseline draws the same codes beside it (NAME.baseline.png). Then it converts the
+# real WOMD record of ../shared/fixtures (when present) and draws it too. Outputs: out/demo/ (or $1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${1:-out/demo}
@@ -16,8 +18,11 @@ describe() {  # name, description
   echo
   echo "== $name: \"$text\""
   "$BIN/interpret" --text "$text" --format text | tee "$OUT/$name.codes.txt"
-  "$BIN/render" --codes "$OUT/$name.codes.txt" --procedural --output "$OUT/$name.png"
-  "$BIN/render" --codes "$OUT/$name.codes.txt" --procedural --output "$OUT/$name.gif" --width 600 > /dev/null
+  "$BIN/generate" --codes "$OUT/$name.codes.txt" --output "$OUT/$name"
+  cp "$OUT/$name/sample-0/scene.png" "$OUT/$name.png"
+  cp "$OUT/$name/sample-0/scene.gif" "$OUT/$name.gif"
+  "$BIN/render" --codes "$OUT/$name.codes.txt" --procedural --generator baseline \
+    --output "$OUT/$name.baseline.png" > /dev/null
 }
 
 # The descriptions live in scripts/demo_descriptions.json (bench_interpret measures the same three).

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Exports a run's best checkpoint (RUN/best, else its newest) as a model directory that
 # `evaluate`, `generate` and `render --codes` load: model.pt, config.yaml, state.json, the loss
-# curves, and a model card README.md written from state.json. No optimizer state.
+# curves, and a model card README.md written from state.json (plus RUN/NOTES.md, when the run has
+# one: what happened during the run that state.json cannot say). No optimizer state.
 #
 #   scripts/export-model.sh RUN_DIR OUT_DIR
 set -euo pipefail
@@ -50,6 +51,8 @@ lines = [
   "(a model trained with another code book is refused). Figures on the SUMO test split and on",
   "the WOMD fixture: docs/results.md.",
   "",
+] + ([open(os.path.join(os.path.dirname(ckpt), "NOTES.md")).read().rstrip(), ""]
+       if os.path.exists(os.path.join(os.path.dirname(ckpt), "NOTES.md")) else []) + [
   "![loss curve](loss_curve.png)",
   "",
   "![validation](val_curve.png)",

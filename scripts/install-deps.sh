@@ -10,7 +10,7 @@ PACKAGES=(
   libcpp-httplib-dev libcli11-dev libgd-dev libexpat1-dev libproj-dev zlib1g-dev
   libtorch-dev libopenblas0-openmp
   sumo sumo-tools
-  python3-h5py python3-numpy python3-torch
+  python3-h5py python3-numpy python3-torch python3-matplotlib
   clang libclang-rt-14-dev
 )
 

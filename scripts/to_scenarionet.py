@@ -7,7 +7,9 @@ Needs numpy only. The pickle holds the dict layout of ScenarioNet's ScenarioDesc
 id, version, length, tracks, dynamic_map_states, map_features, metadata; per track a type, a state
 dict of numpy arrays (position [T, 3], heading [T], velocity [T, 2], valid [T], length, width,
 height [T, 1]) and metadata; per map feature a type and a polyline [P, 3] or polygon [P, 3];
-metadata with sdc_id, ts [T], dataset, scenario_id, coordinate and number_summary. Units: metres,
+metadata with sdc_id, ts [T], dataset, scenario_id, coordinate, metadrive_processed, source_file,
+object_summary (per track: type, object_id, track_length, moving_distance, valid_length,
+continuous_valid_length) and number_summary. Units: metres,
 seconds, radians, m/s. docs/data-format.md ("Exports") lists every field.
 """
 import json
@@ -58,6 +60,28 @@ def convert(scene):
     meta = dict(scene["metadata"])
     meta["ts"] = np.asarray(meta["ts"], dtype=np.float64)
     meta.setdefault("coordinate", meta.get("coordinate_frame", "ego_at_window_start"))
+    meta.setdefault("metadrive_processed", False)
+    meta.setdefault("source_file", meta.get("scenario_id", scene["id"]))
+    summary = {}
+    for tid, tr in tracks.items():
+        st = tr["state"]
+        valid = st["valid"]
+        pos = st["position"][:, :2]
+        steps = np.linalg.norm(np.diff(pos, axis=0), axis=1) if T > 1 else np.zeros(0)
+        both = valid[1:] & valid[:-1] if T > 1 else np.zeros(0, dtype=bool)
+        run = best = 0
+        for v in valid:
+            run = run + 1 if v else 0
+            best = max(best, run)
+        summary[tid] = {
+            "type": tr["type"],
+            "object_id": tid,
+            "track_length": T,
+            "moving_distance": float(steps[both].sum()),
+            "valid_length": int(valid.sum()),
+            "continuous_valid_length": int(best),
+        }
+    meta["object_summary"] = summary
     meta["number_summary"] = {
         "num_objects": len(tracks),
         "object_types": sorted({t["type"] for t in tracks.values()}),

@@ -19,7 +19,7 @@ if(TARGET interacttraj::io)
   add_library(itraj_test_synth STATIC test_util/synthetic_windows.cc)
   target_link_libraries(itraj_test_synth PUBLIC itraj_test_util interacttraj::io)
 endif()
-foreach(m IN ITEMS io sources dataprep viz codes metrics llm text mapgen generate eval pipeline config apps tensor model train)
+foreach(m IN ITEMS io sources dataprep viz codes metrics llm text mapgen generate eval pipeline config apps tensor model train inference)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/tests.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${m}/tests.cmake)
   endif()
@@ -30,3 +30,14 @@ add_test(NAME install.find_package_consumer
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer_test.cmake)
 set_tests_properties(install.find_package_consumer PROPERTIES LABELS install TIMEOUT 600)
+# examples/codes_to_scene against the same installed tree: the torch layers through
+# find_package, the shipped model, a codes file -> scene.json (read back by the project's reader).
+if(ITRAJ_WITH_TORCH)
+  add_test(NAME install.example_codes_to_scene
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+                   -DSCENE_CHECK=$<TARGET_FILE:itraj_scene_json_check>
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_example_test.cmake)
+  set_tests_properties(install.example_codes_to_scene PROPERTIES LABELS "install;torch" TIMEOUT 900
+                       DEPENDS install.find_package_consumer RESOURCE_LOCK install_prefix)
+  set_tests_properties(install.find_package_consumer PROPERTIES RESOURCE_LOCK install_prefix)
+endif()

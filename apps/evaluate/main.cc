@@ -54,6 +54,8 @@ int main(int argc, char** argv) {
   app.add_option("--output", output, "write the metrics JSON here");
   app.add_option("--variant", o.evaluator.variant, "metric variant: paper, reference, lctgen, appendix_literal")
       ->capture_default_str();
+  app.add_option("--every", o.every, "evaluate only every N-th scene in shard order (a subset spread over all shards)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--max-scenes", o.max_scenes, "evaluate only the first N scenes (0: all)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--threads", o.threads, "worker threads")->check(CLI::Range(1, 256))->capture_default_str();

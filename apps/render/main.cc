@@ -2,8 +2,11 @@
 //
 //   render --input data/shards/womd-000.h5 --scene 3 --output scene3.png
 //   render --input data/shards/womd-000.h5 --scene 3 --output scene3.gif --width 600 --range-m 40
-//   render --codes overtake.txt --procedural --output overtake.png      (codes -> map -> baseline)
-//   render --codes overtake.json --map-library LIB --output overtake.gif
+//   render --codes overtake.txt --procedural --output overtake.png      (codes -> map -> the model)
+//   render --codes overtake.json --map-library LIB --output overtake.gif --generator baseline
+//
+// With --codes the trajectories come from the shipped model (data/models/default) when the build
+// has the LibTorch layers, else from the codes-only baseline; --generator and --checkpoint choose.
 //
 // The format follows the output's extension (.png or .gif). Each input mode (today: a scene of a
 // shard) is one function that produces the Scene to draw; the drawing is the library's.
@@ -15,6 +18,9 @@
 #include "interacttraj/io/shard.h"
 #include "interacttraj/pipeline/pipeline.h"
 #include "interacttraj/viz/render.h"
+#ifdef ITRAJ_HAVE_DECODER
+#include "interacttraj/inference/decoder_generator.h"
+#endif
 
 namespace {
 
@@ -23,6 +29,12 @@ struct Flags {
   std::string codes;
   std::string map_library;
   bool procedural = false;
+#ifdef ITRAJ_HAVE_DECODER
+  std::string generator = "decoder";
+#else
+  std::string generator = "baseline";
+#endif
+  std::string checkpoint;
   long long scene = 0;
   std::string output;
   int width = 900;
@@ -45,10 +57,12 @@ itraj::scene::Scene scene_from_shard(const std::string& path, long long index) {
 }
 
 /// Mode "codes": the scene the codes of a file imply (map from the map code, procedural or from a
-/// library; trajectories from the codes-only baseline). Prints how well Psi of the drawn scene
-/// agrees with the codes.
+/// library; trajectories from the generator of --generator). Prints how well Psi of the drawn
+/// scene agrees with the codes.
 itraj::scene::Scene scene_from_codes(const Flags& f) {
   itraj::pipeline::PipelineOptions o;
+  o.generator = f.generator;
+  if (!f.checkpoint.empty()) o.generator_params["checkpoint"] = f.checkpoint;
   if (!f.map_library.empty()) {
     o.map_source = itraj::pipeline::MapSource::kLibrary;
     o.map_library = f.map_library;
@@ -56,9 +70,9 @@ itraj::scene::Scene scene_from_codes(const Flags& f) {
   const auto codes = itraj::pipeline::read_codes_file(f.codes, o.codes);
   auto r = itraj::pipeline::scene_from_codes(codes, o);
   const auto& a = r.agreement;
-  std::printf("render: %s; %d vehicles; Psi of the drawn scene: types %d/%d, final regions %d/%d, "
+  std::printf("render: %s; generator %s; %d vehicles; Psi of the drawn scene: types %d/%d, final regions %d/%d, "
               "map code %s\n",
-              r.map_description.c_str(), a.rows, a.types_agree, a.rows, a.final_regions_agree,
+              r.map_description.c_str(), r.generator.c_str(), a.rows, a.types_agree, a.rows, a.final_regions_agree,
               a.interaction_rows, a.map_agrees ? "equal" : "different");
   for (const auto& m : a.mismatches) std::printf("  %s\n", m.c_str());
   return std::move(r.scene);
@@ -80,6 +94,9 @@ itraj::viz::RenderOptions render_options(const Flags& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef ITRAJ_HAVE_DECODER
+  itraj::inference::register_decoder_generator();
+#endif
   CLI::App app{"Render one scene of a shard, or the scene a codes file implies, to a PNG still (full trajectories, final boxes) or an "
                "animated GIF that plays the window in real time. The format follows --output's "
                "extension (.png or .gif)."};
@@ -96,6 +113,13 @@ int main(int argc, char** argv) {
                             "with --codes: build the road from the map code (the default)");
   lib->excludes(proc)->needs(codes);
   proc->needs(codes);
+  app.add_option("--generator", f.generator,
+                 "with --codes: decoder (the trained model) or baseline (codes only)")
+      ->capture_default_str()
+      ->needs(codes);
+  app.add_option("--checkpoint", f.checkpoint,
+                 "with --codes and the decoder: a checkpoint, run or model directory (default: data/models/default)")
+      ->needs(codes);
   app.add_option("--scene", f.scene, "index of the scene in the shard")->capture_default_str();
   app.add_option("--output", f.output, "output image: FILE.png (still) or FILE.gif (animation)")
       ->required();

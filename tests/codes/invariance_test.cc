@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "interacttraj/codes/extractor.h"
 #include "interacttraj/codes/text_format.h"
@@ -76,20 +77,19 @@ TEST(Invariance, TranslatedAndRotatedScenesGiveIdenticalCodes) {
   // map: 2 + 2 lanes, crossing road 3 up / 1 down, centre x = 25 - 0 -> bin 1, ego lane 1.
   EXPECT_EQ(base.codes.map.to_array(), (std::array<int, 6>{2, 2, 3, 1, 1, 1}));
   ASSERT_EQ(base.codes.vehicles.size(), 8u);  // ego + 7 vehicles (the pedestrian has no row)
-  std::vector<int> types;
-  for (const auto& v : base.codes.vehicles) types.push_back(v.type);
   // Check by source agent (Agent::id): the left turner (1) turns left, the lane changer (2)
   // changes lanes to the left, the stopped car (3) stops, the westbound car (4) is opposite,
-  // the northbound car (5) is perpendicular up.
+  // the northbound car (5) is perpendicular up. Each of them must have a row.
+  std::map<int64_t, VehicleCode> by_id;
   for (size_t r = 0; r < base.agent_indices.size(); ++r) {
-    const int64_t a = base_window.agents[static_cast<size_t>(base.agent_indices[r])].id;
-    const int t = base.codes.vehicles[r].type;
-    if (a == 1) EXPECT_EQ(t, static_cast<int>(TrajectoryType::kLeftTurn));
-    if (a == 2) EXPECT_EQ(t, static_cast<int>(TrajectoryType::kLeftLaneChange));
-    if (a == 3) EXPECT_EQ(t, static_cast<int>(TrajectoryType::kStop));
-    if (a == 5) EXPECT_EQ(base.codes.vehicles[r].direction, static_cast<int>(Direction::kPerpendicularUp));
-    if (a == 4) EXPECT_EQ(base.codes.vehicles[r].direction, static_cast<int>(Direction::kParallelOpposite));
+    by_id[base_window.agents[static_cast<size_t>(base.agent_indices[r])].id] = base.codes.vehicles[r];
   }
+  for (int64_t id : {1, 2, 3, 4, 5}) ASSERT_EQ(by_id.count(id), 1u) << "agent " << id << " has no row";
+  EXPECT_EQ(by_id[1].type, static_cast<int>(TrajectoryType::kLeftTurn));
+  EXPECT_EQ(by_id[2].type, static_cast<int>(TrajectoryType::kLeftLaneChange));
+  EXPECT_EQ(by_id[3].type, static_cast<int>(TrajectoryType::kStop));
+  EXPECT_EQ(by_id[4].direction, static_cast<int>(Direction::kParallelOpposite));
+  EXPECT_EQ(by_id[5].direction, static_cast<int>(Direction::kPerpendicularUp));
   for (double angle : {0.3, 1.0, 2.5, -2.0, kPi, -kPi / 2, 5.9}) {
     for (geometry::Vec2 shift : {geometry::Vec2{10000, 0}, geometry::Vec2{-7000, 4321.5}, geometry::Vec2{0, 0}}) {
       geometry::Transform2d tf;
@@ -101,10 +101,9 @@ TEST(Invariance, TranslatedAndRotatedScenesGiveIdenticalCodes) {
                                      << to_text(x.codes) << "vs\n" << to_text(base.codes);
       EXPECT_EQ(x.agent_indices, base.agent_indices);
       EXPECT_EQ(x.map.ego_lane_id, base.map.ego_lane_id);
-      // Psi on the moved source scene directly (not windowed) moves it into the ego frame itself.
-      Scene direct = moved;
-      direct.num_steps = 80;
-      EXPECT_EQ(extract_codes(direct).map, extract_codes(base_world).map);
+      // Psi on the moved source scene directly (not windowed: 80 steps in the world frame) moves
+      // it into the ego frame itself: the same codes as on the unmoved source scene.
+      EXPECT_EQ(extract_codes(moved), extract_codes(base_world));
     }
   }
 }

@@ -1,1 +1,2 @@
-itraj_add_test(codes DEPS interacttraj::codes)
+# sources: the WOMD fixture's windows for the lane-index tests (skipped when ../shared is absent).
+itraj_add_test(codes DEPS interacttraj::codes interacttraj::sources)

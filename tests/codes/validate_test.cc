@@ -46,8 +46,7 @@ TEST(Validate, ReportsEveryViolationNotJustTheFirst) {
   c.vehicles[2].speed[4] = 3;                                             // V3 stops at speed bin 3
   c.vehicles[2].direction = 2;                                            // V3 perpendicular, no intersection
   c.interactions[0].distance[2] = 1;                                      // I1 not all zero
-  c.interactions[2].region[0] = 3;                                        // I3 starts elsewhere than V3
-  c.interactions.pop_back();                                              // and one row short
+  c.interactions.pop_back();                                              // one row short
   c.interactions.push_back(InteractionCode::from_array({1, 1, 0, 0, 0, 0, 0, 0, 5, 4}));
   c.interactions.push_back(InteractionCode{});                            // one row too many
   const auto v = validate_codes(c);
@@ -61,6 +60,27 @@ TEST(Validate, ReportsEveryViolationNotJustTheFirst) {
   };
   EXPECT_EQ(rules_of(v), expected);
   for (const auto& x : v) EXPECT_FALSE(x.message.empty());
+}
+
+TEST(Validate, InteractionStartMustMatchTheVehicleRow) {
+  // I3 starts in V3's region (0) at V3's distance (1) in valid_codes(); move each in turn.
+  SceneCodes c = valid_codes();
+  c.interactions[2].region[0] = 3;
+  EXPECT_EQ(rules_of(validate_codes(c)), (std::vector<std::string>{"I3[5] interaction_start_matches_vehicle"}));
+  c = valid_codes();
+  c.interactions[2].distance[0] = 2;
+  EXPECT_EQ(rules_of(validate_codes(c)), (std::vector<std::string>{"I3[0] interaction_start_matches_vehicle"}));
+  // With unequal bin widths the distance bins are not comparable: only the region is checked.
+  CodeOptions other;
+  other.interaction_distance_gap_m = 10.0;
+  EXPECT_TRUE(validate_codes(c, other).empty());
+  c.interactions[2].region[0] = 4;
+  EXPECT_EQ(rules_of(validate_codes(c, other)), (std::vector<std::string>{"I3[5] interaction_start_matches_vehicle"}));
+  // A missing start sample (both halves) is not compared.
+  c = valid_codes();
+  c.interactions[2].region[0] = kMissing;
+  c.interactions[2].distance[0] = kMissing;
+  EXPECT_TRUE(validate_codes(c).empty());
 }
 
 TEST(Validate, LaneChangeRules) {

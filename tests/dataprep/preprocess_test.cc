@@ -12,6 +12,7 @@
 
 #include "interacttraj/core/error.h"
 #include "interacttraj/io/shard.h"
+#include "interacttraj/sources/womd_reader.h"
 #include "test_util/nuplan_fixture.h"
 #include "test_util/paths.h"
 #include "test_util/tfrecord_writer.h"
@@ -51,6 +52,12 @@ TEST(Preprocess, FixtureGivesWindowsInTheEgoFrame) {
 
   io::ShardReader reader((fs::path(out) / m["shards"][0]["path"].get<std::string>()).string());
   ASSERT_EQ(reader.num_scenes(), 5);
+  // The source scenario, to see which of the window's limits binds.
+  scene::Scene source;
+  (void)sources::read_womd_file(path, [&](sources::WomdRecord& r) {
+    if (r.ok()) source = *r.scene;
+  });
+  ASSERT_FALSE(source.agents.empty());
   for (int64_t i = 0; i < 5; ++i) {
     const scene::Scene w = reader.read(i);
     SCOPED_TRACE("window " + std::to_string(i));
@@ -75,8 +82,22 @@ TEST(Preprocess, FixtureGivesWindowsInTheEgoFrame) {
         last = d;
       }
     }
-    // The 70 vehicles of the scenario are not all within 50 m of the SDC: the cap or the box binds.
-    EXPECT_GT(w.num_vehicles(), 1);
+    // Not every vehicle of the scenario valid at the window's first step is kept: the 32-vehicle
+    // cap or the 50 m box binds. Count the source's vehicles valid there, and those inside the
+    // box around the SDC (its frame at that step); the window keeps min(32, inside).
+    const int t0 = 10 * static_cast<int>(i);
+    const scene::AgentState& sdc = source.agents[static_cast<size_t>(source.ego_index)].states[static_cast<size_t>(t0)];
+    int valid = 0, inside = 0;
+    for (const auto& a : source.agents) {
+      const auto& s = a.states[static_cast<size_t>(t0)];
+      if (!a.is_vehicle() || !s.valid) continue;
+      ++valid;
+      const double dx = s.x_m - sdc.x_m, dy = s.y_m - sdc.y_m;
+      const double c = std::cos(sdc.heading_rad), sn = std::sin(sdc.heading_rad);
+      if (std::fabs(c * dx + sn * dy) <= 50.0 && std::fabs(-sn * dx + c * dy) <= 50.0) ++inside;
+    }
+    EXPECT_LT(w.num_vehicles(), valid) << "nothing was left out";
+    EXPECT_EQ(w.num_vehicles(), std::min(32, inside)) << valid << " valid, " << inside << " inside the box";
     EXPECT_FALSE(w.map.lanes.empty());
   }
 }

@@ -130,6 +130,17 @@ TEST(Evaluate, HandCheckedFiguresOnATwoSceneShard) {
   EXPECT_EQ(r.consistency.fields.at("vehicle_type").total, 5);
   EXPECT_EQ(r.consistency.fields.at("interaction_region").total, 15);
   EXPECT_EQ(r.consistency.overall().agree, r.consistency.overall().total);
+  // The two looser views (speed within one bin, the final region alone) are counted beside the
+  // exact fields and left out of overall().
+  EXPECT_EQ(r.consistency.fields.at("vehicle_speed_within_one").total, 30);
+  EXPECT_EQ(r.consistency.fields.at("vehicle_speed_within_one").agree, 30);
+  EXPECT_EQ(r.consistency.fields.at("interaction_final_region").total, 3);
+  EXPECT_EQ(r.consistency.fields.at("interaction_final_region").agree, 3);
+  int64_t exact = 0;
+  for (const auto& [k, f] : r.consistency.fields) {
+    if (k != "vehicle_speed_within_one" && k != "interaction_final_region") exact += f.total;
+  }
+  EXPECT_EQ(r.consistency.overall().total, exact);
   EXPECT_EQ(r.generator_counters.at("vehicles"), 5);
   EXPECT_EQ(r.generator_counters.at("free_placements"), 0);
   EXPECT_EQ(r.data.shards.size(), 1u);
@@ -177,6 +188,14 @@ TEST(Evaluate, ThreadsAndMaxScenes) {
   const EvaluationResult one = evaluate(o);
   EXPECT_EQ(one.n_scenes, 1);
   EXPECT_NEAR(one.metrics.values.at("mADE"), 0.0, 1e-6);  // scene A alone
+  // every = 2 keeps scenes 0, 2, ...: scene A only; every = 1 keeps both again.
+  o.max_scenes = 0;
+  o.every = 2;
+  const EvaluationResult every2 = evaluate(o);
+  EXPECT_EQ(every2.n_scenes, 1);
+  EXPECT_NEAR(every2.metrics.values.at("mADE"), 0.0, 1e-6);
+  o.every = 0;
+  EXPECT_THROW((void)evaluate(o), Error);
 }
 
 TEST(Evaluate, BadInputsNameTheProblem) {

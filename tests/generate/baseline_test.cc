@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include <algorithm>
 #include <cmath>
 
@@ -568,9 +570,30 @@ TEST(Baseline, IsDeterministicAndValid) {
        vehicle(4, 0, 1, {3, 3, 3, 3, 3, 3}, TrajectoryType::kStraight),
        vehicle(1, 3, 2, {5, 5, 5, 5, 5, 5}, TrajectoryType::kStraight)});
   const scene::Scene a = generate_baseline(c, intersection(), CodeOptions{});
+  ASSERT_EQ(a.agents.size(), 4u);
+  EXPECT_EQ(a.num_steps, 50);
+  EXPECT_NO_THROW(scene::validate(a, "baseline"));
+  // No hidden state: the same codes give the same scene after other codes were generated, and
+  // from two threads at once.
+  const SceneCodes other = make_codes({ego({6, 6, 5, 5, 5, 5}, TrajectoryType::kRightTurn),
+                                       vehicle(3, 0, 0, {2, 2, 0, 0, 0, 0}, TrajectoryType::kStop)});
+  (void)generate_baseline(other, intersection(), CodeOptions{});
   const scene::Scene b = generate_baseline(c, intersection(), CodeOptions{});
   EXPECT_TRUE(a == b);
-  EXPECT_NO_THROW(scene::validate(a, "baseline"));
+  scene::Scene t1, t2;
+  std::thread x([&] { t1 = generate_baseline(c, intersection(), CodeOptions{}); });
+  std::thread y([&] { t2 = generate_baseline(c, intersection(), CodeOptions{}); });
+  x.join();
+  y.join();
+  EXPECT_TRUE(t1 == a);
+  EXPECT_TRUE(t2 == a);
+  // And it is not the same scene whatever the codes: another speed bin moves V2.
+  SceneCodes faster = c;
+  faster.vehicles[1].speed = {5, 5, 5, 5, 5, 5};
+  const scene::Scene f = generate_baseline(faster, intersection(), CodeOptions{});
+  EXPECT_GT(std::fabs(f.agents[1].states.back().x_m - a.agents[1].states.back().x_m) +
+                std::fabs(f.agents[1].states.back().y_m - a.agents[1].states.back().y_m),
+            1.0);
 }
 
 TEST(Baseline, RejectsOutOfRangeCodesNamingTheField) {

@@ -10,3 +10,8 @@ add_test(NAME io.read_shard_example
                  $<TARGET_FILE:io_write_example_shard> ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR}/Testing/tmp/read_shard_example)
 set_tests_properties(io.read_shard_example PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+
+# Reads and validates an exported scene.json (the install test of examples/codes_to_scene).
+add_executable(itraj_scene_json_check ${CMAKE_CURRENT_LIST_DIR}/scene_json_check.cc)
+target_link_libraries(itraj_scene_json_check PRIVATE interacttraj::io)
+set_target_properties(itraj_scene_json_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)

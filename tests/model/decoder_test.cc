@@ -1,7 +1,9 @@
 // The decoder: masks, per-type heads, variants, mixtures, the relative-distance gradient.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "interacttraj/codes/extractor.h"
 #include "interacttraj/model/decoder.h"
@@ -252,6 +254,85 @@ TEST(Generate, DecodesOntoThePredictedSegment) {
   EXPECT_NEAR(a.position[0][0][0][1].item<float>(), my, 1e-4);
   EXPECT_NEAR(a.heading[0][0][0].item<float>(), std::atan2(s.segments[3] - s.segments[1], s.segments[2] - s.segments[0]), 1e-5);
   EXPECT_EQ(a.position.size(2), 50);
+}
+
+// A hand-made input: four segments (ego frame, m) and three rows.
+//   0: (-2, 0) -> (3, 0)    at the ego, heading +x         (the ego's segment)
+//   1: (18, 0) -> (23, 0)   front, 15-30 m, parallel same
+//   2: (23, 3.5) -> (18, 3.5) front, 15-30 m, parallel opposite
+//   3: (-20, -3.5) -> (-15, -3.5) back, 15-30 m, parallel same
+tensor::DecoderInput four_segments(const std::vector<std::array<float, 3>>& rows) {
+  tensor::DecoderInput in;
+  in.range_m = 50.0;
+  const float segs[4][4] = {{-2, 0, 3, 0}, {18, 0, 23, 0}, {23, 3.5, 18, 3.5}, {-20, -3.5, -15, -3.5}};
+  in.segments = torch::zeros({1, 5, 4});
+  for (int k = 0; k < 4; ++k) {
+    for (int j = 0; j < 4; ++j) in.segments[0][k][j] = segs[k][j] / 50.0f;
+  }
+  in.segment_mask = torch::zeros({1, 5}, torch::kBool);
+  in.segment_mask[0].narrow(0, 0, 4).fill_(true);  // segment 4 is padding
+  const int64_t n = static_cast<int64_t>(rows.size());
+  in.vehicle_code = torch::full({1, n, codes::kVehicleCodeLength}, -1.0f);
+  for (int64_t i = 0; i < n; ++i) {
+    for (int j = 0; j < 3; ++j) in.vehicle_code[0][i][j] = rows[static_cast<size_t>(i)][static_cast<size_t>(j)];
+  }
+  in.vehicle_mask = torch::ones({1, n}, torch::kBool);
+  return in;
+}
+
+std::vector<int> allowed_of(const Tensor& mask, int64_t row) {
+  std::vector<int> out;
+  for (int64_t k = 0; k < mask.size(2); ++k) {
+    if (mask[0][row][k].item<bool>()) out.push_back(static_cast<int>(k));
+  }
+  return out;
+}
+
+TEST(Generate, CodeConsistentStartSegmentsFollowRegionDistanceAndDirection) {
+  const codes::CodeOptions co;
+  // Rows: the ego; front / bin 1 / parallel same; front / bin 1 / opposite; back / bin 1 / same;
+  // front-right / bin 3 (no such segment: relaxed to the region, then to every real segment).
+  const tensor::DecoderInput in = four_segments({{-1, 0, 0}, {0, 1, 0}, {0, 1, 1}, {3, 1, 0}, {1, 3, 0}});
+  const Tensor m = code_consistent_segments(in, co);
+  ASSERT_EQ(m.sizes(), (std::vector<int64_t>{1, 5, 5}));
+  EXPECT_EQ(allowed_of(m, 0), (std::vector<int>{0}));
+  EXPECT_EQ(allowed_of(m, 1), (std::vector<int>{1}));
+  EXPECT_EQ(allowed_of(m, 2), (std::vector<int>{2}));
+  EXPECT_EQ(allowed_of(m, 3), (std::vector<int>{3}));
+  EXPECT_EQ(allowed_of(m, 4), (std::vector<int>{0, 1, 2, 3})) << "no segment front-right: every real one";
+  // Masked like decode_agents masks them, the logits pick the allowed segment even when they
+  // prefer another.
+  Tensor logits = torch::zeros({1, 5, 5});
+  logits.select(-1, 3).fill_(10.0);  // the network would put everyone on segment 3
+  const Tensor chosen = logits.masked_fill(m.logical_not(), -1e9).argmax(-1);
+  EXPECT_EQ(chosen[0][1].item<int64_t>(), 1);
+  EXPECT_EQ(chosen[0][2].item<int64_t>(), 2);
+  EXPECT_EQ(chosen[0][3].item<int64_t>(), 3);
+}
+
+TEST(Generate, ConstrainedDecodingPlacesEachRowInItsBin) {
+  torch::manual_seed(5);
+  Decoder d(tiny());
+  d->eval();
+  const auto ss = samples(3, 29);
+  std::vector<const tensor::WindowSample*> ptrs;
+  for (const auto& s : ss) ptrs.push_back(&s);
+  const tensor::Batch b = batch_of(ptrs);
+  const DecoderOutput o = d(b.input);
+  const codes::CodeOptions co;
+  DecodeOptions opt;
+  opt.constrain_start = &co;
+  const DecodedAgents a = decode_agents(o, b.input, opt);
+  const Tensor m = code_consistent_segments(b.input, co);
+  int64_t rows = 0;
+  for (int64_t bi = 0; bi < a.segment.size(0); ++bi) {
+    for (int64_t i = 0; i < a.segment.size(1); ++i) {
+      if (!b.input.vehicle_mask[bi][i].item<bool>()) continue;
+      EXPECT_TRUE(m[bi][i][a.segment[bi][i].item<int64_t>()].item<bool>()) << bi << "," << i;
+      rows += 1;
+    }
+  }
+  EXPECT_GT(rows, 3);
 }
 
 }  // namespace

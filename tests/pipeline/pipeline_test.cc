@@ -72,6 +72,32 @@ TEST(Pipeline, CompareCodesNamesEachDisagreement) {
   EXPECT_EQ(a.mismatches[2], "I2 final region: asked 0, drawn 5");
 }
 
+TEST(Pipeline, CompareCodesCountsSpeedBinsWithinOne) {
+  const codes::SceneCodes asked = two_car_codes();
+  EXPECT_EQ(pipeline::compare_codes(asked, asked).speed_samples, 12);
+  EXPECT_EQ(pipeline::compare_codes(asked, asked).speeds_within_one, 12);
+  codes::SceneCodes drawn = asked;
+  drawn.vehicles[1].speed = {5, 3, 4, 6, 2, codes::kMissing};  // +1, -1, 0 agree; +2, -2, missing do not
+  const auto a = pipeline::compare_codes(asked, drawn);
+  EXPECT_EQ(a.speed_samples, 12);
+  EXPECT_EQ(a.speeds_within_one, 9);
+  codes::SceneCodes unasked = asked;
+  unasked.vehicles[0].speed[2] = codes::kMissing;  // a request without a bin is not counted
+  EXPECT_EQ(pipeline::compare_codes(unasked, asked).speed_samples, 11);
+}
+
+TEST(Pipeline, AGeneratorInstanceIsUsedAsGiven) {
+  generate::GeneratorConfig gc;
+  pipeline::PipelineOptions o;
+  o.instance = generate::make_generator("baseline", gc);
+  o.generator = "no-such-generator";  // not looked up when an instance is given
+  const auto r = pipeline::scene_from_codes(two_car_codes(), o);
+  EXPECT_EQ(r.generator, "baseline");
+  ASSERT_EQ(r.scene.agents.size(), 2u);
+  const auto by_name = pipeline::scene_from_codes(two_car_codes(), pipeline::PipelineOptions{});
+  EXPECT_EQ(r.scene.agents[1].states.back().x_m, by_name.scene.agents[1].states.back().x_m);
+}
+
 TEST(Pipeline, UnbuildableMapCodeIsAClearError) {
   codes::SceneCodes c = two_car_codes();
   c.map = codes::MapCode::from_array({2, 2, 0, 0, 1, 1});  // an intersection with no crossing lanes

@@ -78,7 +78,7 @@ train:
   min_lr_ratio: 0.01
   grad_clip: 1.0
   seed: 0
-  threads: 2
+  threads: 1
   log_every: 10
   val_every: 250
   checkpoint_every: 250

@@ -18,6 +18,11 @@ using scene::Scene;
 
 namespace {
 
+/// Lanes "do not bend" when their direction along the track varies by less than this.
+constexpr double kMaxRouteBendRad = 5.0 * geometry::kPi / 180.0;
+/// Off every lane, a lane change moves at most this many lane widths sideways.
+constexpr double kMaxOffLaneChangeLaneWidths = 1.5;
+
 // Speed at step t (t must be valid): the state's velocity, or central differences of the valid
 // neighbouring positions when asked (one-sided at track ends and gaps; the state's velocity when
 // the state has no valid neighbour).
@@ -33,6 +38,50 @@ double speed_at(const Agent& a, int32_t t, double dt_s, bool from_positions) {
   const AgentState& a1 = next ? st[static_cast<size_t>(t + 1)] : s;
   const double span = ((prev ? 1 : 0) + (next ? 1 : 0)) * dt_s;
   return distance(a1.position(), a0.position()) / span;
+}
+
+// max over pairs of valid steps of |s_j - s_i|^2, the same value as the all-pairs loop: a step
+// whose squared distance to the farthest corner of the positions' bounding box is below the
+// largest value found so far (by a margin far above rounding) cannot be in a larger pair, so
+// its pairs are skipped. Steps are visited farthest-bound first.
+double max_squared_distance(const Agent& a, const std::vector<int32_t>& steps) {
+  const size_t n = steps.size();
+  if (n < 2) return 0.0;
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (int32_t t : steps) {
+    const Vec2 p = a.states[static_cast<size_t>(t)].position();
+    x0 = std::min(x0, p.x);
+    x1 = std::max(x1, p.x);
+    y0 = std::min(y0, p.y);
+    y1 = std::max(y1, p.y);
+  }
+  std::vector<std::pair<double, int32_t>> order(n);  // (bound, step)
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 p = a.states[static_cast<size_t>(steps[i])].position();
+    const double dx = std::max(p.x - x0, x1 - p.x), dy = std::max(p.y - y0, y1 - p.y);
+    order[i] = {dx * dx + dy * dy, steps[i]};
+  }
+  std::sort(order.begin(), order.end(), [](const auto& u, const auto& v) { return u.first > v.first; });
+  // A pair larger than `best` needs both bounds above it: only steps before `end` (the first
+  // whose bound is certainly below best) take part, and end only moves down as best grows.
+  double best = 0.0;
+  size_t end = n;
+  auto shrink = [&] {
+    while (end > 0 && order[end - 1].first * (1 + 1e-9) + 1e-12 < best) --end;
+  };
+  for (size_t i = 0; i < end; ++i) {
+    const Vec2 pi = a.states[static_cast<size_t>(order[i].second)].position();
+    for (size_t j = i + 1; j < end; ++j) {
+      const Vec2 pj = a.states[static_cast<size_t>(order[j].second)].position();
+      // The all-pairs loop computes s_later - s_earlier; a negated difference squares the same.
+      const double d2 = (pj - pi).squared_norm();
+      if (d2 > best) {
+        best = d2;
+        shrink();
+      }
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -73,12 +122,8 @@ TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOption
     f.min_speed_mps = std::min(f.min_speed_mps, v);
     f.max_speed_mps = std::max(f.max_speed_mps, v);
     if (i > 0) dh += geometry::wrap_angle(si.heading_rad - agent.states[static_cast<size_t>(steps[i - 1])].heading_rad);
-    for (size_t j = i + 1; j < steps.size(); ++j) {
-      const double d2 = (agent.states[static_cast<size_t>(steps[j])].position() - si.position()).squared_norm();
-      f.diameter_m = std::max(f.diameter_m, d2);
-    }
   }
-  f.diameter_m = std::sqrt(f.diameter_m);
+  f.diameter_m = std::sqrt(max_squared_distance(agent, steps));
   f.heading_change_rad = dh;
 
   const int32_t gap = std::max<int32_t>(1, o.sample_step(1, dt_s));
@@ -93,7 +138,20 @@ TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOption
     hi = std::max(hi, v);
   }
   f.stop_speed_range_mps = hi >= lo ? hi - lo : f.max_speed_mps - f.min_speed_mps;
-  if (lanes) f.lane_lateral_m = detail::route_lateral_change(*lanes, agent, o);
+  if (lanes) {
+    const bool junction_turn = std::fabs(dh) >= o.lane_change_max_heading_change_rad;
+    const detail::LaneEvidence ev = detail::lane_evidence(*lanes, agent, o, dt_s, junction_turn);
+    auto id = [&](int i) { return i >= 0 ? lanes->lane(i).id : int64_t{-1}; };
+    f.lane_lateral_m = ev.lateral_m;
+    f.lane_lateral_held_m = ev.held_m;
+    f.route_bend_rad = ev.bend_rad;
+    f.start_lane_id = id(ev.start_lane);
+    f.route_lane_id = id(ev.route_lane);
+    f.end_lane_id = id(ev.end_lane);
+    f.off_lanes = ev.off_lanes;
+    f.lane_graph_change = ev.lane_graph_change;
+    f.junction_turn_rad = ev.junction_turn_rad;
+  }
 
   const Vec2 d = s1.position() - s0.position();
   const Vec2 h0{std::cos(s0.heading_rad), std::sin(s0.heading_rad)};
@@ -120,11 +178,24 @@ TrajectoryType classify_trajectory(const TrajectoryFeatures& f, const CodeOption
   if (std::fabs(dh) >= o.turn_min_heading_change_rad) {
     if (dh > 0 && f.lateral_m >= turn_lateral) return TrajectoryType::kLeftTurn;
     if (dh < 0 && -f.lateral_m >= turn_lateral) return TrajectoryType::kRightTurn;
-    return TrajectoryType::kStraight;
   }
+  // A turn that ends inside the junction: the movement it is on turns, and so has the vehicle.
+  const double jt = f.junction_turn_rad;
+  if (!std::isnan(jt) && std::fabs(jt) >= o.turn_min_heading_change_rad &&
+      std::fabs(dh) >= o.lane_change_max_heading_change_rad && (jt > 0) == (dh > 0)) {
+    return jt > 0 ? TrajectoryType::kLeftTurn : TrajectoryType::kRightTurn;
+  }
+  if (std::fabs(dh) >= o.turn_min_heading_change_rad) return TrajectoryType::kStraight;
   double lateral = 0.0;
-  if (!std::isnan(f.lane_lateral_m)) {
-    lateral = f.lane_lateral_m;  // relative to the lanes: road geometry does not count
+  if (!std::isnan(f.lane_lateral_m) && !f.off_lanes) {
+    // Relative to the lanes (road geometry does not count): a change of lane in the lane graph,
+    // or an offset held to the end against lanes that keep their direction (a lane missing
+    // from the map). A swing of the offset along a bending lane is neither.
+    if (f.lane_graph_change) {
+      lateral = f.lane_lateral_m;
+    } else if (f.route_bend_rad < kMaxRouteBendRad) {
+      lateral = f.lane_lateral_held_m;
+    }
   } else {
     if (std::fabs(dh) >= o.lane_change_max_heading_change_rad) return TrajectoryType::kStraight;
     // Without lanes both lateral measures must agree: against the initial heading (the paper's)
@@ -134,6 +205,9 @@ TrajectoryType classify_trajectory(const TrajectoryFeatures& f, const CodeOption
     if ((f.lateral_m > 0) == (f.lateral_bisector_m > 0)) {
       lateral = std::fabs(f.lateral_m) < std::fabs(f.lateral_bisector_m) ? f.lateral_m : f.lateral_bisector_m;
     }
+    // Off every lane of a map, more than a lane's width of sideways motion is not a change of
+    // lane (there is no lane to change to): it left the road, or came onto it.
+    if (f.off_lanes && std::fabs(lateral) > kMaxOffLaneChangeLaneWidths * o.lane_width_m) lateral = 0.0;
   }
   if (lateral >= lc_lateral) return TrajectoryType::kLeftLaneChange;
   if (-lateral >= lc_lateral) return TrajectoryType::kRightLaneChange;
@@ -185,6 +259,10 @@ const Scene& in_ego_frame(const Scene& s, Scene& storage) {
 }  // namespace
 
 ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o) {
+  return extract_codes_detailed(input, o, LaneSearch::kIndexed);
+}
+
+ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o, LaneSearch search) {
   o.validate();
   const std::string& sid = input.provenance.scenario_id;
   ITRAJ_CHECK(input.ego_index >= 0 && input.ego_index < static_cast<int32_t>(input.agents.size()),
@@ -246,7 +324,7 @@ ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o) 
   speed_steps[kNumSamples] = T - 1;
 
   const Agent& ego = s.ego();
-  const detail::LaneIndex lanes(s.map);
+  const detail::LaneIndex lanes(s.map, search);  // shared by the features and the map code
   for (size_t row = 0; row < out.agent_indices.size(); ++row) {
     const Agent& a = s.agents[static_cast<size_t>(out.agent_indices[row])];
     const bool is_ego = row == 0;
@@ -291,7 +369,7 @@ ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o) 
     out.codes.interactions.push_back(ic);
     out.features.push_back(f);
   }
-  out.codes.map = extract_map_code(s, o, &out.map);
+  out.codes.map = detail::map_code(o, lanes, &out.map);
   return out;
 }
 

@@ -8,6 +8,7 @@
 
 namespace itraj::codes::detail {
 
+using geometry::PolylineProjection;
 using geometry::Vec2;
 
 // Unit direction of the first or last non-degenerate segment.
@@ -32,32 +33,90 @@ constexpr double kLaneEndOvershootM = 0.5;
 constexpr double kJunctionMatchPenaltyM = 0.5;
 constexpr double kHeadingMatchWeight = 2.0;
 constexpr int kMaxRouteHops = 10;
+/// Pruning slack (metres): a box or squared-distance test only skips what is farther than the
+/// bound by more than this, far above the rounding of any distance computed here.
+constexpr double kPruneSlackM = 1e-6;
 
+/// Two lanes whose centrelines cross at this angle or more (up to 180 - it) cross in a junction.
+constexpr double kMinCrossingAngleRad = 20.0 * geometry::kPi / 180.0;
+/// Cell of the crossing test's grid.
+constexpr double kCrossingCellM = 8.0;
+/// The polyline with interior points dropped until consecutive points are >= kCoarseSpacingM
+/// apart (ends kept). For the crossing and proximity tests only: at a 10 m curve radius the
+/// coarse line is within 3^2 / (8 * 10) = 0.11 m of the original.
+constexpr double kCoarseSpacingM = 3.0;
 
-// Is p past the end of lane i (beyond the perpendicular through its last point)?
-bool beyond_end(const scene::Lane& l, Vec2 p) {
-  Vec2 d;
-  return end_direction(l.centerline, false, &d) && dot(p - l.centerline.back(), d) > 0;
+// distance(a, b) >= m, decided on the squared distance unless it is within rounding of m^2
+// (then exactly as distance() computes it).
+bool at_least(Vec2 a, Vec2 b, double m) {
+  const double d2 = (a - b).squared_norm(), m2 = m * m;
+  if (d2 > m2 * (1 + 1e-9)) return true;
+  if (d2 < m2 * (1 - 1e-9)) return false;
+  return distance(a, b) >= m;
+}
+
+std::vector<Vec2> coarsen(const std::vector<Vec2>& pts) {
+  if (pts.size() <= 2) return pts;
+  std::vector<Vec2> out;
+  out.reserve(pts.size() / 4 + 2);
+  out.push_back(pts.front());
+  for (size_t i = 1; i + 1 < pts.size(); ++i) {
+    if (at_least(pts[i], out.back(), kCoarseSpacingM)) out.push_back(pts[i]);
+  }
+  out.push_back(pts.back());
+  return out;
+}
+
+// floor(v) as an integer, for |v| < 2^62 (std::floor is a library call on baseline x86-64).
+inline int64_t floor_int(double v) {
+  const int64_t i = static_cast<int64_t>(v);
+  return static_cast<double>(i) > v ? i - 1 : i;
+}
+
+bool segments_intersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+}
+
+// Segment k of pts against p, with the arithmetic of geometry::project_onto.
+struct SegmentFoot {
+  Vec2 a, d;
+  double len2 = 0.0, t = 0.0;
+  Vec2 foot;
+};
+inline SegmentFoot segment_foot(const std::vector<Vec2>& pts, size_t k, Vec2 p) {
+  SegmentFoot s;
+  s.a = pts[k];
+  s.d = pts[k + 1] - pts[k];
+  s.len2 = s.d.squared_norm();
+  s.t = s.len2 > 0 ? std::clamp(dot(p - s.a, s.d) / s.len2, 0.0, 1.0) : 0.0;
+  s.foot = s.a + s.d * s.t;
+  return s;
 }
 
 }  // namespace
 
-LaneIndex::LaneIndex(const scene::Map& map) : map_(map) {
-  for (size_t i = 0; i < map.lanes.size(); ++i) {
-    by_id_.emplace(map.lanes[i].id, static_cast<int>(i));
-    lengths_.push_back(geometry::polyline_length(map.lanes[i].centerline));
-    double a = kInf, b = kInf, c = -kInf, d = -kInf;
-    for (const Vec2& p : map.lanes[i].centerline) {
-      a = std::min(a, p.x);
-      b = std::min(b, p.y);
-      c = std::max(c, p.x);
-      d = std::max(d, p.y);
+// ---- LaneIndex ----------------------------------------------------------------------------------
+
+LaneIndex::LaneIndex(const scene::Map& map, LaneSearch search) : map_(map), search_(search) {
+  const size_t n = map.lanes.size();
+  by_id_.reserve(n);
+  boxes_.resize(n);
+  for (size_t i = 0; i < n; ++i) by_id_.emplace(map.lanes[i].id, static_cast<int>(i));
+  if (search == LaneSearch::kIndexed) {
+    build_chunks();  // the lane boxes too
+  } else {
+    for (size_t i = 0; i < n; ++i) {
+      for (const Vec2& p : map.lanes[i].centerline) boxes_[i].add(p);
     }
-    x0_.push_back(a);
-    y0_.push_back(b);
-    x1_.push_back(c);
-    y1_.push_back(d);
   }
+  lengths_.assign(n, std::nan(""));
+  ends_known_.assign(n, 0);
+  ends_ok_.assign(n, 0);
+  front_dir_.resize(n);
+  back_dir_.resize(n);
+  arcs_.resize(n);
 }
 
 int LaneIndex::index_of(int64_t id) const {
@@ -65,31 +124,423 @@ int LaneIndex::index_of(int64_t id) const {
   return it == by_id_.end() ? -1 : it->second;
 }
 
-double LaneIndex::box_distance(int i, Vec2 p) const {
-  const size_t k = static_cast<size_t>(i);
-  const double dx = std::max({x0_[k] - p.x, 0.0, p.x - x1_[k]});
-  const double dy = std::max({y0_[k] - p.y, 0.0, p.y - y1_[k]});
-  return std::hypot(dx, dy);
+double LaneIndex::length(int i) const {
+  double& l = lengths_[static_cast<size_t>(i)];
+  if (std::isnan(l)) l = geometry::polyline_length(lane(i).centerline);
+  return l;
 }
+
+bool LaneIndex::end_direction(int i, bool front, Vec2* dir) const {
+  const size_t k = static_cast<size_t>(i);
+  if (!ends_known_[k]) {
+    const auto& cl = lane(i).centerline;
+    int8_t ok = 0;
+    if (detail::end_direction(cl, true, &front_dir_[k])) ok |= 1;
+    if (detail::end_direction(cl, false, &back_dir_[k])) ok |= 2;
+    ends_ok_[k] = ok;
+    ends_known_[k] = 1;
+  }
+  if (!(ends_ok_[k] & (front ? 1 : 2))) return false;
+  *dir = front ? front_dir_[k] : back_dir_[k];
+  return true;
+}
+
+const std::vector<double>& LaneIndex::arcs(int i) const {
+  std::vector<double>& a = arcs_[static_cast<size_t>(i)];
+  if (a.empty()) {
+    const auto& pts = lane(i).centerline;
+    a.resize(pts.size());
+    double s0 = 0.0;  // summed as project_onto sums it
+    for (size_t k = 0; k + 1 < pts.size(); ++k) {
+      a[k] = s0;
+      s0 += std::sqrt((pts[k + 1] - pts[k]).squared_norm());
+    }
+    if (!pts.empty()) a.back() = s0;
+  }
+  return a;
+}
+
+void LaneIndex::build_chunks() const {
+  if (chunks_built_) return;
+  chunks_built_ = true;
+  chunk_begin_.assign(map_.lanes.size() + 1, 0);
+  size_t points = 0;
+  for (const scene::Lane& l : map_.lanes) points += l.centerline.size();
+  chunk_boxes_.reserve(points / kChunkSegments + map_.lanes.size());
+  for (size_t i = 0; i < map_.lanes.size(); ++i) {
+    chunk_begin_[i] = static_cast<int>(chunk_boxes_.size());
+    const auto& cl = map_.lanes[i].centerline;
+    Box lane_box;
+    for (size_t k0 = 0; k0 + 1 < cl.size(); k0 += kChunkSegments) {
+      Box b;
+      const size_t k1 = std::min(cl.size() - 1, k0 + kChunkSegments);
+      for (size_t k = k0; k <= k1; ++k) b.add(cl[k]);
+      chunk_boxes_.push_back(b);
+      lane_box.add(b);
+    }
+    if (cl.size() == 1) lane_box.add(cl[0]);
+    boxes_[i] = lane_box;  // the same box as adding every point (min and max are exact)
+  }
+  chunk_begin_[map_.lanes.size()] = static_cast<int>(chunk_boxes_.size());
+}
+
+void LaneIndex::build_grid() const {
+  if (grid_built_) return;
+  grid_built_ = true;
+  stamp_.assign(map_.lanes.size(), -1);
+  Box all;
+  bool any = false;
+  for (size_t i = 0; i < map_.lanes.size(); ++i) {
+    if (map_.lanes[i].centerline.size() < 2) continue;
+    all.add(boxes_[i]);
+    any = true;
+  }
+  if (!any) return;
+  // At most 256 cells a side (a source map much larger than a window gets coarser cells).
+  const double extent = std::max(all.x1 - all.x0, all.y1 - all.y0);
+  grid_cell_ = std::max(kGridCellM, extent / 256.0);
+  grid_x0_ = all.x0;
+  grid_y0_ = all.y0;
+  const double inv = 1.0 / grid_cell_;
+  grid_nx_ = static_cast<int>((all.x1 - all.x0) * inv) + 1;
+  grid_ny_ = static_cast<int>((all.y1 - all.y0) * inv) + 1;
+  const size_t cells = static_cast<size_t>(grid_nx_) * static_cast<size_t>(grid_ny_);
+  // Each lane goes into the cells its bounding box overlaps (the boxes lie inside the grid).
+  struct Range {
+    int x0, x1, y0, y1;
+  };
+  std::vector<Range> ranges(map_.lanes.size(), Range{0, -1, 0, -1});
+  cell_begin_.assign(cells + 1, 0);
+  for (size_t i = 0; i < map_.lanes.size(); ++i) {
+    if (map_.lanes[i].centerline.size() < 2) continue;
+    const Box& b = boxes_[i];
+    Range& r = ranges[i];
+    r = {static_cast<int>((b.x0 - grid_x0_) * inv), std::min(grid_nx_ - 1, static_cast<int>((b.x1 - grid_x0_) * inv)),
+         static_cast<int>((b.y0 - grid_y0_) * inv), std::min(grid_ny_ - 1, static_cast<int>((b.y1 - grid_y0_) * inv))};
+    for (int cy = r.y0; cy <= r.y1; ++cy) {
+      for (int cx = r.x0; cx <= r.x1; ++cx) ++cell_begin_[static_cast<size_t>(cy) * static_cast<size_t>(grid_nx_) + static_cast<size_t>(cx) + 1];
+    }
+  }
+  for (size_t c = 0; c < cells; ++c) cell_begin_[c + 1] += cell_begin_[c];
+  cell_lanes_.assign(static_cast<size_t>(cell_begin_[cells]), -1);
+  std::vector<int> fill(cell_begin_.begin(), cell_begin_.end() - 1);
+  for (size_t i = 0; i < map_.lanes.size(); ++i) {
+    const Range& r = ranges[i];
+    for (int cy = r.y0; cy <= r.y1; ++cy) {
+      for (int cx = r.x0; cx <= r.x1; ++cx) {
+        cell_lanes_[static_cast<size_t>(fill[static_cast<size_t>(cy) * static_cast<size_t>(grid_nx_) + static_cast<size_t>(cx)]++)] = static_cast<int>(i);
+      }
+    }
+  }
+}
+
+void LaneIndex::lanes_near(Vec2 p, double r, std::vector<int>* out) const {
+  out->clear();
+  if (search_ == LaneSearch::kScan) {
+    for (int i = 0; i < size(); ++i) {
+      if (lane(i).centerline.size() < 2 || box_distance(i, p) > r) continue;
+      out->push_back(i);
+    }
+    return;
+  }
+  build_grid();
+  if (cell_lanes_.empty()) return;
+  const double q = r + kPruneSlackM;
+  // Cell of a coordinate, clamped to [-1, n] before the cast (far-away points stay in range).
+  auto cell_at = [&](double v, double origin, int n) {
+    return static_cast<int>(std::clamp(std::floor((v - origin) / grid_cell_), -1.0, static_cast<double>(n)));
+  };
+  const int cx0 = std::max(0, cell_at(p.x - q, grid_x0_, grid_nx_));
+  const int cy0 = std::max(0, cell_at(p.y - q, grid_y0_, grid_ny_));
+  const int cx1 = std::min(grid_nx_ - 1, cell_at(p.x + q, grid_x0_, grid_nx_));
+  const int cy1 = std::min(grid_ny_ - 1, cell_at(p.y + q, grid_y0_, grid_ny_));
+  ++query_;
+  for (int cy = cy0; cy <= cy1; ++cy) {
+    for (int cx = cx0; cx <= cx1; ++cx) {
+      const size_t cell = static_cast<size_t>(cy) * static_cast<size_t>(grid_nx_) + static_cast<size_t>(cx);
+      for (int k = cell_begin_[cell]; k < cell_begin_[cell + 1]; ++k) {
+        const int i = cell_lanes_[static_cast<size_t>(k)];
+        if (stamp_[static_cast<size_t>(i)] == query_) continue;
+        stamp_[static_cast<size_t>(i)] = query_;
+        if (lane(i).centerline.size() < 2 || box_distance(i, p) > r) continue;
+        out->push_back(i);
+      }
+    }
+  }
+  std::sort(out->begin(), out->end());
+}
+
+// The nearest segment of lane i to p (the lowest index among equally near ones, as
+// geometry::project_onto finds it), when it is within r; nullopt when none is (or fewer than 2
+// points). kIndexed skips chunks and segments that are certainly farther than the best so far
+// (or r); kScan examines every segment.
+std::optional<PolylineProjection> LaneIndex::nearest(int i, Vec2 p, double r) const {
+  const auto& pts = lane(i).centerline;
+  if (pts.size() < 2) return std::nullopt;
+  const size_t nseg = pts.size() - 1;
+  double best = kInf;
+  size_t best_k = 0;
+  bool found = false;
+  if (search_ == LaneSearch::kScan) {
+    // Every segment, as geometry::project_onto examines them.
+    for (size_t k = 0; k < nseg; ++k) {
+      const double dist = distance(p, segment_foot(pts, k, p).foot);
+      if (!found || dist < best) {
+        best = dist;
+        best_k = k;
+        found = true;
+      }
+    }
+  } else {
+    // Squared distances first (no square roots): chunks whose box is farther than the nearest
+    // segment so far, and segments farther than it, are dropped; the distances of the few
+    // segments left (those within rounding of the nearest) decide, lowest index first among
+    // equals, as project_onto's strict comparison in index order does.
+    build_chunks();
+    const int c0 = chunk_begin_[static_cast<size_t>(i)], c1 = chunk_begin_[static_cast<size_t>(i) + 1];
+    const double rr = std::isinf(r) ? kInf : (r + kPruneSlackM) * (r + kPruneSlackM);
+    double best2 = kInf;
+    auto bound = [&] { return std::min(rr, best2 * (1 + 1e-9) + 1e-12); };
+    thread_local std::vector<std::pair<size_t, double>> near;
+    near.clear();
+    int first = c0;
+    double first_d2 = kInf;
+    for (int c = c0; c < c1; ++c) {
+      const double d2 = chunk_boxes_[static_cast<size_t>(c)].squared_distance_to(p);
+      if (d2 < first_d2) {
+        first_d2 = d2;
+        first = c;
+      }
+    }
+    auto visit = [&](int c) {
+      if (chunk_boxes_[static_cast<size_t>(c)].squared_distance_to(p) > bound()) return;
+      const size_t k0 = static_cast<size_t>(c - c0) * kChunkSegments;
+      const size_t k1 = std::min(nseg, k0 + kChunkSegments);
+      for (size_t k = k0; k < k1; ++k) {
+        const double d2 = (p - segment_foot(pts, k, p).foot).squared_norm();
+        if (d2 > bound()) continue;
+        near.emplace_back(k, d2);
+        best2 = std::min(best2, d2);
+      }
+    };
+    visit(first);
+    for (int c = c0; c < c1; ++c) {
+      if (c != first) visit(c);
+    }
+    const double keep = bound();
+    for (const auto& [k, d2] : near) {
+      if (d2 > keep) continue;
+      const double dist = distance(p, segment_foot(pts, k, p).foot);
+      if (!found || dist < best || (dist == best && k < best_k)) {
+        best = dist;
+        best_k = k;
+        found = true;
+      }
+    }
+  }
+  if (!found || best > r) return std::nullopt;
+  // The fields exactly as project_onto computes them for its segment.
+  const SegmentFoot s = segment_foot(pts, best_k, p);
+  const double len = std::sqrt(s.len2);
+  PolylineProjection out;
+  out.distance_m = best;
+  double s0;
+  if (search_ == LaneSearch::kScan) {
+    s0 = 0.0;
+    for (size_t k = 0; k < best_k; ++k) s0 += std::sqrt((pts[k + 1] - pts[k]).squared_norm());
+  } else {
+    s0 = arcs(i)[best_k];
+  }
+  out.arc_length_m = s0 + s.t * len;
+  out.heading_rad = std::atan2(s.d.y, s.d.x);
+  const double side = len > 0 ? cross(s.d, p - s.a) / len : 0.0;
+  out.lateral_m = side >= 0 ? best : -best;
+  out.segment = static_cast<int>(best_k);
+  return out;
+}
+
+std::optional<PolylineProjection> LaneIndex::project(int i, Vec2 p) const { return nearest(i, p, kInf); }
+
+std::optional<PolylineProjection> LaneIndex::project_within(int i, Vec2 p, double r) const {
+  return nearest(i, p, r);
+}
+
+const std::vector<Vec2>& LaneIndex::coarse(int i) const {
+  if (!coarse_built_) {
+    coarse_built_ = true;
+    coarse_.resize(map_.lanes.size());
+    for (size_t k = 0; k < map_.lanes.size(); ++k) coarse_[k] = coarsen(map_.lanes[k].centerline);
+  }
+  return coarse_[static_cast<size_t>(i)];
+}
+
+const std::vector<bool>& LaneIndex::junction_flags() const {
+  find_junction_lanes();
+  return junction_;
+}
+
+const std::vector<std::pair<int, int>>& LaneIndex::crossing_pairs() const {
+  find_junction_lanes();
+  return crossing_pairs_;
+}
+
+// Junction lanes: flagged by the source (WOMD interpolating, SUMO/nuPlan junction-internal), or
+// crossing another lane's centreline (a proper crossing, not at an end point) at 20..160 degrees.
+// Maps split lanes at junction boundaries (WOMD, SUMO and nuPlan do), so only lanes inside a
+// junction cross others; WOMD leaves most of them unflagged. The coarse segments are bucketed in
+// a grid of kCrossingCellM cells; a crossing is counted in the cell that holds its point.
+void LaneIndex::find_junction_lanes() const {
+  if (junctions_built_) return;
+  junctions_built_ = true;
+  const size_t n = map_.lanes.size();
+  junction_.assign(n, false);
+  for (size_t i = 0; i < n; ++i) junction_[i] = junction_flagged(map_.lanes[i]);
+  const double min_sin = std::sin(kMinCrossingAngleRad);
+  struct Seg {
+    int lane;
+    Vec2 a, b;    // the segment (tested)
+    Vec2 pa, pb;  // the piece of it that is placed in the grid
+  };
+  std::vector<Seg> segs;
+  size_t coarse_points = 0;
+  for (size_t i = 0; i < n; ++i) coarse_points += coarse(static_cast<int>(i)).size();
+  segs.reserve(coarse_points + n);
+  for (size_t i = 0; i < n; ++i) {
+    const auto& cl = coarse(static_cast<int>(i));
+    for (size_t k = 0; k + 1 < cl.size(); ++k) {
+      if (cl[k] == cl[k + 1]) continue;
+      // Long segments (SUMO's 2-point lanes) are placed piece by piece (pieces of at most one
+      // cell), but always tested whole; a crossing found twice is harmless.
+      const int pieces = std::max(1, static_cast<int>(std::ceil(distance(cl[k], cl[k + 1]) / kCrossingCellM)));
+      for (int p = 0; p < pieces; ++p) {
+        const Vec2 pa = cl[k] + (cl[k + 1] - cl[k]) * (static_cast<double>(p) / pieces);
+        const Vec2 pb = p + 1 == pieces ? cl[k + 1] : cl[k] + (cl[k + 1] - cl[k]) * (static_cast<double>(p + 1) / pieces);
+        segs.push_back({static_cast<int>(i), cl[k], cl[k + 1], pa, pb});
+      }
+    }
+  }
+  auto cell_of = [&](double v) { return floor_int(v / kCrossingCellM); };
+  auto key = [](int64_t cx, int64_t cy) { return (static_cast<uint64_t>(cx) << 32) ^ static_cast<uint64_t>(cy & 0xffffffff); };
+  // (cell, segment) entries grouped by cell, each cell's segments in order (a counting sort over
+  // the cells' bounding range).
+  struct CellRange {
+    int64_t x0, x1, y0, y1;
+  };
+  std::vector<CellRange> cr(segs.size());
+  int64_t gx0 = std::numeric_limits<int64_t>::max(), gy0 = gx0, gx1 = std::numeric_limits<int64_t>::min(), gy1 = gx1;
+  for (size_t k = 0; k < segs.size(); ++k) {
+    const Seg& g = segs[k];
+    cr[k] = {cell_of(std::min(g.pa.x, g.pb.x)), cell_of(std::max(g.pa.x, g.pb.x)), cell_of(std::min(g.pa.y, g.pb.y)),
+             cell_of(std::max(g.pa.y, g.pb.y))};
+    gx0 = std::min(gx0, cr[k].x0);
+    gx1 = std::max(gx1, cr[k].x1);
+    gy0 = std::min(gy0, cr[k].y0);
+    gy1 = std::max(gy1, cr[k].y1);
+  }
+  std::vector<std::pair<uint64_t, int>> entries;
+  const double span_cells = segs.empty() ? 0.0 : (static_cast<double>(gx1 - gx0) + 1) * (static_cast<double>(gy1 - gy0) + 1);
+  if (span_cells > static_cast<double>(1 << 22)) {  // a map spread over a huge area: sort instead
+    for (size_t k = 0; k < segs.size(); ++k) {
+      for (int64_t cx = cr[k].x0; cx <= cr[k].x1; ++cx) {
+        for (int64_t cy = cr[k].y0; cy <= cr[k].y1; ++cy) entries.emplace_back(key(cx, cy), static_cast<int>(k));
+      }
+    }
+    std::sort(entries.begin(), entries.end());
+  } else if (!segs.empty()) {
+    const int64_t nx = gx1 - gx0 + 1, ny = gy1 - gy0 + 1;
+    std::vector<int> start(static_cast<size_t>(nx * ny) + 1, 0);
+    for (const CellRange& r : cr) {
+      for (int64_t cx = r.x0; cx <= r.x1; ++cx) {
+        for (int64_t cy = r.y0; cy <= r.y1; ++cy) ++start[static_cast<size_t>((cy - gy0) * nx + (cx - gx0)) + 1];
+      }
+    }
+    for (size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+    entries.resize(static_cast<size_t>(start.back()));
+    for (size_t k = 0; k < segs.size(); ++k) {
+      const CellRange& r = cr[k];
+      for (int64_t cx = r.x0; cx <= r.x1; ++cx) {
+        for (int64_t cy = r.y0; cy <= r.y1; ++cy) {
+          entries[static_cast<size_t>(start[static_cast<size_t>((cy - gy0) * nx + (cx - gx0))]++)] = {key(cx, cy), static_cast<int>(k)};
+        }
+      }
+    }
+  }
+  // Each segment's lane and bounding box, compact, for the pair loop's first tests.
+  struct SegBox {
+    int lane;
+    double x0, x1, y0, y1;
+  };
+  std::vector<SegBox> sb(segs.size());
+  for (size_t k = 0; k < segs.size(); ++k) {
+    const Seg& g = segs[k];
+    sb[k] = {g.lane, std::min(g.a.x, g.b.x), std::max(g.a.x, g.b.x), std::min(g.a.y, g.b.y), std::max(g.a.y, g.b.y)};
+  }
+  std::vector<SegBox> cell_boxes;
+  for (size_t g0 = 0; g0 < entries.size();) {
+    size_t g1 = g0;
+    while (g1 < entries.size() && entries[g1].first == entries[g0].first) ++g1;
+    const uint64_t cell = entries[g0].first;
+    cell_boxes.clear();
+    for (size_t p = g0; p < g1; ++p) cell_boxes.push_back(sb[static_cast<size_t>(entries[p].second)]);
+    for (size_t p = g0; p < g1; ++p) {
+      const SegBox& b1 = cell_boxes[p - g0];
+      for (size_t q = p + 1; q < g1; ++q) {
+        const SegBox& b2 = cell_boxes[q - g0];
+        if (b1.lane == b2.lane) continue;
+        if (b1.x1 < b2.x0 || b2.x1 < b1.x0 || b1.y1 < b2.y0 || b2.y1 < b1.y0) continue;
+        // Both already junction lanes: nothing to learn (the crossing pairs only spare
+        // build_junctions a proximity test that joins crossing lanes anyway).
+        if (junction_[static_cast<size_t>(b1.lane)] && junction_[static_cast<size_t>(b2.lane)]) continue;
+        const Seg& s1 = segs[static_cast<size_t>(entries[p].second)];
+        const Seg& s2 = segs[static_cast<size_t>(entries[q].second)];
+        if (junction_flagged(lane(s1.lane)) && junction_flagged(lane(s2.lane))) continue;  // flagged both
+        if (!segments_intersect(s1.a, s1.b, s2.a, s2.b)) continue;
+        const Vec2 d1 = s1.b - s1.a, d2 = s2.b - s2.a;
+        const double sn = cross(d1, d2) / (d1.norm() * d2.norm());
+        if (std::fabs(sn) < min_sin) continue;
+        const double t = cross(s2.a - s1.a, d2) / cross(d1, d2);
+        const Vec2 x = s1.a + d1 * t;
+        if (key(cell_of(x.x), cell_of(x.y)) != cell) continue;  // counted in its own cell
+        junction_[static_cast<size_t>(s1.lane)] = true;
+        junction_[static_cast<size_t>(s2.lane)] = true;
+        crossing_pairs_.emplace_back(s1.lane, s2.lane);
+      }
+    }
+    g0 = g1;
+  }
+}
+
+// ---- Matching and offsets -----------------------------------------------------------------------
 
 LaneMatch match_lane(const LaneIndex& index, Vec2 p, double heading_rad, const CodeOptions& o,
                      const std::vector<bool>* junction) {
   LaneMatch best;
   double best_score = kInf;
-  for (int i = 0; i < index.size(); ++i) {
-    const auto& cl = index.lane(i).centerline;
-    if (cl.size() < 2 || index.box_distance(i, p) > o.lane_match_max_distance_m) continue;
-    const auto pr = geometry::project_onto(cl, p);
-    if (!pr || pr->distance_m > o.lane_match_max_distance_m) continue;
+  const double r = o.lane_match_max_distance_m;
+  thread_local std::vector<int> near;
+  thread_local std::vector<std::pair<double, int>> order;
+  index.lanes_near(p, r, &near);
+  order.clear();
+  const bool indexed = index.search() == LaneSearch::kIndexed;
+  for (int i : near) order.emplace_back(indexed ? index.box_distance(i, p) : 0.0, i);
+  // kIndexed: nearest boxes first, and a lane whose box is farther than the best score so far
+  // cannot score better (score >= distance >= box distance); ties go to the lower index, as in
+  // the scan's index order.
+  if (indexed) std::sort(order.begin(), order.end());
+  for (const auto& [box_d, i] : order) {
+    if (box_d > best_score) break;
+    const auto pr = index.project_within(i, p, indexed ? std::min(r, best_score) : r);
+    if (!pr) continue;
     const double dh = std::fabs(geometry::wrap_angle(pr->heading_rad - heading_rad));
     if (dh > o.lane_match_max_heading_rad) continue;
+    const auto& cl = index.lane(i).centerline;
     Vec2 d0, d1;
-    if (!end_direction(cl, true, &d0) || !end_direction(cl, false, &d1)) continue;
+    if (!index.end_direction(i, true, &d0) || !index.end_direction(i, false, &d1)) continue;
     if (dot(p - cl.front(), d0) < -kLaneEndOvershootM) continue;
     if (dot(p - cl.back(), d1) > kLaneEndOvershootM) continue;
     const bool j = junction ? (*junction)[static_cast<size_t>(i)] : junction_flagged(index.lane(i));
     const double score = pr->distance_m + kHeadingMatchWeight * dh + (j ? kJunctionMatchPenaltyM : 0.0);
-    if (score < best_score) {
+    if (score < best_score || (score == best_score && i < best.lane)) {
       best_score = score;
       best.lane = i;
       best.arc_m = pr->arc_length_m;
@@ -101,46 +552,329 @@ LaneMatch match_lane(const LaneIndex& index, Vec2 p, double heading_rad, const C
 double lane_offset(const LaneIndex& index, int lane, Vec2 p) {
   const auto& cl = index.lane(lane).centerline;
   Vec2 d;
-  if (end_direction(cl, false, &d) && dot(p - cl.back(), d) > 0) return cross(d, p - cl.back());
-  if (end_direction(cl, true, &d) && dot(p - cl.front(), d) < 0) return cross(d, p - cl.front());
-  const auto pr = geometry::project_onto(cl, p);
+  if (index.end_direction(lane, false, &d) && dot(p - cl.back(), d) > 0) return cross(d, p - cl.back());
+  if (index.end_direction(lane, true, &d) && dot(p - cl.front(), d) < 0) return cross(d, p - cl.front());
+  const auto pr = index.project(lane, p);
   return pr ? pr->lateral_m : 0.0;
 }
 
-double route_lateral_change(const LaneIndex& index, const scene::Agent& a, const CodeOptions& o) {
-  const auto& st = a.states;
+bool beyond_end(const LaneIndex& index, int lane, Vec2 p) {
+  Vec2 d;
+  return index.end_direction(lane, false, &d) && dot(p - index.lane(lane).centerline.back(), d) > 0;
+}
+
+namespace {
+
+/// A fork whose exits start within this many lane widths of each other (as seen from the agent
+/// passing the lane's end) is decided by where the agent goes next.
+constexpr double kForkTieLaneWidths = 0.5;
+/// How far ahead a fork is decided: the agent's next kForkLookaheadS of valid states.
+constexpr double kForkLookaheadS = 2.0;
+/// The route's direction is measured on chords of this length around the agent's foot point
+/// (polyline noise of real maps stays out of the bend).
+constexpr double kBendChordM = 5.0;
+constexpr int kMaxJunctionHops = 8;
+/// With no lane at its last state, an agent this many lane widths or more from its route lane
+/// has left the lanes.
+constexpr double kOffLanesLaneWidths = 1.5;
+constexpr int kMaxLinkHops = 2;
+
+struct Track {
+  const std::vector<scene::AgentState>& st;
   int32_t first = -1, last = -1;
-  for (int32_t t = 0; t < static_cast<int32_t>(st.size()); ++t) {
-    if (!st[static_cast<size_t>(t)].valid) continue;
-    if (first < 0) first = t;
-    last = t;
-  }
-  if (first < 0) return std::nan("");
-  const auto& s0 = st[static_cast<size_t>(first)];
-  const LaneMatch m = match_lane(index, s0.position(), s0.heading_rad, o);
-  if (m.lane < 0) return std::nan("");
-  const double d0 = lane_offset(index, m.lane, s0.position());
-  int cur = m.lane;
-  for (int32_t t = first + 1; t <= last; ++t) {
-    const auto& s = st[static_cast<size_t>(t)];
-    if (!s.valid) continue;
-    for (int hop = 0; hop < kMaxRouteHops && beyond_end(index.lane(cur), s.position()); ++hop) {
-      int next = -1;
-      double best = kInf;
-      for (int64_t id : index.lane(cur).exit_lanes) {
-        const int j = index.index_of(id);
-        if (j < 0 || index.lane(j).centerline.size() < 2) continue;
-        const auto pr = geometry::project_onto(index.lane(j).centerline, s.position());
-        if (pr && pr->distance_m < best) {
-          best = pr->distance_m;
-          next = j;
-        }
-      }
-      if (next < 0) break;  // the lane ends (or leaves the map): use its extension
-      cur = next;
+  [[nodiscard]] Vec2 p(int32_t t) const { return st[static_cast<size_t>(t)].position(); }
+  [[nodiscard]] bool valid(int32_t t) const { return st[static_cast<size_t>(t)].valid; }
+};
+
+// The exit of `lane` nearest to p (by projection distance; the first of equals), -1 when none.
+int nearest_exit(const LaneIndex& index, int lane, Vec2 p) {
+  int next = -1;
+  double best = kInf;
+  for (int64_t id : index.lane(lane).exit_lanes) {
+    const int j = index.index_of(id);
+    if (j < 0 || index.lane(j).centerline.size() < 2) continue;
+    const auto pr = index.project(j, p);
+    if (pr && pr->distance_m < best) {
+      best = pr->distance_m;
+      next = j;
     }
   }
-  return lane_offset(index, cur, st[static_cast<size_t>(last)].position()) - d0;
+  return next;
+}
+
+// Mean |offset| of the agent's valid positions at four steps spread over (t, t + horizon] (step
+// t when there are none) from the lanes reached from `lane` through nearest exits.
+double follow_score(const LaneIndex& index, int lane, const Track& tr, int32_t t, int32_t horizon) {
+  double sum = 0.0;
+  int n = 0;
+  const int32_t end = std::min(tr.last, t + horizon);
+  const int32_t stride = std::max<int32_t>(1, horizon / 4);
+  std::vector<int32_t> steps;
+  for (int32_t u = t + stride; u <= end; u += stride) {
+    if (tr.valid(u)) steps.push_back(u);
+  }
+  if (steps.empty()) steps.push_back(t);
+  for (int32_t u : steps) {
+    const Vec2 p = tr.p(u);
+    for (int hop = 0; hop < kMaxRouteHops && beyond_end(index, lane, p); ++hop) {
+      const int next = nearest_exit(index, lane, p);
+      if (next < 0) break;
+      lane = next;
+    }
+    sum += std::fabs(lane_offset(index, lane, p));
+    ++n;
+  }
+  return n > 0 ? sum / n : kInf;
+}
+
+// The exit the route takes when the agent at step t has passed the end of `lane`: the nearest
+// exit, unless others start about as near (a fork of lanes leaving together); then the one whose
+// lanes the agent follows best over the lookahead. -1 when the lane has no exit in the map.
+int route_exit(const LaneIndex& index, int lane, const Track& tr, int32_t t, const CodeOptions& o,
+               int32_t horizon) {
+  const Vec2 p = tr.p(t);
+  // The exits' distances (as nearest_exit finds the nearest: the first of equals).
+  std::vector<std::pair<int, double>> exits;
+  int nearest = -1;
+  double best = kInf;
+  for (int64_t id : index.lane(lane).exit_lanes) {
+    const int j = index.index_of(id);
+    if (j < 0 || index.lane(j).centerline.size() < 2) continue;
+    const auto pr = index.project(j, p);
+    if (!pr) continue;
+    exits.emplace_back(j, pr->distance_m);
+    if (pr->distance_m < best) {
+      best = pr->distance_m;
+      nearest = j;
+    }
+  }
+  if (nearest < 0) return -1;
+  std::vector<int> tied;
+  for (const auto& [j, d] : exits) {
+    if (d <= best + kForkTieLaneWidths * o.lane_width_m && std::find(tied.begin(), tied.end(), j) == tied.end()) tied.push_back(j);
+  }
+  if (tied.size() < 2) return nearest;
+  int choice = nearest;
+  double best_score = kInf;
+  for (int j : tied) {
+    const double score = follow_score(index, j, tr, t, horizon);
+    if (score < best_score) {
+      best_score = score;
+      choice = j;
+    }
+  }
+  return choice;
+}
+
+// lane_offset(index, lane, p) and the lane's direction (rad) around the foot point of p (a chord
+// of kBendChordM; past either end, the end segment's direction), with one projection.
+void offset_and_direction(const LaneIndex& index, int lane, Vec2 p, double* off, double* dir) {
+  const auto& cl = index.lane(lane).centerline;
+  Vec2 d;
+  if (index.end_direction(lane, false, &d) && dot(p - cl.back(), d) > 0) {
+    *off = cross(d, p - cl.back());
+    *dir = std::atan2(d.y, d.x);
+    return;
+  }
+  if (index.end_direction(lane, true, &d) && dot(p - cl.front(), d) < 0) {
+    *off = cross(d, p - cl.front());
+    *dir = std::atan2(d.y, d.x);
+    return;
+  }
+  const auto pr = index.project(lane, p);
+  *off = pr ? pr->lateral_m : 0.0;
+  *dir = 0.0;
+  if (!pr) return;
+  const double len = index.arc_length(lane);
+  const double s0 = std::clamp(pr->arc_length_m - 0.5 * kBendChordM, 0.0, std::max(0.0, len - kBendChordM));
+  const Vec2 c = index.point_at(lane, std::min(len, s0 + kBendChordM)) - index.point_at(lane, s0);
+  *dir = c.squared_norm() > 0 ? std::atan2(c.y, c.x) : pr->heading_rad;
+}
+
+double lane_direction(const LaneIndex& index, int lane, Vec2 p) {
+  double off = 0.0, dir = 0.0;
+  offset_and_direction(index, lane, p, &off, &dir);
+  return dir;
+}
+
+bool linked(const LaneIndex& index, int from, int to, int hops) {
+  if (from == to) return true;
+  if (hops == 0) return false;
+  for (int64_t id : index.lane(from).exit_lanes) {
+    const int j = index.index_of(id);
+    if (j >= 0 && linked(index, j, to, hops - 1)) return true;
+  }
+  return false;
+}
+
+// The junction movement the agent ends on and the direction in which it leaves the junction.
+// j_lane: the junction lane it is on; entry: the last non-junction lane of its route (-1: none).
+double junction_exit_heading(const LaneIndex& index, int j_lane, int entry, Vec2 p, double heading,
+                             const CodeOptions& o, bool* ok) {
+  const std::vector<bool>& junction = index.junction_flags();
+  int movement = j_lane;
+  if (entry >= 0) {
+    // The junction lanes reachable from the entry lane, the one that fits the last pose best.
+    std::vector<int> frontier = {entry}, seen = {entry};
+    double best = kInf;
+    for (int hop = 0; hop < kMaxJunctionHops && !frontier.empty(); ++hop) {
+      std::vector<int> next;
+      for (int i : frontier) {
+        for (int64_t id : index.lane(i).exit_lanes) {
+          const int j = index.index_of(id);
+          if (j < 0 || !junction[static_cast<size_t>(j)] || index.lane(j).centerline.size() < 2) continue;
+          if (std::find(seen.begin(), seen.end(), j) != seen.end()) continue;
+          seen.push_back(j);
+          next.push_back(j);
+          const auto pr = index.project_within(j, p, o.lane_match_max_distance_m);
+          if (!pr) continue;
+          const double dh = std::fabs(geometry::wrap_angle(pr->heading_rad - heading));
+          if (dh > o.lane_match_max_heading_rad) continue;
+          const double score = pr->distance_m + kHeadingMatchWeight * dh;
+          if (score < best) {
+            best = score;
+            movement = j;
+          }
+        }
+      }
+      frontier = std::move(next);
+    }
+  }
+  // Along the movement to its last junction lane; the direction of the lane it leads to.
+  for (int hop = 0; hop < kMaxJunctionHops; ++hop) {
+    int next = -1;
+    for (int64_t id : index.lane(movement).exit_lanes) {
+      const int j = index.index_of(id);
+      if (j >= 0 && junction[static_cast<size_t>(j)] && index.lane(j).centerline.size() >= 2) {
+        next = j;
+        break;
+      }
+    }
+    if (next < 0) break;
+    movement = next;
+  }
+  Vec2 d;
+  for (int64_t id : index.lane(movement).exit_lanes) {
+    const int j = index.index_of(id);
+    if (j >= 0 && !junction[static_cast<size_t>(j)] && index.end_direction(j, true, &d)) {
+      *ok = true;
+      return std::atan2(d.y, d.x);
+    }
+  }
+  *ok = index.end_direction(movement, false, &d);
+  return *ok ? std::atan2(d.y, d.x) : 0.0;
+}
+
+}  // namespace
+
+double LaneIndex::arc_length(int i) const { return arcs(i).back(); }
+
+Vec2 LaneIndex::point_at(int i, double s) const {
+  const auto& pts = lane(i).centerline;
+  const auto& a = arcs(i);
+  if (s <= 0) return pts.front();
+  if (s >= a.back()) return pts.back();
+  const size_t k = static_cast<size_t>(std::upper_bound(a.begin(), a.end(), s) - a.begin());  // 1..n-1
+  const double seg = a[k] - a[k - 1];
+  const double t = seg > 0 ? (s - a[k - 1]) / seg : 0.0;
+  return pts[k - 1] + (pts[k] - pts[k - 1]) * t;
+}
+
+LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& a, const CodeOptions& o, double dt_s,
+                           bool junction_turn) {
+  LaneEvidence ev;
+  Track tr{a.states};
+  for (int32_t t = 0; t < static_cast<int32_t>(a.states.size()); ++t) {
+    if (!tr.valid(t)) continue;
+    if (tr.first < 0) tr.first = t;
+    tr.last = t;
+  }
+  if (tr.first < 0) return ev;
+  const auto& s0 = a.states[static_cast<size_t>(tr.first)];
+  const auto& s1 = a.states[static_cast<size_t>(tr.last)];
+  const LaneMatch m = match_lane(index, s0.position(), s0.heading_rad, o);
+  if (m.lane < 0) {
+    ev.off_lanes = true;
+    return ev;
+  }
+  ev.start_lane = m.lane;
+  const int32_t gap = std::max<int32_t>(1, o.sample_step(1, dt_s));
+  const int32_t horizon = std::max<int32_t>(1, static_cast<int32_t>(std::lround(kForkLookaheadS / dt_s)));
+  const double d0 = lane_offset(index, m.lane, s0.position());
+  std::vector<int> visited = {m.lane};
+  int cur = m.lane;
+  // The offset change and the route's direction at the start, middle and end of the last
+  // sample interval (one projection each; the last is the final offset).
+  const int32_t probe[3] = {std::max(tr.first, tr.last - gap), std::max(tr.first, tr.last - gap / 2), tr.last};
+  double held = kInf, dir0 = 0.0, dir_lo = 0.0, dir_hi = 0.0, off_route = 0.0;
+  int held_sign = 0, probes = 0;
+  bool held_mixed = false;
+  for (int32_t t = tr.first; t <= tr.last; ++t) {
+    if (!tr.valid(t)) continue;
+    const Vec2 p = tr.p(t);
+    for (int hop = 0; t > tr.first && hop < kMaxRouteHops && beyond_end(index, cur, p); ++hop) {
+      const int next = route_exit(index, cur, tr, t, o, horizon);
+      if (next < 0) break;  // the lane ends (or leaves the map): use its extension
+      cur = next;
+      visited.push_back(cur);
+    }
+    if (t != probe[0] && t != probe[1] && t != probe[2]) continue;
+    double off = 0.0, dir = 0.0;
+    offset_and_direction(index, cur, p, &off, &dir);
+    off_route = off;
+    off -= d0;
+    const int sign = off > 0 ? 1 : (off < 0 ? -1 : 0);
+    if (probes == 0) {
+      held_sign = sign;
+      dir0 = dir;
+    }
+    ++probes;
+    if (sign != held_sign || sign == 0) held_mixed = true;
+    held = std::min(held, std::fabs(off));
+    const double rel = geometry::wrap_angle(dir - dir0);
+    dir_lo = std::min(dir_lo, rel);
+    dir_hi = std::max(dir_hi, rel);
+  }
+  const Vec2 p1 = s1.position();
+  ev.route_lane = cur;
+  ev.lateral_m = off_route - d0;
+  ev.held_m = held_mixed ? 0.0 : held_sign * held;
+  ev.bend_rad = dir_hi - dir_lo;
+  const LaneMatch e = match_lane(index, p1, s1.heading_rad, o);
+  ev.end_lane = e.lane;
+  if (e.lane < 0) {
+    // No lane here: off the lanes when it is also far from its route lane (else a lane of the
+    // road that the map lacks or was cropped away, or the extension of a lane leaving the map).
+    if (std::fabs(off_route) > kOffLanesLaneWidths * o.lane_width_m) ev.off_lanes = true;
+  } else if (e.lane != cur && std::find(visited.begin(), visited.end(), e.lane) == visited.end() &&
+             !linked(index, cur, e.lane, kMaxLinkHops) && !linked(index, e.lane, cur, 1)) {
+    // Beside the route lane: parallel to it there (not a movement crossing or leaving it), half
+    // a lane or more from it, and nearer to the agent.
+    const double off_end = lane_offset(index, e.lane, p1);
+    const double angle = geometry::wrap_angle(lane_direction(index, e.lane, p1) - lane_direction(index, cur, p1));
+    ev.lane_graph_change = std::fabs(angle) < o.lane_change_max_heading_change_rad &&
+                           std::fabs(off_end) < std::fabs(off_route) &&
+                           std::fabs(off_route - off_end) >= o.lane_change_min_lateral_lane_widths * o.lane_width_m;
+  }
+  if (junction_turn) {
+    const std::vector<bool>& junction = index.junction_flags();
+    int j_lane = -1;
+    if (junction[static_cast<size_t>(cur)] && !beyond_end(index, cur, p1)) j_lane = cur;
+    else if (e.lane >= 0 && junction[static_cast<size_t>(e.lane)]) j_lane = e.lane;
+    if (j_lane >= 0) {
+      int entry = -1;
+      for (size_t k = visited.size(); k-- > 0;) {
+        if (!junction[static_cast<size_t>(visited[k])]) {
+          entry = visited[k];
+          break;
+        }
+      }
+      bool ok = false;
+      const double h = junction_exit_heading(index, j_lane, entry, p1, s1.heading_rad, o, &ok);
+      if (ok) ev.junction_turn_rad = geometry::wrap_angle(h - s0.heading_rad);
+    }
+  }
+  return ev;
 }
 
 }  // namespace itraj::codes::detail

@@ -1,11 +1,19 @@
-// Lane matching and lane-relative offsets shared by the map code and the trajectory types.
-// Internal (not installed).
+// Lane matching and lane-relative offsets shared by the map code and the trajectory types, and
+// the spatial index they search (docs/codes.md, "Lane search"). Internal (not installed).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "interacttraj/codes/code_book.h"
+#include "interacttraj/codes/extractor.h"
+#include "interacttraj/geometry/polyline.h"
 #include "interacttraj/scene/scene.h"
 
 namespace itraj::codes::detail {
@@ -15,25 +23,164 @@ namespace itraj::codes::detail {
   return l.interpolating || l.is_junction_internal;
 }
 
-/// Lane ids -> indices, lengths and bounding boxes of a map (built once per scene).
+/// Axis-aligned box; empty (inverted) until a point is added.
+struct Box {
+  double x0 = std::numeric_limits<double>::infinity(), y0 = std::numeric_limits<double>::infinity();
+  double x1 = -std::numeric_limits<double>::infinity(), y1 = -std::numeric_limits<double>::infinity();
+  void add(geometry::Vec2 p) {
+    x0 = std::min(x0, p.x);
+    y0 = std::min(y0, p.y);
+    x1 = std::max(x1, p.x);
+    y1 = std::max(y1, p.y);
+  }
+  void add(const Box& b) {
+    x0 = std::min(x0, b.x0);
+    y0 = std::min(y0, b.y0);
+    x1 = std::max(x1, b.x1);
+    y1 = std::max(y1, b.y1);
+  }
+  [[nodiscard]] bool near(const Box& b, double m) const {
+    return x0 - m <= b.x1 && b.x0 - m <= x1 && y0 - m <= b.y1 && b.y0 - m <= y1;
+  }
+  /// Distance from p to the box (0 inside).
+  [[nodiscard]] double distance_to(geometry::Vec2 p) const {
+    const double dx = std::max({x0 - p.x, 0.0, p.x - x1});
+    const double dy = std::max({y0 - p.y, 0.0, p.y - y1});
+    return std::hypot(dx, dy);
+  }
+  /// Squared distance from p to the box (for pruning only; not bit-compatible with distance_to).
+  [[nodiscard]] double squared_distance_to(geometry::Vec2 p) const {
+    const double dx = std::max({x0 - p.x, 0.0, p.x - x1});
+    const double dy = std::max({y0 - p.y, 0.0, p.y - y1});
+    return dx * dx + dy * dy;
+  }
+  [[nodiscard]] geometry::Vec2 center() const { return {0.5 * (x0 + x1), 0.5 * (y0 + y1)}; }
+};
+
+/// The lanes of one map and everything Psi asks of them, built once per scene (the map must
+/// outlive it). Lengths, end directions, arc-length tables, coarse polylines, the junction flags
+/// and the grid are computed on first use, so a caller that needs one lane pays for one lane.
+///
+/// With LaneSearch::kIndexed, lookups go through a uniform grid of lanes (cells of
+/// kGridCellM, each listing the lanes whose bounding box overlaps it) and per-lane chunks of
+/// kChunkSegments segments with their bounding boxes; with kScan, every lane and every segment
+/// is examined, as before the index. Every lookup returns the same value, bit for bit, in both
+/// modes (tests/codes/lane_index_test.cc).
 class LaneIndex {
  public:
-  explicit LaneIndex(const scene::Map& map);
+  static constexpr int kChunkSegments = 16;
+  static constexpr double kGridCellM = 8.0;
+
+  explicit LaneIndex(const scene::Map& map, LaneSearch search = LaneSearch::kIndexed);
+  LaneIndex(const LaneIndex&) = delete;
+  LaneIndex& operator=(const LaneIndex&) = delete;
+
   [[nodiscard]] const scene::Map& map() const { return map_; }
+  [[nodiscard]] LaneSearch search() const { return search_; }
   [[nodiscard]] const scene::Lane& lane(int i) const { return map_.lanes[static_cast<size_t>(i)]; }
   [[nodiscard]] int size() const { return static_cast<int>(map_.lanes.size()); }
-  /// -1 when the id is not in the map.
+  /// -1 when the id is not in the map (the first lane with the id otherwise).
   [[nodiscard]] int index_of(int64_t id) const;
-  [[nodiscard]] double length(int i) const { return lengths_[static_cast<size_t>(i)]; }
+  /// geometry::polyline_length of lane i.
+  [[nodiscard]] double length(int i) const;
+  /// The bounding box of lane i's centreline.
+  [[nodiscard]] const Box& box(int i) const { return boxes_[static_cast<size_t>(i)]; }
   /// Distance from p to lane i's bounding box (a lower bound of the distance to the lane).
-  [[nodiscard]] double box_distance(int i, geometry::Vec2 p) const;
+  [[nodiscard]] double box_distance(int i, geometry::Vec2 p) const { return box(i).distance_to(p); }
+
+  /// Lanes with at least two points whose bounding box is within r of p, ascending (the same
+  /// list in both modes).
+  void lanes_near(geometry::Vec2 p, double r, std::vector<int>* out) const;
+
+  /// geometry::project_onto(lane(i).centerline, p), the same value bit for bit.
+  [[nodiscard]] std::optional<geometry::PolylineProjection> project(int i, geometry::Vec2 p) const;
+  /// project(i, p) when its distance_m <= r; nullopt otherwise (and for fewer than 2 points).
+  [[nodiscard]] std::optional<geometry::PolylineProjection> project_within(int i, geometry::Vec2 p,
+                                                                           double r) const;
+  /// detail::end_direction of lane i's centreline (cached).
+  bool end_direction(int i, bool front, geometry::Vec2* dir) const;
+  /// Lane i's length summed as project_onto sums it (lane i needs >= 1 point).
+  [[nodiscard]] double arc_length(int i) const;
+  /// The centreline point at arc length s (clamped to the lane); lane i needs >= 2 points.
+  [[nodiscard]] geometry::Vec2 point_at(int i, double s) const;
+
+  /// Calls f(k) for every segment k (in order) of lane i that may cross the line through `origin`
+  /// perpendicular to the unit vector u at a point within `reach` of `origin`: every segment
+  /// with kScan; with kIndexed, those of the chunks whose box straddles the line and comes within
+  /// reach (the others have both ends strictly on one side, or are farther than reach).
+  template <typename F>
+  void for_segments_crossing(int i, geometry::Vec2 origin, geometry::Vec2 u, double reach, F&& f) const;
+
+  /// Junction lanes (docs/codes.md, "Map code algorithm", step 0): flagged by the source, or
+  /// crossing another lane's centreline at 20..160 degrees. Per lane.
+  [[nodiscard]] const std::vector<bool>& junction_flags() const;
+  [[nodiscard]] bool junction(int i) const { return junction_flags()[static_cast<size_t>(i)]; }
+  /// The lane pairs found crossing (each pair once per grid cell it was found in).
+  [[nodiscard]] const std::vector<std::pair<int, int>>& crossing_pairs() const;
+  /// Lane i's centreline with interior points dropped to >= 3 m spacing (ends kept).
+  [[nodiscard]] const std::vector<geometry::Vec2>& coarse(int i) const;
 
  private:
+  void build_chunks() const;
+  void build_grid() const;
+  void find_junction_lanes() const;
+  [[nodiscard]] const std::vector<double>& arcs(int i) const;
+  [[nodiscard]] std::optional<geometry::PolylineProjection> nearest(int i, geometry::Vec2 p, double r) const;
+
   const scene::Map& map_;
+  LaneSearch search_;
   std::unordered_map<int64_t, int> by_id_;
-  std::vector<double> lengths_;
-  std::vector<double> x0_, y0_, x1_, y1_;
+  mutable std::vector<Box> boxes_;  // set by the constructor (kIndexed: with the chunks)
+  // Lazily computed.
+  mutable std::vector<double> lengths_;  // NaN until computed
+  mutable std::vector<int8_t> ends_known_;
+  mutable std::vector<int8_t> ends_ok_;  // bit 0: front, bit 1: back
+  mutable std::vector<geometry::Vec2> front_dir_, back_dir_;
+  mutable std::vector<std::vector<double>> arcs_;  // arc length at each point (project_onto's sums)
+  mutable bool chunks_built_ = false;
+  mutable std::vector<int> chunk_begin_;  // [lanes + 1] into chunk_boxes_
+  mutable std::vector<Box> chunk_boxes_;  // chunk c of lane i covers segments [16c, 16c + 16)
+  mutable bool grid_built_ = false;
+  mutable double grid_x0_ = 0.0, grid_y0_ = 0.0, grid_cell_ = kGridCellM;
+  mutable int grid_nx_ = 0, grid_ny_ = 0;
+  mutable std::vector<int> cell_begin_;  // CSR: lanes of cell c are cell_lanes_[cell_begin_[c] ..]
+  mutable std::vector<int> cell_lanes_;
+  mutable std::vector<int> stamp_;  // per lane: the query that last listed it
+  mutable int query_ = 0;
+  mutable bool junctions_built_ = false;
+  mutable std::vector<bool> junction_;
+  mutable std::vector<std::pair<int, int>> crossing_pairs_;
+  mutable bool coarse_built_ = false;
+  mutable std::vector<std::vector<geometry::Vec2>> coarse_;
 };
+
+template <typename F>
+void LaneIndex::for_segments_crossing(int i, geometry::Vec2 origin, geometry::Vec2 u, double reach,
+                                      F&& f) const {
+  const auto& cl = lane(i).centerline;
+  const int nseg = static_cast<int>(cl.size()) - 1;
+  if (nseg < 1) return;
+  if (search_ == LaneSearch::kScan) {
+    for (int k = 0; k < nseg; ++k) f(k);
+    return;
+  }
+  build_chunks();
+  constexpr double kSlack = 1e-6;
+  const int c0 = chunk_begin_[static_cast<size_t>(i)], c1 = chunk_begin_[static_cast<size_t>(i) + 1];
+  for (int c = c0; c < c1; ++c) {
+    const Box& b = chunk_boxes_[static_cast<size_t>(c)];
+    // Signed distances of the box corners from the line: a segment of the chunk can only cross
+    // it when they are not all strictly on one side.
+    const double ax = (b.x0 - origin.x) * u.x, bx = (b.x1 - origin.x) * u.x;
+    const double ay = (b.y0 - origin.y) * u.y, by = (b.y1 - origin.y) * u.y;
+    const double lo = std::min(ax, bx) + std::min(ay, by), hi = std::max(ax, bx) + std::max(ay, by);
+    if (lo > kSlack || hi < -kSlack) continue;
+    if (b.distance_to(origin) > reach + kSlack) continue;
+    const int k0 = (c - c0) * kChunkSegments;
+    const int k1 = std::min(nseg, k0 + kChunkSegments);
+    for (int k = k0; k < k1; ++k) f(k);
+  }
+}
 
 struct LaneMatch {
   int lane = -1;       ///< index into map.lanes, -1 when none fits
@@ -44,7 +191,7 @@ struct LaneMatch {
 /// options.lane_match_max_distance_m whose direction there is within
 /// options.lane_match_max_heading_rad of heading, p not more than 0.5 m beyond either end; score =
 /// distance + 2 m/rad * heading mismatch + 0.5 m for junction lanes (`junction`, per lane;
-/// nullptr: the source's flags).
+/// nullptr: the source's flags). Ties: the lower lane index.
 [[nodiscard]] LaneMatch match_lane(const LaneIndex& index, geometry::Vec2 p, double heading_rad,
                                    const CodeOptions& options, const std::vector<bool>* junction = nullptr);
 
@@ -52,12 +199,45 @@ struct LaneMatch {
 /// end, from the straight extension of the end segment.
 [[nodiscard]] double lane_offset(const LaneIndex& index, int lane, geometry::Vec2 p);
 
-/// How far the agent moved sideways relative to its lanes: the offset of its last valid position
-/// from the lane it started on, followed through exit links (at a fork, the exit nearest to the
-/// agent when it passes the lane's end), minus its starting offset. NaN when no lane matches
-/// its first valid state.
-[[nodiscard]] double route_lateral_change(const LaneIndex& index, const scene::Agent& agent,
-                                          const CodeOptions& options);
+/// Is p past the end of lane i (beyond the perpendicular through its last point)?
+[[nodiscard]] bool beyond_end(const LaneIndex& index, int lane, geometry::Vec2 p);
+
+/// What the lanes say about one agent's track (docs/codes.md, "Trajectory types"). Lane indices
+/// into map.lanes, -1 for none.
+struct LaneEvidence {
+  /// The route: the lane matched to the first valid state, followed through exit links as the
+  /// agent passes lane ends (at a fork of exits that start together, the one it follows over the
+  /// next kForkLookaheadS; otherwise the nearest), past a lane without exits its extension.
+  int start_lane = -1;
+  int route_lane = -1;  ///< the route's lane at the last valid state
+  int end_lane = -1;    ///< the lane matched to the last valid state on its own
+  /// Offset of the last valid position from the route lane minus the starting offset (> 0 left);
+  /// NaN without a start lane.
+  double lateral_m = std::numeric_limits<double>::quiet_NaN();
+  /// The same offset change at the start, middle and end of the last sample interval: their
+  /// smallest magnitude with their common sign, 0 when the sign changes; NaN without a start lane.
+  double held_m = std::numeric_limits<double>::quiet_NaN();
+  /// max - min of the route's direction (5 m chords) at the start, middle and end of the last
+  /// sample interval; NaN without a start lane.
+  double bend_rad = std::numeric_limits<double>::quiet_NaN();
+  /// No lane at the first valid state, or none at the last while that state is more than 1.5
+  /// lane widths from its route lane (measured on its extension past a lane's end).
+  bool off_lanes = false;
+  /// The end lane is another lane beside the route lane (see docs/codes.md).
+  bool lane_graph_change = false;
+  /// Ends on a junction lane: the turn from the first valid heading to the direction in which the
+  /// junction movement it is on leaves the junction (> 0 left); NaN otherwise or when not asked.
+  double junction_turn_rad = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// The lane evidence of an agent's valid states (none valid: everything empty) on a grid of dt_s.
+/// `junction_turn`: also look for a junction movement (reads the index's junction flags).
+[[nodiscard]] LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& agent,
+                                         const CodeOptions& options, double dt_s, bool junction_turn);
+
+/// The map code with a prepared index (extract_codes_detailed shares one with the features).
+/// The window must have its ego at the origin heading +x at step 0 (not checked here).
+[[nodiscard]] MapCode map_code(const CodeOptions& options, const LaneIndex& index, MapAnalysis* analysis);
 
 /// Unit direction of the first (front) or last non-degenerate segment of a polyline; false when
 /// every segment is shorter than 1e-9 m.

@@ -25,11 +25,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// junctions are staggered across a road).
 constexpr double kSectionEndMarginM = 5.0;
 constexpr int kMaxGraphHops = 8;
-/// Two lanes whose centrelines cross at this angle or more (up to 180 - it) cross in a junction.
-constexpr double kMinCrossingAngleRad = 20.0 * kPi / 180.0;
 constexpr int kMaxBfsLanes = 400;
-
-bool is_junction(const Lane& l) { return detail::junction_flagged(l); }
 
 Vec2 unit(double a) { return {std::cos(a), std::sin(a)}; }
 
@@ -55,30 +51,7 @@ double segment_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
                    point_segment_distance(c, a, b), point_segment_distance(d, a, b)});
 }
 
-struct Box {
-  double x0 = kInf, y0 = kInf, x1 = -kInf, y1 = -kInf;
-  void add(Vec2 p) {
-    x0 = std::min(x0, p.x);
-    y0 = std::min(y0, p.y);
-    x1 = std::max(x1, p.x);
-    y1 = std::max(y1, p.y);
-  }
-  void add(const Box& b) {
-    x0 = std::min(x0, b.x0);
-    y0 = std::min(y0, b.y0);
-    x1 = std::max(x1, b.x1);
-    y1 = std::max(y1, b.y1);
-  }
-  [[nodiscard]] bool near(const Box& b, double m) const {
-    return x0 - m <= b.x1 && b.x0 - m <= x1 && y0 - m <= b.y1 && b.y0 - m <= y1;
-  }
-  [[nodiscard]] double distance_to(Vec2 p) const {
-    const double dx = std::max({x0 - p.x, 0.0, p.x - x1});
-    const double dy = std::max({y0 - p.y, 0.0, p.y - y1});
-    return std::hypot(dx, dy);
-  }
-  [[nodiscard]] Vec2 center() const { return {0.5 * (x0 + x1), 0.5 * (y0 + y1)}; }
-};
+using detail::Box;
 
 double polyline_distance(const std::vector<Vec2>& p, const std::vector<Vec2>& q) {
   double best = kInf;
@@ -97,18 +70,23 @@ double polyline_distance(const std::vector<Vec2>& p, const std::vector<Vec2>& q)
   return best;
 }
 
-// The polyline with interior points dropped until consecutive points are >= kCoarseSpacingM
-// apart (ends kept). For the crossing and proximity tests only: at a 10 m curve radius the
-// coarse line is within 3^2 / (8 * 10) = 0.11 m of the original.
-constexpr double kCoarseSpacingM = 3.0;
-std::vector<Vec2> coarsen(const std::vector<Vec2>& pts) {
-  if (pts.size() <= 2) return pts;
-  std::vector<Vec2> out = {pts.front()};
-  for (size_t i = 1; i + 1 < pts.size(); ++i) {
-    if (distance(pts[i], out.back()) >= kCoarseSpacingM) out.push_back(pts[i]);
+// polyline_distance(p, q) <= m, the same answer with an early exit and with segment pairs whose
+// boxes are certainly more than m apart skipped.
+bool polylines_within(const std::vector<Vec2>& p, const std::vector<Vec2>& q, double m) {
+  if (p.size() < 2 || q.size() < 2) return polyline_distance(p, q) <= m;
+  const double lim = m + 1e-6;
+  for (size_t i = 0; i + 1 < p.size(); ++i) {
+    const double px0 = std::min(p[i].x, p[i + 1].x) - lim, px1 = std::max(p[i].x, p[i + 1].x) + lim;
+    const double py0 = std::min(p[i].y, p[i + 1].y) - lim, py1 = std::max(p[i].y, p[i + 1].y) + lim;
+    for (size_t j = 0; j + 1 < q.size(); ++j) {
+      if (std::max(q[j].x, q[j + 1].x) < px0 || std::min(q[j].x, q[j + 1].x) > px1 ||
+          std::max(q[j].y, q[j + 1].y) < py0 || std::min(q[j].y, q[j + 1].y) > py1) {
+        continue;
+      }
+      if (segment_distance(p[i], p[i + 1], q[j], q[j + 1]) <= m) return true;
+    }
   }
-  out.push_back(pts.back());
-  return out;
+  return false;
 }
 
 bool contains(const std::vector<int64_t>& v, int64_t id) {
@@ -137,17 +115,8 @@ struct Crossing {
 
 class MapCoder {
  public:
-  MapCoder(const Map& map, const CodeOptions& o) : map_(map), o_(o), index_(map) {
-    for (size_t i = 0; i < map.lanes.size(); ++i) {
-      by_id_.emplace(map.lanes[i].id, static_cast<int>(i));
-      Box b;
-      for (const Vec2& p : map.lanes[i].centerline) b.add(p);
-      boxes_.push_back(b);
-      lengths_.push_back(geometry::polyline_length(map.lanes[i].centerline));
-      coarse_.push_back(coarsen(map.lanes[i].centerline));
-    }
-    find_junction_lanes();
-  }
+  MapCoder(const CodeOptions& o, const detail::LaneIndex& index)
+      : map_(index.map()), o_(o), index_(index), junction_(index.junction_flags()) {}
 
   MapCode run(MapAnalysis* an) {
     match_ego_lane();
@@ -203,77 +172,7 @@ class MapCoder {
   const Lane& lane(int i) const { return map_.lanes[static_cast<size_t>(i)]; }
   bool junction(int i) const { return junction_[static_cast<size_t>(i)]; }
 
-  // 0. Junction lanes: flagged by the source (WOMD interpolating, SUMO/nuPlan junction-internal),
-  //    or crossing another lane's centreline (a proper crossing, not at an end point) at 20..160
-  //    degrees. Maps split lanes at junction boundaries (WOMD, SUMO and nuPlan do), so only lanes
-  //    inside a junction cross others; WOMD leaves most of them unflagged.
-  void find_junction_lanes() {
-    const size_t n = map_.lanes.size();
-    junction_.assign(n, false);
-    for (size_t i = 0; i < n; ++i) junction_[i] = is_junction(map_.lanes[i]);
-    // Segments bucketed in a grid; a crossing is counted in the cell that holds its point.
-    constexpr double kCell = 8.0;
-    const double min_sin = std::sin(kMinCrossingAngleRad);
-    struct Seg {
-      int lane;
-      Vec2 a, b;    // the segment (tested)
-      Vec2 pa, pb;  // the piece of it that is placed in the grid
-    };
-    std::vector<Seg> segs;
-    for (size_t i = 0; i < n; ++i) {
-      const auto& cl = coarse_[i];
-      for (size_t k = 0; k + 1 < cl.size(); ++k) {
-        if (cl[k] == cl[k + 1]) continue;
-        // Long segments (SUMO's 2-point lanes) are placed piece by piece (pieces of at most one
-        // cell), but always tested whole; a crossing found twice is harmless.
-        const int pieces = std::max(1, static_cast<int>(std::ceil(distance(cl[k], cl[k + 1]) / kCell)));
-        for (int p = 0; p < pieces; ++p) {
-          const Vec2 pa = cl[k] + (cl[k + 1] - cl[k]) * (static_cast<double>(p) / pieces);
-          const Vec2 pb = p + 1 == pieces ? cl[k + 1] : cl[k] + (cl[k + 1] - cl[k]) * (static_cast<double>(p + 1) / pieces);
-          segs.push_back({static_cast<int>(i), cl[k], cl[k + 1], pa, pb});
-        }
-      }
-    }
-    auto cell_of = [&](double v) { return static_cast<int64_t>(std::floor(v / kCell)); };
-    auto key = [](int64_t cx, int64_t cy) { return (static_cast<uint64_t>(cx) << 32) ^ static_cast<uint64_t>(cy & 0xffffffff); };
-    std::unordered_map<uint64_t, std::vector<int>> grid;
-    for (size_t k = 0; k < segs.size(); ++k) {
-      const Seg& g = segs[k];
-      const int64_t x0 = cell_of(std::min(g.pa.x, g.pb.x)), x1 = cell_of(std::max(g.pa.x, g.pb.x));
-      const int64_t y0 = cell_of(std::min(g.pa.y, g.pb.y)), y1 = cell_of(std::max(g.pa.y, g.pb.y));
-      for (int64_t cx = x0; cx <= x1; ++cx) {
-        for (int64_t cy = y0; cy <= y1; ++cy) grid[key(cx, cy)].push_back(static_cast<int>(k));
-      }
-    }
-    for (const auto& [cell, ids] : grid) {
-      for (size_t p = 0; p < ids.size(); ++p) {
-        for (size_t q = p + 1; q < ids.size(); ++q) {
-          const Seg& s1 = segs[static_cast<size_t>(ids[p])];
-          const Seg& s2 = segs[static_cast<size_t>(ids[q])];
-          if (s1.lane == s2.lane) continue;
-          if (std::max(s1.a.x, s1.b.x) < std::min(s2.a.x, s2.b.x) || std::max(s2.a.x, s2.b.x) < std::min(s1.a.x, s1.b.x) ||
-              std::max(s1.a.y, s1.b.y) < std::min(s2.a.y, s2.b.y) || std::max(s2.a.y, s2.b.y) < std::min(s1.a.y, s1.b.y)) {
-            continue;
-          }
-          if (is_junction(lane(s1.lane)) && is_junction(lane(s2.lane))) continue;  // flagged both
-          if (!segments_intersect(s1.a, s1.b, s2.a, s2.b)) continue;
-          const Vec2 d1 = s1.b - s1.a, d2 = s2.b - s2.a;
-          const double sn = cross(d1, d2) / (d1.norm() * d2.norm());
-          if (std::fabs(sn) < min_sin) continue;
-          const double t = cross(s2.a - s1.a, d2) / cross(d1, d2);
-          const Vec2 x = s1.a + d1 * t;
-          if (key(cell_of(x.x), cell_of(x.y)) != cell) continue;  // counted in its own cell
-          junction_[static_cast<size_t>(s1.lane)] = true;
-          junction_[static_cast<size_t>(s2.lane)] = true;
-          crossing_pairs_.emplace_back(s1.lane, s2.lane);
-        }
-      }
-    }
-  }
-  int index_of(int64_t id) const {
-    auto it = by_id_.find(id);
-    return it == by_id_.end() ? -1 : it->second;
-  }
+  int index_of(int64_t id) const { return index_.index_of(id); }
 
   // 1. The ego's lane: the centreline nearest to the ego at step 0 (within
   //    lane_match_max_distance_m, heading within lane_match_max_heading_rad, the ego not beyond
@@ -297,14 +196,14 @@ class MapCoder {
     if (junction(ego_lane_)) {
       ref = walk_to_road(ego_lane_, /*backwards=*/true);
       if (ref >= 0) {
-        arc = lengths_[static_cast<size_t>(ref)];
+        arc = index_.length(ref);
       } else {
         ref = walk_to_road(ego_lane_, /*backwards=*/false);
         arc = 0.0;
       }
       if (ref < 0) return;
     }
-    const double len = lengths_[static_cast<size_t>(ref)];
+    const double len = index_.length(ref);
     const double lo = std::min(kSectionEndMarginM, 0.5 * len);
     const double hi = std::max(len - kSectionEndMarginM, 0.5 * len);
     arc = std::clamp(arc, lo, hi);
@@ -342,19 +241,19 @@ class MapCoder {
     for (size_t i = 0; i < map_.lanes.size(); ++i) {
       const Lane& l = map_.lanes[i];
       if (junction(static_cast<int>(i)) || l.centerline.size() < 2) continue;
-      if (boxes_[i].distance_to(P_) > o_.section_half_width_m) continue;
+      if (index_.box(static_cast<int>(i)).distance_to(P_) > o_.section_half_width_m) continue;
       double best_s = kInf, best_h = 0.0;
-      for (size_t k = 0; k + 1 < l.centerline.size(); ++k) {
-        const Vec2 a = l.centerline[k], b = l.centerline[k + 1];
+      index_.for_segments_crossing(static_cast<int>(i), P_, u, o_.section_half_width_m, [&](int k) {
+        const Vec2 a = l.centerline[static_cast<size_t>(k)], b = l.centerline[static_cast<size_t>(k) + 1];
         const double da = dot(a - P_, u), db = dot(b - P_, u);
-        if (da == db) continue;
-        if ((da > 0 && db > 0) || (da < 0 && db < 0)) continue;
+        if (da == db) return;
+        if ((da > 0 && db > 0) || (da < 0 && db < 0)) return;
         const double t = da / (da - db);
         const double s = dot(a + (b - a) * t - P_, n);
-        if (std::fabs(s) > o_.section_half_width_m || std::fabs(s) >= std::fabs(best_s)) continue;
+        if (std::fabs(s) > o_.section_half_width_m || std::fabs(s) >= std::fabs(best_s)) return;
         best_s = s;
         best_h = std::atan2(b.y - a.y, b.x - a.x);
-      }
+      });
       if (best_s == kInf) continue;
       const double rel = std::fabs(geometry::wrap_angle(best_h - heading_));
       if (rel < 0.25 * kPi) same->push_back({static_cast<int>(i), best_s});
@@ -456,7 +355,7 @@ class MapCoder {
     UnionFind uf(static_cast<int>(jl.size()));
     std::unordered_map<int, int> pos;
     for (size_t k = 0; k < jl.size(); ++k) pos.emplace(jl[k], static_cast<int>(k));
-    for (const auto& [a, b] : crossing_pairs_) uf.unite(pos.at(a), pos.at(b));
+    for (const auto& [a, b] : index_.crossing_pairs()) uf.unite(pos.at(a), pos.at(b));
     for (size_t k = 0; k < jl.size(); ++k) {  // graph links (cheap)
       const Lane& l = lane(jl[k]);
       for (const auto* ids : {&l.exit_lanes, &l.entry_lanes}) {
@@ -467,13 +366,40 @@ class MapCoder {
         }
       }
     }
-    for (size_t a = 0; a < jl.size(); ++a) {
-      for (size_t b = a + 1; b < jl.size(); ++b) {
-        if (uf.find(static_cast<int>(a)) == uf.find(static_cast<int>(b))) continue;
-        if (!boxes_[static_cast<size_t>(jl[a])].near(boxes_[static_cast<size_t>(jl[b])], o_.junction_link_m)) continue;
-        if (polyline_distance(coarse_[static_cast<size_t>(jl[a])], coarse_[static_cast<size_t>(jl[b])]) <=
-            o_.junction_link_m) {
-          uf.unite(static_cast<int>(a), static_cast<int>(b));
+    if (index_.search() == LaneSearch::kScan) {
+      for (size_t a = 0; a < jl.size(); ++a) {
+        for (size_t b = a + 1; b < jl.size(); ++b) {
+          if (uf.find(static_cast<int>(a)) == uf.find(static_cast<int>(b))) continue;
+          if (!index_.box(jl[a]).near(index_.box(jl[b]), o_.junction_link_m)) continue;
+          if (polyline_distance(index_.coarse(jl[a]), index_.coarse(jl[b])) <=
+              o_.junction_link_m) {
+            uf.unite(static_cast<int>(a), static_cast<int>(b));
+          }
+        }
+      }
+    } else {
+      // The same pairs, found by a sweep over the boxes' x extents (pairs whose boxes are apart
+      // fail the test above anyway), and the same decision with an early exit: the components
+      // come out the same (only already joined pairs are skipped, in any order).
+      std::vector<size_t> by_x(jl.size());
+      for (size_t k = 0; k < jl.size(); ++k) by_x[k] = k;
+      std::sort(by_x.begin(), by_x.end(), [&](size_t u, size_t v) {
+        const double xu = index_.box(jl[u]).x0, xv = index_.box(jl[v]).x0;
+        return xu != xv ? xu < xv : u < v;
+      });
+      const double m = o_.junction_link_m;
+      for (size_t i = 0; i < by_x.size(); ++i) {
+        const size_t a = by_x[i];
+        const detail::Box& ba = index_.box(jl[a]);
+        for (size_t k = i + 1; k < by_x.size(); ++k) {
+          const size_t b = by_x[k];
+          const detail::Box& bb = index_.box(jl[b]);
+          if (bb.x0 - m > ba.x1) break;  // every later box starts farther right still
+          if (!ba.near(bb, m)) continue;
+          if (uf.find(static_cast<int>(a)) == uf.find(static_cast<int>(b))) continue;
+          if (polylines_within(index_.coarse(jl[a]), index_.coarse(jl[b]), m)) {
+            uf.unite(static_cast<int>(a), static_cast<int>(b));
+          }
         }
       }
     }
@@ -488,7 +414,7 @@ class MapCoder {
       }
       Cluster& c = clusters_[static_cast<size_t>(it->second)];
       c.lanes.push_back(jl[k]);
-      c.box.add(boxes_[static_cast<size_t>(jl[k])]);
+      c.box.add(index_.box(jl[k]));
       cluster_of_[static_cast<size_t>(jl[k])] = it->second;
     }
     for (size_t ci = 0; ci < clusters_.size(); ++ci) count_arms(static_cast<int>(ci));
@@ -504,11 +430,15 @@ class MapCoder {
       if (junction(static_cast<int>(i)) || l.centerline.size() < 2) continue;
       // Which end touches the junction: a graph link decides, else the nearer end within reach.
       int end = -1;  // 0 = front (leaves the junction), 1 = back (enters it)
-      for (int jlane : c.lanes) {
-        const Lane& j = lane(jlane);
-        if (contains(l.exit_lanes, j.id) || contains(j.entry_lanes, l.id)) end = 1;
-        if (contains(l.entry_lanes, j.id) || contains(j.exit_lanes, l.id)) end = 0;
-        if (end >= 0) break;
+      if (index_.search() == LaneSearch::kScan) {
+        for (int jlane : c.lanes) {
+          const Lane& j = lane(jlane);
+          if (contains(l.exit_lanes, j.id) || contains(j.entry_lanes, l.id)) end = 1;
+          if (contains(l.entry_lanes, j.id) || contains(j.exit_lanes, l.id)) end = 0;
+          if (end >= 0) break;
+        }
+      } else {
+        end = linked_end(static_cast<int>(i), ci);
       }
       if (end < 0) {
         const double df = c.box.distance_to(l.centerline.front());
@@ -540,6 +470,63 @@ class MapCoder {
     c.down = std::max(count[0][0], count[1][0]);
   }
 
+  // The scan above without the scan: the lane graph's links between non-junction lanes and
+  // junction lanes, collected once (both directions of each link, every lane holding a linked
+  // id). For lane l and cluster ci: the first of the cluster's lanes (ascending index) linked to l
+  // decides, 0 when l leaves it (l's entry / its exit), 1 when l enters it.
+  struct Link {
+    int junction_lane;
+    int8_t enters;  // bit 0: l's exit or the junction lane's entry; bit 1: the other way round
+  };
+  int linked_end(int l, int ci) {
+    if (!links_built_) build_links();
+    int best = -1, end = -1;
+    for (const Link& k : links_[static_cast<size_t>(l)]) {
+      if (cluster_of_[static_cast<size_t>(k.junction_lane)] != ci) continue;
+      if (best >= 0 && k.junction_lane > best) continue;
+      if (k.junction_lane != best) {
+        best = k.junction_lane;
+        end = -1;
+      }
+      if (k.enters & 1) end = std::max(end, 1);
+      if (k.enters & 2) end = 0;
+    }
+    return end;
+  }
+  void build_links() {
+    links_built_ = true;
+    const size_t n = map_.lanes.size();
+    links_.assign(n, {});
+    std::vector<std::pair<int64_t, int>> ids;  // every lane by id (ids may repeat)
+    for (size_t i = 0; i < n; ++i) ids.emplace_back(map_.lanes[i].id, static_cast<int>(i));
+    std::sort(ids.begin(), ids.end());
+    auto for_id = [&](int64_t id, auto&& f) {
+      auto it = std::lower_bound(ids.begin(), ids.end(), std::make_pair(id, std::numeric_limits<int>::min()));
+      for (; it != ids.end() && it->first == id; ++it) f(it->second);
+    };
+    auto add = [&](int l, int j, int8_t bit) {
+      if (junction(l) || !junction(j)) return;
+      for (Link& k : links_[static_cast<size_t>(l)]) {
+        if (k.junction_lane == j) {
+          k.enters = static_cast<int8_t>(k.enters | bit);
+          return;
+        }
+      }
+      links_[static_cast<size_t>(l)].push_back({j, bit});
+    };
+    for (size_t i = 0; i < n; ++i) {
+      const Lane& x = map_.lanes[i];
+      const int xi = static_cast<int>(i);
+      if (!junction(xi)) {
+        for (int64_t id : x.exit_lanes) for_id(id, [&](int j) { add(xi, j, 1); });
+        for (int64_t id : x.entry_lanes) for_id(id, [&](int j) { add(xi, j, 2); });
+      } else {
+        for (int64_t id : x.entry_lanes) for_id(id, [&](int l) { add(l, xi, 1); });
+        for (int64_t id : x.exit_lanes) for_id(id, [&](int l) { add(l, xi, 2); });
+      }
+    }
+  }
+
   bool is_intersection(int ci) const {
     const Cluster& c = clusters_[static_cast<size_t>(ci)];
     return c.up + c.down > 0;
@@ -557,7 +544,7 @@ class MapCoder {
         int lane;
         double end_dist;  // travel from the ego to the end of this lane
       };
-      std::vector<Item> queue = {{ego_lane_, lengths_[static_cast<size_t>(ego_lane_)] - ego_arc_}};
+      std::vector<Item> queue = {{ego_lane_, index_.length(ego_lane_) - ego_arc_}};
       std::unordered_set<int> seen = {ego_lane_};
       int best = -1;
       double best_d = kInf;
@@ -575,7 +562,7 @@ class MapCoder {
             }
             continue;
           }
-          queue.push_back({j, it.end_dist + lengths_[static_cast<size_t>(j)]});
+          queue.push_back({j, it.end_dist + index_.length(j)});
         }
       }
       if (best >= 0) return best;
@@ -600,13 +587,8 @@ class MapCoder {
 
   const Map& map_;
   const CodeOptions& o_;
-  detail::LaneIndex index_;
-  std::unordered_map<int64_t, int> by_id_;
-  std::vector<Box> boxes_;
-  std::vector<bool> junction_;
-  std::vector<std::pair<int, int>> crossing_pairs_;  // lanes found crossing (same junction)
-  std::vector<double> lengths_;
-  std::vector<std::vector<Vec2>> coarse_;  // coarsen(centerline) per lane
+  const detail::LaneIndex& index_;
+  const std::vector<bool>& junction_;
   int ego_lane_ = -1;
   double ego_arc_ = 0.0;
   int ref_lane_ = -1;
@@ -614,11 +596,14 @@ class MapCoder {
   double heading_ = 0.0;
   std::vector<Cluster> clusters_;
   std::vector<int> cluster_of_;
+  std::vector<std::vector<Link>> links_;  // per lane (non-junction lanes only)
+  bool links_built_ = false;
 };
 
 }  // namespace
 
-MapCode extract_map_code(const scene::Scene& w, const CodeOptions& options, MapAnalysis* analysis) {
+MapCode extract_map_code(const scene::Scene& w, const CodeOptions& options, MapAnalysis* analysis,
+                         LaneSearch search) {
   options.validate();
   ITRAJ_CHECK(w.ego_index >= 0 && w.ego_index < static_cast<int32_t>(w.agents.size()) &&
                   !w.ego().states.empty() && w.ego().states[0].valid,
@@ -628,11 +613,24 @@ MapCode extract_map_code(const scene::Scene& w, const CodeOptions& options, MapA
               "scenario '%s': the map code needs the ego at the origin heading +x at step 0 (a "
               "window); found (%g, %g) heading %g rad", w.provenance.scenario_id.c_str(), e0.x_m,
               e0.y_m, e0.heading_rad);
+  const detail::LaneIndex index(w.map, search);
+  return detail::map_code(options, index, analysis);
+}
+
+MapCode extract_map_code(const scene::Scene& w, const CodeOptions& options, MapAnalysis* analysis) {
+  return extract_map_code(w, options, analysis, LaneSearch::kIndexed);
+}
+
+namespace detail {
+
+MapCode map_code(const CodeOptions& options, const LaneIndex& index, MapAnalysis* analysis) {
   MapAnalysis local;
   MapAnalysis* an = analysis ? analysis : &local;
   *an = MapAnalysis{};
-  MapCoder coder(w.map, options);
+  MapCoder coder(options, index);
   return coder.run(an);
 }
+
+}  // namespace detail
 
 }  // namespace itraj::codes

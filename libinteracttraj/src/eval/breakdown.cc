@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <tuple>
 
@@ -252,9 +253,17 @@ const std::vector<std::string>& consistency_fields() {
       "map_same_direction_lanes", "map_opposite_lanes", "map_perpendicular_up_lanes",
       "map_perpendicular_down_lanes", "map_intersection_distance", "map_ego_lane",
       "vehicle_region", "vehicle_distance", "vehicle_direction", "vehicle_speed", "vehicle_type",
-      "interaction_distance", "interaction_region"};
+      "interaction_distance", "interaction_region", "vehicle_speed_within_one", "interaction_final_region"};
   return k;
 }
+
+namespace {
+// Views of fields already counted (a looser speed test, the last region sample): reported
+// beside them, left out of overall().
+bool derived_field(const std::string& k) {
+  return k == "vehicle_speed_within_one" || k == "interaction_final_region";
+}
+}  // namespace
 
 void Consistency::merge(const Consistency& o) {
   for (const auto& [k, v] : o.fields) fields[k].merge(v);
@@ -262,7 +271,9 @@ void Consistency::merge(const Consistency& o) {
 
 FieldAgreement Consistency::overall() const {
   FieldAgreement a;
-  for (const auto& [k, v] : fields) a.merge(v);
+  for (const auto& [k, v] : fields) {
+    if (!derived_field(k)) a.merge(v);
+  }
   return a;
 }
 
@@ -293,7 +304,11 @@ void add_consistency(const codes::SceneCodes& target, const codes::ExtractedCode
       count("vehicle_direction", have && tv.direction == gv.direction);
     }
     for (int k = 0; k < codes::kNumSpeedSamples; ++k) {
-      count("vehicle_speed", have && tv.speed[static_cast<size_t>(k)] == gv.speed[static_cast<size_t>(k)]);
+      const int ts = tv.speed[static_cast<size_t>(k)], gs = gv.speed[static_cast<size_t>(k)];
+      count("vehicle_speed", have && ts == gs);
+      if (ts != codes::kMissing) {
+        count("vehicle_speed_within_one", have && gs != codes::kMissing && std::abs(ts - gs) <= 1);
+      }
     }
     count("vehicle_type", have && tv.type == gv.type);
     if (r > 0 && r < target.interactions.size()) {
@@ -303,6 +318,10 @@ void add_consistency(const codes::SceneCodes& target, const codes::ExtractedCode
       for (int k = 0; k < codes::kNumSamples; ++k) {
         count("interaction_distance", have_i && ti.distance[static_cast<size_t>(k)] == gi.distance[static_cast<size_t>(k)]);
         count("interaction_region", have_i && ti.region[static_cast<size_t>(k)] == gi.region[static_cast<size_t>(k)]);
+      }
+      const int tf = ti.region[codes::kNumSamples - 1];
+      if (tf != codes::kMissing) {
+        count("interaction_final_region", have_i && tf == gi.region[codes::kNumSamples - 1]);
       }
     }
   }

@@ -244,6 +244,7 @@ EvaluationResult evaluate(const EvaluateOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   ITRAJ_CHECK(o.threads >= 1 && o.threads <= 256, "evaluate: threads must be in [1, 256], found %d", o.threads);
   ITRAJ_CHECK(o.max_scenes >= 0, "evaluate: max_scenes must be >= 0, found %lld", static_cast<long long>(o.max_scenes));
+  ITRAJ_CHECK(o.every >= 1, "evaluate: every must be >= 1, found %lld", static_cast<long long>(o.every));
   (void)metrics::metric_variant(o.evaluator.variant);  // unknown variant: the error lists the names
   generate::GeneratorConfig gconfig;
   gconfig.codes = o.evaluator.codes;
@@ -257,13 +258,15 @@ EvaluationResult evaluate(const EvaluateOptions& o) {
   std::vector<std::unique_ptr<io::ShardReader>> readers;
   std::vector<std::pair<int, int64_t>> items;  // (shard, scene)
   std::set<std::string> sources;
+  int64_t seen = 0;  // scenes of all shards so far, in shard order
   for (size_t i = 0; i < info.shards.size(); ++i) {
     readers.push_back(std::make_unique<io::ShardReader>(info.shards[i]));
     const auto& r = *readers.back();
     if (!r.info().source.empty()) sources.insert(r.info().source);
     if (i == 0) info.converter_version = r.info().converter_version;
     info.scenes_available += r.num_scenes();
-    for (int64_t j = 0; j < r.num_scenes(); ++j) {
+    for (int64_t j = 0; j < r.num_scenes(); ++j, ++seen) {
+      if (seen % o.every != 0) continue;
       if (o.max_scenes > 0 && static_cast<int64_t>(items.size()) >= o.max_scenes) break;
       items.push_back({static_cast<int>(i), j});
     }

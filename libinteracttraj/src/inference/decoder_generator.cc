@@ -1,6 +1,7 @@
 // The decoder as a generator (inference/decoder_generator.h).
 #include "interacttraj/inference/decoder_generator.h"
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
@@ -32,7 +33,15 @@ struct DecoderGenerator::Impl {
   DecoderGeneratorOptions options;
   torch::Generator gen = at::detail::createCPUGenerator(0);
   int64_t off_segments = 0;
+  std::map<std::string, int64_t> counters;  ///< of the last generate_batch (last_counters)
 };
+
+namespace {
+using Clock = std::chrono::steady_clock;
+int64_t micros_since(Clock::time_point t0) {
+  return std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - t0).count();
+}
+}  // namespace
 
 DecoderGenerator::DecoderGenerator(const DecoderGeneratorOptions& options, const codes::CodeOptions& codes)
     : impl_(std::make_unique<Impl>()) {
@@ -53,13 +62,14 @@ DecoderGenerator::~DecoderGenerator() = default;
 
 const std::string& DecoderGenerator::checkpoint_dir() const { return impl_->dir; }
 
-std::map<std::string, int64_t> DecoderGenerator::last_counters() const { return {}; }
+std::map<std::string, int64_t> DecoderGenerator::last_counters() const { return impl_->counters; }
 
 std::vector<scene::Scene> DecoderGenerator::generate_batch(const std::vector<codes::SceneCodes>& all_codes,
                                                            const std::vector<const scene::Map*>& maps) {
   ITRAJ_CHECK(all_codes.size() == maps.size() && !all_codes.empty(), "decoder: %zu code sets for %zu maps",
               all_codes.size(), maps.size());
   const int T = impl_->meta.num_steps;
+  const Clock::time_point t_prepare = Clock::now();
   std::vector<tensor::WindowSample> samples(all_codes.size());
   for (size_t b = 0; b < all_codes.size(); ++b) {
     const codes::SceneCodes& c = all_codes[b];
@@ -99,10 +109,15 @@ std::vector<scene::Scene> DecoderGenerator::generate_batch(const std::vector<cod
   std::vector<const tensor::WindowSample*> ptrs;
   for (const auto& s : samples) ptrs.push_back(&s);
   const tensor::DecoderInput in = tensor::collate_input(ptrs, impl_->sample.range_m);
+  const int64_t prepare_us = micros_since(t_prepare);
   torch::NoGradGuard no_grad;
+  const Clock::time_point t_forward = Clock::now();
   const model::DecoderOutput out = impl_->decoder(in);
+  const int64_t forward_us = micros_since(t_forward);
+  const Clock::time_point t_post = Clock::now();
   model::DecodeOptions dopt;
   dopt.sample = impl_->options.sample;
+  if (impl_->options.constrain_start) dopt.constrain_start = &impl_->config.codes;
   const model::DecodedAgents a = model::decode_agents(out, in, dopt, impl_->gen);
   const auto pos = a.position.to(torch::kFloat64).contiguous();
   const auto head = a.heading.to(torch::kFloat64).contiguous();
@@ -142,6 +157,11 @@ std::vector<scene::Scene> DecoderGenerator::generate_batch(const std::vector<cod
     }
     result.push_back(std::move(sc));
   }
+  impl_->counters = {{"scenes", static_cast<int64_t>(result.size())},
+                     {"segments", static_cast<int64_t>(in.segments.size(1))},
+                     {"prepare_us", prepare_us},
+                     {"forward_us", forward_us},
+                     {"postprocess_us", micros_since(t_post)}};
   return result;
 }
 
@@ -165,7 +185,7 @@ void register_decoder_generator() {
   static std::once_flag once;
   std::call_once(once, [] {
     generate::register_generator(
-        "decoder", "the trained code-to-trajectory decoder (params: checkpoint=DIR, sample=0|1, seed=N, threads=N)",
+        "decoder", "the trained code-to-trajectory decoder (params: checkpoint=DIR, sample=0|1, seed=N, threads=N, constrain=0|1)",
         [](const generate::GeneratorConfig& cfg) -> std::unique_ptr<generate::Generator> {
           DecoderGeneratorOptions o;
           for (const auto& [k, v] : cfg.params) {
@@ -176,11 +196,14 @@ void register_decoder_generator() {
               o.sample = v == "1";
             } else if (k == "seed") {
               o.seed = std::strtoull(v.c_str(), nullptr, 10);
+            } else if (k == "constrain") {
+              ITRAJ_CHECK(v == "0" || v == "1", "decoder: parameter constrain must be 0 or 1, found '%s'", v.c_str());
+              o.constrain_start = v == "1";
             } else if (k == "threads") {
               o.threads = std::atoi(v.c_str());
               ITRAJ_CHECK(o.threads >= 1, "decoder: parameter threads must be >= 1, found '%s'", v.c_str());
             } else {
-              ITRAJ_FAIL("decoder: unknown parameter '%s' (known: checkpoint, sample, seed, threads)", k.c_str());
+              ITRAJ_FAIL("decoder: unknown parameter '%s' (known: checkpoint, sample, seed, threads, constrain)", k.c_str());
             }
           }
           return std::make_unique<DecoderGenerator>(o, cfg.codes);

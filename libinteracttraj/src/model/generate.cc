@@ -1,6 +1,10 @@
 // Decoder outputs -> agents (model/generate.h).
 #include "interacttraj/model/generate.h"
 
+#include <cmath>
+#include <limits>
+#include <vector>
+
 #include "interacttraj/model/loss.h"
 #include "interacttraj/model/mixture.h"
 
@@ -8,17 +12,78 @@ namespace itraj::model {
 
 using torch::Tensor;
 
+Tensor code_consistent_segments(const tensor::DecoderInput& in, const codes::CodeOptions& co) {
+  const int64_t B = in.segments.size(0), S = in.segments.size(1), N = in.vehicle_code.size(1);
+  const Tensor segs = (in.segments.to(torch::kCPU, torch::kFloat64) * in.range_m).contiguous();
+  const Tensor smask = in.segment_mask.to(torch::kCPU).contiguous();
+  const Tensor vc = in.vehicle_code.to(torch::kCPU, torch::kFloat32).contiguous();
+  const Tensor vmask = in.vehicle_mask.to(torch::kCPU).contiguous();
+  Tensor allowed = torch::zeros({B, N, S}, torch::kBool);
+  const auto seg_a = segs.accessor<double, 3>();
+  const auto smask_a = smask.accessor<bool, 2>();
+  const auto vc_a = vc.accessor<float, 3>();
+  const auto vmask_a = vmask.accessor<bool, 2>();
+  auto al = allowed.accessor<bool, 3>();
+  std::vector<int> region(static_cast<size_t>(S)), bin(static_cast<size_t>(S)), dir(static_cast<size_t>(S));
+  std::vector<double> dist(static_cast<size_t>(S));
+  for (int64_t b = 0; b < B; ++b) {
+    for (int64_t k = 0; k < S; ++k) {
+      const geometry::Vec2 p1{seg_a[b][k][0], seg_a[b][k][1]}, p2{seg_a[b][k][2], seg_a[b][k][3]};
+      const geometry::Vec2 mid{0.5 * (p1.x + p2.x), 0.5 * (p1.y + p2.y)};
+      dist[k] = std::hypot(mid.x, mid.y);
+      region[k] = codes::region_of_offset(mid, 0.0, co.num_regions);
+      bin[k] = codes::distance_bin(dist[k], co.vehicle_distance_gap_m, co.distance_range_m);
+      dir[k] = static_cast<int>(codes::direction_of(std::atan2(p2.y - p1.y, p2.x - p1.x)));
+    }
+    for (int64_t i = 0; i < N; ++i) {
+      if (!vmask_a[b][i]) {
+        for (int64_t k = 0; k < S; ++k) al[b][i][k] = smask_a[b][k];
+        continue;
+      }
+      const int want_region = static_cast<int>(std::lround(vc_a[b][i][0]));
+      const int want_bin = static_cast<int>(std::lround(vc_a[b][i][1]));
+      const int want_dir = static_cast<int>(std::lround(vc_a[b][i][2]));
+      const bool ego = i == 0 || want_region < 0;
+      // Tiers, strictest first; the first with a real segment wins.
+      for (int tier = 0; tier < 4; ++tier) {
+        int64_t n = 0;
+        for (int64_t k = 0; k < S; ++k) {
+          bool ok = smask_a[b][k];
+          if (ego) {
+            if (tier == 0) ok = ok && dist[k] <= co.lane_match_max_distance_m && dir[k] == 0;
+            else if (tier == 1) ok = ok && dir[k] == 0 && dist[k] <= co.vehicle_distance_gap_m;
+            else if (tier == 2) ok = ok && dist[k] <= co.vehicle_distance_gap_m;
+          } else {
+            if (tier <= 2) ok = ok && region[k] == want_region;
+            if (tier <= 1) ok = ok && bin[k] == want_bin;
+            if (tier == 0) ok = ok && dir[k] == want_dir;
+          }
+          al[b][i][k] = ok;
+          n += ok ? 1 : 0;
+        }
+        if (n > 0) break;
+      }
+    }
+  }
+  return allowed;
+}
+
 DecodedAgents decode_agents(const DecoderOutput& out, const tensor::DecoderInput& in, const DecodeOptions& o,
                             c10::optional<torch::Generator> generator) {
   torch::NoGradGuard no_grad;
   DecodedAgents a;
   const int64_t B = out.segment_logits.size(0), N = out.segment_logits.size(1);
   torch::Generator gen = generator.has_value() ? *generator : at::detail::getDefaultCPUGenerator();
+  Tensor logits = out.segment_logits;
+  if (o.constrain_start != nullptr) {
+    const Tensor allowed = code_consistent_segments(in, *o.constrain_start).to(logits.device());
+    logits = logits.masked_fill(allowed.logical_not(), -std::numeric_limits<float>::infinity());
+  }
   if (o.sample) {
-    const Tensor p = torch::softmax(out.segment_logits, -1).reshape({B * N, -1});
+    const Tensor p = torch::softmax(logits, -1).reshape({B * N, -1});
     a.segment = torch::multinomial(p, 1, true, gen).view({B, N});
   } else {
-    a.segment = out.segment_logits.argmax(-1);
+    a.segment = logits.argmax(-1);
   }
   const Tensor pos = o.sample ? gmm2d_sample(out.position, gen) : gmm2d_mode(out.position);
   const Tensor rel_heading = o.sample ? gmm1d_sample(out.heading, gen) : gmm1d_mode(out.heading);

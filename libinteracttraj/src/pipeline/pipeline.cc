@@ -2,6 +2,7 @@
 
 #include "interacttraj/generate/generator.h"
 
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -44,6 +45,12 @@ Agreement compare_codes(const codes::SceneCodes& requested, const codes::SceneCo
           "V%zu type: asked %s, drawn %s", i + 1,
           codes::to_string(static_cast<codes::TrajectoryType>(rt)),
           dt >= 0 ? codes::to_string(static_cast<codes::TrajectoryType>(dt)) : "none"));
+    }
+    for (int k = 0; k < codes::kNumSpeedSamples; ++k) {
+      const int rs = requested.vehicles[i].speed[k], ds = drawn.vehicles[i].speed[k];
+      if (rs == codes::kMissing) continue;
+      a.speed_samples += 1;
+      if (ds != codes::kMissing && std::abs(rs - ds) <= 1) a.speeds_within_one += 1;
     }
     if (i == 0 || i >= requested.interactions.size() || i >= drawn.interactions.size()) continue;
     const int rp = requested.interactions[i].region[codes::kNumSamples - 1];
@@ -100,8 +107,10 @@ CodesToScene scene_from_codes(const codes::SceneCodes& requested, const Pipeline
                                         options.map_library.c_str(),
                                         static_cast<long long>(r.index), r.distance);
   }
-  out.generator = options.generator;
-  if (options.generator == "baseline" && options.generator_params.empty()) {
+  out.generator = options.instance ? options.instance->name() : options.generator;
+  if (options.instance) {
+    out.scene = options.instance->generate(requested, map, nullptr);
+  } else if (options.generator == "baseline" && options.generator_params.empty()) {
     out.scene = generate::generate_baseline(requested, map, options.codes, options.baseline, &out.baseline);
   } else {
     generate::GeneratorConfig gc;
@@ -115,6 +124,11 @@ CodesToScene scene_from_codes(const codes::SceneCodes& requested, const Pipeline
   const codes::ExtractedCodes drawn = codes::extract_codes_detailed(out.scene, options.codes);
   out.drawn = drawn.codes;
   out.map_code = drawn.codes.map;
+  out.agreement = compare_generated(requested, drawn);
+  return out;
+}
+
+Agreement compare_generated(const codes::SceneCodes& requested, const codes::ExtractedCodes& drawn) {
   // Psi orders rows by distance at step 0, which can differ from the requested order when two
   // vehicles land at similar distances: compare request row i with the row of generated agent i.
   codes::SceneCodes aligned;
@@ -133,8 +147,7 @@ CodesToScene scene_from_codes(const codes::SceneCodes& requested, const Pipeline
     aligned.vehicles.push_back(v);
     aligned.interactions.push_back(c);
   }
-  out.agreement = compare_codes(requested, aligned);
-  return out;
+  return compare_codes(requested, aligned);
 }
 
 TextToScene scene_from_text(const std::string& description, const PipelineOptions& options,

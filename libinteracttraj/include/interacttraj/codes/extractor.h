@@ -22,6 +22,13 @@
 
 namespace itraj::codes {
 
+/// How Psi finds the lanes near a point (lane matching, projections, the map code's
+/// cross-section and junction arms). kIndexed, the default: a uniform grid of lanes and per-lane
+/// boxes of 16-segment chunks, so a lookup examines the few lanes and segments near the point.
+/// kScan: every lane and every segment, as Psi did before the index; kept for the benchmark
+/// (bench_codes_metrics) and for the tests that check that both give the same codes, bit for bit.
+enum class LaneSearch : int8_t { kIndexed = 0, kScan = 1 };
+
 /// What the trajectory-type rule looked at, for one agent (valid steps only).
 struct TrajectoryFeatures {
   int valid_steps = 0;
@@ -40,15 +47,42 @@ struct TrajectoryFeatures {
   /// net displacement of a constant-curvature path that follows a curved road has none.
   double lateral_bisector_m = 0.0;
   double heading_change_rad = 0.0;  ///< sum of wrapped step-to-step yaw differences (unwrapped)
+  // ---- Lane evidence (docs/codes.md, "Trajectory types"); with a map only ----
   /// Sideways motion relative to the lanes: the signed offset (> 0 left) of the last valid
-  /// position from the lane the agent started on, followed through exit links, minus the
+  /// position from the agent's route lane (the lane matched to its first valid state, followed
+  /// through exit links; at a fork of exits that leave together, the one it follows), minus the
   /// starting offset. Removes road curvature and ramp geometry. NaN without a map or when no lane
   /// matches the first valid state (lane_match_max_distance_m, lane_match_max_heading_rad).
   double lane_lateral_m = std::numeric_limits<double>::quiet_NaN();
+  /// The same offset change at the start, middle and end of the last sample interval (valid steps
+  /// only): their smallest magnitude with their common sign (0 when the sign changes). NaN with
+  /// lane_lateral_m.
+  double lane_lateral_held_m = std::numeric_limits<double>::quiet_NaN();
+  /// How much the route lanes' direction varies where that offset is held (max - min at the
+  /// start, middle and end of the last sample interval, on 5 m chords). NaN with lane_lateral_m.
+  double route_bend_rad = std::numeric_limits<double>::quiet_NaN();
+  int64_t start_lane_id = -1;  ///< the lane matched to the first valid state, -1 none
+  int64_t route_lane_id = -1;  ///< the route's lane at the last valid state
+  int64_t end_lane_id = -1;    ///< the lane matched to the last valid state on its own, -1 none
+  /// The map has lanes but the agent is off them: no lane matches its first valid state, or none
+  /// matches its last and that is more than 1.5 lane widths from its route lane (a lot, a
+  /// driveway). Nearer, the agent is on a lane the map lacks (or cropped away), or on the
+  /// extension of a lane that leaves the map: not "off".
+  bool off_lanes = false;
+  /// A change of lane in the lane graph: the end lane is another lane beside the route lane (not
+  /// on the route, not linked to its lane by exits; within lane_change_max_heading_change_rad of
+  /// its direction there), nearer to the last position than the route lane and at least
+  /// lane_change_min_lateral_lane_widths lane widths from it there.
+  bool lane_graph_change = false;
+  /// When the track ends on a junction lane (flagged, or crossing another lane) and |heading
+  /// change| >= lane_change_max_heading_change_rad: the turn (> 0 left) from the first valid
+  /// heading to the direction in which the junction movement it is on leaves the junction. NaN
+  /// otherwise.
+  double junction_turn_rad = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Features of one agent's valid states (uses options.sample_interval_s and
-/// options.speed_from_positions); lane_lateral_m only when a map (same frame) is given.
+/// options.speed_from_positions); the lane evidence only when a map (same frame) is given.
 [[nodiscard]] TrajectoryFeatures trajectory_features(const scene::Agent& agent, double dt_s,
                                                      const CodeOptions& options,
                                                      const scene::Map* map = nullptr);
@@ -59,12 +93,18 @@ struct TrajectoryFeatures {
 ///   2. fewer than 2 valid steps and not a stop: straight;
 ///   3. turn:   |heading change| >= turn_min_heading_change_rad (2 delta_a) and lateral_m of the
 ///              same sign with |lateral_m| >= turn_min_lateral_lane_widths * lane_width_m (left
-///              when the heading change is > 0); otherwise straight;
-///   4. lane change, with a lane route (lane_lateral_m not NaN):
-///              |lane_lateral_m| >= lane_change_min_lateral_lane_widths * lane_width_m (left > 0);
-///      without one: |heading change| < lane_change_max_heading_change_rad (delta_a), lateral_m
-///              and lateral_bisector_m of the same sign and the smaller magnitude >= that bound;
-///   5. straight otherwise.
+///              when the heading change is > 0);
+///   4. turn inside a junction: junction_turn_rad not NaN, |junction_turn_rad| >= 2 delta_a and
+///              the heading change (>= delta_a, by the feature's definition) of its sign;
+///   5. |heading change| >= 2 delta_a otherwise: straight;
+///   6. lane change (bound b = lane_change_min_lateral_lane_widths * lane_width_m, left > 0):
+///      on lanes (lane_lateral_m not NaN, not off_lanes): lane_graph_change and |lane_lateral_m|
+///              >= b, or |lane_lateral_held_m| >= b along lanes that do not bend (route_bend_rad
+///              < 5 deg);
+///      off lanes (off_lanes): |heading change| < delta_a, lateral_m and lateral_bisector_m of
+///              the same sign and the smaller magnitude in [b, 1.5 lane widths];
+///      without a map: the same without the upper bound;
+///   7. straight otherwise.
 [[nodiscard]] TrajectoryType classify_trajectory(const TrajectoryFeatures& f,
                                                  const CodeOptions& options);
 
@@ -88,6 +128,9 @@ struct MapAnalysis {
 /// Throws itraj::Error when it does not. `analysis` (optional) receives the evidence.
 [[nodiscard]] MapCode extract_map_code(const scene::Scene& window, const CodeOptions& options,
                                        MapAnalysis* analysis = nullptr);
+/// The same with an explicit lane search (the same map code either way).
+[[nodiscard]] MapCode extract_map_code(const scene::Scene& window, const CodeOptions& options,
+                                       MapAnalysis* analysis, LaneSearch search);
 
 /// Psi with its evidence: the codes, which agent each row is, and the trajectory features.
 struct ExtractedCodes {
@@ -105,6 +148,9 @@ struct ExtractedCodes {
 /// (valid == false) are never read and may hold anything.
 [[nodiscard]] ExtractedCodes extract_codes_detailed(const scene::Scene& scene,
                                                     const CodeOptions& options = {});
+/// The same with an explicit lane search (the same codes and evidence either way).
+[[nodiscard]] ExtractedCodes extract_codes_detailed(const scene::Scene& scene, const CodeOptions& options,
+                                                    LaneSearch search);
 [[nodiscard]] SceneCodes extract_codes(const scene::Scene& scene, const CodeOptions& options = {});
 
 }  // namespace itraj::codes

@@ -108,7 +108,8 @@ struct EvaluateOptions {
   std::string generator = "baseline";
   std::map<std::string, std::string> generator_params;
   EvaluatorOptions evaluator;
-  int64_t max_scenes = 0;  ///< > 0: only the first N scenes (shard order)
+  int64_t max_scenes = 0;  ///< > 0: only the first N scenes (shard order; after `every`)
+  int64_t every = 1;       ///< >= 1: only every N-th scene in shard order (the 1st, (N+1)-th, ...)
   int threads = 1;
   bool progress = true;    ///< itraj::ProgressBar on stderr (drawn only on a terminal)
 };

@@ -6,10 +6,13 @@
 // in row order (agent 0 = the ego), T = the model's window length, dt = 0.1 s; each vehicle on
 // its predicted start segment at its predicted in-segment position, heading, speed and box, its
 // trajectory from the head of its trajectory type (model/generate.h). Mixtures are decoded by
-// their mode (deterministic) unless `sample` is set; sampling is seeded.
+// their mode (deterministic) unless `sample` is set; sampling is seeded. The start segment is
+// chosen among the segments that agree with the row's region, distance bin and direction unless
+// constrain_start is off.
 //
 // Generator parameters (GeneratorConfig::params): checkpoint=DIR (a checkpoint, a run directory
-// or a model directory; default: default_model_dir()), sample=0|1, seed=N, threads=N.
+// or a model directory; default: default_model_dir()), sample=0|1, seed=N, threads=N,
+// constrain=0|1 (code-consistent start segments, default 1).
 #pragma once
 
 #include <cstdint>
@@ -31,6 +34,9 @@ struct DecoderGeneratorOptions {
   bool sample = false;       ///< draw from the mixtures instead of taking their modes
   uint64_t seed = 0;         ///< for sample = true
   int threads = 1;           ///< intra-op threads
+  /// Code-consistent start segments (model::DecodeOptions::constrain_start; docs/model.md,
+  /// "Generation"): on by default; off gives the paper's plain decoding over all segments.
+  bool constrain_start = true;
 };
 
 class DecoderGenerator : public generate::Generator {

@@ -9,6 +9,7 @@
 
 #include <torch/torch.h>
 
+#include "interacttraj/codes/code_book.h"
 #include "interacttraj/model/decoder.h"
 #include "interacttraj/tensor/batch.h"
 
@@ -17,7 +18,18 @@ namespace itraj::model {
 struct DecodeOptions {
   bool sample = false;
   double min_box_m = 0.5;   ///< boxes are clipped below at this length and width
+  /// Code-consistent start segments (docs/model.md, "Generation"): when set, a vehicle's start
+  /// segment is chosen only among the segments whose midpoint lies in the row's region and
+  /// distance bin and whose direction class is the row's (the ego row: segments within
+  /// lane_match_max_distance_m of the ego, parallel same), relaxing to region and distance, then
+  /// to the region alone, when no segment qualifies. The code book is the model's. Null: the
+  /// paper's plain argmax (or draw) over all segments, as validation during training does.
+  const codes::CodeOptions* constrain_start = nullptr;
 };
+
+/// The candidate mask of constrain_start: [B, N, S] bool (true = allowed), every row with at
+/// least one allowed real segment when its window has one.
+[[nodiscard]] torch::Tensor code_consistent_segments(const tensor::DecoderInput& in, const codes::CodeOptions& codes);
 
 /// Shapes: B windows, N rows, T = F + 1 steps (step 0 is the start state).
 struct DecodedAgents {

@@ -13,12 +13,15 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "interacttraj/codes/code_book.h"
 #include "interacttraj/codes/codes.h"
+#include "interacttraj/codes/extractor.h"
 #include "interacttraj/generate/baseline.h"
+#include "interacttraj/generate/generator.h"
 #include "interacttraj/llm/client.h"
 #include "interacttraj/mapgen/builder.h"
 #include "interacttraj/scene/scene.h"
@@ -44,6 +47,10 @@ struct PipelineOptions {
   /// inference/decoder_generator.h), with its parameters (e.g. checkpoint=DIR).
   std::string generator = "baseline";
   std::map<std::string, std::string> generator_params;
+  /// A generator made once (generate::make_generator) and reused by every call, e.g. a decoder
+  /// whose model should be loaded only once. When set, `generator` and `generator_params` are
+  /// not used to make one (CodesToScene::generator still reports instance->name()).
+  std::shared_ptr<generate::Generator> instance;
   /// Throws itraj::Error naming the bad option (e.g. kLibrary without a library path).
   void validate() const;
 };
@@ -55,6 +62,8 @@ struct Agreement {
   int types_agree = 0;           ///< vehicle dim 9 (trajectory type)
   int interaction_rows = 0;      ///< non-ego rows with a requested final region
   int final_regions_agree = 0;   ///< interaction p4 (region at the last sample)
+  int speed_samples = 0;         ///< requested speed bins (vehicle dims 3..8, rows both have) that are set
+  int speeds_within_one = 0;     ///< ... of which Psi's bin of the drawn scene is within one bin
   bool map_agrees = false;       ///< the map code of the drawn map equals the requested one
   std::vector<std::string> mismatches;  ///< one line per disagreement ("V2 type: asked left-turn, drawn straight")
 };
@@ -92,6 +101,11 @@ struct TextToScene {
 [[nodiscard]] Agreement compare_codes(const codes::SceneCodes& requested,
                                       const codes::SceneCodes& drawn);
 
+/// The agreement of Psi of a generated scene with `requested`, where generated agent i was drawn
+/// from request row i: request row i is compared with Psi's row of agent i (Psi orders rows by
+/// distance, which may differ from the request's order).
+[[nodiscard]] Agreement compare_generated(const codes::SceneCodes& requested,
+                                          const codes::ExtractedCodes& drawn);
 /// Reads codes from a file: the prompt's answer format or JSON (detected by the first
 /// non-blank character '{'). Errors name the file and line.
 [[nodiscard]] codes::SceneCodes read_codes_file(const std::string& path,
