@@ -69,5 +69,6 @@ function(itraj_add_test name)
   gtest_discover_tests(${name}_test
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     PROPERTIES LABELS "${T_LABELS}"
-    DISCOVERY_MODE PRE_TEST)
+    DISCOVERY_MODE PRE_TEST
+    DISCOVERY_TIMEOUT 120)  # LibTorch test binaries can take seconds to start on a loaded machine
 endfunction()

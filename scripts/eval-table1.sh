@@ -2,8 +2,8 @@
 # Evaluates every row of Table 1 (docs/results.md) on the same windows with the same protocol and
 # writes one metrics JSON per row and variant into OUT (default docs/results/table1):
 #   baseline                 the codes-only baseline (no learning)
-#   lctgen_like, no_interaction, full, full_no_reldist
-#                            runs/table1-{lct,noint,full,norel} (scripts/train-table1.sh)
+#   lctgen_like, no_interaction, full, full_no_reldist, full_rel01
+#                            runs/table1-{lct,noint,full,norel,rel01} (scripts/train-table1.sh)
 #   default                  the shipped model, data/models/default (configs/sumo.yaml, 1000 steps)
 #   full_plain, default_plain  the same two models with the paper's plain decoding (constrain=0)
 # Every learned row decodes with code-consistent start segments (docs/model.md, "Generation")
@@ -32,10 +32,10 @@ mkdir -p "$OUT"
 WOMD_TF=../shared/fixtures/womd/motion_data_one_scenario.tfrecord
 WOMD=runs/womd-fixture
 if [ -f "$WOMD_TF" ] && [ ! -d "$WOMD" ]; then
-  build/bin/preprocess --source womd --input "$WOMD_TF" --output "$WOMD" > /dev/null
+  build/bin/preprocess --source womd --input "$WOMD_TF" --output "$WOMD" --stride-s 1 > /dev/null
 fi
 rows=(baseline: lctgen_like:runs/table1-lct no_interaction:runs/table1-noint full:runs/table1-full
-      full_no_reldist:runs/table1-norel full_plain:runs/table1-full default:data/models/default
+      full_no_reldist:runs/table1-norel full_rel01:runs/table1-rel01 full_plain:runs/table1-full default:data/models/default
       default_plain:data/models/default)
 for row in "${rows[@]}"; do
   name=${row%%:*}; ckpt=${row#*:}

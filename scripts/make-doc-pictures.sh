@@ -33,7 +33,7 @@ while IFS=$'\t' read -r name text; do
 done < <(/usr/bin/python3 -c 'import json, sys
 for c in json.load(open(sys.argv[1]))["cases"]: print(c["name"] + "\t" + c["text"])' scripts/demo_descriptions.json)
 if [ -z "$WINDOW" ]; then
-  WINDOW="$(ls data/sumo/test/*.h5 | head -1):40"
+  WINDOW="data/sumo/test/grid2_tls_3l-s1102-00000.h5:60"
 fi
 shard=${WINDOW%:*}; index=${WINDOW##*:}
 if [ -f "$shard" ]; then

@@ -15,7 +15,8 @@ import sys
 
 ROWS = [("baseline", "codes-only baseline"), ("lctgen_like", "`lctgen_like`"),
         ("no_interaction", "`no_interaction`"), ("full", "`full`"),
-        ("full_no_reldist", "`full` w/o rel. distance"), ("full_plain", "`full`, plain decoding"),
+        ("full_no_reldist", "`full` w/o rel. distance"), ("full_rel01", "`full`, rel. distance x 0.1"),
+        ("full_plain", "`full`, plain decoding"),
         ("default", "shipped model (`full`, 1000 steps)"), ("default_plain", "shipped model, plain decoding")]
 TYPES = ["straight", "left-turn", "right-turn", "left-change-lane", "right-change-lane", "stop"]
 INTER = ["follow", "yield", "merge", "overtake"]
@@ -76,12 +77,15 @@ def targets(d):
     full, noint, lct, base = g("full"), g("no_interaction"), g("lctgen_like"), g("baseline")
     def line(ok, text):
         out.append(f"- {'met' if ok else '**missed**'}: {text}")
+    def gain_text(gain, other):
+        return (f"`full` mADE {100 * gain:.1f}% lower than `{other}`" if gain >= 0
+                else f"`full` mADE {-100 * gain:.1f}% higher than `{other}`")
     if full and noint:
         gain = 1 - full["mADE"] / noint["mADE"]
-        line(gain >= 0.15, f"`full` mADE {100 * gain:.1f}% lower than `no_interaction` (target >= 15%)")
+        line(gain >= 0.15, gain_text(gain, "no_interaction") + " (target: at least 15% lower)")
     if full and lct:
         gain = 1 - full["mADE"] / lct["mADE"]
-        line(gain >= 0.20, f"`full` mADE {100 * gain:.1f}% lower than `lctgen_like` (target >= 20%)")
+        line(gain >= 0.20, gain_text(gain, "lctgen_like") + " (target: at least 20% lower)")
     if base:
         for r, label in ROWS[1:]:
             x = g(r)

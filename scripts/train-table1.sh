@@ -6,6 +6,7 @@
 #   runs/table1-norel    model.variant=full, loss.relative_distance=0 (no Eq. 9 term)
 #   runs/table1-noint    model.variant=no_interaction
 #   runs/table1-lct      model.variant=lctgen_like
+#   runs/table1-rel01    model.variant=full, loss.relative_distance=0.1 (the term at a tenth)
 # Each run resumes when its directory already has checkpoints. Then evaluate them with
 # scripts/eval-table1.sh. SUMO TRAFFIC IS SIMULATED, NOT RECORDED.
 #
@@ -39,7 +40,8 @@ run() {  # NAME SETS...
   echo "train-table1: $name finished: $(tail -1 "$dir.log")"
 }
 mkdir -p runs
-( run full --set model.variant=full; run norel --set model.variant=full --set loss.relative_distance=0 ) &
+( run full --set model.variant=full; run norel --set model.variant=full --set loss.relative_distance=0
+  run rel01 --set model.variant=full --set loss.relative_distance=0.1 ) &
 a=$!
 ( run noint --set model.variant=no_interaction; run lct --set model.variant=lctgen_like ) &
 b=$!

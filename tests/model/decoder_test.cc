@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "interacttraj/codes/extractor.h"
@@ -308,6 +309,34 @@ TEST(Generate, CodeConsistentStartSegmentsFollowRegionDistanceAndDirection) {
   EXPECT_EQ(chosen[0][1].item<int64_t>(), 1);
   EXPECT_EQ(chosen[0][2].item<int64_t>(), 2);
   EXPECT_EQ(chosen[0][3].item<int64_t>(), 3);
+}
+
+TEST(Generate, TwoVehiclesDoNotStartInOnePlace) {
+  // Segments 1 and 4 are both front / 15-30 m / parallel same, 7 m apart on one lane. The logits
+  // of both rows prefer segment 1: the first row takes it, the second the next best free one.
+  tensor::DecoderInput in = four_segments({{-1, 0, 0}, {0, 1, 0}, {0, 1, 0}});
+  in.segments[0][4][0] = 25.0f / 50.0f;
+  in.segments[0][4][2] = 30.0f / 50.0f;
+  in.segment_mask[0][4] = true;
+  const Tensor allowed = code_consistent_segments(in, codes::CodeOptions{});
+  EXPECT_EQ(allowed_of(allowed, 1), (std::vector<int>{1, 4}));
+  Tensor logits = torch::zeros({1, 3, 5});
+  logits.select(-1, 1).fill_(5.0);
+  logits.select(-1, 0).fill_(9.0);  // the ego's own segment is the best of all for everyone
+  const Tensor masked = logits.masked_fill(allowed.logical_not(), -std::numeric_limits<float>::infinity());
+  const Tensor c = exclusive_start_segments(masked, in, false, at::detail::createCPUGenerator(1));
+  EXPECT_EQ(c[0][0].item<int64_t>(), 0);
+  EXPECT_EQ(c[0][1].item<int64_t>(), 1);
+  EXPECT_EQ(c[0][2].item<int64_t>(), 4) << "segment 1 is held by row 1";
+  // When the only allowed segment is held, the row falls back to it.
+  Tensor only1 = masked.clone();
+  only1[0][2][4] = -std::numeric_limits<float>::infinity();
+  EXPECT_EQ(exclusive_start_segments(only1, in, false, at::detail::createCPUGenerator(1))[0][2].item<int64_t>(), 1);
+  // Sampling respects the same holds.
+  for (uint64_t seed = 0; seed < 5; ++seed) {
+    const Tensor d = exclusive_start_segments(masked, in, true, at::detail::createCPUGenerator(seed));
+    EXPECT_NE(d[0][1].item<int64_t>(), d[0][2].item<int64_t>()) << "seed " << seed;
+  }
 }
 
 TEST(Generate, ConstrainedDecodingPlacesEachRowInItsBin) {

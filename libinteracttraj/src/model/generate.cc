@@ -1,6 +1,7 @@
 // Decoder outputs -> agents (model/generate.h).
 #include "interacttraj/model/generate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -68,6 +69,55 @@ Tensor code_consistent_segments(const tensor::DecoderInput& in, const codes::Cod
   return allowed;
 }
 
+Tensor exclusive_start_segments(const Tensor& masked_logits, const tensor::DecoderInput& in, bool sample,
+                                torch::Generator gen) {
+  const int64_t B = masked_logits.size(0), N = masked_logits.size(1), S = masked_logits.size(2);
+  const Tensor lg = masked_logits.to(torch::kCPU, torch::kFloat32).contiguous();
+  const Tensor segs = (in.segments.to(torch::kCPU, torch::kFloat64) * in.range_m).contiguous();
+  const Tensor vmask = in.vehicle_mask.to(torch::kCPU).contiguous();
+  const auto lg_a = lg.accessor<float, 3>();
+  const auto seg_a = segs.accessor<double, 3>();
+  const auto vm_a = vmask.accessor<bool, 2>();
+  Tensor chosen = torch::zeros({B, N}, torch::kInt64);
+  auto ch_a = chosen.accessor<int64_t, 2>();
+  constexpr float kNegInf = -std::numeric_limits<float>::infinity();
+  std::vector<float> row(static_cast<size_t>(S));
+  std::vector<char> held(static_cast<size_t>(S));
+  for (int64_t b = 0; b < B; ++b) {
+    std::fill(held.begin(), held.end(), 0);
+    for (int64_t i = 0; i < N; ++i) {
+      bool any_free = false, any = false;
+      for (int64_t k = 0; k < S; ++k) {
+        any = any || lg_a[b][i][k] > kNegInf;
+        any_free = any_free || (lg_a[b][i][k] > kNegInf && !held[k]);
+      }
+      for (int64_t k = 0; k < S; ++k) row[k] = (any_free && held[k]) ? kNegInf : lg_a[b][i][k];
+      int64_t c = 0;
+      if (!any) {
+        c = 0;
+      } else if (sample) {
+        const Tensor p = torch::softmax(torch::from_blob(row.data(), {S}, torch::kFloat32).clone(), 0);
+        c = torch::multinomial(p, 1, true, gen).item<int64_t>();
+      } else {
+        c = static_cast<int64_t>(std::max_element(row.begin(), row.end()) - row.begin());
+      }
+      ch_a[b][i] = c;
+      if (!vm_a[b][i]) continue;
+      const double cx = 0.5 * (seg_a[b][c][0] + seg_a[b][c][2]), cy = 0.5 * (seg_a[b][c][1] + seg_a[b][c][3]);
+      const double ch = std::atan2(seg_a[b][c][3] - seg_a[b][c][1], seg_a[b][c][2] - seg_a[b][c][0]);
+      const double ux = std::cos(ch), uy = std::sin(ch);
+      for (int64_t k = 0; k < S; ++k) {
+        const double kx = 0.5 * (seg_a[b][k][0] + seg_a[b][k][2]) - cx, ky = 0.5 * (seg_a[b][k][1] + seg_a[b][k][3]) - cy;
+        const double kh = std::atan2(seg_a[b][k][3] - seg_a[b][k][1], seg_a[b][k][2] - seg_a[b][k][0]);
+        const double along = kx * ux + ky * uy, across = -kx * uy + ky * ux;
+        const double dh = std::fabs(std::remainder(kh - ch, 2.0 * geometry::kPi));
+        if (k == c || (std::fabs(along) < 5.0 && std::fabs(across) < 1.5 && dh < geometry::kPi / 6.0)) held[k] = 1;
+      }
+    }
+  }
+  return chosen.to(masked_logits.device());
+}
+
 DecodedAgents decode_agents(const DecoderOutput& out, const tensor::DecoderInput& in, const DecodeOptions& o,
                             c10::optional<torch::Generator> generator) {
   torch::NoGradGuard no_grad;
@@ -78,8 +128,8 @@ DecodedAgents decode_agents(const DecoderOutput& out, const tensor::DecoderInput
   if (o.constrain_start != nullptr) {
     const Tensor allowed = code_consistent_segments(in, *o.constrain_start).to(logits.device());
     logits = logits.masked_fill(allowed.logical_not(), -std::numeric_limits<float>::infinity());
-  }
-  if (o.sample) {
+    a.segment = exclusive_start_segments(logits, in, o.sample, gen);
+  } else if (o.sample) {
     const Tensor p = torch::softmax(logits, -1).reshape({B * N, -1});
     a.segment = torch::multinomial(p, 1, true, gen).view({B, N});
   } else {

@@ -22,7 +22,8 @@ struct DecodeOptions {
   /// segment is chosen only among the segments whose midpoint lies in the row's region and
   /// distance bin and whose direction class is the row's (the ego row: segments within
   /// lane_match_max_distance_m of the ego, parallel same), relaxing to region and distance, then
-  /// to the region alone, when no segment qualifies. The code book is the model's. Null: the
+  /// to the region alone, when no segment qualifies; rows then take their segments in order, one
+  /// vehicle to a place (exclusive_start_segments). The code book is the model's. Null: the
   /// paper's plain argmax (or draw) over all segments, as validation during training does.
   const codes::CodeOptions* constrain_start = nullptr;
 };
@@ -30,6 +31,16 @@ struct DecodeOptions {
 /// The candidate mask of constrain_start: [B, N, S] bool (true = allowed), every row with at
 /// least one allowed real segment when its window has one.
 [[nodiscard]] torch::Tensor code_consistent_segments(const tensor::DecoderInput& in, const codes::CodeOptions& codes);
+
+/// The start segments of constrain_start, [B, N] int64, from logits already masked to -inf
+/// outside the allowed set ([B, N, S]): rows in order (the ego first, then Psi's order, nearest
+/// first) each take their best allowed segment that no earlier row holds. A row holds its segment
+/// and the segments of the same lane near it (midpoints under 5 m apart along it and under 1.5 m
+/// across, headings within 30 degrees), so two vehicles do not start in one place. A row whose
+/// allowed segments are all held falls back to all of them. With `sample`, each row draws from
+/// what is left of its distribution (seeded by `generator`) instead of taking the argmax.
+[[nodiscard]] torch::Tensor exclusive_start_segments(const torch::Tensor& masked_logits, const tensor::DecoderInput& in,
+                                                     bool sample, torch::Generator generator);
 
 /// Shapes: B windows, N rows, T = F + 1 steps (step 0 is the start state).
 struct DecodedAgents {
