@@ -7,7 +7,8 @@
 //   evaluate --data data/womd/validation/womd-000.h5 --max-scenes 100 --variant reference
 //
 // Prints a table on stdout and writes the JSON (keys in docs/evaluation.md) to --output.
-// Exit status: 0 every scene evaluated, 3 some scenes failed (listed in the JSON and the table),
+// Exit status: 0 every scene evaluated, 3 some scenes failed or some shards were skipped with
+// --on-bad-shard skip (listed in the JSON and the table),
 // 1 bad flags, 2 bad input (unknown generator or variant, missing data, ...).
 #include <cstdio>
 #include <filesystem>
@@ -54,6 +55,11 @@ int main(int argc, char** argv) {
   app.add_option("--output", output, "write the metrics JSON here");
   app.add_option("--variant", o.evaluator.variant, "metric variant: paper, reference, lctgen, appendix_literal")
       ->capture_default_str();
+  app.add_option("--on-bad-shard", o.on_bad_shard,
+                 "a shard that cannot be read: error (stop, naming it) or skip (leave it out, list it in the output "
+                 "and the JSON's \"skipped\", exit 3)")
+      ->check(CLI::IsMember({"error", "skip"}))
+      ->capture_default_str();
   app.add_option("--every", o.every, "evaluate only every N-th scene in shard order (a subset spread over all shards)")
       ->check(CLI::PositiveNumber);
   app.add_option("--max-scenes", o.max_scenes, "evaluate only the first N scenes (0: all)")
@@ -92,6 +98,9 @@ int main(int argc, char** argv) {
       ITRAJ_CHECK(f.good(), "writing --output '%s' failed", output.c_str());
       if (!quiet) std::printf("\nmetrics written to %s\n", output.c_str());
     }
-    return r.n_failed > 0 ? 3 : 0;
+    for (const auto& k : r.data.skipped) {
+      std::fprintf(stderr, "evaluate: skipped shard %s: %s\n", k.file.c_str(), k.reason.c_str());
+    }
+    return r.n_failed > 0 || !r.data.skipped.empty() ? 3 : 0;
   });
 }

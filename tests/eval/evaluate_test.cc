@@ -158,7 +158,7 @@ TEST(Evaluate, JsonHasTheDocumentedKeys) {
   for (const char* k : {"mADE", "minADE", "mFDE", "minFDE", "SCR", "SCR_real", "HD", "MMD", "per_type",
                         "per_type_label", "per_interaction", "consistency", "consistency_counts", "n_scenes",
                         "n_failed", "failures", "generator", "generator_counters", "variant", "matching",
-                        "hungarian", "data", "seconds"}) {
+                        "hungarian", "data", "skipped", "seconds"}) {
     EXPECT_TRUE(j.contains(k)) << k;
   }
   EXPECT_EQ(j["n_scenes"], 2);
@@ -225,6 +225,40 @@ TEST(Evaluate, BadInputsNameTheProblem) {
   o = options_for(dir);
   o.split = "empty";
   EXPECT_NE(message(o).find("no shard"), std::string::npos) << message(o);
+}
+
+TEST(Evaluate, ABadShardStopsTheRunOrIsSkippedAndListed) {
+  const std::string dir = write_dataset();
+  // A second shard, cut to its first 100 bytes: not a readable HDF5 file any more.
+  const std::string bad = dir + "/test/shard-001.h5";
+  {
+    std::ifstream in(dir + "/test/shard-000.h5", std::ios::binary);
+    std::string head(100, '\0');
+    in.read(head.data(), 100);
+    std::ofstream(bad, std::ios::binary) << head;
+  }
+  EvaluateOptions o = options_for(dir);
+  try {
+    (void)evaluate(o);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("shard-001.h5"), std::string::npos) << m;
+    EXPECT_NE(m.find("--on-bad-shard skip"), std::string::npos) << m;
+  }
+  o.on_bad_shard = "skip";
+  const EvaluationResult r = evaluate(o);
+  EXPECT_EQ(r.n_scenes, 2);  // the good shard's two scenes
+  EXPECT_NEAR(r.metrics.values.at("mADE"), 0.625, 1e-9);
+  ASSERT_EQ(r.data.skipped.size(), 1u);
+  EXPECT_EQ(r.data.skipped[0].file, bad);
+  EXPECT_FALSE(r.data.skipped[0].reason.empty());
+  const json j = json::parse(to_json(r));
+  ASSERT_EQ(j["skipped"].size(), 1u);
+  EXPECT_EQ(j["skipped"][0]["file"], bad);
+  EXPECT_NE(format_table(r).find("skipped shard"), std::string::npos);
+  o.on_bad_shard = "ignore";
+  EXPECT_THROW((void)evaluate(o), Error);
 }
 
 TEST(Evaluate, SceneWithoutLanesFallsBackAndIsCounted) {

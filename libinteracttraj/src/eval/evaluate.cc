@@ -245,6 +245,8 @@ EvaluationResult evaluate(const EvaluateOptions& o) {
   ITRAJ_CHECK(o.threads >= 1 && o.threads <= 256, "evaluate: threads must be in [1, 256], found %d", o.threads);
   ITRAJ_CHECK(o.max_scenes >= 0, "evaluate: max_scenes must be >= 0, found %lld", static_cast<long long>(o.max_scenes));
   ITRAJ_CHECK(o.every >= 1, "evaluate: every must be >= 1, found %lld", static_cast<long long>(o.every));
+  ITRAJ_CHECK(o.on_bad_shard == "error" || o.on_bad_shard == "skip",
+              "evaluate: on_bad_shard must be 'error' or 'skip', found '%s'", o.on_bad_shard.c_str());
   (void)metrics::metric_variant(o.evaluator.variant);  // unknown variant: the error lists the names
   generate::GeneratorConfig gconfig;
   gconfig.codes = o.evaluator.codes;
@@ -260,10 +262,20 @@ EvaluationResult evaluate(const EvaluateOptions& o) {
   std::set<std::string> sources;
   int64_t seen = 0;  // scenes of all shards so far, in shard order
   for (size_t i = 0; i < info.shards.size(); ++i) {
-    readers.push_back(std::make_unique<io::ShardReader>(info.shards[i]));
+    try {
+      readers.push_back(std::make_unique<io::ShardReader>(info.shards[i]));
+    } catch (const Error& e) {
+      if (o.on_bad_shard != "skip") {
+        ITRAJ_FAIL("evaluate: cannot read shard %s: %s (--on-bad-shard skip evaluates the other shards)",
+                   info.shards[i].c_str(), e.what());
+      }
+      readers.push_back(nullptr);
+      info.skipped.push_back({info.shards[i], e.what()});
+      continue;
+    }
     const auto& r = *readers.back();
     if (!r.info().source.empty()) sources.insert(r.info().source);
-    if (i == 0) info.converter_version = r.info().converter_version;
+    if (info.converter_version.empty()) info.converter_version = r.info().converter_version;
     info.scenes_available += r.num_scenes();
     for (int64_t j = 0; j < r.num_scenes(); ++j, ++seen) {
       if (seen % o.every != 0) continue;

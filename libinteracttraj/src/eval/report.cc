@@ -93,6 +93,9 @@ std::string to_json(const EvaluationResult& r) {
                {"shards", r.data.shards},   {"sources", r.data.sources},
                {"converter_version", r.data.converter_version},
                {"scenes_available", r.data.scenes_available}};
+  json skipped = json::array();
+  for (const auto& k : r.data.skipped) skipped.push_back({{"file", k.file}, {"reason", k.reason}});
+  j["skipped"] = skipped;
   j["seconds"] = number(r.seconds);
   return j.dump(2) + "\n";
 }
@@ -105,6 +108,7 @@ std::string format_table(const EvaluationResult& r) {
                        r.generator.c_str(), r.variant.c_str(), static_cast<long long>(r.n_scenes),
                        static_cast<long long>(r.n_failed), static_cast<long long>(r.data.scenes_available),
                        r.data.shards.size(), sources.empty() ? "" : " [", sources.c_str(), sources.empty() ? "" : "]");
+  for (const auto& k : r.data.skipped) out += itraj::format("  skipped shard %s: %s\n", k.file.c_str(), k.reason.c_str());
   auto v = [&](const metrics::MetricResults& m, const char* k) { return value_or_nan(m.values, k); };
   out += "\n  metric        matched by code row";
   if (r.hungarian) out += "   Hungarian (initial position)";

@@ -42,9 +42,15 @@ struct GroupSummary {
   std::map<std::string, double> scene;  ///< per_interaction only: the suite's scene-level metrics
 };
 
+struct SkippedShard {
+  std::string file;    ///< the shard's path
+  std::string reason;  ///< why it could not be read (the reader's message)
+};
+
 struct DataInfo {
   std::string path, split;
-  std::vector<std::string> shards;
+  std::vector<std::string> shards;   ///< every shard found (the skipped ones included)
+  std::vector<SkippedShard> skipped; ///< shards left out by on_bad_shard = "skip"
   std::vector<std::string> sources;  ///< ShardInfo::source values seen ("sumo", "womd", ...)
   std::string converter_version;     ///< of the first shard
   int64_t scenes_available = 0;
@@ -112,6 +118,9 @@ struct EvaluateOptions {
   int64_t every = 1;       ///< >= 1: only every N-th scene in shard order (the 1st, (N+1)-th, ...)
   int threads = 1;
   bool progress = true;    ///< itraj::ProgressBar on stderr (drawn only on a terminal)
+  /// A shard that cannot be opened: "error" stops the evaluation with an itraj::Error naming it;
+  /// "skip" leaves it out, lists it in DataInfo::skipped and evaluates the rest.
+  std::string on_bad_shard = "error";
 };
 
 /// The shard files of `data` / `split` (sorted). Throws itraj::Error naming the path when it does
@@ -125,7 +134,8 @@ struct EvaluateOptions {
 
 /// JSON object with the keys mADE, minADE, mFDE, minFDE, SCR, SCR_real, HD, MMD, per_type,
 /// per_type_label, per_interaction, consistency, consistency_counts, n_scenes, n_failed, failures,
-/// generator, generator_counters, variant, matching, hungarian (when computed), data, seconds.
+/// generator, generator_counters, variant, matching, hungarian (when computed), data, skipped
+/// ([{file, reason}], shards left out), seconds.
 /// NaN ("no data") is written as null. docs/evaluation.md describes each key.
 [[nodiscard]] std::string to_json(const EvaluationResult& result);
 /// A readable table of the same figures.
