@@ -4,7 +4,8 @@
 //   build-map-library --data data/womd --output data/maps/womd [--max-maps 20000]
 //
 // Prints how many maps were stored and a histogram of their codes. Exit status: 0 success,
-// 1 bad flags, 2 bad input (the message names the file), 3 some windows skipped (listed).
+// 1 bad flags, 2 bad input (the message names the file), 3 some windows skipped, or shards left
+// out by --on-bad-shard skip (listed).
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -30,6 +31,10 @@ int main(int argc, char** argv) {
   app.add_option("--lane-width-m", o.codes.lane_width_m, "lane width Psi assumes")->capture_default_str();
   app.add_option("--intersection-gap-m", o.codes.intersection_distance_gap_m,
                  "map code dim 4 bin width in metres (paper: 15)")->capture_default_str();
+  app.add_option("--on-bad-shard", o.on_bad_shard,
+                 "a shard that cannot be read: error (stop, naming it) or skip (leave it out, list it, exit 3)")
+      ->check(CLI::IsMember({"error", "skip"}))
+      ->capture_default_str();
   app.add_option("--top", top, "codes shown in the histogram (most frequent first)")->capture_default_str();
   for (int i = 0; i < argc; ++i) o.created_by += (i ? " " : "") + std::string(argv[i]);
 
@@ -51,6 +56,7 @@ int main(int argc, char** argv) {
     for (const auto& s : r.skip_reasons) std::fprintf(stderr, "  skipped: %s\n", s.c_str());
     if (r.skipped > static_cast<int64_t>(r.skip_reasons.size()))
       std::fprintf(stderr, "  ... %lld more skipped\n", static_cast<long long>(r.skipped) - static_cast<long long>(r.skip_reasons.size()));
-    return r.skipped == 0 ? 0 : 3;
+    for (const auto& [file, reason] : r.skipped_shards) std::fprintf(stderr, "  skipped shard %s: %s\n", file.c_str(), reason.c_str());
+    return r.skipped == 0 && r.skipped_shards.empty() ? 0 : 3;
   });
 }

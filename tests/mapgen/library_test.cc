@@ -223,6 +223,34 @@ TEST_F(MapLibraryTest, MaxMaps) {
   EXPECT_EQ(MapLibrary(out).size(), 3);
 }
 
+TEST_F(MapLibraryTest, ABadShardStopsTheBuildOrIsSkippedAndListed) {
+  // A second input: the first 200 bytes of the good shard, not a readable HDF5 file.
+  const std::string bad = *dir_ + "/cut.h5";
+  {
+    std::ifstream in(*shard_, std::ios::binary);
+    std::string head(200, '\0');
+    in.read(head.data(), 200);
+    std::ofstream(bad, std::ios::binary) << head;
+  }
+  LibraryBuildOptions o;
+  o.progress = false;
+  try {
+    (void)build_map_library({*shard_, bad}, *dir_ + "/lib-bad", o);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cut.h5"), std::string::npos) << e.what();
+  }
+  o.on_bad_shard = "skip";
+  const LibraryBuildReport r = build_map_library({*shard_, bad}, *dir_ + "/lib-skip", o);
+  EXPECT_EQ(r.shards, 1);
+  EXPECT_EQ(r.maps, 8);  // everything of the good shard
+  ASSERT_EQ(r.skipped_shards.size(), 1u);
+  EXPECT_EQ(r.skipped_shards[0].first, bad);
+  EXPECT_FALSE(r.skipped_shards[0].second.empty());
+  // Only bad shards: an error, whatever the mode.
+  EXPECT_THROW((void)build_map_library({bad}, *dir_ + "/lib-none", o), Error);
+}
+
 TEST(MapCodeDistance, Definition) {
   const CodeOptions o;
   // Lanes: |2-3| + |1-1| + |0-2| + |0-0| = 3; bins 1 vs 3: 2 x 2 = 4; ego 1 vs 2: 1.

@@ -179,19 +179,32 @@ LibraryBuildReport build_map_library(const std::vector<std::string>& inputs, con
     ITRAJ_CHECK(!found.empty(), "'%s' holds no shard files (*.h5)", in.c_str());
     shards.insert(shards.end(), found.begin(), found.end());
   }
+  ITRAJ_CHECK(opt.on_bad_shard == "error" || opt.on_bad_shard == "skip",
+              "build_map_library: on_bad_shard must be 'error' or 'skip', found '%s'", opt.on_bad_shard.c_str());
   LibraryBuildReport rep;
-  rep.shards = static_cast<int64_t>(shards.size());
   int64_t total = 0;
   scene::WindowOptions window;
   {
     bool first = true;
+    std::vector<std::string> readable;
     for (const std::string& p : shards) {
-      const io::ShardReader r(p);
-      total += r.num_scenes();
-      if (first) window = r.info().window;
-      first = false;
+      try {
+        const io::ShardReader r(p);
+        total += r.num_scenes();
+        if (first) window = r.info().window;
+        first = false;
+        readable.push_back(p);
+      } catch (const Error& e) {
+        ITRAJ_CHECK(opt.on_bad_shard == "skip", "build_map_library: cannot read shard %s: %s (--on-bad-shard skip "
+                    "builds the library from the other shards)", p.c_str(), e.what());
+        rep.skipped_shards.emplace_back(p, e.what());
+      }
     }
+    shards = std::move(readable);
   }
+  rep.shards = static_cast<int64_t>(shards.size());
+  ITRAJ_CHECK(!shards.empty(), "build_map_library: no input shard could be read (%zu skipped)",
+              rep.skipped_shards.size());
   if (opt.max_maps >= 0) total = std::min(total, opt.max_maps);
 
   std::error_code ec;

@@ -19,6 +19,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "interacttraj/codes/code_book.h"
@@ -70,6 +71,9 @@ struct LibraryBuildOptions {
   bool progress = true;       ///< draw an itraj::ProgressBar (on a terminal only)
   std::string created_by;     ///< free text recorded in the index (e.g. the command line)
   int compression_level = 4;  ///< maps.h5 deflate level
+  /// An input shard that cannot be opened: "error" stops with an itraj::Error naming it; "skip"
+  /// leaves it out and lists it in LibraryBuildReport::skipped_shards.
+  std::string on_bad_shard = "error";
 };
 
 /// What build_map_library did.
@@ -79,6 +83,7 @@ struct LibraryBuildReport {
   int64_t maps = 0;           ///< maps stored
   int64_t skipped = 0;        ///< windows whose map code could not be computed
   std::vector<std::string> skip_reasons;        ///< the first few reasons
+  std::vector<std::pair<std::string, std::string>> skipped_shards;  ///< (file, reason) left out by "skip"
   std::map<std::array<int, codes::kMapCodeLength>, int64_t> histogram;  ///< code -> maps
 };
 
