@@ -25,3 +25,13 @@ if(ITRAJ_WITH_TORCH)
     target_compile_definitions(bench_train_step PRIVATE ITRAJ_BENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   endif()
 endif()
+# Data-parallel training (issue 11): 2 ranks x 1 thread against 1 process x 2 threads, running the
+# train binary; synthetic shards come from tests/test_util (built with the tests).
+if(ITRAJ_WITH_TORCH AND TARGET train AND TARGET itraj_test_synth)
+  itraj_add_bench(bench_distributed DEPS interacttraj::train itraj_test_synth)
+  if(TARGET bench_distributed)
+    add_dependencies(bench_distributed train)
+    target_compile_definitions(bench_distributed PRIVATE ITRAJ_BENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+                                                         ITRAJ_TRAIN_BIN="$<TARGET_FILE:train>")
+  endif()
+endif()

@@ -8,7 +8,7 @@ PACKAGES=(
   libeigen3-dev libhdf5-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
   libprotobuf-dev protobuf-compiler libsqlite3-dev libcurl4-openssl-dev nlohmann-json3-dev
   libcpp-httplib-dev libcli11-dev libgd-dev libexpat1-dev libproj-dev zlib1g-dev
-  libtorch-dev libopenblas0-openmp
+  libtorch-dev libopenblas0-openmp libgloo-dev
   sumo sumo-tools
   python3-h5py python3-numpy python3-torch
   clang libclang-rt-14-dev

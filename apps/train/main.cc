@@ -2,10 +2,16 @@
 //
 //   train --config womd.yaml [--run-dir runs/NAME] [--resume] [--set k=v ...] [--threads N] [--device cpu|cuda]
 //
-// Exit status: 0 done; 1 bad flags; 2 bad input (config key, data path, checkpoint: named in the
-// message); 5 the loss or gradient became non-finite (the last good checkpoint is kept);
-// 130 interrupted by SIGINT after writing a checkpoint (continue with --resume).
+// Data-parallel: started by scripts/train-distributed.sh, torchrun --no-python or srun (the
+// variables RANK, WORLD_SIZE, LOCAL_RANK, MASTER_ADDR, MASTER_PORT; docs/distributed.md).
+//
+// Exit status: 0 done; 1 bad flags; 2 bad input (config key, data path, checkpoint, launcher
+// variable: named in the message); 5 the loss or gradient became non-finite (the last good
+// checkpoint is kept); 6 the process group failed (a rank died, did not arrive or did not answer
+// within train.dist_timeout_s); 130 interrupted by SIGINT after writing a checkpoint (continue
+// with --resume).
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "common/cli.h"
@@ -44,9 +50,21 @@ int main(int argc, char** argv) {
     itraj::train::RunOptions run;
     run.run_dir = run_dir;
     run.resume = resume;
+    run.dist = itraj::train::read_dist_env();
     for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
     try {
       const itraj::train::TrainResult r = itraj::train::train(cfg, run);
+      if (run.dist.distributed() && run.dist.rank != 0) {
+        std::printf("train: rank %d of %d %s at step %lld in %.1f s (%.1f s in collectives)\n", run.dist.rank,
+                    run.dist.world_size, r.interrupted ? "interrupted" : "finished", static_cast<long long>(r.step),
+                    r.wall_s, r.collective_s);
+        return r.interrupted ? itraj::train::kExitInterrupted : 0;
+      }
+      if (r.replicas_checked) {
+        std::printf("train: the parameters and buffers of all %d ranks were identical at step %lld; %.1f s in "
+                    "collectives on rank 0\n",
+                    r.world_size, static_cast<long long>(r.step), r.collective_s);
+      }
       std::printf("train: %s at step %lld in %.1f s; last loss %.4g; validation mADE %.3f m, mFDE %.3f m; checkpoint %s\n",
                   r.interrupted ? "interrupted" : "finished", static_cast<long long>(r.step), r.wall_s, r.last_loss,
                   r.last_validation.made_m, r.last_validation.mfde_m, r.last_checkpoint.c_str());
@@ -54,6 +72,11 @@ int main(int argc, char** argv) {
     } catch (const itraj::train::DivergedError& e) {
       std::fprintf(stderr, "train: error: %s\n", e.what());
       return itraj::train::kExitDiverged;
+    } catch (const itraj::train::DistributedError& e) {
+      std::fprintf(stderr, "train: error: %s\n", e.what());
+      std::fflush(nullptr);
+      // Leave at once: the process group of a failed run may block in its destructor.
+      std::_Exit(itraj::train::kExitDistributed);
     }
   });
 }

@@ -64,6 +64,7 @@ const std::vector<Key> kTrainKeys = {
     ITRAJ_KEY(train, threads),        ITRAJ_KEY(train, log_every),        ITRAJ_KEY(train, val_every),
     ITRAJ_KEY(train, checkpoint_every), ITRAJ_KEY(train, keep_checkpoints), ITRAJ_KEY(train, device),
     ITRAJ_KEY(train, on_bad_shard),   ITRAJ_KEY(train, dist_timeout_s),
+    ITRAJ_KEY(train, dist_bucket_mb),
 };
 
 #undef ITRAJ_KEY
@@ -441,6 +442,7 @@ void validate_impl(const TrainConfig& c, const std::string& where_in, const Orig
   k.one_of(t.device, {"cpu", "cuda"}, "train.device");
   k.one_of(t.on_bad_shard, {"error", "skip"}, "train.on_bad_shard");
   k.positive(t.dist_timeout_s, "train.dist_timeout_s");
+  k.positive(t.dist_bucket_mb, "train.dist_bucket_mb");
 }
 
 // ---- Writing ------------------------------------------------------------------------------------

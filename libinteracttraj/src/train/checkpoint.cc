@@ -90,7 +90,7 @@ model::DecoderOptions options_from_json(const json& j, const std::string& where)
 }  // namespace
 
 std::string write_checkpoint(const std::string& run_dir, torch::nn::Module& decoder, torch::optim::Optimizer* optimizer,
-                             const config::TrainConfig& config, const CheckpointMeta& meta) {
+                             const config::TrainConfig& config, const CheckpointMeta& meta, const std::vector<torch::Tensor>& other_rank_rng) {
   const fs::path run(run_dir);
   fs::create_directories(run);
   const std::string name = ckpt_name(meta.step);
@@ -112,6 +112,9 @@ std::string write_checkpoint(const std::string& run_dir, torch::nn::Module& deco
   {
     torch::serialize::OutputArchive a;
     a.write("cpu_generator_state", at::detail::getDefaultCPUGenerator().get_state());
+    for (size_t r = 0; r < other_rank_rng.size(); ++r) {
+      a.write("cpu_generator_state_rank" + std::to_string(r + 1), other_rank_rng[r]);
+    }
     a.save_to((tmp / "rng.pt").string());
   }
   write_text(tmp / "config.yaml", config::to_yaml(config));
@@ -184,7 +187,7 @@ CheckpointMeta read_checkpoint_meta(const std::string& ckpt_dir, config::TrainCo
 }
 
 void load_checkpoint_state(const std::string& ckpt_dir, torch::nn::Module& decoder, torch::optim::Optimizer* optimizer,
-                           bool restore_rng) {
+                           bool restore_rng, int rank) {
   const fs::path dir(ckpt_dir);
   auto load_archive = [&](const fs::path& p, torch::serialize::InputArchive* a) {
     ITRAJ_CHECK(fs::exists(p), "checkpoint %s: %s is missing", ckpt_dir.c_str(), p.filename().c_str());
@@ -208,7 +211,12 @@ void load_checkpoint_state(const std::string& ckpt_dir, torch::nn::Module& decod
       torch::serialize::InputArchive r;
       load_archive(dir / "rng.pt", &r);
       torch::Tensor state;
-      r.read("cpu_generator_state", state);
+      const std::string key = rank == 0 ? std::string("cpu_generator_state")
+                                        : "cpu_generator_state_rank" + std::to_string(rank);
+      ITRAJ_CHECK(r.try_read(key, state),
+                  "checkpoint %s: rng.pt holds no generator state for rank %d (key '%s'): it was written by a run "
+                  "with fewer ranks; resume with the world size it was trained with",
+                  ckpt_dir.c_str(), rank, key.c_str());
       at::Generator gen = at::detail::getDefaultCPUGenerator();
       gen.set_state(state);
     }

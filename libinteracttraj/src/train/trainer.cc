@@ -202,37 +202,81 @@ double learning_rate(const config::TrainingConfig& t, int64_t step) {
   return t.lr * (t.min_lr_ratio + (1.0 - t.min_lr_ratio) * cosine);
 }
 
-ValidationResult validate(model::Decoder& decoder, const std::vector<tensor::Batch>& batches,
-                          const model::LossWeights& weights) {
-  ValidationResult r;
+namespace {
+
+// Validation sums of a share of the batches (so that ranks can add theirs).
+struct ValidationSums {
+  double loss = 0, ade = 0, fde = 0;
+  std::map<std::string, double> terms;
+  int64_t windows = 0, vehicles = 0;
+};
+
+ValidationSums validation_sums(model::Decoder& decoder, const std::vector<tensor::Batch>& batches,
+                               const model::LossWeights& weights, int rank, int world_size) {
+  ValidationSums s;
   const bool was_training = decoder->is_training();
   decoder->eval();
   torch::NoGradGuard no_grad;
-  double loss_sum = 0, ade_sum = 0, fde_sum = 0;
-  for (const tensor::Batch& b : batches) {
+  for (size_t i = static_cast<size_t>(rank); i < batches.size(); i += static_cast<size_t>(world_size)) {
+    const tensor::Batch& b = batches[i];
     const model::DecoderOutput out = decoder(b.input);
     const model::LossTerms lt = model::compute_loss(out, b.input, b.target, weights, decoder->options().variant);
     const double n = static_cast<double>(b.size());
-    loss_sum += lt.total.item<double>() * n;
-    for (const auto& [k, v] : lt.terms) r.terms[k] += v.item<double>() * n;
+    s.loss += lt.total.item<double>() * n;
+    for (const auto& [k, v] : lt.terms) s.terms[k] += v.item<double>() * n;
     const model::DecodedAgents agents = model::decode_agents(out, b.input);
     const model::ReconstructionErrors e = model::reconstruction_errors(agents, b.input, b.target);
     const Tensor m = e.valid.to(torch::kFloat64);
-    ade_sum += (e.ade.to(torch::kFloat64) * m).sum().item<double>();
-    fde_sum += (e.fde.to(torch::kFloat64) * m).sum().item<double>();
-    r.vehicles += e.valid.sum().item<int64_t>();
-    r.windows += b.size();
+    s.ade += (e.ade.to(torch::kFloat64) * m).sum().item<double>();
+    s.fde += (e.fde.to(torch::kFloat64) * m).sum().item<double>();
+    s.vehicles += e.valid.sum().item<int64_t>();
+    s.windows += b.size();
   }
+  if (was_training) decoder->train();
+  return s;
+}
+
+ValidationResult finish_validation(const ValidationSums& s) {
+  ValidationResult r;
+  r.windows = s.windows;
+  r.vehicles = s.vehicles;
+  r.terms = s.terms;
   if (r.windows > 0) {
-    r.loss = loss_sum / r.windows;
+    r.loss = s.loss / r.windows;
     for (auto& [k, v] : r.terms) v /= static_cast<double>(r.windows);
   }
   if (r.vehicles > 0) {
-    r.made_m = ade_sum / r.vehicles;
-    r.mfde_m = fde_sum / r.vehicles;
+    r.made_m = s.ade / r.vehicles;
+    r.mfde_m = s.fde / r.vehicles;
   }
-  if (was_training) decoder->train();
   return r;
+}
+
+// The world size and per-rank batch a checkpoint was trained with (older checkpoints: one process).
+std::pair<int64_t, int64_t> checkpoint_world(const std::string& extra_json, int64_t fallback_batch) {
+  const auto j = nlohmann::json::parse(extra_json.empty() ? "{}" : extra_json, nullptr, false);
+  int64_t w = 1, b = fallback_batch;
+  if (j.is_object() && j.contains("world_size") && j["world_size"].is_number_integer()) w = j["world_size"].get<int64_t>();
+  if (j.is_object() && j.contains("batch_size_per_rank") && j["batch_size_per_rank"].is_number_integer()) {
+    b = j["batch_size_per_rank"].get<int64_t>();
+  }
+  return {w, b};
+}
+
+}  // namespace
+
+ValidationResult validate(model::Decoder& decoder, const std::vector<tensor::Batch>& batches,
+                          const model::LossWeights& weights) {
+  return finish_validation(validation_sums(decoder, batches, weights, /*rank=*/0, /*world_size=*/1));
+}
+
+int per_rank_batch_size(const config::TrainingConfig& t, int world_size, const std::string& where) {
+  if (t.batch_size_is == "per_rank") return t.batch_size;
+  ITRAJ_CHECK(t.batch_size % world_size == 0,
+              "%s: train.batch_size is %d with train.batch_size_is = global, which does not divide among WORLD_SIZE = "
+              "%d ranks; expected a multiple of %d (or batch_size_is: per_rank)",
+              where.c_str(), t.batch_size, world_size, world_size);
+  return t.batch_size / world_size;
 }
 
 TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
@@ -249,8 +293,12 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
   const torch::Device device(tc.device == "cuda" ? torch::kCUDA : torch::kCPU);
   set_threads(tc.threads);
   const fs::path run_dir(run.run_dir);
+  const int world = run.dist.world_size, rank = run.dist.rank;
+  ITRAJ_CHECK(world >= 1 && rank >= 0 && rank < world, "train: rank %d of a world of %d", rank, world);
+  const bool lead = rank == 0;  // the only rank that writes logs, pictures and checkpoints
+  const int batch_per_rank = per_rank_batch_size(tc, world, where);
 
-  // Resume: the newest checkpoint of the run.
+  // Resume: the newest checkpoint of the run (every rank reads the same one: a shared filesystem).
   std::string resume_from;
   if (run.resume) {
     resume_from = latest_checkpoint(run.run_dir);
@@ -261,6 +309,18 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
                 run.run_dir.c_str());
   }
   fs::create_directories(run_dir);
+
+  // The process group (a world of one without a launcher).
+  std::unique_ptr<Communicator> comm_owner;
+  if (run.dist.distributed()) {
+    CommunicatorOptions co;
+    co.timeout_s = tc.dist_timeout_s;
+    co.backend = tc.device == "cuda" ? DistBackend::kNccl : DistBackend::kGloo;
+    comm_owner = std::make_unique<Communicator>(run.dist, co);
+  } else {
+    comm_owner = std::make_unique<Communicator>();
+  }
+  Communicator& comm = *comm_owner;
 
   // Data.
   const bool skip_bad = tc.on_bad_shard == "skip";
@@ -276,9 +336,13 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
   }
   const tensor::SampleOptions so = sample_options(cfg.data, num_steps);
   auto train_set = std::make_shared<tensor::WindowDataset>(train_shards, so, cfg.codes, skip_bad);
-  for (const auto& s : train_set->skipped_shards()) {
-    std::fprintf(stderr, "train: skipped shard %s: %s\n", s.file.c_str(), s.reason.c_str());
+  if (lead) {
+    for (const auto& s : train_set->skipped_shards()) {
+      std::fprintf(stderr, "train: skipped shard %s: %s\n", s.file.c_str(), s.reason.c_str());
+    }
   }
+  // Validation batches: the same on every rank; rank r evaluates batches r, r + W, ... and the
+  // sums are added, so the figures are those of one process.
   std::vector<tensor::Batch> val_batches;
   int64_t val_skipped = 0;
   if (!cfg.data.val.empty() && cfg.data.val_windows > 0) {
@@ -297,12 +361,13 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
         samples.push_back(val_set.build(i, &readers));
       } catch (const Error& e) {
         ++val_skipped;
-        std::fprintf(stderr, "train: validation window left out: %s\n", e.what());
+        if (lead) std::fprintf(stderr, "train: validation window left out: %s\n", e.what());
       }
     }
-    for (size_t i = 0; i < samples.size(); i += static_cast<size_t>(tc.batch_size)) {
+    const size_t vb = static_cast<size_t>(batch_per_rank);
+    for (size_t i = 0; i < samples.size(); i += vb) {
       std::vector<const tensor::WindowSample*> ptrs;
-      for (size_t j = i; j < std::min(samples.size(), i + static_cast<size_t>(tc.batch_size)); ++j) ptrs.push_back(&samples[j]);
+      for (size_t j = i; j < std::min(samples.size(), i + vb); ++j) ptrs.push_back(&samples[j]);
       tensor::Batch b = tensor::collate(ptrs, so.range_m);
       b.input = b.input.to(device);
       b.target = b.target.to(device);
@@ -310,10 +375,13 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
     }
   }
 
-  // Model and optimizer.
+  // Model and optimizer. Every rank initialises from train.seed; rank 0's weights are then
+  // broadcast anyway. Dropout: in a data-parallel run each rank's generator is reseeded with
+  // rank_seed(seed, rank) (its own masks), and --resume restores each rank's own state.
   torch::manual_seed(tc.seed);
   model::Decoder decoder(decoder_options(cfg, num_steps));
   decoder->to(device);
+  if (comm.distributed()) torch::manual_seed(rank_seed(tc.seed, rank));
   const model::LossWeights weights = loss_weights(cfg.loss);
   torch::optim::AdamW optimizer(decoder->parameters(), torch::optim::AdamWOptions(tc.lr)
                                                           .betas({tc.beta1, tc.beta2})
@@ -322,6 +390,7 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
   CheckpointMeta meta;
   meta.model = decoder->options();
   meta.num_steps = num_steps;
+  int64_t last_saved_step = -1;
   if (!resume_from.empty()) {
     config::TrainConfig saved;
     const CheckpointMeta m = read_checkpoint_meta(resume_from, &saved);
@@ -330,22 +399,42 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
                 "train --resume: the model or codes section of %s differs from the checkpoint %s (resume with the "
                 "run's own config.yaml)",
                 where.c_str(), resume_from.c_str());
-    load_checkpoint_state(resume_from, *decoder, &optimizer, /*restore_rng=*/true);
+    const auto [saved_world, saved_batch] = checkpoint_world(m.extra_json, saved.train.batch_size);
+    ITRAJ_CHECK(saved_world == world && saved_batch == batch_per_rank,
+                "train --resume: the checkpoint %s was trained by %lld rank(s) of %lld windows a step each; this run "
+                "has WORLD_SIZE = %d with %d a rank. Resume with the same number of ranks and batch size (the loader "
+                "position and each rank's generator state depend on them)",
+                resume_from.c_str(), static_cast<long long>(saved_world), static_cast<long long>(saved_batch), world,
+                batch_per_rank);
+    load_checkpoint_state(resume_from, *decoder, &optimizer, /*restore_rng=*/true, rank);
     meta = m;
-    truncate_csv(run_dir / "train_log.csv", meta.step);
-    truncate_csv(run_dir / "val_log.csv", meta.step);
-    std::fprintf(stderr, "train: resumed from %s (step %lld)\n", resume_from.c_str(), static_cast<long long>(meta.step));
+    last_saved_step = meta.step;
+    if (lead) {
+      truncate_csv(run_dir / "train_log.csv", meta.step);
+      truncate_csv(run_dir / "val_log.csv", meta.step);
+      std::fprintf(stderr, "train: resumed from %s (step %lld)\n", resume_from.c_str(), static_cast<long long>(meta.step));
+    }
   }
-  {
+  broadcast_module(*decoder, comm);
+  GradientAverager averager(decoder->parameters(), static_cast<int64_t>(tc.dist_bucket_mb * 1024.0 * 1024.0));
+  if (lead) {
     std::ofstream f(run_dir / "config.yaml", std::ios::trunc);
     f << "# resolved config of this run (interacttraj " << kVersion << ")\n" << config::to_yaml(cfg);
   }
+  if (lead && comm.distributed()) {
+    std::fprintf(stderr,
+                 "train: data-parallel on %d ranks: %d windows a rank, %d a step; %zu gradient bucket(s), %.2f MB "
+                 "all-reduced a step\n",
+                 world, batch_per_rank, batch_per_rank * world, averager.num_buckets(), averager.bytes() / 1e6);
+  }
 
   tensor::LoaderOptions lo;
-  lo.batch_size = tc.batch_size;
+  lo.batch_size = batch_per_rank;
   lo.workers = cfg.data.workers;
   lo.prefetch_batches = cfg.data.prefetch_batches;
   lo.seed = tc.seed;
+  lo.rank = rank;
+  lo.world_size = world;
   tensor::Loader loader(train_set, lo, meta.loader);
 
   nlohmann::json extra = {{"train_shards", train_shards.size()},
@@ -354,7 +443,9 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
                           {"val_windows_left_out", val_skipped},
                           {"command_line", run.command_line},
                           {"config_file", cfg.source_path},
-                          {"parameters", model::parameter_count(*decoder)}};
+                          {"parameters", model::parameter_count(*decoder)},
+                          {"world_size", world},
+                          {"batch_size_per_rank", batch_per_rank}};
   if (const char* commit = std::getenv("ITRAJ_COMMIT")) extra["commit"] = commit;
 
   struct sigaction old_action {};
@@ -367,13 +458,17 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
   }
 
   TrainResult result;
+  result.world_size = world;
   decoder->train();
-  ProgressBar bar("train", tc.max_steps, "step");
-  bar.add(meta.step);
+  std::unique_ptr<ProgressBar> bar;
+  if (lead) {
+    bar = std::make_unique<ProgressBar>("train", tc.max_steps, "step");
+    bar->add(meta.step);
+  }
   std::vector<std::string> term_names;
   std::map<std::string, double> interval_sum;
   int64_t interval_steps = 0, interval_samples = 0;
-  double interval_t0 = now_s(), grad_norm_sum = 0;
+  double interval_t0 = now_s(), grad_norm_sum = 0, interval_collective0 = comm.collective_s();
   int64_t steps_this_process = 0;
   double train_wall = 0;
   if (meta.extra_json.size() > 2) {
@@ -381,8 +476,11 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
     if (j.is_object() && j.contains("train_wall_s") && j["train_wall_s"].is_number()) train_wall = j["train_wall_s"].get<double>();
   }
   double wall_mark = now_s();
+  bool stop_agreed = false;  // distributed: some rank saw SIGINT (agreed on through the step's statistics)
 
+  // A collective: every rank calls it at the same steps; rank 0 writes.
   auto save = [&](bool final_save) {
+    const std::vector<Tensor> states = gather_generator_states(comm);
     meta.loader = loader.position();
     meta.model = decoder->options();
     train_wall += now_s() - wall_mark;
@@ -390,61 +488,128 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
     extra["train_wall_s"] = train_wall;
     extra["final"] = final_save;
     meta.extra_json = extra.dump();
-    result.last_checkpoint = write_checkpoint(run.run_dir, *decoder, &optimizer, cfg, meta);
-    prune_checkpoints(run.run_dir, tc.keep_checkpoints);
+    const int64_t differ = count_replica_mismatches(*decoder, comm);
+    if (differ > 0) {
+      throw DistributedError(format("train: at step %lld the parameters of %lld rank(s) differ from rank 0's; the "
+                                    "replicas diverged (a bug: please report it)",
+                                    static_cast<long long>(meta.step), static_cast<long long>(differ)));
+    }
+    if (lead) {
+      result.last_checkpoint = write_checkpoint(run.run_dir, *decoder, &optimizer, cfg, meta,
+                                                std::vector<Tensor>(states.begin() + 1, states.end()));
+      prune_checkpoints(run.run_dir, tc.keep_checkpoints);
+    } else {
+      result.last_checkpoint = (run_dir / format("ckpt-%08lld", static_cast<long long>(meta.step))).string();
+    }
+    last_saved_step = meta.step;
+    result.replicas_checked = comm.distributed();
   };
   auto run_validation = [&] {
     if (val_batches.empty()) return;
-    const ValidationResult v = validate(decoder, val_batches, weights);
-    result.last_validation = v;
-    std::string header = "step,val_loss,val_made_m,val_mfde_m,windows,vehicles";
-    std::string row = format("%lld,%.6g,%.6g,%.6g,%lld,%lld", static_cast<long long>(meta.step), v.loss, v.made_m,
-                             v.mfde_m, static_cast<long long>(v.windows), static_cast<long long>(v.vehicles));
-    for (const auto& [k, val] : v.terms) {
-      header += ",val_" + k;
-      row += format(",%.6g", val);
+    ValidationSums s = validation_sums(decoder, val_batches, weights, rank, world);
+    if (comm.distributed()) {
+      // term_names is known: validation runs after a training step of this process.
+      std::vector<double> v = {s.loss, s.ade, s.fde, static_cast<double>(s.windows), static_cast<double>(s.vehicles)};
+      for (const std::string& k : term_names) v.push_back(s.terms.count(k) ? s.terms.at(k) : 0.0);
+      std::vector<Tensor> t = {torch::tensor(v, torch::kFloat64)};
+      comm.allreduce_sum(t, format("the validation at step %lld", static_cast<long long>(meta.step)));
+      const auto a = t[0].accessor<double, 1>();
+      s.loss = a[0];
+      s.ade = a[1];
+      s.fde = a[2];
+      s.windows = static_cast<int64_t>(std::llround(a[3]));
+      s.vehicles = static_cast<int64_t>(std::llround(a[4]));
+      s.terms.clear();
+      for (size_t i = 0; i < term_names.size(); ++i) s.terms[term_names[i]] = a[static_cast<int64_t>(5 + i)];
     }
-    append_line(run_dir / "val_log.csv", header, row);
+    const ValidationResult v = finish_validation(s);
+    result.last_validation = v;
     meta.metrics = {{"val_loss", v.loss}, {"val_made_m", v.made_m}, {"val_mfde_m", v.mfde_m}};
+    if (lead) {
+      std::string header = "step,val_loss,val_made_m,val_mfde_m,windows,vehicles";
+      std::string row = format("%lld,%.6g,%.6g,%.6g,%lld,%lld", static_cast<long long>(meta.step), v.loss, v.made_m,
+                               v.mfde_m, static_cast<long long>(v.windows), static_cast<long long>(v.vehicles));
+      for (const auto& [k, val] : v.terms) {
+        header += ",val_" + k;
+        row += format(",%.6g", val);
+      }
+      append_line(run_dir / "val_log.csv", header, row);
+    }
     if (v.made_m < meta.best_made_m) {
       meta.best_made_m = v.made_m;
       meta.best_step = meta.step;
       save(false);
-      std::ofstream(run_dir / "best", std::ios::trunc) << fs::path(result.last_checkpoint).filename().string() << "\n";
+      if (lead) {
+        std::ofstream(run_dir / "best", std::ios::trunc) << fs::path(result.last_checkpoint).filename().string() << "\n";
+      }
     }
-    plot_curves(run_dir);
+    if (lead) plot_curves(run_dir);
   };
 
   while (meta.step < tc.max_steps) {
-    if (g_interrupt.load() || (run.stop_after_steps > 0 && steps_this_process >= run.stop_after_steps)) {
+    const bool interrupt = comm.distributed() ? stop_agreed : g_interrupt.load();
+    if (interrupt || (run.stop_after_steps > 0 && steps_this_process >= run.stop_after_steps)) {
       result.interrupted = true;
       break;
     }
+    const std::string step_name = format("step %lld", static_cast<long long>(meta.step + 1));
     tensor::Batch batch = loader.next();
     const tensor::DecoderInput in = batch.input.to(device);
     const tensor::Targets tg = batch.target.to(device);
     const double lr = learning_rate(tc, meta.step);
     for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
     optimizer.zero_grad();
+    // Distributed: every term is normalised by the counts of the whole global batch (model/loss.h),
+    // so the averaged gradient is the gradient of the concatenated batch.
+    model::LossNormalisation norm;
+    if (comm.distributed()) {
+      std::vector<Tensor> counts = {model::loss_denominators(in, tg)};
+      comm.allreduce_sum(counts, "the loss counts of " + step_name);
+      norm.denominators = counts[0];
+      norm.scale = static_cast<double>(world);
+    }
     const model::DecoderOutput out = decoder(in);
-    const model::LossTerms lt = model::compute_loss(out, in, tg, weights, decoder->options().variant);
-    const double loss = lt.total.item<double>();
-    const std::string last_ckpt = latest_checkpoint(run.run_dir);
+    const model::LossTerms lt = model::compute_loss(out, in, tg, weights, decoder->options().variant,
+                                                    comm.distributed() ? &norm : nullptr);
+    double loss = lt.total.item<double>();
+    std::map<std::string, double> terms;
+    for (const auto& [k, v] : lt.terms) terms[k] = v.item<double>();
+    int64_t step_samples = batch.size();
+    if (comm.distributed()) {
+      // One small all-reduce: the global loss and terms (the mean of the ranks' scaled values),
+      // the global sample count and whether any rank was interrupted.
+      std::vector<double> v = {loss};
+      for (const auto& [k, x] : terms) v.push_back(x);
+      v.push_back(static_cast<double>(step_samples));
+      v.push_back(g_interrupt.load() ? 1.0 : 0.0);
+      std::vector<Tensor> t = {torch::tensor(v, torch::kFloat64)};
+      comm.allreduce_sum(t, "the loss of " + step_name);
+      const auto a = t[0].accessor<double, 1>();
+      loss = a[0] / world;
+      int64_t i = 1;
+      for (auto& [k, x] : terms) x = a[i++] / world;
+      step_samples = static_cast<int64_t>(std::llround(a[i++]));
+      stop_agreed = a[i] > 0;
+    }
     if (!std::isfinite(loss)) {
-      std::string terms;
-      for (const auto& [k, v] : lt.terms) terms += format(" %s=%g", k.c_str(), v.item<double>());
+      std::string term_text;
+      for (const auto& [k, v] : terms) term_text += format(" %s=%g", k.c_str(), v);
+      const std::string last_ckpt = latest_checkpoint(run.run_dir);
       throw DivergedError(format(
-          "train: the loss is %g at step %lld (terms:%s; lr %g) in the batch of windows %s; stopped; the last good "
+          "train: the loss is %g at step %lld (terms:%s; lr %g) in the batch of windows %s%s; stopped; the last good "
           "checkpoint is %s",
-          loss, static_cast<long long>(meta.step + 1), terms.c_str(), lr, join_ids(batch.scenario_ids, 16).c_str(),
+          loss, static_cast<long long>(meta.step + 1), term_text.c_str(), lr, join_ids(batch.scenario_ids, 16).c_str(),
+          comm.distributed() ? format(" (rank %d's share)", rank).c_str() : "",
           last_ckpt.empty() ? "(none yet)" : last_ckpt.c_str()));
     }
     lt.total.backward();
+    averager.average(comm, "the all-reduce of the gradients of " + step_name);
     double grad_norm = 0;
     if (tc.grad_clip > 0) {
       grad_norm = torch::nn::utils::clip_grad_norm_(decoder->parameters(), tc.grad_clip);
     }
     if (!std::isfinite(grad_norm)) {
+      const std::string last_ckpt = latest_checkpoint(run.run_dir);
       throw DivergedError(format(
           "train: the gradient norm is %g at step %lld (loss %g; lr %g) in the batch of windows %s; stopped; the "
           "last good checkpoint is %s",
@@ -454,48 +619,56 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
     optimizer.step();
     ++meta.step;
     ++steps_this_process;
-    bar.add(1);
+    if (bar) bar->add(1);
     result.last_loss = loss;
     if (term_names.empty()) {
-      for (const auto& [k, v] : lt.terms) term_names.push_back(k);
+      for (const auto& [k, v] : terms) term_names.push_back(k);
     }
     interval_sum["loss"] += loss;
-    for (const auto& [k, v] : lt.terms) interval_sum[k] += v.item<double>();
+    for (const auto& [k, v] : terms) interval_sum[k] += v;
     grad_norm_sum += grad_norm;
     ++interval_steps;
-    interval_samples += batch.size();
+    interval_samples += step_samples;
     if (meta.step % tc.log_every == 0 || meta.step == tc.max_steps) {
       const double dt = std::max(1e-9, now_s() - interval_t0);
       const double sps = interval_samples / dt;
-      std::string header = "step,epoch,lr,loss";
-      std::string row = format("%lld,%lld,%.6g,%.6g", static_cast<long long>(meta.step),
-                               static_cast<long long>(loader.position().epoch), lr, interval_sum["loss"] / interval_steps);
-      for (const std::string& k : term_names) {
-        header += "," + k;
-        row += format(",%.6g", interval_sum[k] / interval_steps);
+      const double share = (comm.collective_s() - interval_collective0) / dt;
+      if (lead) {
+        std::string header = "step,epoch,lr,loss";
+        std::string row = format("%lld,%lld,%.6g,%.6g", static_cast<long long>(meta.step),
+                                 static_cast<long long>(loader.position().epoch), lr, interval_sum["loss"] / interval_steps);
+        for (const std::string& k : term_names) {
+          header += "," + k;
+          row += format(",%.6g", interval_sum[k] / interval_steps);
+        }
+        header += ",grad_norm,samples_per_s";
+        row += format(",%.6g,%.4g", grad_norm_sum / interval_steps, sps);
+        if (comm.distributed()) {
+          header += ",collective_share";
+          row += format(",%.4f", share);
+        }
+        append_line(run_dir / "train_log.csv", header, row);
+        bar->set_status(format("loss %.3f  %.1f samples/s", interval_sum["loss"] / interval_steps, sps));
       }
-      header += ",grad_norm,samples_per_s";
-      row += format(",%.6g,%.4g", grad_norm_sum / interval_steps, sps);
-      append_line(run_dir / "train_log.csv", header, row);
-      bar.set_status(format("loss %.3f  %.1f samples/s", interval_sum["loss"] / interval_steps, sps));
       interval_sum.clear();
       grad_norm_sum = 0;
       interval_steps = interval_samples = 0;
       interval_t0 = now_s();
+      interval_collective0 = comm.collective_s();
     }
     if (meta.step % tc.val_every == 0 || meta.step == tc.max_steps) run_validation();
-    if (meta.step % tc.checkpoint_every == 0 && latest_checkpoint(run.run_dir) != (run_dir / format("ckpt-%08lld", static_cast<long long>(meta.step))).string()) {
-      save(false);
-    }
+    if (meta.step % tc.checkpoint_every == 0 && last_saved_step != meta.step) save(false);
   }
-  bar.finish();
+  if (bar) bar->finish();
   if (run.handle_sigint) sigaction(SIGINT, &old_action, nullptr);
-  const std::string this_step = (run_dir / format("ckpt-%08lld", static_cast<long long>(meta.step))).string();
-  if (latest_checkpoint(run.run_dir) != this_step) save(!result.interrupted);
-  if (!val_batches.empty() && fs::exists(run_dir / "train_log.csv")) plot_curves(run_dir);
+  if (last_saved_step != meta.step) save(!result.interrupted);
+  if (lead && !val_batches.empty() && fs::exists(run_dir / "train_log.csv")) plot_curves(run_dir);
+  // Nobody leaves before rank 0 has written the last checkpoint and pictures.
+  comm.barrier("the end of the run");
   result.step = meta.step;
   result.wall_s = now_s() - t_start;
-  if (g_interrupt.load()) result.interrupted = true;
+  result.collective_s = comm.collective_s();
+  if (!comm.distributed() && g_interrupt.load()) result.interrupted = true;
   return result;
 }
 

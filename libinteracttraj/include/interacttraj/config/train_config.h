@@ -84,6 +84,7 @@ struct TrainingConfig {
   std::string device = "cpu";       ///< "cpu" | "cuda"
   std::string on_bad_shard = "error";  ///< "error" | "skip"
   double dist_timeout_s = 60.0;     ///< distributed: give up on a missing rank after this; > 0
+  double dist_bucket_mb = 25.0;     ///< distributed: gradient all-reduce bucket size (MiB, as DDP); > 0
 };
 
 struct TrainConfig {

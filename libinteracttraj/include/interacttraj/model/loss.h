@@ -38,9 +38,27 @@ struct LossTerms {
   std::map<std::string, torch::Tensor> terms;   ///< each unweighted term (with gradient)
 };
 
+/// The denominators of the loss terms of one batch, as float64 counts [3]:
+///   [0] real vehicles                      start_segment, position, heading, box, speed,
+///                                          velocity_heading, mode_classification
+///   [1] valid future steps of real vehicles trajectory, trajectory_heading, trajectory_velocity
+///   [2] non-ego vehicles valid at the last step together with the ego   relative_distance
+/// They depend on the masks only, so they are known before the forward pass.
+[[nodiscard]] torch::Tensor loss_denominators(const tensor::DecoderInput& in, const tensor::Targets& target);
+
+/// Data-parallel training (train/distributed.h): every rank divides its sums by the counts of
+/// the whole global batch and scales by the world size W, so that the mean over ranks of the
+/// per-rank losses (and of their gradients) is the loss (gradient) of the concatenated batch,
+/// whatever the vehicle counts of each rank's share.
+struct LossNormalisation {
+  torch::Tensor denominators;  ///< [3] loss_denominators summed over the ranks (a count of 0 counts as 1)
+  double scale = 1.0;          ///< multiplies every term (the world size)
+};
+
+/// norm == nullptr: every term is the mean over this batch (one process).
 [[nodiscard]] LossTerms compute_loss(const DecoderOutput& out, const tensor::DecoderInput& in,
                                      const tensor::Targets& target, const LossWeights& weights,
-                                     Variant variant);
+                                     Variant variant, const LossNormalisation* norm = nullptr);
 
 /// The relative-distance term alone (exposed for its gradient test): pred_future and the target
 /// future [B, N, F, 5], pose0 [B, N, 3], mask [B, N, F], vehicle_mask [B, N].

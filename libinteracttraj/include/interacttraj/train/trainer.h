@@ -4,7 +4,8 @@
 // RUN/loss_curve.png (at every validation), atomic checkpoints (train/checkpoint.h) every
 // checkpoint_every steps and at the end, --resume from the newest checkpoint (exact: same
 // batches, same dropout draws, same optimizer state), SIGINT -> checkpoint and stop, and a
-// non-finite loss -> DivergedError naming the step and the batch's scenario ids.
+// non-finite loss -> DivergedError naming the step and the batch's scenario ids; data-parallel
+// across processes and machines on c10d (train/distributed.h).
 #pragma once
 
 #include <cstdint>
@@ -18,6 +19,7 @@
 #include "interacttraj/model/loss.h"
 #include "interacttraj/tensor/batch.h"
 #include "interacttraj/tensor/sample.h"
+#include "interacttraj/train/distributed.h"
 
 namespace itraj::train {
 
@@ -37,6 +39,7 @@ struct RunOptions {
   int64_t stop_after_steps = -1; ///< > 0: stop (with a checkpoint) after this many steps of this
                                  ///< process (tests of resume); the schedule still uses max_steps
   std::string command_line;      ///< recorded in the run
+  DistEnv dist;                  ///< this process's rank and the world (read_dist_env(); default: one process)
 };
 
 struct ValidationResult {
@@ -53,6 +56,9 @@ struct TrainResult {
   ValidationResult last_validation;
   std::string last_checkpoint;
   double wall_s = 0.0;
+  int world_size = 1;            ///< ranks of the run
+  double collective_s = 0.0;     ///< seconds this process spent in c10d collectives
+  bool replicas_checked = false; ///< distributed: every rank's parameters were found identical to rank 0's at the last checkpoint
 };
 
 [[nodiscard]] model::DecoderOptions decoder_options(const config::TrainConfig& config, int num_steps);
@@ -70,8 +76,15 @@ struct TrainResult {
 /// Sets intra-op threads (and, once per process, inter-op threads to 1).
 void set_threads(int threads);
 
-/// Trains (or resumes). Throws itraj::Error on bad input (naming the config key or file),
-/// DivergedError on a non-finite loss.
+/// The windows a rank takes per step: train.batch_size, or (batch_size_is = global) batch_size /
+/// world_size, which must divide evenly (else itraj::Error naming the keys and WORLD_SIZE).
+[[nodiscard]] int per_rank_batch_size(const config::TrainingConfig& t, int world_size, const std::string& where);
+
+/// Trains (or resumes). With run.dist.world_size > 1 this process is one rank of a data-parallel
+/// run (train/distributed.h, docs/distributed.md): it joins the c10d group, takes its share of
+/// every global batch, averages gradients with the others, and only rank 0 writes into run_dir.
+/// Throws itraj::Error on bad input (naming the config key or file), DivergedError on a
+/// non-finite loss, DistributedError when the process group fails.
 TrainResult train(const config::TrainConfig& config, const RunOptions& run);
 
 }  // namespace itraj::train
