@@ -121,9 +121,10 @@ TEST(DistBatch, GlobalBatchMustDivideAmongTheRanks) {
 
 TEST(GradientAverager, PacksParametersInReverseIntoBucketsOfTheGivenSize) {
   // Four float parameters of 1000, 1000, 3000 and 10 elements (4000, 4000, 12000, 40 bytes) and
-  // 8000-byte buckets, taken last first: {p3, p2} (12040 > 8000, but a bucket takes at least one
-  // parameter, and p2 alone already exceeds it: {p3} then {p2}), {p1, p0}.
-  std::vector<torch::Tensor> p = {torch::zeros({1000}), torch::zeros({1000}), torch::zeros({3000}), torch::zeros({10})};
+  // 8000-byte buckets, taken last first: {p3}, then {p2} (alone larger than a bucket: a bucket
+  // of its own), then {p1, p0} (exactly 8000 bytes).
+  std::vector<torch::Tensor> p = {torch::zeros({1000}, torch::requires_grad()), torch::zeros({1000}, torch::requires_grad()),
+                                  torch::zeros({3000}, torch::requires_grad()), torch::zeros({10}, torch::requires_grad())};
   GradientAverager a(p, 8000);
   EXPECT_EQ(a.num_buckets(), 3u);
   EXPECT_EQ(a.bytes(), 4 * (1000 + 1000 + 3000 + 10));
