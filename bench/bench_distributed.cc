@@ -51,14 +51,28 @@ int free_port() {
 }
 
 pid_t spawn(const std::vector<std::string>& args, const std::map<std::string, std::string>& env, const std::string& log) {
-  const pid_t pid = fork();
-  if (pid != 0) return pid;
-  for (const char* v : {"RANK", "WORLD_SIZE", "LOCAL_RANK", "MASTER_ADDR", "MASTER_PORT"}) unsetenv(v);
-  for (const auto& [k, v] : env) setenv(k.c_str(), v.c_str(), 1);
+  // Everything is built before fork(): the child of a multi-threaded process may only exec.
   std::string cmd = "exec " + std::string(ITRAJ_TRAIN_BIN);
   for (const auto& a : args) cmd += " '" + a + "'";
   cmd += " > '" + log + "' 2>&1";
-  execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+  std::vector<std::string> vars;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string v(*e);
+    const std::string name = v.substr(0, v.find('='));
+    if (name == "RANK" || name == "WORLD_SIZE" || name == "LOCAL_RANK" || name == "MASTER_ADDR" ||
+        name == "MASTER_PORT" || env.count(name)) {
+      continue;
+    }
+    vars.push_back(v);
+  }
+  for (const auto& [k, v] : env) vars.push_back(k + "=" + v);
+  std::vector<char*> envp;
+  for (auto& v : vars) envp.push_back(v.data());
+  envp.push_back(nullptr);
+  const char* argv[] = {"sh", "-c", cmd.c_str(), nullptr};
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  execve("/bin/sh", const_cast<char* const*>(argv), envp.data());
   _exit(127);
 }
 

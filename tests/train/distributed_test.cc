@@ -156,18 +156,30 @@ int free_port() {
 // Starts `train args...` with the launcher variables (an empty value unsets it), output to `log`.
 pid_t spawn_train(const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
                   const std::string& log) {
+  // Everything is built before fork(): the child of a multi-threaded process may only exec.
+  std::string cmd = "exec " + std::string(ITRAJ_TRAIN_BIN);
+  for (const auto& a : args) cmd += " '" + a + "'";
+  cmd += " > '" + log + "' 2>&1";
+  std::vector<std::string> vars;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string v(*e);
+    const std::string name = v.substr(0, v.find('='));
+    if (name == "RANK" || name == "WORLD_SIZE" || name == "LOCAL_RANK" || name == "MASTER_ADDR" ||
+        name == "MASTER_PORT" || env.count(name)) {
+      continue;
+    }
+    vars.push_back(v);
+  }
+  for (const auto& [k, v] : env) {
+    if (!v.empty()) vars.push_back(k + "=" + v);
+  }
+  std::vector<char*> envp;
+  for (auto& v : vars) envp.push_back(v.data());
+  envp.push_back(nullptr);
+  const char* argv[] = {"sh", "-c", cmd.c_str(), nullptr};
   const pid_t pid = fork();
   if (pid != 0) return pid;
-  for (const char* v : {"RANK", "WORLD_SIZE", "LOCAL_RANK", "MASTER_ADDR", "MASTER_PORT"}) unsetenv(v);
-  for (const auto& [k, v] : env) {
-    if (!v.empty()) setenv(k.c_str(), v.c_str(), 1);
-  }
-  const std::string cmd = "exec " + std::string(ITRAJ_TRAIN_BIN) + [&] {
-    std::string s;
-    for (const auto& a : args) s += " '" + a + "'";
-    return s;
-  }() + " > '" + log + "' 2>&1";
-  execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+  execve("/bin/sh", const_cast<char* const*>(argv), envp.data());
   _exit(127);
 }
 
@@ -270,8 +282,14 @@ TEST(DistributedTrain, TwoRanksEqualOneProcessOnTheConcatenatedBatches) {
   const std::string dir = test::make_temp_dir("dp_equal");
   // Dropout 0: the two runs draw different masks otherwise. Per-rank batch 3 on two ranks against
   // batch 6 in one process: the same global order (tensor/loader.h), so the same global batches.
+  // AdamW's eps 1e-3 instead of 1e-8: Adam divides by sqrt(v) + eps, so a parameter whose true
+  // gradient is zero (the key bias of attention is one: softmax ignores a constant added to every
+  // logit) otherwise takes steps of size lr driven by rounding noise alone, which differs between
+  // any two summation orders (measured with eps 1e-8: relative difference 0.5 in the key bias,
+  // 4e-8 in the median parameter). A larger eps keeps the noise from being amplified, so the
+  // comparison tests the gradient averaging, not the rounding.
   const int steps = 8;
-  const std::string cfg = write_config(dir, 24, steps, 0.0);
+  const std::string cfg = write_config(dir, 24, steps, 0.0, "  eps: 1.0e-3\n");
   const std::vector<std::string> common = {"--config", cfg};
   auto dp_args = common;
   for (const char* a : {"--set", "train.batch_size=3", "--run-dir"}) dp_args.push_back(a);

@@ -78,7 +78,7 @@ std::string describe(const std::exception& e) {
   std::string s = e.what();
   // c10::Error carries a C++ backtrace after the first line; keep the message.
   if (const auto* c = dynamic_cast<const c10::Error*>(&e)) s = c->what_without_backtrace();
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ' || s.back() == '.')) s.pop_back();
   return s;
 }
 

@@ -416,6 +416,14 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
     }
   }
   broadcast_module(*decoder, comm);
+  // Every parameter has a gradient from the start (zeros until a backward pass reaches it), so
+  // AdamW updates every parameter at every step, and what it does depends on the step only.
+  // Otherwise a rarely used part (the trajectory head of a vehicle type that no batch after a
+  // resume contains yet) would be skipped by AdamW after --resume but decayed and moved by its
+  // momentum in the uninterrupted run, and resume would not be exact.
+  for (torch::Tensor& p : decoder->parameters()) {
+    if (!p.grad().defined()) p.mutable_grad() = torch::zeros_like(p);
+  }
   GradientAverager averager(decoder->parameters(), static_cast<int64_t>(tc.dist_bucket_mb * 1024.0 * 1024.0));
   if (lead) {
     std::ofstream f(run_dir / "config.yaml", std::ios::trunc);
