@@ -8,6 +8,7 @@ option(ITRAJ_BUILD_APPS  "interacttraj: build apps/"               ${ITRAJ_TOP_L
 option(ITRAJ_BUILD_TESTS "interacttraj: build the GoogleTest suites" ${ITRAJ_TOP_LEVEL})
 option(ITRAJ_BUILD_BENCH "interacttraj: build bench/"              ${ITRAJ_TOP_LEVEL})
 option(ITRAJ_FUZZ        "interacttraj: build libFuzzer targets (needs clang)" OFF)
+option(ITRAJ_SANITIZE    "interacttraj: build everything with AddressSanitizer + UndefinedBehaviorSanitizer (scripts/test.sh --sanitize)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -15,6 +16,17 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+# ASan + UBSan on every target of the project (not on LibTorch, HDF5 or the other Debian
+# libraries, which are linked as shipped). -fno-sanitize-recover: the first report aborts the
+# process; -g1: line tables for the reports' stacks, without the full debug info of the torch TUs.
+if(ITRAJ_SANITIZE)
+  if(ITRAJ_FUZZ)
+    message(FATAL_ERROR "ITRAJ_SANITIZE and ITRAJ_FUZZ are separate builds (the fuzz build has its own ASan)")
+  endif()
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)

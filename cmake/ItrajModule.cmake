@@ -37,6 +37,11 @@ function(itraj_add_module name)
             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${PROJECT_SOURCE_DIR}/libinteracttraj/src)
   target_link_libraries(itraj_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
+  if(ITRAJ_SANITIZE)
+    # A sanitized static library needs the sanitizer runtimes wherever it is linked, including
+    # projects that find_package() an installed sanitized build (the install tests).
+    target_link_options(itraj_${name} INTERFACE -fsanitize=address,undefined)
+  endif()
   install(TARGETS itraj_${name} EXPORT interacttrajTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

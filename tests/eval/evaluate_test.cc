@@ -18,6 +18,7 @@
 #include "interacttraj/io/shard.h"
 #include "test_util/paths.h"
 #include "test_util/scene_builder.h"
+#include "test_util/shard_damage.h"
 
 namespace itraj::eval {
 namespace {
@@ -259,6 +260,38 @@ TEST(Evaluate, ABadShardStopsTheRunOrIsSkippedAndListed) {
   EXPECT_NE(format_table(r).find("skipped shard"), std::string::npos);
   o.on_bad_shard = "ignore";
   EXPECT_THROW((void)evaluate(o), Error);
+}
+
+TEST(Evaluate, AChecksumMismatchStopsTheRunOrLeavesTheShardsScenesOut) {
+  const std::string dir = write_dataset();
+  // A copy of the shard with one bit of its states flipped on disk: it opens (attributes and
+  // scene offsets are intact), but no scene's states can be read.
+  const std::string damaged = dir + "/test/shard-001.h5";
+  std::filesystem::copy_file(dir + "/test/shard-000.h5", damaged);
+  test::damage_first_chunk(damaged, "states/state", 100);
+  EvaluateOptions o = options_for(dir);
+  try {
+    (void)evaluate(o);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("shard-001.h5 scene 0"), std::string::npos) << m;
+    EXPECT_NE(m.find("states/state"), std::string::npos) << m;
+    EXPECT_NE(m.find("checksum mismatch"), std::string::npos) << m;
+    EXPECT_NE(m.find("--on-bad-shard skip"), std::string::npos) << m;
+  }
+  o.on_bad_shard = "skip";
+  const EvaluationResult r = evaluate(o);
+  EXPECT_EQ(r.n_scenes, 2);  // the intact shard's two scenes, with their figures
+  EXPECT_EQ(r.n_failed, 0);
+  EXPECT_NEAR(r.metrics.values.at("mADE"), 0.625, 1e-9);
+  ASSERT_EQ(r.data.skipped.size(), 1u);
+  EXPECT_EQ(r.data.skipped[0].file, damaged);
+  EXPECT_NE(r.data.skipped[0].reason.find("2 scene(s)"), std::string::npos) << r.data.skipped[0].reason;
+  EXPECT_NE(r.data.skipped[0].reason.find("checksum mismatch"), std::string::npos) << r.data.skipped[0].reason;
+  const json j = json::parse(to_json(r));
+  ASSERT_EQ(j["skipped"].size(), 1u);
+  EXPECT_EQ(j["skipped"][0]["file"], damaged);
 }
 
 TEST(Evaluate, SceneWithoutLanesFallsBackAndIsCounted) {

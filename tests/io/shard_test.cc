@@ -11,12 +11,16 @@
 #include <initializer_list>
 #include <limits>
 #include <stdexcept>
+#include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "interacttraj/core/error.h"
 #include "interacttraj/core/version.h"
 #include "test_util/paths.h"
 #include "test_util/scene_builder.h"
+#include "test_util/shard_damage.h"
 
 namespace itraj::io {
 namespace {
@@ -358,6 +362,89 @@ TEST(ShardWriter, WritesUncompressedShardsToo) {
     w.write(full_scene(2));
   }
   EXPECT_TRUE(ShardReader(path).read(0) == full_scene(2));
+}
+
+// ---- checksums ----------------------------------------------------------------------------------
+
+/// Every dataset under the root of an HDF5 file (path, has the Fletcher-32 filter).
+std::vector<std::pair<std::string, bool>> datasets_and_fletcher32(const std::string& path) {
+  std::vector<std::pair<std::string, bool>> out;
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_GE(f, 0);
+  if (f < 0) return out;
+  auto visit = [](hid_t obj, const char* name, const H5O_info_t* info, void* data) -> herr_t {
+    if (info->type != H5O_TYPE_DATASET) return 0;
+    const hid_t ds = H5Dopen2(obj, name, H5P_DEFAULT);
+    const hid_t dcpl = H5Dget_create_plist(ds);
+    unsigned flags = 0;
+    size_t nelmts = 0;
+    char fname[32];
+    const bool has = H5Pget_filter_by_id2(dcpl, H5Z_FILTER_FLETCHER32, &flags, &nelmts, nullptr,
+                                          sizeof fname, fname, nullptr) >= 0;
+    H5Pclose(dcpl);
+    H5Dclose(ds);
+    static_cast<std::vector<std::pair<std::string, bool>>*>(data)->emplace_back(name, has);
+    return 0;
+  };
+  {
+    H5E_auto2_t func = nullptr;
+    void* cd = nullptr;
+    H5Eget_auto2(H5E_DEFAULT, &func, &cd);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // H5Pget_filter_by_id2 fails loudly when absent
+    H5Ovisit(f, H5_INDEX_NAME, H5_ITER_NATIVE, visit, &out);
+    H5Eset_auto2(H5E_DEFAULT, func, cd);
+  }
+  H5Fclose(f);
+  return out;
+}
+
+TEST(ShardWriter, PutsAFletcher32ChecksumOnEveryDataset) {
+  const std::string dir = test::make_temp_dir("shard");
+  for (int level : {0, 4}) {
+    const std::string path = dir + "/l" + std::to_string(level) + ".h5";
+    {
+      ShardWriter w(path, example_info(), level);
+      w.write(full_scene(1));
+    }
+    const auto sets = datasets_and_fletcher32(path);
+    EXPECT_GT(sets.size(), 30u);  // every column of every table, and the scene offsets
+    // HDF5 refuses the Fletcher-32 filter on variable-length strings (their bytes live on the
+    // global heap anyway); every other column carries the checksum.
+    const std::set<std::string> strings = {"scenes/source", "scenes/file", "scenes/scenario_id", "agents/name",
+                                           "labels/lane_changes/reason"};
+    for (const auto& [name, has] : sets) {
+      if (strings.count(name) == 0) EXPECT_TRUE(has) << name << " (level " << level << ")";
+    }
+    EXPECT_TRUE(ShardReader(path).checksummed());
+  }
+}
+
+TEST(ShardReader, DetectsAChecksumMismatchInAnUncompressedColumn) {
+  const std::string path = test::make_temp_dir("shard") + "/damaged.h5";
+  {
+    ShardWriter w(path, example_info(), /*compression_level=*/0);
+    w.write(full_scene(2));
+  }
+  // One bit of the first stored length, as a bad disk block would flip it. Without a checksum
+  // this reads back as a different, perfectly plausible double.
+  EXPECT_GT(test::damage_first_chunk(path, "agents/length_m"), 8u);
+  const ShardReader r(path);  // the file attributes and scene offsets are intact
+  EXPECT_TRUE(r.checksummed());
+  expect_error([&] { (void)r.read(0); }, {path, "agents/length_m", "checksum mismatch"});
+}
+
+TEST(ShardReader, ReadsAShardWrittenWithoutChecksumsAsUnchecked) {
+  const std::string path = test::make_temp_dir("shard") + "/old.h5";
+  write_shard(path, {full_scene(0)});
+  {
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    ASSERT_GE(H5Adelete(f, "checksum"), 0);  // as written before 2026-12-22
+    H5Fclose(f);
+  }
+  const ShardReader r(path);
+  EXPECT_FALSE(r.checksummed());
+  EXPECT_TRUE(r.read(0) == full_scene(0));
 }
 
 TEST(ShardWriter, ReplacesAnExistingShardOnClose) {

@@ -14,6 +14,7 @@
 #include "interacttraj/mapgen/library.h"
 #include "interacttraj/scene/window.h"
 #include "test_util/paths.h"
+#include "test_util/shard_damage.h"
 
 namespace itraj::mapgen {
 namespace {
@@ -249,6 +250,33 @@ TEST_F(MapLibraryTest, ABadShardStopsTheBuildOrIsSkippedAndListed) {
   EXPECT_FALSE(r.skipped_shards[0].second.empty());
   // Only bad shards: an error, whatever the mode.
   EXPECT_THROW((void)build_map_library({bad}, *dir_ + "/lib-none", o), Error);
+}
+
+TEST_F(MapLibraryTest, AChecksumMismatchStopsTheBuildOrLeavesTheShardsScenesOut) {
+  // A copy of the good shard with one bit of its scenes table flipped on disk: it opens, but
+  // none of its scenes can be read.
+  const std::string damaged = *dir_ + "/damaged.h5";
+  std::filesystem::copy_file(*shard_, damaged, std::filesystem::copy_options::overwrite_existing);
+  test::damage_first_chunk(damaged, "scenes/dt_s", 2);
+  LibraryBuildOptions o;
+  o.progress = false;
+  try {
+    (void)build_map_library({*shard_, damaged}, *dir_ + "/lib-damaged", o);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("damaged.h5 scene 0"), std::string::npos) << m;
+    EXPECT_NE(m.find("checksum mismatch"), std::string::npos) << m;
+    EXPECT_NE(m.find("--on-bad-shard skip"), std::string::npos) << m;
+  }
+  o.on_bad_shard = "skip";
+  const LibraryBuildReport r = build_map_library({*shard_, damaged}, *dir_ + "/lib-damaged-skip", o);
+  EXPECT_EQ(r.maps, 8);  // everything of the intact shard
+  ASSERT_EQ(r.skipped_shards.size(), 1u);
+  EXPECT_EQ(r.skipped_shards[0].first, damaged);
+  EXPECT_NE(r.skipped_shards[0].second.find("9 scene(s)"), std::string::npos) << r.skipped_shards[0].second;
+  EXPECT_NE(r.skipped_shards[0].second.find("checksum mismatch"), std::string::npos) << r.skipped_shards[0].second;
+  EXPECT_EQ(MapLibrary(*dir_ + "/lib-damaged-skip").size(), 8);
 }
 
 TEST(MapCodeDistance, Definition) {

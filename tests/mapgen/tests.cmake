@@ -1,4 +1,4 @@
-itraj_add_test(mapgen DEPS interacttraj::mapgen interacttraj::io)
+itraj_add_test(mapgen DEPS interacttraj::mapgen interacttraj::io itraj_test_synth)
 
 # The build-map-library app on a shard of built maps (when the apps are built).
 if(TARGET itraj_mapgen AND TARGET build-map-library)

@@ -1,4 +1,4 @@
-itraj_add_test(train LABELS torch DEPS interacttraj::train itraj_test_synth)
+itraj_add_test(train LABELS torch DEPS interacttraj::train itraj_test_synth nlohmann_json::nlohmann_json)
 if(TARGET train_test AND TARGET train)
   add_dependencies(train_test train)
   target_compile_definitions(train_test PRIVATE ITRAJ_TRAIN_BIN="$<TARGET_FILE:train>")

@@ -1,6 +1,7 @@
 // Training: overfitting a few windows, checkpoints, exact resume after kill -9, config errors,
 // divergence, device refusal.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -17,6 +18,7 @@
 #include "interacttraj/train/checkpoint.h"
 #include "interacttraj/train/trainer.h"
 #include "test_util/paths.h"
+#include "test_util/shard_damage.h"
 #include "test_util/synthetic_windows.h"
 
 namespace itraj::train {
@@ -177,6 +179,65 @@ TEST(TrainApp, DivergingRunStopsWithTheDocumentedError) {
   EXPECT_EQ(p.status, kExitDiverged) << p.output;
   EXPECT_NE(p.output.find("at step"), std::string::npos) << p.output;
   EXPECT_NE(p.output.find("synthetic-21-"), std::string::npos) << "scenario ids of the batch: " << p.output;
+}
+
+// The newest checkpoint's state.json of a run.
+nlohmann::json final_meta(const std::string& run_dir) {
+  std::ifstream in(fs::path(latest_checkpoint(run_dir)) / "state.json");
+  return nlohmann::json::parse(in);
+}
+
+TEST(TrainApp, AnUnopenableShardStopsTheRunOrIsSkippedListedAndExitsThree) {
+  const std::string dir = test::make_temp_dir("badshard");
+  fs::create_directories(dir + "/data");
+  std::string yaml = tiny_yaml(dir, 8, 4);
+  fs::rename(dir + "/train.h5", dir + "/data/a.h5");
+  std::ofstream(dir + "/data/b.h5") << "not an HDF5 file";
+  yaml.replace(yaml.find(dir + "/train.h5"), (dir + "/train.h5").size(), dir + "/data");
+  yaml.replace(yaml.find(dir + "/train.h5"), (dir + "/train.h5").size(), dir + "/data/a.h5");  // val
+  const std::string cfg = write_file(dir + "/c.yaml", yaml);
+  const Proc stop = run_app("--config " + cfg + " --run-dir " + dir + "/r1");
+  EXPECT_EQ(stop.status, 2) << stop.output;
+  EXPECT_NE(stop.output.find(dir + "/data/b.h5"), std::string::npos) << stop.output;
+  EXPECT_NE(stop.output.find("--on-bad-shard skip"), std::string::npos) << stop.output;
+  EXPECT_FALSE(fs::exists(dir + "/r1/train_log.csv"));
+  const Proc skip = run_app("--config " + cfg + " --on-bad-shard skip --run-dir " + dir + "/r2");
+  EXPECT_EQ(skip.status, kExitSkipped) << skip.output;
+  EXPECT_NE(skip.output.find("skipped shard " + dir + "/data/b.h5"), std::string::npos) << skip.output;
+  EXPECT_NE(skip.output.find("finished at step 4"), std::string::npos) << skip.output;
+  const nlohmann::json meta = final_meta(dir + "/r2");
+  const nlohmann::json extra = meta.at("extra");
+  ASSERT_EQ(extra.at("skipped").size(), 1u) << extra.dump();
+  EXPECT_EQ(extra["skipped"][0]["file"], dir + "/data/b.h5");
+  EXPECT_FALSE(extra["skipped"][0]["reason"].get<std::string>().empty());
+  EXPECT_EQ(extra.at("train_windows"), 8);
+}
+
+TEST(TrainApp, AChecksumMismatchStopsTheRunOrLeavesTheShardsWindowsOut) {
+  const std::string dir = test::make_temp_dir("damaged");
+  fs::create_directories(dir + "/data");
+  std::string yaml = tiny_yaml(dir, 8, 4);
+  test::write_synthetic_shard(dir + "/data/a.h5", 8, 22);
+  // The same windows with one bit of their states flipped on disk: the shard opens and counts
+  // its windows, but none of them can be read.
+  fs::copy_file(dir + "/train.h5", dir + "/data/b.h5");
+  test::damage_first_chunk(dir + "/data/b.h5", "states/state", 100);
+  yaml.replace(yaml.find(dir + "/train.h5"), (dir + "/train.h5").size(), dir + "/data");
+  yaml.replace(yaml.find(dir + "/train.h5"), (dir + "/train.h5").size(), dir + "/data/a.h5");  // val
+  const std::string cfg = write_file(dir + "/c.yaml", yaml);
+  const Proc stop = run_app("--config " + cfg + " --set train.batch_size=4 --run-dir " + dir + "/r1");
+  EXPECT_EQ(stop.status, 2) << stop.output;
+  EXPECT_NE(stop.output.find(dir + "/data/b.h5 scene"), std::string::npos) << stop.output;
+  EXPECT_NE(stop.output.find("checksum mismatch"), std::string::npos) << stop.output;
+  const Proc skip = run_app("--config " + cfg + " --set train.batch_size=4 --on-bad-shard skip --run-dir " + dir + "/r2");
+  EXPECT_EQ(skip.status, kExitSkipped) << skip.output;
+  EXPECT_NE(skip.output.find("skipped shard " + dir + "/data/b.h5"), std::string::npos) << skip.output;
+  EXPECT_NE(skip.output.find("could not be read"), std::string::npos) << skip.output;
+  const nlohmann::json extra = final_meta(dir + "/r2").at("extra");
+  ASSERT_EQ(extra.at("skipped").size(), 1u) << extra.dump();
+  EXPECT_EQ(extra["skipped"][0]["file"], dir + "/data/b.h5");
+  EXPECT_NE(extra["skipped"][0]["reason"].get<std::string>().find("checksum mismatch"), std::string::npos);
+  EXPECT_GT(extra.at("windows_skipped").get<int64_t>(), 0);
 }
 
 std::vector<torch::Tensor> weights_of(const std::string& ckpt) {

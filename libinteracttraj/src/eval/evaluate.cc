@@ -8,6 +8,7 @@
 #include <exception>
 #include <filesystem>
 #include <memory>
+#include <map>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -293,6 +294,7 @@ EvaluationResult evaluate(const EvaluateOptions& o) {
     generators.push_back(generate::make_generator(o.generator, gconfig));
   }
   std::mutex read_mu;
+  std::map<int, std::pair<int64_t, std::string>> unreadable;  // shard -> (scenes, first reason); under read_mu
   std::atomic<size_t> next{0};
   std::exception_ptr fatal;
   std::mutex fatal_mu;
@@ -306,12 +308,23 @@ EvaluationResult evaluate(const EvaluateOptions& o) {
         if (k >= items.size()) break;
         const auto [shard, index] = items[k];
         const std::string where = info.shards[static_cast<size_t>(shard)] + " scene " + std::to_string(index);
+        scene::Scene s;
         try {
-          scene::Scene s;
-          {
-            std::lock_guard<std::mutex> lock(read_mu);
-            s = readers[static_cast<size_t>(shard)]->read(index);
+          std::lock_guard<std::mutex> lock(read_mu);
+          s = readers[static_cast<size_t>(shard)]->read(index);
+        } catch (const Error& e) {
+          // The shard is damaged (a checksum mismatch, a corrupt layout): the whole evaluation
+          // stops, or with skip the shard's unreadable scenes are left out and it is listed.
+          if (o.on_bad_shard != "skip") {
+            ITRAJ_FAIL("evaluate: cannot read %s: %s (--on-bad-shard skip evaluates the rest)", where.c_str(), e.what());
           }
+          std::lock_guard<std::mutex> lock(read_mu);
+          auto& [count, first] = unreadable[shard];
+          if (count++ == 0) first = "scene " + std::to_string(index) + ": " + e.what();
+          if (bar) bar->add();
+          continue;
+        }
+        try {
           evaluators[static_cast<size_t>(w)].add(s, *generators[static_cast<size_t>(w)], static_cast<int64_t>(k));
         } catch (const Error& e) {
           evaluators[static_cast<size_t>(w)].add_failure(where + ": " + e.what());
@@ -333,6 +346,11 @@ EvaluationResult evaluate(const EvaluateOptions& o) {
   }
   if (bar) bar->finish();
   if (fatal) std::rethrow_exception(fatal);
+  for (const auto& [shard, what] : unreadable) {
+    info.skipped.push_back({info.shards[static_cast<size_t>(shard)],
+                            format("%lld scene(s) could not be read and were left out; the first, %s",
+                                   static_cast<long long>(what.first), what.second.c_str())});
+  }
   for (int w = 1; w < workers; ++w) evaluators[0].merge(evaluators[static_cast<size_t>(w)]);
   EvaluationResult out = evaluators[0].result();
   if (out.generator.empty()) out.generator = o.generator;

@@ -107,6 +107,10 @@ ColumnWriter::ColumnWriter(hid_t group, const schema::ColumnSpec& spec, int comp
     h5::check(H5Pset_deflate(h5::id(dcpl), static_cast<unsigned>(compression_level)), where_,
               "H5Pset_deflate");
   }
+  // Last in the pipeline, so the checksum covers the bytes on disk (compressed or not): a chunk
+  // damaged on disk fails its read instead of decoding to wrong values. HDF5 refuses the filter
+  // on variable-length strings ("not suitable for filters"); those hold heap references only.
+  if (spec_.dtype != Dtype::kStr) h5::check(H5Pset_fletcher32(h5::id(dcpl)), where_, "H5Pset_fletcher32");
   hid_t ftype = -1;
   if (spec_.dtype == Dtype::kStr) {
     str_type_ = h5::vlen_string_type();

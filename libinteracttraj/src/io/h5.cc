@@ -1,5 +1,6 @@
 #include "io/h5.h"
 
+#include <cctype>
 #include <vector>
 
 #include "interacttraj/core/error.h"
@@ -38,6 +39,14 @@ std::string last_error() {
 hid_t check(hid_t status, const std::string& where, const char* what) {
   if (status < 0) {
     const std::string cause = last_error();
+    std::string lower = cause;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (lower.find("fletcher32") != std::string::npos) {
+      ITRAJ_FAIL("%s: checksum mismatch: a chunk's stored Fletcher-32 checksum does not match its "
+                 "bytes, so the file is damaged on disk (%s failed; HDF5: %s). HINT: write the "
+                 "shard again (preprocess) or restore it from a copy.",
+                 where.c_str(), what, cause.c_str());
+    }
     ITRAJ_FAIL("%s: %s failed (HDF5: %s)", where.c_str(), what,
                cause.empty() ? "no detail" : cause.c_str());
   }

@@ -16,6 +16,7 @@ struct ShardReader::Impl {
   ShardInfo info;
   h5::File file;
   int64_t num_scenes = 0;
+  bool checksummed = false;
   std::vector<TableReader> tables;
 
   const TableReader& table(const char* name) const {
@@ -116,6 +117,8 @@ ShardReader::ShardReader(const std::string& path) : impl_(std::make_unique<Impl>
       static_cast<int>(h5::read_attr_i64(root, schema::kAttrWindowMaxVehicles, where));
   m.info.window.range_m = h5::read_attr_f64(root, schema::kAttrWindowRange, where);
   m.info.window.start_s = h5::read_attr_f64(root, schema::kAttrWindowStart, where);
+  m.checksummed = h5::has_attr(root, schema::kAttrChecksum) &&
+                  h5::read_attr_string(root, schema::kAttrChecksum, where) == schema::kChecksumFletcher32;
 
   const auto& specs = schema::tables();
   m.tables.reserve(specs.size());
@@ -127,6 +130,7 @@ ShardReader::~ShardReader() = default;
 int64_t ShardReader::num_scenes() const { return impl_->num_scenes; }
 const ShardInfo& ShardReader::info() const { return impl_->info; }
 const std::string& ShardReader::path() const { return impl_->path; }
+bool ShardReader::checksummed() const { return impl_->checksummed; }
 
 scene::Scene ShardReader::read(int64_t i) const {
   const Impl& m = *impl_;

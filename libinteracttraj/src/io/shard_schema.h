@@ -47,6 +47,10 @@ inline constexpr const char* kAttrWindowMaxVehicles = "window_max_vehicles";
 inline constexpr const char* kAttrWindowRange = "window_range_m";
 inline constexpr const char* kAttrWindowStart = "window_start_s";
 inline constexpr const char* kAttrColumns = "columns";  // on 2-D datasets
+/// "fletcher32" when every dataset carries HDF5's Fletcher-32 filter (every shard written by
+/// 0.1.0 from 2026-12-22 on); absent in older schema-2 shards, which are read unchecked.
+inline constexpr const char* kAttrChecksum = "checksum";
+inline constexpr const char* kChecksumFletcher32 = "fletcher32";
 
 /// Every table of schema_version 2, in the order the writer creates them.
 const std::vector<TableSpec>& tables();

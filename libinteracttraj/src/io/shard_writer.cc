@@ -94,6 +94,7 @@ ShardWriter::ShardWriter(const std::string& path, const ShardInfo& info, int com
                         where);
   h5::write_attr_string(root, schema::kAttrCreatedBy, info.created_by, where);
   h5::write_attr_i64(root, schema::kAttrCompressionLevel, compression_level, where);
+  h5::write_attr_string(root, schema::kAttrChecksum, schema::kChecksumFletcher32, where);
   h5::write_attr_f64(root, schema::kAttrWindowLength, info.window.window_s, where);
   h5::write_attr_f64(root, schema::kAttrWindowStride, info.window.stride_s, where);
   h5::write_attr_i64(root, schema::kAttrWindowMaxVehicles, info.window.max_vehicles, where);

@@ -227,13 +227,26 @@ LibraryBuildReport build_map_library(const std::vector<std::string>& inputs, con
       if (done) break;
       const io::ShardReader r(p);
       if (opt.progress) bar.set_status(fs::path(p).filename().string());
+      int64_t unreadable = 0;  // scenes of this shard that could not be read (skip)
+      std::string first_unreadable;
       for (int64_t i = 0; i < r.num_scenes(); ++i) {
         if (opt.max_maps >= 0 && rep.maps >= opt.max_maps) {
           done = true;
           break;
         }
         ++rep.scenes_seen;
-        scene::Scene w = r.read(i);
+        scene::Scene w;
+        try {
+          w = r.read(i);
+        } catch (const Error& e) {
+          // A damaged shard (a checksum mismatch, a corrupt layout): stop, or leave its
+          // unreadable scenes out and list the shard.
+          ITRAJ_CHECK(opt.on_bad_shard == "skip", "build_map_library: cannot read %s scene %lld: %s (--on-bad-shard "
+                      "skip builds the library from the rest)", p.c_str(), static_cast<long long>(i), e.what());
+          if (unreadable++ == 0) first_unreadable = format("scene %lld: %s", static_cast<long long>(i), e.what());
+          if (opt.progress) bar.add();
+          continue;
+        }
         MapCode code;
         codes::MapAnalysis an;
         try {
@@ -262,6 +275,10 @@ LibraryBuildReport build_map_library(const std::vector<std::string>& inputs, con
         ++rep.maps;
         ++rep.histogram[code.to_array()];
         if (opt.progress) bar.add();
+      }
+      if (unreadable > 0) {
+        rep.skipped_shards.emplace_back(p, format("%lld scene(s) could not be read and were left out; the first, %s",
+                                                  static_cast<long long>(unreadable), first_unreadable.c_str()));
       }
     }
     bar.finish();

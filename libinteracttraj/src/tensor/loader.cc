@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <numeric>
 #include <random>
 
@@ -32,7 +33,7 @@ const io::ShardReader& ReaderCache::get(const std::string& path) {
 
 WindowDataset::WindowDataset(std::vector<std::string> shards, SampleOptions sample, codes::CodeOptions codes,
                              bool skip_bad_shards)
-    : sample_(sample), codes_(codes) {
+    : sample_(sample), codes_(codes), skip_bad_shards_(skip_bad_shards) {
   sample_.validate();
   codes_.validate();
   offsets_.push_back(0);
@@ -68,8 +69,14 @@ scene::Scene WindowDataset::read(int64_t i, ReaderCache* readers) const {
 
 WindowSample WindowDataset::build(int64_t i, ReaderCache* readers) const {
   const auto [shard, index] = locate(i);
+  scene::Scene w;
   try {
-    const scene::Scene w = readers->get(shards_[shard]).read(index);
+    w = readers->get(shards_[shard]).read(index);
+  } catch (const Error& e) {
+    throw ShardReadError(shards_[shard], index,
+                         format("%s scene %lld: %s", shards_[shard].c_str(), static_cast<long long>(index), e.what()));
+  }
+  try {
     std::shared_ptr<const codes::ExtractedCodes> ex;
     {
       std::lock_guard<std::mutex> lock(cache_mu_);
@@ -166,7 +173,7 @@ void Loader::worker() {
     }
     const auto t0 = std::chrono::steady_clock::now();
     Batch batch;
-    std::vector<SkippedItem> skipped;
+    std::vector<SkippedItem> skipped, bad;
     try {
       const std::vector<int64_t> idx = batch_indices(position_of(seq));
       std::vector<WindowSample> samples;
@@ -174,6 +181,9 @@ void Loader::worker() {
       for (int64_t i : idx) {
         try {
           samples.push_back(dataset_->build(i, &readers));
+        } catch (const ShardReadError& e) {
+          if (!dataset_->skips_bad_shards()) throw;  // ends the run (next() rethrows it)
+          bad.push_back({e.file(), e.scene(), e.what()});
         } catch (const Error& e) {
           const auto [shard, scene] = dataset_->locate(i);
           skipped.push_back({dataset_->shards()[shard], scene, e.what()});
@@ -193,7 +203,16 @@ void Loader::worker() {
     {
       std::lock_guard<std::mutex> lock(mu_);
       stats_.build_s += seconds_since(t0);
-      stats_.windows_skipped += static_cast<int64_t>(skipped.size());
+      stats_.windows_skipped += static_cast<int64_t>(skipped.size() + bad.size());
+      for (SkippedItem& s : bad) {
+        auto it = std::find_if(stats_.bad_shards.begin(), stats_.bad_shards.end(),
+                               [&](const BadShard& b) { return b.file == s.file; });
+        if (it == stats_.bad_shards.end()) {
+          stats_.bad_shards.push_back({s.file, s.reason, 0});
+          it = std::prev(stats_.bad_shards.end());
+        }
+        ++it->windows_skipped;
+      }
       for (SkippedItem& s : skipped) {
         if (stats_.skipped.size() < kMaxSkippedListed) stats_.skipped.push_back(std::move(s));
       }

@@ -326,28 +326,46 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
   const bool skip_bad = tc.on_bad_shard == "skip";
   const std::vector<std::string> train_shards = config::expand_shards(cfg.data.train, "train", where);
   ITRAJ_CHECK(!train_shards.empty(), "%s: data.train names no shard", where.c_str());
+  // The window length comes from the first shard that reads (with skip, bad ones are passed
+  // over here and listed by the dataset below).
   int num_steps = 0;
-  {
-    tensor::ReaderCache probe;
-    const io::ShardReader& r = probe.get(train_shards.front());
-    ITRAJ_CHECK(r.num_scenes() > 0, "%s: the first training shard %s holds no window", where.c_str(),
-                train_shards.front().c_str());
-    num_steps = r.read(0).num_steps;
-  }
-  const tensor::SampleOptions so = sample_options(cfg.data, num_steps);
-  auto train_set = std::make_shared<tensor::WindowDataset>(train_shards, so, cfg.codes, skip_bad);
-  if (lead) {
-    for (const auto& s : train_set->skipped_shards()) {
-      std::fprintf(stderr, "train: skipped shard %s: %s\n", s.file.c_str(), s.reason.c_str());
+  for (size_t i = 0; i < train_shards.size() && num_steps == 0; ++i) {
+    try {
+      const io::ShardReader r(train_shards[i]);
+      ITRAJ_CHECK(r.num_scenes() > 0, "%s: the training shard %s holds no window", where.c_str(),
+                  train_shards[i].c_str());
+      num_steps = r.read(0).num_steps;
+    } catch (const Error& e) {
+      if (!skip_bad) {
+        ITRAJ_FAIL("%s: cannot read training shard %s: %s (train.on_bad_shard = skip, or --on-bad-shard skip, "
+                   "trains on the other shards)",
+                   where.c_str(), train_shards[i].c_str(), e.what());
+      }
     }
   }
+  ITRAJ_CHECK(num_steps > 0, "%s: none of the %zu training shards could be read (train.on_bad_shard = skip)",
+              where.c_str(), train_shards.size());
+  const tensor::SampleOptions so = sample_options(cfg.data, num_steps);
+  // A shard that does not open: the error names it, with the way around it.
+  auto open_dataset = [&](const std::vector<std::string>& shards) {
+    try {
+      return std::make_shared<tensor::WindowDataset>(shards, so, cfg.codes, skip_bad);
+    } catch (const Error& e) {
+      ITRAJ_FAIL("%s: %s (train.on_bad_shard = skip, or --on-bad-shard skip, trains on the other shards)",
+                 where.c_str(), e.what());
+    }
+  };
+  auto train_set = open_dataset(train_shards);
+  std::vector<tensor::SkippedItem> skipped_at_open = train_set->skipped_shards();
   // Validation batches: the same on every rank; rank r evaluates batches r, r + W, ... and the
   // sums are added, so the figures are those of one process.
   std::vector<tensor::Batch> val_batches;
   int64_t val_skipped = 0;
   if (!cfg.data.val.empty() && cfg.data.val_windows > 0) {
     const auto val_shards = config::expand_shards(cfg.data.val, "val", where);
-    tensor::WindowDataset val_set(val_shards, so, cfg.codes, skip_bad);
+    const auto val_owner = open_dataset(val_shards);
+    const tensor::WindowDataset& val_set = *val_owner;
+    for (const auto& k : val_set.skipped_shards()) skipped_at_open.push_back(k);
     std::vector<int64_t> idx(static_cast<size_t>(val_set.size()));
     for (size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int64_t>(i);
     std::mt19937_64 rng(0x5eedULL);
@@ -359,6 +377,12 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
     for (int64_t i : idx) {
       try {
         samples.push_back(val_set.build(i, &readers));
+      } catch (const tensor::ShardReadError& e) {
+        if (!skip_bad) throw;
+        ++val_skipped;
+        const bool listed = std::any_of(skipped_at_open.begin(), skipped_at_open.end(),
+                                        [&](const tensor::SkippedItem& k) { return k.file == e.file(); });
+        if (!listed) skipped_at_open.push_back({e.file(), e.scene(), e.what()});
       } catch (const Error& e) {
         ++val_skipped;
         if (lead) std::fprintf(stderr, "train: validation window left out: %s\n", e.what());
@@ -455,6 +479,26 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
                           {"world_size", world},
                           {"batch_size_per_rank", batch_per_rank}};
   if (const char* commit = std::getenv("ITRAJ_COMMIT")) extra["commit"] = commit;
+  if (lead) {
+    for (const auto& k : skipped_at_open) {
+      std::fprintf(stderr, "train: skipped shard %s: %s\n", k.file.c_str(), k.reason.c_str());
+    }
+  }
+  // What was left out, as of now (before every checkpoint and at the end).
+  auto skipped_now = [&] {
+    std::vector<tensor::SkippedItem> all = skipped_at_open;
+    for (const tensor::BadShard& b : loader.stats().bad_shards) {
+      all.push_back({b.file, -1,
+                     format("%lld window(s) could not be read, the first: %s",
+                            static_cast<long long>(b.windows_skipped), b.reason.c_str())});
+    }
+    return all;
+  };
+  auto skipped_json = [](const std::vector<tensor::SkippedItem>& items) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& k : items) a.push_back({{"file", k.file}, {"reason", k.reason}});
+    return a;
+  };
 
   struct sigaction old_action {};
   if (run.handle_sigint) {
@@ -495,6 +539,8 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
     wall_mark = now_s();
     extra["train_wall_s"] = train_wall;
     extra["final"] = final_save;
+    extra["skipped"] = skipped_json(skipped_now());
+    extra["windows_skipped"] = loader.stats().windows_skipped;
     meta.extra_json = extra.dump();
     const int64_t differ = count_replica_mismatches(*decoder, comm);
     if (differ > 0) {
@@ -676,6 +722,8 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
   result.step = meta.step;
   result.wall_s = now_s() - t_start;
   result.collective_s = comm.collective_s();
+  result.skipped = skipped_now();
+  result.windows_skipped = loader.stats().windows_skipped;
   if (!comm.distributed() && g_interrupt.load()) result.interrupted = true;
   return result;
 }

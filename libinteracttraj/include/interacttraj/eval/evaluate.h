@@ -50,7 +50,7 @@ struct SkippedShard {
 struct DataInfo {
   std::string path, split;
   std::vector<std::string> shards;   ///< every shard found (the skipped ones included)
-  std::vector<SkippedShard> skipped; ///< shards left out by on_bad_shard = "skip"
+  std::vector<SkippedShard> skipped; ///< shards (or unreadable scenes of shards) left out by on_bad_shard = "skip"
   std::vector<std::string> sources;  ///< ShardInfo::source values seen ("sumo", "womd", ...)
   std::string converter_version;     ///< of the first shard
   int64_t scenes_available = 0;
@@ -118,8 +118,10 @@ struct EvaluateOptions {
   int64_t every = 1;       ///< >= 1: only every N-th scene in shard order (the 1st, (N+1)-th, ...)
   int threads = 1;
   bool progress = true;    ///< itraj::ProgressBar on stderr (drawn only on a terminal)
-  /// A shard that cannot be opened: "error" stops the evaluation with an itraj::Error naming it;
-  /// "skip" leaves it out, lists it in DataInfo::skipped and evaluates the rest.
+  /// A shard that cannot be opened, or a scene that cannot be read from it (a checksum mismatch,
+  /// a corrupt layout): "error" stops the evaluation with an itraj::Error naming the file (and
+  /// the scene); "skip" leaves the shard (or its unreadable scenes) out, lists it in
+  /// DataInfo::skipped and evaluates the rest.
   std::string on_bad_shard = "error";
 };
 

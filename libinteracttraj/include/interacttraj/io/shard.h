@@ -32,6 +32,8 @@ struct ShardInfo {
 /// leaves a half-written file under the final name.
 ///
 ///   * `compression_level`: deflate level in [0, 9] (with the shuffle filter); 0 = uncompressed.
+///     Every dataset also carries HDF5's Fletcher-32 filter, last in the pipeline, so a chunk
+///     damaged on disk is detected when it is read (ShardReader::checksummed()).
 ///   * An existing file at `path` is replaced on close (not before).
 ///   * `info.window` is validated; an empty `info.converter_version` is recorded as
 ///     itraj::kVersion (core/version.h).
@@ -80,6 +82,11 @@ class ShardReader {
   /// Scene i in [0, num_scenes()); reads only that scene's rows.
   [[nodiscard]] scene::Scene read(int64_t i) const;
   [[nodiscard]] const std::string& path() const;
+  /// True when the writer put a Fletcher-32 checksum on every chunk (root attribute
+  /// checksum = "fletcher32"; shards written before 2026-12-22 have none). A chunk whose bytes no
+  /// longer match its checksum makes read() throw an itraj::Error that names the file and the dataset
+  /// (e.g. "agents/length_m") and says "checksum mismatch".
+  [[nodiscard]] bool checksummed() const;
 
  private:
   struct Impl;

@@ -12,8 +12,10 @@
 // Codes: Psi runs once per window, the first time the window is built; the codes (not the
 // features) are kept in memory for the rest of the run (about 1-2 KB per window).
 //
-// A window that cannot be built (no lane segment in range, Psi refuses it, a read error) is left
-// out of its batch and counted with its reason (stats()); never silently.
+// A window that cannot be built (no lane segment in range, Psi refuses it) is left out of its
+// batch and counted with its reason (stats()); never silently. A window whose shard cannot be
+// read (I/O error, checksum mismatch, corrupt layout) is a ShardReadError: it stops the run
+// unless the dataset skips bad shards, and then it is counted per shard (stats().bad_shards).
 #pragma once
 
 #include <condition_variable>
@@ -24,9 +26,11 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "interacttraj/codes/code_book.h"
+#include "interacttraj/core/error.h"
 #include "interacttraj/io/shard.h"
 #include "interacttraj/tensor/batch.h"
 #include "interacttraj/tensor/sample.h"
@@ -37,6 +41,27 @@ struct SkippedItem {
   std::string file;
   int64_t scene = -1;  ///< -1: the whole file
   std::string reason;
+};
+
+/// A window whose shard could not be read, as opposed to a window that reads but yields no
+/// sample (the message names the file and the scene).
+class ShardReadError : public Error {
+ public:
+  ShardReadError(std::string file, int64_t scene, const std::string& message)
+      : Error(message), file_(std::move(file)), scene_(scene) {}
+  [[nodiscard]] const std::string& file() const { return file_; }
+  [[nodiscard]] int64_t scene() const { return scene_; }
+
+ private:
+  std::string file_;
+  int64_t scene_;
+};
+
+/// A shard with windows that could not be read during a run (with `skip_bad_shards`).
+struct BadShard {
+  std::string file;
+  std::string reason;           ///< the first failure
+  int64_t windows_skipped = 0;  ///< its windows left out so far (each epoch counts again)
 };
 
 /// Open shard readers of one thread (at most `capacity` files open at a time).
@@ -54,18 +79,21 @@ class ReaderCache {
 class WindowDataset {
  public:
   /// Opens every shard once to count its scenes. A shard that cannot be opened is an error
-  /// naming it, or, with skip_bad_shards, left out and listed in skipped_shards().
+  /// naming it, or, with skip_bad_shards, left out and listed in skipped_shards(); with
+  /// skip_bad_shards a window whose read fails later is left out by the loader (BadShard).
   WindowDataset(std::vector<std::string> shards, SampleOptions sample, codes::CodeOptions codes,
                 bool skip_bad_shards = false);
   [[nodiscard]] int64_t size() const { return total_; }
   [[nodiscard]] const std::vector<std::string>& shards() const { return shards_; }
   [[nodiscard]] const std::vector<SkippedItem>& skipped_shards() const { return skipped_; }
+  [[nodiscard]] bool skips_bad_shards() const { return skip_bad_shards_; }
   [[nodiscard]] const SampleOptions& sample_options() const { return sample_; }
   [[nodiscard]] const codes::CodeOptions& code_options() const { return codes_; }
   /// (shard index, scene index) of window i.
   [[nodiscard]] std::pair<size_t, int64_t> locate(int64_t i) const;
   [[nodiscard]] scene::Scene read(int64_t i, ReaderCache* readers) const;
-  /// Window i as a sample (thread-safe). Throws itraj::Error naming the file and scene.
+  /// Window i as a sample (thread-safe). Throws itraj::Error naming the file and scene:
+  /// ShardReadError when the shard cannot be read, plain Error when the window yields no sample.
   [[nodiscard]] WindowSample build(int64_t i, ReaderCache* readers) const;
 
  private:
@@ -75,6 +103,7 @@ class WindowDataset {
   SampleOptions sample_;
   codes::CodeOptions codes_;
   std::vector<SkippedItem> skipped_;
+  bool skip_bad_shards_ = false;
   mutable std::mutex cache_mu_;
   mutable std::vector<std::shared_ptr<const codes::ExtractedCodes>> codes_cache_;
 };
@@ -98,8 +127,9 @@ struct LoaderPosition {
 struct LoaderStats {
   int64_t batches = 0;              ///< batches handed out
   int64_t windows = 0;              ///< windows in them
-  int64_t windows_skipped = 0;
+  int64_t windows_skipped = 0;      ///< all left out, bad-shard windows included
   std::vector<SkippedItem> skipped; ///< the first 100 skipped windows
+  std::vector<BadShard> bad_shards; ///< shards with unreadable windows, in order of discovery
   double wait_s = 0.0;              ///< time next() spent waiting for a batch
   double build_s = 0.0;             ///< worker time spent building batches (summed over workers)
 };

@@ -18,6 +18,7 @@
 #include "interacttraj/model/decoder.h"
 #include "interacttraj/model/loss.h"
 #include "interacttraj/tensor/batch.h"
+#include "interacttraj/tensor/loader.h"
 #include "interacttraj/tensor/sample.h"
 #include "interacttraj/train/distributed.h"
 
@@ -31,6 +32,10 @@ class DivergedError : public Error {
 
 inline constexpr int kExitInterrupted = 130;  ///< SIGINT: a checkpoint was written, then the run stopped
 inline constexpr int kExitDiverged = 5;       ///< non-finite loss or gradient
+/// The run finished, but train.on_bad_shard = skip left shards (or windows of shards) out; they
+/// are listed in TrainResult::skipped and in the checkpoints' state.json ("skipped"). The same
+/// status as `evaluate` and `build-map-library` give for skipped shards.
+inline constexpr int kExitSkipped = 3;
 
 struct RunOptions {
   std::string run_dir;           ///< required
@@ -58,6 +63,12 @@ struct TrainResult {
   double wall_s = 0.0;
   int world_size = 1;            ///< ranks of the run
   double collective_s = 0.0;     ///< seconds this process spent in c10d collectives
+  /// Shards left out (train.on_bad_shard = skip): those that did not open (train or validation,
+  /// scene -1) and, one entry per shard, those with windows that could not be read during the
+  /// run on this process (scene: the first such window). Empty with on_bad_shard = error, which
+  /// stops the run instead.
+  std::vector<tensor::SkippedItem> skipped;
+  int64_t windows_skipped = 0;   ///< training windows left out on this process, all reasons
   bool replicas_checked = false; ///< distributed: every rank's parameters were found identical to rank 0's at the last checkpoint
 };
 
