@@ -1,4 +1,2 @@
 itraj_add_bench(bench_interpret DEPS interacttraj::pipeline interacttraj::viz)
-if(TARGET bench_interpret)
-  target_link_libraries(bench_interpret PRIVATE nlohmann_json::nlohmann_json)
-endif()
+target_link_libraries(bench_interpret PRIVATE nlohmann_json::nlohmann_json)

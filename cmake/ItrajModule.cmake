@@ -1,31 +1,48 @@
-# A module, test or app whose interacttraj:: dependency was skipped is skipped too (with a warning),
-# so that a partially written tree still configures while modules are being developed.
-function(_itraj_missing_deps out)
-  set(missing "")
+# The recipes for modules, tests and apps. A dependency that is not there is a configure error
+# naming who needs it: an optional part (the LibTorch layers, the llm module) is left out by an
+# explicit if() around its lines, never by skipping whatever happens to be missing.
+
+# Stops the configure when one of `deps` names an interacttraj:: target that is not defined.
+# kind/name say who needs it ("test 'text'", "app 'interpret'").
+function(_itraj_require_deps kind name)
   foreach(d IN LISTS ARGN)
-    if(d MATCHES "^interacttraj::" AND NOT TARGET ${d})
-      list(APPEND missing ${d})
+    if(d MATCHES "^interacttraj::(.*)$" AND NOT TARGET ${d})
+      message(FATAL_ERROR "${kind} '${name}' needs ${d}, which is not defined: module '${CMAKE_MATCH_1}' is "
+                          "missing from the layer list (libinteracttraj/CMakeLists.txt) or switched off "
+                          "(ITRAJ_WITH_TORCH / ITRAJ_WITH_LLM); put the ${kind} under the same option")
     endif()
   endforeach()
-  set(${out} "${missing}" PARENT_SCOPE)
 endfunction()
 
-# itraj_add_module(name [DEPS target...] [PRIVATE_DEPS target...] [EXTRA_SOURCES file...])
+# itraj_add_module(name [USES module...] [DEPS target...] [PRIVATE_DEPS target...]
+#                  [EXTRA_SOURCES file...])
 #
 # The one recipe for a library module: libinteracttraj/src/<name>/*.cc becomes the static
 # library itraj_<name>, aliased interacttraj::<name>, exported as <name>, with the public headers
 # in libinteracttraj/include/interacttraj/<name>/.
+#   USES          the modules it depends on, by name (core, scene, ...), each defined above it in
+#                 the layer list; a module may include the headers of these modules and of no
+#                 other (scripts/check-layers.sh, ctest layers.includes)
+#   DEPS          third-party targets it links publicly (Threads::Threads, LibTorch)
+#   PRIVATE_DEPS  third-party targets its .cc files use
 function(itraj_add_module name)
-  cmake_parse_arguments(M "" "" "DEPS;PRIVATE_DEPS;EXTRA_SOURCES" ${ARGN})
-  _itraj_missing_deps(_missing ${M_DEPS})
-  if(_missing)
-    message(WARNING "module '${name}' skipped: missing ${_missing}")
-    return()
-  endif()
+  cmake_parse_arguments(M "" "" "USES;DEPS;PRIVATE_DEPS;EXTRA_SOURCES" ${ARGN})
+  set(_uses "")
+  foreach(u IN LISTS M_USES)
+    if(NOT TARGET interacttraj::${u})
+      message(FATAL_ERROR "module '${name}' uses module '${u}', which is not defined above it in the layer list "
+                          "(libinteracttraj/CMakeLists.txt) or is switched off (ITRAJ_WITH_TORCH / ITRAJ_WITH_LLM)")
+    endif()
+    list(APPEND _uses interacttraj::${u})
+  endforeach()
+  foreach(d IN LISTS M_DEPS M_PRIVATE_DEPS)
+    if(d MATCHES "^interacttraj::")
+      message(FATAL_ERROR "module '${name}': name the module ${d} in USES (by its short name), not in DEPS")
+    endif()
+  endforeach()
   file(GLOB _srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/libinteracttraj/src/${name}/*.cc)
   if(NOT _srcs)
-    message(WARNING "module '${name}' has no sources in libinteracttraj/src/${name}/ yet: skipped")
-    return()
+    message(FATAL_ERROR "module '${name}' has no sources: libinteracttraj/src/${name}/*.cc matches nothing")
   endif()
   add_library(itraj_${name} STATIC ${_srcs} ${M_EXTRA_SOURCES})
   add_library(interacttraj::${name} ALIAS itraj_${name})
@@ -36,7 +53,7 @@ function(itraj_add_module name)
     PUBLIC  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/libinteracttraj/include>
             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${PROJECT_SOURCE_DIR}/libinteracttraj/src)
-  target_link_libraries(itraj_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
+  target_link_libraries(itraj_${name} PUBLIC ${_uses} ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
   install(TARGETS itraj_${name} EXPORT interacttrajTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -49,15 +66,10 @@ endfunction()
 # tests/<name>/*_test.cc become the gtest binary <name>_test, registered with ctest.
 function(itraj_add_test name)
   cmake_parse_arguments(T "" "" "LABELS;DEPS;SOURCES" ${ARGN})
-  _itraj_missing_deps(_missing ${T_DEPS})
-  if(_missing)
-    message(WARNING "test '${name}' skipped: missing ${_missing}")
-    return()
-  endif()
+  _itraj_require_deps(test ${name} ${T_DEPS})
   file(GLOB _srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${name}/*_test.cc)
   if(NOT _srcs AND NOT T_SOURCES)
-    message(WARNING "test '${name}' has no tests/${name}/*_test.cc yet: skipped")
-    return()
+    message(FATAL_ERROR "test '${name}' has no sources: tests/${name}/*_test.cc matches nothing")
   endif()
   add_executable(${name}_test ${_srcs} ${T_SOURCES})
   target_link_libraries(${name}_test PRIVATE ${T_DEPS} itraj_test_util GTest::gtest GTest::gtest_main)

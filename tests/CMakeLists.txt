@@ -19,11 +19,15 @@ if(TARGET interacttraj::io)
   add_library(itraj_test_synth STATIC test_util/synthetic_windows.cc)
   target_link_libraries(itraj_test_synth PUBLIC itraj_test_util interacttraj::io)
 endif()
-foreach(m IN ITEMS io sources dataprep viz codes metrics llm text mapgen generate eval pipeline config apps tensor model train inference)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/tests.cmake)
-    include(${CMAKE_CURRENT_SOURCE_DIR}/${m}/tests.cmake)
-  endif()
+# tests/<m>/tests.cmake, in the layer list's order; the optional layers' tests under their option.
+set(_test_dirs io sources dataprep viz codes metrics llm text mapgen generate eval pipeline config)
+if(ITRAJ_WITH_TORCH)
+  list(APPEND _test_dirs tensor model train inference)
+endif()
+foreach(m IN LISTS _test_dirs)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${m}/tests.cmake)
 endforeach()
+include(${CMAKE_CURRENT_SOURCE_DIR}/layers/tests.cmake)
 
 # find_package(interacttraj) from an installed tree, built by a separate CMake project.
 add_test(NAME install.find_package_consumer

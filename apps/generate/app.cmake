@@ -1,4 +1,2 @@
 itraj_add_app(generate DEPS interacttraj::inference interacttraj::pipeline)
-if(TARGET generate)
-  target_link_libraries(generate PRIVATE nlohmann_json::nlohmann_json)
-endif()
+target_link_libraries(generate PRIVATE nlohmann_json::nlohmann_json)

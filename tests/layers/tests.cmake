@@ -1,0 +1,7 @@
+# The includes of the library against its layer list (scripts/check-layers.sh), and the checker
+# itself on a fake tree with planted violations.
+add_test(NAME layers.includes COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME layers.checker_catches_violations
+         COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_layers_test.sh ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh
+                 ${PROJECT_BINARY_DIR}/Testing/tmp/check_layers)
+set_tests_properties(layers.includes layers.checker_catches_violations PROPERTIES LABELS unit)
