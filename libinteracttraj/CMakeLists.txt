@@ -29,12 +29,14 @@ itraj_add_module(codes    USES core geometry scene PRIVATE_DEPS nlohmann_json::n
 itraj_add_module(metrics  USES core geometry scene)
 
 # ---- L5: language -> codes -> map -> trajectories --------------------------------------------
-# The LLM client: "messages in, text out", an OpenAI-compatible client over libcurl (private),
-# the repair round and a scripted fake for tests.
-find_package(CURL REQUIRED)
-itraj_add_module(llm      USES core PRIVATE_DEPS CURL::libcurl nlohmann_json::nlohmann_json)
-# Text -> codes: the prompt (from codes::CodeOptions), the offline interpreter, the LLM path.
-itraj_add_module(text     USES core geometry codes llm PRIVATE_DEPS nlohmann_json::nlohmann_json)
+# Text -> codes: the prompt (from codes::CodeOptions), the offline interpreter, answer checking.
+itraj_add_module(text     USES core geometry codes PRIVATE_DEPS nlohmann_json::nlohmann_json)
+if(ITRAJ_WITH_LLM)
+  # The LLM path, ITRAJ_WITH_LLM=ON only: "messages in, text out", an OpenAI-compatible client
+  # over libcurl (private), the repair round, a scripted fake, and text -> codes through a model.
+  find_package(CURL REQUIRED)
+  itraj_add_module(llm    USES core codes text PRIVATE_DEPS CURL::libcurl nlohmann_json::nlohmann_json)
+endif()
 # Maps from a map code (the procedural builder) and the map library (retrieval by code).
 itraj_add_module(mapgen   USES core geometry scene io codes PRIVATE_DEPS nlohmann_json::nlohmann_json)
 # Generators (codes + map -> a window Scene): the codes-only baseline and the registry.
@@ -43,7 +45,7 @@ itraj_add_module(generate USES core geometry scene codes)
 itraj_add_module(eval     USES core geometry scene io codes metrics generate
                  PRIVATE_DEPS nlohmann_json::nlohmann_json)
 # The text -> codes -> map -> scene chain that apps and C++ users call.
-itraj_add_module(pipeline USES core scene codes llm text mapgen generate)
+itraj_add_module(pipeline USES core scene codes text mapgen generate)
 # The training config (YAML), torch-free so that tools and tests read it without LibTorch.
 itraj_add_module(config   USES core codes PRIVATE_DEPS yaml-cpp)
 

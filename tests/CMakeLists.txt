@@ -1,5 +1,6 @@
 # One gtest binary per module (tests/<module>/*_test.cc), registered with ctest.
 # Labels: unit (pure, fast), data (reads ../shared/fixtures; skips with a message when absent),
+# configure (configures the tree again in another setting),
 # sumo (runs the SUMO binaries), torch, install.
 find_package(GTest REQUIRED)
 include(GoogleTest)
@@ -20,7 +21,10 @@ if(TARGET interacttraj::io)
   target_link_libraries(itraj_test_synth PUBLIC itraj_test_util interacttraj::io)
 endif()
 # tests/<m>/tests.cmake, in the layer list's order; the optional layers' tests under their option.
-set(_test_dirs io sources dataprep viz codes metrics llm text mapgen generate eval pipeline config)
+set(_test_dirs io sources dataprep viz codes metrics text mapgen generate eval pipeline config)
+if(ITRAJ_WITH_LLM)
+  list(APPEND _test_dirs llm)
+endif()
 if(ITRAJ_WITH_TORCH)
   list(APPEND _test_dirs tensor model train inference)
 endif()

@@ -8,6 +8,9 @@
 //
 //   interpret --text "..." --strict                  # exit 3 if anything was not understood
 //
+// --llm openai and --show-prompt need the llm module (built by default; ITRAJ_WITH_LLM=OFF leaves it
+// and libcurl out, and they then fail with exit status 2 saying so).
+//
 // Exit status: 0 success, 1 bad flags, 2 an error (no server configured, network, an answer that
 // stays wrong after the repair round, an empty description), 3 with --strict: the description had
 // words or phrases the interpreter did not understand or could not place, or asked for something
@@ -18,10 +21,23 @@
 #include "common/cli.h"
 #include "interacttraj/codes/code_book.h"
 #include "interacttraj/core/error.h"
-#include "interacttraj/llm/openai_client.h"
 #include "interacttraj/text/interpreter.h"
-#include "interacttraj/text/llm_interpreter.h"
-#include "interacttraj/text/prompt.h"
+#ifdef ITRAJ_HAVE_LLM
+#include "interacttraj/llm/interpreter.h"
+#include "interacttraj/llm/openai_client.h"
+#endif
+
+#ifndef ITRAJ_HAVE_LLM
+namespace {
+
+[[noreturn]] void no_llm(const char* what) {
+  ITRAJ_FAIL("%s needs the llm module, but this interpret was built without it (ITRAJ_WITH_LLM=OFF); only the "
+             "offline interpreter is available (--llm offline). Rebuild with -DITRAJ_WITH_LLM=ON (libcurl)",
+             what);
+}
+
+}  // namespace
+#endif
 
 int main(int argc, char** argv) {
   CLI::App app{"Turn an English traffic-scene description into the codes of the paper's prompt (map, vehicle and "
@@ -55,10 +71,14 @@ int main(int argc, char** argv) {
   return itraj::apps::run(app, argc, argv, [&] {
     options.validate();
     if (show_prompt) {
-      for (const auto& m : itraj::text::build_messages(text.empty() ? "<description>" : text, options, !no_examples)) {
+#ifdef ITRAJ_HAVE_LLM
+      for (const auto& m : itraj::llm::build_messages(text.empty() ? "<description>" : text, options, !no_examples)) {
         std::printf("===== %s =====\n%s\n", m.role.c_str(), m.content.c_str());
       }
       return 0;
+#else
+      no_llm("--show-prompt");
+#endif
     }
     ITRAJ_CHECK(!text.empty(), "--text is required: the description to interpret, e.g. --text \"The ego turns left.\"");
     itraj::text::InterpretResult result;
@@ -67,6 +87,7 @@ int main(int argc, char** argv) {
       io.seed = seed;
       result = itraj::text::interpret_offline(text, options, io);
     } else {
+#ifdef ITRAJ_HAVE_LLM
       itraj::llm::OpenAiOptions lo = itraj::llm::OpenAiOptions::from_env();
       if (!base_url.empty()) lo.base_url = base_url;
       if (!model.empty()) lo.model = model;
@@ -79,7 +100,10 @@ int main(int argc, char** argv) {
                   "--model (docs/llm.md)");
       lo.on_retry = [](const std::string& m) { std::fprintf(stderr, "interpret: %s\n", m.c_str()); };
       itraj::llm::OpenAiClient client(lo);
-      result = itraj::text::interpret_with_llm(client, text, options, !no_examples);
+      result = itraj::llm::interpret_with_llm(client, text, options, !no_examples);
+#else
+      no_llm("--llm openai");
+#endif
     }
     const std::string out = fmt == "json" ? itraj::text::report_json(result) : itraj::text::report_text(result);
     std::printf("%s\n", out.c_str());

@@ -5,3 +5,8 @@ add_test(NAME layers.checker_catches_violations
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_layers_test.sh ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh
                  ${PROJECT_BINARY_DIR}/Testing/tmp/check_layers)
 set_tests_properties(layers.includes layers.checker_catches_violations PROPERTIES LABELS unit)
+# A configure of the whole tree without the llm module: nothing else may need it or libcurl.
+add_test(NAME layers.configure_without_llm
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/Testing/without-llm
+                 -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_LIST_DIR}/without_llm_test.cmake)
+set_tests_properties(layers.configure_without_llm PROPERTIES LABELS configure TIMEOUT 300)

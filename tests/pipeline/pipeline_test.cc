@@ -143,3 +143,29 @@ TEST(Pipeline, TextBecomesAScene) {
   EXPECT_EQ(static_cast<int>(r.generated.scene.agents.size()), r.interpretation.codes.num_vehicles());
   EXPECT_EQ(r.generated.agreement.types_agree, r.generated.agreement.rows);
 }
+
+// A caller's interpreter replaces the offline one: its codes are drawn, and it is asked once with
+// the description as given.
+TEST(Pipeline, TextGoesThroughTheCallersInterpreter) {
+  const std::string description = "Two cars drive side by side.";
+  const text::InterpretResult offline = text::interpret_offline(
+      "A car drives ahead of the ego in the same lane on a two-lane road.");
+  // The two descriptions give different codes, so the scene shows whose codes were drawn.
+  ASSERT_NE(text::interpret_offline(description).codes, offline.codes);
+  std::vector<std::string> asked;
+  const text::Interpreter interpreter = [&](const std::string& d) {
+    asked.push_back(d);
+    text::InterpretResult r = offline;
+    r.notes.assign(1, "codes from the test's interpreter");
+    return r;
+  };
+  const auto r = pipeline::scene_from_text(description, pipeline::PipelineOptions{}, interpreter);
+  ASSERT_EQ(asked, std::vector<std::string>{description});
+  EXPECT_EQ(r.interpretation.codes, offline.codes);
+  EXPECT_EQ(r.interpretation.notes, std::vector<std::string>{"codes from the test's interpreter"});
+  EXPECT_EQ(r.generated.requested, offline.codes);
+  EXPECT_EQ(r.generated.scene.provenance.scenario_id, description);
+  // Without one, the offline interpreter reads the description itself.
+  const auto o = pipeline::scene_from_text(description, pipeline::PipelineOptions{});
+  EXPECT_EQ(o.interpretation.codes, text::interpret_offline(description).codes);
+}

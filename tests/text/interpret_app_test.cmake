@@ -1,5 +1,6 @@
 # Smoke test of build/bin/interpret (run by ctest as text.interpret_app): exit codes and output.
-#   cmake -DEXE=path/to/interpret -P interpret_app_test.cmake
+#   cmake -DEXE=path/to/interpret -DWITH_LLM=ON|OFF -P interpret_app_test.cmake
+# WITH_LLM: whether the app was built with the llm module (--llm openai, --show-prompt).
 function(run_case name expected_rc pattern)
   execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=ITRAJ_LLM_BASE_URL --unset=OPENAI_BASE_URL
                           --unset=ITRAJ_LLM_MODEL ${EXE} ${ARGN}
@@ -31,9 +32,16 @@ run_case(strict_impossible 3 "Impossible:\n  \\* V1: .*lane_change_left_from_lef
          --text "The ego drives in the leftmost lane of a two-lane one-way road and changes lanes to the left." --strict)
 run_case(not_strict_impossible 0 "Impossible:\n  \\* V1: .*lane_change_left_from_leftmost_lane"
          --text "The ego drives in the leftmost lane of a two-lane one-way road and changes lanes to the left.")
-run_case(openai_without_base_url 2 "no base URL is configured"
-         --text "The ego turns left." --llm openai)
 run_case(missing_text 2 "--text is required" --format json)
 run_case(bad_flag 1 "" --text "x" --llm gpt)
-run_case(show_prompt 0 "===== system =====.*Query: The ego turns left"
-         --show-prompt --text "The ego turns left.")
+if(WITH_LLM)
+  run_case(openai_without_base_url 2 "no base URL is configured"
+           --text "The ego turns left." --llm openai)
+  run_case(show_prompt 0 "===== system =====.*Query: The ego turns left"
+           --show-prompt --text "The ego turns left.")
+else()
+  run_case(openai_without_llm_module 2 "--llm openai needs the llm module, but this interpret was built without it"
+           --text "The ego turns left." --llm openai)
+  run_case(show_prompt_without_llm_module 2 "--show-prompt needs the llm module"
+           --show-prompt --text "The ego turns left.")
+endif()

@@ -170,22 +170,6 @@ TEST(FewShot, RegionCountChangesTheAnswers) {
   EXPECT_EQ(eight[1].codes.vehicles[1].region, 7);
 }
 
-TEST(Messages, SystemThenExamplesThenTheQuery) {
-  const auto m = text::build_messages("The ego turns left.");
-  ASSERT_EQ(m.size(), 1u + 2u * 3u + 1u);
-  EXPECT_EQ(m[0].role, "system");
-  EXPECT_EQ(m[0].content, text::build_prompt());
-  for (size_t k = 1; k + 1 < m.size(); k += 2) {
-    EXPECT_EQ(m[k].role, "user");
-    EXPECT_EQ(m[k + 1].role, "assistant");
-  }
-  EXPECT_EQ(m.back().role, "user");
-  EXPECT_EQ(m.back().content, text::user_prompt("The ego turns left."));
-  EXPECT_EQ(m.back().content.rfind("Query: The ego turns left.", 0), 0u);
-  const auto bare = text::build_messages("x", {}, /*few_shot=*/false);
-  ASSERT_EQ(bare.size(), 2u);
-}
-
 // docs/prompt.md shows the default prompt in full; it must be the one the code writes.
 TEST(Prompt, DocsShowTheCurrentDefaultPrompt) {
   std::ifstream in(test::source_dir() + "/docs/prompt.md");

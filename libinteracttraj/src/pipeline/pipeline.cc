@@ -11,7 +11,6 @@
 #include "interacttraj/codes/text_format.h"
 #include "interacttraj/core/error.h"
 #include "interacttraj/mapgen/library.h"
-#include "interacttraj/text/llm_interpreter.h"
 
 namespace itraj::pipeline {
 
@@ -151,12 +150,12 @@ Agreement compare_generated(const codes::SceneCodes& requested, const codes::Ext
 }
 
 TextToScene scene_from_text(const std::string& description, const PipelineOptions& options,
-                            llm::LlmClient* client) {
+                            const text::Interpreter& interpreter) {
   TextToScene out;
-  if (client == nullptr) {
-    out.interpretation = text::interpret_offline(description, options.codes, options.interpret);
+  if (interpreter) {
+    out.interpretation = interpreter(description);
   } else {
-    out.interpretation = text::interpret_with_llm(*client, description, options.codes);
+    out.interpretation = text::interpret_offline(description, options.codes, options.interpret);
   }
   out.generated = scene_from_codes(out.interpretation.codes, options, out.interpretation.junction_arms);
   out.generated.scene.provenance.scenario_id = description.substr(0, 80);

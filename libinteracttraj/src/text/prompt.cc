@@ -335,18 +335,4 @@ std::string user_prompt(const std::string& description) {
          "blocks.";
 }
 
-std::vector<llm::ChatMessage> build_messages(const std::string& description, const codes::CodeOptions& options,
-                                             bool few_shot) {
-  std::vector<llm::ChatMessage> m;
-  m.push_back(llm::system_message(build_prompt(options)));
-  if (few_shot) {
-    for (const auto& ex : few_shot_examples(options)) {
-      m.push_back(llm::user_message(user_prompt(ex.description)));
-      m.push_back(llm::assistant_message(ex.answer));
-    }
-  }
-  m.push_back(llm::user_message(user_prompt(description)));
-  return m;
-}
-
 }  // namespace itraj::text

@@ -1,7 +1,7 @@
 // The abstract "prompt in, text out" interface every language model sits behind.
 //
-// The text module builds the prompt (a list of chat messages), a client turns it into the
-// model's answer, and the codes parser reads the answer. Implementations: OpenAiClient
+// llm::build_messages (interpreter.h) turns the text module's prompt into a list of chat
+// messages, a client turns it into the model's answer, and text::parse_answer reads the answer. Implementations: OpenAiClient
 // (openai_client.h, any OpenAI-compatible HTTP endpoint) and FakeLlmClient (fake_client.h,
 // scripted answers for tests). The offline interpreter does not go through this interface: it
 // turns text into codes directly.

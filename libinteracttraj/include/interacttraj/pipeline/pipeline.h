@@ -22,7 +22,6 @@
 #include "interacttraj/codes/extractor.h"
 #include "interacttraj/generate/baseline.h"
 #include "interacttraj/generate/generator.h"
-#include "interacttraj/llm/client.h"
 #include "interacttraj/mapgen/builder.h"
 #include "interacttraj/scene/scene.h"
 #include "interacttraj/text/interpreter.h"
@@ -91,11 +90,13 @@ struct TextToScene {
   CodesToScene generated;
 };
 
-/// Description -> codes (offline interpreter when client is null, else the LLM through
-/// text::interpret_with_llm with its repair round) -> scene_from_codes.
+/// Description -> codes -> scene_from_codes. The codes come from `interpreter` when it is set, e.g.
+/// the LLM with its repair round (llm::make_interpreter(client, options.codes), llm/interpreter.h,
+/// built by the caller so that the pipeline does not need the llm module), else from the offline
+/// interpreter with options.codes and options.interpret.
 [[nodiscard]] TextToScene scene_from_text(const std::string& description,
                                           const PipelineOptions& options,
-                                          llm::LlmClient* client = nullptr);
+                                          const text::Interpreter& interpreter = nullptr);
 
 /// The agreement of `drawn` (Psi of a generated scene) with `requested`.
 [[nodiscard]] Agreement compare_codes(const codes::SceneCodes& requested,

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -43,7 +44,7 @@ struct InterpretOptions {
   double window_s = 5.0;
 };
 
-/// What interpret_offline (or interpret_with_llm) made of a description.
+/// What interpret_offline (or llm::interpret_with_llm) made of a description.
 struct InterpretResult {
   codes::SceneCodes codes;
   /// What the description says that the codes cannot hold or the interpreter could not place:
@@ -77,6 +78,12 @@ struct InterpretResult {
 [[nodiscard]] InterpretResult interpret_offline(const std::string& description,
                                                 const codes::CodeOptions& options = {},
                                                 const InterpretOptions& interpret = {});
+
+/// Any text -> codes interpreter, as the pipeline takes it (pipeline::scene_from_text): the offline
+/// one bound to its options, or the LLM one (llm::make_interpreter, llm/interpreter.h) built by the
+/// caller, so that nothing below the caller needs the llm module. Throws itraj::Error as the
+/// interpreter it wraps does.
+using Interpreter = std::function<InterpretResult(const std::string& description)>;
 
 /// Human-readable report: the codes in the prompt's answer format (parse_text reads it back),
 /// then "Findings:", "Impossible:", "Not understood:" and "Notes:" lists.

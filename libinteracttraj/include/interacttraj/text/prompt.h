@@ -9,7 +9,6 @@
 
 #include "interacttraj/codes/code_book.h"
 #include "interacttraj/codes/codes.h"
-#include "interacttraj/llm/client.h"
 
 namespace itraj::text {
 
@@ -34,10 +33,7 @@ struct FewShotExample {
 /// format above.
 [[nodiscard]] std::string user_prompt(const std::string& description);
 
-/// The conversation to send: the system prompt, then (when few_shot) one user/assistant pair per
-/// example, then user_prompt(description).
-[[nodiscard]] std::vector<llm::ChatMessage> build_messages(const std::string& description,
-                                                           const codes::CodeOptions& options = {},
-                                                           bool few_shot = true);
+// The conversation made of these (system prompt, few-shot pairs, the query) is
+// llm::build_messages (llm/interpreter.h): the chat message type belongs to the optional llm module.
 
 }  // namespace itraj::text
