@@ -40,6 +40,7 @@ function(itraj_add_module name)
       message(FATAL_ERROR "module '${name}': name the module ${d} in USES (by its short name), not in DEPS")
     endif()
   endforeach()
+  list(PREPEND M_DEPS ${_uses})
   file(GLOB _srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/libinteracttraj/src/${name}/*.cc)
   if(NOT _srcs)
     message(FATAL_ERROR "module '${name}' has no sources: libinteracttraj/src/${name}/*.cc matches nothing")
@@ -53,7 +54,7 @@ function(itraj_add_module name)
     PUBLIC  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/libinteracttraj/include>
             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${PROJECT_SOURCE_DIR}/libinteracttraj/src)
-  target_link_libraries(itraj_${name} PUBLIC ${_uses} ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
+  target_link_libraries(itraj_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
   install(TARGETS itraj_${name} EXPORT interacttrajTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
