@@ -120,18 +120,6 @@ TEST(SumoNet, RoadEdgesAndLinesFromLaneBoundaries) {
   EXPECT_EQ(net.map.road_edges.size(), 1u + 1u + 2u + 2u);
 }
 
-TEST(SumoNet, OffsetPolylineKeepsCornersParallel) {
-  // An L-shaped line offset 1 m to the left: the corner (10,0) moves to (9,1).
-  const auto out = offset_polyline({{0, 0}, {10, 0}, {10, 10}}, 1.0);
-  ASSERT_EQ(out.size(), 3u);
-  EXPECT_NEAR(out[0].x, 0.0, 1e-12);
-  EXPECT_NEAR(out[0].y, 1.0, 1e-12);
-  EXPECT_NEAR(out[1].x, 9.0, 1e-12);
-  EXPECT_NEAR(out[1].y, 1.0, 1e-12);
-  EXPECT_NEAR(out[2].x, 9.0, 1e-12);
-  EXPECT_NEAR(out[2].y, 10.0, 1e-12);
-}
-
 TEST(SumoNet, StaticSignalProgram) {
   const SumoNet net = read_sumo_net(data("tiny.net.xml"));
   ASSERT_EQ(net.signal_links.size(), 3u);

@@ -55,4 +55,36 @@ PolylinePose interpolate_at(const std::vector<Vec2>& pts, double s_m) {
   return {pts.back(), 0.0};
 }
 
+std::vector<Vec2> offset_polyline(const std::vector<Vec2>& pts, double offset_m) {
+  const size_t n = pts.size();
+  if (n < 2) return pts;
+  auto left_normal = [&](size_t i) {  // of segment [i, i+1]
+    const Vec2 t = pts[i + 1] - pts[i];
+    const double len = t.norm();
+    return len > 0 ? Vec2{-t.y / len, t.x / len} : Vec2{0, 0};
+  };
+  std::vector<Vec2> out;
+  out.reserve(n);
+  for (size_t i = 0; i < n; ++i) {
+    Vec2 normal;
+    if (i == 0) {
+      normal = left_normal(0);
+    } else if (i == n - 1) {
+      normal = left_normal(n - 2);
+    } else {
+      const Vec2 a = left_normal(i - 1), b = left_normal(i);
+      const Vec2 sum = a + b;
+      const double len = sum.norm();
+      if (len < 1e-9) {
+        normal = b;
+      } else {
+        const Vec2 mitre = sum / len;
+        normal = mitre / std::max(0.5, dot(mitre, b));
+      }
+    }
+    out.push_back(pts[i] + normal * offset_m);
+  }
+  return out;
+}
+
 }  // namespace itraj::geometry

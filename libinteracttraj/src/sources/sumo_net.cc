@@ -6,6 +6,7 @@
 #include <set>
 
 #include "interacttraj/core/error.h"
+#include "interacttraj/geometry/polyline.h"
 #include "sources/sumo_xml.h"
 
 namespace itraj::sources {
@@ -69,40 +70,6 @@ const SumoTlsProgram* SumoNet::program(const std::string& tls_id) const {
     if (p.id == tls_id) return &p;
   }
   return nullptr;
-}
-
-std::vector<Vec2> offset_polyline(const std::vector<Vec2>& pts, double d) {
-  std::vector<Vec2> out;
-  const size_t n = pts.size();
-  if (n < 2) return pts;
-  out.reserve(n);
-  auto unit_normal = [&](size_t i) {  // left normal of segment [i, i+1]
-    const Vec2 t = pts[i + 1] - pts[i];
-    const double len = t.norm();
-    return len > 0 ? Vec2{-t.y / len, t.x / len} : Vec2{0, 0};
-  };
-  for (size_t i = 0; i < n; ++i) {
-    Vec2 nrm;
-    if (i == 0) {
-      nrm = unit_normal(0);
-    } else if (i == n - 1) {
-      nrm = unit_normal(n - 2);
-    } else {
-      const Vec2 a = unit_normal(i - 1), b = unit_normal(i);
-      const Vec2 m = a + b;
-      const double len = m.norm();
-      if (len < 1e-9) {
-        nrm = b;
-      } else {
-        nrm = m / len;
-        // Miter: keep the offset lines parallel to both segments (clamped at sharp corners).
-        const double c = std::max(0.5, geometry::dot(nrm, b));
-        nrm = nrm / c;
-      }
-    }
-    out.push_back(pts[i] + nrm * d);
-  }
-  return out;
 }
 
 namespace {
@@ -315,8 +282,8 @@ SumoNet read_sumo_net(const std::string& path) {
         scene::Area area;
         area.id = static_cast<int64_t>(net.map.areas.size());
         area.type = scene::AreaType::kCrosswalk;
-        area.polygon = offset_polyline(l.shape, l.width / 2);
-        const auto right = offset_polyline(l.shape, -l.width / 2);
+        area.polygon = geometry::offset_polyline(l.shape, l.width / 2);
+        const auto right = geometry::offset_polyline(l.shape, -l.width / 2);
         area.polygon.insert(area.polygon.end(), right.rbegin(), right.rend());
         net.map.areas.push_back(std::move(area));
       }
@@ -374,9 +341,9 @@ SumoNet read_sumo_net(const std::string& path) {
     scene::RoadEdge right;
     right.id = static_cast<int64_t>(net.map.road_edges.size());
     right.type = scene::RoadEdgeType::kBoundary;
-    right.polyline = offset_polyline(lane_of(conv.front()).centerline, -width_of(conv.front()) / 2);
+    right.polyline = geometry::offset_polyline(lane_of(conv.front()).centerline, -width_of(conv.front()) / 2);
     net.map.road_edges.push_back(std::move(right));
-    const auto left_pts = offset_polyline(lane_of(conv.back()).centerline, width_of(conv.back()) / 2);
+    const auto left_pts = geometry::offset_polyline(lane_of(conv.back()).centerline, width_of(conv.back()) / 2);
     const auto rev = from_to.find({e.to, e.from});
     if (rev != from_to.end() && e.from != e.to) {
       // The centre line of a two-way road: written by one edge of the pair only.
@@ -398,7 +365,7 @@ SumoNet read_sumo_net(const std::string& path) {
       scene::RoadLine line;
       line.id = static_cast<int64_t>(net.map.road_lines.size());
       line.type = scene::RoadLineType::kBrokenSingleWhite;
-      line.polyline = offset_polyline(lane_of(conv[k]).centerline, width_of(conv[k]) / 2);
+      line.polyline = geometry::offset_polyline(lane_of(conv[k]).centerline, width_of(conv[k]) / 2);
       net.map.road_lines.push_back(std::move(line));
     }
   }

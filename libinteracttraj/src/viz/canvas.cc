@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "interacttraj/core/error.h"
+#include "interacttraj/geometry/polyline.h"
 
 namespace itraj::viz::detail {
 
@@ -278,36 +279,8 @@ std::vector<Vec2> simplify(const std::vector<Vec2>& raw, double tol) {
   return out;
 }
 
-std::vector<Vec2> offset_polyline(const std::vector<Vec2>& raw, double offset) {
-  const std::vector<Vec2> pts = dedupe(raw);
-  if (pts.size() < 2) return pts;
-  auto normal = [&](size_t i) {  // left normal of segment i -> i + 1
-    const Vec2 d = pts[i + 1] - pts[i];
-    return Vec2{-d.y, d.x} / d.norm();
-  };
-  std::vector<Vec2> out(pts.size());
-  for (size_t i = 0; i < pts.size(); ++i) {
-    Vec2 n;
-    if (i == 0) {
-      n = normal(0);
-    } else if (i + 1 == pts.size()) {
-      n = normal(i - 1);
-    } else {
-      const Vec2 n0 = normal(i - 1), n1 = normal(i);
-      const Vec2 m = n0 + n1;
-      const double mlen = m.norm();
-      if (mlen < 1e-6) {
-        n = n1;  // a full reversal: no meaningful miter
-      } else {
-        // Miter of length 1 / cos(half the turn), limited so spikes stay short.
-        const Vec2 mu = m / mlen;
-        const double c = std::max(geometry::dot(mu, n1), 0.5);
-        n = mu / c;
-      }
-    }
-    out[i] = pts[i] + n * offset;
-  }
-  return out;
+std::vector<Vec2> offset_polyline(const std::vector<Vec2>& pts, double offset) {
+  return geometry::offset_polyline(dedupe(pts), offset);
 }
 
 }  // namespace itraj::viz::detail

@@ -68,8 +68,7 @@ class Canvas {
 
 /// Ramer-Douglas-Peucker simplification with tolerance `tol` (same units as the points).
 [[nodiscard]] std::vector<Vec2> simplify(const std::vector<Vec2>& pts, double tol);
-/// The polyline shifted sideways by `offset` (> 0: to the left of its direction when y is up,
-/// i.e. counter-clockwise of the direction in the coordinates given).
+/// geometry::offset_polyline of the polyline without its repeated points (closer than 1e-6).
 [[nodiscard]] std::vector<Vec2> offset_polyline(const std::vector<Vec2>& pts, double offset);
 
 }  // namespace itraj::viz::detail

@@ -1,4 +1,4 @@
-// Polylines (lane centrelines, road lines): length, projection of a point, interpolation.
+// Polylines (lane centrelines, road lines): length, projection of a point, interpolation, offset.
 // Units are metres; the polyline and the query point share one frame.
 #pragma once
 
@@ -30,5 +30,14 @@ struct PolylinePose {
   double heading_rad = 0.0;
 };
 [[nodiscard]] PolylinePose interpolate_at(const std::vector<Vec2>& pts, double s_m);
+
+/// The polyline shifted sideways by offset_m (> 0: to the left of its direction, i.e.
+/// counter-clockwise of it): one output point per input point. An end point moves along its
+/// segment's left normal; an interior point along the mitre of its two segments' normals,
+/// lengthened by 1 / cos(half the turn) so that the shifted segments stay parallel to the
+/// originals, at most 2x (sharp corners keep short spikes); at a reversal (the two normals cancel
+/// to within 1e-9) along the next segment's normal. A zero-length segment has a zero normal.
+/// Fewer than 2 points come back unchanged.
+[[nodiscard]] std::vector<Vec2> offset_polyline(const std::vector<Vec2>& pts, double offset_m);
 
 }  // namespace itraj::geometry

@@ -117,8 +117,4 @@ struct SumoNet {
 /// static program covers them.
 bool signal_states_at(const SumoNet& net, double t_s, std::vector<scene::SignalLaneState>* out);
 
-/// Offsets a polyline sideways by d metres (> 0 left of the travel direction), moving each vertex
-/// along the average normal of its two segments. Exposed for tests.
-[[nodiscard]] std::vector<scene::Vec2> offset_polyline(const std::vector<scene::Vec2>& pts, double d_m);
-
 }  // namespace itraj::sources
