@@ -10,7 +10,7 @@
 
 #include "interacttraj/codes/extractor.h"
 #include "interacttraj/core/error.h"
-#include "interacttraj/geometry/polygon.h"
+#include "interacttraj/geometry/box_overlap.h"
 #include "interacttraj/geometry/polyline.h"
 
 namespace itraj::generate {
@@ -747,36 +747,19 @@ int classify(const std::vector<scene::AgentState>& states, double dt, const Code
 
 // ---- Boxes -------------------------------------------------------------------------------------------
 
-// An oriented box by its centre, unit axis (cos, sin of the heading) and half extents.
-struct Box {
-  Vec2 c, u;
-  double hl = 0.0, hw = 0.0;
-  double r = 0.0;  // half diagonal
-};
+using geometry::BoxAxes;
 
-Box make_box(Vec2 c, double heading, double length, double width) {
-  return {c, unit(heading), 0.5 * length, 0.5 * width, 0.5 * std::hypot(length, width)};
+// Boxes whose interiors overlap by at most this much do not overlap (touching ones have IoU 0).
+constexpr double kOverlapToleranceM = 1e-9;
+
+bool overlap(const BoxAxes& a, const BoxAxes& b) { return geometry::interiors_overlap(a, b, kOverlapToleranceM); }
+
+BoxAxes inflated_box(Vec2 c, double heading, const BaselineOptions& o) {
+  return geometry::box_axes(c, heading, o.length_m + o.clearance_longitudinal_m, o.width_m + o.clearance_lateral_m);
 }
 
-// Separating-axis test: true when the interiors overlap (touching boxes do not, as IoU = 0).
-bool overlap(const Box& a, const Box& b) {
-  const Vec2 d = b.c - a.c;
-  if (d.squared_norm() >= (a.r + b.r) * (a.r + b.r)) return false;
-  const Vec2 va{-a.u.y, a.u.x}, vb{-b.u.y, b.u.x};
-  for (const Vec2& axis : {a.u, va, b.u, vb}) {
-    const double pa = a.hl * std::fabs(dot(a.u, axis)) + a.hw * std::fabs(dot(va, axis));
-    const double pb = b.hl * std::fabs(dot(b.u, axis)) + b.hw * std::fabs(dot(vb, axis));
-    if (std::fabs(dot(d, axis)) >= pa + pb - 1e-9) return false;
-  }
-  return true;
-}
-
-Box inflated_box(Vec2 c, double heading, const BaselineOptions& o) {
-  return make_box(c, heading, o.length_m + o.clearance_longitudinal_m, o.width_m + o.clearance_lateral_m);
-}
-
-bool clear_of(const std::vector<Box>& placed, const Box& b) {
-  for (const Box& p : placed) {
+bool clear_of(const std::vector<BoxAxes>& placed, const BoxAxes& b) {
+  for (const BoxAxes& p : placed) {
     if (overlap(p, b)) return false;
   }
   return true;
@@ -784,7 +767,7 @@ bool clear_of(const std::vector<Box>& placed, const Box& b) {
 
 // A generated track: the boxes at every step (valid steps only) and their bounding box.
 struct Track {
-  std::vector<Box> box;
+  std::vector<BoxAxes> box;
   std::vector<double> heading;  // the states' headings (what Psi measures regions from)
   std::vector<uint8_t> valid;
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
@@ -801,7 +784,7 @@ void fill_track(const std::vector<scene::AgentState>& states, const BaselineOpti
     const scene::AgentState& s = states[t];
     if (!s.valid) continue;
     tr.valid[t] = 1;
-    tr.box[t] = make_box(s.position(), s.heading_rad, o.length_m, o.width_m);
+    tr.box[t] = geometry::box_axes(s.position(), s.heading_rad, o.length_m, o.width_m);
     tr.heading[t] = s.heading_rad;
     tr.x0 = std::min(tr.x0, s.x_m);
     tr.y0 = std::min(tr.y0, s.y_m);
@@ -908,7 +891,7 @@ scene::Scene generate_baseline(const codes::SceneCodes& codes, const Map& map, c
 
   BaselineReport local_report;
   std::vector<std::pair<Vec2, double>> sample_buffer;
-  std::vector<Box> placed;    // inflated start boxes of the rows so far
+  std::vector<BoxAxes> placed;  // inflated start boxes of the rows so far
   std::vector<Track> tracks;  // their tracks (the ego's first)
   scene::Agent scratch;
   scratch.type = scene::AgentType::kVehicle;
@@ -1159,7 +1142,7 @@ scene::Scene generate_baseline(const codes::SceneCodes& codes, const Map& map, c
           const int32_t t = it.step[k];
           if (it.distance[k] == codes::kMissing && it.region[k] == codes::kMissing) continue;
           if (!m.valid[static_cast<size_t>(t)] || !ego_track->valid[static_cast<size_t>(t)]) continue;
-          const Vec2 rel = (t == 0 ? p0 : position_at(plan, m, t, dt, is_ego)) - ego_track->box[static_cast<size_t>(t)].c;
+          const Vec2 rel = (t == 0 ? p0 : position_at(plan, m, t, dt, is_ego)) - ego_track->box[static_cast<size_t>(t)].center;
           ++c.samples;
           if (it.distance[k] != codes::kMissing) {
             const int d = codes::distance_bin(rel.norm(), o.interaction_distance_gap_m, o.distance_range_m);

@@ -5,36 +5,13 @@
 #include <limits>
 
 #include "interacttraj/core/error.h"
+#include "interacttraj/geometry/box_overlap.h"
 
 namespace itraj::metrics {
 
 namespace {
 
-double circumradius(const geometry::OrientedBox& b) {
-  return 0.5 * std::sqrt(b.length_m * b.length_m + b.width_m * b.width_m);
-}
-
-// The rejection tests shared by boxes_overlap_above and collisions(): false when the boxes are
-// certainly disjoint (circumscribed circles apart, or a separating edge normal).
-// (ca, sa), (cb, sb): cos and sin of the headings; ra, rb: circumradii (half diagonals).
-bool may_intersect(const geometry::OrientedBox& a, double ca, double sa, double ra,
-                   const geometry::OrientedBox& b, double cb, double sb, double rb) {
-  const double dx = a.center.x - b.center.x, dy = a.center.y - b.center.y;
-  if (dx * dx + dy * dy > (ra + rb) * (ra + rb)) return false;
-  // Separating axes: two rectangles are disjoint iff their projections onto one of the four
-  // edge normals do not overlap. Adjacent-lane neighbours stop here.
-  const double axes[4][2] = {{ca, sa}, {-sa, ca}, {cb, sb}, {-sb, cb}};
-  for (const auto& u : axes) {
-    const double pa = 0.5 * a.length_m * std::abs(ca * u[0] + sa * u[1]) +
-                      0.5 * a.width_m * std::abs(-sa * u[0] + ca * u[1]);
-    const double pb = 0.5 * b.length_m * std::abs(cb * u[0] + sb * u[1]) +
-                      0.5 * b.width_m * std::abs(-sb * u[0] + cb * u[1]);
-    if (std::abs(dx * u[0] + dy * u[1]) > pa + pb) return false;
-  }
-  return true;
-}
-
-// IoU(a, b) > threshold for boxes that passed may_intersect (threshold >= 0).
+// IoU(a, b) > threshold for boxes whose interiors overlap (threshold >= 0).
 bool iou_above(const geometry::OrientedBox& a, const geometry::OrientedBox& b, double threshold) {
   // IoU <= min(area) / max(area) (intersection <= the smaller box, union >= the larger).
   const double area_a = a.length_m * a.width_m, area_b = b.length_m * b.width_m;
@@ -48,10 +25,7 @@ bool iou_above(const geometry::OrientedBox& a, const geometry::OrientedBox& b, d
 bool boxes_overlap_above(const geometry::OrientedBox& a, const geometry::OrientedBox& b,
                          double iou_threshold) {
   if (iou_threshold < 0.0) return true;  // IoU >= 0 > threshold
-  if (!may_intersect(a, std::cos(a.heading_rad), std::sin(a.heading_rad), circumradius(a), b,
-                     std::cos(b.heading_rad), std::sin(b.heading_rad), circumradius(b))) {
-    return false;
-  }
+  if (!geometry::interiors_overlap(geometry::box_axes(a), geometry::box_axes(b))) return false;
   return iou_above(a, b, iou_threshold);
 }
 
@@ -99,13 +73,15 @@ CollisionResult collisions(const TrajectorySet& s, const CollisionOptions& o,
     ws.cos[k] = std::cos(s.heading[k]);
     ws.sin[k] = std::sin(s.heading[k]);
   }
+  auto axes_at = [&](const geometry::OrientedBox& b, size_t k, int agent) {
+    const size_t ua = static_cast<size_t>(agent);
+    return geometry::BoxAxes{b.center, {ws.cos[k], ws.sin[k]}, 0.5 * s.length[ua], 0.5 * s.width[ua], ws.radius[ua]};
+  };
   auto overlap = [&](int i, int j, int t) {
     const size_t ki = s.at(i, t), kj = s.at(j, t);
     if (!s.valid[ki] || !s.valid[kj]) return false;
     const geometry::OrientedBox a = box_at(s, i, t), b = box_at(s, j, t);
-    return may_intersect(a, ws.cos[ki], ws.sin[ki], ws.radius[static_cast<size_t>(i)], b, ws.cos[kj],
-                         ws.sin[kj], ws.radius[static_cast<size_t>(j)]) &&
-           iou_above(a, b, o.iou_threshold);
+    return geometry::interiors_overlap(axes_at(a, ki, i), axes_at(b, kj, j)) && iou_above(a, b, o.iou_threshold);
   };
   CollisionResult r;
   r.num_agents = N;
