@@ -170,9 +170,9 @@ void LaneIndex::build_chunks() const {
   for (size_t i = 0; i < map_.lanes.size(); ++i) {
     chunk_begin_[i] = static_cast<int>(chunk_boxes_.size());
     const auto& cl = map_.lanes[i].centerline;
-    Box lane_box;
+    geometry::Bounds lane_box;
     for (size_t k0 = 0; k0 + 1 < cl.size(); k0 += kChunkSegments) {
-      Box b;
+      geometry::Bounds b;
       const size_t k1 = std::min(cl.size() - 1, k0 + kChunkSegments);
       for (size_t k = k0; k <= k1; ++k) b.add(cl[k]);
       chunk_boxes_.push_back(b);
@@ -188,7 +188,7 @@ void LaneIndex::build_grid() const {
   if (grid_built_) return;
   grid_built_ = true;
   stamp_.assign(map_.lanes.size(), -1);
-  Box all;
+  geometry::Bounds all;
   bool any = false;
   for (size_t i = 0; i < map_.lanes.size(); ++i) {
     if (map_.lanes[i].centerline.size() < 2) continue;
@@ -213,7 +213,7 @@ void LaneIndex::build_grid() const {
   cell_begin_.assign(cells + 1, 0);
   for (size_t i = 0; i < map_.lanes.size(); ++i) {
     if (map_.lanes[i].centerline.size() < 2) continue;
-    const Box& b = boxes_[i];
+    const geometry::Bounds& b = boxes_[i];
     Range& r = ranges[i];
     r = {static_cast<int>((b.x0 - grid_x0_) * inv), std::min(grid_nx_ - 1, static_cast<int>((b.x1 - grid_x0_) * inv)),
          static_cast<int>((b.y0 - grid_y0_) * inv), std::min(grid_ny_ - 1, static_cast<int>((b.y1 - grid_y0_) * inv))};

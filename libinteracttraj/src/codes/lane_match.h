@@ -13,6 +13,7 @@
 
 #include "interacttraj/codes/code_book.h"
 #include "interacttraj/codes/extractor.h"
+#include "interacttraj/geometry/bounds.h"
 #include "interacttraj/geometry/polyline.h"
 #include "interacttraj/scene/scene.h"
 
@@ -22,40 +23,6 @@ namespace itraj::codes::detail {
 [[nodiscard]] inline bool junction_flagged(const scene::Lane& l) {
   return l.interpolating || l.is_junction_internal;
 }
-
-/// Axis-aligned box; empty (inverted) until a point is added.
-struct Box {
-  double x0 = std::numeric_limits<double>::infinity(), y0 = std::numeric_limits<double>::infinity();
-  double x1 = -std::numeric_limits<double>::infinity(), y1 = -std::numeric_limits<double>::infinity();
-  void add(geometry::Vec2 p) {
-    x0 = std::min(x0, p.x);
-    y0 = std::min(y0, p.y);
-    x1 = std::max(x1, p.x);
-    y1 = std::max(y1, p.y);
-  }
-  void add(const Box& b) {
-    x0 = std::min(x0, b.x0);
-    y0 = std::min(y0, b.y0);
-    x1 = std::max(x1, b.x1);
-    y1 = std::max(y1, b.y1);
-  }
-  [[nodiscard]] bool near(const Box& b, double m) const {
-    return x0 - m <= b.x1 && b.x0 - m <= x1 && y0 - m <= b.y1 && b.y0 - m <= y1;
-  }
-  /// Distance from p to the box (0 inside).
-  [[nodiscard]] double distance_to(geometry::Vec2 p) const {
-    const double dx = std::max({x0 - p.x, 0.0, p.x - x1});
-    const double dy = std::max({y0 - p.y, 0.0, p.y - y1});
-    return std::hypot(dx, dy);
-  }
-  /// Squared distance from p to the box (for pruning only; not bit-compatible with distance_to).
-  [[nodiscard]] double squared_distance_to(geometry::Vec2 p) const {
-    const double dx = std::max({x0 - p.x, 0.0, p.x - x1});
-    const double dy = std::max({y0 - p.y, 0.0, p.y - y1});
-    return dx * dx + dy * dy;
-  }
-  [[nodiscard]] geometry::Vec2 center() const { return {0.5 * (x0 + x1), 0.5 * (y0 + y1)}; }
-};
 
 /// The lanes of one map and everything Psi asks of them, built once per scene (the map must
 /// outlive it). Lengths, end directions, arc-length tables, coarse polylines, the junction flags
@@ -84,7 +51,7 @@ class LaneIndex {
   /// geometry::polyline_length of lane i.
   [[nodiscard]] double length(int i) const;
   /// The bounding box of lane i's centreline.
-  [[nodiscard]] const Box& box(int i) const { return boxes_[static_cast<size_t>(i)]; }
+  [[nodiscard]] const geometry::Bounds& box(int i) const { return boxes_[static_cast<size_t>(i)]; }
   /// Distance from p to lane i's bounding box (a lower bound of the distance to the lane).
   [[nodiscard]] double box_distance(int i, geometry::Vec2 p) const { return box(i).distance_to(p); }
 
@@ -130,7 +97,7 @@ class LaneIndex {
   const scene::Map& map_;
   LaneSearch search_;
   std::unordered_map<int64_t, int> by_id_;
-  mutable std::vector<Box> boxes_;  // set by the constructor (kIndexed: with the chunks)
+  mutable std::vector<geometry::Bounds> boxes_;  // set by the constructor (kIndexed: with the chunks)
   // Lazily computed.
   mutable std::vector<double> lengths_;  // NaN until computed
   mutable std::vector<int8_t> ends_known_;
@@ -139,7 +106,7 @@ class LaneIndex {
   mutable std::vector<std::vector<double>> arcs_;  // arc length at each point (project_onto's sums)
   mutable bool chunks_built_ = false;
   mutable std::vector<int> chunk_begin_;  // [lanes + 1] into chunk_boxes_
-  mutable std::vector<Box> chunk_boxes_;  // chunk c of lane i covers segments [16c, 16c + 16)
+  mutable std::vector<geometry::Bounds> chunk_boxes_;  // chunk c of lane i covers segments [16c, 16c + 16)
   mutable bool grid_built_ = false;
   mutable double grid_x0_ = 0.0, grid_y0_ = 0.0, grid_cell_ = kGridCellM;
   mutable int grid_nx_ = 0, grid_ny_ = 0;
@@ -168,7 +135,7 @@ void LaneIndex::for_segments_crossing(int i, geometry::Vec2 origin, geometry::Ve
   constexpr double kSlack = 1e-6;
   const int c0 = chunk_begin_[static_cast<size_t>(i)], c1 = chunk_begin_[static_cast<size_t>(i) + 1];
   for (int c = c0; c < c1; ++c) {
-    const Box& b = chunk_boxes_[static_cast<size_t>(c)];
+    const geometry::Bounds& b = chunk_boxes_[static_cast<size_t>(c)];
     // Signed distances of the box corners from the line: a segment of the chunk can only cross
     // it when they are not all strictly on one side.
     const double ax = (b.x0 - origin.x) * u.x, bx = (b.x1 - origin.x) * u.x;

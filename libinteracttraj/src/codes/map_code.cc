@@ -51,7 +51,7 @@ double segment_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
                    point_segment_distance(c, a, b), point_segment_distance(d, a, b)});
 }
 
-using detail::Box;
+using geometry::Bounds;
 
 double polyline_distance(const std::vector<Vec2>& p, const std::vector<Vec2>& q) {
   double best = kInf;
@@ -165,7 +165,7 @@ class MapCoder {
  private:
   struct Cluster {
     std::vector<int> lanes;
-    Box box;
+    Bounds box;
     int up = 0, down = 0;
   };
 
@@ -390,10 +390,10 @@ class MapCoder {
       const double m = o_.junction_link_m;
       for (size_t i = 0; i < by_x.size(); ++i) {
         const size_t a = by_x[i];
-        const detail::Box& ba = index_.box(jl[a]);
+        const Bounds& ba = index_.box(jl[a]);
         for (size_t k = i + 1; k < by_x.size(); ++k) {
           const size_t b = by_x[k];
-          const detail::Box& bb = index_.box(jl[b]);
+          const Bounds& bb = index_.box(jl[b]);
           if (bb.x0 - m > ba.x1) break;  // every later box starts farther right still
           if (!ba.near(bb, m)) continue;
           if (uf.find(static_cast<int>(a)) == uf.find(static_cast<int>(b))) continue;
@@ -569,12 +569,12 @@ class MapCoder {
     }
     int best = -1;
     double best_x = kInf;
-    Box corridor;
+    Bounds corridor;
     corridor.add(Vec2{0.0, -o_.corridor_half_width_m});
     corridor.add(Vec2{o_.distance_range_m, o_.corridor_half_width_m});
     for (size_t ci = 0; ci < clusters_.size(); ++ci) {
       if (!is_intersection(static_cast<int>(ci))) continue;
-      const Box& b = clusters_[ci].box;
+      const Bounds& b = clusters_[ci].box;
       if (!b.near(corridor, 0.0)) continue;
       const double x = b.center().x;
       if (x < best_x) {

@@ -11,6 +11,7 @@
 #include "interacttraj/codes/extractor.h"
 #include "interacttraj/core/error.h"
 #include "interacttraj/geometry/box_overlap.h"
+#include "interacttraj/geometry/measured_polyline.h"
 #include "interacttraj/geometry/polyline.h"
 
 namespace itraj::generate {
@@ -123,66 +124,26 @@ class Path {
 
 // ---- The lane graph of one map -------------------------------------------------------------------
 
-struct LanePose {
-  Vec2 point;
-  double heading_rad = 0.0;
-};
+using LanePose = geometry::PolylinePose;
 
 struct LaneGraph {
   const Map* map = nullptr;
-  std::unordered_map<int64_t, size_t> by_id;  // usable lanes only (>= 2 distinct points)
-  std::vector<double> length;                 // [lanes]
-  std::vector<double> end_heading;            // [lanes] heading of the last non-degenerate segment
-  std::vector<double> start_heading;
-  std::vector<std::vector<double>> cum;       // [lanes][points] arc length at each point
-  std::vector<std::vector<double>> seg_heading;  // [lanes][points - 1] heading of each segment
-  std::vector<std::array<double, 4>> bbox;    // [lanes] x0, y0, x1, y1 of the centreline
+  std::unordered_map<int64_t, size_t> by_id;      // usable lanes only (>= 2 distinct points)
+  std::vector<geometry::MeasuredPolyline> lanes;  // [lanes] arc lengths, headings, bounds
+  std::vector<double> length;                     // [lanes]
 
   explicit LaneGraph(const Map& m) : map(&m) {
     const size_t n = m.lanes.size();
+    lanes.reserve(n);
     length.assign(n, 0.0);
-    end_heading.assign(n, 0.0);
-    start_heading.assign(n, 0.0);
-    cum.resize(n);
-    seg_heading.resize(n);
-    bbox.assign(n, {0.0, 0.0, -1.0, -1.0});
     for (size_t i = 0; i < n; ++i) {
       const auto& c = m.lanes[i].centerline;
-      auto& acc = cum[i];
-      acc.assign(c.size(), 0.0);
-      for (size_t k = 1; k < c.size(); ++k) acc[k] = acc[k - 1] + distance(c[k - 1], c[k]);
-      length[i] = acc.empty() ? 0.0 : acc.back();
+      lanes.push_back(geometry::measure(c));
+      length[i] = lanes[i].length();
       if (c.size() < 2 || !(length[i] > 1e-6)) continue;
-      seg_heading[i].resize(c.size() - 1);
-      for (size_t k = 0; k + 1 < c.size(); ++k) {
-        const Vec2 d = c[k + 1] - c[k];
-        seg_heading[i][k] = std::atan2(d.y, d.x);
-      }
       bool finite = true;
       for (const Vec2& p : c) finite = finite && std::isfinite(p.x) && std::isfinite(p.y);
       if (!finite) continue;
-      std::array<double, 4> b{c[0].x, c[0].y, c[0].x, c[0].y};
-      for (const Vec2& p : c) {
-        b[0] = std::min(b[0], p.x);
-        b[1] = std::min(b[1], p.y);
-        b[2] = std::max(b[2], p.x);
-        b[3] = std::max(b[3], p.y);
-      }
-      bbox[i] = b;
-      for (size_t k = c.size() - 1; k > 0; --k) {
-        const Vec2 d = c[k] - c[k - 1];
-        if (d.norm() > 1e-6) {
-          end_heading[i] = std::atan2(d.y, d.x);
-          break;
-        }
-      }
-      for (size_t k = 1; k < c.size(); ++k) {
-        const Vec2 d = c[k] - c[k - 1];
-        if (d.norm() > 1e-6) {
-          start_heading[i] = std::atan2(d.y, d.x);
-          break;
-        }
-      }
       by_id.emplace(m.lanes[i].id, i);  // first lane wins on duplicate ids
     }
   }
@@ -191,6 +152,7 @@ struct LaneGraph {
     return it != by_id.end() && it->second == i;
   }
   [[nodiscard]] const Lane& lane(size_t i) const { return map->lanes[i]; }
+  [[nodiscard]] const std::vector<double>& arc(size_t i) const { return lanes[i].arc; }
   [[nodiscard]] std::vector<size_t> successors(size_t i) const {
     std::vector<size_t> out;
     for (const int64_t id : lane(i).exit_lanes) {
@@ -203,62 +165,23 @@ struct LaneGraph {
   }
   // Heading change from the end of lane a to the end of lane b (a successor of a).
   [[nodiscard]] double turn(size_t a, size_t b) const {
-    return geometry::wrap_angle(end_heading[b] - end_heading[a]);
+    return geometry::wrap_angle(lanes[b].end_heading_rad - lanes[a].end_heading_rad);
   }
   // Distance from p to lane i's bounding box (a lower bound of the distance to the lane).
   [[nodiscard]] double box_distance(size_t i, Vec2 p) const {
-    const auto& b = bbox[i];
-    const double dx = std::max({b[0] - p.x, 0.0, p.x - b[2]});
-    const double dy = std::max({b[1] - p.y, 0.0, p.y - b[3]});
-    return std::sqrt(dx * dx + dy * dy);
+    return std::sqrt(lanes[i].bounds.squared_distance_to(p));
   }
   // Farthest distance from p to lane i's bounding box (an upper bound of the distance to any of
   // its points).
-  [[nodiscard]] double box_far(size_t i, Vec2 p) const {
-    const auto& b = bbox[i];
-    return std::hypot(std::max(std::fabs(b[0] - p.x), std::fabs(b[2] - p.x)),
-                      std::max(std::fabs(b[1] - p.y), std::fabs(b[3] - p.y)));
-  }
-  // The projection of p onto lane i (geometry::project_onto's result, from the cached arc lengths
-  // and headings) when the lane may pass within `reach` of p. Usable lanes only.
+  [[nodiscard]] double box_far(size_t i, Vec2 p) const { return lanes[i].bounds.farthest_distance_to(p); }
+  // The projection of p onto lane i when the lane may pass within `reach` of p. Usable lanes only.
   [[nodiscard]] std::optional<geometry::PolylineProjection> project(size_t i, Vec2 p, double reach) const {
     if (box_distance(i, p) > reach) return std::nullopt;
-    const auto& c = lane(i).centerline;
-    double best = std::numeric_limits<double>::infinity(), best_t = 0.0;
-    size_t best_k = 0;
-    for (size_t k = 0; k + 1 < c.size(); ++k) {
-      const Vec2 a = c[k], d = c[k + 1] - c[k];
-      const double len2 = d.squared_norm();
-      const double t = len2 > 0 ? std::clamp(dot(p - a, d) / len2, 0.0, 1.0) : 0.0;
-      const double d2 = (p - (a + d * t)).squared_norm();
-      if (d2 < best) {
-        best = d2;
-        best_k = k;
-        best_t = t;
-      }
-    }
-    geometry::PolylineProjection out;
-    out.distance_m = std::sqrt(best);
-    out.arc_length_m = cum[i][best_k] + best_t * (cum[i][best_k + 1] - cum[i][best_k]);
-    out.heading_rad = seg_heading[i][best_k];
-    const Vec2 d = c[best_k + 1] - c[best_k];
-    out.lateral_m = cross(d, p - c[best_k]) >= 0 ? out.distance_m : -out.distance_m;
-    out.segment = static_cast<int>(best_k);
-    return out;
+    return lanes[i].project(lane(i).centerline, p);
   }
-  // The point at arc s of lane i (clamped to the lane) and the heading of its segment, as
-  // geometry::interpolate_at gives them (binary search on the arc lengths). Usable lanes only.
-  [[nodiscard]] LanePose pose_at(size_t i, double s) const {
-    const auto& c = lane(i).centerline;
-    const auto& acc = cum[i];
-    // The first segment k whose end arc is >= s (the last one beyond the lane).
-    size_t k = static_cast<size_t>(std::lower_bound(acc.begin() + 1, acc.end(), s) - acc.begin());
-    k = std::min(k, acc.size() - 1) - 1;
-    const Vec2 d = c[k + 1] - c[k];
-    const double len = acc[k + 1] - acc[k];
-    const double t = len > 0 ? std::clamp((s - acc[k]) / len, 0.0, 1.0) : 0.0;
-    return {c[k] + d * t, seg_heading[i][k]};
-  }
+  // The point at arc s of lane i (clamped to the lane) and the heading of its segment. Usable
+  // lanes only.
+  [[nodiscard]] LanePose pose_at(size_t i, double s) const { return lanes[i].pose_at(lane(i).centerline, s); }
 };
 
 // +1 left, -1 right, 0 straight (wanted or measured).
@@ -598,7 +521,7 @@ Route lane_route(const LaneGraph& g, const std::vector<size_t>& seq, double from
     r.lanes.push_back(l);
     r.lane_start.push_back(at);
     const auto& c = g.lane(l).centerline;
-    for (size_t k = 0; k < c.size(); ++k) pts.emplace_back(at + g.cum[l][k], c[k]);
+    for (size_t k = 0; k < c.size(); ++k) pts.emplace_back(at + g.arc(l)[k], c[k]);
     at += g.length[l];
   }
   size_t lo = 0, hi = pts.size();
