@@ -80,8 +80,8 @@ TEST(BoxOverlap, RejectionTestsAgreeWithExactIouOnRandomBoxes) {
 
 // Three vehicles over 10 steps: A parked at the origin, C parked far away, B parked 50 m up the
 // y axis except at step 5, where it sits `shift` metres ahead of A (same heading, same 4.5 x 2 box).
-TrajectorySet three_vehicles(double shift) {
-  TrajectorySet s;
+scene::TrajectorySet three_vehicles(double shift) {
+  scene::TrajectorySet s;
   s.resize(3, 10);
   fill_agent(&s, 0, [](int) { return Pose{0, 0, 0}; });
   fill_agent(&s, 1, [=](int t) { return t == 5 ? Pose{shift, 0, 0} : Pose{0, 50, 0}; });
@@ -92,7 +92,7 @@ TrajectorySet three_vehicles(double shift) {
 TEST(Collision, PairsVersusAgents) {
   // shift 2.25 = half of 4.5: IoU 1/3 > 0.15 at step 5. One colliding pair of 3: pairs SCR = 1/3;
   // agents A and B of 3 are in a colliding pair: agents SCR = 2/3.
-  const TrajectorySet s = three_vehicles(2.25);
+  const scene::TrajectorySet s = three_vehicles(2.25);
   CollisionOptions pairs;
   const CollisionResult r = collisions(s, pairs);
   EXPECT_EQ(r.num_pairs, 3);
@@ -109,7 +109,7 @@ TEST(Collision, PairsVersusAgents) {
 TEST(Collision, ThresholdSeparatesReferenceFromLctgen) {
   // shift 3.5: overlap 4.5 - 3.5 = 1 m of length, intersection 1 x 2 = 2, union 9 + 9 - 2 = 16,
   // IoU = 1/8 = 0.125: above LCTGen's 0.1, below the reference's 0.15.
-  const TrajectorySet s = three_vehicles(3.5);
+  const scene::TrajectorySet s = three_vehicles(3.5);
   EXPECT_NEAR(geometry::box_iou(box_at(s, 0, 5), box_at(s, 1, 5)), 0.125, 1e-12);
   CollisionOptions o;
   o.iou_threshold = 0.15;
@@ -124,7 +124,7 @@ TEST(Collision, AllStepsQuantifierNeedsOverlapAtEveryStep) {
   all.quantifier = CollisionQuantifier::kAllSteps;
   EXPECT_EQ(collisions(three_vehicles(2.25), all).colliding_pairs, 0);
   // A second vehicle sitting on A for all 10 steps collides under both quantifiers.
-  TrajectorySet s;
+  scene::TrajectorySet s;
   s.resize(2, 10);
   fill_agent(&s, 0, [](int) { return Pose{0, 0, 0}; });
   fill_agent(&s, 1, [](int) { return Pose{1, 0, 0}; });
@@ -137,13 +137,13 @@ TEST(Collision, AllStepsQuantifierNeedsOverlapAtEveryStep) {
 }
 
 TEST(Collision, OverlapAtAnInvalidStepDoesNotCount) {
-  TrajectorySet s = three_vehicles(2.25);
+  scene::TrajectorySet s = three_vehicles(2.25);
   s.valid[s.at(1, 5)] = 0;  // B's overlapping state is invalid
   EXPECT_EQ(collisions(s).colliding_pairs, 0);
 }
 
 TEST(Collision, RateUndefinedForPairsWithFewerThanTwoAgents) {
-  TrajectorySet s;
+  scene::TrajectorySet s;
   s.resize(1, 5);
   fill_agent(&s, 0, [](int) { return Pose{0, 0, 0}; });
   EXPECT_FALSE(collisions(s).rate.has_value());

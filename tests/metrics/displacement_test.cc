@@ -189,12 +189,12 @@ TEST(Hausdorff, SignedBoundDropsPointsBeyondPlusHundredOnly) {
 
 // Textbook O(n^2) Hausdorff over the steps valid in both (scene frame), for checking the
 // early-exit scan.
-double naive_hausdorff(const TrajectorySet& r, const TrajectorySet& g, bool symmetric, double cap) {
+double naive_hausdorff(const scene::TrajectorySet& r, const scene::TrajectorySet& g, bool symmetric, double cap) {
   std::vector<int> S;
   for (int t = 0; t < r.num_steps; ++t) {
     if (r.valid[r.at(0, t)] && g.valid[g.at(0, t)]) S.push_back(t);
   }
-  auto directed = [&](const TrajectorySet& a, const TrajectorySet& b) {
+  auto directed = [&](const scene::TrajectorySet& a, const scene::TrajectorySet& b) {
     double best = 0.0;
     for (int t : S) {
       double nearest = std::numeric_limits<double>::infinity();
@@ -217,7 +217,7 @@ TEST(Hausdorff, EarlyExitScanEqualsTheTextbookDefinition) {
   std::bernoulli_distribution gap(0.15);
   for (int trial = 0; trial < 200; ++trial) {
     const int T = 5 + trial % 40;
-    TrajectorySet r, g;
+    scene::TrajectorySet r, g;
     r.resize(1, T);
     g.resize(1, T);
     double rx = 0, ry = 0, gx = step(rng), gy = step(rng);

@@ -112,7 +112,7 @@ TEST(MatchAgents, HungarianOnInitialPositionsRecoversAPermutation) {
   // Real rows start at x = 0, 10, 20; the generated set holds the same agents in the order
   // 20, 0, 10 (plus 0.5 m of noise). Matching by initial position pairs real 0 <-> gen 1,
   // real 1 <-> gen 2, real 2 <-> gen 0.
-  TrajectorySet real, gen;
+  scene::TrajectorySet real, gen;
   real.resize(3, 5);
   gen.resize(3, 5);
   for (int i = 0; i < 3; ++i) fill_agent(&real, i, [=](int t) { return Pose{10.0 * i + t, 0, 0}; });
@@ -144,7 +144,7 @@ TEST(MatchAgents, AdeCostPrefersTheWholeTrajectory) {
   // Two real agents start at the same point (0, 0); one goes +x, the other +y. The generated
   // agents (in the other order) also start there. Initial positions tie; ADE picks the right
   // pairs: real 0 (+x) <-> gen 1 (+x), real 1 (+y) <-> gen 0 (+y).
-  TrajectorySet real, gen;
+  scene::TrajectorySet real, gen;
   real.resize(2, 6);
   gen.resize(2, 6);
   fill_agent(&real, 0, [](int t) { return Pose{1.0 * t, 0, 0}; });
@@ -161,7 +161,7 @@ TEST(MatchAgents, AdeCostPrefersTheWholeTrajectory) {
 }
 
 TEST(MatchAgents, UnequalCountsLeaveAgentsUnmatched) {
-  TrajectorySet real, gen;
+  scene::TrajectorySet real, gen;
   real.resize(3, 4);
   gen.resize(2, 4);
   for (int i = 0; i < 3; ++i) fill_agent(&real, i, [=](int) { return Pose{10.0 * i, 0, 0}; });

@@ -49,8 +49,8 @@ TEST(Mmd, RejectsTooFewSamples) {
   EXPECT_THROW((void)mmd_squared(x, 0, x, 1, 1), itraj::Error);
 }
 
-TrajectorySet parked(const std::vector<Pose>& poses) {
-  TrajectorySet s;
+scene::TrajectorySet parked(const std::vector<Pose>& poses) {
+  scene::TrajectorySet s;
   s.resize(static_cast<int>(poses.size()), 3);
   for (size_t i = 0; i < poses.size(); ++i) {
     fill_agent(&s, static_cast<int>(i), [&](int) { return poses[i]; });
@@ -59,11 +59,11 @@ TrajectorySet parked(const std::vector<Pose>& poses) {
 }
 
 TEST(InitialStateMmd, ZeroForIdenticalScenesPositiveOtherwise) {
-  const TrajectorySet real = parked({{0, 0, 0.1}, {10, 3, 1.0}, {-5, 7, -2.0}});
+  const scene::TrajectorySet real = parked({{0, 0, 0.1}, {10, 3, 1.0}, {-5, 7, -2.0}});
   for (InitialFeature f : kAllInitialFeatures) {
     EXPECT_NEAR(*initial_state_mmd(real, real, f), 0.0, 1e-12) << to_string(f);
   }
-  const TrajectorySet moved = parked({{4, 0, 0.1}, {14, 3, 1.0}, {-1, 7, -2.0}});
+  const scene::TrajectorySet moved = parked({{4, 0, 0.1}, {14, 3, 1.0}, {-1, 7, -2.0}});
   EXPECT_GT(*initial_state_mmd(real, moved, InitialFeature::kPosition), 0.05);
   EXPECT_NEAR(*initial_state_mmd(real, moved, InitialFeature::kHeading), 0.0, 1e-12);
 }
@@ -71,7 +71,7 @@ TEST(InitialStateMmd, ZeroForIdenticalScenesPositiveOtherwise) {
 TEST(InitialStateMmd, HeadingIsWrappedToZeroTwoPi) {
   // -pi/2 and 3 pi/2 are the same direction: wrapped to [0, 2 pi) both read 3 pi/2, MMD^2 = 0.
   const double pi = std::acos(-1.0);
-  const TrajectorySet a = parked({{0, 0, -pi / 2}}), b = parked({{0, 0, 1.5 * pi}});
+  const scene::TrajectorySet a = parked({{0, 0, -pi / 2}}), b = parked({{0, 0, 1.5 * pi}});
   EXPECT_NEAR(*initial_state_mmd(a, b, InitialFeature::kHeading), 0.0, 1e-12);
   std::vector<double> f;
   EXPECT_EQ(append_initial_features(a, InitialFeature::kHeading, &f), 1);
@@ -79,11 +79,11 @@ TEST(InitialStateMmd, HeadingIsWrappedToZeroTwoPi) {
 }
 
 TEST(InitialStateMmd, OnlyAgentsValidAtStepZeroCountAndEmptySidesGiveNothing) {
-  TrajectorySet a = parked({{0, 0, 0}, {100, 0, 0}});
+  scene::TrajectorySet a = parked({{0, 0, 0}, {100, 0, 0}});
   a.valid[a.at(1, 0)] = 0;  // the far agent appears at step 1: not a t0 agent
-  const TrajectorySet b = parked({{0, 0, 0}});
+  const scene::TrajectorySet b = parked({{0, 0, 0}});
   EXPECT_NEAR(*initial_state_mmd(a, b, InitialFeature::kPosition), 0.0, 1e-12);
-  TrajectorySet none = b;
+  scene::TrajectorySet none = b;
   none.valid[none.at(0, 0)] = 0;
   EXPECT_FALSE(initial_state_mmd(a, none, InitialFeature::kPosition).has_value());
   // Pooled over scenes equals the single-scene value when there is one scene each.

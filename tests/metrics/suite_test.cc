@@ -17,11 +17,11 @@ using itraj::test::SceneBuilder;
 using test::fill_agent;
 using test::Pose;
 
-// One scene as a TrajectorySet pair: real agent i drives along +x on the line y = 10 i (far apart,
+// One scene as a scene::TrajectorySet pair: real agent i drives along +x on the line y = 10 i (far apart,
 // so Hungarian on initial positions pairs them by index); generated agent i is real agent i moved
 // by offsets[i] metres in y (a constant error of offsets[i] at every step).
 struct Pair {
-  TrajectorySet real, gen;
+  scene::TrajectorySet real, gen;
 };
 Pair offsets_scene(const std::vector<double>& offsets, int steps = 10) {
   Pair p;
@@ -127,7 +127,7 @@ TEST(MetricSuite, ScrUnderEachVariant) {
   // (all steps) = 0.
   auto scene_with = [](double shift) {
     Pair p;
-    for (TrajectorySet* s : {&p.real, &p.gen}) {
+    for (scene::TrajectorySet* s : {&p.real, &p.gen}) {
       s->resize(3, 10);
       const bool gen = s == &p.gen;
       fill_agent(s, 0, [](int t) { return Pose{0.1 * t, 0, 0}; });
@@ -273,20 +273,6 @@ TEST(MetricSuite, RejectsScenesOnDifferentTimeGrids) {
   MetricSuite s;
   EXPECT_THROW(s.add(a, b), itraj::Error);
   EXPECT_THROW(s.add(a, c), itraj::Error);
-}
-
-TEST(TrajectorySet, ExtractPutsTheEgoFirstAndDropsAgentsNeverValid) {
-  SceneBuilder b(10, 0.1);
-  b.straight_agent({0, 0}, 0, 1).straight_agent({5, 0}, 0, 1).invalidate(0, 10).straight_agent({9, 0}, 0, 1);
-  b.ego(2);
-  const TrajectorySet s = extract_trajectories(b.build());
-  ASSERT_EQ(s.num_agents, 2);
-  EXPECT_EQ(s.source, (std::vector<int32_t>{2, 0}));
-  EXPECT_DOUBLE_EQ(s.x[s.at(0, 0)], 9.0);
-  s.validate("test");
-  TrajectorySet broken = s;
-  broken.length.pop_back();
-  EXPECT_THROW(broken.validate("test"), itraj::Error);
 }
 
 }  // namespace

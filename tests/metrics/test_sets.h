@@ -3,7 +3,7 @@
 
 #include <functional>
 
-#include "interacttraj/metrics/trajectory_set.h"
+#include "interacttraj/scene/trajectory_set.h"
 
 namespace itraj::metrics::test {
 
@@ -12,7 +12,7 @@ struct Pose {
 };
 
 /// Row `agent` of `s` gets pose f(t) at every step t, all valid, with the given box size.
-inline void fill_agent(TrajectorySet* s, int agent, const std::function<Pose(int)>& f,
+inline void fill_agent(scene::TrajectorySet* s, int agent, const std::function<Pose(int)>& f,
                        double length = 4.5, double width = 2.0) {
   for (int t = 0; t < s->num_steps; ++t) {
     const Pose p = f(t);
@@ -28,8 +28,8 @@ inline void fill_agent(TrajectorySet* s, int agent, const std::function<Pose(int
 }
 
 /// A one-agent set following f.
-inline TrajectorySet one_agent(int steps, const std::function<Pose(int)>& f) {
-  TrajectorySet s;
+inline scene::TrajectorySet one_agent(int steps, const std::function<Pose(int)>& f) {
+  scene::TrajectorySet s;
   s.resize(1, steps);
   fill_agent(&s, 0, f);
   return s;

@@ -29,7 +29,7 @@ bool boxes_overlap_above(const geometry::OrientedBox& a, const geometry::Oriente
   return iou_above(a, b, iou_threshold);
 }
 
-geometry::OrientedBox box_at(const TrajectorySet& s, int agent, int step) {
+geometry::OrientedBox box_at(const scene::TrajectorySet& s, int agent, int step) {
   const size_t k = s.at(agent, step);
   geometry::OrientedBox b;
   b.center = {s.x[k], s.y[k]};
@@ -39,7 +39,7 @@ geometry::OrientedBox box_at(const TrajectorySet& s, int agent, int step) {
   return b;
 }
 
-CollisionResult collisions(const TrajectorySet& s, const CollisionOptions& o,
+CollisionResult collisions(const scene::TrajectorySet& s, const CollisionOptions& o,
                            CollisionWorkspace* workspace) {
   ITRAJ_CHECK(o.iou_threshold >= 0.0, "collisions: iou_threshold must be >= 0, found %g", o.iou_threshold);
   CollisionWorkspace local;

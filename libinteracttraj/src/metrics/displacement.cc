@@ -23,7 +23,7 @@ namespace {
 struct LocalFrame {
   double ox = 0.0, oy = 0.0, c = 1.0, s = 0.0;
   LocalFrame() = default;
-  LocalFrame(const TrajectoryView& v, int anchor) {
+  LocalFrame(const scene::TrajectoryView& v, int anchor) {
     ox = v.x[anchor];
     oy = v.y[anchor];
     c = std::cos(v.heading[anchor]);
@@ -36,7 +36,7 @@ struct LocalFrame {
   }
 };
 
-int first_common_step(const TrajectoryView& r, const TrajectoryView& g) {
+int first_common_step(const scene::TrajectoryView& r, const scene::TrajectoryView& g) {
   for (int t = 0; t < r.num_steps; ++t) {
     if (r.valid[t] && g.valid[t]) return t;
   }
@@ -49,7 +49,7 @@ struct Pair {
   int begin = 0;  // first compared step (S after the optional skip); -1 when S is empty
 };
 
-Pair prepare(const TrajectoryView& r, const TrajectoryView& g, Frame frame, bool skip_first) {
+Pair prepare(const scene::TrajectoryView& r, const scene::TrajectoryView& g, Frame frame, bool skip_first) {
   ITRAJ_ASSERT(r.num_steps == g.num_steps);
   Pair p;
   const int anchor = first_common_step(r, g);
@@ -67,7 +67,7 @@ Pair prepare(const TrajectoryView& r, const TrajectoryView& g, Frame frame, bool
 
 }  // namespace
 
-AgentDisplacement displacement(const TrajectoryView& r, const TrajectoryView& g,
+AgentDisplacement displacement(const scene::TrajectoryView& r, const scene::TrajectoryView& g,
                                const DisplacementOptions& o) {
   AgentDisplacement out;
   const Pair p = prepare(r, g, o.frame, o.skip_first_step);
@@ -94,7 +94,7 @@ AgentDisplacement displacement(const TrajectoryView& r, const TrajectoryView& g,
 namespace {
 
 // The compared points of one trajectory, in its frame, packed: [x0, y0, x1, y1, ...].
-void pack(const TrajectoryView& v, const LocalFrame& f, const TrajectoryView& other, int begin,
+void pack(const scene::TrajectoryView& v, const LocalFrame& f, const scene::TrajectoryView& other, int begin,
           double bound, std::vector<double>* out) {
   out->clear();
   for (int t = begin; t < v.num_steps; ++t) {
@@ -133,7 +133,7 @@ double directed_sq(const std::vector<double>& A, const std::vector<double>& B, d
 
 }  // namespace
 
-std::optional<double> hausdorff(const TrajectoryView& r, const TrajectoryView& g,
+std::optional<double> hausdorff(const scene::TrajectoryView& r, const scene::TrajectoryView& g,
                                 const HausdorffOptions& o) {
   const Pair p = prepare(r, g, o.frame, o.skip_first_step);
   if (p.begin < 0) return std::nullopt;

@@ -124,7 +124,7 @@ std::vector<int> hungarian(const std::vector<double>& cost, int rows, int cols) 
 }
 
 namespace {
-int first_valid(const TrajectorySet& s, int row) {
+int first_valid(const scene::TrajectorySet& s, int row) {
   const uint8_t* v = s.valid.data() + s.at(row, 0);
   for (int t = 0; t < s.num_steps; ++t) {
     if (v[t]) return t;
@@ -133,7 +133,7 @@ int first_valid(const TrajectorySet& s, int row) {
 }
 }  // namespace
 
-void match_agents(const TrajectorySet& real, const TrajectorySet& gen, const MatchOptions& o,
+void match_agents(const scene::TrajectorySet& real, const scene::TrajectorySet& gen, const MatchOptions& o,
                   std::vector<AgentMatch>* out, MatchWorkspace* workspace) {
   ITRAJ_ASSERT(out != nullptr);
   out->clear();

@@ -71,7 +71,7 @@ const char* to_string(InitialFeature f) {
 
 int feature_dim(InitialFeature f) { return f == InitialFeature::kHeading ? 1 : 2; }
 
-int append_initial_features(const TrajectorySet& s, InitialFeature f, std::vector<double>* out) {
+int append_initial_features(const scene::TrajectorySet& s, InitialFeature f, std::vector<double>* out) {
   ITRAJ_ASSERT(out != nullptr);
   if (s.num_steps == 0) return 0;
   int count = 0;
@@ -103,7 +103,7 @@ int append_initial_features(const TrajectorySet& s, InitialFeature f, std::vecto
   return count;
 }
 
-std::optional<double> initial_state_mmd(const TrajectorySet& real, const TrajectorySet& gen,
+std::optional<double> initial_state_mmd(const scene::TrajectorySet& real, const scene::TrajectorySet& gen,
                                         InitialFeature f, const MmdOptions& o,
                                         std::vector<double>* scratch) {
   std::vector<double> local;
@@ -117,13 +117,13 @@ std::optional<double> initial_state_mmd(const TrajectorySet& real, const Traject
   return mmd_squared(buf.data(), n, buf.data() + static_cast<size_t>(n) * dim, m, dim, o);
 }
 
-std::optional<double> initial_state_mmd(const std::vector<const TrajectorySet*>& real,
-                                        const std::vector<const TrajectorySet*>& gen,
+std::optional<double> initial_state_mmd(const std::vector<const scene::TrajectorySet*>& real,
+                                        const std::vector<const scene::TrajectorySet*>& gen,
                                         InitialFeature f, const MmdOptions& o) {
   std::vector<double> buf;
   int n = 0, m = 0;
-  for (const TrajectorySet* s : real) n += append_initial_features(*s, f, &buf);
-  for (const TrajectorySet* s : gen) m += append_initial_features(*s, f, &buf);
+  for (const scene::TrajectorySet* s : real) n += append_initial_features(*s, f, &buf);
+  for (const scene::TrajectorySet* s : gen) m += append_initial_features(*s, f, &buf);
   const int need = o.unbiased ? 2 : 1;
   if (n < need || m < need) return std::nullopt;
   const int dim = feature_dim(f);

@@ -44,12 +44,12 @@ const SceneResult& MetricSuite::add(const scene::Scene& real, const scene::Scene
   ITRAJ_CHECK(std::abs(real.dt_s - generated.dt_s) <= 1e-9,
               "metrics: real scene '%s' has dt %g s, generated scene %g s: they must share the time grid",
               real.provenance.scenario_id.c_str(), real.dt_s, generated.dt_s);
-  extract_trajectories(real, options_.agents, &real_set_);
-  extract_trajectories(generated, options_.agents, &generated_set_);
+  scene::extract_trajectories(real, options_.agents, &real_set_);
+  scene::extract_trajectories(generated, options_.agents, &generated_set_);
   return add(real_set_, generated_set_, keys, scene_index);
 }
 
-const SceneResult& MetricSuite::add(const TrajectorySet& real, const TrajectorySet& gen,
+const SceneResult& MetricSuite::add(const scene::TrajectorySet& real, const scene::TrajectorySet& gen,
                                     const SceneKeys& keys, int64_t scene_index) {
   ITRAJ_CHECK(real.num_steps == gen.num_steps,
               "metrics: real trajectories have %d steps, generated %d: they must share the time grid",
@@ -74,7 +74,7 @@ const SceneResult& MetricSuite::add(const TrajectorySet& real, const TrajectoryS
   double ade_min = std::numeric_limits<double>::infinity(), fde_min = ade_min;
   int hd_n = 0;
   for (const AgentMatch& m : matches_) {
-    const TrajectoryView rv = real.view(m.real), gv = gen.view(m.generated);
+    const scene::TrajectoryView rv = real.view(m.real), gv = gen.view(m.generated);
     const AgentDisplacement d = displacement(rv, gv, options_.displacement);
     if (!d.scored()) continue;
     AgentResult a;

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "interacttraj/geometry/polygon.h"
-#include "interacttraj/metrics/trajectory_set.h"
+#include "interacttraj/scene/trajectory_set.h"
 
 namespace itraj::metrics {
 
@@ -48,7 +48,7 @@ struct CollisionResult {
                                        const geometry::OrientedBox& b, double iou_threshold);
 
 /// The box of row `agent` at `step` (the caller checks validity).
-[[nodiscard]] geometry::OrientedBox box_at(const TrajectorySet& set, int agent, int step);
+[[nodiscard]] geometry::OrientedBox box_at(const scene::TrajectorySet& set, int agent, int step);
 
 /// Buffers reused across calls; after a call `colliding[a]` is 1 when row a is in a colliding pair.
 struct CollisionWorkspace {
@@ -61,7 +61,7 @@ struct CollisionWorkspace {
 /// Pairs whose whole-trajectory bounds never meet are skipped; the others get O(T) bounding-circle
 /// and separating-axis tests (precomputed headings); only boxes that truly intersect reach the
 /// exact clipper. No allocation once the workspace is warm.
-[[nodiscard]] CollisionResult collisions(const TrajectorySet& set, const CollisionOptions& options = {},
+[[nodiscard]] CollisionResult collisions(const scene::TrajectorySet& set, const CollisionOptions& options = {},
                                          CollisionWorkspace* workspace = nullptr);
 
 }  // namespace itraj::metrics

@@ -1,5 +1,5 @@
 // Displacement metrics of one real/generated trajectory pair: ADE, FDE and the Hausdorff distance.
-// Pure functions on TrajectoryView (trajectory_set.h). Units: metres (m² for squared variants).
+// Pure functions on scene::TrajectoryView (scene/trajectory_set.h). Units: metres (m² for squared variants).
 //
 // Notation. r_t, g_t: real and generated positions at step t. The compared steps are
 //   S = { t : real valid at t AND generated valid at t }                (steps valid in BOTH)
@@ -28,7 +28,7 @@
 #include <limits>
 #include <optional>
 
-#include "interacttraj/metrics/trajectory_set.h"
+#include "interacttraj/scene/trajectory_set.h"
 
 namespace itraj::metrics {
 
@@ -51,8 +51,8 @@ struct AgentDisplacement {
 };
 
 /// Requires real.num_steps == generated.num_steps (ITRAJ_ASSERT: callers check shapes).
-[[nodiscard]] AgentDisplacement displacement(const TrajectoryView& real,
-                                             const TrajectoryView& generated,
+[[nodiscard]] AgentDisplacement displacement(const scene::TrajectoryView& real,
+                                             const scene::TrajectoryView& generated,
                                              const DisplacementOptions& options = {});
 
 struct HausdorffOptions {
@@ -66,8 +66,8 @@ struct HausdorffOptions {
 
 /// nullopt when the pair shares no step (S empty). No allocation once its per-thread buffers have
 /// grown to the longest trajectory.
-[[nodiscard]] std::optional<double> hausdorff(const TrajectoryView& real,
-                                              const TrajectoryView& generated,
+[[nodiscard]] std::optional<double> hausdorff(const scene::TrajectoryView& real,
+                                              const scene::TrajectoryView& generated,
                                               const HausdorffOptions& options = {});
 
 }  // namespace itraj::metrics

@@ -5,9 +5,9 @@
 // sum of their costs. Shortest augmenting paths with dual potentials (Kuhn-Munkres, O(n^2 m) for
 // n = min(rows, cols), m = max), own implementation.
 //
-// match_agents(): pairs rows of a real and a generated TrajectorySet:
+// match_agents(): pairs rows of a real and a generated scene::TrajectorySet:
 //   kByIndex                  real row i <-> generated row i, i < min(A_real, A_gen)
-//   kById                     rows with equal TrajectorySet::id (first occurrence wins)
+//   kById                     rows with equal scene::TrajectorySet::id (first occurrence wins)
 //   kHungarianInitialPosition Hungarian on ||r_{t0} - g_{t0'}||_2, each agent's position at its
 //                             own first valid step (the reference code's t0 matching)
 //   kHungarianAde             Hungarian on the pair's ADE (displacement.h, with the given options);
@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "interacttraj/metrics/displacement.h"
-#include "interacttraj/metrics/trajectory_set.h"
+#include "interacttraj/scene/trajectory_set.h"
 
 namespace itraj::metrics {
 
@@ -63,7 +63,7 @@ struct MatchWorkspace {
 };
 
 /// Pairs sorted by real row. Reuses out's capacity.
-void match_agents(const TrajectorySet& real, const TrajectorySet& generated,
+void match_agents(const scene::TrajectorySet& real, const scene::TrajectorySet& generated,
                   const MatchOptions& options, std::vector<AgentMatch>* out,
                   MatchWorkspace* workspace = nullptr);
 

@@ -21,7 +21,7 @@
 #include <optional>
 #include <vector>
 
-#include "interacttraj/metrics/trajectory_set.h"
+#include "interacttraj/scene/trajectory_set.h"
 
 namespace itraj::metrics {
 
@@ -44,21 +44,21 @@ inline constexpr std::array<InitialFeature, kNumInitialFeatures> kAllInitialFeat
 [[nodiscard]] int feature_dim(InitialFeature f);
 
 /// Appends the feature rows of the agents valid at step 0 to *out; returns how many were appended.
-int append_initial_features(const TrajectorySet& set, InitialFeature feature, std::vector<double>* out);
+int append_initial_features(const scene::TrajectorySet& set, InitialFeature feature, std::vector<double>* out);
 
 /// Per-scene MMD^2 between the real and generated initial states (the reference computes this per
 /// scene and averages over scenes). nullopt when either side has too few agents valid at step 0.
 /// `scratch` (optional) is reused.
-[[nodiscard]] std::optional<double> initial_state_mmd(const TrajectorySet& real,
-                                                      const TrajectorySet& generated,
+[[nodiscard]] std::optional<double> initial_state_mmd(const scene::TrajectorySet& real,
+                                                      const scene::TrajectorySet& generated,
                                                       InitialFeature feature,
                                                       const MmdOptions& options = {},
                                                       std::vector<double>* scratch = nullptr);
 
 /// Dataset-level MMD^2: the initial states of all real sets pooled against those of all generated
 /// sets (O((n+m)^2) time: meant for a few thousand agents). nullopt as above.
-[[nodiscard]] std::optional<double> initial_state_mmd(const std::vector<const TrajectorySet*>& real,
-                                                      const std::vector<const TrajectorySet*>& generated,
+[[nodiscard]] std::optional<double> initial_state_mmd(const std::vector<const scene::TrajectorySet*>& real,
+                                                      const std::vector<const scene::TrajectorySet*>& generated,
                                                       InitialFeature feature,
                                                       const MmdOptions& options = {});
 

@@ -83,12 +83,12 @@ class MetricSuite {
   explicit MetricSuite(MetricOptions options = {});
 
   /// Throws itraj::Error when the scenes do not share num_steps and dt_s, or when either set fails
-  /// TrajectorySet::validate (a non-finite value in a valid state, a negative box size); nothing
+  /// scene::TrajectorySet::validate (a non-finite value in a valid state, a negative box size); nothing
   /// is accumulated then. scene_index: the scene's dataset index (kReferenceBatches batching), -1 = next in add() order.
   /// The reference stays valid until the next add().
   const SceneResult& add(const scene::Scene& real, const scene::Scene& generated,
                          const SceneKeys& keys = {}, int64_t scene_index = -1);
-  const SceneResult& add(const TrajectorySet& real, const TrajectorySet& generated,
+  const SceneResult& add(const scene::TrajectorySet& real, const scene::TrajectorySet& generated,
                          const SceneKeys& keys = {}, int64_t scene_index = -1);
 
   /// An extra per-scene metric computed elsewhere (e.g. code consistency per field): averaged over
@@ -128,7 +128,7 @@ class MetricSuite {
   int64_t matched_ = 0, unmatched_real_ = 0, unmatched_generated_ = 0;
 
   // Workspaces reused across add() calls.
-  TrajectorySet real_set_, generated_set_;
+  scene::TrajectorySet real_set_, generated_set_;
   MatchWorkspace match_ws_;
   std::vector<AgentMatch> matches_;
   CollisionWorkspace collision_ws_;

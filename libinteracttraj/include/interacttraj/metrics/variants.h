@@ -26,7 +26,7 @@
 #include "interacttraj/metrics/displacement.h"
 #include "interacttraj/metrics/matching.h"
 #include "interacttraj/metrics/mmd.h"
-#include "interacttraj/metrics/trajectory_set.h"
+#include "interacttraj/scene/trajectory_set.h"
 
 namespace itraj::metrics {
 
@@ -34,7 +34,7 @@ enum class Reduction : int8_t { kPerScene = 0, kReferenceBatches = 1 };
 
 struct MetricOptions {
   std::string name = "paper";  ///< the variant these options came from (reported, checked by merge)
-  ExtractOptions agents;       ///< which agents of each Scene are compared (both sides)
+  scene::TrajectoryExtractOptions agents;       ///< which agents of each Scene are compared (both sides)
   MatchOptions matching;
   DisplacementOptions displacement;
   HausdorffOptions hausdorff;

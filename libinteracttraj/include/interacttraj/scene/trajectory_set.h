@@ -1,5 +1,6 @@
-// TrajectorySet: the array form every metric kernel reads. Plain row-major arrays with a validity
-// mask, so the kernels are pure functions that know nothing about scene::Scene.
+// TrajectorySet: the array form of a scene's trajectories, what the metric kernels read (and any
+// other consumer that wants plain arrays rather than Agent objects). Plain row-major arrays with a
+// validity mask, so the kernels that read them are pure functions that know nothing about Scene.
 //
 // Shapes (A = num_agents, T = num_steps):
 //   x, y, heading, vx, vy, valid : [A * T], row-major [agent][step]; element (a, t) at a * T + t
@@ -14,7 +15,7 @@
 
 #include "interacttraj/scene/scene.h"
 
-namespace itraj::metrics {
+namespace itraj::scene {
 
 /// One agent's rows of a TrajectorySet (pointers into the set; T = num_steps entries each).
 struct TrajectoryView {
@@ -46,7 +47,7 @@ struct TrajectorySet {
 };
 
 /// Which agents of a Scene become rows.
-struct ExtractOptions {
+struct TrajectoryExtractOptions {
   bool vehicles_only = true;          ///< false: every agent whose type is not kUnset
   bool require_valid_at_step0 = false;///< true: only agents valid at step 0 (the reference's t0 agents)
   int max_agents = 0;                 ///< > 0: keep the first max_agents rows (ego first), like the
@@ -56,9 +57,9 @@ struct ExtractOptions {
 /// Rows of `scene` in this order: the ego first (when it passes the filter), then the other
 /// agents in Scene::agents order. Agents with no valid step are dropped. `source` records each
 /// row's index into scene.agents. Reuses out's capacity.
-void extract_trajectories(const scene::Scene& scene, const ExtractOptions& options,
+void extract_trajectories(const Scene& scene, const TrajectoryExtractOptions& options,
                           TrajectorySet* out);
-[[nodiscard]] TrajectorySet extract_trajectories(const scene::Scene& scene,
-                                                 const ExtractOptions& options = {});
+[[nodiscard]] TrajectorySet extract_trajectories(const Scene& scene,
+                                                 const TrajectoryExtractOptions& options = {});
 
-}  // namespace itraj::metrics
+}  // namespace itraj::scene

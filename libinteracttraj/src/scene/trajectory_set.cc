@@ -1,10 +1,10 @@
-#include "interacttraj/metrics/trajectory_set.h"
+#include "interacttraj/scene/trajectory_set.h"
 
 #include <cmath>
 
 #include "interacttraj/core/error.h"
 
-namespace itraj::metrics {
+namespace itraj::scene {
 
 void TrajectorySet::resize(int agents, int steps) {
   ITRAJ_CHECK(agents >= 0 && steps >= 0, "TrajectorySet: shape must be non-negative, found %d x %d",
@@ -75,8 +75,8 @@ void TrajectorySet::validate(const char* where) const {
 }
 
 namespace {
-bool passes(const scene::Agent& a, const ExtractOptions& o) {
-  if (o.vehicles_only ? !a.is_vehicle() : a.type == scene::AgentType::kUnset) return false;
+bool passes(const Agent& a, const TrajectoryExtractOptions& o) {
+  if (o.vehicles_only ? !a.is_vehicle() : a.type == AgentType::kUnset) return false;
   if (o.require_valid_at_step0) return !a.states.empty() && a.states[0].valid;
   for (const auto& s : a.states) {
     if (s.valid) return true;
@@ -85,7 +85,7 @@ bool passes(const scene::Agent& a, const ExtractOptions& o) {
 }
 }  // namespace
 
-void extract_trajectories(const scene::Scene& scene, const ExtractOptions& options,
+void extract_trajectories(const Scene& scene, const TrajectoryExtractOptions& options,
                           TrajectorySet* out) {
   ITRAJ_ASSERT(out != nullptr);
   const int n_agents = static_cast<int>(scene.agents.size());
@@ -99,7 +99,7 @@ void extract_trajectories(const scene::Scene& scene, const ExtractOptions& optio
   out->resize(rows, T);
   int r = 0;
   auto put = [&](int i) {
-    const scene::Agent& a = scene.agents[static_cast<size_t>(i)];
+    const Agent& a = scene.agents[static_cast<size_t>(i)];
     ITRAJ_CHECK(static_cast<int>(a.states.size()) == T,
                 "metrics: scene %s agent %d (id %lld) has %zu states, expected num_steps = %d",
                 scene.provenance.scenario_id.c_str(), i, static_cast<long long>(a.id),
@@ -110,7 +110,7 @@ void extract_trajectories(const scene::Scene& scene, const ExtractOptions& optio
     out->id[ur] = a.id;
     out->source[ur] = i;
     for (int t = 0; t < T; ++t) {
-      const scene::AgentState& s = a.states[static_cast<size_t>(t)];
+      const AgentState& s = a.states[static_cast<size_t>(t)];
       if (!s.valid) continue;
       const size_t k = out->at(r, t);
       out->x[k] = s.x_m;
@@ -130,10 +130,10 @@ void extract_trajectories(const scene::Scene& scene, const ExtractOptions& optio
   ITRAJ_ASSERT(r == rows);
 }
 
-TrajectorySet extract_trajectories(const scene::Scene& scene, const ExtractOptions& options) {
+TrajectorySet extract_trajectories(const Scene& scene, const TrajectoryExtractOptions& options) {
   TrajectorySet s;
   extract_trajectories(scene, options, &s);
   return s;
 }
 
-}  // namespace itraj::metrics
+}  // namespace itraj::scene
