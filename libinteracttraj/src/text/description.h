@@ -26,6 +26,14 @@ enum class Interaction { kOvertake, kFollow, kMerge, kCutIn, kYield, kRearEnd, k
 [[nodiscard]] const char* to_string(Maneuver m);
 [[nodiscard]] const char* to_string(Interaction k);
 
+/// Entity::lane_offset of "the leftmost / rightmost lane" (far outside any road the planner
+/// builds; it replaces them by the outermost lane on that side).
+inline constexpr int kOutermostLeftLane = 99;
+inline constexpr int kOutermostRightLane = -99;
+[[nodiscard]] inline bool is_outermost_lane(int lane_offset) {
+  return lane_offset == kOutermostLeftLane || lane_offset == kOutermostRightLane;
+}
+
 struct Entity {
   std::string label;       ///< how the text named it: "the ego", "a slow truck", "car 2 of 'three cars'"
   std::string noun;        ///< "car", "truck", ...; "" for the unnamed ego
@@ -43,8 +51,9 @@ struct Entity {
   int end_ref = kEgo;
   std::optional<double> distance_m;
   bool close = false, far = false;
-  /// Same-direction vehicles: lanes to the left (+) / right (-) of the ego's lane. The ego:
-  /// unused (see Description::ego_lane*).
+  /// Same-direction vehicles: lanes to the left (+) / right (-) of the ego's lane, or
+  /// kOutermostLeftLane / kOutermostRightLane ("in the leftmost lane"), which the planner
+  /// resolves once it knows the road. The ego: unused (see Description::ego_lane*).
   std::optional<int> lane_offset;
   bool beside_unknown_side = false;  ///< "in the adjacent lane"
   bool opposite_lane = false;        ///< "in the oncoming lane"

@@ -643,8 +643,8 @@ class Attacher {
                 if (a.heading == Heading::kUnknown) a.heading = Heading::kOpposite;
                 break;
               case kLaneWord:
-                if (e.word == "leftmost") a.lane_offset = 99;
-                if (e.word == "rightmost") a.lane_offset = -99;
+                if (e.word == "leftmost") a.lane_offset = kOutermostLeftLane;
+                if (e.word == "rightmost") a.lane_offset = kOutermostRightLane;
                 break;
               case kLaneAbs:
               case kLaneFromLeft:

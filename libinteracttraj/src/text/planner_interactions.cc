@@ -1,0 +1,71 @@
+// Planner phase 2. Interactions: the missing partner of each is the ego (or a vehicle added for it)
+// (planner_state.h).
+#include "planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "interacttraj/core/error.h"
+#include "planner_state.h"
+
+namespace itraj::text::detail {
+
+void Planner::interactions() {
+  const int n = static_cast<int>(st_.vehicles.size());
+  for (InteractionMention im : st_.text.interactions) {
+    if (im.actor >= n || im.other >= n) continue;
+    if (im.other == im.actor) im.other = -1;
+    const bool onto_road = im.kind == Interaction::kMerge && im.other < 0 && im.side == -1;
+    if (im.other < 0 && !onto_road) {
+      if (im.actor != kEgo) {
+        im.other = kEgo;
+      } else if (im.kind == Interaction::kMerge && im.other < 0) {
+        // "the ego merges": a lane change into the next lane, with nobody named.
+      } else {
+        // The ego overtakes / follows / yields to someone unnamed: the most recent other
+        // vehicle that has no interaction yet, else a new one.
+        int pick = -1;
+        for (int i = n - 1; i >= 1; --i) {
+          bool busy = false;
+          for (const auto& x : st_.interactions) busy = busy || x.actor == i || x.other == i;
+          if (!busy) {
+            pick = i;
+            break;
+          }
+        }
+        if (pick < 0) {
+          pick = add_vehicle(std::string("vehicle (added: the ego's ") + to_string(im.kind) + " needs a partner)");
+          note(format("'%s' names no other vehicle; added one", im.phrase.c_str()));
+        }
+        im.other = pick;
+      }
+    }
+    st_.interactions.push_back(im);
+  }
+  // "lets the motorcycle merge": the merge carries the geometry; the yield makes the yielding
+  // vehicle slow down.
+  for (auto& im : st_.interactions) {
+    if (im.kind != Interaction::kYield) continue;
+    for (const auto& x : st_.interactions) {
+      if ((x.kind == Interaction::kMerge || x.kind == Interaction::kCutIn) && x.actor == im.other &&
+          (x.other == im.actor || x.other < 0)) {
+        im.kind = Interaction::kYield;
+        im.behind = true;  // marks "yield to a merging vehicle"
+      }
+    }
+  }
+  // Several vehicles following (or queueing behind) the same one form a chain.
+  for (size_t a = 0; a < st_.interactions.size(); ++a) {
+    if (st_.interactions[a].kind != Interaction::kFollow) continue;
+    for (size_t b = a + 1; b < st_.interactions.size(); ++b) {
+      if (st_.interactions[b].kind == Interaction::kFollow && st_.interactions[b].other == st_.interactions[a].other &&
+          st_.vehicles[static_cast<size_t>(st_.interactions[b].actor)].e.group >= 0 &&
+          st_.vehicles[static_cast<size_t>(st_.interactions[b].actor)].e.group == st_.vehicles[static_cast<size_t>(st_.interactions[a].actor)].e.group) {
+        st_.interactions[b].other = st_.interactions[a].actor;
+      }
+    }
+  }
+}
+
+}  // namespace itraj::text::detail
