@@ -17,6 +17,7 @@
 #include "interacttraj/codes/text_format.h"
 #include "interacttraj/codes/validate.h"
 #include "interacttraj/core/error.h"
+#include "interacttraj/core/json_string.h"
 #include "interacttraj/core/progress.h"
 #include "interacttraj/io/shard.h"
 
@@ -29,21 +30,6 @@ struct Flags {
   bool check = false;
   itraj::codes::CodeOptions options;  // the code book's defaults (the paper's setup)
 };
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out += itraj::format("\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
 
 }  // namespace
 
@@ -86,7 +72,7 @@ int main(int argc, char** argv) {
         std::printf("%s\n", itraj::codes::to_json(c).c_str());
       } else if (json) {
         std::printf("{\"scene\": %lld, \"scenario_id\": %s, \"window_start\": %d, \"codes\": %s}\n", i,
-                    json_string(sid).c_str(), s.provenance.window_start, itraj::codes::to_json(c, true).c_str());
+                    itraj::json_quote(sid).c_str(), s.provenance.window_start, itraj::codes::to_json(c, true).c_str());
       } else {
         if (!one) std::printf("Scene %lld (scenario %s, window start %d):\n", i, sid.c_str(), s.provenance.window_start);
         std::printf("%s%s", itraj::codes::to_text(c).c_str(), one ? "" : "\n");

@@ -6,6 +6,7 @@
 #include "description.h"
 #include "interacttraj/codes/text_format.h"
 #include "interacttraj/core/error.h"
+#include "interacttraj/core/json_string.h"
 #include "planner.h"
 #include "sketch.h"
 
@@ -49,26 +50,9 @@ InterpretResult interpret_offline(const std::string& description, const codes::C
 
 namespace {
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (c == '\n') {
-      out += "\\n";
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out += format("\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 std::string json_list(const std::vector<std::string>& v) {
   std::string s = "[";
-  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + json_string(v[i]);
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + json_quote(v[i]);
   return s + "]";
 }
 
@@ -105,14 +89,14 @@ std::string report_json(const InterpretResult& r) {
   std::string s = "{\"codes\": " + codes::to_json(r.codes, true) + ",\n \"findings\": [";
   for (size_t i = 0; i < r.findings.size(); ++i) {
     const auto& v = r.findings[i];
-    s += (i ? ", " : "") + std::string("{\"where\": ") + json_string(v.where) + ", \"rule\": " + json_string(v.rule) +
-         ", \"message\": " + json_string(v.message) + "}";
+    s += (i ? ", " : "") + std::string("{\"where\": ") + json_quote(v.where) + ", \"rule\": " + json_quote(v.rule) +
+         ", \"message\": " + json_quote(v.message) + "}";
   }
   s += "],\n \"impossible\": [";
   for (size_t i = 0; i < r.impossible.size(); ++i) {
     const auto& v = r.impossible[i];
-    s += (i ? ", " : "") + std::string("{\"where\": ") + json_string(v.where) + ", \"rule\": " + json_string(v.rule) +
-         ", \"message\": " + json_string(v.message) + "}";
+    s += (i ? ", " : "") + std::string("{\"where\": ") + json_quote(v.where) + ", \"rule\": " + json_quote(v.rule) +
+         ", \"message\": " + json_quote(v.message) + "}";
   }
   s += "],\n \"not_understood\": " + json_list(r.not_understood);
   s += ",\n \"notes\": " + json_list(r.notes);
