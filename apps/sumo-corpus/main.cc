@@ -5,13 +5,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "common/cli.h"
 #include "interacttraj/core/progress.h"
 #include "interacttraj/core/version.h"
 #include "interacttraj/io/shard.h"
+#include "interacttraj/io/shard_sequence.h"
 #include "interacttraj/sources/sumo_reader.h"
 #include "interacttraj/sources/sumo_windows.h"
 
@@ -73,9 +73,8 @@ int main(int argc, char** argv) {
     info.created_by = command;
 
     const itraj::sources::SumoNet net = itraj::sources::read_sumo_net(in.net);
-    std::unique_ptr<itraj::io::ShardWriter> writer;
-    std::vector<std::string> shards;
-    int64_t windows = 0, interactive = 0, in_shard = 0;
+    itraj::io::ShardSequence shards(output, run_id, info, scenes_per_shard, compression);
+    int64_t windows = 0, interactive = 0;
     int64_t lc = 0, merges = 0, crossings = 0, following = 0, turns = 0, follows = 0, agents = 0;
     double seconds_cut = 0, seconds_write = 0;
     itraj::ProgressBar bar("sumo-corpus " + run_id, 0, "win");
@@ -86,16 +85,8 @@ int main(int argc, char** argv) {
       const auto ws = itraj::sources::make_sumo_windows(seg, wo, eo, &picks);
       const auto t1 = Clock::now();
       for (size_t i = 0; i < ws.size(); ++i) {
-        if (!writer || in_shard >= scenes_per_shard) {
-          if (writer) writer->close();
-          const std::string name = format("%s-%05zu.h5", run_id.c_str(), shards.size());
-          shards.push_back(name);
-          writer = std::make_unique<itraj::io::ShardWriter>((fs::path(output) / name).string(), info, compression);
-          in_shard = 0;
-        }
         const auto& w = ws[i];
-        writer->write(w);
-        ++in_shard;
+        shards.write(w);
         ++windows;
         interactive += picks[i].interactive ? 1 : 0;
         agents += static_cast<int64_t>(w.agents.size());
@@ -112,7 +103,7 @@ int main(int argc, char** argv) {
       seconds_cut += std::chrono::duration<double>(t1 - t0).count();
       seconds_write += std::chrono::duration<double>(Clock::now() - t1).count();
     }, &stats);
-    if (writer) writer->close();
+    shards.close();
     bar.finish();
     const double seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
 
@@ -122,7 +113,8 @@ int main(int argc, char** argv) {
                    {"vtypes", in.vtypes}, {"tls_states", in.tls_states}};
     j["windows"] = windows;
     j["interactive_windows"] = interactive;
-    j["shards"] = shards;
+    j["shards"] = nlohmann::json::array();
+    for (const auto& e : shards.shards()) j["shards"].push_back(e.name);
     j["agents_in_windows"] = agents;
     j["labels_in_windows"] = {{"lane_changes", lc}, {"turns", turns}, {"follows", follows},
                               {"conflicts_following", following}, {"conflicts_merging", merges},
@@ -148,7 +140,7 @@ int main(int argc, char** argv) {
     std::printf("sumo-corpus %s: %lld windows (%lld interactive) in %zu shard(s), %lld vehicle states, "
                 "%.1f s (read %.1f, cut %.1f, write %.1f)\n",
                 run_id.c_str(), static_cast<long long>(windows), static_cast<long long>(interactive),
-                shards.size(), static_cast<long long>(stats.vehicle_states), seconds,
+                shards.shards().size(), static_cast<long long>(stats.vehicle_states), seconds,
                 seconds - seconds_cut - seconds_write, seconds_cut, seconds_write);
     if (stats.unknown_types > 0) {
       std::fprintf(stderr, "sumo-corpus %s: %lld agent(s) had a type found in no --vtypes file: SUMO's "

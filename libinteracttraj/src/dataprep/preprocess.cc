@@ -16,6 +16,7 @@
 #include "interacttraj/core/progress.h"
 #include "interacttraj/core/version.h"
 #include "interacttraj/io/shard.h"
+#include "interacttraj/io/shard_sequence.h"
 #include "interacttraj/sources/womd_reader.h"
 #include "source_adapters.h"
 
@@ -82,12 +83,11 @@ std::mutex& hdf5_mutex() {
   return mu;
 }
 
-// Writes windows into a sequence of shards "<stem>-NNNNN.h5".
+// io::ShardSequence under the process-wide HDF5 lock (input files convert in parallel).
 class ShardSink {
  public:
   ShardSink(std::string dir, std::string stem, io::ShardInfo info, int per_shard, int level)
-      : dir_(std::move(dir)), stem_(std::move(stem)), info_(std::move(info)),
-        per_shard_(per_shard), level_(level) {}
+      : shards_(std::move(dir), std::move(stem), std::move(info), per_shard, level) {}
   ~ShardSink() {
     try {
       close();
@@ -96,34 +96,20 @@ class ShardSink {
   }
   void write(const scene::Scene& s) {
     std::lock_guard<std::mutex> lock(hdf5_mutex());
-    if (!writer_ || writer_->num_scenes() >= per_shard_) {
-      close_locked();
-      const std::string name = itraj::format("%s-%05d.h5", stem_.c_str(), index_++);
-      writer_ = std::make_unique<io::ShardWriter>((fs::path(dir_) / name).string(), info_, level_);
-      entries_.push_back({name, 0});
-    }
-    writer_->write(s);
-    entries_.back().scenes += 1;
+    shards_.write(s);
   }
   void close() {
     std::lock_guard<std::mutex> lock(hdf5_mutex());
-    close_locked();
+    shards_.close();
   }
-  const std::vector<ShardEntry>& entries() const { return entries_; }
+  std::vector<ShardEntry> entries() const {
+    std::vector<ShardEntry> out;
+    for (const auto& e : shards_.shards()) out.push_back({e.name, e.scenes});
+    return out;
+  }
 
  private:
-  void close_locked() {
-    if (writer_) {
-      writer_->close();
-      writer_.reset();
-    }
-  }
-  std::string dir_, stem_;
-  io::ShardInfo info_;
-  int per_shard_, level_;
-  int index_ = 0;
-  std::unique_ptr<io::ShardWriter> writer_;
-  std::vector<ShardEntry> entries_;
+  io::ShardSequence shards_;
 };
 
 struct FileOutcome {
