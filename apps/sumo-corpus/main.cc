@@ -1,6 +1,6 @@
 // sumo-corpus: one simulated SUMO run (net + FCD + lane changes + SSM) -> interaction-rich
 // training windows -> HDF5 shards. Used by scripts/make-sumo-corpus.sh; the rules are in
-// docs/data-format.md, "SUMO conversion rules" (conversion) and sources/sumo_windows.h (which windows are cut).
+// docs/data-format.md, "SUMO conversion rules" (conversion) and dataprep/ego_selection.h (which windows are cut).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -13,7 +13,7 @@
 #include "interacttraj/io/shard.h"
 #include "interacttraj/io/shard_sequence.h"
 #include "interacttraj/sources/sumo_reader.h"
-#include "interacttraj/sources/sumo_windows.h"
+#include "interacttraj/dataprep/ego_selection.h"
 
 namespace fs = std::filesystem;
 using itraj::format;
@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
                "              --vtypes routes.rou.xml --output DIR --run-id grid3-s1"};
   itraj::sources::SumoInputs in;
   itraj::sources::SumoReadOptions ro;
-  itraj::sources::EgoSelectionOptions eo;
+  itraj::dataprep::EgoSelectionOptions eo;
   itraj::scene::WindowOptions wo;
   std::string output, run_id, summary_path;
   int scenes_per_shard = 5000, compression = 1;
@@ -81,8 +81,8 @@ int main(int argc, char** argv) {
     itraj::sources::SumoReadStats stats;
     itraj::sources::read_sumo_segments(net, in, ro, [&](itraj::sources::SumoSegment&& seg) {
       const auto t0 = Clock::now();
-      std::vector<itraj::sources::WindowPick> picks;
-      const auto ws = itraj::sources::make_sumo_windows(seg, wo, eo, &picks);
+      std::vector<itraj::dataprep::WindowPick> picks;
+      const auto ws = itraj::dataprep::make_sumo_windows(seg, wo, eo, &picks);
       const auto t1 = Clock::now();
       for (size_t i = 0; i < ws.size(); ++i) {
         const auto& w = ws[i];

@@ -239,7 +239,7 @@ TEST(Preprocess, NuplanLogBecomesWindowsAroundTheEgo) {
 }
 
 // SUMO through preprocess, on the hand-made 0.6 s run of tests/data/sumo (6 steps at 0.1 s):
-// windows of 0.5 s (5 steps), ego chosen by sources/sumo_windows.h, one 120 s segment.
+// windows of 0.5 s (5 steps), ego chosen by dataprep/ego_selection.h, one 120 s segment.
 TEST(Preprocess, SumoRunBecomesWindowsWithLabels) {
   const std::string src = test::source_dir() + "/tests/data/sumo/";
   const std::string dir = test::make_temp_dir("pp-sumo");

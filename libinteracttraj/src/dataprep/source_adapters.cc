@@ -7,7 +7,7 @@
 #include "interacttraj/sources/nuplan_reader.h"
 #include "interacttraj/sources/sumo_net.h"
 #include "interacttraj/sources/sumo_reader.h"
-#include "interacttraj/sources/sumo_windows.h"
+#include "interacttraj/dataprep/ego_selection.h"
 
 namespace itraj::dataprep {
 
@@ -22,12 +22,12 @@ int64_t convert_sumo(const PreprocessOptions& o, const WindowSink& on_window) {
   ro.segment_s = kSumoSegmentS;
   ro.overlap_s = o.window.window_s;
   const sources::SumoNet net = sources::read_sumo_net(in.net);
-  sources::EgoSelectionOptions sel;
+  EgoSelectionOptions sel;
   sel.stride_s = std::min(1.0, o.window.stride_s);
   int64_t segments = 0;
   sources::read_sumo_segments(net, in, ro, [&](sources::SumoSegment&& seg) {
     segments += 1;
-    for (const scene::Scene& w : sources::make_sumo_windows(seg, o.window, sel)) on_window(w);
+    for (const scene::Scene& w : make_sumo_windows(seg, o.window, sel)) on_window(w);
   });
   return segments;
 }

@@ -13,7 +13,7 @@ namespace itraj::dataprep {
 using WindowSink = std::function<void(const scene::Scene& window)>;
 
 /// SUMO: the run is streamed in segments of kSumoSegmentS seconds (overlapping by one window),
-/// windows are chosen around egos "so that interactions are frequent" (sources/sumo_windows.h,
+/// windows are chosen around egos "so that interactions are frequent" (dataprep/ego_selection.h,
 /// default EgoSelectionOptions with stride = options.window.stride_s capped at 1 s).
 int64_t convert_sumo(const PreprocessOptions& o, const WindowSink& on_window);
 inline constexpr double kSumoSegmentS = 120.0;

@@ -1,4 +1,6 @@
-// Choosing training windows from a SUMO run so that interactions are frequent, and cutting them.
+// The ego-selection window policy: choosing training windows from a run (SUMO's, read in
+// segments by sources/sumo_reader.h) so that interactions are frequent, and cutting them. Beside
+// the plain stride policy (scene::window_starts, which preprocess uses for WOMD and nuPlan).
 //
 // A candidate is (start step s, ego v): v a vehicle valid at every step of [s, s + T) (T =
 // window length), s on the stride grid and s < max_start. The ego's "window vehicles" are the
@@ -26,7 +28,7 @@
 #include "interacttraj/scene/window.h"
 #include "interacttraj/sources/sumo_reader.h"
 
-namespace itraj::sources {
+namespace itraj::dataprep {
 
 struct EgoSelectionOptions {
   double stride_s = 1.0;            ///< candidate window starts every stride_s
@@ -65,9 +67,9 @@ struct WindowPick {
 /// For speed, segment.scene.map is swapped for the features near each ego while that window is
 /// cut (the windows are the same as with the whole map) and restored before returning, also
 /// when an exception leaves the function.
-[[nodiscard]] std::vector<scene::Scene> make_sumo_windows(SumoSegment& segment,
+[[nodiscard]] std::vector<scene::Scene> make_sumo_windows(sources::SumoSegment& segment,
                                                           const scene::WindowOptions& window,
                                                           EgoSelectionOptions options,
                                                           std::vector<WindowPick>* picks = nullptr);
 
-}  // namespace itraj::sources
+}  // namespace itraj::dataprep

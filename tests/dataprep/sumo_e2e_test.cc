@@ -11,11 +11,17 @@
 
 #include "interacttraj/geometry/polyline.h"
 #include "interacttraj/sources/sumo_reader.h"
-#include "interacttraj/sources/sumo_windows.h"
+#include "interacttraj/dataprep/ego_selection.h"
 #include "test_util/paths.h"
 
 namespace itraj::sources {
 namespace {
+
+using dataprep::choose_windows;
+using dataprep::cut_sumo_window;
+using dataprep::EgoSelectionOptions;
+using dataprep::make_sumo_windows;
+using dataprep::WindowPick;
 
 bool have(const char* tool) { return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0; }
 

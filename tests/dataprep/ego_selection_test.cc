@@ -1,10 +1,10 @@
 // Ego/window selection for the SUMO corpus on small synthetic scenes with hand-placed labels.
 #include <gtest/gtest.h>
 
-#include "interacttraj/sources/sumo_windows.h"
+#include "interacttraj/dataprep/ego_selection.h"
 #include "test_util/scene_builder.h"
 
-namespace itraj::sources {
+namespace itraj::dataprep {
 namespace {
 
 using test::SceneBuilder;
@@ -118,4 +118,4 @@ TEST(SumoWindows, CutKeepsSignalsOfWindowLanesAndRunProvenance) {
 }
 
 }  // namespace
-}  // namespace itraj::sources
+}  // namespace itraj::dataprep

@@ -1,4 +1,4 @@
-#include "interacttraj/sources/sumo_windows.h"
+#include "interacttraj/dataprep/ego_selection.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "interacttraj/core/error.h"
 
-namespace itraj::sources {
+namespace itraj::dataprep {
 
 using scene::Scene;
 
@@ -233,7 +233,7 @@ class MapCropper {
 
 }  // namespace
 
-std::vector<Scene> make_sumo_windows(SumoSegment& segment, const scene::WindowOptions& window,
+std::vector<Scene> make_sumo_windows(sources::SumoSegment& segment, const scene::WindowOptions& window,
                                      EgoSelectionOptions options, std::vector<WindowPick>* picks) {
   options.max_start = options.max_start >= 0 ? std::min(options.max_start, segment.owned_steps)
                                              : segment.owned_steps;
@@ -257,4 +257,4 @@ std::vector<Scene> make_sumo_windows(SumoSegment& segment, const scene::WindowOp
   return out;
 }
 
-}  // namespace itraj::sources
+}  // namespace itraj::dataprep
