@@ -1,6 +1,8 @@
 // sumo-corpus: one simulated SUMO run (net + FCD + lane changes + SSM) -> interaction-rich
-// training windows -> HDF5 shards. Used by scripts/make-sumo-corpus.sh; the rules are in
-// docs/data-format.md, "SUMO conversion rules" (conversion) and dataprep/ego_selection.h (which windows are cut).
+// training windows -> HDF5 shards, and a JSON summary. Used by scripts/make-sumo-corpus.sh. The
+// pipeline is the library's (dataprep/sumo_run.h, the one `preprocess --source sumo` uses): the
+// conversion rules are in docs/data-format.md, "SUMO conversion rules", and which windows are cut
+// in dataprep/ego_selection.h; this app adds the run's options, the shard names and the summary.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -11,9 +13,11 @@
 #include "interacttraj/core/progress.h"
 #include "interacttraj/core/version.h"
 #include "interacttraj/io/shard.h"
+#include "interacttraj/dataprep/corpus_tally.h"
+#include "interacttraj/dataprep/ego_selection.h"
+#include "interacttraj/dataprep/sumo_run.h"
 #include "interacttraj/io/shard_sequence.h"
 #include "interacttraj/sources/sumo_reader.h"
-#include "interacttraj/dataprep/ego_selection.h"
 
 namespace fs = std::filesystem;
 using itraj::format;
@@ -58,7 +62,6 @@ int main(int argc, char** argv) {
     ITRAJ_CHECK(scenes_per_shard >= 1, "--scenes-per-shard must be >= 1, found %d", scenes_per_shard);
     wo.validate();
     eo.validate();
-    ro.overlap_s = wo.window_s;  // every window that starts in a segment fits in it
     if (run_id.empty()) run_id = fs::path(in.fcd).filename().string();
     ro.run_id = run_id;
     fs::create_directories(output);
@@ -72,37 +75,29 @@ int main(int argc, char** argv) {
     info.converter_version = itraj::kVersion;
     info.created_by = command;
 
-    const itraj::sources::SumoNet net = itraj::sources::read_sumo_net(in.net);
+    itraj::dataprep::SumoRunOptions run;
+    run.inputs = in;
+    run.read = ro;
+    run.window = wo;
+    run.selection = eo;
     itraj::io::ShardSequence shards(output, run_id, info, scenes_per_shard, compression);
+    itraj::dataprep::CorpusTally labels;  // the label counts of the windows written
     int64_t windows = 0, interactive = 0;
-    int64_t lc = 0, merges = 0, crossings = 0, following = 0, turns = 0, follows = 0, agents = 0;
     double seconds_cut = 0, seconds_write = 0;
     itraj::ProgressBar bar("sumo-corpus " + run_id, 0, "win");
-    itraj::sources::SumoReadStats stats;
-    itraj::sources::read_sumo_segments(net, in, ro, [&](itraj::sources::SumoSegment&& seg) {
-      const auto t0 = Clock::now();
-      std::vector<itraj::dataprep::WindowPick> picks;
-      const auto ws = itraj::dataprep::make_sumo_windows(seg, wo, eo, &picks);
-      const auto t1 = Clock::now();
-      for (size_t i = 0; i < ws.size(); ++i) {
-        const auto& w = ws[i];
-        shards.write(w);
-        ++windows;
-        interactive += picks[i].interactive ? 1 : 0;
-        agents += static_cast<int64_t>(w.agents.size());
-        lc += static_cast<int64_t>(w.labels.lane_changes.size());
-        follows += static_cast<int64_t>(w.labels.follows.size());
-        for (const auto& p : w.labels.junction_passages) turns += p.direction != itraj::scene::TurnDirection::kStraight;
-        for (const auto& c : w.labels.conflicts) {
-          merges += c.type == itraj::scene::ConflictType::kMerging;
-          crossings += c.type == itraj::scene::ConflictType::kCrossing;
-          following += c.type == itraj::scene::ConflictType::kFollowing;
-        }
-      }
-      bar.add(static_cast<int64_t>(ws.size()));
-      seconds_cut += std::chrono::duration<double>(t1 - t0).count();
-      seconds_write += std::chrono::duration<double>(Clock::now() - t1).count();
-    }, &stats);
+    const itraj::sources::SumoReadStats stats =
+        itraj::dataprep::for_each_sumo_segment(run, [&](itraj::dataprep::SegmentWindows&& seg) {
+          const auto t1 = Clock::now();
+          for (size_t i = 0; i < seg.windows.size(); ++i) {
+            shards.write(seg.windows[i]);
+            labels.add(seg.windows[i]);
+            ++windows;
+            interactive += seg.picks[i].interactive ? 1 : 0;
+          }
+          bar.add(static_cast<int64_t>(seg.windows.size()));
+          seconds_cut += seg.cut_seconds;
+          seconds_write += std::chrono::duration<double>(Clock::now() - t1).count();
+        });
     shards.close();
     bar.finish();
     const double seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
@@ -115,10 +110,10 @@ int main(int argc, char** argv) {
     j["interactive_windows"] = interactive;
     j["shards"] = nlohmann::json::array();
     for (const auto& e : shards.shards()) j["shards"].push_back(e.name);
-    j["agents_in_windows"] = agents;
-    j["labels_in_windows"] = {{"lane_changes", lc}, {"turns", turns}, {"follows", follows},
-                              {"conflicts_following", following}, {"conflicts_merging", merges},
-                              {"conflicts_crossing", crossings}};
+    j["agents_in_windows"] = labels.agents;
+    j["labels_in_windows"] = {{"lane_changes", labels.lane_changes}, {"turns", labels.turns},
+                              {"follows", labels.follows}, {"conflicts_following", labels.ssm_following},
+                              {"conflicts_merging", labels.merging}, {"conflicts_crossing", labels.crossing}};
     j["run"] = {{"timesteps", stats.timesteps}, {"vehicle_states", stats.vehicle_states},
                 {"person_states", stats.person_states}, {"agents", stats.agents},
                 {"unknown_types", stats.unknown_types}, {"lane_changes", stats.lane_changes},
