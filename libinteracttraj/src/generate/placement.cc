@@ -27,18 +27,14 @@ void fill_track(const std::vector<scene::AgentState>& states, const BaselineOpti
   tr.box.resize(states.size());
   tr.heading.assign(states.size(), 0.0);
   tr.valid.assign(states.size(), 0);
-  tr.x0 = tr.y0 = std::numeric_limits<double>::infinity();
-  tr.x1 = tr.y1 = -tr.x0;
+  tr.bounds = geometry::Bounds();
   for (size_t t = 0; t < states.size(); ++t) {
     const scene::AgentState& s = states[t];
     if (!s.valid) continue;
     tr.valid[t] = 1;
     tr.box[t] = geometry::box_axes(s.position(), s.heading_rad, o.length_m, o.width_m);
     tr.heading[t] = s.heading_rad;
-    tr.x0 = std::min(tr.x0, s.x_m);
-    tr.y0 = std::min(tr.y0, s.y_m);
-    tr.x1 = std::max(tr.x1, s.x_m);
-    tr.y1 = std::max(tr.y1, s.y_m);
+    tr.bounds.add(s.position());
   }
 }
 
@@ -46,8 +42,8 @@ int overlap_steps(const Track& cand, const std::vector<Track>& tracks, const Bas
   const double reach = std::hypot(o.length_m, o.width_m);  // two half diagonals
   std::vector<const Track*> near;
   for (const Track& tr : tracks) {
-    if (tr.x0 > cand.x1 + reach || cand.x0 > tr.x1 + reach || tr.y0 > cand.y1 + reach ||
-        cand.y0 > tr.y1 + reach) {
+    const geometry::Bounds &a = tr.bounds, &b = cand.bounds;
+    if (a.x0 > b.x1 + reach || b.x0 > a.x1 + reach || a.y0 > b.y1 + reach || b.y0 > a.y1 + reach) {
       continue;
     }
     near.push_back(&tr);

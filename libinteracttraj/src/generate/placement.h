@@ -16,6 +16,7 @@
 #include "generate/speed_profile.h"
 #include "interacttraj/codes/codes.h"
 #include "interacttraj/generate/baseline.h"
+#include "interacttraj/geometry/bounds.h"
 #include "interacttraj/geometry/box_overlap.h"
 #include "interacttraj/scene/scene.h"
 
@@ -52,7 +53,7 @@ struct Track {
   std::vector<BoxAxes> box;
   std::vector<double> heading;  // the states' headings (what Psi measures regions from)
   std::vector<uint8_t> valid;
-  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  geometry::Bounds bounds;  // of the valid positions
 };
 
 void fill_track(const std::vector<scene::AgentState>& states, const BaselineOptions& o, Track* out);
