@@ -22,8 +22,12 @@ using itraj::scene::Scene;
 namespace {
 
 nlohmann::json to_json(const itraj::dataprep::CorpusTally& t) {
-  auto pct = [&](int64_t n) { return t.windows ? 100.0 * static_cast<double>(n) / static_cast<double>(t.windows) : 0.0; };
-  auto per_window = [&](int64_t n) { return t.windows ? static_cast<double>(n) / static_cast<double>(t.windows) : 0.0; };
+  auto per_window = [&](int64_t n) {
+    return t.windows ? static_cast<double>(n) / static_cast<double>(t.windows) : 0.0;
+  };
+  auto pct = [&](int64_t n) {
+    return t.windows ? 100.0 * static_cast<double>(n) / static_cast<double>(t.windows) : 0.0;
+  };
   return {{"windows", t.windows},
           {"vehicles_per_window", per_window(t.vehicles)},
           {"agents_per_window", per_window(t.agents)},
