@@ -110,6 +110,7 @@ struct Description {
   bool ego_named = false;        ///< the text names the ego ("the ego", "we", "vehicle 1", ...)
   std::vector<std::string> not_understood;
   std::vector<std::string> notes;
+  std::vector<std::string> corrected;  ///< misspelt words read as known ones ("'vehicel' read as 'vehicle'")
 };
 
 /// Reads a description. Never throws on odd text: what it cannot read goes to not_understood.

@@ -32,6 +32,7 @@ InterpretResult interpret_offline(const std::string& description, const codes::C
   r.codes = detail::discretise(plan.vehicles, plan.types, plan.map, options, interpret.window_s);
   r.not_understood = d.not_understood;
   r.notes = d.notes;
+  r.corrected = d.corrected;
   r.notes.insert(r.notes.end(), plan.notes.begin(), plan.notes.end());
   r.labels = plan.labels;
   r.impossible = plan.impossible;
@@ -81,6 +82,7 @@ std::string report_text(const InterpretResult& r) {
   for (const auto& v : r.impossible) impossible.push_back(v.to_string());
   list(out, "Impossible", impossible);
   list(out, "Not understood", r.not_understood);
+  if (!r.corrected.empty()) list(out, "Corrected spelling", r.corrected);
   list(out, "Notes", r.notes);
   return out;
 }
@@ -99,6 +101,7 @@ std::string report_json(const InterpretResult& r) {
          ", \"message\": " + json_quote(v.message) + "}";
   }
   s += "],\n \"not_understood\": " + json_list(r.not_understood);
+  s += ",\n \"corrected\": " + json_list(r.corrected);
   s += ",\n \"notes\": " + json_list(r.notes);
   s += ",\n \"labels\": " + json_list(r.labels);
   s += ",\n \"junction_arms\": " + std::to_string(r.junction_arms) + "}";

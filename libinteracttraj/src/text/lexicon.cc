@@ -1,5 +1,6 @@
 #include "lexicon.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <unordered_map>
@@ -270,6 +271,8 @@ std::string normalise(const std::string& in) {
   replace_all("right-hand", "right");
   replace_all("left hand ", "left ");
   replace_all("right hand ", "right ");
+  replace_all("pick-up", "pickup");
+  replace_all("pick up truck", "pickup truck");
   replace_all("km/h", " kmh ");
   replace_all("km / h", " kmh ");
   replace_all("m/s", " mps ");
@@ -457,6 +460,89 @@ bool is_filler(const std::string& w) {
       "again", "follow", "ahead", "direction", "lane", "side", "end", "lead", "like", "same", "area", "stuck",
       "roadway", "carriageway", "keep", "going", "signal", "route", "path", "way", "lanes", "front", "accordingly", "speeds", "positions"};
   return k.count(w) > 0;
+}
+
+namespace {
+
+// Optimal string alignment distance, stopping early above `cap`.
+int edit_distance(const std::string& a, const std::string& b, int cap) {
+  const int n = static_cast<int>(a.size()), m = static_cast<int>(b.size());
+  if (std::abs(n - m) > cap) return cap + 1;
+  std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1, 0));
+  for (int i = 0; i <= n; ++i) d[i][0] = i;
+  for (int j = 0; j <= m; ++j) d[0][j] = j;
+  for (int i = 1; i <= n; ++i) {
+    int row_min = cap + 1;
+    for (int j = 1; j <= m; ++j) {
+      const int cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      int v = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) v = std::min(v, d[i - 2][j - 2] + 1);
+      d[i][j] = v;
+      row_min = std::min(row_min, v);
+    }
+    if (row_min > cap) return cap + 1;
+  }
+  return d[n][m];
+}
+
+bool all_letters(const std::string& w) {
+  for (char c : w) {
+    if (!std::isalpha(static_cast<unsigned char>(c))) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::string> correct_spelling(std::vector<Token>& tokens, const std::vector<std::string>& known) {
+  const Lemmas& L = lemmas();
+  std::unordered_set<std::string> dict(known.begin(), known.end());
+  for (const auto& [form, lemma] : L.form_to_lemma) dict.insert(form);
+  auto is_known = [&](const Token& t) {
+    return dict.count(t.text) || is_filler(t.lemma) || is_vehicle_noun(t.lemma) || is_non_vehicle_noun(t.lemma) ||
+           is_descriptive_adjective(t.lemma) || number_word(t.text) >= 0 || ordinal_word(t.text) > 0;
+  };
+  std::vector<std::string> out;
+  for (Token& t : tokens) {
+    if (t.kind != TokenKind::kWord || t.text.size() < 5 || !all_letters(t.text) || is_known(t)) continue;
+    const int cap = t.text.size() >= 7 ? 2 : 1;
+    int best = cap + 1;
+    std::vector<std::string> cands;
+    for (const std::string& w : dict) {
+      if (w.size() < 4 || w[0] != t.text[0] || !all_letters(w)) continue;
+      const int dist = edit_distance(t.text, w, cap);
+      if (dist < best) {
+        best = dist;
+        cands = {w};
+      } else if (dist == best && dist <= cap) {
+        cands.push_back(w);
+      }
+    }
+    if (cands.empty() || best > cap) continue;
+    auto lemma_of = [&](const std::string& w) {
+      auto it = L.form_to_lemma.find(w);
+      return it == L.form_to_lemma.end() ? w : it->second;
+    };
+    std::sort(cands.begin(), cands.end(), [](const std::string& a, const std::string& b) {
+      return a.size() != b.size() ? a.size() < b.size() : a < b;
+    });
+    bool one_lemma = true;
+    for (const auto& c : cands) one_lemma = one_lemma && lemma_of(c) == lemma_of(cands[0]);
+    if (!one_lemma) continue;  // ambiguous: left as written (and reported if no rule reads it)
+    // Prefer a candidate with the same length (a swap or substitution), then the shortest.
+    std::string pick = cands[0];
+    for (const auto& c : cands) {
+      if (c.size() == t.text.size()) {
+        pick = c;
+        break;
+      }
+    }
+    out.push_back("'" + t.text + "' read as '" + pick + "'");
+    t.text = pick;
+    t.lemma = lemma_of(pick);
+    t.plural = L.plural_forms.count(pick) > 0;
+  }
+  return out;
 }
 
 bool is_vehicle_noun(const std::string& w) {

@@ -962,8 +962,9 @@ class Attacher {
 
 Description parse_description(const std::string& text) {
   Scanner scanner(tokenize(text));
-  std::vector<Clause> clauses = scanner.run();
   Description d;
+  d.corrected = correct_spelling(scanner.tokens(), scanner.rule_words());
+  std::vector<Clause> clauses = scanner.run();
   d.entities.emplace_back();  // the ego
   bool possessive_ego = false;
   for (const Token& t : scanner.tokens()) {

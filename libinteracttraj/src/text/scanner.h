@@ -171,6 +171,14 @@ class Scanner {
   }
 
   std::vector<Token>& tokens() { return toks_; }
+  /// Every literal word of the phrase rules (for the spelling corrector).
+  std::vector<std::string> rule_words() const {
+    std::vector<std::string> w;
+    for (const Rule& r : rules_) {
+      for (const Elem& e : r.elems) w.insert(w.end(), e.alts.begin(), e.alts.end());
+    }
+    return w;
+  }
 
   // Handlers' interface.
   void emit(Event e) {

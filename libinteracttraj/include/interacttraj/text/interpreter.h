@@ -57,6 +57,9 @@ struct InterpretResult {
   /// What the interpreter decided, filled in or changed, one sentence each (e.g. "took 'the
   /// car' as the ego", "rule: a turn needs an intersection; added one 15-30 m ahead").
   std::vector<std::string> notes;
+  /// Misspelt words read as known ones, in text order ("'intersecton' read as 'intersection'"):
+  /// a word of 5+ letters no list knows, one edit (two for 7+ letters) from one known word.
+  std::vector<std::string> corrected;
   /// codes::validate_codes of the codes (empty for the offline interpreter unless a bug).
   std::vector<codes::Violation> findings;
   /// Requests a rule of the prompt forbids, each with the rule it breaks (`rule`, the validator's
