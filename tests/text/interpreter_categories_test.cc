@@ -170,6 +170,55 @@ TEST(Categories, LaneNumberingFromTheLeft) {
   });
 }
 
+// ---- Blind set 2's misses (issue 14, second round) ----
+
+TEST(Categories, MisspeltWordsAreCorrectedAndReported) {
+  expect_all({
+      {"The ego vehicel makes a rigth turn at the junktion.",
+       {R"({"ego": {"type": 3}})", R"({"map": {"has_intersection": true}})"}},
+      {"A lorry overtaeks us on the left.", {R"({"exists": {"start_region": [3, 4], "final_region": [0, 5]}})"}},
+      {"The motorcyle ahaed of us brakes.", {R"({"exists": {"start_region": 0}})"}},
+  });
+  const auto r = text::interpret_offline("The ego vehicel makes a rigth turn at the junktion.", {}, {});
+  const std::vector<std::string> want = {"'vehicel' read as 'vehicle'", "'rigth' read as 'right'",
+                                         "'junktion' read as 'junction'"};
+  EXPECT_EQ(r.corrected, want);
+  EXPECT_TRUE(r.not_understood.empty());
+  EXPECT_NE(text::report_text(r).find("Corrected spelling:"), std::string::npos);
+  EXPECT_NE(text::report_json(r).find("\"corrected\": [\"'vehicel' read as 'vehicle'\""), std::string::npos);
+  // A clean sentence corrects nothing; a word near nothing known stays not understood.
+  EXPECT_TRUE(text::interpret_offline("The ego turns right at the junction.", {}, {}).corrected.empty());
+  const auto z = text::interpret_offline("The ego waits for a zebra.", {}, {});
+  EXPECT_TRUE(z.corrected.empty());
+  EXPECT_FALSE(z.not_understood.empty());
+}
+
+TEST(Categories, EgoLaneChangesOnRoadsGivenByTheirLaneCount) {
+  expect_all({
+      // "a two-lane road" with the ego changing lanes: both lanes are in its direction.
+      {"We are in the right lane of a two-lane road and move over into the left lane.",
+       {R"({"ego": {"type": 4}})", R"({"map": {"same_direction_lanes": 2, "ego_lane_from_right": 1}})"}},
+      {"The ego swings out into the right lane.", {R"({"ego": {"type": 5}})"}},
+      {"Our car moves one lane right on the six lane freeway.",
+       {R"({"ego": {"type": 5}})", R"({"map": {"same_direction_lanes": 6}})"}},
+      {"On a three-lane one-way street we shift from the rightmost lane one lane over to the left.",
+       {R"({"ego": {"type": 4}})", R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 1}})"}},
+  });
+  // A four-lane highway with no lane change keeps two lanes each way (the description suite's case).
+  const auto r = text::interpret_offline("We cruise in the left lane of a four-lane highway.", {}, {});
+  EXPECT_EQ(r.codes.map.same_direction_lanes, 2);
+  EXPECT_EQ(r.codes.map.opposite_lanes, 2);
+}
+
+TEST(Categories, QueuesAtSignalsStand) {
+  expect_all({
+      {"I am fourth in line at the traffic lights.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 3, "where": {"start_region": 0, "type": 0}}})"}},
+      {"We are stuck at the signal behind a van.",
+       {R"({"ego": {"type": 0}})", R"({"exists": {"start_region": 0, "type": 0}})"}},
+  });
+}
+
 TEST(Impossible, ALaneChangeOffTheRoadIsReportedWithItsRule) {
   const auto r = text::interpret_offline("The ego is in the leftmost lane of a two-lane one-way road and changes lanes to the left.");
   EXPECT_TRUE(has_rule(r, "lane_change_left_from_leftmost_lane")) << text::report_text(r);

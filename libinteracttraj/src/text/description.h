@@ -88,6 +88,7 @@ struct InteractionMention {
 struct MapRequest {
   std::optional<int> same_lanes, opposite_lanes, up_lanes, down_lanes, cross_lanes;
   bool one_way = false, two_way = false, highway = false, straight_road = false;
+  bool motorway = false;  ///< "motorway", "freeway": "an N-lane motorway" is N lanes in the ego's direction
   bool intersection = false, no_intersection = false;
   int arms = 0;                                   ///< 3 / 4 when stated
   std::optional<double> intersection_distance_m;  ///< "an intersection 30 m ahead"

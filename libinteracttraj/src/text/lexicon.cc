@@ -166,6 +166,9 @@ struct Lemmas {
     verb("dawdle");
     verb("stick");
     verb("indicate");
+    verb("swing", {"swung"});
+    verb("duck");
+    verb("nip", {}, true);
     // Nouns.
     for (const char* n : {"car", "vehicle", "truck", "van", "suv", "sedan", "motorcycle", "motorbike", "taxi",
                           "cab", "ambulance", "firetruck", "pickup", "jeep", "coupe", "hatchback", "minivan",

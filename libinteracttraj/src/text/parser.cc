@@ -447,7 +447,10 @@ class Attacher {
         for (int t : targets) ents(t).at_intersection = true;
         return;
       case Ev::kMapNoIntersection: d_.map.no_intersection = true; return;
-      case Ev::kMapHighway: d_.map.highway = true; return;
+      case Ev::kMapHighway:
+        d_.map.highway = true;
+        d_.map.motorway = d_.map.motorway || e.ival == 1;
+        return;
       case Ev::kMapOneWay: d_.map.one_way = true; return;
       case Ev::kMapTwoWay: d_.map.two_way = true; return;
       case Ev::kMapStraightRoad: d_.map.straight_road = true; return;
@@ -960,6 +963,14 @@ class Attacher {
 
 }  // namespace
 
+namespace {
+// The ego changes lanes itself (so "a two-lane road" has both lanes in its direction).
+bool ego_changes_lanes(const Description& d) {
+  const Maneuver m = d.entities[kEgo].maneuver;
+  return m == Maneuver::kChangeLeft || m == Maneuver::kChangeRight || m == Maneuver::kChangeAny;
+}
+}  // namespace
+
 Description parse_description(const std::string& text) {
   Scanner scanner(tokenize(text));
   Description d;
@@ -982,7 +993,11 @@ Description parse_description(const std::string& text) {
       m.opposite_lanes = 0;
     } else if (n == 1) {
       m.same_lanes = 1;
-    } else if (n % 2 == 0 && !(m.ego_lane && *m.ego_lane > n / 2) && !m.opposite_lanes) {
+    } else if (m.motorway && !m.two_way && !m.opposite_lanes) {
+      m.same_lanes = n;
+      d.notes.push_back(format("'%d-lane motorway' read as %d lanes in the ego's direction (a carriageway's lanes)", n, n));
+    } else if (n % 2 == 0 && !(m.ego_lane && *m.ego_lane > n / 2) && !m.opposite_lanes &&
+               !(n / 2 == 1 && ego_changes_lanes(d))) {
       m.same_lanes = n / 2;
       m.opposite_lanes = n / 2;
       d.notes.push_back(format("'%d-lane road' read as %d lane(s) in each direction", n, n / 2));

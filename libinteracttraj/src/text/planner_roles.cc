@@ -205,6 +205,12 @@ void Planner::roles() {
     E0.maneuver = Maneuver::kStationary;
     note("the ego's light is red: it waits");
   }
+  // "We're third in line": a queue stands, unless the text gives the ego its own action.
+  if (st_.text.map.queue_position > 1 && E0.maneuver == Maneuver::kUnknown && E0.trend == Trend::kUnknown &&
+      !E0.speed_mps && !E0.moves) {
+    E0.maneuver = Maneuver::kStationary;
+    note("the ego is in a queue: it waits");
+  }
   // A queue at a light: vehicles just ahead of or behind a waiting ego, in its lane, with nothing
   // said about their own motion, wait too.
   const bool ego_waits = E0.maneuver == Maneuver::kStationary && !E0.proceeds_after;

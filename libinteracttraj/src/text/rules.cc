@@ -158,6 +158,9 @@ void Scanner::build_rules() {
 
   // -- Lane changes --
   add("change|switch lane further|over|back? to|toward|towards? @det? left|right", change);
+  // "moves one lane left", "swings one lane right"; "... one lane over to the right" after its verb.
+  add("change|switch|move|shift|swerve|veer|drift|steer|pull|cut|go|get|step|swing one|a lane over? left|right", change);
+  add("# lane over to|toward|towards @det? left|right", change);
   // "moves one lane over to the right", "shifts one lane to the left", "changes one lane to the left".
   add("change|switch|move|shift|swerve|veer|drift|steer|pull|cut|go|get|step one|a lane over? to|toward|towards @det? left|right",
       change);
@@ -165,7 +168,7 @@ void Scanner::build_rules() {
   add("change|switch|move|shift|swerve|veer|drift|steer|pull|cut|go|get left|right into|onto|over", change);
   add("make|do|perform|execute? @det? quick|fast|sudden|slow|late|smooth|gentle? lane change|changing to|toward|towards @det? left|right",
       change);
-  add("change|switch|move|shift|swerve|veer|pull|go|steer|drift|get over|out|across into|to|onto @det? left|right lane", change);
+  add("change|switch|move|shift|swerve|veer|pull|go|steer|drift|get|swing|duck|nip over|out|across into|to|onto @det? left|right lane", change);
   // "from lane 3 to lane 2" (lanes counted from the right unless the text says from the left).
   add("from lane # to lane #", [&T](Scanner& s, const Match& m) {
     const int a = static_cast<int>(T[m.begin + 2].number), b = static_cast<int>(T[m.end - 1].number);
@@ -290,10 +293,16 @@ void Scanner::build_rules() {
   add("not move|moving", emit_maneuver(Maneuver::kStationary));
   add("hold|held at|back", emit_maneuver(Maneuver::kStationary));
   add("stay put", emit_maneuver(Maneuver::kStationary));
+  // "stuck at the lights", "queued at the signal": waiting there.
+  add("stuck|queued|queuing|waiting|sitting at @det? red? light|lights|signal|signals|stoplight|stoplights",
+      [](Scanner& s, const Match& m) {
+        s.emit(maneuver_event(s, m, Maneuver::kStationary));
+        s.emit(s.ev(Ev::kMapIntersection, m));
+      });
   add("not move|moving at all", emit_maneuver(Maneuver::kStationary));
   add("light|lights|signal|signals|stoplight be red", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kEgoRed, m)); });
   // "we are the fourth car in the queue", "is first in line".
-  add("be @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth car|vehicle? in @det? queue|line",
+  add("be @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth car|vehicle|one? in @det? queue|line",
       [&T](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kQueuePos, m);
         for (size_t k = m.begin; k < m.end; ++k) e.ival = std::max(e.ival, T[k].ordinal);
@@ -507,7 +516,7 @@ void Scanner::build_rules() {
     }
     s.emit(e);
   });
-  add("in|on @det? leftmost|rightmost|middle|center|central|inner|outer|fast|slow|passing|overtaking lane",
+  add("in|on|from @det? leftmost|rightmost|middle|center|central|inner|outer|fast|slow|passing|overtaking lane",
       [&T](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kLane, m);
         e.mode = kLaneWord;
@@ -633,6 +642,16 @@ void Scanner::build_rules() {
   // -- Interactions --
   add("overtake|overtaking|pass|passing", interaction(Interaction::kOvertake, true));
   add("pass|go|drive|move|get|speed|filter|squeeze|weave|nip|breeze past|by", interaction(Interaction::kOvertake, true));
+  // "accelerates past us": an overtake that speeds up.
+  add("accelerate past", [](Scanner& s, const Match& m) {
+    Event t = s.ev(Ev::kTrend, m);
+    t.ival = static_cast<int>(Trend::kSpeedUp);
+    s.emit(t);
+    Event e = s.ev(Ev::kInteraction, m);
+    e.ival = static_cast<int>(Interaction::kOvertake);
+    e.wants_object = true;
+    s.emit(e);
+  });
   add("zoom|race|whizz|fly|shoot|rush|hurry|tear past|by", [&T](Scanner& s, const Match& m) {
     Event f = s.ev(Ev::kSpeedClass, m);
     f.ival = static_cast<int>(SpeedClass::kFast);
@@ -809,7 +828,9 @@ void Scanner::build_rules() {
   add("two way", map_event(Ev::kMapTwoWay));
   add("divided|undivided", map_event(Ev::kMapTwoWay));
   add("dual carriageway", map_event(Ev::kMapTwoWay));
-  add("highway|freeway|motorway|expressway|interstate|autobahn", map_event(Ev::kMapHighway));
+  add("highway|interstate", map_event(Ev::kMapHighway));
+  // Motorways and freeways are divided: "a four-lane motorway" counts one carriageway's lanes.
+  add("freeway|motorway|expressway|autobahn", map_event(Ev::kMapHighway, 1));
   add("intersection|junction|crossroad", map_event(Ev::kMapIntersection, 0));
   add("at|near|approaching|approach|toward|to|before @det? crossing", map_event(Ev::kMapIntersection, 0));
   add("four|4 way intersection|junction|crossroad|stop?", map_event(Ev::kMapIntersection, 4));
