@@ -210,6 +210,14 @@ TEST(Categories, EgoLaneChangesOnRoadsGivenByTheirLaneCount) {
   EXPECT_EQ(r.codes.map.opposite_lanes, 2);
 }
 
+TEST(Categories, RampSideFromWhereTheSlipRoadIs) {
+  expect_all({
+      {"A van on the slip road to our left merges into our lane.", {R"({"exists": {"type": 5}})"}},
+      {"Two lorries down the on-ramp on the left merge into our lane one after the other.",
+       {R"({"count": {"min": 2, "where": {"type": 5}}})"}},
+  });
+}
+
 TEST(Categories, QueuesAtSignalsStand) {
   expect_all({
       {"I am fourth in line at the traffic lights.",

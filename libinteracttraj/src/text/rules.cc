@@ -721,7 +721,9 @@ void Scanner::build_rules() {
     s.emit(e);
   });
   // "joining from a slip road on the left": merges in this scene come from that side.
-  add("from @det? slip|entry road|ramp|lane on|to @det? left|right", [&T](Scanner& s, const Match& m) {
+  // Also "on / down the slip road to our left", "the on-ramp on the left".
+  add("from|on|down|along|via|in @det? slip|entry|access|on? road|ramp|lane|onramp|sliproad on|to @det? left|right",
+      [&T](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kRampSide, m);
     e.ival = side_of(T, m);
     s.emit(e);
