@@ -97,6 +97,15 @@ TEST(BlindChecker, MalformedPredicatesThrow) {
   EXPECT_THROW(passes("not json"), Error);
 }
 
+TEST(BlindSuite, TheLaterSetsLoadWithTheirSizes) {
+  // Every predicate of sets 2 and 3 passes the loader's checks (keys, value ranges), so a typo in
+  // a set cannot silently turn a predicate off; the issue asks for at least 100 cases each.
+  const auto two = text::load_blind_suite(test::source_dir() + "/tests/text/blind/set2.json");
+  const auto three = text::load_blind_suite(test::source_dir() + "/tests/text/blind/set3.json");
+  EXPECT_EQ(two.size(), 137u);
+  EXPECT_EQ(three.size(), 119u);
+}
+
 TEST(BlindSuite, SetOneLoadsAndTheRunnerReports) {
   const auto cases = text::load_blind_suite(test::source_dir() + "/tests/text/blind/set1.json");
   ASSERT_GE(cases.size(), 150u);
