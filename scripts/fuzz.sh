@@ -110,8 +110,10 @@ if wants shard; then
   W=$BUILD/fuzz-work-shard
   workdir "$W"
   $SEEDS shard "$W/seeds"
+  export LSAN_OPTIONS=suppressions=$ROOT/fuzz/hdf5.lsan.supp  # leaks inside libhdf5 are HDF5's
   fuzz "the shard reader" "$BUILD/bin/shard_reader_fuzz" "$W" 393216
   keep
+  unset LSAN_OPTIONS
 fi
 if wants sumo; then
   W=$BUILD/fuzz-work-sumo
