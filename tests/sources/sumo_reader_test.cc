@@ -328,5 +328,41 @@ TEST(SumoReader, Errors) {
   }
 }
 
+// Found with the SUMO fuzz target (fuzz/sumo_fuzz.cc, route 1) on a hand-made input
+// (docs/fuzzing.md): an FCD whose second timestep is far from the first made the reader build a
+// scene of that many steps. 1e8 s: 1e9 steps, an 8 GB allocation (libFuzzer: out-of-memory);
+// 1e12 s: 1e13 steps, truncated to int32 for num_steps. Both are now an error naming the
+// timestep; a gap of up to 600 steps is still read, with the agent invalid in between.
+TEST(SumoReader, FarTimestepIsAnError) {
+  const std::string dir = test::make_temp_dir("sumo-far");
+  auto fcd = [&](const std::string& name, const std::string& t) {
+    const std::string veh = "<vehicle id=\"car0\" x=\"50.00\" y=\"-4.80\" angle=\"90.00\" type=\"car\" speed=\"10.00\" lane=\"AB_0\"/>\n";
+    std::ofstream(dir + "/" + name) << "<fcd-export>\n<timestep time=\"0.00\">\n" << veh << "</timestep>\n<timestep time=\""
+                                    << t << "\">\n" << veh << "</timestep>\n</fcd-export>\n";
+    return dir + "/" + name;
+  };
+  SumoInputs in = tiny_inputs();
+  in.lanechanges.clear();
+  in.ssm.clear();
+  const std::pair<const char*, const char*> cases[] = {
+      {"100000000.0", "comes 1000000000 steps after the previous one (time 0), expected at most 600"},
+      {"1e12", "is step 10000000000000 of the run (grid starting at 0 s), expected at most 2147483646 steps"}};
+  for (const auto& [t, expected] : cases) {
+    in.fcd = fcd("far.fcd.xml", t);
+    const std::string e = error_of([&] { (void)read_sumo(in); });
+    EXPECT_NE(e.find("far.fcd.xml:5:"), std::string::npos) << e;
+    EXPECT_NE(e.find(expected), std::string::npos) << e;
+  }
+  in.fcd = fcd("gap.fcd.xml", "60.00");
+  const scene::Scene s = read_sumo(in);
+  EXPECT_EQ(s.num_steps, 601);
+  ASSERT_EQ(s.agents.size(), 1u);
+  EXPECT_TRUE(s.agents[0].states.front().valid);
+  EXPECT_FALSE(s.agents[0].states[300].valid);
+  EXPECT_TRUE(s.agents[0].states.back().valid);
+  in.fcd = fcd("gap1.fcd.xml", "60.10");
+  EXPECT_NE(error_of([&] { (void)read_sumo(in); }).find("comes 601 steps after"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace itraj::sources

@@ -62,6 +62,10 @@ void sumo_vclass_size(const std::string& c, double* length_m, double* width_m) {
 
 namespace {
 
+// Limits on the FCD's <timestep> grid (begin_timestep).
+constexpr int64_t kMaxRunStep = std::numeric_limits<int32_t>::max() - 1;
+constexpr int64_t kMaxTimestepGap = 600;  // steps between consecutive <timestep>s (60 s at 0.1 s)
+
 struct VType {
   double length = 0.0, width = 0.0;
   std::string vclass;
@@ -318,6 +322,18 @@ class FcdPass {
                 "--step-length %g)", f.where().c_str(), t, o_.dt_s, t0_, o_.dt_s);
     ITRAJ_CHECK(step > last_step_, "%s: <timestep time=\"%g\"> is not after the previous timestep",
                 f.where().c_str(), t);
+    // A Scene counts steps in 32 bits (num_steps, window_start, label steps), and SUMO writes a
+    // <timestep> for every recorded step: a far jump means a damaged file, and would make one
+    // short file claim a run of millions of (dense, allocated) steps.
+    ITRAJ_CHECK(step <= kMaxRunStep,
+                "%s: <timestep time=\"%g\"> is step %lld of the run (grid starting at %g s), expected "
+                "at most %lld steps (a scene counts steps in 32 bits)",
+                f.where().c_str(), t, static_cast<long long>(step), t0_, static_cast<long long>(kMaxRunStep));
+    ITRAJ_CHECK(last_step_ < 0 || step - last_step_ <= kMaxTimestepGap,
+                "%s: <timestep time=\"%g\"> comes %lld steps after the previous one (time %g), expected at "
+                "most %lld (SUMO writes a timestep for every recorded step; a damaged or cut file?)",
+                f.where().c_str(), t, static_cast<long long>(step - last_step_),
+                t0_ + static_cast<double>(last_step_) * o_.dt_s, static_cast<long long>(kMaxTimestepGap));
     // Segments that end before this step are complete.
     while (seg_start_ + seg_len_ + overlap_ <= step) emit_segment(false);
     last_step_ = step;

@@ -44,6 +44,7 @@
 //
 // Errors (itraj::Error, naming file:line:column and element): a missing file, malformed XML,
 // an FCD lane that the net does not have, a timestep off the dt grid or out of order, a
+// timestep more than 600 steps after the previous one (or past step 2^31 - 2 of the run), a
 // vehicle id in the lane-change or SSM file that the FCD never lists.
 #pragma once
 
