@@ -110,10 +110,13 @@ if wants shard; then
   W=$BUILD/fuzz-work-shard
   workdir "$W"
   $SEEDS shard "$W/seeds"
-  export LSAN_OPTIONS=suppressions=$ROOT/fuzz/hdf5.lsan.supp  # leaks inside libhdf5 are HDF5's
+  # Leaks inside libhdf5 are HDF5's (fuzz/hdf5.lsan.supp). HDF5 mallocs sizes read from the file
+  # and handles NULL, as glibc's malloc gives for an absurd size; ASan would abort instead
+  # (allocation-size-too-big). C++ new in the project's code still aborts on such a size.
+  export LSAN_OPTIONS=suppressions=$ROOT/fuzz/hdf5.lsan.supp ASAN_OPTIONS=allocator_may_return_null=1
   fuzz "the shard reader" "$BUILD/bin/shard_reader_fuzz" "$W" 393216
   keep
-  unset LSAN_OPTIONS
+  unset LSAN_OPTIONS ASAN_OPTIONS
 fi
 if wants sumo; then
   W=$BUILD/fuzz-work-sumo

@@ -1,5 +1,6 @@
-# The HDF5 C API is linked too: the error tests forge bad attributes in otherwise valid shards.
-itraj_add_test(io DEPS interacttraj::io itraj_hdf5 itraj_test_synth nlohmann_json::nlohmann_json)
+# The HDF5 C API is linked too: the error tests forge bad attributes in otherwise valid shards;
+# zlib unpacks the fuzz inputs of tests/data/io.
+itraj_add_test(io DEPS interacttraj::io itraj_hdf5 itraj_test_synth nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 # scripts/read_shard_example.py (h5py only) against a shard written by the C++ writer.
 add_executable(io_write_example_shard ${CMAKE_CURRENT_LIST_DIR}/write_example_shard.cc)
