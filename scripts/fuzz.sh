@@ -114,7 +114,9 @@ if wants shard; then
   # and handles NULL, as glibc's malloc gives for an absurd size; ASan would abort instead
   # (allocation-size-too-big). C++ new in the project's code still aborts on such a size.
   export LSAN_OPTIONS=suppressions=$ROOT/fuzz/hdf5.lsan.supp ASAN_OPTIONS=allocator_may_return_null=1
-  fuzz "the shard reader" "$BUILD/bin/shard_reader_fuzz" "$W" 393216
+  # libhdf5 can spin on a damaged global heap (docs/fuzzing.md): -fork=1 keeps fuzzing past such
+  # a timeout (written to artifacts/ as usual) instead of ending the run on the first.
+  fuzz "the shard reader" "$BUILD/bin/shard_reader_fuzz" "$W" 393216 -fork=1 -ignore_timeouts=1
   keep
   unset LSAN_OPTIONS ASAN_OPTIONS
 fi

@@ -1,5 +1,5 @@
 // Inputs found by fuzz/shard_reader_fuzz.cc (docs/fuzzing.md, "The shard reader"), kept gzipped
-// in tests/data/io/: shards written by ShardWriter with bytes changed by the fuzzer. Both are
+// in tests/data/io/: shards written by ShardWriter with bytes changed by the fuzzer. All three are
 // HDF5's own behaviour on a damaged file, and ShardReader must answer each with an itraj::Error
 // that names the file:
 //   fuzz-h5dopen-leak.h5.gz           a damaged layout message: H5Dopen2 fails (and libhdf5 leaks
@@ -8,6 +8,11 @@
 //                                     and H5Fopen fails (libhdf5 then prints "HDF5: infinite loop
 //                                     closing library" at exit: its own state, no id of ours is
 //                                     left open; the exit status stays 0).
+//   fuzz-global-heap-hang.h5.gz       a damaged global heap collection: libhdf5 1.10.8 spins in
+//                                     H5HG_read under H5Aread of a string attribute (over 90 s of
+//                                     CPU, not ended). An HDF5 bug this project cannot fix; its
+//                                     test is DISABLED_ until the HDF5 in use reads the file to an
+//                                     error (run it with --gtest_also_run_disabled_tests).
 #include <gtest/gtest.h>
 #include <zlib.h>
 
@@ -63,6 +68,13 @@ TEST(ShardFuzzInputs, DamagedLayoutMessageIsAnError) {
 
 TEST(ShardFuzzInputs, HugeMetadataSizeIsAnError) {
   const std::string path = gunzip_to_temp("fuzz-huge-metadata-malloc.h5");
+  const std::string e = error_reading(path);
+  EXPECT_EQ(e.rfind("shard '" + path + "'", 0), 0u) << e;
+}
+
+// Hangs with Debian's libhdf5 1.10.8 (see the top of the file).
+TEST(ShardFuzzInputs, DISABLED_DamagedGlobalHeapIsAnError) {
+  const std::string path = gunzip_to_temp("fuzz-global-heap-hang.h5");
   const std::string e = error_reading(path);
   EXPECT_EQ(e.rfind("shard '" + path + "'", 0), 0u) << e;
 }
