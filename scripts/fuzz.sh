@@ -114,9 +114,11 @@ if wants shard; then
   # and handles NULL, as glibc's malloc gives for an absurd size; ASan would abort instead
   # (allocation-size-too-big). C++ new in the project's code still aborts on such a size.
   export LSAN_OPTIONS=suppressions=$ROOT/fuzz/hdf5.lsan.supp ASAN_OPTIONS=allocator_may_return_null=1
-  # libhdf5 can spin on a damaged global heap (docs/fuzzing.md): -fork=1 keeps fuzzing past such
-  # a timeout (written to artifacts/ as usual) instead of ending the run on the first.
-  fuzz "the shard reader" "$BUILD/bin/shard_reader_fuzz" "$W" 393216 -fork=1 -ignore_timeouts=1
+  # libhdf5 can spin on, or overrun a buffer reading, a damaged global heap (docs/fuzzing.md):
+  # -fork=1 keeps fuzzing past such a timeout or crash instead of ending the run on the first.
+  # Every one is still written to artifacts/, and each must be looked at: one whose stack has a
+  # frame of the project's code is a finding to fix.
+  fuzz "the shard reader" "$BUILD/bin/shard_reader_fuzz" "$W" 393216 -fork=1 -ignore_timeouts=1 -ignore_crashes=1
   keep
   unset LSAN_OPTIONS ASAN_OPTIONS
 fi

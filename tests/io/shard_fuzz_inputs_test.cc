@@ -1,5 +1,5 @@
 // Inputs found by fuzz/shard_reader_fuzz.cc (docs/fuzzing.md, "The shard reader"), kept gzipped
-// in tests/data/io/: shards written by ShardWriter with bytes changed by the fuzzer. All three are
+// in tests/data/io/: shards written by ShardWriter with bytes changed by the fuzzer. All four are
 // HDF5's own behaviour on a damaged file, and ShardReader must answer each with an itraj::Error
 // that names the file:
 //   fuzz-h5dopen-leak.h5.gz           a damaged layout message: H5Dopen2 fails (and libhdf5 leaks
@@ -13,6 +13,11 @@
 //                                     CPU, not ended). An HDF5 bug this project cannot fix; its
 //                                     test is DISABLED_ until the HDF5 in use reads the file to an
 //                                     error (run it with --gtest_also_run_disabled_tests).
+//   fuzz-global-heap-overrun.h5.gz    a damaged global heap object size: libhdf5 1.10.8's H5HG_read
+//                                     memcpys about 2^64 - 2^56 bytes (ASan: memcpy-param-overlap,
+//                                     past a 4104-byte heap block), under the same H5Aread. Also
+//                                     HDF5's; also DISABLED_. Without ASan the process dies of
+//                                     SIGSEGV (g++ build, checked by hand).
 #include <gtest/gtest.h>
 #include <zlib.h>
 
@@ -75,6 +80,13 @@ TEST(ShardFuzzInputs, HugeMetadataSizeIsAnError) {
 // Hangs with Debian's libhdf5 1.10.8 (see the top of the file).
 TEST(ShardFuzzInputs, DISABLED_DamagedGlobalHeapIsAnError) {
   const std::string path = gunzip_to_temp("fuzz-global-heap-hang.h5");
+  const std::string e = error_reading(path);
+  EXPECT_EQ(e.rfind("shard '" + path + "'", 0), 0u) << e;
+}
+
+// Overruns a buffer inside Debian's libhdf5 1.10.8 (see the top of the file).
+TEST(ShardFuzzInputs, DISABLED_DamagedGlobalHeapObjectSizeIsAnError) {
+  const std::string path = gunzip_to_temp("fuzz-global-heap-overrun.h5");
   const std::string e = error_reading(path);
   EXPECT_EQ(e.rfind("shard '" + path + "'", 0), 0u) << e;
 }
