@@ -527,7 +527,7 @@ void profile_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor:
     int64_t calls = 0;
     double flops = 0;
   };
-  std::map<std::string, Agg> agg;
+  std::map<std::string, Agg> agg, by_shape;  // by_shape: copies, cat, mul, add and products by input shapes
   double gemm_flops = 0, gemm_us = 0;
   for (auto& list : lists) {
     std::vector<std::pair<prof::LegacyEvent*, double>> stack;  // event, children's time
@@ -544,6 +544,18 @@ void profile_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor:
         a.calls += 1;
         a.flops += static_cast<double>(start->flops());
         const std::string name = start->name();
+        if (name == "aten::copy_" || name == "aten::cat" || name == "aten::mul" || name == "aten::add" ||
+            name == "aten::mm" || name == "aten::addmm" || name == "aten::bmm") {
+          std::string key = name;
+          for (const auto& shape : start->shapes()) {
+            key += " [";
+            for (size_t d = 0; d < shape.size(); ++d) key += (d ? "," : "") + std::to_string(shape[d]);
+            key += "]";
+          }
+          Agg& s = by_shape[key];
+          s.self_us += us - children;
+          s.calls += 1;
+        }
         if (name == "aten::mm" || name == "aten::addmm" || name == "aten::bmm") {
           gemm_flops += static_cast<double>(start->flops());
           gemm_us += us;
@@ -564,6 +576,14 @@ void profile_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor:
     std::printf("      %-44s %6lld calls  self %7.1f ms (%4.1f%%)\n", rows[i].first.c_str(),
                 static_cast<long long>(rows[i].second.calls), rows[i].second.self_us / 1e3,
                 100 * rows[i].second.self_us / 1e6 / wall);
+  }
+  std::vector<std::pair<std::string, Agg>> shaped(by_shape.begin(), by_shape.end());
+  std::sort(shaped.begin(), shaped.end(), [](const auto& a, const auto& b) { return a.second.self_us > b.second.self_us; });
+  std::printf("    copies, cat, mul, add and products by input shapes, top by self time:\n");
+  for (size_t i = 0; i < shaped.size() && i < 16; ++i) {
+    std::printf("      %-70s %5lld calls  self %7.1f ms (%4.1f%%)\n", shaped[i].first.c_str(),
+                static_cast<long long>(shaped[i].second.calls), shaped[i].second.self_us / 1e3,
+                100 * shaped[i].second.self_us / 1e6 / wall);
   }
 }
 

@@ -1,1 +1,1 @@
-itraj_add_test(model LABELS torch DEPS interacttraj::model itraj_test_synth)
+itraj_add_test(model LABELS torch DEPS interacttraj::model interacttraj::train itraj_test_synth)

@@ -1,10 +1,12 @@
 // The decoder (model/decoder.h).
 #include "interacttraj/model/decoder.h"
 
+#include <array>
 #include <cmath>
 
 #include "interacttraj/codes/code_book.h"
 #include "interacttraj/core/error.h"
+#include "interacttraj/model/attention.h"
 
 namespace itraj::model {
 
@@ -69,7 +71,11 @@ MlpImpl::MlpImpl(std::vector<int64_t> widths) {
   register_module("layers", layers_);
 }
 
-Tensor MlpImpl::forward(Tensor x) { return layers_->forward(x); }
+Tensor MlpImpl::forward(Tensor x) { return mlp_forward(*layers_, std::move(x)); }
+
+const nn::LinearImpl& MlpImpl::first_linear() const { return *layers_->ptr(0)->as<nn::LinearImpl>(); }
+
+Tensor MlpImpl::forward_after_first(Tensor h) { return mlp_forward(*layers_, std::move(h), 1); }
 
 MapEncoderImpl::MapEncoderImpl(int64_t map_dim, int64_t layers) {
   line_ = register_module("line", Mlp(std::vector<int64_t>{4, map_dim, 2 * map_dim, map_dim}));
@@ -84,14 +90,15 @@ MapEncoderImpl::MapEncoderImpl(int64_t map_dim, int64_t layers) {
 
 Tensor MapEncoderImpl::forward(const tensor::DecoderInput& in) {
   const Tensor valid = in.segment_mask.unsqueeze(-1);  // [B, S, 1]
+  const Tensor invalid = valid.logical_not();
   Tensor e = line_(in.segments) + type_(in.segment_type) + signal_(in.segment_signal);
   e = e * valid;
   Tensor context = torch::ones({e.size(0), e.size(2)}, e.options());
   Tensor mean_e, mean_c;
   int64_t i = 0;
   for (auto& block : *blocks_) {
-    Tensor h = block->as<nn::Sequential>()->forward((i == 0 ? e : mean_e)) * (i == 0 ? context : mean_c).unsqueeze(1);
-    const Tensor c = h.masked_fill(valid.logical_not(), -std::numeric_limits<float>::infinity()).amax(1);
+    Tensor h = mlp_forward(*block->as<nn::SequentialImpl>(), i == 0 ? e : mean_e) * (i == 0 ? context : mean_c).unsqueeze(1);
+    const Tensor c = h.masked_fill(invalid, -std::numeric_limits<float>::infinity()).amax(1);
     h = h * valid;
     if (i == 0) {
       mean_e = h;
@@ -168,31 +175,56 @@ DecoderOutput DecoderImpl::forward(const tensor::DecoderInput& in) {
   const Tensor memory = map_(in);  // [B, S, D]
   const Tensor seg_pad = in.segment_mask.logical_not();
   const Tensor veh_pad = in.vehicle_mask.logical_not();
-  const Tensor mem_t = memory.transpose(0, 1);  // [S, B, D]
+  // The decoders run on the stock modules' parameters (model/attention.h). The padding
+  // biases are built once per batch, and the keys / values of every cross-attention to the map
+  // (both decoders, all layers) come from one product over the map tokens.
+  const Tensor veh_bias = key_padding_bias(veh_pad, o.num_heads), seg_bias = key_padding_bias(seg_pad, o.num_heads);
+  const bool interactions = o.variant == Variant::kFull;
+  std::vector<const nn::MultiheadAttentionImpl*> cross = cross_attentions(*vehicle_dec_);
+  if (interactions) {
+    const auto more = cross_attentions(*interaction_dec_);
+    cross.insert(cross.end(), more.begin(), more.end());
+  }
+  const std::vector<KeyValue> memory_kv = project_key_values(memory, cross);
+  const auto layers = static_cast<std::ptrdiff_t>(o.num_layers);
 
   Tensor vcode = in.vehicle_code;
   if (o.variant == Variant::kLctgenLike) vcode = vcode.narrow(-1, 0, codes::kVehicleCodeLength - 1);
   Tensor ev = vehicle_embed_(code_position_encoding(vcode, o.pe_dim));
   if (o.slot_query) ev = ev + slot_.narrow(0, 0, N).unsqueeze(0);
-  ev = vehicle_dec_->forward(ev.transpose(0, 1), mem_t, Tensor(), Tensor(), veh_pad, seg_pad);  // [N, B, D]
-  if (o.variant == Variant::kFull) {
+  ev = decode(*vehicle_dec_, ev.transpose(0, 1), {memory_kv.begin(), memory_kv.begin() + layers}, veh_bias,
+              seg_bias);  // [N, B, D]
+  if (interactions) {
     Tensor ei = interaction_embed_(code_position_encoding(in.interaction_code, o.pe_dim));
-    ei = interaction_dec_->forward(ei.transpose(0, 1), mem_t, Tensor(), Tensor(), veh_pad, seg_pad);
-    const Tensor fused = std::get<0>(fusion_->forward(ev, ei, ei, veh_pad, /*need_weights=*/false));
+    ei = decode(*interaction_dec_, ei.transpose(0, 1), {memory_kv.begin() + layers, memory_kv.end()}, veh_bias,
+                seg_bias);
+    const Tensor fused = attend(*fusion_, ev, project_key_values(ei.transpose(0, 1), {fusion_.get()})[0],
+                                key_padding_bias(veh_pad, o.fusion_heads));
     ev = fusion_norm_(ev + fused);
   }
   const Tensor x = ev.transpose(0, 1).contiguous();  // [B, N, D]
 
   DecoderOutput out;
-  const Tensor q = seg_query_(x), k = seg_key_(memory);
+  // The six heads that read x start with a Linear from d_model: one product for all of them.
+  const std::array<Mlp*, 6> heads = {&seg_query_, &pos_head_, &box_head_, &heading_head_, &speed_head_,
+                                     &vel_heading_head_};
+  std::vector<Tensor> head_w, head_b;
+  std::vector<int64_t> head_width;
+  for (const Mlp* h : heads) {
+    head_w.push_back((*h)->first_linear().weight);
+    head_b.push_back((*h)->first_linear().bias);
+    head_width.push_back(head_w.back().size(0));
+  }
+  const std::vector<Tensor> hidden = linear(x, torch::cat(head_w), torch::cat(head_b)).split_with_sizes(head_width, -1);
+  const Tensor q = seg_query_->forward_after_first(hidden[0]), k = seg_key_(memory);
   out.segment_logits = torch::bmm(q, k.transpose(1, 2)) / std::sqrt(static_cast<double>(o.d_model));
   out.segment_logits = out.segment_logits.masked_fill(seg_pad.unsqueeze(1), -std::numeric_limits<float>::infinity());
   const int64_t K = o.gmm_components;
-  out.position = pos_head_(x).view({B, N, K, 6});
-  out.box = box_head_(x).view({B, N, K, 6});
-  out.heading = heading_head_(x).view({B, N, K, 3});
-  out.speed = speed_head_(x).squeeze(-1);
-  out.velocity_heading = vel_heading_head_(x).squeeze(-1);
+  out.position = pos_head_->forward_after_first(hidden[1]).view({B, N, K, 6});
+  out.box = box_head_->forward_after_first(hidden[2]).view({B, N, K, 6});
+  out.heading = heading_head_->forward_after_first(hidden[3]).view({B, N, K, 3});
+  out.speed = speed_head_->forward_after_first(hidden[4]).squeeze(-1);
+  out.velocity_heading = vel_heading_head_->forward_after_first(hidden[5]).squeeze(-1);
 
   if (o.variant == Variant::kLctgenLike) {
     const int64_t M = o.lctgen_modes;

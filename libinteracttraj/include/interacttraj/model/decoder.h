@@ -75,6 +75,10 @@ class MlpImpl : public torch::nn::Module {
  public:
   explicit MlpImpl(std::vector<int64_t> widths);
   torch::Tensor forward(torch::Tensor x);
+  /// The first Linear, and the forward from the module after it: for one product shared by the
+  /// first layers of several MLPs on the same input (the decoder's heads).
+  [[nodiscard]] const torch::nn::LinearImpl& first_linear() const;
+  torch::Tensor forward_after_first(torch::Tensor h);
 
  private:
   torch::nn::Sequential layers_;
