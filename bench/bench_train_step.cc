@@ -611,7 +611,7 @@ int main(int argc, char** argv) {
   int steps = 10, warmup = 3, batch = 16, real_batches = 8, loader_batches = 40, real_threads = 2;
   uint64_t seed = 0;
   std::vector<int> threads_list = {1, 2};
-  bool python_peer = false, profile = false;
+  bool python_peer = false, profile = false, default_malloc = false;
   std::string python = "/usr/bin/python3", script = std::string(ITRAJ_BENCH_SOURCE_DIR) + "/decoder_reference.py";
   std::string data;
   for (int i = 1; i < argc; ++i) {
@@ -635,11 +635,13 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--loader-batches")) loader_batches = std::atoi(next("--loader-batches"));
     else if (!std::strcmp(argv[i], "--real-threads")) real_threads = std::atoi(next("--real-threads"));
     else if (!std::strcmp(argv[i], "--profile")) profile = true;
+    else if (!std::strcmp(argv[i], "--default-malloc")) default_malloc = true;
     else {
       std::printf(
           "usage: bench_train_step [--steps N] [--warmup N] [--threads-list 1,2] [--batch 16] [--seed S]\n"
           "         [--python-peer] [--python /usr/bin/python3] [--script bench/decoder_reference.py]\n"
-          "         [--data DIR] [--real-batches 8] [--loader-batches 40] [--real-threads 2] [--profile]\n");
+          "         [--data DIR] [--real-batches 8] [--loader-batches 40] [--real-threads 2] [--profile]\n"
+          "         [--default-malloc]\n");
       return std::strcmp(argv[i], "--help") ? 2 : 0;
     }
   }
@@ -648,6 +650,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   train::set_threads(threads_list.front());
+  // As train() does (unless --default-malloc: glibc's default thresholds, for comparison).
+  const bool reuse = !default_malloc && train::keep_freed_memory_for_reuse();
+  std::printf("malloc: %s\n", reuse ? "freed memory kept for reuse (train::keep_freed_memory_for_reuse(), as train() does)"
+                                     : "the C library's default thresholds");
 
   const model::DecoderOptions o = paper_options();
   const int64_t S = 384, N = 32, F = o.future_steps;

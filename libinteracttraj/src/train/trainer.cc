@@ -1,6 +1,10 @@
 // The training loop (train/trainer.h).
 #include "interacttraj/train/trainer.h"
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -8,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -145,6 +150,16 @@ void set_threads(int threads) {
     }
   });
   at::set_num_threads(threads);
+}
+
+bool keep_freed_memory_for_reuse() {
+#if defined(__GLIBC__)
+  static const bool applied = mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024) == 1 &&
+                              mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max()) == 1;
+  return applied;
+#else
+  return false;
+#endif
 }
 
 model::DecoderOptions decoder_options(const config::TrainConfig& c, int num_steps) {
@@ -292,6 +307,7 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
   }
   const torch::Device device(tc.device == "cuda" ? torch::kCUDA : torch::kCPU);
   set_threads(tc.threads);
+  keep_freed_memory_for_reuse();
   const fs::path run_dir(run.run_dir);
   const int world = run.dist.world_size, rank = run.dist.rank;
   ITRAJ_CHECK(world >= 1 && rank >= 0 && rank < world, "train: rank %d of a world of %d", rank, world);

@@ -76,6 +76,15 @@ struct TrainResult {
 /// Sets intra-op threads (and, once per process, inter-op threads to 1).
 void set_threads(int threads);
 
+/// glibc malloc: blocks up to 32 MiB come from the heap (M_MMAP_THRESHOLD 32 MiB, its maximum) and
+/// freed memory stays there for reuse (M_TRIM_THRESHOLD 2 GiB) instead of going back to the kernel.
+/// A training step allocates and frees the same large temporaries every step (the map tokens'
+/// activations and gradients, 3-13 MB each at the paper size); with the default dynamic
+/// thresholds many of them are fresh pages, page-faulted in on every step (issue 9,
+/// docs/performance.md). The resident size stays near the step's peak. train() calls it; a no-op
+/// with another C library. Returns whether it applied.
+bool keep_freed_memory_for_reuse();
+
 /// The windows a rank takes per step: train.batch_size, or (batch_size_is = global) batch_size /
 /// world_size, which must divide evenly (else itraj::Error naming the keys and WORLD_SIZE).
 [[nodiscard]] int per_rank_batch_size(const config::TrainingConfig& t, int world_size, const std::string& where);
