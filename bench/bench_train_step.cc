@@ -527,7 +527,7 @@ void profile_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor:
     int64_t calls = 0;
     double flops = 0;
   };
-  std::map<std::string, Agg> agg;
+  std::map<std::string, Agg> agg, by_shape;  // by_shape: copies, cat, mul, add and products by input shapes
   double gemm_flops = 0, gemm_us = 0;
   for (auto& list : lists) {
     std::vector<std::pair<prof::LegacyEvent*, double>> stack;  // event, children's time
@@ -544,6 +544,18 @@ void profile_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor:
         a.calls += 1;
         a.flops += static_cast<double>(start->flops());
         const std::string name = start->name();
+        if (name == "aten::copy_" || name == "aten::cat" || name == "aten::mul" || name == "aten::add" ||
+            name == "aten::mm" || name == "aten::addmm" || name == "aten::bmm") {
+          std::string key = name;
+          for (const auto& shape : start->shapes()) {
+            key += " [";
+            for (size_t d = 0; d < shape.size(); ++d) key += (d ? "," : "") + std::to_string(shape[d]);
+            key += "]";
+          }
+          Agg& s = by_shape[key];
+          s.self_us += us - children;
+          s.calls += 1;
+        }
         if (name == "aten::mm" || name == "aten::addmm" || name == "aten::bmm") {
           gemm_flops += static_cast<double>(start->flops());
           gemm_us += us;
@@ -564,6 +576,14 @@ void profile_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor:
     std::printf("      %-44s %6lld calls  self %7.1f ms (%4.1f%%)\n", rows[i].first.c_str(),
                 static_cast<long long>(rows[i].second.calls), rows[i].second.self_us / 1e3,
                 100 * rows[i].second.self_us / 1e6 / wall);
+  }
+  std::vector<std::pair<std::string, Agg>> shaped(by_shape.begin(), by_shape.end());
+  std::sort(shaped.begin(), shaped.end(), [](const auto& a, const auto& b) { return a.second.self_us > b.second.self_us; });
+  std::printf("    copies, cat, mul, add and products by input shapes, top by self time:\n");
+  for (size_t i = 0; i < shaped.size() && i < 16; ++i) {
+    std::printf("      %-70s %5lld calls  self %7.1f ms (%4.1f%%)\n", shaped[i].first.c_str(),
+                static_cast<long long>(shaped[i].second.calls), shaped[i].second.self_us / 1e3,
+                100 * shaped[i].second.self_us / 1e6 / wall);
   }
 }
 
@@ -591,7 +611,7 @@ int main(int argc, char** argv) {
   int steps = 10, warmup = 3, batch = 16, real_batches = 8, loader_batches = 40, real_threads = 2;
   uint64_t seed = 0;
   std::vector<int> threads_list = {1, 2};
-  bool python_peer = false, profile = false;
+  bool python_peer = false, profile = false, default_malloc = false;
   std::string python = "/usr/bin/python3", script = std::string(ITRAJ_BENCH_SOURCE_DIR) + "/decoder_reference.py";
   std::string data;
   for (int i = 1; i < argc; ++i) {
@@ -615,11 +635,13 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--loader-batches")) loader_batches = std::atoi(next("--loader-batches"));
     else if (!std::strcmp(argv[i], "--real-threads")) real_threads = std::atoi(next("--real-threads"));
     else if (!std::strcmp(argv[i], "--profile")) profile = true;
+    else if (!std::strcmp(argv[i], "--default-malloc")) default_malloc = true;
     else {
       std::printf(
           "usage: bench_train_step [--steps N] [--warmup N] [--threads-list 1,2] [--batch 16] [--seed S]\n"
           "         [--python-peer] [--python /usr/bin/python3] [--script bench/decoder_reference.py]\n"
-          "         [--data DIR] [--real-batches 8] [--loader-batches 40] [--real-threads 2] [--profile]\n");
+          "         [--data DIR] [--real-batches 8] [--loader-batches 40] [--real-threads 2] [--profile]\n"
+          "         [--default-malloc]\n");
       return std::strcmp(argv[i], "--help") ? 2 : 0;
     }
   }
@@ -628,6 +650,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   train::set_threads(threads_list.front());
+  // As train() does (unless --default-malloc: glibc's default thresholds, for comparison).
+  const bool reuse = !default_malloc && train::keep_freed_memory_for_reuse();
+  std::printf("malloc: %s\n", reuse ? "freed memory kept for reuse (train::keep_freed_memory_for_reuse(), as train() does)"
+                                     : "the C library's default thresholds");
 
   const model::DecoderOptions o = paper_options();
   const int64_t S = 384, N = 32, F = o.future_steps;
