@@ -53,7 +53,8 @@ scene::Scene synthetic_scene(uint32_t seed) {
   s.frame = scene::FrameKind::kEgoAtWindowStart;
   int64_t id = 1;
   for (int k = 0; k < 4; ++k) {
-    s.map.lanes.push_back(straight_lane(id++, {-80, -1.75 - 3.5 * (3 - k) + 3.5 * 3}, {120, -1.75 - 3.5 * (3 - k) + 3.5 * 3}));
+    s.map.lanes.push_back(
+        straight_lane(id++, {-80, -1.75 - 3.5 * (3 - k) + 3.5 * 3}, {120, -1.75 - 3.5 * (3 - k) + 3.5 * 3}));
     s.map.lanes.push_back(straight_lane(id++, {120, 1.75 + 3.5 * k + 3.5 * 3}, {-80, 1.75 + 3.5 * k + 3.5 * 3}));
   }
   for (int k = 0; k < 2; ++k) {
@@ -143,8 +144,8 @@ PsiTiming time_psi(const scene::Scene& s, int reps, int rounds) {
 }
 
 void print_psi(const char* what, size_t lanes, size_t rows, const PsiTiming& t) {
-  std::printf("Psi per window (CPU time), %s (%zu lanes, %zu rows): scan %.1f us, indexed %.1f us: %.1fx%s\n", what, lanes, rows,
-              t.scan_us, t.indexed_us, t.scan_us / t.indexed_us, t.identical ? "" : "  CODES DIFFER");
+  std::printf("Psi per window (CPU time), %s (%zu lanes, %zu rows): scan %.1f us, indexed %.1f us: %.1fx%s\n", what,
+              lanes, rows, t.scan_us, t.indexed_us, t.scan_us / t.indexed_us, t.identical ? "" : "  CODES DIFFER");
 }
 
 }  // namespace
@@ -155,13 +156,19 @@ int main(int argc, char** argv) {
   bool psi_only = false;
   std::string shard;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--scenes") && i + 1 < argc) n = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--shard") && i + 1 < argc) shard = argv[++i];
-    else if (!std::strcmp(argv[i], "--psi-reps") && i + 1 < argc) psi_reps = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc) rounds = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--psi-only")) psi_only = true;
+    if (!std::strcmp(argv[i], "--scenes") && i + 1 < argc)
+      n = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--shard") && i + 1 < argc)
+      shard = argv[++i];
+    else if (!std::strcmp(argv[i], "--psi-reps") && i + 1 < argc)
+      psi_reps = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc)
+      rounds = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--psi-only"))
+      psi_only = true;
     else if (!std::strcmp(argv[i], "--help")) {
-      std::printf("usage: bench_codes_metrics [--scenes N] [--shard FILE.h5] [--psi-only] [--psi-reps N] [--rounds N]\n");
+      std::printf(
+          "usage: bench_codes_metrics [--scenes N] [--shard FILE.h5] [--psi-only] [--psi-reps N] [--rounds N]\n");
       return 0;
     }
   }
@@ -183,8 +190,10 @@ int main(int argc, char** argv) {
       identical = identical && t.identical;
     }
     if (!ws.empty()) {
-      std::printf("Psi per window (CPU time), mean over the shard's %zu windows: scan %.1f us, indexed %.1f us: %.1fx%s\n", ws.size(),
-                  scan_sum / ws.size(), indexed_sum / ws.size(), scan_sum / indexed_sum, identical ? "" : "  CODES DIFFER");
+      std::printf(
+          "Psi per window (CPU time), mean over the shard's %zu windows: scan %.1f us, indexed %.1f us: %.1fx%s\n",
+          ws.size(), scan_sum / ws.size(), indexed_sum / ws.size(), scan_sum / indexed_sum,
+          identical ? "" : "  CODES DIFFER");
     }
     const scene::Scene town = test::town::make_town();
     print_psi("synthetic town, 32 vehicles", town.map.lanes.size(), codes::extract_codes(town).vehicles.size(),
@@ -201,8 +210,8 @@ int main(int argc, char** argv) {
   const auto c0 = Clock::now();
   for (int i = 0; i < n; ++i) rows += codes::extract_codes(real[i % real.size()]).num_vehicles();
   const double psi_s = std::chrono::duration<double>(Clock::now() - c0).count();
-  std::printf("Psi, synthetic 32 vehicles x 50 steps, %zu lanes: %.0f scenes/s (%lld rows)\n",
-              real[0].map.lanes.size(), n / psi_s, static_cast<long long>(rows));
+  std::printf("Psi, synthetic 32 vehicles x 50 steps, %zu lanes: %.0f scenes/s (%lld rows)\n", real[0].map.lanes.size(),
+              n / psi_s, static_cast<long long>(rows));
   // The codes-only baseline generator on Psi's codes of the same scenes (and their maps).
   auto time_baseline = [&](const std::vector<scene::Scene>& scenes, const char* what) {
     std::vector<codes::SceneCodes> cs;
@@ -215,8 +224,8 @@ int main(int argc, char** argv) {
       agents += generate::generate_baseline(cs[k], scenes[k].map, o).agents.size();
     }
     const double g_s = std::chrono::duration<double>(Clock::now() - g0).count();
-    std::printf("baseline generator (codes -> trajectories), %s: %.0f scenes/s, %.2f ms/scene (%zu agents)\n",
-                what, n / g_s, 1e3 * g_s / n, agents);
+    std::printf("baseline generator (codes -> trajectories), %s: %.0f scenes/s, %.2f ms/scene (%zu agents)\n", what,
+                n / g_s, 1e3 * g_s / n, agents);
   };
   time_baseline(real, "synthetic 32 vehicles x 50 steps");
   // Full metrics: every metric of the "paper" variant (ADE/FDE/HD/SCR/MMD + Hungarian matching).
@@ -226,8 +235,8 @@ int main(int argc, char** argv) {
     for (int i = 0; i < n; ++i) suite.add(real[i % real.size()], gen[i % gen.size()], {}, i);
     const double m_s = std::chrono::duration<double>(Clock::now() - m0).count();
     const auto r = suite.results();
-    std::printf("metrics (%s variant), 32 vehicles x 50 steps: %.0f scene pairs/s (mADE %.3f m, SCR %.3f)\n",
-                variant, n / m_s, r.values.at("mADE"), r.values.at("SCR"));
+    std::printf("metrics (%s variant), 32 vehicles x 50 steps: %.0f scene pairs/s (mADE %.3f m, SCR %.3f)\n", variant,
+                n / m_s, r.values.at("mADE"), r.values.at("SCR"));
   }
   // Baseline in the same run: the naive SCR, exact IoU for every vehicle pair at every step with
   // no bounding-circle reject (what a direct port of the reference's shapely loop does).

@@ -50,7 +50,8 @@ int free_port() {
   return ntohs(a.sin_port);
 }
 
-pid_t spawn(const std::vector<std::string>& args, const std::map<std::string, std::string>& env, const std::string& log) {
+pid_t spawn(const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
+            const std::string& log) {
   // Everything is built before fork(): the child of a multi-threaded process may only exec.
   std::string cmd = "exec " + std::string(ITRAJ_TRAIN_BIN);
   for (const auto& a : args) cmd += " '" + a + "'";
@@ -137,16 +138,24 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--steps") steps = std::atoi(next().c_str());
-    else if (a == "--log-every") log_every = std::atoi(next().c_str());
-    else if (a == "--batch") batch = std::atoi(next().c_str());
-    else if (a == "--rounds") rounds = std::atoi(next().c_str());
-    else if (a == "--windows") windows = std::atoi(next().c_str());
-    else if (a == "--data") data = next();
-    else if (a == "--keep") keep = next();
+    if (a == "--steps")
+      steps = std::atoi(next().c_str());
+    else if (a == "--log-every")
+      log_every = std::atoi(next().c_str());
+    else if (a == "--batch")
+      batch = std::atoi(next().c_str());
+    else if (a == "--rounds")
+      rounds = std::atoi(next().c_str());
+    else if (a == "--windows")
+      windows = std::atoi(next().c_str());
+    else if (a == "--data")
+      data = next();
+    else if (a == "--keep")
+      keep = next();
     else {
-      std::fprintf(stderr, "usage: bench_distributed [--steps N] [--log-every N] [--batch N] [--rounds N] [--data DIR] "
-                           "[--windows N] [--keep DIR]\n");
+      std::fprintf(stderr,
+                   "usage: bench_distributed [--steps N] [--log-every N] [--batch N] [--rounds N] [--data DIR] "
+                   "[--windows N] [--keep DIR]\n");
       return a == "--help" ? 0 : 1;
     }
   }
@@ -154,8 +163,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_distributed: --batch must be even and --steps >= 2 * --log-every\n");
     return 1;
   }
-  const fs::path dir = keep.empty() ? fs::temp_directory_path() / ("bench_distributed_" + std::to_string(getpid()))
-                                    : fs::path(keep);
+  const fs::path dir =
+      keep.empty() ? fs::temp_directory_path() / ("bench_distributed_" + std::to_string(getpid())) : fs::path(keep);
   fs::create_directories(dir);
   if (data.empty()) {
     data = (dir / "train.h5").string();
@@ -165,15 +174,22 @@ int main(int argc, char** argv) {
   const itraj::config::TrainConfig cfg = itraj::config::load_train_config(config, {"data.train=[" + data + "]"});
   itraj::model::Decoder model(itraj::train::decoder_options(cfg, 50));
   const int64_t params = itraj::model::parameter_count(*model);
-  std::vector<std::string> common = {"--config", config, "--set", "data.train=[" + data + "]", "--set", "data.val=[]",
-                                     "--set", "data.val_windows=0", "--set", "train.max_steps=" + std::to_string(steps),
-                                     "--set", "train.log_every=" + std::to_string(log_every), "--set",
-                                     "train.checkpoint_every=1000000", "--set", "train.val_every=1000000", "--set",
-                                     "train.warmup_steps=5", "--set", "train.batch_size=" + std::to_string(batch),
-                                     "--set", "train.batch_size_is=global", "--set", "data.workers=1"};
-  std::printf("bench_distributed: configs/sumo.yaml model (%lld parameters, %.2f MB of fp32 gradients), global batch "
-              "%d, %d steps a run (log every %d), %d round(s), data %s\n",
-              static_cast<long long>(params), params * 4 / 1e6, batch, steps, log_every, rounds, data.c_str());
+  std::vector<std::string> common = {"--config", config,
+                                     "--set",    "data.train=[" + data + "]",
+                                     "--set",    "data.val=[]",
+                                     "--set",    "data.val_windows=0",
+                                     "--set",    "train.max_steps=" + std::to_string(steps),
+                                     "--set",    "train.log_every=" + std::to_string(log_every),
+                                     "--set",    "train.checkpoint_every=1000000",
+                                     "--set",    "train.val_every=1000000",
+                                     "--set",    "train.warmup_steps=5",
+                                     "--set",    "train.batch_size=" + std::to_string(batch),
+                                     "--set",    "train.batch_size_is=global",
+                                     "--set",    "data.workers=1"};
+  std::printf(
+      "bench_distributed: configs/sumo.yaml model (%lld parameters, %.2f MB of fp32 gradients), global batch "
+      "%d, %d steps a run (log every %d), %d round(s), data %s\n",
+      static_cast<long long>(params), params * 4 / 1e6, batch, steps, log_every, rounds, data.c_str());
   std::fflush(stdout);
 
   Figures one, two;
@@ -200,8 +216,11 @@ int main(int argc, char** argv) {
         std::vector<pid_t> pids;
         for (int r = 0; r < 2; ++r) {
           pids.push_back(spawn(a,
-                               {{"RANK", std::to_string(r)}, {"LOCAL_RANK", std::to_string(r)}, {"WORLD_SIZE", "2"},
-                                {"MASTER_ADDR", "127.0.0.1"}, {"MASTER_PORT", std::to_string(port)},
+                               {{"RANK", std::to_string(r)},
+                                {"LOCAL_RANK", std::to_string(r)},
+                                {"WORLD_SIZE", "2"},
+                                {"MASTER_ADDR", "127.0.0.1"},
+                                {"MASTER_PORT", std::to_string(port)},
                                 {"OMP_NUM_THREADS", "1"}},
                                run.string() + "-rank" + std::to_string(r) + ".txt"));
         }

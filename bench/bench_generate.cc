@@ -34,13 +34,10 @@ using namespace itraj;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-double since_ms(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+double since_ms(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 struct Tally {
-  int64_t scenes = 0, failed = 0, rows = 0, types = 0, inter_rows = 0, regions = 0, speed_samples = 0,
-          speeds = 0;
+  int64_t scenes = 0, failed = 0, rows = 0, types = 0, inter_rows = 0, regions = 0, speed_samples = 0, speeds = 0;
   double ms_total = 0;  // scene_from_codes: map + generator + Psi check
   void add(const pipeline::Agreement& a) {
     scenes += 1;
@@ -53,12 +50,13 @@ struct Tally {
   }
   void print(const char* name) const {
     auto pct = [](int64_t a, int64_t b) { return 100.0 * static_cast<double>(a) / std::max<int64_t>(1, b); };
-    std::printf("%-9s scenes %lld (%lld failed): type %.1f%% (%lld/%lld), final region %.1f%% (%lld/%lld), "
-                "speed bins within one %.1f%% (%lld/%lld)\n",
-                name, static_cast<long long>(scenes), static_cast<long long>(failed), pct(types, rows),
-                static_cast<long long>(types), static_cast<long long>(rows), pct(regions, inter_rows),
-                static_cast<long long>(regions), static_cast<long long>(inter_rows), pct(speeds, speed_samples),
-                static_cast<long long>(speeds), static_cast<long long>(speed_samples));
+    std::printf(
+        "%-9s scenes %lld (%lld failed): type %.1f%% (%lld/%lld), final region %.1f%% (%lld/%lld), "
+        "speed bins within one %.1f%% (%lld/%lld)\n",
+        name, static_cast<long long>(scenes), static_cast<long long>(failed), pct(types, rows),
+        static_cast<long long>(types), static_cast<long long>(rows), pct(regions, inter_rows),
+        static_cast<long long>(regions), static_cast<long long>(inter_rows), pct(speeds, speed_samples),
+        static_cast<long long>(speeds), static_cast<long long>(speed_samples));
   }
 };
 }  // namespace
@@ -68,16 +66,24 @@ int main(int argc, char** argv) {
   int seeds = 3, threads = 1, batch = 16;
   bool verbose = false, constrain = true;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--suite") && i + 1 < argc) suite = argv[++i];
-    else if (!std::strcmp(argv[i], "--checkpoint") && i + 1 < argc) checkpoint = argv[++i];
-    else if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) seeds = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--batch") && i + 1 < argc) batch = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--verbose")) verbose = true;
-    else if (!std::strcmp(argv[i], "--no-constrain")) constrain = false;
+    if (!std::strcmp(argv[i], "--suite") && i + 1 < argc)
+      suite = argv[++i];
+    else if (!std::strcmp(argv[i], "--checkpoint") && i + 1 < argc)
+      checkpoint = argv[++i];
+    else if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc)
+      seeds = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
+      threads = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--batch") && i + 1 < argc)
+      batch = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--verbose"))
+      verbose = true;
+    else if (!std::strcmp(argv[i], "--no-constrain"))
+      constrain = false;
     else if (!std::strcmp(argv[i], "--help")) {
-      std::printf("usage: bench_generate [--suite FILE.json] [--checkpoint DIR] [--seeds K] [--threads N] "
-                  "[--batch B] [--no-constrain] [--verbose]\n");
+      std::printf(
+          "usage: bench_generate [--suite FILE.json] [--checkpoint DIR] [--seeds K] [--threads N] "
+          "[--batch B] [--no-constrain] [--verbose]\n");
       return 0;
     } else {
       std::fprintf(stderr, "bench_generate: unknown argument '%s' (see --help)\n", argv[i]);
@@ -107,7 +113,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::printf("model %s (%s start segments), %d intra-op thread(s); suite %s: %zu descriptions x %d seeds\n",
-              decoder->checkpoint_dir().c_str(), constrain ? "code-consistent" : "unconstrained", threads, suite.c_str(), texts.size(), seeds);
+              decoder->checkpoint_dir().c_str(), constrain ? "code-consistent" : "unconstrained", threads,
+              suite.c_str(), texts.size(), seeds);
 
   Tally dec, bl;
   double ms_interpret = 0, ms_prepare = 0, ms_forward = 0, ms_post = 0;
@@ -170,13 +177,13 @@ int main(int argc, char** argv) {
   std::printf("controllability (Psi of the generated scene against the request):\n");
   dec.print("decoder");
   bl.print("baseline");
-  std::printf("latency per description, decoder (mean of %lld): interpret %.3f ms; map + decoder + Psi check "
-              "%.2f ms, of which segments + collate %.2f ms, forward pass %.2f ms, post-processing %.2f ms, "
-              "map + Psi check + compare %.2f ms; text -> checked scene %.2f ms\n",
-              static_cast<long long>(dec.scenes), ms_interpret / std::max<int64_t>(1, interpreted),
-              dec.ms_total / n, ms_prepare / n, ms_forward / n, ms_post / n,
-              (dec.ms_total - ms_prepare - ms_forward - ms_post) / n,
-              ms_interpret / std::max<int64_t>(1, interpreted) + dec.ms_total / n);
+  std::printf(
+      "latency per description, decoder (mean of %lld): interpret %.3f ms; map + decoder + Psi check "
+      "%.2f ms, of which segments + collate %.2f ms, forward pass %.2f ms, post-processing %.2f ms, "
+      "map + Psi check + compare %.2f ms; text -> checked scene %.2f ms\n",
+      static_cast<long long>(dec.scenes), ms_interpret / std::max<int64_t>(1, interpreted), dec.ms_total / n,
+      ms_prepare / n, ms_forward / n, ms_post / n, (dec.ms_total - ms_prepare - ms_forward - ms_post) / n,
+      ms_interpret / std::max<int64_t>(1, interpreted) + dec.ms_total / n);
   std::printf("latency per description, baseline (mean of %lld): map + baseline + Psi check %.2f ms\n",
               static_cast<long long>(bl.scenes), bl.ms_total / std::max<int64_t>(1, bl.scenes));
   if (batch_codes.size() > 1) {
@@ -187,8 +194,8 @@ int main(int argc, char** argv) {
       (void)decoder->generate_batch(batch_codes, maps);
       best = std::min(best, decoder->last_counters().at("forward_us") * 1e-3);
     }
-    std::printf("forward pass of %zu scenes in one batch: %.2f ms (%.2f ms a scene; best of 3)\n",
-                batch_codes.size(), best, best / static_cast<double>(batch_codes.size()));
+    std::printf("forward pass of %zu scenes in one batch: %.2f ms (%.2f ms a scene; best of 3)\n", batch_codes.size(),
+                best, best / static_cast<double>(batch_codes.size()));
   }
   return 0;
 }

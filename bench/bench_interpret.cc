@@ -38,15 +38,22 @@ int main(int argc, char** argv) {
   int repeat = 3, seeds = 5;
   bool verbose = false, quiet = false;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--suite") && i + 1 < argc) suite = argv[++i];
-    else if (!std::strcmp(argv[i], "--blind") && i + 1 < argc) blind = argv[++i];
-    else if (!std::strcmp(argv[i], "--quiet")) quiet = true;
-    else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) seeds = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--verbose")) verbose = true;
+    if (!std::strcmp(argv[i], "--suite") && i + 1 < argc)
+      suite = argv[++i];
+    else if (!std::strcmp(argv[i], "--blind") && i + 1 < argc)
+      blind = argv[++i];
+    else if (!std::strcmp(argv[i], "--quiet"))
+      quiet = true;
+    else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc)
+      repeat = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc)
+      seeds = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--verbose"))
+      verbose = true;
     else if (!std::strcmp(argv[i], "--help")) {
-      std::printf("usage: bench_interpret [--suite FILE.json] [--repeat N] [--seeds K] [--verbose]\n"
-                  "       bench_interpret --blind FILE.json [--seeds K] [--quiet]\n");
+      std::printf(
+          "usage: bench_interpret [--suite FILE.json] [--repeat N] [--seeds K] [--verbose]\n"
+          "       bench_interpret --blind FILE.json [--seeds K] [--quiet]\n");
       return 0;
     }
   }
@@ -115,15 +122,16 @@ int main(int argc, char** argv) {
   }
   std::printf("suite: %zu descriptions x %d seeds = %lld scenes (%lld failed)\n", cases.size(), seeds,
               static_cast<long long>(scenes), static_cast<long long>(failures));
-  std::printf("agreement of Psi(drawn) with the request: types %lld/%lld (%.1f%%), final regions "
-              "%lld/%lld (%.1f%%), map codes %lld/%lld (%.1f%%)\n",
-              static_cast<long long>(types), static_cast<long long>(rows), 100.0 * types / std::max<int64_t>(1, rows),
-              static_cast<long long>(regions), static_cast<long long>(inter_rows),
-              100.0 * regions / std::max<int64_t>(1, inter_rows), static_cast<long long>(maps),
-              static_cast<long long>(scenes), 100.0 * maps / std::max<int64_t>(1, scenes));
-  std::printf("latency per description (mean of %lld runs): interpret %.3f ms, map + baseline + Psi "
-              "%.3f ms, render 600x600 PNG %.1f ms\n",
-              static_cast<long long>(runs), 1e3 * t_interpret / runs, 1e3 * t_map / runs,
-              1e3 * t_render / runs);
+  std::printf(
+      "agreement of Psi(drawn) with the request: types %lld/%lld (%.1f%%), final regions "
+      "%lld/%lld (%.1f%%), map codes %lld/%lld (%.1f%%)\n",
+      static_cast<long long>(types), static_cast<long long>(rows), 100.0 * types / std::max<int64_t>(1, rows),
+      static_cast<long long>(regions), static_cast<long long>(inter_rows),
+      100.0 * regions / std::max<int64_t>(1, inter_rows), static_cast<long long>(maps), static_cast<long long>(scenes),
+      100.0 * maps / std::max<int64_t>(1, scenes));
+  std::printf(
+      "latency per description (mean of %lld runs): interpret %.3f ms, map + baseline + Psi "
+      "%.3f ms, render 600x600 PNG %.1f ms\n",
+      static_cast<long long>(runs), 1e3 * t_interpret / runs, 1e3 * t_map / runs, 1e3 * t_render / runs);
   return failures == 0 ? 0 : 3;
 }

@@ -102,15 +102,13 @@ int main(int argc, char** argv) {
   const double mb = static_cast<double>(bytes) * repeat / 1e6;
   std::printf("input: %zu file(s), %lld bytes, %lld record(s) per pass, %d passes\n", files.size(),
               static_cast<long long>(bytes), static_cast<long long>(records / repeat), repeat);
-  std::printf("baseline read+crc+parse+convert: %.1f records/s, %.1f MB/s\n", records / base_s,
-              mb / base_s);
+  std::printf("baseline read+crc+parse+convert: %.1f records/s, %.1f MB/s\n", records / base_s, mb / base_s);
   std::printf("preprocess (windows+shards, 1 thread): %.1f records/s, %.1f MB/s, %.1f windows/s\n",
               full_records / full_s, mb / full_s, windows / full_s);
   const int64_t w_per_pass = windows / repeat;
   if (w_per_pass > 0) {
     std::printf("shard bytes per window: %.0f (raw bytes per record: %.0f; %lld windows per record)\n",
-                static_cast<double>(shard_bytes) / w_per_pass,
-                static_cast<double>(bytes) / (records / repeat),
+                static_cast<double>(shard_bytes) / w_per_pass, static_cast<double>(bytes) / (records / repeat),
                 static_cast<long long>(w_per_pass / std::max<int64_t>(1, records / repeat)));
   }
   fs::remove_all(out);

@@ -96,8 +96,8 @@ constexpr double kGradClip = 1.0;  // TrainingConfig's default
 
 // One training step as train::train() runs it (without its logging): zero_grad, forward, loss
 // (its value read, as the trainer checks it for being finite), backward, clip, AdamW.
-double train_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor::Batch& b,
-                  const model::LossWeights& w, Phases* ph) {
+double train_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor::Batch& b, const model::LossWeights& w,
+                  Phases* ph) {
   const auto t0 = Clock::now();
   opt.zero_grad();
   const model::DecoderOutput out = m(b.input);
@@ -565,10 +565,11 @@ void profile_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor:
     }
   }
   std::printf("  profile of one step (legacy autograd profiler, %.3f s under the profiler):\n", wall);
-  std::printf("    matrix products (aten::mm, addmm, bmm): %.2f GFLOP by the profiler vs %.2f GFLOP analytic (%.3fx),"
-              " %.3f s = %.0f%% of the step, %.1f GFLOP/s while in them\n",
-              gemm_flops / 1e9, analytic.step / 1e9, gemm_flops / std::max(1.0, analytic.step), gemm_us / 1e6,
-              100 * gemm_us / 1e6 / wall, gemm_flops / std::max(1e-9, gemm_us / 1e6) / 1e9);
+  std::printf(
+      "    matrix products (aten::mm, addmm, bmm): %.2f GFLOP by the profiler vs %.2f GFLOP analytic (%.3fx),"
+      " %.3f s = %.0f%% of the step, %.1f GFLOP/s while in them\n",
+      gemm_flops / 1e9, analytic.step / 1e9, gemm_flops / std::max(1.0, analytic.step), gemm_us / 1e6,
+      100 * gemm_us / 1e6 / wall, gemm_flops / std::max(1e-9, gemm_us / 1e6) / 1e9);
   std::vector<std::pair<std::string, Agg>> rows(agg.begin(), agg.end());
   std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.second.self_us > b.second.self_us; });
   std::printf("    top ops by self time:\n");
@@ -578,7 +579,8 @@ void profile_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor:
                 100 * rows[i].second.self_us / 1e6 / wall);
   }
   std::vector<std::pair<std::string, Agg>> shaped(by_shape.begin(), by_shape.end());
-  std::sort(shaped.begin(), shaped.end(), [](const auto& a, const auto& b) { return a.second.self_us > b.second.self_us; });
+  std::sort(shaped.begin(), shaped.end(),
+            [](const auto& a, const auto& b) { return a.second.self_us > b.second.self_us; });
   std::printf("    copies, cat, mul, add and products by input shapes, top by self time:\n");
   for (size_t i = 0; i < shaped.size() && i < 16; ++i) {
     std::printf("      %-70s %5lld calls  self %7.1f ms (%4.1f%%)\n", shaped[i].first.c_str(),
@@ -599,10 +601,10 @@ std::vector<int> parse_list(const char* s) {
 
 void print_phases(const char* indent, const Phases& p) {
   const double t = std::max(1e-12, p.total());
-  std::printf("%ssplit: forward %.0f%%, loss %.0f%%, backward %.0f%%, clip + AdamW %.0f%% (%.0f / %.0f / %.0f / %.0f ms)\n",
-              indent, 100 * p.forward / t, 100 * p.loss / t, 100 * p.backward / t, 100 * p.optimizer / t,
-              1e3 * p.forward / p.steps, 1e3 * p.loss / p.steps, 1e3 * p.backward / p.steps,
-              1e3 * p.optimizer / p.steps);
+  std::printf(
+      "%ssplit: forward %.0f%%, loss %.0f%%, backward %.0f%%, clip + AdamW %.0f%% (%.0f / %.0f / %.0f / %.0f ms)\n",
+      indent, 100 * p.forward / t, 100 * p.loss / t, 100 * p.backward / t, 100 * p.optimizer / t,
+      1e3 * p.forward / p.steps, 1e3 * p.loss / p.steps, 1e3 * p.backward / p.steps, 1e3 * p.optimizer / p.steps);
 }
 
 }  // namespace
@@ -622,20 +624,34 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (!std::strcmp(argv[i], "--steps")) steps = std::atoi(next("--steps"));
-    else if (!std::strcmp(argv[i], "--warmup")) warmup = std::atoi(next("--warmup"));
-    else if (!std::strcmp(argv[i], "--threads-list")) threads_list = parse_list(next("--threads-list"));
-    else if (!std::strcmp(argv[i], "--batch")) batch = std::atoi(next("--batch"));
-    else if (!std::strcmp(argv[i], "--seed")) seed = std::strtoull(next("--seed"), nullptr, 10);
-    else if (!std::strcmp(argv[i], "--python-peer")) python_peer = true;
-    else if (!std::strcmp(argv[i], "--python")) python = next("--python");
-    else if (!std::strcmp(argv[i], "--script")) script = next("--script");
-    else if (!std::strcmp(argv[i], "--data")) data = next("--data");
-    else if (!std::strcmp(argv[i], "--real-batches")) real_batches = std::atoi(next("--real-batches"));
-    else if (!std::strcmp(argv[i], "--loader-batches")) loader_batches = std::atoi(next("--loader-batches"));
-    else if (!std::strcmp(argv[i], "--real-threads")) real_threads = std::atoi(next("--real-threads"));
-    else if (!std::strcmp(argv[i], "--profile")) profile = true;
-    else if (!std::strcmp(argv[i], "--default-malloc")) default_malloc = true;
+    if (!std::strcmp(argv[i], "--steps"))
+      steps = std::atoi(next("--steps"));
+    else if (!std::strcmp(argv[i], "--warmup"))
+      warmup = std::atoi(next("--warmup"));
+    else if (!std::strcmp(argv[i], "--threads-list"))
+      threads_list = parse_list(next("--threads-list"));
+    else if (!std::strcmp(argv[i], "--batch"))
+      batch = std::atoi(next("--batch"));
+    else if (!std::strcmp(argv[i], "--seed"))
+      seed = std::strtoull(next("--seed"), nullptr, 10);
+    else if (!std::strcmp(argv[i], "--python-peer"))
+      python_peer = true;
+    else if (!std::strcmp(argv[i], "--python"))
+      python = next("--python");
+    else if (!std::strcmp(argv[i], "--script"))
+      script = next("--script");
+    else if (!std::strcmp(argv[i], "--data"))
+      data = next("--data");
+    else if (!std::strcmp(argv[i], "--real-batches"))
+      real_batches = std::atoi(next("--real-batches"));
+    else if (!std::strcmp(argv[i], "--loader-batches"))
+      loader_batches = std::atoi(next("--loader-batches"));
+    else if (!std::strcmp(argv[i], "--real-threads"))
+      real_threads = std::atoi(next("--real-threads"));
+    else if (!std::strcmp(argv[i], "--profile"))
+      profile = true;
+    else if (!std::strcmp(argv[i], "--default-malloc"))
+      default_malloc = true;
     else {
       std::printf(
           "usage: bench_train_step [--steps N] [--warmup N] [--threads-list 1,2] [--batch 16] [--seed S]\n"
@@ -652,8 +668,9 @@ int main(int argc, char** argv) {
   train::set_threads(threads_list.front());
   // As train() does (unless --default-malloc: glibc's default thresholds, for comparison).
   const bool reuse = !default_malloc && train::keep_freed_memory_for_reuse();
-  std::printf("malloc: %s\n", reuse ? "freed memory kept for reuse (train::keep_freed_memory_for_reuse(), as train() does)"
-                                     : "the C library's default thresholds");
+  std::printf("malloc: %s\n",
+              reuse ? "freed memory kept for reuse (train::keep_freed_memory_for_reuse(), as train() does)"
+                    : "the C library's default thresholds");
 
   const model::DecoderOptions o = paper_options();
   const int64_t S = 384, N = 32, F = o.future_steps;
@@ -684,8 +701,9 @@ int main(int argc, char** argv) {
     for (const auto& t : batch_tensors(small)) all.push_back(t);
     dump_tensors(dir, all);
     const EvalCheck c = eval_check(decoder, small);
-    std::printf("equivalence check (eval mode, the C++ weights, 2 x 32 x 64 batch): C++ loss %.6f, gradient norm %.6f\n",
-                c.loss, c.grad_norm);
+    std::printf(
+        "equivalence check (eval mode, the C++ weights, 2 x 32 x 64 batch): C++ loss %.6f, gradient norm %.6f\n",
+        c.loss, c.grad_norm);
     std::fflush(stdout);
     const PeerResult r = run_peer(python, script, "--check " + dir.string());
     if (r.ok && r.values.count("check_loss")) {
@@ -750,9 +768,10 @@ int main(int argc, char** argv) {
     std::printf("C++ training step: %.3f s/step, %.2f samples/s (%d warm-up + %d timed steps)\n", t, sps, warmup,
                 steps);
     print_phases("  ", ph);
-    std::printf("  achieved %.1f GFLOP/s (%.2f GFLOP/step) vs torch::mm 1024x1024 %.1f GFLOP/s (%.1f before, %.1f"
-                " after) = %.0f%% of the matmul\n",
-                gf, fl.step / 1e9, mm, mm_before, mm_after, 100 * gf / mm);
+    std::printf(
+        "  achieved %.1f GFLOP/s (%.2f GFLOP/step) vs torch::mm 1024x1024 %.1f GFLOP/s (%.1f before, %.1f"
+        " after) = %.0f%% of the matmul\n",
+        gf, fl.step / 1e9, mm, mm_before, mm_after, 100 * gf / mm);
     // A second, small baseline: one head's attention product (32 x 64 by 64 x 384), the size of the
     // per-batch-item GEMMs that the attention bmm's are made of.
     std::printf("  small GEMM baseline, torch::mm 32x64 by 64x384 (one attention head's QK^T): %.1f GFLOP/s\n",
@@ -762,10 +781,11 @@ int main(int argc, char** argv) {
       if (py_steps > 0) {
         const double py_sps = batch * py_steps / py_total;
         std::sort(ratios.begin(), ratios.end());
-        std::printf("PyTorch eager training step, in lockstep: %.3f s/step, %.2f samples/s (%.0f parameters) -> C++ /"
-                    " PyTorch = %.2fx (per step pair: median %.2fx, range %.2f..%.2f)\n",
-                    py_total / py_steps, py_sps, r.count("parameters") ? r.at("parameters") : -1.0, sps / py_sps,
-                    ratios[ratios.size() / 2], ratios.front(), ratios.back());
+        std::printf(
+            "PyTorch eager training step, in lockstep: %.3f s/step, %.2f samples/s (%.0f parameters) -> C++ /"
+            " PyTorch = %.2fx (per step pair: median %.2fx, range %.2f..%.2f)\n",
+            py_total / py_steps, py_sps, r.count("parameters") ? r.at("parameters") : -1.0, sps / py_sps,
+            ratios[ratios.size() / 2], ratios.front(), ratios.back());
         if (r.count("parameters") && static_cast<int64_t>(r.at("parameters")) != params) {
           std::printf("  WARNING: the parameter counts differ (C++ %lld)\n", static_cast<long long>(params));
         }
@@ -823,9 +843,10 @@ int main(int argc, char** argv) {
         real_seg += b.input.segment_mask.sum().item<double>();
         real_veh += b.input.vehicle_mask.sum().item<double>();
       }
-      std::printf("%zu batches of %d: batch-max padding to %.0f segments x %.1f vehicles on average (real entries: %.0f"
-                  " segments, %.1f vehicles a window); fixed padding 384 x 32\n",
-                  real.size(), batch, s_sum / real.size(), n_sum / real.size(), real_seg / windows, real_veh / windows);
+      std::printf(
+          "%zu batches of %d: batch-max padding to %.0f segments x %.1f vehicles on average (real entries: %.0f"
+          " segments, %.1f vehicles a window); fixed padding 384 x 32\n",
+          real.size(), batch, s_sum / real.size(), n_sum / real.size(), real_seg / windows, real_veh / windows);
       {
         const EvalCheck a = eval_check(decoder, real.front()), b = eval_check(decoder, padded.front());
         std::printf("  same loss either way (eval mode, first batch): %.6f collated vs %.6f padded (rel. diff %.1e)\n",
@@ -854,9 +875,10 @@ int main(int argc, char** argv) {
       std::printf("padded to 384 x 32 (baseline):   %.2f samples/s, %.3f s/step, %.1f GFLOP/s\n", sps_p,
                   pp.total() / pp.steps, 2 * fl_pad / pp.total() / 1e9);
       print_phases("  ", pp);
-      std::printf("  gain of batch-max padding: %.2fx samples/s (per batch pair: median %.2fx, range %.2f..%.2f;"
-                  " analytic FLOPs ratio %.2fx); each of the %zu batches stepped collated then padded, twice\n",
-                  sps_c / sps_p, pair[pair.size() / 2], pair.front(), pair.back(), fl_pad / fl_coll, real.size());
+      std::printf(
+          "  gain of batch-max padding: %.2fx samples/s (per batch pair: median %.2fx, range %.2f..%.2f;"
+          " analytic FLOPs ratio %.2fx); each of the %zu batches stepped collated then padded, twice\n",
+          sps_c / sps_p, pair[pair.size() / 2], pair.front(), pair.back(), fl_pad / fl_coll, real.size());
       const double step_bps = pc.steps / pc.total();
       std::fflush(stdout);
 
@@ -875,11 +897,12 @@ int main(int argc, char** argv) {
         }
         const double dt = seconds(t0, Clock::now());
         const tensor::LoaderStats st = loader.stats();
-        std::printf("loader alone, %d worker(s), batch %d, first epoch (Psi runs for each window): %.1f batches/s"
-                    " (%lld batches, %lld windows, %lld skipped) vs the step's %.2f batches/s (batch-max padding, %d"
-                    " threads) = %.0fx\n",
-                    workers, batch, got / dt, static_cast<long long>(got), static_cast<long long>(wins),
-                    static_cast<long long>(st.windows_skipped), step_bps, real_threads, got / dt / step_bps);
+        std::printf(
+            "loader alone, %d worker(s), batch %d, first epoch (Psi runs for each window): %.1f batches/s"
+            " (%lld batches, %lld windows, %lld skipped) vs the step's %.2f batches/s (batch-max padding, %d"
+            " threads) = %.0fx\n",
+            workers, batch, got / dt, static_cast<long long>(got), static_cast<long long>(wins),
+            static_cast<long long>(st.windows_skipped), step_bps, real_threads, got / dt / step_bps);
         std::fflush(stdout);
       }
       // ---- live: the loader feeding steps, as train() does ----
@@ -898,9 +921,10 @@ int main(int argc, char** argv) {
         }
         const double dt = seconds(t0, Clock::now());
         const double waited = loader.stats().wait_s - wait0;
-        std::printf("live (loader with 2 workers feeding %d steps, %d threads): %.2f samples/s, next() waited %.3f s"
-                    " of %.2f s (%.1f%%)\n",
-                    real_batches, real_threads, pl.samples / dt, waited, dt, 100 * waited / dt);
+        std::printf(
+            "live (loader with 2 workers feeding %d steps, %d threads): %.2f samples/s, next() waited %.3f s"
+            " of %.2f s (%.1f%%)\n",
+            real_batches, real_threads, pl.samples / dt, waited, dt, 100 * waited / dt);
       }
     }
   }

@@ -30,7 +30,8 @@ using itraj::sources::WkbType;
 void check_member(WkbType base, const std::vector<std::vector<itraj::geometry::Vec2>>& member) {
   switch (base) {
     case WkbType::kPoint:
-      if (member.size() != 1 || member[0].size() > 1) finding("a point member is not 1 ring of <= 1 point", member.size());
+      if (member.size() != 1 || member[0].size() > 1)
+        finding("a point member is not 1 ring of <= 1 point", member.size());
       break;
     case WkbType::kLineString:
       if (member.size() != 1) finding("a line string member is not 1 ring", member.size());

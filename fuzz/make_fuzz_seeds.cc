@@ -117,7 +117,8 @@ void gpkg_seeds(const fs::path& out) {
       const size_t envelope[] = {0, 32, 48, 48, 64, 0, 0, 0};
       const size_t header = 8 + envelope[(static_cast<uint8_t>(b[3]) >> 1) & 7];
       write_file(out / (table + "-" + std::to_string(n) + ".gpkg"), std::string(1, '\0') + b);
-      if (header <= b.size()) write_file(out / (table + "-" + std::to_string(n) + ".wkb"), std::string(1, '\1') + b.substr(header));
+      if (header <= b.size())
+        write_file(out / (table + "-" + std::to_string(n) + ".wkb"), std::string(1, '\1') + b.substr(header));
       ++n;
     }
     sqlite3_finalize(st);
@@ -129,7 +130,8 @@ void gpkg_seeds(const fs::path& out) {
 
 void config_seeds(const fs::path& out) {
   write_file(out / "default.yaml", std::string(1, '\0') + config::to_yaml(config::TrainConfig{}));
-  write_file(out / "overrides-1.txt", std::string(1, '\1') + "train.lr=1e-4\ndata.train=[a, b]\nmodel.variant=lctgen_like");
+  write_file(out / "overrides-1.txt",
+             std::string(1, '\1') + "train.lr=1e-4\ndata.train=[a, b]\nmodel.variant=lctgen_like");
   write_file(out / "overrides-2.txt", std::string(1, '\1') + "codes.max_vehicles=16\nloss.relative_distance=0.5");
 }
 
@@ -144,10 +146,14 @@ int main(int argc, char** argv) {
     const std::string what = argv[1];
     const fs::path out = argv[2];
     fs::create_directories(out);
-    if (what == "shard") shard_seeds(out);
-    else if (what == "gpkg") gpkg_seeds(out);
-    else if (what == "config") config_seeds(out);
-    else throw std::runtime_error("unknown seed kind '" + what + "'");
+    if (what == "shard")
+      shard_seeds(out);
+    else if (what == "gpkg")
+      gpkg_seeds(out);
+    else if (what == "config")
+      config_seeds(out);
+    else
+      throw std::runtime_error("unknown seed kind '" + what + "'");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "make_fuzz_seeds: %s\n", e.what());
     return 1;

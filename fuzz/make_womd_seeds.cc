@@ -36,7 +36,8 @@ void trim_points(Points* pts, int keep) {
 itraj::womd::Scenario cut(const itraj::womd::Scenario& in, int steps, int tracks, int per_kind) {
   itraj::womd::Scenario out;
   out.set_scenario_id(in.scenario_id());
-  for (int t = 0; t < steps && t < in.timestamps_seconds_size(); ++t) out.add_timestamps_seconds(in.timestamps_seconds(t));
+  for (int t = 0; t < steps && t < in.timestamps_seconds_size(); ++t)
+    out.add_timestamps_seconds(in.timestamps_seconds(t));
   for (int i = 0; i + 1 < tracks && i < in.tracks_size(); ++i) *out.add_tracks() = in.tracks(i);
   *out.add_tracks() = in.tracks(in.sdc_track_index());
   for (auto& tr : *out.mutable_tracks()) trim_points(tr.mutable_states(), steps);
@@ -82,7 +83,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   const std::string dir = argv[2];
-  struct Cut { int steps, tracks, per_kind; };
+  struct Cut {
+    int steps, tracks, per_kind;
+  };
   const Cut cuts[] = {{11, 3, 2}, {20, 6, 3}, {91, 2, 1}, {3, 1, 0}, {12, 4, 1}};
   int n = 0;
   for (const Cut& c : cuts) {

@@ -87,15 +87,15 @@ void read_run(const itraj::sources::SumoInputs& in, double segment_s) {
   opt.segment_s = segment_s;
   opt.overlap_s = segment_s > 0 ? 1.0 : 0.0;
   itraj::sources::SumoReadStats stats;
-  itraj::sources::read_sumo_segments(tiny_net(), in, opt,
-                                     [](itraj::sources::SumoSegment&& seg) {
-                                       check_scene(seg.scene);
-                                       if (seg.owned_steps < 0 || seg.owned_steps > seg.scene.num_steps) {
-                                         finding("owned_steps outside [0, num_steps]",
-                                                 std::to_string(seg.owned_steps));
-                                       }
-                                     },
-                                     &stats);
+  itraj::sources::read_sumo_segments(
+      tiny_net(), in, opt,
+      [](itraj::sources::SumoSegment&& seg) {
+        check_scene(seg.scene);
+        if (seg.owned_steps < 0 || seg.owned_steps > seg.scene.num_steps) {
+          finding("owned_steps outside [0, num_steps]", std::to_string(seg.owned_steps));
+        }
+      },
+      &stats);
 }
 
 }  // namespace
@@ -103,7 +103,8 @@ void read_run(const itraj::sources::SumoInputs& in, double segment_s) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size == 0) return 0;
   const int route = data[0] % 7;
-  static const char* const kSuffix[7] = {".net.xml", ".fcd.xml", ".fcd.xml", ".lc.xml", ".ssm.xml", ".rou.xml", ".tls.xml"};
+  static const char* const kSuffix[7] = {".net.xml", ".fcd.xml", ".fcd.xml", ".lc.xml",
+                                         ".ssm.xml", ".rou.xml", ".tls.xml"};
   const std::string path = temp_path(kSuffix[route]);
   {
     std::ofstream f(path, std::ios::binary | std::ios::trunc);
@@ -117,13 +118,33 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   in.vtypes = {data_file("tiny.rou.xml")};
   try {
     switch (route) {
-      case 0: check_net(itraj::sources::read_sumo_net(path)); break;
-      case 1: in.fcd = path; read_run(in, 0.0); break;
-      case 2: in.fcd = path; read_run(in, 2.0); break;
-      case 3: in.lanechanges = path; read_run(in, 0.0); break;
-      case 4: in.ssm = path; read_run(in, 0.0); break;
-      case 5: in.vtypes = {path}; read_run(in, 0.0); break;
-      default: in.tls_states = path; read_run(in, 0.0); break;
+      case 0:
+        check_net(itraj::sources::read_sumo_net(path));
+        break;
+      case 1:
+        in.fcd = path;
+        read_run(in, 0.0);
+        break;
+      case 2:
+        in.fcd = path;
+        read_run(in, 2.0);
+        break;
+      case 3:
+        in.lanechanges = path;
+        read_run(in, 0.0);
+        break;
+      case 4:
+        in.ssm = path;
+        read_run(in, 0.0);
+        break;
+      case 5:
+        in.vtypes = {path};
+        read_run(in, 0.0);
+        break;
+      default:
+        in.tls_states = path;
+        read_run(in, 0.0);
+        break;
     }
   } catch (const itraj::Error&) {
   }

@@ -26,12 +26,14 @@ class NoSeekBuf : public std::streambuf {
     char* b = s_.empty() ? nullptr : &s_[0];
     setg(b, b, b + s_.size());
   }
+
  private:
   std::string s_;
 };
 class NoSeekStream : public std::istream {
  public:
   explicit NoSeekStream(std::string s) : std::istream(nullptr), buf_(std::move(s)) { rdbuf(&buf_); }
+
  private:
   NoSeekBuf buf_;
 };
@@ -81,9 +83,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::string body(reinterpret_cast<const char*>(data + 1), size - 1);
   const size_t n = body.size();
   switch (route) {
-    case 0: read_stream(std::make_unique<std::istringstream>(std::move(body)), n); break;
-    case 1: convert(body, 0); break;
-    default: read_stream(std::make_unique<NoSeekStream>(std::move(body)), n); break;
+    case 0:
+      read_stream(std::make_unique<std::istringstream>(std::move(body)), n);
+      break;
+    case 1:
+      convert(body, 0);
+      break;
+    default:
+      read_stream(std::make_unique<NoSeekStream>(std::move(body)), n);
+      break;
   }
   return 0;
 }

@@ -16,10 +16,11 @@
 #include "interacttraj/mapgen/library.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"Store the map of every window of some interacttraj shards, with its map code (Psi), in a "
-               "map library that retrieval picks the nearest map from.\n"
-               "  build-map-library --data data/womd --output data/maps/womd",
-               "build-map-library"};
+  CLI::App app{
+      "Store the map of every window of some interacttraj shards, with its map code (Psi), in a "
+      "map library that retrieval picks the nearest map from.\n"
+      "  build-map-library --data data/womd --output data/maps/womd",
+      "build-map-library"};
   std::vector<std::string> data;
   std::string output;
   long long max_maps = -1;
@@ -30,7 +31,8 @@ int main(int argc, char** argv) {
   app.add_option("--max-maps", max_maps, "stop after this many maps (default: all)");
   app.add_option("--lane-width-m", o.codes.lane_width_m, "lane width Psi assumes")->capture_default_str();
   app.add_option("--intersection-gap-m", o.codes.intersection_distance_gap_m,
-                 "map code dim 4 bin width in metres (paper: 15)")->capture_default_str();
+                 "map code dim 4 bin width in metres (paper: 15)")
+      ->capture_default_str();
   app.add_option("--on-bad-shard", o.on_bad_shard,
                  "a shard that cannot be read: error (stop, naming it) or skip (leave it out, list it, exit 3)")
       ->check(CLI::IsMember({"error", "skip"}))
@@ -42,21 +44,24 @@ int main(int argc, char** argv) {
     o.max_maps = max_maps;
     const auto r = itraj::mapgen::build_map_library(data, output, o);
     std::printf("build-map-library: %lld maps from %lld windows of %lld shard(s) -> %s (%lld skipped)\n",
-                static_cast<long long>(r.maps), static_cast<long long>(r.scenes_seen),
-                static_cast<long long>(r.shards), output.c_str(), static_cast<long long>(r.skipped));
+                static_cast<long long>(r.maps), static_cast<long long>(r.scenes_seen), static_cast<long long>(r.shards),
+                output.c_str(), static_cast<long long>(r.skipped));
     std::vector<std::pair<std::array<int, 6>, int64_t>> h(r.histogram.begin(), r.histogram.end());
     std::stable_sort(h.begin(), h.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
     std::printf("%zu distinct codes [same, opposite, up, down, distance bin, ego lane]:\n", h.size());
     for (size_t i = 0; i < h.size() && static_cast<int>(i) < top; ++i) {
       const auto& c = h[i].first;
       std::printf("  [%d, %d, %d, %d, %2d, %d]  %6lld  %5.1f%%\n", c[0], c[1], c[2], c[3], c[4], c[5],
-                  static_cast<long long>(h[i].second), 100.0 * static_cast<double>(h[i].second) / static_cast<double>(r.maps));
+                  static_cast<long long>(h[i].second),
+                  100.0 * static_cast<double>(h[i].second) / static_cast<double>(r.maps));
     }
     if (static_cast<int>(h.size()) > top) std::printf("  ... %zu more codes\n", h.size() - static_cast<size_t>(top));
     for (const auto& s : r.skip_reasons) std::fprintf(stderr, "  skipped: %s\n", s.c_str());
     if (r.skipped > static_cast<int64_t>(r.skip_reasons.size()))
-      std::fprintf(stderr, "  ... %lld more skipped\n", static_cast<long long>(r.skipped) - static_cast<long long>(r.skip_reasons.size()));
-    for (const auto& [file, reason] : r.skipped_shards) std::fprintf(stderr, "  skipped shard %s: %s\n", file.c_str(), reason.c_str());
+      std::fprintf(stderr, "  ... %lld more skipped\n",
+                   static_cast<long long>(r.skipped) - static_cast<long long>(r.skip_reasons.size()));
+    for (const auto& [file, reason] : r.skipped_shards)
+      std::fprintf(stderr, "  skipped shard %s: %s\n", file.c_str(), reason.c_str());
     return r.skipped == 0 && r.skipped_shards.empty() ? 0 : 3;
   });
 }

@@ -34,8 +34,9 @@ struct Flags {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Print the map, vehicle and interaction codes (Psi) of the scenes of a shard, in the "
-               "answer format of the paper's prompt or as JSON."};
+  CLI::App app{
+      "Print the map, vehicle and interaction codes (Psi) of the scenes of a shard, in the "
+      "answer format of the paper's prompt or as JSON."};
   app.name("codes");
   Flags f;
   app.add_option("--input", f.input, "shard file (.h5) written by preprocess")->required();
@@ -55,8 +56,8 @@ int main(int argc, char** argv) {
     const long long n = reader.num_scenes();
     long long first = 0, last = n;
     if (f.scene >= 0) {
-      ITRAJ_CHECK(f.scene < n, "--scene %lld is out of range: shard '%s' holds %lld scenes (valid: 0..%lld)",
-                  f.scene, f.input.c_str(), n, n - 1);
+      ITRAJ_CHECK(f.scene < n, "--scene %lld is out of range: shard '%s' holds %lld scenes (valid: 0..%lld)", f.scene,
+                  f.input.c_str(), n, n - 1);
       first = f.scene;
       last = f.scene + 1;
     }
@@ -74,7 +75,8 @@ int main(int argc, char** argv) {
         std::printf("{\"scene\": %lld, \"scenario_id\": %s, \"window_start\": %d, \"codes\": %s}\n", i,
                     itraj::json_quote(sid).c_str(), s.provenance.window_start, itraj::codes::to_json(c, true).c_str());
       } else {
-        if (!one) std::printf("Scene %lld (scenario %s, window start %d):\n", i, sid.c_str(), s.provenance.window_start);
+        if (!one)
+          std::printf("Scene %lld (scenario %s, window start %d):\n", i, sid.c_str(), s.provenance.window_start);
         std::printf("%s%s", itraj::codes::to_text(c).c_str(), one ? "" : "\n");
       }
       if (f.check) {

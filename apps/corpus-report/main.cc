@@ -31,9 +31,15 @@ nlohmann::json to_json(const itraj::dataprep::CorpusTally& t) {
   return {{"windows", t.windows},
           {"vehicles_per_window", per_window(t.vehicles)},
           {"agents_per_window", per_window(t.agents)},
-          {"lane_changes", t.lane_changes}, {"turns", t.turns}, {"turns_left", t.turns_left},
-          {"turns_right", t.turns_right}, {"turnarounds", t.turnarounds}, {"stops", t.stops},
-          {"following", t.follows}, {"merging", t.merging}, {"crossing", t.crossing},
+          {"lane_changes", t.lane_changes},
+          {"turns", t.turns},
+          {"turns_left", t.turns_left},
+          {"turns_right", t.turns_right},
+          {"turnarounds", t.turnarounds},
+          {"stops", t.stops},
+          {"following", t.follows},
+          {"merging", t.merging},
+          {"crossing", t.crossing},
           {"ssm_following", t.ssm_following},
           {"pct_windows_with_lane_change", pct(t.with_lane_change)},
           {"pct_windows_with_merge", pct(t.with_merge)},
@@ -45,8 +51,9 @@ nlohmann::json to_json(const itraj::dataprep::CorpusTally& t) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Counts windows, vehicles and interactions in a corpus of shards.\n"
-               "  corpus-report CORPUS_DIR [--json report.json] [--markdown]"};
+  CLI::App app{
+      "Counts windows, vehicles and interactions in a corpus of shards.\n"
+      "  corpus-report CORPUS_DIR [--json report.json] [--markdown]"};
   std::string dir, json_path;
   bool markdown = false;
   app.add_option("dir", dir, "corpus directory (with train/ val/ test/, or shards directly)")->required();
@@ -55,7 +62,8 @@ int main(int argc, char** argv) {
   return itraj::apps::run(app, argc, argv, [&] {
     std::vector<std::pair<std::string, std::vector<std::string>>> splits;
     for (const char* name : {"train", "val", "test"}) {
-      if (fs::is_directory(fs::path(dir) / name)) splits.push_back({name, itraj::io::list_shards((fs::path(dir) / name).string())});
+      if (fs::is_directory(fs::path(dir) / name))
+        splits.push_back({name, itraj::io::list_shards((fs::path(dir) / name).string())});
     }
     if (splits.empty()) splits.push_back({"all", itraj::io::list_shards(dir)});
     int64_t total = 0;
@@ -83,10 +91,14 @@ int main(int argc, char** argv) {
     for (const auto& [name, t] : tallies) j["splits"][name] = to_json(t);
     j["all"] = to_json(all);
     if (!json_path.empty()) std::ofstream(json_path) << j.dump(2) << "\n";
-    const char* rows[][2] = {{"windows", "windows"}, {"vehicles_per_window", "vehicles / window"},
-                             {"lane_changes", "lane changes"}, {"turns", "turns (l, r, t)"},
-                             {"stops", "stops"}, {"following", "following (leader-follower pairs)"},
-                             {"merging", "merging conflicts (SSM)"}, {"crossing", "crossing conflicts (SSM)"},
+    const char* rows[][2] = {{"windows", "windows"},
+                             {"vehicles_per_window", "vehicles / window"},
+                             {"lane_changes", "lane changes"},
+                             {"turns", "turns (l, r, t)"},
+                             {"stops", "stops"},
+                             {"following", "following (leader-follower pairs)"},
+                             {"merging", "merging conflicts (SSM)"},
+                             {"crossing", "crossing conflicts (SSM)"},
                              {"pct_windows_with_lane_change", "% windows with a lane change"},
                              {"pct_windows_with_merge", "% windows with a merge"},
                              {"pct_windows_with_crossing", "% windows with a junction conflict"},

@@ -29,10 +29,11 @@ int main(int argc, char** argv) {
 #ifdef ITRAJ_HAVE_DECODER
   itraj::inference::register_decoder_generator();
 #endif
-  CLI::App app{"Evaluate a generator: for every scene, Psi(real) -> codes -> generator(codes, real map), "
-               "then ADE/FDE/HD/SCR/MMD against the real scene, per-type and per-interaction "
-               "breakdowns and code consistency.",
-               "evaluate"};
+  CLI::App app{
+      "Evaluate a generator: for every scene, Psi(real) -> codes -> generator(codes, real map), "
+      "then ADE/FDE/HD/SCR/MMD against the real scene, per-type and per-interaction "
+      "breakdowns and code consistency.",
+      "evaluate"};
   itraj::eval::EvaluateOptions o;
 #ifdef ITRAJ_HAVE_DECODER
   o.generator = "decoder";  // the shipped model (data/models/default) unless --checkpoint names another
@@ -40,16 +41,20 @@ int main(int argc, char** argv) {
   std::string output;
   std::vector<std::string> params;
   bool quiet = false, no_progress = false;
-  app.add_option("--generator", o.generator, "generator name (registered: " +
-                                                [] {
-                                                  std::string s;
-                                                  for (const auto& n : itraj::generate::generator_names()) s += (s.empty() ? "" : ", ") + n;
-                                                  return s;
-                                                }() + ")")
+  app.add_option(
+         "--generator", o.generator,
+         "generator name (registered: " +
+             [] {
+               std::string s;
+               for (const auto& n : itraj::generate::generator_names()) s += (s.empty() ? "" : ", ") + n;
+               return s;
+             }() +
+             ")")
       ->capture_default_str();
   o.data = "data/sumo";
-  app.add_option("--data", o.data, "dataset directory (with --split), a directory of shards, or one shard; default: "
-                                   "the SUMO corpus data/sumo (made by scripts/make-sumo-corpus.sh --scale full data/sumo)")
+  app.add_option("--data", o.data,
+                 "dataset directory (with --split), a directory of shards, or one shard; default: "
+                 "the SUMO corpus data/sumo (made by scripts/make-sumo-corpus.sh --scale full data/sumo)")
       ->capture_default_str();
   app.add_option("--split", o.split, "split subdirectory of --data, e.g. test");
   app.add_option("--output", output, "write the metrics JSON here");
@@ -63,16 +68,20 @@ int main(int argc, char** argv) {
   app.add_option("--every", o.every, "evaluate only every N-th scene in shard order (a subset spread over all shards)")
       ->check(CLI::PositiveNumber);
   app.add_option("--max-scenes", o.max_scenes, "evaluate only the first N scenes (0: all)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--threads", o.threads, "worker threads")->check(CLI::Range(1, 256))->capture_default_str();
-  app.add_flag("--hungarian", o.evaluator.hungarian, "also report figures with Hungarian matching on initial positions");
+  app.add_flag("--hungarian", o.evaluator.hungarian,
+               "also report figures with Hungarian matching on initial positions");
   app.add_option("--regions", o.evaluator.codes.num_regions, "regions around the ego (paper: 6; ablation 4, 8)")
       ->capture_default_str();
   app.add_option("--gap-m", o.evaluator.codes.interaction_distance_gap_m,
-                 "interaction distance bin width in metres (paper: 15; ablation 10, 20)")->capture_default_str();
+                 "interaction distance bin width in metres (paper: 15; ablation 10, 20)")
+      ->capture_default_str();
   app.add_option("--param", params, "generator parameter KEY=VALUE (repeatable)");
   std::string checkpoint;
-  app.add_option("--checkpoint", checkpoint, "the decoder's checkpoint, run or model directory (= --param checkpoint=DIR)");
+  app.add_option("--checkpoint", checkpoint,
+                 "the decoder's checkpoint, run or model directory (= --param checkpoint=DIR)");
   app.add_flag("--quiet", quiet, "do not print the table");
   app.add_flag("--no-progress", no_progress, "no progress bar");
 
@@ -84,8 +93,9 @@ int main(int argc, char** argv) {
     }
     if (!checkpoint.empty()) o.generator_params["checkpoint"] = checkpoint;
     if (o.data == "data/sumo" && !std::filesystem::exists(o.data)) {
-      ITRAJ_FAIL("evaluate: the default data directory data/sumo does not exist; make it with "
-                 "scripts/make-sumo-corpus.sh --scale full data/sumo, or name one with --data");
+      ITRAJ_FAIL(
+          "evaluate: the default data directory data/sumo does not exist; make it with "
+          "scripts/make-sumo-corpus.sh --scale full data/sumo, or name one with --data");
     }
     o.progress = !no_progress;
     const itraj::eval::EvaluationResult r = itraj::eval::evaluate(o);

@@ -33,9 +33,10 @@
 
 int main(int argc, char** argv) {
   itraj::inference::register_decoder_generator();
-  CLI::App app{"Turns a description (--text) or a codes file (--codes) into scenes drawn by the trained decoder "
-               "(default model: data/models/default) or the codes-only baseline.",
-               "generate"};
+  CLI::App app{
+      "Turns a description (--text) or a codes file (--codes) into scenes drawn by the trained decoder "
+      "(default model: data/models/default) or the codes-only baseline.",
+      "generate"};
   std::string text, codes_file, checkpoint, output, fcd, generator = "decoder";
   int samples = 1, threads = 1;
   uint64_t seed = 0;
@@ -43,7 +44,8 @@ int main(int argc, char** argv) {
   auto* c = app.add_option("--codes", codes_file, "a codes file (the prompt's answer format or JSON)");
   std::string input;
   long long scene_index = 0;
-  auto* in = app.add_option("--input", input, "a shard: rebuild one of its real windows from Psi's codes, on its own map");
+  auto* in =
+      app.add_option("--input", input, "a shard: rebuild one of its real windows from Psi's codes, on its own map");
   app.add_option("--scene", scene_index, "with --input: the window's index in the shard")->needs(in);
   t->excludes(c);
   in->excludes(t)->excludes(c);
@@ -80,12 +82,14 @@ int main(int argc, char** argv) {
     } else if (!codes_file.empty()) {
       request = itraj::pipeline::read_codes_file(codes_file, o.codes);
     } else {
-      request = itraj::pipeline::scene_from_text(text, [&] {
-                  itraj::pipeline::PipelineOptions b = o;
-                  b.generator = "baseline";
-                  b.generator_params.clear();
-                  return b;
-                }()).interpretation.codes;
+      request = itraj::pipeline::scene_from_text(text,
+                                                 [&] {
+                                                   itraj::pipeline::PipelineOptions b = o;
+                                                   b.generator = "baseline";
+                                                   b.generator_params.clear();
+                                                   return b;
+                                                 }())
+                    .interpretation.codes;
     }
     if (generator == "decoder") {
       o.generator_params["sample"] = samples > 1 ? "1" : "0";

@@ -31,25 +31,28 @@
 namespace {
 
 [[noreturn]] void no_llm(const char* what) {
-  ITRAJ_FAIL("%s needs the llm module, but this interpret was built without it (ITRAJ_WITH_LLM=OFF); only the "
-             "offline interpreter is available (--llm offline). Rebuild with -DITRAJ_WITH_LLM=ON (libcurl)",
-             what);
+  ITRAJ_FAIL(
+      "%s needs the llm module, but this interpret was built without it (ITRAJ_WITH_LLM=OFF); only the "
+      "offline interpreter is available (--llm offline). Rebuild with -DITRAJ_WITH_LLM=ON (libcurl)",
+      what);
 }
 
 }  // namespace
 #endif
 
 int main(int argc, char** argv) {
-  CLI::App app{"Turn an English traffic-scene description into the codes of the paper's prompt (map, vehicle and "
-               "interaction codes), offline or through an OpenAI-compatible LLM."};
+  CLI::App app{
+      "Turn an English traffic-scene description into the codes of the paper's prompt (map, vehicle and "
+      "interaction codes), offline or through an OpenAI-compatible LLM."};
   app.name("interpret");
   std::string text, llm = "offline", fmt = "text", base_url, model;
   uint64_t seed = 0;
   itraj::codes::CodeOptions options;  // the code book's defaults (the paper's setup)
   bool no_examples = false, show_prompt = false, strict = false;
   app.add_option("--text", text, "the description, e.g. \"The ego overtakes a slow truck.\"");
-  app.add_option("--llm", llm, "offline (rule-based, no network; the default) or openai (an OpenAI-compatible "
-                               "server from ITRAJ_LLM_BASE_URL / ITRAJ_LLM_MODEL / ITRAJ_LLM_API_KEY)")
+  app.add_option("--llm", llm,
+                 "offline (rule-based, no network; the default) or openai (an OpenAI-compatible "
+                 "server from ITRAJ_LLM_BASE_URL / ITRAJ_LLM_MODEL / ITRAJ_LLM_API_KEY)")
       ->check(CLI::IsMember({"offline", "openai"}));
   app.add_option("--format", fmt, "text (the prompt's answer format plus findings and notes) or json")
       ->check(CLI::IsMember({"text", "json"}));
@@ -108,10 +111,11 @@ int main(int argc, char** argv) {
     const std::string out = fmt == "json" ? itraj::text::report_json(result) : itraj::text::report_text(result);
     std::printf("%s\n", out.c_str());
     if (strict && (!result.not_understood.empty() || !result.impossible.empty())) {
-      std::fprintf(stderr,
-                   "interpret: --strict: %zu phrase(s) not understood or not placed, %zu impossible request(s) (see the "
-                   "report)\n",
-                   result.not_understood.size(), result.impossible.size());
+      std::fprintf(
+          stderr,
+          "interpret: --strict: %zu phrase(s) not understood or not placed, %zu impossible request(s) (see the "
+          "report)\n",
+          result.not_understood.size(), result.impossible.size());
       return 3;
     }
     return 0;

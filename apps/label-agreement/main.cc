@@ -12,8 +12,9 @@
 #include "interacttraj/io/shard.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"Confusion matrix of Psi's trajectory types against SUMO's labels (lane changes, "
-               "junction passages, stationary vehicles) on a corpus split. SUMO traffic is simulated."};
+  CLI::App app{
+      "Confusion matrix of Psi's trajectory types against SUMO's labels (lane changes, "
+      "junction passages, stationary vehicles) on a corpus split. SUMO traffic is simulated."};
   app.name("label-agreement");
   std::string data, split;
   long long max_scenes = -1;
@@ -21,7 +22,8 @@ int main(int argc, char** argv) {
   app.add_option("--data", data, "corpus directory (DIR/SPLIT/*.h5), a shard directory or a shard")->required();
   app.add_option("--split", split, "train, val or test (omit for a plain shard directory)");
   app.add_option("--max-scenes", max_scenes, "stop after this many windows");
-  app.add_option("--edge-margin-s", o.edge_margin_s, "lane changes this close to a window end are not scored")->capture_default_str();
+  app.add_option("--edge-margin-s", o.edge_margin_s, "lane changes this close to a window end are not scored")
+      ->capture_default_str();
   return itraj::apps::run(app, argc, argv, [&] {
     const auto shards = itraj::eval::resolve_shards(data, split);
     int64_t total = 0;
@@ -40,8 +42,8 @@ int main(int argc, char** argv) {
     }
     bar.finish();
     std::printf("%lld windows from %zu shard(s) of '%s'%s%s (SUMO traffic is simulated)\n\n%s",
-                static_cast<long long>(m.windows), shards.size(), data.c_str(),
-                split.empty() ? "" : ", split ", split.c_str(), m.to_markdown().c_str());
+                static_cast<long long>(m.windows), shards.size(), data.c_str(), split.empty() ? "" : ", split ",
+                split.c_str(), m.to_markdown().c_str());
     return 0;
   });
 }

@@ -11,7 +11,8 @@ int main(int argc, char** argv) {
       "Convert driving data into interacttraj shards: windows of --window-s seconds in the ego's "
       "frame, at most --max-agents vehicles within --range-m of the ego.\n"
       "  preprocess --source womd --input 'training_20s/*.tfrecord*' --output data/womd\n"
-      "  preprocess --source sumo --net n.net.xml --fcd fcd.xml.gz [--lanechanges lc.xml] [--ssm ssm.xml] --output DIR\n"
+      "  preprocess --source sumo --net n.net.xml --fcd fcd.xml.gz [--lanechanges lc.xml] [--ssm ssm.xml] --output "
+      "DIR\n"
       "  preprocess --source nuplan --db LOG.db --map MAP.gpkg --output DIR",
       "preprocess"};
   itraj::dataprep::PreprocessOptions o;
@@ -28,7 +29,8 @@ int main(int argc, char** argv) {
   app.add_option("--window-s", o.window.window_s, "window length in seconds")->capture_default_str();
   app.add_option("--stride-s", o.window.stride_s, "seconds between window starts")->capture_default_str();
   app.add_option("--max-agents", o.window.max_vehicles, "vehicles per window, the ego included")->capture_default_str();
-  app.add_option("--range-m", o.window.range_m, "half-width of the selection box around the ego")->capture_default_str();
+  app.add_option("--range-m", o.window.range_m, "half-width of the selection box around the ego")
+      ->capture_default_str();
   app.add_option("--threads", o.threads, "input files converted in parallel")->capture_default_str();
   app.add_option("--scenes-per-shard", o.scenes_per_shard, "windows per shard file")->capture_default_str();
   app.add_flag("--overwrite", o.overwrite, "replace an existing manifest.json in --output");
@@ -36,14 +38,14 @@ int main(int argc, char** argv) {
 
   return itraj::apps::run(app, argc, argv, [&] {
     const auto r = itraj::dataprep::preprocess(o);
-    std::printf("preprocess: %lld records read, %lld source scenes, %lld windows written to %zu "
-                "shard(s) in %s (%.2f s); %zu skipped\n",
-                static_cast<long long>(r.records_read), static_cast<long long>(r.source_scenes),
-                static_cast<long long>(r.scenes_written), r.shards.size(), o.output_dir.c_str(),
-                r.seconds, r.skipped.size());
+    std::printf(
+        "preprocess: %lld records read, %lld source scenes, %lld windows written to %zu "
+        "shard(s) in %s (%.2f s); %zu skipped\n",
+        static_cast<long long>(r.records_read), static_cast<long long>(r.source_scenes),
+        static_cast<long long>(r.scenes_written), r.shards.size(), o.output_dir.c_str(), r.seconds, r.skipped.size());
     for (const auto& s : r.skipped) {
-      std::fprintf(stderr, "  skipped: %s @ %lld: %s\n", s.file.c_str(),
-                   static_cast<long long>(s.offset), s.reason.c_str());
+      std::fprintf(stderr, "  skipped: %s @ %lld: %s\n", s.file.c_str(), static_cast<long long>(s.offset),
+                   s.reason.c_str());
     }
     return r.skipped.empty() ? 0 : 3;
   });

@@ -50,9 +50,8 @@ struct Flags {
 itraj::scene::Scene scene_from_shard(const std::string& path, long long index) {
   const itraj::io::ShardReader reader(path);
   ITRAJ_CHECK(index >= 0 && index < reader.num_scenes(),
-              "--scene %lld is out of range: shard '%s' holds %lld scenes (valid: 0..%lld)", index,
-              path.c_str(), static_cast<long long>(reader.num_scenes()),
-              static_cast<long long>(reader.num_scenes()) - 1);
+              "--scene %lld is out of range: shard '%s' holds %lld scenes (valid: 0..%lld)", index, path.c_str(),
+              static_cast<long long>(reader.num_scenes()), static_cast<long long>(reader.num_scenes()) - 1);
   return reader.read(index);
 }
 
@@ -70,10 +69,11 @@ itraj::scene::Scene scene_from_codes(const Flags& f) {
   const auto codes = itraj::pipeline::read_codes_file(f.codes, o.codes);
   auto r = itraj::pipeline::scene_from_codes(codes, o);
   const auto& a = r.agreement;
-  std::printf("render: %s; generator %s; %d vehicles; Psi of the drawn scene: types %d/%d, final regions %d/%d, "
-              "map code %s\n",
-              r.map_description.c_str(), r.generator.c_str(), a.rows, a.types_agree, a.rows, a.final_regions_agree,
-              a.interaction_rows, a.map_agrees ? "equal" : "different");
+  std::printf(
+      "render: %s; generator %s; %d vehicles; Psi of the drawn scene: types %d/%d, final regions %d/%d, "
+      "map code %s\n",
+      r.map_description.c_str(), r.generator.c_str(), a.rows, a.types_agree, a.rows, a.final_regions_agree,
+      a.interaction_rows, a.map_agrees ? "equal" : "different");
   for (const auto& m : a.mismatches) std::printf("  %s\n", m.c_str());
   return std::move(r.scene);
 }
@@ -97,9 +97,11 @@ int main(int argc, char** argv) {
 #ifdef ITRAJ_HAVE_DECODER
   itraj::inference::register_decoder_generator();
 #endif
-  CLI::App app{"Render one scene of a shard, or the scene a codes file implies, to a PNG still (full trajectories, final boxes) or an "
-               "animated GIF that plays the window in real time. The format follows --output's "
-               "extension (.png or .gif)."};
+  CLI::App app{
+      "Render one scene of a shard, or the scene a codes file implies, to a PNG still (full trajectories, final boxes) "
+      "or an "
+      "animated GIF that plays the window in real time. The format follows --output's "
+      "extension (.png or .gif)."};
   app.name("render");
   Flags f;
   auto* input = app.add_option("--input", f.input, "shard file (.h5) written by preprocess");
@@ -109,25 +111,20 @@ int main(int argc, char** argv) {
   input->excludes(codes);
   auto* lib = app.add_option("--map-library", f.map_library,
                              "with --codes: take the nearest map of this library (build-map-library)");
-  auto* proc = app.add_flag("--procedural", f.procedural,
-                            "with --codes: build the road from the map code (the default)");
+  auto* proc =
+      app.add_flag("--procedural", f.procedural, "with --codes: build the road from the map code (the default)");
   lib->excludes(proc)->needs(codes);
   proc->needs(codes);
-  app.add_option("--generator", f.generator,
-                 "with --codes: decoder (the trained model) or baseline (codes only)")
+  app.add_option("--generator", f.generator, "with --codes: decoder (the trained model) or baseline (codes only)")
       ->capture_default_str()
       ->needs(codes);
   app.add_option("--checkpoint", f.checkpoint,
                  "with --codes and the decoder: a checkpoint, run or model directory (default: data/models/default)")
       ->needs(codes);
   app.add_option("--scene", f.scene, "index of the scene in the shard")->capture_default_str();
-  app.add_option("--output", f.output, "output image: FILE.png (still) or FILE.gif (animation)")
-      ->required();
-  app.add_option("--width", f.width, "image width in pixels")
-      ->check(CLI::Range(16, 8192))
-      ->capture_default_str();
-  app.add_option("--height", f.height, "image height in pixels (default: --width)")
-      ->check(CLI::Range(16, 8192));
+  app.add_option("--output", f.output, "output image: FILE.png (still) or FILE.gif (animation)")->required();
+  app.add_option("--width", f.width, "image width in pixels")->check(CLI::Range(16, 8192))->capture_default_str();
+  app.add_option("--height", f.height, "image height in pixels (default: --width)")->check(CLI::Range(16, 8192));
   app.add_option("--range-m", f.range_m,
                  "half of the visible extent in metres, centred on the ego at step 0 "
                  "(default: fit the agents within 60 m)")
@@ -145,8 +142,7 @@ int main(int argc, char** argv) {
     (void)itraj::viz::format_for_path(f.output);
     const itraj::viz::RenderOptions options = render_options(f);
     ITRAJ_CHECK(!f.input.empty() || !f.codes.empty(), "give --input SHARD or --codes FILE (see --help)");
-    const itraj::scene::Scene scene =
-        f.codes.empty() ? scene_from_shard(f.input, f.scene) : scene_from_codes(f);
+    const itraj::scene::Scene scene = f.codes.empty() ? scene_from_shard(f.input, f.scene) : scene_from_codes(f);
     itraj::viz::render_file(scene, f.output, options);
     return 0;
   });

@@ -23,9 +23,10 @@ namespace fs = std::filesystem;
 using itraj::format;
 
 int main(int argc, char** argv) {
-  CLI::App app{"Converts one SUMO run into interaction-rich windows written as HDF5 shards.\n"
-               "  sumo-corpus --net n.net.xml --fcd fcd.xml.gz --lanechanges lc.xml --ssm ssm.xml\n"
-               "              --vtypes routes.rou.xml --output DIR --run-id grid3-s1"};
+  CLI::App app{
+      "Converts one SUMO run into interaction-rich windows written as HDF5 shards.\n"
+      "  sumo-corpus --net n.net.xml --fcd fcd.xml.gz --lanechanges lc.xml --ssm ssm.xml\n"
+      "              --vtypes routes.rou.xml --output DIR --run-id grid3-s1"};
   itraj::sources::SumoInputs in;
   itraj::sources::SumoReadOptions ro;
   itraj::dataprep::EgoSelectionOptions eo;
@@ -45,12 +46,16 @@ int main(int argc, char** argv) {
   app.add_option("--max-vehicles", wo.max_vehicles, "vehicles per window, ego included")->capture_default_str();
   app.add_option("--range-m", wo.range_m, "half-width of the selection box around the ego")->capture_default_str();
   app.add_option("--stride-s", eo.stride_s, "candidate window starts every STRIDE seconds")->capture_default_str();
-  app.add_option("--max-windows-per-vehicle", eo.max_windows_per_vehicle, "windows per ego vehicle")->capture_default_str();
+  app.add_option("--max-windows-per-vehicle", eo.max_windows_per_vehicle, "windows per ego vehicle")
+      ->capture_default_str();
   app.add_option("--min-gap-s", eo.min_gap_s, "minimum time between two windows of one ego")->capture_default_str();
-  app.add_option("--max-egos-per-start", eo.max_egos_per_start, "windows starting at the same step")->capture_default_str();
-  app.add_option("--plain-fraction", eo.plain_fraction, "non-interactive windows per interactive one")->capture_default_str();
+  app.add_option("--max-egos-per-start", eo.max_egos_per_start, "windows starting at the same step")
+      ->capture_default_str();
+  app.add_option("--plain-fraction", eo.plain_fraction, "non-interactive windows per interactive one")
+      ->capture_default_str();
   app.add_option("--seed", eo.seed, "tie-break seed of the ego selection")->capture_default_str();
-  app.add_option("--segment-s", ro.segment_s, "read the run in segments of this length (memory bound)")->capture_default_str();
+  app.add_option("--segment-s", ro.segment_s, "read the run in segments of this length (memory bound)")
+      ->capture_default_str();
   app.add_option("--follow-min-steps", ro.follow_min_steps, "shortest follow label in steps")->capture_default_str();
   app.add_option("--scenes-per-shard", scenes_per_shard, "windows per shard file")->capture_default_str();
   app.add_option("--compression", compression, "deflate level of the shards (0-9)")->capture_default_str();
@@ -104,42 +109,59 @@ int main(int argc, char** argv) {
 
     nlohmann::json j;
     j["run_id"] = run_id;
-    j["inputs"] = {{"net", in.net}, {"fcd", in.fcd}, {"lanechanges", in.lanechanges}, {"ssm", in.ssm},
-                   {"vtypes", in.vtypes}, {"tls_states", in.tls_states}};
+    j["inputs"] = {{"net", in.net}, {"fcd", in.fcd},       {"lanechanges", in.lanechanges},
+                   {"ssm", in.ssm}, {"vtypes", in.vtypes}, {"tls_states", in.tls_states}};
     j["windows"] = windows;
     j["interactive_windows"] = interactive;
     j["shards"] = nlohmann::json::array();
     for (const auto& e : shards.shards()) j["shards"].push_back(e.name);
     j["agents_in_windows"] = labels.agents;
     j["labels_in_windows"] = {{"lane_changes", labels.lane_changes}, {"turns", labels.turns},
-                              {"follows", labels.follows}, {"conflicts_following", labels.ssm_following},
+                              {"follows", labels.follows},           {"conflicts_following", labels.ssm_following},
                               {"conflicts_merging", labels.merging}, {"conflicts_crossing", labels.crossing}};
-    j["run"] = {{"timesteps", stats.timesteps}, {"vehicle_states", stats.vehicle_states},
-                {"person_states", stats.person_states}, {"agents", stats.agents},
-                {"unknown_types", stats.unknown_types}, {"lane_changes", stats.lane_changes},
-                {"junction_passages", stats.junction_passages}, {"follows", stats.follows},
-                {"conflicts", stats.conflicts}, {"conflicts_duplicate", stats.conflicts_duplicate},
-                {"labels_dropped", stats.labels_dropped}, {"segments", stats.segments}};
-    j["seconds"] = {{"total", seconds}, {"choose_and_cut", seconds_cut}, {"write", seconds_write},
+    j["run"] = {{"timesteps", stats.timesteps},
+                {"vehicle_states", stats.vehicle_states},
+                {"person_states", stats.person_states},
+                {"agents", stats.agents},
+                {"unknown_types", stats.unknown_types},
+                {"lane_changes", stats.lane_changes},
+                {"junction_passages", stats.junction_passages},
+                {"follows", stats.follows},
+                {"conflicts", stats.conflicts},
+                {"conflicts_duplicate", stats.conflicts_duplicate},
+                {"labels_dropped", stats.labels_dropped},
+                {"segments", stats.segments}};
+    j["seconds"] = {{"total", seconds},
+                    {"choose_and_cut", seconds_cut},
+                    {"write", seconds_write},
                     {"read", seconds - seconds_cut - seconds_write}};
-    j["options"] = {{"window_s", wo.window_s}, {"max_vehicles", wo.max_vehicles}, {"range_m", wo.range_m},
-                    {"stride_s", eo.stride_s}, {"max_windows_per_vehicle", eo.max_windows_per_vehicle},
-                    {"min_gap_s", eo.min_gap_s}, {"max_egos_per_start", eo.max_egos_per_start},
-                    {"plain_fraction", eo.plain_fraction}, {"seed", eo.seed}, {"segment_s", ro.segment_s},
+    j["options"] = {{"window_s", wo.window_s},
+                    {"max_vehicles", wo.max_vehicles},
+                    {"range_m", wo.range_m},
+                    {"stride_s", eo.stride_s},
+                    {"max_windows_per_vehicle", eo.max_windows_per_vehicle},
+                    {"min_gap_s", eo.min_gap_s},
+                    {"max_egos_per_start", eo.max_egos_per_start},
+                    {"plain_fraction", eo.plain_fraction},
+                    {"seed", eo.seed},
+                    {"segment_s", ro.segment_s},
                     {"follow_min_steps", ro.follow_min_steps}};
     if (!summary_path.empty()) {
       std::ofstream f(summary_path);
       ITRAJ_CHECK(f.good(), "--summary: cannot write '%s'", summary_path.c_str());
       f << j.dump(2) << "\n";
     }
-    std::printf("sumo-corpus %s: %lld windows (%lld interactive) in %zu shard(s), %lld vehicle states, "
-                "%.1f s (read %.1f, cut %.1f, write %.1f)\n",
-                run_id.c_str(), static_cast<long long>(windows), static_cast<long long>(interactive),
-                shards.shards().size(), static_cast<long long>(stats.vehicle_states), seconds,
-                seconds - seconds_cut - seconds_write, seconds_cut, seconds_write);
+    std::printf(
+        "sumo-corpus %s: %lld windows (%lld interactive) in %zu shard(s), %lld vehicle states, "
+        "%.1f s (read %.1f, cut %.1f, write %.1f)\n",
+        run_id.c_str(), static_cast<long long>(windows), static_cast<long long>(interactive), shards.shards().size(),
+        static_cast<long long>(stats.vehicle_states), seconds, seconds - seconds_cut - seconds_write, seconds_cut,
+        seconds_write);
     if (stats.unknown_types > 0) {
-      std::fprintf(stderr, "sumo-corpus %s: %lld agent(s) had a type found in no --vtypes file: SUMO's "
-                   "passenger size 5.0 x 1.8 m was used\n", run_id.c_str(), static_cast<long long>(stats.unknown_types));
+      std::fprintf(stderr,
+                   "sumo-corpus %s: %lld agent(s) had a type found in no --vtypes file: SUMO's "
+                   "passenger size 5.0 x 1.8 m was used\n",
+                   run_id.c_str(), static_cast<long long>(stats.unknown_types));
     }
     return 0;
   });

@@ -69,18 +69,21 @@ int main(int argc, char** argv) {
         return r.interrupted ? itraj::train::kExitInterrupted : 0;
       }
       if (r.replicas_checked) {
-        std::printf("train: the parameters and buffers of all %d ranks were identical at step %lld; %.1f s in "
-                    "collectives on rank 0\n",
-                    r.world_size, static_cast<long long>(r.step), r.collective_s);
+        std::printf(
+            "train: the parameters and buffers of all %d ranks were identical at step %lld; %.1f s in "
+            "collectives on rank 0\n",
+            r.world_size, static_cast<long long>(r.step), r.collective_s);
       }
-      std::printf("train: %s at step %lld in %.1f s; last loss %.4g; validation mADE %.3f m, mFDE %.3f m; checkpoint %s\n",
-                  r.interrupted ? "interrupted" : "finished", static_cast<long long>(r.step), r.wall_s, r.last_loss,
-                  r.last_validation.made_m, r.last_validation.mfde_m, r.last_checkpoint.c_str());
+      std::printf(
+          "train: %s at step %lld in %.1f s; last loss %.4g; validation mADE %.3f m, mFDE %.3f m; checkpoint %s\n",
+          r.interrupted ? "interrupted" : "finished", static_cast<long long>(r.step), r.wall_s, r.last_loss,
+          r.last_validation.made_m, r.last_validation.mfde_m, r.last_checkpoint.c_str());
       if (r.interrupted) return itraj::train::kExitInterrupted;
       if (!r.skipped.empty()) {
-        std::printf("train: %zu shard(s) left out (train.on_bad_shard = skip); %lld training window(s) skipped "
-                    "in all:\n",
-                    r.skipped.size(), static_cast<long long>(r.windows_skipped));
+        std::printf(
+            "train: %zu shard(s) left out (train.on_bad_shard = skip); %lld training window(s) skipped "
+            "in all:\n",
+            r.skipped.size(), static_cast<long long>(r.windows_skipped));
         for (const auto& k : r.skipped) std::printf("  skipped shard %s: %s\n", k.file.c_str(), k.reason.c_str());
         return itraj::train::kExitSkipped;
       }

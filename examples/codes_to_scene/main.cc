@@ -27,13 +27,13 @@ int main(int argc, char** argv) {
     const itraj::pipeline::CodesToScene r = itraj::pipeline::scene_from_codes(request, options);
     itraj::io::write_text_file(argv[3], itraj::io::scene_to_scenario_json(r.scene));
     std::printf("codes_to_scene: %zu vehicles, %d steps of %.2f s, generator %s, types agree %d/%d\n",
-                r.scene.agents.size(), r.scene.num_steps, r.scene.dt_s, r.generator.c_str(),
-                r.agreement.types_agree, r.agreement.rows);
+                r.scene.agents.size(), r.scene.num_steps, r.scene.dt_s, r.generator.c_str(), r.agreement.types_agree,
+                r.agreement.rows);
     for (size_t i = 0; i < r.scene.agents.size(); ++i) {
       const auto& s = r.scene.agents[i].states;
       if (s.empty()) continue;
-      std::printf("  V%zu: (%.1f, %.1f) m -> (%.1f, %.1f) m\n", i + 1, s.front().x_m, s.front().y_m,
-                  s.back().x_m, s.back().y_m);
+      std::printf("  V%zu: (%.1f, %.1f) m -> (%.1f, %.1f) m\n", i + 1, s.front().x_m, s.front().y_m, s.back().x_m,
+                  s.back().y_m);
     }
     return 0;
   } catch (const std::exception& e) {

@@ -58,7 +58,7 @@ TEST(CodeBook, SixRegionsNumberedClockwiseAsThePrompt) {
   // 2 back right [-150,-90), 1 front right [-90,-30).
   EXPECT_EQ(region_of(deg(0), 6), 0);
   EXPECT_EQ(region_of(deg(29), 6), 0);
-  EXPECT_EQ(region_of(deg(30), 6), 5);   // boundary: counter-clockwise side
+  EXPECT_EQ(region_of(deg(30), 6), 5);  // boundary: counter-clockwise side
   EXPECT_EQ(region_of(deg(60), 6), 5);
   EXPECT_EQ(region_of(deg(120), 6), 4);
   EXPECT_EQ(region_of(deg(180), 6), 3);

@@ -55,11 +55,11 @@ Scene world() {
     const double du = (t > 2 && t < 4.5) ? 6 * u * (1 - u) / 2.5 : 0.0;
     return st(-2 + 9 * t, 3.5 * u * u * (3 - 2 * u), std::atan2(3.5 * du, 9), 9, 3.5 * du);
   });
-  b.straight_agent({40, 7}, kPi, 0);        // stopped in the westbound lane
-  b.straight_agent({55, 10.5}, kPi, 8);     // westbound
-  b.straight_agent({26.75, -40}, kPi / 2, 7);  // northbound on the crossing road
+  b.straight_agent({40, 7}, kPi, 0);                                        // stopped in the westbound lane
+  b.straight_agent({55, 10.5}, kPi, 8);                                     // westbound
+  b.straight_agent({26.75, -40}, kPi / 2, 7);                               // northbound on the crossing road
   b.straight_agent({-21, 3.5}, 0, 9).invalidate(0, 10).invalidate(13, 80);  // window steps 0..2
-  b.straight_agent({-24, 0}, 0, 11).invalidate(25, 45);  // window steps 15..34 missing
+  b.straight_agent({-24, 0}, 0, 11).invalidate(25, 45);                     // window steps 15..34 missing
   b.straight_agent({5, -8}, kPi / 2, 1.3, AgentType::kPedestrian, 0.5, 0.5);
   Scene s = four_way(25, true, b.build());
   s.provenance.scenario_id = "invariance";
@@ -98,7 +98,8 @@ TEST(Invariance, TranslatedAndRotatedScenesGiveIdenticalCodes) {
       const Scene moved = scene::transform_scene(base_world, tf);
       const ExtractedCodes x = extract_codes_detailed(scene::cut_window(moved, 10, wo));
       EXPECT_EQ(x.codes, base.codes) << "angle " << angle << " shift " << shift.x << "," << shift.y << "\n"
-                                     << to_text(x.codes) << "vs\n" << to_text(base.codes);
+                                     << to_text(x.codes) << "vs\n"
+                                     << to_text(base.codes);
       EXPECT_EQ(x.agent_indices, base.agent_indices);
       EXPECT_EQ(x.map.ego_lane_id, base.map.ego_lane_id);
       // Psi on the moved source scene directly (not windowed: 80 steps in the world frame) moves

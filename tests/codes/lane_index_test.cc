@@ -33,12 +33,18 @@ void expect_identical(const ExtractedCodes& a, const ExtractedCodes& b, const st
     EXPECT_EQ(f.valid_steps, g.valid_steps);
     EXPECT_EQ(f.first_step, g.first_step);
     EXPECT_EQ(f.last_step, g.last_step);
-    for (const auto& [x, y] : {std::pair{f.diameter_m, g.diameter_m}, {f.min_speed_mps, g.min_speed_mps},
-                               {f.max_speed_mps, g.max_speed_mps}, {f.stop_speed_range_mps, g.stop_speed_range_mps},
-                               {f.longitudinal_m, g.longitudinal_m}, {f.lateral_m, g.lateral_m},
-                               {f.lateral_bisector_m, g.lateral_bisector_m}, {f.heading_change_rad, g.heading_change_rad},
-                               {f.lane_lateral_m, g.lane_lateral_m}, {f.lane_lateral_held_m, g.lane_lateral_held_m},
-                               {f.route_bend_rad, g.route_bend_rad}, {f.junction_turn_rad, g.junction_turn_rad}}) {
+    for (const auto& [x, y] : {std::pair{f.diameter_m, g.diameter_m},
+                               {f.min_speed_mps, g.min_speed_mps},
+                               {f.max_speed_mps, g.max_speed_mps},
+                               {f.stop_speed_range_mps, g.stop_speed_range_mps},
+                               {f.longitudinal_m, g.longitudinal_m},
+                               {f.lateral_m, g.lateral_m},
+                               {f.lateral_bisector_m, g.lateral_bisector_m},
+                               {f.heading_change_rad, g.heading_change_rad},
+                               {f.lane_lateral_m, g.lane_lateral_m},
+                               {f.lane_lateral_held_m, g.lane_lateral_held_m},
+                               {f.route_bend_rad, g.route_bend_rad},
+                               {f.junction_turn_rad, g.junction_turn_rad}}) {
       EXPECT_TRUE(same_bits(x, y)) << x << " vs " << y;
     }
     EXPECT_EQ(f.start_lane_id, g.start_lane_id);
@@ -65,8 +71,10 @@ void expect_identical(const ExtractedCodes& a, const ExtractedCodes& b, const st
 }
 
 void expect_scan_equals_index(const scene::Scene& s, const std::string& what) {
-  expect_identical(extract_codes_detailed(s, {}, LaneSearch::kIndexed), extract_codes_detailed(s, {}, LaneSearch::kScan), what);
-  EXPECT_EQ(extract_map_code(s, {}, nullptr, LaneSearch::kIndexed), extract_map_code(s, {}, nullptr, LaneSearch::kScan));
+  expect_identical(extract_codes_detailed(s, {}, LaneSearch::kIndexed),
+                   extract_codes_detailed(s, {}, LaneSearch::kScan), what);
+  EXPECT_EQ(extract_map_code(s, {}, nullptr, LaneSearch::kIndexed),
+            extract_map_code(s, {}, nullptr, LaneSearch::kScan));
 }
 
 constexpr const char* kFixture = "womd/motion_data_one_scenario.tfrecord";

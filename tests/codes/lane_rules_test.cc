@@ -153,7 +153,7 @@ TEST(LaneRules, SwingOfTheOffsetAlongAnSBendIsStraight) {
   const TrajectoryFeatures& f = x.features[0];
   EXPECT_LT(f.lane_lateral_m, -1.9);
   EXPECT_LT(f.lane_lateral_held_m, -1.75);  // the offset is held over the last second...
-  EXPECT_GT(f.route_bend_rad, deg(5));       // ...against a lane that bends
+  EXPECT_GT(f.route_bend_rad, deg(5));      // ...against a lane that bends
   EXPECT_EQ(f.end_lane_id, 1);
   EXPECT_FALSE(f.lane_graph_change);
   EXPECT_EQ(type_of(x, 0), TrajectoryType::kStraight);
@@ -293,8 +293,20 @@ Scene junction_window(SceneBuilder& b, bool flagged) {
   Scene s = window_of(b);
   add_lane(s, 1, straight({-100, 0}, {10, 0}));
   add_lane(s, 101, straight({10, 0}, {34, 0}), flagged);
-  add_lane(s, 102, sample([](double a) { return Vec2{10 + 12 * std::sin(a / 12), 12 - 12 * std::cos(a / 12)}; }, 6 * kPi), flagged);
-  add_lane(s, 103, sample([](double a) { return Vec2{10 + 8 * std::sin(a / 8), -8 + 8 * std::cos(a / 8)}; }, 4 * kPi), flagged);
+  add_lane(s, 102,
+           sample(
+               [](double a) {
+                 return Vec2{10 + 12 * std::sin(a / 12), 12 - 12 * std::cos(a / 12)};
+               },
+               6 * kPi),
+           flagged);
+  add_lane(s, 103,
+           sample(
+               [](double a) {
+                 return Vec2{10 + 8 * std::sin(a / 8), -8 + 8 * std::cos(a / 8)};
+               },
+               4 * kPi),
+           flagged);
   add_lane(s, 201, straight({34, 0}, {134, 0}));
   add_lane(s, 202, straight({22, 12}, {22, 112}));
   add_lane(s, 203, straight({18, -8}, {18, -108}));

@@ -49,8 +49,8 @@ bool same_codes(const SceneCodes& a, const SceneCodes& b) {
   if (a.vehicles.size() != b.vehicles.size() || a.interactions.size() != b.interactions.size()) return false;
   for (size_t i = 0; i < a.vehicles.size(); ++i) {
     const VehicleCode &u = a.vehicles[i], &v = b.vehicles[i];
-    if (u.region != v.region || u.distance != v.distance || u.direction != v.direction ||
-        u.speed != v.speed || u.type != v.type) {
+    if (u.region != v.region || u.distance != v.distance || u.direction != v.direction || u.speed != v.speed ||
+        u.type != v.type) {
       return false;
     }
     if (a.interactions[i].distance != b.interactions[i].distance ||

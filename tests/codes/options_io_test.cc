@@ -50,9 +50,12 @@ std::string error_of(const std::function<void()>& f) {
 // A value of the field's type that differs from the default and passes validate().
 std::string other_value(const CodeOptionField& f, const CodeOptions& o) {
   switch (f.type) {
-    case CodeOptionType::kDouble: return double_text(o.*(f.double_member) * 1.1 + 0.123456789012345);
-    case CodeOptionType::kInt: return std::to_string(o.*(f.int_member) + 2);
-    case CodeOptionType::kBool: return o.*(f.bool_member) ? "false" : "true";
+    case CodeOptionType::kDouble:
+      return double_text(o.*(f.double_member) * 1.1 + 0.123456789012345);
+    case CodeOptionType::kInt:
+      return std::to_string(o.*(f.int_member) + 2);
+    case CodeOptionType::kBool:
+      return o.*(f.bool_member) ? "false" : "true";
   }
   return "";
 }
@@ -85,10 +88,19 @@ TEST(CodeOptionsTable, CoversEveryFieldOfTheStructOnce) {
 TEST(CodeOptionsTable, MapCodeFieldsAreTheOnesTheMapLibraryIndexRecords) {
   // mapgen/library.cc writes exactly these keys into index.json (docs/maps.md); changing the set
   // changes the library format.
-  const std::set<std::string> expected = {
-      "lane_width_m",   "intersection_distance_gap_m", "distance_range_m",  "lane_match_max_distance_m",
-      "lane_match_max_heading_rad", "section_half_width_m", "lane_dedupe_m", "max_lane_gap_m",
-      "max_median_width_m", "junction_link_m", "arm_touch_m", "corridor_half_width_m", "max_lane_count"};
+  const std::set<std::string> expected = {"lane_width_m",
+                                          "intersection_distance_gap_m",
+                                          "distance_range_m",
+                                          "lane_match_max_distance_m",
+                                          "lane_match_max_heading_rad",
+                                          "section_half_width_m",
+                                          "lane_dedupe_m",
+                                          "max_lane_gap_m",
+                                          "max_median_width_m",
+                                          "junction_link_m",
+                                          "arm_touch_m",
+                                          "corridor_half_width_m",
+                                          "max_lane_count"};
   std::set<std::string> got;
   for (const CodeOptionField& f : code_option_fields())
     if (f.map_code) got.insert(f.name);

@@ -88,9 +88,10 @@ TEST(TextFormat, JsonLayout) {
   EXPECT_EQ(to_json(c, true),
             "{\"map_code\": [1, 0, 0, 0, -1, 1], \"vehicle_codes\": [[-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]], "
             "\"interaction_codes\": [[0, 0, 0, 0, 0, 0, 0, 0, 0, 0]]}");
-  EXPECT_EQ(to_json(c),
-            "{\n  \"map_code\": [1, 0, 0, 0, -1, 1],\n  \"vehicle_codes\": [\n    [-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]\n  ],\n"
-            "  \"interaction_codes\": [\n    [0, 0, 0, 0, 0, 0, 0, 0, 0, 0]\n  ]\n}");
+  EXPECT_EQ(
+      to_json(c),
+      "{\n  \"map_code\": [1, 0, 0, 0, -1, 1],\n  \"vehicle_codes\": [\n    [-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]\n  ],\n"
+      "  \"interaction_codes\": [\n    [0, 0, 0, 0, 0, 0, 0, 0, 0, 0]\n  ]\n}");
 }
 
 TEST(TextFormat, ToleratesProseBlankLinesDecorationAndOrder) {
@@ -131,8 +132,9 @@ TEST(TextFormat, AcceptsTheReferenceRepositorysVocabulary) {
 
 TEST(TextFormat, RejectsMalformedRowsNamingTheLine) {
   // Line 3 has 9 values.
-  EXPECT_CONTAINS(text_error("Vehicle Code:\n- 'V1': [-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]\n- 'V2': [5, 1, 0, 3, 3, 2, 2, 3, 3]\n"),
-                  "line 3: 'V2' row: expected 10 integers in the list, found 9");
+  EXPECT_CONTAINS(
+      text_error("Vehicle Code:\n- 'V1': [-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]\n- 'V2': [5, 1, 0, 3, 3, 2, 2, 3, 3]\n"),
+      "line 3: 'V2' row: expected 10 integers in the list, found 9");
   // A fraction.
   EXPECT_CONTAINS(text_error("Map Code:\n- 'Map': [2, 2, 0, 0, -1, 1.5]\n"),
                   "line 2: expected an integer (no fraction or exponent), found '1.5]'");
@@ -140,10 +142,12 @@ TEST(TextFormat, RejectsMalformedRowsNamingTheLine) {
   EXPECT_CONTAINS(text_error("Vehicle Code:\n- 'V1': [-1, 0, 0, 9, 4, 4, 4, 4, 4, 1]\n"),
                   "line 2: 'V1' row: dim 3 (speed at sample 0) must be in [0, 8] or -1 (missing), found 9");
   // Distance 4 > 3 (60 m in 15 m bins).
-  EXPECT_CONTAINS(text_error("Vehicle Code:\n\n- 'V1': [-1, 4, 0, 4, 4, 4, 4, 4, 4, 1]\n"), "line 3: 'V1' row: dim 1 (distance)");
+  EXPECT_CONTAINS(text_error("Vehicle Code:\n\n- 'V1': [-1, 4, 0, 4, 4, 4, 4, 4, 4, 1]\n"),
+                  "line 3: 'V1' row: dim 1 (distance)");
   // Rows out of order.
-  EXPECT_CONTAINS(text_error("Vehicle Code:\n- 'V1': [-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]\n- 'V3': [5, 1, 0, 3, 3, 2, 2, 3, 3, 4]\n"),
-                  "line 3: expected row 'V2' in the Vehicle Code block, found 'V3'");
+  EXPECT_CONTAINS(
+      text_error("Vehicle Code:\n- 'V1': [-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]\n- 'V3': [5, 1, 0, 3, 3, 2, 2, 3, 3, 4]\n"),
+      "line 3: expected row 'V2' in the Vehicle Code block, found 'V3'");
   // The interaction row needs '|'.
   EXPECT_CONTAINS(text_error("Interaction Code:\n- 'I1': [0, 0, 0, 0, 0] [0, 0, 0, 0, 0]\n"),
                   "line 2: expected '|' between the distance and the region lists");
@@ -179,17 +183,20 @@ TEST(TextFormat, RejectsMissingDuplicateAndEmptyBlocks) {
 
 TEST(TextFormat, RejectsARowAfterProseThatEndedItsBlock) {
   const std::string m = "Map Code:\n- 'Map': [2, 2, 0, 0, -1, 1]\n";
-  const std::string i = "Interaction Code:\n- 'I1': [0, 0, 0, 0, 0] | [0, 0, 0, 0, 0]\n- 'I2': [1, 1, 1, 0, 0] | [5, 5, 0, 0, 0]\n";
+  const std::string i =
+      "Interaction Code:\n- 'I1': [0, 0, 0, 0, 0] | [0, 0, 0, 0, 0]\n- 'I2': [1, 1, 1, 0, 0] | [5, 5, 0, 0, 0]\n";
   // Line 3 (prose) ends the Vehicle Code block; V2 on line 4 used to be dropped silently.
   EXPECT_CONTAINS(text_error("Vehicle Code:\n- 'V1': [-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]\nNow the second car:\n"
-                             "- 'V2': [5, 1, 0, 3, 3, 2, 2, 3, 3, 4]\n" + m + i),
+                             "- 'V2': [5, 1, 0, 3, 3, 2, 2, 3, 3, 4]\n" +
+                             m + i),
                   "line 4: row 'V2' comes after the 'Vehicle Code:' block ended at line 3 (prose between rows is "
                   "not allowed; keep each block's rows contiguous");
   // Any row shape counts ('*' bullet, double quotes, no bullet): an 'I2' row on line 6 after the
   // prose on line 4 ended the Interaction block (blank lines 3 and 5 do not end it or excuse it).
   const std::string v = "Vehicle Code:\n- 'V1': [-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]\n";
   EXPECT_CONTAINS(text_error("Interaction Code:\n* \"I1\": [0, 0, 0, 0, 0] | [0, 0, 0, 0, 0]\n\nThe second one:\n\n"
-                             "'I2': [1, 1, 1, 0, 0] | [5, 5, 0, 0, 0]\n" + v + m),
+                             "'I2': [1, 1, 1, 0, 0] | [5, 5, 0, 0, 0]\n" +
+                             v + m),
                   "line 6: row 'I2' comes after the 'Interaction Code:' block ended at line 4");
   // After the last block, a row-shaped line is an error too (line 7 ends the Map block).
   EXPECT_CONTAINS(text_error(v + "Interaction Code:\n- 'I1': [0, 0, 0, 0, 0] | [0, 0, 0, 0, 0]\n" + m +
@@ -223,7 +230,8 @@ TEST(TextFormat, EgoOnlyCodesRoundTripThroughTextAndJson) {
 TEST(TextFormat, NeverEvaluatesAnything) {
   EXPECT_CONTAINS(text_error("Vehicle Code:\n- 'V1': __import__('os').system('rm -rf /')\n"),
                   "line 2: expected '[' opening the list");
-  EXPECT_CONTAINS(text_error("Vehicle Code:\n- 'V1': [1+1, 0, 0, 4, 4, 4, 4, 4, 4, 1]\n"), "line 2: expected ',' or ']'");
+  EXPECT_CONTAINS(text_error("Vehicle Code:\n- 'V1': [1+1, 0, 0, 4, 4, 4, 4, 4, 4, 1]\n"),
+                  "line 2: expected ',' or ']'");
 }
 
 TEST(TextFormat, MissingSamplesCanBeForbidden) {
@@ -232,17 +240,19 @@ TEST(TextFormat, MissingSamplesCanBeForbidden) {
   std::string t = kExampleText;
   EXPECT_CONTAINS(text_error(t, strict), "line 4: 'V3' row: dim 4 (speed at sample 1) must be in [0, 8], found -1");
   // The ego's region -1 is the ego sentinel, not a missing sample: fine even when strict.
-  EXPECT_EQ(text_error("Vehicle Code:\n- 'V1': [-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]\nMap Code:\n- 'Map': [1, 0, 0, 0, -1, 1]\n"
-                       "Interaction Code:\n- 'I1': [0, 0, 0, 0, 0] | [0, 0, 0, 0, 0]\n",
-                       strict),
-            "");
+  EXPECT_EQ(
+      text_error("Vehicle Code:\n- 'V1': [-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]\nMap Code:\n- 'Map': [1, 0, 0, 0, -1, 1]\n"
+                 "Interaction Code:\n- 'I1': [0, 0, 0, 0, 0] | [0, 0, 0, 0, 0]\n",
+                 strict),
+      "");
 }
 
 TEST(TextFormat, AblationRangesComeFromTheOptions) {
   // With 8 regions region 7 is fine, with the default 6 it is not.
-  const std::string t = "Vehicle Code:\n- 'V1': [-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]\n- 'V2': [7, 0, 0, 4, 4, 4, 4, 4, 4, 1]\n"
-                        "Map Code:\n- 'Map': [1, 0, 0, 0, -1, 1]\nInteraction Code:\n"
-                        "- 'I1': [0, 0, 0, 0, 0] | [0, 0, 0, 0, 0]\n- 'I2': [5, 5, 5, 5, 5] | [7, 7, 7, 7, 7]\n";
+  const std::string t =
+      "Vehicle Code:\n- 'V1': [-1, 0, 0, 4, 4, 4, 4, 4, 4, 1]\n- 'V2': [7, 0, 0, 4, 4, 4, 4, 4, 4, 1]\n"
+      "Map Code:\n- 'Map': [1, 0, 0, 0, -1, 1]\nInteraction Code:\n"
+      "- 'I1': [0, 0, 0, 0, 0] | [0, 0, 0, 0, 0]\n- 'I2': [5, 5, 5, 5, 5] | [7, 7, 7, 7, 7]\n";
   CodeOptions o;
   o.num_regions = 8;
   o.interaction_distance_gap_m = 10;  // 0..5
@@ -254,12 +264,14 @@ TEST(JsonFormat, ToleratesFencesAndRejectsWithLineAndColumn) {
   const std::string good = "```json\n" + to_json(example()) + "\n```\nDone.";
   EXPECT_EQ(parse_json(good), example());
   // Row 1 of vehicle_codes has 9 values; the row starts on line 4, column 5.
-  EXPECT_CONTAINS(json_error("{\n  \"map_code\": [1, 0, 0, 0, -1, 1],\n  \"vehicle_codes\": [[-1, 0, 0, 4, 4, 4, 4, 4, 4, 1],\n"
-                             "    [5, 1, 0, 3, 3, 2, 2, 3, 3]],\n  \"interaction_codes\": []\n}"),
-                  "line 4, column 5: vehicle_codes[1]: expected 10 integers, found 9");
+  EXPECT_CONTAINS(
+      json_error("{\n  \"map_code\": [1, 0, 0, 0, -1, 1],\n  \"vehicle_codes\": [[-1, 0, 0, 4, 4, 4, 4, 4, 4, 1],\n"
+                 "    [5, 1, 0, 3, 3, 2, 2, 3, 3]],\n  \"interaction_codes\": []\n}"),
+      "line 4, column 5: vehicle_codes[1]: expected 10 integers, found 9");
   EXPECT_CONTAINS(json_error("{\"map_code\": [1, 0, 0, 0, -1, 1], \"vehicle_codes\": [], \"extra\": 1}"),
                   "line 1, column 56: unknown key \"extra\"");
-  EXPECT_CONTAINS(json_error("{\"map_code\": [1, 0, 0, 0, -1, 1.0]}"), "line 1, column 31: expected an integer (no fraction");
+  EXPECT_CONTAINS(json_error("{\"map_code\": [1, 0, 0, 0, -1, 1.0]}"),
+                  "line 1, column 31: expected an integer (no fraction");
   EXPECT_CONTAINS(json_error("{\"map_code\": [1, 0, 0, 0, -1, 1], \"map_code\": [1, 0, 0, 0, -1, 1]}"),
                   "a second \"map_code\" key");
   EXPECT_CONTAINS(json_error("{\"map_code\": [1, 0, 0, 0, -1, 1], \"vehicle_codes\": []}"),
@@ -268,7 +280,8 @@ TEST(JsonFormat, ToleratesFencesAndRejectsWithLineAndColumn) {
   EXPECT_CONTAINS(json_error("{\"map_code\": [1, 0, 0, 0, -1, 1]\n\"vehicle_codes\": []}"),
                   "line 2, column 1: expected ',' or '}'");
   EXPECT_CONTAINS(json_error("no json here"), "expected a JSON object '{'");
-  EXPECT_CONTAINS(json_error("{\"map_code\": [1, 0, 0, 0, 9, 1]}"), "map_code: dim 4 (distance to intersection) must be in [-1, 3]");
+  EXPECT_CONTAINS(json_error("{\"map_code\": [1, 0, 0, 0, 9, 1]}"),
+                  "map_code: dim 4 (distance to intersection) must be in [-1, 3]");
   EXPECT_CONTAINS(json_error("{\"map_code\": [1, 0, 0, 0, -1, 01]}"), "without leading zeros");
   EXPECT_CONTAINS(json_error("{\"interaction_codes\": [[0, 0, 0, 0, 0, 0, 0, 0, 0, 6]]}"),
                   "interaction_codes[0]: dim 9 (region at sample 4) must be in [0, 5]");
@@ -279,7 +292,8 @@ TEST(JsonFormat, RejectsEmptyRowListsAsTheTextFormatDoes) {
   // rows"), and the ego's rows are required, so JSON rejects [] too, at the '[' (column 44 and 67:
   // 1-based offsets of the two "[]" in the input).
   const std::string none = "{\"map_code\":[2,2,0,0,-1,1],\"vehicle_codes\":[],\"interaction_codes\":[]}";
-  EXPECT_CONTAINS(json_error(none), "line 1, column 44: vehicle_codes: expected at least the ego row 'V1', found 0 rows");
+  EXPECT_CONTAINS(json_error(none),
+                  "line 1, column 44: vehicle_codes: expected at least the ego row 'V1', found 0 rows");
   const std::string no_interactions =
       "{\"map_code\":[2,2,0,0,-1,1],\"vehicle_codes\":[[-1,0,0,4,4,4,4,4,4,1]],\"interaction_codes\":[]}";
   EXPECT_CONTAINS(json_error(no_interactions),

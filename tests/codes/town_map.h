@@ -23,8 +23,8 @@ namespace itraj::test::town {
 using geometry::Vec2;
 
 struct TownOptions {
-  int roads = 5;              ///< roads per direction (roads x roads junctions)
-  double spacing_m = 40.0;    ///< between parallel roads
+  int roads = 5;            ///< roads per direction (roads x roads junctions)
+  double spacing_m = 40.0;  ///< between parallel roads
   double junction_half_m = 8.0;
   int vehicles = 32;
   uint32_t seed = 1;
@@ -133,7 +133,8 @@ inline scene::Scene make_town(const TownOptions& o = {}) {
         if (pi < 0 || pj < 0 || pi >= n || pj >= n) {
           for (int k = 0; k < 2; ++k) {
             const Vec2 off = rot({0, -(1.75 + 3.5 * k)}, q), u = rot({1, 0}, q);
-            in_lane[{i, j, q, k}] = add(detail::sample_segment(centre(i, j) - u * (h + 60) + off, centre(i, j) - u * h + off), false);
+            in_lane[{i, j, q, k}] =
+                add(detail::sample_segment(centre(i, j) - u * (h + 60) + off, centre(i, j) - u * h + off), false);
           }
         }
       }
@@ -153,10 +154,12 @@ inline scene::Scene make_town(const TownOptions& o = {}) {
           link(st, out_lane.at({i, j, q, k}));
         }
         const int inner = in_lane.at({i, j, q, 0}), outer = in_lane.at({i, j, q, 1});
-        const int left = add(detail::sample_quarter(s.map.lanes[static_cast<size_t>(inner)].centerline.back(), u, +1, h + 1.75), true);
+        const int left = add(
+            detail::sample_quarter(s.map.lanes[static_cast<size_t>(inner)].centerline.back(), u, +1, h + 1.75), true);
         link(inner, left);
         link(left, out_lane.at({i, j, (q + 1) % 4, 0}));
-        const int right = add(detail::sample_quarter(s.map.lanes[static_cast<size_t>(outer)].centerline.back(), u, -1, h - 5.25), true);
+        const int right = add(
+            detail::sample_quarter(s.map.lanes[static_cast<size_t>(outer)].centerline.back(), u, -1, h - 5.25), true);
         link(outer, right);
         link(right, out_lane.at({i, j, (q + 3) % 4, 1}));
       }
@@ -176,7 +179,8 @@ inline scene::Scene make_town(const TownOptions& o = {}) {
     return -1;
   };
   for (int v = 0; v < o.vehicles; ++v) {
-    const int start = v == 0 ? out_lane.at({n / 2, n / 2, 0, 0}) : roads[static_cast<size_t>(u01(rng) * roads.size()) % roads.size()];
+    const int start =
+        v == 0 ? out_lane.at({n / 2, n / 2, 0, 0}) : roads[static_cast<size_t>(u01(rng) * roads.size()) % roads.size()];
     detail::Chain c;
     int lane = start;
     for (int hop = 0; hop < 8 && lane >= 0; ++hop) {

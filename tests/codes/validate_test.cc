@@ -32,31 +32,25 @@ std::vector<std::string> rules_of(const std::vector<Violation>& v) {
 
 }  // namespace
 
-TEST(Validate, CleanCodesHaveNoViolations) {
-  EXPECT_TRUE(validate_codes(valid_codes()).empty());
-}
+TEST(Validate, CleanCodesHaveNoViolations) { EXPECT_TRUE(validate_codes(valid_codes()).empty()); }
 
 TEST(Validate, ReportsEveryViolationNotJustTheFirst) {
   SceneCodes c = valid_codes();
   c.map.intersection_distance = -1;  // no intersection: the ego's right turn is now illegal
   c.map.perpendicular_up_lanes = c.map.perpendicular_down_lanes = 0;
   c.vehicles[0].type = static_cast<int>(TrajectoryType::kLeftLaneChange);  // replaced: ego LC left...
-  c.map.ego_lane = 2;                                                     // ...from the leftmost lane
-  c.vehicles[1].type = static_cast<int>(TrajectoryType::kLeftTurn);       // V2 turns without intersection
-  c.vehicles[2].speed[4] = 3;                                             // V3 stops at speed bin 3
-  c.vehicles[2].direction = 2;                                            // V3 perpendicular, no intersection
-  c.interactions[0].distance[2] = 1;                                      // I1 not all zero
-  c.interactions.pop_back();                                              // one row short
+  c.map.ego_lane = 2;                                                      // ...from the leftmost lane
+  c.vehicles[1].type = static_cast<int>(TrajectoryType::kLeftTurn);        // V2 turns without intersection
+  c.vehicles[2].speed[4] = 3;                                              // V3 stops at speed bin 3
+  c.vehicles[2].direction = 2;                                             // V3 perpendicular, no intersection
+  c.interactions[0].distance[2] = 1;                                       // I1 not all zero
+  c.interactions.pop_back();                                               // one row short
   c.interactions.push_back(InteractionCode::from_array({1, 1, 0, 0, 0, 0, 0, 0, 5, 4}));
-  c.interactions.push_back(InteractionCode{});                            // one row too many
+  c.interactions.push_back(InteractionCode{});  // one row too many
   const auto v = validate_codes(c);
   const std::vector<std::string> expected = {
-      "codes interaction_count",
-      "V1[9] lane_change_left_from_leftmost_lane",
-      "V2[9] turn_needs_intersection",
-      "V3[7] stop_speed",
-      "V3[2] perpendicular_needs_intersection",
-      "I1[2] interaction_ego_row",
+      "codes interaction_count", "V1[9] lane_change_left_from_leftmost_lane", "V2[9] turn_needs_intersection",
+      "V3[7] stop_speed",        "V3[2] perpendicular_needs_intersection",    "I1[2] interaction_ego_row",
   };
   EXPECT_EQ(rules_of(v), expected);
   for (const auto& x : v) EXPECT_FALSE(x.message.empty());
@@ -99,7 +93,7 @@ TEST(Validate, EgoRowAndMapConventions) {
   c.vehicles[0].region = 2;
   c.vehicles[0].distance = 1;
   c.vehicles[1].region = -1;  // (I2's start is then not compared: V2 has no region)
-  c.map.ego_lane = 3;  // only 2 same-direction lanes
+  c.map.ego_lane = 3;         // only 2 same-direction lanes
   c.map.opposite_lanes = 0;
   c.vehicles[2].direction = 1;  // opposite needs an opposite lane
   const auto v = validate_codes(c);

@@ -146,10 +146,10 @@ TEST(VehicleCode, RegionsAndDistancesAroundTheEgo) {
 
 TEST(VehicleCode, DirectionClassesAtStepZero) {
   auto b = with_ego();
-  b.straight_agent({30, 7}, kPi, 10);         // opposite: |180| > 135 -> 1
-  b.straight_agent({31, -20}, kPi / 2, 10);   // heading +90: perpendicular up -> 2
-  b.straight_agent({32, 20}, -kPi / 2, 10);   // heading -90: perpendicular down -> 3
-  b.straight_agent({33, 3.5}, deg(40), 10);   // 40 deg < 45: parallel same -> 0
+  b.straight_agent({30, 7}, kPi, 10);           // opposite: |180| > 135 -> 1
+  b.straight_agent({31, -20}, kPi / 2, 10);     // heading +90: perpendicular up -> 2
+  b.straight_agent({32, 20}, -kPi / 2, 10);     // heading -90: perpendicular down -> 3
+  b.straight_agent({33, 3.5}, deg(40), 10);     // 40 deg < 45: parallel same -> 0
   b.straight_agent({34, -3.5}, deg(-140), 10);  // |-140| > 135: opposite -> 1
   const SceneCodes c = extract_codes(as_window(b));
   ASSERT_EQ(c.vehicles.size(), 6u);
@@ -283,7 +283,8 @@ TEST(TrajectoryType, FollowingACurvedRoadIsStraight) {
   auto b = with_ego();
   b.agent_from([](double t) {
     const double phi = 15 * t / 300;
-    return state(300 * std::sin(phi) + 10, -3.5 + 300 * (1 - std::cos(phi)), phi, 15 * std::cos(phi), 15 * std::sin(phi));
+    return state(300 * std::sin(phi) + 10, -3.5 + 300 * (1 - std::cos(phi)), phi, 15 * std::cos(phi),
+                 15 * std::sin(phi));
   });
   const ExtractedCodes x = extract_codes_detailed(as_window(b));
   EXPECT_GT(x.features[1].lateral_m, 8.5);
@@ -322,12 +323,12 @@ TEST(InteractionCode, RegionsFollowTheEgosCurrentHeading) {
 
 TEST(Rows, OnlyVehiclesValidAtStepZeroNearestFirstEgoFirst) {
   SceneBuilder b(50, 0.1);
-  b.straight_agent({40, 0}, 0, 5);                                      // 0: vehicle, 40 m
-  b.straight_agent({0, 0}, 0, 10);                                      // 1: the ego
-  b.straight_agent({5, 2}, 0, 1.4, AgentType::kPedestrian, 0.5, 0.5);   // 2: pedestrian, skipped
-  b.straight_agent({-8, 0}, 0, 10, AgentType::kCyclist, 1.8, 0.6);      // 3: cyclist, skipped
-  b.straight_agent({12, 3.5}, 0, 8);                                    // 4: vehicle, 12.5 m
-  b.straight_agent({6, 0}, 0, 8).invalidate(0, 1);                      // 5: invalid at step 0
+  b.straight_agent({40, 0}, 0, 5);                                     // 0: vehicle, 40 m
+  b.straight_agent({0, 0}, 0, 10);                                     // 1: the ego
+  b.straight_agent({5, 2}, 0, 1.4, AgentType::kPedestrian, 0.5, 0.5);  // 2: pedestrian, skipped
+  b.straight_agent({-8, 0}, 0, 10, AgentType::kCyclist, 1.8, 0.6);     // 3: cyclist, skipped
+  b.straight_agent({12, 3.5}, 0, 8);                                   // 4: vehicle, 12.5 m
+  b.straight_agent({6, 0}, 0, 8).invalidate(0, 1);                     // 5: invalid at step 0
   b.ego(1);
   Scene s = as_window(b);
   const ExtractedCodes x = extract_codes_detailed(s);
@@ -497,9 +498,9 @@ TEST(TrajectoryType, MergeFromACurvedRampIsALaneChange) {
       const double vy = 3.5 * dsmooth(t, 2.0, 4.5);
       return state(x, -3.5 + dy, std::atan2(vy, v), v, vy);
     });
-    b.lane(1, {{-100, 0}, {100, 0}});  // main lane
+    b.lane(1, {{-100, 0}, {100, 0}});                                                  // main lane
     b.lane(2, {{-20 - 60 * std::cos(a), -3.5 - 60 * std::sin(a)}, {-20, -3.5}}, {3});  // ramp
-    b.lane(3, {{-20, -3.5}, {60, -3.5}}, {}, {2});  // acceleration lane (ends)
+    b.lane(3, {{-20, -3.5}, {60, -3.5}}, {}, {2});                                     // acceleration lane (ends)
     Scene w = b.build();
     w.frame = scene::FrameKind::kEgoAtWindowStart;
     return w;

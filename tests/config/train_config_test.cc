@@ -236,28 +236,36 @@ TEST(TrainConfig, UnknownKeyNamesFileLineKeyAndListsTheKnownKeys) {
   EXPECT_HAS(c, "corridor_half_width_m");
 
   const std::string s = parse_error("data:\n  workers: 1\ntrian:\n  lr: 1\n");
-  EXPECT_HAS(s, "my.yaml:3: unknown section 'trian' (did you mean 'train'?); the sections are: data, codes, model, "
-                "loss, train");
+  EXPECT_HAS(s,
+             "my.yaml:3: unknown section 'trian' (did you mean 'train'?); the sections are: data, codes, model, "
+             "loss, train");
 
-  EXPECT_HAS(parse_error("train:\n  lr: 1e-3\n  lr: 1e-4\n"), "my.yaml:3: train.lr: duplicate key (first given at my.yaml:2)");
+  EXPECT_HAS(parse_error("train:\n  lr: 1e-3\n  lr: 1e-4\n"),
+             "my.yaml:3: train.lr: duplicate key (first given at my.yaml:2)");
 }
 
 TEST(TrainConfig, WrongTypeNamesExpectedAndFound) {
   EXPECT_HAS(parse_error("train:\n  lr: fast\n"), "my.yaml:2: train.lr: expected a number, found 'fast'");
-  EXPECT_HAS(parse_error("\n\ntrain:\n  batch_size: 3.5\n"), "my.yaml:4: train.batch_size: expected an integer, found '3.5'");
-  EXPECT_HAS(parse_error("model:\n  slot_query: maybe\n"), "model.slot_query: expected a boolean (true/false), found 'maybe'");
+  EXPECT_HAS(parse_error("\n\ntrain:\n  batch_size: 3.5\n"),
+             "my.yaml:4: train.batch_size: expected an integer, found '3.5'");
+  EXPECT_HAS(parse_error("model:\n  slot_query: maybe\n"),
+             "model.slot_query: expected a boolean (true/false), found 'maybe'");
   EXPECT_HAS(parse_error("model:\n  d_model: [1, 2]\n"), "my.yaml:2: model.d_model: expected an integer, found a list");
-  EXPECT_HAS(parse_error("model:\n  variant: {a: 1}\n"), "my.yaml:2: model.variant: expected a string, found a mapping");
+  EXPECT_HAS(parse_error("model:\n  variant: {a: 1}\n"),
+             "my.yaml:2: model.variant: expected a string, found a mapping");
   EXPECT_HAS(parse_error("train:\n  lr:\n"), "train.lr: expected a number, found nothing (null)");
   EXPECT_HAS(parse_error("train:\n  seed: -1\n"), "train.seed: expected an integer >= 0, found '-1'");
-  EXPECT_HAS(parse_error("codes:\n  num_regions: six\n"), "my.yaml:2: codes.num_regions: expected an integer, found 'six'");
+  EXPECT_HAS(parse_error("codes:\n  num_regions: six\n"),
+             "my.yaml:2: codes.num_regions: expected an integer, found 'six'");
   EXPECT_HAS(parse_error("train: 5\n"), "my.yaml:1: train: expected a mapping of keys");
-  EXPECT_HAS(parse_error("- a\n- b\n"), "my.yaml:1: expected a mapping of sections (data, codes, model, loss, train), "
-                                        "found a list");
+  EXPECT_HAS(parse_error("- a\n- b\n"),
+             "my.yaml:1: expected a mapping of sections (data, codes, model, loss, train), "
+             "found a list");
 }
 
 TEST(TrainConfig, OutOfRangeNamesKeyRangeAndValue) {
-  EXPECT_HAS(parse_error("model:\n  dropout: 1.5\n"), "my.yaml:2: model.dropout: expected a number in [0, 1), found 1.5");
+  EXPECT_HAS(parse_error("model:\n  dropout: 1.5\n"),
+             "my.yaml:2: model.dropout: expected a number in [0, 1), found 1.5");
   EXPECT_HAS(parse_error("train:\n  lr: 0\n"), "my.yaml:2: train.lr: expected a number > 0, found 0");
   EXPECT_HAS(parse_error("data:\n  workers: 0\n"), "my.yaml:2: data.workers: expected an integer >= 1, found 0");
   EXPECT_HAS(parse_error("model:\n  variant: big\n"),
@@ -265,8 +273,9 @@ TEST(TrainConfig, OutOfRangeNamesKeyRangeAndValue) {
   EXPECT_HAS(parse_error("model:\n  pe_dim: 7\n"), "my.yaml:2: model.pe_dim: expected an even integer");
 
   const std::string heads = parse_error("model:\n  d_model: 96\n  map_dim: 48\n  num_heads: 5\n");
-  EXPECT_HAS(heads, "my.yaml:4: model.num_heads: expected model.d_model divisible by model.num_heads (d_model 96, "
-                    "num_heads 5)");
+  EXPECT_HAS(heads,
+             "my.yaml:4: model.num_heads: expected model.d_model divisible by model.num_heads (d_model 96, "
+             "num_heads 5)");
   const std::string fusion = parse_error("model:\n  d_model: 96\n  map_dim: 48\n  fusion_heads: 5\n");
   EXPECT_HAS(fusion, "model.fusion_heads: expected model.d_model divisible by model.fusion_heads");
 
@@ -307,10 +316,9 @@ TEST(TrainConfig, MissingSectionsAndKeysTakeTheirDefaults) {
 // ---- --set overrides ----------------------------------------------------------------------------
 
 TEST(TrainConfig, OverridesApplyAfterTheFile) {
-  const TrainConfig c = parse_train_config(
-      "train:\n  lr: 1e-3\ndata:\n  train: x\n", "my.yaml",
-      {"train.lr=1e-4", "data.train=[a, b]", "codes.num_regions=8", "model.slot_query=false", "data.val=v",
-       "train.device=cuda", "data.test="});
+  const TrainConfig c = parse_train_config("train:\n  lr: 1e-3\ndata:\n  train: x\n", "my.yaml",
+                                           {"train.lr=1e-4", "data.train=[a, b]", "codes.num_regions=8",
+                                            "model.slot_query=false", "data.val=v", "train.device=cuda", "data.test="});
   EXPECT_EQ(c.train.lr, 1e-4);
   EXPECT_EQ(c.data.train, (std::vector<std::string>{"a", "b"}));
   EXPECT_EQ(c.data.val, std::vector<std::string>{"v"});
@@ -323,7 +331,8 @@ TEST(TrainConfig, OverridesApplyAfterTheFile) {
 }
 
 TEST(TrainConfig, BadOverrideNamesItself) {
-  EXPECT_HAS(parse_error("", {"train.lr=fast"}), "my.yaml: --set 'train.lr=fast': train.lr: expected a number, found 'fast'");
+  EXPECT_HAS(parse_error("", {"train.lr=fast"}),
+             "my.yaml: --set 'train.lr=fast': train.lr: expected a number, found 'fast'");
   EXPECT_HAS(parse_error("", {"trainlr=1"}), "--set 'trainlr=1': expected section.key=value");
   EXPECT_HAS(parse_error("", {"train.lr"}), "--set 'train.lr': expected section.key=value");
   EXPECT_HAS(parse_error("", {"train.lr.x=1"}), "--set 'train.lr.x=1': expected section.key=value");
@@ -345,9 +354,11 @@ TEST(TrainConfig, DataEntriesAreAStringOrAListOfStrings) {
   EXPECT_EQ(c.data.val, (std::vector<std::string>{"b", "c"}));
   EXPECT_EQ(c.data.test, (std::vector<std::string>{"d", "e f"}));
   EXPECT_TRUE(parse_train_config("data:\n  train:\n", "x").data.train.empty());
-  EXPECT_HAS(parse_error("data:\n  val:\n    - b\n    - [c]\n"), "my.yaml:4: data.val[1]: expected a path (a string), found a list");
+  EXPECT_HAS(parse_error("data:\n  val:\n    - b\n    - [c]\n"),
+             "my.yaml:4: data.val[1]: expected a path (a string), found a list");
   EXPECT_HAS(parse_error("data:\n  val: ['']\n"), "data.val[0]: expected a path (a string), found an empty string");
-  EXPECT_HAS(parse_error("data:\n  train: {a: b}\n"), "data.train: expected a path or a list of paths, found a mapping");
+  EXPECT_HAS(parse_error("data:\n  train: {a: b}\n"),
+             "data.train: expected a path or a list of paths, found a mapping");
 }
 
 TEST(TrainConfig, ExpandShardsTakesDirectoriesFilesAndGlobs) {
@@ -399,7 +410,8 @@ TEST(TrainConfig, ResolveConfigPathFindsBareNames) {
   const std::string e = error_of([] { (void)resolve_config_path("no_such_config"); });
   EXPECT_HAS(e, "config 'no_such_config' not found; tried: configs/no_such_config, configs/no_such_config.yaml");
   EXPECT_HAS(e, "/configs/no_such_config.yaml");
-  EXPECT_HAS(error_of([] { (void)resolve_config_path("some/dir/x.yaml"); }), "config file 'some/dir/x.yaml' does not exist");
+  EXPECT_HAS(error_of([] { (void)resolve_config_path("some/dir/x.yaml"); }),
+             "config file 'some/dir/x.yaml' does not exist");
   EXPECT_HAS(error_of([] { (void)resolve_config_path(""); }), "no config file given");
 }
 
@@ -408,7 +420,8 @@ TEST(TrainConfig, LoadNamesTheFileInErrors) {
   const std::string p = d + "/bad.yaml";
   std::ofstream(p) << "# a comment\ntrain:\n  lr: fast\n";
   EXPECT_HAS(error_of([&] { (void)load_train_config(p); }), p + ":3: train.lr: expected a number, found 'fast'");
-  EXPECT_HAS(error_of([&] { (void)load_train_config(d + "/none.yaml"); }), "config file '" + d + "/none.yaml' cannot be opened");
+  EXPECT_HAS(error_of([&] { (void)load_train_config(d + "/none.yaml"); }),
+             "config file '" + d + "/none.yaml' cannot be opened");
   const std::string ok = d + "/ok.yaml";
   std::ofstream(ok) << "train:\n  lr: 0.5\n";
   const TrainConfig c = load_train_config(ok, {"train.max_steps=7"});

@@ -126,8 +126,7 @@ TEST(Preprocess, CorruptRecordIsListedAndTheRestConverts) {
   ASSERT_EQ(m["skipped"].size(), 1u);
   EXPECT_EQ(m["skipped"][0]["file"], input);
   EXPECT_EQ(m["skipped"][0]["offset"], 0);
-  EXPECT_NE(m["skipped"][0]["reason"].get<std::string>().find("CRC"), std::string::npos)
-      << m["skipped"][0]["reason"];
+  EXPECT_NE(m["skipped"][0]["reason"].get<std::string>().find("CRC"), std::string::npos) << m["skipped"][0]["reason"];
 }
 
 TEST(Preprocess, TruncatedFileKeepsTheGoodRecords) {
@@ -196,8 +195,8 @@ TEST(PreprocessApp, ExitStatusIsThreeWhenSomethingWasSkipped) {
   EXPECT_EQ(WEXITSTATUS(rc), 0);
   rc = std::system((base + dir + "/t.tfrecord --overwrite > /dev/null 2>&1").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 3);
-  rc = std::system((bin + " --source womd --output " + dir + "/p --input " + dir +
-                    "/missing.tfrecord > /dev/null 2>&1").c_str());
+  rc = std::system(
+      (bin + " --source womd --output " + dir + "/p --input " + dir + "/missing.tfrecord > /dev/null 2>&1").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 2);
   rc = std::system((bin + " --help > /dev/null 2>&1").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 0);
@@ -274,8 +273,7 @@ TEST(Preprocess, SumoRunBecomesWindowsWithLabels) {
     (void)dataprep::preprocess(o);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("--net file '" + src + "absent.net.xml' does not exist"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("--net file '" + src + "absent.net.xml' does not exist"), std::string::npos)
         << e.what();
   }
   EXPECT_EQ(io::ShardReader(dir + "/out/" + r.shards.at(0).path).num_scenes(), r.scenes_written);

@@ -23,10 +23,13 @@ using dataprep::EgoSelectionOptions;
 using dataprep::make_sumo_windows;
 using dataprep::WindowPick;
 
-bool have(const char* tool) { return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0; }
+bool have(const char* tool) {
+  return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0;
+}
 
 int sh(const std::string& dir, const std::string& cmd) {
-  const std::string full = "cd '" + dir + "' && export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} && " + cmd + " >>log.txt 2>&1";
+  const std::string full =
+      "cd '" + dir + "' && export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} && " + cmd + " >>log.txt 2>&1";
   return std::system(full.c_str());
 }
 
@@ -38,19 +41,23 @@ class SumoEndToEnd : public ::testing::Test {
     const std::string& d = *dir_;
     std::ofstream(d + "/tls.add.xml")
         << "<additional><timedEvent type=\"SaveTLSStates\" source=\"A0\" dest=\"tls.xml\"/></additional>\n";
-    ok_ = sh(d, "netgenerate --grid --grid.number=2 --grid.length=120 --grid.attach-length=80 "
-                "--default.lanenumber=2 --default-junction-type=traffic_light --no-turnarounds "
-                "--seed 7 -o net.xml") == 0 &&
-          sh(d, "python3 $SUMO_HOME/tools/randomTrips.py -n net.xml -b 0 -e 50 -p 0.7 --seed 7 "
-                "--fringe-factor 10 -o trips.xml -r routes.rou.xml") == 0 &&
-          sh(d, "sumo -n net.xml -r routes.rou.xml -a tls.add.xml --step-length 0.1 --end 60 --seed 7 "
-                "--lanechange.duration 2 --fcd-output fcd.xml.gz --fcd-output.max-leader-distance 50 "
-                "--lanechange-output lc.xml --device.ssm.probability 1 --device.ssm.file ssm.xml "
-                "--device.ssm.measures 'TTC DRAC PET' --no-step-log true --no-warnings true "
-                "--fcd-output.attributes x,y,angle,type,speed,lane,leaderID") == 0 &&
-          sh(d, "sumo -n net.xml -r routes.rou.xml --step-length 0.1 --end 20 --seed 7 "
-                "--fcd-output plain.fcd.xml --fcd-output.attributes x,y,angle,type,speed,lane,pos "
-                "--no-step-log true --no-warnings true") == 0;
+    ok_ = sh(d,
+             "netgenerate --grid --grid.number=2 --grid.length=120 --grid.attach-length=80 "
+             "--default.lanenumber=2 --default-junction-type=traffic_light --no-turnarounds "
+             "--seed 7 -o net.xml") == 0 &&
+          sh(d,
+             "python3 $SUMO_HOME/tools/randomTrips.py -n net.xml -b 0 -e 50 -p 0.7 --seed 7 "
+             "--fringe-factor 10 -o trips.xml -r routes.rou.xml") == 0 &&
+          sh(d,
+             "sumo -n net.xml -r routes.rou.xml -a tls.add.xml --step-length 0.1 --end 60 --seed 7 "
+             "--lanechange.duration 2 --fcd-output fcd.xml.gz --fcd-output.max-leader-distance 50 "
+             "--lanechange-output lc.xml --device.ssm.probability 1 --device.ssm.file ssm.xml "
+             "--device.ssm.measures 'TTC DRAC PET' --no-step-log true --no-warnings true "
+             "--fcd-output.attributes x,y,angle,type,speed,lane,leaderID") == 0 &&
+          sh(d,
+             "sumo -n net.xml -r routes.rou.xml --step-length 0.1 --end 20 --seed 7 "
+             "--fcd-output plain.fcd.xml --fcd-output.attributes x,y,angle,type,speed,lane,pos "
+             "--no-step-log true --no-warnings true") == 0;
   }
   void SetUp() override {
     if (dir_ == nullptr) GTEST_SKIP() << "sumo / netgenerate not on PATH: SUMO end-to-end test skipped";
@@ -194,13 +201,22 @@ TEST_F(SumoEndToEnd, CentreIsHalfALengthBehindSumosFrontBumper) {
 TEST(SumoRoundaboutEndToEnd, PassagesAtRingNodesAreFlagged) {
   if (!have("sumo") || !have("netconvert")) GTEST_SKIP() << "sumo / netconvert not on PATH";
   const std::string d = test::make_temp_dir("sumo-roundabout");
-  ASSERT_EQ(sh(d, "python3 '" + test::source_dir() + "/scripts/sumo/plain_networks.py' roundabout 1 pre && "
-                  "netconvert -n pre.nod.xml -e pre.edg.xml -o net.xml"), 0) << d << "/log.txt";
-  ASSERT_EQ(sh(d, "python3 $SUMO_HOME/tools/randomTrips.py -n net.xml -b 0 -e 40 -p 1.5 --seed 3 "
-                  "-o trips.xml -r routes.rou.xml"), 0) << d << "/log.txt";
-  ASSERT_EQ(sh(d, "sumo -n net.xml -r routes.rou.xml --step-length 0.1 --end 60 --seed 3 "
-                  "--fcd-output fcd.xml --fcd-output.attributes x,y,angle,type,speed,lane "
-                  "--no-step-log true --no-warnings true"), 0) << d << "/log.txt";
+  ASSERT_EQ(sh(d, "python3 '" + test::source_dir() +
+                      "/scripts/sumo/plain_networks.py' roundabout 1 pre && "
+                      "netconvert -n pre.nod.xml -e pre.edg.xml -o net.xml"),
+            0)
+      << d << "/log.txt";
+  ASSERT_EQ(sh(d,
+               "python3 $SUMO_HOME/tools/randomTrips.py -n net.xml -b 0 -e 40 -p 1.5 --seed 3 "
+               "-o trips.xml -r routes.rou.xml"),
+            0)
+      << d << "/log.txt";
+  ASSERT_EQ(sh(d,
+               "sumo -n net.xml -r routes.rou.xml --step-length 0.1 --end 60 --seed 3 "
+               "--fcd-output fcd.xml --fcd-output.attributes x,y,angle,type,speed,lane "
+               "--no-step-log true --no-warnings true"),
+            0)
+      << d << "/log.txt";
   const SumoNet net = read_sumo_net(d + "/net.xml");
   EXPECT_EQ(net.roundabout_nodes, (std::set<std::string>{"R0", "R1", "R2", "R3"}));
   EXPECT_EQ(net.roundabout_edges, (std::set<std::string>{"ring0", "ring1", "ring2", "ring3"}));

@@ -100,7 +100,7 @@ TEST(Evaluate, HandCheckedFiguresOnATwoSceneShard) {
   EXPECT_NEAR(v.at("mFDE"), 0.625, 1e-6);
   EXPECT_NEAR(v.at("minFDE"), 0.0, 1e-6);
   EXPECT_NEAR(v.at("HD"), 0.625, 1e-6);
-  EXPECT_EQ(v.at("SCR"), 0.0);       // 22.5 m gaps: no box ever overlaps
+  EXPECT_EQ(v.at("SCR"), 0.0);  // 22.5 m gaps: no box ever overlaps
   EXPECT_EQ(v.at("SCR_real"), 0.0);
   EXPECT_EQ(v.at("n_matched_agents"), 5.0);
   // Psi types: all five vehicles straight; ADE mean (0, 0, 0, 0, 2.5) = 0.5.
@@ -156,10 +156,30 @@ TEST(Evaluate, JsonHasTheDocumentedKeys) {
   o.evaluator.hungarian = true;
   const EvaluationResult r = evaluate(o);
   const json j = json::parse(to_json(r));
-  for (const char* k : {"mADE", "minADE", "mFDE", "minFDE", "SCR", "SCR_real", "HD", "MMD", "per_type",
-                        "per_type_label", "per_interaction", "consistency", "consistency_counts", "n_scenes",
-                        "n_failed", "failures", "generator", "generator_counters", "variant", "matching",
-                        "hungarian", "data", "skipped", "seconds"}) {
+  for (const char* k : {"mADE",
+                        "minADE",
+                        "mFDE",
+                        "minFDE",
+                        "SCR",
+                        "SCR_real",
+                        "HD",
+                        "MMD",
+                        "per_type",
+                        "per_type_label",
+                        "per_interaction",
+                        "consistency",
+                        "consistency_counts",
+                        "n_scenes",
+                        "n_failed",
+                        "failures",
+                        "generator",
+                        "generator_counters",
+                        "variant",
+                        "matching",
+                        "hungarian",
+                        "data",
+                        "skipped",
+                        "seconds"}) {
     EXPECT_TRUE(j.contains(k)) << k;
   }
   EXPECT_EQ(j["n_scenes"], 2);
@@ -337,8 +357,12 @@ class Corrupting final : public generate::Generator {
  public:
   enum class Field { kX, kWidth };
   Corrupting(std::string target, size_t agent, size_t step, Field field, double value)
-      : inner_(generate::make_generator("baseline")), target_(std::move(target)), agent_(agent), step_(step),
-        field_(field), value_(value) {}
+      : inner_(generate::make_generator("baseline")),
+        target_(std::move(target)),
+        agent_(agent),
+        step_(step),
+        field_(field),
+        value_(value) {}
   std::string name() const override { return "corrupting"; }
   scene::Scene generate(const codes::SceneCodes& c, const scene::Map& m, const scene::Scene* real) override {
     scene::Scene s = inner_->generate(c, m, real);
@@ -362,9 +386,10 @@ class Corrupting final : public generate::Generator {
 TEST(Evaluate, NonFiniteGeneratedStateFailsTheSceneAndSparesTheOthers) {
   // A registered generator that puts a NaN into x of agent 1 at step 17 of scene A ("exact").
   static const bool registered = [] {
-    generate::register_generator("test-nan-x", "baseline with a NaN in scene 'exact'", [](const generate::GeneratorConfig&) {
-      return std::make_unique<Corrupting>("exact", 1, 17, Corrupting::Field::kX, std::nan(""));
-    });
+    generate::register_generator(
+        "test-nan-x", "baseline with a NaN in scene 'exact'", [](const generate::GeneratorConfig&) {
+          return std::make_unique<Corrupting>("exact", 1, 17, Corrupting::Field::kX, std::nan(""));
+        });
     return true;
   }();
   ASSERT_TRUE(registered);
@@ -454,8 +479,12 @@ TEST(Evaluate, NonFiniteRealStateOutsidePsiIsRejectedByTheMetrics) {
 }
 
 TEST(Breakdown, LabelTypesFollowTheMapping) {
-  scene::Scene s = road().straight_agent({0, 0}, 0, 10).straight_agent({10, 0}, 0, 10)
-                       .straight_agent({20, 0}, 0, 10).straight_agent({30, 0}, 0, 10).build();
+  scene::Scene s = road()
+                       .straight_agent({0, 0}, 0, 10)
+                       .straight_agent({10, 0}, 0, 10)
+                       .straight_agent({20, 0}, 0, 10)
+                       .straight_agent({30, 0}, 0, 10)
+                       .build();
   EXPECT_EQ(label_types(s), std::vector<std::string>(4));  // no labels, not SUMO: nothing
   s.provenance.source = "sumo";
   s.labels.junction_passages.push_back({0, 10, 30, scene::TurnDirection::kLeft});
@@ -490,18 +519,17 @@ TEST(Breakdown, OvertakeMergeAndYieldRules) {
   // change ends in region front, 5 m ahead (bin 0). Nothing else applies (it is never straight
   // ahead at every sample, never behind).
   {
-    const scene::Scene s =
-        road()
-            .straight_agent({0, 0}, 0, 10)
-            .agent_from([](double t) {
-              const double u = std::clamp((t - 1.0) / 3.0, 0.0, 1.0);
-              scene::AgentState st;
-              st.x_m = 5 + 10 * t;
-              st.y_m = -3.5 + 3.5 * u * u * u * (10 - 15 * u + 6 * u * u);
-              st.heading_rad = 0;
-              return st;
-            })
-            .build();
+    const scene::Scene s = road()
+                               .straight_agent({0, 0}, 0, 10)
+                               .agent_from([](double t) {
+                                 const double u = std::clamp((t - 1.0) / 3.0, 0.0, 1.0);
+                                 scene::AgentState st;
+                                 st.x_m = 5 + 10 * t;
+                                 st.y_m = -3.5 + 3.5 * u * u * u * (10 - 15 * u + 6 * u * u);
+                                 st.heading_rad = 0;
+                                 return st;
+                               })
+                               .build();
     const auto psi = codes::extract_codes_detailed(s);
     ASSERT_EQ(psi.codes.vehicles[1].type, static_cast<int>(codes::TrajectoryType::kLeftLaneChange));
     const auto in = detect_interactions(s, psi, codes::CodeOptions{});
@@ -541,8 +569,8 @@ TEST(EvaluateApp, WritesJsonAndRejectsBadData) {
   EXPECT_NE(table.str().find("per type"), std::string::npos);
   const int bad = std::system((bin + " --data " + dir + "/missing --no-progress > /dev/null 2>&1").c_str());
   EXPECT_EQ(WEXITSTATUS(bad), 2);
-  const int unknown = std::system((bin + " --generator nope --data " + dir + " --split test > " + dir +
-                                   "/err.txt 2>&1").c_str());
+  const int unknown =
+      std::system((bin + " --generator nope --data " + dir + " --split test > " + dir + "/err.txt 2>&1").c_str());
   EXPECT_EQ(WEXITSTATUS(unknown), 2);
   std::ifstream e(dir + "/err.txt");
   std::stringstream err;

@@ -56,7 +56,8 @@ TEST(InteractionRules, YieldFromCodes) {
   const auto in = detect_interactions(s, x, codes::CodeOptions{});
   EXPECT_TRUE(has(in, InteractionType::kYield, 0, 1, false));
   EXPECT_FALSE(has(in, InteractionType::kYield, 0, 2, false));
-  EXPECT_EQ(std::count_if(in.begin(), in.end(), [](const Interaction& i) { return i.type == InteractionType::kYield; }), 1);
+  EXPECT_EQ(std::count_if(in.begin(), in.end(), [](const Interaction& i) { return i.type == InteractionType::kYield; }),
+            1);
 
   // Each condition is needed:
   {  // no intersection ahead (Map[4] = -1, crossing lanes 0)
@@ -96,7 +97,8 @@ TEST(InteractionRules, MergeFromLabelsTagsBothAgents) {
   const auto in = detect_interactions(s, x, codes::CodeOptions{});
   EXPECT_TRUE(has(in, InteractionType::kMerge, 1, 2, true));
   EXPECT_TRUE(has(in, InteractionType::kMerge, 2, 1, true));
-  EXPECT_EQ(std::count_if(in.begin(), in.end(), [](const Interaction& i) { return i.type == InteractionType::kMerge; }), 2);
+  EXPECT_EQ(std::count_if(in.begin(), in.end(), [](const Interaction& i) { return i.type == InteractionType::kMerge; }),
+            2);
   EXPECT_TRUE(in.size() == 2u) << "no other rule applies to these codes";
 }
 

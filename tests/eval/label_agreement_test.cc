@@ -82,8 +82,7 @@ TEST(LabelAgreement, MatrixCountsAndAgreement) {
   twice.merge(m);
   EXPECT_EQ(twice.counts[lc][lc], 2);
   EXPECT_EQ(twice.windows, 2);
-  EXPECT_NE(m.to_markdown().find("| left-change-lane | 0 | 0 | 0 | 0 | 1 | 0 | 1 | 100.0% |"),
-            std::string::npos)
+  EXPECT_NE(m.to_markdown().find("| left-change-lane | 0 | 0 | 0 | 0 | 1 | 0 | 1 | 100.0% |"), std::string::npos)
       << m.to_markdown();
 }
 

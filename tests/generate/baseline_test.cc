@@ -30,8 +30,7 @@ using geometry::Vec2;
 constexpr int kT = 50;         // 5 s at 0.1 s
 constexpr double kLast = 4.9;  // time of the last step
 
-VehicleCode vehicle(int region, int distance, int direction, std::array<int, 6> speed,
-                    TrajectoryType type) {
+VehicleCode vehicle(int region, int distance, int direction, std::array<int, 6> speed, TrajectoryType type) {
   VehicleCode v;
   v.region = region;
   v.distance = distance;
@@ -155,8 +154,8 @@ TEST(Baseline, StraightVehicleInFrontAtDistanceBinOneEndsWhereExpected) {
   // V2: front (region 0), distance bin 1 (15..30 m -> centre 22.5 m), same direction, speed bin 4
   // (10..12.5 m/s -> 11.25 m/s) throughout. Target (22.5, 0) lies on lane 1, so it is placed
   // there; it drives 11.25 * 4.9 = 55.125 m along +x and ends at (77.625, 0).
-  const SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}),
-                                   vehicle(0, 1, 0, {4, 4, 4, 4, 4, 4}, TrajectoryType::kStraight)});
+  const SceneCodes c =
+      make_codes({ego({4, 4, 4, 4, 4, 4}), vehicle(0, 1, 0, {4, 4, 4, 4, 4, 4}, TrajectoryType::kStraight)});
   BaselineReport rep;
   const scene::Scene s = generate_baseline(c, three_lane_road(), CodeOptions{}, {}, &rep);
   ASSERT_EQ(s.agents.size(), 2u);
@@ -212,9 +211,8 @@ TEST(Baseline, RightLaneChangeEndsOneLaneWidthRight) {
   // heading 0 again, and at 2.5 s (u = 1/2 of the quintic) halfway, y = -1.75.
   for (const bool neighbours : {true, false}) {
     SCOPED_TRACE(neighbours ? "neighbour lists" : "geometric neighbour search");
-    const SceneCodes c = make_codes(
-        {ego({4, 4, 4, 4, 4, 4}),
-         vehicle(0, 1, 0, {4, 4, 4, 4, 4, 4}, TrajectoryType::kRightLaneChange)});
+    const SceneCodes c =
+        make_codes({ego({4, 4, 4, 4, 4, 4}), vehicle(0, 1, 0, {4, 4, 4, 4, 4, 4}, TrajectoryType::kRightLaneChange)});
     BaselineReport rep;
     const scene::Scene s = generate_baseline(c, three_lane_road(neighbours), CodeOptions{}, {}, &rep);
     const auto& v = s.agents[1].states;
@@ -249,8 +247,8 @@ TEST(Baseline, LaneChangeWithoutNeighbourLaneShiftsByOneLaneWidth) {
 
 TEST(Baseline, StopStaysWhereItWasPlaced) {
   // V2: back (region 3, bearing 180 deg), distance bin 0 (7.5 m): (-7.5, 0) on lane 1; stop.
-  const SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}),
-                                   vehicle(3, 0, 0, {0, 0, 0, 0, 0, 0}, TrajectoryType::kStop)});
+  const SceneCodes c =
+      make_codes({ego({4, 4, 4, 4, 4, 4}), vehicle(3, 0, 0, {0, 0, 0, 0, 0, 0}, TrajectoryType::kStop)});
   const scene::Scene s = generate_baseline(c, three_lane_road(), CodeOptions{});
   const auto& v = s.agents[1].states;
   for (const auto& st : v) {
@@ -274,9 +272,8 @@ TEST(Baseline, LeftTurnFollowsTheConnectorAndEndsHeadingNorth) {
   ASSERT_NEAR(l12, 12 * kPi / 2, 0.02);
   // V2: front, bin 1 (22.5 m, on lane 10), 8.75 m/s (bin 3): 42.875 m, also turning left:
   // 7.5 m to the junction, the connector, then 42.875 - 7.5 - L12 north of y = 12.
-  const SceneCodes c = make_codes(
-      {ego({4, 4, 4, 4, 4, 4}, TrajectoryType::kLeftTurn),
-       vehicle(0, 1, 0, {3, 3, 3, 3, 3, 3}, TrajectoryType::kLeftTurn)});
+  const SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}, TrajectoryType::kLeftTurn),
+                                   vehicle(0, 1, 0, {3, 3, 3, 3, 3, 3}, TrajectoryType::kLeftTurn)});
   BaselineReport rep;
   const scene::Scene s = generate_baseline(c, m, CodeOptions{}, {}, &rep);
   const auto& e = s.agents[0].states.back();
@@ -302,8 +299,8 @@ TEST(Baseline, RightTurnAndStraightPickTheirConnectors) {
   // Straight: through connector 11 onto lane 14, still on y = 0 at x = 55.125.
   const scene::Map m = intersection();
   const double l13 = geometry::polyline_length(lane_by_id(m, 13)->centerline);
-  const scene::Scene r = generate_baseline(
-      make_codes({ego({4, 4, 4, 4, 4, 4}, TrajectoryType::kRightTurn)}), m, CodeOptions{});
+  const scene::Scene r =
+      generate_baseline(make_codes({ego({4, 4, 4, 4, 4, 4}, TrajectoryType::kRightTurn)}), m, CodeOptions{});
   EXPECT_NEAR(r.agents[0].states.back().x_m, 38.5, 1e-9);
   EXPECT_NEAR(r.agents[0].states.back().y_m, -8.5 - (11.25 * kLast - 30 - l13), 1e-6);
   EXPECT_NEAR(r.agents[0].states.back().heading_rad, -kPi / 2, 1e-9);
@@ -322,8 +319,8 @@ TEST(Baseline, PerpendicularVehicleGoesOnTheCrossingLaneOfItsDirection) {
   // the cell are scanned (1 m apart): on x = 38.5 the cell is 38.5 tan 30 = 22.23 <= y <
   // sqrt(45^2 - 38.5^2) = 23.30, and lane 22's points lie on whole metres of y: (38.5, 23).
   const scene::Map m = intersection();
-  const SceneCodes c = make_codes(
-      {ego({4, 4, 4, 4, 4, 4}), vehicle(5, 2, 3, {2, 2, 2, 2, 2, 2}, TrajectoryType::kStraight)});
+  const SceneCodes c =
+      make_codes({ego({4, 4, 4, 4, 4, 4}), vehicle(5, 2, 3, {2, 2, 2, 2, 2, 2}, TrajectoryType::kStraight)});
   BaselineReport rep;
   const scene::Scene s = generate_baseline(c, m, CodeOptions{}, {}, &rep);
   EXPECT_EQ(rep.vehicles[1].placement, Placement::kLane);
@@ -337,9 +334,9 @@ TEST(Baseline, PerpendicularVehicleGoesOnTheCrossingLaneOfItsDirection) {
   // Without lane 22 nothing southbound is left in the cell (the connector 13 is at y < 0): free
   // placement at the target, heading -90, moving 6.25 m/s (bin 2) towards -y.
   scene::Map no22 = m;
-  no22.lanes.erase(std::remove_if(no22.lanes.begin(), no22.lanes.end(),
-                                  [](const scene::Lane& l) { return l.id == 22; }),
-                   no22.lanes.end());
+  no22.lanes.erase(
+      std::remove_if(no22.lanes.begin(), no22.lanes.end(), [](const scene::Lane& l) { return l.id == 22; }),
+      no22.lanes.end());
   const scene::Scene f = generate_baseline(c, no22, CodeOptions{}, {}, &rep);
   const Vec2 target = Vec2{std::cos(kPi / 3), std::sin(kPi / 3)} * 37.5;
   EXPECT_EQ(rep.vehicles[1].placement, Placement::kFree);
@@ -357,8 +354,8 @@ TEST(Baseline, SecondVehicleWithTheSameCodeStartsClearOfTheFirst) {
   // m (28.5) is clear: 0.06. The foot on the right lane (22.5, -3.5) is clear and 3.5 m from the
   // target: 0.035, the cheapest (the left lane ties, but comes later in the map).
   const VehicleCode v = vehicle(0, 1, 0, {4, 4, 4, 4, 4, 4}, TrajectoryType::kStraight);
-  const scene::Scene s = generate_baseline(make_codes({ego({4, 4, 4, 4, 4, 4}), v, v}),
-                                           three_lane_road(), CodeOptions{});
+  const scene::Scene s =
+      generate_baseline(make_codes({ego({4, 4, 4, 4, 4, 4}), v, v}), three_lane_road(), CodeOptions{});
   EXPECT_NEAR(s.agents[1].states[0].x_m, 22.5, 1e-9);
   EXPECT_NEAR(s.agents[2].states[0].x_m, 22.5, 1e-9);
   EXPECT_NEAR(s.agents[2].states[0].y_m, -3.5, 1e-9);
@@ -378,8 +375,7 @@ TEST(Baseline, OvertakerOfTheInterpretExamplePassesInTheNextLaneWithoutTouchingT
   // (bin 5): it gains 2.5 m/s. The code asks for regions [3, 3, 0, 0, 0] at 0..4 s, all within
   // 15 m.
   const scene::Map m = three_lane_procedural_road();
-  SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}),
-                             vehicle(3, 0, 0, {5, 5, 5, 5, 5, 5}, TrajectoryType::kStraight)});
+  SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}), vehicle(3, 0, 0, {5, 5, 5, 5, 5, 5}, TrajectoryType::kStraight)});
   c.interactions[1] = interaction({0, 0, 0, 0, 0}, {3, 3, 0, 0, 0});
   BaselineReport rep;
   const scene::Scene s = generate_baseline(c, m, CodeOptions{}, {}, &rep);
@@ -440,8 +436,7 @@ TEST(Baseline, OvertakerWithConsistentCodesReproducesThemExactly) {
   // matches (-13.5 -8.5 -3.5 1.5 6.5) but starts farther from the target; x0 = -10.5 is at
   // -5.5 (region 4) at 1 s. On the right lane the regions would be 3 3 2 1 0.
   const scene::Map m = three_lane_procedural_road();
-  SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}),
-                             vehicle(3, 0, 0, {6, 6, 6, 6, 6, 6}, TrajectoryType::kStraight)});
+  SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}), vehicle(3, 0, 0, {6, 6, 6, 6, 6, 6}, TrajectoryType::kStraight)});
   c.interactions[1] = interaction({0, 0, 0, 0, 0}, {3, 3, 4, 5, 0});
   BaselineReport rep;
   const scene::Scene s = generate_baseline(c, m, CodeOptions{}, {}, &rep);
@@ -462,8 +457,7 @@ TEST(Baseline, FollowerStaysBehindTheEgoInItsLane) {
   // throughout: at the target (-7.5, 0), on the ego's lane, the gap stays 7.5 m (boxes 4.5 m long
   // never touch) and every sample matches: cost 0, the cheapest of all.
   const scene::Map m = three_lane_procedural_road();
-  SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}),
-                             vehicle(3, 0, 0, {4, 4, 4, 4, 4, 4}, TrajectoryType::kStraight)});
+  SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}), vehicle(3, 0, 0, {4, 4, 4, 4, 4, 4}, TrajectoryType::kStraight)});
   c.interactions[1] = interaction({0, 0, 0, 0, 0}, {3, 3, 3, 3, 3});
   BaselineReport rep;
   const scene::Scene s = generate_baseline(c, m, CodeOptions{}, {}, &rep);
@@ -487,8 +481,8 @@ TEST(Baseline, WhereEveryStartCollidesTheFewestOverlappingStepsWin) {
   // the gap 13.5 m shrinks to 4.5 m (bumper to bumper) at 3.6 s: the boxes overlap at steps 37 to
   // 49, 13 steps, fewer than from any other start; the report records them.
   const scene::Map one = test::SceneBuilder().lane(1, {{-100, 0}, {200, 0}}).build().map;
-  const SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}),
-                                   vehicle(3, 0, 0, {5, 5, 5, 5, 5, 5}, TrajectoryType::kStraight)});
+  const SceneCodes c =
+      make_codes({ego({4, 4, 4, 4, 4, 4}), vehicle(3, 0, 0, {5, 5, 5, 5, 5, 5}, TrajectoryType::kStraight)});
   BaselineReport rep;
   const scene::Scene s = generate_baseline(c, one, CodeOptions{}, {}, &rep);
   EXPECT_NEAR(s.agents[1].states[0].x_m, -13.5, 1e-9);
@@ -500,8 +494,7 @@ TEST(Baseline, WhereEveryStartCollidesTheFewestOverlappingStepsWin) {
 
 TEST(Baseline, RejectsOutOfRangeInteractionCodesNamingTheField) {
   // I2 = [d0..d4 | p0..p4]: p2 = 6 is field 7 (regions are 0..5); d1 = 4 is field 1 (bins 0..3).
-  SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}),
-                             vehicle(0, 1, 0, {4, 4, 4, 4, 4, 4}, TrajectoryType::kStraight)});
+  SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}), vehicle(0, 1, 0, {4, 4, 4, 4, 4, 4}, TrajectoryType::kStraight)});
   c.interactions[1] = interaction({1, 1, 1, 1, 1}, {0, 0, 6, 0, 0});
   try {
     (void)generate_baseline(c, three_lane_road(), CodeOptions{});
@@ -523,9 +516,8 @@ TEST(Baseline, RejectsOutOfRangeInteractionCodesNamingTheField) {
 
 TEST(Baseline, NoLanesFallsBackToFreeStraightMotion) {
   // Zero lanes: every row is placed freely; a left turn becomes straight motion (recorded).
-  const SceneCodes c = make_codes(
-      {ego({2, 2, 2, 2, 2, 2}, TrajectoryType::kLeftTurn),
-       vehicle(3, 1, 1, {4, 4, 4, 4, 4, 4}, TrajectoryType::kStraight)});
+  const SceneCodes c = make_codes({ego({2, 2, 2, 2, 2, 2}, TrajectoryType::kLeftTurn),
+                                   vehicle(3, 1, 1, {4, 4, 4, 4, 4, 4}, TrajectoryType::kStraight)});
   BaselineReport rep;
   const scene::Scene s = generate_baseline(c, scene::Map{}, CodeOptions{}, {}, &rep);
   EXPECT_EQ(rep.num_free(), 2);
@@ -543,8 +535,7 @@ TEST(Baseline, TrailingMissingSpeedsEndTheTrack) {
   // missing sample); Psi sees the same missing samples.
   const SceneCodes c = make_codes(
       {ego({4, 4, 4, 4, 4, 4}),
-       vehicle(0, 1, 0, {4, 4, 4, codes::kMissing, codes::kMissing, codes::kMissing},
-               TrajectoryType::kStraight)});
+       vehicle(0, 1, 0, {4, 4, 4, codes::kMissing, codes::kMissing, codes::kMissing}, TrajectoryType::kStraight)});
   const scene::Scene s = generate_baseline(c, three_lane_road(), CodeOptions{});
   EXPECT_TRUE(s.agents[1].states[29].valid);
   EXPECT_FALSE(s.agents[1].states[30].valid);
@@ -553,8 +544,7 @@ TEST(Baseline, TrailingMissingSpeedsEndTheTrack) {
 
   // An interior missing sample (1 s) is a one-step gap at step 10; the speeds around it hold 4.
   const SceneCodes gap = make_codes(
-      {ego({4, 4, 4, 4, 4, 4}),
-       vehicle(0, 1, 0, {4, codes::kMissing, 4, 4, 4, 4}, TrajectoryType::kStraight)});
+      {ego({4, 4, 4, 4, 4, 4}), vehicle(0, 1, 0, {4, codes::kMissing, 4, 4, 4, 4}, TrajectoryType::kStraight)});
   const scene::Scene g = generate_baseline(gap, three_lane_road(), CodeOptions{});
   EXPECT_TRUE(g.agents[1].states[9].valid);
   EXPECT_FALSE(g.agents[1].states[10].valid);
@@ -564,11 +554,10 @@ TEST(Baseline, TrailingMissingSpeedsEndTheTrack) {
 }
 
 TEST(Baseline, IsDeterministicAndValid) {
-  const SceneCodes c = make_codes(
-      {ego({4, 4, 4, 4, 4, 4}, TrajectoryType::kLeftTurn),
-       vehicle(0, 1, 0, {3, 3, 3, 3, 3, 3}, TrajectoryType::kStraight),
-       vehicle(4, 0, 1, {3, 3, 3, 3, 3, 3}, TrajectoryType::kStraight),
-       vehicle(1, 3, 2, {5, 5, 5, 5, 5, 5}, TrajectoryType::kStraight)});
+  const SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}, TrajectoryType::kLeftTurn),
+                                   vehicle(0, 1, 0, {3, 3, 3, 3, 3, 3}, TrajectoryType::kStraight),
+                                   vehicle(4, 0, 1, {3, 3, 3, 3, 3, 3}, TrajectoryType::kStraight),
+                                   vehicle(1, 3, 2, {5, 5, 5, 5, 5, 5}, TrajectoryType::kStraight)});
   const scene::Scene a = generate_baseline(c, intersection(), CodeOptions{});
   ASSERT_EQ(a.agents.size(), 4u);
   EXPECT_EQ(a.num_steps, 50);
@@ -597,8 +586,7 @@ TEST(Baseline, IsDeterministicAndValid) {
 }
 
 TEST(Baseline, RejectsOutOfRangeCodesNamingTheField) {
-  SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}),
-                             vehicle(6, 1, 0, {4, 4, 4, 4, 4, 4}, TrajectoryType::kStraight)});
+  SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}), vehicle(6, 1, 0, {4, 4, 4, 4, 4, 4}, TrajectoryType::kStraight)});
   try {
     (void)generate_baseline(c, scene::Map{}, CodeOptions{});
     FAIL() << "expected an error";
@@ -620,10 +608,9 @@ TEST(GeneratorRegistry, BaselineIsRegisteredAndUsesTheRealTimeGrid) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("baseline"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(register_generator("baseline", "again", [](const GeneratorConfig&) {
-                 return std::unique_ptr<Generator>();
-               }),
-               Error);
+  EXPECT_THROW(
+      register_generator("baseline", "again", [](const GeneratorConfig&) { return std::unique_ptr<Generator>(); }),
+      Error);
   GeneratorConfig bad;
   bad.params["checkpoint"] = "x";
   EXPECT_THROW((void)make_generator("baseline", bad), Error);

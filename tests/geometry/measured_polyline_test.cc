@@ -90,10 +90,10 @@ TEST(Bounds, DistancesToAPoint) {
   b.add(Vec2{0, 0});
   b.add(Vec2{4, 2});
   EXPECT_FALSE(b.empty());
-  EXPECT_EQ(b.distance_to({2, 1}), 0.0);       // inside
-  EXPECT_EQ(b.distance_to({7, 6}), 5.0);       // off a corner (3, 4)
+  EXPECT_EQ(b.distance_to({2, 1}), 0.0);  // inside
+  EXPECT_EQ(b.distance_to({7, 6}), 5.0);  // off a corner (3, 4)
   EXPECT_EQ(b.squared_distance_to({7, 6}), 25.0);
-  EXPECT_EQ(b.distance_to({2, -3}), 3.0);      // below an edge
+  EXPECT_EQ(b.distance_to({2, -3}), 3.0);  // below an edge
   EXPECT_EQ(b.farthest_distance_to({0, 0}), std::hypot(4.0, 2.0));
   EXPECT_EQ(b.farthest_distance_to({1, 1}), std::hypot(3.0, 1.0));
   EXPECT_EQ(b.center(), Vec2(2, 1));

@@ -90,7 +90,8 @@ TEST(ScenarioJson, BadInputNamesTheField) {
 TEST(Fcd, FrontBumperAndClockwiseFromNorth) {
   const std::string xml = scene_to_fcd_xml(sample_scene());
   // Ego at (0, 0) heading east, 4.5 m long: front bumper x = 2.25, angle 90.
-  EXPECT_NE(xml.find("<vehicle id=\"veh0\" x=\"2.25\" y=\"0.00\" angle=\"90.00\""), std::string::npos) << xml.substr(0, 600);
+  EXPECT_NE(xml.find("<vehicle id=\"veh0\" x=\"2.25\" y=\"0.00\" angle=\"90.00\""), std::string::npos)
+      << xml.substr(0, 600);
   EXPECT_NE(xml.find("<timestep time=\"1.90\">"), std::string::npos);
   EXPECT_EQ(xml.find("veh2"), std::string::npos) << "pedestrians are not vehicles in FCD";
   EXPECT_NE(xml.find("</fcd-export>"), std::string::npos);

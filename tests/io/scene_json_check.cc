@@ -35,8 +35,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "scene_json_check: %s: %zu agents, expected %s\n", argv[1], s.agents.size(), argv[2]);
       return 1;
     }
-    std::printf("scene_json_check: %s: %zu agents, %d steps, %zu lanes: valid\n", argv[1], s.agents.size(),
-                s.num_steps, s.map.lanes.size());
+    std::printf("scene_json_check: %s: %zu agents, %d steps, %zu lanes: valid\n", argv[1], s.agents.size(), s.num_steps,
+                s.map.lanes.size());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "scene_json_check: %s\n", e.what());

@@ -46,7 +46,8 @@ std::string gunzip_to_temp(const std::string& name) {
   std::string bytes;
   std::vector<char> buf(1 << 16);
   int n = 0;
-  while ((n = gzread(gz, buf.data(), static_cast<unsigned>(buf.size()))) > 0) bytes.append(buf.data(), static_cast<size_t>(n));
+  while ((n = gzread(gz, buf.data(), static_cast<unsigned>(buf.size()))) > 0)
+    bytes.append(buf.data(), static_cast<size_t>(n));
   gzclose(gz);
   if (n < 0) throw std::runtime_error("cannot gunzip " + src);
   const std::string path = test::make_temp_dir("shard-fuzz") + "/" + name;

@@ -93,8 +93,8 @@ Scene full_scene(int k) {
     }
   }
 
-  s.labels.lane_changes.push_back({0, 4, scene::LaneChangeDirection::kRight,
-                                   "strategic|urgent|" + std::string(1000, 'r')});
+  s.labels.lane_changes.push_back(
+      {0, 4, scene::LaneChangeDirection::kRight, "strategic|urgent|" + std::string(1000, 'r')});
   s.labels.lane_changes.push_back({1, 2, scene::LaneChangeDirection::kLeft, ""});
   s.labels.junction_passages.push_back({1, 3, 7, scene::TurnDirection::kPartlyLeft});
   s.labels.junction_passages.push_back({0, 8, 9, scene::TurnDirection::kRight, /*roundabout=*/true});
@@ -187,9 +187,9 @@ TEST(Shard, RoundTripsEveryFieldOfSeveralScenesExactly) {
   EXPECT_EQ(s0.frame, scene::FrameKind::kEgoAtWindowStart);
   EXPECT_EQ(s0.provenance.record_offset, 1234567890123LL);
   const Scene s2 = r.read(2);
-  EXPECT_EQ(s2.num_steps, 14);                 // 11 + k with k = 3
-  EXPECT_EQ(s2.agents.size(), 6u);             // 3 + k
-  EXPECT_EQ(s2.map.lanes.size(), 5u);          // 2 + k
+  EXPECT_EQ(s2.num_steps, 14);                       // 11 + k with k = 3
+  EXPECT_EQ(s2.agents.size(), 6u);                   // 3 + k
+  EXPECT_EQ(s2.map.lanes.size(), 5u);                // 2 + k
   EXPECT_EQ(s2.map.lanes[4].centerline.size(), 3u);  // lane 100 + i has i + 1 points, i = 2
 }
 
@@ -379,8 +379,8 @@ std::vector<std::pair<std::string, bool>> datasets_and_fletcher32(const std::str
     unsigned flags = 0;
     size_t nelmts = 0;
     char fname[32];
-    const bool has = H5Pget_filter_by_id2(dcpl, H5Z_FILTER_FLETCHER32, &flags, &nelmts, nullptr,
-                                          sizeof fname, fname, nullptr) >= 0;
+    const bool has =
+        H5Pget_filter_by_id2(dcpl, H5Z_FILTER_FLETCHER32, &flags, &nelmts, nullptr, sizeof fname, fname, nullptr) >= 0;
     H5Pclose(dcpl);
     H5Dclose(ds);
     static_cast<std::vector<std::pair<std::string, bool>>*>(data)->emplace_back(name, has);
@@ -487,8 +487,7 @@ TEST(ShardReader, FailsOnAWrongMagic) {
     H5Sclose(sp);
     H5Tclose(t);
   });
-  expect_error([&] { ShardReader r(path); },
-               {path, "magic 'otherfmt'", std::string("expected '") + kShardMagic + "'"});
+  expect_error([&] { ShardReader r(path); }, {path, "magic 'otherfmt'", std::string("expected '") + kShardMagic + "'"});
 }
 
 TEST(ShardReader, FailsOnAnHdf5FileWithoutMagic) {
@@ -508,9 +507,8 @@ TEST(ShardReader, FailsOnAnotherSchemaVersionWithAHint) {
     H5Aclose(a);
     H5Sclose(sp);
   });
-  expect_error([&] { ShardReader r(path); },
-               {path, "schema_version " + std::to_string(kShardSchemaVersion + 1),
-                "expected " + std::to_string(kShardSchemaVersion), "HINT", "preprocess"});
+  expect_error([&] { ShardReader r(path); }, {path, "schema_version " + std::to_string(kShardSchemaVersion + 1),
+                                              "expected " + std::to_string(kShardSchemaVersion), "HINT", "preprocess"});
 }
 
 TEST(ShardReader, FailsOnAnIndexOutOfRange) {

@@ -10,3 +10,10 @@ add_test(NAME layers.configure_without_llm
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/Testing/without-llm
                  -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_LIST_DIR}/without_llm_test.cmake)
 set_tests_properties(layers.configure_without_llm PROPERTIES LABELS configure TIMEOUT 300)
+# The layout of every C++ file against .clang-format (scripts/check-format.sh), and the checker on
+# a scratch tree. Both skip (77) where no clang-format is installed.
+add_test(NAME format.check COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME format.checker_catches_misformatted_files
+         COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_format_test.sh ${PROJECT_SOURCE_DIR}/scripts/check-format.sh
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/Testing/tmp/check_format)
+set_tests_properties(format.check format.checker_catches_misformatted_files PROPERTIES LABELS unit SKIP_RETURN_CODE 77)

@@ -343,9 +343,8 @@ TEST(OpenAiClient, BadRequestIsNotRetried) {
 }
 
 TEST(OpenAiClient, RedirectIsNotFollowed) {
-  TestServer server([](int, const httplib::Request&, httplib::Response& res) {
-    res.set_redirect("http://127.0.0.1:1/elsewhere");
-  });
+  TestServer server(
+      [](int, const httplib::Request&, httplib::Response& res) { res.set_redirect("http://127.0.0.1:1/elsewhere"); });
   OpenAiClient client(test_options(server));
   const std::string msg = error_of([&] { (void)client.complete(kConversation); });
   EXPECT_EQ(server.request_count(), 1);
@@ -382,10 +381,11 @@ TEST(OpenAiKeyPolicy, ServerEchoOfTheKeyIsRedactedFromTheError) {
   TestServer server([](int, const httplib::Request& req, httplib::Response& res) {
     res.status = 401;
     // Servers do quote keys back ("Incorrect API key provided: sk-..."): this one echoes it whole.
-    res.set_content(nlohmann::json({{"error", {{"message", "Incorrect API key provided: " +
-                                                               req.get_header_value("Authorization")}}}})
-                        .dump(),
-                    "application/json");
+    res.set_content(
+        nlohmann::json(
+            {{"error", {{"message", "Incorrect API key provided: " + req.get_header_value("Authorization")}}}})
+            .dump(),
+        "application/json");
   });
   OpenAiOptions o = test_options(server);
   o.api_key = kSecret;
@@ -466,8 +466,10 @@ class EnvGuard {
   }
   ~EnvGuard() {
     for (size_t i = 0; i < names_.size(); ++i) {
-      if (saved_[i]) setenv(names_[i].c_str(), saved_[i]->c_str(), 1);
-      else unsetenv(names_[i].c_str());
+      if (saved_[i])
+        setenv(names_[i].c_str(), saved_[i]->c_str(), 1);
+      else
+        unsetenv(names_[i].c_str());
     }
   }
 

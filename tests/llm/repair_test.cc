@@ -149,8 +149,7 @@ TEST(CompleteWithRepair, OverHttpRuleBreakingTwiceIsAnError) {
     msg = e.what();
   }
   EXPECT_EQ(server.request_count(), 2);
-  EXPECT_NE(msg.find("- Map[0] must be in 1..4, found 5\n- Map[1] must be in 1..4, found 5"), std::string::npos)
-      << msg;
+  EXPECT_NE(msg.find("- Map[0] must be in 1..4, found 5\n- Map[1] must be in 1..4, found 5"), std::string::npos) << msg;
   EXPECT_NE(msg.find("openai-compatible test-model @ " + server.base_url()), std::string::npos) << msg;
 }
 

@@ -29,14 +29,13 @@ struct RecordedRequest {
 
 /// The body of a successful chat completion carrying `content`.
 inline std::string completion_body(const std::string& content, const std::string& finish_reason = "stop") {
-  nlohmann::json j = {{"id", "chatcmpl-test"},
-                      {"object", "chat.completion"},
-                      {"model", "test-model"},
-                      {"choices",
-                       {{{"index", 0},
-                         {"message", {{"role", "assistant"}, {"content", content}}},
-                         {"finish_reason", finish_reason}}}},
-                      {"usage", {{"prompt_tokens", 10}, {"completion_tokens", 5}, {"total_tokens", 15}}}};
+  nlohmann::json j = {
+      {"id", "chatcmpl-test"},
+      {"object", "chat.completion"},
+      {"model", "test-model"},
+      {"choices",
+       {{{"index", 0}, {"message", {{"role", "assistant"}, {"content", content}}}, {"finish_reason", finish_reason}}}},
+      {"usage", {{"prompt_tokens", 10}, {"completion_tokens", 5}, {"total_tokens", 15}}}};
   return j.dump();
 }
 

@@ -333,7 +333,8 @@ TEST_F(MapLibraryTest, CorruptIndex) {
   EXPECT_NE(e.find(d + "/index.json"), std::string::npos) << e;
   EXPECT_NE(e.find("not valid JSON"), std::string::npos) << e;
 
-  const std::string wrong = library_with_index(*lib_, "mapgen_wrongfmt", R"({"format": "something-else", "version": 1})");
+  const std::string wrong =
+      library_with_index(*lib_, "mapgen_wrongfmt", R"({"format": "something-else", "version": 1})");
   EXPECT_NE(error_of(wrong).find("expected \"interacttraj-map-library\""), std::string::npos) << error_of(wrong);
 
   // A malformed entry is named.

@@ -44,9 +44,7 @@ TEST(Displacement, StepsInvalidInEitherTrajectoryAreIgnored) {
   // are invalid in the real trajectory, and step 9 (also off) is invalid in the generated one.
   // Compared steps S = {0,1,2,6,7,8}: ADE = 1, FDE = e_8 = 1 (not the invalid step 9).
   auto real = one_agent(10, [](int t) { return Pose{1.0 * t, 0.0, 0.0}; });
-  auto gen = one_agent(10, [](int t) {
-    return Pose{1.0 * t, (t >= 3 && t <= 5) || t == 9 ? 1000.0 : 1.0, 0.0};
-  });
+  auto gen = one_agent(10, [](int t) { return Pose{1.0 * t, (t >= 3 && t <= 5) || t == 9 ? 1000.0 : 1.0, 0.0}; });
   for (int t = 3; t <= 5; ++t) real.valid[real.at(0, t)] = 0;
   gen.valid[gen.at(0, 9)] = 0;
   const AgentDisplacement d = displacement(real.view(0), gen.view(0));
@@ -94,8 +92,8 @@ TEST(Displacement, AgentLocalFrameIgnoresInitialPositionAndHeadingErrors) {
   EXPECT_NEAR(s.fde, std::sqrt(16.0 + 36.0), 1e-12);  // t = 9: (9-5)^2 + (9-3)^2
   // ADE = (1/10) sum_t sqrt((t-5)^2 + (t-3)^2), t = 0..9:
   //   sqrt34 + sqrt20 + sqrt10 + 2 + sqrt2 + 2 + sqrt10 + sqrt20 + sqrt34 + sqrt52 = 39.556...
-  const double sum = 2 * std::sqrt(34.0) + 2 * std::sqrt(20.0) + 2 * std::sqrt(10.0) + 4.0 +
-                     std::sqrt(2.0) + std::sqrt(52.0);
+  const double sum =
+      2 * std::sqrt(34.0) + 2 * std::sqrt(20.0) + 2 * std::sqrt(10.0) + 4.0 + std::sqrt(2.0) + std::sqrt(52.0);
   EXPECT_NEAR(s.ade, sum / 10.0, 1e-12);
 }
 

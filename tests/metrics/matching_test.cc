@@ -48,15 +48,15 @@ TEST(Hungarian, GreedyIsNotOptimal) {
 TEST(Hungarian, WideMatrixAssignsEveryRow) {
   // 2 rows, 3 columns. r0->c1 (1) + r1->c2 (1) = 2 beats r0->c1 + r1->c0 = 3.
   const std::vector<double> c = {10, 1, 5,  //
-                                 2, 8, 1};
+                                 2,  8, 1};
   EXPECT_EQ(hungarian(c, 2, 3), (std::vector<int>{1, 2}));
 }
 
 TEST(Hungarian, TallMatrixLeavesARowUnassigned) {
   // 3 rows, 2 columns: r1->c0 (1) + r2->c1 (1) = 2; row 0 (costs 10, 2) is left out (-1).
   const std::vector<double> c = {10, 2,  //
-                                 1, 8,   //
-                                 5, 1};
+                                 1,  8,  //
+                                 5,  1};
   EXPECT_EQ(hungarian(c, 3, 2), (std::vector<int>{-1, 0, 1}));
 }
 

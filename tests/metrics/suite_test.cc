@@ -154,8 +154,7 @@ TEST(MetricSuite, ScrUnderEachVariant) {
 }
 
 TEST(MetricSuite, VariantRegistry) {
-  EXPECT_EQ(metric_variant_names(),
-            (std::vector<std::string>{"paper", "reference", "lctgen", "appendix_literal"}));
+  EXPECT_EQ(metric_variant_names(), (std::vector<std::string>{"paper", "reference", "lctgen", "appendix_literal"}));
   try {
     (void)metric_variant("papr");
     FAIL() << "expected itraj::Error";
@@ -259,7 +258,8 @@ TEST(MetricSuite, IdenticalThirtyTwoVehicleScenesScoreZeroInEveryVariant) {
     const SceneResult& sr = s.add(real, gen);
     EXPECT_EQ(sr.num_matched, 32) << name;
     const MetricResults r = s.results();
-    for (const char* k : {kMade, kMinAde, kMfde, kMinFde, kHd, "MMD_position", "MMD_speed", "MMD_heading", "MMD_size"}) {
+    for (const char* k :
+         {kMade, kMinAde, kMfde, kMinFde, kHd, "MMD_position", "MMD_speed", "MMD_heading", "MMD_size"}) {
       EXPECT_NEAR(r.values.at(k), 0.0, 1e-9) << name << " " << k;
     }
     EXPECT_DOUBLE_EQ(r.values.at(kScr), r.values.at(kScrReal)) << name;

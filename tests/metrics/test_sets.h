@@ -12,8 +12,8 @@ struct Pose {
 };
 
 /// Row `agent` of `s` gets pose f(t) at every step t, all valid, with the given box size.
-inline void fill_agent(scene::TrajectorySet* s, int agent, const std::function<Pose(int)>& f,
-                       double length = 4.5, double width = 2.0) {
+inline void fill_agent(scene::TrajectorySet* s, int agent, const std::function<Pose(int)>& f, double length = 4.5,
+                       double width = 2.0) {
   for (int t = 0; t < s->num_steps; ++t) {
     const Pose p = f(t);
     const size_t k = s->at(agent, t);

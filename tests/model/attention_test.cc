@@ -141,14 +141,11 @@ TEST_P(AttentionModes, SelfAttentionMatchesTorchNnMultiheadAttention) {
   nn::MultiheadAttention mha(nn::MultiheadAttentionOptions(E, H).dropout(0.2));
   mha->train(train);
   const Tensor x = torch::randn({L, B, E}), pad = padding(B, L), upstream = torch::randn({L, B, E});
-  const auto ours =
-      run([&](const auto& in) { return self_attend(*mha, in[0], key_padding_bias(pad, H)); }, {x}, mha->parameters(),
-          upstream, 9);
-  const auto stock = run(
-      [&](const auto& in) {
-        return std::get<0>(mha->forward(in[0], in[0], in[0], pad, /*need_weights=*/false));
-      },
-      {x}, mha->parameters(), upstream, 9);
+  const auto ours = run([&](const auto& in) { return self_attend(*mha, in[0], key_padding_bias(pad, H)); }, {x},
+                        mha->parameters(), upstream, 9);
+  const auto stock =
+      run([&](const auto& in) { return std::get<0>(mha->forward(in[0], in[0], in[0], pad, /*need_weights=*/false)); },
+          {x}, mha->parameters(), upstream, 9);
   expect_all_close(ours, stock, train ? "self-attention, train" : "self-attention, eval");
 }
 

@@ -153,7 +153,8 @@ TEST(Decoder, VariantsDifferInTheirBranches) {
 TEST(Mixture, OneComponentMatchesTheClosedForm) {
   // mu (1, -2), sigma (0.5, 2), rho 0.3 (raw atanh(0.3)).
   const double rho = 0.3;
-  Tensor p = torch::tensor({0.0, 1.0, -2.0, std::atanh(rho), std::log(0.5), std::log(2.0)}, torch::kFloat64).view({1, 6});
+  Tensor p =
+      torch::tensor({0.0, 1.0, -2.0, std::atanh(rho), std::log(0.5), std::log(2.0)}, torch::kFloat64).view({1, 6});
   const Tensor x = torch::tensor({1.4, -1.0}, torch::kFloat64);
   const double z1 = 0.4 / 0.5, z2 = 1.0 / 2.0;
   const double expect = -std::log(2 * M_PI * 0.5 * 2.0 * std::sqrt(1 - rho * rho)) -
@@ -167,16 +168,19 @@ TEST(Mixture, OneComponentMatchesTheClosedForm) {
 
 TEST(Mixture, TwoComponentsMixByTheirWeights) {
   // Equal weights, far apart: density at each mean is half the single-component density.
-  Tensor p = torch::tensor({0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 100.0, 0.0, 0.0, 0.0, 0.0}, torch::kFloat64).view({2, 6});
+  Tensor p =
+      torch::tensor({0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 100.0, 0.0, 0.0, 0.0, 0.0}, torch::kFloat64).view({2, 6});
   const double single = -std::log(2 * M_PI);
-  EXPECT_NEAR(gmm2d_log_prob(p, torch::tensor({0.0, 0.0}, torch::kFloat64)).item<double>(), single - std::log(2.0), 1e-9);
+  EXPECT_NEAR(gmm2d_log_prob(p, torch::tensor({0.0, 0.0}, torch::kFloat64)).item<double>(), single - std::log(2.0),
+              1e-9);
   EXPECT_NEAR(gmm2d_mode(p.unsqueeze(0)).squeeze(0)[0].item<double>(), 0.0, 1e-12);
 }
 
 TEST(Mixture, SamplesHaveTheComponentsMoments) {
   torch::Generator gen = at::detail::createCPUGenerator(42);
   const double rho = -0.6;
-  Tensor p = torch::tensor({0.0f, 3.0f, -1.0f, static_cast<float>(std::atanh(rho)), std::log(2.0f), std::log(0.5f)}).view({1, 1, 6});
+  Tensor p = torch::tensor({0.0f, 3.0f, -1.0f, static_cast<float>(std::atanh(rho)), std::log(2.0f), std::log(0.5f)})
+                 .view({1, 1, 6});
   p = p.expand({20000, 1, 6}).contiguous();
   const Tensor s = gmm2d_sample(p, gen);  // [20000, 2]
   EXPECT_NEAR(s.select(-1, 0).mean().item<double>(), 3.0, 0.05);
@@ -191,7 +195,8 @@ TEST(Loss, RelativeDistanceTermHasAGradientThroughBothTrajectories) {
   const auto ss = samples(2, 11);
   const tensor::Batch b = batch_of({&ss[0], &ss[1]});
   Tensor pred = (b.target.future + 0.3 * torch::randn_like(b.target.future)).requires_grad_(true);
-  const Tensor l = relative_distance_loss(pred, b.target.future, b.target.pose0, b.target.future_mask, b.input.vehicle_mask);
+  const Tensor l =
+      relative_distance_loss(pred, b.target.future, b.target.pose0, b.target.future_mask, b.input.vehicle_mask);
   EXPECT_GT(l.item<double>(), 0.0);
   l.backward();
   const Tensor g = pred.grad();
@@ -200,7 +205,9 @@ TEST(Loss, RelativeDistanceTermHasAGradientThroughBothTrajectories) {
   EXPECT_GT(g.select(2, F - 1).narrow(-1, 0, 2)[0][1].abs().sum().item<double>(), 0.0) << "no gradient to vehicle 1";
   // Exact truth gives zero.
   EXPECT_NEAR(relative_distance_loss(b.target.future, b.target.future, b.target.pose0, b.target.future_mask,
-                                     b.input.vehicle_mask).item<double>(), 0.0, 1e-9);
+                                     b.input.vehicle_mask)
+                  .item<double>(),
+              0.0, 1e-9);
   // ... and the term reaches the decoder's trajectory heads.
   Decoder d(tiny());
   const DecoderOutput o = d(b.input);
@@ -208,7 +215,8 @@ TEST(Loss, RelativeDistanceTermHasAGradientThroughBothTrajectories) {
   lt.terms.at("relative_distance").backward();
   double head_grad = 0;
   for (const auto& c : d->named_parameters()) {
-    if (c.key().rfind("trajectory_heads", 0) == 0 && c.value().grad().defined()) head_grad += c.value().grad().abs().sum().item<double>();
+    if (c.key().rfind("trajectory_heads", 0) == 0 && c.value().grad().defined())
+      head_grad += c.value().grad().abs().sum().item<double>();
   }
   EXPECT_GT(head_grad, 0.0);
 }
@@ -253,7 +261,8 @@ TEST(Generate, DecodesOntoThePredictedSegment) {
   const float mx = 0.5f * (s.segments[0] + s.segments[2]), my = 0.5f * (s.segments[1] + s.segments[3]);
   EXPECT_NEAR(a.position[0][0][0][0].item<float>(), mx, 1e-4);
   EXPECT_NEAR(a.position[0][0][0][1].item<float>(), my, 1e-4);
-  EXPECT_NEAR(a.heading[0][0][0].item<float>(), std::atan2(s.segments[3] - s.segments[1], s.segments[2] - s.segments[0]), 1e-5);
+  EXPECT_NEAR(a.heading[0][0][0].item<float>(),
+              std::atan2(s.segments[3] - s.segments[1], s.segments[2] - s.segments[0]), 1e-5);
   EXPECT_EQ(a.position.size(2), 50);
 }
 

@@ -27,13 +27,9 @@ using torch::Tensor;
 
 nn::Module& child(nn::Module& m, const std::string& name) { return *m.named_children()[name]; }
 
-Tensor stock_mlp(nn::Module& mlp, const Tensor& x) {
-  return child(mlp, "layers").as<nn::SequentialImpl>()->forward(x);
-}
+Tensor stock_mlp(nn::Module& mlp, const Tensor& x) { return child(mlp, "layers").as<nn::SequentialImpl>()->forward(x); }
 
-Tensor integrate(const Tensor& raw) {
-  return torch::cat({raw.narrow(-1, 0, 3).cumsum(-2), raw.narrow(-1, 3, 2)}, -1);
-}
+Tensor integrate(const Tensor& raw) { return torch::cat({raw.narrow(-1, 0, 3).cumsum(-2), raw.narrow(-1, 3, 2)}, -1); }
 
 Tensor stock_map(nn::Module& map, const tensor::DecoderInput& in) {
   const Tensor valid = in.segment_mask.unsqueeze(-1);
@@ -71,12 +67,14 @@ DecoderOutput stock_forward(Decoder& d, const tensor::DecoderInput& in) {
   if (o.variant == Variant::kLctgenLike) vcode = vcode.narrow(-1, 0, codes::kVehicleCodeLength - 1);
   Tensor ev = stock_mlp(child(*d, "vehicle_embed"), code_position_encoding(vcode, o.pe_dim));
   if (o.slot_query) ev = ev + d->named_parameters(false)["slot"].narrow(0, 0, N).unsqueeze(0);
-  ev = child(*d, "vehicle_decoder").as<nn::TransformerDecoderImpl>()->forward(ev.transpose(0, 1), mem_t, {}, {},
-                                                                               veh_pad, seg_pad);
+  ev = child(*d, "vehicle_decoder")
+           .as<nn::TransformerDecoderImpl>()
+           ->forward(ev.transpose(0, 1), mem_t, {}, {}, veh_pad, seg_pad);
   if (o.variant == Variant::kFull) {
     Tensor ei = stock_mlp(child(*d, "interaction_embed"), code_position_encoding(in.interaction_code, o.pe_dim));
-    ei = child(*d, "interaction_decoder").as<nn::TransformerDecoderImpl>()->forward(ei.transpose(0, 1), mem_t, {}, {},
-                                                                                    veh_pad, seg_pad);
+    ei = child(*d, "interaction_decoder")
+             .as<nn::TransformerDecoderImpl>()
+             ->forward(ei.transpose(0, 1), mem_t, {}, {}, veh_pad, seg_pad);
     const Tensor fused =
         std::get<0>(child(*d, "fusion").as<nn::MultiheadAttentionImpl>()->forward(ev, ei, ei, veh_pad, false));
     ev = child(*d, "fusion_norm").as<nn::LayerNormImpl>()->forward(ev + fused);

@@ -105,8 +105,7 @@ TEST(Pipeline, UnbuildableMapCodeIsAClearError) {
     (void)pipeline::scene_from_codes(c, pipeline::PipelineOptions{});
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot build a road for map code [2, 2, 0, 0, 1, 1]"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("cannot build a road for map code [2, 2, 0, 0, 1, 1]"), std::string::npos)
         << e.what();
   }
 }
@@ -137,8 +136,8 @@ TEST(Pipeline, ReadsCodesFilesInBothFormatsAndNamesTheFileOnErrors) {
 }
 
 TEST(Pipeline, TextBecomesAScene) {
-  const auto r = pipeline::scene_from_text(
-      "A car drives ahead of the ego in the same lane on a two-lane road.", pipeline::PipelineOptions{});
+  const auto r = pipeline::scene_from_text("A car drives ahead of the ego in the same lane on a two-lane road.",
+                                           pipeline::PipelineOptions{});
   EXPECT_GE(r.interpretation.codes.num_vehicles(), 2);
   EXPECT_EQ(static_cast<int>(r.generated.scene.agents.size()), r.interpretation.codes.num_vehicles());
   EXPECT_EQ(r.generated.agreement.types_agree, r.generated.agreement.rows);
@@ -148,8 +147,8 @@ TEST(Pipeline, TextBecomesAScene) {
 // the description as given.
 TEST(Pipeline, TextGoesThroughTheCallersInterpreter) {
   const std::string description = "Two cars drive side by side.";
-  const text::InterpretResult offline = text::interpret_offline(
-      "A car drives ahead of the ego in the same lane on a two-lane road.");
+  const text::InterpretResult offline =
+      text::interpret_offline("A car drives ahead of the ego in the same lane on a two-lane road.");
   // The two descriptions give different codes, so the scene shows whose codes were drawn.
   ASSERT_NE(text::interpret_offline(description).codes, offline.codes);
   std::vector<std::string> asked;

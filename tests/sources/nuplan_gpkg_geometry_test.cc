@@ -45,8 +45,10 @@ struct Buf {
 
 std::string error_of(const std::vector<uint8_t>& bytes, bool gpkg) {
   try {
-    if (gpkg) (void)parse_gpkg_geometry(bytes.data(), bytes.size(), "test.gpkg: layer fid 7");
-    else (void)parse_wkb(bytes.data(), bytes.size(), "test.gpkg: layer fid 7");
+    if (gpkg)
+      (void)parse_gpkg_geometry(bytes.data(), bytes.size(), "test.gpkg: layer fid 7");
+    else
+      (void)parse_wkb(bytes.data(), bytes.size(), "test.gpkg: layer fid 7");
   } catch (const Error& e) {
     return e.what();
   }
@@ -55,8 +57,7 @@ std::string error_of(const std::vector<uint8_t>& bytes, bool gpkg) {
 
 TEST(GpkgGeometry, ParsesTheCanonicalPointExamplesInBothByteOrders) {
   // POINT(1 2): the textbook WKB, little-endian then big-endian (1.0 = 3FF0..., 2.0 = 4000...).
-  for (const char* hex : {"0101000000000000000000F03F0000000000000040",
-                          "00000000013FF00000000000004000000000000000"}) {
+  for (const char* hex : {"0101000000000000000000F03F0000000000000040", "00000000013FF00000000000004000000000000000"}) {
     const auto bytes = from_hex(hex);
     const WkbGeometry g = parse_wkb(bytes.data(), bytes.size(), "t");
     EXPECT_EQ(g.type, WkbType::kPoint);
@@ -70,7 +71,7 @@ TEST(GpkgGeometry, ReadsABigEndianBlobWithAnEnvelopeAndIsoZ) {
   Buf h{false};  // big-endian header: flags bit 0 = 0, envelope kind 1 (bits 1-3 = 001)
   h.u8('G').u8('P').u8(0).u8(0x02).u32(32619).f64(10).f64(20).f64(30).f64(40);
   Buf w{false};
-  w.u8(0).u32(1002).u32(2);                 // ISO LineString Z, 2 points
+  w.u8(0).u32(1002).u32(2);  // ISO LineString Z, 2 points
   w.f64(10).f64(30).f64(99).f64(20).f64(40).f64(98);
   h.append(w.b);
   const GpkgGeometry g = parse_gpkg_geometry(h.b.data(), h.b.size(), "t");
@@ -118,7 +119,7 @@ TEST(GpkgGeometry, ReadsAMultiPolygonWithAHoleAndMixedMemberByteOrder) {
   EXPECT_EQ(g.srs_id, 4326);
   ASSERT_EQ(g.geometry.type, WkbType::kMultiPolygon);
   ASSERT_EQ(g.geometry.parts.size(), 2u);
-  EXPECT_EQ(g.geometry.parts[0].size(), 2u);     // exterior + hole
+  EXPECT_EQ(g.geometry.parts[0].size(), 2u);  // exterior + hole
   EXPECT_EQ(g.geometry.parts[0][1].size(), 4u);
   EXPECT_EQ(g.geometry.parts[1][0][1].x, 11.0);  // big-endian member decoded
   EXPECT_EQ(g.geometry.num_points(), 5u + 4u + 4u);

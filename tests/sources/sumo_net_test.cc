@@ -176,12 +176,13 @@ TEST(SumoNet, RoundaboutMarksItsJunctionsAndRingLanes) {
   auto on = [&](const char* lane) { return net.lane_on_roundabout.at(static_cast<size_t>(net.lane_id(lane))); };
   EXPECT_EQ(on(":B_0_0"), 1);  // internal lanes of junction B
   EXPECT_EQ(on(":B_1_1"), 1);
-  EXPECT_EQ(on("BD_1"), 1);    // the ring edge (BD_0 is a sidewalk, not converted)
+  EXPECT_EQ(on("BD_1"), 1);  // the ring edge (BD_0 is a sidewalk, not converted)
   EXPECT_EQ(on("AB_0"), 0);
   EXPECT_EQ(on("BC_1"), 0);
 
   // A roundabout naming a junction or an edge the net does not have.
-  std::string e = error_of([&] { (void)read_sumo_net(with_roundabout(dir, "<roundabout nodes=\"B Q\" edges=\"BD\"/>")); });
+  std::string e =
+      error_of([&] { (void)read_sumo_net(with_roundabout(dir, "<roundabout nodes=\"B Q\" edges=\"BD\"/>")); });
   EXPECT_NE(e.find("roundabout.net.xml:"), std::string::npos) << e;
   EXPECT_NE(e.find("<roundabout nodes=...>: junction 'Q' is not in the net"), std::string::npos) << e;
   e = error_of([&] { (void)read_sumo_net(with_roundabout(dir, "<roundabout nodes=\"B\" edges=\"ring9\"/>")); });
@@ -215,7 +216,8 @@ TEST(SumoNet, Errors) {
            "shape=\"0,0 1,0\"/></edge>\n<connection from=\"a\" to=\"zz\" fromLane=\"0\" toLane=\"0\"/>\n</net>\n";
     const std::string e = error_of([&] { (void)read_sumo_net(dir + "/conn.net.xml"); });
     EXPECT_NE(e.find("conn.net.xml:3: <connection from=\"a\" to=\"zz\">: edge 'zz' is not in the net"),
-              std::string::npos) << e;
+              std::string::npos)
+        << e;
   }
   // An unparsable shape.
   {

@@ -135,7 +135,7 @@ TEST(SumoReader, LaneChangeLabel) {
   ASSERT_EQ(s.labels.lane_changes.size(), 1u);
   const auto& lc = s.labels.lane_changes[0];
   EXPECT_EQ(lc.agent, agent_named(s, "car1"));
-  EXPECT_EQ(lc.step, 3);  // time 0.30
+  EXPECT_EQ(lc.step, 3);                                       // time 0.30
   EXPECT_EQ(lc.direction, scene::LaneChangeDirection::kLeft);  // dir="1"
   EXPECT_EQ(lc.reason, "speedGain");
 }
@@ -283,7 +283,9 @@ TEST(SumoReader, Errors) {
   // An FCD lane that the net does not have: names file:line, the vehicle and the lane.
   {
     SumoInputs in = tiny_inputs();
-    in.fcd = write("lane.fcd.xml", head + "<vehicle id=\"v\" x=\"0\" y=\"0\" angle=\"90\" speed=\"1\" lane=\"nope_0\"/>\n</timestep>\n</fcd-export>\n");
+    in.fcd = write("lane.fcd.xml", head +
+                                       "<vehicle id=\"v\" x=\"0\" y=\"0\" angle=\"90\" speed=\"1\" "
+                                       "lane=\"nope_0\"/>\n</timestep>\n</fcd-export>\n");
     const std::string e = error_of([&] { (void)read_sumo(in); });
     EXPECT_NE(e.find("lane.fcd.xml:3:"), std::string::npos) << e;
     EXPECT_NE(e.find("<vehicle id=\"v\" lane=\"nope_0\">: lane 'nope_0' is not in the net"), std::string::npos) << e;
@@ -299,23 +301,29 @@ TEST(SumoReader, Errors) {
   // A vehicle id in the lane-change file that the FCD never lists.
   {
     SumoInputs in = tiny_inputs();
-    in.lanechanges = write("ghost.lc.xml", "<lanechanges>\n<change id=\"ghost\" time=\"0.20\" dir=\"-1\" reason=\"keepRight\"/>\n</lanechanges>\n");
+    in.lanechanges =
+        write("ghost.lc.xml",
+              "<lanechanges>\n<change id=\"ghost\" time=\"0.20\" dir=\"-1\" reason=\"keepRight\"/>\n</lanechanges>\n");
     const std::string e = error_of([&] { (void)read_sumo(in, short_follows()); });
     EXPECT_NE(e.find("ghost.lc.xml:2: <change id=\"ghost\">: vehicle 'ghost' is not in the FCD file"),
-              std::string::npos) << e;
+              std::string::npos)
+        << e;
   }
   // ... and in the SSM file (a time after the end of the FCD is still checked).
   {
     SumoInputs in = tiny_inputs();
-    in.ssm = write("ghost.ssm.xml", "<SSMLog>\n<conflict begin=\"9\" end=\"10\" ego=\"car0\" foe=\"phantom\"/>\n</SSMLog>\n");
+    in.ssm = write("ghost.ssm.xml",
+                   "<SSMLog>\n<conflict begin=\"9\" end=\"10\" ego=\"car0\" foe=\"phantom\"/>\n</SSMLog>\n");
     const std::string e = error_of([&] { (void)read_sumo(in, short_follows()); });
     EXPECT_NE(e.find("ghost.ssm.xml:2: <conflict foe=\"phantom\">: vehicle 'phantom' is not in the FCD file"),
-              std::string::npos) << e;
+              std::string::npos)
+        << e;
   }
   // A timestep off the 0.1 s grid.
   {
     SumoInputs in = tiny_inputs();
-    in.fcd = write("grid.fcd.xml", "<fcd-export>\n<timestep time=\"0.00\"/>\n<timestep time=\"0.05\"/>\n</fcd-export>\n");
+    in.fcd =
+        write("grid.fcd.xml", "<fcd-export>\n<timestep time=\"0.00\"/>\n<timestep time=\"0.05\"/>\n</fcd-export>\n");
     const std::string e = error_of([&] { (void)read_sumo(in); });
     EXPECT_NE(e.find("grid.fcd.xml:3:"), std::string::npos) << e;
     EXPECT_NE(e.find("is not on the 0.1 s grid"), std::string::npos) << e;
@@ -336,9 +344,11 @@ TEST(SumoReader, Errors) {
 TEST(SumoReader, FarTimestepIsAnError) {
   const std::string dir = test::make_temp_dir("sumo-far");
   auto fcd = [&](const std::string& name, const std::string& t) {
-    const std::string veh = "<vehicle id=\"car0\" x=\"50.00\" y=\"-4.80\" angle=\"90.00\" type=\"car\" speed=\"10.00\" lane=\"AB_0\"/>\n";
-    std::ofstream(dir + "/" + name) << "<fcd-export>\n<timestep time=\"0.00\">\n" << veh << "</timestep>\n<timestep time=\""
-                                    << t << "\">\n" << veh << "</timestep>\n</fcd-export>\n";
+    const std::string veh =
+        "<vehicle id=\"car0\" x=\"50.00\" y=\"-4.80\" angle=\"90.00\" type=\"car\" speed=\"10.00\" lane=\"AB_0\"/>\n";
+    std::ofstream(dir + "/" + name) << "<fcd-export>\n<timestep time=\"0.00\">\n"
+                                    << veh << "</timestep>\n<timestep time=\"" << t << "\">\n"
+                                    << veh << "</timestep>\n</fcd-export>\n";
     return dir + "/" + name;
   };
   SumoInputs in = tiny_inputs();

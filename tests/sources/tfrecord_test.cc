@@ -38,8 +38,7 @@ std::string le(uint64_t v, int bytes) {
 // Our own TFRecord framing of one payload, written from the format description.
 std::string frame(const std::string& payload) {
   const std::string len = le(payload.size(), 8);
-  return len + le(mask_crc(crc32c_bitwise(len)), 4) + payload +
-         le(mask_crc(crc32c_bitwise(payload)), 4);
+  return len + le(mask_crc(crc32c_bitwise(len)), 4) + payload + le(mask_crc(crc32c_bitwise(payload)), 4);
 }
 
 std::vector<TfRecordResult> read_all(std::unique_ptr<std::istream> in) {
@@ -65,12 +64,14 @@ std::vector<TfRecordResult> read_all(const std::string& bytes) {
 class NoSeekBuf : public std::streambuf {
  public:
   explicit NoSeekBuf(std::string s) : s_(std::move(s)) { setg(&s_[0], &s_[0], &s_[0] + s_.size()); }
+
  private:
   std::string s_;
 };
 class NoSeekStream : public std::istream {
  public:
   explicit NoSeekStream(std::string s) : std::istream(nullptr), buf_(std::move(s)) { rdbuf(&buf_); }
+
  private:
   NoSeekBuf buf_;
 };
@@ -116,7 +117,7 @@ TEST(TfRecordReader, YieldsRecordsWithTheirOffsets) {
   ASSERT_EQ(rs.size(), 3u);
   for (const auto& r : rs) ASSERT_TRUE(r.is_record()) << r.issue.message();
   EXPECT_EQ(rs[0].record.offset, 0);
-  EXPECT_EQ(rs[1].record.offset, 16);           // 12 + 0 + 4
+  EXPECT_EQ(rs[1].record.offset, 16);  // 12 + 0 + 4
   EXPECT_EQ(rs[2].record.offset, 16 + 12 + 5 + 4);
   EXPECT_EQ(rs[0].record.data, a);
   EXPECT_EQ(rs[1].record.data, b);
@@ -143,8 +144,8 @@ TEST(TfRecordReader, BadPayloadCrcSkipsOnlyThatRecord) {
   EXPECT_EQ(rs[0].issue.problem, TfRecordProblem::kBadDataCrc);
   EXPECT_EQ(rs[0].issue.offset, 0);
   EXPECT_FALSE(rs[0].issue.stops_file);
-  EXPECT_NE(rs[0].issue.message().find("mem.tfrecord: record at byte 0: bad payload CRC"),
-            std::string::npos) << rs[0].issue.message();
+  EXPECT_NE(rs[0].issue.message().find("mem.tfrecord: record at byte 0: bad payload CRC"), std::string::npos)
+      << rs[0].issue.message();
   ASSERT_TRUE(rs[1].is_record());
   EXPECT_EQ(rs[1].record.offset, 12 + 5 + 4);
   EXPECT_EQ(rs[1].record.data, "second");
@@ -184,7 +185,7 @@ TEST(TfRecordReader, TruncatedHeaderIsReported) {
 
 TEST(TfRecordReader, TruncatedPayloadOrCrcIsReportedOnBothStreamKinds) {
   const std::string full = frame("abcdefgh");  // 12 + 8 + 4 = 24 bytes
-  for (size_t keep : {13u, 19u, 20u, 23u}) {  // inside the payload, or inside its CRC
+  for (size_t keep : {13u, 19u, 20u, 23u}) {   // inside the payload, or inside its CRC
     for (bool seekable : {true, false}) {
       std::unique_ptr<std::istream> in;
       if (seekable) {
@@ -206,8 +207,10 @@ TEST(TfRecordReader, HugeLengthWithAValidCrcIsATruncationNotAnAllocation) {
   const std::string bytes = len + le(mask_crc(crc32c(len)), 4) + std::string(10, 'a');
   for (bool seekable : {true, false}) {
     std::unique_ptr<std::istream> in;
-    if (seekable) in = std::make_unique<std::istringstream>(bytes);
-    else in = std::make_unique<NoSeekStream>(bytes);
+    if (seekable)
+      in = std::make_unique<std::istringstream>(bytes);
+    else
+      in = std::make_unique<NoSeekStream>(bytes);
     const auto rs = read_all(std::move(in));
     ASSERT_EQ(rs.size(), 1u);
     EXPECT_EQ(rs[0].issue.problem, TfRecordProblem::kTruncatedRecord);
@@ -234,9 +237,7 @@ TEST(TfRecordReader, OpensFilesAndNamesThem) {
   EXPECT_TRUE(reader.next().is_end());
 }
 
-TEST(TfRecordReader, MissingFileThrows) {
-  EXPECT_THROW(TfRecordReader("/nonexistent/dir/x.tfrecord"), itraj::Error);
-}
+TEST(TfRecordReader, MissingFileThrows) { EXPECT_THROW(TfRecordReader("/nonexistent/dir/x.tfrecord"), itraj::Error); }
 
 }  // namespace
 }  // namespace itraj::sources

@@ -29,9 +29,7 @@ std::vector<WomdRecord> read_all(const std::string& path, WomdFileSummary* summa
   return out;
 }
 
-bool contains(const std::string& hay, const std::string& needle) {
-  return hay.find(needle) != std::string::npos;
-}
+bool contains(const std::string& hay, const std::string& needle) { return hay.find(needle) != std::string::npos; }
 
 // ---- the real fixture ---------------------------------------------------------------------------
 
@@ -119,7 +117,7 @@ TEST_F(WomdFixture, EgoStateAtNowIsTheDecodedOne) {
   EXPECT_EQ(ego.type, scene::AgentType::kVehicle);
   const scene::AgentState& st = ego.states[10];
   ASSERT_TRUE(st.valid);
-  EXPECT_DOUBLE_EQ(st.x_m, -7785.9164875775678);   // doubles in the proto
+  EXPECT_DOUBLE_EQ(st.x_m, -7785.9164875775678);  // doubles in the proto
   EXPECT_DOUBLE_EQ(st.y_m, -6683.40586769982);
   EXPECT_FLOAT_EQ(static_cast<float>(st.heading_rad), -1.54576147f);  // floats in the proto
   EXPECT_FLOAT_EQ(static_cast<float>(st.vx_mps), 0.000532306032f);
@@ -273,8 +271,7 @@ TEST_F(WomdCorrupt, FlippedPayloadByteIsABadPayloadCrc) {
   ASSERT_EQ(recs.size(), 1u);
   EXPECT_FALSE(recs[0].ok());
   EXPECT_EQ(recs[0].offset, 0);
-  EXPECT_TRUE(contains(recs[0].skip_reason, last_path_ + ": record at byte 0: bad payload CRC"))
-      << recs[0].skip_reason;
+  EXPECT_TRUE(contains(recs[0].skip_reason, last_path_ + ": record at byte 0: bad payload CRC")) << recs[0].skip_reason;
   EXPECT_EQ(summary.skipped, 1);
   EXPECT_EQ(summary.scenes, 0);
 }
@@ -338,11 +335,12 @@ TEST_F(WomdCorrupt, SecondRecordConvertsAfterACorruptFirst) {
 TEST_F(WomdCorrupt, UnparsablePayloadIsSkippedAndNamed) {
   // A correctly framed record whose payload is not a protobuf (0xFF... is an invalid varint tag).
   WomdFileSummary summary;
-  const auto recs = read_copy(test::tfrecord_frame(std::string(64, '\xFF')) + test::tfrecord_frame(test::single_record_payload(bytes_)), &summary);
+  const auto recs = read_copy(
+      test::tfrecord_frame(std::string(64, '\xFF')) + test::tfrecord_frame(test::single_record_payload(bytes_)),
+      &summary);
   ASSERT_EQ(recs.size(), 2u);
   EXPECT_FALSE(recs[0].ok());
-  EXPECT_TRUE(contains(recs[0].skip_reason,
-                       last_path_ + ": record at byte 0: the 64-byte payload is not a valid WOMD"))
+  EXPECT_TRUE(contains(recs[0].skip_reason, last_path_ + ": record at byte 0: the 64-byte payload is not a valid WOMD"))
       << recs[0].skip_reason;
   EXPECT_TRUE(recs[1].ok());
   EXPECT_EQ(recs[1].offset, 12 + 64 + 4);
@@ -366,7 +364,11 @@ TEST(WomdFile, MissingFileThrows) {
 /// A minimal protobuf wire-format writer (varint 0, fixed64 1, length-delimited 2, fixed32 5).
 class Pb {
  public:
-  Pb& varint(int field, int64_t v) { tag(field, 0); raw_varint(static_cast<uint64_t>(v)); return *this; }
+  Pb& varint(int field, int64_t v) {
+    tag(field, 0);
+    raw_varint(static_cast<uint64_t>(v));
+    return *this;
+  }
   Pb& f64(int field, double v) {
     tag(field, 1);
     uint64_t u;

@@ -46,7 +46,8 @@ TEST(Loader, SameBatchesWhateverTheWorkersAndAcrossEpochs) {
   // An epoch covers 16 distinct windows; the next epoch is another order.
   const std::set<std::string> first(a.begin(), a.begin() + 16);
   EXPECT_EQ(first.size(), 16u);
-  EXPECT_NE(std::vector<std::string>(a.begin(), a.begin() + 8), std::vector<std::string>(a.begin() + 16, a.begin() + 24));
+  EXPECT_NE(std::vector<std::string>(a.begin(), a.begin() + 8),
+            std::vector<std::string>(a.begin() + 16, a.begin() + 24));
   EXPECT_EQ(one.position(), (LoaderPosition{2, 2}));
   o.seed = 4;
   Loader other_seed(ds, o);
@@ -106,7 +107,8 @@ TEST(Loader, BadShardIsAnErrorOrSkippedAndListed) {
 TEST(Loader, TooFewWindowsForABatchIsAnError) {
   const std::string dir = test::make_temp_dir("loader_small");
   test::write_synthetic_shard(dir + "/a.h5", 3, 1);
-  auto ds = std::make_shared<WindowDataset>(std::vector<std::string>{dir + "/a.h5"}, SampleOptions{}, codes::CodeOptions{});
+  auto ds =
+      std::make_shared<WindowDataset>(std::vector<std::string>{dir + "/a.h5"}, SampleOptions{}, codes::CodeOptions{});
   LoaderOptions o;
   o.batch_size = 4;
   EXPECT_THROW(Loader(ds, o), Error);

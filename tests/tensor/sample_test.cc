@@ -16,8 +16,8 @@ namespace {
 
 scene::Scene two_car_window() {
   scene::Scene s = test::SceneBuilder(50, 0.1)
-                       .straight_agent({0, 0}, 0.0, 10.0)        // ego on lane 1
-                       .straight_agent({12.2, 3.6}, 0.0, 5.0)    // on lane 2, 0.1 m left of it
+                       .straight_agent({0, 0}, 0.0, 10.0)      // ego on lane 1
+                       .straight_agent({12.2, 3.6}, 0.0, 5.0)  // on lane 2, 0.1 m left of it
                        .lane(1, {{-40, 0}, {40, 0}})
                        .lane(2, {{-40, 3.5}, {40, 3.5}})
                        .build();
@@ -33,7 +33,8 @@ TEST(Segments, CutToLengthInRangeNearestFirstAndCapped) {
   EXPECT_EQ(s.num_segments, 32);
   double prev = -1;
   for (int k = 0; k < s.num_segments; ++k) {
-    const double len = std::hypot(s.segments[4 * k + 2] - s.segments[4 * k], s.segments[4 * k + 3] - s.segments[4 * k + 1]);
+    const double len =
+        std::hypot(s.segments[4 * k + 2] - s.segments[4 * k], s.segments[4 * k + 3] - s.segments[4 * k + 1]);
     EXPECT_NEAR(len, 5.0, 1e-4);
     const double d = std::hypot(s.segments[4 * k], s.segments[4 * k + 1]);
     EXPECT_GE(d + 1e-6, prev) << "segments are not sorted nearest first at " << k;

@@ -78,10 +78,18 @@ void insert(Writer& w, const std::string& table, const std::vector<Value>& value
     const int k = static_cast<int>(i) + 1;
     const Value& v = values[i];
     switch (v.kind) {
-      case Value::kNull: sqlite3_bind_null(st, k); break;
-      case Value::kInt: sqlite3_bind_int64(st, k, v.i); break;
-      case Value::kReal: sqlite3_bind_double(st, k, v.d); break;
-      case Value::kText: sqlite3_bind_text(st, k, v.s.c_str(), -1, SQLITE_TRANSIENT); break;
+      case Value::kNull:
+        sqlite3_bind_null(st, k);
+        break;
+      case Value::kInt:
+        sqlite3_bind_int64(st, k, v.i);
+        break;
+      case Value::kReal:
+        sqlite3_bind_double(st, k, v.d);
+        break;
+      case Value::kText:
+        sqlite3_bind_text(st, k, v.s.c_str(), -1, SQLITE_TRANSIENT);
+        break;
       case Value::kBlob:
         sqlite3_bind_blob(st, k, v.s.data(), static_cast<int>(v.s.size()), SQLITE_TRANSIENT);
         break;
@@ -202,8 +210,8 @@ void wkb_polygon(Bytes& b, bool little, const std::vector<std::vector<Pt>>& ring
 }
 
 // A Polygon: exterior ring first, then holes (all given open).
-Value polygon(const std::vector<std::vector<Pt>>& rings_open, bool little = true,
-              bool envelope = false, bool z = false) {
+Value polygon(const std::vector<std::vector<Pt>>& rings_open, bool little = true, bool envelope = false,
+              bool z = false) {
   Bytes b(little);
   wkb_polygon(b, little, rings_open, z);
   return Value::blob(gpkg_header(little, envelope, rings_open[0]) + b.str());
@@ -282,15 +290,16 @@ void write_log_db(const std::string& path) {
       lane_connector_id INTEGER, status VARCHAR(8), PRIMARY KEY (token));
   )");
   const Value log = token(0x01, 1);
-  insert(w, "log", {log, "veh-35", "2021-08-30", kT0Us, "2021.08.30.15.00.00_veh-35_00001_00002",
-                    "us-ma-boston", "us-ma-boston/9.12.1817"});
+  insert(w, "log",
+         {log, "veh-35", "2021-08-30", kT0Us, "2021.08.30.15.00.00_veh-35_00001_00002", "us-ma-boston",
+          "us-ma-boston/9.12.1817"});
   insert(w, "lidar", {token(0x07, 1), log, "MergedPointCloud", "model", kNull, kNull});
   insert(w, "scene", {hex_token(kSceneA), log, "scene-000", token(0x20, 39), "1 2"});
   insert(w, "scene", {hex_token(kSceneB), log, "scene-001", token(0x20, 59), "2 3"});
   insert(w, "scene", {hex_token(kSceneC), log, "scene-002", kNull, ""});
 
-  const char* categories[] = {"vehicle", "bicycle", "pedestrian", "traffic_cone", "barrier",
-                              "czone_sign", "generic_object"};
+  const char* categories[] = {"vehicle", "bicycle",    "pedestrian",    "traffic_cone",
+                              "barrier", "czone_sign", "generic_object"};
   for (uint32_t c = 0; c < 7; ++c)
     insert(w, "category", {token(0x90, c), categories[c], Value::text(std::string(categories[c]) + ".")});
   insert(w, "track", {hex_token(kTrackVehicle), token(0x90, 0), 2.0, 4.8, 1.6});
@@ -300,21 +309,20 @@ void write_log_db(const std::string& path) {
   insert(w, "scenario_tag", {token(0x80, 1), token(0x10, 0), "changing_lane", kNull});
 
   uint32_t box = 0, light = 0;
-  auto add_box = [&](int i, const char* track, double x, double y, double yaw, double vx,
-                     double vy, double w_m, double l_m, double h_m) {
-    insert(w, "lidar_box", {token(0x30, box++), token(0x10, static_cast<uint32_t>(i)),
-                            hex_token(track), kNull, kNull, x, y, 0.5, w_m, l_m, h_m, vx, vy,
-                            0.0, yaw, 0.9});
+  auto add_box = [&](int i, const char* track, double x, double y, double yaw, double vx, double vy, double w_m,
+                     double l_m, double h_m) {
+    insert(w, "lidar_box",
+           {token(0x30, box++), token(0x10, static_cast<uint32_t>(i)), hex_token(track), kNull, kNull, x, y, 0.5, w_m,
+            l_m, h_m, vx, vy, 0.0, yaw, 0.9});
   };
   for (int i = kNumFrames - 1; i >= 0; --i) {  // reverse order: the reader must sort
     const bool in_a = i < kSceneAFrames;
     const double t = frame_time_s(i);
     const auto u = static_cast<uint32_t>(i);
-    insert(w, "lidar_pc", {token(0x10, u), i + 1 < kNumFrames ? token(0x10, u + 1) : kNull,
-                           i > 0 ? token(0x10, u - 1) : kNull, token(0x20, u), token(0x07, 1),
-                           hex_token(in_a ? kSceneA : kSceneB),
-                           Value::text("pc_" + std::to_string(i) + ".pcd"),
-                           frame_timestamp_us(i)});
+    insert(w, "lidar_pc",
+           {token(0x10, u), i + 1 < kNumFrames ? token(0x10, u + 1) : kNull, i > 0 ? token(0x10, u - 1) : kNull,
+            token(0x20, u), token(0x07, 1), hex_token(in_a ? kSceneA : kSceneB),
+            Value::text("pc_" + std::to_string(i) + ".pcd"), frame_timestamp_us(i)});
     double x, y, yaw, rate;
     if (in_a) {
       x = kE0 + 5.0 * t, y = kN0, yaw = 0.0, rate = 0.0;
@@ -322,9 +330,27 @@ void write_log_db(const std::string& path) {
       x = kE0 + 10.0, y = kN0 + 5.0 * (t - 2.0), yaw = kPi / 2 + 0.2 * (t - 2.0), rate = 0.2;
     }
     // The ego_pose timestamp is a little off the lidar_pc's, as in the devkit's generator.
-    insert(w, "ego_pose", {token(0x20, u), frame_timestamp_us(i) + 333, x, y, 0.0,
-                           std::cos(yaw / 2), 0.0, 0.0, std::sin(yaw / 2), 5.0, 0.0, 0.0, 0.0,
-                           0.0, 0.0, 0.0, 0.0, rate, 32619, log});
+    insert(w, "ego_pose",
+           {token(0x20, u),
+            frame_timestamp_us(i) + 333,
+            x,
+            y,
+            0.0,
+            std::cos(yaw / 2),
+            0.0,
+            0.0,
+            std::sin(yaw / 2),
+            5.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            rate,
+            32619,
+            log});
     add_box(i, kTrackVehicle, kE0 + 20.0 + 10.0 * t, kN0 + 3.5, 0.1, 10.0, 0.0, 2.0, 4.8, 1.6);
     if (i < 20) add_box(i, kTrackPedestrian, kE0 + 30.0, kN0 + 8.0 - t, -kPi / 2, 0.0, -1.0, 0.7, 0.6, 1.8);
     if (!in_a) add_box(i, kTrackBicycle, kE0 + 12.0, kN0 + 10.0 + 4.0 * (t - 2.0), kPi / 2, 0.0, 4.0, 0.6, 1.8, 1.5);
@@ -375,12 +401,10 @@ void write_map_gpkg(const std::string& path) {
       creator_id TEXT, intersection_fids TEXT);
     CREATE TABLE meta (fid INTEGER PRIMARY KEY AUTOINCREMENT NOT NULL, key TEXT, value TEXT);
   )");
-  for (const char* t :
-       {"baseline_paths", "lanes_polygons", "lane_connectors", "intersections", "crosswalks"})
-    insert(w, "gpkg_contents", {t, "features", t, "", "2021-01-01T00:00:00.000Z", kNull, kNull,
-                                kNull, kNull, 4326});
-  insert(w, "gpkg_contents", {"meta", "attributes", "meta", "", "2021-01-01T00:00:00.000Z", kNull,
-                              kNull, kNull, kNull, kNull});
+  for (const char* t : {"baseline_paths", "lanes_polygons", "lane_connectors", "intersections", "crosswalks"})
+    insert(w, "gpkg_contents", {t, "features", t, "", "2021-01-01T00:00:00.000Z", kNull, kNull, kNull, kNull, 4326});
+  insert(w, "gpkg_contents",
+         {"meta", "attributes", "meta", "", "2021-01-01T00:00:00.000Z", kNull, kNull, kNull, kNull, kNull});
   insert(w, "gpkg_geometry_columns", {"baseline_paths", "geom", "LINESTRING", 4326, 2, 0});
   insert(w, "gpkg_geometry_columns", {"lanes_polygons", "geom", "POLYGON", 4326, 0, 0});
   insert(w, "gpkg_geometry_columns", {"lane_connectors", "geom", "LINESTRING", 4326, 0, 0});
@@ -400,21 +424,22 @@ void write_map_gpkg(const std::string& path) {
   // baseline_paths: fid, geom, path_type_fid, creator_id, lane_fid, lane_connector_fid, dubins
   insert(w, "baseline_paths", {1, linestring(lane1), 1, "fixture", "1", kNull, kNull});
   insert(w, "baseline_paths", {2, linestring(lane2, true, /*envelope=*/true), 1, "fixture", "2", kNull, kNull});
-  insert(w, "baseline_paths", {3, linestring(lane3, /*little=*/false, false, /*z=*/true), 1, "fixture", "3", kNull, kNull});
+  insert(w, "baseline_paths",
+         {3, linestring(lane3, /*little=*/false, false, /*z=*/true), 1, "fixture", "3", kNull, kNull});
   insert(w, "baseline_paths", {4, linestring(lane4), 1, "fixture", "4", kNull, kNull});
   insert(w, "baseline_paths", {5, linestring(conn1), 2, "fixture", kNull, "1", kNull});
-  insert(w, "baseline_paths", {6, multilinestring({{{-71.0505, 42.3500}, {-71.0501, 42.3499}},
-                                                   {{-71.0501, 42.3499}, {-71.0500, 42.3496}}}),
-                               2, "fixture", kNull, "2", kNull});
+  insert(w, "baseline_paths",
+         {6, multilinestring({{{-71.0505, 42.3500}, {-71.0501, 42.3499}}, {{-71.0501, 42.3499}, {-71.0500, 42.3496}}}),
+          2, "fixture", kNull, "2", kNull});
   insert(w, "baseline_paths", {7, linestring(conn3), 2, "fixture", kNull, "3", kNull});
   insert(w, "baseline_paths", {8, linestring(conn4), 2, "fixture", kNull, "4", kNull});
   // lanes_polygons: fid, geom, lane_group_fid, lane_fid, ..., speed_limit_mps
   const double lane_speed[] = {13.4, 13.4, 8.9, -1.0};
   for (int fid = 1; fid <= 4; ++fid) {
     const Value speed = lane_speed[fid - 1] < 0 ? kNull : Value(lane_speed[fid - 1]);
-    insert(w, "lanes_polygons", {fid, kNull, 100 + fid, Value::text(std::to_string(fid)), 0,
-                                 "fixture", Value::text("lane_" + std::to_string(fid)), 1, 1,
-                                 3.5, kNull, kNull, kNull, kNull, 0, kNull, kNull, speed});
+    insert(w, "lanes_polygons",
+           {fid, kNull, 100 + fid, Value::text(std::to_string(fid)), 0, "fixture",
+            Value::text("lane_" + std::to_string(fid)), 1, 1, 3.5, kNull, kNull, kNull, kNull, 0, kNull, kNull, speed});
   }
   // lane_connectors: fid, geom, exit_lane_group_fid, exit_lane_fid, entry_lane_group_fid,
   // lane_group_connector_fid, entry_lane_fid, intersection_fid, turn_type_fid, bulb_fids,
@@ -423,26 +448,32 @@ void write_map_gpkg(const std::string& path) {
   insert(w, "lane_connectors", {2, kNull, 101, 1, 103, 501, 3, kNull, 3, kNull, kNull, 0, "fixture", kNull});
   insert(w, "lane_connectors", {3, linestring(conn3), 102, 2, 104, 502, 4, kNull, 1, kNull, kNull, 0, "fixture", 13.4});
   insert(w, "lane_connectors", {4, linestring(conn4), 103, 3, 102, 503, 2, kNull, 2, kNull, kNull, 0, "fixture", 8.0});
-  insert(w, "intersections", {1, multipolygon_one({{-71.0506, 42.3494}, {-71.0494, 42.3494},
-                                                   {-71.0494, 42.3502}, {-71.0498, 42.3502},
-                                                   {-71.0498, 42.3506}, {-71.0506, 42.3506}}),
-                              1, "fixture"});
+  insert(w, "intersections",
+         {1,
+          multipolygon_one({{-71.0506, 42.3494},
+                            {-71.0494, 42.3494},
+                            {-71.0494, 42.3502},
+                            {-71.0498, 42.3502},
+                            {-71.0498, 42.3506},
+                            {-71.0506, 42.3506}}),
+          1, "fixture"});
   // crosswalks: fid, geom, creator_id, intersection_fids
-  insert(w, "crosswalks", {1, polygon({{{-71.0517, 42.34995}, {-71.0515, 42.34995},
-                                        {-71.0515, 42.35005}, {-71.0517, 42.35005}},
-                                       {{-71.05165, 42.34998}, {-71.05155, 42.34998},
-                                        {-71.05155, 42.35002}, {-71.05165, 42.35002}}},
-                                      true, /*envelope=*/true),
-                           "fixture", kNull});
-  insert(w, "crosswalks", {2, multipolygon({{{-71.0502, 42.3490}, {-71.0498, 42.3490},
-                                             {-71.0498, 42.3488}, {-71.0502, 42.3488}},
-                                            {{-70.9005, 42.3502}, {-70.9003, 42.3502},
-                                             {-70.9003, 42.3504}, {-70.9005, 42.3504}}}),
-                           "fixture", "1"});
-  insert(w, "crosswalks", {3, polygon({{{-70.8995, 42.3498}, {-70.8993, 42.3498},
-                                        {-70.8993, 42.3502}, {-70.8995, 42.3502}}},
-                                      /*little=*/false, false, /*z=*/true),
-                           "fixture", kNull});
+  insert(w, "crosswalks",
+         {1,
+          polygon({{{-71.0517, 42.34995}, {-71.0515, 42.34995}, {-71.0515, 42.35005}, {-71.0517, 42.35005}},
+                   {{-71.05165, 42.34998}, {-71.05155, 42.34998}, {-71.05155, 42.35002}, {-71.05165, 42.35002}}},
+                  true, /*envelope=*/true),
+          "fixture", kNull});
+  insert(w, "crosswalks",
+         {2,
+          multipolygon({{{-71.0502, 42.3490}, {-71.0498, 42.3490}, {-71.0498, 42.3488}, {-71.0502, 42.3488}},
+                        {{-70.9005, 42.3502}, {-70.9003, 42.3502}, {-70.9003, 42.3504}, {-70.9005, 42.3504}}}),
+          "fixture", "1"});
+  insert(w, "crosswalks",
+         {3,
+          polygon({{{-70.8995, 42.3498}, {-70.8993, 42.3498}, {-70.8993, 42.3502}, {-70.8995, 42.3502}}},
+                  /*little=*/false, false, /*z=*/true),
+          "fixture", kNull});
   insert(w, "crosswalks", {4, kNull, "fixture", kNull});
 }
 

@@ -18,8 +18,8 @@ namespace itraj::test {
 }  // namespace itraj::test
 
 /// Skips the current test with a clear message when a fixture is absent.
-#define ITRAJ_REQUIRE_FIXTURE(var, relative)                                            \
-  const auto var##_opt = ::itraj::test::fixture(relative);                              \
-  if (!var##_opt) GTEST_SKIP() << "fixture ../shared/fixtures/" << relative              \
-                               << " is absent (a clone without ../shared): skipped";    \
+#define ITRAJ_REQUIRE_FIXTURE(var, relative)                                                                        \
+  const auto var##_opt = ::itraj::test::fixture(relative);                                                          \
+  if (!var##_opt)                                                                                                   \
+    GTEST_SKIP() << "fixture ../shared/fixtures/" << relative << " is absent (a clone without ../shared): skipped"; \
   const std::string var = *var##_opt

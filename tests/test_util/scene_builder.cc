@@ -14,8 +14,8 @@ SceneBuilder::SceneBuilder(int num_steps, double dt_s) {
   scene_.provenance.scenario_id = "synthetic";
 }
 
-SceneBuilder& SceneBuilder::straight_agent(scene::Vec2 p0, double heading_rad, double speed_mps,
-                                           scene::AgentType type, double length_m, double width_m) {
+SceneBuilder& SceneBuilder::straight_agent(scene::Vec2 p0, double heading_rad, double speed_mps, scene::AgentType type,
+                                           double length_m, double width_m) {
   const double c = std::cos(heading_rad), s = std::sin(heading_rad);
   return agent_from(
       [=](double t) {
@@ -31,8 +31,8 @@ SceneBuilder& SceneBuilder::straight_agent(scene::Vec2 p0, double heading_rad, d
       type, length_m, width_m);
 }
 
-SceneBuilder& SceneBuilder::agent_from(std::function<AgentState(double)> f, scene::AgentType type,
-                                       double length_m, double width_m) {
+SceneBuilder& SceneBuilder::agent_from(std::function<AgentState(double)> f, scene::AgentType type, double length_m,
+                                       double width_m) {
   Agent a;
   a.id = static_cast<int64_t>(scene_.agents.size());
   a.type = type;
@@ -65,8 +65,8 @@ SceneBuilder& SceneBuilder::invalidate(int from, int to) {
   return *this;
 }
 
-SceneBuilder& SceneBuilder::lane(int64_t id, std::vector<scene::Vec2> centerline,
-                                 std::vector<int64_t> exits, std::vector<int64_t> entries) {
+SceneBuilder& SceneBuilder::lane(int64_t id, std::vector<scene::Vec2> centerline, std::vector<int64_t> exits,
+                                 std::vector<int64_t> entries) {
   scene::Lane l;
   l.id = id;
   l.type = scene::LaneType::kSurfaceStreet;

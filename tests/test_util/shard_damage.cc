@@ -25,8 +25,8 @@ uint64_t damage_first_chunk(const std::string& path, const std::string& dataset,
   }
   H5Fclose(f);
   EXPECT_NE(addr, HADDR_UNDEF) << path << ": " << dataset << " has no stored chunk";
-  EXPECT_LT(byte + 4, size) << path << ": " << dataset << ": byte " << byte << " is not among the chunk's "
-                            << size << " bytes before its checksum";
+  EXPECT_LT(byte + 4, size) << path << ": " << dataset << ": byte " << byte << " is not among the chunk's " << size
+                            << " bytes before its checksum";
   if (addr == HADDR_UNDEF || byte + 4 >= size) return size;
   std::fstream io(path, std::ios::in | std::ios::out | std::ios::binary);
   const auto at = static_cast<std::streamoff>(addr + byte);

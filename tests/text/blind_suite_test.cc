@@ -64,7 +64,8 @@ TEST(BlindChecker, Ego) {
 
 TEST(BlindChecker, ExistsLooksAtOtherRowsOnly) {
   EXPECT_TRUE(passes(R"({"exists": {"type": 4, "direction": 1, "start_region": [4, 5], "final_region": 3}})"));
-  EXPECT_TRUE(passes(R"({"exists": {"speed_trend": "decreasing", "stopped_at_end": true, "final_speed_bin": {"max": 0}}})"));
+  EXPECT_TRUE(
+      passes(R"({"exists": {"speed_trend": "decreasing", "stopped_at_end": true, "final_speed_bin": {"max": 0}}})"));
   EXPECT_FALSE(passes(R"({"exists": {"type": 1}})"));  // only the ego is straight
   const auto r = text::check_predicate(R"({"exists": {"type": 4, "direction": 0}})", sample());
   EXPECT_FALSE(r.pass);

@@ -90,7 +90,8 @@ void check_case(const json& spec, uint64_t seed) {
   if (spec.contains("options")) {
     const json& op = spec["options"];
     if (op.contains("num_regions")) o.num_regions = op["num_regions"].get<int>();
-    if (op.contains("interaction_distance_gap_m")) o.interaction_distance_gap_m = op["interaction_distance_gap_m"].get<double>();
+    if (op.contains("interaction_distance_gap_m"))
+      o.interaction_distance_gap_m = op["interaction_distance_gap_m"].get<double>();
     if (op.contains("vehicle_distance_gap_m")) o.vehicle_distance_gap_m = op["vehicle_distance_gap_m"].get<double>();
   }
   text::InterpretOptions io;

@@ -83,7 +83,8 @@ TEST(Categories, Groups) {
   expect_all({
       {"Two vans and a bus ahead of us all slow down.",
        {R"({"count": {"where": {"start_region": [0, 1, 5], "speed_trend": "decreasing"}, "min": 3}})"}},
-      {"A queue of four cars waits ahead of us.", {R"({"count": {"where": {"type": 0, "start_region": [0, 1, 5]}, "min": 4}})"}},
+      {"A queue of four cars waits ahead of us.",
+       {R"({"count": {"where": {"type": 0, "start_region": [0, 1, 5]}, "min": 4}})"}},
       {"Two trucks cross the junction ahead, one from each side.",
        {R"({"exists": {"direction": 2}})", R"({"exists": {"direction": 3}})"}},
       {"The van on our left and the bus behind us both stop.", {R"({"count": {"where": {"type": 0}, "min": 2}})"}},
@@ -94,7 +95,8 @@ TEST(Categories, Groups) {
 
 TEST(Categories, CrossingVehiclesDirection) {
   expect_all({
-      {"We yield to a truck coming from the left at the crossroads.", {R"({"exists": {"direction": 3, "start_region": [0, 5]}})"}},
+      {"We yield to a truck coming from the left at the crossroads.",
+       {R"({"exists": {"direction": 3, "start_region": [0, 5]}})"}},
       {"A bus approaching from the right enters the intersection ahead of us.", {R"({"exists": {"direction": 2}})"}},
       {"A taxi cuts across our path from the left.", {R"({"exists": {"direction": 3}})"}},
       {"A car in the side road on the left waits.", {R"({"exists": {"direction": 3, "type": 0}})"}},
@@ -135,7 +137,8 @@ TEST(Categories, NumbersInWords) {
 TEST(Categories, PronounsAcrossSentences) {
   expect_all({
       {"We drive behind a van. It slows down. So do we.",
-       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing"}})", R"({"ego": {"speed_trend": "decreasing"}})"}},
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing"}})",
+        R"({"ego": {"speed_trend": "decreasing"}})"}},
       {"There's a truck to our left. It moves into our lane ahead of us.",
        {R"({"exists": {"type": 5, "final_region": [0, 5]}})"}},
       {"Following a truck along the road, we drive straight.", {R"({"exists": {"start_region": 0}})"}},
@@ -228,11 +231,13 @@ TEST(Categories, QueuesAtSignalsStand) {
 }
 
 TEST(Impossible, ALaneChangeOffTheRoadIsReportedWithItsRule) {
-  const auto r = text::interpret_offline("The ego is in the leftmost lane of a two-lane one-way road and changes lanes to the left.");
+  const auto r = text::interpret_offline(
+      "The ego is in the leftmost lane of a two-lane one-way road and changes lanes to the left.");
   EXPECT_TRUE(has_rule(r, "lane_change_left_from_leftmost_lane")) << text::report_text(r);
   EXPECT_TRUE(r.findings.empty());  // the codes themselves obey the rule (repaired, noted)
   EXPECT_EQ(r.codes.vehicles[0].type, static_cast<int>(codes::TrajectoryType::kStraight));
-  const auto right = text::interpret_offline("In the rightmost lane of a two-lane one-way road we change lanes to the right.");
+  const auto right =
+      text::interpret_offline("In the rightmost lane of a two-lane one-way road we change lanes to the right.");
   EXPECT_TRUE(has_rule(right, "lane_change_right_from_rightmost_lane")) << text::report_text(right);
   const auto single = text::interpret_offline("On a single-lane one-way road the ego changes lanes to the left.");
   EXPECT_TRUE(has_rule(single, "lane_change_single_lane")) << text::report_text(single);

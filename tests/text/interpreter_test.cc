@@ -126,7 +126,7 @@ TEST(Interpreter, CoreferenceOfItTheTruckAndNumbers) {
   ASSERT_EQ(r.codes.num_vehicles(), 3) << text::report_text(r);
   EXPECT_EQ(r.codes.vehicles[1].region, 0);
   EXPECT_LT(r.codes.vehicles[1].speed[5], r.codes.vehicles[1].speed[0]);  // the truck slows down
-  EXPECT_EQ(r.labels[1], "a truck");  // as written, lower case
+  EXPECT_EQ(r.labels[1], "a truck");                                      // as written, lower case
   EXPECT_EQ(r.labels[2], "a red car");
   // Numbered vehicles keep their numbers as rows, whatever order the text names them in:
   // vehicle 2 is 30 m ahead (bin 2 of 15 m); vehicle 3 follows 10-18 m behind it, still ahead (12-20 m).
@@ -186,15 +186,32 @@ TEST(Reports, DescribeCodesNamesRegionsAndBins) {
 // Every combination of a few subjects, actions and contexts (and some word salad) gives codes
 // that obey every rule of the validator, under the paper's options and its ablations.
 TEST(Interpreter, ManyCombinationsAlwaysValidate) {
-  const std::vector<std::string> subjects = {"The ego", "A truck", "Two cars", "The oncoming bus", "A car on the left",
-                                             "Vehicle 2", "A parked van", "A motorcycle behind the ego"};
-  const std::vector<std::string> actions = {
-      "turns left", "turns right", "changes lanes to the left", "changes lanes to the right", "stops",
-      "slows down", "speeds up", "overtakes the ego", "follows the ego", "merges into the ego's lane",
-      "cuts in front of the ego", "yields to the ego", "rear-ends the ego", "crosses the intersection",
-      "drives at 90 km/h", "waits", "goes straight", "makes a U-turn"};
-  const std::vector<std::string> contexts = {"", " on a one-way single-lane road", " at a T-junction 25 m ahead",
-                                             " on a highway with three lanes in each direction", " in a traffic jam",
+  const std::vector<std::string> subjects = {
+      "The ego",           "A truck",   "Two cars",     "The oncoming bus",
+      "A car on the left", "Vehicle 2", "A parked van", "A motorcycle behind the ego"};
+  const std::vector<std::string> actions = {"turns left",
+                                            "turns right",
+                                            "changes lanes to the left",
+                                            "changes lanes to the right",
+                                            "stops",
+                                            "slows down",
+                                            "speeds up",
+                                            "overtakes the ego",
+                                            "follows the ego",
+                                            "merges into the ego's lane",
+                                            "cuts in front of the ego",
+                                            "yields to the ego",
+                                            "rear-ends the ego",
+                                            "crosses the intersection",
+                                            "drives at 90 km/h",
+                                            "waits",
+                                            "goes straight",
+                                            "makes a U-turn"};
+  const std::vector<std::string> contexts = {"",
+                                             " on a one-way single-lane road",
+                                             " at a T-junction 25 m ahead",
+                                             " on a highway with three lanes in each direction",
+                                             " in a traffic jam",
                                              " while a truck crosses from the right"};
   std::vector<codes::CodeOptions> options(4);
   options[1].num_regions = 4;

@@ -59,8 +59,9 @@ TEST(Prompt, DefaultStatesThePapersNumbers) {
   // 6 regions of 60 degrees, named as in the paper's prompt.
   const std::string dim0 = line_starting(p, "- dim 0: 'pos'");
   EXPECT_NE(dim0.find("[-1, 5]"), std::string::npos) << dim0;
-  EXPECT_NE(dim0.find("[0 - 'front', 1 - 'front right', 2 - 'back right', 3 - 'back', 4 - 'back left', 5 - 'front left']"),
-            std::string::npos)
+  EXPECT_NE(
+      dim0.find("[0 - 'front', 1 - 'front right', 2 - 'back right', 3 - 'back', 4 - 'back left', 5 - 'front left']"),
+      std::string::npos)
       << dim0;
   EXPECT_NE(dim0.find("6 equal regions of 60 degrees"), std::string::npos) << dim0;
   // 15 m bins over 60 m: indices 0..3; 22.5 m (1.5 gaps) is index 1.

@@ -58,8 +58,8 @@ TEST(DistEnv, NoVariablesIsOneProcess) {
 }
 
 TEST(DistEnv, ReadsTheLauncherVariables) {
-  const DistEnv e = env_of({{"WORLD_SIZE", "4"}, {"RANK", "3"}, {"LOCAL_RANK", "1"}, {"MASTER_ADDR", "10.0.0.7"},
-                            {"MASTER_PORT", "29400"}});
+  const DistEnv e = env_of(
+      {{"WORLD_SIZE", "4"}, {"RANK", "3"}, {"LOCAL_RANK", "1"}, {"MASTER_ADDR", "10.0.0.7"}, {"MASTER_PORT", "29400"}});
   EXPECT_TRUE(e.distributed());
   EXPECT_EQ(e.world_size, 4);
   EXPECT_EQ(e.rank, 3);
@@ -123,8 +123,9 @@ TEST(GradientAverager, PacksParametersInReverseIntoBucketsOfTheGivenSize) {
   // Four float parameters of 1000, 1000, 3000 and 10 elements (4000, 4000, 12000, 40 bytes) and
   // 8000-byte buckets, taken last first: {p3}, then {p2} (alone larger than a bucket: a bucket
   // of its own), then {p1, p0} (exactly 8000 bytes).
-  std::vector<torch::Tensor> p = {torch::zeros({1000}, torch::requires_grad()), torch::zeros({1000}, torch::requires_grad()),
-                                  torch::zeros({3000}, torch::requires_grad()), torch::zeros({10}, torch::requires_grad())};
+  std::vector<torch::Tensor> p = {
+      torch::zeros({1000}, torch::requires_grad()), torch::zeros({1000}, torch::requires_grad()),
+      torch::zeros({3000}, torch::requires_grad()), torch::zeros({10}, torch::requires_grad())};
   GradientAverager a(p, 8000);
   EXPECT_EQ(a.num_buckets(), 3u);
   EXPECT_EQ(a.bytes(), 4 * (1000 + 1000 + 3000 + 10));
@@ -297,7 +298,8 @@ TEST(DistributedTrain, TwoRanksEqualOneProcessOnTheConcatenatedBatches) {
   const auto ranks = run_ranks(2, dp_args, dir, "dp");
   ASSERT_EQ(ranks[0].first, 0) << ranks[0].second;
   ASSERT_EQ(ranks[1].first, 0) << ranks[1].second;
-  EXPECT_NE(ranks[0].second.find("the parameters and buffers of all 2 ranks were identical at step 8"), std::string::npos)
+  EXPECT_NE(ranks[0].second.find("the parameters and buffers of all 2 ranks were identical at step 8"),
+            std::string::npos)
       << ranks[0].second;
   EXPECT_NE(ranks[1].second.find("rank 1 of 2 finished at step 8"), std::string::npos) << ranks[1].second;
 
@@ -336,16 +338,16 @@ TEST(DistributedTrain, ResumeAfterKillingBothRanksGivesTheSameWeights) {
   const std::string dir = test::make_temp_dir("dp_resume");
   // Dropout on: each rank's own generator state must come back from the checkpoint.
   const std::string cfg = write_config(dir, 24, 160, 0.1);
-  const std::vector<std::string> full_args = {"--config", cfg, "--set", "train.batch_size=2", "--set",
-                                              "train.checkpoint_every=20", "--run-dir", dir + "/full"};
+  const std::vector<std::string> full_args = {
+      "--config", cfg, "--set", "train.batch_size=2", "--set", "train.checkpoint_every=20", "--run-dir", dir + "/full"};
   const auto full = run_ranks(2, full_args, dir, "full");
   ASSERT_EQ(full[0].first, 0) << full[0].second;
   ASSERT_EQ(full[1].first, 0) << full[1].second;
 
   // Killed with SIGKILL (both ranks) once a middle checkpoint exists, then resumed.
   const std::string killed = dir + "/killed";
-  const std::vector<std::string> args = {"--config", cfg, "--set", "train.batch_size=2", "--set",
-                                         "train.checkpoint_every=20", "--run-dir", killed};
+  const std::vector<std::string> args = {
+      "--config", cfg, "--set", "train.batch_size=2", "--set", "train.checkpoint_every=20", "--run-dir", killed};
   const int port = free_port();
   const pid_t r0 = spawn_train(args, rank_env(0, 2, port), dir + "/k0.txt");
   const pid_t r1 = spawn_train(args, rank_env(1, 2, port), dir + "/k1.txt");
@@ -380,8 +382,8 @@ TEST(DistributedTrain, AKilledRankMakesTheOtherExitWithinTheTimeout) {
   const std::string cfg = write_config(dir, 24, 100000, 0.0, "");
   for (int victim : {1, 0}) {
     const std::string run = dir + "/run" + std::to_string(victim);
-    const std::vector<std::string> args = {"--config", cfg, "--set", "train.dist_timeout_s=10", "--set",
-                                           "train.batch_size=2", "--run-dir", run};
+    const std::vector<std::string> args = {
+        "--config", cfg, "--set", "train.dist_timeout_s=10", "--set", "train.batch_size=2", "--run-dir", run};
     const int port = free_port();
     std::vector<pid_t> pids = {spawn_train(args, rank_env(0, 2, port), run + "-r0.txt"),
                                spawn_train(args, rank_env(1, 2, port), run + "-r1.txt")};
@@ -410,9 +412,9 @@ TEST(DistributedTrain, ARankThatNeverArrivesIsAnErrorAfterTheTimeout) {
   const int port = free_port();
   for (int rank : {0, 1}) {  // the store's server waiting for a worker; a worker waiting for the server
     const std::string log = dir + "/alone" + std::to_string(rank) + ".txt";
-    const pid_t p = spawn_train({"--config", cfg, "--set", "train.dist_timeout_s=3", "--run-dir",
-                                 dir + "/run" + std::to_string(rank)},
-                                rank_env(rank, 2, port), log);
+    const pid_t p = spawn_train(
+        {"--config", cfg, "--set", "train.dist_timeout_s=3", "--run-dir", dir + "/run" + std::to_string(rank)},
+        rank_env(rank, 2, port), log);
     double took = 0;
     const int st = wait_for(p, std::chrono::seconds(60), &took);
     const std::string out = slurp(log);

@@ -34,7 +34,8 @@ std::string tiny_yaml(const std::string& dir, int n_train, int max_steps, const 
     << "\n  workers: 1\n  prefetch_batches: 2\n"
     << "model:\n  d_model: 64\n  map_dim: 32\n  mcg_layers: 2\n  num_layers: 1\n  num_heads: 2\n  fusion_heads: 2\n"
     << "  ffn_dim: 128\n  pe_dim: 8\n  head_hidden: 128\n  gmm_components: 2\n  dropout: 0.0\n"
-    << "train:\n  batch_size: " << std::min(n_train, 8) << "\n  lr: 3.0e-3\n  warmup_steps: 20\n  max_steps: " << max_steps
+    << "train:\n  batch_size: " << std::min(n_train, 8)
+    << "\n  lr: 3.0e-3\n  warmup_steps: 20\n  max_steps: " << max_steps
     << "\n  min_lr_ratio: 0.1\n  threads: 1\n  log_every: 10\n  val_every: " << max_steps
     << "\n  checkpoint_every: " << max_steps << "\n  keep_checkpoints: 2\n"
     << extra;
@@ -153,11 +154,12 @@ std::string write_file(const std::string& path, const std::string& text) {
 TEST(TrainApp, BadConfigsExitTwoNamingTheKey) {
   const std::string dir = test::make_temp_dir("badcfg");
   const std::string base = tiny_yaml(dir, 4, 2);
-  const Proc unknown = run_app("--config " + write_file(dir + "/u.yaml", base + "  learning_rate: 0.1\n") +
-                               " --run-dir " + dir + "/r1");
+  const Proc unknown =
+      run_app("--config " + write_file(dir + "/u.yaml", base + "  learning_rate: 0.1\n") + " --run-dir " + dir + "/r1");
   EXPECT_EQ(unknown.status, 2) << unknown.output;
   EXPECT_NE(unknown.output.find("learning_rate"), std::string::npos) << unknown.output;
-  const Proc type = run_app("--config " + write_file(dir + "/t.yaml", base) + " --set train.lr=fast --run-dir " + dir + "/r2");
+  const Proc type =
+      run_app("--config " + write_file(dir + "/t.yaml", base) + " --set train.lr=fast --run-dir " + dir + "/r2");
   EXPECT_EQ(type.status, 2) << type.output;
   EXPECT_NE(type.output.find("train.lr"), std::string::npos) << type.output;
   std::string missing = base;
@@ -174,8 +176,9 @@ TEST(TrainApp, BadConfigsExitTwoNamingTheKey) {
 TEST(TrainApp, DivergingRunStopsWithTheDocumentedError) {
   const std::string dir = test::make_temp_dir("diverge");
   const std::string cfg = write_file(dir + "/d.yaml", tiny_yaml(dir, 8, 200));
-  const Proc p = run_app("--config " + cfg + " --set train.lr=1e12 --set train.warmup_steps=0 --set train.grad_clip=0 --run-dir " +
-                         dir + "/run");
+  const Proc p =
+      run_app("--config " + cfg + " --set train.lr=1e12 --set train.warmup_steps=0 --set train.grad_clip=0 --run-dir " +
+              dir + "/run");
   EXPECT_EQ(p.status, kExitDiverged) << p.output;
   EXPECT_NE(p.output.find("at step"), std::string::npos) << p.output;
   EXPECT_NE(p.output.find("synthetic-21-"), std::string::npos) << "scenario ids of the batch: " << p.output;
@@ -229,7 +232,8 @@ TEST(TrainApp, AChecksumMismatchStopsTheRunOrLeavesTheShardsWindowsOut) {
   EXPECT_EQ(stop.status, 2) << stop.output;
   EXPECT_NE(stop.output.find(dir + "/data/b.h5 scene"), std::string::npos) << stop.output;
   EXPECT_NE(stop.output.find("checksum mismatch"), std::string::npos) << stop.output;
-  const Proc skip = run_app("--config " + cfg + " --set train.batch_size=4 --on-bad-shard skip --run-dir " + dir + "/r2");
+  const Proc skip =
+      run_app("--config " + cfg + " --set train.batch_size=4 --on-bad-shard skip --run-dir " + dir + "/r2");
   EXPECT_EQ(skip.status, kExitSkipped) << skip.output;
   EXPECT_NE(skip.output.find("skipped shard " + dir + "/data/b.h5"), std::string::npos) << skip.output;
   EXPECT_NE(skip.output.find("could not be read"), std::string::npos) << skip.output;
@@ -249,9 +253,9 @@ std::vector<torch::Tensor> weights_of(const std::string& ckpt) {
 
 TEST(TrainApp, ResumeAfterKillNineGivesTheSameWeights) {
   const std::string dir = test::make_temp_dir("resume");
-  const std::string cfg = write_file(
-      dir + "/r.yaml", tiny_yaml(dir, 12, 240) + "" );
-  const std::string sets = " --set train.batch_size=4 --set train.checkpoint_every=20 --set train.val_every=60 --set model.dropout=0.1";
+  const std::string cfg = write_file(dir + "/r.yaml", tiny_yaml(dir, 12, 240) + "");
+  const std::string sets =
+      " --set train.batch_size=4 --set train.checkpoint_every=20 --set train.val_every=60 --set model.dropout=0.1";
   // Uninterrupted.
   const Proc full = run_app("--config " + cfg + sets + " --run-dir " + dir + "/full");
   ASSERT_EQ(full.status, 0) << full.output;

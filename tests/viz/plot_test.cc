@@ -33,8 +33,7 @@ struct ImageFree {
 using Image = std::unique_ptr<gdImageStruct, ImageFree>;
 
 Image decode_png(const std::vector<uint8_t>& bytes) {
-  return Image(gdImageCreateFromPngPtr(static_cast<int>(bytes.size()),
-                                       const_cast<uint8_t*>(bytes.data())));
+  return Image(gdImageCreateFromPngPtr(static_cast<int>(bytes.size()), const_cast<uint8_t*>(bytes.data())));
 }
 
 Rgb pixel(const Image& im, int x, int y) {
@@ -71,8 +70,7 @@ double mean(const std::vector<int>& v) {
 }
 
 uint32_t be32(const std::vector<uint8_t>& b, size_t at) {
-  return (uint32_t{b[at]} << 24) | (uint32_t{b[at + 1]} << 16) | (uint32_t{b[at + 2]} << 8) |
-         uint32_t{b[at + 3]};
+  return (uint32_t{b[at]} << 24) | (uint32_t{b[at + 1]} << 16) | (uint32_t{b[at + 2]} << 8) | uint32_t{b[at + 3]};
 }
 
 Series decay(const std::string& name, int n, double y0, double rate) {
@@ -154,8 +152,8 @@ TEST(Plot, TheSeriesColourRunsAlongTheLine) {
 }
 
 TEST(Plot, TwoNamedSeriesGetDistinctColoursAndALegend) {
-  const Image im = decode_png(plot_png_bytes(
-      {decay("train", 100, 3.0, 0.03), decay("val", 100, 4.0, 0.02)}, PlotOptions{}));
+  const Image im =
+      decode_png(plot_png_bytes({decay("train", 100, 3.0, 0.03), decay("val", 100, 4.0, 0.02)}, PlotOptions{}));
   ASSERT_NE(im, nullptr);
   EXPECT_GT(count_color(im, kBlue), 400u);
   EXPECT_GT(count_color(im, kOrange), 400u);

@@ -34,12 +34,10 @@ struct ImageFree {
 using Image = std::unique_ptr<gdImageStruct, ImageFree>;
 
 Image decode_png(const std::vector<uint8_t>& bytes) {
-  return Image(gdImageCreateFromPngPtr(static_cast<int>(bytes.size()),
-                                       const_cast<uint8_t*>(bytes.data())));
+  return Image(gdImageCreateFromPngPtr(static_cast<int>(bytes.size()), const_cast<uint8_t*>(bytes.data())));
 }
 Image decode_gif(const std::vector<uint8_t>& bytes) {
-  return Image(gdImageCreateFromGifPtr(static_cast<int>(bytes.size()),
-                                       const_cast<uint8_t*>(bytes.data())));
+  return Image(gdImageCreateFromGifPtr(static_cast<int>(bytes.size()), const_cast<uint8_t*>(bytes.data())));
 }
 
 Rgb pixel(const Image& im, int x, int y) {
@@ -48,15 +46,13 @@ Rgb pixel(const Image& im, int x, int y) {
           static_cast<uint8_t>(gdTrueColorGetBlue(c))};
 }
 
-int max_channel_diff(Rgb a, Rgb b) {
-  return std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
-}
+int max_channel_diff(Rgb a, Rgb b) { return std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)}); }
 
 ::testing::AssertionResult color_near(Rgb got, Rgb want, int tol = 2) {
   if (max_channel_diff(got, want) <= tol) return ::testing::AssertionSuccess();
   char buf[96];
-  std::snprintf(buf, sizeof(buf), "got #%02X%02X%02X, want #%02X%02X%02X (tolerance %d)", got.r,
-                got.g, got.b, want.r, want.g, want.b, tol);
+  std::snprintf(buf, sizeof(buf), "got #%02X%02X%02X, want #%02X%02X%02X (tolerance %d)", got.r, got.g, got.b, want.r,
+                want.g, want.b, tol);
   return ::testing::AssertionFailure() << buf;
 }
 

@@ -11,22 +11,32 @@ using geometry::kPi;
 
 const char* to_string(Direction d) {
   switch (d) {
-    case Direction::kParallelSame: return "parallel same";
-    case Direction::kParallelOpposite: return "parallel opposite";
-    case Direction::kPerpendicularUp: return "perpendicular up";
-    case Direction::kPerpendicularDown: return "perpendicular down";
+    case Direction::kParallelSame:
+      return "parallel same";
+    case Direction::kParallelOpposite:
+      return "parallel opposite";
+    case Direction::kPerpendicularUp:
+      return "perpendicular up";
+    case Direction::kPerpendicularDown:
+      return "perpendicular down";
   }
   return "?";
 }
 
 const char* to_string(TrajectoryType t) {
   switch (t) {
-    case TrajectoryType::kStop: return "stop";
-    case TrajectoryType::kStraight: return "straight";
-    case TrajectoryType::kLeftTurn: return "left-turn";
-    case TrajectoryType::kRightTurn: return "right-turn";
-    case TrajectoryType::kLeftLaneChange: return "left-change-lane";
-    case TrajectoryType::kRightLaneChange: return "right-change-lane";
+    case TrajectoryType::kStop:
+      return "stop";
+    case TrajectoryType::kStraight:
+      return "straight";
+    case TrajectoryType::kLeftTurn:
+      return "left-turn";
+    case TrajectoryType::kRightTurn:
+      return "right-turn";
+    case TrajectoryType::kLeftLaneChange:
+      return "left-change-lane";
+    case TrajectoryType::kRightLaneChange:
+      return "right-change-lane";
   }
   return "?";
 }
@@ -63,20 +73,19 @@ void CodeOptions::validate() const {
   ITRAJ_CHECK(std::isfinite(stop_max_displacement_m) && stop_max_displacement_m >= 0,
               "code options: stop_max_displacement_m must be >= 0, found %g", stop_max_displacement_m);
   ITRAJ_CHECK(std::isfinite(stop_max_speed_change_mps) && stop_max_speed_change_mps >= 0,
-              "code options: stop_max_speed_change_mps must be >= 0, found %g",
-              stop_max_speed_change_mps);
-  ITRAJ_CHECK(num_regions >= 2 && num_regions <= 360,
-              "code options: num_regions must be in [2, 360], found %d", num_regions);
+              "code options: stop_max_speed_change_mps must be >= 0, found %g", stop_max_speed_change_mps);
+  ITRAJ_CHECK(num_regions >= 2 && num_regions <= 360, "code options: num_regions must be in [2, 360], found %d",
+              num_regions);
   ITRAJ_CHECK(max_vehicles >= 1 && max_vehicles <= 100000,
               "code options: max_vehicles must be in [1, 100000], found %d", max_vehicles);
   ITRAJ_CHECK(max_lane_count >= 1 && max_lane_count <= 1000,
               "code options: max_lane_count must be in [1, 1000], found %d", max_lane_count);
   ITRAJ_CHECK(distance_range_m / vehicle_distance_gap_m <= 1000 &&
                   distance_range_m / interaction_distance_gap_m <= 1000 &&
-                  distance_range_m / intersection_distance_gap_m <= 1000 &&
-                  speed_range_mps / speed_gap_mps <= 1000,
+                  distance_range_m / intersection_distance_gap_m <= 1000 && speed_range_mps / speed_gap_mps <= 1000,
               "code options: more than 1000 bins (range / gap); found distance range %g m, speed "
-              "range %g m/s", distance_range_m, speed_range_mps);
+              "range %g m/s",
+              distance_range_m, speed_range_mps);
 }
 
 int max_distance_bin(double gap_m, double range_m) {
@@ -92,9 +101,7 @@ int distance_bin(double distance_m, double gap_m, double range_m) {
   return b >= top ? top : static_cast<int>(b);
 }
 
-int CodeOptions::max_vehicle_distance_bin() const {
-  return max_distance_bin(vehicle_distance_gap_m, distance_range_m);
-}
+int CodeOptions::max_vehicle_distance_bin() const { return max_distance_bin(vehicle_distance_gap_m, distance_range_m); }
 int CodeOptions::max_interaction_distance_bin() const {
   return max_distance_bin(interaction_distance_gap_m, distance_range_m);
 }
@@ -125,7 +132,7 @@ int region_of(double bearing_rad, int num_regions) {
   int j = static_cast<int>(std::floor(a / w));  // sectors counted counter-clockwise
   if (j >= num_regions) j = num_regions - 1;
   if (j < 0) j = 0;
-  return (num_regions - j) % num_regions;       // the prompt counts clockwise
+  return (num_regions - j) % num_regions;  // the prompt counts clockwise
 }
 
 int region_of_offset(geometry::Vec2 offset, double ego_heading_rad, int num_regions) {
@@ -141,7 +148,7 @@ std::string region_name(int region, int num_regions) {
   static const char* const k4[] = {"front", "right", "back", "left"};
   static const char* const k6[] = {"front", "front right", "back right", "back", "back left", "front left"};
   static const char* const k8[] = {"front", "front right", "right", "back right",
-                                   "back", "back left", "left", "front left"};
+                                   "back",  "back left",   "left",  "front left"};
   if (region >= 0 && region < num_regions) {
     if (num_regions == 4) return k4[region];
     if (num_regions == 6) return k6[region];
@@ -161,8 +168,8 @@ Direction direction_of(double relative_heading_rad) {
 // ---- codes.h value helpers -------------------------------------------------------------------
 
 std::array<int, kMapCodeLength> MapCode::to_array() const {
-  return {same_direction_lanes, opposite_lanes, perpendicular_up_lanes, perpendicular_down_lanes,
-          intersection_distance, ego_lane};
+  return {same_direction_lanes,     opposite_lanes,        perpendicular_up_lanes,
+          perpendicular_down_lanes, intersection_distance, ego_lane};
 }
 MapCode MapCode::from_array(const std::array<int, kMapCodeLength>& a) {
   MapCode m;

@@ -87,20 +87,17 @@ double max_squared_distance(const Agent& a, const std::vector<int32_t>& steps) {
 }  // namespace
 
 namespace {
-TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOptions& o,
-                               const detail::LaneIndex* lanes);
+TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOptions& o, const detail::LaneIndex* lanes);
 }  // namespace
 
-TrajectoryFeatures trajectory_features(const Agent& agent, double dt_s, const CodeOptions& o,
-                                       const scene::Map* map) {
+TrajectoryFeatures trajectory_features(const Agent& agent, double dt_s, const CodeOptions& o, const scene::Map* map) {
   if (!map) return features_of(agent, dt_s, o, nullptr);
   const detail::LaneIndex index(*map);
   return features_of(agent, dt_s, o, &index);
 }
 
 namespace {
-TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOptions& o,
-                               const detail::LaneIndex* lanes) {
+TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOptions& o, const detail::LaneIndex* lanes) {
   const bool speed_from_positions = o.speed_from_positions;
   TrajectoryFeatures f;
   std::vector<int32_t> steps;
@@ -166,8 +163,7 @@ TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOption
 
 TrajectoryType classify_trajectory(const TrajectoryFeatures& f, const CodeOptions& o) {
   if (f.valid_steps == 0) return TrajectoryType::kStraight;
-  if (f.diameter_m <= o.stop_max_displacement_m &&
-      f.stop_speed_range_mps <= o.stop_max_speed_change_mps &&
+  if (f.diameter_m <= o.stop_max_displacement_m && f.stop_speed_range_mps <= o.stop_max_speed_change_mps &&
       f.max_speed_mps < o.speed_gap_mps) {
     return TrajectoryType::kStop;
   }
@@ -240,8 +236,7 @@ void check_finite_lanes(const Scene& s) {
     for (size_t k = 0; k < cl.size(); ++k) {
       ITRAJ_CHECK(std::isfinite(cl[k].x) && std::isfinite(cl[k].y),
                   "scenario '%s': lane %zu (id %lld) has a non-finite centreline point %zu (%g, %g)",
-                  s.provenance.scenario_id.c_str(), i, static_cast<long long>(s.map.lanes[i].id), k,
-                  cl[k].x, cl[k].y);
+                  s.provenance.scenario_id.c_str(), i, static_cast<long long>(s.map.lanes[i].id), k, cl[k].x, cl[k].y);
     }
   }
 }
@@ -266,19 +261,18 @@ ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o, 
   o.validate();
   const std::string& sid = input.provenance.scenario_id;
   ITRAJ_CHECK(input.ego_index >= 0 && input.ego_index < static_cast<int32_t>(input.agents.size()),
-              "scenario '%s': ego index %d out of range [0, %zu)", sid.c_str(), input.ego_index,
-              input.agents.size());
+              "scenario '%s': ego index %d out of range [0, %zu)", sid.c_str(), input.ego_index, input.agents.size());
   ITRAJ_CHECK(input.num_steps >= 1 && std::isfinite(input.dt_s) && input.dt_s > 0,
-              "scenario '%s': codes need num_steps >= 1 and dt_s > 0, found %d steps of %g s",
-              sid.c_str(), input.num_steps, input.dt_s);
+              "scenario '%s': codes need num_steps >= 1 and dt_s > 0, found %d steps of %g s", sid.c_str(),
+              input.num_steps, input.dt_s);
   for (size_t i = 0; i < input.agents.size(); ++i) {
     ITRAJ_CHECK(static_cast<int32_t>(input.agents[i].states.size()) == input.num_steps,
                 "scenario '%s': agent %zu has %zu states, expected num_steps = %d", sid.c_str(), i,
                 input.agents[i].states.size(), input.num_steps);
   }
   ITRAJ_CHECK(input.ego().states[0].valid,
-              "scenario '%s': the ego (agent %d) is not valid at step 0; codes need it there",
-              sid.c_str(), input.ego_index);
+              "scenario '%s': the ego (agent %d) is not valid at step 0; codes need it there", sid.c_str(),
+              input.ego_index);
   // Non-finite values are rejected on the input (before the frame change spreads the ego's to
   // every agent): every valid state of the ego, the step-0 state of every other vehicle valid at
   // step 0 (the row ranking reads it) and, once the rows are known, every valid state of the row
@@ -306,9 +300,8 @@ ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o, 
     if (!a.is_vehicle() || !a.states[0].valid) continue;
     cands.push_back({i, a.states[0].position().squared_norm()});
   }
-  std::stable_sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) {
-    return a.d2 != b.d2 ? a.d2 < b.d2 : a.index < b.index;
-  });
+  std::stable_sort(cands.begin(), cands.end(),
+                   [](const Cand& a, const Cand& b) { return a.d2 != b.d2 ? a.d2 < b.d2 : a.index < b.index; });
   out.agent_indices.push_back(s.ego_index);
   for (const Cand& c : cands) {
     if (static_cast<int>(out.agent_indices.size()) >= o.max_vehicles) break;
@@ -352,8 +345,7 @@ ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o, 
     if (!is_ego) {
       for (size_t k = 0; k < kNumSamples; ++k) {
         const int32_t t = speed_steps[k];
-        const bool ok = t < T && a.states[static_cast<size_t>(t)].valid &&
-                        ego.states[static_cast<size_t>(t)].valid;
+        const bool ok = t < T && a.states[static_cast<size_t>(t)].valid && ego.states[static_cast<size_t>(t)].valid;
         if (!ok) {
           ic.distance[k] = kMissing;
           ic.region[k] = kMissing;

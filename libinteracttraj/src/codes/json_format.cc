@@ -232,7 +232,8 @@ SceneCodes parse_json(const std::string& text, const CodeOptions& options, const
   // As in the text format, where a block without rows is an error: the ego's rows are required
   // (Psi always emits them), so every value parse_json returns also prints as parseable text.
   if (out.vehicles.empty()) j.fail_at(veh_at, "vehicle_codes: expected at least the ego row 'V1', found 0 rows");
-  if (out.interactions.empty()) j.fail_at(int_at, "interaction_codes: expected at least the ego row 'I1', found 0 rows");
+  if (out.interactions.empty())
+    j.fail_at(int_at, "interaction_codes: expected at least the ego row 'I1', found 0 rows");
   return out;
 }
 

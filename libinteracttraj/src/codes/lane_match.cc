@@ -218,7 +218,8 @@ void LaneIndex::build_grid() const {
     r = {static_cast<int>((b.x0 - grid_x0_) * inv), std::min(grid_nx_ - 1, static_cast<int>((b.x1 - grid_x0_) * inv)),
          static_cast<int>((b.y0 - grid_y0_) * inv), std::min(grid_ny_ - 1, static_cast<int>((b.y1 - grid_y0_) * inv))};
     for (int cy = r.y0; cy <= r.y1; ++cy) {
-      for (int cx = r.x0; cx <= r.x1; ++cx) ++cell_begin_[static_cast<size_t>(cy) * static_cast<size_t>(grid_nx_) + static_cast<size_t>(cx) + 1];
+      for (int cx = r.x0; cx <= r.x1; ++cx)
+        ++cell_begin_[static_cast<size_t>(cy) * static_cast<size_t>(grid_nx_) + static_cast<size_t>(cx) + 1];
     }
   }
   for (size_t c = 0; c < cells; ++c) cell_begin_[c + 1] += cell_begin_[c];
@@ -228,7 +229,9 @@ void LaneIndex::build_grid() const {
     const Range& r = ranges[i];
     for (int cy = r.y0; cy <= r.y1; ++cy) {
       for (int cx = r.x0; cx <= r.x1; ++cx) {
-        cell_lanes_[static_cast<size_t>(fill[static_cast<size_t>(cy) * static_cast<size_t>(grid_nx_) + static_cast<size_t>(cx)]++)] = static_cast<int>(i);
+        cell_lanes_[static_cast<size_t>(
+            fill[static_cast<size_t>(cy) * static_cast<size_t>(grid_nx_) + static_cast<size_t>(cx)]++)] =
+            static_cast<int>(i);
       }
     }
   }
@@ -361,9 +364,7 @@ std::optional<PolylineProjection> LaneIndex::nearest(int i, Vec2 p, double r) co
 
 std::optional<PolylineProjection> LaneIndex::project(int i, Vec2 p) const { return nearest(i, p, kInf); }
 
-std::optional<PolylineProjection> LaneIndex::project_within(int i, Vec2 p, double r) const {
-  return nearest(i, p, r);
-}
+std::optional<PolylineProjection> LaneIndex::project_within(int i, Vec2 p, double r) const { return nearest(i, p, r); }
 
 const std::vector<Vec2>& LaneIndex::coarse(int i) const {
   if (!coarse_built_) {
@@ -414,13 +415,16 @@ void LaneIndex::find_junction_lanes() const {
       const int pieces = std::max(1, static_cast<int>(std::ceil(distance(cl[k], cl[k + 1]) / kCrossingCellM)));
       for (int p = 0; p < pieces; ++p) {
         const Vec2 pa = cl[k] + (cl[k + 1] - cl[k]) * (static_cast<double>(p) / pieces);
-        const Vec2 pb = p + 1 == pieces ? cl[k + 1] : cl[k] + (cl[k + 1] - cl[k]) * (static_cast<double>(p + 1) / pieces);
+        const Vec2 pb =
+            p + 1 == pieces ? cl[k + 1] : cl[k] + (cl[k + 1] - cl[k]) * (static_cast<double>(p + 1) / pieces);
         segs.push_back({static_cast<int>(i), cl[k], cl[k + 1], pa, pb});
       }
     }
   }
   auto cell_of = [&](double v) { return floor_int(v / kCrossingCellM); };
-  auto key = [](int64_t cx, int64_t cy) { return (static_cast<uint64_t>(cx) << 32) ^ static_cast<uint64_t>(cy & 0xffffffff); };
+  auto key = [](int64_t cx, int64_t cy) {
+    return (static_cast<uint64_t>(cx) << 32) ^ static_cast<uint64_t>(cy & 0xffffffff);
+  };
   // (cell, segment) entries grouped by cell, each cell's segments in order (a counting sort over
   // the cells' bounding range).
   struct CellRange {
@@ -438,7 +442,8 @@ void LaneIndex::find_junction_lanes() const {
     gy1 = std::max(gy1, cr[k].y1);
   }
   std::vector<std::pair<uint64_t, int>> entries;
-  const double span_cells = segs.empty() ? 0.0 : (static_cast<double>(gx1 - gx0) + 1) * (static_cast<double>(gy1 - gy0) + 1);
+  const double span_cells =
+      segs.empty() ? 0.0 : (static_cast<double>(gx1 - gx0) + 1) * (static_cast<double>(gy1 - gy0) + 1);
   if (span_cells > static_cast<double>(1 << 22)) {  // a map spread over a huge area: sort instead
     for (size_t k = 0; k < segs.size(); ++k) {
       for (int64_t cx = cr[k].x0; cx <= cr[k].x1; ++cx) {
@@ -460,7 +465,8 @@ void LaneIndex::find_junction_lanes() const {
       const CellRange& r = cr[k];
       for (int64_t cx = r.x0; cx <= r.x1; ++cx) {
         for (int64_t cy = r.y0; cy <= r.y1; ++cy) {
-          entries[static_cast<size_t>(start[static_cast<size_t>((cy - gy0) * nx + (cx - gx0))]++)] = {key(cx, cy), static_cast<int>(k)};
+          entries[static_cast<size_t>(start[static_cast<size_t>((cy - gy0) * nx + (cx - gx0))]++)] = {
+              key(cx, cy), static_cast<int>(k)};
         }
       }
     }
@@ -630,8 +636,7 @@ double follow_score(const LaneIndex& index, int lane, const Track& tr, int32_t t
 // The exit the route takes when the agent at step t has passed the end of `lane`: the nearest
 // exit, unless others start about as near (a fork of lanes leaving together); then the one whose
 // lanes the agent follows best over the lookahead. -1 when the lane has no exit in the map.
-int route_exit(const LaneIndex& index, int lane, const Track& tr, int32_t t, const CodeOptions& o,
-               int32_t horizon) {
+int route_exit(const LaneIndex& index, int lane, const Track& tr, int32_t t, const CodeOptions& o, int32_t horizon) {
   const Vec2 p = tr.p(t);
   // The exits' distances (as nearest_exit finds the nearest: the first of equals).
   std::vector<std::pair<int, double>> exits;
@@ -651,7 +656,8 @@ int route_exit(const LaneIndex& index, int lane, const Track& tr, int32_t t, con
   if (nearest < 0) return -1;
   std::vector<int> tied;
   for (const auto& [j, d] : exits) {
-    if (d <= best + kForkTieLaneWidths * o.lane_width_m && std::find(tied.begin(), tied.end(), j) == tied.end()) tied.push_back(j);
+    if (d <= best + kForkTieLaneWidths * o.lane_width_m && std::find(tied.begin(), tied.end(), j) == tied.end())
+      tied.push_back(j);
   }
   if (tied.size() < 2) return nearest;
   int choice = nearest;
@@ -859,8 +865,10 @@ LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& a, const 
   if (junction_turn) {
     const std::vector<bool>& junction = index.junction_flags();
     int j_lane = -1;
-    if (junction[static_cast<size_t>(cur)] && !beyond_end(index, cur, p1)) j_lane = cur;
-    else if (e.lane >= 0 && junction[static_cast<size_t>(e.lane)]) j_lane = e.lane;
+    if (junction[static_cast<size_t>(cur)] && !beyond_end(index, cur, p1))
+      j_lane = cur;
+    else if (e.lane >= 0 && junction[static_cast<size_t>(e.lane)])
+      j_lane = e.lane;
     if (j_lane >= 0) {
       int entry = -1;
       for (size_t k = visited.size(); k-- > 0;) {

@@ -20,9 +20,7 @@
 namespace itraj::codes::detail {
 
 /// Flagged by the source as inside a junction (WOMD interpolating, SUMO/nuPlan internal).
-[[nodiscard]] inline bool junction_flagged(const scene::Lane& l) {
-  return l.interpolating || l.is_junction_internal;
-}
+[[nodiscard]] inline bool junction_flagged(const scene::Lane& l) { return l.interpolating || l.is_junction_internal; }
 
 /// The lanes of one map and everything Psi asks of them, built once per scene (the map must
 /// outlive it). Lengths, end directions, arc-length tables, coarse polylines, the junction flags
@@ -62,8 +60,7 @@ class LaneIndex {
   /// geometry::project_onto(lane(i).centerline, p), the same value bit for bit.
   [[nodiscard]] std::optional<geometry::PolylineProjection> project(int i, geometry::Vec2 p) const;
   /// project(i, p) when its distance_m <= r; nullopt otherwise (and for fewer than 2 points).
-  [[nodiscard]] std::optional<geometry::PolylineProjection> project_within(int i, geometry::Vec2 p,
-                                                                           double r) const;
+  [[nodiscard]] std::optional<geometry::PolylineProjection> project_within(int i, geometry::Vec2 p, double r) const;
   /// detail::end_direction of lane i's centreline (cached).
   bool end_direction(int i, bool front, geometry::Vec2* dir) const;
   /// Lane i's length summed as project_onto sums it (lane i needs >= 1 point).
@@ -105,7 +102,7 @@ class LaneIndex {
   mutable std::vector<geometry::Vec2> front_dir_, back_dir_;
   mutable std::vector<std::vector<double>> arcs_;  // arc length at each point (project_onto's sums)
   mutable bool chunks_built_ = false;
-  mutable std::vector<int> chunk_begin_;  // [lanes + 1] into chunk_boxes_
+  mutable std::vector<int> chunk_begin_;               // [lanes + 1] into chunk_boxes_
   mutable std::vector<geometry::Bounds> chunk_boxes_;  // chunk c of lane i covers segments [16c, 16c + 16)
   mutable bool grid_built_ = false;
   mutable double grid_x0_ = 0.0, grid_y0_ = 0.0, grid_cell_ = kGridCellM;
@@ -122,8 +119,7 @@ class LaneIndex {
 };
 
 template <typename F>
-void LaneIndex::for_segments_crossing(int i, geometry::Vec2 origin, geometry::Vec2 u, double reach,
-                                      F&& f) const {
+void LaneIndex::for_segments_crossing(int i, geometry::Vec2 origin, geometry::Vec2 u, double reach, F&& f) const {
   const auto& cl = lane(i).centerline;
   const int nseg = static_cast<int>(cl.size()) - 1;
   if (nseg < 1) return;
@@ -199,8 +195,8 @@ struct LaneEvidence {
 
 /// The lane evidence of an agent's valid states (none valid: everything empty) on a grid of dt_s.
 /// `junction_turn`: also look for a junction movement (reads the index's junction flags).
-[[nodiscard]] LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& agent,
-                                         const CodeOptions& options, double dt_s, bool junction_turn);
+[[nodiscard]] LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& agent, const CodeOptions& options,
+                                         double dt_s, bool junction_turn);
 
 /// The map code with a prepared index (extract_codes_detailed shares one with the features).
 /// The window must have its ego at the origin heading +x at step 0 (not checked here).

@@ -47,8 +47,8 @@ bool segments_intersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
 
 double segment_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   if (segments_intersect(a, b, c, d)) return 0.0;
-  return std::min({point_segment_distance(a, c, d), point_segment_distance(b, c, d),
-                   point_segment_distance(c, a, b), point_segment_distance(d, a, b)});
+  return std::min({point_segment_distance(a, c, d), point_segment_distance(b, c, d), point_segment_distance(c, a, b),
+                   point_segment_distance(d, a, b)});
 }
 
 using geometry::Bounds;
@@ -89,9 +89,7 @@ bool polylines_within(const std::vector<Vec2>& p, const std::vector<Vec2>& q, do
   return false;
 }
 
-bool contains(const std::vector<int64_t>& v, int64_t id) {
-  return std::find(v.begin(), v.end(), id) != v.end();
-}
+bool contains(const std::vector<int64_t>& v, int64_t id) { return std::find(v.begin(), v.end(), id) != v.end(); }
 
 struct UnionFind {
   std::vector<int> parent;
@@ -109,8 +107,8 @@ struct UnionFind {
 };
 
 struct Crossing {
-  int lane = -1;  // index into map.lanes; -1 = the ego itself (no lane matched)
-  double s = 0.0; // lateral position along the section's normal (left > 0)
+  int lane = -1;   // index into map.lanes; -1 = the ego itself (no lane matched)
+  double s = 0.0;  // lateral position along the section's normal (left > 0)
 };
 
 class MapCoder {
@@ -150,8 +148,8 @@ class MapCoder {
       an->perpendicular_down = c.down;
       m.perpendicular_up_lanes = c.up;
       m.perpendicular_down_lanes = c.down;
-      m.intersection_distance = distance_bin(std::max(0.0, c.box.center().x),
-                                             o_.intersection_distance_gap_m, o_.distance_range_m);
+      m.intersection_distance =
+          distance_bin(std::max(0.0, c.box.center().x), o_.intersection_distance_gap_m, o_.distance_range_m);
     }
     const int cap = o_.max_lane_count;
     m.same_direction_lanes = std::min(m.same_direction_lanes, cap);
@@ -256,8 +254,10 @@ class MapCoder {
       });
       if (best_s == kInf) continue;
       const double rel = std::fabs(geometry::wrap_angle(best_h - heading_));
-      if (rel < 0.25 * kPi) same->push_back({static_cast<int>(i), best_s});
-      else if (rel > 0.75 * kPi) opposite->push_back({static_cast<int>(i), best_s});
+      if (rel < 0.25 * kPi)
+        same->push_back({static_cast<int>(i), best_s});
+      else if (rel > 0.75 * kPi)
+        opposite->push_back({static_cast<int>(i), best_s});
     }
     if (ref_lane_ < 0) same->push_back({-1, 0.0});  // the ego's own (unmapped) lane
     dedupe(same);
@@ -265,9 +265,8 @@ class MapCoder {
   }
 
   void dedupe(std::vector<Crossing>* v) const {
-    std::sort(v->begin(), v->end(), [](const Crossing& a, const Crossing& b) {
-      return a.s != b.s ? a.s < b.s : a.lane < b.lane;
-    });
+    std::sort(v->begin(), v->end(),
+              [](const Crossing& a, const Crossing& b) { return a.s != b.s ? a.s < b.s : a.lane < b.lane; });
     std::vector<Crossing> out;
     for (const Crossing& c : *v) {
       if (!out.empty() && c.s - out.back().s < o_.lane_dedupe_m) {
@@ -332,10 +331,12 @@ class MapCoder {
     const bool left = opp[static_cast<size_t>(seed)].s > s_hi;
     std::vector<Crossing> out = {opp[static_cast<size_t>(seed)]};
     if (left) {
-      for (size_t i = static_cast<size_t>(seed) + 1; i < opp.size() && opp[i].s - opp[i - 1].s <= o_.max_lane_gap_m; ++i)
+      for (size_t i = static_cast<size_t>(seed) + 1; i < opp.size() && opp[i].s - opp[i - 1].s <= o_.max_lane_gap_m;
+           ++i)
         out.push_back(opp[i]);
     } else {
-      for (int i = seed - 1; i >= 0 && opp[static_cast<size_t>(i + 1)].s - opp[static_cast<size_t>(i)].s <= o_.max_lane_gap_m; --i)
+      for (int i = seed - 1;
+           i >= 0 && opp[static_cast<size_t>(i + 1)].s - opp[static_cast<size_t>(i)].s <= o_.max_lane_gap_m; --i)
         out.push_back(opp[static_cast<size_t>(i)]);
     }
     return out;
@@ -371,8 +372,7 @@ class MapCoder {
         for (size_t b = a + 1; b < jl.size(); ++b) {
           if (uf.find(static_cast<int>(a)) == uf.find(static_cast<int>(b))) continue;
           if (!index_.box(jl[a]).near(index_.box(jl[b]), o_.junction_link_m)) continue;
-          if (polyline_distance(index_.coarse(jl[a]), index_.coarse(jl[b])) <=
-              o_.junction_link_m) {
+          if (polyline_distance(index_.coarse(jl[a]), index_.coarse(jl[b])) <= o_.junction_link_m) {
             uf.unite(static_cast<int>(a), static_cast<int>(b));
           }
         }
@@ -602,17 +602,16 @@ class MapCoder {
 
 }  // namespace
 
-MapCode extract_map_code(const scene::Scene& w, const CodeOptions& options, MapAnalysis* analysis,
-                         LaneSearch search) {
+MapCode extract_map_code(const scene::Scene& w, const CodeOptions& options, MapAnalysis* analysis, LaneSearch search) {
   options.validate();
-  ITRAJ_CHECK(w.ego_index >= 0 && w.ego_index < static_cast<int32_t>(w.agents.size()) &&
-                  !w.ego().states.empty() && w.ego().states[0].valid,
+  ITRAJ_CHECK(w.ego_index >= 0 && w.ego_index < static_cast<int32_t>(w.agents.size()) && !w.ego().states.empty() &&
+                  w.ego().states[0].valid,
               "scenario '%s': the map code needs an ego valid at step 0", w.provenance.scenario_id.c_str());
   const auto& e0 = w.ego().states[0];
   ITRAJ_CHECK(e0.x_m == 0.0 && e0.y_m == 0.0 && e0.heading_rad == 0.0,
               "scenario '%s': the map code needs the ego at the origin heading +x at step 0 (a "
-              "window); found (%g, %g) heading %g rad", w.provenance.scenario_id.c_str(), e0.x_m,
-              e0.y_m, e0.heading_rad);
+              "window); found (%g, %g) heading %g rad",
+              w.provenance.scenario_id.c_str(), e0.x_m, e0.y_m, e0.heading_rad);
   const detail::LaneIndex index(w.map, search);
   return detail::map_code(options, index, analysis);
 }

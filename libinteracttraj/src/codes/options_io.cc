@@ -26,7 +26,7 @@ constexpr CodeOptionField b(const char* name, bool O::*m, bool map_code) {
   return {name, CodeOptionType::kBool, map_code, nullptr, nullptr, m};
 }
 
-constexpr bool kMap = true;   // read by the map code (extract_map_code)
+constexpr bool kMap = true;  // read by the map code (extract_map_code)
 constexpr bool kRest = false;
 
 std::string joined_names() {
@@ -99,9 +99,12 @@ std::vector<std::string> code_option_names() {
 
 const char* expected_text(CodeOptionType type) {
   switch (type) {
-    case CodeOptionType::kDouble: return "a number";
-    case CodeOptionType::kInt: return "an integer";
-    case CodeOptionType::kBool: return "a boolean (true/false)";
+    case CodeOptionType::kDouble:
+      return "a number";
+    case CodeOptionType::kInt:
+      return "an integer";
+    case CodeOptionType::kBool:
+      return "a boolean (true/false)";
   }
   return "?";
 }
@@ -109,27 +112,32 @@ const char* expected_text(CodeOptionType type) {
 std::string code_option_value(const CodeOptions& options, const std::string& name) {
   const CodeOptionField& f = known(name, "code_option_value");
   switch (f.type) {
-    case CodeOptionType::kDouble: return double_text(options.*(f.double_member));
-    case CodeOptionType::kInt: return std::to_string(options.*(f.int_member));
-    case CodeOptionType::kBool: return options.*(f.bool_member) ? "true" : "false";
+    case CodeOptionType::kDouble:
+      return double_text(options.*(f.double_member));
+    case CodeOptionType::kInt:
+      return std::to_string(options.*(f.int_member));
+    case CodeOptionType::kBool:
+      return options.*(f.bool_member) ? "true" : "false";
   }
   return "";
 }
 
 bool try_set_code_option(CodeOptions* options, const CodeOptionField& f, const std::string& text) {
   switch (f.type) {
-    case CodeOptionType::kDouble: return parse_double_text(text, &(options->*(f.double_member)));
-    case CodeOptionType::kInt: return parse_int_text(text, &(options->*(f.int_member)));
-    case CodeOptionType::kBool: return parse_bool_text(text, &(options->*(f.bool_member)));
+    case CodeOptionType::kDouble:
+      return parse_double_text(text, &(options->*(f.double_member)));
+    case CodeOptionType::kInt:
+      return parse_int_text(text, &(options->*(f.int_member)));
+    case CodeOptionType::kBool:
+      return parse_bool_text(text, &(options->*(f.bool_member)));
   }
   return false;
 }
 
-void set_code_option(CodeOptions* options, const std::string& name, const std::string& text,
-                     const std::string& where) {
+void set_code_option(CodeOptions* options, const std::string& name, const std::string& text, const std::string& where) {
   const CodeOptionField& f = known(name, where);
-  ITRAJ_CHECK(try_set_code_option(options, f, text), "%s: %s: expected %s, found '%s'", where.c_str(),
-              name.c_str(), expected_text(f.type), text.c_str());
+  ITRAJ_CHECK(try_set_code_option(options, f, text), "%s: %s: expected %s, found '%s'", where.c_str(), name.c_str(),
+              expected_text(f.type), text.c_str());
 }
 
 std::vector<std::string> differing_code_options(const CodeOptions& a, const CodeOptions& b) {
@@ -137,9 +145,15 @@ std::vector<std::string> differing_code_options(const CodeOptions& a, const Code
   for (const CodeOptionField& f : code_option_fields()) {
     bool same = false;
     switch (f.type) {
-      case CodeOptionType::kDouble: same = a.*(f.double_member) == b.*(f.double_member); break;
-      case CodeOptionType::kInt: same = a.*(f.int_member) == b.*(f.int_member); break;
-      case CodeOptionType::kBool: same = a.*(f.bool_member) == b.*(f.bool_member); break;
+      case CodeOptionType::kDouble:
+        same = a.*(f.double_member) == b.*(f.double_member);
+        break;
+      case CodeOptionType::kInt:
+        same = a.*(f.int_member) == b.*(f.int_member);
+        break;
+      case CodeOptionType::kBool:
+        same = a.*(f.bool_member) == b.*(f.bool_member);
+        break;
     }
     if (!same) out.emplace_back(f.name);
   }

@@ -6,8 +6,7 @@ namespace itraj::codes::detail {
 
 namespace {
 
-void check(std::vector<FieldError>* out, int dim, const char* name, int value, int lo, int hi,
-           bool allow_missing) {
+void check(std::vector<FieldError>* out, int dim, const char* name, int value, int lo, int hi, bool allow_missing) {
   if (value >= lo && value <= hi) return;
   if (allow_missing && value == kMissing) return;
   out->push_back({dim, format("dim %d (%s) must be in [%d, %d]%s, found %d", dim, name, lo, hi,
@@ -19,9 +18,9 @@ std::string first(const std::vector<FieldError>& v) { return v.empty() ? std::st
 }  // namespace
 
 std::vector<FieldError> vehicle_range_errors(const VehicleCode& v, const CodeOptions& o, bool allow_missing) {
-  static const char* const kSpeedNames[kNumSpeedSamples] = {
-      "speed at sample 0", "speed at sample 1", "speed at sample 2",
-      "speed at sample 3", "speed at sample 4", "speed at the last step"};
+  static const char* const kSpeedNames[kNumSpeedSamples] = {"speed at sample 0", "speed at sample 1",
+                                                            "speed at sample 2", "speed at sample 3",
+                                                            "speed at sample 4", "speed at the last step"};
   std::vector<FieldError> out;
   check(&out, 0, "region", v.region, kEgoRegion, o.num_regions - 1, false);
   check(&out, 1, "distance", v.distance, 0, o.max_vehicle_distance_bin(), false);
@@ -45,14 +44,11 @@ std::vector<FieldError> map_range_errors(const MapCode& m, const CodeOptions& o)
   return out;
 }
 
-std::vector<FieldError> interaction_range_errors(const InteractionCode& c, const CodeOptions& o,
-                                                 bool allow_missing) {
-  static const char* const kD[kNumSamples] = {"distance at sample 0", "distance at sample 1",
-                                              "distance at sample 2", "distance at sample 3",
-                                              "distance at sample 4"};
-  static const char* const kP[kNumSamples] = {"region at sample 0", "region at sample 1",
-                                              "region at sample 2", "region at sample 3",
-                                              "region at sample 4"};
+std::vector<FieldError> interaction_range_errors(const InteractionCode& c, const CodeOptions& o, bool allow_missing) {
+  static const char* const kD[kNumSamples] = {"distance at sample 0", "distance at sample 1", "distance at sample 2",
+                                              "distance at sample 3", "distance at sample 4"};
+  static const char* const kP[kNumSamples] = {"region at sample 0", "region at sample 1", "region at sample 2",
+                                              "region at sample 3", "region at sample 4"};
   std::vector<FieldError> out;
   for (int k = 0; k < kNumSamples; ++k) {
     check(&out, k, kD[k], c.distance[static_cast<size_t>(k)], 0, o.max_interaction_distance_bin(), allow_missing);

@@ -56,10 +56,14 @@ enum class Block { kNone, kVehicle, kMap, kInteraction };
 
 const char* block_name(Block b) {
   switch (b) {
-    case Block::kVehicle: return "Vehicle Code";
-    case Block::kMap: return "Map Code";
-    case Block::kInteraction: return "Interaction Code";
-    case Block::kNone: break;
+    case Block::kVehicle:
+      return "Vehicle Code";
+    case Block::kMap:
+      return "Map Code";
+    case Block::kInteraction:
+      return "Interaction Code";
+    case Block::kNone:
+      break;
   }
   return "?";
 }
@@ -95,11 +99,16 @@ Block heading_of(std::string_view line) {
     Block block;
   };
   static const Name kNames[] = {
-      {"vehicle code", Block::kVehicle},      {"vehicle codes", Block::kVehicle},
-      {"actor vector", Block::kVehicle},      {"actor vectors", Block::kVehicle},
-      {"map code", Block::kMap},              {"map codes", Block::kMap},
-      {"map vector", Block::kMap},            {"interaction code", Block::kInteraction},
-      {"interaction codes", Block::kInteraction}, {"event vector", Block::kInteraction},
+      {"vehicle code", Block::kVehicle},
+      {"vehicle codes", Block::kVehicle},
+      {"actor vector", Block::kVehicle},
+      {"actor vectors", Block::kVehicle},
+      {"map code", Block::kMap},
+      {"map codes", Block::kMap},
+      {"map vector", Block::kMap},
+      {"interaction code", Block::kInteraction},
+      {"interaction codes", Block::kInteraction},
+      {"event vector", Block::kInteraction},
       {"event vectors", Block::kInteraction},
   };
   for (const Name& n : kNames) {
@@ -189,8 +198,8 @@ class RowScanner {
       }
     }
     if (v.size() != n) {
-      ITRAJ_FAIL("codes text line %d: '%s' row: expected %zu integers in the list, found %zu", line_,
-                 row.c_str(), n, v.size());
+      ITRAJ_FAIL("codes text line %d: '%s' row: expected %zu integers in the list, found %zu", line_, row.c_str(), n,
+                 v.size());
     }
     return v;
   }
@@ -255,8 +264,8 @@ SceneCodes parse_text(const std::string& text, const CodeOptions& options, const
       ITRAJ_FAIL("codes text line %d: the '%s:' block has no rows (expected a row such as %s)",
                  heading_line[static_cast<int>(block)], block_name(block),
                  block == Block::kVehicle ? "- 'V1': [...]"
-                 : block == Block::kMap  ? "- 'Map': [...]"
-                                         : "- 'I1': [...] | [...]");
+                 : block == Block::kMap   ? "- 'Map': [...]"
+                                          : "- 'I1': [...] | [...]");
     }
     block = Block::kNone;
   };
@@ -273,8 +282,8 @@ SceneCodes parse_text(const std::string& text, const CodeOptions& options, const
     if (h != Block::kNone) {
       close_block();
       const int b = static_cast<int>(h);
-      ITRAJ_CHECK(!seen[b], "codes text line %d: a second '%s:' block (the first is at line %d)",
-                  line_no, block_name(h), heading_line[b]);
+      ITRAJ_CHECK(!seen[b], "codes text line %d: a second '%s:' block (the first is at line %d)", line_no,
+                  block_name(h), heading_line[b]);
       seen[b] = true;
       heading_line[b] = line_no;
       block = h;
@@ -283,9 +292,10 @@ SceneCodes parse_text(const std::string& text, const CodeOptions& options, const
     if (block == Block::kNone) {  // prose; a row after prose that ended a block is an error
       const auto stray = ended_by_prose != Block::kNone ? stray_row_tag(line) : std::nullopt;
       if (stray) {
-        ITRAJ_FAIL("codes text line %d: row '%s' comes after the '%s:' block ended at line %d (prose between rows "
-                   "is not allowed; keep each block's rows contiguous, under its heading)",
-                   line_no, shown(*stray).c_str(), block_name(ended_by_prose), ended_line);
+        ITRAJ_FAIL(
+            "codes text line %d: row '%s' comes after the '%s:' block ended at line %d (prose between rows "
+            "is not allowed; keep each block's rows contiguous, under its heading)",
+            line_no, shown(*stray).c_str(), block_name(ended_by_prose), ended_line);
       }
       continue;
     }
@@ -306,8 +316,8 @@ SceneCodes parse_text(const std::string& text, const CodeOptions& options, const
       const auto k = tag_number(tag, "V");
       ITRAJ_CHECK(k && *k == want, "codes text line %d: expected row 'V%d' in the Vehicle Code block, found '%s'",
                   line_no, want, shown(tag).c_str());
-      ITRAJ_CHECK(want <= options.max_vehicles,
-                  "codes text line %d: more than max_vehicles = %d vehicle rows", line_no, options.max_vehicles);
+      ITRAJ_CHECK(want <= options.max_vehicles, "codes text line %d: more than max_vehicles = %d vehicle rows", line_no,
+                  options.max_vehicles);
       const std::vector<int> v = r.list(kVehicleCodeLength, tag);
       if (!r.at_end()) r.fail("end of line after the list");
       std::array<int, kVehicleCodeLength> a{};
@@ -317,10 +327,10 @@ SceneCodes parse_text(const std::string& text, const CodeOptions& options, const
       ITRAJ_CHECK(err.empty(), "codes text line %d: '%s' row: %s", line_no, tag.c_str(), err.c_str());
       out.vehicles.push_back(code);
     } else if (block == Block::kMap) {
-      ITRAJ_CHECK(rows[b] == 0, "codes text line %d: a second row in the Map Code block (expected exactly one 'Map' row)",
-                  line_no);
-      ITRAJ_CHECK(tag == "Map", "codes text line %d: expected row 'Map' in the Map Code block, found '%s'",
-                  line_no, shown(tag).c_str());
+      ITRAJ_CHECK(rows[b] == 0,
+                  "codes text line %d: a second row in the Map Code block (expected exactly one 'Map' row)", line_no);
+      ITRAJ_CHECK(tag == "Map", "codes text line %d: expected row 'Map' in the Map Code block, found '%s'", line_no,
+                  shown(tag).c_str());
       const std::vector<int> v = r.list(kMapCodeLength, tag);
       if (!r.at_end()) r.fail("end of line after the list");
       std::array<int, kMapCodeLength> a{};
@@ -330,11 +340,10 @@ SceneCodes parse_text(const std::string& text, const CodeOptions& options, const
       ITRAJ_CHECK(err.empty(), "codes text line %d: 'Map' row: %s", line_no, err.c_str());
     } else {
       const auto k = tag_number(tag, "IE");
-      ITRAJ_CHECK(k && *k == want,
-                  "codes text line %d: expected row 'I%d' in the Interaction Code block, found '%s'",
+      ITRAJ_CHECK(k && *k == want, "codes text line %d: expected row 'I%d' in the Interaction Code block, found '%s'",
                   line_no, want, shown(tag).c_str());
-      ITRAJ_CHECK(want <= options.max_vehicles,
-                  "codes text line %d: more than max_vehicles = %d interaction rows", line_no, options.max_vehicles);
+      ITRAJ_CHECK(want <= options.max_vehicles, "codes text line %d: more than max_vehicles = %d interaction rows",
+                  line_no, options.max_vehicles);
       const std::vector<int> d = r.list(kNumSamples, tag);
       r.expect('|', "'|' between the distance and the region lists");
       const std::vector<int> p = r.list(kNumSamples, tag);

@@ -15,20 +15,20 @@ constexpr int kLeftLc = static_cast<int>(TrajectoryType::kLeftLaneChange);
 constexpr int kRightLc = static_cast<int>(TrajectoryType::kRightLaneChange);
 
 const char* const kRules[] = {
-    "vehicle_count",                     // 1 <= vehicles <= max_vehicles
-    "interaction_count",                 // one interaction row per vehicle row
-    "value_range",                       // every field within the code book's range
-    "map_same_direction_lane",           // Map[0] >= 1
-    "map_ego_lane",                      // 1 <= Map[5] <= Map[0]
-    "map_intersection_lanes",            // an intersection has >= 1 perpendicular lane
-    "map_no_intersection_lanes",         // without one (Map[4] = -1) Map[2] = Map[3] = 0
-    "ego_row",                           // V1 = [-1, 0, 0, ...]
-    "other_row_region",                  // only the ego has region -1
-    "interaction_ego_row",               // I1 all zeros
-    "interaction_missing_pair",          // a missing sample is missing in both halves
-    "interaction_start_matches_vehicle", // I_j at sample 0 = V_j region (and distance at equal gaps)
-    "stop_speed",                        // a stop has speed bin 0 everywhere
-    "turn_needs_intersection",           // a turn needs Map[4] != -1
+    "vehicle_count",                      // 1 <= vehicles <= max_vehicles
+    "interaction_count",                  // one interaction row per vehicle row
+    "value_range",                        // every field within the code book's range
+    "map_same_direction_lane",            // Map[0] >= 1
+    "map_ego_lane",                       // 1 <= Map[5] <= Map[0]
+    "map_intersection_lanes",             // an intersection has >= 1 perpendicular lane
+    "map_no_intersection_lanes",          // without one (Map[4] = -1) Map[2] = Map[3] = 0
+    "ego_row",                            // V1 = [-1, 0, 0, ...]
+    "other_row_region",                   // only the ego has region -1
+    "interaction_ego_row",                // I1 all zeros
+    "interaction_missing_pair",           // a missing sample is missing in both halves
+    "interaction_start_matches_vehicle",  // I_j at sample 0 = V_j region (and distance at equal gaps)
+    "stop_speed",                         // a stop has speed bin 0 everywhere
+    "turn_needs_intersection",            // a turn needs Map[4] != -1
     "lane_change_left_from_leftmost_lane",
     "lane_change_right_from_rightmost_lane",
     "lane_change_single_lane",           // no lane change where the vehicle's direction has 1 lane
@@ -52,7 +52,8 @@ std::vector<Violation> validate_codes(const SceneCodes& c, const CodeOptions& o,
   const int n = c.num_vehicles();
   if (n < 1) add("codes", "vehicle_count", "expected at least one vehicle row (the ego, V1), found none");
   if (n > o.max_vehicles) {
-    add("codes", "vehicle_count", format("expected at most max_vehicles = %d vehicle rows, found %d", o.max_vehicles, n));
+    add("codes", "vehicle_count",
+        format("expected at most max_vehicles = %d vehicle rows, found %d", o.max_vehicles, n));
   }
   if (c.interactions.size() != c.vehicles.size()) {
     add("codes", "interaction_count",
@@ -78,7 +79,8 @@ std::vector<Violation> validate_codes(const SceneCodes& c, const CodeOptions& o,
   if (!m.has_intersection() && (m.perpendicular_up_lanes != 0 || m.perpendicular_down_lanes != 0)) {
     add(m.perpendicular_up_lanes != 0 ? "Map[2]" : "Map[3]", "map_no_intersection_lanes",
         format("expected no perpendicular lanes without an intersection (Map[4] = -1), found Map[2] = %d, "
-               "Map[3] = %d", m.perpendicular_up_lanes, m.perpendicular_down_lanes));
+               "Map[3] = %d",
+               m.perpendicular_up_lanes, m.perpendicular_down_lanes));
   }
 
   // Vehicles.
@@ -89,9 +91,12 @@ std::vector<Violation> validate_codes(const SceneCodes& c, const CodeOptions& o,
       add(format("%s[%d]", row.c_str(), e.dim), "value_range", e.message);
     }
     if (i == 0) {
-      if (v.region != kEgoRegion) add(row + "[0]", "ego_row", format("expected -1 (the ego) in the ego row, found %d", v.region));
-      if (v.distance != 0) add(row + "[1]", "ego_row", format("expected distance 0 in the ego row, found %d", v.distance));
-      if (v.direction != 0) add(row + "[2]", "ego_row", format("expected direction 0 in the ego row, found %d", v.direction));
+      if (v.region != kEgoRegion)
+        add(row + "[0]", "ego_row", format("expected -1 (the ego) in the ego row, found %d", v.region));
+      if (v.distance != 0)
+        add(row + "[1]", "ego_row", format("expected distance 0 in the ego row, found %d", v.distance));
+      if (v.direction != 0)
+        add(row + "[2]", "ego_row", format("expected direction 0 in the ego row, found %d", v.direction));
     } else if (v.region == kEgoRegion) {
       add(row + "[0]", "other_row_region", "region -1 is reserved for the ego (V1); expected a region >= 0");
     }
@@ -126,8 +131,9 @@ std::vector<Violation> validate_codes(const SceneCodes& c, const CodeOptions& o,
             format("a lane change needs a second lane in the vehicle's direction, but Map[%d] is 1", same ? 0 : 1));
       }
     }
-    if (i > 0 && (v.direction == static_cast<int>(Direction::kPerpendicularUp) ||
-                  v.direction == static_cast<int>(Direction::kPerpendicularDown)) &&
+    if (i > 0 &&
+        (v.direction == static_cast<int>(Direction::kPerpendicularUp) ||
+         v.direction == static_cast<int>(Direction::kPerpendicularDown)) &&
         !m.has_intersection()) {
       add(row + "[2]", "perpendicular_needs_intersection",
           "a vehicle driving perpendicular to the ego needs an intersection, but Map[4] is -1");
@@ -157,7 +163,8 @@ std::vector<Violation> validate_codes(const SceneCodes& c, const CodeOptions& o,
       continue;
     }
     for (int k = 0; k < kNumSamples; ++k) {
-      const bool dm = ic.distance[static_cast<size_t>(k)] == kMissing, pm = ic.region[static_cast<size_t>(k)] == kMissing;
+      const bool dm = ic.distance[static_cast<size_t>(k)] == kMissing,
+                 pm = ic.region[static_cast<size_t>(k)] == kMissing;
       if (dm != pm) {
         add(format("%s[%d]", row.c_str(), dm ? k : kNumSamples + k), "interaction_missing_pair",
             format("sample %d is missing (-1) in one half only", k));

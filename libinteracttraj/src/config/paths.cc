@@ -49,8 +49,9 @@ bool has_glob_chars(const std::string& s) { return s.find_first_of("*?[") != std
 }  // namespace
 
 std::string resolve_config_path(const std::string& name_or_path) {
-  ITRAJ_CHECK(!name_or_path.empty(), "config: no config file given (a path, or a name such as 'womd' for "
-                                     "configs/womd.yaml)");
+  ITRAJ_CHECK(!name_or_path.empty(),
+              "config: no config file given (a path, or a name such as 'womd' for "
+              "configs/womd.yaml)");
   std::error_code ec;
   if (fs::exists(name_or_path, ec)) {
     ITRAJ_CHECK(!is_dir(name_or_path), "config '%s' is a directory; expected a YAML file", name_or_path.c_str());
@@ -73,9 +74,10 @@ std::string resolve_config_path(const std::string& name_or_path) {
   }
   std::string list;
   for (const std::string& t : tried) list += (list.empty() ? "" : ", ") + t;
-  ITRAJ_FAIL("config '%s' not found; tried: %s (a bare name is looked up as configs/<name>[.yaml] under the "
-             "current directory, then under the source tree's configs/)",
-             name_or_path.c_str(), list.c_str());
+  ITRAJ_FAIL(
+      "config '%s' not found; tried: %s (a bare name is looked up as configs/<name>[.yaml] under the "
+      "current directory, then under the source tree's configs/)",
+      name_or_path.c_str(), list.c_str());
 }
 
 std::vector<std::string> expand_shards(const std::vector<std::string>& entries, const std::string& split,
@@ -109,9 +111,10 @@ std::vector<std::string> expand_shards(const std::vector<std::string>& entries, 
       ITRAJ_CHECK(rc == 0 || rc == GLOB_NOMATCH, "%s: data.%s: the glob '%s' could not be expanded (%s)", where.c_str(),
                   split.c_str(), entry.c_str(), rc == GLOB_NOSPACE ? "out of memory" : "a directory could not be read");
       why = matches == 0 ? "the glob matches nothing"
-                         : format("the glob matches %zu path(s) but no *.h5 shard (directly inside a matched directory "
-                                  "or matched itself)",
-                                  matches);
+                         : format(
+                               "the glob matches %zu path(s) but no *.h5 shard (directly inside a matched directory "
+                               "or matched itself)",
+                               matches);
     } else {
       why = "no such file or directory";
     }

@@ -33,37 +33,63 @@ struct Key {
   Slot (*slot)(TrainConfig&);
 };
 
-#define ITRAJ_KEY(section, field) \
-  Key { #field, [](TrainConfig& c) -> Slot { return &c.section.field; } }
+#define ITRAJ_KEY(section, field)                                    \
+  Key {                                                              \
+#field, [](TrainConfig & c) -> Slot { return &c.section.field; } \
+  }
 
 const std::vector<Key> kDataKeys = {
-    ITRAJ_KEY(data, train),           ITRAJ_KEY(data, val),          ITRAJ_KEY(data, test),
-    ITRAJ_KEY(data, max_segments),    ITRAJ_KEY(data, segment_length_m), ITRAJ_KEY(data, range_m),
-    ITRAJ_KEY(data, workers),         ITRAJ_KEY(data, prefetch_batches), ITRAJ_KEY(data, val_windows),
+    ITRAJ_KEY(data, train),
+    ITRAJ_KEY(data, val),
+    ITRAJ_KEY(data, test),
+    ITRAJ_KEY(data, max_segments),
+    ITRAJ_KEY(data, segment_length_m),
+    ITRAJ_KEY(data, range_m),
+    ITRAJ_KEY(data, workers),
+    ITRAJ_KEY(data, prefetch_batches),
+    ITRAJ_KEY(data, val_windows),
 };
 const std::vector<Key> kModelKeys = {
-    ITRAJ_KEY(model, variant),      ITRAJ_KEY(model, d_model),        ITRAJ_KEY(model, map_dim),
-    ITRAJ_KEY(model, mcg_layers),   ITRAJ_KEY(model, num_layers),     ITRAJ_KEY(model, num_heads),
-    ITRAJ_KEY(model, fusion_heads), ITRAJ_KEY(model, ffn_dim),        ITRAJ_KEY(model, dropout),
-    ITRAJ_KEY(model, pe_dim),       ITRAJ_KEY(model, head_hidden),    ITRAJ_KEY(model, gmm_components),
+    ITRAJ_KEY(model, variant),      ITRAJ_KEY(model, d_model),     ITRAJ_KEY(model, map_dim),
+    ITRAJ_KEY(model, mcg_layers),   ITRAJ_KEY(model, num_layers),  ITRAJ_KEY(model, num_heads),
+    ITRAJ_KEY(model, fusion_heads), ITRAJ_KEY(model, ffn_dim),     ITRAJ_KEY(model, dropout),
+    ITRAJ_KEY(model, pe_dim),       ITRAJ_KEY(model, head_hidden), ITRAJ_KEY(model, gmm_components),
     ITRAJ_KEY(model, lctgen_modes), ITRAJ_KEY(model, slot_query),
 };
 const std::vector<Key> kLossKeys = {
-    ITRAJ_KEY(loss, start_segment),       ITRAJ_KEY(loss, position),
-    ITRAJ_KEY(loss, heading),             ITRAJ_KEY(loss, box),
-    ITRAJ_KEY(loss, speed),               ITRAJ_KEY(loss, velocity_heading),
-    ITRAJ_KEY(loss, trajectory),          ITRAJ_KEY(loss, trajectory_heading),
-    ITRAJ_KEY(loss, trajectory_velocity), ITRAJ_KEY(loss, relative_distance),
+    ITRAJ_KEY(loss, start_segment),
+    ITRAJ_KEY(loss, position),
+    ITRAJ_KEY(loss, heading),
+    ITRAJ_KEY(loss, box),
+    ITRAJ_KEY(loss, speed),
+    ITRAJ_KEY(loss, velocity_heading),
+    ITRAJ_KEY(loss, trajectory),
+    ITRAJ_KEY(loss, trajectory_heading),
+    ITRAJ_KEY(loss, trajectory_velocity),
+    ITRAJ_KEY(loss, relative_distance),
     ITRAJ_KEY(loss, mode_classification),
 };
 const std::vector<Key> kTrainKeys = {
-    ITRAJ_KEY(train, batch_size),     ITRAJ_KEY(train, batch_size_is),    ITRAJ_KEY(train, lr),
-    ITRAJ_KEY(train, weight_decay),   ITRAJ_KEY(train, beta1),            ITRAJ_KEY(train, beta2),
-    ITRAJ_KEY(train, eps),            ITRAJ_KEY(train, warmup_steps),     ITRAJ_KEY(train, max_steps),
-    ITRAJ_KEY(train, min_lr_ratio),   ITRAJ_KEY(train, grad_clip),        ITRAJ_KEY(train, seed),
-    ITRAJ_KEY(train, threads),        ITRAJ_KEY(train, log_every),        ITRAJ_KEY(train, val_every),
-    ITRAJ_KEY(train, checkpoint_every), ITRAJ_KEY(train, keep_checkpoints), ITRAJ_KEY(train, device),
-    ITRAJ_KEY(train, on_bad_shard),   ITRAJ_KEY(train, dist_timeout_s),
+    ITRAJ_KEY(train, batch_size),
+    ITRAJ_KEY(train, batch_size_is),
+    ITRAJ_KEY(train, lr),
+    ITRAJ_KEY(train, weight_decay),
+    ITRAJ_KEY(train, beta1),
+    ITRAJ_KEY(train, beta2),
+    ITRAJ_KEY(train, eps),
+    ITRAJ_KEY(train, warmup_steps),
+    ITRAJ_KEY(train, max_steps),
+    ITRAJ_KEY(train, min_lr_ratio),
+    ITRAJ_KEY(train, grad_clip),
+    ITRAJ_KEY(train, seed),
+    ITRAJ_KEY(train, threads),
+    ITRAJ_KEY(train, log_every),
+    ITRAJ_KEY(train, val_every),
+    ITRAJ_KEY(train, checkpoint_every),
+    ITRAJ_KEY(train, keep_checkpoints),
+    ITRAJ_KEY(train, device),
+    ITRAJ_KEY(train, on_bad_shard),
+    ITRAJ_KEY(train, dist_timeout_s),
     ITRAJ_KEY(train, dist_bucket_mb),
 };
 
@@ -260,7 +286,8 @@ struct Reader {
       const YAML::Node k = it->first;
       const YAML::Node v = it->second;
       const std::string loc = line_of(k, v);
-      if (!k.IsScalar()) ITRAJ_FAIL("%s: %s: expected a key name, found %s", loc.c_str(), s.name, found_text(k).c_str());
+      if (!k.IsScalar())
+        ITRAJ_FAIL("%s: %s: expected a key name, found %s", loc.c_str(), s.name, found_text(k).c_str());
       const std::string name = k.Scalar();
       const auto [prev, fresh] = seen.emplace(name, loc);
       if (!fresh) {
@@ -332,13 +359,15 @@ struct Checker {
   void check(bool ok, const std::string& key, const std::string& expected, const std::string& found) const {
     ITRAJ_CHECK(ok, "%s: %s: expected %s, found %s", loc(key).c_str(), key.c_str(), expected.c_str(), found.c_str());
   }
-  void positive(double v, const char* key) const { check(std::isfinite(v) && v > 0, key, "a number > 0", codes::double_text(v)); }
+  void positive(double v, const char* key) const {
+    check(std::isfinite(v) && v > 0, key, "a number > 0", codes::double_text(v));
+  }
   void non_negative(double v, const char* key) const {
     check(std::isfinite(v) && v >= 0, key, "a number >= 0", codes::double_text(v));
   }
   void in_unit(double v, const char* key, bool closed) const {
-    check(std::isfinite(v) && v >= 0 && (closed ? v <= 1 : v < 1), key, closed ? "a number in [0, 1]" : "a number in [0, 1)",
-          codes::double_text(v));
+    check(std::isfinite(v) && v >= 0 && (closed ? v <= 1 : v < 1), key,
+          closed ? "a number in [0, 1]" : "a number in [0, 1)", codes::double_text(v));
   }
   void at_least(int v, int lo, const char* key) const {
     check(v >= lo, key, format("an integer >= %d", lo), std::to_string(v));
@@ -526,8 +555,7 @@ TrainConfig load_train_config(const std::string& path, const std::vector<std::st
 
 std::string to_yaml(const TrainConfig& config) {
   TrainConfig c = config;  // the slots point into a mutable config
-  std::string out =
-      "# interacttraj training config: every key, defaults included (docs/config.md describes them).\n";
+  std::string out = "# interacttraj training config: every key, defaults included (docs/config.md describes them).\n";
   if (!c.source_path.empty()) out += "# read from " + c.source_path + "\n";
   for (const Section& s : kSections) {
     out += std::string(s.name) + ":\n";

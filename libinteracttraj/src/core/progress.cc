@@ -50,8 +50,7 @@ void ProgressBar::finish() {
 }
 
 void ProgressBar::draw(bool /*final*/) {
-  const double secs =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = secs > 0 ? static_cast<double>(done_) / secs : 0.0;
   char line[512];
   if (total_ > 0) {
@@ -62,13 +61,12 @@ void ProgressBar::draw(bool /*final*/) {
     for (int i = 0; i < width; ++i) bar[i] = i < filled ? '#' : '.';
     bar[width] = 0;
     const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0.0;
-    std::snprintf(line, sizeof(line), "\r%s [%s] %lld/%lld %s %.1f %s/s eta %.0fs %s\033[K",
-                  label_.c_str(), bar, static_cast<long long>(done_),
-                  static_cast<long long>(total_), "", rate, unit_.c_str(), eta, status_.c_str());
-  } else {
-    std::snprintf(line, sizeof(line), "\r%s %lld %s %.1f %s/s %s\033[K", label_.c_str(),
-                  static_cast<long long>(done_), unit_.c_str(), rate, unit_.c_str(),
+    std::snprintf(line, sizeof(line), "\r%s [%s] %lld/%lld %s %.1f %s/s eta %.0fs %s\033[K", label_.c_str(), bar,
+                  static_cast<long long>(done_), static_cast<long long>(total_), "", rate, unit_.c_str(), eta,
                   status_.c_str());
+  } else {
+    std::snprintf(line, sizeof(line), "\r%s %lld %s %.1f %s/s %s\033[K", label_.c_str(), static_cast<long long>(done_),
+                  unit_.c_str(), rate, unit_.c_str(), status_.c_str());
   }
   std::fputs(line, stderr);
   std::fflush(stderr);

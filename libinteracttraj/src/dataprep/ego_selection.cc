@@ -16,8 +16,7 @@ void EgoSelectionOptions::validate() const {
   ITRAJ_CHECK(max_windows_per_vehicle >= 1, "ego selection: max_windows_per_vehicle must be >= 1, found %d",
               max_windows_per_vehicle);
   ITRAJ_CHECK(min_gap_s >= 0, "ego selection: min_gap_s must be >= 0, found %g", min_gap_s);
-  ITRAJ_CHECK(max_egos_per_start >= 1, "ego selection: max_egos_per_start must be >= 1, found %d",
-              max_egos_per_start);
+  ITRAJ_CHECK(max_egos_per_start >= 1, "ego selection: max_egos_per_start must be >= 1, found %d", max_egos_per_start);
   ITRAJ_CHECK(plain_fraction >= 0 && std::isfinite(plain_fraction),
               "ego selection: plain_fraction must be >= 0, found %g", plain_fraction);
 }
@@ -81,7 +80,8 @@ std::vector<WindowPick> choose_windows(const Scene& src, const scene::WindowOpti
     auto& p = valid_prefix[a];
     p.assign(static_cast<size_t>(src.num_steps) + 1, 0);
     for (int32_t t = 0; t < src.num_steps; ++t) {
-      p[static_cast<size_t>(t) + 1] = p[static_cast<size_t>(t)] + (src.agents[a].states[static_cast<size_t>(t)].valid ? 1 : 0);
+      p[static_cast<size_t>(t) + 1] =
+          p[static_cast<size_t>(t)] + (src.agents[a].states[static_cast<size_t>(t)].valid ? 1 : 0);
     }
   }
 
@@ -216,10 +216,14 @@ class MapCropper {
   scene::Map crop(scene::Vec2 c, double range) const {
     const double r = range * 1.4142135623730951 + 1e-6;
     scene::Map out;
-    for (size_t i = 0; i < lanes_.size(); ++i) if (near(lanes_[i], c, r)) out.lanes.push_back(map_.lanes[i]);
-    for (size_t i = 0; i < lines_.size(); ++i) if (near(lines_[i], c, r)) out.road_lines.push_back(map_.road_lines[i]);
-    for (size_t i = 0; i < edges_.size(); ++i) if (near(edges_[i], c, r)) out.road_edges.push_back(map_.road_edges[i]);
-    for (size_t i = 0; i < areas_.size(); ++i) if (near(areas_[i], c, r)) out.areas.push_back(map_.areas[i]);
+    for (size_t i = 0; i < lanes_.size(); ++i)
+      if (near(lanes_[i], c, r)) out.lanes.push_back(map_.lanes[i]);
+    for (size_t i = 0; i < lines_.size(); ++i)
+      if (near(lines_[i], c, r)) out.road_lines.push_back(map_.road_lines[i]);
+    for (size_t i = 0; i < edges_.size(); ++i)
+      if (near(edges_[i], c, r)) out.road_edges.push_back(map_.road_edges[i]);
+    for (size_t i = 0; i < areas_.size(); ++i)
+      if (near(areas_[i], c, r)) out.areas.push_back(map_.areas[i]);
     for (const auto& s : map_.stop_signs) {
       if (near(Box{s.position.x, s.position.y, s.position.x, s.position.y}, c, r)) out.stop_signs.push_back(s);
     }
@@ -235,8 +239,7 @@ class MapCropper {
 
 std::vector<Scene> make_sumo_windows(sources::SumoSegment& segment, const scene::WindowOptions& window,
                                      EgoSelectionOptions options, std::vector<WindowPick>* picks) {
-  options.max_start = options.max_start >= 0 ? std::min(options.max_start, segment.owned_steps)
-                                             : segment.owned_steps;
+  options.max_start = options.max_start >= 0 ? std::min(options.max_start, segment.owned_steps) : segment.owned_steps;
   std::vector<WindowPick> chosen = choose_windows(segment.scene, window, options);
   std::vector<Scene> out;
   out.reserve(chosen.size());

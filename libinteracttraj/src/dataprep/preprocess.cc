@@ -29,8 +29,7 @@ void PreprocessOptions::validate() const {
               "preprocess: --source must be one of womd, sumo, nuplan; found '%s'", source.c_str());
   ITRAJ_CHECK(!output_dir.empty(), "preprocess: --output is required");
   ITRAJ_CHECK(threads >= 1, "preprocess: --threads must be >= 1, found %d", threads);
-  ITRAJ_CHECK(scenes_per_shard >= 1, "preprocess: --scenes-per-shard must be >= 1, found %d",
-              scenes_per_shard);
+  ITRAJ_CHECK(scenes_per_shard >= 1, "preprocess: --scenes-per-shard must be >= 1, found %d", scenes_per_shard);
   ITRAJ_CHECK(compression_level >= 0 && compression_level <= 9,
               "preprocess: compression level must be in [0, 9], found %d", compression_level);
   if (source == "womd") {
@@ -70,8 +69,8 @@ namespace {
 std::string stem_of(const std::string& path) {
   std::string s = fs::path(path).filename().string();
   for (char& c : s) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '-' || c == '_' || c == '.';
+    const bool ok =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.';
     if (!ok) c = '_';
   }
   return s;
@@ -118,15 +117,15 @@ struct FileOutcome {
   std::vector<SkippedRecord> skipped;
 };
 
-void write_windows(const scene::Scene& source, const PreprocessOptions& o, ShardSink& sink,
-                   FileOutcome& out, const std::string& file) {
+void write_windows(const scene::Scene& source, const PreprocessOptions& o, ShardSink& sink, FileOutcome& out,
+                   const std::string& file) {
   for (int32_t start : scene::window_starts(source, o.window)) {
     scene::Scene w;
     try {
       w = scene::cut_window(source, start, o.window);
     } catch (const Error& e) {
-      out.skipped.push_back({file, source.provenance.record_offset,
-                             itraj::format("window at step %d: %s", start, e.what())});
+      out.skipped.push_back(
+          {file, source.provenance.record_offset, itraj::format("window at step %d: %s", start, e.what())});
       continue;
     }
     sink.write(w);
@@ -163,14 +162,15 @@ PreprocessResult preprocess(const PreprocessOptions& o) {
   }
   std::vector<std::pair<const char*, std::string>> side_inputs;
   if (o.source == "sumo") {
-    side_inputs = {{"--net", o.sumo_net}, {"--lanechanges", o.sumo_lanechanges},
-                   {"--ssm", o.sumo_ssm}, {"--routes", o.sumo_routes}};
+    side_inputs = {{"--net", o.sumo_net},
+                   {"--lanechanges", o.sumo_lanechanges},
+                   {"--ssm", o.sumo_ssm},
+                   {"--routes", o.sumo_routes}};
   } else if (o.source == "nuplan") {
     side_inputs = {{"--map", o.nuplan_map}};
   }
   for (const auto& [flag, path] : side_inputs) {
-    ITRAJ_CHECK(path.empty() || fs::exists(path), "preprocess: %s file '%s' does not exist", flag,
-                path.c_str());
+    ITRAJ_CHECK(path.empty() || fs::exists(path), "preprocess: %s file '%s' does not exist", flag, path.c_str());
   }
   for (const auto& f : inputs) {
     ITRAJ_CHECK(fs::exists(f), "preprocess: input file '%s' does not exist", f.c_str());
@@ -179,8 +179,7 @@ PreprocessResult preprocess(const PreprocessOptions& o) {
 
   std::vector<FileOutcome> outcomes(inputs.size());
   std::vector<std::string> errors(inputs.size());
-  ProgressBar bar("preprocess", o.source == "womd" ? result.bytes_read : 0,
-                  o.source == "womd" ? "B" : "windows");
+  ProgressBar bar("preprocess", o.source == "womd" ? result.bytes_read : 0, o.source == "womd" ? "B" : "windows");
 
   auto convert_file = [&](size_t k) {
     const std::string& file = inputs[k];
@@ -208,8 +207,7 @@ PreprocessResult preprocess(const PreprocessOptions& o) {
           out.windows += 1;
           bar.add(1);
         };
-        const int64_t n = o.source == "sumo" ? convert_sumo(o, sink_window)
-                                             : convert_nuplan(o, sink_window);
+        const int64_t n = o.source == "sumo" ? convert_sumo(o, sink_window) : convert_nuplan(o, sink_window);
         out.records += n;
         out.source_scenes += n;
       }
@@ -258,8 +256,10 @@ PreprocessResult preprocess(const PreprocessOptions& o) {
   m["bytes_read"] = result.bytes_read;
   m["seconds"] = result.seconds;
   m["command"] = o.command_line;
-  m["window"] = {{"window_s", o.window.window_s},       {"stride_s", o.window.stride_s},
-                 {"max_vehicles", o.window.max_vehicles}, {"range_m", o.window.range_m},
+  m["window"] = {{"window_s", o.window.window_s},
+                 {"stride_s", o.window.stride_s},
+                 {"max_vehicles", o.window.max_vehicles},
+                 {"range_m", o.window.range_m},
                  {"start_s", o.window.start_s}};
   nlohmann::json shards = nlohmann::json::array();
   for (const auto& s : result.shards) shards.push_back({{"path", s.path}, {"scenes", s.scenes}});

@@ -39,12 +39,24 @@ std::vector<std::string> label_types(const scene::Scene& s, double min_passage_s
       continue;
     }
     switch (p.direction) {
-      case scene::TurnDirection::kLeft: set(p.agent, 3, "left-turn"); break;
-      case scene::TurnDirection::kRight: set(p.agent, 3, "right-turn"); break;
-      case scene::TurnDirection::kTurnaround: set(p.agent, 3, "turnaround"); break;
-      case scene::TurnDirection::kPartlyLeft: set(p.agent, 3, "partly-left"); break;
-      case scene::TurnDirection::kPartlyRight: set(p.agent, 3, "partly-right"); break;
-      case scene::TurnDirection::kStraight: set(p.agent, 1, "straight"); break;
+      case scene::TurnDirection::kLeft:
+        set(p.agent, 3, "left-turn");
+        break;
+      case scene::TurnDirection::kRight:
+        set(p.agent, 3, "right-turn");
+        break;
+      case scene::TurnDirection::kTurnaround:
+        set(p.agent, 3, "turnaround");
+        break;
+      case scene::TurnDirection::kPartlyLeft:
+        set(p.agent, 3, "partly-left");
+        break;
+      case scene::TurnDirection::kPartlyRight:
+        set(p.agent, 3, "partly-right");
+        break;
+      case scene::TurnDirection::kStraight:
+        set(p.agent, 1, "straight");
+        break;
     }
   }
   for (const auto& lc : s.labels.lane_changes) {
@@ -61,10 +73,14 @@ std::vector<std::string> label_types(const scene::Scene& s, double min_passage_s
 
 const char* to_string(InteractionType t) {
   switch (t) {
-    case InteractionType::kOvertake: return "overtake";
-    case InteractionType::kMerge: return "merge";
-    case InteractionType::kYield: return "yield";
-    case InteractionType::kFollow: return "follow";
+    case InteractionType::kOvertake:
+      return "overtake";
+    case InteractionType::kMerge:
+      return "merge";
+    case InteractionType::kYield:
+      return "yield";
+    case InteractionType::kFollow:
+      return "follow";
   }
   return "?";
 }
@@ -183,7 +199,7 @@ std::vector<Interaction> detect_interactions(const scene::Scene& s, const codes:
         const bool close = ic.distance[static_cast<size_t>(last)] <= merge_bin;
         const int v_from = v.type == static_cast<int>(TrajectoryType::kLeftLaneChange)    ? -1
                            : v.type == static_cast<int>(TrajectoryType::kRightLaneChange) ? 1
-                                                                                           : 0;
+                                                                                          : 0;
         if (v_from != 0 && close && R.side(p0) == v_from && p1 == 0) {
           out.push_back({InteractionType::kMerge, agent, ego, false});
         }
@@ -191,7 +207,7 @@ std::vector<Interaction> detect_interactions(const scene::Scene& s, const codes:
         // behind it.
         const int e_to = ev.type == static_cast<int>(TrajectoryType::kLeftLaneChange)    ? 1
                          : ev.type == static_cast<int>(TrajectoryType::kRightLaneChange) ? -1
-                                                                                          : 0;
+                                                                                         : 0;
         if (e_to != 0 && close && R.side(p0) == e_to && p1 == R.back) {
           out.push_back({InteractionType::kMerge, ego, agent, false});
         }
@@ -218,7 +234,8 @@ std::vector<Interaction> detect_interactions(const scene::Scene& s, const codes:
   const int32_t n_agents = static_cast<int32_t>(s.agents.size());
   auto ok = [&](int32_t i) { return i >= 0 && i < n_agents; };
   const int32_t T = s.num_steps;
-  const int32_t follow_steps = std::max<int32_t>(1, static_cast<int32_t>(std::lround(rules.follow_min_duration_s / s.dt_s)));
+  const int32_t follow_steps =
+      std::max<int32_t>(1, static_cast<int32_t>(std::lround(rules.follow_min_duration_s / s.dt_s)));
   for (const auto& f : s.labels.follows) {
     const int32_t a = std::max<int32_t>(f.start_step, 0), b = std::min<int32_t>(f.end_step, T - 1);
     if (!ok(f.follower) || !ok(f.leader) || b - a + 1 < follow_steps) continue;
@@ -234,35 +251,45 @@ std::vector<Interaction> detect_interactions(const scene::Scene& s, const codes:
       out.push_back({InteractionType::kYield, second, c.first_agent, true});
     }
   }
-  auto key = [](const Interaction& i) { return std::make_tuple(static_cast<int>(i.type), i.actor, i.other, i.from_label); };
+  auto key = [](const Interaction& i) {
+    return std::make_tuple(static_cast<int>(i.type), i.actor, i.other, i.from_label);
+  };
   std::sort(out.begin(), out.end(), [&](const Interaction& a, const Interaction& b) { return key(a) < key(b); });
-  out.erase(std::unique(out.begin(), out.end(), [&](const Interaction& a, const Interaction& b) { return key(a) == key(b); }),
-            out.end());
+  out.erase(
+      std::unique(out.begin(), out.end(), [&](const Interaction& a, const Interaction& b) { return key(a) == key(b); }),
+      out.end());
   return out;
 }
 
 // ---- Consistency ------------------------------------------------------------------------------------
 
 double FieldAgreement::fraction() const {
-  return total > 0 ? static_cast<double>(agree) / static_cast<double>(total)
-                   : std::numeric_limits<double>::quiet_NaN();
+  return total > 0 ? static_cast<double>(agree) / static_cast<double>(total) : std::numeric_limits<double>::quiet_NaN();
 }
 
 const std::vector<std::string>& consistency_fields() {
-  static const std::vector<std::string> k = {
-      "map_same_direction_lanes", "map_opposite_lanes", "map_perpendicular_up_lanes",
-      "map_perpendicular_down_lanes", "map_intersection_distance", "map_ego_lane",
-      "vehicle_region", "vehicle_distance", "vehicle_direction", "vehicle_speed", "vehicle_type",
-      "interaction_distance", "interaction_region", "vehicle_speed_within_one", "interaction_final_region"};
+  static const std::vector<std::string> k = {"map_same_direction_lanes",
+                                             "map_opposite_lanes",
+                                             "map_perpendicular_up_lanes",
+                                             "map_perpendicular_down_lanes",
+                                             "map_intersection_distance",
+                                             "map_ego_lane",
+                                             "vehicle_region",
+                                             "vehicle_distance",
+                                             "vehicle_direction",
+                                             "vehicle_speed",
+                                             "vehicle_type",
+                                             "interaction_distance",
+                                             "interaction_region",
+                                             "vehicle_speed_within_one",
+                                             "interaction_final_region"};
   return k;
 }
 
 namespace {
 // Views of fields already counted (a looser speed test, the last region sample): reported
 // beside them, left out of overall().
-bool derived_field(const std::string& k) {
-  return k == "vehicle_speed_within_one" || k == "interaction_final_region";
-}
+bool derived_field(const std::string& k) { return k == "vehicle_speed_within_one" || k == "interaction_final_region"; }
 }  // namespace
 
 void Consistency::merge(const Consistency& o) {
@@ -314,9 +341,11 @@ void add_consistency(const codes::SceneCodes& target, const codes::ExtractedCode
     if (r > 0 && r < target.interactions.size()) {
       const codes::InteractionCode& ti = target.interactions[r];
       const bool have_i = have && static_cast<size_t>(gr) < gen.codes.interactions.size();
-      const codes::InteractionCode gi = have_i ? gen.codes.interactions[static_cast<size_t>(gr)] : codes::InteractionCode{};
+      const codes::InteractionCode gi =
+          have_i ? gen.codes.interactions[static_cast<size_t>(gr)] : codes::InteractionCode{};
       for (int k = 0; k < codes::kNumSamples; ++k) {
-        count("interaction_distance", have_i && ti.distance[static_cast<size_t>(k)] == gi.distance[static_cast<size_t>(k)]);
+        count("interaction_distance",
+              have_i && ti.distance[static_cast<size_t>(k)] == gi.distance[static_cast<size_t>(k)]);
         count("interaction_region", have_i && ti.region[static_cast<size_t>(k)] == gi.region[static_cast<size_t>(k)]);
       }
       const int tf = ti.region[codes::kNumSamples - 1];

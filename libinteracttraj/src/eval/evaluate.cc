@@ -56,8 +56,8 @@ void check_generated(const scene::Scene& gen, const std::string& sid, const std:
       double value = 0.0;
       const char* field = scene::first_non_finite_field(st, &value);
       ITRAJ_CHECK(field == nullptr,
-                  "scenario '%s': generator '%s' returned a non-finite %s (%g) for agent %zu at step %zu",
-                  sid.c_str(), generator.c_str(), field, value, i, t);
+                  "scenario '%s': generator '%s' returned a non-finite %s (%g) for agent %zu at step %zu", sid.c_str(),
+                  generator.c_str(), field, value, i, t);
     }
   }
 }
@@ -87,11 +87,11 @@ void SceneEvaluator::add(const scene::Scene& real, generate::Generator& generato
   const codes::ExtractedCodes psi = codes::extract_codes_detailed(real, options_.codes);
   scene::Scene gen = generator.generate(psi.codes, real.map, &real);
   ITRAJ_CHECK(gen.agents.size() == psi.codes.vehicles.size(),
-              "scenario '%s': generator '%s' returned %zu agents for %zu code rows (one per row expected)",
-              sid.c_str(), generator.name().c_str(), gen.agents.size(), psi.codes.vehicles.size());
+              "scenario '%s': generator '%s' returned %zu agents for %zu code rows (one per row expected)", sid.c_str(),
+              generator.name().c_str(), gen.agents.size(), psi.codes.vehicles.size());
   ITRAJ_CHECK(gen.num_steps == real.num_steps && gen.dt_s == real.dt_s,
-              "scenario '%s': generator '%s' returned %d steps of %g s, the real scene has %d of %g s",
-              sid.c_str(), generator.name().c_str(), gen.num_steps, gen.dt_s, real.num_steps, real.dt_s);
+              "scenario '%s': generator '%s' returned %d steps of %g s, the real scene has %d of %g s", sid.c_str(),
+              generator.name().c_str(), gen.num_steps, gen.dt_s, real.num_steps, real.dt_s);
   check_generated(gen, sid, generator.name());
 
   // Match by code row: generated agent i gets the id of real agent agent_indices[i]. Real ids
@@ -127,7 +127,8 @@ void SceneEvaluator::add(const scene::Scene& real, generate::Generator& generato
 
   // Row of each real agent.
   std::vector<int> row_of(real.agents.size(), -1);
-  for (size_t row = 0; row < psi.agent_indices.size(); ++row) row_of[static_cast<size_t>(psi.agent_indices[row])] = static_cast<int>(row);
+  for (size_t row = 0; row < psi.agent_indices.size(); ++row)
+    row_of[static_cast<size_t>(psi.agent_indices[row])] = static_cast<int>(row);
   std::set<std::string> type_seen, label_seen;
   for (size_t row = 0; row < psi.agent_indices.size(); ++row) {
     type_seen.insert(codes::to_string(static_cast<codes::TrajectoryType>(psi.codes.vehicles[row].type)));
@@ -146,7 +147,8 @@ void SceneEvaluator::add(const scene::Scene& real, generate::Generator& generato
     };
     const int row = row_of[static_cast<size_t>(a.real_source)];
     if (row >= 0) {
-      add_to(per_type_[codes::to_string(static_cast<codes::TrajectoryType>(psi.codes.vehicles[static_cast<size_t>(row)].type))]);
+      add_to(per_type_[codes::to_string(
+          static_cast<codes::TrajectoryType>(psi.codes.vehicles[static_cast<size_t>(row)].type))]);
     }
     const std::string& l = labels[static_cast<size_t>(a.real_source)];
     if (!l.empty()) add_to(per_type_label_[l]);
@@ -232,8 +234,8 @@ std::vector<std::string> resolve_shards(const std::string& data, const std::stri
       std::sort(splits.begin(), splits.end());
       std::string list;
       for (const auto& s : splits) list += (list.empty() ? "" : ", ") + s;
-      ITRAJ_FAIL("evaluate: split directory '%s' does not exist; splits in '%s': %s", path.c_str(),
-                 data.c_str(), list.empty() ? "(none)" : list.c_str());
+      ITRAJ_FAIL("evaluate: split directory '%s' does not exist; splits in '%s': %s", path.c_str(), data.c_str(),
+                 list.empty() ? "(none)" : list.c_str());
     }
   }
   std::vector<std::string> shards = io::list_shards(path);
@@ -316,7 +318,8 @@ EvaluationResult evaluate(const EvaluateOptions& o) {
           // The shard is damaged (a checksum mismatch, a corrupt layout): the whole evaluation
           // stops, or with skip the shard's unreadable scenes are left out and it is listed.
           if (o.on_bad_shard != "skip") {
-            ITRAJ_FAIL("evaluate: cannot read %s: %s (--on-bad-shard skip evaluates the rest)", where.c_str(), e.what());
+            ITRAJ_FAIL("evaluate: cannot read %s: %s (--on-bad-shard skip evaluates the rest)", where.c_str(),
+                       e.what());
           }
           std::lock_guard<std::mutex> lock(read_mu);
           auto& [count, first] = unreadable[shard];

@@ -82,8 +82,7 @@ std::vector<int> label_classes(const scene::Scene& w, const codes::ExtractedCode
                (passages == 0 || (inside == passages && dir == scene::TurnDirection::kStraight))) {
       c = static_cast<int>(lc_dir > 0 ? codes::TrajectoryType::kLeftLaneChange
                                       : codes::TrajectoryType::kRightLaneChange);
-    } else if (lane_changes == 0 && passages == 1 && inside == 1 &&
-               dir == scene::TurnDirection::kStraight) {
+    } else if (lane_changes == 0 && passages == 1 && inside == 1 && dir == scene::TurnDirection::kStraight) {
       c = static_cast<int>(codes::TrajectoryType::kStraight);
     }
     out.push_back(c);
@@ -113,8 +112,7 @@ int64_t ConfusionMatrix::row_total(int c) const {
 double ConfusionMatrix::agreement(int c) const {
   const int64_t n = row_total(c);
   if (n == 0 || c == kUnlabelled || c == kRoundabout) return std::numeric_limits<double>::quiet_NaN();
-  return static_cast<double>(counts[static_cast<size_t>(c)][static_cast<size_t>(c)]) /
-         static_cast<double>(n);
+  return static_cast<double>(counts[static_cast<size_t>(c)][static_cast<size_t>(c)]) / static_cast<double>(n);
 }
 
 std::string ConfusionMatrix::to_markdown() const {

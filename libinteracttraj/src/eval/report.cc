@@ -22,8 +22,8 @@ double value_or_nan(const std::map<std::string, double>& m, const std::string& k
 
 json metrics_object(const metrics::MetricResults& r) {
   json j = json::object();
-  for (const char* k : {metrics::kMade, metrics::kMinAde, metrics::kMfde, metrics::kMinFde, metrics::kHd,
-                        metrics::kScr, metrics::kScrReal}) {
+  for (const char* k : {metrics::kMade, metrics::kMinAde, metrics::kMfde, metrics::kMinFde, metrics::kHd, metrics::kScr,
+                        metrics::kScrReal}) {
     j[k] = number(value_or_nan(r.values, k));
   }
   json mmd = json::object();
@@ -39,8 +39,11 @@ json metrics_object(const metrics::MetricResults& r) {
 }
 
 json group_object(const GroupSummary& g, bool with_scene) {
-  json j = {{"ADE", number(g.ade)}, {"FDE", number(g.fde)}, {"HD", number(g.hd)},
-            {"n_agents", g.n_agents}, {"n_scenes", g.n_scenes}};
+  json j = {{"ADE", number(g.ade)},
+            {"FDE", number(g.fde)},
+            {"HD", number(g.hd)},
+            {"n_agents", g.n_agents},
+            {"n_scenes", g.n_scenes}};
   if (with_scene) {
     json s = json::object();
     for (const auto& [k, v] : g.scene) s[k] = number(v);
@@ -89,8 +92,10 @@ std::string to_json(const EvaluationResult& r) {
   json gc = json::object();
   for (const auto& [k, v] : r.generator_counters) gc[k] = v;
   j["generator_counters"] = gc;
-  j["data"] = {{"path", r.data.path},       {"split", r.data.split},
-               {"shards", r.data.shards},   {"sources", r.data.sources},
+  j["data"] = {{"path", r.data.path},
+               {"split", r.data.split},
+               {"shards", r.data.shards},
+               {"sources", r.data.sources},
                {"converter_version", r.data.converter_version},
                {"scenes_available", r.data.scenes_available}};
   json skipped = json::array();
@@ -104,11 +109,13 @@ std::string format_table(const EvaluationResult& r) {
   std::string out;
   std::string sources;
   for (const auto& s : r.data.sources) sources += (sources.empty() ? "" : ",") + s;
-  out += itraj::format("generator %s, metrics variant %s, %lld scenes evaluated (%lld failed) of %lld in %zu shard(s)%s%s%s\n",
-                       r.generator.c_str(), r.variant.c_str(), static_cast<long long>(r.n_scenes),
-                       static_cast<long long>(r.n_failed), static_cast<long long>(r.data.scenes_available),
-                       r.data.shards.size(), sources.empty() ? "" : " [", sources.c_str(), sources.empty() ? "" : "]");
-  for (const auto& k : r.data.skipped) out += itraj::format("  skipped shard %s: %s\n", k.file.c_str(), k.reason.c_str());
+  out += itraj::format(
+      "generator %s, metrics variant %s, %lld scenes evaluated (%lld failed) of %lld in %zu shard(s)%s%s%s\n",
+      r.generator.c_str(), r.variant.c_str(), static_cast<long long>(r.n_scenes), static_cast<long long>(r.n_failed),
+      static_cast<long long>(r.data.scenes_available), r.data.shards.size(), sources.empty() ? "" : " [",
+      sources.c_str(), sources.empty() ? "" : "]");
+  for (const auto& k : r.data.skipped)
+    out += itraj::format("  skipped shard %s: %s\n", k.file.c_str(), k.reason.c_str());
   auto v = [&](const metrics::MetricResults& m, const char* k) { return value_or_nan(m.values, k); };
   out += "\n  metric        matched by code row";
   if (r.hungarian) out += "   Hungarian (initial position)";
@@ -130,9 +137,9 @@ std::string format_table(const EvaluationResult& r) {
   auto groups = [&](const char* title, const std::map<std::string, GroupSummary>& m) {
     out += itraj::format("\n  %-20s %8s %8s %10s %10s %10s\n", title, "scenes", "agents", "ADE m", "FDE m", "HD m");
     for (const auto& [k, g] : m) {
-      out += itraj::format("  %-20s %8lld %8lld %10s %10s %10s\n", k.c_str(), static_cast<long long>(g.n_scenes),
-                           static_cast<long long>(g.n_agents), fmt(g.ade).c_str(), fmt(g.fde).c_str(),
-                           fmt(g.hd).c_str());
+      out +=
+          itraj::format("  %-20s %8lld %8lld %10s %10s %10s\n", k.c_str(), static_cast<long long>(g.n_scenes),
+                        static_cast<long long>(g.n_agents), fmt(g.ade).c_str(), fmt(g.fde).c_str(), fmt(g.hd).c_str());
     }
   };
   groups("per type (Psi)", r.per_type);
@@ -140,13 +147,16 @@ std::string format_table(const EvaluationResult& r) {
   groups("per interaction", r.per_interaction);
   out += itraj::format("\n  %-30s %10s %12s\n", "code consistency", "agree", "of");
   for (const auto& [k, f] : r.consistency.fields) {
-    out += itraj::format("  %-30s %10s %12lld\n", k.c_str(), fmt(f.fraction()).c_str(), static_cast<long long>(f.total));
+    out +=
+        itraj::format("  %-30s %10s %12lld\n", k.c_str(), fmt(f.fraction()).c_str(), static_cast<long long>(f.total));
   }
   const FieldAgreement all = r.consistency.overall();
-  out += itraj::format("  %-30s %10s %12lld\n", "overall", fmt(all.fraction()).c_str(), static_cast<long long>(all.total));
+  out +=
+      itraj::format("  %-30s %10s %12lld\n", "overall", fmt(all.fraction()).c_str(), static_cast<long long>(all.total));
   if (!r.generator_counters.empty()) {
     out += "\n  generator counters:";
-    for (const auto& [k, c] : r.generator_counters) out += itraj::format(" %s=%lld", k.c_str(), static_cast<long long>(c));
+    for (const auto& [k, c] : r.generator_counters)
+      out += itraj::format(" %s=%lld", k.c_str(), static_cast<long long>(c));
     out += "\n";
   }
   for (const auto& f : r.failures) out += "  failed: " + f + "\n";

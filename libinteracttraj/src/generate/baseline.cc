@@ -25,19 +25,19 @@ void check_codes(const codes::SceneCodes& c, const CodeOptions& o) {
     const VehicleCode& v = c.vehicles[i];
     const int row = static_cast<int>(i) + 1;
     if (i > 0) {
-      ITRAJ_CHECK(v.region >= 0 && v.region < o.num_regions,
-                  "baseline: V%d[0] (region) must be in [0, %d], found %d", row, o.num_regions - 1, v.region);
+      ITRAJ_CHECK(v.region >= 0 && v.region < o.num_regions, "baseline: V%d[0] (region) must be in [0, %d], found %d",
+                  row, o.num_regions - 1, v.region);
       ITRAJ_CHECK(v.distance >= 0 && v.distance <= o.max_vehicle_distance_bin(),
-                  "baseline: V%d[1] (distance bin) must be in [0, %d], found %d", row,
-                  o.max_vehicle_distance_bin(), v.distance);
+                  "baseline: V%d[1] (distance bin) must be in [0, %d], found %d", row, o.max_vehicle_distance_bin(),
+                  v.distance);
       ITRAJ_CHECK(v.direction >= 0 && v.direction < codes::kNumDirections,
                   "baseline: V%d[2] (direction) must be in [0, 3], found %d", row, v.direction);
     }
     for (int k = 0; k < codes::kNumSpeedSamples; ++k) {
       const int s = v.speed[static_cast<size_t>(k)];
       ITRAJ_CHECK(s == codes::kMissing || (s >= 0 && s <= o.max_speed_bin()),
-                  "baseline: V%d[%d] (speed bin) must be in [0, %d] or %d (missing), found %d", row,
-                  3 + k, o.max_speed_bin(), codes::kMissing, s);
+                  "baseline: V%d[%d] (speed bin) must be in [0, %d] or %d (missing), found %d", row, 3 + k,
+                  o.max_speed_bin(), codes::kMissing, s);
     }
     ITRAJ_CHECK(v.type >= 0 && v.type < codes::kNumTrajectoryTypes,
                 "baseline: V%d[9] (trajectory type) must be in [0, 5], found %d", row, v.type);
@@ -48,11 +48,11 @@ void check_codes(const codes::SceneCodes& c, const CodeOptions& o) {
     for (int k = 0; k < codes::kNumSamples; ++k) {
       const int d = ic.distance[static_cast<size_t>(k)], p = ic.region[static_cast<size_t>(k)];
       ITRAJ_CHECK(d == codes::kMissing || (d >= 0 && d <= o.max_interaction_distance_bin()),
-                  "baseline: I%d[%d] (interaction distance bin d%d) must be in [0, %d] or %d (missing), found %d",
-                  row, k, k, o.max_interaction_distance_bin(), codes::kMissing, d);
+                  "baseline: I%d[%d] (interaction distance bin d%d) must be in [0, %d] or %d (missing), found %d", row,
+                  k, k, o.max_interaction_distance_bin(), codes::kMissing, d);
       ITRAJ_CHECK(p == codes::kMissing || (p >= 0 && p < o.num_regions),
-                  "baseline: I%d[%d] (interaction region p%d) must be in [0, %d] or %d (missing), found %d",
-                  row, codes::kNumSamples + k, k, o.num_regions - 1, codes::kMissing, p);
+                  "baseline: I%d[%d] (interaction region p%d) must be in [0, %d] or %d (missing), found %d", row,
+                  codes::kNumSamples + k, k, o.num_regions - 1, codes::kMissing, p);
     }
   }
 }
@@ -78,8 +78,8 @@ void BaselineOptions::validate() const {
   positive("slide_step_m", slide_step_m);
   ITRAJ_CHECK(max_candidate_lanes >= 1 && max_candidate_lanes <= 100,
               "baseline options: max_candidate_lanes must be in [1, 100], found %d", max_candidate_lanes);
-  ITRAJ_CHECK(max_routes >= 1 && max_routes <= 100,
-              "baseline options: max_routes must be in [1, 100], found %d", max_routes);
+  ITRAJ_CHECK(max_routes >= 1 && max_routes <= 100, "baseline options: max_routes must be in [1, 100], found %d",
+              max_routes);
   ITRAJ_CHECK(std::isfinite(speed_fraction_spread) && speed_fraction_spread >= 0 && speed_fraction_spread <= 1,
               "baseline options: speed_fraction_spread must be in [0, 1], found %g", speed_fraction_spread);
   positive("cell_scan_step_m", cell_scan_step_m);
@@ -91,12 +91,12 @@ void BaselineOptions::validate() const {
   positive("neighbor_max_offset_m", neighbor_max_offset_m);
   ITRAJ_CHECK(speed_bin_fraction >= 0 && speed_bin_fraction <= 1,
               "baseline options: speed_bin_fraction must be in [0, 1], found %g", speed_bin_fraction);
-  ITRAJ_CHECK(slide_steps >= 0 && slide_steps <= 100,
-              "baseline options: slide_steps must be in [0, 100], found %d", slide_steps);
+  ITRAJ_CHECK(slide_steps >= 0 && slide_steps <= 100, "baseline options: slide_steps must be in [0, 100], found %d",
+              slide_steps);
   ITRAJ_CHECK(num_steps >= 0, "baseline options: num_steps must be >= 0, found %d", num_steps);
   ITRAJ_CHECK(steps() >= 1 && steps() <= 100000,
-              "baseline options: the window must have 1..100000 steps, found %d (window_s %g, dt_s %g)",
-              steps(), window_s, dt_s);
+              "baseline options: the window must have 1..100000 steps, found %d (window_s %g, dt_s %g)", steps(),
+              window_s, dt_s);
 }
 
 int32_t BaselineOptions::steps() const {
@@ -108,12 +108,12 @@ int32_t BaselineOptions::steps() const {
 const char* to_string(Placement p) { return p == Placement::kLane ? "lane" : "free"; }
 
 int BaselineReport::num_free() const {
-  return static_cast<int>(std::count_if(vehicles.begin(), vehicles.end(),
-                                        [](const auto& v) { return v.placement == Placement::kFree; }));
+  return static_cast<int>(
+      std::count_if(vehicles.begin(), vehicles.end(), [](const auto& v) { return v.placement == Placement::kFree; }));
 }
 int BaselineReport::num_turns_not_found() const {
-  return static_cast<int>(std::count_if(vehicles.begin(), vehicles.end(),
-                                        [](const auto& v) { return v.turn_requested && !v.turn_found; }));
+  return static_cast<int>(
+      std::count_if(vehicles.begin(), vehicles.end(), [](const auto& v) { return v.turn_requested && !v.turn_found; }));
 }
 int BaselineReport::num_missing_neighbors() const {
   return static_cast<int>(std::count_if(vehicles.begin(), vehicles.end(), [](const auto& v) {
@@ -121,16 +121,16 @@ int BaselineReport::num_missing_neighbors() const {
   }));
 }
 int BaselineReport::num_overlapping_starts() const {
-  return static_cast<int>(std::count_if(vehicles.begin(), vehicles.end(),
-                                        [](const auto& v) { return v.overlaps_at_start; }));
+  return static_cast<int>(
+      std::count_if(vehicles.begin(), vehicles.end(), [](const auto& v) { return v.overlaps_at_start; }));
 }
 int BaselineReport::num_types_not_reproduced() const {
-  return static_cast<int>(std::count_if(vehicles.begin(), vehicles.end(),
-                                        [](const auto& v) { return !v.type_reproduced; }));
+  return static_cast<int>(
+      std::count_if(vehicles.begin(), vehicles.end(), [](const auto& v) { return !v.type_reproduced; }));
 }
 int BaselineReport::num_overlapping_tracks() const {
-  return static_cast<int>(std::count_if(vehicles.begin(), vehicles.end(),
-                                        [](const auto& v) { return v.overlap_steps > 0; }));
+  return static_cast<int>(
+      std::count_if(vehicles.begin(), vehicles.end(), [](const auto& v) { return v.overlap_steps > 0; }));
 }
 int BaselineReport::num_interaction_samples() const {
   int n = 0;
@@ -143,10 +143,9 @@ int BaselineReport::num_interaction_mismatches() const {
   return n;
 }
 int BaselineReport::num_bins_not_preserved() const {
-  return static_cast<int>(std::count_if(vehicles.begin(), vehicles.end(),
-                                        [](const auto& v) { return !v.bins_preserved; }));
+  return static_cast<int>(
+      std::count_if(vehicles.begin(), vehicles.end(), [](const auto& v) { return !v.bins_preserved; }));
 }
-
 
 // ---- The generator -----------------------------------------------------------------------------------
 

@@ -15,8 +15,7 @@ class BaselineGenerator final : public Generator {
   explicit BaselineGenerator(const GeneratorConfig& config) : codes_(config.codes) {
     codes_.validate();
     if (!config.params.empty()) {
-      ITRAJ_FAIL("generator 'baseline' takes no parameters, found '%s'",
-                 config.params.begin()->first.c_str());
+      ITRAJ_FAIL("generator 'baseline' takes no parameters, found '%s'", config.params.begin()->first.c_str());
     }
   }
   [[nodiscard]] std::string name() const override { return "baseline"; }
@@ -73,8 +72,7 @@ Registry& registry() {
 
 }  // namespace
 
-void register_generator(const std::string& name, const std::string& description,
-                        GeneratorFactory factory) {
+void register_generator(const std::string& name, const std::string& description, GeneratorFactory factory) {
   ITRAJ_CHECK(!name.empty(), "register_generator: the name must not be empty");
   ITRAJ_CHECK(static_cast<bool>(factory), "register_generator: generator '%s' has no factory", name.c_str());
   Registry& r = registry();

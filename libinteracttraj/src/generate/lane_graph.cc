@@ -17,9 +17,8 @@ int wanted_turn(int type) {
   return 0;
 }
 
-std::vector<std::vector<size_t>> enumerate_routes(const LaneGraph& g, size_t start, double first_len,
-                                                  double needed_m, int want, double threshold,
-                                                  size_t max_routes) {
+std::vector<std::vector<size_t>> enumerate_routes(const LaneGraph& g, size_t start, double first_len, double needed_m,
+                                                  int want, double threshold, size_t max_routes) {
   struct Node {
     std::vector<size_t> seq;
     double acc;

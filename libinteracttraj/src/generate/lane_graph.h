@@ -95,7 +95,6 @@ int wanted_turn(int type);
 // the preferred first: at each fork the successor whose turn class is `want` (nearest +-90 deg)
 // while that turn has not been taken, else the smallest |heading change|. Depth-first, at most
 // max_routes sequences, no lane twice in one sequence.
-std::vector<std::vector<size_t>> enumerate_routes(const LaneGraph& g, size_t start, double first_len,
-                                                  double needed_m, int want, double threshold,
-                                                  size_t max_routes);
+std::vector<std::vector<size_t>> enumerate_routes(const LaneGraph& g, size_t start, double first_len, double needed_m,
+                                                  int want, double threshold, size_t max_routes);
 }  // namespace itraj::generate::detail

@@ -63,10 +63,14 @@ int overlap_steps(const Track& cand, const std::vector<Track>& tracks, const Bas
 }
 double direction_heading(int direction) {
   switch (static_cast<Direction>(direction)) {
-    case Direction::kParallelSame: return 0.0;
-    case Direction::kParallelOpposite: return -kPi;
-    case Direction::kPerpendicularUp: return kPi / 2;
-    case Direction::kPerpendicularDown: return -kPi / 2;
+    case Direction::kParallelSame:
+      return 0.0;
+    case Direction::kParallelOpposite:
+      return -kPi;
+    case Direction::kPerpendicularUp:
+      return kPi / 2;
+    case Direction::kPerpendicularDown:
+      return -kPi / 2;
   }
   return 0.0;
 }
@@ -90,9 +94,19 @@ GeneratorState::GeneratorState(const Map& map_, const LaneGraph& graph_, const C
 }
 
 RowPlacement::RowPlacement(GeneratorState& state, const codes::SceneCodes& codes, size_t row_index)
-    : map(state.map), graph(state.graph), o(state.o), bo(state.bo), T(state.T), dt(state.dt),
-      turn_threshold(state.turn_threshold), placed(state.placed), tracks(state.tracks),
-      sample_buffer(state.sample_buffer), scratch(state.scratch), scene_codes(codes), row(row_index),
+    : map(state.map),
+      graph(state.graph),
+      o(state.o),
+      bo(state.bo),
+      T(state.T),
+      dt(state.dt),
+      turn_threshold(state.turn_threshold),
+      placed(state.placed),
+      tracks(state.tracks),
+      sample_buffer(state.sample_buffer),
+      scratch(state.scratch),
+      scene_codes(codes),
+      row(row_index),
       vc(codes.vehicles[row_index]) {
   is_ego = row == 0;
   direction = is_ego ? 0 : vc.direction;
@@ -136,8 +150,8 @@ void RowPlacement::make_speed_profiles() {
   // Speed profiles: the bin centre first, then the alternatives (interaction rows only).
   motions = {motion_of(vc, T, dt, o, bo, bo.speed_bin_fraction)};
   if (it.any && !is_stop && bo.speed_fraction_spread > 0) {
-    for (const double f : {bo.speed_bin_fraction - bo.speed_fraction_spread,
-                           bo.speed_bin_fraction + bo.speed_fraction_spread}) {
+    for (const double f :
+         {bo.speed_bin_fraction - bo.speed_fraction_spread, bo.speed_bin_fraction + bo.speed_fraction_spread}) {
       const double fc = std::clamp(f, 0.05, 0.95);
       if (std::fabs(fc - bo.speed_bin_fraction) > 1e-9 &&
           std::none_of(motions.begin(), motions.end(), [&](const Motion& m) { return m.fraction == fc; })) {
@@ -152,14 +166,14 @@ void RowPlacement::make_speed_profiles() {
 void RowPlacement::set_target() {
   target = {0, 0};
   if (!is_ego) {
-    target = unit(codes::region_center_rad(vc.region, o.num_regions)) * ((vc.distance + 0.5) * o.vehicle_distance_gap_m);
+    target =
+        unit(codes::region_center_rad(vc.region, o.num_regions)) * ((vc.distance + 0.5) * o.vehicle_distance_gap_m);
   }
   // Cheap rejections first: direction, then the distance annulus with a margin, then the exact
   // bins.
   ring_lo = std::max(0.0, vc.distance * o.vehicle_distance_gap_m - 0.01);
-  ring_hi = vc.distance >= o.max_vehicle_distance_bin()
-                             ? std::numeric_limits<double>::infinity()
-                             : (vc.distance + 1) * o.vehicle_distance_gap_m + 0.01;
+  ring_hi = vc.distance >= o.max_vehicle_distance_bin() ? std::numeric_limits<double>::infinity()
+                                                        : (vc.distance + 1) * o.vehicle_distance_gap_m + 0.01;
 }
 
 bool RowPlacement::bins_ok(Vec2 p, double heading) const {
@@ -201,7 +215,8 @@ void RowPlacement::find_candidate_lanes() {
     }
     std::stable_sort(cands.begin(), cands.end(), by_distance);
   }
-  if (cands.size() > static_cast<size_t>(bo.max_candidate_lanes)) cands.resize(static_cast<size_t>(bo.max_candidate_lanes));
+  if (cands.size() > static_cast<size_t>(bo.max_candidate_lanes))
+    cands.resize(static_cast<size_t>(bo.max_candidate_lanes));
 }
 
 void RowPlacement::find_starts() {
@@ -251,10 +266,10 @@ void RowPlacement::find_starts() {
       if (best_clear) hits.push_back(*best_clear);
       if (best_any && (!best_clear || best_any->s != best_clear->s)) hits.push_back(*best_any);
     }
-    std::stable_sort(hits.begin(), hits.end(), [](const CellHit& a, const CellHit& b) {
-      return a.clear != b.clear ? a.clear : a.dist < b.dist;
-    });
-    if (hits.size() > 2 * static_cast<size_t>(bo.max_candidate_lanes)) hits.resize(2 * static_cast<size_t>(bo.max_candidate_lanes));
+    std::stable_sort(hits.begin(), hits.end(),
+                     [](const CellHit& a, const CellHit& b) { return a.clear != b.clear ? a.clear : a.dist < b.dist; });
+    if (hits.size() > 2 * static_cast<size_t>(bo.max_candidate_lanes))
+      hits.resize(2 * static_cast<size_t>(bo.max_candidate_lanes));
     for (const CellHit& h : hits) starts.push_back({static_cast<int64_t>(h.lane), h.s, 0.0, {}});
   }
   if (starts.empty() && !cands.empty()) {
@@ -286,8 +301,8 @@ void RowPlacement::find_routes() {
         routes.push_back(straight_route(st.p, free_heading, travel + 1.0));
         continue;
       }
-      auto found = std::find_if(lane_routes.begin(), lane_routes.end(),
-                                [&](const auto& lr) { return lr.first == st.lane; });
+      auto found =
+          std::find_if(lane_routes.begin(), lane_routes.end(), [&](const auto& lr) { return lr.first == st.lane; });
       if (found == lane_routes.end()) {
         const size_t lane = static_cast<size_t>(st.lane);
         double s_min = graph.length[lane], s_max = 0.0;
@@ -296,8 +311,8 @@ void RowPlacement::find_routes() {
           s_min = std::min(s_min, o2.s);
           s_max = std::max(s_max, o2.s);
         }
-        const auto seqs = enumerate_routes(graph, lane, graph.length[lane] - s_max, travel + 20.0, want,
-                                           turn_threshold, is_stop ? 1 : static_cast<size_t>(bo.max_routes));
+        const auto seqs = enumerate_routes(graph, lane, graph.length[lane] - s_max, travel + 20.0, want, turn_threshold,
+                                           is_stop ? 1 : static_cast<size_t>(bo.max_routes));
         std::vector<std::vector<size_t>> prefixes;
         std::vector<size_t> ids;
         for (const auto& seq : seqs) {
@@ -310,8 +325,8 @@ void RowPlacement::find_routes() {
           }
           if (std::find(prefixes.begin(), prefixes.end(), prefix) != prefixes.end()) continue;
           // The lanes driven on and one more (the tangent at the end of the last one).
-          const std::vector<size_t> used(seq.begin(), seq.begin() + static_cast<std::ptrdiff_t>(
-                                                               std::min(seq.size(), prefix.size() + 1)));
+          const std::vector<size_t> used(
+              seq.begin(), seq.begin() + static_cast<std::ptrdiff_t>(std::min(seq.size(), prefix.size() + 1)));
           prefixes.push_back(std::move(prefix));
           ids.push_back(routes.size());
           routes.push_back(lane_route(graph, used, s_min, s_max + travel));
@@ -352,7 +367,8 @@ void RowPlacement::score_lower_bound(Candidate& c) const {
       const int32_t t = it.step[k];
       if (it.distance[k] == codes::kMissing && it.region[k] == codes::kMissing) continue;
       if (!m.valid[static_cast<size_t>(t)] || !ego_track->valid[static_cast<size_t>(t)]) continue;
-      const Vec2 rel = (t == 0 ? p0 : position_at(plan, m, t, dt, is_ego)) - ego_track->box[static_cast<size_t>(t)].center;
+      const Vec2 rel =
+          (t == 0 ? p0 : position_at(plan, m, t, dt, is_ego)) - ego_track->box[static_cast<size_t>(t)].center;
       ++c.samples;
       if (it.distance[k] != codes::kMissing) {
         const int d = codes::distance_bin(rel.norm(), o.interaction_distance_gap_m, o.distance_range_m);
@@ -453,8 +469,8 @@ scene::Agent RowPlacement::finish() {
   rep.overlap_steps = best.overlap_steps;
   rep.cost = best.cost;
   if (rep.note.empty() && !rep.type_reproduced) {
-    rep.note = want != 0 ? "the lane graph offers no route with the wanted turn"
-                         : "no route gives the code's trajectory type";
+    rep.note =
+        want != 0 ? "the lane graph offers no route with the wanted turn" : "no route gives the code's trajectory type";
   }
   if (rep.note.empty() && lane_change && !rep.neighbor_lane_found) {
     rep.note = "no neighbour lane on that side: offset by one lane width";

@@ -33,8 +33,8 @@ constexpr double kSpeedFractionCost = 0.25;  // speed off the bin centre (speed_
 constexpr double kSnapCostPerM = 0.01;       // target to start position
 // Work limits per row (the candidates are scored lazily, cheapest lower bound first).
 constexpr size_t kMaxCandidatesPerPass = 512;  // lower bounds, in enumeration order
-constexpr int kMaxFullEvaluations = 64;       // tracks sampled and checked for overlaps
-constexpr int kMaxClassifications = 12;       // Psi type checks
+constexpr int kMaxFullEvaluations = 64;        // tracks sampled and checked for overlaps
+constexpr int kMaxClassifications = 12;        // Psi type checks
 
 // ---- Boxes -------------------------------------------------------------------------------------------
 using geometry::BoxAxes;
@@ -97,8 +97,8 @@ double mismatch_cost(int difference);
 // What every row reads (the map, the options, the time grid) and what the rows placed so far
 // leave for the next ones.
 struct GeneratorState {
-  GeneratorState(const Map& map, const LaneGraph& graph, const CodeOptions& o, const BaselineOptions& bo,
-                 int32_t T, double dt);
+  GeneratorState(const Map& map, const LaneGraph& graph, const CodeOptions& o, const BaselineOptions& bo, int32_t T,
+                 double dt);
 
   const Map& map;
   const LaneGraph& graph;
@@ -106,7 +106,7 @@ struct GeneratorState {
   const BaselineOptions& bo;
   int32_t T;
   double dt;
-  double turn_threshold;  // codes' turn_min_heading_change_rad
+  double turn_threshold;        // codes' turn_min_heading_change_rad
   std::vector<BoxAxes> placed;  // inflated start boxes of the rows so far
   std::vector<Track> tracks;    // their tracks (the ego's first)
   std::vector<std::pair<Vec2, double>> sample_buffer;

@@ -50,11 +50,11 @@ Route straight_route(Vec2 p, double heading, double length) {
   return r;
 }
 
-std::optional<double> neighbor_offset(const Plan& plan, const Motion& m, const LaneGraph& g,
-                                      double sign, double dt, const BaselineOptions& bo) {
+std::optional<double> neighbor_offset(const Plan& plan, const Motion& m, const LaneGraph& g, double sign, double dt,
+                                      const BaselineOptions& bo) {
   const int32_t T = static_cast<int32_t>(m.s.size());
-  const int32_t mid = std::clamp<int32_t>(
-      static_cast<int32_t>(std::lround((m.lc_start + 0.5 * m.lc_duration) / dt)), 0, T - 1);
+  const int32_t mid =
+      std::clamp<int32_t>(static_cast<int32_t>(std::lround((m.lc_start + 0.5 * m.lc_duration) / dt)), 0, T - 1);
   const double arc = plan.s0 + m.s[static_cast<size_t>(mid)];
   const Path& path = plan.route->path;
   const double h = path.tangent(arc);
@@ -96,8 +96,7 @@ std::optional<double> neighbor_offset(const Plan& plan, const Motion& m, const L
   return best;
 }
 
-Vec2 position_at(const Plan& plan, const Motion& m, int32_t t, double dt, bool is_ego,
-                 double* tangent) {
+Vec2 position_at(const Plan& plan, const Motion& m, int32_t t, double dt, bool is_ego, double* tangent) {
   const size_t i = static_cast<size_t>(t);
   double lateral = plan.offset0;
   if (plan.lc_offset != 0.0) lateral += plan.lc_offset * smooth_step5((t * dt - m.lc_start) / m.lc_duration);
@@ -123,7 +122,8 @@ void sample(const Plan& plan, const Motion& m, bool is_ego, double dt, std::vect
   for (int32_t t = 0; t < T; ++t) {
     const size_t i = static_cast<size_t>(t);
     if (!m.valid[i]) continue;
-    const Vec2 d = pt[static_cast<size_t>(std::min(T - 1, t + 1))].first - pt[static_cast<size_t>(std::max(0, t - 1))].first;
+    const Vec2 d =
+        pt[static_cast<size_t>(std::min(T - 1, t + 1))].first - pt[static_cast<size_t>(std::max(0, t - 1))].first;
     double h = d.norm() > 1e-4 ? std::atan2(d.y, d.x) : pt[i].second;
     if (is_ego && t == 0) h = 0.0;
     scene::AgentState& st = (*out)[i];

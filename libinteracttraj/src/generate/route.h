@@ -136,13 +136,12 @@ struct Plan {
 
 // The signed offset (> 0 left) of the neighbour lane on side `sign` at the middle of the lane
 // change: the route lane's listed neighbours first, then the nearest parallel lane on that side.
-std::optional<double> neighbor_offset(const Plan& plan, const Motion& m, const LaneGraph& g,
-                                      double sign, double dt, const BaselineOptions& bo);
+std::optional<double> neighbor_offset(const Plan& plan, const Motion& m, const LaneGraph& g, double sign, double dt,
+                                      const BaselineOptions& bo);
 
 // Position at step t: the route at the travelled arc plus the lateral offset (the ego starts at
 // the origin). `tangent` (optional) receives the route tangent there (still_heading off lanes).
-Vec2 position_at(const Plan& plan, const Motion& m, int32_t t, double dt, bool is_ego,
-                 double* tangent = nullptr);
+Vec2 position_at(const Plan& plan, const Motion& m, int32_t t, double dt, bool is_ego, double* tangent = nullptr);
 
 // States of a plan: position_at every step, headings from central differences (the route
 // tangent where the vehicle does not move). `buffer` is scratch space.

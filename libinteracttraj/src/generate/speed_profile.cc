@@ -6,8 +6,7 @@
 
 namespace itraj::generate::detail {
 
-std::vector<double> speed_profile(const std::vector<std::pair<double, double>>& knots, int32_t T,
-                                  double dt) {
+std::vector<double> speed_profile(const std::vector<std::pair<double, double>>& knots, int32_t T, double dt) {
   std::vector<double> v(static_cast<size_t>(T), 0.0);
   if (knots.empty()) return v;
   const size_t n = knots.size();
@@ -69,8 +68,8 @@ double smooth_step5(double u) {
   u = std::clamp(u, 0.0, 1.0);
   return u * u * u * (10 + u * (-15 + 6 * u));
 }
-Motion motion_of(const VehicleCode& vc, int32_t T, double dt, const CodeOptions& o,
-                 const BaselineOptions& bo, double fraction) {
+Motion motion_of(const VehicleCode& vc, int32_t T, double dt, const CodeOptions& o, const BaselineOptions& bo,
+                 double fraction) {
   Motion m;
   m.fraction = fraction;
   std::array<int32_t, codes::kNumSpeedSamples> steps{};

@@ -24,8 +24,7 @@ using scene::Map;
 
 // ---- Speeds --------------------------------------------------------------------------------------
 // Monotone cubic Hermite interpolation (Fritsch-Carlson) of (t, v) knots, held constant outside.
-std::vector<double> speed_profile(const std::vector<std::pair<double, double>>& knots, int32_t T,
-                                  double dt);
+std::vector<double> speed_profile(const std::vector<std::pair<double, double>>& knots, int32_t T, double dt);
 
 double smooth_step5(double u);
 // A row's time profile: speed, travelled arc length and validity per step; lane-change timing.
@@ -36,6 +35,6 @@ struct Motion {
   double fraction = 0.5;
 };
 
-Motion motion_of(const VehicleCode& vc, int32_t T, double dt, const CodeOptions& o,
-                 const BaselineOptions& bo, double fraction);
+Motion motion_of(const VehicleCode& vc, int32_t T, double dt, const CodeOptions& o, const BaselineOptions& bo,
+                 double fraction);
 }  // namespace itraj::generate::detail

@@ -5,13 +5,14 @@
 namespace itraj::geometry {
 
 BoxAxes box_axes(Vec2 center, double heading_rad, double length_m, double width_m) {
-  return {center, {std::cos(heading_rad), std::sin(heading_rad)}, 0.5 * length_m, 0.5 * width_m,
+  return {center,
+          {std::cos(heading_rad), std::sin(heading_rad)},
+          0.5 * length_m,
+          0.5 * width_m,
           0.5 * std::hypot(length_m, width_m)};
 }
 
-BoxAxes box_axes(const OrientedBox& box) {
-  return box_axes(box.center, box.heading_rad, box.length_m, box.width_m);
-}
+BoxAxes box_axes(const OrientedBox& box) { return box_axes(box.center, box.heading_rad, box.length_m, box.width_m); }
 
 bool interiors_overlap(const BoxAxes& a, const BoxAxes& b, double tolerance_m) {
   const Vec2 d = b.center - a.center;

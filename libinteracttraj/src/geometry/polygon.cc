@@ -18,8 +18,7 @@ double signed_area(const std::vector<Vec2>& polygon) {
   return 0.5 * a;
 }
 
-std::vector<Vec2> convex_intersection(const std::vector<Vec2>& subject,
-                                      const std::vector<Vec2>& clip) {
+std::vector<Vec2> convex_intersection(const std::vector<Vec2>& subject, const std::vector<Vec2>& clip) {
   std::vector<Vec2> out = subject;
   const size_t m = clip.size();
   for (size_t j = 0; j < m && !out.empty(); ++j) {

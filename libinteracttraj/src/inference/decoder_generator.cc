@@ -185,7 +185,8 @@ void register_decoder_generator() {
   static std::once_flag once;
   std::call_once(once, [] {
     generate::register_generator(
-        "decoder", "the trained code-to-trajectory decoder (params: checkpoint=DIR, sample=0|1, seed=N, threads=N, constrain=0|1)",
+        "decoder",
+        "the trained code-to-trajectory decoder (params: checkpoint=DIR, sample=0|1, seed=N, threads=N, constrain=0|1)",
         [](const generate::GeneratorConfig& cfg) -> std::unique_ptr<generate::Generator> {
           DecoderGeneratorOptions o;
           for (const auto& [k, v] : cfg.params) {
@@ -203,7 +204,8 @@ void register_decoder_generator() {
               o.threads = std::atoi(v.c_str());
               ITRAJ_CHECK(o.threads >= 1, "decoder: parameter threads must be >= 1, found '%s'", v.c_str());
             } else {
-              ITRAJ_FAIL("decoder: unknown parameter '%s' (known: checkpoint, sample, seed, threads, constrain)", k.c_str());
+              ITRAJ_FAIL("decoder: unknown parameter '%s' (known: checkpoint, sample, seed, threads, constrain)",
+                         k.c_str());
             }
           }
           return std::make_unique<DecoderGenerator>(o, cfg.codes);

@@ -17,20 +17,25 @@ namespace itraj::io {
 
 template <class T>
 constexpr schema::Dtype dtype_of() {
-  if constexpr (std::is_same_v<T, int8_t>) return schema::Dtype::kI8;
-  else if constexpr (std::is_same_v<T, uint8_t>) return schema::Dtype::kU8;
-  else if constexpr (std::is_same_v<T, int32_t>) return schema::Dtype::kI32;
-  else if constexpr (std::is_same_v<T, int64_t>) return schema::Dtype::kI64;
-  else if constexpr (std::is_same_v<T, double>) return schema::Dtype::kF64;
-  else static_assert(std::is_same_v<T, void>, "unsupported column element type");
+  if constexpr (std::is_same_v<T, int8_t>)
+    return schema::Dtype::kI8;
+  else if constexpr (std::is_same_v<T, uint8_t>)
+    return schema::Dtype::kU8;
+  else if constexpr (std::is_same_v<T, int32_t>)
+    return schema::Dtype::kI32;
+  else if constexpr (std::is_same_v<T, int64_t>)
+    return schema::Dtype::kI64;
+  else if constexpr (std::is_same_v<T, double>)
+    return schema::Dtype::kF64;
+  else
+    static_assert(std::is_same_v<T, void>, "unsupported column element type");
 }
 
 /// Rows appended to a column are buffered and written in whole chunks (the remainder on
 /// flush(true)), so every chunk is compressed once.
 class ColumnWriter {
  public:
-  ColumnWriter(hid_t group, const schema::ColumnSpec& spec, int compression_level,
-               std::string where);
+  ColumnWriter(hid_t group, const schema::ColumnSpec& spec, int compression_level, std::string where);
 
   /// values: [rows * width], row-major.
   template <class T>
@@ -89,8 +94,7 @@ class ColumnReader {
 /// One table being written: its group, its columns and the running scene_offset.
 class TableWriter {
  public:
-  TableWriter(hid_t file, const schema::TableSpec& spec, int compression_level,
-              const std::string& shard);
+  TableWriter(hid_t file, const schema::TableSpec& spec, int compression_level, const std::string& shard);
   [[nodiscard]] ColumnWriter& col(const char* name);
   /// Closes the current scene's rows: every column must have received the same number of rows;
   /// appends the new end row to scene_offset.
@@ -109,8 +113,7 @@ class TableReader {
  public:
   /// Opens and checks the table: every column has the same number of rows; scene_offset has
   /// num_scenes + 1 rows (the `scenes` table: num_scenes rows).
-  TableReader(hid_t file, const schema::TableSpec& spec, const std::string& shard,
-              int64_t num_scenes);
+  TableReader(hid_t file, const schema::TableSpec& spec, const std::string& shard, int64_t num_scenes);
   [[nodiscard]] const ColumnReader& col(const char* name) const;
   /// {first row, row count} of scene i (checked against the column lengths).
   [[nodiscard]] std::pair<int64_t, int64_t> scene_rows(int64_t i) const;

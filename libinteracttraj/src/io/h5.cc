@@ -42,13 +42,13 @@ hid_t check(hid_t status, const std::string& where, const char* what) {
     std::string lower = cause;
     for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (lower.find("fletcher32") != std::string::npos) {
-      ITRAJ_FAIL("%s: checksum mismatch: a chunk's stored Fletcher-32 checksum does not match its "
-                 "bytes, so the file is damaged on disk (%s failed; HDF5: %s). HINT: write the "
-                 "shard again (preprocess) or restore it from a copy.",
-                 where.c_str(), what, cause.c_str());
+      ITRAJ_FAIL(
+          "%s: checksum mismatch: a chunk's stored Fletcher-32 checksum does not match its "
+          "bytes, so the file is damaged on disk (%s failed; HDF5: %s). HINT: write the "
+          "shard again (preprocess) or restore it from a copy.",
+          where.c_str(), what, cause.c_str());
     }
-    ITRAJ_FAIL("%s: %s failed (HDF5: %s)", where.c_str(), what,
-               cause.empty() ? "no detail" : cause.c_str());
+    ITRAJ_FAIL("%s: %s failed (HDF5: %s)", where.c_str(), what, cause.empty() ? "no detail" : cause.c_str());
   }
   return status;
 }
@@ -62,14 +62,12 @@ Datatype vlen_string_type() {
 }
 
 namespace {
-void write_scalar_attr(hid_t obj, const char* name, hid_t file_type, hid_t mem_type,
-                       const void* value, const std::string& where) {
+void write_scalar_attr(hid_t obj, const char* name, hid_t file_type, hid_t mem_type, const void* value,
+                       const std::string& where) {
   const std::string w = where + ": attribute '" + name + "'";
   if (H5Aexists(obj, name) > 0) check(H5Adelete(obj, name), w, "H5Adelete");
   Dataspace space(Hid(check(H5Screate(H5S_SCALAR), w, "H5Screate")));
-  Attribute attr(
-      Hid(check(H5Acreate2(obj, name, file_type, id(space), H5P_DEFAULT, H5P_DEFAULT), w,
-                "H5Acreate2")));
+  Attribute attr(Hid(check(H5Acreate2(obj, name, file_type, id(space), H5P_DEFAULT, H5P_DEFAULT), w, "H5Acreate2")));
   check(H5Awrite(id(attr), mem_type, value), w, "H5Awrite");
 }
 
@@ -79,8 +77,7 @@ Attribute open_attr(hid_t obj, const char* name, const std::string& where) {
 }
 }  // namespace
 
-void write_attr_string(hid_t obj, const char* name, const std::string& value,
-                       const std::string& where) {
+void write_attr_string(hid_t obj, const char* name, const std::string& value, const std::string& where) {
   Datatype t = vlen_string_type();
   const char* p = value.c_str();
   write_scalar_attr(obj, name, id(t), id(t), &p, where);
@@ -100,12 +97,10 @@ std::string read_attr_string(hid_t obj, const char* name, const std::string& whe
   const std::string w = where + ": attribute '" + name + "'";
   Attribute attr = open_attr(obj, name, where);
   Datatype ft(Hid(check(H5Aget_type(id(attr)), w, "H5Aget_type")));
-  ITRAJ_CHECK(H5Tget_class(id(ft)) == H5T_STRING, "%s: expected a string, found another type",
-              w.c_str());
+  ITRAJ_CHECK(H5Tget_class(id(ft)) == H5T_STRING, "%s: expected a string, found another type", w.c_str());
   Dataspace space(Hid(check(H5Aget_space(id(attr)), w, "H5Aget_space")));
-  ITRAJ_CHECK(H5Sget_simple_extent_npoints(id(space)) == 1,
-              "%s: expected a scalar string, found %lld elements", w.c_str(),
-              static_cast<long long>(H5Sget_simple_extent_npoints(id(space))));
+  ITRAJ_CHECK(H5Sget_simple_extent_npoints(id(space)) == 1, "%s: expected a scalar string, found %lld elements",
+              w.c_str(), static_cast<long long>(H5Sget_simple_extent_npoints(id(space))));
   if (H5Tis_variable_str(id(ft)) > 0) {
     Datatype mt = vlen_string_type();
     char* p = nullptr;

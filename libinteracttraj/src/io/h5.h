@@ -78,8 +78,7 @@ hid_t check(hid_t status, const std::string& where, const char* what);
 [[nodiscard]] Datatype vlen_string_type();
 
 // ---- attributes ------------------------------------------------------------------------------
-void write_attr_string(hid_t obj, const char* name, const std::string& value,
-                       const std::string& where);
+void write_attr_string(hid_t obj, const char* name, const std::string& value, const std::string& where);
 void write_attr_i64(hid_t obj, const char* name, int64_t value, const std::string& where);
 void write_attr_f64(hid_t obj, const char* name, double value, const std::string& where);
 [[nodiscard]] bool has_attr(hid_t obj, const char* name);

@@ -19,11 +19,16 @@ namespace {
 
 const char* agent_type_name(scene::AgentType t) {
   switch (t) {
-    case scene::AgentType::kVehicle: return "VEHICLE";
-    case scene::AgentType::kPedestrian: return "PEDESTRIAN";
-    case scene::AgentType::kCyclist: return "CYCLIST";
-    case scene::AgentType::kOther: return "OTHER";
-    default: return "UNSET";
+    case scene::AgentType::kVehicle:
+      return "VEHICLE";
+    case scene::AgentType::kPedestrian:
+      return "PEDESTRIAN";
+    case scene::AgentType::kCyclist:
+      return "CYCLIST";
+    case scene::AgentType::kOther:
+      return "OTHER";
+    default:
+      return "UNSET";
   }
 }
 
@@ -38,26 +43,35 @@ scene::AgentType agent_type_from(const std::string& s, const std::string& where)
 
 const char* lane_type_name(scene::LaneType t) {
   switch (t) {
-    case scene::LaneType::kFreeway: return "LANE_FREEWAY";
-    case scene::LaneType::kSurfaceStreet: return "LANE_SURFACE_STREET";
-    case scene::LaneType::kBikeLane: return "LANE_BIKE_LANE";
-    default: return "LANE_UNKNOWN";
+    case scene::LaneType::kFreeway:
+      return "LANE_FREEWAY";
+    case scene::LaneType::kSurfaceStreet:
+      return "LANE_SURFACE_STREET";
+    case scene::LaneType::kBikeLane:
+      return "LANE_BIKE_LANE";
+    default:
+      return "LANE_UNKNOWN";
   }
 }
 
 const char* line_type_name(scene::RoadLineType t) {
-  static const char* names[] = {"ROAD_LINE_UNKNOWN", "ROAD_LINE_BROKEN_SINGLE_WHITE", "ROAD_LINE_SOLID_SINGLE_WHITE",
-                                "ROAD_LINE_SOLID_DOUBLE_WHITE", "ROAD_LINE_BROKEN_SINGLE_YELLOW",
-                                "ROAD_LINE_BROKEN_DOUBLE_YELLOW", "ROAD_LINE_SOLID_SINGLE_YELLOW",
-                                "ROAD_LINE_SOLID_DOUBLE_YELLOW", "ROAD_LINE_PASSING_DOUBLE_YELLOW"};
+  static const char* names[] = {"ROAD_LINE_UNKNOWN",
+                                "ROAD_LINE_BROKEN_SINGLE_WHITE",
+                                "ROAD_LINE_SOLID_SINGLE_WHITE",
+                                "ROAD_LINE_SOLID_DOUBLE_WHITE",
+                                "ROAD_LINE_BROKEN_SINGLE_YELLOW",
+                                "ROAD_LINE_BROKEN_DOUBLE_YELLOW",
+                                "ROAD_LINE_SOLID_SINGLE_YELLOW",
+                                "ROAD_LINE_SOLID_DOUBLE_YELLOW",
+                                "ROAD_LINE_PASSING_DOUBLE_YELLOW"};
   const int i = static_cast<int>(t);
   return i >= 0 && i <= 8 ? names[i] : names[0];
 }
 
 const char* signal_name(scene::SignalState s) {
-  static const char* names[] = {"LANE_STATE_UNKNOWN", "LANE_STATE_ARROW_STOP", "LANE_STATE_ARROW_CAUTION",
-                                "LANE_STATE_ARROW_GO", "LANE_STATE_STOP", "LANE_STATE_CAUTION",
-                                "LANE_STATE_GO", "LANE_STATE_FLASHING_STOP", "LANE_STATE_FLASHING_CAUTION"};
+  static const char* names[] = {"LANE_STATE_UNKNOWN",  "LANE_STATE_ARROW_STOP",    "LANE_STATE_ARROW_CAUTION",
+                                "LANE_STATE_ARROW_GO", "LANE_STATE_STOP",          "LANE_STATE_CAUTION",
+                                "LANE_STATE_GO",       "LANE_STATE_FLASHING_STOP", "LANE_STATE_FLASHING_CAUTION"};
   const int i = static_cast<int>(s);
   return i >= 0 && i <= 8 ? names[i] : names[0];
 }
@@ -72,8 +86,8 @@ std::vector<geometry::Vec2> points_from(const json& a, const std::string& where)
   ITRAJ_CHECK(a.is_array(), "%s: expected an array of [x, y, z] points", where.c_str());
   std::vector<geometry::Vec2> out;
   for (const auto& p : a) {
-    ITRAJ_CHECK(p.is_array() && p.size() >= 2 && p[0].is_number() && p[1].is_number(),
-                "%s: a point is not [x, y, z]", where.c_str());
+    ITRAJ_CHECK(p.is_array() && p.size() >= 2 && p[0].is_number() && p[1].is_number(), "%s: a point is not [x, y, z]",
+                where.c_str());
     out.push_back({p[0].get<double>(), p[1].get<double>()});
   }
   return out;
@@ -94,7 +108,8 @@ T get(const json& j, const char* key, const std::string& where) {
 std::string scene_to_scenario_json(const scene::Scene& s) {
   const int T = s.num_steps;
   json ts = json::array();
-  for (int t = 0; t < T; ++t) ts.push_back(s.timestamps_s.size() == static_cast<size_t>(T) ? s.timestamps_s[t] : t * s.dt_s);
+  for (int t = 0; t < T; ++t)
+    ts.push_back(s.timestamps_s.size() == static_cast<size_t>(T) ? s.timestamps_s[t] : t * s.dt_s);
   json tracks = json::object();
   for (size_t a = 0; a < s.agents.size(); ++a) {
     const scene::Agent& ag = s.agents[a];
@@ -111,11 +126,17 @@ std::string scene_to_scenario_json(const scene::Scene& s) {
       hei.push_back(ag.height_m);
     }
     const std::string id = std::to_string(ag.id);
-    tracks[id] = {{"type", agent_type_name(ag.type)},
-                  {"state", {{"position", pos}, {"heading", head}, {"velocity", vel}, {"valid", valid},
-                             {"length", len}, {"width", wid}, {"height", hei}}},
-                  {"metadata", {{"track_length", T}, {"type", agent_type_name(ag.type)}, {"object_id", id},
-                                {"name", ag.name}}}};
+    tracks[id] = {
+        {"type", agent_type_name(ag.type)},
+        {"state",
+         {{"position", pos},
+          {"heading", head},
+          {"velocity", vel},
+          {"valid", valid},
+          {"length", len},
+          {"width", wid},
+          {"height", hei}}},
+        {"metadata", {{"track_length", T}, {"type", agent_type_name(ag.type)}, {"object_id", id}, {"name", ag.name}}}};
   }
   json features = json::object();
   auto ids = [](const std::vector<int64_t>& v) {
@@ -124,11 +145,16 @@ std::string scene_to_scenario_json(const scene::Scene& s) {
     return a;
   };
   for (const scene::Lane& l : s.map.lanes) {
-    features["lane_" + std::to_string(l.id)] = {
-        {"type", lane_type_name(l.type)}, {"polyline", points3(l.centerline)}, {"entry_lanes", ids(l.entry_lanes)},
-        {"exit_lanes", ids(l.exit_lanes)}, {"left_neighbor", ids(l.left_neighbors)},
-        {"right_neighbor", ids(l.right_neighbors)}, {"speed_limit_kmh", l.speed_limit_mps * 3.6},
-        {"interpolating", l.interpolating}, {"junction_internal", l.is_junction_internal}, {"lane_id", l.id}};
+    features["lane_" + std::to_string(l.id)] = {{"type", lane_type_name(l.type)},
+                                                {"polyline", points3(l.centerline)},
+                                                {"entry_lanes", ids(l.entry_lanes)},
+                                                {"exit_lanes", ids(l.exit_lanes)},
+                                                {"left_neighbor", ids(l.left_neighbors)},
+                                                {"right_neighbor", ids(l.right_neighbors)},
+                                                {"speed_limit_kmh", l.speed_limit_mps * 3.6},
+                                                {"interpolating", l.interpolating},
+                                                {"junction_internal", l.is_junction_internal},
+                                                {"lane_id", l.id}};
   }
   for (const scene::RoadLine& r : s.map.road_lines) {
     features["line_" + std::to_string(r.id)] = {{"type", line_type_name(r.type)}, {"polyline", points3(r.polyline)}};
@@ -139,7 +165,9 @@ std::string scene_to_scenario_json(const scene::Scene& s) {
         {"polyline", points3(r.polyline)}};
   }
   for (const scene::Area& a : s.map.areas) {
-    const char* t = a.type == scene::AreaType::kCrosswalk ? "CROSSWALK" : a.type == scene::AreaType::kSpeedBump ? "SPEED_BUMP" : "DRIVEWAY";
+    const char* t = a.type == scene::AreaType::kCrosswalk   ? "CROSSWALK"
+                    : a.type == scene::AreaType::kSpeedBump ? "SPEED_BUMP"
+                                                            : "DRIVEWAY";
     features["area_" + std::to_string(a.id)] = {{"type", t}, {"polygon", points3(a.polygon)}};
   }
   json dyn = json::object();
@@ -162,19 +190,22 @@ std::string scene_to_scenario_json(const scene::Scene& s) {
         }
         arr.push_back(st);
       }
-      dyn[std::to_string(lane)] = {{"type", "TRAFFIC_LIGHT"}, {"state", {{"object_state", arr}}}, {"lane", lane},
+      dyn[std::to_string(lane)] = {{"type", "TRAFFIC_LIGHT"},
+                                   {"state", {{"object_state", arr}}},
+                                   {"lane", lane},
                                    {"stop_point", {stop[lane].x, stop[lane].y, 0.0}}};
     }
   }
-  const json meta = {{"dataset", "interacttraj-" + s.provenance.source},
-                     {"scenario_id", s.provenance.scenario_id},
-                     {"source_file", s.provenance.file},
-                     {"window_start", s.provenance.window_start},
-                     {"ts", ts},
-                     {"sdc_id", std::to_string(s.ego().id)},
-                     {"coordinate_frame", s.frame == scene::FrameKind::kEgoAtWindowStart ? "ego_at_window_start" : "source"},
-                     {"dt_s", s.dt_s},
-                     {"interacttraj_version", kVersion}};
+  const json meta = {
+      {"dataset", "interacttraj-" + s.provenance.source},
+      {"scenario_id", s.provenance.scenario_id},
+      {"source_file", s.provenance.file},
+      {"window_start", s.provenance.window_start},
+      {"ts", ts},
+      {"sdc_id", std::to_string(s.ego().id)},
+      {"coordinate_frame", s.frame == scene::FrameKind::kEgoAtWindowStart ? "ego_at_window_start" : "source"},
+      {"dt_s", s.dt_s},
+      {"interacttraj_version", kVersion}};
   const json out = {{"id", s.provenance.scenario_id},
                     {"version", "interacttraj-scenario-1"},
                     {"length", T},
@@ -246,10 +277,10 @@ scene::Scene scene_from_scenario_json(const std::string& text, const std::string
     if (type.rfind("LANE_", 0) == 0) {
       scene::Lane l;
       l.id = get<int64_t>(f, "lane_id", w);
-      l.type = type == "LANE_FREEWAY" ? scene::LaneType::kFreeway
+      l.type = type == "LANE_FREEWAY"          ? scene::LaneType::kFreeway
                : type == "LANE_SURFACE_STREET" ? scene::LaneType::kSurfaceStreet
-               : type == "LANE_BIKE_LANE" ? scene::LaneType::kBikeLane
-                                          : scene::LaneType::kUndefined;
+               : type == "LANE_BIKE_LANE"      ? scene::LaneType::kBikeLane
+                                               : scene::LaneType::kUndefined;
       l.centerline = points_from(f.at("polyline"), w + ".polyline");
       l.entry_lanes = id_list(f, "entry_lanes", w);
       l.exit_lanes = id_list(f, "exit_lanes", w);
@@ -276,7 +307,9 @@ scene::Scene scene_from_scenario_json(const std::string& text, const std::string
     } else {
       scene::Area a;
       a.id = std::strtoll(key.substr(key.find('_') + 1).c_str(), nullptr, 10);
-      a.type = type == "CROSSWALK" ? scene::AreaType::kCrosswalk : type == "SPEED_BUMP" ? scene::AreaType::kSpeedBump : scene::AreaType::kDriveway;
+      a.type = type == "CROSSWALK"    ? scene::AreaType::kCrosswalk
+               : type == "SPEED_BUMP" ? scene::AreaType::kSpeedBump
+                                      : scene::AreaType::kDriveway;
       a.polygon = points_from(f.at("polygon"), w + ".polygon");
       s.map.areas.push_back(std::move(a));
     }
@@ -306,10 +339,11 @@ std::string scene_to_fcd_xml(const scene::Scene& s) {
       double angle = 90.0 - st.heading_rad * 180.0 / M_PI;
       angle = std::fmod(angle + 360.0, 360.0);
       const std::string id = ag.name.empty() ? "veh" + std::to_string(ag.id) : ag.name;
-      std::snprintf(buf, sizeof buf,
-                    "        <vehicle id=\"%s\" x=\"%.2f\" y=\"%.2f\" angle=\"%.2f\" type=\"DEFAULT_VEHTYPE\" speed=\"%.2f\" "
-                    "pos=\"0.00\" lane=\"\" slope=\"0.00\"/>\n",
-                    id.c_str(), fx, fy, angle, st.speed_mps());
+      std::snprintf(
+          buf, sizeof buf,
+          "        <vehicle id=\"%s\" x=\"%.2f\" y=\"%.2f\" angle=\"%.2f\" type=\"DEFAULT_VEHTYPE\" speed=\"%.2f\" "
+          "pos=\"0.00\" lane=\"\" slope=\"0.00\"/>\n",
+          id.c_str(), fx, fy, angle, st.speed_mps());
       o << buf;
     }
     o << "    </timestep>\n";

@@ -32,15 +32,14 @@ struct ShardReader::Impl {
 namespace {
 
 /// Checks that per-feature counts are >= 0 and add up to the rows of the matching table.
-void check_counts(const std::vector<int32_t>& counts, int64_t total, const std::string& where,
-                  const char* what) {
+void check_counts(const std::vector<int32_t>& counts, int64_t total, const std::string& where, const char* what) {
   int64_t sum = 0;
   for (int32_t c : counts) {
     ITRAJ_CHECK(c >= 0, "%s: negative %s count %d (corrupt shard)", where.c_str(), what, c);
     sum += c;
   }
-  ITRAJ_CHECK(sum == total, "%s: %s counts add up to %lld, the table has %lld rows for this scene",
-              where.c_str(), what, static_cast<long long>(sum), static_cast<long long>(total));
+  ITRAJ_CHECK(sum == total, "%s: %s counts add up to %lld, the table has %lld rows for this scene", where.c_str(), what,
+              static_cast<long long>(sum), static_cast<long long>(total));
 }
 
 std::vector<scene::Vec2> take_points(const std::vector<double>& xy, int64_t& cursor, int32_t n) {
@@ -66,10 +65,9 @@ ShardReader::ShardReader(const std::string& path) : impl_(std::make_unique<Impl>
   m.path = path;
   const char* p = path.c_str();
   std::error_code ec;
-  ITRAJ_CHECK(fs::exists(path, ec), "shard '%s': no such file (expected an interacttraj shard)",
+  ITRAJ_CHECK(fs::exists(path, ec), "shard '%s': no such file (expected an interacttraj shard)", p);
+  ITRAJ_CHECK(fs::is_regular_file(path, ec), "shard '%s': not a regular file (expected an interacttraj shard .h5 file)",
               p);
-  ITRAJ_CHECK(fs::is_regular_file(path, ec),
-              "shard '%s': not a regular file (expected an interacttraj shard .h5 file)", p);
   ITRAJ_CHECK(H5Fis_hdf5(p) > 0,
               "shard '%s': not an HDF5 file (expected an interacttraj shard written by "
               "ShardWriter; found no HDF5 signature)",
@@ -88,8 +86,7 @@ ShardReader::ShardReader(const std::string& path) : impl_(std::make_unique<Impl>
               "interacttraj shard)",
               p, kShardMagic);
   const std::string magic = h5::read_attr_string(root, schema::kAttrMagic, where);
-  ITRAJ_CHECK(magic == kShardMagic,
-              "shard '%s': magic '%s', expected '%s' (not an interacttraj shard)", p,
+  ITRAJ_CHECK(magic == kShardMagic, "shard '%s': magic '%s', expected '%s' (not an interacttraj shard)", p,
               magic.c_str(), kShardMagic);
   ITRAJ_CHECK(h5::has_attr(root, schema::kAttrSchemaVersion),
               "shard '%s': no 'schema_version' attribute, expected %d. HINT: re-run preprocess "
@@ -105,16 +102,14 @@ ShardReader::ShardReader(const std::string& path) : impl_(std::make_unique<Impl>
               "or interrupted write?). HINT: re-run preprocess.",
               p);
   m.num_scenes = h5::read_attr_i64(root, schema::kAttrNumScenes, where);
-  ITRAJ_CHECK(m.num_scenes >= 0, "shard '%s': num_scenes %lld, expected >= 0", p,
-              static_cast<long long>(m.num_scenes));
+  ITRAJ_CHECK(m.num_scenes >= 0, "shard '%s': num_scenes %lld, expected >= 0", p, static_cast<long long>(m.num_scenes));
 
   m.info.source = h5::read_attr_string(root, schema::kAttrSource, where);
   m.info.converter_version = h5::read_attr_string(root, schema::kAttrConverterVersion, where);
   m.info.created_by = h5::read_attr_string(root, schema::kAttrCreatedBy, where);
   m.info.window.window_s = h5::read_attr_f64(root, schema::kAttrWindowLength, where);
   m.info.window.stride_s = h5::read_attr_f64(root, schema::kAttrWindowStride, where);
-  m.info.window.max_vehicles =
-      static_cast<int>(h5::read_attr_i64(root, schema::kAttrWindowMaxVehicles, where));
+  m.info.window.max_vehicles = static_cast<int>(h5::read_attr_i64(root, schema::kAttrWindowMaxVehicles, where));
   m.info.window.range_m = h5::read_attr_f64(root, schema::kAttrWindowRange, where);
   m.info.window.start_s = h5::read_attr_f64(root, schema::kAttrWindowStart, where);
   m.checksummed = h5::has_attr(root, schema::kAttrChecksum) &&
@@ -134,12 +129,10 @@ bool ShardReader::checksummed() const { return impl_->checksummed; }
 
 scene::Scene ShardReader::read(int64_t i) const {
   const Impl& m = *impl_;
-  ITRAJ_CHECK(i >= 0 && i < m.num_scenes,
-              "shard '%s': scene index %lld out of range, expected [0, %lld)", m.path.c_str(),
-              static_cast<long long>(i), static_cast<long long>(m.num_scenes));
+  ITRAJ_CHECK(i >= 0 && i < m.num_scenes, "shard '%s': scene index %lld out of range, expected [0, %lld)",
+              m.path.c_str(), static_cast<long long>(i), static_cast<long long>(m.num_scenes));
   h5::QuietErrors quiet;
-  const std::string where = format("shard '%s' scene %lld", m.path.c_str(),
-                                   static_cast<long long>(i));
+  const std::string where = format("shard '%s' scene %lld", m.path.c_str(), static_cast<long long>(i));
   scene::Scene s;
 
   // ---- scenes
@@ -156,8 +149,7 @@ scene::Scene ShardReader::read(int64_t i) const {
     s.provenance.record_offset = t.col("record_offset").read<int64_t>(i, 1)[0];
     s.provenance.window_start = t.col("window_start").read<int32_t>(i, 1)[0];
   }
-  ITRAJ_CHECK(s.num_steps > 0, "%s: num_steps %d, expected > 0 (corrupt shard)", where.c_str(),
-              s.num_steps);
+  ITRAJ_CHECK(s.num_steps > 0, "%s: num_steps %d, expected > 0 (corrupt shard)", where.c_str(), s.num_steps);
   const auto T = static_cast<int64_t>(s.num_steps);
   {
     const TableReader& t = m.table("timestamps");
@@ -177,9 +169,8 @@ scene::Scene ShardReader::read(int64_t i) const {
     const auto height = t.col("height_m").read<double>(b, n);
     const TableReader& st = m.table("states");
     const auto [sb, sn] = st.scene_rows(i);
-    ITRAJ_CHECK(sn == n * T, "%s: %lld state rows, expected num_agents * num_steps = %lld * %lld",
-                where.c_str(), static_cast<long long>(sn), static_cast<long long>(n),
-                static_cast<long long>(T));
+    ITRAJ_CHECK(sn == n * T, "%s: %lld state rows, expected num_agents * num_steps = %lld * %lld", where.c_str(),
+                static_cast<long long>(sn), static_cast<long long>(n), static_cast<long long>(T));
     const auto state = st.col("state").read<double>(sb, sn);
     s.agents.resize(static_cast<size_t>(n));
     for (int64_t a = 0; a < n; ++a) {
@@ -259,8 +250,7 @@ scene::Scene ShardReader::read(int64_t i) const {
       l.right_neighbors = take_ids(links, lc, nr[u]);
     }
   }
-  auto read_polylines = [&](const char* table, const char* points_table, auto& out,
-                            auto set_points) {
+  auto read_polylines = [&](const char* table, const char* points_table, auto& out, auto set_points) {
     const TableReader& t = m.table(table);
     const auto [b, n] = t.scene_rows(i);
     const auto id = t.col("id").read<int64_t>(b, n);
@@ -342,8 +332,7 @@ scene::Scene ShardReader::read(int64_t i) const {
     const auto dir = t.col("direction").read<int8_t>(b, n);
     const auto reason = t.col("reason").read_strings(b, n);
     for (size_t k = 0; k < static_cast<size_t>(n); ++k) {
-      s.labels.lane_changes.push_back(
-          {agent[k], step[k], static_cast<scene::LaneChangeDirection>(dir[k]), reason[k]});
+      s.labels.lane_changes.push_back({agent[k], step[k], static_cast<scene::LaneChangeDirection>(dir[k]), reason[k]});
     }
   }
   {
@@ -381,8 +370,8 @@ scene::Scene ShardReader::read(int64_t i) const {
     const auto ttc = t.col("min_ttc_s").read<double>(b, n);
     const auto pet = t.col("pet_s").read<double>(b, n);
     for (size_t k = 0; k < static_cast<size_t>(n); ++k) {
-      s.labels.conflicts.push_back({a[k], bb[k], static_cast<scene::ConflictType>(type[k]), step[k],
-                                    first[k], ttc[k], pet[k]});
+      s.labels.conflicts.push_back(
+          {a[k], bb[k], static_cast<scene::ConflictType>(type[k]), step[k], first[k], ttc[k], pet[k]});
     }
   }
 
@@ -393,8 +382,7 @@ scene::Scene ShardReader::read(int64_t i) const {
 std::vector<std::string> list_shards(const std::string& dir_or_file) {
   std::error_code ec;
   ITRAJ_CHECK(fs::exists(dir_or_file, ec),
-              "list_shards: '%s' does not exist (expected a shard file or a directory of *.h5)",
-              dir_or_file.c_str());
+              "list_shards: '%s' does not exist (expected a shard file or a directory of *.h5)", dir_or_file.c_str());
   if (!fs::is_directory(dir_or_file, ec)) return {dir_or_file};
   std::vector<std::string> out;
   for (const auto& e : fs::directory_iterator(dir_or_file)) {

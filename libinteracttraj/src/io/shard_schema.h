@@ -17,13 +17,13 @@ enum class Dtype : int8_t { kI8, kU8, kI32, kI64, kF64, kStr };
 struct ColumnSpec {
   const char* name;
   Dtype dtype;
-  int width;               ///< 1: shape [rows]; > 1: shape [rows, width]
-  const char* columns;     ///< for width > 1: the meaning of each column, comma separated
+  int width;            ///< 1: shape [rows]; > 1: shape [rows, width]
+  const char* columns;  ///< for width > 1: the meaning of each column, comma separated
 };
 
 struct TableSpec {
-  const char* name;        ///< group path, e.g. "map/lanes"
-  bool has_scene_offset;   ///< false only for "scenes"
+  const char* name;       ///< group path, e.g. "map/lanes"
+  bool has_scene_offset;  ///< false only for "scenes"
   std::vector<ColumnSpec> columns;
 };
 

@@ -9,10 +9,12 @@ namespace itraj::io {
 
 ShardSequence::ShardSequence(std::string dir, std::string stem, ShardInfo info, int scenes_per_shard,
                              int compression_level)
-    : dir_(std::move(dir)), stem_(std::move(stem)), info_(std::move(info)), per_shard_(scenes_per_shard),
+    : dir_(std::move(dir)),
+      stem_(std::move(stem)),
+      info_(std::move(info)),
+      per_shard_(scenes_per_shard),
       level_(compression_level) {
-  ITRAJ_CHECK(per_shard_ >= 1, "shards of '%s': scenes per shard must be >= 1, found %d", stem_.c_str(),
-              per_shard_);
+  ITRAJ_CHECK(per_shard_ >= 1, "shards of '%s': scenes per shard must be >= 1, found %d", stem_.c_str(), per_shard_);
 }
 
 ShardSequence::~ShardSequence() {

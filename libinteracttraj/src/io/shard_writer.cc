@@ -35,15 +35,13 @@ struct ShardWriter::Impl {
 namespace {
 
 void check_string(const std::string& s, const std::string& where, const char* field) {
-  ITRAJ_CHECK(s.find('\0') == std::string::npos,
-              "%s: %s contains a NUL byte (shards store NUL-terminated strings)", where.c_str(),
-              field);
+  ITRAJ_CHECK(s.find('\0') == std::string::npos, "%s: %s contains a NUL byte (shards store NUL-terminated strings)",
+              where.c_str(), field);
 }
 
 int32_t count32(size_t n, const std::string& where, const char* what) {
-  ITRAJ_CHECK(n <= static_cast<size_t>(std::numeric_limits<int32_t>::max()),
-              "%s: %zu %s, at most %d fit a shard", where.c_str(), n, what,
-              std::numeric_limits<int32_t>::max());
+  ITRAJ_CHECK(n <= static_cast<size_t>(std::numeric_limits<int32_t>::max()), "%s: %zu %s, at most %d fit a shard",
+              where.c_str(), n, what, std::numeric_limits<int32_t>::max());
   return static_cast<int32_t>(n);
 }
 
@@ -68,9 +66,8 @@ ShardWriter::ShardWriter(const std::string& path, const ShardInfo& info, int com
   impl_->partial = path + ".partial";
   impl_->uncaught_at_start = std::uncaught_exceptions();
   const std::string where = "shard '" + path + "'";
-  ITRAJ_CHECK(compression_level >= 0 && compression_level <= 9,
-              "%s: compression_level must be in [0, 9], found %d", where.c_str(),
-              compression_level);
+  ITRAJ_CHECK(compression_level >= 0 && compression_level <= 9, "%s: compression_level must be in [0, 9], found %d",
+              where.c_str(), compression_level);
   info.window.validate();
   check_string(info.source, where, "ShardInfo.source");
   check_string(info.converter_version, where, "ShardInfo.converter_version");
@@ -79,9 +76,10 @@ ShardWriter::ShardWriter(const std::string& path, const ShardInfo& info, int com
   const hid_t f = H5Fcreate(impl_->partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (f < 0) {
     const std::string cause = h5::last_error();
-    ITRAJ_FAIL("shard '%s': cannot create '%s' (does the directory exist and is it writable?) "
-               "(HDF5: %s)",
-               path.c_str(), impl_->partial.c_str(), cause.c_str());
+    ITRAJ_FAIL(
+        "shard '%s': cannot create '%s' (does the directory exist and is it writable?) "
+        "(HDF5: %s)",
+        path.c_str(), impl_->partial.c_str(), cause.c_str());
   }
   impl_->file = h5::File(h5::Hid(f));
   const hid_t root = h5::id(impl_->file);
@@ -89,9 +87,7 @@ ShardWriter::ShardWriter(const std::string& path, const ShardInfo& info, int com
   h5::write_attr_i64(root, schema::kAttrSchemaVersion, kShardSchemaVersion, where);
   h5::write_attr_string(root, schema::kAttrSource, info.source, where);
   h5::write_attr_string(root, schema::kAttrConverterVersion,
-                        info.converter_version.empty() ? std::string(kVersion)
-                                                       : info.converter_version,
-                        where);
+                        info.converter_version.empty() ? std::string(kVersion) : info.converter_version, where);
   h5::write_attr_string(root, schema::kAttrCreatedBy, info.created_by, where);
   h5::write_attr_i64(root, schema::kAttrCompressionLevel, compression_level, where);
   h5::write_attr_string(root, schema::kAttrChecksum, schema::kChecksumFletcher32, where);
@@ -127,9 +123,8 @@ void ShardWriter::write(const scene::Scene& s) {
   Impl& m = *impl_;
   ITRAJ_CHECK(!m.closed, "shard '%s': write() after close()", m.path.c_str());
   h5::QuietErrors quiet;
-  const std::string where =
-      format("shard '%s' scene %lld (scenario_id '%s')", m.path.c_str(),
-             static_cast<long long>(m.num_scenes), s.provenance.scenario_id.c_str());
+  const std::string where = format("shard '%s' scene %lld (scenario_id '%s')", m.path.c_str(),
+                                   static_cast<long long>(m.num_scenes), s.provenance.scenario_id.c_str());
 
   // ---- validate everything before the first row is buffered, so a rejected scene leaves the
   // shard unchanged.
@@ -141,9 +136,8 @@ void ShardWriter::write(const scene::Scene& s) {
   for (const auto& l : s.labels.lane_changes) check_string(l.reason, where, "a lane-change reason");
   for (const auto& l : s.map.lanes) {
     count32(l.centerline.size(), where, "lane centerline points");
-    count32(l.entry_lanes.size() + l.exit_lanes.size() + l.left_neighbors.size() +
-                l.right_neighbors.size(),
-            where, "lane links");
+    count32(l.entry_lanes.size() + l.exit_lanes.size() + l.left_neighbors.size() + l.right_neighbors.size(), where,
+            "lane links");
   }
   for (const auto& x : s.map.road_lines) count32(x.polyline.size(), where, "road line points");
   for (const auto& x : s.map.road_edges) count32(x.polyline.size(), where, "road edge points");
@@ -182,8 +176,7 @@ void ShardWriter::write(const scene::Scene& s) {
       width.push_back(a.width_m);
       height.push_back(a.height_m);
       for (const auto& st : a.states) {
-        state.insert(state.end(), {st.x_m, st.y_m, st.heading_rad, st.vx_mps, st.vy_mps,
-                                   st.valid ? 1.0 : 0.0});
+        state.insert(state.end(), {st.x_m, st.y_m, st.heading_rad, st.vx_mps, st.vy_mps, st.valid ? 1.0 : 0.0});
       }
     }
     TableWriter& t = m.table("agents");
@@ -236,8 +229,7 @@ void ShardWriter::write(const scene::Scene& s) {
     m.table("map/lane_links").col("lane_id").append(links);
   }
   // Road lines, road edges and areas share one shape: id, type, a point list.
-  auto write_polylines = [&m](const char* table, const char* points_table, const auto& features,
-                              auto points_of) {
+  auto write_polylines = [&m](const char* table, const char* points_table, const auto& features, auto points_of) {
     std::vector<int64_t> id;
     std::vector<int8_t> type;
     std::vector<int32_t> np;
@@ -254,12 +246,14 @@ void ShardWriter::write(const scene::Scene& s) {
     t.col("num_points").append(np);
     m.table(points_table).col("xy").append(xy);
   };
-  write_polylines("map/road_lines", "map/road_line_points", s.map.road_lines,
-                  [](const scene::RoadLine& f) -> const auto& { return f.polyline; });
-  write_polylines("map/road_edges", "map/road_edge_points", s.map.road_edges,
-                  [](const scene::RoadEdge& f) -> const auto& { return f.polyline; });
-  write_polylines("map/areas", "map/area_points", s.map.areas,
-                  [](const scene::Area& f) -> const auto& { return f.polygon; });
+  write_polylines(
+      "map/road_lines", "map/road_line_points", s.map.road_lines,
+      [](const scene::RoadLine& f) -> const auto& { return f.polyline; });
+  write_polylines(
+      "map/road_edges", "map/road_edge_points", s.map.road_edges,
+      [](const scene::RoadEdge& f) -> const auto& { return f.polyline; });
+  write_polylines(
+      "map/areas", "map/area_points", s.map.areas, [](const scene::Area& f) -> const auto& { return f.polygon; });
   {
     std::vector<int64_t> id, lanes;
     std::vector<double> pos;
@@ -389,8 +383,8 @@ void ShardWriter::close() {
   h5::check(H5Fclose(m.file.release().id), where, "H5Fclose");
   std::error_code ec;
   std::filesystem::rename(m.partial, m.path, ec);
-  ITRAJ_CHECK(!ec, "%s: cannot rename '%s' to its final name: %s", where.c_str(),
-              m.partial.c_str(), ec.message().c_str());
+  ITRAJ_CHECK(!ec, "%s: cannot rename '%s' to its final name: %s", where.c_str(), m.partial.c_str(),
+              ec.message().c_str());
 }
 
 }  // namespace itraj::io

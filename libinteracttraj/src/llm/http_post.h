@@ -11,13 +11,13 @@
 namespace itraj::llm::detail {
 
 enum class TransportOutcome {
-  kOk,          // a complete HTTP response arrived (any status)
-  kTimeout,     // connect or whole-request timeout
-  kConnect,     // could not resolve / connect
-  kPartial,     // the connection closed before the body announced by Content-Length was in
-  kTooLarge,    // the body exceeded the size limit
-  kOther,       // any other transfer error (connection reset, nothing received, ...): transient
-  kFatal,       // an error a retry cannot fix: bad URL, unsupported scheme, TLS certificate
+  kOk,        // a complete HTTP response arrived (any status)
+  kTimeout,   // connect or whole-request timeout
+  kConnect,   // could not resolve / connect
+  kPartial,   // the connection closed before the body announced by Content-Length was in
+  kTooLarge,  // the body exceeded the size limit
+  kOther,     // any other transfer error (connection reset, nothing received, ...): transient
+  kFatal,     // an error a retry cannot fix: bad URL, unsupported scheme, TLS certificate
 };
 
 struct HttpResult {

@@ -39,11 +39,12 @@ text::InterpretResult interpret_with_llm(LlmClient& client, const std::string& d
   r.findings = codes::validate_codes(r.codes, options, false);
   r.notes.push_back("codes from " + client.name());
   if (rep->repaired) {
-    r.notes.push_back(format("the first answer had %zu problem(s) and was repaired in the repair round:",
-                             rep->first_errors.size()));
+    r.notes.push_back(
+        format("the first answer had %zu problem(s) and was repaired in the repair round:", rep->first_errors.size()));
     for (const auto& e : rep->first_errors) r.notes.push_back("  " + e);
   }
-  for (size_t i = 0; i < r.codes.vehicles.size(); ++i) r.labels.push_back(i == 0 ? "the ego" : "V" + std::to_string(i + 1));
+  for (size_t i = 0; i < r.codes.vehicles.size(); ++i)
+    r.labels.push_back(i == 0 ? "the ego" : "V" + std::to_string(i + 1));
   return r;
 }
 

@@ -77,8 +77,10 @@ std::string server_error_message(const std::string& body) {
 
 std::string describe_http_error(const detail::HttpResult& r) {
   if (r.status >= 300 && r.status <= 399) {
-    return format("HTTP %ld, a redirect (not followed, since it would carry the key elsewhere: set base_url "
-                  "to the final address)", r.status);
+    return format(
+        "HTTP %ld, a redirect (not followed, since it would carry the key elsewhere: set base_url "
+        "to the final address)",
+        r.status);
   }
   const std::string msg = server_error_message(r.body);
   if (!msg.empty()) return format("HTTP %ld (server says: \"%s\")", r.status, snippet(msg, 500).c_str());
@@ -151,8 +153,8 @@ OpenAiClient::OpenAiClient(OpenAiOptions options) : options_(std::move(options))
   ITRAJ_CHECK(starts_with(base, "http://") || starts_with(base, "https://"),
               "LLM options: base_url must start with http:// or https://, found \"%s\"",
               without_userinfo(base).c_str());
-  ITRAJ_CHECK(base.find_first_of(" \r\n\t") == std::string::npos,
-              "LLM options: base_url contains white space: \"%s\"", without_userinfo(base).c_str());
+  ITRAJ_CHECK(base.find_first_of(" \r\n\t") == std::string::npos, "LLM options: base_url contains white space: \"%s\"",
+              without_userinfo(base).c_str());
   while (ends_with(base, "/")) base.pop_back();
   if (ends_with(base, "/chat/completions")) base.resize(base.size() - std::string("/chat/completions").size());
   endpoint_ = base + "/chat/completions";
@@ -202,8 +204,8 @@ std::string OpenAiClient::complete(const std::vector<ChatMessage>& messages) {
     return text;
   };
   auto fail = [&](int attempts, const std::string& what) {
-    ITRAJ_FAIL("LLM request to %s (model %s) failed after %d attempt%s: %s", display_endpoint_.c_str(),
-               o.model.c_str(), attempts, attempts == 1 ? "" : "s", scrub(what).c_str());
+    ITRAJ_FAIL("LLM request to %s (model %s) failed after %d attempt%s: %s", display_endpoint_.c_str(), o.model.c_str(),
+               attempts, attempts == 1 ? "" : "s", scrub(what).c_str());
   };
 
   // ---- the request
@@ -301,8 +303,9 @@ std::string OpenAiClient::complete(const std::vector<ChatMessage>& messages) {
       const auto choices = j.find("choices");
       if (choices == j.end() || !choices->is_array() || choices->empty()) {
         fail(attempt, std::string("expected choices[0].message.content, found ") +
-                          (choices == j.end() ? "no \"choices\"" : choices->is_array() ? "an empty \"choices\" array"
-                                                                                       : "\"choices\" that is not an array") +
+                          (choices == j.end()    ? "no \"choices\""
+                           : choices->is_array() ? "an empty \"choices\" array"
+                                                 : "\"choices\" that is not an array") +
                           " (" + where + "): \"" + snippet(r.body) + "\"");
       }
       const json& choice = (*choices)[0];
@@ -346,8 +349,8 @@ std::string OpenAiClient::complete(const std::vector<ChatMessage>& messages) {
     }
     wait = std::min(wait, o.backoff_max_s);
     if (o.on_retry) {
-      o.on_retry(scrub(format("LLM %s: %s; retry %d of %d in %s%s", display_endpoint_.c_str(), failure.c_str(),
-                              attempt, o.max_retries, seconds_text(wait).c_str(), why.c_str())));
+      o.on_retry(scrub(format("LLM %s: %s; retry %d of %d in %s%s", display_endpoint_.c_str(), failure.c_str(), attempt,
+                              o.max_retries, seconds_text(wait).c_str(), why.c_str())));
     }
     std::this_thread::sleep_for(std::chrono::duration<double>(wait));
   }

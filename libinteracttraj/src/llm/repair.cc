@@ -22,8 +22,8 @@ std::string bullet_list(const std::vector<std::string>& errors) {
 }  // namespace
 
 std::string repair_request(const std::vector<std::string>& errors) {
-  return "Your answer has " + std::to_string(errors.size()) + (errors.size() == 1 ? " error" : " errors") +
-         ":\n" + bullet_list(errors) +
+  return "Your answer has " + std::to_string(errors.size()) + (errors.size() == 1 ? " error" : " errors") + ":\n" +
+         bullet_list(errors) +
          "Please give the corrected answer in exactly the same format as before, fixing every error "
          "listed, and nothing else.";
 }
@@ -55,9 +55,8 @@ std::string complete_with_repair(LlmClient& client, std::vector<ChatMessage> mes
   ITRAJ_FAIL(
       "the answer of %s failed the check twice (%zu error%s in the first answer, sent back once for repair); "
       "expected an answer that passes, found %zu remaining error%s:\n%sthe second answer was:\n%s",
-      client.name().c_str(), rep.first_errors.size(), rep.first_errors.size() == 1 ? "" : "s",
-      rep.final_errors.size(), rep.final_errors.size() == 1 ? "" : "s", bullet_list(rep.final_errors).c_str(),
-      answer.c_str());
+      client.name().c_str(), rep.first_errors.size(), rep.first_errors.size() == 1 ? "" : "s", rep.final_errors.size(),
+      rep.final_errors.size() == 1 ? "" : "s", bullet_list(rep.final_errors).c_str(), answer.c_str());
 }
 
 }  // namespace itraj::llm

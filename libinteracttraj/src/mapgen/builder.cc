@@ -22,17 +22,21 @@ using scene::Map;
 
 const char* to_string(JunctionShape s) {
   switch (s) {
-    case JunctionShape::kFourWay: return "four-way";
-    case JunctionShape::kTeeLeft: return "tee-left";
-    case JunctionShape::kTeeRight: return "tee-right";
-    case JunctionShape::kTeeEnd: return "tee-end";
+    case JunctionShape::kFourWay:
+      return "four-way";
+    case JunctionShape::kTeeLeft:
+      return "tee-left";
+    case JunctionShape::kTeeRight:
+      return "tee-right";
+    case JunctionShape::kTeeEnd:
+      return "tee-end";
   }
   return "?";
 }
 
 JunctionShape junction_shape_from_string(const std::string& s) {
-  for (JunctionShape j : {JunctionShape::kFourWay, JunctionShape::kTeeLeft, JunctionShape::kTeeRight,
-                          JunctionShape::kTeeEnd}) {
+  for (JunctionShape j :
+       {JunctionShape::kFourWay, JunctionShape::kTeeLeft, JunctionShape::kTeeRight, JunctionShape::kTeeEnd}) {
     if (s == to_string(j)) return j;
   }
   ITRAJ_FAIL("junction shape '%s' is unknown (expected four-way, tee-left, tee-right or tee-end)", s.c_str());
@@ -50,14 +54,17 @@ void BuildOptions::validate() const {
   positive("speed_limit_mps", speed_limit_mps);
   positive("turn_speed_limit_mps", turn_speed_limit_mps);
   positive("crosswalk_width_m", crosswalk_width_m);
-  ITRAJ_CHECK(back_length_m >= 10.0, "build options: back_length_m must be >= 10 m (Psi's cross-section "
-              "keeps 5 m from a lane's start), found %g", back_length_m);
+  ITRAJ_CHECK(back_length_m >= 10.0,
+              "build options: back_length_m must be >= 10 m (Psi's cross-section "
+              "keeps 5 m from a lane's start), found %g",
+              back_length_m);
   const int shape = static_cast<int>(junction);
   ITRAJ_CHECK(shape >= 0 && shape <= 3, "build options: junction shape %d is not one of 0..3", shape);
-  ITRAJ_CHECK(std::isnan(intersection_distance_m) ||
-                  (std::isfinite(intersection_distance_m) && intersection_distance_m >= 0),
-              "build options: intersection_distance_m must be NaN (the bin's centre) or a finite value "
-              ">= 0, found %g", intersection_distance_m);
+  ITRAJ_CHECK(
+      std::isnan(intersection_distance_m) || (std::isfinite(intersection_distance_m) && intersection_distance_m >= 0),
+      "build options: intersection_distance_m must be NaN (the bin's centre) or a finite value "
+      ">= 0, found %g",
+      intersection_distance_m);
 }
 
 namespace {
@@ -144,28 +151,37 @@ class Planner {
     if (c.perpendicular_down_lanes < 0 || c.perpendicular_down_lanes > cap)
       return format("perpendicular_down_lanes must be in 0..%d, found %d", cap, c.perpendicular_down_lanes);
     if (c.ego_lane < 1 || c.ego_lane > c.same_direction_lanes)
-      return format("ego_lane must be in 1..same_direction_lanes = 1..%d, found %d", c.same_direction_lanes, c.ego_lane);
+      return format("ego_lane must be in 1..same_direction_lanes = 1..%d, found %d", c.same_direction_lanes,
+                    c.ego_lane);
     const int max_bin = o_.max_intersection_distance_bin();
-    if (c.intersection_distance != codes::kNoIntersection && (c.intersection_distance < 0 || c.intersection_distance > max_bin))
+    if (c.intersection_distance != codes::kNoIntersection &&
+        (c.intersection_distance < 0 || c.intersection_distance > max_bin))
       return format("intersection_distance must be -1 or a bin in 0..%d, found %d", max_bin, c.intersection_distance);
     const int perp = c.perpendicular_up_lanes + c.perpendicular_down_lanes;
     if (!c.has_intersection() && perp > 0)
-      return format("perpendicular lanes (%d up, %d down) need an intersection ahead (Psi counts a crossing "
-                    "road only at the intersection it reports), but intersection_distance is -1",
-                    c.perpendicular_up_lanes, c.perpendicular_down_lanes);
+      return format(
+          "perpendicular lanes (%d up, %d down) need an intersection ahead (Psi counts a crossing "
+          "road only at the intersection it reports), but intersection_distance is -1",
+          c.perpendicular_up_lanes, c.perpendicular_down_lanes);
     if (c.has_intersection() && perp == 0)
-      return format("an intersection (distance bin %d) needs perpendicular lanes (Psi's intersection is a "
-                    "junction with a crossing road), but up = down = 0", c.intersection_distance);
+      return format(
+          "an intersection (distance bin %d) needs perpendicular lanes (Psi's intersection is a "
+          "junction with a crossing road), but up = down = 0",
+          c.intersection_distance);
     w_ = o_.lane_width_m;
     if (!(w_ > o_.lane_dedupe_m))
-      return format("lane_width_m = %g must exceed lane_dedupe_m = %g (Psi would merge adjacent lanes)", w_, o_.lane_dedupe_m);
+      return format("lane_width_m = %g must exceed lane_dedupe_m = %g (Psi would merge adjacent lanes)", w_,
+                    o_.lane_dedupe_m);
     if (w_ > o_.max_lane_gap_m && c.opposite_lanes >= 2)
-      return format("lane_width_m = %g exceeds max_lane_gap_m = %g: Psi would split the opposite road", w_, o_.max_lane_gap_m);
+      return format("lane_width_m = %g exceeds max_lane_gap_m = %g: Psi would split the opposite road", w_,
+                    o_.max_lane_gap_m);
     const int s = c.same_direction_lanes, k = c.ego_lane;
     const double right_reach = (k - 1) * w_, left_reach = (s + c.opposite_lanes - k) * w_;
     if (std::max(right_reach, left_reach) > o_.section_half_width_m - 1e-6)
-      return format("the ego road spans %g m right and %g m left of the ego, beyond Psi's cross-section "
-                    "half-width section_half_width_m = %g m", right_reach, left_reach, o_.section_half_width_m);
+      return format(
+          "the ego road spans %g m right and %g m left of the ego, beyond Psi's cross-section "
+          "half-width section_half_width_m = %g m",
+          right_reach, left_reach, o_.section_half_width_m);
     // Cross-section: y_r / y_m / y_l are the right kerb, the median and the left kerb.
     y_r_ = -(k - 0.5) * w_;
     y_m_ = y_r_ + s * w_;
@@ -180,10 +196,10 @@ class Planner {
     y_s_ = y_r_ - r;
     y_n_ = y_l_ + r;
     const JunctionShape j = b_.junction;
-    arm_[0] = true;  // west (the ego's approach)
-    arm_[1] = j != JunctionShape::kTeeEnd;                 // east
-    arm_[2] = j != JunctionShape::kTeeRight;               // north
-    arm_[3] = j != JunctionShape::kTeeLeft;                // south
+    arm_[0] = true;                           // west (the ego's approach)
+    arm_[1] = j != JunctionShape::kTeeEnd;    // east
+    arm_[2] = j != JunctionShape::kTeeRight;  // north
+    arm_[3] = j != JunctionShape::kTeeLeft;   // south
     make_connectors();
     double x0 = 1e300, x1 = -1e300;
     for (const Connector& cn : connectors_) {
@@ -201,18 +217,21 @@ class Planner {
       target = b_.intersection_distance_m;
       const int bin = codes::distance_bin(target, gap, o_.distance_range_m);
       if (bin != c.intersection_distance || target >= o_.distance_range_m)
-        return format("intersection_distance_m = %g m is in bin %d (or beyond distance_range_m = %g m), not "
-                      "the requested bin %d", target, bin, o_.distance_range_m, c.intersection_distance);
+        return format(
+            "intersection_distance_m = %g m is in bin %d (or beyond distance_range_m = %g m), not "
+            "the requested bin %d",
+            target, bin, o_.distance_range_m, c.intersection_distance);
     }
     dx_ = target - centre;
     if (j == JunctionShape::kTeeEnd && x_w_ + dx_ < kMinTeeApproachM) {
       dx_ = kMinTeeApproachM - x_w_;
       const double moved = centre + dx_;
       if (moved >= hi)
-        return format("a T-junction ending the ego road (tee-end) with %d + %d crossing lanes is %g m deep: its "
-                      "centre cannot be within bin %d ([%g, %g) m) while its entry stays %g m ahead of the ego",
-                      c.perpendicular_up_lanes, c.perpendicular_down_lanes, x1 - x0, c.intersection_distance,
-                      lo, hi, kMinTeeApproachM);
+        return format(
+            "a T-junction ending the ego road (tee-end) with %d + %d crossing lanes is %g m deep: its "
+            "centre cannot be within bin %d ([%g, %g) m) while its entry stays %g m ahead of the ego",
+            c.perpendicular_up_lanes, c.perpendicular_down_lanes, x1 - x0, c.intersection_distance, lo, hi,
+            kMinTeeApproachM);
     }
     centre_ = {centre + dx_, 0.0};
     double y0 = 1e300, y1 = -1e300;
@@ -335,7 +354,8 @@ class Planner {
     out.junction_entry_x_m = x_w_ + dx_;
     for (int i = 1; i <= s; ++i) out.same_direction_lane_ids.push_back(kGroupBase[kEIn] + i);
     // The ego (origin) is on its approach lane unless that lane ends behind it.
-    out.ego_lane_id = (out.junction_entry_x_m >= 0.0 || ego_straight < 0) ? kGroupBase[kEIn] + c_.ego_lane : ego_straight;
+    out.ego_lane_id =
+        (out.junction_entry_x_m >= 0.0 || ego_straight < 0) ? kGroupBase[kEIn] + c_.ego_lane : ego_straight;
     return out;
   }
 
@@ -348,39 +368,68 @@ class Planner {
 
   int count(Group g) const {
     switch (g) {
-      case kEIn: case kEOut: return c_.same_direction_lanes;
-      case kWIn: case kWOut: return c_.opposite_lanes;
-      case kNIn: case kNOut: return c_.perpendicular_up_lanes;
-      default: return c_.perpendicular_down_lanes;
+      case kEIn:
+      case kEOut:
+        return c_.same_direction_lanes;
+      case kWIn:
+      case kWOut:
+        return c_.opposite_lanes;
+      case kNIn:
+      case kNOut:
+        return c_.perpendicular_up_lanes;
+      default:
+        return c_.perpendicular_down_lanes;
     }
   }
   bool exists(Group g) const {
     switch (g) {
-      case kEIn: case kWOut: return true;
-      case kEOut: case kWIn: return arm_[1];
-      case kNIn: case kSOut: return arm_[3];
-      default: return arm_[2];
+      case kEIn:
+      case kWOut:
+        return true;
+      case kEOut:
+      case kWIn:
+        return arm_[1];
+      case kNIn:
+      case kSOut:
+        return arm_[3];
+      default:
+        return arm_[2];
     }
   }
   // Junction-edge point of lane i of group g and the group's travel direction there.
   Vec2 edge_point(Group g, int i) const {
     switch (g) {
-      case kEIn: return {x_w_, ey(i)};
-      case kEOut: return {x_e_, ey(i)};
-      case kWIn: return {x_e_, wy(i)};
-      case kWOut: return {x_w_, wy(i)};
-      case kNIn: return {nx(i), y_s_};
-      case kNOut: return {nx(i), y_n_};
-      case kSIn: return {sx(i), y_n_};
-      default: return {sx(i), y_s_};
+      case kEIn:
+        return {x_w_, ey(i)};
+      case kEOut:
+        return {x_e_, ey(i)};
+      case kWIn:
+        return {x_e_, wy(i)};
+      case kWOut:
+        return {x_w_, wy(i)};
+      case kNIn:
+        return {nx(i), y_s_};
+      case kNOut:
+        return {nx(i), y_n_};
+      case kSIn:
+        return {sx(i), y_n_};
+      default:
+        return {sx(i), y_s_};
     }
   }
   static Vec2 direction(Group g) {
     switch (g) {
-      case kEIn: case kEOut: return {1, 0};
-      case kWIn: case kWOut: return {-1, 0};
-      case kNIn: case kNOut: return {0, 1};
-      default: return {0, -1};
+      case kEIn:
+      case kEOut:
+        return {1, 0};
+      case kWIn:
+      case kWOut:
+        return {-1, 0};
+      case kNIn:
+      case kNOut:
+        return {0, 1};
+      default:
+        return {0, -1};
     }
   }
 
@@ -394,10 +443,8 @@ class Planner {
       int kind;  // 0 straight, 1 left, 2 right
     };
     const Movement moves[] = {
-        {kEIn, kEOut, 0}, {kEIn, kNOut, 1}, {kEIn, kSOut, 2},
-        {kWIn, kWOut, 0}, {kWIn, kSOut, 1}, {kWIn, kNOut, 2},
-        {kNIn, kNOut, 0}, {kNIn, kWOut, 1}, {kNIn, kEOut, 2},
-        {kSIn, kSOut, 0}, {kSIn, kEOut, 1}, {kSIn, kWOut, 2},
+        {kEIn, kEOut, 0}, {kEIn, kNOut, 1}, {kEIn, kSOut, 2}, {kWIn, kWOut, 0}, {kWIn, kSOut, 1}, {kWIn, kNOut, 2},
+        {kNIn, kNOut, 0}, {kNIn, kWOut, 1}, {kNIn, kEOut, 2}, {kSIn, kSOut, 0}, {kSIn, kEOut, 1}, {kSIn, kWOut, 2},
     };
     for (const Movement& mv : moves) {
       const int na = count(mv.from), nb = count(mv.to);
@@ -482,7 +529,8 @@ class Planner {
       const double y = y_r_ + i * w_;
       add_line(m, scene::RoadLineType::kBrokenSingleWhite, sample_line({xa, y}, {xb, y}, sp));
     }
-    if (c_.opposite_lanes > 0) add_line(m, scene::RoadLineType::kSolidDoubleYellow, sample_line({xa, y_m_}, {xb, y_m_}, sp));
+    if (c_.opposite_lanes > 0)
+      add_line(m, scene::RoadLineType::kSolidDoubleYellow, sample_line({xa, y_m_}, {xb, y_m_}, sp));
     for (int j = 1; j < c_.opposite_lanes; ++j) {
       const double y = y_m_ + j * w_;
       add_line(m, scene::RoadLineType::kBrokenSingleWhite, sample_line({xa, y}, {xb, y}, sp));

@@ -32,8 +32,10 @@ constexpr size_t kMaxSkipReasons = 10;
 
 void check_weights(const MapCodeWeights& w) {
   for (size_t j = 0; j < w.size(); ++j) {
-    ITRAJ_CHECK(std::isfinite(w[j]) && w[j] >= 0, "map code weights: weight %zu must be a finite value >= 0, "
-                "found %g", j, w[j]);
+    ITRAJ_CHECK(std::isfinite(w[j]) && w[j] >= 0,
+                "map code weights: weight %zu must be a finite value >= 0, "
+                "found %g",
+                j, w[j]);
   }
 }
 
@@ -44,9 +46,15 @@ json options_to_json(const CodeOptions& o) {
   for (const codes::CodeOptionField& f : codes::code_option_fields()) {
     if (!f.map_code) continue;
     switch (f.type) {
-      case codes::CodeOptionType::kDouble: j[f.name] = o.*(f.double_member); break;
-      case codes::CodeOptionType::kInt: j[f.name] = o.*(f.int_member); break;
-      case codes::CodeOptionType::kBool: j[f.name] = o.*(f.bool_member); break;
+      case codes::CodeOptionType::kDouble:
+        j[f.name] = o.*(f.double_member);
+        break;
+      case codes::CodeOptionType::kInt:
+        j[f.name] = o.*(f.int_member);
+        break;
+      case codes::CodeOptionType::kBool:
+        j[f.name] = o.*(f.bool_member);
+        break;
     }
   }
   return j;
@@ -70,8 +78,8 @@ CodeOptions options_from_json(const json& j, const std::string& where) {
         o.*(f.int_member) = j[f.name].get<int>();
         break;
       case codes::CodeOptionType::kBool:
-        ITRAJ_CHECK(present && j[f.name].is_boolean(), "%s: code_options.%s is missing or not a boolean",
-                    where.c_str(), f.name);
+        ITRAJ_CHECK(present && j[f.name].is_boolean(), "%s: code_options.%s is missing or not a boolean", where.c_str(),
+                    f.name);
         o.*(f.bool_member) = j[f.name].get<bool>();
         break;
     }
@@ -195,8 +203,10 @@ LibraryBuildReport build_map_library(const std::vector<std::string>& inputs, con
         first = false;
         readable.push_back(p);
       } catch (const Error& e) {
-        ITRAJ_CHECK(opt.on_bad_shard == "skip", "build_map_library: cannot read shard %s: %s (--on-bad-shard skip "
-                    "builds the library from the other shards)", p.c_str(), e.what());
+        ITRAJ_CHECK(opt.on_bad_shard == "skip",
+                    "build_map_library: cannot read shard %s: %s (--on-bad-shard skip "
+                    "builds the library from the other shards)",
+                    p.c_str(), e.what());
         rep.skipped_shards.emplace_back(p, e.what());
       }
     }
@@ -241,8 +251,10 @@ LibraryBuildReport build_map_library(const std::vector<std::string>& inputs, con
         } catch (const Error& e) {
           // A damaged shard (a checksum mismatch, a corrupt layout): stop, or leave its
           // unreadable scenes out and list the shard.
-          ITRAJ_CHECK(opt.on_bad_shard == "skip", "build_map_library: cannot read %s scene %lld: %s (--on-bad-shard "
-                      "skip builds the library from the rest)", p.c_str(), static_cast<long long>(i), e.what());
+          ITRAJ_CHECK(opt.on_bad_shard == "skip",
+                      "build_map_library: cannot read %s scene %lld: %s (--on-bad-shard "
+                      "skip builds the library from the rest)",
+                      p.c_str(), static_cast<long long>(i), e.what());
           if (unreadable++ == 0) first_unreadable = format("scene %lld: %s", static_cast<long long>(i), e.what());
           if (opt.progress) bar.add();
           continue;
@@ -305,7 +317,8 @@ LibraryBuildReport build_map_library(const std::vector<std::string>& inputs, con
     // One header field per line, then one line per map (greppable, diffable).
     const auto dump = [](const json& v) { return v.dump(-1, ' ', false, json::error_handler_t::replace); };
     out << "{\n";
-    for (auto it = index.begin(); it != index.end(); ++it) out << " " << dump(it.key()) << ": " << dump(it.value()) << ",\n";
+    for (auto it = index.begin(); it != index.end(); ++it)
+      out << " " << dump(it.key()) << ": " << dump(it.value()) << ",\n";
     out << " \"maps\": [";
     for (size_t i = 0; i < entries.size(); ++i) out << (i ? ",\n  " : "\n  ") << dump(entries[i]);
     out << "\n ]\n}\n";
@@ -330,11 +343,14 @@ struct MapLibrary::Impl {
 MapLibrary::MapLibrary(const std::string& dir) : impl_(std::make_unique<Impl>()) {
   impl_->path = dir;
   ITRAJ_CHECK(fs::exists(dir), "map library '%s' does not exist", dir.c_str());
-  ITRAJ_CHECK(fs::is_directory(dir), "map library '%s' is not a directory (a library is a directory holding "
-              "%s and %s, written by build-map-library)", dir.c_str(), kLibraryIndexFile, kLibraryMapsFile);
+  ITRAJ_CHECK(fs::is_directory(dir),
+              "map library '%s' is not a directory (a library is a directory holding "
+              "%s and %s, written by build-map-library)",
+              dir.c_str(), kLibraryIndexFile, kLibraryMapsFile);
   const std::string ip = (fs::path(dir) / kLibraryIndexFile).string();
   impl_->index_path = ip;
-  ITRAJ_CHECK(fs::exists(ip), "map library index '%s' does not exist (is '%s' a map library?)", ip.c_str(), dir.c_str());
+  ITRAJ_CHECK(fs::exists(ip), "map library index '%s' does not exist (is '%s' a map library?)", ip.c_str(),
+              dir.c_str());
   json index;
   try {
     index = json::parse(read_text(ip));
@@ -344,11 +360,13 @@ MapLibrary::MapLibrary(const std::string& dir) : impl_(std::make_unique<Impl>())
   const std::string where = "map library index '" + ip + "'";
   ITRAJ_CHECK(index.is_object(), "%s: expected a JSON object", where.c_str());
   const std::string fmt = string_field(index, "format", where);
-  ITRAJ_CHECK(fmt == kLibraryFormat, "%s: format is \"%s\", expected \"%s\"", where.c_str(), fmt.c_str(), kLibraryFormat);
+  ITRAJ_CHECK(fmt == kLibraryFormat, "%s: format is \"%s\", expected \"%s\"", where.c_str(), fmt.c_str(),
+              kLibraryFormat);
   const int64_t version = int_field(index, "version", where);
-  ITRAJ_CHECK(version == kLibraryVersion, "%s: version %lld is not supported (this build reads version %d; "
-              "rebuild the library with build-map-library)", where.c_str(), static_cast<long long>(version),
-              kLibraryVersion);
+  ITRAJ_CHECK(version == kLibraryVersion,
+              "%s: version %lld is not supported (this build reads version %d; "
+              "rebuild the library with build-map-library)",
+              where.c_str(), static_cast<long long>(version), kLibraryVersion);
   impl_->options = options_from_json(field(index, "code_options", where), where);
   const json& maps = field(index, "maps", where);
   ITRAJ_CHECK(maps.is_array(), "%s: \"maps\" must be an array", where.c_str());
@@ -386,8 +404,10 @@ MapLibrary::MapLibrary(const std::string& dir) : impl_(std::make_unique<Impl>())
   const std::string mp = (fs::path(dir) / maps_file).string();
   ITRAJ_CHECK(fs::exists(mp), "map library maps file '%s' does not exist (named by '%s')", mp.c_str(), ip.c_str());
   impl_->reader = std::make_unique<io::ShardReader>(mp);
-  ITRAJ_CHECK(impl_->reader->num_scenes() == num, "map library '%s': the index '%s' lists %lld maps but '%s' holds "
-              "%lld scenes", dir.c_str(), ip.c_str(), static_cast<long long>(num), mp.c_str(),
+  ITRAJ_CHECK(impl_->reader->num_scenes() == num,
+              "map library '%s': the index '%s' lists %lld maps but '%s' holds "
+              "%lld scenes",
+              dir.c_str(), ip.c_str(), static_cast<long long>(num), mp.c_str(),
               static_cast<long long>(impl_->reader->num_scenes()));
 }
 
@@ -412,7 +432,8 @@ std::vector<std::pair<int64_t, double>> MapLibrary::ranked(const MapCode& want, 
   std::vector<std::pair<int64_t, double>> all;
   all.reserve(impl_->entries.size());
   for (size_t i = 0; i < impl_->entries.size(); ++i) {
-    all.emplace_back(static_cast<int64_t>(i), retrieval_distance(want, impl_->entries[i].code, weights, impl_->options));
+    all.emplace_back(static_cast<int64_t>(i),
+                     retrieval_distance(want, impl_->entries[i].code, weights, impl_->options));
   }
   std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
   if (k >= 0 && static_cast<size_t>(k) < all.size()) all.resize(static_cast<size_t>(k));

@@ -22,8 +22,7 @@ bool iou_above(const geometry::OrientedBox& a, const geometry::OrientedBox& b, d
 
 }  // namespace
 
-bool boxes_overlap_above(const geometry::OrientedBox& a, const geometry::OrientedBox& b,
-                         double iou_threshold) {
+bool boxes_overlap_above(const geometry::OrientedBox& a, const geometry::OrientedBox& b, double iou_threshold) {
   if (iou_threshold < 0.0) return true;  // IoU >= 0 > threshold
   if (!geometry::interiors_overlap(geometry::box_axes(a), geometry::box_axes(b))) return false;
   return iou_above(a, b, iou_threshold);
@@ -39,8 +38,7 @@ geometry::OrientedBox box_at(const scene::TrajectorySet& s, int agent, int step)
   return b;
 }
 
-CollisionResult collisions(const scene::TrajectorySet& s, const CollisionOptions& o,
-                           CollisionWorkspace* workspace) {
+CollisionResult collisions(const scene::TrajectorySet& s, const CollisionOptions& o, CollisionWorkspace* workspace) {
   ITRAJ_CHECK(o.iou_threshold >= 0.0, "collisions: iou_threshold must be >= 0, found %g", o.iou_threshold);
   CollisionWorkspace local;
   CollisionWorkspace& ws = workspace ? *workspace : local;

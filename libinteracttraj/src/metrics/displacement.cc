@@ -11,8 +11,10 @@ namespace itraj::metrics {
 
 const char* to_string(Frame f) {
   switch (f) {
-    case Frame::kScene: return "scene";
-    case Frame::kAgentLocal: return "agent_local";
+    case Frame::kScene:
+      return "scene";
+    case Frame::kAgentLocal:
+      return "agent_local";
   }
   return "invalid";
 }
@@ -110,8 +112,7 @@ void pack(const scene::TrajectoryView& v, const LocalFrame& f, const scene::Traj
 // max over a in A of (min over b in B of |a - b|^2), leaving out the a whose nearest distance
 // exceeds cap_sq; `best` is the running maximum (-1: none yet). The inner scan starts at the
 // time-aligned point (usually the nearest) and stops as soon as it cannot raise the maximum.
-double directed_sq(const std::vector<double>& A, const std::vector<double>& B, double cap_sq,
-                   double best) {
+double directed_sq(const std::vector<double>& A, const std::vector<double>& B, double cap_sq, double best) {
   const size_t na = A.size() / 2, nb = B.size() / 2;
   if (nb == 0) return best;  // every nearest distance is infinite: all points dropped or HD = inf
   for (size_t i = 0; i < na; ++i) {
@@ -144,8 +145,8 @@ std::optional<double> hausdorff(const scene::TrajectoryView& r, const scene::Tra
   thread_local std::vector<double> R, G;
   pack(r, p.fr, g, p.begin, o.bound_m, &R);
   pack(g, p.fg, r, p.begin, o.bound_m, &G);
-  const double cap_sq = std::isinf(o.outlier_cap_m) ? std::numeric_limits<double>::infinity()
-                                                    : o.outlier_cap_m * o.outlier_cap_m;
+  const double cap_sq =
+      std::isinf(o.outlier_cap_m) ? std::numeric_limits<double>::infinity() : o.outlier_cap_m * o.outlier_cap_m;
   if (R.empty() && G.empty()) return 0.0;  // every point removed by the bound
   if (std::isinf(cap_sq) && (R.empty() || G.empty()) && (o.symmetric || !R.empty())) {
     return std::numeric_limits<double>::infinity();  // one side emptied by the bound, no cap

@@ -10,19 +10,21 @@ namespace itraj::metrics {
 
 const char* to_string(MatchMode m) {
   switch (m) {
-    case MatchMode::kByIndex: return "by_index";
-    case MatchMode::kById: return "by_id";
-    case MatchMode::kHungarianInitialPosition: return "hungarian_initial_position";
-    case MatchMode::kHungarianAde: return "hungarian_ade";
+    case MatchMode::kByIndex:
+      return "by_index";
+    case MatchMode::kById:
+      return "by_id";
+    case MatchMode::kHungarianInitialPosition:
+      return "hungarian_initial_position";
+    case MatchMode::kHungarianAde:
+      return "hungarian_ade";
   }
   return "invalid";
 }
 
-double hungarian(const double* cost, int rows, int cols, std::vector<int>* row_to_col,
-                 HungarianWorkspace* workspace) {
+double hungarian(const double* cost, int rows, int cols, std::vector<int>* row_to_col, HungarianWorkspace* workspace) {
   ITRAJ_ASSERT(row_to_col != nullptr);
-  ITRAJ_CHECK(rows >= 0 && cols >= 0, "hungarian: matrix shape must be non-negative, found %d x %d",
-              rows, cols);
+  ITRAJ_CHECK(rows >= 0 && cols >= 0, "hungarian: matrix shape must be non-negative, found %d x %d", rows, cols);
   row_to_col->assign(static_cast<size_t>(rows), -1);
   if (rows == 0 || cols == 0) return 0.0;
   for (int r = 0; r < rows; ++r) {
@@ -41,7 +43,8 @@ double hungarian(const double* cost, int rows, int cols, std::vector<int>* row_t
   if (transpose) {
     ws.transposed.resize(static_cast<size_t>(n) * m);
     for (int r = 0; r < rows; ++r) {
-      for (int c = 0; c < cols; ++c) ws.transposed[static_cast<size_t>(c) * rows + r] = cost[static_cast<size_t>(r) * cols + c];
+      for (int c = 0; c < cols; ++c)
+        ws.transposed[static_cast<size_t>(c) * rows + r] = cost[static_cast<size_t>(r) * cols + c];
     }
     a = ws.transposed.data();
   }
@@ -158,8 +161,8 @@ void match_agents(const scene::TrajectorySet& real, const scene::TrajectorySet& 
       break;
   }
   ITRAJ_CHECK(real.num_steps == gen.num_steps,
-              "match_agents: real has %d steps, generated %d: they must share the time grid",
-              real.num_steps, gen.num_steps);
+              "match_agents: real has %d steps, generated %d: they must share the time grid", real.num_steps,
+              gen.num_steps);
   MatchWorkspace local;
   MatchWorkspace& ws = workspace ? *workspace : local;
   ws.cost.resize(static_cast<size_t>(nr) * ng);

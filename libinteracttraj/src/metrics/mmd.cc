@@ -61,10 +61,14 @@ double mmd_squared(const double* x, int n, const double* y, int m, int dim, cons
 
 const char* to_string(InitialFeature f) {
   switch (f) {
-    case InitialFeature::kPosition: return "position";
-    case InitialFeature::kVelocity: return "speed";
-    case InitialFeature::kHeading: return "heading";
-    case InitialFeature::kSize: return "size";
+    case InitialFeature::kPosition:
+      return "position";
+    case InitialFeature::kVelocity:
+      return "speed";
+    case InitialFeature::kHeading:
+      return "heading";
+    case InitialFeature::kSize:
+      return "size";
   }
   return "invalid";
 }
@@ -104,8 +108,7 @@ int append_initial_features(const scene::TrajectorySet& s, InitialFeature f, std
 }
 
 std::optional<double> initial_state_mmd(const scene::TrajectorySet& real, const scene::TrajectorySet& gen,
-                                        InitialFeature f, const MmdOptions& o,
-                                        std::vector<double>* scratch) {
+                                        InitialFeature f, const MmdOptions& o, std::vector<double>* scratch) {
   std::vector<double> local;
   std::vector<double>& buf = scratch ? *scratch : local;
   buf.clear();
@@ -118,8 +121,8 @@ std::optional<double> initial_state_mmd(const scene::TrajectorySet& real, const 
 }
 
 std::optional<double> initial_state_mmd(const std::vector<const scene::TrajectorySet*>& real,
-                                        const std::vector<const scene::TrajectorySet*>& gen,
-                                        InitialFeature f, const MmdOptions& o) {
+                                        const std::vector<const scene::TrajectorySet*>& gen, InitialFeature f,
+                                        const MmdOptions& o) {
   std::vector<double> buf;
   int n = 0, m = 0;
   for (const scene::TrajectorySet* s : real) n += append_initial_features(*s, f, &buf);

@@ -28,16 +28,15 @@ void MetricSuite::AgentStats::merge(const AgentStats& o) {
 }
 
 MetricSuite::MetricSuite(MetricOptions options) : options_(std::move(options)) {
-  ITRAJ_CHECK(options_.reference_batch_size >= 1,
-              "MetricSuite: reference_batch_size must be >= 1, found %d", options_.reference_batch_size);
+  ITRAJ_CHECK(options_.reference_batch_size >= 1, "MetricSuite: reference_batch_size must be >= 1, found %d",
+              options_.reference_batch_size);
   ITRAJ_CHECK(std::isfinite(options_.collision.iou_threshold) && options_.collision.iou_threshold >= 0 &&
                   options_.collision.iou_threshold < 1,
-              "MetricSuite: collision.iou_threshold must be in [0, 1), found %g",
-              options_.collision.iou_threshold);
+              "MetricSuite: collision.iou_threshold must be in [0, 1), found %g", options_.collision.iou_threshold);
 }
 
-const SceneResult& MetricSuite::add(const scene::Scene& real, const scene::Scene& generated,
-                                    const SceneKeys& keys, int64_t scene_index) {
+const SceneResult& MetricSuite::add(const scene::Scene& real, const scene::Scene& generated, const SceneKeys& keys,
+                                    int64_t scene_index) {
   ITRAJ_CHECK(real.num_steps == generated.num_steps,
               "metrics: real scene '%s' has %d steps, generated scene has %d: they must share the time grid",
               real.provenance.scenario_id.c_str(), real.num_steps, generated.num_steps);
@@ -52,8 +51,8 @@ const SceneResult& MetricSuite::add(const scene::Scene& real, const scene::Scene
 const SceneResult& MetricSuite::add(const scene::TrajectorySet& real, const scene::TrajectorySet& gen,
                                     const SceneKeys& keys, int64_t scene_index) {
   ITRAJ_CHECK(real.num_steps == gen.num_steps,
-              "metrics: real trajectories have %d steps, generated %d: they must share the time grid",
-              real.num_steps, gen.num_steps);
+              "metrics: real trajectories have %d steps, generated %d: they must share the time grid", real.num_steps,
+              gen.num_steps);
   // Shapes, finite values in valid states and box sizes, before anything is accumulated: one NaN
   // would otherwise make this scene's figures NaN and, through the running means, every total.
   // One linear pass over A x T states, small next to the matching and the collision test.
@@ -163,8 +162,7 @@ void MetricSuite::accumulate(SceneStats* st) const {
 }
 
 void MetricSuite::add_value(const std::string& name, double value, const std::vector<std::string>& groups) {
-  ITRAJ_CHECK(std::isfinite(value), "metrics: add_value('%s'): expected a finite value, found %g", name.c_str(),
-              value);
+  ITRAJ_CHECK(std::isfinite(value), "metrics: add_value('%s'): expected a finite value, found %g", name.c_str(), value);
   total_.extra[name].add(value);
   for (const std::string& g : groups) scene_groups_[g].extra[name].add(value);
 }
@@ -172,9 +170,8 @@ void MetricSuite::add_value(const std::string& name, double value, const std::ve
 void MetricSuite::merge(const MetricSuite& o) {
   ITRAJ_CHECK(o.options_.name == options_.name && o.options_.reduction == options_.reduction &&
                   o.options_.reference_batch_size == options_.reference_batch_size,
-              "MetricSuite::merge: suites differ (variant '%s' vs '%s', batch size %d vs %d)",
-              options_.name.c_str(), o.options_.name.c_str(), options_.reference_batch_size,
-              o.options_.reference_batch_size);
+              "MetricSuite::merge: suites differ (variant '%s' vs '%s', batch size %d vs %d)", options_.name.c_str(),
+              o.options_.name.c_str(), options_.reference_batch_size, o.options_.reference_batch_size);
   total_.merge(o.total_);
   for (const auto& [k, st] : o.scene_groups_) scene_groups_[k].merge(st);
   for (const auto& [k, st] : o.agent_groups_) agent_groups_[k].merge(st);

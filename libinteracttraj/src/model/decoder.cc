@@ -22,17 +22,20 @@ Variant parse_variant(const std::string& name) {
 
 const char* to_string(Variant v) {
   switch (v) {
-    case Variant::kFull: return "full";
-    case Variant::kNoInteraction: return "no_interaction";
-    case Variant::kLctgenLike: return "lctgen_like";
+    case Variant::kFull:
+      return "full";
+    case Variant::kNoInteraction:
+      return "no_interaction";
+    case Variant::kLctgenLike:
+      return "lctgen_like";
   }
   return "?";
 }
 
 void DecoderOptions::validate() const {
   ITRAJ_CHECK(d_model > 0 && num_heads > 0 && d_model % num_heads == 0,
-              "model: d_model (%lld) must be a positive multiple of num_heads (%lld)",
-              static_cast<long long>(d_model), static_cast<long long>(num_heads));
+              "model: d_model (%lld) must be a positive multiple of num_heads (%lld)", static_cast<long long>(d_model),
+              static_cast<long long>(num_heads));
   ITRAJ_CHECK(fusion_heads > 0 && d_model % fusion_heads == 0,
               "model: d_model (%lld) must be a multiple of fusion_heads (%lld)", static_cast<long long>(d_model),
               static_cast<long long>(fusion_heads));
@@ -82,8 +85,8 @@ MapEncoderImpl::MapEncoderImpl(int64_t map_dim, int64_t layers) {
   type_ = register_module("type", nn::Embedding(8, map_dim));
   signal_ = register_module("signal", nn::Embedding(4, map_dim));
   for (int64_t i = 0; i < layers; ++i) {
-    blocks_->push_back(nn::Sequential(nn::Linear(map_dim, map_dim), nn::LayerNorm(nn::LayerNormOptions({map_dim})),
-                                      nn::ReLU()));
+    blocks_->push_back(
+        nn::Sequential(nn::Linear(map_dim, map_dim), nn::LayerNorm(nn::LayerNormOptions({map_dim})), nn::ReLU()));
   }
   register_module("blocks", blocks_);
 }
@@ -97,7 +100,8 @@ Tensor MapEncoderImpl::forward(const tensor::DecoderInput& in) {
   Tensor mean_e, mean_c;
   int64_t i = 0;
   for (auto& block : *blocks_) {
-    Tensor h = mlp_forward(*block->as<nn::SequentialImpl>(), i == 0 ? e : mean_e) * (i == 0 ? context : mean_c).unsqueeze(1);
+    Tensor h =
+        mlp_forward(*block->as<nn::SequentialImpl>(), i == 0 ? e : mean_e) * (i == 0 ? context : mean_c).unsqueeze(1);
     const Tensor c = h.masked_fill(invalid, -std::numeric_limits<float>::infinity()).amax(1);
     h = h * valid;
     if (i == 0) {
@@ -130,15 +134,16 @@ DecoderImpl::DecoderImpl(DecoderOptions options) : options_(options) {
   const int64_t code_fields = lctgen ? codes::kVehicleCodeLength - 1 : codes::kVehicleCodeLength;
   const int64_t F = o.future_steps;
   map_ = register_module("map", MapEncoder(o.map_dim, o.mcg_layers));
-  vehicle_embed_ = register_module("vehicle_embed", Mlp(std::vector<int64_t>{code_fields * o.pe_dim, o.d_model, o.d_model}));
+  vehicle_embed_ =
+      register_module("vehicle_embed", Mlp(std::vector<int64_t>{code_fields * o.pe_dim, o.d_model, o.d_model}));
   if (o.slot_query) slot_ = register_parameter("slot", torch::randn({o.max_vehicles, o.d_model}) * 0.02);
   vehicle_dec_ = register_module("vehicle_decoder", make_decoder(o));
   if (interactions) {
     interaction_embed_ = register_module(
         "interaction_embed", Mlp(std::vector<int64_t>{codes::kInteractionCodeLength * o.pe_dim, o.d_model, o.d_model}));
     interaction_dec_ = register_module("interaction_decoder", make_decoder(o));
-    fusion_ = register_module("fusion",
-                              nn::MultiheadAttention(nn::MultiheadAttentionOptions(o.d_model, o.fusion_heads).dropout(o.dropout)));
+    fusion_ = register_module(
+        "fusion", nn::MultiheadAttention(nn::MultiheadAttentionOptions(o.d_model, o.fusion_heads).dropout(o.dropout)));
     fusion_norm_ = register_module("fusion_norm", nn::LayerNorm(nn::LayerNormOptions({o.d_model})));
   }
   const int64_t hh = o.head_hidden, K = o.gmm_components;
@@ -162,9 +167,7 @@ DecoderImpl::DecoderImpl(DecoderOptions options) : options_(options) {
 
 namespace {
 // Raw head output [..., F, 5] -> positions and heading integrated over time, velocities as is.
-Tensor integrate(const Tensor& raw) {
-  return torch::cat({raw.narrow(-1, 0, 3).cumsum(-2), raw.narrow(-1, 3, 2)}, -1);
-}
+Tensor integrate(const Tensor& raw) { return torch::cat({raw.narrow(-1, 0, 3).cumsum(-2), raw.narrow(-1, 3, 2)}, -1); }
 }  // namespace
 
 DecoderOutput DecoderImpl::forward(const tensor::DecoderInput& in) {
@@ -206,8 +209,8 @@ DecoderOutput DecoderImpl::forward(const tensor::DecoderInput& in) {
 
   DecoderOutput out;
   // The six heads that read x start with a Linear from d_model: one product for all of them.
-  const std::array<Mlp*, 6> heads = {&seg_query_, &pos_head_, &box_head_, &heading_head_, &speed_head_,
-                                     &vel_heading_head_};
+  const std::array<Mlp*, 6> heads = {&seg_query_,    &pos_head_,   &box_head_,
+                                     &heading_head_, &speed_head_, &vel_heading_head_};
   std::vector<Tensor> head_w, head_b;
   std::vector<int64_t> head_width;
   for (const Mlp* h : heads) {

@@ -51,9 +51,12 @@ Tensor code_consistent_segments(const tensor::DecoderInput& in, const codes::Cod
         for (int64_t k = 0; k < S; ++k) {
           bool ok = smask_a[b][k];
           if (ego) {
-            if (tier == 0) ok = ok && dist[k] <= co.lane_match_max_distance_m && dir[k] == 0;
-            else if (tier == 1) ok = ok && dir[k] == 0 && dist[k] <= co.vehicle_distance_gap_m;
-            else if (tier == 2) ok = ok && dist[k] <= co.vehicle_distance_gap_m;
+            if (tier == 0)
+              ok = ok && dist[k] <= co.lane_match_max_distance_m && dir[k] == 0;
+            else if (tier == 1)
+              ok = ok && dir[k] == 0 && dist[k] <= co.vehicle_distance_gap_m;
+            else if (tier == 2)
+              ok = ok && dist[k] <= co.vehicle_distance_gap_m;
           } else {
             if (tier <= 2) ok = ok && region[k] == want_region;
             if (tier <= 1) ok = ok && bin[k] == want_bin;
@@ -107,7 +110,8 @@ Tensor exclusive_start_segments(const Tensor& masked_logits, const tensor::Decod
       const double ch = std::atan2(seg_a[b][c][3] - seg_a[b][c][1], seg_a[b][c][2] - seg_a[b][c][0]);
       const double ux = std::cos(ch), uy = std::sin(ch);
       for (int64_t k = 0; k < S; ++k) {
-        const double kx = 0.5 * (seg_a[b][k][0] + seg_a[b][k][2]) - cx, ky = 0.5 * (seg_a[b][k][1] + seg_a[b][k][3]) - cy;
+        const double kx = 0.5 * (seg_a[b][k][0] + seg_a[b][k][2]) - cx,
+                     ky = 0.5 * (seg_a[b][k][1] + seg_a[b][k][3]) - cy;
         const double kh = std::atan2(seg_a[b][k][3] - seg_a[b][k][1], seg_a[b][k][2] - seg_a[b][k][0]);
         const double along = kx * ux + ky * uy, across = -kx * uy + ky * ux;
         const double dh = std::fabs(std::remainder(kh - ch, 2.0 * geometry::kPi));
@@ -152,7 +156,7 @@ DecodedAgents decode_agents(const DecoderOutput& out, const tensor::DecoderInput
   const Tensor vdir = h0 + out.velocity_heading;
   const Tensor v0 = torch::stack({speed * torch::cos(vdir), speed * torch::sin(vdir)}, -1);
 
-  const Tensor fut = out.future;  // [B, N, F, 5]
+  const Tensor fut = out.future;                    // [B, N, F, 5]
   const Tensor fut_pos = to_ego_frame(fut, pose0);  // [B, N, F, 2]
   a.position = torch::cat({pose0.narrow(-1, 0, 2).unsqueeze(2), fut_pos}, 2);
   a.heading = torch::cat({h0.unsqueeze(2), wrap(h0.unsqueeze(2) + fut.select(-1, 2))}, 2);
@@ -167,7 +171,8 @@ ReconstructionErrors reconstruction_errors(const DecodedAgents& a, const tensor:
                                            const tensor::Targets& t) {
   torch::NoGradGuard no_grad;
   const Tensor truth = torch::cat({t.pose0.narrow(-1, 0, 2).unsqueeze(2), to_ego_frame(t.future, t.pose0)}, 2);
-  const Tensor mask = torch::cat({in.vehicle_mask.unsqueeze(-1), t.future_mask.logical_and(in.vehicle_mask.unsqueeze(-1))}, 2);
+  const Tensor mask =
+      torch::cat({in.vehicle_mask.unsqueeze(-1), t.future_mask.logical_and(in.vehicle_mask.unsqueeze(-1))}, 2);
   const Tensor dist = (a.position - truth).pow(2).sum(-1).sqrt();  // [B, N, T]
   const Tensor m = mask.to(dist.dtype());
   ReconstructionErrors e;

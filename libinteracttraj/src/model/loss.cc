@@ -29,7 +29,7 @@ Tensor normalised(const Tensor& v, const Tensor& mask, const LossNormalisation* 
 Tensor relative_distance_valid(const Tensor& future_mask, const Tensor& vehicle_mask) {
   const int64_t F = future_mask.size(2);
   Tensor valid = future_mask.select(2, F - 1).logical_and(vehicle_mask);
-  valid = valid.logical_and(valid.narrow(1, 0, 1));           // the ego valid at the last step too
+  valid = valid.logical_and(valid.narrow(1, 0, 1));  // the ego valid at the last step too
   valid = valid.clone();
   valid.select(1, 0).fill_(false);  // no ego-to-ego term
   return valid;
@@ -38,7 +38,7 @@ Tensor relative_distance_valid(const Tensor& future_mask, const Tensor& vehicle_
 Tensor relative_distance_impl(const Tensor& pred_future, const Tensor& target_future, const Tensor& pose0,
                               const Tensor& future_mask, const Tensor& vehicle_mask, const LossNormalisation* norm) {
   const int64_t F = pred_future.size(2);
-  const Tensor pred_last = to_ego_frame(pred_future.narrow(2, F - 1, 1), pose0).squeeze(2);    // [B, N, 2]
+  const Tensor pred_last = to_ego_frame(pred_future.narrow(2, F - 1, 1), pose0).squeeze(2);  // [B, N, 2]
   const Tensor true_last = to_ego_frame(target_future.narrow(2, F - 1, 1), pose0).squeeze(2);
   const Tensor d_hat = pred_last - pred_last.narrow(1, 0, 1);
   const Tensor d = true_last - true_last.narrow(1, 0, 1);
@@ -78,8 +78,8 @@ LossTerms compute_loss(const DecoderOutput& out, const tensor::DecoderInput& in,
     } else {
       const Tensor denom = norm->denominators.select(0, 0).to(logits.options()).clamp_min(1.0);
       r.terms["start_segment"] =
-          torch::nn::functional::cross_entropy(logits, labels,
-                                               torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kSum)) *
+          torch::nn::functional::cross_entropy(
+              logits, labels, torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kSum)) *
           norm->scale / denom;
     }
   }
@@ -107,8 +107,8 @@ LossTerms compute_loss(const DecoderOutput& out, const tensor::DecoderInput& in,
     } else {
       const Tensor denom = norm->denominators.select(0, 0).to(mode_logits.options()).clamp_min(1.0);
       r.terms["mode_classification"] =
-          torch::nn::functional::cross_entropy(mode_logits, winners,
-                                               torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kSum)) *
+          torch::nn::functional::cross_entropy(
+              mode_logits, winners, torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kSum)) *
           norm->scale / denom;
     }
   }
@@ -120,11 +120,17 @@ LossTerms compute_loss(const DecoderOutput& out, const tensor::DecoderInput& in,
       normalised((future.narrow(-1, 3, 2) - t.future.narrow(-1, 3, 2)).pow(2).sum(-1), step_mask, norm, 1);
   r.terms["relative_distance"] = relative_distance_impl(future, t.future, t.pose0, t.future_mask, valid, norm);
 
-  const std::map<std::string, double> weight = {
-      {"start_segment", w.start_segment}, {"position", w.position}, {"box", w.box}, {"heading", w.heading},
-      {"speed", w.speed}, {"velocity_heading", w.velocity_heading}, {"trajectory", w.trajectory},
-      {"trajectory_heading", w.trajectory_heading}, {"trajectory_velocity", w.trajectory_velocity},
-      {"relative_distance", w.relative_distance}, {"mode_classification", w.mode_classification}};
+  const std::map<std::string, double> weight = {{"start_segment", w.start_segment},
+                                                {"position", w.position},
+                                                {"box", w.box},
+                                                {"heading", w.heading},
+                                                {"speed", w.speed},
+                                                {"velocity_heading", w.velocity_heading},
+                                                {"trajectory", w.trajectory},
+                                                {"trajectory_heading", w.trajectory_heading},
+                                                {"trajectory_velocity", w.trajectory_velocity},
+                                                {"relative_distance", w.relative_distance},
+                                                {"mode_classification", w.mode_classification}};
   r.total = torch::zeros({}, out.speed.options());
   for (const auto& [name, term] : r.terms) r.total = r.total + weight.at(name) * term;
   return r;

@@ -41,8 +41,7 @@ Agreement compare_codes(const codes::SceneCodes& requested, const codes::SceneCo
       a.types_agree += 1;
     } else {
       a.mismatches.push_back(itraj::format(
-          "V%zu type: asked %s, drawn %s", i + 1,
-          codes::to_string(static_cast<codes::TrajectoryType>(rt)),
+          "V%zu type: asked %s, drawn %s", i + 1, codes::to_string(static_cast<codes::TrajectoryType>(rt)),
           dt >= 0 ? codes::to_string(static_cast<codes::TrajectoryType>(dt)) : "none"));
     }
     for (int k = 0; k < codes::kNumSpeedSamples; ++k) {
@@ -59,19 +58,17 @@ Agreement compare_codes(const codes::SceneCodes& requested, const codes::SceneCo
     if (rp == dp) {
       a.final_regions_agree += 1;
     } else {
-      a.mismatches.push_back(
-          itraj::format("I%zu final region: asked %d, drawn %d", i + 1, rp, dp));
+      a.mismatches.push_back(itraj::format("I%zu final region: asked %d, drawn %d", i + 1, rp, dp));
     }
   }
   if (requested.vehicles.size() != drawn.vehicles.size()) {
-    a.mismatches.push_back(itraj::format("rows: asked %zu vehicles, Psi finds %zu",
-                                         requested.vehicles.size(), drawn.vehicles.size()));
+    a.mismatches.push_back(
+        itraj::format("rows: asked %zu vehicles, Psi finds %zu", requested.vehicles.size(), drawn.vehicles.size()));
   }
   return a;
 }
 
-CodesToScene scene_from_codes(const codes::SceneCodes& requested, const PipelineOptions& options,
-                              int junction_arms) {
+CodesToScene scene_from_codes(const codes::SceneCodes& requested, const PipelineOptions& options, int junction_arms) {
   options.validate();
   ITRAJ_CHECK(!requested.vehicles.empty(), "pipeline: the codes have no vehicle row");
   CodesToScene out;
@@ -79,8 +76,7 @@ CodesToScene scene_from_codes(const codes::SceneCodes& requested, const Pipeline
   scene::Map map;
   if (options.map_source == MapSource::kProcedural) {
     mapgen::BuildOptions b = options.build;
-    if (junction_arms == 3 && requested.map.has_intersection() &&
-        b.junction == mapgen::JunctionShape::kFourWay) {
+    if (junction_arms == 3 && requested.map.has_intersection() && b.junction == mapgen::JunctionShape::kFourWay) {
       // A T-junction: the crossing road on the side that has lanes flowing away from the ego's
       // road... both directions exist on a two-way crossing road, so the text's "T" means the
       // ego's road ends at it.
@@ -91,19 +87,17 @@ CodesToScene scene_from_codes(const codes::SceneCodes& requested, const Pipeline
     }
     const std::string why = mapgen::why_not_buildable(requested.map, options.codes, b);
     ITRAJ_CHECK(why.empty(), "pipeline: cannot build a road for map code [%d, %d, %d, %d, %d, %d]: %s",
-                requested.map.same_direction_lanes, requested.map.opposite_lanes,
-                requested.map.perpendicular_up_lanes, requested.map.perpendicular_down_lanes,
-                requested.map.intersection_distance, requested.map.ego_lane, why.c_str());
+                requested.map.same_direction_lanes, requested.map.opposite_lanes, requested.map.perpendicular_up_lanes,
+                requested.map.perpendicular_down_lanes, requested.map.intersection_distance, requested.map.ego_lane,
+                why.c_str());
     map = mapgen::build_map(requested.map, options.codes, b);
     out.map_description = std::string("procedural ") +
-                          (requested.map.has_intersection() ? mapgen::to_string(b.junction)
-                                                            : "straight road");
+                          (requested.map.has_intersection() ? mapgen::to_string(b.junction) : "straight road");
   } else {
     const mapgen::MapLibrary library(options.map_library);
     mapgen::RetrievedMap r = library.nearest(requested.map);
     map = std::move(r.map);
-    out.map_description = itraj::format("library '%s' entry %lld (distance %.2f)",
-                                        options.map_library.c_str(),
+    out.map_description = itraj::format("library '%s' entry %lld (distance %.2f)", options.map_library.c_str(),
                                         static_cast<long long>(r.index), r.distance);
   }
   out.generator = options.instance ? options.instance->name() : options.generator;

@@ -7,8 +7,7 @@
 namespace itraj::scene {
 
 void TrajectorySet::resize(int agents, int steps) {
-  ITRAJ_CHECK(agents >= 0 && steps >= 0, "TrajectorySet: shape must be non-negative, found %d x %d",
-              agents, steps);
+  ITRAJ_CHECK(agents >= 0 && steps >= 0, "TrajectorySet: shape must be non-negative, found %d x %d", agents, steps);
   num_agents = agents;
   num_steps = steps;
   const size_t n = static_cast<size_t>(agents) * static_cast<size_t>(steps);
@@ -27,13 +26,13 @@ TrajectoryView TrajectorySet::view(int agent) const {
 }
 
 void TrajectorySet::validate(const char* where) const {
-  ITRAJ_CHECK(num_agents >= 0 && num_steps >= 0, "%s: TrajectorySet shape %d x %d is negative",
-              where, num_agents, num_steps);
+  ITRAJ_CHECK(num_agents >= 0 && num_steps >= 0, "%s: TrajectorySet shape %d x %d is negative", where, num_agents,
+              num_steps);
   const size_t n = static_cast<size_t>(num_agents) * static_cast<size_t>(num_steps);
   const struct {
     const char* name;
     size_t size;
-  } per_step[] = {{"x", x.size()}, {"y", y.size()}, {"heading", heading.size()},
+  } per_step[] = {{"x", x.size()},   {"y", y.size()},   {"heading", heading.size()},
                   {"vx", vx.size()}, {"vy", vy.size()}, {"valid", valid.size()}};
   for (const auto& f : per_step) {
     ITRAJ_CHECK(f.size == n, "%s: TrajectorySet.%s has %zu elements, expected num_agents*num_steps = %d*%d = %zu",
@@ -42,23 +41,21 @@ void TrajectorySet::validate(const char* where) const {
   const struct {
     const char* name;
     size_t size;
-  } per_agent[] = {{"length", length.size()}, {"width", width.size()}, {"id", id.size()},
-                   {"source", source.size()}};
+  } per_agent[] = {{"length", length.size()}, {"width", width.size()}, {"id", id.size()}, {"source", source.size()}};
   for (const auto& f : per_agent) {
     ITRAJ_CHECK(f.size == static_cast<size_t>(num_agents),
-                "%s: TrajectorySet.%s has %zu elements, expected num_agents = %d", where, f.name,
-                f.size, num_agents);
+                "%s: TrajectorySet.%s has %zu elements, expected num_agents = %d", where, f.name, f.size, num_agents);
   }
   for (int a = 0; a < num_agents; ++a) {
     const size_t ua = static_cast<size_t>(a);
     ITRAJ_CHECK(std::isfinite(length[ua]) && std::isfinite(width[ua]) && length[ua] >= 0 && width[ua] >= 0,
-                "%s: agent row %d: box size must be finite and >= 0, found length %g width %g", where,
-                a, length[ua], width[ua]);
+                "%s: agent row %d: box size must be finite and >= 0, found length %g width %g", where, a, length[ua],
+                width[ua]);
     for (int t = 0; t < num_steps; ++t) {
       const size_t i = at(a, t);
       if (!valid[i]) continue;
-      if (std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(heading[i]) &&
-          std::isfinite(vx[i]) && std::isfinite(vy[i])) {
+      if (std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(heading[i]) && std::isfinite(vx[i]) &&
+          std::isfinite(vy[i])) {
         continue;
       }
       const struct {
@@ -67,8 +64,8 @@ void TrajectorySet::validate(const char* where) const {
       } fields[] = {{"x", x[i]}, {"y", y[i]}, {"heading", heading[i]}, {"vx", vx[i]}, {"vy", vy[i]}};
       for (const auto& f : fields) {
         ITRAJ_CHECK(std::isfinite(f.value),
-                    "%s: agent row %d (scene agent %d) step %d: valid state has a non-finite %s (%g)",
-                    where, a, source[ua], t, f.name, f.value);
+                    "%s: agent row %d (scene agent %d) step %d: valid state has a non-finite %s (%g)", where, a,
+                    source[ua], t, f.name, f.value);
       }
     }
   }
@@ -85,8 +82,7 @@ bool passes(const Agent& a, const TrajectoryExtractOptions& o) {
 }
 }  // namespace
 
-void extract_trajectories(const Scene& scene, const TrajectoryExtractOptions& options,
-                          TrajectorySet* out) {
+void extract_trajectories(const Scene& scene, const TrajectoryExtractOptions& options, TrajectorySet* out) {
   ITRAJ_ASSERT(out != nullptr);
   const int n_agents = static_cast<int>(scene.agents.size());
   const int T = scene.num_steps;
@@ -102,8 +98,7 @@ void extract_trajectories(const Scene& scene, const TrajectoryExtractOptions& op
     const Agent& a = scene.agents[static_cast<size_t>(i)];
     ITRAJ_CHECK(static_cast<int>(a.states.size()) == T,
                 "metrics: scene %s agent %d (id %lld) has %zu states, expected num_steps = %d",
-                scene.provenance.scenario_id.c_str(), i, static_cast<long long>(a.id),
-                a.states.size(), T);
+                scene.provenance.scenario_id.c_str(), i, static_cast<long long>(a.id), a.states.size(), T);
     const size_t ur = static_cast<size_t>(r);
     out->length[ur] = a.length_m;
     out->width[ur] = a.width_m;

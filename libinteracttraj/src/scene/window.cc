@@ -20,9 +20,7 @@ void WindowOptions::validate() const {
 
 namespace {
 
-int32_t steps_of(double seconds, double dt) {
-  return static_cast<int32_t>(std::lround(seconds / dt));
-}
+int32_t steps_of(double seconds, double dt) { return static_cast<int32_t>(std::lround(seconds / dt)); }
 
 std::vector<Vec2> transform_points(const std::vector<Vec2>& pts, const Transform2d& tf) {
   std::vector<Vec2> out;
@@ -110,14 +108,12 @@ Scene cut_window(const Scene& source, int32_t start, const WindowOptions& option
   options.validate();
   if (ego < 0) ego = source.ego_index;
   const int32_t len = steps_of(options.window_s, source.dt_s);
-  ITRAJ_CHECK(len >= 1, "window: window_s %g is shorter than one step of %g s", options.window_s,
-              source.dt_s);
-  ITRAJ_CHECK(start >= 0 && start + len <= source.num_steps,
-              "scenario '%s': window [%d, %d) does not fit in %d steps",
+  ITRAJ_CHECK(len >= 1, "window: window_s %g is shorter than one step of %g s", options.window_s, source.dt_s);
+  ITRAJ_CHECK(start >= 0 && start + len <= source.num_steps, "scenario '%s': window [%d, %d) does not fit in %d steps",
               source.provenance.scenario_id.c_str(), start, start + len, source.num_steps);
   ITRAJ_CHECK(ego >= 0 && ego < static_cast<int32_t>(source.agents.size()),
-              "scenario '%s': ego index %d out of range [0, %zu)",
-              source.provenance.scenario_id.c_str(), ego, source.agents.size());
+              "scenario '%s': ego index %d out of range [0, %zu)", source.provenance.scenario_id.c_str(), ego,
+              source.agents.size());
   const AgentState& e0 = source.agents[static_cast<size_t>(ego)].states[static_cast<size_t>(start)];
   ITRAJ_CHECK(e0.valid, "scenario '%s': ego (agent %d) is not valid at window start step %d",
               source.provenance.scenario_id.c_str(), ego, start);
@@ -246,11 +242,13 @@ Scene cut_window(const Scene& source, int32_t start, const WindowOptions& option
   }
 
   // Agents and signals into the ego frame (the map is already there).
-  Scene moved = transform_scene([&] {
-    Scene t = w;
-    t.map = Map{};
-    return t;
-  }(), tf);
+  Scene moved = transform_scene(
+      [&] {
+        Scene t = w;
+        t.map = Map{};
+        return t;
+      }(),
+      tf);
   moved.map = std::move(w.map);
   moved.labels = std::move(w.labels);
   moved.frame = FrameKind::kEgoAtWindowStart;

@@ -22,12 +22,11 @@ namespace {
 // A bounds-checked cursor over a byte buffer with a switchable byte order.
 class Cursor {
  public:
-  Cursor(const uint8_t* data, size_t size, const std::string& where)
-      : data_(data), size_(size), where_(where) {}
+  Cursor(const uint8_t* data, size_t size, const std::string& where) : data_(data), size_(size), where_(where) {}
 
   void need(size_t n) const {
-    ITRAJ_CHECK(n <= size_ - pos_, "%s: geometry truncated at byte %zu (needs %zu more, %zu left)",
-                where_.c_str(), pos_, n, size_ - pos_);
+    ITRAJ_CHECK(n <= size_ - pos_, "%s: geometry truncated at byte %zu (needs %zu more, %zu left)", where_.c_str(),
+                pos_, n, size_ - pos_);
   }
   uint8_t u8() {
     need(1);
@@ -82,8 +81,7 @@ struct TypeCode {
 TypeCode read_header(Cursor& c) {
   const size_t at = c.pos();
   const uint8_t order = c.u8();
-  ITRAJ_CHECK(order <= 1, "%s: WKB byte-order byte at offset %zu is %u, expected 0 or 1",
-              c.where().c_str(), at, order);
+  ITRAJ_CHECK(order <= 1, "%s: WKB byte-order byte at offset %zu is %u, expected 0 or 1", c.where().c_str(), at, order);
   c.set_little(order == 1);
   uint32_t code = c.u32();
   TypeCode t;
@@ -96,8 +94,7 @@ TypeCode read_header(Cursor& c) {
   // ISO offsets.
   const uint32_t dims = code / 1000;
   const uint32_t base = code % 1000;
-  ITRAJ_CHECK(dims <= 3, "%s: WKB type %u at offset %zu is not a known ISO/EWKB code",
-              c.where().c_str(), code, at);
+  ITRAJ_CHECK(dims <= 3, "%s: WKB type %u at offset %zu is not a known ISO/EWKB code", c.where().c_str(), code, at);
   if (dims == 1 || dims == 3) t.z = true;
   if (dims == 2 || dims == 3) t.m = true;
   ITRAJ_CHECK(base >= 1 && base <= 6,
@@ -111,8 +108,8 @@ TypeCode read_header(Cursor& c) {
 std::vector<Vec2> read_points(Cursor& c, const TypeCode& t, uint32_t n) {
   const size_t stride = 8 * (2 + (t.z ? 1 : 0) + (t.m ? 1 : 0));
   ITRAJ_CHECK(static_cast<uint64_t>(n) * stride <= c.left(),
-              "%s: geometry truncated: %u points of %zu bytes need %llu bytes, %zu left",
-              c.where().c_str(), n, stride, static_cast<unsigned long long>(n) * stride, c.left());
+              "%s: geometry truncated: %u points of %zu bytes need %llu bytes, %zu left", c.where().c_str(), n, stride,
+              static_cast<unsigned long long>(n) * stride, c.left());
   std::vector<Vec2> pts;
   pts.reserve(n);
   for (uint32_t i = 0; i < n; ++i) {
@@ -141,8 +138,8 @@ std::vector<std::vector<Vec2>> read_simple(Cursor& c, const TypeCode& t) {
     case WkbType::kPolygon: {
       const uint32_t num_rings = c.u32();
       ITRAJ_CHECK(static_cast<uint64_t>(num_rings) * 4 <= c.left(),
-                  "%s: geometry truncated: polygon claims %u rings, %zu bytes left",
-                  c.where().c_str(), num_rings, c.left());
+                  "%s: geometry truncated: polygon claims %u rings, %zu bytes left", c.where().c_str(), num_rings,
+                  c.left());
       for (uint32_t r = 0; r < num_rings; ++r) rings.push_back(read_points(c, t, c.u32()));
       break;
     }
@@ -168,20 +165,17 @@ WkbGeometry parse_wkb(const uint8_t* data, size_t size, const std::string& where
     const WkbType member_type = static_cast<WkbType>(base - 3);
     const uint32_t n = c.u32();
     ITRAJ_CHECK(static_cast<uint64_t>(n) * 5 <= c.left(),
-                "%s: geometry truncated: multi-geometry claims %u members, %zu bytes left",
-                where.c_str(), n, c.left());
+                "%s: geometry truncated: multi-geometry claims %u members, %zu bytes left", where.c_str(), n, c.left());
     for (uint32_t i = 0; i < n; ++i) {
       const size_t at = c.pos();
       const TypeCode mt = read_header(c);  // each member carries its own byte order
       ITRAJ_CHECK(mt.base == member_type,
-                  "%s: member %u of a Multi* geometry (offset %zu) has WKB type %u, expected %u",
-                  where.c_str(), i, at, static_cast<unsigned>(mt.base),
-                  static_cast<unsigned>(member_type));
+                  "%s: member %u of a Multi* geometry (offset %zu) has WKB type %u, expected %u", where.c_str(), i, at,
+                  static_cast<unsigned>(mt.base), static_cast<unsigned>(member_type));
       g.parts.push_back(read_simple(c, mt));
     }
   }
-  ITRAJ_CHECK(c.left() == 0, "%s: %zu trailing bytes after the WKB geometry", where.c_str(),
-              c.left());
+  ITRAJ_CHECK(c.left() == 0, "%s: %zu trailing bytes after the WKB geometry", where.c_str(), c.left());
   return g;
 }
 
@@ -190,23 +184,22 @@ GpkgGeometry parse_gpkg_geometry(const uint8_t* data, size_t size, const std::st
               "%s: not a GeoPackage geometry blob (expected the magic \"GP\" and an 8-byte "
               "header, found %zu bytes)",
               where.c_str(), size);
-  ITRAJ_CHECK(data[2] == 0, "%s: GeoPackage blob version byte is %u, expected 0 (version 1)",
-              where.c_str(), data[2]);
+  ITRAJ_CHECK(data[2] == 0, "%s: GeoPackage blob version byte is %u, expected 0 (version 1)", where.c_str(), data[2]);
   const uint8_t flags = data[3];
-  ITRAJ_CHECK((flags & 0x20) == 0,
-              "%s: GeoPackage blob uses an extended (non-standard) geometry type: unsupported",
+  ITRAJ_CHECK((flags & 0x20) == 0, "%s: GeoPackage blob uses an extended (non-standard) geometry type: unsupported",
               where.c_str());
   const unsigned envelope_kind = (flags >> 1) & 0x7;
   static constexpr size_t kEnvelopeBytes[] = {0, 32, 48, 48, 64};
-  ITRAJ_CHECK(envelope_kind <= 4, "%s: GeoPackage blob envelope indicator %u, expected 0-4",
-              where.c_str(), envelope_kind);
+  ITRAJ_CHECK(envelope_kind <= 4, "%s: GeoPackage blob envelope indicator %u, expected 0-4", where.c_str(),
+              envelope_kind);
   const bool little = (flags & 0x1) != 0;
   uint32_t srs = 0;
-  for (int i = 0; i < 4; ++i)
-    srs |= static_cast<uint32_t>(data[4 + (little ? i : 3 - i)]) << (8 * i);
+  for (int i = 0; i < 4; ++i) srs |= static_cast<uint32_t>(data[4 + (little ? i : 3 - i)]) << (8 * i);
   const size_t header = 8 + kEnvelopeBytes[envelope_kind];
-  ITRAJ_CHECK(size >= header, "%s: GeoPackage blob truncated: header with envelope needs %zu "
-              "bytes, found %zu", where.c_str(), header, size);
+  ITRAJ_CHECK(size >= header,
+              "%s: GeoPackage blob truncated: header with envelope needs %zu "
+              "bytes, found %zu",
+              where.c_str(), header, size);
   GpkgGeometry out;
   out.srs_id = static_cast<int32_t>(srs);
   out.empty = (flags & 0x10) != 0;

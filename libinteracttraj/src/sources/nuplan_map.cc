@@ -32,8 +32,7 @@ const char* const kMapSchema = "the nuPlan map GeoPackage schema";
 // order on both sides (proj_normalize_for_visualization).
 class Reprojector {
  public:
-  Reprojector(const std::string& from, const std::string& to, const std::string& where)
-      : where_(where) {
+  Reprojector(const std::string& from, const std::string& to, const std::string& where) : where_(where) {
     ctx_ = proj_context_create();
     ITRAJ_ASSERT(ctx_ != nullptr);
     proj_log_level(ctx_, PJ_LOG_NONE);
@@ -41,15 +40,14 @@ class Reprojector {
     if (raw == nullptr) {
       const std::string msg = proj_context_errno_string(ctx_, proj_context_errno(ctx_));
       proj_context_destroy(ctx_);
-      ITRAJ_FAIL("%s: PROJ cannot transform from '%s' to '%s': %s", where.c_str(), from.c_str(),
-                 to.c_str(), msg.c_str());
+      ITRAJ_FAIL("%s: PROJ cannot transform from '%s' to '%s': %s", where.c_str(), from.c_str(), to.c_str(),
+                 msg.c_str());
     }
     pj_ = proj_normalize_for_visualization(ctx_, raw);
     proj_destroy(raw);
     if (pj_ == nullptr) {
       proj_context_destroy(ctx_);
-      ITRAJ_FAIL("%s: PROJ cannot normalise the axis order of '%s' -> '%s'", where.c_str(),
-                 from.c_str(), to.c_str());
+      ITRAJ_FAIL("%s: PROJ cannot normalise the axis order of '%s' -> '%s'", where.c_str(), from.c_str(), to.c_str());
     }
   }
   ~Reprojector() {
@@ -68,8 +66,8 @@ class Reprojector {
     proj_trans_generic(pj_, PJ_FWD, x, stride, n, y, stride, n, nullptr, 0, 0, nullptr, 0, 0);
     for (const Vec2& p : *pts) {
       ITRAJ_CHECK(std::isfinite(p.x) && std::isfinite(p.y) && std::abs(p.x) < 1e20,
-                  "%s: %s: a point could not be reprojected (PROJ: %s)", where_.c_str(),
-                  what.c_str(), proj_context_errno_string(ctx_, proj_context_errno(ctx_)));
+                  "%s: %s: a point could not be reprojected (PROJ: %s)", where_.c_str(), what.c_str(),
+                  proj_context_errno_string(ctx_, proj_context_errno(ctx_)));
     }
   }
 
@@ -91,14 +89,14 @@ Layer layer_info(const Db& db, const std::string& table) {
          "FROM gpkg_geometry_columns g LEFT JOIN gpkg_spatial_ref_sys s ON s.srs_id = g.srs_id "
          "WHERE lower(g.table_name) = lower(?1)");
   s.bind_text(1, table);
-  ITRAJ_CHECK(s.step(), "%s: layer '%s' has no row in gpkg_geometry_columns (expected %s)",
-              db.path().c_str(), table.c_str(), kMapSchema);
+  ITRAJ_CHECK(s.step(), "%s: layer '%s' has no row in gpkg_geometry_columns (expected %s)", db.path().c_str(),
+              table.c_str(), kMapSchema);
   Layer l;
   l.geometry_column = s.text(0);
   const int64_t srs_id = s.int64(1);
   ITRAJ_CHECK(!s.is_null(2) || !s.is_null(4),
-              "%s: layer '%s' uses srs_id %lld, which has no row in gpkg_spatial_ref_sys",
-              db.path().c_str(), table.c_str(), static_cast<long long>(srs_id));
+              "%s: layer '%s' uses srs_id %lld, which has no row in gpkg_spatial_ref_sys", db.path().c_str(),
+              table.c_str(), static_cast<long long>(srs_id));
   std::string org = s.text(2);
   std::transform(org.begin(), org.end(), org.begin(),
                  [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
@@ -108,8 +106,8 @@ Layer layer_info(const Db& db, const std::string& table) {
     l.crs = "EPSG:" + std::to_string(code);
   } else {
     ITRAJ_CHECK(!definition.empty() && definition != "undefined",
-                "%s: layer '%s' has an undefined CRS (srs_id %lld): cannot reproject it",
-                db.path().c_str(), table.c_str(), static_cast<long long>(srs_id));
+                "%s: layer '%s' has an undefined CRS (srs_id %lld): cannot reproject it", db.path().c_str(),
+                table.c_str(), static_cast<long long>(srs_id));
     l.crs = definition;
   }
   return l;
@@ -151,8 +149,7 @@ bool inside_rings(const std::vector<std::vector<Vec2>>& rings, Vec2 p) {
     const size_t n = ring.size();
     for (size_t i = 0, j = n - 1; i < n; j = i++) {
       const Vec2 a = ring[i], b = ring[j];
-      if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x)
-        inside = !inside;
+      if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
     }
   }
   return inside;
@@ -164,8 +161,7 @@ void nuplan_detail::prune_lane_links(scene::Map* map) {
   std::set<int64_t> ids;
   for (const auto& l : map->lanes) ids.insert(l.id);
   auto keep = [&](std::vector<int64_t>* v) {
-    v->erase(std::remove_if(v->begin(), v->end(), [&](int64_t id) { return ids.count(id) == 0; }),
-             v->end());
+    v->erase(std::remove_if(v->begin(), v->end(), [&](int64_t id) { return ids.count(id) == 0; }), v->end());
     std::sort(v->begin(), v->end());
     v->erase(std::unique(v->begin(), v->end()), v->end());
   };
@@ -179,8 +175,7 @@ scene::Map read_nuplan_map(const std::string& gpkg_path) {
   Db db(gpkg_path, "nuPlan map GeoPackage (map.gpkg)");
   const std::string& file = db.path();
   db.require("gpkg_geometry_columns", {"table_name", "column_name", "srs_id"}, kMapSchema);
-  db.require("gpkg_spatial_ref_sys",
-             {"srs_id", "organization", "organization_coordsys_id", "definition"}, kMapSchema);
+  db.require("gpkg_spatial_ref_sys", {"srs_id", "organization", "organization_coordsys_id", "definition"}, kMapSchema);
   db.require("meta", {"key", "value"}, kMapSchema);
   db.require("baseline_paths", {"lane_fid", "lane_connector_fid"}, kMapSchema);
   db.require("lane_connectors", {"fid", "exit_lane_fid", "entry_lane_fid"}, kMapSchema);
@@ -240,8 +235,8 @@ scene::Map read_nuplan_map(const std::string& gpkg_path) {
       auto g = row_geometry(s, 1, file + ": " + what);
       if (!g) continue;
       ITRAJ_CHECK(g->type == WkbType::kPolygon || g->type == WkbType::kMultiPolygon,
-                  "%s: %s: expected a Polygon or MultiPolygon, found WKB type %u", file.c_str(),
-                  what.c_str(), static_cast<unsigned>(g->type));
+                  "%s: %s: expected a Polygon or MultiPolygon, found WKB type %u", file.c_str(), what.c_str(),
+                  static_cast<unsigned>(g->type));
       for (auto& member : g->parts) {
         if (rp != nullptr)
           for (auto& ring : member) rp->apply(&ring, what);
@@ -300,9 +295,8 @@ scene::Map read_nuplan_map(const std::string& gpkg_path) {
   {
     const bool has_speed = db.has_column("lane_connectors", "speed_limit_mps");
     const bool has_intersection = db.has_column("lane_connectors", "intersection_fid");
-    Stmt s(db, std::string("SELECT fid, exit_lane_fid, entry_lane_fid, ") +
-                   (has_speed ? "speed_limit_mps" : "NULL") + ", " +
-                   (has_intersection ? "intersection_fid" : "NULL") + " FROM lane_connectors");
+    Stmt s(db, std::string("SELECT fid, exit_lane_fid, entry_lane_fid, ") + (has_speed ? "speed_limit_mps" : "NULL") +
+                   ", " + (has_intersection ? "intersection_fid" : "NULL") + " FROM lane_connectors");
     while (s.step()) {
       const int64_t fid = s.int64(0);
       auto line = connector_lines.find(fid);
@@ -315,8 +309,8 @@ scene::Map read_nuplan_map(const std::string& gpkg_path) {
       c.is_junction_internal = true;
       c.centerline = std::move(line->second);
       const double half = geometry::polyline_length(c.centerline) / 2.0;
-      c.interpolating = optional_id(s, 4).has_value() ||
-                        in_intersection(geometry::interpolate_at(c.centerline, half).point);
+      c.interpolating =
+          optional_id(s, 4).has_value() || in_intersection(geometry::interpolate_at(c.centerline, half).point);
       if (const auto from = optional_id(s, 1)) {
         c.entry_lanes.push_back(*from);
         auto it = lane_index.find(*from);
@@ -330,8 +324,7 @@ scene::Map read_nuplan_map(const std::string& gpkg_path) {
       map.lanes.push_back(std::move(c));
     }
   }
-  std::sort(map.lanes.begin(), map.lanes.end(),
-            [](const scene::Lane& a, const scene::Lane& b) { return a.id < b.id; });
+  std::sort(map.lanes.begin(), map.lanes.end(), [](const scene::Lane& a, const scene::Lane& b) { return a.id < b.id; });
   nuplan_detail::prune_lane_links(&map);
   map.areas = std::move(crosswalks);
   return map;

@@ -41,8 +41,8 @@ struct SceneRow {
 // A token column of the current row: must be a non-empty BLOB.
 std::string token_at(const Stmt& s, int col, const Db& db, const char* table, const char* column) {
   ITRAJ_CHECK(s.is_blob(col) && s.blob_size(col) > 0,
-              "%s: %s.%s holds a value that is not a token (expected an 8-byte BLOB)",
-              db.path().c_str(), table, column);
+              "%s: %s.%s holds a value that is not a token (expected an 8-byte BLOB)", db.path().c_str(), table,
+              column);
   return s.blob(col);
 }
 
@@ -70,8 +70,7 @@ std::vector<SceneRow> load_scenes(const Db& db) {
     if (s.is_null(2)) continue;  // a lidar_pc outside every scene
     auto it = index.find(token_at(s, 2, db, "lidar_pc", "scene_token"));
     if (it == index.end()) continue;
-    ITRAJ_CHECK(!s.is_null(3), "%s: lidar_pc.timestamp is NULL (expected Unix microseconds)",
-                db.path().c_str());
+    ITRAJ_CHECK(!s.is_null(3), "%s: lidar_pc.timestamp is NULL (expected Unix microseconds)", db.path().c_str());
     Frame f;
     f.token = token_at(s, 0, db, "lidar_pc", "token");
     f.ego_pose_token = token_at(s, 1, db, "lidar_pc", "ego_pose_token");
@@ -109,8 +108,8 @@ using SlotMap = std::unordered_map<std::string, Slot>;  // lidar_pc token -> slo
 // `columns` must start with lidar_pc_token. Uses one indexed lookup per frame when `indexed`,
 // else one sequential pass over the table.
 template <typename RowFn>
-void scan_by_frames(const Db& db, const std::string& table, const std::string& columns,
-                    bool indexed, const SlotMap& slots, RowFn&& row) {
+void scan_by_frames(const Db& db, const std::string& table, const std::string& columns, bool indexed,
+                    const SlotMap& slots, RowFn&& row) {
   if (indexed) {
     Stmt s(db, "SELECT " + columns + " FROM " + table + " WHERE lidar_pc_token = ?1");
     for (const auto& [token, slot] : slots) {
@@ -149,8 +148,10 @@ bool segment_meets_box(Vec2 a, Vec2 b, Vec2 lo, Vec2 hi) {
       continue;
     }
     const double r = q[i] / p[i];
-    if (p[i] < 0.0) t0 = std::max(t0, r);
-    else t1 = std::min(t1, r);
+    if (p[i] < 0.0)
+      t0 = std::max(t0, r);
+    else
+      t1 = std::min(t1, r);
     if (t0 > t1) return false;
   }
   return true;
@@ -168,9 +169,8 @@ scene::Map crop(const scene::Map& full, Vec2 lo, Vec2 hi) {
   }
   nuplan_detail::prune_lane_links(&out);
   for (const auto& a : full.areas) {
-    const bool near = std::any_of(a.polygon.begin(), a.polygon.end(), [&](Vec2 p) {
-      return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y;
-    });
+    const bool near = std::any_of(a.polygon.begin(), a.polygon.end(),
+                                  [&](Vec2 p) { return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y; });
     if (near) out.areas.push_back(a);
   }
   return out;
@@ -193,19 +193,14 @@ class LogReader {
  public:
   explicit LogReader(const NuplanOptions& o) : o_(o), db_(o.db_path, kLogKind) {
     require_scene_tables(db_);
-    db_.require("ego_pose",
-                {"token", "x", "y", "qw", "qx", "qy", "qz", "vx", "vy", "angular_rate_z"},
-                kLogSchema);
+    db_.require("ego_pose", {"token", "x", "y", "qw", "qx", "qy", "qz", "vx", "vy", "angular_rate_z"}, kLogSchema);
     db_.require("lidar_box",
-                {"lidar_pc_token", "track_token", "x", "y", "yaw", "vx", "vy", "width", "length",
-                 "height"},
+                {"lidar_pc_token", "track_token", "x", "y", "yaw", "vx", "vy", "width", "length", "height"},
                 kLogSchema);
     db_.require("track", {"token", "category_token", "width", "length", "height"}, kLogSchema);
     db_.require("category", {"token", "name"}, kLogSchema);
     has_lights_ = db_.has_table("traffic_light_status");
-    if (has_lights_)
-      db_.require("traffic_light_status", {"lidar_pc_token", "lane_connector_id", "status"},
-                  kLogSchema);
+    if (has_lights_) db_.require("traffic_light_status", {"lidar_pc_token", "lane_connector_id", "status"}, kLogSchema);
     boxes_indexed_ = db_.has_index_on("lidar_box", "lidar_pc_token");
     lights_indexed_ = has_lights_ && db_.has_index_on("traffic_light_status", "lidar_pc_token");
     dt_us_ = std::llround(o.dt_s * 1e6);
@@ -260,12 +255,10 @@ class LogReader {
                   "%s: scene token '%s' is not hex (expected e.g. 16 hex digits for an 8-byte "
                   "token)",
                   db_.path().c_str(), hex.c_str());
-      auto it = std::find_if(all.begin(), all.end(),
-                             [&](const SceneRow& s) { return s.token == bytes; });
-      ITRAJ_CHECK(it != all.end(), "%s: no scene with token %s in table 'scene'",
-                  db_.path().c_str(), to_hex(bytes).c_str());
-      ITRAJ_CHECK(!it->frames.empty(), "%s: scene %s has no lidar_pc rows", db_.path().c_str(),
+      auto it = std::find_if(all.begin(), all.end(), [&](const SceneRow& s) { return s.token == bytes; });
+      ITRAJ_CHECK(it != all.end(), "%s: no scene with token %s in table 'scene'", db_.path().c_str(),
                   to_hex(bytes).c_str());
+      ITRAJ_CHECK(!it->frames.empty(), "%s: scene %s has no lidar_pc rows", db_.path().c_str(), to_hex(bytes).c_str());
       out.push_back(&*it);
     }
     return out;
@@ -278,9 +271,8 @@ class LogReader {
     const int64_t t0 = frames.front().timestamp_us;
     const int64_t span = frames.back().timestamp_us - t0;
     const int64_t steps = span / dt_us_ + 1;
-    ITRAJ_CHECK(steps <= std::numeric_limits<int32_t>::max() / 2,
-                "%s: scene %s spans %lld us, too long for dt %g s", db_.path().c_str(),
-                to_hex(row->token).c_str(), static_cast<long long>(span), o_.dt_s);
+    ITRAJ_CHECK(steps <= std::numeric_limits<int32_t>::max() / 2, "%s: scene %s spans %lld us, too long for dt %g s",
+                db_.path().c_str(), to_hex(row->token).c_str(), static_cast<long long>(span), o_.dt_s);
     const int32_t T = static_cast<int32_t>(steps);
     b->step_frame.assign(static_cast<size_t>(T), -1);
     size_t j = 0;
@@ -324,14 +316,12 @@ class LogReader {
     }
     fill_ego(batch);
     scan_by_frames(db_, "lidar_box", "lidar_pc_token, track_token, x, y, yaw, vx, vy, width, length, height",
-                   boxes_indexed_, slots, [&](const Stmt& s, const Slot& slot) {
-                     add_box(s, slot, &(*batch)[slot.scene]);
-                   });
+                   boxes_indexed_, slots,
+                   [&](const Stmt& s, const Slot& slot) { add_box(s, slot, &(*batch)[slot.scene]); });
     if (has_lights_) {
-      for (auto& b : *batch)
-        b.scene.signals.assign(static_cast<size_t>(b.scene.num_steps), {});
-      scan_by_frames(db_, "traffic_light_status", "lidar_pc_token, lane_connector_id, status",
-                     lights_indexed_, slots, [&](const Stmt& s, const Slot& slot) {
+      for (auto& b : *batch) b.scene.signals.assign(static_cast<size_t>(b.scene.num_steps), {});
+      scan_by_frames(db_, "traffic_light_status", "lidar_pc_token, lane_connector_id, status", lights_indexed_, slots,
+                     [&](const Stmt& s, const Slot& slot) {
                        if (s.is_null(1)) return;
                        scene::SignalLaneState st;
                        st.lane_id = kNuplanConnectorIdOffset + s.int64(1);
@@ -342,8 +332,7 @@ class LogReader {
   }
 
   void fill_ego(std::vector<Building>* batch) {
-    Stmt s(db_,
-           "SELECT x, y, qw, qx, qy, qz, vx, vy, angular_rate_z FROM ego_pose WHERE token = ?1");
+    Stmt s(db_, "SELECT x, y, qw, qx, qy, qz, vx, vy, angular_rate_z FROM ego_pose WHERE token = ?1");
     const double offset = o_.ego_pose_is_rear_axle ? kPacificaRearAxleToCenterM : 0.0;
     for (auto& b : *batch) {
       auto& states = b.scene.agents[0].states;
@@ -352,8 +341,7 @@ class LogReader {
         s.reset();
         s.bind_blob(1, b.row->frames[static_cast<size_t>(b.step_frame[k])].ego_pose_token);
         if (!s.step() || s.is_null(0) || s.is_null(1) || s.is_null(2)) continue;  // no pose
-        const double qw = s.real(2), qx = s.real_or(3, 0.0), qy = s.real_or(4, 0.0),
-                     qz = s.real_or(5, 0.0);
+        const double qw = s.real(2), qx = s.real_or(3, 0.0), qy = s.real_or(4, 0.0), qz = s.real_or(5, 0.0);
         const double yaw = std::atan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz));
         const Vec2 dir{std::cos(yaw), std::sin(yaw)};
         const Vec2 v_local{s.real_or(6, 0.0), s.real_or(7, 0.0)};
@@ -414,8 +402,7 @@ class LogReader {
     std::vector<std::pair<std::string, Building::Track*>> order;
     for (auto& [token, t] : b->tracks) order.emplace_back(token, &t);
     std::sort(order.begin(), order.end(), [](const auto& a, const auto& c) {
-      if (a.second->first_step != c.second->first_step)
-        return a.second->first_step < c.second->first_step;
+      if (a.second->first_step != c.second->first_step) return a.second->first_step < c.second->first_step;
       return a.first < c.first;
     });
     for (auto& [token, t] : order) {
@@ -447,14 +434,10 @@ class LogReader {
         if (l.is_junction_internal && !l.centerline.empty()) stop_points[l.id] = l.centerline.front();
       for (auto& step : s.signals) {
         step.erase(std::remove_if(step.begin(), step.end(),
-                                  [&](const scene::SignalLaneState& x) {
-                                    return stop_points.count(x.lane_id) == 0;
-                                  }),
+                                  [&](const scene::SignalLaneState& x) { return stop_points.count(x.lane_id) == 0; }),
                    step.end());
         for (auto& x : step) x.stop_point = stop_points[x.lane_id];
-        std::sort(step.begin(), step.end(), [](const auto& a, const auto& c) {
-          return a.lane_id < c.lane_id;
-        });
+        std::sort(step.begin(), step.end(), [](const auto& a, const auto& c) { return a.lane_id < c.lane_id; });
       }
     }
     scene::validate(s, db_.path() + ": scene " + s.provenance.scenario_id);
@@ -475,10 +458,9 @@ class LogReader {
 
 void NuplanOptions::validate() const {
   ITRAJ_CHECK(!db_path.empty(), "nuPlan: no log database given (option db_path / --db)");
-  ITRAJ_CHECK(std::isfinite(dt_s) && dt_s >= 1e-3 && dt_s <= 10.0,
-              "nuPlan: dt_s must be in [0.001, 10] s, found %g", dt_s);
-  ITRAJ_CHECK(std::isfinite(map_margin_m), "nuPlan: map_margin_m must be finite, found %g",
-              map_margin_m);
+  ITRAJ_CHECK(std::isfinite(dt_s) && dt_s >= 1e-3 && dt_s <= 10.0, "nuPlan: dt_s must be in [0.001, 10] s, found %g",
+              dt_s);
+  ITRAJ_CHECK(std::isfinite(map_margin_m), "nuPlan: map_margin_m must be finite, found %g", map_margin_m);
 }
 
 std::vector<NuplanSceneInfo> list_nuplan_scenes(const std::string& db_path) {
@@ -503,8 +485,7 @@ std::vector<NuplanSceneInfo> list_nuplan_scenes(const std::string& db_path) {
   return out;
 }
 
-void for_each_nuplan_scene(const NuplanOptions& options,
-                           const std::function<void(scene::Scene&&)>& sink) {
+void for_each_nuplan_scene(const NuplanOptions& options, const std::function<void(scene::Scene&&)>& sink) {
   options.validate();
   LogReader(options).run(sink);
 }

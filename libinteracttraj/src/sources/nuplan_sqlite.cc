@@ -13,8 +13,7 @@ namespace itraj::sources::nuplan_detail {
 namespace {
 
 std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
@@ -32,8 +31,8 @@ std::string quoted(const std::string& name) {
 
 Db::Db(const std::string& path, const std::string& kind) : path_(path) {
   std::error_code ec;
-  ITRAJ_CHECK(std::filesystem::is_regular_file(path, ec), "%s: no such file (expected a %s)",
-              path.c_str(), kind.c_str());
+  ITRAJ_CHECK(std::filesystem::is_regular_file(path, ec), "%s: no such file (expected a %s)", path.c_str(),
+              kind.c_str());
   const int rc = sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr);
   if (rc != SQLITE_OK) {
     const std::string msg = db_ != nullptr ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
@@ -47,8 +46,7 @@ Db::Db(const std::string& path, const std::string& kind) : path_(path) {
     const std::string msg = sqlite3_errmsg(db_);
     sqlite3_close(db_);
     db_ = nullptr;
-    ITRAJ_FAIL("%s: not a SQLite database (expected a %s): %s", path.c_str(), kind.c_str(),
-               msg.c_str());
+    ITRAJ_FAIL("%s: not a SQLite database (expected a %s): %s", path.c_str(), kind.c_str(), msg.c_str());
   }
 }
 
@@ -74,16 +72,14 @@ bool Db::has_column(const std::string& table, const std::string& column) const {
   return false;
 }
 
-void Db::require(const std::string& table, const std::vector<std::string>& required,
-                 const std::string& schema) const {
-  ITRAJ_CHECK(has_table(table), "%s: no table '%s' (expected %s)", path_.c_str(), table.c_str(),
-              schema.c_str());
+void Db::require(const std::string& table, const std::vector<std::string>& required, const std::string& schema) const {
+  ITRAJ_CHECK(has_table(table), "%s: no table '%s' (expected %s)", path_.c_str(), table.c_str(), schema.c_str());
   std::vector<std::string> have = columns(table);
   for (auto& c : have) c = lower(c);
   for (const auto& col : required) {
     ITRAJ_CHECK(std::find(have.begin(), have.end(), lower(col)) != have.end(),
-                "%s: table '%s' has no column '%s' (expected %s)", path_.c_str(), table.c_str(),
-                col.c_str(), schema.c_str());
+                "%s: table '%s' has no column '%s' (expected %s)", path_.c_str(), table.c_str(), col.c_str(),
+                schema.c_str());
   }
 }
 
@@ -104,8 +100,8 @@ bool Db::has_index_on(const std::string& table, const std::string& column) const
 
 Stmt::Stmt(const Db& db, const std::string& sql) : db_(db), sql_(sql) {
   const int rc = sqlite3_prepare_v2(db.handle(), sql.c_str(), -1, &stmt_, nullptr);
-  ITRAJ_CHECK(rc == SQLITE_OK, "%s: SQL error: %s (in: %s)", db.path().c_str(),
-              sqlite3_errmsg(db.handle()), sql.c_str());
+  ITRAJ_CHECK(rc == SQLITE_OK, "%s: SQL error: %s (in: %s)", db.path().c_str(), sqlite3_errmsg(db.handle()),
+              sql.c_str());
 }
 
 Stmt::~Stmt() { sqlite3_finalize(stmt_); }
@@ -113,8 +109,8 @@ Stmt::~Stmt() { sqlite3_finalize(stmt_); }
 bool Stmt::step() {
   const int rc = sqlite3_step(stmt_);
   if (rc == SQLITE_ROW) return true;
-  ITRAJ_CHECK(rc == SQLITE_DONE, "%s: SQL error: %s (in: %s)", db_.path().c_str(),
-              sqlite3_errmsg(db_.handle()), sql_.c_str());
+  ITRAJ_CHECK(rc == SQLITE_DONE, "%s: SQL error: %s (in: %s)", db_.path().c_str(), sqlite3_errmsg(db_.handle()),
+              sql_.c_str());
   return false;
 }
 
@@ -140,24 +136,18 @@ double Stmt::real_or(int col, double fallback) const { return is_null(col) ? fal
 std::string Stmt::text(int col) const {
   const auto* p = sqlite3_column_text(stmt_, col);
   const int n = sqlite3_column_bytes(stmt_, col);
-  return p != nullptr ? std::string(reinterpret_cast<const char*>(p), static_cast<size_t>(n))
-                      : std::string();
+  return p != nullptr ? std::string(reinterpret_cast<const char*>(p), static_cast<size_t>(n)) : std::string();
 }
 
 std::string Stmt::blob(int col) const {
   const void* p = sqlite3_column_blob(stmt_, col);
   const int n = sqlite3_column_bytes(stmt_, col);
-  return p != nullptr ? std::string(static_cast<const char*>(p), static_cast<size_t>(n))
-                      : std::string();
+  return p != nullptr ? std::string(static_cast<const char*>(p), static_cast<size_t>(n)) : std::string();
 }
 
-const uint8_t* Stmt::blob_data(int col) const {
-  return static_cast<const uint8_t*>(sqlite3_column_blob(stmt_, col));
-}
+const uint8_t* Stmt::blob_data(int col) const { return static_cast<const uint8_t*>(sqlite3_column_blob(stmt_, col)); }
 
-size_t Stmt::blob_size(int col) const {
-  return static_cast<size_t>(sqlite3_column_bytes(stmt_, col));
-}
+size_t Stmt::blob_size(int col) const { return static_cast<size_t>(sqlite3_column_bytes(stmt_, col)); }
 
 std::string to_hex(const std::string& bytes) {
   static constexpr char kDigits[] = "0123456789abcdef";

@@ -32,8 +32,7 @@ class Db {
   /// Throws, naming the file, the table and the first missing column, unless `table` exists and
   /// has every column in `required`. `schema` names what was expected (e.g. "the nuPlan log
   /// schema").
-  void require(const std::string& table, const std::vector<std::string>& required,
-               const std::string& schema) const;
+  void require(const std::string& table, const std::vector<std::string>& required, const std::string& schema) const;
   /// True when some index of `table` has `column` as its first column (so lookups by it are
   /// cheap).
   [[nodiscard]] bool has_index_on(const std::string& table, const std::string& column) const;

@@ -17,24 +17,46 @@ using sumo_detail::XmlFile;
 
 bool to_turn_direction(char dir, scene::TurnDirection* out) {
   switch (dir) {
-    case 's': *out = scene::TurnDirection::kStraight; return true;
-    case 'l': *out = scene::TurnDirection::kLeft; return true;
-    case 'r': *out = scene::TurnDirection::kRight; return true;
-    case 't': *out = scene::TurnDirection::kTurnaround; return true;
-    case 'L': *out = scene::TurnDirection::kPartlyLeft; return true;
-    case 'R': *out = scene::TurnDirection::kPartlyRight; return true;
-    default: return false;
+    case 's':
+      *out = scene::TurnDirection::kStraight;
+      return true;
+    case 'l':
+      *out = scene::TurnDirection::kLeft;
+      return true;
+    case 'r':
+      *out = scene::TurnDirection::kRight;
+      return true;
+    case 't':
+      *out = scene::TurnDirection::kTurnaround;
+      return true;
+    case 'L':
+      *out = scene::TurnDirection::kPartlyLeft;
+      return true;
+    case 'R':
+      *out = scene::TurnDirection::kPartlyRight;
+      return true;
+    default:
+      return false;
   }
 }
 
 scene::SignalState signal_state_of(char c) {
   switch (c) {
-    case 'G': case 'g': return scene::SignalState::kGo;
-    case 'y': case 'Y': case 'u': return scene::SignalState::kCaution;
-    case 'r': return scene::SignalState::kStop;
-    case 's': return scene::SignalState::kFlashingStop;
-    case 'o': return scene::SignalState::kFlashingCaution;
-    default: return scene::SignalState::kUnknown;
+    case 'G':
+    case 'g':
+      return scene::SignalState::kGo;
+    case 'y':
+    case 'Y':
+    case 'u':
+      return scene::SignalState::kCaution;
+    case 'r':
+      return scene::SignalState::kStop;
+    case 's':
+      return scene::SignalState::kFlashingStop;
+    case 'o':
+      return scene::SignalState::kFlashingCaution;
+    default:
+      return scene::SignalState::kUnknown;
   }
 }
 
@@ -106,11 +128,11 @@ std::vector<Vec2> parse_shape(const XmlFile& f, const std::string& element, cons
     if (ok) {
       const std::string_view ys = tok.substr(c1 + 1);
       const size_t c2 = ys.find(',');  // optional z
-      ok = sumo_detail::parse_double(tok.substr(0, c1), &x) &&
-           sumo_detail::parse_double(ys.substr(0, c2), &y) && std::isfinite(x) && std::isfinite(y);
+      ok = sumo_detail::parse_double(tok.substr(0, c1), &x) && sumo_detail::parse_double(ys.substr(0, c2), &y) &&
+           std::isfinite(x) && std::isfinite(y);
     }
-    ITRAJ_CHECK(ok, "%s: <%s shape=...>: expected 'x,y x,y ...', found the point '%.*s'",
-                f.where().c_str(), element.c_str(), static_cast<int>(tok.size()), tok.data());
+    ITRAJ_CHECK(ok, "%s: <%s shape=...>: expected 'x,y x,y ...', found the point '%.*s'", f.where().c_str(),
+                element.c_str(), static_cast<int>(tok.size()), tok.data());
     pts.push_back({x, y});
   }
   return pts;
@@ -173,8 +195,8 @@ SumoNet read_sumo_net(const std::string& path) {
       [&](std::string_view el, const Attrs& a) {
         ++depth;
         if (depth == 1) {
-          ITRAJ_CHECK(el == "net", "%s: root element is <%.*s>, expected <net> (a SUMO .net.xml)",
-                      f.where().c_str(), static_cast<int>(el.size()), el.data());
+          ITRAJ_CHECK(el == "net", "%s: root element is <%.*s>, expected <net> (a SUMO .net.xml)", f.where().c_str(),
+                      static_cast<int>(el.size()), el.data());
           saw_net = true;
           return;
         }
@@ -182,8 +204,7 @@ SumoNet read_sumo_net(const std::string& path) {
           const char* off = a.find("netOffset");
           if (off != nullptr) {
             const auto pts = parse_shape(f, "location netOffset", off);
-            ITRAJ_CHECK(pts.size() == 1, "%s: <location netOffset=\"%s\">: expected 'x,y'",
-                        f.where().c_str(), off);
+            ITRAJ_CHECK(pts.size() == 1, "%s: <location netOffset=\"%s\">: expected 'x,y'", f.where().c_str(), off);
             net.net_offset = pts[0];
           }
           net.proj_parameter = f.str_or(a, "projParameter", "!");
@@ -204,8 +225,8 @@ SumoNet read_sumo_net(const std::string& path) {
           l.width = f.num_or("lane", a, "width", 3.2);
           l.allow = f.str_or(a, "allow", "");
           const char* shape = a.find("shape");
-          ITRAJ_CHECK(shape != nullptr, "%s: <lane id=\"%s\"> has no 'shape' attribute",
-                      f.where().c_str(), l.name.c_str());
+          ITRAJ_CHECK(shape != nullptr, "%s: <lane id=\"%s\"> has no 'shape' attribute", f.where().c_str(),
+                      l.name.c_str());
           l.shape = parse_shape(f, "lane id=\"" + l.name + "\"", shape);
           ITRAJ_CHECK(l.shape.size() >= 2, "%s: <lane id=\"%s\">: shape has %zu point(s), expected >= 2",
                       f.where().c_str(), l.name.c_str(), l.shape.size());
@@ -222,8 +243,7 @@ SumoNet read_sumo_net(const std::string& path) {
           r.edges = split_ids(f.str("roundabout", a, "edges"));
           r.line = f.line();
           ITRAJ_CHECK(!r.nodes.empty() && !r.edges.empty(),
-                      "%s: <roundabout>: 'nodes' and 'edges' must each name at least one id",
-                      f.where().c_str());
+                      "%s: <roundabout>: 'nodes' and 'edges' must each name at least one id", f.where().c_str());
           roundabouts.push_back(std::move(r));
         } else if (el == "connection") {
           RawConnection c;
@@ -263,21 +283,19 @@ SumoNet read_sumo_net(const std::string& path) {
 
   // ---- lanes ----
   std::unordered_map<std::string, size_t> edge_index;
-  std::unordered_map<std::string, std::vector<int64_t>> edge_lanes;  // by lane index, -1 skipped
+  std::unordered_map<std::string, std::vector<int64_t>> edge_lanes;    // by lane index, -1 skipped
   std::map<std::pair<std::string, std::string>, std::string> from_to;  // -> smallest edge id
   for (size_t ei = 0; ei < edges.size(); ++ei) {
     RawEdge& e = edges[ei];
     edge_index[e.id] = ei;
-    std::sort(e.lanes.begin(), e.lanes.end(),
-              [](const RawLane& x, const RawLane& y) { return x.index < y.index; });
+    std::sort(e.lanes.begin(), e.lanes.end(), [](const RawLane& x, const RawLane& y) { return x.index < y.index; });
     if (e.function == "normal" || e.function == "connector") {
       auto ins = from_to.insert({{e.from, e.to}, e.id});
       if (!ins.second && e.id < ins.first->second) ins.first->second = e.id;
     }
     auto& ids = edge_lanes[e.id];
     for (const RawLane& l : e.lanes) {
-      const bool skip = e.function == "crossing" || e.function == "walkingarea" ||
-                        l.allow == "pedestrian";
+      const bool skip = e.function == "crossing" || e.function == "walkingarea" || l.allow == "pedestrian";
       if (e.function == "crossing") {
         scene::Area area;
         area.id = static_cast<int64_t>(net.map.areas.size());
@@ -395,9 +413,9 @@ SumoNet read_sumo_net(const std::string& path) {
     int64_t via = -1;
     if (!c.via.empty()) {
       const auto it = net.lane_ids.find(c.via);
-      ITRAJ_CHECK(it != net.lane_ids.end(), "%s:%lld: <connection from=\"%s\" to=\"%s\" via=\"%s\">: lane '%s' is not in the net",
-                  path.c_str(), static_cast<long long>(c.line), c.from.c_str(), c.to.c_str(),
-                  c.via.c_str(), c.via.c_str());
+      ITRAJ_CHECK(it != net.lane_ids.end(),
+                  "%s:%lld: <connection from=\"%s\" to=\"%s\" via=\"%s\">: lane '%s' is not in the net", path.c_str(),
+                  static_cast<long long>(c.line), c.from.c_str(), c.to.c_str(), c.via.c_str(), c.via.c_str());
       via = it->second;
     }
     const char dir = c.dir.empty() ? 0 : c.dir[0];
@@ -472,8 +490,8 @@ bool signal_states_at(const SumoNet& net, double t_s, std::vector<scene::SignalL
   for (const SumoSignalLink& s : net.signal_links) {
     if (cached == nullptr || cached->id != s.tls) {
       cached = net.program(s.tls);
-      state = (cached != nullptr && cached->type == "static" && !cached->states.empty())
-                  ? &cached->state_at(t_s) : nullptr;
+      state =
+          (cached != nullptr && cached->type == "static" && !cached->states.empty()) ? &cached->state_at(t_s) : nullptr;
     }
     if (state == nullptr || s.link_index >= static_cast<int>(state->size())) continue;
     scene::SignalLaneState st;

@@ -27,12 +27,10 @@ void SumoReadOptions::validate() const {
   ITRAJ_CHECK(dt_s > 0 && std::isfinite(dt_s), "sumo options: dt_s must be > 0, found %g", dt_s);
   ITRAJ_CHECK(segment_s >= 0 && std::isfinite(segment_s),
               "sumo options: segment_s must be >= 0 (0 = whole run), found %g", segment_s);
-  ITRAJ_CHECK(overlap_s >= 0 && std::isfinite(overlap_s), "sumo options: overlap_s must be >= 0, found %g",
-              overlap_s);
-  ITRAJ_CHECK(segment_s == 0 || segment_s >= dt_s,
-              "sumo options: segment_s %g is shorter than one step of %g s", segment_s, dt_s);
-  ITRAJ_CHECK(follow_min_steps >= 1, "sumo options: follow_min_steps must be >= 1, found %d",
-              follow_min_steps);
+  ITRAJ_CHECK(overlap_s >= 0 && std::isfinite(overlap_s), "sumo options: overlap_s must be >= 0, found %g", overlap_s);
+  ITRAJ_CHECK(segment_s == 0 || segment_s >= dt_s, "sumo options: segment_s %g is shorter than one step of %g s",
+              segment_s, dt_s);
+  ITRAJ_CHECK(follow_min_steps >= 1, "sumo options: follow_min_steps must be >= 1, found %d", follow_min_steps);
   ITRAJ_CHECK(follow_max_gap_steps >= 0, "sumo options: follow_max_gap_steps must be >= 0, found %d",
               follow_max_gap_steps);
 }
@@ -44,13 +42,13 @@ void sumo_vclass_size(const std::string& c, double* length_m, double* width_m) {
   };
   // SUMO 1.15 vClass defaults ("Vehicle Type Parameter Defaults" of the SUMO documentation).
   static const Size kSizes[] = {
-      {"passenger", 5.0, 1.8},   {"private", 5.0, 1.8},     {"taxi", 5.0, 1.8},
-      {"evehicle", 5.0, 1.8},    {"custom1", 5.0, 1.8},     {"custom2", 5.0, 1.8},
-      {"truck", 7.1, 2.4},       {"trailer", 16.5, 2.55},   {"bus", 12.0, 2.5},
-      {"coach", 14.0, 2.6},      {"delivery", 6.5, 2.16},   {"emergency", 6.5, 2.16},
-      {"authority", 5.0, 1.8},   {"army", 5.0, 1.8},        {"motorcycle", 2.2, 0.9},
-      {"moped", 2.1, 0.8},       {"bicycle", 1.6, 0.65},    {"pedestrian", 0.215, 0.478},
-      {"tram", 22.0, 2.4},       {"rail_urban", 36.5, 3.0}, {"rail", 67.5, 2.84},
+      {"passenger", 5.0, 1.8},       {"private", 5.0, 1.8},     {"taxi", 5.0, 1.8},
+      {"evehicle", 5.0, 1.8},        {"custom1", 5.0, 1.8},     {"custom2", 5.0, 1.8},
+      {"truck", 7.1, 2.4},           {"trailer", 16.5, 2.55},   {"bus", 12.0, 2.5},
+      {"coach", 14.0, 2.6},          {"delivery", 6.5, 2.16},   {"emergency", 6.5, 2.16},
+      {"authority", 5.0, 1.8},       {"army", 5.0, 1.8},        {"motorcycle", 2.2, 0.9},
+      {"moped", 2.1, 0.8},           {"bicycle", 1.6, 0.65},    {"pedestrian", 0.215, 0.478},
+      {"tram", 22.0, 2.4},           {"rail_urban", 36.5, 3.0}, {"rail", 67.5, 2.84},
       {"rail_electric", 25.0, 2.95}, {"ship", 17.0, 4.0},
   };
   for (const Size& s : kSizes) {
@@ -151,8 +149,8 @@ class FcdPass {
           } else if (el == "timestep") {
             begin_timestep(f.num("timestep", a, "time"));
           } else if (el == "vehicle" || el == "person") {
-            ITRAJ_CHECK(in_step_, "%s: <%.*s> outside a <timestep>", f.where().c_str(),
-                        static_cast<int>(el.size()), el.data());
+            ITRAJ_CHECK(in_step_, "%s: <%.*s> outside a <timestep>", f.where().c_str(), static_cast<int>(el.size()),
+                        el.data());
             add_record(el == "person", a);
           }
         },
@@ -176,9 +174,10 @@ class FcdPass {
     const int64_t step = std::llround(k);
     ITRAJ_CHECK(std::fabs(k - static_cast<double>(step)) < 1e-3,
                 "%s: <timestep time=\"%g\"> is not on the %g s grid starting at %g (simulate with "
-                "--step-length %g)", f.where().c_str(), t, o_.dt_s, t0_, o_.dt_s);
-    ITRAJ_CHECK(step > last_step_, "%s: <timestep time=\"%g\"> is not after the previous timestep",
-                f.where().c_str(), t);
+                "--step-length %g)",
+                f.where().c_str(), t, o_.dt_s, t0_, o_.dt_s);
+    ITRAJ_CHECK(step > last_step_, "%s: <timestep time=\"%g\"> is not after the previous timestep", f.where().c_str(),
+                t);
     // A Scene counts steps in 32 bits (num_steps, window_start, label steps), and SUMO writes a
     // <timestep> for every recorded step: a far jump means a damaged file, and would make one
     // short file claim a run of millions of (dense, allocated) steps.
@@ -216,10 +215,14 @@ class FcdPass {
       info.type = agent_type_of(vt->second.vclass);
     } else {
       std::string vclass = person ? "pedestrian" : "passenger";
-      if (t == "DEFAULT_PEDTYPE") vclass = "pedestrian";
-      else if (t == "DEFAULT_BIKETYPE") vclass = "bicycle";
-      else if (t == "DEFAULT_TAXITYPE") vclass = "taxi";
-      else if (t != "DEFAULT_VEHTYPE") ++stats_.unknown_types;
+      if (t == "DEFAULT_PEDTYPE")
+        vclass = "pedestrian";
+      else if (t == "DEFAULT_BIKETYPE")
+        vclass = "bicycle";
+      else if (t == "DEFAULT_TAXITYPE")
+        vclass = "taxi";
+      else if (t != "DEFAULT_VEHTYPE")
+        ++stats_.unknown_types;
       sumo_vclass_size(vclass, &info.length, &info.width);
       info.type = agent_type_of(vclass);
     }
@@ -248,7 +251,8 @@ class FcdPass {
       const auto it = net_.lane_ids.find(lane);
       ITRAJ_CHECK(it != net_.lane_ids.end(),
                   "%s: <vehicle id=\"%s\" lane=\"%s\">: lane '%s' is not in the net %s (FCD and net "
-                  "from different runs?)", f.where().c_str(), id.c_str(), lane, lane, net_.path.c_str());
+                  "from different runs?)",
+                  f.where().c_str(), id.c_str(), lane, lane, net_.path.c_str());
       r.lane = static_cast<int32_t>(it->second);
     }
     const char* leader = a.find("leaderID");
@@ -322,10 +326,11 @@ class FcdPass {
   int32_t resolve(const std::string& name, const std::string& file, int64_t line, const char* element,
                   const char* attr) const {
     const auto it = agent_index_.find(name);
-    ITRAJ_CHECK(it != agent_index_.end(),
-                "%s:%lld: <%s %s=\"%s\">: vehicle '%s' is not in the FCD file %s%s", file.c_str(),
-                static_cast<long long>(line), element, attr, name.c_str(), name.c_str(), in_.fcd.c_str(),
-                last_step_ >= 0 ? format(" (read up to time %g)", t0_ + static_cast<double>(last_step_) * o_.dt_s).c_str() : "");
+    ITRAJ_CHECK(it != agent_index_.end(), "%s:%lld: <%s %s=\"%s\">: vehicle '%s' is not in the FCD file %s%s",
+                file.c_str(), static_cast<long long>(line), element, attr, name.c_str(), name.c_str(), in_.fcd.c_str(),
+                last_step_ >= 0
+                    ? format(" (read up to time %g)", t0_ + static_cast<double>(last_step_) * o_.dt_s).c_str()
+                    : "");
     return it->second;
   }
   int64_t step_of(double t) const { return std::llround((t - t0_) / o_.dt_s); }
@@ -349,12 +354,12 @@ class FcdPass {
     seg_start_ += seg_len_;
     while (!buf_.empty() && buf_.front().step < seg_start_) buf_.pop_front();
     const int64_t keep_from = seg_start_;
-    passages_.erase(std::remove_if(passages_.begin(), passages_.end(),
-                                   [&](const Passage& p) { return p.last < keep_from; }),
-                    passages_.end());
-    follows_.erase(std::remove_if(follows_.begin(), follows_.end(),
-                                  [&](const Follow& x) { return x.last < keep_from; }),
-                   follows_.end());
+    passages_.erase(
+        std::remove_if(passages_.begin(), passages_.end(), [&](const Passage& p) { return p.last < keep_from; }),
+        passages_.end());
+    follows_.erase(
+        std::remove_if(follows_.begin(), follows_.end(), [&](const Follow& x) { return x.last < keep_from; }),
+        follows_.end());
   }
 
   void build_and_emit(int64_t start, int64_t end, bool owns_all) {
@@ -374,7 +379,8 @@ class FcdPass {
     sc.dt_s = o_.dt_s;
     sc.num_steps = T;
     sc.timestamps_s.resize(static_cast<size_t>(T));
-    for (int32_t i = 0; i < T; ++i) sc.timestamps_s[static_cast<size_t>(i)] = t0_ + static_cast<double>(start + i) * o_.dt_s;
+    for (int32_t i = 0; i < T; ++i)
+      sc.timestamps_s[static_cast<size_t>(i)] = t0_ + static_cast<double>(start + i) * o_.dt_s;
     sc.agents.reserve(present.size());
     for (int32_t g : present) {
       local.emplace(g, static_cast<int32_t>(sc.agents.size()));
@@ -411,8 +417,7 @@ class FcdPass {
     sc.frame = scene::FrameKind::kSource;
     sc.provenance.source = "sumo";
     sc.provenance.file = in_.fcd;
-    sc.provenance.scenario_id =
-        o_.run_id.empty() ? std::filesystem::path(in_.fcd).filename().string() : o_.run_id;
+    sc.provenance.scenario_id = o_.run_id.empty() ? std::filesystem::path(in_.fcd).filename().string() : o_.run_id;
     sc.provenance.window_start = static_cast<int32_t>(start);
     // Windows of this segment start before the next segment does (unless it is the last).
     seg.owned_steps = owns_all ? T : static_cast<int32_t>(std::min<int64_t>(seg_len_, T));
@@ -452,8 +457,7 @@ class FcdPass {
     if (!any) sc->signals.clear();
   }
 
-  void fill_labels(scene::Scene* sc, const std::unordered_map<int32_t, int32_t>& local, int64_t start,
-                   int64_t end) {
+  void fill_labels(scene::Scene* sc, const std::unordered_map<int32_t, int32_t>& local, int64_t start, int64_t end) {
     auto loc = [&](int32_t g) {
       const auto it = local.find(g);
       return it == local.end() ? -1 : it->second;
@@ -529,10 +533,12 @@ class FcdPass {
     auto by_agent_step = [](const auto& key) {
       return [key](const auto& a, const auto& b) { return key(a) < key(b); };
     };
-    std::sort(L.junction_passages.begin(), L.junction_passages.end(),
-              by_agent_step([](const scene::JunctionPassageLabel& x) { return std::make_pair(x.enter_step, x.agent); }));
-    std::sort(L.follows.begin(), L.follows.end(),
-              by_agent_step([](const scene::FollowLabel& x) { return std::make_tuple(x.start_step, x.follower, x.leader); }));
+    std::sort(
+        L.junction_passages.begin(), L.junction_passages.end(),
+        by_agent_step([](const scene::JunctionPassageLabel& x) { return std::make_pair(x.enter_step, x.agent); }));
+    std::sort(L.follows.begin(), L.follows.end(), by_agent_step([](const scene::FollowLabel& x) {
+                return std::make_tuple(x.start_step, x.follower, x.leader);
+              }));
   }
 
   void finish() {
@@ -574,9 +580,9 @@ class FcdPass {
   std::deque<StepBuf> buf_;
   std::vector<AgentInfo> agents_;
   std::unordered_map<std::string, int32_t> agent_index_;
-  std::vector<Passage> passage_;  ///< [agents] the open passage of each agent
-  std::vector<Follow> follow_;    ///< [agents] the open follow run of each agent
-  std::vector<Passage> passages_; ///< closed, not yet behind every remaining segment
+  std::vector<Passage> passage_;   ///< [agents] the open passage of each agent
+  std::vector<Follow> follow_;     ///< [agents] the open follow run of each agent
+  std::vector<Passage> passages_;  ///< closed, not yet behind every remaining segment
   std::vector<Follow> follows_;
 };
 
@@ -599,10 +605,13 @@ scene::Scene read_sumo(const SumoInputs& inputs, const SumoReadOptions& options,
   o.overlap_s = 0.0;
   scene::Scene out;
   bool got = false;
-  read_sumo_segments(net, inputs, o, [&](SumoSegment&& s) {
-    out = std::move(s.scene);
-    got = true;
-  }, stats);
+  read_sumo_segments(
+      net, inputs, o,
+      [&](SumoSegment&& s) {
+        out = std::move(s.scene);
+        got = true;
+      },
+      stats);
   ITRAJ_CHECK(got, "%s: the FCD lists no vehicle or person at any timestep", inputs.fcd.c_str());
   return out;
 }

@@ -30,8 +30,8 @@ std::unordered_map<std::string, VType> read_vtypes(const std::vector<std::string
       sumo_vclass_size(t.vclass, &t.length, &t.width);
       t.length = f.num_or("vType", a, "length", t.length);
       t.width = f.num_or("vType", a, "width", t.width);
-      ITRAJ_CHECK(t.length > 0 && t.width > 0, "%s: <vType> length %g / width %g must be > 0",
-                  f.where().c_str(), t.length, t.width);
+      ITRAJ_CHECK(t.length > 0 && t.width > 0, "%s: <vType> length %g / width %g must be > 0", f.where().c_str(),
+                  t.length, t.width);
       out[f.str("vType", a, "id")] = t;
     });
   }
@@ -59,16 +59,45 @@ namespace {
 // SUMO's SSM encounter types (MSDevice_SSM::EncounterType).
 bool classify_encounter(int t, scene::ConflictType* type, int* first) {
   switch (t) {
-    case 1: *type = scene::ConflictType::kFollowing; *first = -1; return true;
-    case 2: *type = scene::ConflictType::kFollowing; *first = 1; return true;   // ego follows
-    case 3: *type = scene::ConflictType::kFollowing; *first = 0; return true;   // ego leads
-    case 5: case 8: *type = scene::ConflictType::kMerging; *first = -1; return true;
-    case 6: *type = scene::ConflictType::kMerging; *first = 0; return true;     // ego leads
-    case 7: *type = scene::ConflictType::kMerging; *first = 1; return true;
-    case 9: *type = scene::ConflictType::kCrossing; *first = -1; return true;
-    case 10: *type = scene::ConflictType::kCrossing; *first = 0; return true;   // ego leads
-    case 11: *type = scene::ConflictType::kCrossing; *first = 1; return true;
-    default: return false;
+    case 1:
+      *type = scene::ConflictType::kFollowing;
+      *first = -1;
+      return true;
+    case 2:
+      *type = scene::ConflictType::kFollowing;
+      *first = 1;
+      return true;  // ego follows
+    case 3:
+      *type = scene::ConflictType::kFollowing;
+      *first = 0;
+      return true;  // ego leads
+    case 5:
+    case 8:
+      *type = scene::ConflictType::kMerging;
+      *first = -1;
+      return true;
+    case 6:
+      *type = scene::ConflictType::kMerging;
+      *first = 0;
+      return true;  // ego leads
+    case 7:
+      *type = scene::ConflictType::kMerging;
+      *first = 1;
+      return true;
+    case 9:
+      *type = scene::ConflictType::kCrossing;
+      *first = -1;
+      return true;
+    case 10:
+      *type = scene::ConflictType::kCrossing;
+      *first = 0;
+      return true;  // ego leads
+    case 11:
+      *type = scene::ConflictType::kCrossing;
+      *first = 1;
+      return true;
+    default:
+      return false;
   }
 }
 
@@ -118,8 +147,8 @@ std::vector<RawConflict> read_ssm(const std::string& path, int64_t* duplicates) 
   std::set<std::tuple<std::string, std::string, int, int64_t>> seen;
   std::vector<RawConflict> kept;
   for (RawConflict& c : out) {
-    const auto key = std::make_tuple(std::min(c.ego, c.foe), std::max(c.ego, c.foe),
-                                     static_cast<int>(c.type), std::llround(c.step_time * 1000));
+    const auto key = std::make_tuple(std::min(c.ego, c.foe), std::max(c.ego, c.foe), static_cast<int>(c.type),
+                                     std::llround(c.step_time * 1000));
     if (!seen.insert(key).second) {
       ++*duplicates;
       continue;

@@ -102,8 +102,7 @@ void XmlFile::stop() {
 int64_t XmlFile::line() const { return static_cast<int64_t>(XML_GetCurrentLineNumber(impl_->parser)); }
 
 std::string XmlFile::where() const {
-  return format("%s:%lld:%lld", path_.c_str(),
-                static_cast<long long>(XML_GetCurrentLineNumber(impl_->parser)),
+  return format("%s:%lld:%lld", path_.c_str(), static_cast<long long>(XML_GetCurrentLineNumber(impl_->parser)),
                 static_cast<long long>(XML_GetCurrentColumnNumber(impl_->parser)) + 1);
 }
 
@@ -136,9 +135,8 @@ void XmlFile::parse(const StartFn& on_start, const EndFn& on_end) {
 
 std::string XmlFile::str(std::string_view element, const Attrs& a, std::string_view name) const {
   const char* v = a.find(name);
-  ITRAJ_CHECK(v != nullptr, "%s: <%.*s> has no '%.*s' attribute", where().c_str(),
-              static_cast<int>(element.size()), element.data(), static_cast<int>(name.size()),
-              name.data());
+  ITRAJ_CHECK(v != nullptr, "%s: <%.*s> has no '%.*s' attribute", where().c_str(), static_cast<int>(element.size()),
+              element.data(), static_cast<int>(name.size()), name.data());
   return v;
 }
 
@@ -149,30 +147,25 @@ std::string XmlFile::str_or(const Attrs& a, std::string_view name, std::string f
 
 double XmlFile::num(std::string_view element, const Attrs& a, std::string_view name) const {
   const char* v = a.find(name);
-  ITRAJ_CHECK(v != nullptr, "%s: <%.*s> has no '%.*s' attribute", where().c_str(),
-              static_cast<int>(element.size()), element.data(), static_cast<int>(name.size()),
-              name.data());
+  ITRAJ_CHECK(v != nullptr, "%s: <%.*s> has no '%.*s' attribute", where().c_str(), static_cast<int>(element.size()),
+              element.data(), static_cast<int>(name.size()), name.data());
   double out = 0.0;
   ITRAJ_CHECK(parse_double(v, &out), "%s: <%.*s %.*s=\"%s\">: expected a number", where().c_str(),
-              static_cast<int>(element.size()), element.data(), static_cast<int>(name.size()),
-              name.data(), v);
+              static_cast<int>(element.size()), element.data(), static_cast<int>(name.size()), name.data(), v);
   return out;
 }
 
-double XmlFile::num_or(std::string_view element, const Attrs& a, std::string_view name,
-                       double fallback) const {
+double XmlFile::num_or(std::string_view element, const Attrs& a, std::string_view name, double fallback) const {
   return a.has(name) ? num(element, a, name) : fallback;
 }
 
-bool XmlFile::num_opt(std::string_view element, const Attrs& a, std::string_view name,
-                      double* value) const {
+bool XmlFile::num_opt(std::string_view element, const Attrs& a, std::string_view name, double* value) const {
   const char* v = a.find(name);
   if (v == nullptr) return false;
   const std::string_view s(v);
   if (s.empty() || s == "NA" || s == "None" || s == "nan") return false;
-  ITRAJ_CHECK(parse_double(s, value), "%s: <%.*s %.*s=\"%s\">: expected a number or NA",
-              where().c_str(), static_cast<int>(element.size()), element.data(),
-              static_cast<int>(name.size()), name.data(), v);
+  ITRAJ_CHECK(parse_double(s, value), "%s: <%.*s %.*s=\"%s\">: expected a number or NA", where().c_str(),
+              static_cast<int>(element.size()), element.data(), static_cast<int>(name.size()), name.data(), v);
   return true;
 }
 

@@ -52,11 +52,9 @@ class XmlFile {
   [[nodiscard]] std::string str(std::string_view element, const Attrs& a, std::string_view name) const;
   [[nodiscard]] std::string str_or(const Attrs& a, std::string_view name, std::string fallback) const;
   [[nodiscard]] double num(std::string_view element, const Attrs& a, std::string_view name) const;
-  [[nodiscard]] double num_or(std::string_view element, const Attrs& a, std::string_view name,
-                              double fallback) const;
+  [[nodiscard]] double num_or(std::string_view element, const Attrs& a, std::string_view name, double fallback) const;
   /// Parses a number; nullopt-like: returns false for SUMO's "NA"/"None"/"" (value untouched).
-  [[nodiscard]] bool num_opt(std::string_view element, const Attrs& a, std::string_view name,
-                             double* value) const;
+  [[nodiscard]] bool num_opt(std::string_view element, const Attrs& a, std::string_view name, double* value) const;
 
  private:
   struct Impl;

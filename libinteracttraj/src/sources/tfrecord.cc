@@ -11,8 +11,8 @@
 namespace itraj::sources {
 namespace {
 
-constexpr size_t kHeaderBytes = 12;   // uint64 length + uint32 masked CRC of the length
-constexpr size_t kFooterBytes = 4;    // uint32 masked CRC of the payload
+constexpr size_t kHeaderBytes = 12;              // uint64 length + uint32 masked CRC of the length
+constexpr size_t kFooterBytes = 4;               // uint32 masked CRC of the payload
 constexpr size_t kChunkBytes = size_t{1} << 20;  // payloads grow by at most this per read
 
 uint64_t load_le64(const char* p) {
@@ -30,18 +30,23 @@ uint32_t load_le32(const char* p) {
 
 const char* to_string(TfRecordProblem p) {
   switch (p) {
-    case TfRecordProblem::kTruncatedHeader: return "truncated header";
-    case TfRecordProblem::kBadLengthCrc: return "bad length CRC";
-    case TfRecordProblem::kTruncatedRecord: return "truncated record";
-    case TfRecordProblem::kBadDataCrc: return "bad payload CRC";
-    case TfRecordProblem::kReadError: return "read error";
+    case TfRecordProblem::kTruncatedHeader:
+      return "truncated header";
+    case TfRecordProblem::kBadLengthCrc:
+      return "bad length CRC";
+    case TfRecordProblem::kTruncatedRecord:
+      return "truncated record";
+    case TfRecordProblem::kBadDataCrc:
+      return "bad payload CRC";
+    case TfRecordProblem::kReadError:
+      return "read error";
   }
   return "unknown problem";
 }
 
 std::string TfRecordIssue::message() const {
-  std::string m = format("%s: record at byte %lld: %s", file.c_str(), static_cast<long long>(offset),
-                         to_string(problem));
+  std::string m =
+      format("%s: record at byte %lld: %s", file.c_str(), static_cast<long long>(offset), to_string(problem));
   if (!detail.empty()) m += ": " + detail;
   if (stops_file) m += "; the rest of the file is not read";
   return m;
@@ -78,8 +83,7 @@ size_t TfRecordReader::read_up_to(char* out, size_t n) {
   return static_cast<size_t>(in_->gcount());
 }
 
-TfRecordResult TfRecordReader::fail(int64_t offset, TfRecordProblem problem, std::string detail,
-                                    bool stops) {
+TfRecordResult TfRecordReader::fail(int64_t offset, TfRecordProblem problem, std::string detail, bool stops) {
   TfRecordResult r;
   r.kind = TfRecordResult::Kind::kIssue;
   r.issue.file = name_;
@@ -111,11 +115,10 @@ TfRecordResult TfRecordReader::next() {
   const uint32_t stored_len_crc = load_le32(header + 8);
   const uint32_t len_crc = masked_crc32c(header, 8);
   if (stored_len_crc != len_crc) {
-    std::string detail = format("stored masked CRC 0x%08x, computed 0x%08x over length field %llu",
-                                stored_len_crc, len_crc, static_cast<unsigned long long>(length));
+    std::string detail = format("stored masked CRC 0x%08x, computed 0x%08x over length field %llu", stored_len_crc,
+                                len_crc, static_cast<unsigned long long>(length));
     if (size_ >= 0) {
-      detail += format(" (%lld bytes after this record's start are skipped)",
-                       static_cast<long long>(size_ - start));
+      detail += format(" (%lld bytes after this record's start are skipped)", static_cast<long long>(size_ - start));
     }
     return fail(start, TfRecordProblem::kBadLengthCrc, std::move(detail), true);
   }
@@ -128,20 +131,20 @@ TfRecordResult TfRecordReader::next() {
     const int64_t after_header = size_ - start - static_cast<int64_t>(kHeaderBytes);
     const uint64_t remaining = after_header > 0 ? static_cast<uint64_t>(after_header) : 0;
     if (length > remaining || remaining - length < kFooterBytes) {
-      return fail(start, TfRecordProblem::kTruncatedRecord,
-                  format("header says %llu payload bytes + %zu CRC bytes, only %llu bytes follow",
-                         static_cast<unsigned long long>(length), kFooterBytes,
-                         static_cast<unsigned long long>(remaining)),
-                  true);
+      return fail(
+          start, TfRecordProblem::kTruncatedRecord,
+          format("header says %llu payload bytes + %zu CRC bytes, only %llu bytes follow",
+                 static_cast<unsigned long long>(length), kFooterBytes, static_cast<unsigned long long>(remaining)),
+          true);
     }
     data.resize(static_cast<size_t>(length));
     const size_t n = length > 0 ? read_up_to(&data[0], data.size()) : 0;
     if (n < data.size()) {
       if (in_->bad()) return fail(start, TfRecordProblem::kReadError, "stream error in the payload", true);
-      return fail(start, TfRecordProblem::kTruncatedRecord,
-                  format("header says %llu payload bytes, the file ends after %zu",
-                         static_cast<unsigned long long>(length), n),
-                  true);
+      return fail(
+          start, TfRecordProblem::kTruncatedRecord,
+          format("header says %llu payload bytes, the file ends after %zu", static_cast<unsigned long long>(length), n),
+          true);
     }
   } else {
     uint64_t have = 0;
@@ -154,8 +157,7 @@ TfRecordResult TfRecordReader::next() {
         if (in_->bad()) return fail(start, TfRecordProblem::kReadError, "stream error in the payload", true);
         return fail(start, TfRecordProblem::kTruncatedRecord,
                     format("header says %llu payload bytes, the file ends after %llu",
-                           static_cast<unsigned long long>(length),
-                           static_cast<unsigned long long>(have)),
+                           static_cast<unsigned long long>(length), static_cast<unsigned long long>(have)),
                     true);
       }
     }
@@ -174,8 +176,8 @@ TfRecordResult TfRecordReader::next() {
   const uint32_t crc = masked_crc32c(data.data(), data.size());
   if (stored_crc != crc) {
     return fail(start, TfRecordProblem::kBadDataCrc,
-                format("stored masked CRC 0x%08x, computed 0x%08x over %llu payload bytes", stored_crc,
-                       crc, static_cast<unsigned long long>(length)),
+                format("stored masked CRC 0x%08x, computed 0x%08x over %llu payload bytes", stored_crc, crc,
+                       static_cast<unsigned long long>(length)),
                 false);
   }
   r.kind = TfRecordResult::Kind::kRecord;

@@ -29,15 +29,14 @@ struct Where {
 bool finite2(double x, double y) { return std::isfinite(x) && std::isfinite(y); }
 
 template <class Points>
-std::vector<Vec2> to_points(const Points& pts, const Where& where, const char* what, int feature,
-                            int64_t id) {
+std::vector<Vec2> to_points(const Points& pts, const Where& where, const char* what, int feature, int64_t id) {
   std::vector<Vec2> out;
   out.reserve(static_cast<size_t>(pts.size()));
   for (int i = 0; i < pts.size(); ++i) {
     const womd::MapPoint& p = pts.Get(i);
     ITRAJ_CHECK(finite2(p.x(), p.y()),
-                "%s: map_features[%d] (id %lld) %s point %d: expected finite x/y, found (%g, %g)",
-                where.str().c_str(), feature, static_cast<long long>(id), what, i, p.x(), p.y());
+                "%s: map_features[%d] (id %lld) %s point %d: expected finite x/y, found (%g, %g)", where.str().c_str(),
+                feature, static_cast<long long>(id), what, i, p.x(), p.y());
     out.emplace_back(p.x(), p.y());
   }
   return out;
@@ -56,17 +55,14 @@ std::vector<int64_t> neighbor_ids(const Neighbors& ns) {
   return out;
 }
 
-double wrap_if_needed(double h) {
-  return (h >= -geometry::kPi && h < geometry::kPi) ? h : geometry::wrap_angle(h);
-}
+double wrap_if_needed(double h) { return (h >= -geometry::kPi && h < geometry::kPi) ? h : geometry::wrap_angle(h); }
 
-scene::Agent convert_track(const womd::Track& tr, int index, int32_t num_steps,
-                           int32_t current_time_index, const Where& where) {
+scene::Agent convert_track(const womd::Track& tr, int index, int32_t num_steps, int32_t current_time_index,
+                           const Where& where) {
   scene::Agent a;
   a.id = tr.id();
   a.type = static_cast<scene::AgentType>(tr.object_type());
-  ITRAJ_CHECK(tr.states_size() == num_steps,
-              "%s: tracks[%d] (id %d) has %d states, expected one per timestamp (%d)",
+  ITRAJ_CHECK(tr.states_size() == num_steps, "%s: tracks[%d] (id %d) has %d states, expected one per timestamp (%d)",
               where.str().c_str(), index, tr.id(), tr.states_size(), num_steps);
   a.states.resize(static_cast<size_t>(num_steps));
   int size_from = -1;
@@ -74,11 +70,10 @@ scene::Agent convert_track(const womd::Track& tr, int index, int32_t num_steps,
     const womd::ObjectState& s = tr.states(t);
     if (!s.valid()) continue;
     const double h = s.heading();
-    ITRAJ_CHECK(finite2(s.center_x(), s.center_y()) && std::isfinite(h) &&
-                    finite2(s.velocity_x(), s.velocity_y()) && std::isfinite(s.length()) &&
-                    std::isfinite(s.width()) && std::isfinite(s.height()),
-                "%s: tracks[%d] (id %d) state %d: valid state with a non-finite value",
-                where.str().c_str(), index, tr.id(), t);
+    ITRAJ_CHECK(finite2(s.center_x(), s.center_y()) && std::isfinite(h) && finite2(s.velocity_x(), s.velocity_y()) &&
+                    std::isfinite(s.length()) && std::isfinite(s.width()) && std::isfinite(s.height()),
+                "%s: tracks[%d] (id %d) state %d: valid state with a non-finite value", where.str().c_str(), index,
+                tr.id(), t);
     scene::AgentState& st = a.states[static_cast<size_t>(t)];
     st.x_m = s.center_x();
     st.y_m = s.center_y();
@@ -109,8 +104,8 @@ void convert_map(const womd::Scenario& sc, const Where& where, scene::Map& map) 
         lane.type = static_cast<scene::LaneType>(l.type());
         ITRAJ_CHECK(std::isfinite(l.speed_limit_mph()) && l.speed_limit_mph() >= 0,
                     "%s: map_features[%d] (id %lld) lane: expected a finite speed limit >= 0 mph, "
-                    "found %g", where.str().c_str(), i, static_cast<long long>(id),
-                    l.speed_limit_mph());
+                    "found %g",
+                    where.str().c_str(), i, static_cast<long long>(id), l.speed_limit_mph());
         lane.speed_limit_mps = l.speed_limit_mph() * kMetersPerSecondPerMph;
         lane.interpolating = l.interpolating();
         lane.centerline = to_points(l.polyline(), where, "lane polyline", i, id);
@@ -144,8 +139,8 @@ void convert_map(const womd::Scenario& sc, const Where& where, scene::Map& map) 
         ss.lanes = to_ids(s.lane());
         ITRAJ_CHECK(finite2(s.position().x(), s.position().y()),
                     "%s: map_features[%d] (id %lld) stop_sign: expected a finite position, "
-                    "found (%g, %g)", where.str().c_str(), i, static_cast<long long>(id),
-                    s.position().x(), s.position().y());
+                    "found (%g, %g)",
+                    where.str().c_str(), i, static_cast<long long>(id), s.position().x(), s.position().y());
         ss.position = Vec2(s.position().x(), s.position().y());
         map.stop_signs.push_back(std::move(ss));
         break;
@@ -182,11 +177,10 @@ void convert_map(const womd::Scenario& sc, const Where& where, scene::Map& map) 
 
 double dt_from_timestamps(const std::vector<double>& ts, const Where& where) {
   for (size_t t = 0; t < ts.size(); ++t) {
-    ITRAJ_CHECK(std::isfinite(ts[t]), "%s: timestamps_seconds[%zu] is not finite (%g)",
-                where.str().c_str(), t, ts[t]);
+    ITRAJ_CHECK(std::isfinite(ts[t]), "%s: timestamps_seconds[%zu] is not finite (%g)", where.str().c_str(), t, ts[t]);
     ITRAJ_CHECK(t == 0 || ts[t] > ts[t - 1],
-                "%s: timestamps_seconds must increase, found [%zu] = %.6f after [%zu] = %.6f",
-                where.str().c_str(), t, ts[t], t - 1, ts[t - 1]);
+                "%s: timestamps_seconds must increase, found [%zu] = %.6f after [%zu] = %.6f", where.str().c_str(), t,
+                ts[t], t - 1, ts[t - 1]);
   }
   if (ts.size() < 2) return 0.1;
   const double mean = (ts.back() - ts.front()) / static_cast<double>(ts.size() - 1);
@@ -196,38 +190,33 @@ double dt_from_timestamps(const std::vector<double>& ts, const Where& where) {
 
 }  // namespace
 
-scene::Scene convert_womd_scenario(std::string_view payload, const std::string& file,
-                                   int64_t record_offset) {
+scene::Scene convert_womd_scenario(std::string_view payload, const std::string& file, int64_t record_offset) {
   Where where{file, record_offset, {}};
   ITRAJ_CHECK(payload.size() <= static_cast<size_t>(INT_MAX),
-              "%s: payload of %zu bytes is larger than a protobuf message can be (2 GiB)",
-              where.str().c_str(), payload.size());
+              "%s: payload of %zu bytes is larger than a protobuf message can be (2 GiB)", where.str().c_str(),
+              payload.size());
   womd::Scenario sc;
   ITRAJ_CHECK(sc.ParseFromArray(payload.data(), static_cast<int>(payload.size())),
-              "%s: the %zu-byte payload is not a valid WOMD Scenario protobuf", where.str().c_str(),
-              payload.size());
+              "%s: the %zu-byte payload is not a valid WOMD Scenario protobuf", where.str().c_str(), payload.size());
   where.scenario_id = sc.scenario_id();
 
   scene::Scene s;
   s.frame = scene::FrameKind::kSource;
   s.timestamps_s.assign(sc.timestamps_seconds().begin(), sc.timestamps_seconds().end());
-  ITRAJ_CHECK(sc.tracks_size() > 0, "%s: expected at least one track, found none",
-              where.str().c_str());
+  ITRAJ_CHECK(sc.tracks_size() > 0, "%s: expected at least one track, found none", where.str().c_str());
   // Timestamps define the grid; a scenario without them falls back to its first track.
-  const int num_steps = s.timestamps_s.empty() ? sc.tracks(0).states_size()
-                                               : static_cast<int>(s.timestamps_s.size());
-  ITRAJ_CHECK(num_steps > 0, "%s: expected at least one time step, found none",
-              where.str().c_str());
+  const int num_steps = s.timestamps_s.empty() ? sc.tracks(0).states_size() : static_cast<int>(s.timestamps_s.size());
+  ITRAJ_CHECK(num_steps > 0, "%s: expected at least one time step, found none", where.str().c_str());
   s.num_steps = num_steps;
   s.dt_s = dt_from_timestamps(s.timestamps_s, where);
 
   ITRAJ_CHECK(sc.current_time_index() >= 0 && sc.current_time_index() < num_steps,
-              "%s: current_time_index %d out of range [0, %d)", where.str().c_str(),
-              sc.current_time_index(), num_steps);
+              "%s: current_time_index %d out of range [0, %d)", where.str().c_str(), sc.current_time_index(),
+              num_steps);
   s.current_time_index = sc.current_time_index();
   ITRAJ_CHECK(sc.sdc_track_index() >= 0 && sc.sdc_track_index() < sc.tracks_size(),
-              "%s: sdc_track_index %d out of range [0, %d)", where.str().c_str(),
-              sc.sdc_track_index(), sc.tracks_size());
+              "%s: sdc_track_index %d out of range [0, %d)", where.str().c_str(), sc.sdc_track_index(),
+              sc.tracks_size());
   s.ego_index = sc.sdc_track_index();
 
   s.agents.reserve(static_cast<size_t>(sc.tracks_size()));
@@ -236,8 +225,7 @@ scene::Scene convert_womd_scenario(std::string_view payload, const std::string& 
   }
   for (int i = 0; i < sc.tracks_to_predict_size(); ++i) {
     const int32_t idx = sc.tracks_to_predict(i).track_index();
-    ITRAJ_CHECK(idx >= 0 && idx < sc.tracks_size(),
-                "%s: tracks_to_predict[%d].track_index %d out of range [0, %d)",
+    ITRAJ_CHECK(idx >= 0 && idx < sc.tracks_size(), "%s: tracks_to_predict[%d].track_index %d out of range [0, %d)",
                 where.str().c_str(), i, idx, sc.tracks_size());
     s.tracks_to_predict.push_back(idx);
   }
@@ -257,8 +245,8 @@ scene::Scene convert_womd_scenario(std::string_view payload, const std::string& 
       const womd::TrafficSignalLaneState& ls = d.lane_states(k);
       ITRAJ_CHECK(finite2(ls.stop_point().x(), ls.stop_point().y()),
                   "%s: dynamic_map_states[%d].lane_states[%d]: expected a finite stop point, "
-                  "found (%g, %g)", where.str().c_str(), t, k, ls.stop_point().x(),
-                  ls.stop_point().y());
+                  "found (%g, %g)",
+                  where.str().c_str(), t, k, ls.stop_point().x(), ls.stop_point().y());
       scene::SignalLaneState sig;
       sig.lane_id = ls.lane();
       sig.state = static_cast<scene::SignalState>(ls.state());
@@ -302,8 +290,7 @@ std::optional<WomdRecord> WomdFileReader::next() {
   return out;
 }
 
-WomdFileSummary read_womd_file(const std::string& path,
-                               const std::function<void(WomdRecord& record)>& on_record) {
+WomdFileSummary read_womd_file(const std::string& path, const std::function<void(WomdRecord& record)>& on_record) {
   WomdFileReader reader(path);
   WomdFileSummary summary;
   while (std::optional<WomdRecord> rec = reader.next()) {

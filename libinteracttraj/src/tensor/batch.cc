@@ -39,8 +39,8 @@ DecoderInput DecoderInput::to(const torch::Device& d) const {
 
 Targets Targets::to(const torch::Device& d) const {
   Targets o = *this;
-  for (torch::Tensor* t : {&o.start_segment, &o.position, &o.heading, &o.speed, &o.velocity_heading, &o.box,
-                           &o.pose0, &o.future, &o.future_mask}) {
+  for (torch::Tensor* t : {&o.start_segment, &o.position, &o.heading, &o.speed, &o.velocity_heading, &o.box, &o.pose0,
+                           &o.future, &o.future_mask}) {
     *t = t->to(d);
   }
   return o;

@@ -134,13 +134,16 @@ WindowSample build_sample(const scene::Scene& window_in, const codes::ExtractedC
   scene::Scene storage;
   const scene::Scene& w = in_ego_frame(window_in, &storage);
   build_segments(w, options, &s);
-  ITRAJ_CHECK(s.num_segments > 0, "window %s: no lane segment within %g m of the ego (nothing to place "
-              "vehicles on)", s.scenario_id.c_str(), options.range_m);
+  ITRAJ_CHECK(s.num_segments > 0,
+              "window %s: no lane segment within %g m of the ego (nothing to place "
+              "vehicles on)",
+              s.scenario_id.c_str(), options.range_m);
   const int n = ex.codes.num_vehicles();
-  ITRAJ_CHECK(n >= 1 && static_cast<int>(ex.agent_indices.size()) == n &&
-                  static_cast<int>(ex.codes.interactions.size()) == n,
-              "window %s: codes with %d vehicle rows, %zu interaction rows and %zu agent indices do not "
-              "fit together", s.scenario_id.c_str(), n, ex.codes.interactions.size(), ex.agent_indices.size());
+  ITRAJ_CHECK(
+      n >= 1 && static_cast<int>(ex.agent_indices.size()) == n && static_cast<int>(ex.codes.interactions.size()) == n,
+      "window %s: codes with %d vehicle rows, %zu interaction rows and %zu agent indices do not "
+      "fit together",
+      s.scenario_id.c_str(), n, ex.codes.interactions.size(), ex.agent_indices.size());
   const int T = w.num_steps;
   const int F = T - 1;
   s.num_vehicles = n;

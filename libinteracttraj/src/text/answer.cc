@@ -26,7 +26,8 @@ std::vector<std::string> check_answer(const std::string& answer, const codes::Co
     problems.push_back(std::string("the answer could not be read: ") + e.what());
     return problems;
   }
-  for (const auto& v : codes::validate_codes(c, options, /*allow_missing_samples=*/false)) problems.push_back(v.to_string());
+  for (const auto& v : codes::validate_codes(c, options, /*allow_missing_samples=*/false))
+    problems.push_back(v.to_string());
   return problems;
 }
 

@@ -18,8 +18,9 @@ namespace {
 using nlohmann::json;
 
 const std::set<std::string>& vehicle_fields() {
-  static const std::set<std::string> k = {"type",           "direction",       "start_region", "final_region",
-                                          "initial_speed_bin", "final_speed_bin", "speed_trend", "stopped_at_end"};
+  static const std::set<std::string> k = {"type",         "direction",         "start_region",
+                                          "final_region", "initial_speed_bin", "final_speed_bin",
+                                          "speed_trend",  "stopped_at_end"};
   return k;
 }
 const std::set<std::string>& map_fields() {
@@ -163,8 +164,8 @@ PredicateCheck check_predicate(const std::string& predicate_json, const codes::S
       }
     }
   } else if (key == "count") {
-    ITRAJ_CHECK(v.is_object() && v.contains("where"), "blind predicate: count needs {\"where\": C, \"min\", \"max\"}: %s",
-                predicate_json.c_str());
+    ITRAJ_CHECK(v.is_object() && v.contains("where"),
+                "blind predicate: count needs {\"where\": C, \"min\", \"max\"}: %s", predicate_json.c_str());
     for (const auto& [k, _] : v.items()) {
       ITRAJ_CHECK(k == "where" || k == "min" || k == "max", "blind predicate: unknown count field '%s'", k.c_str());
     }
@@ -218,8 +219,8 @@ std::vector<BlindCase> load_blind_suite(const std::string& path) {
   } catch (const json::exception& e) {
     ITRAJ_FAIL("blind suite '%s': not JSON (%s)", path.c_str(), e.what());
   }
-  ITRAJ_CHECK(j.is_object() && j.contains("cases") && j["cases"].is_array(), "blind suite '%s': expected {\"cases\": [...]}",
-              path.c_str());
+  ITRAJ_CHECK(j.is_object() && j.contains("cases") && j["cases"].is_array(),
+              "blind suite '%s': expected {\"cases\": [...]}", path.c_str());
   std::vector<BlindCase> out;
   const codes::SceneCodes probe = [] {
     codes::SceneCodes c;
@@ -301,7 +302,8 @@ std::string blind_report(const std::vector<BlindCaseResult>& results, int seeds,
                          100.0 * passed / std::max(1, total), std::max(1, seeds) - 1);
   s += "| category | pass | cases | rate |\n|---|---|---|---|\n";
   for (const auto& [cat, pt] : by_cat) {
-    s += format("| %s | %d | %d | %.0f%% |\n", cat.c_str(), pt.first, pt.second, 100.0 * pt.first / std::max(1, pt.second));
+    s += format("| %s | %d | %d | %.0f%% |\n", cat.c_str(), pt.first, pt.second,
+                100.0 * pt.first / std::max(1, pt.second));
   }
   if (!list_failures) return s;
   s += "\nfailures:\n";

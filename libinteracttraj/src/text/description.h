@@ -16,8 +16,17 @@ inline constexpr int kEgo = 0;
 enum class Rel { kNone, kAhead, kBehind, kLeft, kRight, kFrontLeft, kFrontRight, kBackLeft, kBackRight, kBeside };
 /// Heading relative to the ego. Crossing from the left = moving towards the ego's right.
 enum class Heading { kUnknown, kSame, kOpposite, kCrossing, kCrossFromLeft, kCrossFromRight };
-enum class Maneuver { kUnknown, kStationary, kStraight, kTurnLeft, kTurnRight, kTurnAny,
-                      kChangeLeft, kChangeRight, kChangeAny };
+enum class Maneuver {
+  kUnknown,
+  kStationary,
+  kStraight,
+  kTurnLeft,
+  kTurnRight,
+  kTurnAny,
+  kChangeLeft,
+  kChangeRight,
+  kChangeAny
+};
 enum class Trend { kUnknown, kConstant, kSlowDown, kSpeedUp, kStopping, kSuddenBrake, kStopAndGo, kFromRest };
 enum class SpeedClass { kUnknown, kSlow, kFast, kVerySlow, kHighway };
 enum class Interaction { kOvertake, kFollow, kMerge, kCutIn, kYield, kRearEnd, kCross };
@@ -35,12 +44,12 @@ inline constexpr int kOutermostRightLane = -99;
 }
 
 struct Entity {
-  std::string label;       ///< how the text named it: "the ego", "a slow truck", "car 2 of 'three cars'"
-  std::string noun;        ///< "car", "truck", ...; "" for the unnamed ego
+  std::string label;                    ///< how the text named it: "the ego", "a slow truck", "car 2 of 'three cars'"
+  std::string noun;                     ///< "car", "truck", ...; "" for the unnamed ego
   std::vector<std::string> adjectives;  ///< descriptive words, for coreference ("red")
-  int number = 0;          ///< "vehicle 3" / "V3" -> 3
-  int group = -1;          ///< entities made from one plural mention share a group id
-  int group_rank = 0;      ///< 0, 1, 2, ... within its group
+  int number = 0;                       ///< "vehicle 3" / "V3" -> 3
+  int group = -1;                       ///< entities made from one plural mention share a group id
+  int group_rank = 0;                   ///< 0, 1, 2, ... within its group
 
   // Placement (relative to `ref`, an entity index).
   Rel rel = Rel::kNone;
@@ -65,22 +74,22 @@ struct Entity {
   Maneuver maneuver = Maneuver::kUnknown;
   Trend trend = Trend::kUnknown;
   SpeedClass speed_class = SpeedClass::kUnknown;
-  std::optional<double> speed_mps;        ///< initial speed
-  std::optional<double> final_speed_mps;  ///< "slows down to 20 km/h"
+  std::optional<double> speed_mps;                             ///< initial speed
+  std::optional<double> final_speed_mps;                       ///< "slows down to 20 km/h"
   int faster_than = -1, slower_than = -1, same_speed_as = -1;  ///< entity indices
-  bool moves = false;           ///< a motion verb was used (so not a parked vehicle)
-  bool proceeds_after = false;  ///< "waits ..., then goes"
-  bool returns_to_lane = false; ///< "... and returns to its lane" / "cuts back in"
-  bool at_intersection = false; ///< its action happens at the intersection
-  int side_hint = 0;            ///< "one on each side": +1 left / -1 right for this member of a group
+  bool moves = false;                                          ///< a motion verb was used (so not a parked vehicle)
+  bool proceeds_after = false;                                 ///< "waits ..., then goes"
+  bool returns_to_lane = false;                                ///< "... and returns to its lane" / "cuts back in"
+  bool at_intersection = false;                                ///< its action happens at the intersection
+  int side_hint = 0;               ///< "one on each side": +1 left / -1 right for this member of a group
   bool in_group_with_ego = false;  ///< "four cars, including ours"
 };
 
 struct InteractionMention {
   Interaction kind;
   int actor = kEgo;
-  int other = -1;    ///< -1: none named (the planner picks, normally the ego)
-  int side = 0;      ///< +1 left / -1 right when the text says ("overtakes on the left")
+  int other = -1;       ///< -1: none named (the planner picks, normally the ego)
+  int side = 0;         ///< +1 left / -1 right when the text says ("overtakes on the left")
   bool behind = false;  ///< "merges behind"
   std::string phrase;
 };
@@ -96,19 +105,19 @@ struct MapRequest {
   std::optional<int> ego_lane_from_left;          ///< "the second lane from the left"
   std::string ego_lane_word;                      ///< "leftmost", "rightmost", "middle"
   bool jam = false;
-  std::optional<int> total_vehicles;              ///< "a scene with four vehicles"
-  bool no_other_vehicles = false;                 ///< "there are no other vehicles"
-  int queue_position = 0;                         ///< "we are the fourth car in the queue"
-  int ramp_side = 0;                              ///< "joining from a slip road on the left": +1 / -1
-  bool ego_red_light = false;                     ///< "our light is red"
-  bool ego_lane_side_stated = false;              ///< "we're in the left lane": at least two lanes
+  std::optional<int> total_vehicles;  ///< "a scene with four vehicles"
+  bool no_other_vehicles = false;     ///< "there are no other vehicles"
+  int queue_position = 0;             ///< "we are the fourth car in the queue"
+  int ramp_side = 0;                  ///< "joining from a slip road on the left": +1 / -1
+  bool ego_red_light = false;         ///< "our light is red"
+  bool ego_lane_side_stated = false;  ///< "we're in the left lane": at least two lanes
 };
 
 struct Description {
   std::vector<Entity> entities;  ///< [0] is the ego
   std::vector<InteractionMention> interactions;
   MapRequest map;
-  bool ego_named = false;        ///< the text names the ego ("the ego", "we", "vehicle 1", ...)
+  bool ego_named = false;  ///< the text names the ego ("the ego", "we", "vehicle 1", ...)
   std::vector<std::string> not_understood;
   std::vector<std::string> notes;
   std::vector<std::string> corrected;  ///< misspelt words read as known ones ("'vehicel' read as 'vehicle'")

@@ -22,8 +22,9 @@ InterpretResult interpret_offline(const std::string& description, const codes::C
               interpret.random_intersection_probability);
   bool blank = true;
   for (char c : description) blank = blank && std::isspace(static_cast<unsigned char>(c));
-  ITRAJ_CHECK(!blank, "interpret: the description is empty; expected an English sentence such as \"The ego "
-                      "overtakes a slow truck.\"");
+  ITRAJ_CHECK(!blank,
+              "interpret: the description is empty; expected an English sentence such as \"The ego "
+              "overtakes a slow truck.\"");
 
   const detail::Description d = detail::parse_description(description);
   const detail::Plan plan = detail::plan_scene(d, options, interpret);
@@ -111,11 +112,14 @@ std::string report_json(const InterpretResult& r) {
 std::vector<std::string> describe_codes(const codes::SceneCodes& c, const codes::CodeOptions& o) {
   std::vector<std::string> out;
   const auto& m = c.map;
-  std::string road = format("Map: %d lane(s) in the ego's direction, %d opposite; ", m.same_direction_lanes, m.opposite_lanes);
+  std::string road =
+      format("Map: %d lane(s) in the ego's direction, %d opposite; ", m.same_direction_lanes, m.opposite_lanes);
   if (m.has_intersection()) {
-    road += format("an intersection %s ahead with %d + %d crossing lane(s); ",
-                   bin_range(m.intersection_distance, o.intersection_distance_gap_m, o.max_intersection_distance_bin(), "m").c_str(),
-                   m.perpendicular_up_lanes, m.perpendicular_down_lanes);
+    road +=
+        format("an intersection %s ahead with %d + %d crossing lane(s); ",
+               bin_range(m.intersection_distance, o.intersection_distance_gap_m, o.max_intersection_distance_bin(), "m")
+                   .c_str(),
+               m.perpendicular_up_lanes, m.perpendicular_down_lanes);
   } else {
     road += "no intersection; ";
   }
@@ -138,14 +142,16 @@ std::vector<std::string> describe_codes(const codes::SceneCodes& c, const codes:
     const std::string dir = v.direction >= 0 && v.direction < codes::kNumDirections
                                 ? codes::to_string(static_cast<codes::Direction>(v.direction))
                                 : "?";
-    std::string line = format("V%zu: starts %s, %s away, %s, %s, %s", i + 1, codes::region_name(v.region, o.num_regions).c_str(),
-                              bin_range(v.distance, o.vehicle_distance_gap_m, o.max_vehicle_distance_bin(), "m").c_str(),
-                              dir.c_str(), type.c_str(), speeds(v).c_str());
+    std::string line =
+        format("V%zu: starts %s, %s away, %s, %s, %s", i + 1, codes::region_name(v.region, o.num_regions).c_str(),
+               bin_range(v.distance, o.vehicle_distance_gap_m, o.max_vehicle_distance_bin(), "m").c_str(), dir.c_str(),
+               type.c_str(), speeds(v).c_str());
     if (i < c.interactions.size()) {
       const auto& ic = c.interactions[i];
       const int last = codes::kNumSamples - 1;
-      line += format("; ends %s, %s from the ego", codes::region_name(ic.region[last], o.num_regions).c_str(),
-                     bin_range(ic.distance[last], o.interaction_distance_gap_m, o.max_interaction_distance_bin(), "m").c_str());
+      line += format(
+          "; ends %s, %s from the ego", codes::region_name(ic.region[last], o.num_regions).c_str(),
+          bin_range(ic.distance[last], o.interaction_distance_gap_m, o.max_interaction_distance_bin(), "m").c_str());
     }
     out.push_back(line);
   }

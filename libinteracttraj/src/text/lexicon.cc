@@ -170,16 +170,18 @@ struct Lemmas {
     verb("duck");
     verb("nip", {}, true);
     // Nouns.
-    for (const char* n : {"car", "vehicle", "truck", "van", "suv", "sedan", "motorcycle", "motorbike", "taxi",
-                          "cab", "ambulance", "firetruck", "pickup", "jeep", "coupe", "hatchback", "minivan",
-                          "trailer", "tractor", "semi", "lane", "meter", "metre", "yard", "second", "mile",
-                          "kilometer", "kilometre", "intersection", "junction", "road", "street", "highway",
-                          "freeway", "motorway", "expressway", "pedestrian", "cyclist", "bicycle", "bike",
-                          "scooter", "direction", "side", "crossroad", "roundabout", "avenue", "other",
-                          "one", "agent", "actor", "light", "signal", "limo", "limousine", "wagon", "convertible",
-                          "hour", "meter", "km", "rider", "motorcyclist", "bicyclist", "truck", "way", "arm",
-                          "ego", "friend", "neighbor", "neighbour", "participant", "automobile", "auto", "rig",
-                          "sportscar", "minibus", "tanker", "saloon", "coach", "hgv", "lorry", "moped"}) {
+    for (const char* n :
+         {"car",     "vehicle",   "truck",     "van",        "suv",          "sedan",       "motorcycle", "motorbike",
+          "taxi",    "cab",       "ambulance", "firetruck",  "pickup",       "jeep",        "coupe",      "hatchback",
+          "minivan", "trailer",   "tractor",   "semi",       "lane",         "meter",       "metre",      "yard",
+          "second",  "mile",      "kilometer", "kilometre",  "intersection", "junction",    "road",       "street",
+          "highway", "freeway",   "motorway",  "expressway", "pedestrian",   "cyclist",     "bicycle",    "bike",
+          "scooter", "direction", "side",      "crossroad",  "roundabout",   "avenue",      "other",      "one",
+          "agent",   "actor",     "light",     "signal",     "limo",         "limousine",   "wagon",      "convertible",
+          "hour",    "meter",     "km",        "rider",      "motorcyclist", "bicyclist",   "truck",      "way",
+          "arm",     "ego",       "friend",    "neighbor",   "neighbour",    "participant", "automobile", "auto",
+          "rig",     "sportscar", "minibus",   "tanker",     "saloon",       "coach",       "hgv",        "lorry",
+          "moped"}) {
       noun(n);
     }
     noun("bus", "buses");
@@ -208,8 +210,8 @@ struct Lemmas {
     form_to_lemma["leaving"] = "leave";
     form_to_lemma["behind"] = "behind";  // not "behind" + s
     // British / American spellings and synonyms with the same meaning.
-    for (const char* f : {"manoeuvre", "manoeuvres", "manoeuvred", "manoeuvring", "maneuver", "maneuvers",
-                          "maneuvered", "maneuvering", "maneuvre"}) {
+    for (const char* f : {"manoeuvre", "manoeuvres", "manoeuvred", "manoeuvring", "maneuver", "maneuvers", "maneuvered",
+                          "maneuvering", "maneuvre"}) {
       form_to_lemma[f] = "move";
     }
     form_to_lemma["kerb"] = "curb";
@@ -234,22 +236,20 @@ const Lemmas& lemmas() {
 
 int number_word(const std::string& w) {
   static const std::unordered_map<std::string, int> k = {
-      {"zero", 0},      {"one", 1},        {"two", 2},       {"three", 3},    {"four", 4},
-      {"five", 5},      {"six", 6},        {"seven", 7},     {"eight", 8},    {"nine", 9},
-      {"ten", 10},      {"eleven", 11},    {"twelve", 12},   {"thirteen", 13}, {"fourteen", 14},
-      {"fifteen", 15},  {"sixteen", 16},   {"seventeen", 17}, {"eighteen", 18}, {"nineteen", 19},
-      {"twenty", 20},   {"thirty", 30},    {"forty", 40},    {"fifty", 50},   {"sixty", 60},
-      {"seventy", 70},  {"eighty", 80},    {"ninety", 90},   {"hundred", 100}, {"dozen", 12}};
+      {"zero", 0},      {"one", 1},       {"two", 2},       {"three", 3},    {"four", 4},      {"five", 5},
+      {"six", 6},       {"seven", 7},     {"eight", 8},     {"nine", 9},     {"ten", 10},      {"eleven", 11},
+      {"twelve", 12},   {"thirteen", 13}, {"fourteen", 14}, {"fifteen", 15}, {"sixteen", 16},  {"seventeen", 17},
+      {"eighteen", 18}, {"nineteen", 19}, {"twenty", 20},   {"thirty", 30},  {"forty", 40},    {"fifty", 50},
+      {"sixty", 60},    {"seventy", 70},  {"eighty", 80},   {"ninety", 90},  {"hundred", 100}, {"dozen", 12}};
   auto it = k.find(w);
   return it == k.end() ? -1 : it->second;
 }
 
 int ordinal_word(const std::string& w) {
   static const std::unordered_map<std::string, int> k = {
-      {"first", 1}, {"second", 2}, {"third", 3}, {"fourth", 4}, {"fifth", 5},  {"sixth", 6},
-      {"seventh", 7}, {"eighth", 8}, {"ninth", 9}, {"tenth", 10}, {"1st", 1}, {"2nd", 2},
-      {"3rd", 3},   {"4th", 4},    {"5th", 5},   {"6th", 6},    {"7th", 7},   {"8th", 8},
-      {"9th", 9},   {"10th", 10}};
+      {"first", 1},  {"second", 2}, {"third", 3},  {"fourth", 4}, {"fifth", 5}, {"sixth", 6}, {"seventh", 7},
+      {"eighth", 8}, {"ninth", 9},  {"tenth", 10}, {"1st", 1},    {"2nd", 2},   {"3rd", 3},   {"4th", 4},
+      {"5th", 5},    {"6th", 6},    {"7th", 7},    {"8th", 8},    {"9th", 9},   {"10th", 10}};
   auto it = k.find(w);
   return it == k.end() ? 0 : it->second;
 }
@@ -262,7 +262,8 @@ std::string normalise(const std::string& in) {
   s.reserve(in.size() + 16);
   for (char c : in) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   auto replace_all = [&](const std::string& from, const std::string& to) {
-    for (size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) s.replace(p, from.size(), to);
+    for (size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size()))
+      s.replace(p, from.size(), to);
   };
   // Curly quotes and dashes.
   replace_all("\xe2\x80\x99", "'");
@@ -299,8 +300,9 @@ std::vector<Token> tokenize(const std::string& text) {
     // A number: digits with an optional decimal part ("2.5"). "20m" splits into "20" "m".
     if (std::isdigit(static_cast<unsigned char>(c))) {
       size_t j = i;
-      while (j < s.size() && (std::isdigit(static_cast<unsigned char>(s[j])) ||
-                              (s[j] == '.' && j + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[j + 1]))))) {
+      while (j < s.size() &&
+             (std::isdigit(static_cast<unsigned char>(s[j])) ||
+              (s[j] == '.' && j + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[j + 1]))))) {
         ++j;
       }
       // "2nd", "3rd": an ordinal.
@@ -438,30 +440,45 @@ std::vector<Token> tokenize(const std::string& text) {
 
 bool is_filler(const std::string& w) {
   static const std::unordered_set<std::string> k = {
-      "the", "a", "an", "this", "that", "these", "those", "its", "their", "his", "her", "our", "my", "your",
-      "be", "do", "have", "will", "would", "can", "could", "should", "may", "might", "must", "shall", "'s",
-      "there", "here", "than", "so", "also", "too", "very", "quite", "rather", "of", "to", "in", "on", "at",
-      "by", "for", "from", "with", "into", "onto", "over", "under", "through", "across", "along", "around",
-      "about", "as", "and", "or", "but", "nor", "while", "when", "after", "before", "until", "once",
-      "because", "since", "if", "which", "who", "whom", "whose", "what", "where", "how", "all", "both", "each",
-      "every", "some", "any", "own", "such", "up", "down", "out", "off", "away", "yet", "already", "still",
-      "now", "soon", "later", "finally", "eventually", "meanwhile", "simultaneously", "gradually", "slightly",
-      "steadily", "smoothly", "safely", "carefully", "normally", "currently", "then", "scene", "scenario",
-      "situation", "traffic", "drive", "travel", "move", "go", "head", "proceed", "continue", "ride", "run",
-      "start", "begin", "try", "want", "need", "decide", "attempt", "appear", "seem", "get", "make", "take",
-      "it", "they", "them", "itself", "themselves", "one", "same", "way", "road", "street", "avenue",
-      "just", "only", "even", "again", "it's", "time", "moment", "point", "during", "process", "manner",
-      "sudden", "suddenly", "immediately", "quickly", "quick", "accordingly", "properly", "briefly", "mean",
-      "approach", "reach", "enter", "toward", "towards", "into", "upon", "within", "behind", "ahead", "its",
-      "other", "another", "nearby", "next", "between", "among", "beyond", "past", "via", "per", "each",
-      "complete", "perform", "execute", "signal", "prompt", "adjust", "react", "speed", "position", "positions",
-      "distance", "current", "original", "normal", "usual", "regular", "typical", "somewhat", "fairly",
-      "ever", "not", "no", "please", "generate", "show", "create", "where", "whereas", "respectively",
-      "city", "urban", "downtown", "residential", "rural", "country", "busy", "quiet", "sunny", "day",
-      "night", "clear", "weather", "well", "good", "nice", "normal", "drivers", "driver", "lot",
-      "see", "occupy", "sit", "remain", "stay", "hold", "mph", "kmh", "mps", "resume", "avoid", "complete",
-      "again", "follow", "ahead", "direction", "lane", "side", "end", "lead", "like", "same", "area", "stuck",
-      "roadway", "carriageway", "keep", "going", "signal", "route", "path", "way", "lanes", "front", "accordingly", "speeds", "positions"};
+      "the",         "a",        "an",          "this",         "that",       "these",       "those",
+      "its",         "their",    "his",         "her",          "our",        "my",          "your",
+      "be",          "do",       "have",        "will",         "would",      "can",         "could",
+      "should",      "may",      "might",       "must",         "shall",      "'s",          "there",
+      "here",        "than",     "so",          "also",         "too",        "very",        "quite",
+      "rather",      "of",       "to",          "in",           "on",         "at",          "by",
+      "for",         "from",     "with",        "into",         "onto",       "over",        "under",
+      "through",     "across",   "along",       "around",       "about",      "as",          "and",
+      "or",          "but",      "nor",         "while",        "when",       "after",       "before",
+      "until",       "once",     "because",     "since",        "if",         "which",       "who",
+      "whom",        "whose",    "what",        "where",        "how",        "all",         "both",
+      "each",        "every",    "some",        "any",          "own",        "such",        "up",
+      "down",        "out",      "off",         "away",         "yet",        "already",     "still",
+      "now",         "soon",     "later",       "finally",      "eventually", "meanwhile",   "simultaneously",
+      "gradually",   "slightly", "steadily",    "smoothly",     "safely",     "carefully",   "normally",
+      "currently",   "then",     "scene",       "scenario",     "situation",  "traffic",     "drive",
+      "travel",      "move",     "go",          "head",         "proceed",    "continue",    "ride",
+      "run",         "start",    "begin",       "try",          "want",       "need",        "decide",
+      "attempt",     "appear",   "seem",        "get",          "make",       "take",        "it",
+      "they",        "them",     "itself",      "themselves",   "one",        "same",        "way",
+      "road",        "street",   "avenue",      "just",         "only",       "even",        "again",
+      "it's",        "time",     "moment",      "point",        "during",     "process",     "manner",
+      "sudden",      "suddenly", "immediately", "quickly",      "quick",      "accordingly", "properly",
+      "briefly",     "mean",     "approach",    "reach",        "enter",      "toward",      "towards",
+      "into",        "upon",     "within",      "behind",       "ahead",      "its",         "other",
+      "another",     "nearby",   "next",        "between",      "among",      "beyond",      "past",
+      "via",         "per",      "each",        "complete",     "perform",    "execute",     "signal",
+      "prompt",      "adjust",   "react",       "speed",        "position",   "positions",   "distance",
+      "current",     "original", "normal",      "usual",        "regular",    "typical",     "somewhat",
+      "fairly",      "ever",     "not",         "no",           "please",     "generate",    "show",
+      "create",      "where",    "whereas",     "respectively", "city",       "urban",       "downtown",
+      "residential", "rural",    "country",     "busy",         "quiet",      "sunny",       "day",
+      "night",       "clear",    "weather",     "well",         "good",       "nice",        "normal",
+      "drivers",     "driver",   "lot",         "see",          "occupy",     "sit",         "remain",
+      "stay",        "hold",     "mph",         "kmh",          "mps",        "resume",      "avoid",
+      "complete",    "again",    "follow",      "ahead",        "direction",  "lane",        "side",
+      "end",         "lead",     "like",        "same",         "area",       "stuck",       "roadway",
+      "carriageway", "keep",     "going",       "signal",       "route",      "path",        "way",
+      "lanes",       "front",    "accordingly", "speeds",       "positions"};
   return k.count(w) > 0;
 }
 
@@ -550,28 +567,29 @@ std::vector<std::string> correct_spelling(std::vector<Token>& tokens, const std:
 
 bool is_vehicle_noun(const std::string& w) {
   static const std::unordered_set<std::string> k = {
-      "car", "vehicle", "truck", "lorry", "bus", "van", "suv", "sedan", "motorcycle", "motorbike", "taxi",
-      "cab", "ambulance", "firetruck", "pickup", "jeep", "coupe", "hatchback", "minivan", "trailer", "tractor",
-      "semi", "limo", "limousine", "wagon", "convertible", "automobile", "auto", "rig", "sportscar", "agent",
-      "actor", "participant", "minibus", "tanker", "saloon", "coach", "hgv"};
+      "car",         "vehicle",     "truck",      "lorry",   "bus",       "van",       "suv",    "sedan",
+      "motorcycle",  "motorbike",   "taxi",       "cab",     "ambulance", "firetruck", "pickup", "jeep",
+      "coupe",       "hatchback",   "minivan",    "trailer", "tractor",   "semi",      "limo",   "limousine",
+      "wagon",       "convertible", "automobile", "auto",    "rig",       "sportscar", "agent",  "actor",
+      "participant", "minibus",     "tanker",     "saloon",  "coach",     "hgv"};
   return k.count(w) > 0;
 }
 
 bool is_non_vehicle_noun(const std::string& w) {
-  static const std::unordered_set<std::string> k = {"pedestrian", "cyclist", "bicycle", "bike", "scooter",
-                                                    "person",     "child",   "rider",   "bicyclist",
-                                                    "walker",     "jogger",  "dog",     "animal"};
+  static const std::unordered_set<std::string> k = {"pedestrian", "cyclist", "bicycle", "bike",      "scooter",
+                                                    "person",     "child",   "rider",   "bicyclist", "walker",
+                                                    "jogger",     "dog",     "animal"};
   return k.count(w) > 0;
 }
 
 bool is_descriptive_adjective(const std::string& w) {
   static const std::unordered_set<std::string> k = {
-      "red",    "blue",    "green",   "yellow",   "white",   "black",   "gray",     "silver",  "orange",
-      "brown",  "purple",  "pink",    "gold",     "dark",    "light",   "big",      "small",   "large",
-      "little", "huge",    "heavy",   "long",     "compact", "police",  "delivery", "school",  "fire",
-      "sports", "electric", "old",    "new",      "blue",    "tall",    "tiny",     "wide",    "private",
-      "public", "city",    "garbage", "cargo",    "box",     "tow",     "passenger", "commercial", "emergency",
-      "yellow", "grey", "estate", "articulated", "petrol", "diesel", "gas", "rental", "family", "beige", "maroon"};
+      "red",    "blue", "green",     "yellow",     "white",     "black",   "gray",   "silver", "orange",      "brown",
+      "purple", "pink", "gold",      "dark",       "light",     "big",     "small",  "large",  "little",      "huge",
+      "heavy",  "long", "compact",   "police",     "delivery",  "school",  "fire",   "sports", "electric",    "old",
+      "new",    "blue", "tall",      "tiny",       "wide",      "private", "public", "city",   "garbage",     "cargo",
+      "box",    "tow",  "passenger", "commercial", "emergency", "yellow",  "grey",   "estate", "articulated", "petrol",
+      "diesel", "gas",  "rental",    "family",     "beige",     "maroon"};
   return k.count(w) > 0;
 }
 

@@ -16,13 +16,13 @@ enum class TokenKind { kWord, kNumber, kPunct };
 
 struct Token {
   TokenKind kind = TokenKind::kWord;
-  std::string text;     ///< as written, lower case (number words: the words, e.g. "twenty five")
-  std::string lemma;    ///< base form; kNumber: "#"; kPunct: the character
-  double number = 0;    ///< kNumber: its value
+  std::string text;          ///< as written, lower case (number words: the words, e.g. "twenty five")
+  std::string lemma;         ///< base form; kNumber: "#"; kPunct: the character
+  double number = 0;         ///< kNumber: its value
   bool number_word = false;  ///< kNumber written as words ("three")
-  bool plural = false;  ///< a plural noun ("cars", "lanes")
-  int ordinal = 0;      ///< "first"/"1st" -> 1, ... "tenth" -> 10; 0 otherwise
-  bool used = false;    ///< set by the parser when a rule consumed the token
+  bool plural = false;       ///< a plural noun ("cars", "lanes")
+  int ordinal = 0;           ///< "first"/"1st" -> 1, ... "tenth" -> 10; 0 otherwise
+  bool used = false;         ///< set by the parser when a rule consumed the token
 };
 
 /// The tokens of `text`, in order.

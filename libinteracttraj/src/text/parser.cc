@@ -19,44 +19,70 @@ namespace itraj::text::detail {
 
 const char* to_string(Rel r) {
   switch (r) {
-    case Rel::kNone: return "unplaced";
-    case Rel::kAhead: return "ahead";
-    case Rel::kBehind: return "behind";
-    case Rel::kLeft: return "left";
-    case Rel::kRight: return "right";
-    case Rel::kFrontLeft: return "front left";
-    case Rel::kFrontRight: return "front right";
-    case Rel::kBackLeft: return "back left";
-    case Rel::kBackRight: return "back right";
-    case Rel::kBeside: return "beside";
+    case Rel::kNone:
+      return "unplaced";
+    case Rel::kAhead:
+      return "ahead";
+    case Rel::kBehind:
+      return "behind";
+    case Rel::kLeft:
+      return "left";
+    case Rel::kRight:
+      return "right";
+    case Rel::kFrontLeft:
+      return "front left";
+    case Rel::kFrontRight:
+      return "front right";
+    case Rel::kBackLeft:
+      return "back left";
+    case Rel::kBackRight:
+      return "back right";
+    case Rel::kBeside:
+      return "beside";
   }
   return "?";
 }
 
 const char* to_string(Maneuver m) {
   switch (m) {
-    case Maneuver::kUnknown: return "unknown";
-    case Maneuver::kStationary: return "stationary";
-    case Maneuver::kStraight: return "straight";
-    case Maneuver::kTurnLeft: return "left turn";
-    case Maneuver::kTurnRight: return "right turn";
-    case Maneuver::kTurnAny: return "turn";
-    case Maneuver::kChangeLeft: return "lane change to the left";
-    case Maneuver::kChangeRight: return "lane change to the right";
-    case Maneuver::kChangeAny: return "lane change";
+    case Maneuver::kUnknown:
+      return "unknown";
+    case Maneuver::kStationary:
+      return "stationary";
+    case Maneuver::kStraight:
+      return "straight";
+    case Maneuver::kTurnLeft:
+      return "left turn";
+    case Maneuver::kTurnRight:
+      return "right turn";
+    case Maneuver::kTurnAny:
+      return "turn";
+    case Maneuver::kChangeLeft:
+      return "lane change to the left";
+    case Maneuver::kChangeRight:
+      return "lane change to the right";
+    case Maneuver::kChangeAny:
+      return "lane change";
   }
   return "?";
 }
 
 const char* to_string(Interaction k) {
   switch (k) {
-    case Interaction::kOvertake: return "overtake";
-    case Interaction::kFollow: return "follow";
-    case Interaction::kMerge: return "merge";
-    case Interaction::kCutIn: return "cut in";
-    case Interaction::kYield: return "yield";
-    case Interaction::kRearEnd: return "rear-end";
-    case Interaction::kCross: return "cross";
+    case Interaction::kOvertake:
+      return "overtake";
+    case Interaction::kFollow:
+      return "follow";
+    case Interaction::kMerge:
+      return "merge";
+    case Interaction::kCutIn:
+      return "cut in";
+    case Interaction::kYield:
+      return "yield";
+    case Interaction::kRearEnd:
+      return "rear-end";
+    case Interaction::kCross:
+      return "cross";
   }
   return "?";
 }
@@ -76,7 +102,9 @@ void tidy(Clause& c) {
       it.erase(it.begin() + static_cast<long>(k));
     }
   }
-  auto is_ev = [&](size_t k, Ev kind) { return k < it.size() && it[k].type == ItemType::kEvent && it[k].e.kind == kind; };
+  auto is_ev = [&](size_t k, Ev kind) {
+    return k < it.size() && it[k].type == ItemType::kEvent && it[k].e.kind == kind;
+  };
   // A distance joins the relation right after or right before it; one right before an
   // intersection, or one whose "ahead" follows an intersection, is the intersection's distance.
   for (size_t k = 0; k < it.size(); ++k) {
@@ -109,8 +137,8 @@ void tidy(Clause& c) {
     }
   }
   for (size_t k = 0; k + 1 < it.size(); ++k) {
-    if (is_ev(k, Ev::kMapIntersection) && is_ev(k + 1, Ev::kRel) &&
-        static_cast<Rel>(it[k + 1].e.ival) == Rel::kAhead && !it[k + 1].e.wants_object) {
+    if (is_ev(k, Ev::kMapIntersection) && is_ev(k + 1, Ev::kRel) && static_cast<Rel>(it[k + 1].e.ival) == Rel::kAhead &&
+        !it[k + 1].e.wants_object) {
       if (it[k + 1].e.distance_m) it[k].e.distance_m = it[k + 1].e.distance_m;
       it.erase(it.begin() + static_cast<long>(k + 1));
     }
@@ -183,22 +211,31 @@ void tidy(Clause& c) {
 
 Rel inverse(Rel r) {
   switch (r) {
-    case Rel::kAhead: return Rel::kBehind;
-    case Rel::kBehind: return Rel::kAhead;
-    case Rel::kLeft: return Rel::kRight;
-    case Rel::kRight: return Rel::kLeft;
-    case Rel::kFrontLeft: return Rel::kBackRight;
-    case Rel::kFrontRight: return Rel::kBackLeft;
-    case Rel::kBackLeft: return Rel::kFrontRight;
-    case Rel::kBackRight: return Rel::kFrontLeft;
-    default: return r;
+    case Rel::kAhead:
+      return Rel::kBehind;
+    case Rel::kBehind:
+      return Rel::kAhead;
+    case Rel::kLeft:
+      return Rel::kRight;
+    case Rel::kRight:
+      return Rel::kLeft;
+    case Rel::kFrontLeft:
+      return Rel::kBackRight;
+    case Rel::kFrontRight:
+      return Rel::kBackLeft;
+    case Rel::kBackLeft:
+      return Rel::kFrontRight;
+    case Rel::kBackRight:
+      return Rel::kFrontLeft;
+    default:
+      return r;
   }
 }
 
 bool car_like(const std::string& n) {
-  static const std::set<std::string> k = {"car", "sedan", "suv", "taxi", "cab", "coupe", "hatchback", "jeep",
-                                          "automobile", "auto", "convertible", "sportscar", "limo", "limousine",
-                                          "wagon", "minivan"};
+  static const std::set<std::string> k = {"car",       "sedan",     "suv",        "taxi",   "cab",         "coupe",
+                                          "hatchback", "jeep",      "automobile", "auto",   "convertible", "sportscar",
+                                          "limo",      "limousine", "wagon",      "minivan"};
   return k.count(n) > 0;
 }
 
@@ -231,12 +268,12 @@ class Attacher {
  private:
   Description& d_;
   std::vector<Clause>& clauses_;
-  std::vector<int> last_mention_;      // entities of the last mention
-  std::vector<int> last_group_;        // the last plural mention
-  std::vector<int> recency_;           // entity indices, most recent last
+  std::vector<int> last_mention_;  // entities of the last mention
+  std::vector<int> last_group_;    // the last plural mention
+  std::vector<int> recency_;       // entity indices, most recent last
   int next_group_ = 0;
   bool ego_candidate_open_ = false;
-  bool possessive_ego_ = false;  // "our lane", "my car": the text speaks as the ego
+  bool possessive_ego_ = false;    // "our lane", "my car": the text speaks as the ego
   bool first_person_ego_ = false;  // the ego is "we" / "I" / "us" / "our car"
   std::vector<int> prev_clause_subject_;
 
@@ -283,8 +320,8 @@ class Attacher {
       const Item& it = c.items[k];
       if (it.type == ItemType::kMention) break;
       if (it.type == ItemType::kEvent &&
-          ((it.e.kind == Ev::kRel && !(it.e.wants_object && k + 1 < c.items.size() &&
-                                       c.items[k + 1].type == ItemType::kMention)) ||
+          ((it.e.kind == Ev::kRel &&
+            !(it.e.wants_object && k + 1 < c.items.size() && c.items[k + 1].type == ItemType::kMention)) ||
            (it.e.kind == Ev::kLane && it.e.mode == kLaneOpposite) || it.e.kind == Ev::kHeading)) {
         return false;
       }
@@ -314,8 +351,8 @@ class Attacher {
       case Pron::kIt: {
         if (have_mode && !subject.empty()) return {subject.front()};
         // "I'm behind a truck; it slows down": when the ego speaks as I / we, "it" is another vehicle.
-        const bool first_person_subject = last_subject_single_.size() == 1 && last_subject_single_[0] == kEgo &&
-                                          first_person_ego_;
+        const bool first_person_subject =
+            last_subject_single_.size() == 1 && last_subject_single_[0] == kEgo && first_person_ego_;
         if (!as_object && !last_subject_single_.empty() && !first_person_subject) return last_subject_single_;
         if (first_person_ego_) {
           for (auto it = recency_.rbegin(); it != recency_.rend(); ++it) {
@@ -331,7 +368,8 @@ class Attacher {
         if (!last_group_.empty()) return last_group_;
         for (size_t e = 1; e < d_.entities.size(); ++e) out.push_back(static_cast<int>(e));
         return out.empty() ? std::vector<int>{kEgo} : out;
-      case Pron::kNone: break;
+      case Pron::kNone:
+        break;
     }
     // Numbered: "vehicle 1" is the ego.
     if (m.number == 1) {
@@ -380,7 +418,8 @@ class Attacher {
           return last_group_;
         }
         std::vector<int> all;
-        for (int e : cands) if (e != kEgo) all.push_back(e);
+        for (int e : cands)
+          if (e != kEgo) all.push_back(e);
         std::sort(all.begin(), all.end());
         if (!all.empty()) return all;
       } else if (m.ordinal > 0) {
@@ -446,22 +485,42 @@ class Attacher {
         if (e.distance_m) d_.map.intersection_distance_m = e.distance_m;
         for (int t : targets) ents(t).at_intersection = true;
         return;
-      case Ev::kMapNoIntersection: d_.map.no_intersection = true; return;
+      case Ev::kMapNoIntersection:
+        d_.map.no_intersection = true;
+        return;
       case Ev::kMapHighway:
         d_.map.highway = true;
         d_.map.motorway = d_.map.motorway || e.ival == 1;
         return;
-      case Ev::kMapOneWay: d_.map.one_way = true; return;
-      case Ev::kMapTwoWay: d_.map.two_way = true; return;
-      case Ev::kMapStraightRoad: d_.map.straight_road = true; return;
-      case Ev::kMapJam: d_.map.jam = true; return;
+      case Ev::kMapOneWay:
+        d_.map.one_way = true;
+        return;
+      case Ev::kMapTwoWay:
+        d_.map.two_way = true;
+        return;
+      case Ev::kMapStraightRoad:
+        d_.map.straight_road = true;
+        return;
+      case Ev::kMapJam:
+        d_.map.jam = true;
+        return;
       case Ev::kMapLanes: {
         switch (e.mode) {
-          case kLanesEach: d_.map.same_lanes = d_.map.opposite_lanes = e.ival; break;
-          case kLanesSame: d_.map.same_lanes = e.ival; break;
-          case kLanesOpposite: d_.map.opposite_lanes = e.ival; break;
-          case kLanesCross: d_.map.cross_lanes = e.ival; break;
-          case kLanesMulti: if (!d_.map.same_lanes) d_.map.same_lanes = 2; break;
+          case kLanesEach:
+            d_.map.same_lanes = d_.map.opposite_lanes = e.ival;
+            break;
+          case kLanesSame:
+            d_.map.same_lanes = e.ival;
+            break;
+          case kLanesOpposite:
+            d_.map.opposite_lanes = e.ival;
+            break;
+          case kLanesCross:
+            d_.map.cross_lanes = e.ival;
+            break;
+          case kLanesMulti:
+            if (!d_.map.same_lanes) d_.map.same_lanes = 2;
+            break;
           default: {
             // "a two-lane road": resolved against one-way / two-way / highway in the planner.
             Event copy = e;
@@ -493,15 +552,18 @@ class Attacher {
         if (prev_clause_subject_.empty()) return;
         const Entity src = ents(prev_clause_subject_.front());
         for (int t : targets) {
-          if (std::find(prev_clause_subject_.begin(), prev_clause_subject_.end(), t) != prev_clause_subject_.end()) continue;
+          if (std::find(prev_clause_subject_.begin(), prev_clause_subject_.end(), t) != prev_clause_subject_.end())
+            continue;
           Entity& a = ents(t);
           if (src.trend != Trend::kUnknown && a.trend == Trend::kUnknown) a.trend = src.trend;
           if (src.maneuver != Maneuver::kUnknown && a.maneuver == Maneuver::kUnknown) a.maneuver = src.maneuver;
-          if (src.speed_class != SpeedClass::kUnknown && a.speed_class == SpeedClass::kUnknown) a.speed_class = src.speed_class;
+          if (src.speed_class != SpeedClass::kUnknown && a.speed_class == SpeedClass::kUnknown)
+            a.speed_class = src.speed_class;
         }
         return;
       }
-      default: break;
+      default:
+        break;
     }
     if (e.kind == Ev::kNegate) {
       negate = true;
@@ -552,7 +614,8 @@ class Attacher {
           if (negate) break;
           const auto tr = static_cast<Trend>(e.ival);
           if (a.maneuver == Maneuver::kStationary && tr != Trend::kConstant) a.maneuver = Maneuver::kUnknown;
-          if (a.trend == Trend::kUnknown || tr == Trend::kStopping || tr == Trend::kSuddenBrake || a.trend == Trend::kConstant) {
+          if (a.trend == Trend::kUnknown || tr == Trend::kStopping || tr == Trend::kSuddenBrake ||
+              a.trend == Trend::kConstant) {
             a.trend = tr;
           } else if (a.trend == Trend::kSlowDown && tr == Trend::kSpeedUp) {
             a.proceeds_after = true;  // "slows down, then speeds up"
@@ -569,8 +632,12 @@ class Attacher {
         case Ev::kFinalSpeed:
           a.final_speed_mps = e.dval;
           break;
-        case Ev::kFasterThan: a.faster_than = obj >= 0 ? obj : (t == kEgo ? -1 : kEgo); break;
-        case Ev::kSlowerThan: a.slower_than = obj >= 0 ? obj : (t == kEgo ? -1 : kEgo); break;
+        case Ev::kFasterThan:
+          a.faster_than = obj >= 0 ? obj : (t == kEgo ? -1 : kEgo);
+          break;
+        case Ev::kSlowerThan:
+          a.slower_than = obj >= 0 ? obj : (t == kEgo ? -1 : kEgo);
+          break;
         case Ev::kSameSpeedAs:
           if (obj >= 0) {
             a.same_speed_as = obj;
@@ -619,8 +686,12 @@ class Attacher {
         case Ev::kDistance:
           a.distance_m = e.dval;
           break;
-        case Ev::kClose: a.close = true; break;
-        case Ev::kFar: a.far = true; break;
+        case Ev::kClose:
+          a.close = true;
+          break;
+        case Ev::kFar:
+          a.far = true;
+          break;
         case Ev::kLane:
           if (t == kEgo) {
             switch (e.mode) {
@@ -628,19 +699,33 @@ class Attacher {
                 d_.map.ego_lane_word = e.ival > 0 ? "leftmost" : "rightmost";
                 d_.map.ego_lane_side_stated = true;
                 break;
-              case kLaneAbs: d_.map.ego_lane = e.ival; break;
-              case kLaneFromLeft: d_.map.ego_lane_from_left = e.ival; break;
-              case kLaneWord: d_.map.ego_lane_word = e.word; break;
-              case kLaneOpposite:
-                d_.notes.push_back("the ego in the opposite lane: the codes put the ego's own direction first; ignored");
+              case kLaneAbs:
+                d_.map.ego_lane = e.ival;
                 break;
-              default: break;
+              case kLaneFromLeft:
+                d_.map.ego_lane_from_left = e.ival;
+                break;
+              case kLaneWord:
+                d_.map.ego_lane_word = e.word;
+                break;
+              case kLaneOpposite:
+                d_.notes.push_back(
+                    "the ego in the opposite lane: the codes put the ego's own direction first; ignored");
+                break;
+              default:
+                break;
             }
           } else {
             switch (e.mode) {
-              case kLaneOffset: a.lane_offset = e.ival; break;
-              case kLaneBesideUnknown: a.beside_unknown_side = true; break;
-              case kLaneSame: a.lane_offset = 0; break;
+              case kLaneOffset:
+                a.lane_offset = e.ival;
+                break;
+              case kLaneBesideUnknown:
+                a.beside_unknown_side = true;
+                break;
+              case kLaneSame:
+                a.lane_offset = 0;
+                break;
               case kLaneOpposite:
                 a.opposite_lane = true;
                 if (a.heading == Heading::kUnknown) a.heading = Heading::kOpposite;
@@ -651,10 +736,12 @@ class Attacher {
                 break;
               case kLaneAbs:
               case kLaneFromLeft:
-                d_.notes.push_back(format("'%s' for %s: lanes of other vehicles are read relative to the ego's lane; ignored",
-                                          e.phrase.c_str(), a.label.c_str()));
+                d_.notes.push_back(
+                    format("'%s' for %s: lanes of other vehicles are read relative to the ego's lane; ignored",
+                           e.phrase.c_str(), a.label.c_str()));
                 break;
-              default: break;
+              default:
+                break;
             }
           }
           break;
@@ -669,8 +756,12 @@ class Attacher {
             a.heading = static_cast<Heading>(e.ival);
           }
           break;
-        case Ev::kSideFrom: a.side_from = e.ival; break;
-        case Ev::kCompass: a.compass_rad = e.dval; break;
+        case Ev::kSideFrom:
+          a.side_from = e.ival;
+          break;
+        case Ev::kCompass:
+          a.compass_rad = e.dval;
+          break;
         case Ev::kInteraction: {
           // "Following a motorbike ..., we both go straight": the object does not act on itself.
           if (std::find(object.begin(), object.end(), t) != object.end()) break;
@@ -710,18 +801,22 @@ class Attacher {
             }
             if (e.mode == 2 && im.kind == Interaction::kMerge) a.side_from = -1;
           }
-          if (im.kind == Interaction::kCross && t != kEgo && a.heading == Heading::kUnknown) a.heading = Heading::kCrossing;
+          if (im.kind == Interaction::kCross && t != kEgo && a.heading == Heading::kUnknown)
+            a.heading = Heading::kCrossing;
           break;
         }
         case Ev::kMoves:
           if (a.maneuver == Maneuver::kStationary && !negate) a.proceeds_after = true;
           a.moves = true;
           break;
-        case Ev::kReturnLane: a.returns_to_lane = true; break;
-        case Ev::kCause: break;
+        case Ev::kReturnLane:
+          a.returns_to_lane = true;
+          break;
+        case Ev::kCause:
+          break;
         case Ev::kFor:
-          if (obj >= 0 && (a.maneuver == Maneuver::kStationary || a.trend == Trend::kStopping ||
-                           a.trend == Trend::kSlowDown)) {
+          if (obj >= 0 &&
+              (a.maneuver == Maneuver::kStationary || a.trend == Trend::kStopping || a.trend == Trend::kSlowDown)) {
             InteractionMention im;
             im.kind = Interaction::kYield;
             im.actor = t;
@@ -735,7 +830,8 @@ class Attacher {
           a.at_intersection = true;
           d_.map.intersection = true;
           break;
-        default: break;
+        default:
+          break;
       }
     }
     if (e.kind == Ev::kManeuver || e.kind == Ev::kTrend || e.kind == Ev::kInteraction || e.kind == Ev::kStopVerb) {
@@ -772,8 +868,8 @@ class Attacher {
     std::vector<int> subject;
     std::vector<std::pair<const Event*, std::vector<int>>> pending;  // events before the subject, with their objects
     bool negate = false;
-    bool joined = false;       // the last item was "and" / ","
-    bool any_event = false;    // an event was applied to the subject
+    bool joined = false;     // the last item was "and" / ","
+    bool any_event = false;  // an event was applied to the subject
     have_ref_ = -1;
     bool have_mode = false;
     bool after_yield = false;
@@ -830,14 +926,16 @@ class Attacher {
         last_mention_ = ents;
         last_mention_is_object = false;
         if (!joined) chain.clear();
-        for (int x : ents) if (std::find(chain.begin(), chain.end(), x) == chain.end()) chain.push_back(x);
+        for (int x : ents)
+          if (std::find(chain.begin(), chain.end(), x) == chain.end()) chain.push_back(x);
         if (subject.empty()) {
           subject = ents;
           for (const auto& p : pending) apply(*p.first, subject, p.second, negate, subject);
           if (!pending.empty()) any_event = true;
           pending.clear();
         } else if (joined && !any_event && !have_mode) {
-          for (int e : ents) if (std::find(subject.begin(), subject.end(), e) == subject.end()) subject.push_back(e);
+          for (int e : ents)
+            if (std::find(subject.begin(), subject.end(), e) == subject.end()) subject.push_back(e);
         } else if (have_mode) {
           // "the ego has a truck behind it": placements that follow refer to the truck.
         } else if (!any_event || joined) {
@@ -879,8 +977,8 @@ class Attacher {
         while (q < n && c.items[q].type == ItemType::kEvent && c.items[q].e.phrase == e.phrase) ++q;  // same phrase
         if (q < n && c.items[q].type == ItemType::kEvent && c.items[q].e.kind == Ev::kUnsupported &&
             c.items[q].e.word == "non-vehicle") {
-          d_.notes.push_back(format("'%s %s': not a vehicle, so no interaction", e.phrase.c_str(),
-                                    c.items[q].e.phrase.c_str()));
+          d_.notes.push_back(
+              format("'%s %s': not a vehicle, so no interaction", e.phrase.c_str(), c.items[q].e.phrase.c_str()));
           continue;
         }
       }
@@ -986,7 +1084,8 @@ Description parse_description(const std::string& text) {
   // "a two-lane road": recorded as plain lane counts for the planner (one-way vs two-way).
   for (int n : attacher.plain_lanes()) {
     MapRequest& m = d.map;
-    if (m.same_lanes && m.opposite_lanes && *m.same_lanes + *m.opposite_lanes == n) continue;  // "six-lane, three each way"
+    if (m.same_lanes && m.opposite_lanes && *m.same_lanes + *m.opposite_lanes == n)
+      continue;                                // "six-lane, three each way"
     if (m.same_lanes && !m.one_way) continue;  // "four lanes going our way" says more than "a 4-lane road"
     if (m.one_way) {
       m.same_lanes = n;
@@ -995,7 +1094,8 @@ Description parse_description(const std::string& text) {
       m.same_lanes = 1;
     } else if (m.motorway && !m.two_way && !m.opposite_lanes) {
       m.same_lanes = n;
-      d.notes.push_back(format("'%d-lane motorway' read as %d lanes in the ego's direction (a carriageway's lanes)", n, n));
+      d.notes.push_back(
+          format("'%d-lane motorway' read as %d lanes in the ego's direction (a carriageway's lanes)", n, n));
     } else if (n % 2 == 0 && !(m.ego_lane && *m.ego_lane > n / 2) && !m.opposite_lanes &&
                !(n / 2 == 1 && ego_changes_lanes(d))) {
       m.same_lanes = n / 2;

@@ -16,7 +16,7 @@ namespace itraj::text::detail {
 
 struct Plan {
   codes::MapCode map;
-  std::vector<SketchVehicle> vehicles;             ///< [0] the ego
+  std::vector<SketchVehicle> vehicles;  ///< [0] the ego
   std::vector<codes::TrajectoryType> types;
   std::vector<std::string> labels;
   std::vector<std::string> notes;

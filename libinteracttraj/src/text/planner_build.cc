@@ -42,7 +42,8 @@ Plan Planner::build() {
   p.map.intersection_distance = codes::kNoIntersection;
   if (st_.road.has_intersection) {
     if (st_.road.intersection_x_m < 0) st_.road.intersection_x_m = st_.rng.uniform(12, 40);
-    p.map.intersection_distance = codes::distance_bin(st_.road.intersection_x_m, st_.options.intersection_distance_gap_m, st_.options.distance_range_m);
+    p.map.intersection_distance = codes::distance_bin(
+        st_.road.intersection_x_m, st_.options.intersection_distance_gap_m, st_.options.distance_range_m);
     p.junction_arms = st_.text.map.arms;
   }
   for (size_t i : row_order()) {
@@ -50,10 +51,18 @@ Plan Planner::build() {
     SketchVehicle s;
     s.start = {v.x, v.y};
     switch (v.dir) {
-      case Direction::kParallelSame: s.heading_rad = 0; break;
-      case Direction::kParallelOpposite: s.heading_rad = kPi; break;
-      case Direction::kPerpendicularUp: s.heading_rad = kPi / 2; break;
-      case Direction::kPerpendicularDown: s.heading_rad = -kPi / 2; break;
+      case Direction::kParallelSame:
+        s.heading_rad = 0;
+        break;
+      case Direction::kParallelOpposite:
+        s.heading_rad = kPi;
+        break;
+      case Direction::kPerpendicularUp:
+        s.heading_rad = kPi / 2;
+        break;
+      case Direction::kPerpendicularDown:
+        s.heading_rad = -kPi / 2;
+        break;
     }
     s.speed = v.v;
     s.lane_changes = v.lcs;
@@ -64,7 +73,8 @@ Plan Planner::build() {
       // Arc start: so that the turn ends on the crossing road's lane of the new direction.
       const Vec2 u{std::cos(s.heading_rad), std::sin(s.heading_rad)};
       const double to_centre = st_.road.has_intersection ? dot(Vec2{st_.road.intersection_x_m, 0} - s.start, u) : 20.0;
-      s.turn_start_m = std::max(0.0, to_centre + (left ? 0.5 * st_.lane_width_m - s.turn_radius_m : -0.5 * st_.lane_width_m - s.turn_radius_m));
+      s.turn_start_m = std::max(0.0, to_centre + (left ? 0.5 * st_.lane_width_m - s.turn_radius_m
+                                                       : -0.5 * st_.lane_width_m - s.turn_radius_m));
       if (v.dir == Direction::kPerpendicularUp || v.dir == Direction::kPerpendicularDown) {
         s.turn_start_m = std::max(0.0, std::abs(v.y) - s.turn_radius_m);
       }
@@ -76,7 +86,8 @@ Plan Planner::build() {
     }
     // Trajectory type.
     TrajectoryType type = TrajectoryType::kStraight;
-    const bool all_zero = std::all_of(v.v.begin(), v.v.end(), [&](double x) { return codes::speed_bin(x, st_.options) == 0; });
+    const bool all_zero =
+        std::all_of(v.v.begin(), v.v.end(), [&](double x) { return codes::speed_bin(x, st_.options) == 0; });
     const bool stationary = v.e.maneuver == Maneuver::kStationary && !v.e.proceeds_after;
     if (stationary || (all_zero && v.v[0] < 1e-6 && v.v.back() < 1e-6 && v.lcs.empty() && v.turn == 0)) {
       type = TrajectoryType::kStop;

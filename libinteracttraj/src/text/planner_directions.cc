@@ -18,10 +18,14 @@ void Planner::directions() {
     if (v.e.compass_rad) {
       if (egoc) {
         v.dir = codes::direction_of(*v.e.compass_rad - *egoc);
-        if (v.dir == Direction::kPerpendicularUp) h = Heading::kCrossFromRight;
-        else if (v.dir == Direction::kPerpendicularDown) h = Heading::kCrossFromLeft;
-        else if (v.dir == Direction::kParallelOpposite) h = Heading::kOpposite;
-        else h = Heading::kSame;
+        if (v.dir == Direction::kPerpendicularUp)
+          h = Heading::kCrossFromRight;
+        else if (v.dir == Direction::kPerpendicularDown)
+          h = Heading::kCrossFromLeft;
+        else if (v.dir == Direction::kParallelOpposite)
+          h = Heading::kOpposite;
+        else
+          h = Heading::kSame;
       } else {
         note(format("%s: a compass heading but none for the ego; ignored", v.e.label.c_str()));
       }
@@ -43,9 +47,12 @@ void Planner::directions() {
     }
     // Crossing traffic placed "on the right" / "one from each side": the side it comes from.
     if (h == Heading::kCrossing && v.e.side_from == 0) {
-      if (v.e.side_hint != 0) v.e.side_from = v.e.side_hint;
-      else if (rel_left(v.e.rel)) v.e.side_from = 1;
-      else if (rel_right(v.e.rel)) v.e.side_from = -1;
+      if (v.e.side_hint != 0)
+        v.e.side_from = v.e.side_hint;
+      else if (rel_left(v.e.rel))
+        v.e.side_from = 1;
+      else if (rel_right(v.e.rel))
+        v.e.side_from = -1;
       if (v.e.side_from != 0 && (rel_left(v.e.rel) || rel_right(v.e.rel))) v.e.rel = Rel::kNone;
     }
     // A yield partner with no heading: crossing at an intersection, unless it merges or follows.
@@ -60,7 +67,9 @@ void Planner::directions() {
       }
     }
     switch (h) {
-      case Heading::kOpposite: v.dir = Direction::kParallelOpposite; break;
+      case Heading::kOpposite:
+        v.dir = Direction::kParallelOpposite;
+        break;
       case Heading::kCrossFromLeft:
         v.dir = Direction::kPerpendicularDown;
         v.side = 1;
@@ -71,10 +80,12 @@ void Planner::directions() {
         break;
       case Heading::kCrossing:
         v.side = v.e.side_from != 0 ? v.e.side_from : 1;
-        if (v.e.side_from == 0) note(format("%s crosses; the text does not say from which side: from the left", v.e.label.c_str()));
+        if (v.e.side_from == 0)
+          note(format("%s crosses; the text does not say from which side: from the left", v.e.label.c_str()));
         v.dir = v.side > 0 ? Direction::kPerpendicularDown : Direction::kPerpendicularUp;
         break;
-      default: v.dir = Direction::kParallelSame;
+      default:
+        v.dir = Direction::kParallelSame;
     }
   }
 }

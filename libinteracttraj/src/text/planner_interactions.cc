@@ -61,7 +61,8 @@ void Planner::interactions() {
     for (size_t b = a + 1; b < st_.interactions.size(); ++b) {
       if (st_.interactions[b].kind == Interaction::kFollow && st_.interactions[b].other == st_.interactions[a].other &&
           st_.vehicles[static_cast<size_t>(st_.interactions[b].actor)].e.group >= 0 &&
-          st_.vehicles[static_cast<size_t>(st_.interactions[b].actor)].e.group == st_.vehicles[static_cast<size_t>(st_.interactions[a].actor)].e.group) {
+          st_.vehicles[static_cast<size_t>(st_.interactions[b].actor)].e.group ==
+              st_.vehicles[static_cast<size_t>(st_.interactions[a].actor)].e.group) {
         st_.interactions[b].other = st_.interactions[a].actor;
       }
     }

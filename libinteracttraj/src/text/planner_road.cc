@@ -84,7 +84,8 @@ void Planner::road() {
     st_.road.ego_lane = 1;
   } else if (m.ego_lane_word == "middle") {
     st_.road.ego_lane = (st_.road.same_lanes + 1) / 2;
-    if (st_.road.same_lanes % 2 == 0) note(format("'middle lane' of %d lanes: lane %d from the right", st_.road.same_lanes, st_.road.ego_lane));
+    if (st_.road.same_lanes % 2 == 0)
+      note(format("'middle lane' of %d lanes: lane %d from the right", st_.road.same_lanes, st_.road.ego_lane));
   } else {
     const int lo = std::min(right + 1, st_.road.same_lanes), hi = std::max(lo, st_.road.same_lanes - left);
     st_.road.ego_lane = lo + static_cast<int>(st_.rng.uniform(0, 1) * (hi - lo + 1));
@@ -94,13 +95,17 @@ void Planner::road() {
     if (!m.same_lanes) {
       st_.road.same_lanes = std::min(st_.road.ego_lane, st_.options.max_lane_count);
     } else {
-      note(format("the ego's lane %d does not exist on %d lanes; used lane %d", st_.road.ego_lane, st_.road.same_lanes, st_.road.same_lanes));
-      impossible("Map[5]", "map_ego_lane", format("the ego's lane %d does not exist on the text's %d lane(s); used lane %d", st_.road.ego_lane, st_.road.same_lanes, st_.road.same_lanes));
+      note(format("the ego's lane %d does not exist on %d lanes; used lane %d", st_.road.ego_lane, st_.road.same_lanes,
+                  st_.road.same_lanes));
+      impossible("Map[5]", "map_ego_lane",
+                 format("the ego's lane %d does not exist on the text's %d lane(s); used lane %d", st_.road.ego_lane,
+                        st_.road.same_lanes, st_.road.same_lanes));
     }
     st_.road.ego_lane = std::min(st_.road.ego_lane, st_.road.same_lanes);
   }
   st_.road.ego_lane = std::max(1, st_.road.ego_lane);
-  if (!m.same_lanes && st_.road.same_lanes - st_.road.ego_lane < left) st_.road.same_lanes = std::min(st_.road.ego_lane + left, st_.options.max_lane_count);
+  if (!m.same_lanes && st_.road.same_lanes - st_.road.ego_lane < left)
+    st_.road.same_lanes = std::min(st_.road.ego_lane + left, st_.options.max_lane_count);
   // Vehicles and lane changes that the road cannot hold (rule: no lane change off the road;
   // with one lane nobody is beside the ego).
   const int max_left = st_.road.same_lanes - st_.road.ego_lane, max_right = st_.road.ego_lane - 1;
@@ -113,14 +118,17 @@ void Planner::road() {
       if (v.lane > max_left || v.lane < -max_right) {
         const int was = v.lane;
         v.lane = std::clamp(v.lane, -max_right, max_left);
-        impossible(v.e.label, "vehicle_lane_on_road",
-                   format("%s is placed %d lane(s) to the %s of the ego, but the text's road has %d lane(s) with the ego "
-                          "in lane %d; moved it",
-                          v.e.label.c_str(), std::abs(was), was > 0 ? "left" : "right", st_.road.same_lanes, st_.road.ego_lane));
-        note(format("rule: %d same-direction lane(s) with the ego in lane %d: %s cannot be %d lane(s) to the %s; moved "
-                    "it to the ego's %s",
-                    st_.road.same_lanes, st_.road.ego_lane, v.e.label.c_str(), std::abs(was), was > 0 ? "left" : "right",
-                    v.lane == 0 ? "lane" : "nearest lane"));
+        impossible(
+            v.e.label, "vehicle_lane_on_road",
+            format("%s is placed %d lane(s) to the %s of the ego, but the text's road has %d lane(s) with the ego "
+                   "in lane %d; moved it",
+                   v.e.label.c_str(), std::abs(was), was > 0 ? "left" : "right", st_.road.same_lanes,
+                   st_.road.ego_lane));
+        note(
+            format("rule: %d same-direction lane(s) with the ego in lane %d: %s cannot be %d lane(s) to the %s; moved "
+                   "it to the ego's %s",
+                   st_.road.same_lanes, st_.road.ego_lane, v.e.label.c_str(), std::abs(was), was > 0 ? "left" : "right",
+                   v.lane == 0 ? "lane" : "nearest lane"));
         if (v.lane == 0 && (rel_left(v.e.rel) || rel_right(v.e.rel) || v.e.rel == Rel::kBeside)) {
           v.e.rel = rel_back(v.e.rel) ? Rel::kBehind : Rel::kAhead;
         }
@@ -133,20 +141,27 @@ void Planner::road() {
       if (lane >= max_left && lane <= -max_right) c = 0;
       if (c != 0) {
         v.e.maneuver = c > 0 ? Maneuver::kChangeLeft : Maneuver::kChangeRight;
-        note(format("%s changes lanes; the text does not say which way: to the %s", v.e.label.c_str(), c > 0 ? "left" : "right"));
+        note(format("%s changes lanes; the text does not say which way: to the %s", v.e.label.c_str(),
+                    c > 0 ? "left" : "right"));
       }
     }
-    if ((c > 0 && lane + 1 > max_left) || (c < 0 && lane - 1 < -max_right) || (v.e.maneuver == Maneuver::kChangeAny && c == 0)) {
-      note(format("rule: no lane change off the road: %s has no lane to its %s (%d lane(s), ego in lane %d); it goes "
-                  "straight",
-                  v.e.label.c_str(), c > 0 ? "left" : "right", st_.road.same_lanes, st_.road.ego_lane));
+    if ((c > 0 && lane + 1 > max_left) || (c < 0 && lane - 1 < -max_right) ||
+        (v.e.maneuver == Maneuver::kChangeAny && c == 0)) {
+      note(
+          format("rule: no lane change off the road: %s has no lane to its %s (%d lane(s), ego in lane %d); it goes "
+                 "straight",
+                 v.e.label.c_str(), c > 0 ? "left" : "right", st_.road.same_lanes, st_.road.ego_lane));
       const char* rule = st_.road.same_lanes == 1 ? "lane_change_single_lane"
-                         : c > 0 ? "lane_change_left_from_leftmost_lane"
-                                 : "lane_change_right_from_rightmost_lane";
-      impossible(i == 0 ? "V1" : v.e.label, rule,
-                 format("%s changes lanes to the %s, but %s %s (%d lane(s), the ego in lane %d); it goes straight",
-                        v.e.label.c_str(), c > 0 ? "left" : "right", i == 0 ? "the ego is in the" : "it would leave the",
-                        st_.road.same_lanes == 1 ? "road's only lane" : c > 0 ? "leftmost lane" : "rightmost lane", st_.road.same_lanes, st_.road.ego_lane));
+                         : c > 0                  ? "lane_change_left_from_leftmost_lane"
+                                                  : "lane_change_right_from_rightmost_lane";
+      impossible(
+          i == 0 ? "V1" : v.e.label, rule,
+          format("%s changes lanes to the %s, but %s %s (%d lane(s), the ego in lane %d); it goes straight",
+                 v.e.label.c_str(), c > 0 ? "left" : "right", i == 0 ? "the ego is in the" : "it would leave the",
+                 st_.road.same_lanes == 1 ? "road's only lane"
+                 : c > 0                  ? "leftmost lane"
+                                          : "rightmost lane",
+                 st_.road.same_lanes, st_.road.ego_lane));
       v.e.maneuver = Maneuver::kStraight;
     }
   }
@@ -185,9 +200,11 @@ void Planner::road() {
       st_.road.opposite_lanes = 2;
       note(format("rule: %s changes lanes, so the opposite direction needs two lanes; added one", v.e.label.c_str()));
     } else {
-      note(format("rule: no lane change off the road: %s has a single opposite lane; it goes straight", v.e.label.c_str()));
+      note(format("rule: no lane change off the road: %s has a single opposite lane; it goes straight",
+                  v.e.label.c_str()));
       impossible(v.e.label, "lane_change_single_lane",
-                 format("%s changes lanes, but the text's road has a single opposite lane; it goes straight", v.e.label.c_str()));
+                 format("%s changes lanes, but the text's road has a single opposite lane; it goes straight",
+                        v.e.label.c_str()));
       v.e.maneuver = Maneuver::kStraight;
     }
   }
@@ -213,7 +230,9 @@ void Planner::road() {
     const bool turn = why.find("turn") != std::string::npos;
     impossible("Map[4]", turn ? "turn_needs_intersection" : "perpendicular_needs_intersection",
                std::string(turn ? "a turn" : "a crossing vehicle") + " needs an intersection, but the text says " +
-                   (highway ? "it is a highway" : m.straight_road ? "the road is straight" : "there is none") +
+                   (highway           ? "it is a highway"
+                    : m.straight_road ? "the road is straight"
+                                      : "there is none") +
                    "; added one anyway");
   }
   if (needs && !forbidden && why.rfind("rule", 0) == 0) note(why + "; added one");
@@ -228,11 +247,14 @@ void Planner::road() {
       st_.road.cross_up_lanes = (*m.cross_lanes + 1) / 2;
       st_.road.cross_down_lanes = *m.cross_lanes / 2;
     } else {
-      st_.road.cross_up_lanes = st_.road.cross_down_lanes = std::min(std::max(1, st_.rng.chance(0.5) ? st_.road.same_lanes : 1), 2);
+      st_.road.cross_up_lanes = st_.road.cross_down_lanes =
+          std::min(std::max(1, st_.rng.chance(0.5) ? st_.road.same_lanes : 1), 2);
     }
     for (size_t i = 1; i < st_.vehicles.size(); ++i) {
-      if (st_.vehicles[i].dir == Direction::kPerpendicularUp && st_.road.cross_up_lanes == 0) st_.road.cross_up_lanes = 1;
-      if (st_.vehicles[i].dir == Direction::kPerpendicularDown && st_.road.cross_down_lanes == 0) st_.road.cross_down_lanes = 1;
+      if (st_.vehicles[i].dir == Direction::kPerpendicularUp && st_.road.cross_up_lanes == 0)
+        st_.road.cross_up_lanes = 1;
+      if (st_.vehicles[i].dir == Direction::kPerpendicularDown && st_.road.cross_down_lanes == 0)
+        st_.road.cross_down_lanes = 1;
     }
     if (st_.road.cross_up_lanes + st_.road.cross_down_lanes == 0) st_.road.cross_up_lanes = 1;
     st_.road.cross_up_lanes = std::min(st_.road.cross_up_lanes, st_.options.max_lane_count);

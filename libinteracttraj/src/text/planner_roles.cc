@@ -46,15 +46,17 @@ void Planner::roles() {
           set_rel(B, Rel::kAhead, kEgo);
           if (!B.lane_offset && B.rel == Rel::kAhead) B.lane_offset = 0;
           if (B.speed_class == SpeedClass::kUnknown && !B.speed_mps) B.speed_class = SpeedClass::kSlow;
-          note(format("overtake: %s starts behind %s in its lane, changes lanes to the %s and passes it", A.label.c_str(),
-                      B.label.c_str(), side > 0 ? "left" : "right"));
+          note(format("overtake: %s starts behind %s in its lane, changes lanes to the %s and passes it",
+                      A.label.c_str(), B.label.c_str(), side > 0 ? "left" : "right"));
         } else {
           PlannedVehicle& va = st_.vehicles[static_cast<size_t>(a)];
           va.accelerating_lc = true;
           if (is_change(A.maneuver)) {
             set_rel(A, Rel::kBehind, b);
-            if (!A.lane_offset) A.lane_offset = b == kEgo ? 0 : st_.vehicles[static_cast<size_t>(b)].e.lane_offset.value_or(0);
-            if (A.maneuver == Maneuver::kChangeAny) A.maneuver = side > 0 ? Maneuver::kChangeLeft : Maneuver::kChangeRight;
+            if (!A.lane_offset)
+              A.lane_offset = b == kEgo ? 0 : st_.vehicles[static_cast<size_t>(b)].e.lane_offset.value_or(0);
+            if (A.maneuver == Maneuver::kChangeAny)
+              A.maneuver = side > 0 ? Maneuver::kChangeLeft : Maneuver::kChangeRight;
           } else {
             set_rel(A, side > 0 ? Rel::kBackLeft : Rel::kBackRight, b);
             // "A car behind it overtakes it" without a lane change: it passes in the next lane
@@ -86,10 +88,12 @@ void Planner::roles() {
       case Interaction::kCutIn: {
         const bool cut = im.kind == Interaction::kCutIn;
         PlannedVehicle& va = st_.vehicles[static_cast<size_t>(a)];
-        if (va.dir != Direction::kParallelSame || (b >= 0 && st_.vehicles[static_cast<size_t>(b)].dir != Direction::kParallelSame)) {
+        if (va.dir != Direction::kParallelSame ||
+            (b >= 0 && st_.vehicles[static_cast<size_t>(b)].dir != Direction::kParallelSame)) {
           note(format("'%s': only vehicles driving in the same direction merge or cut in; ignored", im.phrase.c_str()));
-          impossible(A.label, "merge_same_direction",
-                     format("'%s': a merge or cut-in needs both vehicles in the same direction; ignored", im.phrase.c_str()));
+          impossible(
+              A.label, "merge_same_direction",
+              format("'%s': a merge or cut-in needs both vehicles in the same direction; ignored", im.phrase.c_str()));
           break;
         }
         if (b < 0) {
@@ -110,20 +114,27 @@ void Planner::roles() {
         if (side == 0 && st_.text.map.ramp_side != 0) side = st_.text.map.ramp_side;
         if (side == 0) {
           side = cut ? 1 : -1;
-          note(format("%s %s from the %s (the text does not say which side)", A.label.c_str(), cut ? "cuts in" : "merges",
-                      side > 0 ? "left" : "right"));
+          note(format("%s %s from the %s (the text does not say which side)", A.label.c_str(),
+                      cut ? "cuts in" : "merges", side > 0 ? "left" : "right"));
         }
         if (a == kEgo) {
           set_man(A, side > 0 ? Maneuver::kChangeLeft : Maneuver::kChangeRight);
           // The ego moves into B's lane, ahead of it (or behind it).
           if (!B.lane_offset) B.lane_offset = side;
-          set_rel(B, im.behind ? (side > 0 ? Rel::kFrontLeft : Rel::kFrontRight) : (side > 0 ? Rel::kBackLeft : Rel::kBackRight), kEgo);
+          set_rel(B,
+                  im.behind ? (side > 0 ? Rel::kFrontLeft : Rel::kFrontRight)
+                            : (side > 0 ? Rel::kBackLeft : Rel::kBackRight),
+                  kEgo);
           st_.vehicles[0].accelerating_lc = cut;
         } else {
           if (!A.lane_offset) A.lane_offset = (b == kEgo ? 0 : B.lane_offset.value_or(0)) + side;
           set_man(A, side > 0 ? Maneuver::kChangeRight : Maneuver::kChangeLeft);
-          if (A.maneuver == Maneuver::kChangeAny) A.maneuver = side > 0 ? Maneuver::kChangeRight : Maneuver::kChangeLeft;
-          set_rel(A, im.behind ? (side > 0 ? Rel::kBackLeft : Rel::kBackRight) : (side > 0 ? Rel::kFrontLeft : Rel::kFrontRight), b);
+          if (A.maneuver == Maneuver::kChangeAny)
+            A.maneuver = side > 0 ? Maneuver::kChangeRight : Maneuver::kChangeLeft;
+          set_rel(A,
+                  im.behind ? (side > 0 ? Rel::kBackLeft : Rel::kBackRight)
+                            : (side > 0 ? Rel::kFrontLeft : Rel::kFrontRight),
+                  b);
           va.accelerating_lc = !im.behind;
           va.role = cut ? "cut-in" : (im.behind ? "merge-behind" : "merge");
         }
@@ -143,9 +154,11 @@ void Planner::roles() {
           st_.vehicles[static_cast<size_t>(a)].role = "yield";
           note(format("yield: %s stops before the intersection while %s crosses", A.label.c_str(), label(b).c_str()));
         } else if (vb.dir == Direction::kParallelOpposite) {
-          if (A.maneuver != Maneuver::kStationary) set_trend(A, is_turn(A.maneuver) ? Trend::kSlowDown : Trend::kStopping);
+          if (A.maneuver != Maneuver::kStationary)
+            set_trend(A, is_turn(A.maneuver) ? Trend::kSlowDown : Trend::kStopping);
           st_.vehicles[static_cast<size_t>(a)].role = "yield";
-          note(format("yield: %s slows down and waits while %s passes on the other side", A.label.c_str(), label(b).c_str()));
+          note(format("yield: %s slows down and waits while %s passes on the other side", A.label.c_str(),
+                      label(b).c_str()));
         } else {
           set_trend(A, Trend::kSlowDown);
         }
@@ -171,7 +184,8 @@ void Planner::roles() {
         // Rule: a vehicle passing in front of the ego makes the ego stop and wait, unless the
         // text gives the ego its own action or the crossing vehicle yields.
         bool crosser_yields = false;
-        for (const auto& x : st_.interactions) crosser_yields = crosser_yields || (x.kind == Interaction::kYield && x.actor == a);
+        for (const auto& x : st_.interactions)
+          crosser_yields = crosser_yields || (x.kind == Interaction::kYield && x.actor == a);
         Entity& E = st_.vehicles[0].e;
         if (!crosser_yields && E.maneuver == Maneuver::kUnknown && E.trend == Trend::kUnknown) {
           E.trend = Trend::kStopping;
@@ -188,7 +202,8 @@ void Planner::roles() {
     PlannedVehicle& v = st_.vehicles[i];
     const bool crossing = v.dir == Direction::kPerpendicularUp || v.dir == Direction::kPerpendicularDown;
     bool involved = false;
-    for (const auto& im : st_.interactions) involved = involved || im.actor == static_cast<int>(i) || im.other == static_cast<int>(i);
+    for (const auto& im : st_.interactions)
+      involved = involved || im.actor == static_cast<int>(i) || im.other == static_cast<int>(i);
     if (crossing && !involved && v.e.maneuver != Maneuver::kStationary) {
       Entity& E = st_.vehicles[0].e;
       if (E.maneuver == Maneuver::kUnknown && E.trend == Trend::kUnknown && st_.vehicles[0].role.empty()) {
@@ -219,10 +234,11 @@ void Planner::roles() {
       PlannedVehicle& v = st_.vehicles[i];
       Entity& e = v.e;
       bool involved = false;
-      for (const auto& im : st_.interactions) involved = involved || im.actor == static_cast<int>(i) || im.other == static_cast<int>(i);
-      if (involved || v.dir != Direction::kParallelSame || e.maneuver != Maneuver::kUnknown || e.trend != Trend::kUnknown ||
-          e.speed_mps || e.speed_class != SpeedClass::kUnknown || e.moves || (e.lane_offset && *e.lane_offset != 0) ||
-          !(e.rel == Rel::kAhead || e.rel == Rel::kBehind) || e.ref != kEgo) {
+      for (const auto& im : st_.interactions)
+        involved = involved || im.actor == static_cast<int>(i) || im.other == static_cast<int>(i);
+      if (involved || v.dir != Direction::kParallelSame || e.maneuver != Maneuver::kUnknown ||
+          e.trend != Trend::kUnknown || e.speed_mps || e.speed_class != SpeedClass::kUnknown || e.moves ||
+          (e.lane_offset && *e.lane_offset != 0) || !(e.rel == Rel::kAhead || e.rel == Rel::kBehind) || e.ref != kEgo) {
         continue;
       }
       e.maneuver = Maneuver::kStationary;

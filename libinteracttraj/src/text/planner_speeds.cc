@@ -25,12 +25,23 @@ SpeedKnots Planner::own_profile(PlannedVehicle& v, double v0) {
   const Entity& e = v.e;
   SpeedKnots m{1, 1, 1, 1, 1, 1};
   switch (e.trend) {
-    case Trend::kSlowDown: m = {1, 0.8, 0.65, 0.55, 0.5, 0.5}; break;
-    case Trend::kSpeedUp: m = {1, 1.15, 1.3, 1.4, 1.5, 1.5}; break;
-    case Trend::kStopping: m = e.proceeds_after ? SpeedKnots{1, 0.5, 0.1, 0, 0.35, 0.6} : SpeedKnots{1, 0.6, 0.25, 0, 0, 0}; break;
-    case Trend::kSuddenBrake: m = {1, 0.2, 0, 0, 0, 0}; break;
-    case Trend::kStopAndGo: m = {0.6, 0.25, 0, 0.4, 0.8, 0.8}; break;
-    default: break;
+    case Trend::kSlowDown:
+      m = {1, 0.8, 0.65, 0.55, 0.5, 0.5};
+      break;
+    case Trend::kSpeedUp:
+      m = {1, 1.15, 1.3, 1.4, 1.5, 1.5};
+      break;
+    case Trend::kStopping:
+      m = e.proceeds_after ? SpeedKnots{1, 0.5, 0.1, 0, 0.35, 0.6} : SpeedKnots{1, 0.6, 0.25, 0, 0, 0};
+      break;
+    case Trend::kSuddenBrake:
+      m = {1, 0.2, 0, 0, 0, 0};
+      break;
+    case Trend::kStopAndGo:
+      m = {0.6, 0.25, 0, 0.4, 0.8, 0.8};
+      break;
+    default:
+      break;
   }
   if (e.trend == Trend::kSlowDown && e.proceeds_after) m = {1, 0.7, 0.5, 0.6, 0.8, 0.9};
   // A start from a standstill ("pulls away", "sets off", "waits, then turns right").
@@ -68,9 +79,10 @@ double Planner::base_speed(PlannedVehicle& v) {
   const Entity& e = v.e;
   if (e.speed_mps) {
     if (*e.speed_mps > st_.options.speed_range_mps) {
-      note(format("%s: %.1f m/s is above the code book's %.0f m/s; clipped (the prompt: 'the maximum speed should "
-                  "not exceed')",
-                  e.label.c_str(), *e.speed_mps, st_.options.speed_range_mps));
+      note(
+          format("%s: %.1f m/s is above the code book's %.0f m/s; clipped (the prompt: 'the maximum speed should "
+                 "not exceed')",
+                 e.label.c_str(), *e.speed_mps, st_.options.speed_range_mps));
     }
     return clip_speed(*e.speed_mps);
   }
@@ -96,7 +108,8 @@ void Planner::profile(int i) {
   // drives through anybody.
   if (i != kEgo && !v.e.speed_mps && v.e.speed_class == SpeedClass::kUnknown && !st_.text.map.jam &&
       v.dir == Direction::kParallelSame && st_.vehicles[0].speeds_done && st_.vehicles[0].v[0] > 0.5) {
-    v0 = clip_speed(st_.vehicles[0].v[0] * (rel_back(v.e.rel) ? st_.rng.uniform(0.85, 1.0) : st_.rng.uniform(1.0, 1.15)));
+    v0 = clip_speed(st_.vehicles[0].v[0] *
+                    (rel_back(v.e.rel) ? st_.rng.uniform(0.85, 1.0) : st_.rng.uniform(1.0, 1.15)));
   }
   // Relative speeds: faster / slower than / same as another vehicle.
   auto rel_base = [&](int r) -> double {
@@ -109,7 +122,8 @@ void Planner::profile(int i) {
       v.v = st_.vehicles[static_cast<size_t>(v.e.same_speed_as)].v;
       return;
     }
-    if (v.e.faster_than >= 0 && rel_base(v.e.faster_than) >= 0) v0 = clip_speed(rel_base(v.e.faster_than) + st_.rng.uniform(3, 5));
+    if (v.e.faster_than >= 0 && rel_base(v.e.faster_than) >= 0)
+      v0 = clip_speed(rel_base(v.e.faster_than) + st_.rng.uniform(3, 5));
     if (v.e.slower_than >= 0 && rel_base(v.e.slower_than) >= 0) {
       v0 = std::max(1.5, rel_base(v.e.slower_than) - st_.rng.uniform(3, 5));
     }
@@ -121,8 +135,10 @@ double Planner::x_of_rel(const Entity& e, Rel r, int lane, double dist_default) 
   const double y = std::abs(lane) * st_.lane_width_m;
   double d = e.distance_m ? *e.distance_m : dist_default;
   switch (r) {
-    case Rel::kAhead: return d;
-    case Rel::kBehind: return -d;
+    case Rel::kAhead:
+      return d;
+    case Rel::kBehind:
+      return -d;
     case Rel::kLeft:
     case Rel::kRight:
     case Rel::kBeside:
@@ -135,7 +151,8 @@ double Planner::x_of_rel(const Entity& e, Rel r, int lane, double dist_default) 
     case Rel::kBackRight:
       if (e.distance_m) return -std::sqrt(std::max(d * d - y * y, 0.25));
       return -std::max(y, st_.lane_width_m) * st_.rng.uniform(0.85, 1.15);
-    default: return d;
+    default:
+      return d;
   }
 }
 
@@ -175,7 +192,8 @@ void Planner::speeds_and_positions() {
   // follow it"): the ego drives its profile.
   for (const auto& im : st_.interactions) {
     if (im.actor != kEgo || im.kind != Interaction::kFollow || im.other <= 0 || e.e.speed_mps ||
-        e.e.trend != Trend::kUnknown || e.e.speed_class != SpeedClass::kUnknown || e.e.maneuver == Maneuver::kStationary) {
+        e.e.trend != Trend::kUnknown || e.e.speed_class != SpeedClass::kUnknown ||
+        e.e.maneuver == Maneuver::kStationary) {
       continue;
     }
     PlannedVehicle& b = st_.vehicles[static_cast<size_t>(im.other)];
@@ -207,7 +225,8 @@ void Planner::ego_intersection() {
     if (e.e.maneuver == Maneuver::kStationary) {
       if (!st_.road.intersection_x_explicit) st_.road.intersection_x_m = down_w + 1.5 + st_.rng.uniform(0.5, 3.0);
     } else {
-      const double stop_at = e.e.proceeds_after ? travelled(e.v, 3 * st_.options.sample_interval_s) : travelled(e.v, st_.knot_times.back());
+      const double stop_at = e.e.proceeds_after ? travelled(e.v, 3 * st_.options.sample_interval_s)
+                                                : travelled(e.v, st_.knot_times.back());
       if (!st_.road.intersection_x_explicit) {
         st_.road.intersection_x_m = stop_at + down_w + 1.5 + st_.rng.uniform(0.3, 1.5);
       } else if (!e.e.speed_mps) {
@@ -266,7 +285,8 @@ void Planner::place(int i) {
       }
       rel = v.lane == 0 ? (st_.rng.chance(0.65) ? Rel::kAhead : Rel::kBehind) : (v.lane > 0 ? Rel::kLeft : Rel::kRight);
       if (v.lane == 0) {
-        note(format("%s: the text does not say where it is: %s", e.label.c_str(), rel == Rel::kAhead ? "ahead" : "behind"));
+        note(format("%s: the text does not say where it is: %s", e.label.c_str(),
+                    rel == Rel::kAhead ? "ahead" : "behind"));
       }
     }
     const int rank = e.rel == Rel::kBeside ? 0 : stack_rank(i);
@@ -280,7 +300,10 @@ void Planner::place(int i) {
   } else if (v.dir == Direction::kParallelOpposite) {
     v.lane = 1;
     v.y = opposite_y(1);
-    double d = e.distance_m ? *e.distance_m : (e.close ? st_.rng.uniform(10, 15) : e.far ? st_.rng.uniform(40, 55) : st_.rng.uniform(22, 40));
+    double d = e.distance_m ? *e.distance_m
+                            : (e.close ? st_.rng.uniform(10, 15)
+                               : e.far ? st_.rng.uniform(40, 55)
+                                       : st_.rng.uniform(22, 40));
     d += stack_rank(i) * st_.rng.uniform(10, 14);
     v.x = rel_back(e.rel) ? -d : d;
   } else {
@@ -293,8 +316,10 @@ void Planner::keep_clear(int i, double direction) {
   for (int guard = 0; guard < 64; ++guard) {
     bool clash = false;
     for (size_t j = 0; j < st_.vehicles.size(); ++j) {
-      if (static_cast<int>(j) == i || !st_.vehicles[j].placed || st_.vehicles[j].dir != Direction::kParallelSame) continue;
-      if (std::abs(st_.vehicles[j].y - v.y) < 0.5 * st_.lane_width_m && std::abs(st_.vehicles[j].x - v.x) < 7.0) clash = true;
+      if (static_cast<int>(j) == i || !st_.vehicles[j].placed || st_.vehicles[j].dir != Direction::kParallelSame)
+        continue;
+      if (std::abs(st_.vehicles[j].y - v.y) < 0.5 * st_.lane_width_m && std::abs(st_.vehicles[j].x - v.x) < 7.0)
+        clash = true;
     }
     if (!clash) return;
     v.x += direction * 8.0;
@@ -306,7 +331,9 @@ void Planner::jam_slot(int i) {
   // Lanes round-robin (ego lane, left, right, ...), alternately ahead and behind, 7-9 m apart.
   static const int kOrder[] = {0, 1, -1, 2, -2, 3, -3};
   int slot = 0;
-  for (int j = 1; j < i; ++j) slot += st_.vehicles[static_cast<size_t>(j)].jam && st_.vehicles[static_cast<size_t>(j)].e.rel == Rel::kNone ? 1 : 0;
+  for (int j = 1; j < i; ++j)
+    slot +=
+        st_.vehicles[static_cast<size_t>(j)].jam && st_.vehicles[static_cast<size_t>(j)].e.rel == Rel::kNone ? 1 : 0;
   int lane = 0;
   int n_lanes = 0;
   for (int l : kOrder) {
@@ -335,7 +362,9 @@ void Planner::crossing(int i, bool waits) {
   if (waits) {
     // Stops before the ego's road: from the right at its right edge, from the left beyond the
     // opposite lanes.
-    const double stop_y = down ? (st_.road.same_lanes - st_.road.ego_lane + 0.5 + st_.road.opposite_lanes) * st_.lane_width_m + 1.5 : -((st_.road.ego_lane - 0.5) * st_.lane_width_m + 1.5);
+    const double stop_y =
+        down ? (st_.road.same_lanes - st_.road.ego_lane + 0.5 + st_.road.opposite_lanes) * st_.lane_width_m + 1.5
+             : -((st_.road.ego_lane - 0.5) * st_.lane_width_m + 1.5);
     const double run = v.e.maneuver == Maneuver::kStationary ? 0.0 : travelled(v.v, st_.knot_times.back());
     v.y = down ? stop_y + run : stop_y - run;
     return;
@@ -366,9 +395,9 @@ bool Planner::apply_actor_template(int i, const InteractionMention& im) {
       // behind it would read as plain "back".
       v.y = lane_y(v.lane);
       const double dy = std::fabs(v.y - B.y);
-      const double start = e.distance_m   ? *e.distance_m
+      const double start = e.distance_m                  ? *e.distance_m
                            : dy > 0.5 * st_.lane_width_m ? dy / std::tan(st_.rng.uniform(35, 45) * kPi / 180)
-                                            : st_.rng.uniform(7, 10);
+                                                         : st_.rng.uniform(7, 10);
       const double end = st_.rng.uniform(7, 11);
       v.x = B.x - start;
       if (!e.speed_mps) {
@@ -411,8 +440,9 @@ bool Planner::apply_actor_template(int i, const InteractionMention& im) {
       if (v.dir != Direction::kParallelSame || B.dir != Direction::kParallelSame || i == kEgo) return false;
       const bool cut = im.kind == Interaction::kCutIn;
       const bool behind = im.behind;
-      const double dx = e.distance_m ? std::sqrt(std::max(*e.distance_m * *e.distance_m - st_.lane_width_m * st_.lane_width_m, 0.25))
-                                     : (cut ? st_.rng.uniform(1.5, 3.0) : st_.rng.uniform(3.0, 5.0));
+      const double dx =
+          e.distance_m ? std::sqrt(std::max(*e.distance_m * *e.distance_m - st_.lane_width_m * st_.lane_width_m, 0.25))
+                       : (cut ? st_.rng.uniform(1.5, 3.0) : st_.rng.uniform(3.0, 5.0));
       v.x = B.x + (behind ? -dx : dx);
       v.y = lane_y(v.lane);
       if (!e.speed_mps && e.speed_class == SpeedClass::kUnknown) {
@@ -502,7 +532,8 @@ bool Planner::apply_other_template(int i, const InteractionMention& im) {
     case Interaction::kFollow: {
       if (a != kEgo || v.dir != Direction::kParallelSame) return false;
       // The ego follows v: v ahead in the ego's lane at the ego's speed.
-      const double gap = e.distance_m ? *e.distance_m : (A.e.close || e.close ? st_.rng.uniform(6, 9.5) : st_.rng.uniform(10, 18));
+      const double gap =
+          e.distance_m ? *e.distance_m : (A.e.close || e.close ? st_.rng.uniform(6, 9.5) : st_.rng.uniform(10, 18));
       v.x = gap;
       v.y = lane_y(v.lane);
       if (!e.speed_mps && e.trend == Trend::kUnknown && e.speed_class == SpeedClass::kUnknown) {
@@ -540,7 +571,9 @@ bool Planner::apply_other_template(int i, const InteractionMention& im) {
         for (size_t k = 0; k < A.v.size(); ++k) A.v[k] = clip_speed(v0 * shape[k]);
       }
       const double gap_end = st_.rng.uniform(0.5, 1.5);
-      v.x = e.distance_m ? *e.distance_m : std::max(3.0, travelled(A.v, st_.last_sample_s) - travelled(v.v, st_.last_sample_s) + gap_end);
+      v.x = e.distance_m
+                ? *e.distance_m
+                : std::max(3.0, travelled(A.v, st_.last_sample_s) - travelled(v.v, st_.last_sample_s) + gap_end);
       v.y = lane_y(v.lane);
       return true;
     }
@@ -562,7 +595,8 @@ bool Planner::apply_other_template(int i, const InteractionMention& im) {
       }
       return false;
     }
-    default: return false;
+    default:
+      return false;
   }
 }
 

@@ -31,8 +31,6 @@
 
 namespace itraj::text::detail {
 
-
-
 using codes::Direction;
 using codes::TrajectoryType;
 using geometry::kPi;
@@ -58,9 +56,9 @@ class Rng {
 struct PlannedVehicle {
   Entity e;
   Direction dir = Direction::kParallelSame;
-  int lane = 0;          ///< same direction: lanes left (+) of the ego's lane; others: lane index from 1
-  int side = 1;          ///< crossing: +1 comes from the ego's left (moves -y), -1 from the right
-  double x = 0, y = 0;   ///< start position
+  int lane = 0;         ///< same direction: lanes left (+) of the ego's lane; others: lane index from 1
+  int side = 1;         ///< crossing: +1 comes from the ego's left (moves -y), -1 from the right
+  double x = 0, y = 0;  ///< start position
   bool placed = false;
   bool speeds_done = false;
   SpeedKnots v{};
@@ -68,12 +66,16 @@ struct PlannedVehicle {
   int turn = 0;
   bool accelerating_lc = false;  ///< overtaking / cutting in: no slow-down for the lane change
   bool jam = false;
-  bool added = false;            ///< not in the text
-  std::string role;              ///< template that placed it
+  bool added = false;  ///< not in the text
+  std::string role;    ///< template that placed it
 };
 
-inline bool is_turn(Maneuver m) { return m == Maneuver::kTurnLeft || m == Maneuver::kTurnRight || m == Maneuver::kTurnAny; }
-inline bool is_change(Maneuver m) { return m == Maneuver::kChangeLeft || m == Maneuver::kChangeRight || m == Maneuver::kChangeAny; }
+inline bool is_turn(Maneuver m) {
+  return m == Maneuver::kTurnLeft || m == Maneuver::kTurnRight || m == Maneuver::kTurnAny;
+}
+inline bool is_change(Maneuver m) {
+  return m == Maneuver::kChangeLeft || m == Maneuver::kChangeRight || m == Maneuver::kChangeAny;
+}
 inline int change_dir(Maneuver m) { return m == Maneuver::kChangeLeft ? 1 : m == Maneuver::kChangeRight ? -1 : 0; }
 inline bool rel_left(Rel r) { return r == Rel::kLeft || r == Rel::kFrontLeft || r == Rel::kBackLeft; }
 inline bool rel_right(Rel r) { return r == Rel::kRight || r == Rel::kFrontRight || r == Rel::kBackRight; }
@@ -94,7 +96,11 @@ struct RoadLayout {
 /// What the phases share: the inputs, the vehicles as planned so far, the road, the notes.
 struct PlanningState {
   PlanningState(const Description& d, const codes::CodeOptions& o, const InterpretOptions& io)
-      : text(d), options(o), interpret(io), rng(io.seed), knot_times(detail::knot_times(o, io.window_s)),
+      : text(d),
+        options(o),
+        interpret(io),
+        rng(io.seed),
+        knot_times(detail::knot_times(o, io.window_s)),
         lane_width_m(o.lane_width_m) {
     last_sample_s = knot_times[codes::kNumSamples - 1];
     if (last_sample_s <= 0) last_sample_s = 4.0;
@@ -104,9 +110,9 @@ struct PlanningState {
   const codes::CodeOptions& options;
   const InterpretOptions& interpret;
   Rng rng;
-  SpeedKnots knot_times;       ///< times of the speed samples
+  SpeedKnots knot_times;  ///< times of the speed samples
   double lane_width_m;
-  double last_sample_s = 4.0;  ///< time of the last interaction sample
+  double last_sample_s = 4.0;            ///< time of the last interaction sample
   std::vector<PlannedVehicle> vehicles;  ///< [0] the ego
   std::vector<InteractionMention> interactions;
   std::vector<std::string> notes;

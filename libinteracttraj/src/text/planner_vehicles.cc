@@ -21,8 +21,10 @@ void Planner::vehicles() {
   int n = static_cast<int>(st_.vehicles.size());
   if (m.total_vehicles && *m.total_vehicles > n) {
     const int add = std::min(*m.total_vehicles, cap) - n;
-    for (int k = 0; k < add; ++k) add_vehicle("vehicle (added: the text asks for " + std::to_string(*m.total_vehicles) + " vehicles)");
-    note(format("the text asks for %d vehicles in all (the ego included); added %d unplaced ones", *m.total_vehicles, add));
+    for (int k = 0; k < add; ++k)
+      add_vehicle("vehicle (added: the text asks for " + std::to_string(*m.total_vehicles) + " vehicles)");
+    note(format("the text asks for %d vehicles in all (the ego included); added %d unplaced ones", *m.total_vehicles,
+                add));
   } else if (m.total_vehicles && *m.total_vehicles < n) {
     note(format("the text says %d vehicles but describes %d; kept all %d", *m.total_vehicles, n, n));
   }
@@ -50,7 +52,8 @@ void Planner::vehicles() {
     for (PlannedVehicle& v : st_.vehicles) v.jam = true;
   }
   if (static_cast<int>(st_.vehicles.size()) > cap) {
-    note(format("%zu vehicles, but the codes hold at most max_vehicles = %d; dropped the rest", st_.vehicles.size(), cap));
+    note(format("%zu vehicles, but the codes hold at most max_vehicles = %d; dropped the rest", st_.vehicles.size(),
+                cap));
     impossible("codes", "vehicle_count",
                format("the text asks for %zu vehicles; the codes hold at most max_vehicles = %d (dropped the rest)",
                       st_.vehicles.size(), cap));

@@ -33,7 +33,10 @@ void Scanner::build_rules() {
   };
   auto change = [&T](Scanner& s, const Match& m) {
     const int side = side_of(T, m);
-    s.emit(maneuver_event(s, m, side > 0 ? Maneuver::kChangeLeft : side < 0 ? Maneuver::kChangeRight : Maneuver::kChangeAny));
+    s.emit(maneuver_event(s, m,
+                          side > 0   ? Maneuver::kChangeLeft
+                          : side < 0 ? Maneuver::kChangeRight
+                                     : Maneuver::kChangeAny));
   };
   auto rel = [](Rel r, bool wants_object) {
     return [r, wants_object](Scanner& s, const Match& m) {
@@ -74,7 +77,8 @@ void Scanner::build_rules() {
       if (s.in_range(q + 2) && T[q].lemma == "on" && !T[q].used) {
         size_t r = q + 1;
         if (T[r].lemma == "the" || T[r].lemma == "our" || T[r].lemma == "my" || T[r].lemma == "its") ++r;
-        if (s.in_range(r + 1) && (T[r].lemma == "left" || T[r].lemma == "right") && T[r + 1].lemma == "by" && !T[r + 1].used) {
+        if (s.in_range(r + 1) && (T[r].lemma == "left" || T[r].lemma == "right") && T[r + 1].lemma == "by" &&
+            !T[r + 1].used) {
           side = T[r].lemma == "left" ? 1 : -1;
           for (size_t z = q; z <= r; ++z) T[z].used = true;
           q = r + 1;
@@ -128,8 +132,8 @@ void Scanner::build_rules() {
   };
   // Words of suddenness next to a braking phrase.
   auto mark_sudden = [&T](Scanner& s, const Match& m, Event& e) {
-    static const std::set<std::string> kSudden = {"suddenly", "sudden", "hard", "sharply", "abruptly", "harshly",
-                                                  "heavily", "emergency", "quickly", "urgently", "violently"};
+    static const std::set<std::string> kSudden = {"suddenly", "sudden",    "hard",    "sharply",  "abruptly", "harshly",
+                                                  "heavily",  "emergency", "quickly", "urgently", "violently"};
     for (size_t k = m.begin >= 2 ? m.begin - 2 : 0; k < std::min(T.size(), m.end + 2); ++k) {
       if (kSudden.count(T[k].lemma)) {
         e.sudden = true;
@@ -159,16 +163,21 @@ void Scanner::build_rules() {
   // -- Lane changes --
   add("change|switch lane further|over|back? to|toward|towards? @det? left|right", change);
   // "moves one lane left", "swings one lane right"; "... one lane over to the right" after its verb.
-  add("change|switch|move|shift|swerve|veer|drift|steer|pull|cut|go|get|step|swing one|a lane over? left|right", change);
+  add("change|switch|move|shift|swerve|veer|drift|steer|pull|cut|go|get|step|swing one|a lane over? left|right",
+      change);
   add("# lane over to|toward|towards @det? left|right", change);
   // "moves one lane over to the right", "shifts one lane to the left", "changes one lane to the left".
-  add("change|switch|move|shift|swerve|veer|drift|steer|pull|cut|go|get|step one|a lane over? to|toward|towards @det? left|right",
+  add("change|switch|move|shift|swerve|veer|drift|steer|pull|cut|go|get|step one|a lane over? to|toward|towards @det? "
+      "left|right",
       change);
   // "moves right into the exit lane", "pulls left into the next lane".
   add("change|switch|move|shift|swerve|veer|drift|steer|pull|cut|go|get left|right into|onto|over", change);
-  add("make|do|perform|execute? @det? quick|fast|sudden|slow|late|smooth|gentle? lane change|changing to|toward|towards @det? left|right",
+  add("make|do|perform|execute? @det? quick|fast|sudden|slow|late|smooth|gentle? lane change|changing "
+      "to|toward|towards @det? left|right",
       change);
-  add("change|switch|move|shift|swerve|veer|pull|go|steer|drift|get|swing|duck|nip over|out|across into|to|onto @det? left|right lane", change);
+  add("change|switch|move|shift|swerve|veer|pull|go|steer|drift|get|swing|duck|nip over|out|across into|to|onto @det? "
+      "left|right lane",
+      change);
   // "from lane 3 to lane 2" (lanes counted from the right unless the text says from the left).
   add("from lane # to lane #", [&T](Scanner& s, const Match& m) {
     const int a = static_cast<int>(T[m.begin + 2].number), b = static_cast<int>(T[m.end - 1].number);
@@ -193,15 +202,20 @@ void Scanner::build_rules() {
     s.emit(e);
   });
   // "moves into our lane", "changes into ours": a merge into the ego's lane.
-  add("change|switch|move|shift|swerve|veer|pull|cut|come|get|go|steer|drift|squeeze over|across|back? into|in our|my|ours|mine lane?",
+  add("change|switch|move|shift|swerve|veer|pull|cut|come|get|go|steer|drift|squeeze over|across|back? into|in "
+      "our|my|ours|mine lane?",
       [](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kInteraction, m);
         e.ival = static_cast<int>(Interaction::kMerge);
         e.mode = 3;  // into the ego's lane
         s.emit(e);
       });
-  add("change|switch|move|shift|merge|swerve|veer|pull|cut|go|steer|drift|squeeze over? to|into|onto|toward @det? left|right lane", change);
-  add("change|switch|move|shift|merge|swerve|veer|pull|cut|go|steer|drift into|to|onto @det? lane to|on @det? left|right", change);
+  add("change|switch|move|shift|merge|swerve|veer|pull|cut|go|steer|drift|squeeze over? to|into|onto|toward @det? "
+      "left|right lane",
+      change);
+  add("change|switch|move|shift|merge|swerve|veer|pull|cut|go|steer|drift into|to|onto @det? lane to|on @det? "
+      "left|right",
+      change);
   add("change|switch|move|shift|swerve|veer|drift|steer over? to|toward @det? left|right side?", change);
   add("left|right lane change|changing", change);
   add("change|switch lane", change);
@@ -229,17 +243,20 @@ void Scanner::build_rules() {
   }
 
   // -- Straight / keep lane --
-  add("go|drive|continue|keep|proceed|head|move|travel|cruise|ride|run|carry straight ahead|on?", emit_maneuver(Maneuver::kStraight));
+  add("go|drive|continue|keep|proceed|head|move|travel|cruise|ride|run|carry straight ahead|on?",
+      emit_maneuver(Maneuver::kStraight));
   add("straight ahead|on|through?", emit_maneuver(Maneuver::kStraight));
   add("keep|stay|remain|maintain in? @det? current|own|same|original? lane", emit_maneuver(Maneuver::kStraight));
-  add("go|drive|pass|continue|proceed|cross|move|travel|head|cruise straight? through|across|into @det? intersection|junction|crossroad",
+  add("go|drive|pass|continue|proceed|cross|move|travel|head|cruise straight? through|across|into @det? "
+      "intersection|junction|crossroad",
       [](Scanner& s, const Match& m) {
         s.emit(maneuver_event(s, m, Maneuver::kStraight));
         s.emit(s.ev(Ev::kAtIntersection, m));
       });
 
   // -- Stops --
-  add("come|bring|slow|brake|decelerate|roll|coast|glide|ease|drift down? to @det? complete|full|gradual|gentle|smooth|sudden? stop|halt|standstill",
+  add("come|bring|slow|brake|decelerate|roll|coast|glide|ease|drift down? to @det? "
+      "complete|full|gradual|gentle|smooth|sudden? stop|halt|standstill",
       [mark_sudden](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kTrend, m);
         e.ival = static_cast<int>(Trend::kStopping);
@@ -264,15 +281,16 @@ void Scanner::build_rules() {
     r.wants_object = true;
     s.emit(r);
   });
-  add("stop|halt at @det? stop? line|lights|light|signal|junction|intersection|crossroad", [&T](Scanner& s, const Match& m) {
-    // "stops at the line": comes to a stop; "stopped at the lights" (a state): waits.
-    const std::string& w = T[m.begin].text;
-    const bool state = w.size() > 2 && w.compare(w.size() - 2, 2, "ed") == 0;
-    Event e = s.ev(state ? Ev::kManeuver : Ev::kTrend, m);
-    e.ival = state ? static_cast<int>(Maneuver::kStationary) : static_cast<int>(Trend::kStopping);
-    s.emit(e);
-    s.emit(s.ev(Ev::kMapIntersection, m));
-  });
+  add("stop|halt at @det? stop? line|lights|light|signal|junction|intersection|crossroad",
+      [&T](Scanner& s, const Match& m) {
+        // "stops at the line": comes to a stop; "stopped at the lights" (a state): waits.
+        const std::string& w = T[m.begin].text;
+        const bool state = w.size() > 2 && w.compare(w.size() - 2, 2, "ed") == 0;
+        Event e = s.ev(state ? Ev::kManeuver : Ev::kTrend, m);
+        e.ival = state ? static_cast<int>(Maneuver::kStationary) : static_cast<int>(Trend::kStopping);
+        s.emit(e);
+        s.emit(s.ev(Ev::kMapIntersection, m));
+      });
   add("pull|draw up", stopping);
   add("bus stop|shelter|lane", [&T](Scanner& s, const Match& m) {  // a place, not a vehicle
     (void)s;
@@ -329,7 +347,8 @@ void Scanner::build_rules() {
   add("hit|slam|apply on? @det? brake", [mark_sudden](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kTrend, m);
     mark_sudden(s, m, e);
-    e.ival = static_cast<int>(e.sudden || s.tok(static_cast<int>(m.begin)).lemma == "slam" ? Trend::kSuddenBrake : Trend::kSlowDown);
+    e.ival = static_cast<int>(e.sudden || s.tok(static_cast<int>(m.begin)).lemma == "slam" ? Trend::kSuddenBrake
+                                                                                           : Trend::kSlowDown);
     s.emit(e);
   });
   add("emergency|hard|sudden brake|braking|stop", trend(Trend::kSuddenBrake));
@@ -337,7 +356,8 @@ void Scanner::build_rules() {
   add("accelerate|acceleration", trend(Trend::kSpeedUp));
   add("pick up @det? speed|pace", trend(Trend::kSpeedUp));
   add("gain|increase|raise @det? speed|velocity", trend(Trend::kSpeedUp));
-  add("at? @det? constant|steady|stable|uniform|consistent|fixed|unchanged speed|velocity|pace", trend(Trend::kConstant));
+  add("at? @det? constant|steady|stable|uniform|consistent|fixed|unchanged speed|velocity|pace",
+      trend(Trend::kConstant));
   add("maintain|keep|hold @det? speed|velocity|pace", trend(Trend::kConstant));
   add("cruise", trend(Trend::kConstant));
   add("at? @det? same speed|velocity|pace as", [](Scanner& s, const Match& m) {
@@ -351,9 +371,8 @@ void Scanner::build_rules() {
   add("at|doing? @det? walking|snail 's? pace|speed", speed_class(SpeedClass::kVerySlow));
   add("at|doing? @det? leisurely|gentle|relaxed|moderate|sedate pace|speed", speed_class(SpeedClass::kSlow));
   add("at|doing? @det? highway|motorway|freeway|cruising speed|speeds", speed_class(SpeedClass::kHighway));
-  add("match|matching @det? its|their|his|her|our speed|pace", [](Scanner& s, const Match& m) {
-    s.emit(s.ev(Ev::kSameSpeedAs, m));
-  });
+  add("match|matching @det? its|their|his|her|our speed|pace",
+      [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kSameSpeedAs, m)); });
   add("at @det? same speed|velocity|pace", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kSameSpeedAs, m)); });
   add("do|does|did", [&T](Scanner& s, const Match& m) {  // "so do I" ("so" starts the clause)
     if (m.begin > 0 && T[m.begin - 1].lemma == "so") s.emit(s.ev(Ev::kSameAction, m));
@@ -510,7 +529,8 @@ void Scanner::build_rules() {
       if (T[k].kind == TokenKind::kPunct && T[k].text != ",") break;
       if (T[k].lemma == "left" && T[k - 1].lemma == "the" && k >= 2 && T[k - 2].lemma == "from") {
         e.mode = kLaneFromLeft;
-        for (size_t z = m.end; z <= k; ++z) if (T[z].kind == TokenKind::kWord) T[z].used = true;
+        for (size_t z = m.end; z <= k; ++z)
+          if (T[z].kind == TokenKind::kWord) T[z].used = true;
         break;
       }
     }
@@ -522,7 +542,8 @@ void Scanner::build_rules() {
         e.mode = kLaneWord;
         for (size_t k = m.begin; k < m.end; ++k) {
           const std::string& w = T[k].lemma;
-          if (w == "leftmost" || w == "inner" || w == "fast" || w == "passing" || w == "overtaking") e.word = "leftmost";
+          if (w == "leftmost" || w == "inner" || w == "fast" || w == "passing" || w == "overtaking")
+            e.word = "leftmost";
           if (w == "rightmost" || w == "outer" || w == "slow") e.word = "rightmost";
           if (w == "middle" || w == "center" || w == "central") e.word = "middle";
         }
@@ -543,7 +564,8 @@ void Scanner::build_rules() {
   add("in|on lane # from|counted|counting|numbered from? @det? left|right", [&T](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kLane, m);
     int n = 0;
-    for (size_t k = m.begin; k < m.end; ++k) if (T[k].kind == TokenKind::kNumber) n = static_cast<int>(T[k].number);
+    for (size_t k = m.begin; k < m.end; ++k)
+      if (T[k].kind == TokenKind::kNumber) n = static_cast<int>(T[k].number);
     e.ival = n;
     e.mode = side_of(T, m) > 0 ? kLaneFromLeft : kLaneAbs;
     s.emit(e);
@@ -635,13 +657,17 @@ void Scanner::build_rules() {
       [&T](Scanner& s, const Match& m) {
         const std::string& w = T[m.begin].lemma;
         Event e = s.ev(Ev::kCompass, m);
-        e.dval = w.rfind("north", 0) == 0 ? kPi / 2 : w.rfind("south", 0) == 0 ? -kPi / 2 : w.rfind("east", 0) == 0 ? 0.0 : kPi;
+        e.dval = w.rfind("north", 0) == 0   ? kPi / 2
+                 : w.rfind("south", 0) == 0 ? -kPi / 2
+                 : w.rfind("east", 0) == 0  ? 0.0
+                                            : kPi;
         s.emit(e);
       });
 
   // -- Interactions --
   add("overtake|overtaking|pass|passing", interaction(Interaction::kOvertake, true));
-  add("pass|go|drive|move|get|speed|filter|squeeze|weave|nip|breeze past|by", interaction(Interaction::kOvertake, true));
+  add("pass|go|drive|move|get|speed|filter|squeeze|weave|nip|breeze past|by",
+      interaction(Interaction::kOvertake, true));
   // "accelerates past us": an overtake that speeds up.
   add("accelerate past", [](Scanner& s, const Match& m) {
     Event t = s.ev(Ev::kTrend, m);
@@ -701,7 +727,8 @@ void Scanner::build_rules() {
     e.wants_object = true;
     s.emit(e);
   });
-  add("merge|merging|join|joining onto|into|on? @det? highway|freeway|motorway|expressway|interstate|main road|carriageway?",
+  add("merge|merging|join|joining onto|into|on? @det? highway|freeway|motorway|expressway|interstate|main "
+      "road|carriageway?",
       [](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kInteraction, m);
         e.ival = static_cast<int>(Interaction::kMerge);
@@ -724,13 +751,13 @@ void Scanner::build_rules() {
   // Also "on / down the slip road to our left", "the on-ramp on the left".
   add("from|on|down|along|via|in @det? slip|entry|access|on? road|ramp|lane|onramp|sliproad on|to @det? left|right",
       [&T](Scanner& s, const Match& m) {
-    Event e = s.ev(Ev::kRampSide, m);
-    e.ival = side_of(T, m);
-    s.emit(e);
-    Event f = s.ev(Ev::kSideFrom, m);
-    f.ival = side_of(T, m);
-    s.emit(f);
-  });
+        Event e = s.ev(Ev::kRampSide, m);
+        e.ival = side_of(T, m);
+        s.emit(e);
+        Event f = s.ev(Ev::kSideFrom, m);
+        f.ival = side_of(T, m);
+        s.emit(f);
+      });
   add("from @det? left|right on|onto|ramp|onramp", [&T](Scanner& s, const Match& m) {
     Event f = s.ev(Ev::kSideFrom, m);
     f.ival = side_of(T, m);
@@ -798,7 +825,8 @@ void Scanner::build_rules() {
       if (joined.find(" each") != std::string::npos || joined.find(" both") != std::string::npos ||
           joined.find(" either") != std::string::npos || joined.find(" per") != std::string::npos) {
         mode = kLanesEach;
-      } else if (joined.find(" opposite") != std::string::npos || joined.find(" other direction") != std::string::npos ||
+      } else if (joined.find(" opposite") != std::string::npos ||
+                 joined.find(" other direction") != std::string::npos ||
                  joined.find(" oncoming") != std::string::npos) {
         mode = kLanesOpposite;
       } else if (joined.find(" cross") != std::string::npos || joined.find(" side road") != std::string::npos ||
@@ -843,12 +871,13 @@ void Scanner::build_rules() {
     s.emit(e);
   });
   add("cross street|road", map_event(Ev::kMapIntersection, 0));
-  add("on|from|along|in|at|out of? @det? cross|crossing|side|perpendicular road|street", [](Scanner& s, const Match& m) {
-    Event e = s.ev(Ev::kHeading, m);
-    e.ival = static_cast<int>(Heading::kCrossing);
-    s.emit(e);
-    s.emit(s.ev(Ev::kMapIntersection, m));
-  });
+  add("on|from|along|in|at|out of? @det? cross|crossing|side|perpendicular road|street",
+      [](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kHeading, m);
+        e.ival = static_cast<int>(Heading::kCrossing);
+        s.emit(e);
+        s.emit(s.ev(Ev::kMapIntersection, m));
+      });
   add("crossing|side|perpendicular road|street", map_event(Ev::kMapIntersection, 0));
   add("traffic light|signal", map_event(Ev::kMapIntersection, 0));
   add("stoplight|signalized", map_event(Ev::kMapIntersection, 0));

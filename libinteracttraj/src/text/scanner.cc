@@ -130,9 +130,9 @@ size_t Scanner::conjunction(size_t i) {
     push_item(ItemType::kAnd);
     return 1;
   }
-  static const std::set<std::string> kHard = {"then", "while", "as", "when", "after", "before", "because",
-                                              "but", "so", "until", "whereas", "although", "though",
-                                              "meanwhile", "once", "whilst", "since", "whereupon"};
+  static const std::set<std::string> kHard = {"then",    "while",     "as",   "when",   "after",   "before",
+                                              "because", "but",       "so",   "until",  "whereas", "although",
+                                              "though",  "meanwhile", "once", "whilst", "since",   "whereupon"};
   if (kHard.count(w)) {
     // "as fast as", "the same speed as": handled by the rules (they run first for these).
     if (w == "as" && i > 0 && (toks_[i - 1].lemma == "speed" || toks_[i - 1].lemma == "fast")) return 0;
@@ -204,8 +204,8 @@ size_t Scanner::mention(size_t i) {
       return ego(e);
     }
     if ((w == "our" || w == "my") && (n1 == "car" || n1 == "vehicle")) return ego(i + 2);
-    if (n1 == "self" && word(i + 2) && (word(i + 2)->text == "driving" || word(i + 2)->lemma == "drive") && word(i + 3) &&
-        (word(i + 3)->lemma == "car" || word(i + 3)->lemma == "vehicle")) {
+    if (n1 == "self" && word(i + 2) && (word(i + 2)->text == "driving" || word(i + 2)->lemma == "drive") &&
+        word(i + 3) && (word(i + 3)->lemma == "car" || word(i + 3)->lemma == "vehicle")) {
       return ego(i + 4);
     }
     if ((n1 == "autonomous" || n1 == "host" || n1 == "subject") && word(i + 2) &&
@@ -244,9 +244,9 @@ size_t Scanner::mention(size_t i) {
   }
   // "the scene has / contains three vehicles": the scene's count.
   if ((w == "scene" || w == "scenario" || w == "picture") && word(i + 1) &&
-      (word(i + 1)->lemma == "have" || word(i + 1)->lemma == "with" || word(i + 1)->lemma == "contain" || word(i + 1)->text == "contains" ||
-       word(i + 1)->lemma == "include" || word(i + 1)->text == "includes" || word(i + 1)->text == "features" ||
-       word(i + 1)->text == "involves" || word(i + 1)->text == "shows")) {
+      (word(i + 1)->lemma == "have" || word(i + 1)->lemma == "with" || word(i + 1)->lemma == "contain" ||
+       word(i + 1)->text == "contains" || word(i + 1)->lemma == "include" || word(i + 1)->text == "includes" ||
+       word(i + 1)->text == "features" || word(i + 1)->text == "involves" || word(i + 1)->text == "shows")) {
     toks_[i].used = toks_[i + 1].used = true;
     const size_t n = mention(i + 2);
     if (n && !clauses_.back().items.empty()) clauses_.back().items.back().m.total_hint = true;
@@ -311,14 +311,15 @@ size_t Scanner::mention(size_t i) {
     m.count = n;
     m.count_given = true;
     m.plural = n > 1;
-    if (note) m.modifiers.push_back([&] {
-      Event e;
-      e.kind = Ev::kUnsupported;
-      e.word = "count";
-      e.ival = n;
-      e.phrase = phrase(k, k + len);
-      return e;
-    }());
+    if (note)
+      m.modifiers.push_back([&] {
+        Event e;
+        e.kind = Ev::kUnsupported;
+        e.word = "count";
+        e.ival = n;
+        e.phrase = phrase(k, k + len);
+        return e;
+      }());
     k += len;
   };
   if (word(k) && word(k)->kind == TokenKind::kNumber && word(k)->text != "one" &&
@@ -337,9 +338,10 @@ size_t Scanner::mention(size_t i) {
     quantity(5, 1, true);
   } else if (word(k) && word(k)->lemma == "lot" && word(k + 1) && word(k + 1)->lemma == "of") {
     quantity(5, 2, true);
-  } else if (word(k) && (word(k)->lemma == "group" || word(k)->lemma == "line" || word(k)->lemma == "queue" ||
-                         word(k)->lemma == "row" || word(k)->lemma == "column" || word(k)->lemma == "platoon" ||
-                         word(k)->lemma == "convoy" || word(k)->lemma == "stream" || word(k)->lemma == "string") &&
+  } else if (word(k) &&
+             (word(k)->lemma == "group" || word(k)->lemma == "line" || word(k)->lemma == "queue" ||
+              word(k)->lemma == "row" || word(k)->lemma == "column" || word(k)->lemma == "platoon" ||
+              word(k)->lemma == "convoy" || word(k)->lemma == "stream" || word(k)->lemma == "string") &&
              word(k + 1) && word(k + 1)->lemma == "of") {
     const bool queue = word(k)->lemma != "group";
     if (word(k + 2) && word(k + 2)->kind == TokenKind::kNumber) {
@@ -381,8 +383,8 @@ size_t Scanner::mention(size_t i) {
     } else if (l == "fast" || a.text == "speeding") {
       e.kind = Ev::kSpeedClass;
       e.ival = static_cast<int>(SpeedClass::kFast);
-    } else if (a.text == "parked" || a.text == "stopped" || l == "stationary" || a.text == "waiting" ||
-               l == "idle" || a.text == "standing" || a.text == "broken") {
+    } else if (a.text == "parked" || a.text == "stopped" || l == "stationary" || a.text == "waiting" || l == "idle" ||
+               a.text == "standing" || a.text == "broken") {
       if (a.text == "broken") {
         if (!(word(k + 1) && word(k + 1)->lemma == "down")) break;
         toks_[k + 1].used = true;
@@ -396,10 +398,12 @@ size_t Scanner::mention(size_t i) {
     } else if (a.text == "crossing" && word(k + 1) && is_vehicle_noun(word(k + 1)->lemma)) {
       e.kind = Ev::kHeading;
       e.ival = static_cast<int>(Heading::kCrossing);
-    } else if (a.text == "leading" || a.text == "lead" || (l == "front" && word(k + 1) && is_vehicle_noun(word(k + 1)->lemma))) {
+    } else if (a.text == "leading" || a.text == "lead" ||
+               (l == "front" && word(k + 1) && is_vehicle_noun(word(k + 1)->lemma))) {
       e.kind = Ev::kRel;
       e.ival = static_cast<int>(Rel::kAhead);
-    } else if (a.text == "following" || a.text == "trailing" || (l == "rear" && word(k + 1) && is_vehicle_noun(word(k + 1)->lemma))) {
+    } else if (a.text == "following" || a.text == "trailing" ||
+               (l == "rear" && word(k + 1) && is_vehicle_noun(word(k + 1)->lemma))) {
       e.kind = Ev::kRel;
       e.ival = static_cast<int>(Rel::kBehind);
     } else if (a.text == "merging") {
@@ -493,9 +497,8 @@ size_t Scanner::mention(size_t i) {
   }
   // "... in total", "in the scene".
   if (word(k) && word(k)->lemma == "in" && word(k + 1) &&
-      (word(k + 1)->lemma == "total" ||
-       (word(k + 1)->lemma == "the" && word(k + 2) &&
-        (word(k + 2)->lemma == "scene" || word(k + 2)->lemma == "scenario")))) {
+      (word(k + 1)->lemma == "total" || (word(k + 1)->lemma == "the" && word(k + 2) &&
+                                         (word(k + 2)->lemma == "scene" || word(k + 2)->lemma == "scenario")))) {
     const size_t e = word(k + 1)->lemma == "total" ? k + 2 : k + 3;
     m.total_hint = true;
     k = e;
@@ -558,7 +561,8 @@ size_t Scanner::mention(size_t i) {
       } else if (b && b->text == "being" && word(q + 1) && word(q + 1)->text == "one" && word(q + 2) &&
                  word(q + 2)->lemma == "of" && word(q + 3) && word(q + 3)->lemma == "them") {
         end = q + 4;
-      } else if (b && (b->lemma == "at" || b->lemma == "in") && word(q + 1) && word(q + 1)->lemma == "the" && word(q + 2) &&
+      } else if (b && (b->lemma == "at" || b->lemma == "in") && word(q + 1) && word(q + 1)->lemma == "the" &&
+                 word(q + 2) &&
                  (word(q + 2)->lemma == "back" || word(q + 2)->lemma == "rear" || word(q + 2)->lemma == "end" ||
                   word(q + 2)->lemma == "front" || word(q + 2)->lemma == "head")) {
         end = q + 3;

@@ -16,11 +16,46 @@ namespace itraj::text::detail {
 // ---- Events and mentions -----------------------------------------------------------------------
 
 enum class Ev {
-  kManeuver, kStopVerb, kTrend, kSpeedClass, kSpeed, kFinalSpeed, kFasterThan, kSlowerThan, kSameSpeedAs,
-  kRel, kDistance, kClose, kFar, kLane, kHeading, kSideFrom, kCompass, kInteraction, kHave, kNegate,
-  kMoves, kReturnLane, kAtIntersection, kCause, kFor,
-  kMapIntersection, kMapNoIntersection, kMapHighway, kMapOneWay, kMapTwoWay, kMapLanes, kMapJam,
-  kMapStraightRoad, kUnsupported, kSameAction, kEachSide, kEgoRed, kQueuePos, kRampSide, kGroupMark,
+  kManeuver,
+  kStopVerb,
+  kTrend,
+  kSpeedClass,
+  kSpeed,
+  kFinalSpeed,
+  kFasterThan,
+  kSlowerThan,
+  kSameSpeedAs,
+  kRel,
+  kDistance,
+  kClose,
+  kFar,
+  kLane,
+  kHeading,
+  kSideFrom,
+  kCompass,
+  kInteraction,
+  kHave,
+  kNegate,
+  kMoves,
+  kReturnLane,
+  kAtIntersection,
+  kCause,
+  kFor,
+  kMapIntersection,
+  kMapNoIntersection,
+  kMapHighway,
+  kMapOneWay,
+  kMapTwoWay,
+  kMapLanes,
+  kMapJam,
+  kMapStraightRoad,
+  kUnsupported,
+  kSameAction,
+  kEachSide,
+  kEgoRed,
+  kQueuePos,
+  kRampSide,
+  kGroupMark,
 };
 
 // kRel event modes: where the vehicle starts (the default) or where it ends up.
@@ -35,14 +70,14 @@ struct Event {
   int ival = 0;
   double dval = 0;
   int mode = 0;
-  bool wants_object = false;        ///< a mention right after it is its object
+  bool wants_object = false;            ///< a mention right after it is its object
   bool object_becomes_subject = false;  ///< "lets X merge": X is the subject of what follows
-  bool passive = false;             ///< "is overtaken by X"
+  bool passive = false;                 ///< "is overtaken by X"
   bool sudden = false;
-  bool merge_behind = false;        ///< a merge "... behind X" (its side stays in mode)
-  std::optional<double> distance_m; ///< a Rel with its distance ("20 m ahead")
+  bool merge_behind = false;         ///< a merge "... behind X" (its side stays in mode)
+  std::optional<double> distance_m;  ///< a Rel with its distance ("20 m ahead")
   bool close = false, far = false;
-  std::string word;                 ///< kLaneWord: "leftmost", ...; kUnsupported: the reason
+  std::string word;  ///< kLaneWord: "leftmost", ...; kUnsupported: the reason
   std::string phrase;
 };
 
@@ -54,9 +89,9 @@ struct Mention {
   bool plural = false;
   bool definite = false;
   bool indefinite = false;
-  bool other = false;       ///< "another", "the other"
-  bool existential = false; ///< "there is/are ...", "a scene with ..."
-  bool total_hint = false;  ///< "... in total", "a scene with N vehicles"
+  bool other = false;         ///< "another", "the other"
+  bool existential = false;   ///< "there is/are ...", "a scene with ..."
+  bool total_hint = false;    ///< "... in total", "a scene with N vehicles"
   bool includes_ego = false;  ///< "four cars, including ours": the ego is one of the count
   int ego_in_group = 0;       ///< "ours at the back" +1 (the others ahead), "at the front" -1
   bool none = false;          ///< "no other vehicles": no vehicle at all
@@ -91,15 +126,9 @@ struct Elem {
   bool optional = false;
 };
 
-
-
-
-
-
-
 struct Match {
-  size_t begin = 0, end = 0;   // token range [begin, end)
-  std::vector<int> at;         // token index per pattern element, -1 when an optional one is absent
+  size_t begin = 0, end = 0;  // token range [begin, end)
+  std::vector<int> at;        // token index per pattern element, -1 when an optional one is absent
 };
 
 class Scanner;

@@ -103,7 +103,8 @@ codes::SceneCodes discretise(const std::vector<SketchVehicle>& vehicles,
   codes::SceneCodes c;
   c.map = map;
   std::array<Pose, kNumSamples> ego{};
-  for (int k = 0; k < kNumSamples; ++k) ego[static_cast<size_t>(k)] = pose_at(vehicles[0], times, times[static_cast<size_t>(k)]);
+  for (int k = 0; k < kNumSamples; ++k)
+    ego[static_cast<size_t>(k)] = pose_at(vehicles[0], times, times[static_cast<size_t>(k)]);
   for (size_t i = 0; i < vehicles.size(); ++i) {
     const SketchVehicle& v = vehicles[i];
     codes::VehicleCode vc;
@@ -126,8 +127,10 @@ codes::SceneCodes discretise(const std::vector<SketchVehicle>& vehicles,
       for (int k = 0; k < kNumSamples; ++k) {
         const Pose p = pose_at(v, times, times[static_cast<size_t>(k)]);
         const Vec2 rel = p.position - ego[static_cast<size_t>(k)].position;
-        ic.distance[static_cast<size_t>(k)] = codes::distance_bin(rel.norm(), o.interaction_distance_gap_m, o.distance_range_m);
-        ic.region[static_cast<size_t>(k)] = codes::region_of_offset(rel, ego[static_cast<size_t>(k)].heading_rad, o.num_regions);
+        ic.distance[static_cast<size_t>(k)] =
+            codes::distance_bin(rel.norm(), o.interaction_distance_gap_m, o.distance_range_m);
+        ic.region[static_cast<size_t>(k)] =
+            codes::region_of_offset(rel, ego[static_cast<size_t>(k)].heading_rad, o.num_regions);
       }
       // Sample 0 is the vehicle code's own placement (the ego has not moved yet).
       ic.region[0] = vc.region;

@@ -21,16 +21,16 @@ using SpeedKnots = std::array<double, codes::kNumSpeedSamples>;
 [[nodiscard]] SpeedKnots knot_times(const codes::CodeOptions& options, double window_s);
 
 struct LaneChange {
-  int direction = 0;   ///< +1 to the left, -1 to the right
-  double t0_s = 1.0;   ///< start and end of the lateral move (smooth)
+  int direction = 0;  ///< +1 to the left, -1 to the right
+  double t0_s = 1.0;  ///< start and end of the lateral move (smooth)
   double t1_s = 3.0;
   double width_m = 3.5;
 };
 
 struct SketchVehicle {
-  geometry::Vec2 start;       ///< position at t = 0
-  double heading_rad = 0.0;   ///< heading at t = 0
-  SpeedKnots speed{};         ///< m/s at the knot times (linear in between, constant after)
+  geometry::Vec2 start;      ///< position at t = 0
+  double heading_rad = 0.0;  ///< heading at t = 0
+  SpeedKnots speed{};        ///< m/s at the knot times (linear in between, constant after)
   std::vector<LaneChange> lane_changes;
   int turn = 0;               ///< +1 left, -1 right, 0 none: a 90 degree arc
   double turn_start_m = 0.0;  ///< path length at which the arc starts
@@ -51,8 +51,7 @@ struct Pose {
 
 /// The codes of a sketch: row i = vehicles[i] (row 0 the ego), types[i] its trajectory type.
 [[nodiscard]] codes::SceneCodes discretise(const std::vector<SketchVehicle>& vehicles,
-                                           const std::vector<codes::TrajectoryType>& types,
-                                           const codes::MapCode& map, const codes::CodeOptions& options,
-                                           double window_s);
+                                           const std::vector<codes::TrajectoryType>& types, const codes::MapCode& map,
+                                           const codes::CodeOptions& options, double window_s);
 
 }  // namespace itraj::text::detail

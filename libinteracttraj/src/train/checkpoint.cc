@@ -42,11 +42,21 @@ std::string read_text(const fs::path& p) {
 }
 
 json options_json(const model::DecoderOptions& o) {
-  return json{{"variant", model::to_string(o.variant)}, {"d_model", o.d_model}, {"map_dim", o.map_dim},
-              {"mcg_layers", o.mcg_layers}, {"num_layers", o.num_layers}, {"num_heads", o.num_heads},
-              {"fusion_heads", o.fusion_heads}, {"ffn_dim", o.ffn_dim}, {"dropout", o.dropout},
-              {"pe_dim", o.pe_dim}, {"head_hidden", o.head_hidden}, {"gmm_components", o.gmm_components},
-              {"lctgen_modes", o.lctgen_modes}, {"slot_query", o.slot_query}, {"max_vehicles", o.max_vehicles},
+  return json{{"variant", model::to_string(o.variant)},
+              {"d_model", o.d_model},
+              {"map_dim", o.map_dim},
+              {"mcg_layers", o.mcg_layers},
+              {"num_layers", o.num_layers},
+              {"num_heads", o.num_heads},
+              {"fusion_heads", o.fusion_heads},
+              {"ffn_dim", o.ffn_dim},
+              {"dropout", o.dropout},
+              {"pe_dim", o.pe_dim},
+              {"head_hidden", o.head_hidden},
+              {"gmm_components", o.gmm_components},
+              {"lctgen_modes", o.lctgen_modes},
+              {"slot_query", o.slot_query},
+              {"max_vehicles", o.max_vehicles},
               {"future_steps", o.future_steps}};
 }
 
@@ -90,7 +100,8 @@ model::DecoderOptions options_from_json(const json& j, const std::string& where)
 }  // namespace
 
 std::string write_checkpoint(const std::string& run_dir, torch::nn::Module& decoder, torch::optim::Optimizer* optimizer,
-                             const config::TrainConfig& config, const CheckpointMeta& meta, const std::vector<torch::Tensor>& other_rank_rng) {
+                             const config::TrainConfig& config, const CheckpointMeta& meta,
+                             const std::vector<torch::Tensor>& other_rank_rng) {
   const fs::path run(run_dir);
   fs::create_directories(run);
   const std::string name = ckpt_name(meta.step);
@@ -144,7 +155,8 @@ std::vector<std::string> list_checkpoints(const std::string& run_dir) {
   if (!fs::is_directory(run_dir)) return out;
   for (const auto& e : fs::directory_iterator(run_dir)) {
     const std::string n = e.path().filename().string();
-    if (e.is_directory() && n.rfind("ckpt-", 0) == 0 && fs::exists(e.path() / "state.json")) out.push_back(e.path().string());
+    if (e.is_directory() && n.rfind("ckpt-", 0) == 0 && fs::exists(e.path() / "state.json"))
+      out.push_back(e.path().string());
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -211,8 +223,8 @@ void load_checkpoint_state(const std::string& ckpt_dir, torch::nn::Module& decod
       torch::serialize::InputArchive r;
       load_archive(dir / "rng.pt", &r);
       torch::Tensor state;
-      const std::string key = rank == 0 ? std::string("cpu_generator_state")
-                                        : "cpu_generator_state_rank" + std::to_string(rank);
+      const std::string key =
+          rank == 0 ? std::string("cpu_generator_state") : "cpu_generator_state_rank" + std::to_string(rank);
       ITRAJ_CHECK(r.try_read(key, state),
                   "checkpoint %s: rng.pt holds no generator state for rank %d (key '%s'): it was written by a run "
                   "with fewer ranks; resume with the world size it was trained with",
@@ -234,8 +246,7 @@ std::string resolve_checkpoint(const std::string& path) {
     if (fs::exists(best / "state.json")) return best.string();
   }
   const std::string latest = latest_checkpoint(path);
-  ITRAJ_CHECK(!latest.empty(), "checkpoint: %s holds no checkpoint (no state.json, no ckpt-* directory)",
-              path.c_str());
+  ITRAJ_CHECK(!latest.empty(), "checkpoint: %s holds no checkpoint (no state.json, no ckpt-* directory)", path.c_str());
   return latest;
 }
 

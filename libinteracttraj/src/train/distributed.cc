@@ -28,9 +28,7 @@ namespace itraj::train {
 
 namespace {
 
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 // A whole number from an environment variable; `found` is the raw text for the message.
 int parse_int(const char* name, const char* text, const char* expected) {
@@ -43,9 +41,7 @@ int parse_int(const char* name, const char* text, const char* expected) {
   return static_cast<int>(v);
 }
 
-bool is_loopback(const std::string& host) {
-  return host == "localhost" || host.rfind("127.", 0) == 0 || host == "::1";
-}
+bool is_loopback(const std::string& host) { return host == "localhost" || host.rfind("127.", 0) == 0 || host == "::1"; }
 
 // The local address from which this machine reaches the master (the interface the route to
 // MASTER_ADDR goes through): a UDP socket "connected" to it sends nothing, and getsockname gives
@@ -234,10 +230,10 @@ Communicator::~Communicator() = default;
 
 namespace {
 [[noreturn]] void fail(const std::string& where, const std::string& what, const std::exception& e, double timeout_s) {
-  throw DistributedError(format(
-      "train: %s: lost the process group during %s: %s. Another rank died, or did not answer within "
-      "train.dist_timeout_s = %g s; its own output says why",
-      where.c_str(), what.c_str(), describe(e).c_str(), timeout_s));
+  throw DistributedError(
+      format("train: %s: lost the process group during %s: %s. Another rank died, or did not answer within "
+             "train.dist_timeout_s = %g s; its own output says why",
+             where.c_str(), what.c_str(), describe(e).c_str(), timeout_s));
 }
 }  // namespace
 

@@ -35,9 +35,7 @@ namespace {
 std::atomic<bool> g_interrupt{false};
 extern "C" void on_sigint(int) { g_interrupt.store(true); }
 
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> out;
@@ -271,7 +269,8 @@ ValidationResult finish_validation(const ValidationSums& s) {
 std::pair<int64_t, int64_t> checkpoint_world(const std::string& extra_json, int64_t fallback_batch) {
   const auto j = nlohmann::json::parse(extra_json.empty() ? "{}" : extra_json, nullptr, false);
   int64_t w = 1, b = fallback_batch;
-  if (j.is_object() && j.contains("world_size") && j["world_size"].is_number_integer()) w = j["world_size"].get<int64_t>();
+  if (j.is_object() && j.contains("world_size") && j["world_size"].is_number_integer())
+    w = j["world_size"].get<int64_t>();
   if (j.is_object() && j.contains("batch_size_per_rank") && j["batch_size_per_rank"].is_number_integer()) {
     b = j["batch_size_per_rank"].get<int64_t>();
   }
@@ -353,9 +352,10 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
       num_steps = r.read(0).num_steps;
     } catch (const Error& e) {
       if (!skip_bad) {
-        ITRAJ_FAIL("%s: cannot read training shard %s: %s (train.on_bad_shard = skip, or --on-bad-shard skip, "
-                   "trains on the other shards)",
-                   where.c_str(), train_shards[i].c_str(), e.what());
+        ITRAJ_FAIL(
+            "%s: cannot read training shard %s: %s (train.on_bad_shard = skip, or --on-bad-shard skip, "
+            "trains on the other shards)",
+            where.c_str(), train_shards[i].c_str(), e.what());
       }
     }
   }
@@ -423,10 +423,9 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
   decoder->to(device);
   if (comm.distributed()) torch::manual_seed(rank_seed(tc.seed, rank));
   const model::LossWeights weights = loss_weights(cfg.loss);
-  torch::optim::AdamW optimizer(decoder->parameters(), torch::optim::AdamWOptions(tc.lr)
-                                                          .betas({tc.beta1, tc.beta2})
-                                                          .eps(tc.eps)
-                                                          .weight_decay(tc.weight_decay));
+  torch::optim::AdamW optimizer(
+      decoder->parameters(),
+      torch::optim::AdamWOptions(tc.lr).betas({tc.beta1, tc.beta2}).eps(tc.eps).weight_decay(tc.weight_decay));
   CheckpointMeta meta;
   meta.model = decoder->options();
   meta.num_steps = num_steps;
@@ -452,7 +451,8 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
     if (lead) {
       truncate_csv(run_dir / "train_log.csv", meta.step);
       truncate_csv(run_dir / "val_log.csv", meta.step);
-      std::fprintf(stderr, "train: resumed from %s (step %lld)\n", resume_from.c_str(), static_cast<long long>(meta.step));
+      std::fprintf(stderr, "train: resumed from %s (step %lld)\n", resume_from.c_str(),
+                   static_cast<long long>(meta.step));
     }
   }
   broadcast_module(*decoder, comm);
@@ -541,7 +541,8 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
   double train_wall = 0;
   if (meta.extra_json.size() > 2) {
     const auto j = nlohmann::json::parse(meta.extra_json, nullptr, false);
-    if (j.is_object() && j.contains("train_wall_s") && j["train_wall_s"].is_number()) train_wall = j["train_wall_s"].get<double>();
+    if (j.is_object() && j.contains("train_wall_s") && j["train_wall_s"].is_number())
+      train_wall = j["train_wall_s"].get<double>();
   }
   double wall_mark = now_s();
   bool stop_agreed = false;  // distributed: some rank saw SIGINT (agreed on through the step's statistics)
@@ -560,9 +561,10 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
     meta.extra_json = extra.dump();
     const int64_t differ = count_replica_mismatches(*decoder, comm);
     if (differ > 0) {
-      throw DistributedError(format("train: at step %lld the parameters of %lld rank(s) differ from rank 0's; the "
-                                    "replicas diverged (a bug: please report it)",
-                                    static_cast<long long>(meta.step), static_cast<long long>(differ)));
+      throw DistributedError(
+          format("train: at step %lld the parameters of %lld rank(s) differ from rank 0's; the "
+                 "replicas diverged (a bug: please report it)",
+                 static_cast<long long>(meta.step), static_cast<long long>(differ)));
     }
     if (lead) {
       result.last_checkpoint = write_checkpoint(run.run_dir, *decoder, &optimizer, cfg, meta,
@@ -610,7 +612,8 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
       meta.best_step = meta.step;
       save(false);
       if (lead) {
-        std::ofstream(run_dir / "best", std::ios::trunc) << fs::path(result.last_checkpoint).filename().string() << "\n";
+        std::ofstream(run_dir / "best", std::ios::trunc)
+            << fs::path(result.last_checkpoint).filename().string() << "\n";
       }
     }
     if (lead) plot_curves(run_dir);
@@ -639,8 +642,8 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
       norm.scale = static_cast<double>(world);
     }
     const model::DecoderOutput out = decoder(in);
-    const model::LossTerms lt = model::compute_loss(out, in, tg, weights, decoder->options().variant,
-                                                    comm.distributed() ? &norm : nullptr);
+    const model::LossTerms lt =
+        model::compute_loss(out, in, tg, weights, decoder->options().variant, comm.distributed() ? &norm : nullptr);
     double loss = lt.total.item<double>();
     std::map<std::string, double> terms;
     for (const auto& [k, v] : lt.terms) terms[k] = v.item<double>();
@@ -705,8 +708,9 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
       const double share = (comm.collective_s() - interval_collective0) / dt;
       if (lead) {
         std::string header = "step,epoch,lr,loss";
-        std::string row = format("%lld,%lld,%.6g,%.6g", static_cast<long long>(meta.step),
-                                 static_cast<long long>(loader.position().epoch), lr, interval_sum["loss"] / interval_steps);
+        std::string row =
+            format("%lld,%lld,%.6g,%.6g", static_cast<long long>(meta.step),
+                   static_cast<long long>(loader.position().epoch), lr, interval_sum["loss"] / interval_steps);
         for (const std::string& k : term_names) {
           header += "," + k;
           row += format(",%.6g", interval_sum[k] / interval_steps);

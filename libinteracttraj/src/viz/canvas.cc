@@ -49,11 +49,9 @@ int gd_color(Rgb c, double opacity) {
 }
 
 Canvas::Canvas(int width_px, int height_px) : width_(width_px), height_(height_px) {
-  ITRAJ_CHECK(width_px > 0 && height_px > 0, "viz: canvas size must be positive, found %d x %d",
-              width_px, height_px);
+  ITRAJ_CHECK(width_px > 0 && height_px > 0, "viz: canvas size must be positive, found %d x %d", width_px, height_px);
   im_ = gdImageCreateTrueColor(width_px, height_px);
-  ITRAJ_CHECK(im_ != nullptr, "viz: libgd could not allocate a %d x %d image", width_px,
-              height_px);
+  ITRAJ_CHECK(im_ != nullptr, "viz: libgd could not allocate a %d x %d image", width_px, height_px);
   gdImageAlphaBlending(im_, 1);
   gdImageSaveAlpha(im_, 0);
 }
@@ -62,8 +60,7 @@ Canvas::~Canvas() {
   if (im_) gdImageDestroy(im_);
 }
 
-Canvas::Canvas(Canvas&& o) noexcept
-    : im_(std::exchange(o.im_, nullptr)), width_(o.width_), height_(o.height_) {}
+Canvas::Canvas(Canvas&& o) noexcept : im_(std::exchange(o.im_, nullptr)), width_(o.width_), height_(o.height_) {}
 
 Canvas& Canvas::operator=(Canvas&& o) noexcept {
   if (this != &o) {
@@ -145,8 +142,7 @@ void Canvas::fill_circle(Vec2 c, double radius, int color) {
 }
 
 void Canvas::fill_rect(double x0, double y0, double x1, double y1, int color) {
-  gdImageFilledRectangle(im_, to_gd(x0 + 0.5), to_gd(y0 + 0.5), to_gd(x1 - 0.5), to_gd(y1 - 0.5),
-                         color);
+  gdImageFilledRectangle(im_, to_gd(x0 + 0.5), to_gd(y0 + 0.5), to_gd(x1 - 0.5), to_gd(y1 - 0.5), color);
 }
 
 void Canvas::segment_quad(Vec2 a, Vec2 b, double hw, int color) {
@@ -168,8 +164,7 @@ void Canvas::stroke(const std::vector<Vec2>& raw, double width, int color, Cap c
   if (width <= 1.0) {
     gdImageSetThickness(im_, 1);
     for (size_t i = 0; i + 1 < pts.size(); ++i) {
-      gdImageLine(im_, to_gd(pts[i].x), to_gd(pts[i].y), to_gd(pts[i + 1].x), to_gd(pts[i + 1].y),
-                  color);
+      gdImageLine(im_, to_gd(pts[i].x), to_gd(pts[i].y), to_gd(pts[i + 1].x), to_gd(pts[i + 1].y), color);
     }
     return;
   }
@@ -188,8 +183,7 @@ void Canvas::stroke_closed(const std::vector<Vec2>& pts, double width, int color
   stroke(closed, width, color, Cap::kRound);
 }
 
-void Canvas::stroke_dashed(const std::vector<Vec2>& raw, double width, int color, double on,
-                           double off) {
+void Canvas::stroke_dashed(const std::vector<Vec2>& raw, double width, int color, double on, double off) {
   const std::vector<Vec2> pts = dedupe(raw);
   if (pts.size() < 2 || on <= 0.0) return;
   if (off <= 0.0) {

@@ -50,8 +50,7 @@ class GifPalette {
       GdImage q(gdImageCreatePaletteFromTrueColor(sample.image(), 0, room));
       ITRAJ_CHECK(q != nullptr, "viz: libgd failed to quantise the GIF palette");
       for (int i = 0; i < q->colorsTotal && static_cast<int>(colors_.size()) < 255; ++i) {
-        add(Rgb{static_cast<uint8_t>(q->red[i]), static_cast<uint8_t>(q->green[i]),
-                static_cast<uint8_t>(q->blue[i])});
+        add(Rgb{static_cast<uint8_t>(q->red[i]), static_cast<uint8_t>(q->green[i]), static_cast<uint8_t>(q->blue[i])});
       }
     }
   }
@@ -112,8 +111,7 @@ class GifPalette {
 
 }  // namespace
 
-std::vector<uint8_t> render_png_bytes(const Scene& scene, const RenderOptions& options,
-                                      const Scene* overlay) {
+std::vector<uint8_t> render_png_bytes(const Scene& scene, const RenderOptions& options, const Scene* overlay) {
   const Renderer r(scene, options, overlay);
   const Canvas still = r.render_still();
   int size = 0;
@@ -121,8 +119,7 @@ std::vector<uint8_t> render_png_bytes(const Scene& scene, const RenderOptions& o
   return take_gd_bytes(data, size, "PNG");
 }
 
-std::vector<uint8_t> render_gif_bytes(const Scene& scene, const RenderOptions& options,
-                                      const Scene* overlay) {
+std::vector<uint8_t> render_gif_bytes(const Scene& scene, const RenderOptions& options, const Scene* overlay) {
   const Renderer r(scene, options, overlay);
   const int ss = r.supersample();
   const Canvas background = r.draw_static();
@@ -178,15 +175,13 @@ std::vector<uint8_t> render_gif_bytes(const Scene& scene, const RenderOptions& o
         const size_t row = static_cast<size_t>(y) * w;
         for (int x = x0; x <= x1; ++x) {
           const bool same = current[row + x] == previous[row + x];
-          im->pixels[y - y0][x - x0] =
-              static_cast<unsigned char>(same ? palette.transparent() : current[row + x]);
+          im->pixels[y - y0][x - x0] = static_cast<unsigned char>(same ? palette.transparent() : current[row + x]);
         }
       }
       left = x0;
       top = y0;
     }
-    void* chunk = gdImageGifAnimAddPtr(im.get(), &size, /*LocalCM=*/0, left, top, delay_cs,
-                                       gdDisposalNone, nullptr);
+    void* chunk = gdImageGifAnimAddPtr(im.get(), &size, /*LocalCM=*/0, left, top, delay_cs, gdDisposalNone, nullptr);
     append(chunk, size);
     std::swap(previous, current);
   }

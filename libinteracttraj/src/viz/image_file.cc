@@ -49,14 +49,12 @@ class OutputFile {
 
 }  // namespace
 
-void render_png(const Scene& scene, const std::string& path, const RenderOptions& options,
-                const Scene* overlay) {
+void render_png(const Scene& scene, const std::string& path, const RenderOptions& options, const Scene* overlay) {
   OutputFile f(path);
   f.write_and_close(render_png_bytes(scene, options, overlay));
 }
 
-void render_gif(const Scene& scene, const std::string& path, const RenderOptions& options,
-                const Scene* overlay) {
+void render_gif(const Scene& scene, const std::string& path, const RenderOptions& options, const Scene* overlay) {
   OutputFile f(path);
   f.write_and_close(render_gif_bytes(scene, options, overlay));
 }
@@ -64,22 +62,25 @@ void render_gif(const Scene& scene, const std::string& path, const RenderOptions
 ImageFormat format_for_path(const std::string& path) {
   const size_t dot = path.find_last_of('.');
   const size_t slash = path.find_last_of('/');
-  std::string ext = dot == std::string::npos || (slash != std::string::npos && dot < slash)
-                        ? std::string()
-                        : path.substr(dot);
+  std::string ext =
+      dot == std::string::npos || (slash != std::string::npos && dot < slash) ? std::string() : path.substr(dot);
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (ext == ".png") return ImageFormat::kPng;
   if (ext == ".gif") return ImageFormat::kGif;
-  ITRAJ_FAIL("viz: output '%s': unknown image extension '%s' (expected .png for a still or .gif "
-             "for an animation)",
-             path.c_str(), ext.c_str());
+  ITRAJ_FAIL(
+      "viz: output '%s': unknown image extension '%s' (expected .png for a still or .gif "
+      "for an animation)",
+      path.c_str(), ext.c_str());
 }
 
-void render_file(const Scene& scene, const std::string& path, const RenderOptions& options,
-                 const Scene* overlay) {
+void render_file(const Scene& scene, const std::string& path, const RenderOptions& options, const Scene* overlay) {
   switch (format_for_path(path)) {
-    case ImageFormat::kPng: render_png(scene, path, options, overlay); return;
-    case ImageFormat::kGif: render_gif(scene, path, options, overlay); return;
+    case ImageFormat::kPng:
+      render_png(scene, path, options, overlay);
+      return;
+    case ImageFormat::kGif:
+      render_gif(scene, path, options, overlay);
+      return;
   }
 }
 

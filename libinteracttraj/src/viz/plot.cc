@@ -37,9 +37,8 @@ constexpr Rgb kNote{0x86, 0x8E, 0x96};
 constexpr Rgb kLegendEdge{0xC8, 0xC8, 0xC8};
 
 constexpr Rgb kPalette[] = {
-    {0x1F, 0x77, 0xB4}, {0xFF, 0x7F, 0x0E}, {0x2C, 0xA0, 0x2C}, {0xD6, 0x27, 0x28},
-    {0x94, 0x67, 0xBD}, {0x8C, 0x56, 0x4B}, {0xE3, 0x77, 0xC2}, {0x7F, 0x7F, 0x7F},
-    {0xBC, 0xBD, 0x22}, {0x17, 0xBE, 0xCF},
+    {0x1F, 0x77, 0xB4}, {0xFF, 0x7F, 0x0E}, {0x2C, 0xA0, 0x2C}, {0xD6, 0x27, 0x28}, {0x94, 0x67, 0xBD},
+    {0x8C, 0x56, 0x4B}, {0xE3, 0x77, 0xC2}, {0x7F, 0x7F, 0x7F}, {0xBC, 0xBD, 0x22}, {0x17, 0xBE, 0xCF},
 };
 constexpr size_t kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
 
@@ -54,12 +53,33 @@ Rgb hsv(double h, double s, double v) {
   const double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
   double r = v, g = t, b = p;
   switch (i) {
-    case 1: r = q; g = v; b = p; break;
-    case 2: r = p; g = v; b = t; break;
-    case 3: r = p; g = q; b = v; break;
-    case 4: r = t; g = p; b = v; break;
-    case 5: r = v; g = p; b = q; break;
-    default: break;
+    case 1:
+      r = q;
+      g = v;
+      b = p;
+      break;
+    case 2:
+      r = p;
+      g = v;
+      b = t;
+      break;
+    case 3:
+      r = p;
+      g = q;
+      b = v;
+      break;
+    case 4:
+      r = t;
+      g = p;
+      b = v;
+      break;
+    case 5:
+      r = v;
+      g = p;
+      b = q;
+      break;
+    default:
+      break;
   }
   auto ch = [](double x) { return static_cast<uint8_t>(std::lround(std::clamp(x, 0.0, 1.0) * 255)); };
   return {ch(r), ch(g), ch(b)};
@@ -84,9 +104,9 @@ std::string fit_text(gdFontPtr f, const std::string& s, int max_px) {
 // ---- ticks --------------------------------------------------------------------------------------
 
 struct Tick {
-  double v;            ///< axis coordinate (log10 of the value on a log axis)
-  std::string label;   ///< may be empty: a grid line and a short tick only
-  bool major = true;   ///< grid colour: kGrid, else the lighter kMinorGrid
+  double v;           ///< axis coordinate (log10 of the value on a log axis)
+  std::string label;  ///< may be empty: a grid line and a short tick only
+  bool major = true;  ///< grid colour: kGrid, else the lighter kMinorGrid
 };
 
 /// "%.{digits}g" without the "+" and leading zeros of the exponent: 1e+06 -> 1e6, 2.5e-05 -> 2.5e-5.
@@ -136,8 +156,8 @@ double nice_step(double raw, int bump) {
 
 /// Round ticks in [lo, hi] at most about one per `min_gap_px`, labels that fit between them
 /// (`horizontal`: labels side by side, so their widths matter).
-std::vector<Tick> linear_ticks(double lo, double hi, double length_px, double min_gap_px,
-                               gdFontPtr font, bool horizontal) {
+std::vector<Tick> linear_ticks(double lo, double hi, double length_px, double min_gap_px, gdFontPtr font,
+                               bool horizontal) {
   const double span = hi - lo;
   const double target = std::max(1.0, length_px / min_gap_px);
   const double max_abs = std::max(std::abs(lo), std::abs(hi));
@@ -233,8 +253,7 @@ std::vector<Tick> log_ticks(double lo, double hi, double length_px, gdFontPtr fo
   const double vlo = std::pow(10.0, lo), vhi = std::pow(10.0, hi);
   std::vector<Tick> lin = linear_ticks(vlo, vhi, length_px, 50.0, font, false);
   for (Tick& t : lin) t.v = std::log10(t.v);
-  lin.erase(std::remove_if(lin.begin(), lin.end(), [](const Tick& t) { return !std::isfinite(t.v); }),
-            lin.end());
+  lin.erase(std::remove_if(lin.begin(), lin.end(), [](const Tick& t) { return !std::isfinite(t.v); }), lin.end());
   return lin;
 }
 
@@ -305,10 +324,10 @@ Range padded(double lo, double hi, double frac, double single, double rel) {
 }
 
 void check_options(const PlotOptions& o) {
-  ITRAJ_CHECK(o.width_px >= 200 && o.width_px <= 8192,
-              "PlotOptions.width_px must be in [200, 8192], found %d", o.width_px);
-  ITRAJ_CHECK(o.height_px >= 200 && o.height_px <= 8192,
-              "PlotOptions.height_px must be in [200, 8192], found %d", o.height_px);
+  ITRAJ_CHECK(o.width_px >= 200 && o.width_px <= 8192, "PlotOptions.width_px must be in [200, 8192], found %d",
+              o.width_px);
+  ITRAJ_CHECK(o.height_px >= 200 && o.height_px <= 8192, "PlotOptions.height_px must be in [200, 8192], found %d",
+              o.height_px);
 }
 
 std::string series_label(const Series& s, size_t i) {
@@ -323,8 +342,7 @@ class Chart {
     check_options(o);
     for (size_t i = 0; i < series.size(); ++i) {
       const Series& s = series[i];
-      ITRAJ_CHECK(s.x.size() == s.y.size(),
-                  "viz: plot series '%s' (index %zu): x has %zu points but y has %zu",
+      ITRAJ_CHECK(s.x.size() == s.y.size(), "viz: plot series '%s' (index %zu): x has %zu points but y has %zu",
                   s.name.c_str(), i, s.x.size(), s.y.size());
       runs_.push_back(drawable_runs(s, o.log_y));
       any_points_ = any_points_ || runs_.back().points > 0;
@@ -394,12 +412,8 @@ class Chart {
 
   // Continuous pixel coordinates (x right, y down) of axis coordinates; the frame's pixel columns
   // left_ / right_ and rows top_ / bottom_ have their centres at the range ends.
-  [[nodiscard]] double px_x(double x) const {
-    return left_ + 0.5 + (x - x_.lo) / (x_.hi - x_.lo) * (right_ - left_);
-  }
-  [[nodiscard]] double px_y(double y) const {
-    return bottom_ + 0.5 - (y - y_.lo) / (y_.hi - y_.lo) * (bottom_ - top_);
-  }
+  [[nodiscard]] double px_x(double x) const { return left_ + 0.5 + (x - x_.lo) / (x_.hi - x_.lo) * (right_ - left_); }
+  [[nodiscard]] double px_y(double y) const { return bottom_ + 0.5 - (y - y_.lo) / (y_.hi - y_.lo) * (bottom_ - top_); }
   [[nodiscard]] int col_of(double x) const { return static_cast<int>(std::floor(px_x(x))); }
   [[nodiscard]] int row_of(double y) const { return static_cast<int>(std::floor(px_y(y))); }
 
@@ -481,8 +495,8 @@ class Chart {
     }
     if (!o_.x_label.empty()) {
       const std::string s = fit_text(small, o_.x_label, o_.width_px - 8);
-      const int x = std::clamp((left_ + right_) / 2 - text_width(small, s) / 2, 4,
-                               o_.width_px - 4 - text_width(small, s));
+      const int x =
+          std::clamp((left_ + right_) / 2 - text_width(small, s) / 2, 4, o_.width_px - 4 - text_width(small, s));
       c.text(small, x, o_.height_px - 10 - small->h, s, text);
     }
     if (!o_.y_label.empty()) {
@@ -490,8 +504,8 @@ class Chart {
       const std::string s = fit_text(small, o_.y_label, o_.height_px - 8);
       std::vector<unsigned char> buf(s.begin(), s.end());
       buf.push_back(0);
-      const int y = std::clamp((top_ + bottom_) / 2 + text_width(small, s) / 2,
-                               4 + text_width(small, s), o_.height_px - 4);
+      const int y =
+          std::clamp((top_ + bottom_) / 2 + text_width(small, s) / 2, 4 + text_width(small, s), o_.height_px - 4);
       gdImageStringUp(c.image(), small, 10, y, buf.data(), text);
     }
   }
@@ -594,22 +608,20 @@ void plot_png(const std::vector<Series>& series, const std::string& path, const 
   const std::vector<uint8_t> bytes = plot_png_bytes(series, options);
   const std::string partial = path + ".partial";
   std::FILE* f = std::fopen(partial.c_str(), "wb");
-  ITRAJ_CHECK(f != nullptr, "viz: cannot write plot '%s' (via '%s'): %s", path.c_str(),
-              partial.c_str(), std::strerror(errno));
+  ITRAJ_CHECK(f != nullptr, "viz: cannot write plot '%s' (via '%s'): %s", path.c_str(), partial.c_str(),
+              std::strerror(errno));
   const size_t n = std::fwrite(bytes.data(), 1, bytes.size(), f);
   const int write_err = n == bytes.size() ? 0 : errno;
   const int close_rc = std::fclose(f);
   const int close_err = close_rc == 0 ? 0 : errno;
   if (n != bytes.size() || close_rc != 0) {
     std::remove(partial.c_str());
-    ITRAJ_FAIL("viz: writing plot '%s' failed: %s", path.c_str(),
-               std::strerror(write_err ? write_err : close_err));
+    ITRAJ_FAIL("viz: writing plot '%s' failed: %s", path.c_str(), std::strerror(write_err ? write_err : close_err));
   }
   if (std::rename(partial.c_str(), path.c_str()) != 0) {
     const int err = errno;
     std::remove(partial.c_str());
-    ITRAJ_FAIL("viz: cannot move '%s' onto plot '%s': %s", partial.c_str(), path.c_str(),
-               std::strerror(err));
+    ITRAJ_FAIL("viz: cannot move '%s' onto plot '%s': %s", partial.c_str(), path.c_str(), std::strerror(err));
   }
 }
 

@@ -21,10 +21,10 @@
 namespace itraj::viz {
 
 using detail::Canvas;
-using detail::Renderer;
 using detail::Cap;
 using detail::gd_color;
 using detail::mix;
+using detail::Renderer;
 using geometry::Vec2;
 using scene::Agent;
 using scene::AgentState;
@@ -34,27 +34,23 @@ using scene::Scene;
 // ---- options and viewport ---------------------------------------------------------------------
 
 void RenderOptions::validate() const {
-  ITRAJ_CHECK(width_px >= 16 && width_px <= 8192, "RenderOptions.width_px must be in [16, 8192], found %d",
-              width_px);
-  ITRAJ_CHECK(height_px >= 16 && height_px <= 8192,
-              "RenderOptions.height_px must be in [16, 8192], found %d", height_px);
+  ITRAJ_CHECK(width_px >= 16 && width_px <= 8192, "RenderOptions.width_px must be in [16, 8192], found %d", width_px);
+  ITRAJ_CHECK(height_px >= 16 && height_px <= 8192, "RenderOptions.height_px must be in [16, 8192], found %d",
+              height_px);
   ITRAJ_CHECK(std::isfinite(view_half_size_m) && view_half_size_m >= 0.0,
               "RenderOptions.view_half_size_m must be >= 0 (0 = fit), found %g", view_half_size_m);
-  ITRAJ_CHECK(std::isfinite(fit_radius_m) && fit_radius_m > 0.0,
-              "RenderOptions.fit_radius_m must be > 0, found %g", fit_radius_m);
-  ITRAJ_CHECK(std::isfinite(lane_width_m) && lane_width_m > 0.0,
-              "RenderOptions.lane_width_m must be > 0, found %g", lane_width_m);
-  ITRAJ_CHECK(box_step >= -1, "RenderOptions.box_step must be >= -1 (-1 = last step), found %d",
-              box_step);
-  ITRAJ_CHECK(supersample >= 1 && supersample <= 4,
-              "RenderOptions.supersample must be in [1, 4], found %d", supersample);
-  ITRAJ_CHECK(gif_step_stride >= 1, "RenderOptions.gif_step_stride must be >= 1, found %d",
-              gif_step_stride);
+  ITRAJ_CHECK(std::isfinite(fit_radius_m) && fit_radius_m > 0.0, "RenderOptions.fit_radius_m must be > 0, found %g",
+              fit_radius_m);
+  ITRAJ_CHECK(std::isfinite(lane_width_m) && lane_width_m > 0.0, "RenderOptions.lane_width_m must be > 0, found %g",
+              lane_width_m);
+  ITRAJ_CHECK(box_step >= -1, "RenderOptions.box_step must be >= -1 (-1 = last step), found %d", box_step);
+  ITRAJ_CHECK(supersample >= 1 && supersample <= 4, "RenderOptions.supersample must be in [1, 4], found %d",
+              supersample);
+  ITRAJ_CHECK(gif_step_stride >= 1, "RenderOptions.gif_step_stride must be >= 1, found %d", gif_step_stride);
 }
 
 Vec2 Viewport::to_pixel(Vec2 w) const {
-  return {0.5 * width_px + (w.x - center_m.x) * pixels_per_m,
-          0.5 * height_px - (w.y - center_m.y) * pixels_per_m};
+  return {0.5 * width_px + (w.x - center_m.x) * pixels_per_m, 0.5 * height_px - (w.y - center_m.y) * pixels_per_m};
 }
 
 namespace {
@@ -169,18 +165,24 @@ Counts count_agents(const Scene& s) {
   Counts c;
   for (const Agent& a : s.agents) {
     switch (a.type) {
-      case AgentType::kVehicle: ++c.vehicles; break;
-      case AgentType::kPedestrian: ++c.pedestrians; break;
-      case AgentType::kCyclist: ++c.cyclists; break;
-      default: ++c.others; break;
+      case AgentType::kVehicle:
+        ++c.vehicles;
+        break;
+      case AgentType::kPedestrian:
+        ++c.pedestrians;
+        break;
+      case AgentType::kCyclist:
+        ++c.cyclists;
+        break;
+      default:
+        ++c.others;
+        break;
     }
   }
   return c;
 }
 
-std::string plural(int n, const char* one, const char* many) {
-  return std::to_string(n) + " " + (n == 1 ? one : many);
-}
+std::string plural(int n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
 
 std::string fixed1(double v) {
   char buf[32];
@@ -193,8 +195,12 @@ std::string fixed1(double v) {
 class detail::Renderer::Impl {
  public:
   Impl(const Scene& scene, const RenderOptions& o, const Scene* overlay)
-      : scene_(scene), o_(o), pal_(o.palette), overlay_(overlay),
-        vp_(make_viewport(scene, o)), ss_(effective_supersample(o)) {
+      : scene_(scene),
+        o_(o),
+        pal_(o.palette),
+        overlay_(overlay),
+        vp_(make_viewport(scene, o)),
+        ss_(effective_supersample(o)) {
     if (overlay_) {
       scene::validate(*overlay_, "viz: overlay scene '" + overlay_->provenance.scenario_id + "'");
       ITRAJ_CHECK(overlay_->frame == scene_.frame,
@@ -271,10 +277,21 @@ class detail::Renderer::Impl {
 
   /// Every colour drawn exactly (not only as an antialiased mix), for the GIF palette.
   [[nodiscard]] std::vector<Rgb> key_colors() const {
-    std::vector<Rgb> k = {pal_.background, pal_.road_surface, pal_.lane_centerline,
-                          pal_.road_line_white, pal_.road_line_yellow, pal_.road_line_unknown,
-                          pal_.road_edge, pal_.stop_sign, pal_.signal_stop, pal_.signal_caution,
-                          pal_.signal_go, pal_.signal_unknown, pal_.overlay, pal_.text, pal_.panel};
+    std::vector<Rgb> k = {pal_.background,
+                          pal_.road_surface,
+                          pal_.lane_centerline,
+                          pal_.road_line_white,
+                          pal_.road_line_yellow,
+                          pal_.road_line_unknown,
+                          pal_.road_edge,
+                          pal_.stop_sign,
+                          pal_.signal_stop,
+                          pal_.signal_caution,
+                          pal_.signal_go,
+                          pal_.signal_unknown,
+                          pal_.overlay,
+                          pal_.text,
+                          pal_.panel};
     for (Rgb a : {pal_.ego, pal_.vehicle, pal_.pedestrian, pal_.cyclist, pal_.other_agent}) {
       k.push_back(a);
       k.push_back(outline_of(a));
@@ -296,10 +313,14 @@ class detail::Renderer::Impl {
 
   [[nodiscard]] Rgb color_of(const Agent& a) const {
     switch (a.type) {
-      case AgentType::kVehicle: return pal_.vehicle;
-      case AgentType::kPedestrian: return pal_.pedestrian;
-      case AgentType::kCyclist: return pal_.cyclist;
-      default: return pal_.other_agent;
+      case AgentType::kVehicle:
+        return pal_.vehicle;
+      case AgentType::kPedestrian:
+        return pal_.pedestrian;
+      case AgentType::kCyclist:
+        return pal_.cyclist;
+      default:
+        return pal_.other_agent;
     }
   }
 
@@ -370,14 +391,34 @@ class detail::Renderer::Impl {
       }
     };
     switch (l.type) {
-      case T::kBrokenSingleWhite: line(0, white, true); break;
-      case T::kSolidSingleWhite: line(0, white, false); break;
-      case T::kSolidDoubleWhite: line(half_gap_m, white, false); line(-half_gap_m, white, false); break;
-      case T::kBrokenSingleYellow: line(0, yellow, true); break;
-      case T::kBrokenDoubleYellow: line(half_gap_m, yellow, true); line(-half_gap_m, yellow, true); break;
-      case T::kSolidSingleYellow: line(0, yellow, false); break;
-      case T::kSolidDoubleYellow: line(half_gap_m, yellow, false); line(-half_gap_m, yellow, false); break;
-      case T::kPassingDoubleYellow: line(half_gap_m, yellow, false); line(-half_gap_m, yellow, true); break;
+      case T::kBrokenSingleWhite:
+        line(0, white, true);
+        break;
+      case T::kSolidSingleWhite:
+        line(0, white, false);
+        break;
+      case T::kSolidDoubleWhite:
+        line(half_gap_m, white, false);
+        line(-half_gap_m, white, false);
+        break;
+      case T::kBrokenSingleYellow:
+        line(0, yellow, true);
+        break;
+      case T::kBrokenDoubleYellow:
+        line(half_gap_m, yellow, true);
+        line(-half_gap_m, yellow, true);
+        break;
+      case T::kSolidSingleYellow:
+        line(0, yellow, false);
+        break;
+      case T::kSolidDoubleYellow:
+        line(half_gap_m, yellow, false);
+        line(-half_gap_m, yellow, false);
+        break;
+      case T::kPassingDoubleYellow:
+        line(half_gap_m, yellow, false);
+        line(-half_gap_m, yellow, true);
+        break;
       case T::kUnknown:
       default: {
         const std::vector<Vec2> p = at(l.polyline);
@@ -404,8 +445,7 @@ class detail::Renderer::Impl {
         const Vec2 f = geometry::rotate({1, 0}, pose.heading_rad), left = geometry::rotate({0, 1}, pose.heading_rad);
         const Vec2 tip = pose.point + f * (0.5 * size_m);
         const Vec2 back = pose.point - f * (0.5 * size_m);
-        c.stroke({at(back + left * (0.6 * size_m)), at(tip), at(back - left * (0.6 * size_m))}, w, col,
-                 Cap::kRound);
+        c.stroke({at(back + left * (0.6 * size_m)), at(tip), at(back - left * (0.6 * size_m))}, w, col, Cap::kRound);
       }
     }
   }
@@ -429,10 +469,22 @@ class detail::Renderer::Impl {
       if (!view_.overlaps({s.stop_point})) continue;
       Rgb col = pal_.signal_unknown;
       switch (s.state) {
-        case S::kArrowStop: case S::kStop: case S::kFlashingStop: col = pal_.signal_stop; break;
-        case S::kArrowCaution: case S::kCaution: case S::kFlashingCaution: col = pal_.signal_caution; break;
-        case S::kArrowGo: case S::kGo: col = pal_.signal_go; break;
-        default: break;
+        case S::kArrowStop:
+        case S::kStop:
+        case S::kFlashingStop:
+          col = pal_.signal_stop;
+          break;
+        case S::kArrowCaution:
+        case S::kCaution:
+        case S::kFlashingCaution:
+          col = pal_.signal_caution;
+          break;
+        case S::kArrowGo:
+        case S::kGo:
+          col = pal_.signal_go;
+          break;
+        default:
+          break;
       }
       c.fill_circle(at(s.stop_point), r, gd_color(outline_of(col)));
       c.fill_circle(at(s.stop_point), r - px(1.0), gd_color(col));
@@ -535,8 +587,7 @@ class detail::Renderer::Impl {
         Body b = body_of(a, s, 1.8, 0.8);
         b.hl = std::max(b.hl, m(0.9));
         b.hw = std::max(b.hw, m(0.5));
-        const std::vector<Vec2> arrow = {b.p(b.hl, 0), b.p(-b.hl, b.hw), b.p(-0.45 * b.hl, 0),
-                                         b.p(-b.hl, -b.hw)};
+        const std::vector<Vec2> arrow = {b.p(b.hl, 0), b.p(-b.hl, b.hw), b.p(-0.45 * b.hl, 0), b.p(-b.hl, -b.hw)};
         c.fill_polygon(arrow, gd_color(fill));
         c.stroke_closed(arrow, ew, gd_color(edge));
         break;
@@ -568,8 +619,7 @@ class detail::Renderer::Impl {
       c.stroke_closed(ring, w, col);
       return;
     }
-    const Body b = body_of(a, s, a.type == AgentType::kCyclist ? 1.8 : 4.5,
-                           a.type == AgentType::kCyclist ? 0.8 : 2.0);
+    const Body b = body_of(a, s, a.type == AgentType::kCyclist ? 1.8 : 4.5, a.type == AgentType::kCyclist ? 0.8 : 2.0);
     const std::vector<Vec2> box = {b.p(b.hl, -b.hw), b.p(b.hl, b.hw), b.p(-b.hl, b.hw), b.p(-b.hl, -b.hw)};
     c.stroke_closed(box, w, col);
     c.stroke({b.p(0.3 * b.hl, 0), b.p(b.hl, 0)}, w, col, Cap::kButt);  // heading tick
@@ -588,8 +638,8 @@ class detail::Renderer::Impl {
       const Vec2 p = vp_.to_pixel(s->position());
       const double r = 0.5 * std::max(a.length_m, a.width_m) * ppm_;
       const std::string text = static_cast<int>(i) == scene_.ego_index ? "ego" : std::to_string(i);
-      c.text_halo(font, static_cast<int>(p.x + 0.7 * r + 2), static_cast<int>(p.y - 0.7 * r - font->h),
-                  text, gd_color(pal_.text), halo);
+      c.text_halo(font, static_cast<int>(p.x + 0.7 * r + 2), static_cast<int>(p.y - 0.7 * r - font->h), text,
+                  gd_color(pal_.text), halo);
     }
   }
 
@@ -612,12 +662,10 @@ class detail::Renderer::Impl {
     if (n.cyclists) agents += ", " + plural(n.cyclists, "cyclist", "cyclists");
     if (n.others) agents += ", " + plural(n.others, "other", "others");
     const double rate = 1.0 / scene_.dt_s;
-    const std::string rate_s = std::abs(rate - std::round(rate)) < 1e-6
-                                   ? std::to_string(static_cast<int>(std::lround(rate)))
-                                   : fixed1(rate);
-    const std::vector<std::string> parts = {
-        "window start step " + std::to_string(pv.window_start),
-        fixed1(scene_.num_steps * scene_.dt_s) + " s at " + rate_s + " Hz", agents};
+    const std::string rate_s =
+        std::abs(rate - std::round(rate)) < 1e-6 ? std::to_string(static_cast<int>(std::lround(rate))) : fixed1(rate);
+    const std::vector<std::string> parts = {"window start step " + std::to_string(pv.window_start),
+                                            fixed1(scene_.num_steps * scene_.dt_s) + " s at " + rate_s + " Hz", agents};
     const int pad = 7;
     const int max_chars = std::max(8, (c.width() - 20 - 2 * pad) / body->w);
     std::vector<std::string> lines;
@@ -628,15 +676,15 @@ class detail::Renderer::Impl {
         lines.push_back(part);
       }
     }
-    const std::string clock =
-        time_s >= 0.0 ? "t = " + fixed1(time_s) + " s of " + fixed1(scene_.num_steps * scene_.dt_s) + " s"
-                      : std::string();
+    const std::string clock = time_s >= 0.0
+                                  ? "t = " + fixed1(time_s) + " s of " + fixed1(scene_.num_steps * scene_.dt_s) + " s"
+                                  : std::string();
     int text_w = static_cast<int>(line1.size()) * title->w;
     for (const std::string& l : lines) text_w = std::max(text_w, static_cast<int>(l.size()) * body->w);
     text_w = std::max(text_w, static_cast<int>(clock.size()) * title->w);
     const int w = std::min(text_w + 2 * pad, c.width() - 20);
-    const int h = title->h + static_cast<int>(lines.size()) * body->h + 2 * pad + 2 +
-                  (clock.empty() ? 0 : title->h + 3);
+    const int h =
+        title->h + static_cast<int>(lines.size()) * body->h + 2 * pad + 2 + (clock.empty() ? 0 : title->h + 3);
     panel(c, 10, 10, w, h);
     int y = 10 + pad;
     c.text(title, 10 + pad, y, line1, gd_color(pal_.text));
@@ -687,7 +735,8 @@ class detail::Renderer::Impl {
           break;
         }
         default:
-          for (int k = 0; k < sw; k += 6) gdImageFilledRectangle(c.image(), x + k, cy - 1, x + std::min(k + 3, sw - 1), cy, fill);
+          for (int k = 0; k < sw; k += 6)
+            gdImageFilledRectangle(c.image(), x + k, cy - 1, x + std::min(k + 3, sw - 1), cy, fill);
           break;
       }
       x += sw + 5;

@@ -24,7 +24,6 @@ int main() {
     s.agents.push_back(a);
   }
   const Scene w = cut_window(s, 0, WindowOptions{});
-  std::printf("window agents=%zu ego=(%g,%g)\n", w.agents.size(), w.agents[0].states[0].x_m,
-              w.agents[0].states[0].y_m);
+  std::printf("window agents=%zu ego=(%g,%g)\n", w.agents.size(), w.agents[0].states[0].x_m, w.agents[0].states[0].y_m);
   return 0;
 }

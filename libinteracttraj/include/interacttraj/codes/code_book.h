@@ -18,10 +18,10 @@ namespace itraj::codes {
 
 // ---- Code shapes (fixed by the prompt's answer format) ---------------------------------------
 
-inline constexpr int kMapCodeLength = 6;          ///< 'Map': [same, opp, up, down, dist, lane]
-inline constexpr int kVehicleCodeLength = 10;     ///< 'Vn': [region, dist, dir, v0..v5, type]
-inline constexpr int kNumSamples = 5;             ///< interaction samples at 0,1,2,3,4 intervals
-inline constexpr int kNumSpeedSamples = 6;        ///< speeds at 0,1,2,3,4 intervals + last step
+inline constexpr int kMapCodeLength = 6;                        ///< 'Map': [same, opp, up, down, dist, lane]
+inline constexpr int kVehicleCodeLength = 10;                   ///< 'Vn': [region, dist, dir, v0..v5, type]
+inline constexpr int kNumSamples = 5;                           ///< interaction samples at 0,1,2,3,4 intervals
+inline constexpr int kNumSpeedSamples = 6;                      ///< speeds at 0,1,2,3,4 intervals + last step
 inline constexpr int kInteractionCodeLength = 2 * kNumSamples;  ///< [d0..d4, p0..p4]
 inline constexpr int kNumDirections = 4;
 inline constexpr int kNumTrajectoryTypes = 6;
@@ -42,10 +42,10 @@ inline constexpr int kPadding = -1;
 
 /// Vehicle code dim 2, heading relative to the ego's heading at step 0.
 enum class Direction : int8_t {
-  kParallelSame = 0,        ///< |dh| < 45 deg
-  kParallelOpposite = 1,    ///< |dh| > 135 deg
-  kPerpendicularUp = 2,     ///< 45 <= dh <= 135 deg: moving towards the ego's left (+y)
-  kPerpendicularDown = 3,   ///< -135 <= dh <= -45 deg: moving towards the ego's right (-y)
+  kParallelSame = 0,       ///< |dh| < 45 deg
+  kParallelOpposite = 1,   ///< |dh| > 135 deg
+  kPerpendicularUp = 2,    ///< 45 <= dh <= 135 deg: moving towards the ego's left (+y)
+  kPerpendicularDown = 3,  ///< -135 <= dh <= -45 deg: moving towards the ego's right (-y)
 };
 
 /// Vehicle code dim 9 (the prompt's "action").
@@ -79,23 +79,23 @@ struct CodeOptions {
   double distance_range_m = 60.0;
   /// Equal sectors around the ego, numbered clockwise from "front" (ablation: 4/8).
   int num_regions = 6;
-  double speed_gap_mps = 2.5;     ///< speed bin width
+  double speed_gap_mps = 2.5;  ///< speed bin width
   /// Speed bins: floor(v / gap) clipped to floor(range / gap) = 8 ("20 m/s is in the range of 8").
   double speed_range_mps = 20.0;
-  double sample_interval_s = 1.0; ///< sample k (k = 0..4) is at step round(k * interval / dt)
-  int max_vehicles = 32;          ///< rows of a scene's codes, the ego included
-  int max_lane_count = 10;        ///< upper bound of map dims 0-3 and 5 (Psi clips to it)
+  double sample_interval_s = 1.0;  ///< sample k (k = 0..4) is at step round(k * interval / dt)
+  int max_vehicles = 32;           ///< rows of a scene's codes, the ego included
+  int max_lane_count = 10;         ///< upper bound of map dims 0-3 and 5 (Psi clips to it)
 
   // -- Trajectory types (paper appendix "Trajectory Analyzing Module"; docs/codes.md) --
-  double stop_max_displacement_m = 1.0;   ///< delta_d: max distance between any two positions
+  double stop_max_displacement_m = 1.0;  ///< delta_d: max distance between any two positions
   /// delta_v: max - min of the 1 s displacement speeds. The paper's 0.2 m/s turns cars creeping
   /// in a queue (< 0.5 m in 5 s) into "straight"; at >= stop_max_displacement_m / 1 s the test
   /// adds nothing to the diameter test, which is the default (docs/codes.md).
   double stop_max_speed_change_mps = 1.0;
-  double lane_width_m = 3.5;              ///< l_w (the paper gives no number)
+  double lane_width_m = 3.5;  ///< l_w (the paper gives no number)
   /// 2 * delta_a = 2 * pi/12: |net heading change| at or above this is a turn candidate.
   double turn_min_heading_change_rad = geometry::kPi / 6.0;
-  double turn_min_lateral_lane_widths = 0.5;         ///< turn: |lateral| >= 0.5 * l_w
+  double turn_min_lateral_lane_widths = 0.5;  ///< turn: |lateral| >= 0.5 * l_w
   /// delta_a = pi/12: a lane change keeps |net heading change| below this.
   double lane_change_max_heading_change_rad = geometry::kPi / 12.0;
   double lane_change_min_lateral_lane_widths = 0.5;  ///< lane change: |lateral| >= 0.5 * l_w
@@ -104,15 +104,15 @@ struct CodeOptions {
   bool speed_from_positions = false;
 
   // -- Map code geometry (docs/codes.md, "Map code algorithm") --
-  double lane_match_max_distance_m = 3.0;       ///< ego-to-centreline distance for its lane
+  double lane_match_max_distance_m = 3.0;  ///< ego-to-centreline distance for its lane
   double lane_match_max_heading_rad = geometry::kPi / 4.0;
-  double section_half_width_m = 40.0;           ///< cross-section reach left and right
-  double lane_dedupe_m = 1.0;                   ///< crossings closer than this are one lane
-  double max_lane_gap_m = 6.0;                  ///< adjacent lanes of one road are closer
-  double max_median_width_m = 25.0;             ///< ego road edge to the first opposite lane
-  double junction_link_m = 3.0;                 ///< junction lanes this close are one junction
-  double arm_touch_m = 5.0;                     ///< arm lanes end within this of the junction box
-  double corridor_half_width_m = 10.0;          ///< fallback "ahead" corridor |y| bound
+  double section_half_width_m = 40.0;   ///< cross-section reach left and right
+  double lane_dedupe_m = 1.0;           ///< crossings closer than this are one lane
+  double max_lane_gap_m = 6.0;          ///< adjacent lanes of one road are closer
+  double max_median_width_m = 25.0;     ///< ego road edge to the first opposite lane
+  double junction_link_m = 3.0;         ///< junction lanes this close are one junction
+  double arm_touch_m = 5.0;             ///< arm lanes end within this of the junction box
+  double corridor_half_width_m = 10.0;  ///< fallback "ahead" corridor |y| bound
 
   /// Throws itraj::Error naming the first bad field.
   void validate() const;

@@ -12,12 +12,12 @@ namespace itraj::codes {
 
 /// Map code, the prompt's 'Map': [dim 0 .. dim 5].
 struct MapCode {
-  int same_direction_lanes = 1;     ///< dim 0: lanes in the ego's direction (>= 1)
-  int opposite_lanes = 0;           ///< dim 1: lanes in the opposite direction
-  int perpendicular_up_lanes = 0;   ///< dim 2: crossing-road lanes flowing to the ego's left (+y)
-  int perpendicular_down_lanes = 0; ///< dim 3: crossing-road lanes flowing to the ego's right (-y)
+  int same_direction_lanes = 1;                 ///< dim 0: lanes in the ego's direction (>= 1)
+  int opposite_lanes = 0;                       ///< dim 1: lanes in the opposite direction
+  int perpendicular_up_lanes = 0;               ///< dim 2: crossing-road lanes flowing to the ego's left (+y)
+  int perpendicular_down_lanes = 0;             ///< dim 3: crossing-road lanes flowing to the ego's right (-y)
   int intersection_distance = kNoIntersection;  ///< dim 4: distance bin, -1 when none ahead
-  int ego_lane = 1;                 ///< dim 5: the ego's lane counted from the right, from 1
+  int ego_lane = 1;                             ///< dim 5: the ego's lane counted from the right, from 1
 
   [[nodiscard]] bool has_intersection() const { return intersection_distance != kNoIntersection; }
   [[nodiscard]] std::array<int, kMapCodeLength> to_array() const;

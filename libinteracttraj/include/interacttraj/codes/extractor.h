@@ -32,17 +32,17 @@ enum class LaneSearch : int8_t { kIndexed = 0, kScan = 1 };
 /// What the trajectory-type rule looked at, for one agent (valid steps only).
 struct TrajectoryFeatures {
   int valid_steps = 0;
-  int32_t first_step = -1;          ///< first valid step, -1 when none
-  int32_t last_step = -1;           ///< last valid step
-  double diameter_m = 0.0;          ///< max distance between any two valid positions
-  double min_speed_mps = 0.0;       ///< over the valid steps (the speeds the speed bins use)
+  int32_t first_step = -1;     ///< first valid step, -1 when none
+  int32_t last_step = -1;      ///< last valid step
+  double diameter_m = 0.0;     ///< max distance between any two valid positions
+  double min_speed_mps = 0.0;  ///< over the valid steps (the speeds the speed bins use)
   double max_speed_mps = 0.0;
   /// max - min of the displacement speeds |s(t + I) - s(t)| / I over every pair of valid steps
   /// one sample interval I apart (the stop rule's speed test; logged per-step velocities of
   /// parked cars jitter by tenths of a m/s). max_speed - min_speed when no such pair exists.
   double stop_speed_range_mps = 0.0;
-  double longitudinal_m = 0.0;      ///< (s_last - s_first) . h_first
-  double lateral_m = 0.0;           ///< cross(h_first, s_last - s_first): > 0 to the left
+  double longitudinal_m = 0.0;  ///< (s_last - s_first) . h_first
+  double lateral_m = 0.0;       ///< cross(h_first, s_last - s_first): > 0 to the left
   /// Lateral offset of s_last measured across the mean heading h_first + heading_change / 2: the
   /// net displacement of a constant-curvature path that follows a curved road has none.
   double lateral_bisector_m = 0.0;
@@ -83,8 +83,7 @@ struct TrajectoryFeatures {
 
 /// Features of one agent's valid states (uses options.sample_interval_s and
 /// options.speed_from_positions); the lane evidence only when a map (same frame) is given.
-[[nodiscard]] TrajectoryFeatures trajectory_features(const scene::Agent& agent, double dt_s,
-                                                     const CodeOptions& options,
+[[nodiscard]] TrajectoryFeatures trajectory_features(const scene::Agent& agent, double dt_s, const CodeOptions& options,
                                                      const scene::Map* map = nullptr);
 
 /// The trajectory type of the features (rules, order and reasons in docs/codes.md):
@@ -105,8 +104,7 @@ struct TrajectoryFeatures {
 ///              the same sign and the smaller magnitude in [b, 1.5 lane widths];
 ///      without a map: the same without the upper bound;
 ///   7. straight otherwise.
-[[nodiscard]] TrajectoryType classify_trajectory(const TrajectoryFeatures& f,
-                                                 const CodeOptions& options);
+[[nodiscard]] TrajectoryType classify_trajectory(const TrajectoryFeatures& f, const CodeOptions& options);
 
 /// Evidence behind the map code (ego frame of step 0).
 struct MapAnalysis {
@@ -118,8 +116,8 @@ struct MapAnalysis {
   std::vector<int64_t> same_direction_lanes;  ///< the ego road, right to left (-1: the ego itself)
   std::vector<int64_t> opposite_lanes;        ///< nearest to the ego road first
   bool has_intersection = false;
-  geometry::Vec2 intersection_center;         ///< bounding-box centre of its junction lanes
-  std::vector<int64_t> intersection_lanes;    ///< its junction lanes
+  geometry::Vec2 intersection_center;       ///< bounding-box centre of its junction lanes
+  std::vector<int64_t> intersection_lanes;  ///< its junction lanes
   int perpendicular_up = 0;
   int perpendicular_down = 0;
 };
@@ -129,14 +127,14 @@ struct MapAnalysis {
 [[nodiscard]] MapCode extract_map_code(const scene::Scene& window, const CodeOptions& options,
                                        MapAnalysis* analysis = nullptr);
 /// The same with an explicit lane search (the same map code either way).
-[[nodiscard]] MapCode extract_map_code(const scene::Scene& window, const CodeOptions& options,
-                                       MapAnalysis* analysis, LaneSearch search);
+[[nodiscard]] MapCode extract_map_code(const scene::Scene& window, const CodeOptions& options, MapAnalysis* analysis,
+                                       LaneSearch search);
 
 /// Psi with its evidence: the codes, which agent each row is, and the trajectory features.
 struct ExtractedCodes {
   SceneCodes codes;
-  std::vector<int32_t> agent_indices;       ///< [N] row -> index into Scene::agents
-  std::vector<TrajectoryFeatures> features; ///< [N] in row order
+  std::vector<int32_t> agent_indices;        ///< [N] row -> index into Scene::agents
+  std::vector<TrajectoryFeatures> features;  ///< [N] in row order
   MapAnalysis map;
 };
 
@@ -146,8 +144,7 @@ struct ExtractedCodes {
 /// another vehicle valid at step 0 (step 0, which ranks the rows), naming the agent index, step
 /// and field; or a non-finite lane centreline point, naming the lane. Invalid states
 /// (valid == false) are never read and may hold anything.
-[[nodiscard]] ExtractedCodes extract_codes_detailed(const scene::Scene& scene,
-                                                    const CodeOptions& options = {});
+[[nodiscard]] ExtractedCodes extract_codes_detailed(const scene::Scene& scene, const CodeOptions& options = {});
 /// The same with an explicit lane search (the same codes and evidence either way).
 [[nodiscard]] ExtractedCodes extract_codes_detailed(const scene::Scene& scene, const CodeOptions& options,
                                                     LaneSearch search);

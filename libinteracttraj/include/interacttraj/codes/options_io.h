@@ -25,9 +25,9 @@ enum class CodeOptionType : int8_t { kDouble, kInt, kBool };
 /// One field of CodeOptions. Exactly one of the three member pointers is set (the one `type`
 /// names).
 struct CodeOptionField {
-  const char* name;          ///< the C++ field name, also its key in every file format
+  const char* name;  ///< the C++ field name, also its key in every file format
   CodeOptionType type;
-  bool map_code;             ///< read by Psi's map code (the map library's index stores these)
+  bool map_code;  ///< read by Psi's map code (the map library's index stores these)
   double CodeOptions::*double_member;
   int CodeOptions::*int_member;
   bool CodeOptions::*bool_member;
@@ -50,12 +50,10 @@ struct CodeOptionField {
 /// option 'x'; the code options are: ...") or text of the wrong type ("<where>: <name>: expected
 /// a number, found 'fast'"). Does not validate() the result (a caller setting several fields
 /// validates once at the end).
-void set_code_option(CodeOptions* options, const std::string& name, const std::string& text,
-                     const std::string& where);
+void set_code_option(CodeOptions* options, const std::string& name, const std::string& text, const std::string& where);
 /// As set_code_option for a known field; returns false (and leaves the field alone) when the
 /// text is not of the field's type.
-[[nodiscard]] bool try_set_code_option(CodeOptions* options, const CodeOptionField& field,
-                                       const std::string& text);
+[[nodiscard]] bool try_set_code_option(CodeOptions* options, const CodeOptionField& field, const std::string& text);
 
 /// True when every field of the table is equal (doubles compared with ==).
 [[nodiscard]] bool same_code_options(const CodeOptions& a, const CodeOptions& b);

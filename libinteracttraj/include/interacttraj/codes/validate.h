@@ -25,8 +25,7 @@ struct Violation {
 
 /// Every violation, in row order (map, then vehicles, then interactions); empty when the codes
 /// obey every rule. allow_missing_samples as in ParseOptions.
-[[nodiscard]] std::vector<Violation> validate_codes(const SceneCodes& codes,
-                                                    const CodeOptions& options = {},
+[[nodiscard]] std::vector<Violation> validate_codes(const SceneCodes& codes, const CodeOptions& options = {},
                                                     bool allow_missing_samples = true);
 
 /// The rule identifiers validate_codes can report (for docs and per-rule statistics).

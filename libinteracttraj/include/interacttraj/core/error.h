@@ -31,14 +31,14 @@ namespace detail {
 
 }  // namespace itraj
 
-#define ITRAJ_CHECK(cond, ...)                                                   \
-  do {                                                                           \
+#define ITRAJ_CHECK(cond, ...)                                                                   \
+  do {                                                                                           \
     if (!(cond)) ::itraj::detail::throw_error(__FILE__, __LINE__, ::itraj::format(__VA_ARGS__)); \
   } while (0)
 
 #define ITRAJ_FAIL(...) ::itraj::detail::throw_error(__FILE__, __LINE__, ::itraj::format(__VA_ARGS__))
 
-#define ITRAJ_ASSERT(cond)                                                       \
-  do {                                                                           \
-    if (!(cond)) ::itraj::detail::assert_fail(__FILE__, __LINE__, #cond);        \
+#define ITRAJ_ASSERT(cond)                                                \
+  do {                                                                    \
+    if (!(cond)) ::itraj::detail::assert_fail(__FILE__, __LINE__, #cond); \
   } while (0)

@@ -31,28 +31,27 @@
 namespace itraj::dataprep {
 
 struct EgoSelectionOptions {
-  double stride_s = 1.0;            ///< candidate window starts every stride_s
+  double stride_s = 1.0;  ///< candidate window starts every stride_s
   int max_windows_per_vehicle = 4;
-  double min_gap_s = 2.0;           ///< between two window starts of the same ego
+  double min_gap_s = 2.0;  ///< between two window starts of the same ego
   int max_egos_per_start = 8;
-  double plain_fraction = 0.15;     ///< non-interactive windows per interactive window
-  int32_t max_start = -1;           ///< windows start before this step (-1: no limit)
+  double plain_fraction = 0.15;  ///< non-interactive windows per interactive window
+  int32_t max_start = -1;        ///< windows start before this step (-1: no limit)
   uint64_t seed = 1;
   /// Throws itraj::Error naming the bad field.
   void validate() const;
 };
 
 struct WindowPick {
-  int32_t start = 0;   ///< step of the source scene
-  int32_t ego = 0;     ///< index into source.agents
+  int32_t start = 0;  ///< step of the source scene
+  int32_t ego = 0;    ///< index into source.agents
   double score = 0.0;
   bool interactive = false;
 };
 
 /// The windows to cut from a source scene (FrameKind::kSource, labels filled), sorted by
 /// (start, ego).
-[[nodiscard]] std::vector<WindowPick> choose_windows(const scene::Scene& source,
-                                                     const scene::WindowOptions& window,
+[[nodiscard]] std::vector<WindowPick> choose_windows(const scene::Scene& source, const scene::WindowOptions& window,
                                                      const EgoSelectionOptions& options);
 
 /// scene::cut_window(source, pick.start, window, pick.ego), then: the signal states kept are

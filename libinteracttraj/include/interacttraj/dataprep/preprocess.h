@@ -33,11 +33,11 @@ struct PreprocessOptions {
 
   scene::WindowOptions window;
   std::string output_dir;
-  int threads = 1;               ///< input files converted in parallel
+  int threads = 1;  ///< input files converted in parallel
   int scenes_per_shard = 1000;
-  int compression_level = 1;     ///< deflate level of the shards (1: ~25% faster than 4, ~2% larger)
-  bool overwrite = false;        ///< replace an existing manifest.json in output_dir
-  std::string command_line;      ///< recorded in the manifest and the shards
+  int compression_level = 1;  ///< deflate level of the shards (1: ~25% faster than 4, ~2% larger)
+  bool overwrite = false;     ///< replace an existing manifest.json in output_dir
+  std::string command_line;   ///< recorded in the manifest and the shards
   /// Throws itraj::Error naming the bad option.
   void validate() const;
 };

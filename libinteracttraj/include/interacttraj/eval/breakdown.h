@@ -52,17 +52,16 @@ struct Interaction {
 
 /// Tunables of the rules (defaults in docs/evaluation.md).
 struct InteractionOptions {
-  double follow_max_distance_m = 30.0;  ///< follow: every interaction distance bin below this
-  double follow_min_duration_s = 2.0;   ///< follow label: at least this long inside the window
-  double merge_max_distance_m = 30.0;   ///< merge: final distance bin below this
-  int yield_min_crossing_speed_bin = 2; ///< yield: the crossing vehicle reaches this speed bin
+  double follow_max_distance_m = 30.0;   ///< follow: every interaction distance bin below this
+  double follow_min_duration_s = 2.0;    ///< follow label: at least this long inside the window
+  double merge_max_distance_m = 30.0;    ///< merge: final distance bin below this
+  int yield_min_crossing_speed_bin = 2;  ///< yield: the crossing vehicle reaches this speed bin
 };
 
 /// Interactions of a real scene: the codes rules between the ego and each other row (Psi's codes
 /// of `s`, with their agent_indices) plus the label rules between any two agents. Sorted by
 /// (type, actor, other, from_label); duplicates removed.
-[[nodiscard]] std::vector<Interaction> detect_interactions(const scene::Scene& s,
-                                                           const codes::ExtractedCodes& psi,
+[[nodiscard]] std::vector<Interaction> detect_interactions(const scene::Scene& s, const codes::ExtractedCodes& psi,
                                                            const codes::CodeOptions& options,
                                                            const InteractionOptions& rules = {});
 
@@ -99,7 +98,6 @@ struct Consistency {
 /// Adds the agreement of `target` (the codes a scene was generated from; row r = generated agent
 /// r) with `of_generated` (Psi of that generated scene). A target row whose agent has no Psi row
 /// counts as disagreeing in every field.
-void add_consistency(const codes::SceneCodes& target, const codes::ExtractedCodes& of_generated,
-                     Consistency* out);
+void add_consistency(const codes::SceneCodes& target, const codes::ExtractedCodes& of_generated, Consistency* out);
 
 }  // namespace itraj::eval

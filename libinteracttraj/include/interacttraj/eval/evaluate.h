@@ -38,7 +38,7 @@ struct EvaluatorOptions {
 struct GroupSummary {
   double ade = 0.0, fde = 0.0, hd = 0.0;
   int64_t n_agents = 0;
-  int64_t n_scenes = 0;  ///< scenes with at least one agent of the group (scored or not)
+  int64_t n_scenes = 0;                 ///< scenes with at least one agent of the group (scored or not)
   std::map<std::string, double> scene;  ///< per_interaction only: the suite's scene-level metrics
 };
 
@@ -49,25 +49,25 @@ struct SkippedShard {
 
 struct DataInfo {
   std::string path, split;
-  std::vector<std::string> shards;   ///< every shard found (the skipped ones included)
-  std::vector<SkippedShard> skipped; ///< shards (or unreadable scenes of shards) left out by on_bad_shard = "skip"
-  std::vector<std::string> sources;  ///< ShardInfo::source values seen ("sumo", "womd", ...)
-  std::string converter_version;     ///< of the first shard
+  std::vector<std::string> shards;    ///< every shard found (the skipped ones included)
+  std::vector<SkippedShard> skipped;  ///< shards (or unreadable scenes of shards) left out by on_bad_shard = "skip"
+  std::vector<std::string> sources;   ///< ShardInfo::source values seen ("sumo", "womd", ...)
+  std::string converter_version;      ///< of the first shard
   int64_t scenes_available = 0;
 };
 
 struct EvaluationResult {
   std::string generator, variant;
-  metrics::MetricResults metrics;                   ///< matched by code row
-  std::optional<metrics::MetricResults> hungarian;  ///< when EvaluatorOptions::hungarian
-  std::map<std::string, GroupSummary> per_type;        ///< by Psi's type of the real vehicle
-  std::map<std::string, GroupSummary> per_type_label;  ///< by label_types() (labelled scenes)
-  std::map<std::string, GroupSummary> per_interaction; ///< by InteractionType name (actors)
+  metrics::MetricResults metrics;                       ///< matched by code row
+  std::optional<metrics::MetricResults> hungarian;      ///< when EvaluatorOptions::hungarian
+  std::map<std::string, GroupSummary> per_type;         ///< by Psi's type of the real vehicle
+  std::map<std::string, GroupSummary> per_type_label;   ///< by label_types() (labelled scenes)
+  std::map<std::string, GroupSummary> per_interaction;  ///< by InteractionType name (actors)
   Consistency consistency;
-  std::map<std::string, int64_t> generator_counters;   ///< summed Generator::last_counters()
-  int64_t n_scenes = 0;   ///< scenes evaluated
-  int64_t n_failed = 0;   ///< scenes that raised an itraj::Error (left out of every figure)
-  std::vector<std::string> failures;  ///< the first messages
+  std::map<std::string, int64_t> generator_counters;  ///< summed Generator::last_counters()
+  int64_t n_scenes = 0;                               ///< scenes evaluated
+  int64_t n_failed = 0;                               ///< scenes that raised an itraj::Error (left out of every figure)
+  std::vector<std::string> failures;                  ///< the first messages
   DataInfo data;
   double seconds = 0.0;
 };
@@ -117,7 +117,7 @@ struct EvaluateOptions {
   int64_t max_scenes = 0;  ///< > 0: only the first N scenes (shard order; after `every`)
   int64_t every = 1;       ///< >= 1: only every N-th scene in shard order (the 1st, (N+1)-th, ...)
   int threads = 1;
-  bool progress = true;    ///< itraj::ProgressBar on stderr (drawn only on a terminal)
+  bool progress = true;  ///< itraj::ProgressBar on stderr (drawn only on a terminal)
   /// A shard that cannot be opened, or a scene that cannot be read from it (a checksum mismatch,
   /// a corrupt layout): "error" stops the evaluation with an itraj::Error naming the file (and
   /// the scene); "skip" leaves the shard (or its unreadable scenes) out, lists it in

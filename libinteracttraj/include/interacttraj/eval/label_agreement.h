@@ -36,10 +36,10 @@
 namespace itraj::eval {
 
 struct LabelAgreementOptions {
-  double edge_margin_s = 1.5;         ///< lane-change labels this close to a window end: unlabelled
-  double min_passage_s = 1.0;         ///< shorter junction passages: unlabelled
-  double stationary_speed_mps = 0.1;  ///< SUMO speed below this at every step: a stop
-  double max_outside_turn_rad = 0.35; ///< 20 deg: heading change allowed outside the junction
+  double edge_margin_s = 1.5;          ///< lane-change labels this close to a window end: unlabelled
+  double min_passage_s = 1.0;          ///< shorter junction passages: unlabelled
+  double stationary_speed_mps = 0.1;   ///< SUMO speed below this at every step: a stop
+  double max_outside_turn_rad = 0.35;  ///< 20 deg: heading change allowed outside the junction
 };
 
 /// Label classes 0..5 use codes::TrajectoryType's numbering; 6 is "unlabelled", 7 "roundabout"
@@ -49,8 +49,7 @@ inline constexpr int kRoundabout = 7;
 inline constexpr int kNumLabelClasses = 8;
 
 /// Label class of each Psi row of `window` (size = extracted.agent_indices.size()).
-[[nodiscard]] std::vector<int> label_classes(const scene::Scene& window,
-                                             const codes::ExtractedCodes& extracted,
+[[nodiscard]] std::vector<int> label_classes(const scene::Scene& window, const codes::ExtractedCodes& extracted,
                                              const LabelAgreementOptions& options = {});
 
 struct ConfusionMatrix {

@@ -73,10 +73,10 @@
 namespace itraj::generate {
 
 struct BaselineOptions {
-  double dt_s = 0.1;          ///< time step of the generated scene
-  double window_s = 5.0;      ///< T = round(window_s / dt_s) unless num_steps > 0
-  int num_steps = 0;          ///< > 0: T directly (the evaluator passes the real scene's T)
-  double length_m = 4.5;      ///< box of every generated vehicle (a mid-size car)
+  double dt_s = 0.1;      ///< time step of the generated scene
+  double window_s = 5.0;  ///< T = round(window_s / dt_s) unless num_steps > 0
+  int num_steps = 0;      ///< > 0: T directly (the evaluator passes the real scene's T)
+  double length_m = 4.5;  ///< box of every generated vehicle (a mid-size car)
   double width_m = 1.9;
   double height_m = 1.5;
   double max_snap_distance_m = 10.0;     ///< target point to a candidate lane's centreline
@@ -93,13 +93,13 @@ struct BaselineOptions {
   /// When no slide near the target keeps the bins, lane points this far apart are scanned for
   /// the ones inside the row's cell (region, distance bin, direction).
   double cell_scan_step_m = 1.0;
-  double clearance_longitudinal_m = 1.0; ///< boxes inflated by this (total) along the heading
-  double clearance_lateral_m = 0.2;      ///< and this (total) across it for the overlap test
-  double speed_bin_fraction = 0.5;       ///< speed = (bin + fraction) * gap; 0.5 = bin centre
-  double lane_change_start_s = 1.0;      ///< lateral motion starts here ...
-  double lane_change_duration_s = 3.0;   ///< ... and lasts this long (clipped to the window)
-  double neighbor_min_offset_m = 1.5;    ///< a neighbour lane lies this far ...
-  double neighbor_max_offset_m = 8.0;    ///< ... to this far to the side
+  double clearance_longitudinal_m = 1.0;  ///< boxes inflated by this (total) along the heading
+  double clearance_lateral_m = 0.2;       ///< and this (total) across it for the overlap test
+  double speed_bin_fraction = 0.5;        ///< speed = (bin + fraction) * gap; 0.5 = bin centre
+  double lane_change_start_s = 1.0;       ///< lateral motion starts here ...
+  double lane_change_duration_s = 3.0;    ///< ... and lasts this long (clipped to the window)
+  double neighbor_min_offset_m = 1.5;     ///< a neighbour lane lies this far ...
+  double neighbor_max_offset_m = 8.0;     ///< ... to this far to the side
   /// A row whose speed samples end in kMissing (the real vehicle left the window) becomes invalid
   /// from the first sample step of that run on; an interior kMissing sample makes that one step
   /// invalid (speeds are interpolated over it). false: valid everywhere.
@@ -130,20 +130,20 @@ struct BaselineVehicleReport {
   /// type.
   bool type_reproduced = false;
   bool turn_requested = false;
-  bool turn_found = false;       ///< a turn was requested and reproduced
+  bool turn_found = false;  ///< a turn was requested and reproduced
   bool lane_change_requested = false;
-  bool neighbor_lane_found = false;  ///< false: offset by one lane width
-  double lane_change_offset_m = 0.0; ///< signed lateral offset (> 0 left)
-  double speed_fraction = 0.5;   ///< the speed fraction used (speed_bin_fraction or an alternative)
+  bool neighbor_lane_found = false;   ///< false: offset by one lane width
+  double lane_change_offset_m = 0.0;  ///< signed lateral offset (> 0 left)
+  double speed_fraction = 0.5;        ///< the speed fraction used (speed_bin_fraction or an alternative)
   /// Interaction samples compared (code and both tracks valid) and, of those, the fields (region
   /// or distance bin) that differ from the code; 0 for the ego and rows without interaction code.
   int interaction_samples = 0;
   int interaction_mismatches = 0;
   /// Steps at which its box overlaps (IoU > 0) the box of the ego or of an earlier row.
   int overlap_steps = 0;
-  double cost = 0.0;             ///< the chosen candidate's cost (the score above)
-  int candidates = 0;            ///< candidates scored (lower bound) for this row
-  std::string note;              ///< why a fallback was taken (empty when none)
+  double cost = 0.0;   ///< the chosen candidate's cost (the score above)
+  int candidates = 0;  ///< candidates scored (lower bound) for this row
+  std::string note;    ///< why a fallback was taken (empty when none)
 };
 
 struct BaselineReport {
@@ -166,7 +166,6 @@ struct BaselineReport {
 /// there is no row, and on invalid options. `report` (optional) receives one entry per row.
 [[nodiscard]] scene::Scene generate_baseline(const codes::SceneCodes& codes, const scene::Map& map,
                                              const codes::CodeOptions& code_options,
-                                             const BaselineOptions& options = {},
-                                             BaselineReport* report = nullptr);
+                                             const BaselineOptions& options = {}, BaselineReport* report = nullptr);
 
 }  // namespace itraj::generate

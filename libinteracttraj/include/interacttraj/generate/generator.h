@@ -49,14 +49,12 @@ using GeneratorFactory = std::function<std::unique_ptr<Generator>(const Generato
 
 /// Adds a generator under `name`. Throws itraj::Error when the name is taken or empty.
 /// "baseline" is always registered.
-void register_generator(const std::string& name, const std::string& description,
-                        GeneratorFactory factory);
+void register_generator(const std::string& name, const std::string& description, GeneratorFactory factory);
 /// Registered names, sorted.
 [[nodiscard]] std::vector<std::string> generator_names();
 /// One line per generator: "name: description".
 [[nodiscard]] std::string describe_generators();
 /// A new instance. Unknown name: itraj::Error listing the registered names.
-[[nodiscard]] std::unique_ptr<Generator> make_generator(const std::string& name,
-                                                        const GeneratorConfig& config = {});
+[[nodiscard]] std::unique_ptr<Generator> make_generator(const std::string& name, const GeneratorConfig& config = {});
 
 }  // namespace itraj::generate

@@ -24,8 +24,7 @@ struct OrientedBox {
 
 /// Intersection of two convex polygons given counter-clockwise (Sutherland-Hodgman clipping,
 /// exact up to floating point). Returns an empty vector when they do not overlap.
-[[nodiscard]] std::vector<Vec2> convex_intersection(const std::vector<Vec2>& subject,
-                                                    const std::vector<Vec2>& clip);
+[[nodiscard]] std::vector<Vec2> convex_intersection(const std::vector<Vec2>& subject, const std::vector<Vec2>& clip);
 
 /// Exact intersection-over-union of two oriented boxes, in [0, 1]. 0 when either has zero area.
 [[nodiscard]] double box_iou(const OrientedBox& a, const OrientedBox& b);

@@ -14,11 +14,11 @@ namespace itraj::geometry {
 
 /// Where a point projects onto a polyline.
 struct PolylineProjection {
-  double distance_m = 0.0;   ///< Euclidean distance from the point to the polyline.
-  double arc_length_m = 0.0; ///< distance along the polyline from its first point to the foot.
-  double lateral_m = 0.0;    ///< signed offset: > 0 when the point is left of the polyline direction.
-  double heading_rad = 0.0;  ///< direction of the segment containing the foot.
-  int segment = 0;           ///< index i of the segment [i, i+1].
+  double distance_m = 0.0;    ///< Euclidean distance from the point to the polyline.
+  double arc_length_m = 0.0;  ///< distance along the polyline from its first point to the foot.
+  double lateral_m = 0.0;     ///< signed offset: > 0 when the point is left of the polyline direction.
+  double heading_rad = 0.0;   ///< direction of the segment containing the foot.
+  int segment = 0;            ///< index i of the segment [i, i+1].
 };
 
 /// Closest point on the polyline to p; nullopt for fewer than two points.

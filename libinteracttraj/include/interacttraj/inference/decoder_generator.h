@@ -30,10 +30,10 @@ namespace itraj::inference {
 [[nodiscard]] std::string default_model_dir();
 
 struct DecoderGeneratorOptions {
-  std::string checkpoint;    ///< "" = default_model_dir()
-  bool sample = false;       ///< draw from the mixtures instead of taking their modes
-  uint64_t seed = 0;         ///< for sample = true
-  int threads = 1;           ///< intra-op threads
+  std::string checkpoint;  ///< "" = default_model_dir()
+  bool sample = false;     ///< draw from the mixtures instead of taking their modes
+  uint64_t seed = 0;       ///< for sample = true
+  int threads = 1;         ///< intra-op threads
   /// Code-consistent start segments (model::DecodeOptions::constrain_start; docs/model.md,
   /// "Generation"): on by default; off gives the paper's plain decoding over all segments.
   bool constrain_start = true;

@@ -21,10 +21,10 @@ inline constexpr int32_t kShardSchemaVersion = 2;  // 2: labels/junction_passage
 
 /// What a shard records about how its scenes were made (written as file attributes).
 struct ShardInfo {
-  std::string source;                 ///< "womd", "sumo", "nuplan", ...
-  scene::WindowOptions window;        ///< the windowing options used
-  std::string converter_version;      ///< interacttraj version that wrote it
-  std::string created_by;             ///< free text, e.g. the command line
+  std::string source;             ///< "womd", "sumo", "nuplan", ...
+  scene::WindowOptions window;    ///< the windowing options used
+  std::string converter_version;  ///< interacttraj version that wrote it
+  std::string created_by;         ///< free text, e.g. the command line
 };
 
 /// Writes scenes one by one; the file is valid and readable after close() (also called by the

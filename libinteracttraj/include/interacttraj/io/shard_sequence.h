@@ -21,8 +21,7 @@ class ShardSequence {
   };
 
   /// Nothing is created until the first write (the directory must exist by then).
-  ShardSequence(std::string dir, std::string stem, ShardInfo info, int scenes_per_shard,
-                int compression_level);
+  ShardSequence(std::string dir, std::string stem, ShardInfo info, int scenes_per_shard, int compression_level);
   /// Closes the open shard; an error closing it is swallowed (call close() to see it).
   ~ShardSequence();
   ShardSequence(const ShardSequence&) = delete;

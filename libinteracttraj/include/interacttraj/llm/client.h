@@ -18,9 +18,7 @@ struct ChatMessage {
   std::string role;
   std::string content;
 
-  bool operator==(const ChatMessage& other) const {
-    return role == other.role && content == other.content;
-  }
+  bool operator==(const ChatMessage& other) const { return role == other.role && content == other.content; }
 };
 
 [[nodiscard]] inline ChatMessage system_message(std::string content) { return {"system", std::move(content)}; }

@@ -17,8 +17,7 @@ namespace itraj::llm {
 /// The conversation to send: the system prompt (text::build_prompt), then (when few_shot) one
 /// user/assistant pair per text::few_shot_examples entry, then text::user_prompt(description).
 [[nodiscard]] std::vector<ChatMessage> build_messages(const std::string& description,
-                                                      const codes::CodeOptions& options = {},
-                                                      bool few_shot = true);
+                                                      const codes::CodeOptions& options = {}, bool few_shot = true);
 
 /// Sends build_messages(description, options, few_shot) to `client` through complete_with_repair
 /// with text::check_answer as the check (one repair round), and returns the answer's codes with
@@ -26,8 +25,8 @@ namespace itraj::llm {
 /// round was used. Throws itraj::Error when the client fails (network, HTTP, no base URL) or when
 /// the second answer is still wrong; `report` (may be null) is filled in either way.
 [[nodiscard]] text::InterpretResult interpret_with_llm(LlmClient& client, const std::string& description,
-                                                       const codes::CodeOptions& options = {},
-                                                       bool few_shot = true, RepairReport* report = nullptr);
+                                                       const codes::CodeOptions& options = {}, bool few_shot = true,
+                                                       RepairReport* report = nullptr);
 
 /// interpret_with_llm(client, description, options, few_shot) as a text::Interpreter, for
 /// pipeline::scene_from_text. `client` is held by reference: it must outlive the result.

@@ -20,12 +20,12 @@ using AnswerCheck = std::function<std::vector<std::string>(const std::string& an
 
 /// What complete_with_repair did (filled in also when it throws).
 struct RepairReport {
-  int calls = 0;                            ///< complete() calls made: 1 or 2
-  bool repaired = false;                    ///< the first answer failed and the second passed
-  std::string first_answer;                 ///< the model's first answer
-  std::vector<std::string> first_errors;    ///< check(first_answer); empty when it passed
-  std::string final_answer;                 ///< the answer returned (or the last one, on failure)
-  std::vector<std::string> final_errors;    ///< check(final_answer); non-empty only on failure
+  int calls = 0;                          ///< complete() calls made: 1 or 2
+  bool repaired = false;                  ///< the first answer failed and the second passed
+  std::string first_answer;               ///< the model's first answer
+  std::vector<std::string> first_errors;  ///< check(first_answer); empty when it passed
+  std::string final_answer;               ///< the answer returned (or the last one, on failure)
+  std::vector<std::string> final_errors;  ///< check(final_answer); non-empty only on failure
 };
 
 /// The user message of the repair round: lists `errors` and asks for a corrected answer in the

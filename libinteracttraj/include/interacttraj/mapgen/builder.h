@@ -41,15 +41,15 @@ enum class JunctionShape : int8_t {
 /// Knobs of the builder. The lane width is CodeOptions::lane_width_m (the one Psi assumes).
 struct BuildOptions {
   JunctionShape junction = JunctionShape::kFourWay;
-  double back_length_m = 80.0;      ///< ego road behind the ego (x from -back_length_m)
-  double ahead_length_m = 120.0;    ///< straight road: ahead of the ego; junction: beyond its box
-  double arm_length_m = 80.0;       ///< crossing-road arms, from the junction box outwards
-  double junction_margin_m = 4.0;   ///< box edge to the outermost lane edge (the kerb radius)
-  double point_spacing_m = 2.0;     ///< spacing of the points of every polyline
-  double speed_limit_mps = 13.4;    ///< road lanes and straight connectors (30 mph)
-  double turn_speed_limit_mps = 6.7;///< turning connectors (15 mph)
+  double back_length_m = 80.0;        ///< ego road behind the ego (x from -back_length_m)
+  double ahead_length_m = 120.0;      ///< straight road: ahead of the ego; junction: beyond its box
+  double arm_length_m = 80.0;         ///< crossing-road arms, from the junction box outwards
+  double junction_margin_m = 4.0;     ///< box edge to the outermost lane edge (the kerb radius)
+  double point_spacing_m = 2.0;       ///< spacing of the points of every polyline
+  double speed_limit_mps = 13.4;      ///< road lanes and straight connectors (30 mph)
+  double turn_speed_limit_mps = 6.7;  ///< turning connectors (15 mph)
   scene::LaneType lane_type = scene::LaneType::kSurfaceStreet;
-  bool crosswalks = true;           ///< a crosswalk across every arm, just outside the box
+  bool crosswalks = true;  ///< a crosswalk across every arm, just outside the box
   double crosswalk_width_m = 3.0;
   /// Distance (m, along +x) from the ego to the junction centre; NaN = the centre of the
   /// requested bin. It must fall in the requested bin.
@@ -61,9 +61,9 @@ struct BuildOptions {
 /// A built map and where things are in it (all in the frame above).
 struct BuiltMap {
   scene::Map map;
-  codes::MapCode code;                 ///< the request
-  int64_t ego_lane_id = -1;            ///< lane under the ego at the origin (an approach lane, or
-                                       ///< a junction connector when the junction reaches it)
+  codes::MapCode code;                           ///< the request
+  int64_t ego_lane_id = -1;                      ///< lane under the ego at the origin (an approach lane, or
+                                                 ///< a junction connector when the junction reaches it)
   std::vector<int64_t> same_direction_lane_ids;  ///< ego road at the ego, right to left
   bool has_intersection = false;
   geometry::Vec2 intersection_center;  ///< bounding-box centre of the junction-internal lanes
@@ -77,8 +77,7 @@ struct BuiltMap {
 /// section_half_width_m of the ego; lane_dedupe_m < lane_width_m <= max_lane_gap_m; kTeeEnd needs
 /// its approach to reach 2 m past the ego (a wide crossing road does not fit bin 0). Invalid
 /// options (CodeOptions / BuildOptions::validate) throw itraj::Error instead.
-[[nodiscard]] std::string why_not_buildable(const codes::MapCode& code,
-                                            const codes::CodeOptions& options,
+[[nodiscard]] std::string why_not_buildable(const codes::MapCode& code, const codes::CodeOptions& options,
                                             const BuildOptions& b = {});
 
 /// The map of `code`. Throws itraj::Error (with why_not_buildable's reason) when it cannot be
@@ -90,8 +89,7 @@ struct BuiltMap {
 /// opposite direction after it (west arm; the whole road when there is no junction), 500 / 600
 /// up lanes before / after, 700 / 800 down lanes before / after; junction connectors 1000, 1001,
 /// ...; road lines 5000.., road edges 6000.., crosswalks 7000...
-[[nodiscard]] BuiltMap build_map_detailed(const codes::MapCode& code,
-                                          const codes::CodeOptions& options,
+[[nodiscard]] BuiltMap build_map_detailed(const codes::MapCode& code, const codes::CodeOptions& options,
                                           const BuildOptions& b = {});
 [[nodiscard]] scene::Map build_map(const codes::MapCode& code, const codes::CodeOptions& options,
                                    const BuildOptions& b = {});

@@ -44,24 +44,24 @@ inline constexpr MapCodeWeights kReferenceWeights = {1, 1, 1, 1, 2, 1};
 /// one of the two has no intersection (-1): then that term is w_4 * (max bin + 1), as far as an
 /// intersection can be from another plus one (the reference subtracts the raw -1, which puts "no
 /// intersection" next to bin 0). Symmetric; 0 iff a == b (for positive weights).
-[[nodiscard]] double map_code_distance(const codes::MapCode& a, const codes::MapCode& b,
-                                       const MapCodeWeights& w, const codes::CodeOptions& options);
+[[nodiscard]] double map_code_distance(const codes::MapCode& a, const codes::MapCode& b, const MapCodeWeights& w,
+                                       const codes::CodeOptions& options);
 
 /// The distance retrieval ranks by: map_code_distance(want, have') where have' is `have` with its
 /// ego lane set to min(want.ego_lane, have.same_direction_lanes), the lane retrieval moves the
 /// ego to.
-[[nodiscard]] double retrieval_distance(const codes::MapCode& want, const codes::MapCode& have,
-                                        const MapCodeWeights& w, const codes::CodeOptions& options);
+[[nodiscard]] double retrieval_distance(const codes::MapCode& want, const codes::MapCode& have, const MapCodeWeights& w,
+                                        const codes::CodeOptions& options);
 
 /// One map of a library and where it came from.
 struct LibraryEntry {
-  codes::MapCode code;      ///< Psi's map code of the window (under the library's code options)
-  std::string source;       ///< "womd", "sumo", "nuplan", ... (the window's provenance)
+  codes::MapCode code;  ///< Psi's map code of the window (under the library's code options)
+  std::string source;   ///< "womd", "sumo", "nuplan", ... (the window's provenance)
   std::string scenario_id;
-  std::string file;         ///< the shard the window was read from
-  int64_t scene = -1;       ///< index of the window in that shard
-  int32_t window_start = 0; ///< step of the source scenario that is the window's step 0
-  int64_t ego_lane_id = -1; ///< the lane Psi matched to the ego (-1: none)
+  std::string file;          ///< the shard the window was read from
+  int64_t scene = -1;        ///< index of the window in that shard
+  int32_t window_start = 0;  ///< step of the source scenario that is the window's step 0
+  int64_t ego_lane_id = -1;  ///< the lane Psi matched to the ego (-1: none)
 };
 
 /// Building a library.
@@ -78,11 +78,11 @@ struct LibraryBuildOptions {
 
 /// What build_map_library did.
 struct LibraryBuildReport {
-  int64_t shards = 0;         ///< shard files read
-  int64_t scenes_seen = 0;    ///< windows looked at
-  int64_t maps = 0;           ///< maps stored
-  int64_t skipped = 0;        ///< windows whose map code could not be computed
-  std::vector<std::string> skip_reasons;        ///< the first few reasons
+  int64_t shards = 0;                                               ///< shard files read
+  int64_t scenes_seen = 0;                                          ///< windows looked at
+  int64_t maps = 0;                                                 ///< maps stored
+  int64_t skipped = 0;                                              ///< windows whose map code could not be computed
+  std::vector<std::string> skip_reasons;                            ///< the first few reasons
   std::vector<std::pair<std::string, std::string>> skipped_shards;  ///< (file, reason) left out by "skip"
   std::map<std::array<int, codes::kMapCodeLength>, int64_t> histogram;  ///< code -> maps
 };
@@ -93,8 +93,7 @@ struct LibraryBuildReport {
 /// there is replaced). A window whose code cannot be computed (ego not valid at step 0) is
 /// skipped and counted. Throws itraj::Error when an input cannot be read or when no map was
 /// stored (naming the inputs).
-LibraryBuildReport build_map_library(const std::vector<std::string>& inputs,
-                                     const std::string& output_dir,
+LibraryBuildReport build_map_library(const std::vector<std::string>& inputs, const std::string& output_dir,
                                      const LibraryBuildOptions& options = {});
 
 /// A map returned by retrieval.
@@ -102,13 +101,13 @@ struct RetrievedMap {
   /// The map in the frame the codes assume: the ego at the origin heading +x; where `shifted`,
   /// the origin is on the centreline of the requested ego lane.
   scene::Map map;
-  codes::MapCode code;          ///< Psi's code of `map` (what the caller actually gets)
-  codes::MapCode library_code;  ///< the stored code of the entry
-  double distance = 0.0;        ///< map_code_distance(want, code)
-  double ranking_distance = 0.0;///< retrieval_distance(want, library_code), what it was ranked by
-  int64_t index = -1;           ///< the entry
+  codes::MapCode code;            ///< Psi's code of `map` (what the caller actually gets)
+  codes::MapCode library_code;    ///< the stored code of the entry
+  double distance = 0.0;          ///< map_code_distance(want, code)
+  double ranking_distance = 0.0;  ///< retrieval_distance(want, library_code), what it was ranked by
+  int64_t index = -1;             ///< the entry
   LibraryEntry entry;
-  bool shifted = false;         ///< the ego was moved to another lane
+  bool shifted = false;  ///< the ego was moved to another lane
   /// Stored window frame -> returned frame (identity when not shifted).
   geometry::Transform2d transform;
 };
@@ -147,8 +146,8 @@ class MapLibrary {
   [[nodiscard]] RetrievedMap retrieve(int64_t i, const codes::MapCode& want,
                                       const MapCodeWeights& weights = kReferenceWeights) const;
   /// The k nearest entries (index, ranking distance), nearest first, ties by index.
-  [[nodiscard]] std::vector<std::pair<int64_t, double>> ranked(
-      const codes::MapCode& want, int64_t k, const MapCodeWeights& weights = kReferenceWeights) const;
+  [[nodiscard]] std::vector<std::pair<int64_t, double>> ranked(const codes::MapCode& want, int64_t k,
+                                                               const MapCodeWeights& weights = kReferenceWeights) const;
 
  private:
   struct Impl;

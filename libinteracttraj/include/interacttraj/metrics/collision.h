@@ -36,16 +36,16 @@ struct CollisionOptions {
 
 struct CollisionResult {
   int num_agents = 0;
-  int64_t num_pairs = 0;        ///< N(N-1)/2
+  int64_t num_pairs = 0;  ///< N(N-1)/2
   int64_t colliding_pairs = 0;
   int colliding_agents = 0;
-  std::optional<double> rate;   ///< by options.count, see above
+  std::optional<double> rate;  ///< by options.count, see above
 };
 
 /// IoU(a, b) > threshold, with a bounding-circle rejection first (exact: boxes whose circumscribed
 /// circles are disjoint have IoU 0, and only overlapping candidates reach geometry::box_iou).
-[[nodiscard]] bool boxes_overlap_above(const geometry::OrientedBox& a,
-                                       const geometry::OrientedBox& b, double iou_threshold);
+[[nodiscard]] bool boxes_overlap_above(const geometry::OrientedBox& a, const geometry::OrientedBox& b,
+                                       double iou_threshold);
 
 /// The box of row `agent` at `step` (the caller checks validity).
 [[nodiscard]] geometry::OrientedBox box_at(const scene::TrajectorySet& set, int agent, int step);

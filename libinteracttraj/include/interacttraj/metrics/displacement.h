@@ -51,23 +51,21 @@ struct AgentDisplacement {
 };
 
 /// Requires real.num_steps == generated.num_steps (ITRAJ_ASSERT: callers check shapes).
-[[nodiscard]] AgentDisplacement displacement(const scene::TrajectoryView& real,
-                                             const scene::TrajectoryView& generated,
+[[nodiscard]] AgentDisplacement displacement(const scene::TrajectoryView& real, const scene::TrajectoryView& generated,
                                              const DisplacementOptions& options = {});
 
 struct HausdorffOptions {
   Frame frame = Frame::kScene;
-  bool symmetric = true;          ///< false: directed real -> generated (the reference code)
-  bool squared = false;           ///< d = ||.||^2 (the appendix's "MSE(x, Y)")
-  bool skip_first_step = false;   ///< drop the anchor step, as DisplacementOptions
+  bool symmetric = true;         ///< false: directed real -> generated (the reference code)
+  bool squared = false;          ///< d = ||.||^2 (the appendix's "MSE(x, Y)")
+  bool skip_first_step = false;  ///< drop the anchor step, as DisplacementOptions
   double outlier_cap_m = std::numeric_limits<double>::infinity();  ///< reference: 10 m
   double bound_m = std::numeric_limits<double>::infinity();        ///< reference: 100 m (signed)
 };
 
 /// nullopt when the pair shares no step (S empty). No allocation once its per-thread buffers have
 /// grown to the longest trajectory.
-[[nodiscard]] std::optional<double> hausdorff(const scene::TrajectoryView& real,
-                                              const scene::TrajectoryView& generated,
+[[nodiscard]] std::optional<double> hausdorff(const scene::TrajectoryView& real, const scene::TrajectoryView& generated,
                                               const HausdorffOptions& options = {});
 
 }  // namespace itraj::metrics

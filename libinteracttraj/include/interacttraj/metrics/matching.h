@@ -63,8 +63,7 @@ struct MatchWorkspace {
 };
 
 /// Pairs sorted by real row. Reuses out's capacity.
-void match_agents(const scene::TrajectorySet& real, const scene::TrajectorySet& generated,
-                  const MatchOptions& options, std::vector<AgentMatch>* out,
-                  MatchWorkspace* workspace = nullptr);
+void match_agents(const scene::TrajectorySet& real, const scene::TrajectorySet& generated, const MatchOptions& options,
+                  std::vector<AgentMatch>* out, MatchWorkspace* workspace = nullptr);
 
 }  // namespace itraj::metrics

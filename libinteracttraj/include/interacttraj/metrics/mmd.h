@@ -37,8 +37,7 @@ struct MmdOptions {
 enum class InitialFeature : int8_t { kPosition = 0, kVelocity = 1, kHeading = 2, kSize = 3 };
 inline constexpr int kNumInitialFeatures = 4;
 inline constexpr std::array<InitialFeature, kNumInitialFeatures> kAllInitialFeatures = {
-    InitialFeature::kPosition, InitialFeature::kVelocity, InitialFeature::kHeading,
-    InitialFeature::kSize};
+    InitialFeature::kPosition, InitialFeature::kVelocity, InitialFeature::kHeading, InitialFeature::kSize};
 /// "position", "speed", "heading", "size" (the reference's attribute names).
 [[nodiscard]] const char* to_string(InitialFeature f);
 [[nodiscard]] int feature_dim(InitialFeature f);
@@ -50,8 +49,7 @@ int append_initial_features(const scene::TrajectorySet& set, InitialFeature feat
 /// scene and averages over scenes). nullopt when either side has too few agents valid at step 0.
 /// `scratch` (optional) is reused.
 [[nodiscard]] std::optional<double> initial_state_mmd(const scene::TrajectorySet& real,
-                                                      const scene::TrajectorySet& generated,
-                                                      InitialFeature feature,
+                                                      const scene::TrajectorySet& generated, InitialFeature feature,
                                                       const MmdOptions& options = {},
                                                       std::vector<double>* scratch = nullptr);
 
@@ -59,7 +57,6 @@ int append_initial_features(const scene::TrajectorySet& set, InitialFeature feat
 /// sets (O((n+m)^2) time: meant for a few thousand agents). nullopt as above.
 [[nodiscard]] std::optional<double> initial_state_mmd(const std::vector<const scene::TrajectorySet*>& real,
                                                       const std::vector<const scene::TrajectorySet*>& generated,
-                                                      InitialFeature feature,
-                                                      const MmdOptions& options = {});
+                                                      InitialFeature feature, const MmdOptions& options = {});
 
 }  // namespace itraj::metrics

@@ -86,8 +86,8 @@ class MetricSuite {
   /// scene::TrajectorySet::validate (a non-finite value in a valid state, a negative box size); nothing
   /// is accumulated then. scene_index: the scene's dataset index (kReferenceBatches batching), -1 = next in add() order.
   /// The reference stays valid until the next add().
-  const SceneResult& add(const scene::Scene& real, const scene::Scene& generated,
-                         const SceneKeys& keys = {}, int64_t scene_index = -1);
+  const SceneResult& add(const scene::Scene& real, const scene::Scene& generated, const SceneKeys& keys = {},
+                         int64_t scene_index = -1);
   const SceneResult& add(const scene::TrajectorySet& real, const scene::TrajectorySet& generated,
                          const SceneKeys& keys = {}, int64_t scene_index = -1);
 
@@ -104,8 +104,17 @@ class MetricSuite {
 
  private:
   // Per-scene means, one slot per scene-level metric.
-  enum Slot { kSlotMade, kSlotMinAde, kSlotMfde, kSlotMinFde, kSlotHd, kSlotScr, kSlotScrReal,
-              kSlotMmd0, kNumSlots = kSlotMmd0 + kNumInitialFeatures };
+  enum Slot {
+    kSlotMade,
+    kSlotMinAde,
+    kSlotMfde,
+    kSlotMinFde,
+    kSlotHd,
+    kSlotScr,
+    kSlotScrReal,
+    kSlotMmd0,
+    kNumSlots = kSlotMmd0 + kNumInitialFeatures
+  };
   struct SceneStats {
     std::array<MeanAccumulator, kNumSlots> slots;
     int64_t scenes = 0;

@@ -33,8 +33,8 @@ namespace itraj::metrics {
 enum class Reduction : int8_t { kPerScene = 0, kReferenceBatches = 1 };
 
 struct MetricOptions {
-  std::string name = "paper";  ///< the variant these options came from (reported, checked by merge)
-  scene::TrajectoryExtractOptions agents;       ///< which agents of each Scene are compared (both sides)
+  std::string name = "paper";              ///< the variant these options came from (reported, checked by merge)
+  scene::TrajectoryExtractOptions agents;  ///< which agents of each Scene are compared (both sides)
   MatchOptions matching;
   DisplacementOptions displacement;
   HausdorffOptions hausdorff;

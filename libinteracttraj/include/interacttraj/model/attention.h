@@ -47,8 +47,8 @@ struct KeyValue {
 
 /// The keys and values of each attention in `attentions` over the same memory [B, S, E] (rows
 /// E..2E and 2E..3E of each in_proj_weight / in_proj_bias).
-[[nodiscard]] std::vector<KeyValue> project_key_values(const torch::Tensor& memory,
-                                                       const std::vector<const torch::nn::MultiheadAttentionImpl*>& attentions);
+[[nodiscard]] std::vector<KeyValue> project_key_values(
+    const torch::Tensor& memory, const std::vector<const torch::nn::MultiheadAttentionImpl*>& attentions);
 
 /// torch::nn::MultiheadAttention's forward (need_weights = false) with keys and values from
 /// project_key_values(): query [L, B, E] -> [L, B, E]. bias: key_padding_bias() for the same

@@ -43,7 +43,7 @@ enum class Variant { kFull, kNoInteraction, kLctgenLike };
 struct DecoderOptions {
   Variant variant = Variant::kFull;
   int64_t d_model = 256;
-  int64_t map_dim = 128;       ///< 2 * map_dim == d_model (MCG output concat with its context)
+  int64_t map_dim = 128;  ///< 2 * map_dim == d_model (MCG output concat with its context)
   int64_t mcg_layers = 5;
   int64_t num_layers = 2;
   int64_t num_heads = 4;
@@ -55,8 +55,8 @@ struct DecoderOptions {
   int64_t gmm_components = 5;
   int64_t lctgen_modes = 6;
   bool slot_query = true;
-  int64_t max_vehicles = 32;   ///< rows of the learned slot embedding
-  int64_t future_steps = 49;   ///< F = T - 1
+  int64_t max_vehicles = 32;  ///< rows of the learned slot embedding
+  int64_t future_steps = 49;  ///< F = T - 1
   void validate() const;
 };
 

@@ -17,7 +17,7 @@ namespace itraj::model {
 
 struct DecodeOptions {
   bool sample = false;
-  double min_box_m = 0.5;   ///< boxes are clipped below at this length and width
+  double min_box_m = 0.5;  ///< boxes are clipped below at this length and width
   /// Code-consistent start segments (docs/model.md, "Generation"): when set, a vehicle's start
   /// segment is chosen only among the segments whose midpoint lies in the row's region and
   /// distance bin and whose direction class is the row's (the ego row: segments within
@@ -44,11 +44,11 @@ struct DecodeOptions {
 
 /// Shapes: B windows, N rows, T = F + 1 steps (step 0 is the start state).
 struct DecodedAgents {
-  torch::Tensor segment;     ///< [B, N] int64 start segment index
-  torch::Tensor position;    ///< [B, N, T, 2] ego frame (m)
-  torch::Tensor heading;     ///< [B, N, T] ego frame (rad, wrapped)
-  torch::Tensor velocity;    ///< [B, N, T, 2] ego frame (m/s)
-  torch::Tensor box;         ///< [B, N, 2] length, width (m)
+  torch::Tensor segment;   ///< [B, N] int64 start segment index
+  torch::Tensor position;  ///< [B, N, T, 2] ego frame (m)
+  torch::Tensor heading;   ///< [B, N, T] ego frame (rad, wrapped)
+  torch::Tensor velocity;  ///< [B, N, T, 2] ego frame (m/s)
+  torch::Tensor box;       ///< [B, N, 2] length, width (m)
 };
 
 [[nodiscard]] DecodedAgents decode_agents(const DecoderOutput& out, const tensor::DecoderInput& in,

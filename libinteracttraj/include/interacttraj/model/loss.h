@@ -34,8 +34,8 @@ struct LossWeights {
 };
 
 struct LossTerms {
-  torch::Tensor total;                          ///< weighted sum (with gradient)
-  std::map<std::string, torch::Tensor> terms;   ///< each unweighted term (with gradient)
+  torch::Tensor total;                         ///< weighted sum (with gradient)
+  std::map<std::string, torch::Tensor> terms;  ///< each unweighted term (with gradient)
 };
 
 /// The denominators of the loss terms of one batch, as float64 counts [3]:
@@ -57,8 +57,8 @@ struct LossNormalisation {
 
 /// norm == nullptr: every term is the mean over this batch (one process).
 [[nodiscard]] LossTerms compute_loss(const DecoderOutput& out, const tensor::DecoderInput& in,
-                                     const tensor::Targets& target, const LossWeights& weights,
-                                     Variant variant, const LossNormalisation* norm = nullptr);
+                                     const tensor::Targets& target, const LossWeights& weights, Variant variant,
+                                     const LossNormalisation* norm = nullptr);
 
 /// The relative-distance term alone (exposed for its gradient test): pred_future and the target
 /// future [B, N, F, 5], pose0 [B, N, 3], mask [B, N, F], vehicle_mask [B, N].

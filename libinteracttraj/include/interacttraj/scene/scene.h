@@ -38,8 +38,8 @@ struct AgentState {
   [[nodiscard]] Vec2 velocity() const { return {vx_mps, vy_mps}; }
   [[nodiscard]] double speed_mps() const { return velocity().norm(); }
   bool operator==(const AgentState& o) const {
-    return x_m == o.x_m && y_m == o.y_m && heading_rad == o.heading_rad && vx_mps == o.vx_mps &&
-           vy_mps == o.vy_mps && valid == o.valid;
+    return x_m == o.x_m && y_m == o.y_m && heading_rad == o.heading_rad && vx_mps == o.vx_mps && vy_mps == o.vy_mps &&
+           valid == o.valid;
   }
 };
 
@@ -48,8 +48,8 @@ struct AgentState {
 [[nodiscard]] const char* first_non_finite_field(const AgentState& s, double* value);
 
 struct Agent {
-  int64_t id = 0;      ///< the source's track id (WOMD Track.id, SUMO vehicle index, nuPlan track)
-  std::string name;    ///< the source's own name where it has one (SUMO vehicle id, nuPlan token hex)
+  int64_t id = 0;    ///< the source's track id (WOMD Track.id, SUMO vehicle index, nuPlan track)
+  std::string name;  ///< the source's own name where it has one (SUMO vehicle id, nuPlan token hex)
   AgentType type = AgentType::kUnset;
   double length_m = 0.0;
   double width_m = 0.0;
@@ -57,8 +57,8 @@ struct Agent {
   std::vector<AgentState> states;  ///< [num_steps]
   [[nodiscard]] bool is_vehicle() const { return type == AgentType::kVehicle; }
   bool operator==(const Agent& o) const {
-    return id == o.id && name == o.name && type == o.type && length_m == o.length_m &&
-           width_m == o.width_m && height_m == o.height_m && states == o.states;
+    return id == o.id && name == o.name && type == o.type && length_m == o.length_m && width_m == o.width_m &&
+           height_m == o.height_m && states == o.states;
   }
 };
 
@@ -68,21 +68,27 @@ enum class LaneType : int8_t { kUndefined = 0, kFreeway = 1, kSurfaceStreet = 2,
 struct Lane {
   int64_t id = 0;
   LaneType type = LaneType::kUndefined;
-  double speed_limit_mps = 0.0;     ///< 0 when unknown
-  bool interpolating = false;       ///< WOMD: lane inside an intersection (interpolated)
-  bool is_junction_internal = false;///< SUMO/nuPlan: lane connector inside a junction
-  std::vector<Vec2> centerline;     ///< in travel direction
-  std::vector<int64_t> entry_lanes; ///< ids of lanes that flow into this lane
-  std::vector<int64_t> exit_lanes;  ///< ids of lanes this lane flows into
+  double speed_limit_mps = 0.0;          ///< 0 when unknown
+  bool interpolating = false;            ///< WOMD: lane inside an intersection (interpolated)
+  bool is_junction_internal = false;     ///< SUMO/nuPlan: lane connector inside a junction
+  std::vector<Vec2> centerline;          ///< in travel direction
+  std::vector<int64_t> entry_lanes;      ///< ids of lanes that flow into this lane
+  std::vector<int64_t> exit_lanes;       ///< ids of lanes this lane flows into
   std::vector<int64_t> left_neighbors;   ///< same-direction neighbours to the left
   std::vector<int64_t> right_neighbors;  ///< same-direction neighbours to the right
 };
 
 /// WOMD RoadLine.Type numbering (0 unknown ... 8 passing double yellow).
 enum class RoadLineType : int8_t {
-  kUnknown = 0, kBrokenSingleWhite = 1, kSolidSingleWhite = 2, kSolidDoubleWhite = 3,
-  kBrokenSingleYellow = 4, kBrokenDoubleYellow = 5, kSolidSingleYellow = 6,
-  kSolidDoubleYellow = 7, kPassingDoubleYellow = 8
+  kUnknown = 0,
+  kBrokenSingleWhite = 1,
+  kSolidSingleWhite = 2,
+  kSolidDoubleWhite = 3,
+  kBrokenSingleYellow = 4,
+  kBrokenDoubleYellow = 5,
+  kSolidSingleYellow = 6,
+  kSolidDoubleYellow = 7,
+  kPassingDoubleYellow = 8
 };
 struct RoadLine {
   int64_t id = 0;
@@ -114,8 +120,15 @@ struct StopSign {
 
 /// WOMD TrafficSignalLaneState.State numbering.
 enum class SignalState : int8_t {
-  kUnknown = 0, kArrowStop = 1, kArrowCaution = 2, kArrowGo = 3, kStop = 4, kCaution = 5,
-  kGo = 6, kFlashingStop = 7, kFlashingCaution = 8
+  kUnknown = 0,
+  kArrowStop = 1,
+  kArrowCaution = 2,
+  kArrowGo = 3,
+  kStop = 4,
+  kCaution = 5,
+  kGo = 6,
+  kFlashingStop = 7,
+  kFlashingCaution = 8
 };
 struct SignalLaneState {
   int64_t lane_id = 0;
@@ -145,7 +158,12 @@ struct LaneChangeLabel {
 };
 /// SUMO connection `dir`: s straight, l left, r right, t turnaround, L partly left, R partly right.
 enum class TurnDirection : int8_t {
-  kStraight = 0, kLeft = 1, kRight = 2, kTurnaround = 3, kPartlyLeft = 4, kPartlyRight = 5
+  kStraight = 0,
+  kLeft = 1,
+  kRight = 2,
+  kTurnaround = 3,
+  kPartlyLeft = 4,
+  kPartlyRight = 5
 };
 struct JunctionPassageLabel {
   int32_t agent = 0;
@@ -168,10 +186,10 @@ struct ConflictLabel {
   int32_t agent_a = 0;
   int32_t agent_b = 0;
   ConflictType type = ConflictType::kOther;
-  int32_t step = 0;           ///< step of the conflict (minimum TTC or the conflict-point entry)
-  int32_t first_agent = -1;   ///< which of the two passed the conflict point first; -1 unknown
-  double min_ttc_s = -1.0;    ///< -1 when SUMO gave none
-  double pet_s = -1.0;        ///< post-encroachment time, -1 when none
+  int32_t step = 0;          ///< step of the conflict (minimum TTC or the conflict-point entry)
+  int32_t first_agent = -1;  ///< which of the two passed the conflict point first; -1 unknown
+  double min_ttc_s = -1.0;   ///< -1 when SUMO gave none
+  double pet_s = -1.0;       ///< post-encroachment time, -1 when none
 };
 struct Labels {
   std::vector<LaneChangeLabel> lane_changes;
@@ -184,9 +202,9 @@ struct Labels {
 };
 
 struct Provenance {
-  std::string source;       ///< "womd", "sumo", "nuplan", "generated"
-  std::string file;         ///< the input file the scene came from
-  std::string scenario_id;  ///< WOMD scenario_id, nuPlan scene token, SUMO run id
+  std::string source;          ///< "womd", "sumo", "nuplan", "generated"
+  std::string file;            ///< the input file the scene came from
+  std::string scenario_id;     ///< WOMD scenario_id, nuPlan scene token, SUMO run id
   int64_t record_offset = -1;  ///< byte offset of the source record, -1 when not applicable
   int32_t window_start = 0;    ///< step of the source scenario that is step 0 here
 };
@@ -195,13 +213,13 @@ enum class FrameKind : int8_t { kSource = 0, kEgoAtWindowStart = 1 };
 
 struct Scene {
   double dt_s = 0.1;
-  int32_t num_steps = 0;                 ///< T
-  std::vector<double> timestamps_s;      ///< [T] source timestamps (may be empty)
+  int32_t num_steps = 0;             ///< T
+  std::vector<double> timestamps_s;  ///< [T] source timestamps (may be empty)
   std::vector<Agent> agents;
-  int32_t ego_index = 0;                 ///< index into agents
-  int32_t current_time_index = 0;        ///< WOMD's "now" step; 0 for windows
-  std::vector<int32_t> tracks_to_predict;     ///< indices into agents
-  std::vector<int64_t> objects_of_interest;   ///< agent ids
+  int32_t ego_index = 0;                     ///< index into agents
+  int32_t current_time_index = 0;            ///< WOMD's "now" step; 0 for windows
+  std::vector<int32_t> tracks_to_predict;    ///< indices into agents
+  std::vector<int64_t> objects_of_interest;  ///< agent ids
   Map map;
   std::vector<std::vector<SignalLaneState>> signals;  ///< [T][lanes with a signal]
   Labels labels;
@@ -211,7 +229,6 @@ struct Scene {
   [[nodiscard]] const Agent& ego() const { return agents.at(static_cast<size_t>(ego_index)); }
   [[nodiscard]] int num_vehicles() const;
 };
-
 
 // Exact field-by-field equality (used by the shard round-trip tests).
 bool operator==(const Lane& a, const Lane& b);

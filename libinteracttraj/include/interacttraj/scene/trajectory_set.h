@@ -48,18 +48,16 @@ struct TrajectorySet {
 
 /// Which agents of a Scene become rows.
 struct TrajectoryExtractOptions {
-  bool vehicles_only = true;          ///< false: every agent whose type is not kUnset
-  bool require_valid_at_step0 = false;///< true: only agents valid at step 0 (the reference's t0 agents)
-  int max_agents = 0;                 ///< > 0: keep the first max_agents rows (ego first), like the
-                                      ///< reference's truncation to 32 slots; 0: no limit
+  bool vehicles_only = true;            ///< false: every agent whose type is not kUnset
+  bool require_valid_at_step0 = false;  ///< true: only agents valid at step 0 (the reference's t0 agents)
+  int max_agents = 0;                   ///< > 0: keep the first max_agents rows (ego first), like the
+                                        ///< reference's truncation to 32 slots; 0: no limit
 };
 
 /// Rows of `scene` in this order: the ego first (when it passes the filter), then the other
 /// agents in Scene::agents order. Agents with no valid step are dropped. `source` records each
 /// row's index into scene.agents. Reuses out's capacity.
-void extract_trajectories(const Scene& scene, const TrajectoryExtractOptions& options,
-                          TrajectorySet* out);
-[[nodiscard]] TrajectorySet extract_trajectories(const Scene& scene,
-                                                 const TrajectoryExtractOptions& options = {});
+void extract_trajectories(const Scene& scene, const TrajectoryExtractOptions& options, TrajectorySet* out);
+[[nodiscard]] TrajectorySet extract_trajectories(const Scene& scene, const TrajectoryExtractOptions& options = {});
 
 }  // namespace itraj::scene

@@ -26,11 +26,11 @@
 namespace itraj::scene {
 
 struct WindowOptions {
-  double window_s = 5.0;     ///< window length; T = round(window_s / dt)
-  double stride_s = 5.0;     ///< distance between window starts (default: non-overlapping)
-  int max_vehicles = 32;     ///< vehicles per window, the ego included
-  double range_m = 50.0;     ///< half-width of the selection box around the ego at step 0
-  double start_s = 0.0;      ///< first window starts at this time in the source scenario
+  double window_s = 5.0;  ///< window length; T = round(window_s / dt)
+  double stride_s = 5.0;  ///< distance between window starts (default: non-overlapping)
+  int max_vehicles = 32;  ///< vehicles per window, the ego included
+  double range_m = 50.0;  ///< half-width of the selection box around the ego at step 0
+  double start_s = 0.0;   ///< first window starts at this time in the source scenario
   /// Throws itraj::Error naming the bad field.
   void validate() const;
 };
@@ -41,8 +41,7 @@ struct WindowOptions {
 
 /// Cuts the window that starts at source step `start` around agent `ego` (an index into
 /// source.agents; -1 means source.ego_index). The ego must be valid at `start`; throws otherwise.
-[[nodiscard]] Scene cut_window(const Scene& source, int32_t start, const WindowOptions& options,
-                               int32_t ego = -1);
+[[nodiscard]] Scene cut_window(const Scene& source, int32_t start, const WindowOptions& options, int32_t ego = -1);
 
 /// Every window of a source scene (window_starts + cut_window).
 [[nodiscard]] std::vector<Scene> make_windows(const Scene& source, const WindowOptions& options);

@@ -50,8 +50,8 @@ struct WkbGeometry {
 
 /// A decoded GeoPackage geometry blob.
 struct GpkgGeometry {
-  int32_t srs_id = 0;     ///< gpkg_spatial_ref_sys.srs_id written in the header
-  bool empty = false;     ///< header flag bit 4
+  int32_t srs_id = 0;  ///< gpkg_spatial_ref_sys.srs_id written in the header
+  bool empty = false;  ///< header flag bit 4
   WkbGeometry geometry;
 };
 
@@ -64,7 +64,6 @@ struct GpkgGeometry {
 /// Parses a GeoPackage geometry blob (header + WKB). Throws itraj::Error naming `where` when the
 /// magic is not "GP", the version is not 0, the envelope kind is 5-7, the extended-type flag is
 /// set, or the WKB is bad (see parse_wkb).
-[[nodiscard]] GpkgGeometry parse_gpkg_geometry(const uint8_t* data, size_t size,
-                                               const std::string& where);
+[[nodiscard]] GpkgGeometry parse_gpkg_geometry(const uint8_t* data, size_t size, const std::string& where);
 
 }  // namespace itraj::sources

@@ -73,8 +73,8 @@ struct NuplanOptions {
   /// Scene tokens to read, hex (either case), in the order wanted; empty: every scene of the
   /// log that has lidar_pc rows, in order of its first lidar_pc timestamp.
   std::vector<std::string> scene_tokens;
-  double dt_s = 0.1;             ///< step of the output grid, seconds (> 0)
-  double map_margin_m = 150.0;   ///< crop margin around the ego's path; < 0 keeps the whole map
+  double dt_s = 0.1;                   ///< step of the output grid, seconds (> 0)
+  double map_margin_m = 150.0;         ///< crop margin around the ego's path; < 0 keeps the whole map
   bool ego_pose_is_rear_axle = true;   ///< the devkit's convention (see above)
   bool include_static_objects = true;  ///< false drops every category but vehicle/pedestrian/bicycle
   /// Throws itraj::Error naming the bad option.
@@ -83,11 +83,11 @@ struct NuplanOptions {
 
 /// One row of the log's `scene` table.
 struct NuplanSceneInfo {
-  std::string token;          ///< lower-case hex
-  std::string name;           ///< scene.name
-  int64_t num_lidar_pc = 0;   ///< lidar_pc rows of the scene
-  int64_t start_us = 0;       ///< first lidar_pc timestamp, Unix microseconds (0 when none)
-  int64_t end_us = 0;         ///< last lidar_pc timestamp
+  std::string token;         ///< lower-case hex
+  std::string name;          ///< scene.name
+  int64_t num_lidar_pc = 0;  ///< lidar_pc rows of the scene
+  int64_t start_us = 0;      ///< first lidar_pc timestamp, Unix microseconds (0 when none)
+  int64_t end_us = 0;        ///< last lidar_pc timestamp
 };
 
 /// The scenes of a log, in order of their first lidar_pc timestamp (scenes without lidar_pc
@@ -104,8 +104,7 @@ struct NuplanSceneInfo {
 /// Like read_nuplan, but hands each scene to `sink` as soon as it is converted (in the same
 /// order) instead of keeping them all: with an index on lidar_box(lidar_pc_token) only one
 /// scene's boxes are in memory at a time.
-void for_each_nuplan_scene(const NuplanOptions& options,
-                           const std::function<void(scene::Scene&&)>& sink);
+void for_each_nuplan_scene(const NuplanOptions& options, const std::function<void(scene::Scene&&)>& sink);
 
 /// The whole lane graph of a nuPlan map in its projected frame (meta 'projectedCoordSystem'),
 /// built as described above, without cropping. Lanes are ordered by id (lanes, then connectors).

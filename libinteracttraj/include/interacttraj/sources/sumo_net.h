@@ -56,18 +56,18 @@ namespace itraj::sources {
 
 /// One signalised link: the lane it governs and where its state comes from.
 struct SumoSignalLink {
-  int64_t lane_id = 0;      ///< scene lane id (the via lane, else the from-lane)
-  std::string tls;          ///< tlLogic id
-  int link_index = 0;       ///< index into the program's state strings
-  scene::Vec2 stop_point;   ///< first point of that lane (the stop line), net frame
+  int64_t lane_id = 0;     ///< scene lane id (the via lane, else the from-lane)
+  std::string tls;         ///< tlLogic id
+  int link_index = 0;      ///< index into the program's state strings
+  scene::Vec2 stop_point;  ///< first point of that lane (the stop line), net frame
 };
 
 /// One <tlLogic> program.
 struct SumoTlsProgram {
   std::string id, type, program_id;  ///< type: "static", "actuated", "delay_based", ...
   double offset_s = 0.0;
-  std::vector<double> durations_s;   ///< per phase
-  std::vector<std::string> states;   ///< per phase, one char per link index
+  std::vector<double> durations_s;  ///< per phase
+  std::vector<std::string> states;  ///< per phase, one char per link index
   [[nodiscard]] double cycle_s() const;
   /// The state string at simulation time t (static programs): cycle position
   /// p = (t - offset) mod cycle, phase k with start_k <= p < start_k + duration_k. Checked
@@ -80,27 +80,27 @@ struct SumoTlsProgram {
 [[nodiscard]] scene::SignalState signal_state_of(char sumo_state);
 
 struct SumoNet {
-  std::string path;                 ///< the file it was read from
-  scene::Map map;                   ///< lanes, road edges, road lines, crosswalks (net frame)
-  scene::Vec2 net_offset;           ///< <location netOffset> (0,0 when absent)
-  std::string proj_parameter;       ///< <location projParameter> ("!" = none)
+  std::string path;            ///< the file it was read from
+  scene::Map map;              ///< lanes, road edges, road lines, crosswalks (net frame)
+  scene::Vec2 net_offset;      ///< <location netOffset> (0,0 when absent)
+  std::string proj_parameter;  ///< <location projParameter> ("!" = none)
   /// SUMO lane id -> Lane::id; -1 for lanes that exist in the net but are not converted
   /// (pedestrian-only, crossings, walking areas).
   std::unordered_map<std::string, int64_t> lane_ids;
-  std::vector<std::string> lane_names;       ///< [lanes] Lane::id -> SUMO lane id
-  std::vector<std::string> lane_junction;    ///< [lanes] junction id of internal lanes, "" else
-  std::vector<double> lane_widths_m;         ///< [lanes] SUMO `width` (default 3.2)
+  std::vector<std::string> lane_names;     ///< [lanes] Lane::id -> SUMO lane id
+  std::vector<std::string> lane_junction;  ///< [lanes] junction id of internal lanes, "" else
+  std::vector<double> lane_widths_m;       ///< [lanes] SUMO `width` (default 3.2)
   /// [lanes] the `dir` of the connection whose via is this internal lane (0 when none).
   std::vector<char> lane_dir;
   /// (from lane, to lane) -> dir of the connection (the to-lane is the one after the via lane).
   std::map<std::pair<int64_t, int64_t>, char> connection_dirs;
   std::vector<SumoSignalLink> signal_links;
   std::vector<SumoTlsProgram> tls_programs;
-  std::set<std::string> roundabout_nodes;    ///< junction ids of every <roundabout>
-  std::set<std::string> roundabout_edges;    ///< ring edge ids of every <roundabout>
+  std::set<std::string> roundabout_nodes;  ///< junction ids of every <roundabout>
+  std::set<std::string> roundabout_edges;  ///< ring edge ids of every <roundabout>
   /// [lanes] 1 for an internal lane of a roundabout junction or a lane of a ring edge, else 0.
   std::vector<uint8_t> lane_on_roundabout;
-  int num_skipped_lanes = 0;        ///< lanes present but not converted (see above)
+  int num_skipped_lanes = 0;  ///< lanes present but not converted (see above)
 
   /// Lane::id of a SUMO lane name, or -2 when the net has no such lane (-1: present, skipped).
   [[nodiscard]] int64_t lane_id(const std::string& sumo_lane) const;

@@ -88,7 +88,7 @@ struct SumoReadStats {
   int64_t vehicle_states = 0;
   int64_t person_states = 0;
   int64_t agents = 0;
-  int64_t unknown_types = 0;        ///< agents whose type no vType file defined (defaults used)
+  int64_t unknown_types = 0;  ///< agents whose type no vType file defined (defaults used)
   int64_t lane_changes = 0, junction_passages = 0, follows = 0, conflicts = 0;  ///< in the run
   int64_t labels_dropped = 0;       ///< labels whose agents were not in the scene they fell in
   int64_t conflicts_duplicate = 0;  ///< mirrored SSM reports merged
@@ -112,8 +112,7 @@ struct SumoSegment {
 /// that the FCD never lists, checked at the end) is thrown after the earlier segments were
 /// handed over: callers that write files should treat their output as incomplete then.
 void read_sumo_segments(const SumoNet& net, const SumoInputs& inputs, const SumoReadOptions& options,
-                        const std::function<void(SumoSegment&&)>& on_segment,
-                        SumoReadStats* stats = nullptr);
+                        const std::function<void(SumoSegment&&)>& on_segment, SumoReadStats* stats = nullptr);
 
 /// The whole run as one scene (reads inputs.net).
 [[nodiscard]] scene::Scene read_sumo(const SumoInputs& inputs, const SumoReadOptions& options = {},

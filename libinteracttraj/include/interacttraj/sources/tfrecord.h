@@ -48,10 +48,10 @@ enum class TfRecordProblem : int8_t {
 
 /// Why a record was not returned.
 struct TfRecordIssue {
-  std::string file;      ///< the file (or stream name) given to the reader
-  int64_t offset = 0;    ///< byte offset of the header of the record concerned
+  std::string file;    ///< the file (or stream name) given to the reader
+  int64_t offset = 0;  ///< byte offset of the header of the record concerned
   TfRecordProblem problem = TfRecordProblem::kReadError;
-  std::string detail;    ///< e.g. "stored masked CRC 0x..., computed 0x..."
+  std::string detail;       ///< e.g. "stored masked CRC 0x..., computed 0x..."
   bool stops_file = false;  ///< true: the reader cannot go on; the next call returns kEnd
   /// "<file>: record at byte <offset>: <problem>: <detail>[; rest of the file not read]"
   [[nodiscard]] std::string message() const;

@@ -83,7 +83,6 @@ struct WomdFileSummary {
 
 /// Calls on_record for every record of `path` in file order (converted or skipped) and returns
 /// the counts. Throws itraj::Error only when the file cannot be opened (or when on_record throws).
-WomdFileSummary read_womd_file(const std::string& path,
-                               const std::function<void(WomdRecord& record)>& on_record);
+WomdFileSummary read_womd_file(const std::string& path, const std::function<void(WomdRecord& record)>& on_record);
 
 }  // namespace itraj::sources

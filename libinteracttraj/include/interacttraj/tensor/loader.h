@@ -109,7 +109,7 @@ class WindowDataset {
 };
 
 struct LoaderOptions {
-  int batch_size = 16;        ///< per rank
+  int batch_size = 16;  ///< per rank
   int workers = 2;
   int prefetch_batches = 4;
   uint64_t seed = 0;
@@ -125,13 +125,13 @@ struct LoaderPosition {
 };
 
 struct LoaderStats {
-  int64_t batches = 0;              ///< batches handed out
-  int64_t windows = 0;              ///< windows in them
-  int64_t windows_skipped = 0;      ///< all left out, bad-shard windows included
-  std::vector<SkippedItem> skipped; ///< the first 100 skipped windows
-  std::vector<BadShard> bad_shards; ///< shards with unreadable windows, in order of discovery
-  double wait_s = 0.0;              ///< time next() spent waiting for a batch
-  double build_s = 0.0;             ///< worker time spent building batches (summed over workers)
+  int64_t batches = 0;               ///< batches handed out
+  int64_t windows = 0;               ///< windows in them
+  int64_t windows_skipped = 0;       ///< all left out, bad-shard windows included
+  std::vector<SkippedItem> skipped;  ///< the first 100 skipped windows
+  std::vector<BadShard> bad_shards;  ///< shards with unreadable windows, in order of discovery
+  double wait_s = 0.0;               ///< time next() spent waiting for a batch
+  double build_s = 0.0;              ///< worker time spent building batches (summed over workers)
 };
 
 class Loader {

@@ -39,9 +39,9 @@
 namespace itraj::tensor {
 
 struct SampleOptions {
-  int max_segments = 384;            ///< nearest segments kept (by start point distance to the ego)
-  double segment_length_m = 5.0;     ///< centrelines are cut into pieces of this arc length
-  double range_m = 50.0;             ///< a piece is kept when both ends lie in |x|, |y| < range_m
+  int max_segments = 384;         ///< nearest segments kept (by start point distance to the ego)
+  double segment_length_m = 5.0;  ///< centrelines are cut into pieces of this arc length
+  double range_m = 50.0;          ///< a piece is kept when both ends lie in |x|, |y| < range_m
   /// Start-segment rule: the nearest segment (point-to-segment distance) whose direction is within
   /// max_lane_heading_rad of the vehicle's heading and that is within max_lane_distance_m. When no
   /// segment qualifies, the nearest segment regardless of direction is used and off_lane is set:
@@ -49,7 +49,7 @@ struct SampleOptions {
   /// half a segment). It is never dropped.
   double max_lane_distance_m = 5.0;
   double max_lane_heading_rad = 0.7853981633974483;  ///< pi / 4
-  int num_steps = 50;                ///< T the model is built for; other windows are an error
+  int num_steps = 50;                                ///< T the model is built for; other windows are an error
   void validate() const;
 };
 
@@ -57,7 +57,7 @@ struct WindowSample {
   std::string scenario_id;  ///< "<provenance.scenario_id>@<window_start>"
   int num_segments = 0;
   int num_vehicles = 0;
-  int num_future = 0;       ///< F = T - 1
+  int num_future = 0;  ///< F = T - 1
   std::vector<float> segments;
   std::vector<int64_t> segment_type, segment_signal;
   std::vector<int64_t> vehicle_code, interaction_code, type, start_segment;

@@ -40,7 +40,7 @@ struct BlindCase {
 struct PredicateCheck {
   std::string predicate;  ///< the predicate, compact JSON
   bool pass = false;
-  std::string detail;     ///< why it failed, e.g. "no non-ego row has type 4 (closest: V2: type 1)"
+  std::string detail;  ///< why it failed, e.g. "no non-ego row has type 4 (closest: V2: type 1)"
 };
 
 /// Evaluates one predicate (compact JSON text of one object) against codes. Throws itraj::Error
@@ -49,11 +49,11 @@ struct PredicateCheck {
 
 struct BlindCaseResult {
   const BlindCase* c = nullptr;
-  bool pass = true;            ///< every predicate held under every seed run
-  uint64_t failed_seed = 0;    ///< the first seed that failed
+  bool pass = true;                    ///< every predicate held under every seed run
+  uint64_t failed_seed = 0;            ///< the first seed that failed
   std::vector<PredicateCheck> failed;  ///< the failed predicates under failed_seed
-  InterpretResult result;      ///< the interpreter's answer under failed_seed (or the last seed)
-  std::string error;           ///< an exception from the interpreter, if any
+  InterpretResult result;              ///< the interpreter's answer under failed_seed (or the last seed)
+  std::string error;                   ///< an exception from the interpreter, if any
 };
 
 /// Runs every case under seeds 0 .. seeds-1 with interpret_offline; a case passes when every

@@ -78,8 +78,7 @@ struct InterpretResult {
 /// The offline interpreter. Throws itraj::Error for invalid options or an empty description; a
 /// description it cannot use at all still gives valid codes (the ego alone) and says so in
 /// not_understood.
-[[nodiscard]] InterpretResult interpret_offline(const std::string& description,
-                                                const codes::CodeOptions& options = {},
+[[nodiscard]] InterpretResult interpret_offline(const std::string& description, const codes::CodeOptions& options = {},
                                                 const InterpretOptions& interpret = {});
 
 /// Any text -> codes interpreter, as the pipeline takes it (pipeline::scene_from_text): the offline

@@ -33,18 +33,18 @@ struct CheckpointMeta {
   int64_t best_step = -1;
   std::map<std::string, double> metrics;  ///< the latest validation figures
   model::DecoderOptions model;
-  int num_steps = 50;                     ///< T of the windows the model was trained on
-  std::string version;                    ///< interacttraj version that wrote it
-  std::string extra_json = "{}";          ///< free metadata (corpus, wall time, commit), a JSON object
+  int num_steps = 50;             ///< T of the windows the model was trained on
+  std::string version;            ///< interacttraj version that wrote it
+  std::string extra_json = "{}";  ///< free metadata (corpus, wall time, commit), a JSON object
 };
 
 /// Writes RUN/ckpt-<step> atomically and returns its path. optimizer may be null.
 /// other_rank_rng: data-parallel runs (train/distributed.h) also store the default CPU generator
 /// state of ranks 1..W-1 (element r-1 is rank r's), as rng.pt's "cpu_generator_state_rank<r>",
 /// so that --resume restores every rank's dropout draws.
-std::string write_checkpoint(const std::string& run_dir, torch::nn::Module& decoder,
-                             torch::optim::Optimizer* optimizer, const config::TrainConfig& config,
-                             const CheckpointMeta& meta, const std::vector<torch::Tensor>& other_rank_rng = {});
+std::string write_checkpoint(const std::string& run_dir, torch::nn::Module& decoder, torch::optim::Optimizer* optimizer,
+                             const config::TrainConfig& config, const CheckpointMeta& meta,
+                             const std::vector<torch::Tensor>& other_rank_rng = {});
 
 /// The newest complete checkpoint in a run directory ("" when none). Leftover .tmp directories
 /// of an interrupted write are ignored.
@@ -62,8 +62,8 @@ std::string write_checkpoint(const std::string& run_dir, torch::nn::Module& deco
 /// rank: whose generator state restore_rng restores (0: the one every checkpoint has; r > 0: a
 /// data-parallel checkpoint's "cpu_generator_state_rank<r>", an error naming the checkpoint and
 /// the rank when it is missing).
-void load_checkpoint_state(const std::string& ckpt_dir, torch::nn::Module& decoder,
-                           torch::optim::Optimizer* optimizer, bool restore_rng, int rank = 0);
+void load_checkpoint_state(const std::string& ckpt_dir, torch::nn::Module& decoder, torch::optim::Optimizer* optimizer,
+                           bool restore_rng, int rank = 0);
 
 /// A checkpoint directory, or a run directory (its RUN/best, else its newest checkpoint), or a
 /// model directory (data/models/default) -> the checkpoint directory to load.

@@ -36,11 +36,11 @@ inline constexpr int kExitDistributed = 6;  ///< `train`: the process group fail
 
 /// The launcher environment. Default: one process.
 struct DistEnv {
-  int rank = 0;                            ///< RANK, in [0, world_size)
-  int world_size = 1;                      ///< WORLD_SIZE, >= 1
-  int local_rank = 0;                      ///< LOCAL_RANK (rank on this machine); RANK when unset
+  int rank = 0;                           ///< RANK, in [0, world_size)
+  int world_size = 1;                     ///< WORLD_SIZE, >= 1
+  int local_rank = 0;                     ///< LOCAL_RANK (rank on this machine); RANK when unset
   std::string master_addr = "127.0.0.1";  ///< MASTER_ADDR: host of rank 0 (the TCPStore server)
-  int master_port = 29500;                 ///< MASTER_PORT, in [1, 65535]
+  int master_port = 29500;                ///< MASTER_PORT, in [1, 65535]
   [[nodiscard]] bool distributed() const { return world_size > 1; }
 };
 
@@ -58,7 +58,7 @@ enum class DistBackend { kGloo, kNccl };
 [[nodiscard]] bool nccl_compiled_in();
 
 struct CommunicatorOptions {
-  double timeout_s = 60.0;                 ///< rendezvous and every collective; > 0
+  double timeout_s = 60.0;  ///< rendezvous and every collective; > 0
   DistBackend backend = DistBackend::kGloo;
 };
 

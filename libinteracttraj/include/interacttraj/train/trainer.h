@@ -38,13 +38,13 @@ inline constexpr int kExitDiverged = 5;       ///< non-finite loss or gradient
 inline constexpr int kExitSkipped = 3;
 
 struct RunOptions {
-  std::string run_dir;           ///< required
-  bool resume = false;           ///< continue from the newest checkpoint in run_dir
-  bool handle_sigint = true;     ///< install the SIGINT handler (apps; tests leave it off)
-  int64_t stop_after_steps = -1; ///< > 0: stop (with a checkpoint) after this many steps of this
-                                 ///< process (tests of resume); the schedule still uses max_steps
-  std::string command_line;      ///< recorded in the run
-  DistEnv dist;                  ///< this process's rank and the world (read_dist_env(); default: one process)
+  std::string run_dir;            ///< required
+  bool resume = false;            ///< continue from the newest checkpoint in run_dir
+  bool handle_sigint = true;      ///< install the SIGINT handler (apps; tests leave it off)
+  int64_t stop_after_steps = -1;  ///< > 0: stop (with a checkpoint) after this many steps of this
+                                  ///< process (tests of resume); the schedule still uses max_steps
+  std::string command_line;       ///< recorded in the run
+  DistEnv dist;                   ///< this process's rank and the world (read_dist_env(); default: one process)
 };
 
 struct ValidationResult {
@@ -55,21 +55,22 @@ struct ValidationResult {
 };
 
 struct TrainResult {
-  int64_t step = 0;              ///< steps done in total
-  bool interrupted = false;      ///< stopped by SIGINT or stop_after_steps
+  int64_t step = 0;          ///< steps done in total
+  bool interrupted = false;  ///< stopped by SIGINT or stop_after_steps
   double last_loss = 0.0;
   ValidationResult last_validation;
   std::string last_checkpoint;
   double wall_s = 0.0;
-  int world_size = 1;            ///< ranks of the run
-  double collective_s = 0.0;     ///< seconds this process spent in c10d collectives
+  int world_size = 1;         ///< ranks of the run
+  double collective_s = 0.0;  ///< seconds this process spent in c10d collectives
   /// Shards left out (train.on_bad_shard = skip): those that did not open (train or validation,
   /// scene -1) and, one entry per shard, those with windows that could not be read during the
   /// run on this process (scene: the first such window). Empty with on_bad_shard = error, which
   /// stops the run instead.
   std::vector<tensor::SkippedItem> skipped;
-  int64_t windows_skipped = 0;   ///< training windows left out on this process, all reasons
-  bool replicas_checked = false; ///< distributed: every rank's parameters were found identical to rank 0's at the last checkpoint
+  int64_t windows_skipped = 0;  ///< training windows left out on this process, all reasons
+  bool replicas_checked =
+      false;  ///< distributed: every rank's parameters were found identical to rank 0's at the last checkpoint
 };
 
 [[nodiscard]] model::DecoderOptions decoder_options(const config::TrainConfig& config, int num_steps);

@@ -54,13 +54,11 @@ struct PlotOptions {
 };
 
 /// The chart as PNG bytes.
-[[nodiscard]] std::vector<uint8_t> plot_png_bytes(const std::vector<Series>& series,
-                                                  const PlotOptions& options);
+[[nodiscard]] std::vector<uint8_t> plot_png_bytes(const std::vector<Series>& series, const PlotOptions& options);
 
 /// The chart written to `path` atomically: into "<path>.partial", then renamed over `path`, so a
 /// reader never sees a half-written file. Throws itraj::Error naming `path` when it cannot be
 /// written (the partial file is removed).
-void plot_png(const std::vector<Series>& series, const std::string& path,
-              const PlotOptions& options);
+void plot_png(const std::vector<Series>& series, const std::string& path, const PlotOptions& options);
 
 }  // namespace itraj::viz
