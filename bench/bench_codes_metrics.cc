@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
   int n = 500;
   int psi_reps = 50, rounds = 7;
   bool psi_only = false;
-  std::string shard;
+  std::string shard, write_town;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--scenes") && i + 1 < argc)
       n = std::atoi(argv[++i]);
@@ -166,11 +166,27 @@ int main(int argc, char** argv) {
       rounds = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--psi-only"))
       psi_only = true;
+    else if (!std::strcmp(argv[i], "--write-town") && i + 1 < argc)
+      write_town = argv[++i];
     else if (!std::strcmp(argv[i], "--help")) {
       std::printf(
-          "usage: bench_codes_metrics [--scenes N] [--shard FILE.h5] [--psi-only] [--psi-reps N] [--rounds N]\n");
+          "usage: bench_codes_metrics [--scenes N] [--shard FILE.h5] [--psi-only] [--psi-reps N] [--rounds N]\n"
+          "       bench_codes_metrics --write-town FILE.h5   (the synthetic town window as a one-window shard,\n"
+          "                                                  for bench/bench_psi_before_after.sh)\n");
       return 0;
+    } else {
+      std::fprintf(stderr, "bench_codes_metrics: unknown or incomplete argument '%s' (see --help)\n", argv[i]);
+      return 2;
     }
+  }
+  if (!write_town.empty()) {
+    io::ShardInfo info;
+    info.source = "synthetic";
+    io::ShardWriter w(write_town, info);
+    w.write(test::town::make_town());
+    w.close();
+    std::printf("wrote %s (1 window: the synthetic town, tests/codes/town_map.h)\n", write_town.c_str());
+    return 0;
   }
   // Psi per window, the lane index against the scan, same run.
   {

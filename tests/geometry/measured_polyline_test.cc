@@ -1,8 +1,11 @@
-// geometry::measure / MeasuredPolyline (the baseline's lane tables) and geometry::Bounds (the
-// lane boxes of the baseline and of the codes' lane index).
+// geometry::measure / MeasuredPolyline (the baseline's lane tables), geometry::arc_lengths (the one
+// arc-length table, also the codes' lane index's) and geometry::Bounds (the lane boxes of the
+// baseline and of the codes' lane index).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "interacttraj/geometry/bounds.h"
 #include "interacttraj/geometry/measured_polyline.h"
@@ -69,6 +72,43 @@ TEST(MeasuredPolyline, ProjectFindsTheSameFootAsProjectOnto) {
   EXPECT_EQ(p.lateral_m, 2.0);
   // (12, 7) is right of the northbound leg: lateral < 0.
   EXPECT_EQ(m.project(kL, {12, 7}).lateral_m, -2.0);
+}
+
+// One arc-length table: arc_lengths, polyline_length, measure() and project_onto's arc all sum
+// the segment lengths as distance() (hypot) gives them, bit for bit. The polyline is a
+// pseudo-random walk whose segments include some where sqrt(dx^2 + dy^2) and hypot(dx, dy)
+// differ in the last bit (checked below), so a second convention anywhere would be caught.
+TEST(ArcLengths, OneTableForLengthsMeasureAndProjection) {
+  std::vector<Vec2> pts{{0.0, 0.0}};
+  uint64_t x = 88172645463325252ull;
+  auto next = [&x] {
+    x ^= x << 13;
+    x ^= x >> 7;
+    x ^= x << 17;
+    return static_cast<double>(x >> 11) / 9007199254740992.0;  // [0, 1)
+  };
+  for (int k = 0; k < 300; ++k) pts.push_back(pts.back() + Vec2{0.1 + 3.0 * next(), -1.5 + 3.0 * next()});
+  int conventions_differ = 0;
+  for (size_t k = 0; k + 1 < pts.size(); ++k) {
+    const Vec2 d = pts[k + 1] - pts[k];
+    if (std::sqrt(d.squared_norm()) != std::hypot(d.x, d.y)) ++conventions_differ;
+  }
+  ASSERT_GT(conventions_differ, 0) << "the walk must contain segments where the two conventions differ";
+
+  const std::vector<double> arc = arc_lengths(pts);
+  ASSERT_EQ(arc.size(), pts.size());
+  EXPECT_EQ(arc.front(), 0.0);
+  EXPECT_EQ(arc.back(), polyline_length(pts));
+  EXPECT_EQ(measure(pts).arc, arc);
+  // A point on vertex k projects at t = 1 of segment k - 1 (the first of the two equally near
+  // segments): its arc length is the table's entry k.
+  for (size_t k = 1; k < pts.size(); ++k) {
+    const auto pr = project_onto(pts, pts[k]);
+    ASSERT_TRUE(pr.has_value());
+    EXPECT_EQ(pr->arc_length_m, arc[k]) << "vertex " << k;
+  }
+  EXPECT_TRUE(arc_lengths({}).empty());
+  EXPECT_EQ(arc_lengths({{4, 2}}), std::vector<double>{0.0});
 }
 
 TEST(MeasuredPolyline, PoseAtClampsAndMatchesInterpolateAt) {

@@ -111,7 +111,7 @@ LaneIndex::LaneIndex(const scene::Map& map, LaneSearch search) : map_(map), sear
       for (const Vec2& p : map.lanes[i].centerline) boxes_[i].add(p);
     }
   }
-  lengths_.assign(n, std::nan(""));
+  arcs_known_.assign(n, 0);
   ends_known_.assign(n, 0);
   ends_ok_.assign(n, 0);
   front_dir_.resize(n);
@@ -125,9 +125,8 @@ int LaneIndex::index_of(int64_t id) const {
 }
 
 double LaneIndex::length(int i) const {
-  double& l = lengths_[static_cast<size_t>(i)];
-  if (std::isnan(l)) l = geometry::polyline_length(lane(i).centerline);
-  return l;
+  const std::vector<double>& a = arcs(i);
+  return a.empty() ? 0.0 : a.back();
 }
 
 bool LaneIndex::end_direction(int i, bool front, Vec2* dir) const {
@@ -146,18 +145,12 @@ bool LaneIndex::end_direction(int i, bool front, Vec2* dir) const {
 }
 
 const std::vector<double>& LaneIndex::arcs(int i) const {
-  std::vector<double>& a = arcs_[static_cast<size_t>(i)];
-  if (a.empty()) {
-    const auto& pts = lane(i).centerline;
-    a.resize(pts.size());
-    double s0 = 0.0;  // summed as project_onto sums it
-    for (size_t k = 0; k + 1 < pts.size(); ++k) {
-      a[k] = s0;
-      s0 += std::sqrt((pts[k + 1] - pts[k]).squared_norm());
-    }
-    if (!pts.empty()) a.back() = s0;
+  const size_t k = static_cast<size_t>(i);
+  if (!arcs_known_[k]) {
+    arcs_[k] = geometry::arc_lengths(lane(i).centerline);
+    arcs_known_[k] = 1;
   }
-  return a;
+  return arcs_[k];
 }
 
 void LaneIndex::build_chunks() const {
@@ -344,17 +337,10 @@ std::optional<PolylineProjection> LaneIndex::nearest(int i, Vec2 p, double r) co
   if (!found || best > r) return std::nullopt;
   // The fields exactly as project_onto computes them for its segment.
   const SegmentFoot s = segment_foot(pts, best_k, p);
-  const double len = std::sqrt(s.len2);
+  const double len = s.d.norm();  // as project_onto and arc_lengths measure a segment
   PolylineProjection out;
   out.distance_m = best;
-  double s0;
-  if (search_ == LaneSearch::kScan) {
-    s0 = 0.0;
-    for (size_t k = 0; k < best_k; ++k) s0 += std::sqrt((pts[k + 1] - pts[k]).squared_norm());
-  } else {
-    s0 = arcs(i)[best_k];
-  }
-  out.arc_length_m = s0 + s.t * len;
+  out.arc_length_m = arcs(i)[best_k] + s.t * len;
   out.heading_rad = std::atan2(s.d.y, s.d.x);
   const double side = len > 0 ? cross(s.d, p - s.a) / len : 0.0;
   out.lateral_m = side >= 0 ? best : -best;

@@ -46,7 +46,7 @@ class LaneIndex {
   [[nodiscard]] int size() const { return static_cast<int>(map_.lanes.size()); }
   /// -1 when the id is not in the map (the first lane with the id otherwise).
   [[nodiscard]] int index_of(int64_t id) const;
-  /// geometry::polyline_length of lane i.
+  /// geometry::polyline_length of lane i (the last entry of its arc table).
   [[nodiscard]] double length(int i) const;
   /// The bounding box of lane i's centreline.
   [[nodiscard]] const geometry::Bounds& box(int i) const { return boxes_[static_cast<size_t>(i)]; }
@@ -63,7 +63,7 @@ class LaneIndex {
   [[nodiscard]] std::optional<geometry::PolylineProjection> project_within(int i, geometry::Vec2 p, double r) const;
   /// detail::end_direction of lane i's centreline (cached).
   bool end_direction(int i, bool front, geometry::Vec2* dir) const;
-  /// Lane i's length summed as project_onto sums it (lane i needs >= 1 point).
+  /// length(i), from the arc table (lane i needs >= 1 point).
   [[nodiscard]] double arc_length(int i) const;
   /// The centreline point at arc length s (clamped to the lane); lane i needs >= 2 points.
   [[nodiscard]] geometry::Vec2 point_at(int i, double s) const;
@@ -96,11 +96,11 @@ class LaneIndex {
   std::unordered_map<int64_t, int> by_id_;
   mutable std::vector<geometry::Bounds> boxes_;  // set by the constructor (kIndexed: with the chunks)
   // Lazily computed.
-  mutable std::vector<double> lengths_;  // NaN until computed
   mutable std::vector<int8_t> ends_known_;
   mutable std::vector<int8_t> ends_ok_;  // bit 0: front, bit 1: back
   mutable std::vector<geometry::Vec2> front_dir_, back_dir_;
-  mutable std::vector<std::vector<double>> arcs_;  // arc length at each point (project_onto's sums)
+  mutable std::vector<int8_t> arcs_known_;
+  mutable std::vector<std::vector<double>> arcs_;  // geometry::arc_lengths of each lane
   mutable bool chunks_built_ = false;
   mutable std::vector<int> chunk_begin_;               // [lanes + 1] into chunk_boxes_
   mutable std::vector<geometry::Bounds> chunk_boxes_;  // chunk c of lane i covers segments [16c, 16c + 16)

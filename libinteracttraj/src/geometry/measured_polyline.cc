@@ -10,8 +10,7 @@ namespace itraj::geometry {
 
 MeasuredPolyline measure(const std::vector<Vec2>& c) {
   MeasuredPolyline m;
-  m.arc.assign(c.size(), 0.0);
-  for (size_t k = 1; k < c.size(); ++k) m.arc[k] = m.arc[k - 1] + distance(c[k - 1], c[k]);
+  m.arc = arc_lengths(c);
   for (const Vec2& p : c) m.bounds.add(p);
   if (c.size() < 2) return m;
   m.segment_heading.resize(c.size() - 1);

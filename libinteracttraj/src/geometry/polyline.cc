@@ -14,6 +14,12 @@ double polyline_length(const std::vector<Vec2>& pts) {
   return len;
 }
 
+std::vector<double> arc_lengths(const std::vector<Vec2>& pts) {
+  std::vector<double> arc(pts.size(), 0.0);
+  for (size_t i = 1; i < pts.size(); ++i) arc[i] = arc[i - 1] + distance(pts[i - 1], pts[i]);
+  return arc;
+}
+
 std::optional<PolylineProjection> project_onto(const std::vector<Vec2>& pts, Vec2 p) {
   if (pts.size() < 2) return std::nullopt;
   PolylineProjection best;
@@ -22,7 +28,7 @@ std::optional<PolylineProjection> project_onto(const std::vector<Vec2>& pts, Vec
   for (size_t i = 0; i + 1 < pts.size(); ++i) {
     const Vec2 a = pts[i], d = pts[i + 1] - pts[i];
     const double len2 = d.squared_norm();
-    const double len = std::sqrt(len2);
+    const double len = d.norm();  // as polyline_length sums it
     const double t = len2 > 0 ? std::clamp(dot(p - a, d) / len2, 0.0, 1.0) : 0.0;
     const Vec2 foot = a + d * t;
     const double dist = distance(p, foot);

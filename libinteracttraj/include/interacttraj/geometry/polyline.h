@@ -9,8 +9,15 @@
 
 namespace itraj::geometry {
 
-/// Total length of the polyline in metres (0 for fewer than two points).
+/// Total length of the polyline in metres (0 for fewer than two points): the segment lengths
+/// distance(pts[i], pts[i + 1]) summed in order. Every arc length of this header and of
+/// measured_polyline.h is summed this way, so they agree bit for bit.
 [[nodiscard]] double polyline_length(const std::vector<Vec2>& pts);
+
+/// [points] the arc length at each vertex (metres from the first point), summed as
+/// polyline_length sums it: arc_lengths(pts).back() == polyline_length(pts) bit for bit. Empty for
+/// no points. The one arc-length table of the library (MeasuredPolyline, Psi's lane index).
+[[nodiscard]] std::vector<double> arc_lengths(const std::vector<Vec2>& pts);
 
 /// Where a point projects onto a polyline.
 struct PolylineProjection {
@@ -21,7 +28,8 @@ struct PolylineProjection {
   int segment = 0;            ///< index i of the segment [i, i+1].
 };
 
-/// Closest point on the polyline to p; nullopt for fewer than two points.
+/// Closest point on the polyline to p (the first of equally near segments); nullopt for fewer
+/// than two points. arc_length_m = arc_lengths(pts)[segment] + t * (segment length).
 [[nodiscard]] std::optional<PolylineProjection> project_onto(const std::vector<Vec2>& pts, Vec2 p);
 
 /// Point and heading at arc length s (clamped to [0, length]); requires >= 2 points.
