@@ -46,24 +46,24 @@ constexpr double kCrossingCellM = 8.0;
 /// coarse line is within 3^2 / (8 * 10) = 0.11 m of the original.
 constexpr double kCoarseSpacingM = 3.0;
 
-// distance(a, b) >= m, decided on the squared distance unless it is within rounding of m^2
-// (then exactly as distance() computes it).
-bool at_least(Vec2 a, Vec2 b, double m) {
-  const double d2 = (a - b).squared_norm(), m2 = m * m;
-  if (d2 > m2 * (1 + 1e-9)) return true;
-  if (d2 < m2 * (1 - 1e-9)) return false;
-  return distance(a, b) >= m;
-}
-
 std::vector<Vec2> coarsen(const std::vector<Vec2>& pts) {
   if (pts.size() <= 2) return pts;
-  std::vector<Vec2> out;
-  out.reserve(pts.size() / 4 + 2);
-  out.push_back(pts.front());
+  // distance(pts[i], last kept) >= kCoarseSpacingM, decided on the squared distance unless it is
+  // within rounding of the spacing squared (then exactly as distance() computes it).
+  const double m2 = kCoarseSpacingM * kCoarseSpacingM, above = m2 * (1 + 1e-9), below = m2 * (1 - 1e-9);
+  std::vector<Vec2> out(pts.size());
+  size_t m = 0;
+  Vec2 last = pts.front();
+  out[m++] = last;
   for (size_t i = 1; i + 1 < pts.size(); ++i) {
-    if (at_least(pts[i], out.back(), kCoarseSpacingM)) out.push_back(pts[i]);
+    const double d2 = (pts[i] - last).squared_norm();
+    if (d2 > above || (d2 >= below && distance(pts[i], last) >= kCoarseSpacingM)) {
+      last = pts[i];
+      out[m++] = last;
+    }
   }
-  out.push_back(pts.back());
+  out[m++] = pts.back();
+  out.resize(m);
   return out;
 }
 
@@ -374,8 +374,15 @@ const std::vector<std::pair<int, int>>& LaneIndex::crossing_pairs() const {
 // Junction lanes: flagged by the source (WOMD interpolating, SUMO/nuPlan junction-internal), or
 // crossing another lane's centreline (a proper crossing, not at an end point) at 20..160 degrees.
 // Maps split lanes at junction boundaries (WOMD, SUMO and nuPlan do), so only lanes inside a
-// junction cross others; WOMD leaves most of them unflagged. The coarse segments are bucketed in
-// a grid of kCrossingCellM cells; a crossing is counted in the cell that holds its point.
+// junction cross others; WOMD leaves most of them unflagged.
+//
+// The test runs on the coarse polylines. A crossing counts when its point x lies in a cell of
+// kCrossingCellM that both segments are placed in: a segment is cut into pieces of at most one
+// cell length and placed in the cells its pieces' bounding boxes overlap (a grid that once
+// bucketed the segments; the rule is kept so that the flags stay the same bit for bit). The
+// candidates are found without the grid: lane pairs whose coarse boxes overlap (a sweep along
+// x), then chunk pairs of kCrossingChunk coarse segments whose boxes overlap, then segment pairs
+// whose boxes overlap. Within a pair the lower lane index is the first segment, as in the grid.
 void LaneIndex::find_junction_lanes() const {
   if (junctions_built_) return;
   junctions_built_ = true;
@@ -384,121 +391,97 @@ void LaneIndex::find_junction_lanes() const {
   for (size_t i = 0; i < n; ++i) junction_[i] = junction_flagged(map_.lanes[i]);
   const double min_sin = std::sin(kMinCrossingAngleRad);
   struct Seg {
-    int lane;
-    Vec2 a, b;    // the segment (tested)
-    Vec2 pa, pb;  // the piece of it that is placed in the grid
+    Vec2 a, b;
+    geometry::Bounds box;
   };
+  constexpr int kCrossingChunk = 8;
   std::vector<Seg> segs;
+  std::vector<int> seg_begin(n + 1, 0), chunk_begin(n + 1, 0);
+  std::vector<geometry::Bounds> chunk_box, lane_box(n);
   size_t coarse_points = 0;
   for (size_t i = 0; i < n; ++i) coarse_points += coarse(static_cast<int>(i)).size();
-  segs.reserve(coarse_points + n);
+  segs.reserve(coarse_points);
+  chunk_box.reserve(coarse_points / kCrossingChunk + n);
   for (size_t i = 0; i < n; ++i) {
+    seg_begin[i] = static_cast<int>(segs.size());
+    chunk_begin[i] = static_cast<int>(chunk_box.size());
     const auto& cl = coarse(static_cast<int>(i));
     for (size_t k = 0; k + 1 < cl.size(); ++k) {
       if (cl[k] == cl[k + 1]) continue;
-      // Long segments (SUMO's 2-point lanes) are placed piece by piece (pieces of at most one
-      // cell), but always tested whole; a crossing found twice is harmless.
-      const int pieces = std::max(1, static_cast<int>(std::ceil(distance(cl[k], cl[k + 1]) / kCrossingCellM)));
-      for (int p = 0; p < pieces; ++p) {
-        const Vec2 pa = cl[k] + (cl[k + 1] - cl[k]) * (static_cast<double>(p) / pieces);
-        const Vec2 pb =
-            p + 1 == pieces ? cl[k + 1] : cl[k] + (cl[k + 1] - cl[k]) * (static_cast<double>(p + 1) / pieces);
-        segs.push_back({static_cast<int>(i), cl[k], cl[k + 1], pa, pb});
-      }
+      Seg g{cl[k], cl[k + 1], {}};
+      g.box.add(g.a);
+      g.box.add(g.b);
+      if ((segs.size() - static_cast<size_t>(seg_begin[i])) % kCrossingChunk == 0) chunk_box.emplace_back();
+      chunk_box.back().add(g.box);
+      lane_box[i].add(g.box);
+      segs.push_back(g);
     }
   }
-  auto cell_of = [&](double v) { return floor_int(v / kCrossingCellM); };
-  auto key = [](int64_t cx, int64_t cy) {
-    return (static_cast<uint64_t>(cx) << 32) ^ static_cast<uint64_t>(cy & 0xffffffff);
+  seg_begin[n] = static_cast<int>(segs.size());
+  chunk_begin[n] = static_cast<int>(chunk_box.size());
+  auto overlap = [](const geometry::Bounds& u, const geometry::Bounds& v) {
+    return !(u.x1 < v.x0 || v.x1 < u.x0 || u.y1 < v.y0 || v.y1 < u.y0);
   };
-  // (cell, segment) entries grouped by cell, each cell's segments in order (a counting sort over
-  // the cells' bounding range).
-  struct CellRange {
-    int64_t x0, x1, y0, y1;
+  auto cell_of = [](double v) { return floor_int(v / kCrossingCellM); };
+  // Is cell (cx, cy) one that segment g is placed in?
+  auto placed_in = [&](const Seg& g, int64_t cx, int64_t cy) {
+    const int pieces = std::max(1, static_cast<int>(std::ceil(distance(g.a, g.b) / kCrossingCellM)));
+    for (int p = 0; p < pieces; ++p) {
+      const Vec2 pa = g.a + (g.b - g.a) * (static_cast<double>(p) / pieces);
+      const Vec2 pb = p + 1 == pieces ? g.b : g.a + (g.b - g.a) * (static_cast<double>(p + 1) / pieces);
+      if (cx >= cell_of(std::min(pa.x, pb.x)) && cx <= cell_of(std::max(pa.x, pb.x)) &&
+          cy >= cell_of(std::min(pa.y, pb.y)) && cy <= cell_of(std::max(pa.y, pb.y)))
+        return true;
+    }
+    return false;
   };
-  std::vector<CellRange> cr(segs.size());
-  int64_t gx0 = std::numeric_limits<int64_t>::max(), gy0 = gx0, gx1 = std::numeric_limits<int64_t>::min(), gy1 = gx1;
-  for (size_t k = 0; k < segs.size(); ++k) {
-    const Seg& g = segs[k];
-    cr[k] = {cell_of(std::min(g.pa.x, g.pb.x)), cell_of(std::max(g.pa.x, g.pb.x)), cell_of(std::min(g.pa.y, g.pb.y)),
-             cell_of(std::max(g.pa.y, g.pb.y))};
-    gx0 = std::min(gx0, cr[k].x0);
-    gx1 = std::max(gx1, cr[k].x1);
-    gy0 = std::min(gy0, cr[k].y0);
-    gy1 = std::max(gy1, cr[k].y1);
+  // s1 of lane i1 < lane i2 of s2.
+  auto test = [&](size_t i1, const Seg& s1, size_t i2, const Seg& s2) {
+    if (!overlap(s1.box, s2.box)) return;
+    if (!segments_intersect(s1.a, s1.b, s2.a, s2.b)) return;
+    const Vec2 d1 = s1.b - s1.a, d2 = s2.b - s2.a;
+    const double sn = cross(d1, d2) / (d1.norm() * d2.norm());
+    if (std::fabs(sn) < min_sin) return;
+    const double t = cross(s2.a - s1.a, d2) / cross(d1, d2);
+    const Vec2 x = s1.a + d1 * t;
+    const int64_t cx = cell_of(x.x), cy = cell_of(x.y);
+    if (!placed_in(s1, cx, cy) || !placed_in(s2, cx, cy)) return;
+    if (!junction_[i1] || !junction_[i2]) crossing_pairs_.emplace_back(static_cast<int>(i1), static_cast<int>(i2));
+    junction_[i1] = true;
+    junction_[i2] = true;
+  };
+  std::vector<int> by_x;
+  for (size_t i = 0; i < n; ++i) {
+    if (seg_begin[i + 1] > seg_begin[i]) by_x.push_back(static_cast<int>(i));
   }
-  std::vector<std::pair<uint64_t, int>> entries;
-  const double span_cells =
-      segs.empty() ? 0.0 : (static_cast<double>(gx1 - gx0) + 1) * (static_cast<double>(gy1 - gy0) + 1);
-  if (span_cells > static_cast<double>(1 << 22)) {  // a map spread over a huge area: sort instead
-    for (size_t k = 0; k < segs.size(); ++k) {
-      for (int64_t cx = cr[k].x0; cx <= cr[k].x1; ++cx) {
-        for (int64_t cy = cr[k].y0; cy <= cr[k].y1; ++cy) entries.emplace_back(key(cx, cy), static_cast<int>(k));
-      }
-    }
-    std::sort(entries.begin(), entries.end());
-  } else if (!segs.empty()) {
-    const int64_t nx = gx1 - gx0 + 1, ny = gy1 - gy0 + 1;
-    std::vector<int> start(static_cast<size_t>(nx * ny) + 1, 0);
-    for (const CellRange& r : cr) {
-      for (int64_t cx = r.x0; cx <= r.x1; ++cx) {
-        for (int64_t cy = r.y0; cy <= r.y1; ++cy) ++start[static_cast<size_t>((cy - gy0) * nx + (cx - gx0)) + 1];
-      }
-    }
-    for (size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
-    entries.resize(static_cast<size_t>(start.back()));
-    for (size_t k = 0; k < segs.size(); ++k) {
-      const CellRange& r = cr[k];
-      for (int64_t cx = r.x0; cx <= r.x1; ++cx) {
-        for (int64_t cy = r.y0; cy <= r.y1; ++cy) {
-          entries[static_cast<size_t>(start[static_cast<size_t>((cy - gy0) * nx + (cx - gx0))]++)] = {
-              key(cx, cy), static_cast<int>(k)};
+  std::sort(by_x.begin(), by_x.end(), [&](int u, int v) {
+    const double xu = lane_box[static_cast<size_t>(u)].x0, xv = lane_box[static_cast<size_t>(v)].x0;
+    return xu != xv ? xu < xv : u < v;
+  });
+  for (size_t a = 0; a < by_x.size(); ++a) {
+    const size_t ia = static_cast<size_t>(by_x[a]);
+    for (size_t b = a + 1; b < by_x.size(); ++b) {
+      const size_t ib = static_cast<size_t>(by_x[b]);
+      if (lane_box[ib].x0 > lane_box[ia].x1) break;  // every later box starts farther right still
+      if (!overlap(lane_box[ia], lane_box[ib])) continue;
+      const size_t i1 = std::min(ia, ib), i2 = std::max(ia, ib);
+      if (junction_flagged(map_.lanes[i1]) && junction_flagged(map_.lanes[i2])) continue;  // flagged both
+      if (junction_[i1] && junction_[i2]) continue;  // nothing to learn (see crossing_pairs)
+      for (int c1 = chunk_begin[i1]; c1 < chunk_begin[i1 + 1]; ++c1) {
+        const geometry::Bounds& b1 = chunk_box[static_cast<size_t>(c1)];
+        if (!overlap(b1, lane_box[i2])) continue;
+        for (int c2 = chunk_begin[i2]; c2 < chunk_begin[i2 + 1]; ++c2) {
+          if (!overlap(b1, chunk_box[static_cast<size_t>(c2)])) continue;
+          const int k1 = seg_begin[i1] + (c1 - chunk_begin[i1]) * kCrossingChunk;
+          const int k1e = std::min(seg_begin[i1 + 1], k1 + kCrossingChunk);
+          const int k2 = seg_begin[i2] + (c2 - chunk_begin[i2]) * kCrossingChunk;
+          const int k2e = std::min(seg_begin[i2 + 1], k2 + kCrossingChunk);
+          for (int u = k1; u < k1e; ++u) {
+            for (int v = k2; v < k2e; ++v) test(i1, segs[static_cast<size_t>(u)], i2, segs[static_cast<size_t>(v)]);
+          }
         }
       }
     }
-  }
-  // Each segment's lane and bounding box, compact, for the pair loop's first tests.
-  struct SegBox {
-    int lane;
-    double x0, x1, y0, y1;
-  };
-  std::vector<SegBox> sb(segs.size());
-  for (size_t k = 0; k < segs.size(); ++k) {
-    const Seg& g = segs[k];
-    sb[k] = {g.lane, std::min(g.a.x, g.b.x), std::max(g.a.x, g.b.x), std::min(g.a.y, g.b.y), std::max(g.a.y, g.b.y)};
-  }
-  std::vector<SegBox> cell_boxes;
-  for (size_t g0 = 0; g0 < entries.size();) {
-    size_t g1 = g0;
-    while (g1 < entries.size() && entries[g1].first == entries[g0].first) ++g1;
-    const uint64_t cell = entries[g0].first;
-    cell_boxes.clear();
-    for (size_t p = g0; p < g1; ++p) cell_boxes.push_back(sb[static_cast<size_t>(entries[p].second)]);
-    for (size_t p = g0; p < g1; ++p) {
-      const SegBox& b1 = cell_boxes[p - g0];
-      for (size_t q = p + 1; q < g1; ++q) {
-        const SegBox& b2 = cell_boxes[q - g0];
-        if (b1.lane == b2.lane) continue;
-        if (b1.x1 < b2.x0 || b2.x1 < b1.x0 || b1.y1 < b2.y0 || b2.y1 < b1.y0) continue;
-        // Both already junction lanes: nothing to learn (the crossing pairs only spare
-        // build_junctions a proximity test that joins crossing lanes anyway).
-        if (junction_[static_cast<size_t>(b1.lane)] && junction_[static_cast<size_t>(b2.lane)]) continue;
-        const Seg& s1 = segs[static_cast<size_t>(entries[p].second)];
-        const Seg& s2 = segs[static_cast<size_t>(entries[q].second)];
-        if (junction_flagged(lane(s1.lane)) && junction_flagged(lane(s2.lane))) continue;  // flagged both
-        if (!segments_intersect(s1.a, s1.b, s2.a, s2.b)) continue;
-        const Vec2 d1 = s1.b - s1.a, d2 = s2.b - s2.a;
-        const double sn = cross(d1, d2) / (d1.norm() * d2.norm());
-        if (std::fabs(sn) < min_sin) continue;
-        const double t = cross(s2.a - s1.a, d2) / cross(d1, d2);
-        const Vec2 x = s1.a + d1 * t;
-        if (key(cell_of(x.x), cell_of(x.y)) != cell) continue;  // counted in its own cell
-        junction_[static_cast<size_t>(s1.lane)] = true;
-        junction_[static_cast<size_t>(s2.lane)] = true;
-        crossing_pairs_.emplace_back(s1.lane, s2.lane);
-      }
-    }
-    g0 = g1;
   }
 }
 
