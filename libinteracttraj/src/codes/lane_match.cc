@@ -270,7 +270,7 @@ void LaneIndex::lanes_near(Vec2 p, double r, std::vector<int>* out) const {
 // geometry::project_onto finds it), when it is within r; nullopt when none is (or fewer than 2
 // points). kIndexed skips chunks and segments that are certainly farther than the best so far
 // (or r); kScan examines every segment.
-std::optional<PolylineProjection> LaneIndex::nearest(int i, Vec2 p, double r) const {
+std::optional<PolylineProjection> LaneIndex::nearest(int i, Vec2 p, double r, bool with_arc) const {
   const auto& pts = lane(i).centerline;
   if (pts.size() < 2) return std::nullopt;
   const size_t nseg = pts.size() - 1;
@@ -340,7 +340,7 @@ std::optional<PolylineProjection> LaneIndex::nearest(int i, Vec2 p, double r) co
   const double len = s.d.norm();  // as project_onto and arc_lengths measure a segment
   PolylineProjection out;
   out.distance_m = best;
-  out.arc_length_m = arcs(i)[best_k] + s.t * len;
+  out.arc_length_m = with_arc ? arcs(i)[best_k] + s.t * len : std::numeric_limits<double>::quiet_NaN();
   out.heading_rad = std::atan2(s.d.y, s.d.x);
   const double side = len > 0 ? cross(s.d, p - s.a) / len : 0.0;
   out.lateral_m = side >= 0 ? best : -best;
@@ -348,9 +348,18 @@ std::optional<PolylineProjection> LaneIndex::nearest(int i, Vec2 p, double r) co
   return out;
 }
 
-std::optional<PolylineProjection> LaneIndex::project(int i, Vec2 p) const { return nearest(i, p, kInf); }
+std::optional<PolylineProjection> LaneIndex::project(int i, Vec2 p) const { return nearest(i, p, kInf, true); }
 
-std::optional<PolylineProjection> LaneIndex::project_within(int i, Vec2 p, double r) const { return nearest(i, p, r); }
+std::optional<PolylineProjection> LaneIndex::project_within(int i, Vec2 p, double r) const {
+  return nearest(i, p, r, true);
+}
+
+std::optional<PolylineProjection> LaneIndex::foot(int i, Vec2 p, double r) const { return nearest(i, p, r, false); }
+
+double LaneIndex::arc_of(int i, const PolylineProjection& pr, Vec2 p) const {
+  const SegmentFoot s = segment_foot(lane(i).centerline, static_cast<size_t>(pr.segment), p);
+  return arcs(i)[static_cast<size_t>(pr.segment)] + s.t * s.d.norm();
+}
 
 const std::vector<Vec2>& LaneIndex::coarse(int i) const {
   if (!coarse_built_) {
@@ -488,8 +497,9 @@ void LaneIndex::find_junction_lanes() const {
 // ---- Matching and offsets -----------------------------------------------------------------------
 
 LaneMatch match_lane(const LaneIndex& index, Vec2 p, double heading_rad, const CodeOptions& o,
-                     const std::vector<bool>* junction) {
+                     const std::vector<bool>* junction, bool with_arc) {
   LaneMatch best;
+  PolylineProjection best_foot;
   double best_score = kInf;
   const double r = o.lane_match_max_distance_m;
   thread_local std::vector<int> near;
@@ -504,7 +514,7 @@ LaneMatch match_lane(const LaneIndex& index, Vec2 p, double heading_rad, const C
   if (indexed) std::sort(order.begin(), order.end());
   for (const auto& [box_d, i] : order) {
     if (box_d > best_score) break;
-    const auto pr = index.project_within(i, p, indexed ? std::min(r, best_score) : r);
+    const auto pr = index.foot(i, p, indexed ? std::min(r, best_score) : r);
     if (!pr) continue;
     const double dh = std::fabs(geometry::wrap_angle(pr->heading_rad - heading_rad));
     if (dh > o.lane_match_max_heading_rad) continue;
@@ -518,9 +528,10 @@ LaneMatch match_lane(const LaneIndex& index, Vec2 p, double heading_rad, const C
     if (score < best_score || (score == best_score && i < best.lane)) {
       best_score = score;
       best.lane = i;
-      best.arc_m = pr->arc_length_m;
+      best_foot = *pr;
     }
   }
+  if (with_arc && best.lane >= 0) best.arc_m = index.arc_of(best.lane, best_foot, p);  // the winner's only
   return best;
 }
 
@@ -529,7 +540,7 @@ double lane_offset(const LaneIndex& index, int lane, Vec2 p) {
   Vec2 d;
   if (index.end_direction(lane, false, &d) && dot(p - cl.back(), d) > 0) return cross(d, p - cl.back());
   if (index.end_direction(lane, true, &d) && dot(p - cl.front(), d) < 0) return cross(d, p - cl.front());
-  const auto pr = index.project(lane, p);
+  const auto pr = index.foot(lane, p);
   return pr ? pr->lateral_m : 0.0;
 }
 
@@ -568,7 +579,7 @@ int nearest_exit(const LaneIndex& index, int lane, Vec2 p) {
   for (int64_t id : index.lane(lane).exit_lanes) {
     const int j = index.index_of(id);
     if (j < 0 || index.lane(j).centerline.size() < 2) continue;
-    const auto pr = index.project(j, p);
+    const auto pr = index.foot(j, p);
     if (pr && pr->distance_m < best) {
       best = pr->distance_m;
       next = j;
@@ -614,7 +625,7 @@ int route_exit(const LaneIndex& index, int lane, const Track& tr, int32_t t, con
   for (int64_t id : index.lane(lane).exit_lanes) {
     const int j = index.index_of(id);
     if (j < 0 || index.lane(j).centerline.size() < 2) continue;
-    const auto pr = index.project(j, p);
+    const auto pr = index.foot(j, p);
     if (!pr) continue;
     exits.emplace_back(j, pr->distance_m);
     if (pr->distance_m < best) {
@@ -701,7 +712,7 @@ double junction_exit_heading(const LaneIndex& index, int j_lane, int entry, Vec2
           if (std::find(seen.begin(), seen.end(), j) != seen.end()) continue;
           seen.push_back(j);
           next.push_back(j);
-          const auto pr = index.project_within(j, p, o.lane_match_max_distance_m);
+          const auto pr = index.foot(j, p, o.lane_match_max_distance_m);
           if (!pr) continue;
           const double dh = std::fabs(geometry::wrap_angle(pr->heading_rad - heading));
           if (dh > o.lane_match_max_heading_rad) continue;

@@ -61,6 +61,12 @@ class LaneIndex {
   [[nodiscard]] std::optional<geometry::PolylineProjection> project(int i, geometry::Vec2 p) const;
   /// project(i, p) when its distance_m <= r; nullopt otherwise (and for fewer than 2 points).
   [[nodiscard]] std::optional<geometry::PolylineProjection> project_within(int i, geometry::Vec2 p, double r) const;
+  /// project_within(i, p, r) without the arc length (arc_length_m is NaN; the lane's arc table is
+  /// not built for it): for the callers that need only the distance, side, heading or segment.
+  [[nodiscard]] std::optional<geometry::PolylineProjection> foot(
+      int i, geometry::Vec2 p, double r = std::numeric_limits<double>::infinity()) const;
+  /// The arc_length_m that project(i, p) gives, for a foot(i, p, r) of the same point.
+  [[nodiscard]] double arc_of(int i, const geometry::PolylineProjection& foot, geometry::Vec2 p) const;
   /// detail::end_direction of lane i's centreline (cached).
   bool end_direction(int i, bool front, geometry::Vec2* dir) const;
   /// length(i), from the arc table (lane i needs >= 1 point).
@@ -89,7 +95,8 @@ class LaneIndex {
   void build_grid() const;
   void find_junction_lanes() const;
   [[nodiscard]] const std::vector<double>& arcs(int i) const;
-  [[nodiscard]] std::optional<geometry::PolylineProjection> nearest(int i, geometry::Vec2 p, double r) const;
+  [[nodiscard]] std::optional<geometry::PolylineProjection> nearest(int i, geometry::Vec2 p, double r,
+                                                                    bool with_arc) const;
 
   const scene::Map& map_;
   LaneSearch search_;
@@ -147,16 +154,18 @@ void LaneIndex::for_segments_crossing(int i, geometry::Vec2 origin, geometry::Ve
 
 struct LaneMatch {
   int lane = -1;       ///< index into map.lanes, -1 when none fits
-  double arc_m = 0.0;  ///< arc length of the foot point
+  double arc_m = 0.0;  ///< arc length of the foot point (match_lane with_arc; else 0)
 };
 
 /// The lane a vehicle at (p, heading) is on: the centreline nearest to p within
 /// options.lane_match_max_distance_m whose direction there is within
 /// options.lane_match_max_heading_rad of heading, p not more than 0.5 m beyond either end; score =
 /// distance + 2 m/rad * heading mismatch + 0.5 m for junction lanes (`junction`, per lane;
-/// nullptr: the source's flags). Ties: the lower lane index.
+/// nullptr: the source's flags). Ties: the lower lane index. `with_arc`: also the foot's arc length
+/// (builds the lane's arc table).
 [[nodiscard]] LaneMatch match_lane(const LaneIndex& index, geometry::Vec2 p, double heading_rad,
-                                   const CodeOptions& options, const std::vector<bool>* junction = nullptr);
+                                   const CodeOptions& options, const std::vector<bool>* junction = nullptr,
+                                   bool with_arc = false);
 
 /// Signed perpendicular offset of p from lane i (> 0 to the left of its direction); beyond either
 /// end, from the straight extension of the end segment.

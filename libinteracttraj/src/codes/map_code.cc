@@ -176,7 +176,7 @@ class MapCoder {
   //    lane_match_max_distance_m, heading within lane_match_max_heading_rad, the ego not beyond
   //    either end), scored by distance + 2 m/rad * heading mismatch (+0.5 m for junction lanes).
   void match_ego_lane() {
-    const detail::LaneMatch m = detail::match_lane(index_, Vec2{0, 0}, 0.0, o_, &junction_);
+    const detail::LaneMatch m = detail::match_lane(index_, Vec2{0, 0}, 0.0, o_, &junction_, /*with_arc=*/true);
     ego_lane_ = m.lane;
     ego_arc_ = m.arc_m;
   }
