@@ -18,6 +18,7 @@
 #include "interacttraj/core/error.h"
 #include "interacttraj/core/progress.h"
 #include "interacttraj/io/shard.h"
+#include "interacttraj/io/unreadable_scenes.h"
 
 namespace itraj::eval {
 
@@ -296,7 +297,7 @@ EvaluationResult evaluate(const EvaluateOptions& o) {
     generators.push_back(generate::make_generator(o.generator, gconfig));
   }
   std::mutex read_mu;
-  std::map<int, std::pair<int64_t, std::string>> unreadable;  // shard -> (scenes, first reason); under read_mu
+  io::UnreadableScenes unreadable;  // under read_mu
   std::atomic<size_t> next{0};
   std::exception_ptr fatal;
   std::mutex fatal_mu;
@@ -322,8 +323,7 @@ EvaluationResult evaluate(const EvaluateOptions& o) {
                        e.what());
           }
           std::lock_guard<std::mutex> lock(read_mu);
-          auto& [count, first] = unreadable[shard];
-          if (count++ == 0) first = "scene " + std::to_string(index) + ": " + e.what();
+          unreadable.add(info.shards[static_cast<size_t>(shard)], index, e.what());
           if (bar) bar->add();
           continue;
         }
@@ -349,11 +349,7 @@ EvaluationResult evaluate(const EvaluateOptions& o) {
   }
   if (bar) bar->finish();
   if (fatal) std::rethrow_exception(fatal);
-  for (const auto& [shard, what] : unreadable) {
-    info.skipped.push_back({info.shards[static_cast<size_t>(shard)],
-                            format("%lld scene(s) could not be read and were left out; the first, %s",
-                                   static_cast<long long>(what.first), what.second.c_str())});
-  }
+  for (auto& [shard, what] : unreadable.summaries()) info.skipped.push_back({std::move(shard), std::move(what)});
   for (int w = 1; w < workers; ++w) evaluators[0].merge(evaluators[static_cast<size_t>(w)]);
   EvaluationResult out = evaluators[0].result();
   if (out.generator.empty()) out.generator = o.generator;

@@ -17,6 +17,7 @@
 #include "interacttraj/core/version.h"
 #include "interacttraj/geometry/polyline.h"
 #include "interacttraj/io/shard.h"
+#include "interacttraj/io/unreadable_scenes.h"
 #include "interacttraj/scene/window.h"
 
 namespace itraj::mapgen {
@@ -237,8 +238,7 @@ LibraryBuildReport build_map_library(const std::vector<std::string>& inputs, con
       if (done) break;
       const io::ShardReader r(p);
       if (opt.progress) bar.set_status(fs::path(p).filename().string());
-      int64_t unreadable = 0;  // scenes of this shard that could not be read (skip)
-      std::string first_unreadable;
+      io::UnreadableScenes unreadable;  // scenes of this shard that could not be read (skip)
       for (int64_t i = 0; i < r.num_scenes(); ++i) {
         if (opt.max_maps >= 0 && rep.maps >= opt.max_maps) {
           done = true;
@@ -255,7 +255,7 @@ LibraryBuildReport build_map_library(const std::vector<std::string>& inputs, con
                       "build_map_library: cannot read %s scene %lld: %s (--on-bad-shard "
                       "skip builds the library from the rest)",
                       p.c_str(), static_cast<long long>(i), e.what());
-          if (unreadable++ == 0) first_unreadable = format("scene %lld: %s", static_cast<long long>(i), e.what());
+          unreadable.add(p, i, e.what());
           if (opt.progress) bar.add();
           continue;
         }
@@ -288,10 +288,7 @@ LibraryBuildReport build_map_library(const std::vector<std::string>& inputs, con
         ++rep.histogram[code.to_array()];
         if (opt.progress) bar.add();
       }
-      if (unreadable > 0) {
-        rep.skipped_shards.emplace_back(p, format("%lld scene(s) could not be read and were left out; the first, %s",
-                                                  static_cast<long long>(unreadable), first_unreadable.c_str()));
-      }
+      for (auto& s : unreadable.summaries()) rep.skipped_shards.push_back(std::move(s));
     }
     bar.finish();
     writer.close();

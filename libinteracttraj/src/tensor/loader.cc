@@ -204,15 +204,7 @@ void Loader::worker() {
       std::lock_guard<std::mutex> lock(mu_);
       stats_.build_s += seconds_since(t0);
       stats_.windows_skipped += static_cast<int64_t>(skipped.size() + bad.size());
-      for (SkippedItem& s : bad) {
-        auto it = std::find_if(stats_.bad_shards.begin(), stats_.bad_shards.end(),
-                               [&](const BadShard& b) { return b.file == s.file; });
-        if (it == stats_.bad_shards.end()) {
-          stats_.bad_shards.push_back({s.file, s.reason, 0});
-          it = std::prev(stats_.bad_shards.end());
-        }
-        ++it->windows_skipped;
-      }
+      for (const SkippedItem& s : bad) stats_.bad_shards.add(s.file, s.scene, s.reason);
       for (SkippedItem& s : skipped) {
         if (stats_.skipped.size() < kMaxSkippedListed) stats_.skipped.push_back(std::move(s));
       }

@@ -503,11 +503,7 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
   // What was left out, as of now (before every checkpoint and at the end).
   auto skipped_now = [&] {
     std::vector<tensor::SkippedItem> all = skipped_at_open;
-    for (const tensor::BadShard& b : loader.stats().bad_shards) {
-      all.push_back({b.file, -1,
-                     format("%lld window(s) could not be read, the first: %s",
-                            static_cast<long long>(b.windows_skipped), b.reason.c_str())});
-    }
+    for (auto& [file, what] : loader.stats().bad_shards.summaries("window")) all.push_back({file, -1, what});
     return all;
   };
   auto skipped_json = [](const std::vector<tensor::SkippedItem>& items) {

@@ -32,6 +32,7 @@
 #include "interacttraj/codes/code_book.h"
 #include "interacttraj/core/error.h"
 #include "interacttraj/io/shard.h"
+#include "interacttraj/io/unreadable_scenes.h"
 #include "interacttraj/tensor/batch.h"
 #include "interacttraj/tensor/sample.h"
 
@@ -55,13 +56,6 @@ class ShardReadError : public Error {
  private:
   std::string file_;
   int64_t scene_;
-};
-
-/// A shard with windows that could not be read during a run (with `skip_bad_shards`).
-struct BadShard {
-  std::string file;
-  std::string reason;           ///< the first failure
-  int64_t windows_skipped = 0;  ///< its windows left out so far (each epoch counts again)
 };
 
 /// Open shard readers of one thread (at most `capacity` files open at a time).
@@ -129,9 +123,10 @@ struct LoaderStats {
   int64_t windows = 0;               ///< windows in them
   int64_t windows_skipped = 0;       ///< all left out, bad-shard windows included
   std::vector<SkippedItem> skipped;  ///< the first 100 skipped windows
-  std::vector<BadShard> bad_shards;  ///< shards with unreadable windows, in order of discovery
-  double wait_s = 0.0;               ///< time next() spent waiting for a batch
-  double build_s = 0.0;              ///< worker time spent building batches (summed over workers)
+  /// Shards with unreadable windows: how many were left out (each epoch counts again) and the first.
+  io::UnreadableScenes bad_shards;
+  double wait_s = 0.0;   ///< time next() spent waiting for a batch
+  double build_s = 0.0;  ///< worker time spent building batches (summed over workers)
 };
 
 class Loader {
