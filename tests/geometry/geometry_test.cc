@@ -87,3 +87,21 @@ TEST(Polyline, ProjectionGivesArcLengthAndSide) {
   EXPECT_NEAR(pose.point.y, 5, 1e-12);
   EXPECT_FALSE(project_onto({{1, 1}}, {0, 0}).has_value());
 }
+
+TEST(Segments, PointSegmentDistance) {
+  EXPECT_EQ(point_segment_distance({5, 3}, {0, 0}, {10, 0}), 3.0);    // foot inside
+  EXPECT_EQ(point_segment_distance({13, 4}, {0, 0}, {10, 0}), 5.0);   // beyond b: to b
+  EXPECT_EQ(point_segment_distance({-3, -4}, {0, 0}, {10, 0}), 5.0);  // before a: to a
+  EXPECT_EQ(point_segment_distance({3, 4}, {0, 0}, {0, 0}), 5.0);     // a point
+}
+
+TEST(Segments, CrossOnlyProperly) {
+  EXPECT_TRUE(segments_cross({0, 0}, {10, 10}, {0, 10}, {10, 0}));   // an X
+  EXPECT_FALSE(segments_cross({0, 0}, {10, 0}, {5, 0}, {5, 5}));     // one ends on the other
+  EXPECT_FALSE(segments_cross({0, 0}, {10, 0}, {10, 0}, {20, 5}));   // a shared end point
+  EXPECT_FALSE(segments_cross({0, 0}, {10, 0}, {2, 0}, {8, 0}));     // collinear, overlapping
+  EXPECT_FALSE(segments_cross({0, 0}, {10, 0}, {11, -1}, {11, 1}));  // the line only
+  EXPECT_EQ(segment_distance({0, 0}, {10, 10}, {0, 10}, {10, 0}), 0.0);
+  EXPECT_EQ(segment_distance({0, 0}, {10, 0}, {0, 2}, {10, 2}), 2.0);   // parallel
+  EXPECT_EQ(segment_distance({0, 0}, {10, 0}, {13, 4}, {13, 9}), 5.0);  // end to end
+}

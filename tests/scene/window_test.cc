@@ -201,3 +201,37 @@ TEST(Validate, NamesTheInconsistency) {
     EXPECT_NE(std::string(e.what()).find("x.h5: agent 2"), std::string::npos) << e.what();
   }
 }
+
+TEST(InEgoFrame, MovesASourceSceneAndLeavesOneAlreadyThere) {
+  const Scene world = make_world();  // ego at (100, 200) heading north
+  Scene storage;
+  const Scene& moved = scene::in_ego_frame(world, &storage);
+  ASSERT_EQ(&moved, &storage);
+  EXPECT_EQ(moved.frame, scene::FrameKind::kEgoAtWindowStart);
+  const auto& e0 = moved.ego().states[0];
+  EXPECT_EQ(e0.x_m, 0.0);  // exactly, not within rounding
+  EXPECT_EQ(e0.y_m, 0.0);
+  EXPECT_EQ(e0.heading_rad, 0.0);
+  // Agent 1, 30 m straight ahead (north) of the ego: (30, 0) heading 0; lane 7 runs along +x.
+  EXPECT_NEAR(moved.agents[1].states[0].x_m, 30.0, 1e-9);
+  EXPECT_NEAR(moved.agents[1].states[0].y_m, 0.0, 1e-9);
+  EXPECT_NEAR(moved.agents[1].states[0].heading_rad, 0.0, 1e-12);
+  EXPECT_NEAR(moved.map.lanes[0].centerline.front().x, -50.0, 1e-9);
+  EXPECT_NEAR(moved.map.lanes[0].centerline.front().y, 0.0, 1e-9);
+  EXPECT_EQ(moved.agents.size(), world.agents.size());  // nothing cut: a frame change only
+
+  // Already in the ego frame: the same object back, storage untouched.
+  Scene again;
+  EXPECT_EQ(&scene::in_ego_frame(moved, &again), &moved);
+  EXPECT_TRUE(again.agents.empty());
+  // By value: the same numbers as the storage form.
+  const Scene by_value = scene::in_ego_frame(world);
+  EXPECT_EQ(by_value.agents[1].states[0].x_m, moved.agents[1].states[0].x_m);
+  EXPECT_EQ(by_value.frame, scene::FrameKind::kEgoAtWindowStart);
+
+  // An ego invalid at step 0 is left where it is (there is no pose to move to).
+  Scene invalid = world;
+  invalid.agents[static_cast<size_t>(invalid.ego_index)].states[0].valid = false;
+  Scene unused;
+  EXPECT_EQ(&scene::in_ego_frame(invalid, &unused), &invalid);
+}

@@ -73,12 +73,6 @@ inline int64_t floor_int(double v) {
   return static_cast<double>(i) > v ? i - 1 : i;
 }
 
-bool segments_intersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
-  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
-  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
-}
-
 // Segment k of pts against p, with the arithmetic of geometry::project_onto.
 struct SegmentFoot {
   Vec2 a, d;
@@ -447,7 +441,7 @@ void LaneIndex::find_junction_lanes() const {
   // s1 of lane i1 < lane i2 of s2.
   auto test = [&](size_t i1, const Seg& s1, size_t i2, const Seg& s2) {
     if (!overlap(s1.box, s2.box)) return;
-    if (!segments_intersect(s1.a, s1.b, s2.a, s2.b)) return;
+    if (!geometry::segments_cross(s1.a, s1.b, s2.a, s2.b)) return;
     const Vec2 d1 = s1.b - s1.a, d2 = s2.b - s2.a;
     const double sn = cross(d1, d2) / (d1.norm() * d2.norm());
     if (std::fabs(sn) < min_sin) return;

@@ -31,25 +31,8 @@ Vec2 unit(double a) { return {std::cos(a), std::sin(a)}; }
 
 using detail::end_direction;
 
-double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double l2 = ab.squared_norm();
-  double t = l2 > 0 ? dot(p - a, ab) / l2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return distance(p, a + ab * t);
-}
-
-bool segments_intersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
-  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
-  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
-}
-
-double segment_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  if (segments_intersect(a, b, c, d)) return 0.0;
-  return std::min({point_segment_distance(a, c, d), point_segment_distance(b, c, d), point_segment_distance(c, a, b),
-                   point_segment_distance(d, a, b)});
-}
+using geometry::point_segment_distance;
+using geometry::segment_distance;
 
 using geometry::Bounds;
 

@@ -14,6 +14,26 @@ double polyline_length(const std::vector<Vec2>& pts) {
   return len;
 }
 
+double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double l2 = ab.squared_norm();
+  double t = l2 > 0 ? dot(p - a, ab) / l2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return distance(p, a + ab * t);
+}
+
+bool segments_cross(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+}
+
+double segment_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  if (segments_cross(a, b, c, d)) return 0.0;
+  return std::min({point_segment_distance(a, c, d), point_segment_distance(b, c, d), point_segment_distance(c, a, b),
+                   point_segment_distance(d, a, b)});
+}
+
 std::vector<double> arc_lengths(const std::vector<Vec2>& pts) {
   std::vector<double> arc(pts.size(), 0.0);
   for (size_t i = 1; i < pts.size(); ++i) arc[i] = arc[i - 1] + distance(pts[i - 1], pts[i]);

@@ -98,18 +98,6 @@ std::string code_string(const MapCode& c) {
   return format("[%d, %d, %d, %d, %d, %d]", a[0], a[1], a[2], a[3], a[4], a[5]);
 }
 
-// The scene in its ego frame of step 0 (exactly at the origin heading +x), as Psi needs it.
-scene::Scene in_ego_frame(scene::Scene s) {
-  const scene::AgentState& e0 = s.ego().states.at(0);
-  if (e0.valid && (e0.x_m != 0.0 || e0.y_m != 0.0 || e0.heading_rad != 0.0)) {
-    s = scene::transform_scene(s, geometry::Transform2d::into_frame(e0.position(), e0.heading_rad));
-    scene::AgentState& z = s.agents[static_cast<size_t>(s.ego_index)].states[0];
-    z.x_m = z.y_m = z.heading_rad = 0.0;
-    s.frame = scene::FrameKind::kEgoAtWindowStart;
-  }
-  return s;
-}
-
 // The map-only scene stored in the library: the map, the ego's step-0 state, one step.
 scene::Scene map_only(const scene::Scene& w) {
   scene::Scene m;
@@ -265,7 +253,7 @@ LibraryBuildReport build_map_library(const std::vector<std::string>& inputs, con
           ITRAJ_CHECK(!w.agents.empty() && w.ego_index >= 0 && w.ego_index < static_cast<int32_t>(w.agents.size()) &&
                           !w.ego().states.empty() && w.ego().states[0].valid,
                       "the ego is not valid at step 0");
-          w = in_ego_frame(std::move(w));
+          w = scene::in_ego_frame(std::move(w));
           code = codes::extract_map_code(w, opt.codes, &an);
         } catch (const Error& e) {
           ++rep.skipped;
@@ -447,7 +435,7 @@ RetrievedMap MapLibrary::retrieve(int64_t i, const MapCode& want, const MapCodeW
   ITRAJ_CHECK(i >= 0 && i < size(), "map library '%s': map %lld is out of range [0, %lld)", impl_->path.c_str(),
               static_cast<long long>(i), static_cast<long long>(size()));
   const CodeOptions& o = impl_->options;
-  scene::Scene s = in_ego_frame(impl_->reader->read(i));
+  scene::Scene s = scene::in_ego_frame(impl_->reader->read(i));
   codes::MapAnalysis an;
   const MapCode stored = codes::extract_map_code(s, o, &an);
   RetrievedMap out;

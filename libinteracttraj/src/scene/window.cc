@@ -268,4 +268,20 @@ std::vector<Scene> make_windows(const Scene& source, const WindowOptions& option
   return out;
 }
 
+const Scene& in_ego_frame(const Scene& s, Scene* storage) {
+  const AgentState& e0 = s.ego().states.at(0);
+  if (!e0.valid || (e0.x_m == 0.0 && e0.y_m == 0.0 && e0.heading_rad == 0.0)) return s;
+  *storage = transform_scene(s, Transform2d::into_frame(e0.position(), e0.heading_rad));
+  AgentState& z = storage->agents[static_cast<size_t>(storage->ego_index)].states[0];
+  z.x_m = z.y_m = z.heading_rad = 0.0;
+  storage->frame = FrameKind::kEgoAtWindowStart;
+  return *storage;
+}
+
+Scene in_ego_frame(Scene s) {
+  Scene storage;
+  if (&in_ego_frame(s, &storage) == &storage) return storage;
+  return s;
+}
+
 }  // namespace itraj::scene

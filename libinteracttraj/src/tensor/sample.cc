@@ -13,6 +13,7 @@
 
 namespace itraj::tensor {
 
+using geometry::point_segment_distance;
 using geometry::Vec2;
 
 void SampleOptions::validate() const {
@@ -49,31 +50,12 @@ std::string sample_id(const scene::Scene& w) {
   return w.provenance.scenario_id + "@" + std::to_string(w.provenance.window_start);
 }
 
-// The scene moved into the ego frame of step 0 when it is not there already.
-const scene::Scene& in_ego_frame(const scene::Scene& s, scene::Scene* storage) {
-  const scene::AgentState& e0 = s.ego().states.at(0);
-  if (!e0.valid || (e0.x_m == 0.0 && e0.y_m == 0.0 && e0.heading_rad == 0.0)) return s;
-  *storage = scene::transform_scene(s, geometry::Transform2d::into_frame(e0.position(), e0.heading_rad));
-  scene::AgentState& z = storage->agents[static_cast<size_t>(storage->ego_index)].states[0];
-  z.x_m = z.y_m = z.heading_rad = 0.0;
-  storage->frame = scene::FrameKind::kEgoAtWindowStart;
-  return *storage;
-}
-
-double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double l2 = ab.squared_norm();
-  double t = l2 > 0 ? geometry::dot(p - a, ab) / l2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return (p - (a + ab * t)).norm();
-}
-
 }  // namespace
 
 void build_segments(const scene::Scene& window_in, const SampleOptions& options, WindowSample* out) {
   options.validate();
   scene::Scene storage;
-  const scene::Scene& w = in_ego_frame(window_in, &storage);
+  const scene::Scene& w = scene::in_ego_frame(window_in, &storage);
   std::unordered_map<int64_t, int> signal_of_lane;
   if (!w.signals.empty()) {
     for (const scene::SignalLaneState& s : w.signals.front()) signal_of_lane[s.lane_id] = signal_class(s.state);
@@ -132,7 +114,7 @@ WindowSample build_sample(const scene::Scene& window_in, const codes::ExtractedC
               "train a model for this length)",
               s.scenario_id.c_str(), options.num_steps, window_in.num_steps);
   scene::Scene storage;
-  const scene::Scene& w = in_ego_frame(window_in, &storage);
+  const scene::Scene& w = scene::in_ego_frame(window_in, &storage);
   build_segments(w, options, &s);
   ITRAJ_CHECK(s.num_segments > 0,
               "window %s: no lane segment within %g m of the ego (nothing to place "

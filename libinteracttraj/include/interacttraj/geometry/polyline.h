@@ -19,6 +19,17 @@ namespace itraj::geometry {
 /// no points. The one arc-length table of the library (MeasuredPolyline, Psi's lane index).
 [[nodiscard]] std::vector<double> arc_lengths(const std::vector<Vec2>& pts);
 
+/// Distance from p to the segment [a, b] (to a when a == b).
+[[nodiscard]] double point_segment_distance(Vec2 p, Vec2 a, Vec2 b);
+
+/// Do the segments [a, b] and [c, d] cross properly (each one's ends strictly on both sides of
+/// the other's line; touching, collinear and shared end points do not count)?
+[[nodiscard]] bool segments_cross(Vec2 a, Vec2 b, Vec2 c, Vec2 d);
+
+/// Distance between the segments [a, b] and [c, d]: 0 when they cross properly, else the least
+/// distance from an end of one to the other.
+[[nodiscard]] double segment_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d);
+
 /// Where a point projects onto a polyline.
 struct PolylineProjection {
   double distance_m = 0.0;    ///< Euclidean distance from the point to the polyline.

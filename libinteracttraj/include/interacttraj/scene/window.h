@@ -50,4 +50,12 @@ struct WindowOptions {
 /// signal stop points). Exposed for tests and for readers.
 [[nodiscard]] Scene transform_scene(const Scene& scene, const geometry::Transform2d& tf);
 
+/// The scene in the ego's frame of step 0 (FrameKind::kEgoAtWindowStart: the ego's step-0 box
+/// centre at the origin heading +x, that pose set to exactly 0), as Psi and the decoder's samples
+/// need it: `s` itself when its ego's step-0 pose is already exactly 0 or is not valid, else the
+/// transformed copy, written to *storage. Throws when the ego has no states.
+[[nodiscard]] const Scene& in_ego_frame(const Scene& s, Scene* storage);
+/// The same, by value.
+[[nodiscard]] Scene in_ego_frame(Scene s);
+
 }  // namespace itraj::scene
