@@ -19,6 +19,7 @@
 #include "interacttraj/core/error.h"
 #include "interacttraj/viz/plot.h"
 #include "interacttraj/viz/render.h"
+#include "decoded_image.h"
 #include "test_util/paths.h"
 
 namespace itraj::viz {
@@ -27,20 +28,9 @@ namespace {
 constexpr Rgb kBlue{0x1F, 0x77, 0xB4};
 constexpr Rgb kOrange{0xFF, 0x7F, 0x0E};
 
-struct ImageFree {
-  void operator()(gdImagePtr p) const { gdImageDestroy(p); }
-};
-using Image = std::unique_ptr<gdImageStruct, ImageFree>;
-
-Image decode_png(const std::vector<uint8_t>& bytes) {
-  return Image(gdImageCreateFromPngPtr(static_cast<int>(bytes.size()), const_cast<uint8_t*>(bytes.data())));
-}
-
-Rgb pixel(const Image& im, int x, int y) {
-  const int c = gdImageGetTrueColorPixel(im.get(), x, y);
-  return {static_cast<uint8_t>(gdTrueColorGetRed(c)), static_cast<uint8_t>(gdTrueColorGetGreen(c)),
-          static_cast<uint8_t>(gdTrueColorGetBlue(c))};
-}
+using test::decode_png;
+using test::Image;
+using test::pixel;
 
 bool near(Rgb a, Rgb b, int tol = 3) {
   return std::abs(a.r - b.r) <= tol && std::abs(a.g - b.g) <= tol && std::abs(a.b - b.b) <= tol;

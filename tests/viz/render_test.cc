@@ -18,6 +18,7 @@
 #include "interacttraj/core/error.h"
 #include "interacttraj/geometry/vec2.h"
 #include "interacttraj/viz/render.h"
+#include "decoded_image.h"
 #include "test_util/paths.h"
 #include "test_util/scene_builder.h"
 
@@ -28,23 +29,10 @@ using scene::AgentType;
 using scene::Scene;
 using test::SceneBuilder;
 
-struct ImageFree {
-  void operator()(gdImagePtr p) const { gdImageDestroy(p); }
-};
-using Image = std::unique_ptr<gdImageStruct, ImageFree>;
-
-Image decode_png(const std::vector<uint8_t>& bytes) {
-  return Image(gdImageCreateFromPngPtr(static_cast<int>(bytes.size()), const_cast<uint8_t*>(bytes.data())));
-}
-Image decode_gif(const std::vector<uint8_t>& bytes) {
-  return Image(gdImageCreateFromGifPtr(static_cast<int>(bytes.size()), const_cast<uint8_t*>(bytes.data())));
-}
-
-Rgb pixel(const Image& im, int x, int y) {
-  const int c = gdImageGetTrueColorPixel(im.get(), x, y);
-  return {static_cast<uint8_t>(gdTrueColorGetRed(c)), static_cast<uint8_t>(gdTrueColorGetGreen(c)),
-          static_cast<uint8_t>(gdTrueColorGetBlue(c))};
-}
+using test::decode_gif;
+using test::decode_png;
+using test::Image;
+using test::pixel;
 
 int max_channel_diff(Rgb a, Rgb b) { return std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)}); }
 
