@@ -1,24 +1,10 @@
 # Installs the build tree into a scratch prefix, builds examples/codes_to_scene against it with
 # find_package(interacttraj) (the LibTorch layers included), runs it with the shipped model on a
 # codes file, and checks the scene.json it wrote with the project's own reader (SCENE_CHECK).
-set(prefix ${BINARY_DIR}/Testing/install-prefix-example)
+include(${CMAKE_CURRENT_LIST_DIR}/install_and_build.cmake)
 set(ebuild ${BINARY_DIR}/Testing/install-example)
-file(REMOVE_RECURSE ${prefix} ${ebuild})
-execute_process(COMMAND ${CMAKE_COMMAND} --install ${BINARY_DIR} --prefix ${prefix}
-                RESULT_VARIABLE rc OUTPUT_QUIET)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "cmake --install failed: ${rc}")
-endif()
-execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/codes_to_scene -B ${ebuild}
-                        -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
-                RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "configuring examples/codes_to_scene against ${prefix} failed: ${rc}")
-endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build ${ebuild} RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "building examples/codes_to_scene failed: ${rc}")
-endif()
+itraj_install_and_build(${BINARY_DIR}/Testing/install-prefix-example ${ebuild} ${SOURCE_DIR}/examples/codes_to_scene
+                        "examples/codes_to_scene")
 set(out_json ${ebuild}/scene.json)
 execute_process(COMMAND ${ebuild}/codes_to_scene ${SOURCE_DIR}/data/models/default
                         ${SOURCE_DIR}/examples/codes_to_scene/request.txt ${out_json}
