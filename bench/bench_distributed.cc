@@ -12,8 +12,6 @@
 //
 //   build/bin/bench_distributed [--steps 20] [--log-every 5] [--batch 32] [--rounds 2]
 //        [--data DIR] [--windows 512] [--keep DIR]
-#include <netinet/in.h>
-#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -32,6 +30,7 @@
 #include "interacttraj/config/train_config.h"
 #include "interacttraj/model/decoder.h"
 #include "interacttraj/train/trainer.h"
+#include "test_util/process.h"
 #include "test_util/synthetic_windows.h"
 
 namespace fs = std::filesystem;
@@ -39,42 +38,13 @@ namespace fs = std::filesystem;
 namespace {
 
 int free_port() {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) return 29500;
-  socklen_t len = sizeof a;
-  getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-  close(fd);
-  return ntohs(a.sin_port);
+  const int p = test::free_loopback_port();
+  return p > 0 ? p : 29500;
 }
 
 pid_t spawn(const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
             const std::string& log) {
-  // Everything is built before fork(): the child of a multi-threaded process may only exec.
-  std::string cmd = "exec " + std::string(ITRAJ_TRAIN_BIN);
-  for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " > '" + log + "' 2>&1";
-  std::vector<std::string> vars;
-  for (char** e = environ; *e != nullptr; ++e) {
-    const std::string v(*e);
-    const std::string name = v.substr(0, v.find('='));
-    if (name == "RANK" || name == "WORLD_SIZE" || name == "LOCAL_RANK" || name == "MASTER_ADDR" ||
-        name == "MASTER_PORT" || env.count(name)) {
-      continue;
-    }
-    vars.push_back(v);
-  }
-  for (const auto& [k, v] : env) vars.push_back(k + "=" + v);
-  std::vector<char*> envp;
-  for (auto& v : vars) envp.push_back(v.data());
-  envp.push_back(nullptr);
-  const char* argv[] = {"sh", "-c", cmd.c_str(), nullptr};
-  const pid_t pid = fork();
-  if (pid != 0) return pid;
-  execve("/bin/sh", const_cast<char* const*>(argv), envp.data());
-  _exit(127);
+  return test::spawn(ITRAJ_TRAIN_BIN, args, env, log);
 }
 
 int wait_status(pid_t p) {

@@ -6,7 +6,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 find_package(SQLite3 REQUIRED)  # test_util/nuplan_fixture.cc writes synthetic nuPlan files
-add_library(itraj_test_util STATIC test_util/scene_builder.cc test_util/paths.cc test_util/nuplan_fixture.cc)
+add_library(itraj_test_util STATIC test_util/scene_builder.cc test_util/paths.cc test_util/nuplan_fixture.cc
+                                   test_util/process.cc)
 target_include_directories(itraj_test_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(itraj_test_util PRIVATE ITRAJ_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    ITRAJ_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}")

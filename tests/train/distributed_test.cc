@@ -3,9 +3,7 @@
 // mid-run, a rank that never arrives. Ranks are separate `train` processes on 127.0.0.1 with a
 // port chosen at test time.
 #include <gtest/gtest.h>
-#include <netinet/in.h>
 #include <signal.h>
-#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,6 +21,7 @@
 #include "interacttraj/train/distributed.h"
 #include "interacttraj/train/trainer.h"
 #include "test_util/paths.h"
+#include "test_util/process.h"
 #include "test_util/synthetic_windows.h"
 
 namespace itraj::train {
@@ -142,46 +141,15 @@ TEST(GradientAverager, PacksParametersInReverseIntoBucketsOfTheGivenSize) {
 // ---- processes ----------------------------------------------------------------------------------
 
 int free_port() {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = 0;
-  EXPECT_EQ(bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
-  socklen_t len = sizeof a;
-  getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-  close(fd);
-  return ntohs(a.sin_port);
+  const int p = test::free_loopback_port();
+  EXPECT_GT(p, 0) << "no loopback socket could be bound";
+  return p;
 }
 
 // Starts `train args...` with the launcher variables (an empty value unsets it), output to `log`.
 pid_t spawn_train(const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
                   const std::string& log) {
-  // Everything is built before fork(): the child of a multi-threaded process may only exec.
-  std::string cmd = "exec " + std::string(ITRAJ_TRAIN_BIN);
-  for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " > '" + log + "' 2>&1";
-  std::vector<std::string> vars;
-  for (char** e = environ; *e != nullptr; ++e) {
-    const std::string v(*e);
-    const std::string name = v.substr(0, v.find('='));
-    if (name == "RANK" || name == "WORLD_SIZE" || name == "LOCAL_RANK" || name == "MASTER_ADDR" ||
-        name == "MASTER_PORT" || env.count(name)) {
-      continue;
-    }
-    vars.push_back(v);
-  }
-  for (const auto& [k, v] : env) {
-    if (!v.empty()) vars.push_back(k + "=" + v);
-  }
-  std::vector<char*> envp;
-  for (auto& v : vars) envp.push_back(v.data());
-  envp.push_back(nullptr);
-  const char* argv[] = {"sh", "-c", cmd.c_str(), nullptr};
-  const pid_t pid = fork();
-  if (pid != 0) return pid;
-  execve("/bin/sh", const_cast<char* const*>(argv), envp.data());
-  _exit(127);
+  return test::spawn(ITRAJ_TRAIN_BIN, args, env, log);
 }
 
 // Waits for pid up to `limit`; returns the exit status (-signal when killed, -1000 on timeout,
