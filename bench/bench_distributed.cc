@@ -38,13 +38,13 @@ namespace fs = std::filesystem;
 namespace {
 
 int free_port() {
-  const int p = test::free_loopback_port();
+  const int p = itraj::test::free_loopback_port();
   return p > 0 ? p : 29500;
 }
 
 pid_t spawn(const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
             const std::string& log) {
-  return test::spawn(ITRAJ_TRAIN_BIN, args, env, log);
+  return itraj::test::spawn(ITRAJ_TRAIN_BIN, args, env, log);
 }
 
 int wait_status(pid_t p) {
