@@ -81,16 +81,20 @@ struct Entity {
   bool proceeds_after = false;                                 ///< "waits ..., then goes"
   bool returns_to_lane = false;                                ///< "... and returns to its lane" / "cuts back in"
   bool at_intersection = false;                                ///< its action happens at the intersection
-  int side_hint = 0;               ///< "one on each side": +1 left / -1 right for this member of a group
-  bool in_group_with_ego = false;  ///< "four cars, including ours"
+  int side_hint = 0;                ///< "one on each side": +1 left / -1 right for this member of a group
+  bool in_group_with_ego = false;   ///< "four cars, including ours"
+  int ramp_side = 0;                ///< on a ramp on that side ("on the on-ramp on the right": -1)
+  bool on_ramp = false;             ///< on a ramp whose side the text has not given (yet)
+  bool copies_lane_change = false;  ///< "follows us into the new lane": the followed vehicle's lane change too
 };
 
 struct InteractionMention {
   Interaction kind;
   int actor = kEgo;
-  int other = -1;       ///< -1: none named (the planner picks, normally the ego)
-  int side = 0;         ///< +1 left / -1 right when the text says ("overtakes on the left")
-  bool behind = false;  ///< "merges behind"
+  int other = -1;          ///< -1: none named (the planner picks, normally the ego)
+  int side = 0;            ///< +1 left / -1 right when the text says ("overtakes on the left")
+  bool behind = false;     ///< "merges behind"
+  bool onto_road = false;  ///< "joins the motorway": from a ramp (its side: the actor's, else the scene's, else right)
   std::string phrase;
 };
 
@@ -111,6 +115,7 @@ struct MapRequest {
   int ramp_side = 0;                  ///< "joining from a slip road on the left": +1 / -1
   bool ego_red_light = false;         ///< "our light is red"
   bool ego_lane_side_stated = false;  ///< "we're in the left lane": at least two lanes
+  bool ego_at_line = false;           ///< "first in line", "at the stop line": the ego waits right at the junction
 };
 
 struct Description {

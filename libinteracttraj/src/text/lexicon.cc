@@ -169,6 +169,15 @@ struct Lemmas {
     verb("swing", {"swung"});
     verb("duck");
     verb("nip", {}, true);
+    verb("tail");
+    verb("carry", {"carries", "carried"});
+    verb("dart");
+    verb("dive", {"dove"});
+    verb("barge");
+    verb("lurch");
+    verb("jump");
+    verb("slip", {}, true);
+    verb("surround");
     // Nouns.
     for (const char* n :
          {"car",     "vehicle",   "truck",     "van",        "suv",          "sedan",       "motorcycle", "motorbike",
@@ -478,7 +487,8 @@ bool is_filler(const std::string& w) {
       "complete",    "again",    "follow",      "ahead",        "direction",  "lane",        "side",
       "end",         "lead",     "like",        "same",         "area",       "stuck",       "roadway",
       "carriageway", "keep",     "going",       "signal",       "route",      "path",        "way",
-      "lanes",       "front",    "accordingly", "speeds",       "positions"};
+      "lanes",       "front",    "accordingly", "speeds",       "positions",  "else",        "nobody",
+      "alone",       "everyone", "everybody",   "nothing"};
   return k.count(w) > 0;
 }
 
@@ -516,13 +526,31 @@ bool all_letters(const std::string& w) {
 
 std::vector<std::string> correct_spelling(std::vector<Token>& tokens, const std::vector<std::string>& known) {
   const Lemmas& L = lemmas();
+  std::vector<std::string> out;
+  // Short typos and informal spellings the edit distance cannot place (too short, or several words).
+  static const std::unordered_map<std::string, std::string> kShortForms = {
+      {"teh", "the"},        {"hte", "the"},       {"adn", "and"},          {"n", "and"},
+      {"im", "i am"},        {"ive", "i have"},    {"lft", "left"},         {"rght", "right"},
+      {"rigt", "right"},     {"lite", "light"},    {"lites", "lights"},     {"thru", "through"},
+      {"gonna", "going to"}, {"wanna", "want to"}, {"dont", "do not"},      {"doesnt", "does not"},
+      {"cant", "can not"},   {"isnt", "is not"},   {"infront", "in front"}, {"aint", "is not"},
+      {"b4", "before"}};
+  for (size_t i = 0; i < tokens.size(); ++i) {
+    if (tokens[i].kind != TokenKind::kWord) continue;
+    auto it = kShortForms.find(tokens[i].text);
+    if (it == kShortForms.end()) continue;
+    out.push_back("'" + tokens[i].text + "' read as '" + it->second + "'");
+    std::vector<Token> repl = tokenize(it->second);
+    tokens.erase(tokens.begin() + static_cast<long>(i));
+    tokens.insert(tokens.begin() + static_cast<long>(i), repl.begin(), repl.end());
+    i += repl.size() - 1;
+  }
   std::unordered_set<std::string> dict(known.begin(), known.end());
   for (const auto& [form, lemma] : L.form_to_lemma) dict.insert(form);
   auto is_known = [&](const Token& t) {
     return dict.count(t.text) || is_filler(t.lemma) || is_vehicle_noun(t.lemma) || is_non_vehicle_noun(t.lemma) ||
            is_descriptive_adjective(t.lemma) || number_word(t.text) >= 0 || ordinal_word(t.text) > 0;
   };
-  std::vector<std::string> out;
   for (Token& t : tokens) {
     if (t.kind != TokenKind::kWord || t.text.size() < 5 || !all_letters(t.text) || is_known(t)) continue;
     const int cap = t.text.size() >= 7 ? 2 : 1;

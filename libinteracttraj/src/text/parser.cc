@@ -137,10 +137,13 @@ void tidy(Clause& c) {
     }
   }
   for (size_t k = 0; k + 1 < it.size(); ++k) {
-    if (is_ev(k, Ev::kMapIntersection) && is_ev(k + 1, Ev::kRel) && static_cast<Rel>(it[k + 1].e.ival) == Rel::kAhead &&
-        !it[k + 1].e.wants_object) {
+    if (is_ev(k, Ev::kMapIntersection) && is_ev(k + 1, Ev::kRel) && static_cast<Rel>(it[k + 1].e.ival) == Rel::kAhead) {
+      // "the junction is 10 m ahead (of me)": the ego's distance to it.
+      const bool of_ego = it[k + 1].e.wants_object && it[k + 1].e.distance_m && k + 2 < it.size() &&
+                          it[k + 2].type == ItemType::kMention && it[k + 2].m.pron == Pron::kEgo;
+      if (it[k + 1].e.wants_object && !of_ego) continue;
       if (it[k + 1].e.distance_m) it[k].e.distance_m = it[k + 1].e.distance_m;
-      it.erase(it.begin() + static_cast<long>(k + 1));
+      it.erase(it.begin() + static_cast<long>(k + 1), it.begin() + static_cast<long>(k + (of_ego ? 3 : 2)));
     }
   }
   // "30 m ahead on the left": one diagonal placement.
@@ -173,6 +176,19 @@ void tidy(Clause& c) {
     if (r == Rel::kBehind) it[k].e.merge_behind = true;
     it[k].e.phrase += " " + it[k + 1].e.phrase;
     it.erase(it.begin() + static_cast<long>(k + 1));
+  }
+  // "merges into the ego's lane behind it": the vehicle merged next to is the one just named.
+  for (size_t k = 0; k + 3 < it.size(); ++k) {
+    if (!is_ev(k, Ev::kInteraction) || static_cast<Interaction>(it[k].e.ival) != Interaction::kMerge) continue;
+    if (it[k + 1].type != ItemType::kMention || !is_ev(k + 2, Ev::kRel) || !it[k + 2].e.wants_object ||
+        it[k + 3].type != ItemType::kMention || it[k + 3].m.pron != Pron::kIt) {
+      continue;
+    }
+    const Rel r = static_cast<Rel>(it[k + 2].e.ival);
+    if (r != Rel::kAhead && r != Rel::kBehind) continue;
+    if (r == Rel::kBehind) it[k].e.merge_behind = true;
+    it[k].e.phrase += " " + it[k + 2].e.phrase;
+    it.erase(it.begin() + static_cast<long>(k + 2), it.begin() + static_cast<long>(k + 4));
   }
   // "turns into a side street on its left": the side of the turn.
   for (size_t k = 0; k + 1 < it.size(); ++k) {
@@ -282,8 +298,11 @@ class Attacher {
       for (const Item& it : clauses_[ci].items) {
         if (it.type != ItemType::kMention) continue;
         if (it.m.pron == Pron::kEgo || it.m.number == 1) d_.ego_named = true;
-        if (it.m.pron == Pron::kEgo && it.m.phrase.find("ego") == std::string::npos &&
-            it.m.phrase.find("self") == std::string::npos && it.m.phrase.find("autonomous") == std::string::npos) {
+        // "we", "I", "us": the text speaks as the ego ("our car", "our AV" are names like "the ego").
+        const std::string first = it.m.phrase.substr(0, it.m.phrase.find(' '));
+        if (it.m.pron == Pron::kEgo &&
+            (first == "we" || first == "us" || first == "i" || first == "me" || first == "ours" || first == "mine" ||
+             first == "myself" || first == "ourselves" || first == "both")) {
           first_person_ego_ = true;
         }
       }
@@ -312,6 +331,11 @@ class Attacher {
   bool ego_candidate(const Mention& m, const Clause& c, size_t idx) const {
     if (!ego_candidate_open_ || m.pron != Pron::kNone || m.plural || m.count > 1 || m.existential) return false;
     if (m.number > 1) return false;
+    // "A van and a truck approach ...": a joined subject of new vehicles is not the ego and another.
+    if (idx + 2 < c.items.size() && c.items[idx + 1].type == ItemType::kAnd &&
+        c.items[idx + 2].type == ItemType::kMention && c.items[idx + 2].m.pron == Pron::kNone) {
+      return false;
+    }
     for (const Event& e : m.modifiers) {
       if (e.kind == Ev::kRel || e.kind == Ev::kHeading || e.kind == Ev::kInteraction) return false;
     }
@@ -364,6 +388,9 @@ class Attacher {
         }
         return {kEgo};
       }
+      case Pron::kAll:
+        for (size_t e = 0; e < d_.entities.size(); ++e) out.push_back(static_cast<int>(e));
+        return out;
       case Pron::kThey:
         if (!last_group_.empty()) return last_group_;
         for (size_t e = 1; e < d_.entities.size(); ++e) out.push_back(static_cast<int>(e));
@@ -474,6 +501,42 @@ class Attacher {
 
   std::vector<int> last_subject_single_;
 
+  /// Is the mention at item k followed by a verb of its own (a manoeuvre, interaction, trend or stop)?
+  /// Only for "it", "they" and a new vehicle ("the ego to pass" after "waits for" is an object).
+  static bool acts_next(const Clause& c, size_t k) {
+    const Mention& m = c.items[k].m;
+    if (!(m.pron == Pron::kIt || m.pron == Pron::kThey || (m.indefinite && m.pron == Pron::kNone))) return false;
+    if (k + 1 >= c.items.size() || c.items[k + 1].type != ItemType::kEvent) return false;
+    const Ev kind = c.items[k + 1].e.kind;
+    return kind == Ev::kManeuver || kind == Ev::kInteraction || kind == Ev::kTrend || kind == Ev::kStopVerb;
+  }
+
+  /// "a car on each side", "every vehicle around us - four of them": the vehicles `ents` name are
+  /// `n`; copies of the last one are added (the ego is never copied).
+  std::vector<int> grow_group(std::vector<int> ents, int n) {
+    if (ents.empty() || ents.back() == kEgo || static_cast<int>(ents.size()) >= n || n > 32) return ents;
+    int group = d_.entities[static_cast<size_t>(ents.back())].group;
+    if (group < 0) group = next_group_++;
+    for (size_t r = 0; r < ents.size(); ++r) {
+      Entity& x = d_.entities[static_cast<size_t>(ents[r])];
+      x.group = group;
+      x.group_rank = static_cast<int>(r);
+    }
+    const Entity src = d_.entities[static_cast<size_t>(ents.back())];
+    d_.notes.push_back(format("'%s' read as %d vehicles", src.label.c_str(), n));
+    while (static_cast<int>(ents.size()) < n) {
+      Entity x = src;
+      x.number = 0;
+      x.group_rank = static_cast<int>(ents.size());
+      x.label = format("%s %d of '%s'", src.noun.c_str(), x.group_rank + 1, src.label.c_str());
+      d_.entities.push_back(x);
+      ents.push_back(static_cast<int>(d_.entities.size()) - 1);
+      touch(ents.back());
+    }
+    last_group_ = ents;
+    return ents;
+  }
+
   void apply(const Event& e, const std::vector<int>& targets, const std::vector<int>& object, bool& negate,
              const std::vector<int>& subject) {
     auto ents = [&](int i) -> Entity& { return d_.entities[static_cast<size_t>(i)]; };
@@ -483,7 +546,10 @@ class Attacher {
         d_.map.intersection = true;
         if (e.ival) d_.map.arms = e.ival;
         if (e.distance_m) d_.map.intersection_distance_m = e.distance_m;
-        for (int t : targets) ents(t).at_intersection = true;
+        for (int t : targets) {
+          ents(t).at_intersection = true;
+          if (e.mode == 1 && t == kEgo) d_.map.ego_at_line = true;  // "at the stop line"
+        }
         return;
       case Ev::kMapNoIntersection:
         d_.map.no_intersection = true;
@@ -533,8 +599,16 @@ class Attacher {
         unsupported(e);
         return;
       case Ev::kEachSide:
-        // "two cars, one on each side": alternate sides within the group.
-        for (size_t r = 0; r < targets.size(); ++r) ents(targets[r]).side_hint = r % 2 == 0 ? +1 : -1;
+        // "two cars, one on each side": alternate sides within the group ("a car on each side of us": beside).
+        for (size_t r = 0; r < targets.size(); ++r) {
+          Entity& x = ents(targets[r]);
+          x.side_hint = r % 2 == 0 ? +1 : -1;
+          if (e.mode == 1 && e.phrase.rfind("from", 0) != 0 && x.rel == Rel::kNone && x.heading == Heading::kUnknown &&
+              targets[r] != kEgo) {
+            x.rel = Rel::kBeside;
+            x.ref = kEgo;
+          }
+        }
         return;
       case Ev::kEgoRed:
         d_.map.ego_red_light = true;
@@ -546,9 +620,14 @@ class Attacher {
         return;
       case Ev::kRampSide:
         d_.map.ramp_side = e.ival;
+        for (int t : targets) ents(t).ramp_side = e.ival;
         return;
       case Ev::kSameAction: {
-        // "so do I", "... too": the previous clause's action.
+        if (e.mode == 1) {  // "follows us into the new lane": the followed vehicle's lane change too
+          for (int t : targets) ents(t).copies_lane_change = true;
+          return;
+        }
+        // "so do I", "... too", "does the same": the previous subject's action.
         if (prev_clause_subject_.empty()) return;
         const Entity src = ents(prev_clause_subject_.front());
         for (int t : targets) {
@@ -655,6 +734,7 @@ class Attacher {
           break;
         case Ev::kRel: {
           const Rel r = static_cast<Rel>(e.ival);
+          if (r == Rel::kNone) break;  // "around us": near, no side (the planner places it)
           const int ref = obj >= 0 ? obj : (have_ref_ >= 0 ? have_ref_ : kEgo);
           if (t == ref) break;
           if (e.mode == kRelFinal) {  // "ends up in front of it": not where it starts
@@ -758,6 +838,8 @@ class Attacher {
           break;
         case Ev::kSideFrom:
           a.side_from = e.ival;
+          if (e.mode == 2) a.on_ramp = true;
+          if (e.mode == 1 || (a.on_ramp && e.mode == 0)) a.ramp_side = e.ival;  // on a ramp on that side
           break;
         case Ev::kCompass:
           a.compass_rad = e.dval;
@@ -778,7 +860,10 @@ class Attacher {
           // "merges left into ...": the direction of the move; for another vehicle the side it comes
           // from is the other one.
           if (e.mode == 20 || e.mode == 21) im.side = (e.mode == 20 ? 1 : -1) * (t == kEgo || e.passive ? 1 : -1);
-          if (e.mode == 2) im.side = -1;  // merging onto a road from its right
+          if (e.mode == 2) {  // merging onto a road: from the side of its ramp (default: the right)
+            im.onto_road = true;
+            im.side = a.ramp_side != 0 ? a.ramp_side : a.side_from != 0 ? a.side_from : -1;
+          }
           if (e.passive) {
             for (int o : object) {
               InteractionMention p = im;
@@ -799,7 +884,7 @@ class Attacher {
             } else {
               d_.interactions.push_back(im);
             }
-            if (e.mode == 2 && im.kind == Interaction::kMerge) a.side_from = -1;
+            if (e.mode == 2 && im.kind == Interaction::kMerge && a.side_from == 0) a.side_from = im.side;
           }
           if (im.kind == Interaction::kCross && t != kEgo && a.heading == Heading::kUnknown)
             a.heading = Heading::kCrossing;
@@ -903,7 +988,8 @@ class Attacher {
           const bool placed = k + 1 < n && c.items[k + 1].type == ItemType::kEvent &&
                               (c.items[k + 1].e.kind == Ev::kRel || c.items[k + 1].e.kind == Ev::kLane ||
                                c.items[k + 1].e.kind == Ev::kDistance || c.items[k + 1].e.kind == Ev::kInteraction ||
-                               c.items[k + 1].e.kind == Ev::kManeuver || c.items[k + 1].e.kind == Ev::kStopVerb);
+                               c.items[k + 1].e.kind == Ev::kManeuver || c.items[k + 1].e.kind == Ev::kStopVerb ||
+                               c.items[k + 1].e.kind == Ev::kClose || c.items[k + 1].e.kind == Ev::kFar);
           if (!placed || it.m.total_hint) {
             // "three other vehicles": three besides the ego.
             const int total = it.m.count + (it.m.other ? 1 : 0);
@@ -938,8 +1024,10 @@ class Attacher {
             if (std::find(subject.begin(), subject.end(), e) == subject.end()) subject.push_back(e);
         } else if (have_mode) {
           // "the ego has a truck behind it": placements that follow refer to the truck.
-        } else if (!any_event || joined) {
-          // "... and a truck on the right merges": a new subject.
+        } else if (!any_event || joined || (!after_yield && acts_next(c, k))) {
+          // "... and a truck on the right merges": a new subject ("... does the same": the old one's action);
+          // also with no "and" ("when we change lanes it follows us": a run-on clause).
+          if (any_event) prev_clause_subject_ = subject;
           subject = ents;
           any_event = false;
         }
@@ -957,6 +1045,27 @@ class Attacher {
       }
       if (e.kind == Ev::kGroupMark) {
         if (chain.size() > 1) subject = chain;  // "X and Y both wait"
+        continue;
+      }
+      if (e.kind == Ev::kGroupCount || (e.kind == Ev::kEachSide && e.mode == 1 && last_mention.size() == 1)) {
+        // "- four of them -", "a car on each side of it": the mention before is that many.
+        std::vector<int> before = last_mention;
+        if (before.size() == 1 && before[0] == kEgo) before = subject;  // "every car around us - three of them"
+        const std::vector<int> grown = grow_group(before, e.kind == Ev::kGroupCount ? e.ival : 2);
+        if (subject == before) subject = grown;
+        for (int x : grown)
+          if (std::find(chain.begin(), chain.end(), x) == chain.end()) chain.push_back(x);
+        last_mention = grown;
+        last_mention_ = grown;
+        if (e.kind == Ev::kGroupCount) continue;
+      }
+      if (e.to_last_group && !last_group_.empty()) {
+        if (e.kind == Ev::kRel) {
+          // "slows down to join the back of it": behind the group (it ahead of the subject).
+          apply(e, subject.empty() ? std::vector<int>{kEgo} : subject, last_group_, negate, subject);
+        } else {
+          apply(e, last_group_, {}, negate, subject);  // "none of them moving"
+        }
         continue;
       }
       if (e.kind == Ev::kHave) {
@@ -998,13 +1107,21 @@ class Attacher {
       }
       // Placements right after a mention belong to that mention ("a truck 20 m ahead").
       const bool speed = e.kind == Ev::kSpeed || e.kind == Ev::kSpeedClass;
+      // "with two vehicles stopped behind us": a state after the vehicles "with" / "has" names is theirs.
+      const bool have_state =
+          have_mode && (e.kind == Ev::kStopVerb ||
+                        (e.kind == Ev::kManeuver && static_cast<Maneuver>(e.ival) == Maneuver::kStationary));
       const bool placement = e.kind == Ev::kRel || e.kind == Ev::kDistance || e.kind == Ev::kLane ||
                              e.kind == Ev::kHeading || e.kind == Ev::kSideFrom || e.kind == Ev::kCompass ||
-                             (speed && !mention_before_is_object);
+                             (speed && !mention_before_is_object) || have_state;
       std::vector<int> target = subject;
       // "a bus coming from the right": a motion participle between the mention and its placement.
       size_t back = k >= (object.empty() ? 1u : 2u) ? k - (object.empty() ? 1 : 2) : 0;
-      while (back > 0 && c.items[back].type == ItemType::kEvent && c.items[back].e.kind == Ev::kMoves) --back;
+      // ... or a state or manoeuvre participle ("a van waiting behind me", "three cars stopped behind us").
+      while (back > 0 && c.items[back].type == ItemType::kEvent &&
+             (c.items[back].e.kind == Ev::kMoves || c.items[back].e.kind == Ev::kStopVerb ||
+              c.items[back].e.kind == Ev::kManeuver))
+        --back;
       const bool prev_is_mention = k > 0 && c.items[back].type == ItemType::kMention;
       // ... unless that mention is the ego as the object of a placement ("an SUV beside us on the
       // right": the SUV is on the right), or the last of a joined subject ("two SUVs and a sedan
@@ -1032,7 +1149,8 @@ class Attacher {
         target = mention_before;
       }
       // "flanked by two cars, one on each side": the group just named.
-      if (e.kind == Ev::kEachSide && mention_before.size() > 1) target = mention_before;
+      if (e.kind == Ev::kEachSide && (mention_before.size() > 1 || (e.mode == 1 && !mention_before.empty())))
+        target = mention_before;
       // "follows the ego closely": closeness describes the subject, or the ego's partner.
       if ((e.kind == Ev::kClose || e.kind == Ev::kFar) && target.size() == 1 && target[0] == kEgo &&
           !mention_before.empty() && mention_before != subject) {
@@ -1081,6 +1199,32 @@ Description parse_description(const std::string& text) {
   }
   Attacher attacher(d, clauses, possessive_ego);
   attacher.run();
+  // Ramps. A merge onto the road comes from the side of the actor's ramp, else of the scene's ("joining
+  // from a slip road on the left"); a vehicle on a ramp that "merges into the right lane" from a ramp on
+  // the right moves away from the ramp, into the road's outermost lane on that side.
+  for (InteractionMention& im : d.interactions) {
+    if (!im.onto_road || im.actor < 0 || im.actor >= static_cast<int>(d.entities.size())) continue;
+    Entity& a = d.entities[static_cast<size_t>(im.actor)];
+    if (a.ramp_side == 0 && d.map.ramp_side != 0) {
+      im.side = d.map.ramp_side;
+      a.side_from = d.map.ramp_side;
+    }
+  }
+  for (size_t i = 0; i < d.entities.size(); ++i) {
+    Entity& e = d.entities[i];
+    if (e.ramp_side == 0) continue;
+    const int dir = e.maneuver == Maneuver::kChangeLeft ? 1 : e.maneuver == Maneuver::kChangeRight ? -1 : 0;
+    if (dir == e.ramp_side) {
+      e.maneuver = dir > 0 ? Maneuver::kChangeRight : Maneuver::kChangeLeft;
+      d.notes.push_back(format("%s is on a ramp on the %s: its merge into the %s lane is a lane change to the %s",
+                               e.label.c_str(), dir > 0 ? "left" : "right", dir > 0 ? "left" : "right",
+                               dir > 0 ? "right" : "left"));
+      if (i == static_cast<size_t>(kEgo) && d.map.ego_lane_word.empty() && !d.map.ego_lane &&
+          !d.map.ego_lane_from_left) {
+        d.map.ego_lane_word = dir > 0 ? "leftmost" : "rightmost";
+      }
+    }
+  }
   // "a two-lane road": recorded as plain lane counts for the planner (one-way vs two-way).
   for (int n : attacher.plain_lanes()) {
     MapRequest& m = d.map;

@@ -55,6 +55,25 @@ void Planner::interactions() {
       }
     }
   }
+  // "A taxi overtakes me and then cuts in front of me": one overtake that ends with a lane change into
+  // the overtaken vehicle's lane (the cut-in is its second half).
+  for (size_t a = 0; a < st_.interactions.size(); ++a) {
+    const InteractionMention& ov = st_.interactions[a];
+    if (ov.kind != Interaction::kOvertake || ov.actor == kEgo) continue;
+    for (size_t b = 0; b < st_.interactions.size(); ++b) {
+      const InteractionMention& ci = st_.interactions[b];
+      if (b == a || (ci.kind != Interaction::kCutIn && ci.kind != Interaction::kMerge) || ci.actor != ov.actor ||
+          ci.other != ov.other || ci.behind) {
+        continue;
+      }
+      st_.vehicles[static_cast<size_t>(ov.actor)].e.returns_to_lane = true;
+      note(format("'%s' after '%s': the overtake ends in front of %s, in its lane", ci.phrase.c_str(),
+                  ov.phrase.c_str(), label(ov.other).c_str()));
+      st_.interactions.erase(st_.interactions.begin() + static_cast<long>(b));
+      if (b < a) --a;
+      break;
+    }
+  }
   // Several vehicles following (or queueing behind) the same one form a chain.
   for (size_t a = 0; a < st_.interactions.size(); ++a) {
     if (st_.interactions[a].kind != Interaction::kFollow) continue;

@@ -33,7 +33,14 @@ void Planner::roles() {
     switch (im.kind) {
       case Interaction::kOvertake: {
         Entity& B = st_.vehicles[static_cast<size_t>(b)].e;
-        const int side = im.side != 0 ? im.side : A.side_hint != 0 ? A.side_hint : 1;
+        // The side: stated, else the lane the overtaker is in ("a taxi in the lane to my right overtakes
+        // me"), else the left.
+        int lane_side = 0;
+        if (a != kEgo && b == kEgo && A.lane_offset && *A.lane_offset != 0 && !is_outermost_lane(*A.lane_offset))
+          lane_side = *A.lane_offset > 0 ? 1 : -1;
+        if (a != kEgo && b == kEgo && lane_side == 0 && (rel_left(A.rel) || rel_right(A.rel)) && A.ref == kEgo)
+          lane_side = rel_left(A.rel) ? 1 : -1;
+        const int side = im.side != 0 ? im.side : A.side_hint != 0 ? A.side_hint : lane_side != 0 ? lane_side : 1;
         if (st_.vehicles[static_cast<size_t>(b)].dir != Direction::kParallelSame ||
             st_.vehicles[static_cast<size_t>(a)].dir != Direction::kParallelSame) {
           // An oncoming vehicle "passes": nothing to overtake; it just goes by.
@@ -75,6 +82,19 @@ void Planner::roles() {
         break;
       }
       case Interaction::kFollow: {
+        Entity& B = st_.vehicles[static_cast<size_t>(b)].e;
+        // "I tail a truck at 50 km/h": the leader, with no speed of its own, drives at the follower's.
+        if (b != kEgo && A.speed_mps && !B.speed_mps && B.speed_class == SpeedClass::kUnknown &&
+            B.trend == Trend::kUnknown && B.same_speed_as < 0 && B.maneuver != Maneuver::kStationary) {
+          B.speed_mps = A.speed_mps;
+          if (A.trend == Trend::kConstant) B.trend = Trend::kConstant;
+        }
+        // "... it follows us into the new lane": the follower changes lanes as the leader does.
+        if (A.copies_lane_change && is_change(B.maneuver) &&
+            (A.maneuver == Maneuver::kUnknown || A.maneuver == Maneuver::kStraight)) {
+          A.maneuver = B.maneuver;
+          note(format("%s follows %s into its new lane: the same lane change", A.label.c_str(), B.label.c_str()));
+        }
         set_rel(A, Rel::kBehind, b);
         if (!A.lane_offset && b != kEgo) {
           const Entity& B = st_.vehicles[static_cast<size_t>(b)].e;
@@ -172,7 +192,9 @@ void Planner::roles() {
         }
         set_rel(A, Rel::kBehind, b);
         if (!A.lane_offset) A.lane_offset = b == kEgo ? 0 : B.lane_offset.value_or(0);
-        if (B.trend == Trend::kUnknown || B.trend == Trend::kSlowDown) B.trend = Trend::kSuddenBrake;
+        // A stopped vehicle ("rear-ended while it is stopped at a red light") stays stopped.
+        if ((B.trend == Trend::kUnknown || B.trend == Trend::kSlowDown) && B.maneuver != Maneuver::kStationary)
+          B.trend = Trend::kSuddenBrake;
         st_.vehicles[static_cast<size_t>(a)].role = "rear-end";
         note(format("rear-end: %s brakes suddenly and %s, faster behind it, runs into it and stops", B.label.c_str(),
                     A.label.c_str()));
@@ -220,8 +242,8 @@ void Planner::roles() {
     E0.maneuver = Maneuver::kStationary;
     note("the ego's light is red: it waits");
   }
-  // "We're third in line": a queue stands, unless the text gives the ego its own action.
-  if (st_.text.map.queue_position > 1 && E0.maneuver == Maneuver::kUnknown && E0.trend == Trend::kUnknown &&
+  // "We're third in line", "first in line": a queue stands, unless the text gives the ego its own action.
+  if (st_.text.map.queue_position >= 1 && E0.maneuver == Maneuver::kUnknown && E0.trend == Trend::kUnknown &&
       !E0.speed_mps && !E0.moves) {
     E0.maneuver = Maneuver::kStationary;
     note("the ego is in a queue: it waits");

@@ -51,7 +51,9 @@ SpeedKnots Planner::own_profile(PlannedVehicle& v, double v0) {
   if (from_rest) {
     SpeedKnots s{};
     const SpeedKnots r{0, 0.3, 0.55, 0.75, 0.9, 1.0};
-    for (size_t k = 0; k < s.size(); ++k) s[k] = clip_speed(v0 * r[k]);
+    // "from a standstill ... accelerates to 30 km/h": that speed at the end.
+    const double top = e.final_speed_mps ? clip_speed(*e.final_speed_mps) : v0;
+    for (size_t k = 0; k < s.size(); ++k) s[k] = clip_speed(top * r[k]);
     return s;
   }
   if (is_turn(e.maneuver)) {
@@ -245,6 +247,11 @@ void Planner::ego_intersection() {
     const double start = travelled(e.v, st_.rng.uniform(1.0, 1.8) * st_.options.sample_interval_s);
     st_.road.intersection_x_m = std::max(5.0, start + (left ? r - 0.5 * st_.lane_width_m : r + 0.5 * st_.lane_width_m));
     return;
+  }
+  // "First in line", "at the stop line": the waiting ego is right at the junction.
+  if (e.e.maneuver == Maneuver::kStationary && !st_.road.intersection_x_explicit && st_.road.intersection_x_m < 0 &&
+      (st_.text.map.ego_at_line || st_.text.map.queue_position == 1)) {
+    st_.road.intersection_x_m = down_w + 1.5 + st_.rng.uniform(0.5, 3.0);
   }
   if (st_.road.intersection_x_m < 0) st_.road.intersection_x_m = st_.rng.uniform(12, 40);
   // Rule: slow down when approaching an intersection (going straight, nothing else said).

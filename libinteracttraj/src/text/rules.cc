@@ -163,12 +163,24 @@ void Scanner::build_rules() {
   // -- Lane changes --
   add("change|switch lane further|over|back? to|toward|towards? @det? left|right", change);
   // "moves one lane left", "swings one lane right"; "... one lane over to the right" after its verb.
-  add("change|switch|move|shift|swerve|veer|drift|steer|pull|cut|go|get|step|swing one|a lane over? left|right",
-      change);
-  add("# lane over to|toward|towards @det? left|right", change);
-  // "moves one lane over to the right", "shifts one lane to the left", "changes one lane to the left".
-  add("change|switch|move|shift|swerve|veer|drift|steer|pull|cut|go|get|step one|a lane over? to|toward|towards @det? "
+  add("change|switch|move|shift|swerve|veer|drift|steer|pull|cut|go|get|step|swing one|a lane over|further|farther? "
       "left|right",
+      change);
+  // "shifts ... one lane over to the right" after its verb; "a van two lanes over to my right" right after a
+  // vehicle is where that vehicle is.
+  add("# lane over to|toward|towards @det? left|right", [&T, change](Scanner& s, const Match& m) {
+    if (m.begin > 0 && is_vehicle_noun(T[m.begin - 1].lemma)) {
+      Event e = s.ev(Ev::kLane, m);
+      e.mode = kLaneOffset;
+      e.ival = side_of(T, m) * static_cast<int>(T[m.begin].number);
+      s.emit(e);
+      return;
+    }
+    change(s, m);
+  });
+  // "moves one lane over to the right", "shifts one lane to the left", "changes one lane to the left".
+  add("change|switch|move|shift|swerve|veer|drift|steer|pull|cut|go|get|step one|a lane over|further|farther? "
+      "to|toward|towards @det? left|right",
       change);
   // "moves right into the exit lane", "pulls left into the next lane".
   add("change|switch|move|shift|swerve|veer|drift|steer|pull|cut|go|get left|right into|onto|over", change);
@@ -213,7 +225,7 @@ void Scanner::build_rules() {
   add("change|switch|move|shift|merge|swerve|veer|pull|cut|go|steer|drift|squeeze over? to|into|onto|toward @det? "
       "left|right lane",
       change);
-  add("change|switch|move|shift|merge|swerve|veer|pull|cut|go|steer|drift into|to|onto @det? lane to|on @det? "
+  add("change|switch|move|shift|merge|swerve|veer|pull|cut|go|steer|drift over? into|to|onto @det? lane to|on @det? "
       "left|right",
       change);
   add("change|switch|move|shift|swerve|veer|drift|steer over? to|toward @det? left|right side?", change);
@@ -272,9 +284,13 @@ void Scanner::build_rules() {
     s.emit(e);
   };
   add("have|need|must to? stop|halt|brake", stopping);
-  add("stop|halt behind", [](Scanner& s, const Match& m) {
-    Event e = s.ev(Ev::kTrend, m);
-    e.ival = static_cast<int>(Trend::kStopping);
+  add("stop|halt behind", [&T](Scanner& s, const Match& m) {
+    // "three cars stopped behind us": a state of the vehicles just named; "we stop behind it": a halt.
+    const std::string& w = T[m.begin].text;
+    const bool state =
+        w.size() > 2 && w.compare(w.size() - 2, 2, "ed") == 0 && m.begin > 0 && is_vehicle_noun(T[m.begin - 1].lemma);
+    Event e = s.ev(state ? Ev::kManeuver : Ev::kTrend, m);
+    e.ival = state ? static_cast<int>(Maneuver::kStationary) : static_cast<int>(Trend::kStopping);
     s.emit(e);
     Event r = s.ev(Ev::kRel, m);
     r.ival = static_cast<int>(Rel::kBehind);
@@ -320,7 +336,7 @@ void Scanner::build_rules() {
   add("not move|moving at all", emit_maneuver(Maneuver::kStationary));
   add("light|lights|signal|signals|stoplight be red", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kEgoRed, m)); });
   // "we are the fourth car in the queue", "is first in line".
-  add("be @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth car|vehicle|one? in @det? queue|line",
+  add("be? @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth car|vehicle|one? in @det? queue|line",
       [&T](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kQueuePos, m);
         for (size_t k = m.begin; k < m.end; ++k) e.ival = std::max(e.ival, T[k].ordinal);
@@ -520,7 +536,7 @@ void Scanner::build_rules() {
   add("in|on @det? ego 's? lane", lane(kLaneSame));
   add("in|on|into @det? opposite|oncoming|opposing|other lane", lane(kLaneOpposite));
   add("in|on @det? opposite|oncoming|opposing lane of @det? road", lane(kLaneOpposite));
-  add("in|on lane #", [&T](Scanner& s, const Match& m) {
+  add("in|on|occupy|use lane #", [&T](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kLane, m);
     e.mode = kLaneAbs;
     e.ival = static_cast<int>(T[m.end - 1].number);
@@ -555,28 +571,30 @@ void Scanner::build_rules() {
     e.ival = side_of(T, m);
     s.emit(e);
   });
-  add("in|on @det? left|right one", [&T](Scanner& s, const Match& m) {  // "two lanes ... we're in the left one"
+  add("in|on|from @det? left|right one", [&T](Scanner& s, const Match& m) {  // "two lanes ... we're in the left one"
     Event e = s.ev(Ev::kLane, m);
     e.mode = kLaneOffset;
     e.ival = side_of(T, m);
     s.emit(e);
   });
-  add("in|on lane # from|counted|counting|numbered from? @det? left|right", [&T](Scanner& s, const Match& m) {
-    Event e = s.ev(Ev::kLane, m);
-    int n = 0;
-    for (size_t k = m.begin; k < m.end; ++k)
-      if (T[k].kind == TokenKind::kNumber) n = static_cast<int>(T[k].number);
-    e.ival = n;
-    e.mode = side_of(T, m) > 0 ? kLaneFromLeft : kLaneAbs;
-    s.emit(e);
-  });
+  add("in|on|occupy|use|take lane # from|counted|counting|numbered from? @det? left|right",
+      [&T](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kLane, m);
+        int n = 0;
+        for (size_t k = m.begin; k < m.end; ++k)
+          if (T[k].kind == TokenKind::kNumber) n = static_cast<int>(T[k].number);
+        e.ival = n;
+        e.mode = side_of(T, m) > 0 ? kLaneFromLeft : kLaneAbs;
+        s.emit(e);
+      });
   add("in|on @det? far left|right lane", [&T](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kLane, m);
     e.mode = kLaneWord;
     e.word = side_of(T, m) > 0 ? "leftmost" : "rightmost";
     s.emit(e);
   });
-  add("in|on @det? first|second|third|fourth|fifth|sixth|1st|2nd|3rd|4th|5th|6th lane from? @det? left|right?",
+  add("in|on|occupy|use|take @det? first|second|third|fourth|fifth|sixth|1st|2nd|3rd|4th|5th|6th lane "
+      "counting|counted|numbered|from? from? @det? left|right?",
       [&T](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kLane, m);
         int ord = 0;
@@ -690,7 +708,7 @@ void Scanner::build_rules() {
   });
   add("go|drive|steer|move|get|swing|pull around|round", interaction(Interaction::kOvertake, true));
   add("stick|stay|remain|keep behind", interaction(Interaction::kFollow, true));
-  add("follow|tailgate|trail", interaction(Interaction::kFollow, true));
+  add("follow|tailgate|trail|tail", interaction(Interaction::kFollow, true));
   add("queue|line up? behind?", interaction(Interaction::kFollow, true));
   add("wait in line|queue behind?", interaction(Interaction::kFollow, true));
   add("catch|close up to|with?", [](Scanner& s, const Match& m) {
@@ -737,14 +755,17 @@ void Scanner::build_rules() {
         Event h = s.ev(Ev::kMapHighway, m);
         s.emit(h);
       });
-  add("down|on|along|from|in|via @det? on? ramp|onramp|sliproad", [](Scanner& s, const Match& m) {
+  // On a ramp, its side not given (Event::mode 2; mode 1: a ramp on the side the text gives).
+  add("down|on|along|from|in|via|of @det? on? ramp|onramp|sliproad", [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kSideFrom, m);
     e.ival = -1;
+    e.mode = 2;
     s.emit(e);
   });
-  add("from|down|on|along|via @det? slip|entry|access road|lane", [](Scanner& s, const Match& m) {
+  add("from|down|on|along|via|of|in @det? slip|entry|access|acceleration road|lane", [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kSideFrom, m);
     e.ival = -1;
+    e.mode = 2;
     s.emit(e);
   });
   // "joining from a slip road on the left": merges in this scene come from that side.
@@ -756,6 +777,7 @@ void Scanner::build_rules() {
         s.emit(e);
         Event f = s.ev(Ev::kSideFrom, m);
         f.ival = side_of(T, m);
+        f.mode = 1;
         s.emit(f);
       });
   add("from @det? left|right on|onto|ramp|onramp", [&T](Scanner& s, const Match& m) {
@@ -946,6 +968,165 @@ void Scanner::build_rules() {
     e.word = "reverse";
     s.emit(e);
   });
+
+  // ---- Phrases found missing by blind set 3 (each general; docs/interpreter.md "Fixes after set 3") ----
+
+  // "performs a left lane change" ("a left lane" is not the lane here).
+  add("@det? left|right lane change|changing|switch", change);
+  // "the leftmost of two lanes", "the middle one of three lanes": the ego's lane (the count follows).
+  add("in|on|from|occupy @det? leftmost|rightmost|middle|center|central|inner|outer one? of",
+      [&T](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kLane, m);
+        e.mode = kLaneWord;
+        for (size_t k = m.begin; k < m.end; ++k) {
+          const std::string& w = T[k].lemma;
+          if (w == "leftmost" || w == "inner") e.word = "leftmost";
+          if (w == "rightmost" || w == "outer") e.word = "rightmost";
+          if (w == "middle" || w == "center" || w == "central") e.word = "middle";
+        }
+        s.emit(e);
+      });
+  // "in the left lane of two", "the middle lane of three": the lane and the lanes in that direction.
+  add("in|on|from @det? left|right|leftmost|rightmost|middle|center lane of # lane?", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kLane, m);
+    int n = 0;
+    for (size_t k = m.begin; k < m.end; ++k) {
+      const std::string& w = T[k].lemma;
+      if (T[k].kind == TokenKind::kNumber) n = static_cast<int>(T[k].number);
+      if (w == "left" || w == "right") {
+        e.mode = kLaneOffset;
+        e.ival = w == "left" ? 1 : -1;
+      }
+      if (w == "leftmost" || w == "rightmost" || w == "middle" || w == "center") {
+        e.mode = kLaneWord;
+        e.word = w == "center" ? "middle" : w;
+      }
+    }
+    s.emit(e);
+    Event l = s.ev(Ev::kMapLanes, m);
+    l.ival = n;
+    l.mode = kLanesSame;
+    s.emit(l);
+  });
+  // "I'm second from the right", "in the third from the left": a lane without the word.
+  add("be|in|on @det? first|second|third|fourth|fifth|sixth|1st|2nd|3rd|4th|5th|6th from|counting|counted from? @det? "
+      "left|right",
+      [&T](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kLane, m);
+        int ord = 0;
+        for (size_t k = m.begin; k < m.end; ++k) ord = std::max(ord, T[k].ordinal);
+        e.ival = ord;
+        e.mode = side_of(T, m) > 0 ? kLaneFromLeft : kLaneAbs;
+        s.emit(e);
+      });
+  // "the four northbound lanes": all in one direction, the ego's.
+  add("# northbound|southbound|eastbound|westbound lane", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kMapLanes, m);
+    e.ival = static_cast<int>(T[m.begin].number);
+    e.mode = kLanesSame;
+    s.emit(e);
+  });
+  // "Traffic is light": no jam, nothing to place.
+  add("traffic be light|sparse|thin|moderate|normal|flowing", [](Scanner& s, const Match& m) {
+    (void)s;
+    (void)m;
+  });
+  // "does the same (thing)", "follows suit": the previous action.
+  add("do|does|did @det? same thing?", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kSameAction, m)); });
+  add("follow suit", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kSameAction, m)); });
+  // "it follows us into the new lane": the follower makes the followed vehicle's lane change too.
+  add("into|to @det? new lane", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kSameAction, m);
+    e.mode = 1;
+    s.emit(e);
+  });
+  // "swerves / darts / pulls in front of us": a cut-in.
+  add("swerve|veer|dart|dive|nip|duck|pull|jump|barge|slip|squeeze|move|lurch in? in front of",
+      interaction(Interaction::kCutIn, true));
+  // "riding my bumper", "is on our tail", "sits on my tail": following the ego closely.
+  add("ride|sit|stay|be on? @det? bumper|tail", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kInteraction, m);
+    e.ival = static_cast<int>(Interaction::kFollow);
+    s.emit(e);
+    s.emit(s.ev(Ev::kClose, m));
+  });
+  // "the truck carries on": straight.
+  add("carry on|along", emit_maneuver(Maneuver::kStraight));
+  // "a red hatchback leads": ahead (of the ego, or of the group).
+  add("lead @det? way|pack|convoy|queue|line|group|row?", rel(Rel::kAhead, false));
+  // "I'm in the middle (of the row)": the ego's place in a group the others' placements give.
+  add("in @det? middle|centre|center of? @det? row|line|queue|convoy|group|pack?", [](Scanner& s, const Match& m) {
+    (void)s;
+    (void)m;
+  });
+  // "none of them moving": the last group stands.
+  add("none|neither of them|these|those be? move|moving|go|going|drive|driving", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kManeuver, m);
+    e.ival = static_cast<int>(Maneuver::kStationary);
+    e.to_last_group = true;
+    s.emit(e);
+  });
+  // "slows down to join the back of it / the queue": behind the last group.
+  add("join @det? back|end|tail|rear of? @det? queue|line|it|them?", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kRel, m);
+    e.ival = static_cast<int>(Rel::kBehind);
+    e.to_last_group = true;
+    s.emit(e);
+  });
+  // "four cars around me": placed near the ego, no side given (the planner places them).
+  add("around|surrounding", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kRel, m);
+    e.ival = static_cast<int>(Rel::kNone);
+    e.wants_object = true;
+    s.emit(e);
+  });
+  // "every vehicle around the ego - four of them -": the count of the mention before.
+  add("# of them|those|these", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kGroupCount, m);
+    e.ival = static_cast<int>(T[m.begin].number);
+    s.emit(e);
+  });
+  // "a car alongside on each side of it", "cross traffic from both sides": one on each side (a single
+  // vehicle named becomes two).
+  add("on|from|at each|either|both side|sides of?", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kEachSide, m);
+    e.mode = 1;
+    s.emit(e);
+  });
+  // "three lanes in my direction and two for the oncoming traffic": the count of the other direction.
+  add("# for|in @det? oncoming|opposite|opposing|other traffic|direction|way|side", [&T](Scanner& s, const Match& m) {
+    bool lanes_before = false;
+    for (size_t k = m.begin >= 8 ? m.begin - 8 : 0; k < m.begin; ++k)
+      lanes_before = lanes_before || T[k].lemma == "lane";
+    if (!lanes_before) return;
+    Event e = s.ev(Ev::kMapLanes, m);
+    e.ival = static_cast<int>(T[m.begin].number);
+    e.mode = kLanesOpposite;
+    s.emit(e);
+  });
+  // "at the lights": a signalised junction.
+  add("at|to|approach|approaching|toward|near|before @det? traffic? light|lights|signal|signals|stoplight",
+      map_event(Ev::kMapIntersection, 0));
+  // "in a line", "in single file": a formation; the placements come from the rest of the text.
+  add("in @det? single? line|row|column|file|convoy|platoon", [](Scanner& s, const Match& m) {
+    (void)s;
+    (void)m;
+  });
+  // "at the stop line": the ego waits right at the junction.
+  add("at @det? stop line", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kMapIntersection, m);
+    e.mode = 1;
+    s.emit(e);
+  });
+  // "joins the carriageway", "merges onto the main road": onto a road from a ramp.
+  add("merge|merging|join|joining onto|into|on? @det? main? carriageway|mainline|main|traffic|flow road?",
+      [](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kInteraction, m);
+        e.ival = static_cast<int>(Interaction::kMerge);
+        e.mode = 2;
+        s.emit(e);
+        s.emit(s.ev(Ev::kMapHighway, m));
+      });
 }
 
 }  // namespace itraj::text::detail

@@ -208,7 +208,7 @@ size_t Scanner::mention(size_t i) {
         word(i + 3) && (word(i + 3)->lemma == "car" || word(i + 3)->lemma == "vehicle")) {
       return ego(i + 4);
     }
-    if ((n1 == "autonomous" || n1 == "host" || n1 == "subject") && word(i + 2) &&
+    if ((n1 == "autonomous" || n1 == "host" || n1 == "subject" || n1 == "test") && word(i + 2) &&
         (word(i + 2)->lemma == "car" || word(i + 2)->lemma == "vehicle")) {
       return ego(i + 3);
     }
@@ -231,15 +231,60 @@ size_t Scanner::mention(size_t i) {
       w == "ourselves") {
     return ego(i + 1);
   }
-  // "no other vehicles": nobody else (creates nothing).
+  // "no other vehicles", "no other traffic": nobody else (creates nothing).
   if (w == "no" && word(i + 1)) {
     size_t k = i + 1;
     if (word(k) && word(k)->lemma == "other") ++k;
-    if (word(k) && is_vehicle_noun(word(k)->lemma)) {
+    if (word(k) && (is_vehicle_noun(word(k)->lemma) || word(k)->lemma == "traffic")) {
       m.none = true;
       m.count = 0;
-      m.noun = word(k)->lemma;
+      m.noun = is_vehicle_noun(word(k)->lemma) ? word(k)->lemma : "vehicle";
       return finish(k + 1);
+    }
+  }
+  // "nobody else", "no one else", "nothing else", "the only vehicle", "alone": nobody else either.
+  {
+    size_t k = 0;
+    if ((w == "nobody" || w == "noone" || w == "nothing") && word(i + 1) && word(i + 1)->lemma == "else") k = i + 2;
+    if (w == "no" && word(i + 1) && word(i + 1)->text == "one" && word(i + 2) && word(i + 2)->lemma == "else")
+      k = i + 3;
+    if ((w == "the" || w == "an" || w == "a") && word(i + 1) && word(i + 1)->lemma == "only" && word(i + 2) &&
+        (word(i + 2)->lemma == "vehicle" || word(i + 2)->lemma == "car" || word(i + 2)->text == "one") &&
+        !word(i + 2)->plural) {
+      k = i + 3;
+    }
+    if (w == "alone") k = i + 1;
+    if (k) {
+      m.none = true;
+      m.count = 0;
+      m.noun = "vehicle";
+      return finish(k);
+    }
+  }
+  // "everyone keeps driving straight": every vehicle, the ego included.
+  if (w == "everyone" || w == "everybody") {
+    m.pron = Pron::kAll;
+    m.plural = true;
+    return finish(i + 1);
+  }
+  // "(I'm waiting at a red light,) third car in the queue": the ego's queue position (a rule), not a
+  // vehicle, when the clause is the ego's.
+  {
+    size_t k = i;
+    if (word(k) && word(k)->lemma == "the") ++k;
+    if (word(k) && word(k)->ordinal > 0) {
+      size_t q = k + 1;
+      if (word(q) && (word(q)->lemma == "car" || word(q)->lemma == "vehicle" || word(q)->text == "one")) ++q;
+      if (word(q) && word(q)->lemma == "in") ++q;
+      if (word(q) && (word(q)->lemma == "the" || word(q)->lemma == "a")) ++q;
+      bool ego_clause = false;
+      for (const Item& it : clauses_.back().items) {
+        if (it.type == ItemType::kMention) {
+          ego_clause = it.m.pron == Pron::kEgo;
+          break;
+        }
+      }
+      if (ego_clause && q > k + 1 && word(q) && (word(q)->lemma == "queue" || word(q)->lemma == "line")) return 0;
     }
   }
   // "the scene has / contains three vehicles": the scene's count.
@@ -427,6 +472,13 @@ size_t Scanner::mention(size_t i) {
   }
   const Token* n = word(k);
   if (!n && !(m.other && m.count_given)) return 0;
+  // "one car from the left and another coming from the right": "another" alone is a new vehicle.
+  if (w == "another" && m.adjectives.empty() && m.modifiers.empty() &&
+      !(n && (is_vehicle_noun(n->lemma) || is_non_vehicle_noun(n->lemma) || n->text == "one" ||
+              n->kind == TokenKind::kNumber))) {
+    m.noun = "vehicle";
+    return finish(k);
+  }
   // "a bus stop", "the bus lane": a place.
   if (n && n->text == "bus" && word(k + 1) &&
       (word(k + 1)->text == "stop" || word(k + 1)->text == "lane" || word(k + 1)->text == "shelter")) {

@@ -56,6 +56,7 @@ enum class Ev {
   kQueuePos,
   kRampSide,
   kGroupMark,
+  kGroupCount,  ///< "- four of them -": the mention before is that many vehicles
 };
 
 // kRel event modes: where the vehicle starts (the default) or where it ends up.
@@ -75,13 +76,14 @@ struct Event {
   bool passive = false;                 ///< "is overtaken by X"
   bool sudden = false;
   bool merge_behind = false;         ///< a merge "... behind X" (its side stays in mode)
+  bool to_last_group = false;        ///< applies to (or takes as its object) the last group named ("none of them")
   std::optional<double> distance_m;  ///< a Rel with its distance ("20 m ahead")
   bool close = false, far = false;
   std::string word;  ///< kLaneWord: "leftmost", ...; kUnsupported: the reason
   std::string phrase;
 };
 
-enum class Pron { kNone, kIt, kThey, kEgo };
+enum class Pron { kNone, kIt, kThey, kEgo, kAll };  // kAll: "everyone" (the ego included)
 
 struct Mention {
   int count = 1;
@@ -173,7 +175,9 @@ class Scanner {
           // "Three vehicles: us, a bus and a motorbike." A bare count of vehicles before a colon
           // is the scene's count, the ego included.
           auto& items = clauses_.back().items;
-          if (t.text == ":" && items.size() == 1 && items[0].type == ItemType::kMention && items[0].m.count_given &&
+          size_t mentions = 0;
+          for (const Item& x : items) mentions += x.type == ItemType::kMention ? 1 : 0;
+          if (t.text == ":" && mentions == 1 && items[0].type == ItemType::kMention && items[0].m.count_given &&
               items[0].m.count >= 2 && (items[0].m.noun == "vehicle" || items[0].m.noun == "car")) {
             items[0].m.total_hint = true;
           }

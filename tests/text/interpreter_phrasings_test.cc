@@ -1,0 +1,161 @@
+// The kinds of description blind set 3 showed the interpreter missing (issue 14, third round), each
+// with phrasings of its own (other word orders, synonyms, spellings, numbers in words, the ego acted
+// upon, counts with and without the ego), checked with the blind-suite predicates under seeds 0-4.
+// None of these sentences is from a blind set.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "interacttraj/text/blind_suite.h"
+#include "interacttraj/text/interpreter.h"
+
+using namespace itraj;
+
+namespace {
+
+struct Want {
+  std::string text;
+  std::vector<std::string> predicates;
+};
+
+void expect_all(const std::vector<Want>& cases) {
+  for (const auto& w : cases) {
+    for (uint64_t seed = 0; seed < 5; ++seed) {
+      text::InterpretOptions io;
+      io.seed = seed;
+      const auto r = text::interpret_offline(w.text, {}, io);
+      EXPECT_TRUE(r.findings.empty()) << w.text;
+      for (const auto& p : w.predicates) {
+        const auto c = text::check_predicate(p, r.codes);
+        EXPECT_TRUE(c.pass) << "seed " << seed << ": \"" << w.text << "\"\n  " << p << " -> " << c.detail << "\n"
+                            << text::report_text(r);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+TEST(Phrasings, LaneNumberingWithoutTheUsualWords) {
+  expect_all({
+      // "the leftmost / middle (one) of N lanes", "the right lane of three".
+      {"We are in the rightmost of three lanes going our way.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 1}})"}},
+      {"The ego drives in the middle one of three lanes heading the same way.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 2}})"}},
+      {"We drive in the right lane of three.", {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 1}})"}},
+      // Ordinals counted from a side, with "counting" / "counted", and with no "lane" at all.
+      {"I'm in the second lane counting from the left of a three-lane one-way road.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 2}})"}},
+      {"On a five-lane one-way street I am fourth from the left.",
+       {R"({"map": {"same_direction_lanes": 5, "ego_lane_from_right": 2}})"}},
+      {"Our car occupies lane one counted from the left on a four lane one-way street.",
+       {R"({"map": {"same_direction_lanes": 4, "ego_lane_from_right": 4}})"}},
+      // Lanes of a compass direction are the ego's; "N for the oncoming traffic".
+      {"Of the three southbound lanes we use lane 2 counted from the right.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 2}})"}},
+      {"There are two lanes in our direction and one for the oncoming traffic.",
+       {R"({"map": {"same_direction_lanes": 2, "opposite_lanes": 1}})"}},
+      {"The junction is 12 m ahead of us and we turn left there.",
+       {R"({"ego": {"type": 2}})", R"({"map": {"intersection_distance": 0}})"}},
+  });
+}
+
+TEST(Phrasings, LaneChangesOfTheEgoAndOfOthers) {
+  expect_all({
+      {"The ego does a right lane change on a three-lane one-way road.", {R"({"ego": {"type": 5}})"}},
+      {"Our car moves one lane further to the right.", {R"({"ego": {"type": 5}})"}},
+      // A vehicle placed some lanes over, then changing one lane.
+      {"A truck two lanes over to our left moves one lane to the right.",
+       {R"({"exists": {"type": 5, "direction": 0, "start_region": [0, 4, 5]}})",
+        R"({"map": {"same_direction_lanes": {"min": 3}}})"}},
+      {"The van ahead drifts over into the lane on its left.", {R"({"exists": {"type": 4, "start_region": 0}})"}},
+      {"An oncoming bus moves over into the lane on its left on a road with two lanes each way.",
+       {R"({"exists": {"type": 4, "direction": 1}})"}},
+      // "does the same": the previous subject's action, in one sentence.
+      {"We change lanes to the left and the truck behind us does the same.",
+       {R"({"ego": {"type": 4}})", R"({"exists": {"type": 4, "start_region": [2, 3, 4]}})"}},
+      // A follower that follows into the new lane changes lanes too.
+      {"A motorbike follows us, and as we move into the right lane it follows us into the new lane.",
+       {R"({"ego": {"type": 5}})", R"({"exists": {"type": 5, "start_region": 3}})"}},
+  });
+}
+
+TEST(Phrasings, CutInsAndRampsActedOnTheEgo) {
+  expect_all({
+      {"A hatchback darts in front of us from the left.",
+       {R"({"exists": {"type": 5, "start_region": [0, 4, 5], "final_region": 0}})"}},
+      {"A bus in the lane to our left overtakes us and then cuts in front of us.",
+       {R"({"exists": {"type": 5, "start_region": [3, 4, 5], "final_region": 0}})"}},
+      // The ego on a ramp: "into the left lane" from a ramp on the left is a move to the right.
+      {"We are on the slip road on the left and merge into the left lane of the motorway.",
+       {R"({"ego": {"type": 5}})", R"({"map": {"has_intersection": false}})"}},
+      {"A lorry coming down the on-ramp on our left joins the main road ahead of us.",
+       {R"({"exists": {"type": 5, "start_region": [0, 4, 5], "final_region": 0}})"}},
+      {"The ego is rear-ended by a van while it is waiting at the lights.",
+       {R"({"ego": {"initial_speed_bin": 0}})", R"({"exists": {"start_region": 3}})"}},
+      {"A pickup is sitting on our tail.", {R"({"exists": {"start_region": 3, "direction": 0}})"}},
+  });
+}
+
+TEST(Phrasings, QueuePositionsAndStandingQueues) {
+  expect_all({
+      {"We wait at a red light, fourth car in the line.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"where": {"start_region": 0, "type": 0}, "min": 3, "max": 3}})"}},
+      {"I am first in the queue at the lights, with a van waiting behind me.",
+       {R"({"ego": {"type": 0}})", R"({"exists": {"start_region": 3, "type": 0}})",
+        R"({"map": {"intersection_distance": {"max": 1}}})"}},
+      {"We stop at the stop line with three cars stopped behind us.",
+       {R"({"count": {"where": {"start_region": 3, "type": 0}, "min": 3}})"}},
+  });
+}
+
+TEST(Phrasings, CountsWithAndWithoutTheEgo) {
+  expect_all({
+      {"There are three cars near us.", {R"({"num_vehicles": 4})"}},
+      {"There are two trucks around the ego.", {R"({"num_vehicles": 3})"}},
+      {"Every car around us - three of them - waits.",
+       {R"({"num_vehicles": 4})", R"({"count": {"where": {"type": 0}, "min": 3, "max": 3}})"}},
+      {"We are the only car on the road.", {R"({"num_vehicles": 1})"}},
+      {"Nobody else is on the road and we turn left.", {R"({"num_vehicles": 1})", R"({"ego": {"type": 2}})"}},
+      {"We're alone on the motorway.", {R"({"num_vehicles": 1})"}},
+      {"The ego drives with no other traffic around.", {R"({"num_vehicles": 1})"}},
+      {"A car drives on each side of us.",
+       {R"({"num_vehicles": 3})", R"({"exists": {"start_region": [1, 2]}})",
+        R"({"exists": {"start_region": [4, 5]}})"}},
+      {"At the junction there is cross traffic from both sides.",
+       {R"({"exists": {"direction": 2}})", R"({"exists": {"direction": 3}})"}},
+      {"We wait at the crossroads while one van comes from the left and another comes from the right.",
+       {R"({"exists": {"direction": 2}})", R"({"exists": {"direction": 3}})"}},
+  });
+}
+
+TEST(Phrasings, FollowingAndLeading) {
+  expect_all({
+      {"We tail a van at 40 km/h.",
+       {R"({"ego": {"initial_speed_bin": 4}})", R"({"exists": {"start_region": 0, "initial_speed_bin": 4}})"}},
+      {"Three cars in a line: a truck leads and a van follows us.",
+       {R"({"num_vehicles": 3})", R"({"exists": {"start_region": 0}})", R"({"exists": {"start_region": 3}})"}},
+      {"A bus and a lorry come from the opposite direction. The bus turns left at the junction, while the lorry "
+       "carries on.",
+       {R"({"exists": {"direction": 1, "type": 2}})", R"({"exists": {"direction": 1, "type": 1}})"}},
+      {"There is a car ahead and a van behind us; everyone keeps going straight.",
+       {R"({"ego": {"type": 1}})", R"({"count": {"where": {"type": 1}, "min": 2}})"}},
+      {"From a standstill our car accelerates to 20 km/h.",
+       {R"({"ego": {"initial_speed_bin": 0, "final_speed_bin": 2, "speed_trend": "increasing"}})"}},
+  });
+}
+
+TEST(Phrasings, ShortTyposAndInformalSpellingsAreReadAndReported) {
+  expect_all({
+      {"teh car in front of me turns lft at the junction", {R"({"exists": {"type": 2, "start_region": 0}})"}},
+      {"Im waiting at teh lites", {R"({"ego": {"type": 0}})", R"({"map": {"has_intersection": true}})"}},
+      {"gonna change lanes to teh right", {R"({"ego": {"type": 5}})"}},
+  });
+  const auto r = text::interpret_offline("Im waiting at teh lites");
+  const std::vector<std::string> want = {"'im' read as 'i am'", "'teh' read as 'the'", "'lites' read as 'lights'"};
+  EXPECT_EQ(r.corrected, want);
+  // A U-turn is still not read as "you turn".
+  EXPECT_FALSE(text::interpret_offline("The ego makes a U-turn.").not_understood.empty());
+}
