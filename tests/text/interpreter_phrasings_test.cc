@@ -108,6 +108,11 @@ TEST(Phrasings, QueuePositionsAndStandingQueues) {
         R"({"map": {"intersection_distance": {"max": 1}}})"}},
       {"We stop at the stop line with three cars stopped behind us.",
        {R"({"count": {"where": {"start_region": 3, "type": 0}, "min": 3}})"}},
+      // "a queue" as a noun is a place, not "queues behind"; "join the back of it": behind the group.
+      {"There is a short queue at the lights, four cars, none of them moving, and we slow down to join the back of "
+       "it.",
+       {R"({"count": {"where": {"start_region": 0, "type": 0}, "min": 4}})",
+        R"({"ego": {"speed_trend": "decreasing"}})"}},
   });
 }
 
@@ -142,6 +147,11 @@ TEST(Phrasings, FollowingAndLeading) {
        {R"({"exists": {"direction": 1, "type": 2}})", R"({"exists": {"direction": 1, "type": 1}})"}},
       {"There is a car ahead and a van behind us; everyone keeps going straight.",
        {R"({"ego": {"type": 1}})", R"({"count": {"where": {"type": 1}, "min": 2}})"}},
+      {"We follow a bus at 30 km/h, both of us holding that speed.",
+       {R"({"exists": {"start_region": 0, "initial_speed_bin": 3, "final_speed_bin": 3, "speed_trend": "constant"}})"}},
+      // "It then merges": "then" between a subject and its verb.
+      {"A van appears on our left. It then moves into our lane in front of us, and we keep going.",
+       {R"({"exists": {"type": 5, "final_region": 0}})"}},
       {"From a standstill our car accelerates to 20 km/h.",
        {R"({"ego": {"initial_speed_bin": 0, "final_speed_bin": 2, "speed_trend": "increasing"}})"}},
   });
@@ -152,7 +162,12 @@ TEST(Phrasings, ShortTyposAndInformalSpellingsAreReadAndReported) {
       {"teh car in front of me turns lft at the junction", {R"({"exists": {"type": 2, "start_region": 0}})"}},
       {"Im waiting at teh lites", {R"({"ego": {"type": 0}})", R"({"map": {"has_intersection": true}})"}},
       {"gonna change lanes to teh right", {R"({"ego": {"type": 5}})"}},
+      // A verb inflected wrongly is that verb; an inflection of a known word is no typo.
+      {"The van ahead of us stoped.", {R"({"exists": {"type": 0, "start_region": 0}})"}},
+      {"the ego turnes left at the junction", {R"({"ego": {"type": 2}})"}},
+      {"Three cars besides ours drive a little closer.", {R"({"num_vehicles": 4})"}},
   });
+  EXPECT_TRUE(text::interpret_offline("There is a short queue at the lights.").corrected.empty());
   const auto r = text::interpret_offline("Im waiting at teh lites");
   const std::vector<std::string> want = {"'im' read as 'i am'", "'teh' read as 'the'", "'lites' read as 'lights'"};
   EXPECT_EQ(r.corrected, want);

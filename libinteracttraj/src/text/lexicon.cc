@@ -178,6 +178,8 @@ struct Lemmas {
     verb("jump");
     verb("slip", {}, true);
     verb("surround");
+    verb("force");
+    verb("box");
     // Nouns.
     for (const char* n :
          {"car",     "vehicle",   "truck",     "van",        "suv",          "sedan",       "motorcycle", "motorbike",
@@ -551,8 +553,46 @@ std::vector<std::string> correct_spelling(std::vector<Token>& tokens, const std:
     return dict.count(t.text) || is_filler(t.lemma) || is_vehicle_noun(t.lemma) || is_non_vehicle_noun(t.lemma) ||
            is_descriptive_adjective(t.lemma) || number_word(t.text) >= 0 || ordinal_word(t.text) > 0;
   };
+  // Ordinary words one edit from a known one ("short" / "shoot"), and inflections of known words
+  // ("besides", "closer", "boxed", "completely"): not typos.
+  static const std::unordered_set<std::string> kCommon = {"short", "shortly", "shore",  "sharp", "share",
+                                                          "later", "latter",  "longer", "lower", "lighter",
+                                                          "wider", "narrow",  "bigger", "whole", "while"};
+  auto ends_with = [](const std::string& w, const std::string& x) {
+    return w.size() > x.size() + 2 && w.compare(w.size() - x.size(), x.size(), x) == 0;
+  };
+  auto inflection_of_known = [&](const std::string& w) {
+    for (const char* suf : {"s", "es", "ly", "r", "er"}) {
+      if (!ends_with(w, suf)) continue;
+      const std::string stem = w.substr(0, w.size() - std::string(suf).size());
+      if (dict.count(stem) || is_filler(stem) || is_vehicle_noun(stem) || is_descriptive_adjective(stem)) return true;
+    }
+    return false;
+  };
+  // A verb inflected wrongly ("stoped", "turnes"): the known form of that verb with the same ending.
+  auto misinflected_verb = [&](const std::string& w) -> std::string {
+    for (const char* suf : {"es", "s", "ed", "d", "ing"}) {
+      const std::string x(suf);
+      if (!ends_with(w, x)) continue;
+      auto it = L.form_to_lemma.find(w.substr(0, w.size() - x.size()));
+      if (it == L.form_to_lemma.end() || it->first != it->second) continue;  // the stem must be a base form
+      const std::string want = x == "es" ? "s" : x == "d" ? "ed" : x;
+      for (const auto& [form, lemma] : L.form_to_lemma) {
+        if (lemma == it->second && form != lemma && ends_with(form, want) && !L.plural_forms.count(form)) return form;
+      }
+    }
+    return "";
+  };
   for (Token& t : tokens) {
     if (t.kind != TokenKind::kWord || t.text.size() < 5 || !all_letters(t.text) || is_known(t)) continue;
+    if (kCommon.count(t.text)) continue;
+    if (const std::string form = misinflected_verb(t.text); !form.empty()) {
+      out.push_back("'" + t.text + "' read as '" + form + "'");
+      t.text = form;
+      t.lemma = L.form_to_lemma.at(form);
+      continue;
+    }
+    if (inflection_of_known(t.text)) continue;
     const int cap = t.text.size() >= 7 ? 2 : 1;
     int best = cap + 1;
     std::vector<std::string> cands;

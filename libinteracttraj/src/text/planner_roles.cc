@@ -85,7 +85,8 @@ void Planner::roles() {
         Entity& B = st_.vehicles[static_cast<size_t>(b)].e;
         // "I tail a truck at 50 km/h": the leader, with no speed of its own, drives at the follower's.
         if (b != kEgo && A.speed_mps && !B.speed_mps && B.speed_class == SpeedClass::kUnknown &&
-            B.trend == Trend::kUnknown && B.same_speed_as < 0 && B.maneuver != Maneuver::kStationary) {
+            (B.trend == Trend::kUnknown || B.trend == Trend::kConstant) && B.same_speed_as < 0 &&
+            B.maneuver != Maneuver::kStationary) {
           B.speed_mps = A.speed_mps;
           if (A.trend == Trend::kConstant) B.trend = Trend::kConstant;
         }

@@ -709,7 +709,13 @@ void Scanner::build_rules() {
   add("go|drive|steer|move|get|swing|pull around|round", interaction(Interaction::kOvertake, true));
   add("stick|stay|remain|keep behind", interaction(Interaction::kFollow, true));
   add("follow|tailgate|trail|tail", interaction(Interaction::kFollow, true));
-  add("queue|line up? behind?", interaction(Interaction::kFollow, true));
+  add("queue|line up? behind?", [&T, interaction](Scanner& s, const Match& m) {
+    // "there's a long queue at the light": the noun, a place (the vehicles in it are named apart).
+    static const std::set<std::string> kBefore = {"a",    "an",   "the", "long", "short", "big",  "huge",
+                                                  "this", "that", "our", "my",   "its",   "slow", "growing"};
+    if (m.end - m.begin == 1 && m.begin > 0 && kBefore.count(T[m.begin - 1].lemma)) return;
+    interaction(Interaction::kFollow, true)(s, m);
+  });
   add("wait in line|queue behind?", interaction(Interaction::kFollow, true));
   add("catch|close up to|with?", [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kFasterThan, m);

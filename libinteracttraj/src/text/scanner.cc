@@ -134,6 +134,13 @@ size_t Scanner::conjunction(size_t i) {
                                               "because", "but",       "so",   "until",  "whereas", "although",
                                               "though",  "meanwhile", "once", "whilst", "since",   "whereupon"};
   if (kHard.count(w)) {
+    // "It then merges", "the car then turns": "then" between a subject and its verb starts no clause.
+    if (w == "then" && !clauses_.back().items.empty() &&
+        std::all_of(clauses_.back().items.begin(), clauses_.back().items.end(),
+                    [](const Item& x) { return x.type == ItemType::kMention; })) {
+      toks_[i].used = true;
+      return 1;
+    }
     // "as fast as", "the same speed as": handled by the rules (they run first for these).
     if (w == "as" && i > 0 && (toks_[i - 1].lemma == "speed" || toks_[i - 1].lemma == "fast")) return 0;
     // "before the intersection": a placement, not a clause.
