@@ -152,6 +152,11 @@ TEST(Phrasings, FollowingAndLeading) {
       // "It then merges": "then" between a subject and its verb.
       {"A van appears on our left. It then moves into our lane in front of us, and we keep going.",
        {R"({"exists": {"type": 5, "final_region": 0}})"}},
+      // A speed-up is kept: by an overtaker, and by a vehicle ahead of a fast ego.
+      {"A motorbike accelerates past us on the left.",
+       {R"({"exists": {"start_region": [3, 4], "final_region": [0, 5], "speed_trend": "increasing"}})"}},
+      {"We cruise at 19 m/s and the truck ahead of us speeds up.",
+       {R"({"exists": {"start_region": 0, "speed_trend": "increasing"}})"}},
       {"From a standstill our car accelerates to 20 km/h.",
        {R"({"ego": {"initial_speed_bin": 0, "final_speed_bin": 2, "speed_trend": "increasing"}})"}},
   });

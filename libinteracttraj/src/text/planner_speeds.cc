@@ -62,6 +62,10 @@ SpeedKnots Planner::own_profile(PlannedVehicle& v, double v0) {
                                                        : SpeedKnots{1, 0.75, 0.55, 0.55, 0.75, 0.9};
     if (e.trend == Trend::kUnknown || e.trend == Trend::kConstant || e.trend == Trend::kSlowDown) m = dip;
   }
+  // "the van ahead speeds up" with no speed of its own: from low enough that the increase shows.
+  if (e.trend == Trend::kSpeedUp && !e.speed_mps && !e.final_speed_mps && e.speed_class == SpeedClass::kUnknown &&
+      &v != &st_.vehicles[0] && v0 * 1.5 > st_.options.speed_range_mps)
+    v0 = std::max(st_.options.speed_range_mps / 1.5 - 0.5, 0.5 * v0);
   SpeedKnots s{};
   for (size_t k = 0; k < s.size(); ++k) s[k] = v0 * m[k];
   if (e.final_speed_mps) {
@@ -409,12 +413,17 @@ bool Planner::apply_actor_template(int i, const InteractionMention& im) {
       v.x = B.x - start;
       if (!e.speed_mps) {
         const double need = travelled(B.v, st_.last_sample_s) + start + end;
-        const double v0 = clip_speed(need / st_.last_sample_s);
+        // "accelerates past us": the speed-up profile that covers the same distance (its initial
+        // speed lower); otherwise a constant speed.
+        const SpeedKnots speed_up{1, 1.15, 1.3, 1.4, 1.5, 1.5};
+        const bool accelerates = e.trend == Trend::kSpeedUp &&
+                                 need / travelled(speed_up, st_.last_sample_s) * 1.5 <= st_.options.speed_range_mps;
+        const double v0 = clip_speed(need / (accelerates ? travelled(speed_up, st_.last_sample_s) : st_.last_sample_s));
         v.e.speed_mps = v0;
         v.speeds_done = false;
         v.accelerating_lc = true;
         Trend keep = e.trend;
-        if (keep == Trend::kSpeedUp) e.trend = Trend::kUnknown;  // the solved speed already passes
+        if (keep == Trend::kSpeedUp && !accelerates) e.trend = Trend::kUnknown;  // the solved speed already passes
         profile(i);
         e.trend = keep;
         e.speed_mps.reset();
