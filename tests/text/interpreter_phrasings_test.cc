@@ -96,6 +96,9 @@ TEST(Phrasings, CutInsAndRampsActedOnTheEgo) {
       {"The ego is rear-ended by a van while it is waiting at the lights.",
        {R"({"ego": {"initial_speed_bin": 0}})", R"({"exists": {"start_region": 3}})"}},
       {"A pickup is sitting on our tail.", {R"({"exists": {"start_region": 3, "direction": 0}})"}},
+      // Passing the ego on a motorway: the ego drives slow enough for the passer to get ahead.
+      {"On the motorway a lorry overtakes us on the left.",
+       {R"({"exists": {"start_region": [3, 4], "final_region": [0, 5]}})"}},
   });
 }
 
@@ -108,6 +111,9 @@ TEST(Phrasings, QueuePositionsAndStandingQueues) {
         R"({"map": {"intersection_distance": {"max": 1}}})"}},
       {"We stop at the stop line with three cars stopped behind us.",
        {R"({"count": {"where": {"start_region": 3, "type": 0}, "min": 3}})"}},
+      // Two objects of one placement: both ahead, both waiting with the ego.
+      {"We wait at the lights behind a van and a lorry.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"where": {"start_region": 0, "type": 0}, "min": 2}})"}},
       // "a queue" as a noun is a place, not "queues behind"; "join the back of it": behind the group.
       {"There is a short queue at the lights, four cars, none of them moving, and we slow down to join the back of "
        "it.",
@@ -123,6 +129,8 @@ TEST(Phrasings, CountsWithAndWithoutTheEgo) {
       {"Every car around us - three of them - waits.",
        {R"({"num_vehicles": 4})", R"({"count": {"where": {"type": 0}, "min": 3, "max": 3}})"}},
       {"We are the only car on the road.", {R"({"num_vehicles": 1})"}},
+      {"Besides us, the scene has a truck, two vans and a bus.", {R"({"num_vehicles": 5})"}},
+      {"Half a dozen cars, ours included, drive along the road.", {R"({"num_vehicles": 6})"}},
       {"Nobody else is on the road and we turn left.", {R"({"num_vehicles": 1})", R"({"ego": {"type": 2}})"}},
       {"We're alone on the motorway.", {R"({"num_vehicles": 1})"}},
       {"The ego drives with no other traffic around.", {R"({"num_vehicles": 1})"}},

@@ -287,6 +287,8 @@ std::string normalise(const std::string& in) {
   replace_all("left hand ", "left ");
   replace_all("right hand ", "right ");
   replace_all("pick-up", "pickup");
+  replace_all("half a dozen", "six");
+  replace_all("half-a-dozen", "six");
   replace_all("pick up truck", "pickup truck");
   replace_all("km/h", " kmh ");
   replace_all("km / h", " kmh ");

@@ -959,6 +959,8 @@ class Attacher {
     bool have_mode = false;
     bool after_yield = false;
     bool last_mention_is_object = false;
+    const Event* last_object_event = nullptr;  // the last event that took an object, and whom it applied to
+    std::vector<int> last_object_targets;
     std::vector<int> last_mention;
     std::vector<int> chain;  // the mentions of the clause joined by "and" / ","
     const size_t n = c.items.size();
@@ -995,6 +997,27 @@ class Attacher {
             const int total = it.m.count + (it.m.other ? 1 : 0);
             d_.map.total_vehicles = total;
             d_.notes.push_back(format("'%s': %d vehicles in all, the ego included", it.m.phrase.c_str(), total));
+            joined = false;
+            continue;
+          }
+        }
+        // "stuck behind a bus and a taxi": a second object of the same event (the clause ends, or a
+        // comma or a place follows), not a new subject.
+        if (joined && last_mention_is_object && last_object_event && !subject.empty()) {
+          const bool ends =
+              k + 1 >= n || c.items[k + 1].type == ItemType::kComma ||
+              (c.items[k + 1].type == ItemType::kEvent &&
+               (c.items[k + 1].e.kind == Ev::kMapIntersection || c.items[k + 1].e.kind == Ev::kAtIntersection));
+          if (ends && it.m.pron == Pron::kNone) {
+            std::vector<int> more = resolve(it.m, c, k, subject, true, have_mode);
+            for (int x : more) touch(x);
+            for (const Event& mod : it.m.modifiers) {
+              bool neg = false;
+              apply(mod, more, {}, neg, subject);
+            }
+            apply(*last_object_event, last_object_targets, more, negate, subject);
+            last_mention = more;
+            last_mention_ = more;
             joined = false;
             continue;
           }
@@ -1161,6 +1184,8 @@ class Attacher {
         continue;
       }
       apply(e, target, object, negate, subject);
+      last_object_event = object.empty() ? nullptr : &e;
+      last_object_targets = target;
       if (e.object_becomes_subject && !object.empty()) {
         subject = object;  // "lets the truck merge": what follows is the truck's
         any_event = false;

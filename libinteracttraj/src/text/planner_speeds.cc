@@ -412,7 +412,18 @@ bool Planner::apply_actor_template(int i, const InteractionMention& im) {
       const double end = st_.rng.uniform(7, 11);
       v.x = B.x - start;
       if (!e.speed_mps) {
-        const double need = travelled(B.v, st_.last_sample_s) + start + end;
+        double need = travelled(B.v, st_.last_sample_s) + start + end;
+        // A truck passing the ego on a highway: when the code book's top speed leaves the overtaker no
+        // room, the ego (with no speed of its own in the text) drives slower.
+        const double top = st_.options.speed_range_mps - 0.3;
+        if (b == kEgo && !B.e.speed_mps && B.e.speed_class == SpeedClass::kUnknown && !B.e.final_speed_mps &&
+            need / st_.last_sample_s > top && travelled(B.v, st_.last_sample_s) > 1.0) {
+          const double f = std::max(0.6, (top * st_.last_sample_s - start - end) / travelled(B.v, st_.last_sample_s));
+          for (double& x : B.v) x *= f;
+          need = travelled(B.v, st_.last_sample_s) + start + end;
+          note(format("overtake: %s needs more than the code book's top speed to pass; the ego drives slower",
+                      e.label.c_str()));
+        }
         // "accelerates past us": the speed-up profile that covers the same distance (its initial
         // speed lower); otherwise a constant speed.
         const SpeedKnots speed_up{1, 1.15, 1.3, 1.4, 1.5, 1.5};

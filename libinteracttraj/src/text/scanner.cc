@@ -301,7 +301,12 @@ size_t Scanner::mention(size_t i) {
        word(i + 1)->text == "features" || word(i + 1)->text == "involves" || word(i + 1)->text == "shows")) {
     toks_[i].used = toks_[i + 1].used = true;
     const size_t n = mention(i + 2);
-    if (n && !clauses_.back().items.empty()) clauses_.back().items.back().m.total_hint = true;
+    // "the scenario contains four vehicles": the scene's count; "... has two sedans, one SUV and a van":
+    // those vehicles.
+    if (n && !clauses_.back().items.empty()) {
+      Mention& x = clauses_.back().items.back().m;
+      if (x.noun == "vehicle" || x.noun == "car" || x.other) x.total_hint = true;
+    }
     return n ? n + 2 : 2;
   }
   // "cross traffic", "oncoming traffic": a vehicle of that traffic.
