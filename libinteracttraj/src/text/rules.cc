@@ -1092,6 +1092,12 @@ void Scanner::build_rules() {
     e.ival = static_cast<int>(T[m.begin].number);
     s.emit(e);
   });
+  // "every vehicle ahead of us, four in total,": the same.
+  add("# in total|all", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kGroupCount, m);
+    e.ival = static_cast<int>(T[m.begin].number);
+    s.emit(e);
+  });
   // "a car alongside on each side of it", "cross traffic from both sides": one on each side (a single
   // vehicle named becomes two).
   add("on|from|at each|either|both side|sides of?", [](Scanner& s, const Match& m) {
