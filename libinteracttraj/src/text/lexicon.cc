@@ -169,6 +169,17 @@ struct Lemmas {
     verb("swing", {"swung"});
     verb("duck");
     verb("nip", {}, true);
+    verb("tail");
+    verb("carry", {"carries", "carried"});
+    verb("dart");
+    verb("dive", {"dove"});
+    verb("barge");
+    verb("lurch");
+    verb("jump");
+    verb("slip", {}, true);
+    verb("surround");
+    verb("force");
+    verb("box");
     // Nouns.
     for (const char* n :
          {"car",     "vehicle",   "truck",     "van",        "suv",          "sedan",       "motorcycle", "motorbike",
@@ -276,6 +287,8 @@ std::string normalise(const std::string& in) {
   replace_all("left hand ", "left ");
   replace_all("right hand ", "right ");
   replace_all("pick-up", "pickup");
+  replace_all("half a dozen", "six");
+  replace_all("half-a-dozen", "six");
   replace_all("pick up truck", "pickup truck");
   replace_all("km/h", " kmh ");
   replace_all("km / h", " kmh ");
@@ -478,7 +491,8 @@ bool is_filler(const std::string& w) {
       "complete",    "again",    "follow",      "ahead",        "direction",  "lane",        "side",
       "end",         "lead",     "like",        "same",         "area",       "stuck",       "roadway",
       "carriageway", "keep",     "going",       "signal",       "route",      "path",        "way",
-      "lanes",       "front",    "accordingly", "speeds",       "positions"};
+      "lanes",       "front",    "accordingly", "speeds",       "positions",  "else",        "nobody",
+      "alone",       "everyone", "everybody",   "nothing"};
   return k.count(w) > 0;
 }
 
@@ -516,15 +530,71 @@ bool all_letters(const std::string& w) {
 
 std::vector<std::string> correct_spelling(std::vector<Token>& tokens, const std::vector<std::string>& known) {
   const Lemmas& L = lemmas();
+  std::vector<std::string> out;
+  // Short typos and informal spellings the edit distance cannot place (too short, or several words).
+  static const std::unordered_map<std::string, std::string> kShortForms = {
+      {"teh", "the"},        {"hte", "the"},       {"adn", "and"},          {"n", "and"},
+      {"im", "i am"},        {"ive", "i have"},    {"lft", "left"},         {"rght", "right"},
+      {"rigt", "right"},     {"lite", "light"},    {"lites", "lights"},     {"thru", "through"},
+      {"gonna", "going to"}, {"wanna", "want to"}, {"dont", "do not"},      {"doesnt", "does not"},
+      {"cant", "can not"},   {"isnt", "is not"},   {"infront", "in front"}, {"aint", "is not"},
+      {"b4", "before"}};
+  for (size_t i = 0; i < tokens.size(); ++i) {
+    if (tokens[i].kind != TokenKind::kWord) continue;
+    auto it = kShortForms.find(tokens[i].text);
+    if (it == kShortForms.end()) continue;
+    out.push_back("'" + tokens[i].text + "' read as '" + it->second + "'");
+    std::vector<Token> repl = tokenize(it->second);
+    tokens.erase(tokens.begin() + static_cast<long>(i));
+    tokens.insert(tokens.begin() + static_cast<long>(i), repl.begin(), repl.end());
+    i += repl.size() - 1;
+  }
   std::unordered_set<std::string> dict(known.begin(), known.end());
   for (const auto& [form, lemma] : L.form_to_lemma) dict.insert(form);
   auto is_known = [&](const Token& t) {
     return dict.count(t.text) || is_filler(t.lemma) || is_vehicle_noun(t.lemma) || is_non_vehicle_noun(t.lemma) ||
            is_descriptive_adjective(t.lemma) || number_word(t.text) >= 0 || ordinal_word(t.text) > 0;
   };
-  std::vector<std::string> out;
+  // Ordinary words one edit from a known one ("short" / "shoot"), and inflections of known words
+  // ("besides", "closer", "boxed", "completely"): not typos.
+  static const std::unordered_set<std::string> kCommon = {"short", "shortly", "shore",  "sharp", "share",
+                                                          "later", "latter",  "longer", "lower", "lighter",
+                                                          "wider", "narrow",  "bigger", "whole", "while"};
+  auto ends_with = [](const std::string& w, const std::string& x) {
+    return w.size() > x.size() + 2 && w.compare(w.size() - x.size(), x.size(), x) == 0;
+  };
+  auto inflection_of_known = [&](const std::string& w) {
+    for (const char* suf : {"s", "es", "ly", "r", "er"}) {
+      if (!ends_with(w, suf)) continue;
+      const std::string stem = w.substr(0, w.size() - std::string(suf).size());
+      if (dict.count(stem) || is_filler(stem) || is_vehicle_noun(stem) || is_descriptive_adjective(stem)) return true;
+    }
+    return false;
+  };
+  // A verb inflected wrongly ("stoped", "turnes"): the known form of that verb with the same ending.
+  auto misinflected_verb = [&](const std::string& w) -> std::string {
+    for (const char* suf : {"es", "s", "ed", "d", "ing"}) {
+      const std::string x(suf);
+      if (!ends_with(w, x)) continue;
+      auto it = L.form_to_lemma.find(w.substr(0, w.size() - x.size()));
+      if (it == L.form_to_lemma.end() || it->first != it->second) continue;  // the stem must be a base form
+      const std::string want = x == "es" ? "s" : x == "d" ? "ed" : x;
+      for (const auto& [form, lemma] : L.form_to_lemma) {
+        if (lemma == it->second && form != lemma && ends_with(form, want) && !L.plural_forms.count(form)) return form;
+      }
+    }
+    return "";
+  };
   for (Token& t : tokens) {
     if (t.kind != TokenKind::kWord || t.text.size() < 5 || !all_letters(t.text) || is_known(t)) continue;
+    if (kCommon.count(t.text)) continue;
+    if (const std::string form = misinflected_verb(t.text); !form.empty()) {
+      out.push_back("'" + t.text + "' read as '" + form + "'");
+      t.text = form;
+      t.lemma = L.form_to_lemma.at(form);
+      continue;
+    }
+    if (inflection_of_known(t.text)) continue;
     const int cap = t.text.size() >= 7 ? 2 : 1;
     int best = cap + 1;
     std::vector<std::string> cands;

@@ -51,7 +51,9 @@ SpeedKnots Planner::own_profile(PlannedVehicle& v, double v0) {
   if (from_rest) {
     SpeedKnots s{};
     const SpeedKnots r{0, 0.3, 0.55, 0.75, 0.9, 1.0};
-    for (size_t k = 0; k < s.size(); ++k) s[k] = clip_speed(v0 * r[k]);
+    // "from a standstill ... accelerates to 30 km/h": that speed at the end.
+    const double top = e.final_speed_mps ? clip_speed(*e.final_speed_mps) : v0;
+    for (size_t k = 0; k < s.size(); ++k) s[k] = clip_speed(top * r[k]);
     return s;
   }
   if (is_turn(e.maneuver)) {
@@ -60,6 +62,10 @@ SpeedKnots Planner::own_profile(PlannedVehicle& v, double v0) {
                                                        : SpeedKnots{1, 0.75, 0.55, 0.55, 0.75, 0.9};
     if (e.trend == Trend::kUnknown || e.trend == Trend::kConstant || e.trend == Trend::kSlowDown) m = dip;
   }
+  // "the van ahead speeds up" with no speed of its own: from low enough that the increase shows.
+  if (e.trend == Trend::kSpeedUp && !e.speed_mps && !e.final_speed_mps && e.speed_class == SpeedClass::kUnknown &&
+      &v != &st_.vehicles[0] && v0 * 1.5 > st_.options.speed_range_mps)
+    v0 = std::max(st_.options.speed_range_mps / 1.5 - 0.5, 0.5 * v0);
   SpeedKnots s{};
   for (size_t k = 0; k < s.size(); ++k) s[k] = v0 * m[k];
   if (e.final_speed_mps) {
@@ -246,6 +252,11 @@ void Planner::ego_intersection() {
     st_.road.intersection_x_m = std::max(5.0, start + (left ? r - 0.5 * st_.lane_width_m : r + 0.5 * st_.lane_width_m));
     return;
   }
+  // "First in line", "at the stop line": the waiting ego is right at the junction.
+  if (e.e.maneuver == Maneuver::kStationary && !st_.road.intersection_x_explicit && st_.road.intersection_x_m < 0 &&
+      (st_.text.map.ego_at_line || st_.text.map.queue_position == 1)) {
+    st_.road.intersection_x_m = down_w + 1.5 + st_.rng.uniform(0.5, 3.0);
+  }
   if (st_.road.intersection_x_m < 0) st_.road.intersection_x_m = st_.rng.uniform(12, 40);
   // Rule: slow down when approaching an intersection (going straight, nothing else said).
   if (e.e.trend == Trend::kUnknown && e.e.maneuver != Maneuver::kStationary && !is_turn(e.e.maneuver) &&
@@ -401,13 +412,29 @@ bool Planner::apply_actor_template(int i, const InteractionMention& im) {
       const double end = st_.rng.uniform(7, 11);
       v.x = B.x - start;
       if (!e.speed_mps) {
-        const double need = travelled(B.v, st_.last_sample_s) + start + end;
-        const double v0 = clip_speed(need / st_.last_sample_s);
+        double need = travelled(B.v, st_.last_sample_s) + start + end;
+        // A truck passing the ego on a highway: when the code book's top speed leaves the overtaker no
+        // room, the ego (with no speed of its own in the text) drives slower.
+        const double top = st_.options.speed_range_mps - 0.3;
+        if (b == kEgo && !B.e.speed_mps && B.e.speed_class == SpeedClass::kUnknown && !B.e.final_speed_mps &&
+            need / st_.last_sample_s > top && travelled(B.v, st_.last_sample_s) > 1.0) {
+          const double f = std::max(0.6, (top * st_.last_sample_s - start - end) / travelled(B.v, st_.last_sample_s));
+          for (double& x : B.v) x *= f;
+          need = travelled(B.v, st_.last_sample_s) + start + end;
+          note(format("overtake: %s needs more than the code book's top speed to pass; the ego drives slower",
+                      e.label.c_str()));
+        }
+        // "accelerates past us": the speed-up profile that covers the same distance (its initial
+        // speed lower); otherwise a constant speed.
+        const SpeedKnots speed_up{1, 1.15, 1.3, 1.4, 1.5, 1.5};
+        const bool accelerates = e.trend == Trend::kSpeedUp &&
+                                 need / travelled(speed_up, st_.last_sample_s) * 1.5 <= st_.options.speed_range_mps;
+        const double v0 = clip_speed(need / (accelerates ? travelled(speed_up, st_.last_sample_s) : st_.last_sample_s));
         v.e.speed_mps = v0;
         v.speeds_done = false;
         v.accelerating_lc = true;
         Trend keep = e.trend;
-        if (keep == Trend::kSpeedUp) e.trend = Trend::kUnknown;  // the solved speed already passes
+        if (keep == Trend::kSpeedUp && !accelerates) e.trend = Trend::kUnknown;  // the solved speed already passes
         profile(i);
         e.trend = keep;
         e.speed_mps.reset();
