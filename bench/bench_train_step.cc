@@ -666,10 +666,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   train::set_threads(threads_list.front());
-  // As train() does (unless --default-malloc: glibc's default thresholds, for comparison).
+  // As apps/train's main does (unless --default-malloc: glibc's default thresholds, for
+  // comparison). An application's call: the library (train()) leaves the allocator alone.
   const bool reuse = !default_malloc && train::keep_freed_memory_for_reuse();
   std::printf("malloc: %s\n",
-              reuse ? "freed memory kept for reuse (train::keep_freed_memory_for_reuse(), as train() does)"
+              reuse ? "freed memory kept for reuse (train::keep_freed_memory_for_reuse(), as apps/train's main does)"
                     : "the C library's default thresholds");
 
   const model::DecoderOptions o = paper_options();

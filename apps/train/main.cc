@@ -60,6 +60,9 @@ int main(int argc, char** argv) {
     run.resume = resume;
     run.dist = itraj::train::read_dist_env();
     for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
+    // A process-wide allocator setting, so the application's choice, not the library's
+    // (train/trainer.h; docs/performance.md, "Decoder training step").
+    itraj::train::keep_freed_memory_for_reuse();
     try {
       const itraj::train::TrainResult r = itraj::train::train(cfg, run);
       if (run.dist.distributed() && run.dist.rank != 0) {

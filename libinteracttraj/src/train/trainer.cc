@@ -306,7 +306,6 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
   }
   const torch::Device device(tc.device == "cuda" ? torch::kCUDA : torch::kCPU);
   set_threads(tc.threads);
-  keep_freed_memory_for_reuse();
   const fs::path run_dir(run.run_dir);
   const int world = run.dist.world_size, rank = run.dist.rank;
   ITRAJ_CHECK(world >= 1 && rank >= 0 && rank < world, "train: rank %d of a world of %d", rank, world);

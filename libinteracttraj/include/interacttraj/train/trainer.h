@@ -93,8 +93,11 @@ void set_threads(int threads);
 /// A training step allocates and frees the same large temporaries every step (the map tokens'
 /// activations and gradients, 3-13 MB each at the paper size); with the default dynamic
 /// thresholds many of them are fresh pages, page-faulted in on every step (issue 9,
-/// docs/performance.md). The resident size stays near the step's peak. train() calls it; a no-op
-/// with another C library. Returns whether it applied.
+/// docs/performance.md). The resident size stays near the step's peak. A no-op with another C
+/// library. Returns whether it applied.
+///
+/// It changes the allocator of the whole process, so the library never calls it (train() does
+/// not): an application opts in, once, at start-up, as apps/train's main and bench_train_step do.
 bool keep_freed_memory_for_reuse();
 
 /// The windows a rank takes per step: train.batch_size, or (batch_size_is = global) batch_size /
