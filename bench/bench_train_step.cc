@@ -60,6 +60,7 @@
 #include "interacttraj/model/loss.h"
 #include "interacttraj/tensor/batch.h"
 #include "interacttraj/tensor/loader.h"
+#include "interacttraj/train/fused_adamw.h"
 #include "interacttraj/train/trainer.h"
 
 #ifndef ITRAJ_BENCH_SOURCE_DIR
@@ -125,10 +126,11 @@ double train_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor:
   return loss;
 }
 
-std::unique_ptr<torch::optim::AdamW> make_optimizer(model::Decoder& m) {
-  // TrainingConfig's defaults.
-  return std::make_unique<torch::optim::AdamW>(
-      m->parameters(), torch::optim::AdamWOptions(3e-4).betas({0.9, 0.999}).eps(1e-8).weight_decay(1e-4));
+std::unique_ptr<torch::optim::AdamW> make_optimizer(model::Decoder& m, bool stock) {
+  // TrainingConfig's defaults; train()'s optimizer (train/fused_adamw.h) unless --stock-adamw.
+  const auto o = torch::optim::AdamWOptions(3e-4).betas({0.9, 0.999}).eps(1e-8).weight_decay(1e-4);
+  if (!stock) return std::make_unique<train::FusedAdamW>(m->parameters(), o);
+  return std::make_unique<torch::optim::AdamW>(m->parameters(), o);
 }
 
 model::DecoderOptions paper_options() {
@@ -613,7 +615,7 @@ int main(int argc, char** argv) {
   int steps = 10, warmup = 3, batch = 16, real_batches = 8, loader_batches = 40, real_threads = 2;
   uint64_t seed = 0;
   std::vector<int> threads_list = {1, 2};
-  bool python_peer = false, profile = false, default_malloc = false;
+  bool python_peer = false, profile = false, default_malloc = false, stock_adamw = false;
   std::string python = "/usr/bin/python3", script = std::string(ITRAJ_BENCH_SOURCE_DIR) + "/decoder_reference.py";
   std::string data;
   for (int i = 1; i < argc; ++i) {
@@ -652,12 +654,14 @@ int main(int argc, char** argv) {
       profile = true;
     else if (!std::strcmp(argv[i], "--default-malloc"))
       default_malloc = true;
+    else if (!std::strcmp(argv[i], "--stock-adamw"))
+      stock_adamw = true;
     else {
       std::printf(
           "usage: bench_train_step [--steps N] [--warmup N] [--threads-list 1,2] [--batch 16] [--seed S]\n"
           "         [--python-peer] [--python /usr/bin/python3] [--script bench/decoder_reference.py]\n"
           "         [--data DIR] [--real-batches 8] [--loader-batches 40] [--real-threads 2] [--profile]\n"
-          "         [--default-malloc]\n");
+          "         [--default-malloc] [--stock-adamw]\n");
       return std::strcmp(argv[i], "--help") ? 2 : 0;
     }
   }
@@ -678,7 +682,7 @@ int main(int argc, char** argv) {
   torch::manual_seed(seed);
   model::Decoder decoder(o);
   decoder->train();
-  auto opt = make_optimizer(decoder);
+  auto opt = make_optimizer(decoder, stock_adamw);
   const model::LossWeights weights;
   const int64_t params = model::parameter_count(*decoder);
   torch::manual_seed(seed + 1);

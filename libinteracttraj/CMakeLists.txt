@@ -98,6 +98,9 @@ if(ITRAJ_WITH_TORCH)
     endif()
     list(APPEND _dist_defs USE_C10D_NCCL ITRAJ_WITH_NCCL)
   endif()
+  # FusedAdamW's update loop: sqrt without errno, so that it vectorises (train/fused_adamw.h).
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/libinteracttraj/src/train/fused_adamw.cc
+                              PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
   set_source_files_properties(${PROJECT_SOURCE_DIR}/libinteracttraj/src/train/distributed.cc
                               PROPERTIES COMPILE_DEFINITIONS "${_dist_defs}")
 endif()

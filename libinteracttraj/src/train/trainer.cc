@@ -23,6 +23,7 @@
 #include "interacttraj/model/generate.h"
 #include "interacttraj/tensor/loader.h"
 #include "interacttraj/train/checkpoint.h"
+#include "interacttraj/train/fused_adamw.h"
 #include "interacttraj/viz/plot.h"
 
 namespace itraj::train {
@@ -422,7 +423,8 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
   decoder->to(device);
   if (comm.distributed()) torch::manual_seed(rank_seed(tc.seed, rank));
   const model::LossWeights weights = loss_weights(cfg.loss);
-  torch::optim::AdamW optimizer(
+  // AdamW's arithmetic and state, one pass per parameter (train/fused_adamw.h).
+  FusedAdamW optimizer(
       decoder->parameters(),
       torch::optim::AdamWOptions(tc.lr).betas({tc.beta1, tc.beta2}).eps(tc.eps).weight_decay(tc.weight_decay));
   CheckpointMeta meta;
