@@ -134,6 +134,33 @@ TEST_P(AttentionModes, CrossAttentionMatchesTorchNnMultiheadAttention) {
   EXPECT_GT((unmasked - ours[0]).abs().max().item<double>(), 1e-3);
 }
 
+// The keys and values are views of one feature-major product (model/attention.h): a memory that
+// is itself a strided view (the decoder's fusion attends to the interaction features transposed
+// from sequence-first) and an odd head count give the stock results too.
+TEST_P(AttentionModes, CrossAttentionOnAStridedMemoryMatchesTorchNnMultiheadAttention) {
+  const bool train = GetParam();
+  torch::manual_seed(4);
+  const int64_t B = 2, L = 6, S = 9, E = 30, H = 3;
+  nn::MultiheadAttention mha(nn::MultiheadAttentionOptions(E, H).dropout(0.2));
+  mha->train(train);
+  const Tensor q = torch::randn({L, B, E}), mem_seq = torch::randn({S, B, E}), pad = padding(B, S);
+  const Tensor upstream = torch::randn({L, B, E});
+  const auto ours = run(
+      [&](const auto& in) {
+        const Tensor mem = in[1].transpose(0, 1);  // [B, S, E], strided
+        const KeyValue kv = project_key_values(mem, {mha.get()})[0];
+        EXPECT_EQ(kv.k.sizes(), (std::vector<int64_t>{B * H, S, E / H}));
+        EXPECT_EQ(kv.v.sizes(), (std::vector<int64_t>{B * H, S, E / H}));
+        return attend(*mha, in[0], kv, key_padding_bias(pad, H));
+      },
+      {q, mem_seq}, mha->parameters(), upstream, 6);
+  const auto stock =
+      run([&](const auto& in) { return std::get<0>(mha->forward(in[0], in[1], in[1], pad, /*need_weights=*/false)); },
+          {q, mem_seq}, mha->parameters(), upstream, 6);
+  expect_all_close(ours, stock,
+                   train ? "cross-attention, strided memory, train" : "cross-attention, strided memory, eval");
+}
+
 TEST_P(AttentionModes, SelfAttentionMatchesTorchNnMultiheadAttention) {
   const bool train = GetParam();
   torch::manual_seed(1);

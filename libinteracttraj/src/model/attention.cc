@@ -55,12 +55,6 @@ Tensor key_padding_bias(const Tensor& padding, int64_t heads) {
 
 namespace {
 
-// Batch-first [B, S, E] -> [B * heads, S, E / heads] (a copy).
-Tensor split_heads_batch_first(const Tensor& x, int64_t heads) {
-  const int64_t B = x.size(0), S = x.size(1), E = x.size(2);
-  return x.reshape({B, S, heads, E / heads}).transpose(1, 2).reshape({B * heads, S, E / heads});
-}
-
 // Sequence-first [L, B, E] -> [B * heads, L, E / heads] (a view of x when x is contiguous).
 Tensor split_heads(const Tensor& x, int64_t heads) {
   const int64_t L = x.size(0), B = x.size(1), E = x.size(2);
@@ -98,21 +92,30 @@ Tensor attention_core(const nn::MultiheadAttentionImpl& mha, const Tensor& q, co
 
 std::vector<KeyValue> project_key_values(const Tensor& memory,
                                          const std::vector<const nn::MultiheadAttentionImpl*>& attentions) {
-  // One product per attention (its keys and values side by side), straight from the batch-first
-  // memory. Not one product for all of them: at the paper size its [B * S, 2 E * n] output is above
-  // glibc's mmap threshold, so it and its gradient are fresh pages, faulted in on every step; not
-  // one product for the keys and one for the values: twice the gradient sums into the memory.
-  // (Both measured slower, docs/performance.md.)
+  // One product per attention, its keys and values together, computed feature-major per batch
+  // item: kv[b] = W memory[b]^T + bias, [2E, S], with the rows of W (and of the bias) reordered
+  // head by head, (k of head 0, v of head 0, k of head 1, ...). Then the keys of one (item, head)
+  // are a contiguous [head_dim, S] block (k^T, as the scores' product takes it), its values the
+  // next block (v^T, which the product with the attention weights reads transposed), and both are
+  // views of kv with one batch stride over (item, head): no copy to split the heads, forward or
+  // backward (the backward of unbind is one stack into kv's gradient). The reordering copies only
+  // the [2E, E] weight. Not one product for all the attentions: at the paper size its output is
+  // above glibc's mmap threshold, so it and its gradient are fresh pages on every step; not one
+  // product for the keys and one for the values: twice the gradient sums into the memory
+  // (docs/performance.md).
   std::vector<KeyValue> out;
-  const int64_t E = memory.size(2);
+  const int64_t B = memory.size(0), S = memory.size(1), E = memory.size(2);
+  const Tensor memory_t = memory.transpose(1, 2);  // [B, E, S], a view
   for (const auto* a : attentions) {
     check_stock(*a);
     ITRAJ_CHECK(a->options.embed_dim() == E, "project_key_values: memory width %lld, attention width %lld",
                 static_cast<long long>(E), static_cast<long long>(a->options.embed_dim()));
-    const int64_t H = a->options.num_heads();
-    const std::vector<Tensor> kv =
-        linear(memory, a->in_proj_weight.narrow(0, E, 2 * E), a->in_proj_bias.narrow(0, E, 2 * E)).chunk(2, -1);
-    out.push_back({split_heads_batch_first(kv[0], H), split_heads_batch_first(kv[1], H)});
+    const int64_t H = a->options.num_heads(), hd = E / H;
+    const Tensor w = a->in_proj_weight.narrow(0, E, 2 * E).view({2, H, hd, E}).transpose(0, 1).reshape({2 * E, E});
+    const Tensor bias = a->in_proj_bias.narrow(0, E, 2 * E).view({2, H, hd}).transpose(0, 1).reshape({1, 2 * E, 1});
+    const Tensor kv = torch::baddbmm(bias, w.unsqueeze(0).expand({B, 2 * E, E}), memory_t);  // [B, 2E, S]
+    const std::vector<Tensor> parts = kv.view({B * H, 2, hd, S}).unbind(1);                  // k^T, v^T
+    out.push_back({parts[0].transpose(1, 2), parts[1].transpose(1, 2)});
   }
   return out;
 }

@@ -97,12 +97,14 @@ Tensor MapEncoderImpl::forward(const tensor::DecoderInput& in) {
   Tensor e = line_(in.segments) + type_(in.segment_type) + signal_(in.segment_signal);
   e = e * valid;
   Tensor context = torch::ones({e.size(0), e.size(2)}, e.options());
+  const Tensor minus_inf = torch::full({}, -std::numeric_limits<float>::infinity(), e.options());
   Tensor mean_e, mean_c;
   int64_t i = 0;
   for (auto& block : *blocks_) {
     Tensor h =
         mlp_forward(*block->as<nn::SequentialImpl>(), i == 0 ? e : mean_e) * (i == 0 ? context : mean_c).unsqueeze(1);
-    const Tensor c = h.masked_fill(invalid, -std::numeric_limits<float>::infinity()).amax(1);
+    // where(), not masked_fill(): one pass forward and one backward instead of a copy and a fill.
+    const Tensor c = torch::where(invalid, minus_inf, h).amax(1);
     h = h * valid;
     if (i == 0) {
       mean_e = h;

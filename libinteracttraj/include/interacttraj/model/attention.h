@@ -12,7 +12,8 @@
 //   - key padding becomes an additive 0 / -inf bias, built once per batch and added by baddbmm
 //     (no masked_fill on the scores);
 //   - the keys and values of the map memory come from the batch-first memory [B, S, E] (no
-//     transposed copy of the memory for each attention).
+//     transposed copy of the memory for each attention), as one feature-major product per
+//     attention whose head blocks are views (no copy to split the heads).
 //
 // Layout: queries and decoder targets sequence-first, [L, B, E], as the stock modules take them
 // (so that every dropout mask is drawn over the same layout as theirs: the same seed gives the
@@ -40,7 +41,8 @@ namespace itraj::model {
 /// valid keys, -inf at padded ones. Undefined in, undefined out.
 [[nodiscard]] torch::Tensor key_padding_bias(const torch::Tensor& padding, int64_t heads);
 
-/// The keys and values of one attention, split into heads: [B * heads, S, head_dim] each.
+/// The keys and values of one attention, split into heads: [B * heads, S, head_dim] each (views
+/// of one feature-major product, so not contiguous: k^T and v^T are).
 struct KeyValue {
   torch::Tensor k, v;
 };
