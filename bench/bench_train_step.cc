@@ -7,12 +7,14 @@
 //      (fixed seed, codes in their ranges, types 0..5, every mask true), at each --threads-list
 //      count; the time split into forward / loss / backward / clip + AdamW;
 //   2. the step's achieved GFLOP/s against torch::mm of 1024x1024 floats at the same thread count
-//      (timed before and after the steps). The step's FLOPs are counted analytically from the
+//      (timed before and after the steps, and for 0.25 s after every timed step: the per-step
+//      ratios' median and range). The step's FLOPs are counted analytically from the
 //      shapes (flop_count() below: only matrix products, 2*in*out per token for a Linear, x3 for
 //      forward + backward, x2 where the input needs no gradient, the attention QK^T and AV bmm's
 //      x3; element-wise work, softmax, LayerNorm and AdamW are not counted); --profile checks the
-//      count against the autograd profiler's FLOPs of aten::mm/addmm/bmm and prints the ops that
-//      take the time;
+//      count against the autograd profiler's FLOPs of aten::mm/addmm/bmm, prints the ops that
+//      take the time, and replays the profiled step's matrix products alone at their shapes (the
+//      GFLOP/s its GEMMs reach by themselves, against the same run's torch::mm);
 //   3. --python-peer: the same network, loss and step in PyTorch eager (bench/decoder_reference.py,
 //      Debian's python3-torch, the same libtorch underneath) in this run, in lockstep: a Python
 //      process at the same thread count runs one timed step after each timed C++ step, so that a
@@ -513,7 +515,62 @@ EvalCheck eval_check(model::Decoder& m, const tensor::Batch& b) {
 
 // ---- profiling (--profile) -------------------------------------------------------------------
 
-void profile_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor::Batch& b, const Flops& analytic) {
+// The matrix products of the profiled step (aten::mm, addmm, bmm, baddbmm, the outermost ones:
+// not bmm's per-item addmm_), by their input shapes.
+struct Product {
+  std::string name;
+  std::vector<std::vector<int64_t>> shapes;
+};
+
+bool is_product(const std::string& name) {
+  return name == "aten::mm" || name == "aten::addmm" || name == "aten::bmm" || name == "aten::baddbmm";
+}
+
+// Runs every product of the step again, alone, on fresh contiguous operands of the same shapes
+// (--profile): the GFLOP/s the step's GEMMs reach by themselves, its ceiling if nothing else
+// took time. Prints it against the 1024^2 matmul of the same run (mm_gflops).
+void replay_products(const std::vector<Product>& products, double mm_gflops, double step_gflops) {
+  std::vector<std::vector<Tensor>> args;
+  double flop = 0;
+  for (const Product& p : products) {
+    const bool batched = p.name == "aten::bmm" || p.name == "aten::baddbmm";
+    const size_t first = p.name == "aten::mm" || p.name == "aten::bmm" ? 0 : 1;  // addmm / baddbmm: self first
+    if (p.shapes.size() < first + 2) continue;
+    const auto& a = p.shapes[first];
+    const auto& bm = p.shapes[first + 1];
+    if (a.size() != (batched ? 3u : 2u) || bm.size() != a.size()) continue;
+    std::vector<Tensor> t;
+    if (first == 1) t.push_back(torch::randn(p.shapes[0].empty() ? std::vector<int64_t>{1} : p.shapes[0]));
+    t.push_back(torch::randn(a));
+    t.push_back(torch::randn(bm));
+    args.push_back(std::move(t));
+    flop += 2.0 * static_cast<double>(batched ? a[0] * a[1] * a[2] * bm[2] : a[0] * a[1] * bm[1]);
+  }
+  auto run_all = [&] {
+    for (const auto& t : args) {
+      if (t.size() == 2) {
+        Tensor r = t[0].dim() == 3 ? torch::bmm(t[0], t[1]) : torch::mm(t[0], t[1]);
+      } else {
+        Tensor r = t[1].dim() == 3 ? torch::baddbmm(t[0], t[1], t[2]) : torch::addmm(t[0], t[1], t[2]);
+      }
+    }
+  };
+  run_all();  // warm-up: the allocator's blocks, the pages
+  double best = 1e30;
+  for (int rep = 0; rep < 3; ++rep) {
+    const auto t0 = Clock::now();
+    run_all();
+    best = std::min(best, seconds(t0, Clock::now()));
+  }
+  const double gf = flop / best / 1e9;
+  std::printf(
+      "    the step's %zu matrix products replayed alone (same shapes, contiguous operands, best of 3): %.2f GFLOP in"
+      " %.3f s = %.1f GFLOP/s = %.0f%% of torch::mm 1024x1024 (%.1f); the step's %.1f GFLOP/s is %.0f%% of that\n",
+      args.size(), flop / 1e9, best, gf, 100 * gf / mm_gflops, mm_gflops, step_gflops, 100 * step_gflops / gf);
+}
+
+void profile_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor::Batch& b, const Flops& analytic,
+                  double mm_gflops, double step_gflops) {
   namespace prof = torch::autograd::profiler;
   using torch::profiler::impl::ProfilerConfig;
   using torch::profiler::impl::ProfilerState;
@@ -531,6 +588,7 @@ void profile_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor:
   };
   std::map<std::string, Agg> agg, by_shape;  // by_shape: copies, cat, mul, add and products by input shapes
   double gemm_flops = 0, gemm_us = 0;
+  std::vector<Product> products;
   for (auto& list : lists) {
     std::vector<std::pair<prof::LegacyEvent*, double>> stack;  // event, children's time
     for (auto& e : list) {
@@ -546,8 +604,12 @@ void profile_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor:
         a.calls += 1;
         a.flops += static_cast<double>(start->flops());
         const std::string name = start->name();
+        if (is_product(name) &&
+            std::none_of(stack.begin(), stack.end(), [](const auto& e) { return is_product(e.first->name()); })) {
+          products.push_back({name, start->shapes()});
+        }
         if (name == "aten::copy_" || name == "aten::cat" || name == "aten::mul" || name == "aten::add" ||
-            name == "aten::mm" || name == "aten::addmm" || name == "aten::bmm") {
+            name == "aten::mm" || name == "aten::addmm" || name == "aten::bmm" || name == "aten::baddbmm") {
           std::string key = name;
           for (const auto& shape : start->shapes()) {
             key += " [";
@@ -589,6 +651,7 @@ void profile_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor:
                 static_cast<long long>(shaped[i].second.calls), shaped[i].second.self_us / 1e3,
                 100 * shaped[i].second.self_us / 1e6 / wall);
   }
+  replay_products(products, mm_gflops, step_gflops);
 }
 
 std::vector<int> parse_list(const char* s) {
@@ -751,11 +814,15 @@ int main(int argc, char** argv) {
     Phases ph;
     double py_total = 0;
     int py_steps = 0;
-    std::vector<double> ratios;  // per pair: PyTorch step time / C++ step time
+    std::vector<double> ratios;     // per pair: PyTorch step time / C++ step time
+    std::vector<double> mm_ratios;  // per step: the step's GFLOP/s / torch::mm's, timed right after it
     for (int i = 0; i < steps; ++i) {
       Phases one;
       train_step(decoder, *opt, syn, weights, &one);
       ph.add(one);
+      // The matmul baseline in lockstep too (0.25 s after every step): on a shared machine whose
+      // load changes within seconds, the before / after figures can be minutes from a step.
+      mm_ratios.push_back(fl.step / one.total() / 1e9 / matmul_gflops(0.25));
       if (peer && peer->ok()) {
         const double py = peer->step();
         if (py > 0) {
@@ -765,6 +832,7 @@ int main(int argc, char** argv) {
         }
       }
     }
+    std::sort(mm_ratios.begin(), mm_ratios.end());
     const double mm_after = matmul_gflops();
     const double mm = 0.5 * (mm_before + mm_after);
     const double t = ph.total() / ph.steps;
@@ -777,6 +845,12 @@ int main(int argc, char** argv) {
         "  achieved %.1f GFLOP/s (%.2f GFLOP/step) vs torch::mm 1024x1024 %.1f GFLOP/s (%.1f before, %.1f"
         " after) = %.0f%% of the matmul\n",
         gf, fl.step / 1e9, mm, mm_before, mm_after, 100 * gf / mm);
+    if (!mm_ratios.empty()) {
+      std::printf(
+          "  per step, against torch::mm 1024x1024 timed right after it: median %.0f%% of the matmul (range "
+          "%.0f..%.0f%%, %zu steps)\n",
+          100 * mm_ratios[mm_ratios.size() / 2], 100 * mm_ratios.front(), 100 * mm_ratios.back(), mm_ratios.size());
+    }
     // A second, small baseline: one head's attention product (32 x 64 by 64 x 384), the size of the
     // per-batch-item GEMMs that the attention bmm's are made of.
     std::printf("  small GEMM baseline, torch::mm 32x64 by 64x384 (one attention head's QK^T): %.1f GFLOP/s\n",
@@ -796,7 +870,7 @@ int main(int argc, char** argv) {
         }
       }
     }
-    if (profile) profile_step(decoder, *opt, syn, fl);
+    if (profile) profile_step(decoder, *opt, syn, fl, mm, gf);
     std::printf("peak RSS so far: %.0f MiB\n", peak_rss_kb() / 1024.0);
     std::fflush(stdout);
   }
