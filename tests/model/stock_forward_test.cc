@@ -187,7 +187,7 @@ TEST_P(StockForwardVariants, TrainModeOutputsAndGradientsMatch) {
   o.variant = GetParam();
   o.d_model = 32;
   o.map_dim = 16;
-  o.mcg_layers = 2;
+  o.mcg_layers = 4;  // running means over i = 1, 2, 3 (the forward's add(h, mean, i) / (i + 1))
   o.num_layers = 2;
   o.num_heads = 4;
   o.fusion_heads = 2;

@@ -110,7 +110,9 @@ Tensor MapEncoderImpl::forward(const tensor::DecoderInput& in) {
       mean_e = h;
       mean_c = c;
     } else {
-      mean_e = (mean_e * static_cast<double>(i) + h) / static_cast<double>(i + 1);
+      // (mean_e * i + h) / (i + 1) in two passes (each way) instead of three: add's alpha scales
+      // mean_e, and the division runs in place on add's result (neither backward needs it).
+      mean_e = torch::add(h, mean_e, static_cast<double>(i)).div_(static_cast<double>(i + 1));
       mean_c = (mean_c * static_cast<double>(i) + c) / static_cast<double>(i + 1);
     }
     ++i;
