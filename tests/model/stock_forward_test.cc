@@ -180,6 +180,37 @@ TEST(StockForward, TheShippedModelGivesTheStockModulesOutputs) {
   }
 }
 
+// The MCG max-pool (decoder.cc's MaskedAmax: amax's gradient, the ties counted in float) against
+// the stock masked_fill + amax, with tied maxima: a segment duplicated in each window (its
+// features equal another's everywhere, so some channels' maxima are attained twice), ReLU zeros,
+// and padded segments in the second window. Outputs, the segments' gradient and the map's.
+TEST(StockForward, MapEncoderWithTiedMaximaMatchesTheStockMaxPool) {
+  torch::manual_seed(3);
+  MapEncoder map(16, 4);
+  const int64_t B = 2, S = 10;
+  tensor::DecoderInput in;
+  in.segments = torch::randn({B, S, 4});
+  in.segment_type = torch::randint(0, 8, {B, S});
+  in.segment_signal = torch::randint(0, 4, {B, S});
+  for (Tensor* t : {&in.segments, &in.segment_type, &in.segment_signal}) t->select(1, 3).copy_(t->select(1, 1));
+  in.segment_mask = torch::ones({B, S}, torch::kBool);
+  in.segment_mask[1].narrow(0, 6, 4).fill_(false);
+  const Tensor upstream = torch::randn({B, S, 32});
+  auto run = [&](bool stock) {
+    map->zero_grad();
+    tensor::DecoderInput i = in;
+    i.segments = in.segments.clone().requires_grad_(true);
+    const Tensor out = stock ? stock_map(*map, i) : map(i);
+    (out * upstream).sum().backward();
+    std::vector<Tensor> r{out.detach(), i.segments.grad().clone()};
+    for (const auto& p : map->parameters()) r.push_back(p.grad().clone());
+    return r;
+  };
+  const auto ours = run(false), stock = run(true);
+  ASSERT_EQ(ours.size(), stock.size());
+  for (size_t k = 0; k < ours.size(); ++k) expect_close(ours[k], stock[k], "map encoder tensor " + std::to_string(k));
+}
+
 class StockForwardVariants : public ::testing::TestWithParam<Variant> {};
 
 TEST_P(StockForwardVariants, TrainModeOutputsAndGradientsMatch) {

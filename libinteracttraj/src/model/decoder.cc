@@ -1,6 +1,8 @@
 // The decoder (model/decoder.h).
 #include "interacttraj/model/decoder.h"
 
+#include <torch/autograd.h>
+
 #include <array>
 #include <cmath>
 
@@ -80,6 +82,33 @@ const nn::LinearImpl& MlpImpl::first_linear() const { return *layers_->ptr(0)->a
 
 Tensor MlpImpl::forward_after_first(Tensor h) { return mlp_forward(*layers_, std::move(h), 1); }
 
+namespace {
+// amax over dim 1 of where(invalid, -inf, h), with amax's gradient: split evenly between the
+// entries equal to the maximum, none to the invalid ones. ATen's amax backward counts the ties
+// in int64 (a conversion of the whole [B, S, C] mask and an int64 sum); here the count is a float
+// sum of a float mask (exact: counts are small integers), the same values in fewer passes.
+struct MaskedAmax : public torch::autograd::Function<MaskedAmax> {
+  static Tensor forward(torch::autograd::AutogradContext* ctx, const Tensor& h, const Tensor& invalid) {
+    const Tensor masked =
+        torch::where(invalid, torch::full({}, -std::numeric_limits<float>::infinity(), h.options()), h);
+    const Tensor c = masked.amax(1);
+    ctx->save_for_backward({masked, c, invalid});
+    return c;
+  }
+  static torch::autograd::variable_list backward(torch::autograd::AutogradContext* ctx,
+                                                 torch::autograd::variable_list grads) {
+    const auto saved = ctx->get_saved_variables();
+    const Tensor &masked = saved[0], &c = saved[1], &invalid = saved[2];
+    Tensor g = torch::empty_like(masked);
+    torch::eq_out(g, masked, c.unsqueeze(1));  // 1 at the maxima, 0 elsewhere
+    const Tensor count = g.sum(1, /*keepdim=*/true);
+    g.mul_(grads[0].unsqueeze(1) / count);
+    g.masked_fill_(invalid, 0.0);
+    return {g, Tensor()};
+  }
+};
+}  // namespace
+
 MapEncoderImpl::MapEncoderImpl(int64_t map_dim, int64_t layers) {
   line_ = register_module("line", Mlp(std::vector<int64_t>{4, map_dim, 2 * map_dim, map_dim}));
   type_ = register_module("type", nn::Embedding(8, map_dim));
@@ -97,14 +126,12 @@ Tensor MapEncoderImpl::forward(const tensor::DecoderInput& in) {
   Tensor e = line_(in.segments) + type_(in.segment_type) + signal_(in.segment_signal);
   e = e * valid;
   Tensor context = torch::ones({e.size(0), e.size(2)}, e.options());
-  const Tensor minus_inf = torch::full({}, -std::numeric_limits<float>::infinity(), e.options());
   Tensor mean_e, mean_c;
   int64_t i = 0;
   for (auto& block : *blocks_) {
     Tensor h =
         mlp_forward(*block->as<nn::SequentialImpl>(), i == 0 ? e : mean_e) * (i == 0 ? context : mean_c).unsqueeze(1);
-    // where(), not masked_fill(): one pass forward and one backward instead of a copy and a fill.
-    const Tensor c = torch::where(invalid, minus_inf, h).amax(1);
+    const Tensor c = MaskedAmax::apply(h, invalid);
     h = h * valid;
     if (i == 0) {
       mean_e = h;
@@ -224,8 +251,14 @@ DecoderOutput DecoderImpl::forward(const tensor::DecoderInput& in) {
   }
   const std::vector<Tensor> hidden = linear(x, torch::cat(head_w), torch::cat(head_b)).split_with_sizes(head_width, -1);
   const Tensor q = seg_query_->forward_after_first(hidden[0]), k = seg_key_(memory);
-  out.segment_logits = torch::bmm(q, k.transpose(1, 2)) / std::sqrt(static_cast<double>(o.d_model));
-  out.segment_logits = out.segment_logits.masked_fill(seg_pad.unsqueeze(1), -std::numeric_limits<float>::infinity());
+  // (k q^T)^T rather than q k^T: the same products, but the gradient of the segment keys (the
+  // map tokens' MLP, [B, S, D]) comes out of the backward contiguous, not transposed (a strided
+  // copy of it in the MLP's backward otherwise). The scaling and the mask in place on the copy.
+  out.segment_logits = torch::bmm(k, q.transpose(1, 2))
+                           .transpose(1, 2)
+                           .contiguous()
+                           .div_(std::sqrt(static_cast<double>(o.d_model)))
+                           .masked_fill_(seg_pad.unsqueeze(1), -std::numeric_limits<float>::infinity());
   const int64_t K = o.gmm_components;
   out.position = pos_head_->forward_after_first(hidden[1]).view({B, N, K, 6});
   out.box = box_head_->forward_after_first(hidden[2]).view({B, N, K, 6});
