@@ -515,6 +515,38 @@ EvalCheck eval_check(model::Decoder& m, const tensor::Batch& b) {
 
 // ---- profiling (--profile) -------------------------------------------------------------------
 
+// The kind of an ATen op for the profile's summary: matrix products, copies, element-wise,
+// LayerNorm, softmax, dropout's draws, reductions, indexing (the loss, the trajectory heads),
+// fills, views and the rest.
+std::string op_kind(const std::string& name) {
+  auto in = [&](std::initializer_list<const char*> names) {
+    for (const char* n : names) {
+      if (name == std::string("aten::") + n) return true;
+    }
+    return false;
+  };
+  if (in({"mm", "addmm", "bmm", "baddbmm", "addmm_", "matmul"})) return "matrix products";
+  if (in({"copy_", "cat", "stack", "clone", "contiguous", "_to_copy", "to"})) return "copies and cat";
+  if (in({"native_layer_norm", "native_layer_norm_backward", "layer_norm"})) return "LayerNorm";
+  if (in({"_softmax", "_softmax_backward_data", "softmax", "_log_softmax", "_log_softmax_backward_data", "logsumexp"}))
+    return "softmax";
+  if (in({"bernoulli_", "dropout"})) return "dropout draws";
+  if (in({"amax", "sum", "mean", "norm", "linalg_vector_norm", "max", "argmax", "cumsum", "stack"}))
+    return "reductions";
+  if (in({"index", "index_select", "index_copy", "nonzero", "gather", "scatter", "index_add_", "masked_select",
+          "embedding", "embedding_dense_backward", "embedding_backward", "nll_loss_forward", "nll_loss_backward"}))
+    return "indexing, embedding, NLL";
+  if (in({"zero_", "fill_", "zeros", "zeros_like", "empty", "empty_like", "full", "ones", "empty_strided"}))
+    return "allocation and fills";
+  if (in({"select",   "as_strided",     "view",    "reshape", "transpose",    "t",      "narrow",    "slice",
+          "expand",   "unsqueeze",      "squeeze", "permute", "resolve_conj", "unbind", "split",     "split_with_sizes",
+          "chunk",    "_reshape_alias", "detach",  "alias",   "unsafe_split", "conj",   "expand_as", "view_as",
+          "unflatten"}))
+    return "views";
+  if (name.rfind("aten::", 0) == 0) return "element-wise and other";
+  return "autograd and other";
+}
+
 // The matrix products of the profiled step (aten::mm, addmm, bmm, baddbmm, the outermost ones:
 // not bmm's per-item addmm_), by their input shapes.
 struct Product {
@@ -636,6 +668,15 @@ void profile_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor:
       100 * gemm_us / 1e6 / wall, gemm_flops / std::max(1e-9, gemm_us / 1e6) / 1e9);
   std::vector<std::pair<std::string, Agg>> rows(agg.begin(), agg.end());
   std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.second.self_us > b.second.self_us; });
+  // Self time by kind of op (every op, not only the top ones).
+  std::map<std::string, double> kinds;
+  for (const auto& [name, a] : rows) kinds[op_kind(name)] += a.self_us;
+  std::vector<std::pair<std::string, double>> kind_rows(kinds.begin(), kinds.end());
+  std::sort(kind_rows.begin(), kind_rows.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  std::printf("    self time by kind of op:");
+  for (const auto& [k, us] : kind_rows)
+    std::printf(" %s %.0f ms (%.1f%%);", k.c_str(), us / 1e3, 100 * us / 1e6 / wall);
+  std::printf("\n");
   std::printf("    top ops by self time:\n");
   for (size_t i = 0; i < rows.size() && i < 18; ++i) {
     std::printf("      %-44s %6lld calls  self %7.1f ms (%4.1f%%)\n", rows[i].first.c_str(),
