@@ -1,6 +1,6 @@
 // AdamW with a one-pass update per parameter (issue 9; docs/performance.md, "Decoder training step").
 //
-// torch::optim::AdamW (LibTorch 1.13) updates a parameter with eight tensor operations (mul_,
+// torch::optim::AdamW (LibTorch 1.13) updates a parameter with nine tensor operations (mul_,
 // mul_, add_, mul_, addcmul_, sqrt, div, add_, addcdiv_), each of them a pass over the parameter,
 // its gradient or its moments, and two of them allocate a temporary. At the paper size (8.1 M
 // parameters) that is several hundred MB of memory traffic a step. FusedAdamW does the same
