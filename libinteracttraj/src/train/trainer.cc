@@ -23,6 +23,7 @@
 #include "interacttraj/model/generate.h"
 #include "interacttraj/tensor/loader.h"
 #include "interacttraj/train/checkpoint.h"
+#include "interacttraj/train/fused_adamw.h"
 #include "interacttraj/viz/plot.h"
 
 namespace itraj::train {
@@ -306,7 +307,6 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
   }
   const torch::Device device(tc.device == "cuda" ? torch::kCUDA : torch::kCPU);
   set_threads(tc.threads);
-  keep_freed_memory_for_reuse();
   const fs::path run_dir(run.run_dir);
   const int world = run.dist.world_size, rank = run.dist.rank;
   ITRAJ_CHECK(world >= 1 && rank >= 0 && rank < world, "train: rank %d of a world of %d", rank, world);
@@ -423,7 +423,8 @@ TrainResult train(const config::TrainConfig& cfg, const RunOptions& run) {
   decoder->to(device);
   if (comm.distributed()) torch::manual_seed(rank_seed(tc.seed, rank));
   const model::LossWeights weights = loss_weights(cfg.loss);
-  torch::optim::AdamW optimizer(
+  // AdamW's arithmetic and state, one pass per parameter (train/fused_adamw.h).
+  FusedAdamW optimizer(
       decoder->parameters(),
       torch::optim::AdamWOptions(tc.lr).betas({tc.beta1, tc.beta2}).eps(tc.eps).weight_decay(tc.weight_decay));
   CheckpointMeta meta;
