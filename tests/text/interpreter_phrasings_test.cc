@@ -144,6 +144,10 @@ TEST(Phrasings, CountsWithAndWithoutTheEgo) {
        {R"({"exists": {"direction": 2}})", R"({"exists": {"direction": 3}})"}},
       {"We wait at the crossroads while one van comes from the left and another comes from the right.",
        {R"({"exists": {"direction": 2}})", R"({"exists": {"direction": 3}})"}},
+      // A count "besides us" / "apart from me" before a colon: the ego plus them (found after set 4).
+      {"Two cars besides ours: a sedan ahead of us and a van behind us.",
+       {R"({"num_vehicles": 3})", R"({"exists": {"start_region": 0}})", R"({"exists": {"start_region": 3}})"}},
+      {"Three vehicles apart from me in total.", {R"({"num_vehicles": 4})"}},
   });
 }
 
@@ -170,6 +174,10 @@ TEST(Phrasings, FollowingAndLeading) {
        {R"({"exists": {"start_region": 0, "speed_trend": "increasing"}})"}},
       {"From a standstill our car accelerates to 20 km/h.",
        {R"({"ego": {"initial_speed_bin": 0, "final_speed_bin": 2, "speed_trend": "increasing"}})"}},
+      // A follower whose speed changes lends the leader no speed (found after set 4): here the
+      // braking read into the ego stays the lorry's too, instead of the lorry holding 60 km/h.
+      {"Our car trails a lorry that brakes from 60 km/h to 30 km/h, and we brake behind it.",
+       {R"({"exists": {"start_region": 0, "initial_speed_bin": 6, "speed_trend": "decreasing"}})"}},
   });
 }
 

@@ -83,10 +83,12 @@ void Planner::roles() {
       }
       case Interaction::kFollow: {
         Entity& B = st_.vehicles[static_cast<size_t>(b)].e;
-        // "I tail a truck at 50 km/h": the leader, with no speed of its own, drives at the follower's.
-        if (b != kEgo && A.speed_mps && !B.speed_mps && B.speed_class == SpeedClass::kUnknown &&
-            (B.trend == Trend::kUnknown || B.trend == Trend::kConstant) && B.same_speed_as < 0 &&
-            B.maneuver != Maneuver::kStationary) {
+        // "I tail a truck at 50 km/h": the leader, with no speed of its own, drives at the follower's
+        // steady speed (not at one that changes: "slows from 50 to 20 km/h" says nothing of the
+        // leader's speed).
+        if (b != kEgo && A.speed_mps && (A.trend == Trend::kUnknown || A.trend == Trend::kConstant) && !B.speed_mps &&
+            B.speed_class == SpeedClass::kUnknown && (B.trend == Trend::kUnknown || B.trend == Trend::kConstant) &&
+            B.same_speed_as < 0 && B.maneuver != Maneuver::kStationary) {
           B.speed_mps = A.speed_mps;
           if (A.trend == Trend::kConstant) B.trend = Trend::kConstant;
         }

@@ -601,12 +601,14 @@ size_t Scanner::mention(size_t i) {
       for (size_t z = k; z < e2; ++z) toks_[z].used = true;
       k = e2;
       a = nullptr;
+      m.other = true;  // like "two other cars": a scene count of them is the ego plus them
     } else if (a && (a->text == "apart" || a->text == "other") && word(p + 1) &&
                (word(p + 1)->lemma == "from" || word(p + 1)->lemma == "than") && ego_len(p + 2)) {
       const size_t e2 = p + 2 + ego_len(p + 2);
       for (size_t z = k; z < e2; ++z) toks_[z].used = true;
       k = e2;
       a = nullptr;
+      m.other = true;
     }
     if (a && (a->text == "including" || a->text == "counting" || a->text == "incl" || a->lemma == "with")) {
       if (const size_t n2 = ego_len(p + 1)) {
