@@ -174,6 +174,12 @@ TEST(Phrasings, FollowingAndLeading) {
        {R"({"exists": {"start_region": 0, "speed_trend": "increasing"}})"}},
       {"From a standstill our car accelerates to 20 km/h.",
        {R"({"ego": {"initial_speed_bin": 0, "final_speed_bin": 2, "speed_trend": "increasing"}})"}},
+      // A speed after "doing" / "going" / "travelling" is its noun's, also when the noun is an
+      // object (found after set 4); a bare "at 40 km/h" stays the subject's (the first case above).
+      {"Our car is going 90 km/h when it passes a tractor doing 20 km/h.",
+       {R"({"ego": {"initial_speed_bin": {"min": 8}}})", R"({"exists": {"initial_speed_bin": 2}})"}},
+      {"We overtake a truck travelling at 50 km/h.",
+       {R"({"ego": {"initial_speed_bin": {"min": 6}}})", R"({"exists": {"initial_speed_bin": 5}})"}},
       // A follower whose speed changes lends the leader no speed (found after set 4): here the
       // braking read into the ego stays the lorry's too, instead of the lorry holding 60 km/h.
       {"Our car trails a lorry that brakes from 60 km/h to 30 km/h, and we brake behind it.",

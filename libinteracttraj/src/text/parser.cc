@@ -1136,7 +1136,7 @@ class Attacher {
                         (e.kind == Ev::kManeuver && static_cast<Maneuver>(e.ival) == Maneuver::kStationary));
       const bool placement = e.kind == Ev::kRel || e.kind == Ev::kDistance || e.kind == Ev::kLane ||
                              e.kind == Ev::kHeading || e.kind == Ev::kSideFrom || e.kind == Ev::kCompass ||
-                             (speed && !mention_before_is_object) || have_state;
+                             (speed && (!mention_before_is_object || e.participle)) || have_state;
       std::vector<int> target = subject;
       // "a bus coming from the right": a motion participle between the mention and its placement.
       size_t back = k >= (object.empty() ? 1u : 2u) ? k - (object.empty() ? 1 : 2) : 0;

@@ -410,10 +410,22 @@ void Scanner::build_rules() {
     s.emit(e);
   });
   // Numeric speeds.
-  add("# @vunit", [&T](Scanner& s, const Match& m) {
+  // "a van doing 60 km/h", "a sedan going 30 mph", "an ambulance travelling at 90 km/h": the speed
+  // of the noun before the participle, also when that noun is an object ("overtakes a van doing
+  // 60 km/h", "hit by a sedan doing 30 km/h"), where a bare "at 50 km/h" stays the subject's.
+  auto after_participle = [&T](size_t begin) {
+    size_t q = begin;
+    if (q > 0 && (T[q - 1].lemma == "at" || T[q - 1].lemma == "about" || T[q - 1].lemma == "around")) --q;
+    if (q == 0) return false;
+    const std::string& w = T[q - 1].text;
+    return w == "doing" || w == "going" || w == "travelling" || w == "traveling" || w == "driving" || w == "moving" ||
+           w == "cruising" || w == "running";
+  };
+  add("# @vunit", [&T, after_participle](Scanner& s, const Match& m) {
     const bool to = m.begin > 0 && (T[m.begin - 1].lemma == "to" || T[m.begin - 1].lemma == "until");
     Event e = s.ev(to ? Ev::kFinalSpeed : Ev::kSpeed, m);
     e.dval = to_mps(T[m.begin].number, T[m.begin + 1].lemma);
+    e.participle = !to && after_participle(m.begin);
     s.emit(e);
   });
   add("# meter|kilometer|km|mile per|an|a second|hour", [&T](Scanner& s, const Match& m) {

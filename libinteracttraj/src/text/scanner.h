@@ -76,6 +76,7 @@ struct Event {
   bool passive = false;                 ///< "is overtaken by X"
   bool sudden = false;
   bool merge_behind = false;         ///< a merge "... behind X" (its side stays in mode)
+  bool participle = false;           ///< a speed after "doing" / "going" / "travelling": its noun's
   bool to_last_group = false;        ///< applies to (or takes as its object) the last group named ("none of them")
   std::optional<double> distance_m;  ///< a Rel with its distance ("20 m ahead")
   bool close = false, far = false;
