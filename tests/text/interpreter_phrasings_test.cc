@@ -144,6 +144,16 @@ TEST(Phrasings, CountsWithAndWithoutTheEgo) {
        {R"({"exists": {"direction": 2}})", R"({"exists": {"direction": 3}})"}},
       {"We wait at the crossroads while one van comes from the left and another comes from the right.",
        {R"({"exists": {"direction": 2}})", R"({"exists": {"direction": 3}})"}},
+      // A number word with its noun left out, before a verb, a place or a participle (found after
+      // set 4): "one is behind us", "and two behind", "one on each side"; "in total" stays a count.
+      {"One truck is ahead of us and one is behind us.",
+       {R"({"num_vehicles": 3})", R"({"exists": {"start_region": 0}})", R"({"exists": {"start_region": 3}})"}},
+      {"Three vans are ahead of us and two behind.",
+       {R"({"num_vehicles": 6})", R"({"count": {"where": {"start_region": 0}, "min": 3, "max": 3}})",
+        R"({"count": {"where": {"start_region": 3}, "min": 2, "max": 2}})"}},
+      {"We are hemmed in: one car in front, one behind and one on each side.",
+       {R"({"num_vehicles": 5})", R"({"exists": {"start_region": 0}})", R"({"exists": {"start_region": 3}})",
+        R"({"exists": {"start_region": [4, 5]}})", R"({"exists": {"start_region": [1, 2]}})"}},
       // A count "besides us" / "apart from me" before a colon: the ego plus them (found after set 4).
       {"Two cars besides ours: a sedan ahead of us and a van behind us.",
        {R"({"num_vehicles": 3})", R"({"exists": {"start_region": 0}})", R"({"exists": {"start_region": 3}})"}},

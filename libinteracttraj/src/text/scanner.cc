@@ -363,6 +363,28 @@ size_t Scanner::mention(size_t i) {
     m.other = true;
     ++k;
   }
+  // "one is behind us", "four cars ahead and two behind", "one on each side": after a number word
+  // (not a digit: "20 m", "lane 2"), a verb, a place or a participle and not a noun; the number is
+  // that many vehicles, the noun left out.
+  auto elided_noun_after = [&](size_t q) {
+    const Token* num = word(q);
+    const Token* nx = word(q + 1);
+    if (!num || num->kind != TokenKind::kNumber || !std::isalpha(static_cast<unsigned char>(num->text[0])) || !nx)
+      return false;
+    if (q > 0 && word(q - 1) &&
+        (word(q - 1)->lemma == "lane" || word(q - 1)->lemma == "number" || word(q - 1)->lemma == "exit" ||
+         word(q - 1)->lemma == "at" || word(q - 1)->lemma == "by" || word(q - 1)->lemma == "of"))
+      return false;
+    const std::string& l = nx->lemma;
+    const std::string& t = nx->text;
+    // "three in total", "four in all": a count, not a place.
+    if (l == "in" && word(q + 2) && (word(q + 2)->lemma == "total" || word(q + 2)->lemma == "all")) return false;
+    return l == "be" || l == "behind" || l == "ahead" || l == "in" || l == "on" || l == "beside" || l == "alongside" ||
+           l == "next" || l == "coming" || l == "parked" || l == "stopped" || l == "waiting" || l == "approaching" ||
+           t == "coming" || t == "parked" || t == "stopped" || t == "waiting" || t == "approaching" ||
+           t == "following" || t == "driving" || t == "travelling" || t == "traveling";
+  };
+  const bool elided = elided_noun_after(k) && m.adjectives.empty();
   // Quantities.
   auto quantity = [&](int n, size_t len, bool note) {
     m.count = n;
@@ -384,6 +406,8 @@ size_t Scanner::mention(size_t i) {
     quantity(static_cast<int>(word(k)->number), 1, false);
     if (m.indefinite) m.indefinite = false;  // "a 3 ..." is odd; keep the number
   } else if (word(k) && word(k)->text == "one" && word(k + 1) && is_vehicle_noun(word(k + 1)->lemma)) {
+    quantity(1, 1, false);
+  } else if (elided && word(k)->text == "one") {
     quantity(1, 1, false);
   } else if (word(k) && word(k)->lemma == "couple" && word(k + 1) && word(k + 1)->lemma == "of") {
     quantity(2, 2, false);
@@ -481,6 +505,10 @@ size_t Scanner::mention(size_t i) {
       m.adjectives.push_back(l);
     }
     ++k;
+  }
+  if (elided && m.count_given && k == (m.definite || m.indefinite ? start + 2 : start + 1)) {
+    m.noun = "vehicle";
+    return finish(k);
   }
   const Token* n = word(k);
   if (!n && !(m.other && m.count_given)) return 0;
