@@ -53,6 +53,16 @@ if [ "$skipped" -gt 0 ]; then
   grep "\*\*\*Skipped" "$LOG" | sed 's/^/  skipped: /'
 fi
 if [ "$SANITIZE" = 1 ]; then
+  # A report that only says an allocation failed is the documented libhdf5 behaviour on a damaged
+  # file (tests/io/shard_fuzz_inputs_test.cc, HugeMetadataSizeIsAnError: libhdf5 mallocs 72 PB,
+  # gets NULL and fails to open the file, which the test expects): listed, not a finding.
+  for f in "$REPORTS"/*; do
+    [ -f "$f" ] || continue
+    if ! grep -qvE '^(==[0-9]+==WARNING: AddressSanitizer failed to allocate 0x[0-9a-f]+ bytes)?$' "$f"; then
+      echo "test.sh: expected allocation failure (libhdf5 on a damaged file), not a finding: $(cat "$f")"
+      rm -f "$f"
+    fi
+  done
   reports=$(find "$REPORTS" -type f | wc -l)
   if [ "$reports" -gt 0 ]; then
     echo "test.sh: $reports sanitizer report(s) in $REPORTS:"
