@@ -8,31 +8,13 @@
 
 #include "interacttraj/text/blind_suite.h"
 #include "interacttraj/text/interpreter.h"
+#include "phrasing_check.h"
 
 using namespace itraj;
+using itraj::test::expect_all;
+using itraj::test::Want;
 
 namespace {
-
-struct Want {
-  std::string text;
-  std::vector<std::string> predicates;
-};
-
-void expect_all(const std::vector<Want>& cases) {
-  for (const auto& w : cases) {
-    for (uint64_t seed = 0; seed < 5; ++seed) {
-      text::InterpretOptions io;
-      io.seed = seed;
-      const auto r = text::interpret_offline(w.text, {}, io);
-      EXPECT_TRUE(r.findings.empty()) << w.text;
-      for (const auto& p : w.predicates) {
-        const auto c = text::check_predicate(p, r.codes);
-        EXPECT_TRUE(c.pass) << "seed " << seed << ": \"" << w.text << "\"\n  " << p << " -> " << c.detail << "\n"
-                            << text::report_text(r);
-      }
-    }
-  }
-}
 
 bool has_rule(const text::InterpretResult& r, const std::string& rule) {
   for (const auto& v : r.impossible) {

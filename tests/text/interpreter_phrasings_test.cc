@@ -9,33 +9,12 @@
 
 #include "interacttraj/text/blind_suite.h"
 #include "interacttraj/text/interpreter.h"
+#include "phrasing_check.h"
 
 using namespace itraj;
 
-namespace {
-
-struct Want {
-  std::string text;
-  std::vector<std::string> predicates;
-};
-
-void expect_all(const std::vector<Want>& cases) {
-  for (const auto& w : cases) {
-    for (uint64_t seed = 0; seed < 5; ++seed) {
-      text::InterpretOptions io;
-      io.seed = seed;
-      const auto r = text::interpret_offline(w.text, {}, io);
-      EXPECT_TRUE(r.findings.empty()) << w.text;
-      for (const auto& p : w.predicates) {
-        const auto c = text::check_predicate(p, r.codes);
-        EXPECT_TRUE(c.pass) << "seed " << seed << ": \"" << w.text << "\"\n  " << p << " -> " << c.detail << "\n"
-                            << text::report_text(r);
-      }
-    }
-  }
-}
-
-}  // namespace
+using itraj::test::expect_all;
+using itraj::test::Want;
 
 TEST(Phrasings, LaneNumberingWithoutTheUsualWords) {
   expect_all({

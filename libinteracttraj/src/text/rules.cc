@@ -605,16 +605,18 @@ void Scanner::build_rules() {
     e.word = side_of(T, m) > 0 ? "leftmost" : "rightmost";
     s.emit(e);
   });
+  // A lane by its ordinal, counted from the right unless the words say "from the left".
+  const auto ordinal_lane = [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kLane, m);
+    int ord = 0;
+    for (size_t k = m.begin; k < m.end; ++k) ord = std::max(ord, T[k].ordinal);
+    e.ival = ord;
+    e.mode = side_of(T, m) > 0 ? kLaneFromLeft : kLaneAbs;
+    s.emit(e);
+  };
   add("in|on|occupy|use|take @det? first|second|third|fourth|fifth|sixth|1st|2nd|3rd|4th|5th|6th lane "
       "counting|counted|numbered|from? from? @det? left|right?",
-      [&T](Scanner& s, const Match& m) {
-        Event e = s.ev(Ev::kLane, m);
-        int ord = 0;
-        for (size_t k = m.begin; k < m.end; ++k) ord = std::max(ord, T[k].ordinal);
-        e.ival = ord;
-        e.mode = side_of(T, m) > 0 ? kLaneFromLeft : kLaneAbs;
-        s.emit(e);
-      });
+      ordinal_lane);
 
   // -- Heading --
   add("oncoming|opposing", heading(Heading::kOpposite));
@@ -1029,14 +1031,7 @@ void Scanner::build_rules() {
   // "I'm second from the right", "in the third from the left": a lane without the word.
   add("be|in|on @det? first|second|third|fourth|fifth|sixth|1st|2nd|3rd|4th|5th|6th from|counting|counted from? @det? "
       "left|right",
-      [&T](Scanner& s, const Match& m) {
-        Event e = s.ev(Ev::kLane, m);
-        int ord = 0;
-        for (size_t k = m.begin; k < m.end; ++k) ord = std::max(ord, T[k].ordinal);
-        e.ival = ord;
-        e.mode = side_of(T, m) > 0 ? kLaneFromLeft : kLaneAbs;
-        s.emit(e);
-      });
+      ordinal_lane);
   // "the four northbound lanes": all in one direction, the ego's.
   add("# northbound|southbound|eastbound|westbound lane", [&T](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kMapLanes, m);
