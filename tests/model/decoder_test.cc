@@ -11,6 +11,7 @@
 #include "interacttraj/model/generate.h"
 #include "interacttraj/model/loss.h"
 #include "interacttraj/model/mixture.h"
+#include "cut_map.h"
 #include "test_util/synthetic_windows.h"
 
 namespace itraj::model {
@@ -72,11 +73,7 @@ TEST(Decoder, PaddingLeavesValidOutputsUnchanged) {
     ASSERT_LT(ss.front().num_vehicles, ss.back().num_vehicles);
     // Also more segments: cut the small one's map.
     tensor::WindowSample& small = ss.front();
-    small.num_segments = std::min(small.num_segments, 20);
-    for (int i = 0; i < small.num_vehicles; ++i) small.start_segment[i] = std::min<int64_t>(small.start_segment[i], 19);
-    small.segments.resize(80);
-    small.segment_type.resize(20);
-    small.segment_signal.resize(20);
+    test::cut_map(small, 20);
     const tensor::Batch alone = batch_of({&small});
     const tensor::Batch padded = batch_of({&small, &ss.back()});
     ASSERT_GT(padded.input.segments.size(1), alone.input.segments.size(1));

@@ -17,6 +17,7 @@
 #include "interacttraj/tensor/batch.h"
 #include "interacttraj/train/checkpoint.h"
 #include "test_util/paths.h"
+#include "cut_map.h"
 #include "test_util/synthetic_windows.h"
 
 namespace itraj::model {
@@ -153,11 +154,7 @@ tensor::Batch padded_batch(int n, uint64_t seed) {
   }
   std::sort(ss.begin(), ss.end(), [](const auto& a, const auto& b) { return a.num_vehicles < b.num_vehicles; });
   tensor::WindowSample& small = ss.front();
-  small.num_segments = std::min(small.num_segments, 20);
-  for (int i = 0; i < small.num_vehicles; ++i) small.start_segment[i] = std::min<int64_t>(small.start_segment[i], 19);
-  small.segments.resize(80);
-  small.segment_type.resize(20);
-  small.segment_signal.resize(20);
+  test::cut_map(small, 20);
   std::vector<const tensor::WindowSample*> ptrs;
   for (const auto& s : ss) ptrs.push_back(&s);
   tensor::Batch b = tensor::collate(ptrs, 50.0);

@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "generate/detail_names.h"
 #include "interacttraj/codes/code_book.h"
 #include "interacttraj/codes/codes.h"
 #include "interacttraj/geometry/measured_polyline.h"
@@ -16,15 +17,6 @@
 #include "interacttraj/scene/scene.h"
 
 namespace itraj::generate::detail {
-
-using codes::CodeOptions;
-using codes::Direction;
-using codes::TrajectoryType;
-using codes::VehicleCode;
-using geometry::kPi;
-using geometry::Vec2;
-using scene::Lane;
-using scene::Map;
 
 using LanePose = geometry::PolylinePose;
 

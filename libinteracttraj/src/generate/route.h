@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "generate/detail_names.h"
 #include "generate/lane_graph.h"
 #include "generate/speed_profile.h"
 #include "interacttraj/core/error.h"
@@ -17,15 +18,6 @@
 #include "interacttraj/scene/scene.h"
 
 namespace itraj::generate::detail {
-
-using codes::CodeOptions;
-using codes::Direction;
-using codes::TrajectoryType;
-using codes::VehicleCode;
-using geometry::kPi;
-using geometry::Vec2;
-using scene::Lane;
-using scene::Map;
 
 inline Vec2 unit(double heading_rad) { return {std::cos(heading_rad), std::sin(heading_rad)}; }
 

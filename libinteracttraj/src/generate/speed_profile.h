@@ -6,21 +6,13 @@
 #include <utility>
 #include <vector>
 
+#include "generate/detail_names.h"
 #include "interacttraj/codes/code_book.h"
 #include "interacttraj/codes/codes.h"
 #include "interacttraj/generate/baseline.h"
 #include "interacttraj/geometry/vec2.h"
 
 namespace itraj::generate::detail {
-
-using codes::CodeOptions;
-using codes::Direction;
-using codes::TrajectoryType;
-using codes::VehicleCode;
-using geometry::kPi;
-using geometry::Vec2;
-using scene::Lane;
-using scene::Map;
 
 // ---- Speeds --------------------------------------------------------------------------------------
 // Monotone cubic Hermite interpolation (Fritsch-Carlson) of (t, v) knots, held constant outside.
