@@ -843,7 +843,9 @@ int main(int argc, char** argv) {
     std::printf("\n== %d intra-op thread(s) (at::get_num_threads() = %d) ==\n", threads, at::get_num_threads());
     std::fflush(stdout);
     const double mm_before = matmul_gflops();
-    for (int i = 0; i < warmup; ++i) train_step(decoder, *opt, syn, weights, nullptr);
+    // The peer starts before the C++ warm-up: fork() write-protects this process's pages, and the
+    // first C++ step after it took 2.2 s instead of 0.7 (forward 1.4 s; every run, 1 and 2 threads,
+    // 2026-12-22; an idle pause of 20 s instead of the peer cost nothing), so the warm-up pays it.
     std::unique_ptr<LockstepPeer> peer;
     if (python_peer) {
       peer = std::make_unique<LockstepPeer>(
@@ -852,15 +854,21 @@ int main(int argc, char** argv) {
                                            std::to_string(seed)});
       if (!peer->ok()) std::printf("  [pytorch] the peer did not start (%s %s)\n", python.c_str(), script.c_str());
     }
+    for (int i = 0; i < warmup; ++i) train_step(decoder, *opt, syn, weights, nullptr);
     Phases ph;
     double py_total = 0;
     int py_steps = 0;
     std::vector<double> ratios;     // per pair: PyTorch step time / C++ step time
     std::vector<double> mm_ratios;  // per step: the step's GFLOP/s / torch::mm's, timed right after it
+    std::string listing;            // per step: C++ seconds (forward / backward / clip + AdamW), PyTorch seconds
     for (int i = 0; i < steps; ++i) {
       Phases one;
       train_step(decoder, *opt, syn, weights, &one);
       ph.add(one);
+      char buf[96];
+      std::snprintf(buf, sizeof buf, " %.3f (%.0f/%.0f/%.0f ms)", one.total(), 1e3 * one.forward, 1e3 * one.backward,
+                    1e3 * one.optimizer);
+      listing += buf;
       // The matmul baseline in lockstep too (0.25 s after every step): on a shared machine whose
       // load changes within seconds, the before / after figures can be minutes from a step.
       mm_ratios.push_back(fl.step / one.total() / 1e9 / matmul_gflops(0.25));
@@ -870,6 +878,8 @@ int main(int argc, char** argv) {
           py_total += py;
           ++py_steps;
           ratios.push_back(py / one.total());
+          std::snprintf(buf, sizeof buf, " | py %.3f;", py);
+          listing += buf;
         }
       }
     }
@@ -882,6 +892,7 @@ int main(int argc, char** argv) {
     std::printf("C++ training step: %.3f s/step, %.2f samples/s (%d warm-up + %d timed steps)\n", t, sps, warmup,
                 steps);
     print_phases("  ", ph);
+    std::printf("  each step, s (forward / backward / clip + AdamW):%s\n", listing.c_str());
     std::printf(
         "  achieved %.1f GFLOP/s (%.2f GFLOP/step) vs torch::mm 1024x1024 %.1f GFLOP/s (%.1f before, %.1f"
         " after) = %.0f%% of the matmul\n",
