@@ -595,6 +595,48 @@ void replay_products(const std::vector<Product>& products, double mm_gflops, dou
     best = std::min(best, seconds(t0, Clock::now()));
   }
   const double gf = flop / best / 1e9;
+  // The same products grouped by name and shapes, each group timed alone (best of 3): where they
+  // fall short of the square matmul at this thread count.
+  struct Group {
+    std::vector<size_t> items;
+    double flop = 0, seconds = 0;
+  };
+  std::map<std::string, Group> groups;
+  {
+    size_t k = 0;
+    for (const auto& t : args) {
+      std::string key = t.size() == 2 ? (t[0].dim() == 3 ? "bmm" : "mm") : (t[1].dim() == 3 ? "baddbmm" : "addmm");
+      for (size_t j = t.size() - 2; j < t.size(); ++j) key += " " + c10::str(t[j].sizes());
+      const Tensor& a = t[t.size() - 2];
+      const Tensor& bm = t.back();
+      Group& g = groups[key];
+      g.items.push_back(k++);
+      g.flop += 2.0 * static_cast<double>(a.numel() * bm.size(-1));
+    }
+  }
+  for (auto& [key, g] : groups) {
+    g.seconds = 1e30;
+    for (int rep = 0; rep < 4; ++rep) {  // the first a warm-up
+      const auto t0 = Clock::now();
+      for (size_t i : g.items) {
+        const auto& t = args[i];
+        Tensor r = t.size() == 2
+                       ? (t[0].dim() == 3 ? torch::bmm(t[0], t[1]) : torch::mm(t[0], t[1]))
+                       : (t[1].dim() == 3 ? torch::baddbmm(t[0], t[1], t[2]) : torch::addmm(t[0], t[1], t[2]));
+      }
+      if (rep > 0) g.seconds = std::min(g.seconds, seconds(t0, Clock::now()));
+    }
+  }
+  std::vector<std::pair<std::string, Group>> grows(groups.begin(), groups.end());
+  // By the time lost against the square matmul's rate.
+  auto lost = [&](const Group& g) { return g.seconds - g.flop / (mm_gflops * 1e9); };
+  std::sort(grows.begin(), grows.end(), [&](const auto& x, const auto& y) { return lost(x.second) > lost(y.second); });
+  std::printf("    the replayed products by shape, most time lost against torch::mm 1024x1024 first:\n");
+  for (size_t i = 0; i < grows.size() && i < 10; ++i) {
+    const Group& g = grows[i].second;
+    std::printf("      %-52s %4zu calls %7.1f ms  %6.1f GFLOP/s  lost %6.1f ms\n", grows[i].first.c_str(),
+                g.items.size(), 1e3 * g.seconds, g.flop / g.seconds / 1e9, 1e3 * lost(g));
+  }
   std::printf(
       "    the step's %zu matrix products replayed alone (same shapes, contiguous operands, best of 3): %.2f GFLOP in"
       " %.3f s = %.1f GFLOP/s = %.0f%% of torch::mm 1024x1024 (%.1f); the step's %.1f GFLOP/s is %.0f%% of that\n",

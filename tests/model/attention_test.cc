@@ -1,7 +1,8 @@
 // model/attention.h against the stock torch::nn modules whose parameters it runs on: Linear,
 // the decoder MLPs' Sequential, MultiheadAttention (cross and self, with key padding) and
 // TransformerDecoder, forward outputs and gradients, in eval mode and in train mode with dropout
-// (the same seed gives the same dropout draws when the draws come in the stock order).
+// (with StockDropoutScope, the same seed gives the same dropout draws when the draws come in the
+// stock order).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "interacttraj/model/attention.h"
+#include "interacttraj/model/dropout.h"
 
 namespace itraj::model {
 namespace {
@@ -39,6 +41,9 @@ std::vector<Tensor> run(const std::function<Tensor(const std::vector<Tensor>&)>&
     if (p.grad().defined()) p.mutable_grad().zero_();
   }
   torch::manual_seed(seed);
+  // ATen's Bernoulli draws in our dropout too (model/dropout.h), so that the stock modules' masks
+  // and ours are the same for the same seed and train mode compares the mathematics.
+  const StockDropoutScope stock_draws;
   const Tensor out = f(leaves);
   (out * upstream).sum().backward();
   std::vector<Tensor> r{out.detach()};
@@ -130,6 +135,7 @@ TEST_P(AttentionModes, CrossAttentionMatchesTorchNnMultiheadAttention) {
 
   // The padding matters: without it the output differs (so the comparison above tested the masking).
   torch::manual_seed(5);
+  const StockDropoutScope stock_draws;  // the same masks as ours[0]: only the padding differs
   const Tensor unmasked = attend(*mha, q, project_key_values(mem, {mha.get()})[0], Tensor());
   EXPECT_GT((unmasked - ours[0]).abs().max().item<double>(), 1e-3);
 }

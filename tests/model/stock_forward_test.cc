@@ -13,6 +13,7 @@
 
 #include "interacttraj/codes/extractor.h"
 #include "interacttraj/model/decoder.h"
+#include "interacttraj/model/dropout.h"
 #include "interacttraj/model/loss.h"
 #include "interacttraj/tensor/batch.h"
 #include "interacttraj/train/checkpoint.h"
@@ -230,7 +231,8 @@ TEST_P(StockForwardVariants, TrainModeOutputsAndGradientsMatch) {
   const tensor::Batch b = padded_batch(3, 5);
   auto step = [&](bool stock) {
     d->zero_grad();
-    torch::manual_seed(42);  // the same dropout draws, in the same order
+    torch::manual_seed(42);               // the same dropout draws, in the same order:
+    const StockDropoutScope stock_draws;  // ATen's Bernoulli draws in ours too (model/dropout.h)
     const DecoderOutput out = stock ? stock_forward(d, b.input) : d(b.input);
     const LossTerms lt = compute_loss(out, b.input, b.target, LossWeights{}, o.variant);
     lt.total.backward();

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "interacttraj/core/error.h"
+#include "interacttraj/model/dropout.h"
 
 namespace itraj::model {
 
@@ -84,7 +85,7 @@ Tensor attention_core(const nn::MultiheadAttentionImpl& mha, const Tensor& q, co
   const Tensor qs = q * (1.0 / std::sqrt(static_cast<double>(q.size(2))));
   Tensor w = bias.defined() ? torch::baddbmm(bias, qs, k.transpose(1, 2)) : torch::bmm(qs, k.transpose(1, 2));
   w = torch::softmax(w, -1);
-  w = torch::dropout(w, mha.options.dropout(), mha.is_training());
+  w = apply_dropout(w, mha.options.dropout(), mha.is_training());
   return linear(merge_heads(torch::bmm(w, v), H), *mha.out_proj);
 }
 
@@ -144,7 +145,7 @@ namespace {
 Tensor norm(const nn::LayerNormImpl& n, const Tensor& x) {
   return torch::layer_norm(x, n.options.normalized_shape(), n.weight, n.bias, n.options.eps());
 }
-Tensor drop(const nn::DropoutImpl& d, const Tensor& x) { return torch::dropout(x, d.options.p(), d.is_training()); }
+Tensor drop(const nn::DropoutImpl& d, const Tensor& x) { return apply_dropout(x, d.options.p(), d.is_training()); }
 }  // namespace
 
 Tensor decode(const nn::TransformerDecoderImpl& decoder, Tensor x, const std::vector<KeyValue>& memory_kv,

@@ -5,8 +5,10 @@
 // their parameter names ("weight", "bias", "in_proj_weight", "in_proj_bias", "out_proj.weight",
 // "out_proj.bias", "layers.0.self_attn..."), shapes, registration order and initialisation are
 // unchanged, so checkpoints and optimizer states load as before. Only the forward is our own, with
-// the same mathematics and the same dropout draws in the same order (tests/model/attention_test.cc
-// checks outputs and gradients against the stock forward). What it saves against the stock one:
+// the same mathematics and its dropout calls in the stock order; the masks come from
+// model/dropout.h (counter-based, not ATen's Bernoulli draws), and under a StockDropoutScope they
+// are the stock modules' own, which tests/model/attention_test.cc uses to check outputs and
+// gradients against the stock forward in train mode. What it saves against the stock one:
 //   - the bias is fused into the product (addmm on the input flattened to 2-D);
 //   - no torch::equal on query / key / value per call (the caller says which attention it is);
 //   - key padding becomes an additive 0 / -inf bias, built once per batch and added by baddbmm
