@@ -294,6 +294,29 @@ TEST(Baseline, LeftTurnFollowsTheConnectorAndEndsHeadingNorth) {
   EXPECT_EQ(back.codes.vehicles[1].direction, 0);
 }
 
+TEST(Baseline, LanesSharingAnIdAreReadAsTheFirstUsableOne) {
+  // Lane id 12 (the left connector) three times: first as a one-point lane far away (not
+  // usable), then the connector itself, then last with the right connector's geometry. Exit links
+  // to 12 lead to the first usable lane with the id, the left connector: the ego still turns
+  // left onto lane 15 (x = 42, heading north), as on the map without the copies.
+  scene::Map m = intersection();
+  const scene::Lane left = *lane_by_id(m, 12);
+  scene::Lane stub = left, late = *lane_by_id(m, 13);
+  stub.centerline = {{500, 500}};
+  late.id = 12;
+  m.lanes.insert(m.lanes.begin(), stub);
+  m.lanes.push_back(late);
+  const SceneCodes c = make_codes({ego({4, 4, 4, 4, 4, 4}, TrajectoryType::kLeftTurn)});
+  BaselineReport rep;
+  const scene::Scene s = generate_baseline(c, m, CodeOptions{}, {}, &rep);
+  const auto& e = s.agents[0].states.back();
+  EXPECT_NEAR(e.x_m, 42.0, 1e-9);
+  EXPECT_NEAR(e.y_m, 12 + (11.25 * kLast - 30 - geometry::polyline_length(left.centerline)), 1e-6);
+  EXPECT_NEAR(e.heading_rad, kPi / 2, 1e-9);
+  EXPECT_TRUE(rep.vehicles[0].turn_found);
+  EXPECT_EQ(s.agents[0].states, generate_baseline(c, intersection(), CodeOptions{}).agents[0].states);
+}
+
 TEST(Baseline, RightTurnAndStraightPickTheirConnectors) {
   // Right turn: 30 m, connector 13 (radius 8.5), then south on lane 16 at x = 38.5, heading -90.
   // Straight: through connector 11 onto lane 14, still on y = 0 at x = 55.125.

@@ -1,6 +1,6 @@
-// geometry::measure / MeasuredPolyline (the baseline's lane tables), geometry::arc_lengths (the one
-// arc-length table, also the codes' lane index's) and geometry::Bounds (the lane boxes of the
-// baseline and of the codes' lane index).
+// geometry::MeasuredPolyline and its tables (segment_headings, end_heading; the projection and
+// poses the baseline reads its lanes with), geometry::arc_lengths (the one arc-length table, of
+// scene::LaneTable) and geometry::Bounds (the lane boxes of scene::LaneTable).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,47 +16,49 @@ namespace {
 
 const std::vector<Vec2> kL{{0, 0}, {10, 0}, {10, 5}, {10, 5}, {10, 10}};  // a repeated point
 
-TEST(MeasurePolyline, ArcsHeadingsBoundsAndEndHeadings) {
-  const MeasuredPolyline m = measure(kL);
-  ASSERT_EQ(m.arc.size(), 5u);
-  EXPECT_EQ(m.arc[0], 0.0);
-  EXPECT_EQ(m.arc[1], 10.0);
-  EXPECT_EQ(m.arc[2], 15.0);
-  EXPECT_EQ(m.arc[3], 15.0);
-  EXPECT_EQ(m.arc[4], 20.0);
-  EXPECT_EQ(m.length(), polyline_length(kL));
-  ASSERT_EQ(m.segment_heading.size(), 4u);
-  EXPECT_EQ(m.segment_heading[0], 0.0);
-  EXPECT_DOUBLE_EQ(m.segment_heading[1], kPi / 2);
-  EXPECT_EQ(m.segment_heading[2], 0.0);  // atan2(0, 0) of the repeated point
-  EXPECT_EQ(m.start_heading_rad, 0.0);
-  EXPECT_DOUBLE_EQ(m.end_heading_rad, kPi / 2);
-  EXPECT_EQ(m.bounds.x0, 0.0);
-  EXPECT_EQ(m.bounds.y0, 0.0);
-  EXPECT_EQ(m.bounds.x1, 10.0);
-  EXPECT_EQ(m.bounds.y1, 10.0);
+TEST(MeasuredPolyline, TablesHeadingsAndEndHeadings) {
+  const std::vector<double> arc = arc_lengths(kL), heading = segment_headings(kL);
+  ASSERT_EQ(arc.size(), 5u);
+  EXPECT_EQ(arc[0], 0.0);
+  EXPECT_EQ(arc[1], 10.0);
+  EXPECT_EQ(arc[2], 15.0);
+  EXPECT_EQ(arc[3], 15.0);
+  EXPECT_EQ(arc[4], 20.0);
+  EXPECT_EQ(MeasuredPolyline(kL, arc, heading).length(), polyline_length(kL));
+  ASSERT_EQ(heading.size(), 4u);
+  EXPECT_EQ(heading[0], 0.0);
+  EXPECT_DOUBLE_EQ(heading[1], kPi / 2);
+  EXPECT_EQ(heading[2], 0.0);  // atan2(0, 0) of the repeated point
+  EXPECT_EQ(end_heading(kL, true), 0.0);
+  EXPECT_DOUBLE_EQ(end_heading(kL, false), kPi / 2);
 }
 
-TEST(MeasurePolyline, EndHeadingsSkipSegmentsShorterThanTheMinimum) {
-  const MeasuredPolyline m = measure({{0, 0}, {1e-7, 0}, {0, 5}, {5, 5}, {5, 5 + 1e-7}});
-  EXPECT_DOUBLE_EQ(m.start_heading_rad, std::atan2(5.0, -1e-7));
-  EXPECT_EQ(m.end_heading_rad, 0.0);
+TEST(MeasuredPolyline, EndHeadingsSkipSegmentsShorterThanTheMinimum) {
+  const std::vector<Vec2> pts{{0, 0}, {1e-7, 0}, {0, 5}, {5, 5}, {5, 5 + 1e-7}};
+  EXPECT_DOUBLE_EQ(end_heading(pts, true), std::atan2(5.0, -1e-7));
+  EXPECT_EQ(end_heading(pts, false), 0.0);
+  // No segment is long enough (or there is none): 0.
+  EXPECT_EQ(end_heading({{1, 1}, {1, 1 + 1e-7}}, true), 0.0);
+  EXPECT_EQ(end_heading({{1, 1}}, false), 0.0);
+  EXPECT_EQ(end_heading({}, true), 0.0);
 }
 
-TEST(MeasurePolyline, ShortPolylines) {
-  EXPECT_TRUE(measure({}).arc.empty());
-  EXPECT_TRUE(measure({}).bounds.empty());
-  EXPECT_EQ(measure({}).length(), 0.0);
-  const MeasuredPolyline one = measure({{2, 3}});
-  EXPECT_EQ(one.arc.size(), 1u);
-  EXPECT_TRUE(one.segment_heading.empty());
-  EXPECT_FALSE(one.bounds.empty());
+TEST(MeasuredPolyline, ShortPolylines) {
+  EXPECT_TRUE(segment_headings({}).empty());
+  EXPECT_TRUE(segment_headings({{2, 3}}).empty());
+  const std::vector<Vec2> none;
+  const std::vector<double> empty;
+  EXPECT_EQ(MeasuredPolyline(none, empty, empty).length(), 0.0);
+  const std::vector<Vec2> one{{2, 3}};
+  const std::vector<double> zero{0.0};
+  EXPECT_EQ(MeasuredPolyline(one, zero, empty).length(), 0.0);
 }
 
 TEST(MeasuredPolyline, ProjectFindsTheSameFootAsProjectOnto) {
-  const MeasuredPolyline m = measure(kL);
+  const std::vector<double> arc = arc_lengths(kL), heading = segment_headings(kL);
+  const MeasuredPolyline m(kL, arc, heading);
   for (const Vec2 p : {Vec2{5, 2}, Vec2{12, 7}, Vec2{8, -3}, Vec2{-4, 1}, Vec2{11, 12}, Vec2{10, 5}}) {
-    const PolylineProjection a = m.project(kL, p);
+    const PolylineProjection a = m.project(p);
     const auto b = project_onto(kL, p);
     ASSERT_TRUE(b.has_value());
     EXPECT_EQ(a.segment, b->segment) << p.x << "," << p.y;
@@ -66,15 +68,15 @@ TEST(MeasuredPolyline, ProjectFindsTheSameFootAsProjectOnto) {
     EXPECT_EQ(a.heading_rad, b->heading_rad);
   }
   // By hand: (5, 2) is 2 m left of the first segment, 5 m along.
-  const PolylineProjection p = m.project(kL, {5, 2});
+  const PolylineProjection p = m.project({5, 2});
   EXPECT_EQ(p.distance_m, 2.0);
   EXPECT_EQ(p.arc_length_m, 5.0);
   EXPECT_EQ(p.lateral_m, 2.0);
   // (12, 7) is right of the northbound leg: lateral < 0.
-  EXPECT_EQ(m.project(kL, {12, 7}).lateral_m, -2.0);
+  EXPECT_EQ(m.project({12, 7}).lateral_m, -2.0);
 }
 
-// One arc-length table: arc_lengths, polyline_length, measure() and project_onto's arc all sum
+// One arc-length table: arc_lengths, polyline_length and project_onto's arc all sum
 // the segment lengths as distance() (hypot) gives them, bit for bit. The polyline is a
 // pseudo-random walk whose segments include some where sqrt(dx^2 + dy^2) and hypot(dx, dy)
 // differ in the last bit (checked below), so a second convention anywhere would be caught.
@@ -99,7 +101,7 @@ TEST(ArcLengths, OneTableForLengthsMeasureAndProjection) {
   ASSERT_EQ(arc.size(), pts.size());
   EXPECT_EQ(arc.front(), 0.0);
   EXPECT_EQ(arc.back(), polyline_length(pts));
-  EXPECT_EQ(measure(pts).arc, arc);
+  EXPECT_EQ(MeasuredPolyline(pts, arc, segment_headings(pts)).length(), arc.back());
   // A point on vertex k projects at t = 1 of segment k - 1 (the first of the two equally near
   // segments): its arc length is the table's entry k.
   for (size_t k = 1; k < pts.size(); ++k) {
@@ -112,16 +114,17 @@ TEST(ArcLengths, OneTableForLengthsMeasureAndProjection) {
 }
 
 TEST(MeasuredPolyline, PoseAtClampsAndMatchesInterpolateAt) {
-  const MeasuredPolyline m = measure(kL);
+  const std::vector<double> arc = arc_lengths(kL), heading = segment_headings(kL);
+  const MeasuredPolyline m(kL, arc, heading);
   for (const double s : {-3.0, 0.0, 4.0, 10.0, 12.5, 15.0, 17.0, 20.0, 26.0}) {
-    const PolylinePose a = m.pose_at(kL, s), b = interpolate_at(kL, s);
+    const PolylinePose a = m.pose_at(s), b = interpolate_at(kL, s);
     EXPECT_NEAR(a.point.x, b.point.x, 1e-12) << s;
     EXPECT_NEAR(a.point.y, b.point.y, 1e-12) << s;
   }
-  EXPECT_EQ(m.pose_at(kL, 12.5).point, Vec2(10, 2.5));
-  EXPECT_DOUBLE_EQ(m.pose_at(kL, 12.5).heading_rad, kPi / 2);
-  EXPECT_EQ(m.pose_at(kL, -3.0).point, Vec2(0, 0));
-  EXPECT_EQ(m.pose_at(kL, 26.0).point, Vec2(10, 10));
+  EXPECT_EQ(m.pose_at(12.5).point, Vec2(10, 2.5));
+  EXPECT_DOUBLE_EQ(m.pose_at(12.5).heading_rad, kPi / 2);
+  EXPECT_EQ(m.pose_at(-3.0).point, Vec2(0, 0));
+  EXPECT_EQ(m.pose_at(26.0).point, Vec2(10, 10));
 }
 
 TEST(Bounds, DistancesToAPoint) {

@@ -93,34 +93,12 @@ inline SegmentFoot segment_foot(const std::vector<Vec2>& pts, size_t k, Vec2 p) 
 
 // ---- LaneIndex ----------------------------------------------------------------------------------
 
-LaneIndex::LaneIndex(const scene::Map& map, LaneSearch search) : map_(map), search_(search) {
+LaneIndex::LaneIndex(const scene::Map& map, LaneSearch search) : table_(map), search_(search) {
   const size_t n = map.lanes.size();
-  by_id_.reserve(n);
-  boxes_.resize(n);
-  for (size_t i = 0; i < n; ++i) by_id_.emplace(map.lanes[i].id, static_cast<int>(i));
-  if (search == LaneSearch::kIndexed) {
-    build_chunks();  // the lane boxes too
-  } else {
-    for (size_t i = 0; i < n; ++i) {
-      for (const Vec2& p : map.lanes[i].centerline) boxes_[i].add(p);
-    }
-  }
-  arcs_known_.assign(n, 0);
   ends_known_.assign(n, 0);
   ends_ok_.assign(n, 0);
   front_dir_.resize(n);
   back_dir_.resize(n);
-  arcs_.resize(n);
-}
-
-int LaneIndex::index_of(int64_t id) const {
-  auto it = by_id_.find(id);
-  return it == by_id_.end() ? -1 : it->second;
-}
-
-double LaneIndex::length(int i) const {
-  const std::vector<double>& a = arcs(i);
-  return a.empty() ? 0.0 : a.back();
 }
 
 bool LaneIndex::end_direction(int i, bool front, Vec2* dir) const {
@@ -138,48 +116,16 @@ bool LaneIndex::end_direction(int i, bool front, Vec2* dir) const {
   return true;
 }
 
-const std::vector<double>& LaneIndex::arcs(int i) const {
-  const size_t k = static_cast<size_t>(i);
-  if (!arcs_known_[k]) {
-    arcs_[k] = geometry::arc_lengths(lane(i).centerline);
-    arcs_known_[k] = 1;
-  }
-  return arcs_[k];
-}
-
-void LaneIndex::build_chunks() const {
-  if (chunks_built_) return;
-  chunks_built_ = true;
-  chunk_begin_.assign(map_.lanes.size() + 1, 0);
-  size_t points = 0;
-  for (const scene::Lane& l : map_.lanes) points += l.centerline.size();
-  chunk_boxes_.reserve(points / kChunkSegments + map_.lanes.size());
-  for (size_t i = 0; i < map_.lanes.size(); ++i) {
-    chunk_begin_[i] = static_cast<int>(chunk_boxes_.size());
-    const auto& cl = map_.lanes[i].centerline;
-    geometry::Bounds lane_box;
-    for (size_t k0 = 0; k0 + 1 < cl.size(); k0 += kChunkSegments) {
-      geometry::Bounds b;
-      const size_t k1 = std::min(cl.size() - 1, k0 + kChunkSegments);
-      for (size_t k = k0; k <= k1; ++k) b.add(cl[k]);
-      chunk_boxes_.push_back(b);
-      lane_box.add(b);
-    }
-    if (cl.size() == 1) lane_box.add(cl[0]);
-    boxes_[i] = lane_box;  // the same box as adding every point (min and max are exact)
-  }
-  chunk_begin_[map_.lanes.size()] = static_cast<int>(chunk_boxes_.size());
-}
-
 void LaneIndex::build_grid() const {
   if (grid_built_) return;
   grid_built_ = true;
-  stamp_.assign(map_.lanes.size(), -1);
+  const size_t n = static_cast<size_t>(size());
+  stamp_.assign(n, -1);
   geometry::Bounds all;
   bool any = false;
-  for (size_t i = 0; i < map_.lanes.size(); ++i) {
-    if (map_.lanes[i].centerline.size() < 2) continue;
-    all.add(boxes_[i]);
+  for (size_t i = 0; i < n; ++i) {
+    if (lane(static_cast<int>(i)).centerline.size() < 2) continue;
+    all.add(box(static_cast<int>(i)));
     any = true;
   }
   if (!any) return;
@@ -196,11 +142,11 @@ void LaneIndex::build_grid() const {
   struct Range {
     int x0, x1, y0, y1;
   };
-  std::vector<Range> ranges(map_.lanes.size(), Range{0, -1, 0, -1});
+  std::vector<Range> ranges(n, Range{0, -1, 0, -1});
   cell_begin_.assign(cells + 1, 0);
-  for (size_t i = 0; i < map_.lanes.size(); ++i) {
-    if (map_.lanes[i].centerline.size() < 2) continue;
-    const geometry::Bounds& b = boxes_[i];
+  for (size_t i = 0; i < n; ++i) {
+    if (lane(static_cast<int>(i)).centerline.size() < 2) continue;
+    const geometry::Bounds& b = box(static_cast<int>(i));
     Range& r = ranges[i];
     r = {static_cast<int>((b.x0 - grid_x0_) * inv), std::min(grid_nx_ - 1, static_cast<int>((b.x1 - grid_x0_) * inv)),
          static_cast<int>((b.y0 - grid_y0_) * inv), std::min(grid_ny_ - 1, static_cast<int>((b.y1 - grid_y0_) * inv))};
@@ -212,7 +158,7 @@ void LaneIndex::build_grid() const {
   for (size_t c = 0; c < cells; ++c) cell_begin_[c + 1] += cell_begin_[c];
   cell_lanes_.assign(static_cast<size_t>(cell_begin_[cells]), -1);
   std::vector<int> fill(cell_begin_.begin(), cell_begin_.end() - 1);
-  for (size_t i = 0; i < map_.lanes.size(); ++i) {
+  for (size_t i = 0; i < n; ++i) {
     const Range& r = ranges[i];
     for (int cy = r.y0; cy <= r.y1; ++cy) {
       for (int cx = r.x0; cx <= r.x1; ++cx) {
@@ -286,8 +232,7 @@ std::optional<PolylineProjection> LaneIndex::nearest(int i, Vec2 p, double r, bo
     // segment so far, and segments farther than it, are dropped; the distances of the few
     // segments left (those within rounding of the nearest) decide, lowest index first among
     // equals, as project_onto's strict comparison in index order does.
-    build_chunks();
-    const int c0 = chunk_begin_[static_cast<size_t>(i)], c1 = chunk_begin_[static_cast<size_t>(i) + 1];
+    const int c0 = table_.chunk_begin(i), c1 = table_.chunk_begin(i + 1);
     const double rr = std::isinf(r) ? kInf : (r + kPruneSlackM) * (r + kPruneSlackM);
     double best2 = kInf;
     auto bound = [&] { return std::min(rr, best2 * (1 + 1e-9) + 1e-12); };
@@ -296,14 +241,14 @@ std::optional<PolylineProjection> LaneIndex::nearest(int i, Vec2 p, double r, bo
     int first = c0;
     double first_d2 = kInf;
     for (int c = c0; c < c1; ++c) {
-      const double d2 = chunk_boxes_[static_cast<size_t>(c)].squared_distance_to(p);
+      const double d2 = table_.chunk_box(c).squared_distance_to(p);
       if (d2 < first_d2) {
         first_d2 = d2;
         first = c;
       }
     }
     auto visit = [&](int c) {
-      if (chunk_boxes_[static_cast<size_t>(c)].squared_distance_to(p) > bound()) return;
+      if (table_.chunk_box(c).squared_distance_to(p) > bound()) return;
       const size_t k0 = static_cast<size_t>(c - c0) * kChunkSegments;
       const size_t k1 = std::min(nseg, k0 + kChunkSegments);
       for (size_t k = k0; k < k1; ++k) {
@@ -334,7 +279,7 @@ std::optional<PolylineProjection> LaneIndex::nearest(int i, Vec2 p, double r, bo
   const double len = s.d.norm();  // as project_onto and arc_lengths measure a segment
   PolylineProjection out;
   out.distance_m = best;
-  out.arc_length_m = with_arc ? arcs(i)[best_k] + s.t * len : std::numeric_limits<double>::quiet_NaN();
+  out.arc_length_m = with_arc ? table_.arc(i)[best_k] + s.t * len : std::numeric_limits<double>::quiet_NaN();
   out.heading_rad = std::atan2(s.d.y, s.d.x);
   const double side = len > 0 ? cross(s.d, p - s.a) / len : 0.0;
   out.lateral_m = side >= 0 ? best : -best;
@@ -352,14 +297,14 @@ std::optional<PolylineProjection> LaneIndex::foot(int i, Vec2 p, double r) const
 
 double LaneIndex::arc_of(int i, const PolylineProjection& pr, Vec2 p) const {
   const SegmentFoot s = segment_foot(lane(i).centerline, static_cast<size_t>(pr.segment), p);
-  return arcs(i)[static_cast<size_t>(pr.segment)] + s.t * s.d.norm();
+  return table_.arc(i)[static_cast<size_t>(pr.segment)] + s.t * s.d.norm();
 }
 
 const std::vector<Vec2>& LaneIndex::coarse(int i) const {
   if (!coarse_built_) {
     coarse_built_ = true;
-    coarse_.resize(map_.lanes.size());
-    for (size_t k = 0; k < map_.lanes.size(); ++k) coarse_[k] = coarsen(map_.lanes[k].centerline);
+    coarse_.resize(static_cast<size_t>(size()));
+    for (int k = 0; k < size(); ++k) coarse_[static_cast<size_t>(k)] = coarsen(lane(k).centerline);
   }
   return coarse_[static_cast<size_t>(i)];
 }
@@ -389,9 +334,10 @@ const std::vector<std::pair<int, int>>& LaneIndex::crossing_pairs() const {
 void LaneIndex::find_junction_lanes() const {
   if (junctions_built_) return;
   junctions_built_ = true;
-  const size_t n = map_.lanes.size();
+  const scene::Map& map = table_.map();
+  const size_t n = map.lanes.size();
   junction_.assign(n, false);
-  for (size_t i = 0; i < n; ++i) junction_[i] = junction_flagged(map_.lanes[i]);
+  for (size_t i = 0; i < n; ++i) junction_[i] = junction_flagged(map.lanes[i]);
   const double min_sin = std::sin(kMinCrossingAngleRad);
   struct Seg {
     Vec2 a, b;
@@ -468,7 +414,7 @@ void LaneIndex::find_junction_lanes() const {
       if (lane_box[ib].x0 > lane_box[ia].x1) break;  // every later box starts farther right still
       if (!overlap(lane_box[ia], lane_box[ib])) continue;
       const size_t i1 = std::min(ia, ib), i2 = std::max(ia, ib);
-      if (junction_flagged(map_.lanes[i1]) && junction_flagged(map_.lanes[i2])) continue;  // flagged both
+      if (junction_flagged(map.lanes[i1]) && junction_flagged(map.lanes[i2])) continue;  // flagged both
       if (junction_[i1] && junction_[i2]) continue;  // nothing to learn (see crossing_pairs)
       for (int c1 = chunk_begin[i1]; c1 < chunk_begin[i1 + 1]; ++c1) {
         const geometry::Bounds& b1 = chunk_box[static_cast<size_t>(c1)];
@@ -747,11 +693,9 @@ double junction_exit_heading(const LaneIndex& index, int j_lane, int entry, Vec2
 
 }  // namespace
 
-double LaneIndex::arc_length(int i) const { return arcs(i).back(); }
-
 Vec2 LaneIndex::point_at(int i, double s) const {
   const auto& pts = lane(i).centerline;
-  const auto& a = arcs(i);
+  const auto& a = table_.arc(i);
   if (s <= 0) return pts.front();
   if (s >= a.back()) return pts.back();
   const size_t k = static_cast<size_t>(std::upper_bound(a.begin(), a.end(), s) - a.begin());  // 1..n-1

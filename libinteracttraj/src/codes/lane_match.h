@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -15,6 +14,7 @@
 #include "interacttraj/codes/extractor.h"
 #include "interacttraj/geometry/bounds.h"
 #include "interacttraj/geometry/polyline.h"
+#include "interacttraj/scene/lane_table.h"
 #include "interacttraj/scene/scene.h"
 
 namespace itraj::codes::detail {
@@ -23,33 +23,36 @@ namespace itraj::codes::detail {
 [[nodiscard]] inline bool junction_flagged(const scene::Lane& l) { return l.interpolating || l.is_junction_internal; }
 
 /// The lanes of one map and everything Psi asks of them, built once per scene (the map must
-/// outlive it). Lengths, end directions, arc-length tables, coarse polylines, the junction flags
-/// and the grid are computed on first use, so a caller that needs one lane pays for one lane.
+/// outlive it). The per-lane tables (ids, lane and chunk boxes, arc lengths) are a
+/// scene::LaneTable's, shared with the baseline's lane graph; what only Psi asks for (end
+/// directions, coarse polylines, the junction flags, the grid) is kept here. Arc tables, end
+/// directions, coarse polylines, the junction flags and the grid are computed on first use, so a
+/// caller that needs one lane pays for one lane.
 ///
 /// With LaneSearch::kIndexed, lookups go through a uniform grid of lanes (cells of
-/// kGridCellM, each listing the lanes whose bounding box overlaps it) and per-lane chunks of
-/// kChunkSegments segments with their bounding boxes; with kScan, every lane and every segment
-/// is examined, as before the index. Every lookup returns the same value, bit for bit, in both
-/// modes (tests/codes/lane_index_test.cc).
+/// kGridCellM, each listing the lanes whose bounding box overlaps it) and the table's per-lane
+/// chunks of kChunkSegments segments with their bounding boxes; with kScan, every lane and every
+/// segment is examined, as before the index. Every lookup returns the same value, bit for bit, in
+/// both modes (tests/codes/lane_index_test.cc).
 class LaneIndex {
  public:
-  static constexpr int kChunkSegments = 16;
+  static constexpr int kChunkSegments = scene::LaneTable::kChunkSegments;
   static constexpr double kGridCellM = 8.0;
 
   explicit LaneIndex(const scene::Map& map, LaneSearch search = LaneSearch::kIndexed);
   LaneIndex(const LaneIndex&) = delete;
   LaneIndex& operator=(const LaneIndex&) = delete;
 
-  [[nodiscard]] const scene::Map& map() const { return map_; }
+  [[nodiscard]] const scene::Map& map() const { return table_.map(); }
   [[nodiscard]] LaneSearch search() const { return search_; }
-  [[nodiscard]] const scene::Lane& lane(int i) const { return map_.lanes[static_cast<size_t>(i)]; }
-  [[nodiscard]] int size() const { return static_cast<int>(map_.lanes.size()); }
+  [[nodiscard]] const scene::Lane& lane(int i) const { return table_.lane(i); }
+  [[nodiscard]] int size() const { return table_.size(); }
   /// -1 when the id is not in the map (the first lane with the id otherwise).
-  [[nodiscard]] int index_of(int64_t id) const;
+  [[nodiscard]] int index_of(int64_t id) const { return table_.index_of(id); }
   /// geometry::polyline_length of lane i (the last entry of its arc table).
-  [[nodiscard]] double length(int i) const;
+  [[nodiscard]] double length(int i) const { return table_.length(i); }
   /// The bounding box of lane i's centreline.
-  [[nodiscard]] const geometry::Bounds& box(int i) const { return boxes_[static_cast<size_t>(i)]; }
+  [[nodiscard]] const geometry::Bounds& box(int i) const { return table_.box(i); }
   /// Distance from p to lane i's bounding box (a lower bound of the distance to the lane).
   [[nodiscard]] double box_distance(int i, geometry::Vec2 p) const { return box(i).distance_to(p); }
 
@@ -70,7 +73,7 @@ class LaneIndex {
   /// detail::end_direction of lane i's centreline (cached).
   bool end_direction(int i, bool front, geometry::Vec2* dir) const;
   /// length(i), from the arc table (lane i needs >= 1 point).
-  [[nodiscard]] double arc_length(int i) const;
+  [[nodiscard]] double arc_length(int i) const { return table_.arc(i).back(); }
   /// The centreline point at arc length s (clamped to the lane); lane i needs >= 2 points.
   [[nodiscard]] geometry::Vec2 point_at(int i, double s) const;
 
@@ -91,26 +94,17 @@ class LaneIndex {
   [[nodiscard]] const std::vector<geometry::Vec2>& coarse(int i) const;
 
  private:
-  void build_chunks() const;
   void build_grid() const;
   void find_junction_lanes() const;
-  [[nodiscard]] const std::vector<double>& arcs(int i) const;
   [[nodiscard]] std::optional<geometry::PolylineProjection> nearest(int i, geometry::Vec2 p, double r,
                                                                     bool with_arc) const;
 
-  const scene::Map& map_;
+  scene::LaneTable table_;  // ids, lane and chunk boxes, arc tables
   LaneSearch search_;
-  std::unordered_map<int64_t, int> by_id_;
-  mutable std::vector<geometry::Bounds> boxes_;  // set by the constructor (kIndexed: with the chunks)
   // Lazily computed.
   mutable std::vector<int8_t> ends_known_;
   mutable std::vector<int8_t> ends_ok_;  // bit 0: front, bit 1: back
   mutable std::vector<geometry::Vec2> front_dir_, back_dir_;
-  mutable std::vector<int8_t> arcs_known_;
-  mutable std::vector<std::vector<double>> arcs_;  // geometry::arc_lengths of each lane
-  mutable bool chunks_built_ = false;
-  mutable std::vector<int> chunk_begin_;               // [lanes + 1] into chunk_boxes_
-  mutable std::vector<geometry::Bounds> chunk_boxes_;  // chunk c of lane i covers segments [16c, 16c + 16)
   mutable bool grid_built_ = false;
   mutable double grid_x0_ = 0.0, grid_y0_ = 0.0, grid_cell_ = kGridCellM;
   mutable int grid_nx_ = 0, grid_ny_ = 0;
@@ -134,11 +128,10 @@ void LaneIndex::for_segments_crossing(int i, geometry::Vec2 origin, geometry::Ve
     for (int k = 0; k < nseg; ++k) f(k);
     return;
   }
-  build_chunks();
   constexpr double kSlack = 1e-6;
-  const int c0 = chunk_begin_[static_cast<size_t>(i)], c1 = chunk_begin_[static_cast<size_t>(i) + 1];
+  const int c0 = table_.chunk_begin(i), c1 = table_.chunk_begin(i + 1);
   for (int c = c0; c < c1; ++c) {
-    const geometry::Bounds& b = chunk_boxes_[static_cast<size_t>(c)];
+    const geometry::Bounds& b = table_.chunk_box(c);
     // Signed distances of the box corners from the line: a segment of the chunk can only cross
     // it when they are not all strictly on one side.
     const double ax = (b.x0 - origin.x) * u.x, bx = (b.x1 - origin.x) * u.x;

@@ -5,6 +5,27 @@
 
 namespace itraj::generate::detail {
 
+LaneGraph::LaneGraph(const Map& m) : map(&m), table(m) {
+  const size_t n = m.lanes.size();
+  usable_.assign(n, 0);
+  end_heading_.assign(n, 0.0);
+  for (size_t i = 0; i < n; ++i) {
+    const auto& c = m.lanes[i].centerline;
+    end_heading_[i] = geometry::end_heading(c, false);
+    if (c.size() < 2 || !(length(i) > 1e-6)) continue;
+    bool finite = true;
+    for (const Vec2& p : c) finite = finite && std::isfinite(p.x) && std::isfinite(p.y);
+    if (!finite) continue;
+    // The first usable lane of its id: no usable lane before it shares the id.
+    bool first = true;
+    for (int j = table.index_of(m.lanes[i].id); j >= 0 && static_cast<size_t>(j) < i; j = table.next_with_same_id(j)) {
+      if (usable_[static_cast<size_t>(j)]) first = false;
+    }
+    if (!first) continue;
+    usable_[i] = 1;
+  }
+}
+
 int turn_class(double dh, double threshold) {
   if (dh >= threshold) return 1;
   if (dh <= -threshold) return -1;
@@ -49,7 +70,7 @@ std::vector<std::vector<size_t>> enumerate_routes(const LaneGraph& g, size_t sta
     };
     std::stable_sort(succ.begin(), succ.end(), [&](size_t a, size_t b) { return score(a) < score(b); });
     for (auto it = succ.rbegin(); it != succ.rend(); ++it) {  // the preferred one on top
-      Node next{n.seq, n.acc + g.length[*it],
+      Node next{n.seq, n.acc + g.length(*it),
                 n.turned || (want != 0 && turn_class(g.turn(cur, *it), threshold) == want)};
       next.seq.push_back(*it);
       stack.push_back(std::move(next));

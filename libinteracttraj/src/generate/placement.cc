@@ -206,10 +206,11 @@ void RowPlacement::find_candidate_lanes() {
       const Lane& l = map.lanes[cands[c].lane];
       for (const auto* ids : {&l.left_neighbors, &l.right_neighbors}) {
         for (const int64_t id : *ids) {
-          const auto f = graph.by_id.find(id);
-          if (f == graph.by_id.end()) continue;
-          if (std::any_of(cands.begin(), cands.end(), [&](const LaneCand& x) { return x.lane == f->second; })) continue;
-          add_cand(f->second, reach + bo.neighbor_max_offset_m);
+          const int f = graph.find(id);
+          if (f < 0) continue;
+          const size_t lane = static_cast<size_t>(f);
+          if (std::any_of(cands.begin(), cands.end(), [&](const LaneCand& x) { return x.lane == lane; })) continue;
+          add_cand(lane, reach + bo.neighbor_max_offset_m);
         }
       }
     }
@@ -230,7 +231,7 @@ void RowPlacement::find_starts() {
     for (int j = 0; j <= 2 * bo.slide_steps; ++j) {
       const int k = (j + 1) / 2 * (j % 2 == 1 ? 1 : -1);  // 0, +1, -1, +2, -2, ...
       const double sc = c.s_foot + k * bo.slide_step_m;
-      if (sc < 0 || sc > graph.length[c.lane]) continue;
+      if (sc < 0 || sc > graph.length(c.lane)) continue;
       const LanePose pose = graph.pose_at(c.lane, sc);
       if (bins_ok(pose.point, pose.heading_rad)) starts.push_back({static_cast<int64_t>(c.lane), sc, 0.0, {}});
     }
@@ -252,9 +253,9 @@ void RowPlacement::find_starts() {
       if (!graph.usable(i)) continue;
       if (graph.box_distance(i, {0, 0}) > r_hi + 1e-6 || graph.box_far(i, {0, 0}) < r_lo - 1e-6) continue;
       std::optional<CellHit> best_clear, best_any;
-      const int n = static_cast<int>(std::ceil(graph.length[i] / bo.cell_scan_step_m));
+      const int n = static_cast<int>(std::ceil(graph.length(i) / bo.cell_scan_step_m));
       for (int k = 0; k <= n; ++k) {
-        const double sc = std::min(graph.length[i], k * bo.cell_scan_step_m);
+        const double sc = std::min(graph.length(i), k * bo.cell_scan_step_m);
         const LanePose pose = graph.pose_at(i, sc);
         if (!bins_ok(pose.point, pose.heading_rad)) continue;
         const double d = distance(pose.point, target);
@@ -305,13 +306,13 @@ void RowPlacement::find_routes() {
           std::find_if(lane_routes.begin(), lane_routes.end(), [&](const auto& lr) { return lr.first == st.lane; });
       if (found == lane_routes.end()) {
         const size_t lane = static_cast<size_t>(st.lane);
-        double s_min = graph.length[lane], s_max = 0.0;
+        double s_min = graph.length(lane), s_max = 0.0;
         for (const Start& o2 : starts) {
           if (o2.lane != st.lane) continue;
           s_min = std::min(s_min, o2.s);
           s_max = std::max(s_max, o2.s);
         }
-        const auto seqs = enumerate_routes(graph, lane, graph.length[lane] - s_max, travel + 20.0, want, turn_threshold,
+        const auto seqs = enumerate_routes(graph, lane, graph.length(lane) - s_max, travel + 20.0, want, turn_threshold,
                                            is_stop ? 1 : static_cast<size_t>(bo.max_routes));
         std::vector<std::vector<size_t>> prefixes;
         std::vector<size_t> ids;
@@ -321,7 +322,7 @@ void RowPlacement::find_routes() {
           for (const size_t l : seq) {
             if (at > s_max + travel + 1.0) break;
             prefix.push_back(l);
-            at += graph.length[l];
+            at += graph.length(l);
           }
           if (std::find(prefixes.begin(), prefixes.end(), prefix) != prefixes.end()) continue;
           // The lanes driven on and one more (the tangent at the end of the last one).

@@ -17,7 +17,7 @@ Route lane_route(const LaneGraph& g, const std::vector<size_t>& seq, double from
     r.lane_start.push_back(at);
     const auto& c = g.lane(l).centerline;
     for (size_t k = 0; k < c.size(); ++k) pts.emplace_back(at + g.arc(l)[k], c[k]);
-    at += g.length[l];
+    at += g.length(l);
   }
   size_t lo = 0, hi = pts.size();
   while (lo + 1 < pts.size() && pts[lo + 1].first <= from_m) ++lo;  // last vertex at or before from
@@ -80,9 +80,9 @@ std::optional<double> neighbor_offset(const Plan& plan, const Motion& m, const L
     }
     const Lane& l = map.lanes[plan.route->lanes[at]];
     for (const int64_t id : sign > 0 ? l.left_neighbors : l.right_neighbors) {
-      const auto it = g.by_id.find(id);
-      if (it == g.by_id.end()) continue;
-      if (const auto off = offset_to(it->second)) return off;
+      const int j = g.find(id);
+      if (j < 0) continue;
+      if (const auto off = offset_to(static_cast<size_t>(j))) return off;
     }
   }
   std::optional<double> best;

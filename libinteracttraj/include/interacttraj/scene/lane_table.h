@@ -1,0 +1,91 @@
+// The per-lane tables of one map, written once for every reader that searches lanes many times
+// (Psi's lane index in codes, the baseline's lane graph in generate): lanes by id, each lane's
+// bounding box and the boxes of its runs of kChunkSegments segments, its arc-length table and
+// length, its segment headings. Metres and radians, the map's frame.
+#pragma once
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "interacttraj/geometry/bounds.h"
+#include "interacttraj/geometry/measured_polyline.h"
+#include "interacttraj/scene/scene.h"
+
+namespace itraj::scene {
+
+/// The tables of map.lanes, indexed as map.lanes (int i in [0, size())). The map is not copied:
+/// it must outlive the table, unchanged.
+///
+/// The ids and the boxes are computed by the constructor (one pass over the points); a lane's
+/// arc-length table and its segment headings on first use, per lane, so that a reader that needs
+/// them for a few lanes pays for those only. References returned stay valid as long as the table.
+/// The lazily computed tables are filled in by const calls: one table must not be used by two
+/// threads at once (each reader builds its own, per map).
+class LaneTable {
+ public:
+  /// A chunk: segments [kChunkSegments * c, kChunkSegments * (c + 1)) of a lane (the last one
+  /// shorter), its box over their end points.
+  static constexpr int kChunkSegments = 16;
+
+  explicit LaneTable(const Map& map);
+  LaneTable(const LaneTable&) = delete;
+  LaneTable& operator=(const LaneTable&) = delete;
+
+  [[nodiscard]] const Map& map() const { return *map_; }
+  [[nodiscard]] int size() const { return static_cast<int>(map_->lanes.size()); }
+  [[nodiscard]] const Lane& lane(int i) const { return map_->lanes[static_cast<size_t>(i)]; }
+
+  /// The first lane with the id; -1 when no lane has it.
+  [[nodiscard]] int index_of(int64_t id) const;
+  /// The next lane after i with lane i's id (a map with duplicate ids); -1 when there is none.
+  [[nodiscard]] int next_with_same_id(int i) const {
+    return next_same_id_.empty() ? -1 : next_same_id_[static_cast<size_t>(i)];
+  }
+
+  /// The bounding box of lane i's centreline (empty for no points).
+  [[nodiscard]] const geometry::Bounds& box(int i) const { return boxes_[static_cast<size_t>(i)]; }
+  /// Lane i's chunks are [chunk_begin(i), chunk_begin(i + 1)) (none for fewer than 2 points);
+  /// chunk_begin(size()) is the number of chunks of the map.
+  [[nodiscard]] int chunk_begin(int i) const { return chunk_begin_[static_cast<size_t>(i)]; }
+  /// The box of chunk c (a map-wide chunk number): the end points of its segments.
+  [[nodiscard]] const geometry::Bounds& chunk_box(int c) const { return chunk_boxes_[static_cast<size_t>(c)]; }
+
+  /// geometry::arc_lengths of lane i's centreline (computed on first use).
+  [[nodiscard]] const std::vector<double>& arc(int i) const {
+    const size_t k = static_cast<size_t>(i);
+    if (!(known_[k] & kArc)) fill_arc(i);
+    return arcs_[k];
+  }
+  /// arc(i).back() (== geometry::polyline_length bit for bit); 0 for no points.
+  [[nodiscard]] double length(int i) const {
+    const std::vector<double>& a = arc(i);
+    return a.empty() ? 0.0 : a.back();
+  }
+  /// geometry::segment_headings of lane i's centreline (computed on first use).
+  [[nodiscard]] const std::vector<double>& segment_headings(int i) const {
+    const size_t k = static_cast<size_t>(i);
+    if (!(known_[k] & kHeadings)) fill_headings(i);
+    return headings_[k];
+  }
+  /// Lane i's centreline with its arc and heading tables, for projections and poses.
+  [[nodiscard]] geometry::MeasuredPolyline measured(int i) const {
+    return {lane(i).centerline, arc(i), segment_headings(i)};
+  }
+
+ private:
+  static constexpr uint8_t kArc = 1, kHeadings = 2;
+  void fill_arc(int i) const;
+  void fill_headings(int i) const;
+
+  const Map* map_;
+  std::unordered_map<int64_t, int> by_id_;  // the first lane with each id
+  std::vector<int> next_same_id_;           // [lanes] when some id repeats; empty otherwise
+  std::vector<geometry::Bounds> boxes_;     // [lanes]
+  std::vector<int> chunk_begin_;            // [lanes + 1] into chunk_boxes_
+  std::vector<geometry::Bounds> chunk_boxes_;
+  mutable std::vector<uint8_t> known_;  // [lanes] kArc | kHeadings once computed
+  mutable std::vector<std::vector<double>> arcs_, headings_;
+};
+
+}  // namespace itraj::scene
