@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "interacttraj/geometry/polygon.h"
 #include "interacttraj/geometry/polyline.h"
@@ -13,6 +14,31 @@ TEST(WrapAngle, MapsIntoHalfOpenInterval) {
   EXPECT_NEAR(wrap_angle(-3 * kPi / 2), kPi / 2, 1e-12);
   EXPECT_NEAR(wrap_angle(kPi), -kPi, 1e-12);  // [-pi, pi): +pi maps to -pi
   EXPECT_NEAR(wrap_angle(0.25 + 20 * kPi), 0.25, 1e-9);
+}
+
+// wrap_angle skips fmod where fmod would return its argument; every value is still the one of
+// the definition, fmod(a + pi, 2 pi) moved into [0, 2 pi) minus pi, bit for bit: around the
+// bounds of the shortcut (a + pi = +-2 pi), at +-0 and +-pi, far out and on a dense sweep.
+TEST(WrapAngle, SameBitsAsTheFmodDefinition) {
+  auto by_definition = [](double a) {
+    double r = std::fmod(a + kPi, 2.0 * kPi);
+    if (r < 0) r += 2.0 * kPi;
+    return r - kPi;
+  };
+  std::vector<double> angles = {0.0, -0.0, kPi, -kPi, 2 * kPi, -2 * kPi, 3 * kPi, -3 * kPi, 1e6, -1e6, 1e300};
+  for (const double edge : {kPi, -3 * kPi}) {  // a + pi = 2 pi and a + pi = -2 pi
+    double a = edge;
+    for (int k = 0; k < 40; ++k) a = std::nextafter(a, -1e9);
+    for (int k = 0; k < 80; ++k, a = std::nextafter(a, 1e9)) angles.push_back(a);
+  }
+  for (int k = -20000; k <= 20000; ++k) angles.push_back(k * 1e-3 * 1.0000001);
+  for (const double a : angles) {
+    const double got = wrap_angle(a), want = by_definition(a);
+    EXPECT_EQ(std::signbit(got), std::signbit(want)) << a;
+    EXPECT_EQ(got, want) << a;
+  }
+  EXPECT_TRUE(std::isnan(wrap_angle(std::nan(""))));
+  EXPECT_TRUE(std::isnan(wrap_angle(INFINITY)));
 }
 
 TEST(Transform2d, IntoFrameMovesOriginAndRotatesHeading) {

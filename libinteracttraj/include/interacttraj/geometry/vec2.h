@@ -28,9 +28,12 @@ struct Vec2 {
 [[nodiscard]] constexpr double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 [[nodiscard]] inline double distance(Vec2 a, Vec2 b) { return (a - b).norm(); }
 
-/// Wraps an angle to [-pi, pi).
+/// Wraps an angle to [-pi, pi): fmod(a + pi, 2 pi), moved into [0, 2 pi), minus pi. fmod is
+/// skipped where it returns its argument unchanged (|a + pi| < 2 pi, most calls), so the value is
+/// the same bit for bit.
 [[nodiscard]] inline double wrap_angle(double a_rad) {
-  double r = std::fmod(a_rad + kPi, 2.0 * kPi);
+  const double x = a_rad + kPi;
+  double r = x > -2.0 * kPi && x < 2.0 * kPi ? x : std::fmod(x, 2.0 * kPi);
   if (r < 0) r += 2.0 * kPi;
   return r - kPi;
 }
