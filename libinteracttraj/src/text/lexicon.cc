@@ -453,46 +453,46 @@ std::vector<Token> tokenize(const std::string& text) {
 
 bool is_filler(const std::string& w) {
   static const std::unordered_set<std::string> k = {
-      "the",         "a",        "an",          "this",         "that",       "these",       "those",
-      "its",         "their",    "his",         "her",          "our",        "my",          "your",
-      "be",          "do",       "have",        "will",         "would",      "can",         "could",
-      "should",      "may",      "might",       "must",         "shall",      "'s",          "there",
-      "here",        "than",     "so",          "also",         "too",        "very",        "quite",
-      "rather",      "of",       "to",          "in",           "on",         "at",          "by",
-      "for",         "from",     "with",        "into",         "onto",       "over",        "under",
-      "through",     "across",   "along",       "around",       "about",      "as",          "and",
-      "or",          "but",      "nor",         "while",        "when",       "after",       "before",
-      "until",       "once",     "because",     "since",        "if",         "which",       "who",
-      "whom",        "whose",    "what",        "where",        "how",        "all",         "both",
-      "each",        "every",    "some",        "any",          "own",        "such",        "up",
-      "down",        "out",      "off",         "away",         "yet",        "already",     "still",
-      "now",         "soon",     "later",       "finally",      "eventually", "meanwhile",   "simultaneously",
-      "gradually",   "slightly", "steadily",    "smoothly",     "safely",     "carefully",   "normally",
-      "currently",   "then",     "scene",       "scenario",     "situation",  "traffic",     "drive",
-      "travel",      "move",     "go",          "head",         "proceed",    "continue",    "ride",
-      "run",         "start",    "begin",       "try",          "want",       "need",        "decide",
-      "attempt",     "appear",   "seem",        "get",          "make",       "take",        "it",
-      "they",        "them",     "itself",      "themselves",   "one",        "same",        "way",
-      "road",        "street",   "avenue",      "just",         "only",       "even",        "again",
-      "it's",        "time",     "moment",      "point",        "during",     "process",     "manner",
-      "sudden",      "suddenly", "immediately", "quickly",      "quick",      "accordingly", "properly",
-      "briefly",     "mean",     "approach",    "reach",        "enter",      "toward",      "towards",
-      "into",        "upon",     "within",      "behind",       "ahead",      "its",         "other",
-      "another",     "nearby",   "next",        "between",      "among",      "beyond",      "past",
-      "via",         "per",      "each",        "complete",     "perform",    "execute",     "signal",
-      "prompt",      "adjust",   "react",       "speed",        "position",   "positions",   "distance",
-      "current",     "original", "normal",      "usual",        "regular",    "typical",     "somewhat",
-      "fairly",      "ever",     "not",         "no",           "please",     "generate",    "show",
-      "create",      "where",    "whereas",     "respectively", "city",       "urban",       "downtown",
-      "residential", "rural",    "country",     "busy",         "quiet",      "sunny",       "day",
-      "night",       "clear",    "weather",     "well",         "good",       "nice",        "normal",
-      "drivers",     "driver",   "lot",         "see",          "occupy",     "sit",         "remain",
-      "stay",        "hold",     "mph",         "kmh",          "mps",        "resume",      "avoid",
-      "complete",    "again",    "follow",      "ahead",        "direction",  "lane",        "side",
-      "end",         "lead",     "like",        "same",         "area",       "stuck",       "roadway",
-      "carriageway", "keep",     "going",       "signal",       "route",      "path",        "way",
-      "lanes",       "front",    "accordingly", "speeds",       "positions",  "else",        "nobody",
-      "alone",       "everyone", "everybody",   "nothing"};
+      "the",         "a",         "an",          "this",         "that",       "these",       "those",
+      "its",         "their",     "his",         "her",          "our",        "my",          "your",
+      "be",          "do",        "have",        "will",         "would",      "can",         "could",
+      "should",      "may",       "might",       "must",         "shall",      "'s",          "there",
+      "here",        "than",      "so",          "also",         "too",        "very",        "quite",
+      "rather",      "of",        "to",          "in",           "on",         "at",          "by",
+      "for",         "from",      "with",        "into",         "onto",       "over",        "under",
+      "through",     "across",    "along",       "around",       "about",      "as",          "and",
+      "or",          "but",       "nor",         "while",        "when",       "after",       "before",
+      "until",       "once",      "because",     "since",        "if",         "which",       "who",
+      "whom",        "whose",     "what",        "where",        "how",        "all",         "both",
+      "each",        "every",     "some",        "any",          "own",        "such",        "up",
+      "down",        "out",       "off",         "away",         "yet",        "already",     "still",
+      "now",         "soon",      "later",       "finally",      "eventually", "meanwhile",   "simultaneously",
+      "gradually",   "slightly",  "steadily",    "smoothly",     "safely",     "carefully",   "normally",
+      "currently",   "then",      "scene",       "scenario",     "situation",  "traffic",     "drive",
+      "travel",      "move",      "go",          "head",         "proceed",    "continue",    "ride",
+      "run",         "start",     "begin",       "try",          "want",       "need",        "decide",
+      "attempt",     "appear",    "seem",        "get",          "make",       "take",        "it",
+      "they",        "them",      "itself",      "themselves",   "one",        "same",        "way",
+      "road",        "street",    "avenue",      "just",         "only",       "even",        "again",
+      "it's",        "time",      "moment",      "point",        "during",     "process",     "manner",
+      "sudden",      "suddenly",  "immediately", "quickly",      "quick",      "accordingly", "properly",
+      "briefly",     "mean",      "approach",    "reach",        "enter",      "toward",      "towards",
+      "into",        "upon",      "within",      "behind",       "ahead",      "its",         "other",
+      "another",     "nearby",    "next",        "between",      "among",      "beyond",      "past",
+      "via",         "per",       "each",        "complete",     "perform",    "execute",     "signal",
+      "prompt",      "adjust",    "react",       "speed",        "position",   "positions",   "distance",
+      "current",     "original",  "normal",      "usual",        "regular",    "typical",     "somewhat",
+      "fairly",      "ever",      "not",         "no",           "please",     "generate",    "show",
+      "create",      "where",     "whereas",     "respectively", "city",       "urban",       "downtown",
+      "residential", "rural",     "country",     "busy",         "quiet",      "sunny",       "day",
+      "night",       "clear",     "weather",     "well",         "good",       "nice",        "normal",
+      "drivers",     "passenger", "lot",         "see",          "occupy",     "sit",         "remain",
+      "stay",        "hold",      "mph",         "kmh",          "mps",        "resume",      "avoid",
+      "complete",    "again",     "follow",      "ahead",        "direction",  "lane",        "side",
+      "end",         "lead",      "like",        "same",         "area",       "stuck",       "roadway",
+      "carriageway", "keep",      "going",       "signal",       "route",      "path",        "way",
+      "lanes",       "front",     "accordingly", "speeds",       "positions",  "else",        "nobody",
+      "alone",       "everyone",  "everybody",   "nothing"};
   return k.count(w) > 0;
 }
 
@@ -637,11 +637,13 @@ std::vector<std::string> correct_spelling(std::vector<Token>& tokens, const std:
 
 bool is_vehicle_noun(const std::string& w) {
   static const std::unordered_set<std::string> k = {
-      "car",         "vehicle",     "truck",      "lorry",   "bus",       "van",       "suv",    "sedan",
-      "motorcycle",  "motorbike",   "taxi",       "cab",     "ambulance", "firetruck", "pickup", "jeep",
-      "coupe",       "hatchback",   "minivan",    "trailer", "tractor",   "semi",      "limo",   "limousine",
-      "wagon",       "convertible", "automobile", "auto",    "rig",       "sportscar", "agent",  "actor",
-      "participant", "minibus",     "tanker",     "saloon",  "coach",     "hgv"};
+      "car", "vehicle", "truck", "lorry", "bus", "van", "suv", "sedan", "motorcycle", "motorbike", "taxi", "cab",
+      "ambulance", "firetruck", "pickup", "jeep", "coupe", "hatchback", "minivan", "trailer", "tractor", "semi", "limo",
+      "limousine", "wagon", "convertible", "automobile", "auto", "rig", "sportscar", "agent", "actor", "participant",
+      "minibus", "tanker", "saloon", "coach", "hgv",
+      // Vehicles named by their kind of work or body, and the driver for the vehicle.
+      "mixer", "camper", "campervan", "caravan", "motorhome", "roadster", "digger", "bulldozer", "tipper", "dumper",
+      "transporter", "artic", "lgv", "4x4", "moped", "motorist", "driver"};
   return k.count(w) > 0;
 }
 
@@ -654,12 +656,15 @@ bool is_non_vehicle_noun(const std::string& w) {
 
 bool is_descriptive_adjective(const std::string& w) {
   static const std::unordered_set<std::string> k = {
-      "red",    "blue", "green",     "yellow",     "white",     "black",   "gray",   "silver", "orange",      "brown",
-      "purple", "pink", "gold",      "dark",       "light",     "big",     "small",  "large",  "little",      "huge",
-      "heavy",  "long", "compact",   "police",     "delivery",  "school",  "fire",   "sports", "electric",    "old",
-      "new",    "blue", "tall",      "tiny",       "wide",      "private", "public", "city",   "garbage",     "cargo",
-      "box",    "tow",  "passenger", "commercial", "emergency", "yellow",  "grey",   "estate", "articulated", "petrol",
-      "diesel", "gas",  "rental",    "family",     "beige",     "maroon"};
+      "red", "blue", "green", "yellow", "white", "black", "gray", "silver", "orange", "brown", "purple", "pink", "gold",
+      "dark", "light", "big", "small", "large", "little", "huge", "heavy", "long", "compact", "police", "delivery",
+      "school", "fire", "sports", "electric", "old", "new", "blue", "tall", "tiny", "wide", "private", "public", "city",
+      "garbage", "cargo", "box", "tow", "passenger", "commercial", "emergency", "yellow", "grey", "estate",
+      "articulated", "petrol", "diesel", "gas", "rental", "family", "beige", "maroon",
+      // Words for where or what kind a vehicle is that change nothing in the codes.
+      "cement", "patrol", "impatient", "aggressive", "careful", "cautious", "reckless", "nervous", "surrounding",
+      "nearby", "neighboring", "single", "lone", "solitary", "unmarked", "marked", "concrete", "refuse", "recovery",
+      "learner", "ordinary", "generic", "unknown", "random", "civilian", "articulated", "flatbed", "panel"};
   return k.count(w) > 0;
 }
 

@@ -852,6 +852,7 @@ class Attacher {
             break;
           }
           InteractionMention im;
+          int obj_override = -1;
           im.kind = static_cast<Interaction>(e.ival);
           im.phrase = e.phrase;
           im.behind = e.mode == 1 || e.merge_behind;
@@ -860,6 +861,9 @@ class Attacher {
           // "merges left into ...": the direction of the move; for another vehicle the side it comes
           // from is the other one.
           if (e.mode == 20 || e.mode == 21) im.side = (e.mode == 20 ? 1 : -1) * (t == kEgo || e.passive ? 1 : -1);
+          // "moves left into our lane": the vehicle merged next to is the ego.
+          if ((e.mode == 20 || e.mode == 21) && e.word == "ego lane" && obj < 0 && t != kEgo && !e.passive)
+            obj_override = kEgo;
           if (e.mode == 2) {  // merging onto a road: from the side of its ramp (default: the right)
             im.onto_road = true;
             im.side = a.ramp_side != 0 ? a.ramp_side : a.side_from != 0 ? a.side_from : -1;
@@ -873,7 +877,7 @@ class Attacher {
             }
           } else {
             im.actor = t;
-            im.other = obj;
+            im.other = obj_override >= 0 ? obj_override : obj;
             if (e.mode == 3 && obj < 0 && t != kEgo) im.other = kEgo;  // "moves into our lane"
             if (object.size() > 1 && im.kind == Interaction::kYield) {
               for (int o : object) {
@@ -1074,6 +1078,20 @@ class Attacher {
         // "- four of them -", "a car on each side of it": the mention before is that many.
         std::vector<int> before = last_mention;
         if (before.size() == 1 && before[0] == kEgo) before = subject;  // "every car around us - three of them"
+        // "ten vehicles ..., four of them coming the other way", "Three cars wait. Two of them turn":
+        // fewer than the group named before are a part of it, the subject of what follows.
+        {
+          std::vector<int> group = before.size() > 1 ? before : last_group_;
+          group.erase(std::remove(group.begin(), group.end(), kEgo), group.end());
+          if (e.kind == Ev::kGroupCount && e.ival >= 1 && static_cast<int>(group.size()) > e.ival) {
+            group.resize(static_cast<size_t>(e.ival));
+            subject = group;
+            chain = group;
+            last_mention = group;
+            last_mention_ = group;
+            continue;
+          }
+        }
         const std::vector<int> grown = grow_group(before, e.kind == Ev::kGroupCount ? e.ival : 2);
         if (subject == before) subject = grown;
         for (int x : grown)
@@ -1219,8 +1237,11 @@ Description parse_description(const std::string& text) {
   std::vector<Clause> clauses = scanner.run();
   d.entities.emplace_back();  // the ego
   bool possessive_ego = false;
-  for (const Token& t : scanner.tokens()) {
+  const std::vector<Token>& stoks = scanner.tokens();
+  for (const Token& t : stoks) {
     possessive_ego = possessive_ego || t.lemma == "our" || t.lemma == "my" || t.lemma == "ours" || t.lemma == "mine";
+    // "into the ego's lane" read by a phrase rule: the ego is named all the same.
+    possessive_ego = possessive_ego || t.lemma == "ego" || t.lemma == "av";
   }
   Attacher attacher(d, clauses, possessive_ego);
   attacher.run();

@@ -20,6 +20,42 @@ Event maneuver_event(Scanner& s, const Match& m, Maneuver man) {
   return e;
 }
 
+// Whether the sentence around tokens [b, e) numbers its lanes from the left: "from the left" right after
+// the lane ("lane three, numbering lanes from the left,") or after a word of counting anywhere in the
+// sentence ("Numbering the lanes from the left, we are in lane 2"). Marks the words it read.
+bool lanes_from_left(std::vector<Token>& T, size_t b, size_t e) {
+  auto stop = [&](size_t k) { return T[k].kind == TokenKind::kPunct && T[k].text != "," && T[k].text != "-"; };
+  size_t first = b;
+  while (first > 0 && !stop(first - 1)) --first;
+  size_t last = e;
+  while (last < T.size() && !stop(last)) ++last;
+  for (size_t k = first; k + 2 < last; ++k) {
+    if (T[k].lemma != "from" || T[k + 1].lemma != "the" || (T[k + 2].lemma != "left" && T[k + 2].lemma != "right"))
+      continue;
+    bool counting = k >= e && k <= e + 6;
+    for (size_t q = k >= 4 ? k - 4 : 0; q < k && !counting; ++q) {
+      const std::string& w = T[q].lemma;
+      counting = w == "counting" || w == "counted" || w == "count" || w == "numbering" || w == "numbered" ||
+                 w == "number" || T[q].text == "counting" || T[q].text == "numbering" || T[q].text == "numbered";
+      if (counting)
+        for (size_t z = q; z <= k + 2; ++z)
+          if (T[z].kind == TokenKind::kWord) T[z].used = true;
+    }
+    if (!counting) continue;
+    for (size_t z = k; z <= k + 2; ++z) T[z].used = true;
+    // "from the right-hand kerb / side / edge"
+    for (size_t z = k + 3; z < last && z < k + 6; ++z) {
+      const std::string& w = T[z].lemma;
+      if (w == "hand" || w == "side" || w == "curb" || w == "edge" || w == "shoulder" || w == "verge")
+        T[z].used = true;
+      else
+        break;
+    }
+    return T[k + 2].lemma == "left";
+  }
+  return false;
+}
+
 }  // namespace
 
 void Scanner::build_rules() {
@@ -562,6 +598,7 @@ void Scanner::build_rules() {
         break;
       }
     }
+    if (e.mode == kLaneAbs && lanes_from_left(T, m.begin, m.end)) e.mode = kLaneFromLeft;
     s.emit(e);
   });
   add("in|on|from @det? leftmost|rightmost|middle|center|central|inner|outer|fast|slow|passing|overtaking lane",
@@ -611,7 +648,7 @@ void Scanner::build_rules() {
     int ord = 0;
     for (size_t k = m.begin; k < m.end; ++k) ord = std::max(ord, T[k].ordinal);
     e.ival = ord;
-    e.mode = side_of(T, m) > 0 ? kLaneFromLeft : kLaneAbs;
+    e.mode = side_of(T, m) > 0 || (side_of(T, m) == 0 && lanes_from_left(T, m.begin, m.end)) ? kLaneFromLeft : kLaneAbs;
     s.emit(e);
   };
   add("in|on|occupy|use|take @det? first|second|third|fourth|fifth|sixth|1st|2nd|3rd|4th|5th|6th lane "
@@ -842,7 +879,7 @@ void Scanner::build_rules() {
   add("rush hour", map_event(Ev::kMapJam));
 
   // -- The road --
-  add("#|single|multi|multiple lane", [&T](Scanner& s, const Match& m) {
+  add("#|single|multi|multiple further|more|additional|extra? lane", [&T](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kMapLanes, m);
     const Token& n = T[m.begin];
     e.ival = n.kind == TokenKind::kNumber ? static_cast<int>(n.number) : n.lemma == "single" ? 1 : 2;
@@ -852,13 +889,16 @@ void Scanner::build_rules() {
     size_t k = m.end;
     auto w = [&](size_t q) -> std::string { return q < T.size() && !T[q].used ? T[q].lemma : std::string(); };
     size_t q = k;
+    auto last_word = [](const std::string& x) {
+      return x == "direction" || x == "way" || x == "side" || x == "street" || x == "road" || x == "traffic" ||
+             x == "carriageway";
+    };
     if (w(q) == "in" || w(q) == "on" || w(q) == "for" || w(q) == "per" || w(q) == "each" || w(q) == "go" ||
-        w(q) == "head" || w(q) == "travel" || w(q) == "move" || w(q) == "run" || w(q) == "flow") {
+        w(q) == "head" || w(q) == "travel" || w(q) == "move" || w(q) == "run" || w(q) == "flow" || w(q) == "of") {
       std::vector<size_t> span;
       while (q < T.size() && q < k + 6 && T[q].kind == TokenKind::kWord && !T[q].used) {
         span.push_back(q);
-        const std::string& x = T[q].lemma;
-        if (x == "direction" || x == "way" || x == "side" || x == "street" || x == "road") break;
+        if (last_word(T[q].lemma)) break;
         ++q;
       }
       std::string joined;
@@ -879,15 +919,36 @@ void Scanner::build_rules() {
                  joined.find(" its") != std::string::npos || joined.find(" this direction") != std::string::npos) {
         mode = kLanesSame;
       }
-      if (mode >= 0 && !span.empty() &&
-          (T[span.back()].lemma == "direction" || T[span.back()].lemma == "way" || T[span.back()].lemma == "side" ||
-           T[span.back()].lemma == "street" || T[span.back()].lemma == "road")) {
+      if (mode >= 0 && !span.empty() && last_word(T[span.back()].lemma)) {
         e.mode = mode;
         for (size_t z : span) T[z].used = true;
         s.extra_end = span.back() + 1;
       }
     }
+    // "the cross street has two lanes (each way)": the cross street's lanes.
+    const size_t b = m.begin;
+    if (b >= 3 && (T[b - 1].lemma == "have" || T[b - 1].lemma == "with") &&
+        (T[b - 2].lemma == "street" || T[b - 2].lemma == "road") &&
+        (T[b - 3].lemma == "cross" || T[b - 3].lemma == "crossing" || T[b - 3].lemma == "side" ||
+         T[b - 3].lemma == "perpendicular") &&
+        (e.mode == kLanesPlain || e.mode == kLanesEach)) {
+      e.ival = e.mode == kLanesEach ? 2 * e.ival : e.ival;
+      e.mode = kLanesCross;
+    }
     s.emit(e);
+    // "two lanes each way on both roads", "... on all approaches": the cross street has them too.
+    size_t r = s.extra_end;
+    if (e.mode == kLanesEach && (w(r) == "on" || w(r) == "for" || w(r) == "in") &&
+        (w(r + 1) == "both" || w(r + 1) == "all" || w(r + 1) == "each" || w(r + 1) == "every") &&
+        (w(r + 2) == "road" || w(r + 2) == "street" || w(r + 2) == "approach" || w(r + 2) == "arm" ||
+         w(r + 2) == "leg")) {
+      Event c = e;
+      c.mode = kLanesCross;
+      c.ival = 2 * e.ival;
+      s.emit(c);
+      for (size_t z = r; z < r + 3; ++z) T[z].used = true;
+      s.extra_end = r + 3;
+    }
   });
   // "where two lanes become one": a lane drop; the road has that many lanes in our direction.
   add("# lane become|merge into? one|single lane?", [&T](Scanner& s, const Match& m) {
@@ -1097,6 +1158,10 @@ void Scanner::build_rules() {
   add("# of them|those|these", [&T](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kGroupCount, m);
     e.ival = static_cast<int>(T[m.begin].number);
+    // "every one of them", "each one of them": the whole group, not one of it.
+    if (m.begin > 0 && (T[m.begin - 1].lemma == "every" || T[m.begin - 1].lemma == "each" ||
+                        T[m.begin - 1].lemma == "all" || T[m.begin - 1].lemma == "any"))
+      e.ival = 0;
     s.emit(e);
   });
   // "every vehicle ahead of us, four in total,": the same.
@@ -1145,6 +1210,100 @@ void Scanner::build_rules() {
         e.mode = 2;
         s.emit(e);
         s.emit(s.ev(Ev::kMapHighway, m));
+      });
+
+  // ---- Phrases found missing by blind set 5 (each general; docs/interpreter.md "Fixes after set 5") ----
+
+  // Lane changes with every verb of a sideways move and "out" / "over" / "across": "pulls out to the
+  // left", "swings out into the right lane", "eases over into the lane on its left", "merges right".
+  add("@shift out|over|across|back? to|toward|towards @det? left|right side|lane?", change);
+  add("@shift out|over|across|back? into|to|onto @det? left|right lane", change);
+  add("@shift out|over|across? into|to|onto @det? lane on|to @det? left|right", change);
+  add("@shift lane out|over|across? to|into|onto @det? left|right lane|side?", change);
+  // "moves right", "merges left", "pulls out left": a bare side after the verb; "pulls out right in
+  // front of us" ("right" as in "just") is no side.
+  add("@shift2 out|over|across? left|right", [&T, change](Scanner& s, const Match& m) {
+    static const std::set<std::string> kAfter = {"in", "behind", "ahead",  "next",  "beside", "alongside",
+                                                 "at", "by",     "before", "after", "there",  "up",
+                                                 "on", "away",   "across", "past",  "onto"};
+    if (T[m.end - 1].lemma == "right" && s.in_range(m.end) && kAfter.count(T[m.end].lemma)) {
+      for (size_t k = m.begin + 1; k < m.end; ++k) T[k].used = false;
+      s.extra_end = m.begin + 1;
+      s.emit(s.ev(Ev::kMoves, m));
+      return;
+    }
+    change(s, m);
+  });
+  // "changes to the rightmost lane", "moves over into the fast lane": a lane change towards that edge.
+  add("@shift lane? out|over|across? to|into|onto @det? leftmost|rightmost|fast|slow|overtaking|passing lane",
+      [&T](Scanner& s, const Match& m) {
+        bool left = false;
+        for (size_t k = m.begin; k < m.end; ++k) {
+          const std::string& w = T[k].lemma;
+          left = left || w == "leftmost" || w == "fast" || w == "overtaking" || w == "passing";
+        }
+        s.emit(maneuver_event(s, m, left ? Maneuver::kChangeLeft : Maneuver::kChangeRight));
+      });
+  // "moves left into our lane", "pulls out right into the ego's lane": a merge next to the ego from the
+  // other side.
+  const auto into_ego_lane = [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kInteraction, m);
+    e.ival = static_cast<int>(Interaction::kMerge);
+    const int side = side_of(T, m);
+    e.mode = side > 0 ? 20 : side < 0 ? 21 : 3;
+    e.word = "ego lane";
+    s.emit(e);
+  };
+  add("@shift out|over|across|back? left|right? into|in|to our|my|ours|mine lane?", into_ego_lane);
+  add("@shift out|over|across|back? left|right? into|in|to @det? ego|av 's lane", into_ego_lane);
+  add("@shift out|over|across|back? left|right? into|in|to @det? host|test vehicle|car 's lane", into_ego_lane);
+
+  // Lane numbering. "lane 2 of 4", "lane three out of three": the lane and the lanes in that direction
+  // (counted from the right unless the sentence says from the left).
+  add("in|on|occupy|use|take? lane # out? of #", [&T](Scanner& s, const Match& m) {
+    std::vector<int> nums;
+    for (size_t k = m.begin; k < m.end; ++k)
+      if (T[k].kind == TokenKind::kNumber) nums.push_back(static_cast<int>(T[k].number));
+    Event e = s.ev(Ev::kLane, m);
+    e.ival = nums.front();
+    e.mode = lanes_from_left(T, m.begin, m.end) ? kLaneFromLeft : kLaneAbs;
+    s.emit(e);
+    Event l = s.ev(Ev::kMapLanes, m);
+    l.ival = nums.back();
+    l.mode = kLanesSame;
+    s.emit(l);
+  });
+  // "three same-direction lanes", "two oncoming lanes", "a three-lane opposing carriageway".
+  add("# same|our|my|this direction|way? lane", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kMapLanes, m);
+    e.ival = static_cast<int>(T[m.begin].number);
+    e.mode = kLanesSame;
+    s.emit(e);
+  });
+  add("# opposite|oncoming|opposing|contraflow direction? lane", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kMapLanes, m);
+    e.ival = static_cast<int>(T[m.begin].number);
+    e.mode = kLanesOpposite;
+    s.emit(e);
+  });
+  add("# lane opposite|oncoming|opposing carriageway|road|roadway|side|direction", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kMapLanes, m);
+    e.ival = static_cast<int>(T[m.begin].number);
+    e.mode = kLanesOpposite;
+    s.emit(e);
+  });
+  // "occupies the rightmost lane", "uses the middle lane": the lane by its word after a verb of place.
+  add("occupy|use|take|sit|be in? @det? leftmost|rightmost|middle|center|central|inner|outer lane",
+      [&T](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kLane, m);
+        e.mode = kLaneWord;
+        for (size_t k = m.begin; k < m.end; ++k) {
+          const std::string& w = T[k].lemma;
+          if (w == "leftmost" || w == "inner") e.word = "leftmost";
+          if (w == "rightmost" || w == "outer") e.word = "rightmost";
+          if (w == "middle" || w == "center" || w == "central") e.word = "middle";
+        }
+        s.emit(e);
       });
 }
 

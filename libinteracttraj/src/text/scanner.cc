@@ -18,6 +18,11 @@ std::vector<Elem> compile(const std::string& spec) {
       {"@side", "left|right"},
       {"@dunit", "m|meter|foot|ft|yard|km|kilometer"},
       {"@vunit", "mps|kmh|kph|mph"},
+      // Verbs of a sideways move (a lane change with a side; "go" and "get" only with a preposition).
+      {"@shift",
+       "change|switch|move|shift|swerve|veer|drift|steer|pull|cut|go|get|step|swing|duck|nip|merge|maneuver|edge|"
+       "ease|slide|squeeze|dart|weave|slot|nudge|head"},
+      {"@shift2", "move|shift|swerve|veer|drift|steer|pull|swing|duck|nip|merge|maneuver|edge|ease|slide|dart|nudge"},
   };
   std::vector<Elem> out;
   size_t i = 0;
@@ -534,6 +539,15 @@ size_t Scanner::mention(size_t i) {
   if (is_vehicle_noun(n->lemma)) {
     noun = n->lemma;
     if (noun == "agent" || noun == "actor" || noun == "participant") noun = "vehicle";
+    // "an impatient driver behind us": the driver's vehicle; "the driver of the van", "its driver": not a
+    // vehicle of its own.
+    if (noun == "driver" || noun == "motorist") {
+      if ((word(k + 1) && word(k + 1)->lemma == "of") ||
+          (k > 0 && (toks_[k - 1].lemma == "'s" || toks_[k - 1].lemma == "its" || toks_[k - 1].lemma == "their" ||
+                     toks_[k - 1].lemma == "his" || toks_[k - 1].lemma == "her")))
+        return 0;
+      noun = "vehicle";
+    }
     // "police car", "fire truck": the second noun is the head.
     if (word(k + 1) && is_vehicle_noun(word(k + 1)->lemma) && word(k + 1)->lemma != "agent") {
       m.adjectives.push_back(noun);
