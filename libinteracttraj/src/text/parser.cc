@@ -395,6 +395,15 @@ class Attacher {
         if (!last_group_.empty()) return last_group_;
         for (size_t e = 1; e < d_.entities.size(); ++e) out.push_back(static_cast<int>(e));
         return out.empty() ? std::vector<int>{kEgo} : out;
+      case Pron::kFormer:
+      case Pron::kLatter: {
+        // The last two vehicles named (in the order they were first named), the ego not among them.
+        std::vector<int> named;
+        for (size_t e = 1; e < d_.entities.size(); ++e) named.push_back(static_cast<int>(e));
+        if (named.empty()) return {kEgo};
+        if (named.size() == 1) return {named.back()};
+        return {m.pron == Pron::kLatter ? named.back() : named[named.size() - 2]};
+      }
       case Pron::kNone:
         break;
     }
@@ -693,8 +702,9 @@ class Attacher {
           if (negate) break;
           const auto tr = static_cast<Trend>(e.ival);
           if (a.maneuver == Maneuver::kStationary && tr != Trend::kConstant) a.maneuver = Maneuver::kUnknown;
+          // "speeds up from a standstill": the speed-up starts at rest.
           if (a.trend == Trend::kUnknown || tr == Trend::kStopping || tr == Trend::kSuddenBrake ||
-              a.trend == Trend::kConstant) {
+              a.trend == Trend::kConstant || (tr == Trend::kFromRest && a.trend == Trend::kSpeedUp)) {
             a.trend = tr;
           } else if (a.trend == Trend::kSlowDown && tr == Trend::kSpeedUp) {
             a.proceeds_after = true;  // "slows down, then speeds up"
@@ -1026,7 +1036,19 @@ class Attacher {
             continue;
           }
         }
-        const bool as_object = !subject.empty() && (any_event || have_mode);
+        bool as_object = !subject.empty() && (any_event || have_mode);
+        // "As it reaches the junction(,) it slows down", "When they arrive, they stop": a pronoun with a
+        // verb of its own after a comma, or after a clause whose subject was the same pronoun, is the
+        // subject of the main clause, not an object.
+        if (as_object && (it.m.pron == Pron::kIt || it.m.pron == Pron::kThey) && acts_next(c, k) && !have_mode) {
+          bool same_pronoun_subject = false;
+          for (size_t q = 0; q < k; ++q) {
+            if (c.items[q].type != ItemType::kMention) continue;
+            same_pronoun_subject = c.items[q].m.pron == it.m.pron;
+            break;
+          }
+          if (same_pronoun_subject || (k > 0 && c.items[k - 1].type == ItemType::kComma)) as_object = false;
+        }
         std::vector<int> ents = resolve(it.m, c, k, subject, as_object, have_mode);
         for (int e : ents) touch(e);
         if (ents.size() > 1) last_group_ = ents;

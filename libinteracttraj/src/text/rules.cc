@@ -660,7 +660,7 @@ void Scanner::build_rules() {
   add("head on", heading(Heading::kOpposite));
   add("in|from @det? opposite|other|reverse direction", heading(Heading::kOpposite));
   add("opposite direction", heading(Heading::kOpposite));
-  add("come|drive|move|head toward|towards", [](Scanner& s, const Match& m) {
+  add("come|drive|move|head|travel|go|ride|run|proceed toward|towards", [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kHeading, m);
     e.ival = static_cast<int>(Heading::kOpposite);
     e.wants_object = true;
@@ -1037,6 +1037,10 @@ void Scanner::build_rules() {
         Event e = s.ev(Ev::kMoves, m);
         // "approaches the intersection", "enters the junction"
         if (T[m.begin].lemma == "approach" || T[m.begin].lemma == "enter") e.mode = 1;
+        // "approaches the AV at 35 mph": the vehicle approached is an object, not a new subject.
+        // ("Approaching cars ..." at the start: an adjective).
+        if (T[m.begin].lemma == "approach" && m.begin > 0 && T[m.begin - 1].kind != TokenKind::kPunct)
+          e.wants_object = true;
         s.emit(e);
       });
   add("back up", [](Scanner& s, const Match& m) {

@@ -273,6 +273,70 @@ size_t Scanner::mention(size_t i) {
       return finish(k);
     }
   }
+  // "nobody changes lanes", "no one overtakes", "no vehicle turns": every vehicle, the action negated.
+  {
+    size_t k = 0;
+    if (w == "nobody" || w == "noone") k = i + 1;
+    if (w == "no" && word(i + 1) && word(i + 1)->text == "one") k = i + 2;
+    if (w == "no" && word(i + 1) && (word(i + 1)->lemma == "vehicle" || word(i + 1)->lemma == "car") &&
+        !(word(i + 2) && (word(i + 2)->lemma == "else" || word(i + 2)->lemma == "other")))
+      k = i + 2;
+    const Token* v = k ? word(k) : nullptr;
+    if (v && v->lemma != "else" && !is_filler(v->lemma) && !is_vehicle_noun(v->lemma)) {
+      m.pron = Pron::kAll;
+      m.plural = true;
+      const size_t r = finish(k);
+      Event neg;
+      neg.kind = Ev::kNegate;
+      neg.phrase = phrase(i, k);
+      emit(neg);
+      return r;
+    }
+  }
+  // "every vehicle in the scene", "all the cars on the road, ours included", "each car, including us":
+  // every vehicle, the ego included.
+  if ((w == "every" || w == "each" || w == "all") && word(i + 1)) {
+    size_t q = i + 1;
+    if (w == "all" && word(q) && word(q)->lemma == "the") ++q;
+    const Token* n = word(q);
+    if (n && (n->lemma == "vehicle" || n->lemma == "car" || (w != "all" && n->text == "one")) &&
+        (w == "all") == n->plural) {
+      ++q;
+      bool scene = false, ego_in = false;
+      if (word(q) && (word(q)->lemma == "in" || word(q)->lemma == "on") && word(q + 1) && word(q + 1)->lemma == "the" &&
+          word(q + 2) &&
+          (word(q + 2)->lemma == "scene" || word(q + 2)->lemma == "scenario" || word(q + 2)->lemma == "road" ||
+           word(q + 2)->lemma == "simulation")) {
+        scene = true;
+        q += 3;
+      }
+      size_t r = q;
+      if (r < toks_.size() && toks_[r].text == ",") ++r;
+      auto ego_words = [&](size_t z) -> size_t {
+        const Token* a = word(z);
+        if (!a) return 0;
+        if (a->lemma == "us" || a->lemma == "ours" || a->lemma == "me" || a->lemma == "mine") return 1;
+        if ((a->lemma == "the" || a->lemma == "our") && word(z + 1) &&
+            (word(z + 1)->lemma == "ego" || word(z + 1)->lemma == "av" || word(z + 1)->lemma == "car"))
+          return 2;
+        return 0;
+      };
+      size_t end = 0;
+      if (word(r) && (word(r)->text == "including" || word(r)->text == "incl") && ego_words(r + 1))
+        end = r + 1 + ego_words(r + 1);
+      else if (ego_words(r) && word(r + ego_words(r)) && word(r + ego_words(r))->text == "included")
+        end = r + ego_words(r) + 1;
+      if (end) {
+        ego_in = true;
+        q = end;
+      }
+      if (scene || ego_in) {
+        m.pron = Pron::kAll;
+        m.plural = true;
+        return finish(q);
+      }
+    }
+  }
   // "everyone keeps driving straight": every vehicle, the ego included.
   if (w == "everyone" || w == "everybody") {
     m.pron = Pron::kAll;
@@ -331,6 +395,13 @@ size_t Scanner::mention(size_t i) {
       m.modifiers.push_back(x);
     }
     return finish(i + 2);
+  }
+  // "the former", "the latter (car)": the first / second of the last two vehicles named.
+  if (w == "the" && word(i + 1) && (word(i + 1)->text == "former" || word(i + 1)->text == "latter")) {
+    m.pron = word(i + 1)->text == "former" ? Pron::kFormer : Pron::kLatter;
+    size_t e = i + 2;
+    if (word(e) && (is_vehicle_noun(word(e)->lemma) || word(e)->text == "one") && !word(e)->plural) ++e;
+    return finish(e);
   }
   if (w == "it" && !(word(i + 1) && word(i + 1)->lemma == "'s")) {
     m.pron = Pron::kIt;
@@ -611,6 +682,12 @@ size_t Scanner::mention(size_t i) {
   } else if (word(k) && (word(k)->lemma == "total" || word(k)->lemma == "altogether")) {
     m.total_hint = true;
     ++k;
+  } else if (m.count_given && m.count >= 2 && (m.noun == "vehicle" || m.noun == "car") && start == i &&
+             clauses_.back().items.empty() && word(k) && word(k)->lemma == "be" && word(k + 1) &&
+             (word(k + 1)->text == "present" || word(k + 1)->text == "involved")) {
+    // "two vehicles are present (, the ego and a truck)": the scene's count.
+    m.total_hint = true;
+    k += 2;
   }
   // "four cars, including ours", "six cars, ours among them", "five vehicles, ours at the back":
   // the ego is one of the count.
@@ -644,6 +721,14 @@ size_t Scanner::mention(size_t i) {
       k = e2;
       a = nullptr;
       m.other = true;  // like "two other cars": a scene count of them is the ego plus them
+    } else if (a && a->lemma == "in" && word(p + 1) && word(p + 1)->text == "addition" && word(p + 2) &&
+               word(p + 2)->lemma == "to" && ego_len(p + 3)) {
+      // "four vehicles in addition to the ego": the same.
+      const size_t e2 = p + 3 + ego_len(p + 3);
+      for (size_t z = k; z < e2; ++z) toks_[z].used = true;
+      k = e2;
+      a = nullptr;
+      m.other = true;
     } else if (a && (a->text == "apart" || a->text == "other") && word(p + 1) &&
                (word(p + 1)->lemma == "from" || word(p + 1)->lemma == "than") && ego_len(p + 2)) {
       const size_t e2 = p + 2 + ego_len(p + 2);

@@ -84,7 +84,9 @@ struct Event {
   std::string phrase;
 };
 
-enum class Pron { kNone, kIt, kThey, kEgo, kAll };  // kAll: "everyone" (the ego included)
+// kAll: "everyone" (the ego included); kFormer / kLatter: "the former" / "the latter" (the first and the
+// second of the last two vehicles named).
+enum class Pron { kNone, kIt, kThey, kEgo, kAll, kFormer, kLatter };
 
 struct Mention {
   int count = 1;
