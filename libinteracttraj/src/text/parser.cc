@@ -1047,9 +1047,17 @@ class Attacher {
             same_pronoun_subject = c.items[q].m.pron == it.m.pron;
             break;
           }
-          if (same_pronoun_subject || (k > 0 && c.items[k - 1].type == ItemType::kComma)) as_object = false;
+          const bool after_break =
+              k > 0 && (c.items[k - 1].type == ItemType::kComma || c.items[k - 1].type == ItemType::kAnd);
+          if (same_pronoun_subject || after_break) as_object = false;
         }
-        std::vector<int> ents = resolve(it.m, c, k, subject, as_object, have_mode);
+        std::vector<int> ents;
+        // "A lorry is ahead of us, and it changes lanes": "it" with a verb of its own is the clause's own
+        // subject when that is one vehicle other than the ego.
+        if (!as_object && it.m.pron == Pron::kIt && subject.size() == 1 && subject[0] != kEgo && any_event)
+          ents = subject;
+        else
+          ents = resolve(it.m, c, k, subject, as_object, have_mode);
         for (int e : ents) touch(e);
         if (ents.size() > 1) last_group_ = ents;
         // Modifiers of the noun phrase ("oncoming", "parked", "slow").

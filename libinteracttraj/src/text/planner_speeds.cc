@@ -295,7 +295,11 @@ void Planner::place(int i) {
         return;
       }
       rel = v.lane == 0 ? (st_.rng.chance(0.65) ? Rel::kAhead : Rel::kBehind) : (v.lane > 0 ? Rel::kLeft : Rel::kRight);
-      if (v.lane == 0) {
+      // "a car waiting at the lights (ahead of us)": the junction is ahead of the ego, so is a vehicle at it.
+      if (v.lane == 0 && e.at_intersection && st_.text.map.intersection && i != kEgo) {
+        rel = Rel::kAhead;
+        note(format("%s: at the intersection, so ahead of the ego", e.label.c_str()));
+      } else if (v.lane == 0) {
         note(format("%s: the text does not say where it is: %s", e.label.c_str(),
                     rel == Rel::kAhead ? "ahead" : "behind"));
       }

@@ -747,16 +747,17 @@ void Scanner::build_rules() {
     e.wants_object = true;
     s.emit(e);
   });
-  add("zoom|race|whizz|fly|shoot|rush|hurry|tear past|by", [&T](Scanner& s, const Match& m) {
-    Event f = s.ev(Ev::kSpeedClass, m);
-    f.ival = static_cast<int>(SpeedClass::kFast);
-    s.emit(f);
-    Event e = s.ev(Ev::kInteraction, m);
-    e.ival = static_cast<int>(Interaction::kOvertake);
-    e.wants_object = true;
-    (void)T;
-    s.emit(e);
-  });
+  add("zoom|race|whizz|fly|shoot|rush|hurry|tear|rocket|barrel|hurtle|streak|scream|roar|blast|bomb|whip|zip past|by",
+      [&T](Scanner& s, const Match& m) {
+        Event f = s.ev(Ev::kSpeedClass, m);
+        f.ival = static_cast<int>(SpeedClass::kFast);
+        s.emit(f);
+        Event e = s.ev(Ev::kInteraction, m);
+        e.ival = static_cast<int>(Interaction::kOvertake);
+        e.wants_object = true;
+        (void)T;
+        s.emit(e);
+      });
   add("go|drive|steer|move|get|swing|pull around|round", interaction(Interaction::kOvertake, true));
   add("stick|stay|remain|keep behind", interaction(Interaction::kFollow, true));
   add("follow|tailgate|trail|tail", interaction(Interaction::kFollow, true));
@@ -1261,6 +1262,43 @@ void Scanner::build_rules() {
   add("@shift out|over|across|back? left|right? into|in|to our|my|ours|mine lane?", into_ego_lane);
   add("@shift out|over|across|back? left|right? into|in|to @det? ego|av 's lane", into_ego_lane);
   add("@shift out|over|across|back? left|right? into|in|to @det? host|test vehicle|car 's lane", into_ego_lane);
+
+  // "drives straight past it (a parked car)": going by without an overtake; the vehicle passed is an object.
+  add("drive|travel|go|move|cruise|ride|continue|carry|roll|coast on? straight past|by",
+      [](Scanner& s, const Match& m) {
+        s.emit(maneuver_event(s, m, Maneuver::kStraight));
+        Event e = s.ev(Ev::kMoves, m);
+        e.wants_object = true;
+        s.emit(e);
+      });
+  add("past", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kMoves, m);
+    e.wants_object = true;
+    s.emit(e);
+  });
+  // "four cars are queued in front of us", "lined up ahead of the ego": a standing queue ahead of X.
+  add("queue|queued|queueing|queuing|line|lined up? in? front|ahead of", [](Scanner& s, const Match& m) {
+    s.emit(maneuver_event(s, m, Maneuver::kStationary));
+    Event e = s.ev(Ev::kRel, m);
+    e.ival = static_cast<int>(Rel::kAhead);
+    e.wants_object = true;
+    s.emit(e);
+  });
+  // "a taxi facing towards us", "parked facing the other way": the opposite direction.
+  add("face|facing|point|pointing toward|towards? us|me|ego|av", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kHeading, m);
+    e.ival = static_cast<int>(Heading::kOpposite);
+    s.emit(e);
+    (void)T;
+  });
+  add("face|facing|point|pointing toward|towards? the|our ego|av|car|vehicle", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kHeading, m);
+    e.ival = static_cast<int>(Heading::kOpposite);
+    s.emit(e);
+    (void)T;
+  });
+  add("face|facing|point|pointing @det? other|opposite|wrong way|direction", heading(Heading::kOpposite));
+  add("face|facing|point|pointing @det? same way|direction as? us?", heading(Heading::kSame));
 
   // Lane numbering. "lane 2 of 4", "lane three out of three": the lane and the lanes in that direction
   // (counted from the right unless the sentence says from the left).
