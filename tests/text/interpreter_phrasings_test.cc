@@ -193,3 +193,96 @@ TEST(Phrasings, ShortTyposAndInformalSpellingsAreReadAndReported) {
   // A U-turn is still not read as "you turn".
   EXPECT_FALSE(text::interpret_offline("The ego makes a U-turn.").not_understood.empty());
 }
+
+// ---- The kinds of description blind set 5 showed missing (docs/interpreter.md "Fixes after set 5"),
+// with sentences of their own (none is from a blind set).
+
+TEST(Phrasings, LaneNumberingOfAndFromEitherSide) {
+  expect_all({
+      // "lane N of M" / "out of M", counted from the right unless the sentence counts from the left,
+      // before or after the lane.
+      {"Counting lanes from the left, the ego sits in lane 1 of a three-lane one-way road.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 3}})"}},
+      {"We drive in lane 3 out of 4.", {R"({"map": {"same_direction_lanes": 4, "ego_lane_from_right": 3}})"}},
+      {"The test car takes lane one of three, numbering from the left.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 3}})"}},
+      // The count of lanes with its direction between the number and "lanes".
+      {"The AV is in the second lane from the left of four same-direction lanes.",
+       {R"({"map": {"same_direction_lanes": 4, "ego_lane_from_right": 3}})"}},
+      {"Our car is on a road with two lanes our way and two more lanes of oncoming traffic.",
+       {R"({"map": {"same_direction_lanes": 2, "opposite_lanes": 2}})"}},
+      {"There are three lanes in our direction beside a two-lane opposing carriageway.",
+       {R"({"map": {"same_direction_lanes": 3, "opposite_lanes": 2}})"}},
+      // A lane word after a verb of place.
+      {"Our car occupies the leftmost lane of a one-way road with four lanes.",
+       {R"({"map": {"same_direction_lanes": 4, "ego_lane_from_right": 4}})"}},
+      // The lanes of the cross street: "on every road", "the side road has ...".
+      {"At this crossroads there are two lanes each way on every road, and the ego turns right.",
+       {R"({"map": {"perpendicular_up_lanes": 2, "perpendicular_down_lanes": 2}})", R"({"ego": {"type": 3}})"}},
+      {"We wait at a junction; the side road has one lane each way.",
+       {R"({"map": {"perpendicular_up_lanes": 1, "perpendicular_down_lanes": 1}})"}},
+  });
+}
+
+TEST(Phrasings, SidewaysMovesWithEveryVerb) {
+  expect_all({
+      {"The hatchback in front of us swings out to the right.", {R"({"exists": {"type": 5, "start_region": 0}})"}},
+      {"A van directly ahead eases over into the lane on its left.", {R"({"exists": {"type": 4, "start_region": 0}})"}},
+      {"The ego, in the middle of three lanes, moves over to the leftmost lane.", {R"({"ego": {"type": 4}})"}},
+      {"We merge left because our lane is closing.", {R"({"ego": {"type": 4}})"}},
+      // The stated direction of a merge with nobody named.
+      {"The lane we are in ends, so the ego merges right into the next lane.", {R"({"ego": {"type": 5}})"}},
+      // Into the ego's lane with the side of the move: the vehicle comes from the other side.
+      {"A taxi on our right moves left into our lane ahead of us.",
+       {R"({"exists": {"type": 4, "start_region": [0, 1, 2], "final_region": [0, 1]}})"}},
+      {"A coupe slides right into the ego's lane.", {R"({"exists": {"type": 5}})", R"({"ego": {"type": 1}})"}},
+      // "right in front of" is where, not a side.
+      {"A parked bus pulls out right in front of us.", {R"({"count": {"max": 0, "where": {"type": 5}}})"}},
+      // The driver is the vehicle.
+      {"A reckless driver behind us swerves into the left lane.",
+       {R"({"exists": {"type": 4}})", R"({"num_vehicles": 2})"}},
+  });
+}
+
+TEST(Phrasings, CountsPartsOfGroupsAndNobody) {
+  expect_all({
+      {"Six cars including ours are on the road, two of them coming towards us.",
+       {R"({"num_vehicles": 6})", R"({"count": {"min": 2, "max": 2, "where": {"direction": 1}}})"}},
+      {"Spawn three cars in addition to the ego.", {R"({"num_vehicles": 4})"}},
+      {"Two vehicles are present: the ego and a van parked ahead of it.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"type": 0, "start_region": 0}})"}},
+      {"There are 4 nearby cars around the ego.", {R"({"num_vehicles": 5})"}},
+      {"There are five cars on the motorway and no one changes lanes.",
+       {R"({"count": {"max": 0, "where": {"type": [4, 5]}}})", R"({"ego": {"type": 1}})"}},
+      {"Every car in the scene, ours included, pulls away from a standstill.",
+       {R"({"ego": {"initial_speed_bin": 0, "speed_trend": "increasing"}})"}},
+  });
+}
+
+TEST(Phrasings, FormerLatterAndPronounsWithTheirOwnVerb) {
+  expect_all({
+      {"A bus and a taxi are ahead of us. The latter turns left at the junction; the former stays stopped.",
+       {R"({"exists": {"type": 2}})", R"({"exists": {"type": 0}})"}},
+      {"A pickup is ahead of us, and it moves over into the right lane.",
+       {R"({"exists": {"type": 5, "start_region": 0}})", R"({"ego": {"type": 1}})"}},
+      {"An oncoming van approaches. When it gets to the crossroads, it turns left.",
+       {R"({"exists": {"type": 2, "direction": 1}})", R"({"ego": {"type": 1}})"}},
+      {"A police car approaches the ego at 30 mph.", {R"({"exists": {"initial_speed_bin": 5}})"}},
+      {"We speed up hard from a standstill.", {R"({"ego": {"initial_speed_bin": 0, "speed_trend": "increasing"}})"}},
+  });
+}
+
+TEST(Phrasings, StandingQueuesAndVehiclesAtTheJunction) {
+  expect_all({
+      {"Three trucks are lined up ahead of the ego at a stop sign.",
+       {R"({"count": {"min": 3, "where": {"type": 0, "start_region": 0}}})"}},
+      {"We approach the lights; a van waits at the traffic lights.",
+       {R"({"exists": {"type": 0, "start_region": [0, 1, 5]}})"}},
+      {"A lorry is parked facing us on the other side of the street.", {R"({"exists": {"type": 0, "direction": 1}})"}},
+      // A fast overtaker stays fast when the vehicle it passes is slow or stopped.
+      {"We wait at the lights while a sports car in the lane on our left zooms past us at high speed.",
+       {R"({"exists": {"initial_speed_bin": {"min": 6}, "final_region": [0, 5]}})", R"({"ego": {"type": 0}})"}},
+      {"We drive straight past a parked van at 40 km/h.",
+       {R"({"ego": {"type": 1, "initial_speed_bin": 4}})", R"({"exists": {"type": 0}})"}},
+  });
+}

@@ -95,6 +95,7 @@ struct InteractionMention {
   int side = 0;            ///< +1 left / -1 right when the text says ("overtakes on the left")
   bool behind = false;     ///< "merges behind"
   bool onto_road = false;  ///< "joins the motorway": from a ramp (its side: the actor's, else the scene's, else right)
+  int move_dir = 0;        ///< "merges right": +1 left / -1 right, the direction of the actor's move when stated
   std::string phrase;
 };
 

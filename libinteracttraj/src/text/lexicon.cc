@@ -172,6 +172,18 @@ struct Lemmas {
     verb("tail");
     verb("carry", {"carries", "carried"});
     verb("dart");
+    // Verbs of a sideways move or a fast pass (found missing by blind set 5).
+    verb("slide", {"slid"});
+    verb("nudge");
+    verb("edge");
+    verb("slot", {}, true);
+    verb("rocket");
+    verb("barrel", {}, true);
+    verb("hurtle");
+    verb("streak");
+    verb("zip", {}, true);
+    verb("face");
+    verb("point");
     verb("dive", {"dove"});
     verb("barge");
     verb("lurch");

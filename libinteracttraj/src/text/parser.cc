@@ -871,6 +871,7 @@ class Attacher {
           // "merges left into ...": the direction of the move; for another vehicle the side it comes
           // from is the other one.
           if (e.mode == 20 || e.mode == 21) im.side = (e.mode == 20 ? 1 : -1) * (t == kEgo || e.passive ? 1 : -1);
+          if ((e.mode == 20 || e.mode == 21) && !e.passive) im.move_dir = e.mode == 20 ? 1 : -1;
           // "moves left into our lane": the vehicle merged next to is the ego.
           if ((e.mode == 20 || e.mode == 21) && e.word == "ego lane" && obj < 0 && t != kEgo && !e.passive)
             obj_override = kEgo;

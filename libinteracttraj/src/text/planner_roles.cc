@@ -121,7 +121,11 @@ void Planner::roles() {
         }
         if (b < 0) {
           // Merging onto a road / into the next lane with nobody named.
-          const int dir = im.side == -1 || A.side_from == -1 ? 1 : (A.side_from == 1 ? -1 : 1);
+          // "we merge right into the next lane": the stated direction of the move; else from the side of
+          // its ramp.
+          const int dir = im.move_dir != 0                     ? im.move_dir
+                          : im.side == -1 || A.side_from == -1 ? 1
+                                                               : (A.side_from == 1 ? -1 : 1);
           set_man(A, dir > 0 ? Maneuver::kChangeLeft : Maneuver::kChangeRight);
           if (a != kEgo && !A.lane_offset && st_.vehicles[static_cast<size_t>(a)].dir == Direction::kParallelSame) {
             A.lane_offset = -dir;  // it comes from the lane on the other side of its move

@@ -410,13 +410,21 @@ bool Planner::apply_actor_template(int i, const InteractionMention& im) {
       // behind it would read as plain "back".
       v.y = lane_y(v.lane);
       const double dy = std::fabs(v.y - B.y);
-      const double start = e.distance_m                  ? *e.distance_m
-                           : dy > 0.5 * st_.lane_width_m ? dy / std::tan(st_.rng.uniform(35, 45) * kPi / 180)
-                                                         : st_.rng.uniform(7, 10);
+      double start = e.distance_m                  ? *e.distance_m
+                     : dy > 0.5 * st_.lane_width_m ? dy / std::tan(st_.rng.uniform(35, 45) * kPi / 180)
+                                                   : st_.rng.uniform(7, 10);
       const double end = st_.rng.uniform(7, 11);
       v.x = B.x - start;
       if (!e.speed_mps) {
         double need = travelled(B.v, st_.last_sample_s) + start + end;
+        // "rockets past us at very high speed": a fast overtaker keeps a fast speed (15.5-19.5 m/s, as
+        // "fast" anywhere) and starts further back, so that it still ends 7-11 m ahead.
+        if (e.speed_class == SpeedClass::kFast && !e.distance_m && need / st_.last_sample_s < 15.5) {
+          const double vf = std::min(st_.rng.uniform(15.5, 19.5), st_.options.speed_range_mps - 0.3);
+          start += vf * st_.last_sample_s - need;
+          v.x = B.x - start;
+          need = vf * st_.last_sample_s;
+        }
         // A truck passing the ego on a highway: when the code book's top speed leaves the overtaker no
         // room, the ego (with no speed of its own in the text) drives slower.
         const double top = st_.options.speed_range_mps - 0.3;
