@@ -138,6 +138,27 @@ void Scanner::build_rules() {
       s.emit(e);
     };
   };
+  // A count of lanes of one kind: the number the pattern starts with ("three same-direction lanes").
+  auto lanes_of = [&T](int mode) {
+    return [&T, mode](Scanner& s, const Match& m) {
+      Event e = s.ev(Ev::kMapLanes, m);
+      e.ival = static_cast<int>(T[m.begin].number);
+      e.mode = mode;
+      s.emit(e);
+    };
+  };
+  // A lane by its word: leftmost (inner) / rightmost (outer) / middle (center, central).
+  auto lane_word = [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kLane, m);
+    e.mode = kLaneWord;
+    for (size_t k = m.begin; k < m.end; ++k) {
+      const std::string& w = T[k].lemma;
+      if (w == "leftmost" || w == "inner") e.word = "leftmost";
+      if (w == "rightmost" || w == "outer") e.word = "rightmost";
+      if (w == "middle" || w == "center" || w == "central") e.word = "middle";
+    }
+    s.emit(e);
+  };
   auto trend = [](Trend t) {
     return [t](Scanner& s, const Match& m) {
       Event e = s.ev(Ev::kTrend, m);
@@ -1060,18 +1081,7 @@ void Scanner::build_rules() {
   // "performs a left lane change" ("a left lane" is not the lane here).
   add("@det? left|right lane change|changing|switch", change);
   // "the leftmost of two lanes", "the middle one of three lanes": the ego's lane (the count follows).
-  add("in|on|from|occupy @det? leftmost|rightmost|middle|center|central|inner|outer one? of",
-      [&T](Scanner& s, const Match& m) {
-        Event e = s.ev(Ev::kLane, m);
-        e.mode = kLaneWord;
-        for (size_t k = m.begin; k < m.end; ++k) {
-          const std::string& w = T[k].lemma;
-          if (w == "leftmost" || w == "inner") e.word = "leftmost";
-          if (w == "rightmost" || w == "outer") e.word = "rightmost";
-          if (w == "middle" || w == "center" || w == "central") e.word = "middle";
-        }
-        s.emit(e);
-      });
+  add("in|on|from|occupy @det? leftmost|rightmost|middle|center|central|inner|outer one? of", lane_word);
   // "in the left lane of two", "the middle lane of three": the lane and the lanes in that direction.
   add("in|on|from @det? left|right|leftmost|rightmost|middle|center lane of # lane?", [&T](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kLane, m);
@@ -1099,12 +1109,7 @@ void Scanner::build_rules() {
       "left|right",
       ordinal_lane);
   // "the four northbound lanes": all in one direction, the ego's.
-  add("# northbound|southbound|eastbound|westbound lane", [&T](Scanner& s, const Match& m) {
-    Event e = s.ev(Ev::kMapLanes, m);
-    e.ival = static_cast<int>(T[m.begin].number);
-    e.mode = kLanesSame;
-    s.emit(e);
-  });
+  add("# northbound|southbound|eastbound|westbound lane", lanes_of(kLanesSame));
   // "Traffic is light": no jam, nothing to place.
   add("traffic be light|sparse|thin|moderate|normal|flowing", [](Scanner& s, const Match& m) {
     (void)s;
@@ -1264,39 +1269,25 @@ void Scanner::build_rules() {
   add("@shift out|over|across|back? left|right? into|in|to @det? host|test vehicle|car 's lane", into_ego_lane);
 
   // "drives straight past it (a parked car)": going by without an overtake; the vehicle passed is an object.
-  add("drive|travel|go|move|cruise|ride|continue|carry|roll|coast on? straight past|by",
-      [](Scanner& s, const Match& m) {
-        s.emit(maneuver_event(s, m, Maneuver::kStraight));
-        Event e = s.ev(Ev::kMoves, m);
-        e.wants_object = true;
-        s.emit(e);
-      });
-  add("past", [](Scanner& s, const Match& m) {
+  const auto moves_by = [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kMoves, m);
     e.wants_object = true;
     s.emit(e);
-  });
+  };
+  add("drive|travel|go|move|cruise|ride|continue|carry|roll|coast on? straight past|by",
+      [moves_by](Scanner& s, const Match& m) {
+        s.emit(maneuver_event(s, m, Maneuver::kStraight));
+        moves_by(s, m);
+      });
+  add("past", moves_by);
   // "four cars are queued in front of us", "lined up ahead of the ego": a standing queue ahead of X.
-  add("queue|queued|queueing|queuing|line|lined up? in? front|ahead of", [](Scanner& s, const Match& m) {
+  add("queue|queued|queueing|queuing|line|lined up? in? front|ahead of", [rel](Scanner& s, const Match& m) {
     s.emit(maneuver_event(s, m, Maneuver::kStationary));
-    Event e = s.ev(Ev::kRel, m);
-    e.ival = static_cast<int>(Rel::kAhead);
-    e.wants_object = true;
-    s.emit(e);
+    rel(Rel::kAhead, true)(s, m);
   });
   // "a taxi facing towards us", "parked facing the other way": the opposite direction.
-  add("face|facing|point|pointing toward|towards? us|me|ego|av", [&T](Scanner& s, const Match& m) {
-    Event e = s.ev(Ev::kHeading, m);
-    e.ival = static_cast<int>(Heading::kOpposite);
-    s.emit(e);
-    (void)T;
-  });
-  add("face|facing|point|pointing toward|towards? the|our ego|av|car|vehicle", [&T](Scanner& s, const Match& m) {
-    Event e = s.ev(Ev::kHeading, m);
-    e.ival = static_cast<int>(Heading::kOpposite);
-    s.emit(e);
-    (void)T;
-  });
+  add("face|facing|point|pointing toward|towards? us|me|ego|av", heading(Heading::kOpposite));
+  add("face|facing|point|pointing toward|towards? the|our ego|av|car|vehicle", heading(Heading::kOpposite));
   add("face|facing|point|pointing @det? other|opposite|wrong way|direction", heading(Heading::kOpposite));
   add("face|facing|point|pointing @det? same way|direction as? us?", heading(Heading::kSame));
 
@@ -1316,37 +1307,11 @@ void Scanner::build_rules() {
     s.emit(l);
   });
   // "three same-direction lanes", "two oncoming lanes", "a three-lane opposing carriageway".
-  add("# same|our|my|this direction|way? lane", [&T](Scanner& s, const Match& m) {
-    Event e = s.ev(Ev::kMapLanes, m);
-    e.ival = static_cast<int>(T[m.begin].number);
-    e.mode = kLanesSame;
-    s.emit(e);
-  });
-  add("# opposite|oncoming|opposing|contraflow direction? lane", [&T](Scanner& s, const Match& m) {
-    Event e = s.ev(Ev::kMapLanes, m);
-    e.ival = static_cast<int>(T[m.begin].number);
-    e.mode = kLanesOpposite;
-    s.emit(e);
-  });
-  add("# lane opposite|oncoming|opposing carriageway|road|roadway|side|direction", [&T](Scanner& s, const Match& m) {
-    Event e = s.ev(Ev::kMapLanes, m);
-    e.ival = static_cast<int>(T[m.begin].number);
-    e.mode = kLanesOpposite;
-    s.emit(e);
-  });
+  add("# same|our|my|this direction|way? lane", lanes_of(kLanesSame));
+  add("# opposite|oncoming|opposing|contraflow direction? lane", lanes_of(kLanesOpposite));
+  add("# lane opposite|oncoming|opposing carriageway|road|roadway|side|direction", lanes_of(kLanesOpposite));
   // "occupies the rightmost lane", "uses the middle lane": the lane by its word after a verb of place.
-  add("occupy|use|take|sit|be in? @det? leftmost|rightmost|middle|center|central|inner|outer lane",
-      [&T](Scanner& s, const Match& m) {
-        Event e = s.ev(Ev::kLane, m);
-        e.mode = kLaneWord;
-        for (size_t k = m.begin; k < m.end; ++k) {
-          const std::string& w = T[k].lemma;
-          if (w == "leftmost" || w == "inner") e.word = "leftmost";
-          if (w == "rightmost" || w == "outer") e.word = "rightmost";
-          if (w == "middle" || w == "center" || w == "central") e.word = "middle";
-        }
-        s.emit(e);
-      });
+  add("occupy|use|take|sit|be in? @det? leftmost|rightmost|middle|center|central|inner|outer lane", lane_word);
 }
 
 }  // namespace itraj::text::detail
