@@ -268,6 +268,9 @@ TEST(Phrasings, FormerLatterAndPronounsWithTheirOwnVerb) {
       {"An oncoming van approaches. When it gets to the crossroads, it turns left.",
        {R"({"exists": {"type": 2, "direction": 1}})", R"({"ego": {"type": 1}})"}},
       {"A police car approaches the ego at 30 mph.", {R"({"exists": {"initial_speed_bin": 5}})"}},
+      // "stays in the left lane" after its own lane change is where it ends, not where it starts.
+      {"A van is behind us. It swings out to the left and overtakes us. Then it stays in the left lane.",
+       {R"({"exists": {"type": 4, "start_region": 3, "final_region": [0, 5]}})"}},
       {"We speed up hard from a standstill.", {R"({"ego": {"initial_speed_bin": 0, "speed_trend": "increasing"}})"}},
   });
 }

@@ -783,6 +783,11 @@ class Attacher {
           a.far = true;
           break;
         case Ev::kLane:
+          // "(it changes lanes ...) After that it stays in the left lane": the lane it ends in, not where
+          // it starts.
+          if (e.word == "stay" && (a.maneuver == Maneuver::kChangeLeft || a.maneuver == Maneuver::kChangeRight ||
+                                   a.maneuver == Maneuver::kChangeAny))
+            break;
           if (t == kEgo) {
             switch (e.mode) {
               case kLaneOffset:

@@ -268,6 +268,7 @@ void Scanner::build_rules() {
     Event e = s.ev(Ev::kLane, m);
     e.mode = kLaneOffset;
     e.ival = side_of(T, m);
+    e.word = "stay";  // after a lane change of its own: where it ends (parser)
     s.emit(e);
   });
   // "moves into our lane", "changes into ours": a merge into the ego's lane.
