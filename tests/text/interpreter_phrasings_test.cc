@@ -249,6 +249,9 @@ TEST(Phrasings, CountsPartsOfGroupsAndNobody) {
       {"Six cars including ours are on the road, two of them coming towards us.",
        {R"({"num_vehicles": 6})", R"({"count": {"min": 2, "max": 2, "where": {"direction": 1}}})"}},
       {"Spawn three cars in addition to the ego.", {R"({"num_vehicles": 4})"}},
+      // A number with its noun left out before an adverb of degree and a place.
+      {"Apart from us there are two other cars: one right behind us and one well ahead.",
+       {R"({"num_vehicles": 3})", R"({"exists": {"start_region": 3}})", R"({"exists": {"start_region": 0}})"}},
       {"Two vehicles are present: the ego and a van parked ahead of it.",
        {R"({"num_vehicles": 2})", R"({"exists": {"type": 0, "start_region": 0}})"}},
       {"There are 4 nearby cars around the ego.", {R"({"num_vehicles": 5})"}},

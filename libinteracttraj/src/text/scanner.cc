@@ -451,6 +451,10 @@ size_t Scanner::mention(size_t i) {
         (word(q - 1)->lemma == "lane" || word(q - 1)->lemma == "number" || word(q - 1)->lemma == "exit" ||
          word(q - 1)->lemma == "at" || word(q - 1)->lemma == "by" || word(q - 1)->lemma == "of"))
       return false;
+    // "one directly behind", "two well ahead": an adverb of degree before the place.
+    static const std::set<std::string> kDegree = {"directly", "right",   "just", "immediately", "close",
+                                                  "closely",  "further", "far",  "well",        "slightly"};
+    if (kDegree.count(nx->lemma) && word(q + 2)) nx = word(q + 2);
     const std::string& l = nx->lemma;
     const std::string& t = nx->text;
     // "three in total", "four in all": a count, not a place.
