@@ -395,6 +395,15 @@ class Attacher {
         if (!last_group_.empty()) return last_group_;
         for (size_t e = 1; e < d_.entities.size(); ++e) out.push_back(static_cast<int>(e));
         return out.empty() ? std::vector<int>{kEgo} : out;
+      case Pron::kFormer:
+      case Pron::kLatter: {
+        // The last two vehicles named (in the order they were first named), the ego not among them.
+        std::vector<int> named;
+        for (size_t e = 1; e < d_.entities.size(); ++e) named.push_back(static_cast<int>(e));
+        if (named.empty()) return {kEgo};
+        if (named.size() == 1) return {named.back()};
+        return {m.pron == Pron::kLatter ? named.back() : named[named.size() - 2]};
+      }
       case Pron::kNone:
         break;
     }
@@ -693,8 +702,9 @@ class Attacher {
           if (negate) break;
           const auto tr = static_cast<Trend>(e.ival);
           if (a.maneuver == Maneuver::kStationary && tr != Trend::kConstant) a.maneuver = Maneuver::kUnknown;
+          // "speeds up from a standstill": the speed-up starts at rest.
           if (a.trend == Trend::kUnknown || tr == Trend::kStopping || tr == Trend::kSuddenBrake ||
-              a.trend == Trend::kConstant) {
+              a.trend == Trend::kConstant || (tr == Trend::kFromRest && a.trend == Trend::kSpeedUp)) {
             a.trend = tr;
           } else if (a.trend == Trend::kSlowDown && tr == Trend::kSpeedUp) {
             a.proceeds_after = true;  // "slows down, then speeds up"
@@ -773,6 +783,11 @@ class Attacher {
           a.far = true;
           break;
         case Ev::kLane:
+          // "(it changes lanes ...) After that it stays in the left lane": the lane it ends in, not where
+          // it starts.
+          if (e.word == "stay" && (a.maneuver == Maneuver::kChangeLeft || a.maneuver == Maneuver::kChangeRight ||
+                                   a.maneuver == Maneuver::kChangeAny))
+            break;
           if (t == kEgo) {
             switch (e.mode) {
               case kLaneOffset:
@@ -852,6 +867,7 @@ class Attacher {
             break;
           }
           InteractionMention im;
+          int obj_override = -1;
           im.kind = static_cast<Interaction>(e.ival);
           im.phrase = e.phrase;
           im.behind = e.mode == 1 || e.merge_behind;
@@ -860,6 +876,10 @@ class Attacher {
           // "merges left into ...": the direction of the move; for another vehicle the side it comes
           // from is the other one.
           if (e.mode == 20 || e.mode == 21) im.side = (e.mode == 20 ? 1 : -1) * (t == kEgo || e.passive ? 1 : -1);
+          if ((e.mode == 20 || e.mode == 21) && !e.passive) im.move_dir = e.mode == 20 ? 1 : -1;
+          // "moves left into our lane": the vehicle merged next to is the ego.
+          if ((e.mode == 20 || e.mode == 21) && e.word == "ego lane" && obj < 0 && t != kEgo && !e.passive)
+            obj_override = kEgo;
           if (e.mode == 2) {  // merging onto a road: from the side of its ramp (default: the right)
             im.onto_road = true;
             im.side = a.ramp_side != 0 ? a.ramp_side : a.side_from != 0 ? a.side_from : -1;
@@ -873,7 +893,7 @@ class Attacher {
             }
           } else {
             im.actor = t;
-            im.other = obj;
+            im.other = obj_override >= 0 ? obj_override : obj;
             if (e.mode == 3 && obj < 0 && t != kEgo) im.other = kEgo;  // "moves into our lane"
             if (object.size() > 1 && im.kind == Interaction::kYield) {
               for (int o : object) {
@@ -1022,8 +1042,28 @@ class Attacher {
             continue;
           }
         }
-        const bool as_object = !subject.empty() && (any_event || have_mode);
-        std::vector<int> ents = resolve(it.m, c, k, subject, as_object, have_mode);
+        bool as_object = !subject.empty() && (any_event || have_mode);
+        // "As it reaches the junction(,) it slows down", "When they arrive, they stop": a pronoun with a
+        // verb of its own after a comma, or after a clause whose subject was the same pronoun, is the
+        // subject of the main clause, not an object.
+        if (as_object && (it.m.pron == Pron::kIt || it.m.pron == Pron::kThey) && acts_next(c, k) && !have_mode) {
+          bool same_pronoun_subject = false;
+          for (size_t q = 0; q < k; ++q) {
+            if (c.items[q].type != ItemType::kMention) continue;
+            same_pronoun_subject = c.items[q].m.pron == it.m.pron;
+            break;
+          }
+          const bool after_break =
+              k > 0 && (c.items[k - 1].type == ItemType::kComma || c.items[k - 1].type == ItemType::kAnd);
+          if (same_pronoun_subject || after_break) as_object = false;
+        }
+        std::vector<int> ents;
+        // "A lorry is ahead of us, and it changes lanes": "it" with a verb of its own is the clause's own
+        // subject when that is one vehicle other than the ego.
+        if (!as_object && it.m.pron == Pron::kIt && subject.size() == 1 && subject[0] != kEgo && any_event)
+          ents = subject;
+        else
+          ents = resolve(it.m, c, k, subject, as_object, have_mode);
         for (int e : ents) touch(e);
         if (ents.size() > 1) last_group_ = ents;
         // Modifiers of the noun phrase ("oncoming", "parked", "slow").
@@ -1074,6 +1114,20 @@ class Attacher {
         // "- four of them -", "a car on each side of it": the mention before is that many.
         std::vector<int> before = last_mention;
         if (before.size() == 1 && before[0] == kEgo) before = subject;  // "every car around us - three of them"
+        // "ten vehicles ..., four of them coming the other way", "Three cars wait. Two of them turn":
+        // fewer than the group named before are a part of it, the subject of what follows.
+        {
+          std::vector<int> group = before.size() > 1 ? before : last_group_;
+          group.erase(std::remove(group.begin(), group.end(), kEgo), group.end());
+          if (e.kind == Ev::kGroupCount && e.ival >= 1 && static_cast<int>(group.size()) > e.ival) {
+            group.resize(static_cast<size_t>(e.ival));
+            subject = group;
+            chain = group;
+            last_mention = group;
+            last_mention_ = group;
+            continue;
+          }
+        }
         const std::vector<int> grown = grow_group(before, e.kind == Ev::kGroupCount ? e.ival : 2);
         if (subject == before) subject = grown;
         for (int x : grown)
@@ -1219,8 +1273,11 @@ Description parse_description(const std::string& text) {
   std::vector<Clause> clauses = scanner.run();
   d.entities.emplace_back();  // the ego
   bool possessive_ego = false;
-  for (const Token& t : scanner.tokens()) {
+  const std::vector<Token>& stoks = scanner.tokens();
+  for (const Token& t : stoks) {
     possessive_ego = possessive_ego || t.lemma == "our" || t.lemma == "my" || t.lemma == "ours" || t.lemma == "mine";
+    // "into the ego's lane" read by a phrase rule: the ego is named all the same.
+    possessive_ego = possessive_ego || t.lemma == "ego" || t.lemma == "av";
   }
   Attacher attacher(d, clauses, possessive_ego);
   attacher.run();
