@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "interacttraj/geometry/polygon.h"
@@ -112,6 +113,22 @@ TEST(Polyline, ProjectionGivesArcLengthAndSide) {
   EXPECT_NEAR(pose.point.x, 10, 1e-12);
   EXPECT_NEAR(pose.point.y, 5, 1e-12);
   EXPECT_FALSE(project_onto({{1, 1}}, {0, 0}).has_value());
+}
+
+TEST(Polyline, AllFiniteFindsAnyNonFiniteCoordinate) {
+  EXPECT_TRUE(all_finite({}));
+  const double big = std::numeric_limits<double>::max();
+  std::vector<Vec2> pts{{0, 0}, {big, -big}, {-0.0, 3}, {1e-310, 2}};
+  EXPECT_TRUE(all_finite(pts));
+  for (size_t k = 0; k < pts.size(); ++k) {
+    for (const double bad : {INFINITY, -INFINITY, NAN}) {
+      for (const bool in_y : {false, true}) {
+        std::vector<Vec2> q = pts;
+        (in_y ? q[k].y : q[k].x) = bad;
+        EXPECT_FALSE(all_finite(q)) << k << (in_y ? " y " : " x ") << bad;
+      }
+    }
+  }
 }
 
 TEST(Segments, PointSegmentDistance) {

@@ -218,7 +218,7 @@ void check_finite_states(const Scene& s, int32_t index, int32_t end) {
   const Agent& a = s.agents[static_cast<size_t>(index)];
   for (int32_t t = 0; t < end; ++t) {
     const AgentState& st = a.states[static_cast<size_t>(t)];
-    if (!st.valid) continue;
+    if (!st.valid || scene::all_finite(st)) continue;
     double value = 0.0;
     const char* field = scene::first_non_finite_field(st, &value);
     ITRAJ_CHECK(field == nullptr,
@@ -233,6 +233,7 @@ void check_finite_states(const Scene& s, int32_t index, int32_t end) {
 void check_finite_lanes(const Scene& s) {
   for (size_t i = 0; i < s.map.lanes.size(); ++i) {
     const auto& cl = s.map.lanes[i].centerline;
+    if (geometry::all_finite(cl)) continue;
     for (size_t k = 0; k < cl.size(); ++k) {
       ITRAJ_CHECK(std::isfinite(cl[k].x) && std::isfinite(cl[k].y),
                   "scenario '%s': lane %zu (id %lld) has a non-finite centreline point %zu (%g, %g)",

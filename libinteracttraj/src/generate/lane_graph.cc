@@ -13,9 +13,7 @@ LaneGraph::LaneGraph(const Map& m) : map(&m), table(m) {
     const auto& c = m.lanes[i].centerline;
     end_heading_[i] = geometry::end_heading(c, false);
     if (c.size() < 2 || !(length(i) > 1e-6)) continue;
-    bool finite = true;
-    for (const Vec2& p : c) finite = finite && std::isfinite(p.x) && std::isfinite(p.y);
-    if (!finite) continue;
+    if (!geometry::all_finite(c)) continue;
     // The first usable lane of its id: no usable lane before it shares the id.
     bool first = true;
     for (int j = table.index_of(m.lanes[i].id); j >= 0 && static_cast<size_t>(j) < i; j = table.next_with_same_id(j)) {

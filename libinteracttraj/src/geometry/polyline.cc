@@ -14,6 +14,13 @@ double polyline_length(const std::vector<Vec2>& pts) {
   return len;
 }
 
+bool all_finite(const std::vector<Vec2>& pts) {
+  // v - v is +0 for a finite v and NaN otherwise: the sum stays 0 exactly when every one is.
+  double z = 0.0;
+  for (const Vec2& p : pts) z += (p.x - p.x) + (p.y - p.y);
+  return z == 0.0;
+}
+
 double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
   const Vec2 ab = b - a;
   const double l2 = ab.squared_norm();

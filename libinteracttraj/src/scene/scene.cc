@@ -8,6 +8,7 @@
 namespace itraj::scene {
 
 const char* first_non_finite_field(const AgentState& s, double* value) {
+  if (all_finite(s)) return nullptr;
   const struct {
     const char* name;
     double v;

@@ -19,6 +19,9 @@ namespace itraj::geometry {
 /// no points. The one arc-length table of the library (MeasuredPolyline, Psi's lane index).
 [[nodiscard]] std::vector<double> arc_lengths(const std::vector<Vec2>& pts);
 
+/// Is every coordinate of every point finite? (true for no points)
+[[nodiscard]] bool all_finite(const std::vector<Vec2>& pts);
+
 /// Distance from p to the segment [a, b] (to a when a == b).
 [[nodiscard]] double point_segment_distance(Vec2 p, Vec2 a, Vec2 b);
 

@@ -43,6 +43,15 @@ struct AgentState {
   }
 };
 
+/// Are x_m, y_m, heading_rad, vx_mps and vy_mps all finite? (v - v is +0 for a finite v and NaN
+/// otherwise, so the sum is 0 exactly when all five are.) Reads the fields whether or not the state
+/// is valid.
+[[nodiscard]] inline bool all_finite(const AgentState& s) {
+  return (s.x_m - s.x_m) + (s.y_m - s.y_m) + (s.heading_rad - s.heading_rad) + (s.vx_mps - s.vx_mps) +
+             (s.vy_mps - s.vy_mps) ==
+         0.0;
+}
+
 /// The name of the first of x_m, y_m, heading_rad, vx_mps, vy_mps that is not finite (its value in
 /// *value), or nullptr when all five are. Reads the fields whether or not the state is valid.
 [[nodiscard]] const char* first_non_finite_field(const AgentState& s, double* value);
