@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "interacttraj/geometry/polyline.h"
@@ -207,12 +208,31 @@ void LaneIndex::lanes_near(Vec2 p, double r, std::vector<int>* out) const {
 }
 
 // The nearest segment of lane i to p (the lowest index among equally near ones, as
-// geometry::project_onto finds it), when it is within r; nullopt when none is (or fewer than 2
-// points). kIndexed skips chunks and segments that are certainly farther than the best so far
-// (or r); kScan examines every segment.
-std::optional<PolylineProjection> LaneIndex::nearest(int i, Vec2 p, double r, bool with_arc) const {
+// geometry::project_onto finds it) and its distance, when it is within r; segment -1 when none is
+// (lane i needs >= 2 points). kIndexed skips chunks and segments that are certainly farther than
+// the best so far (or r); kScan examines every segment.
+LaneIndex::Nearest LaneIndex::nearest(int i, Vec2 p, double r) const {
+  if (search_ == LaneSearch::kScan) return search_nearest(i, p, r);
+  // The same point asked again (the trajectory rules project one state onto one lane several
+  // times): the answer found before. A nearest segment within r is the one found with any larger
+  // r (the pruning keeps every segment within rounding of it), so it answers every r; "none
+  // within r" answers every r' <= r.
+  if (memo_.empty()) memo_.resize(static_cast<size_t>(size()));
+  Memo& m = memo_[static_cast<size_t>(i)];
+  uint64_t px, py;
+  std::memcpy(&px, &p.x, sizeof px);
+  std::memcpy(&py, &p.y, sizeof py);
+  if (m.r >= 0 && m.px == px && m.py == py) {
+    if (m.answer.segment >= 0) return m.answer.distance <= r ? m.answer : Nearest{};
+    if (r <= m.r) return {};
+  }
+  const Nearest n = search_nearest(i, p, r);
+  m = {px, py, r, n};
+  return n;
+}
+
+LaneIndex::Nearest LaneIndex::search_nearest(int i, Vec2 p, double r) const {
   const auto& pts = lane(i).centerline;
-  if (pts.size() < 2) return std::nullopt;
   const size_t nseg = pts.size() - 1;
   double best = kInf;
   size_t best_k = 0;
@@ -231,40 +251,45 @@ std::optional<PolylineProjection> LaneIndex::nearest(int i, Vec2 p, double r, bo
     // Squared distances first (no square roots): chunks whose box is farther than the nearest
     // segment so far, and segments farther than it, are dropped; the distances of the few
     // segments left (those within rounding of the nearest) decide, lowest index first among
-    // equals, as project_onto's strict comparison in index order does.
+    // equals, as project_onto's strict comparison in index order does. `bound` is
+    // min(rr, best2 * (1 + 1e-9) + 1e-12), kept up to date as best2 falls.
     const int c0 = table_.chunk_begin(i), c1 = table_.chunk_begin(i + 1);
     const double rr = std::isinf(r) ? kInf : (r + kPruneSlackM) * (r + kPruneSlackM);
-    double best2 = kInf;
-    auto bound = [&] { return std::min(rr, best2 * (1 + 1e-9) + 1e-12); };
+    double best2 = kInf, bound = rr;
     thread_local std::vector<std::pair<size_t, double>> near;
+    thread_local std::vector<double> chunk_d2;
     near.clear();
+    if (chunk_d2.size() < static_cast<size_t>(c1 - c0)) chunk_d2.resize(static_cast<size_t>(c1 - c0));
     int first = c0;
     double first_d2 = kInf;
     for (int c = c0; c < c1; ++c) {
       const double d2 = table_.chunk_box(c).squared_distance_to(p);
+      chunk_d2[static_cast<size_t>(c - c0)] = d2;
       if (d2 < first_d2) {
         first_d2 = d2;
         first = c;
       }
     }
     auto visit = [&](int c) {
-      if (table_.chunk_box(c).squared_distance_to(p) > bound()) return;
+      if (chunk_d2[static_cast<size_t>(c - c0)] > bound) return;
       const size_t k0 = static_cast<size_t>(c - c0) * kChunkSegments;
       const size_t k1 = std::min(nseg, k0 + kChunkSegments);
       for (size_t k = k0; k < k1; ++k) {
         const double d2 = (p - segment_foot(pts, k, p).foot).squared_norm();
-        if (d2 > bound()) continue;
+        if (d2 > bound) continue;
         near.emplace_back(k, d2);
-        best2 = std::min(best2, d2);
+        if (d2 < best2) {
+          best2 = d2;
+          bound = std::min(rr, best2 * (1 + 1e-9) + 1e-12);
+        }
       }
     };
     visit(first);
     for (int c = c0; c < c1; ++c) {
       if (c != first) visit(c);
     }
-    const double keep = bound();
     for (const auto& [k, d2] : near) {
-      if (d2 > keep) continue;
+      if (d2 > bound) continue;
       const double dist = distance(p, segment_foot(pts, k, p).foot);
       if (!found || dist < best || (dist == best && k < best_k)) {
         best = dist;
@@ -273,27 +298,53 @@ std::optional<PolylineProjection> LaneIndex::nearest(int i, Vec2 p, double r, bo
       }
     }
   }
-  if (!found || best > r) return std::nullopt;
-  // The fields exactly as project_onto computes them for its segment.
-  const SegmentFoot s = segment_foot(pts, best_k, p);
-  const double len = s.d.norm();  // as project_onto and arc_lengths measure a segment
+  if (!found || best > r) return {};
+  return {static_cast<int>(best_k), best};
+}
+
+// The projection onto the nearest segment, its fields exactly as project_onto computes them for
+// that segment; the fields not asked for are NaN (and cost nothing).
+std::optional<PolylineProjection> LaneIndex::projection(int i, Vec2 p, double r, unsigned fields) const {
+  const auto& pts = lane(i).centerline;
+  if (pts.size() < 2) return std::nullopt;
+  const Nearest n = nearest(i, p, r);
+  if (n.segment < 0) return std::nullopt;
+  const size_t k = static_cast<size_t>(n.segment);
+  const SegmentFoot s = segment_foot(pts, k, p);
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   PolylineProjection out;
-  out.distance_m = best;
-  out.arc_length_m = with_arc ? table_.arc(i)[best_k] + s.t * len : std::numeric_limits<double>::quiet_NaN();
-  out.heading_rad = std::atan2(s.d.y, s.d.x);
-  const double side = len > 0 ? cross(s.d, p - s.a) / len : 0.0;
-  out.lateral_m = side >= 0 ? best : -best;
-  out.segment = static_cast<int>(best_k);
+  out.distance_m = n.distance;
+  out.segment = n.segment;
+  out.heading_rad = (fields & kHeading) ? std::atan2(s.d.y, s.d.x) : kNaN;
+  out.arc_length_m = kNaN;
+  out.lateral_m = kNaN;
+  if (fields & (kLateral | kArc)) {
+    // project_onto's side is cross / len (0 for len 0), its sign cross's unless the quotient
+    // underflows to -0; only then, or for the arc, is len (a square root) computed.
+    const double cr = cross(s.d, p - s.a);
+    bool left = cr >= 0;
+    double len = -1.0;
+    if ((fields & kArc) || (!left && !(-cr >= 1e-200 * (std::fabs(s.d.x) + std::fabs(s.d.y))))) {
+      len = s.d.norm();  // as project_onto and arc_lengths measure a segment
+      left = (len > 0 ? cr / len : 0.0) >= 0;
+    }
+    out.lateral_m = left ? n.distance : -n.distance;
+    if (fields & kArc) out.arc_length_m = table_.arc(i)[k] + s.t * len;
+  }
   return out;
 }
 
-std::optional<PolylineProjection> LaneIndex::project(int i, Vec2 p) const { return nearest(i, p, kInf, true); }
-
-std::optional<PolylineProjection> LaneIndex::project_within(int i, Vec2 p, double r) const {
-  return nearest(i, p, r, true);
+std::optional<PolylineProjection> LaneIndex::project(int i, Vec2 p) const {
+  return projection(i, p, kInf, kLateral | kHeading | kArc);
 }
 
-std::optional<PolylineProjection> LaneIndex::foot(int i, Vec2 p, double r) const { return nearest(i, p, r, false); }
+std::optional<PolylineProjection> LaneIndex::project_within(int i, Vec2 p, double r) const {
+  return projection(i, p, r, kLateral | kHeading | kArc);
+}
+
+std::optional<PolylineProjection> LaneIndex::foot(int i, Vec2 p, double r, unsigned fields) const {
+  return projection(i, p, r, fields & ~kArc);
+}
 
 double LaneIndex::arc_of(int i, const PolylineProjection& pr, Vec2 p) const {
   const SegmentFoot s = segment_foot(lane(i).centerline, static_cast<size_t>(pr.segment), p);
@@ -454,7 +505,7 @@ LaneMatch match_lane(const LaneIndex& index, Vec2 p, double heading_rad, const C
   if (indexed) std::sort(order.begin(), order.end());
   for (const auto& [box_d, i] : order) {
     if (box_d > best_score) break;
-    const auto pr = index.foot(i, p, indexed ? std::min(r, best_score) : r);
+    const auto pr = index.foot(i, p, indexed ? std::min(r, best_score) : r, LaneIndex::kHeading);
     if (!pr) continue;
     const double dh = std::fabs(geometry::wrap_angle(pr->heading_rad - heading_rad));
     if (dh > o.lane_match_max_heading_rad) continue;
@@ -480,7 +531,7 @@ double lane_offset(const LaneIndex& index, int lane, Vec2 p) {
   Vec2 d;
   if (index.end_direction(lane, false, &d) && dot(p - cl.back(), d) > 0) return cross(d, p - cl.back());
   if (index.end_direction(lane, true, &d) && dot(p - cl.front(), d) < 0) return cross(d, p - cl.front());
-  const auto pr = index.foot(lane, p);
+  const auto pr = index.foot(lane, p, kInf, LaneIndex::kLateral);
   return pr ? pr->lateral_m : 0.0;
 }
 
@@ -519,7 +570,7 @@ int nearest_exit(const LaneIndex& index, int lane, Vec2 p) {
   for (int64_t id : index.lane(lane).exit_lanes) {
     const int j = index.index_of(id);
     if (j < 0 || index.lane(j).centerline.size() < 2) continue;
-    const auto pr = index.foot(j, p);
+    const auto pr = index.foot(j, p, kInf, 0);
     if (pr && pr->distance_m < best) {
       best = pr->distance_m;
       next = j;
@@ -565,7 +616,7 @@ int route_exit(const LaneIndex& index, int lane, const Track& tr, int32_t t, con
   for (int64_t id : index.lane(lane).exit_lanes) {
     const int j = index.index_of(id);
     if (j < 0 || index.lane(j).centerline.size() < 2) continue;
-    const auto pr = index.foot(j, p);
+    const auto pr = index.foot(j, p, kInf, 0);
     if (!pr) continue;
     exits.emplace_back(j, pr->distance_m);
     if (pr->distance_m < best) {
@@ -652,7 +703,7 @@ double junction_exit_heading(const LaneIndex& index, int j_lane, int entry, Vec2
           if (std::find(seen.begin(), seen.end(), j) != seen.end()) continue;
           seen.push_back(j);
           next.push_back(j);
-          const auto pr = index.foot(j, p, o.lane_match_max_distance_m);
+          const auto pr = index.foot(j, p, o.lane_match_max_distance_m, LaneIndex::kHeading);
           if (!pr) continue;
           const double dh = std::fabs(geometry::wrap_angle(pr->heading_rad - heading));
           if (dh > o.lane_match_max_heading_rad) continue;

@@ -64,10 +64,14 @@ class LaneIndex {
   [[nodiscard]] std::optional<geometry::PolylineProjection> project(int i, geometry::Vec2 p) const;
   /// project(i, p) when its distance_m <= r; nullopt otherwise (and for fewer than 2 points).
   [[nodiscard]] std::optional<geometry::PolylineProjection> project_within(int i, geometry::Vec2 p, double r) const;
-  /// project_within(i, p, r) without the arc length (arc_length_m is NaN; the lane's arc table is
-  /// not built for it): for the callers that need only the distance, side, heading or segment.
-  [[nodiscard]] std::optional<geometry::PolylineProjection> foot(
-      int i, geometry::Vec2 p, double r = std::numeric_limits<double>::infinity()) const;
+  /// The fields of a projection besides its distance and segment, for foot().
+  enum Fields : unsigned { kLateral = 1u, kHeading = 2u, kArc = 4u };
+  /// project_within(i, p, r) with only the distance, the segment and the fields asked for (kLateral
+  /// and/or kHeading); the others are NaN (the lane's arc table is not built for it, no atan2 or
+  /// segment length is computed for a field not asked for). The same values as project_within.
+  [[nodiscard]] std::optional<geometry::PolylineProjection> foot(int i, geometry::Vec2 p,
+                                                                 double r = std::numeric_limits<double>::infinity(),
+                                                                 unsigned fields = kLateral | kHeading) const;
   /// The arc_length_m that project(i, p) gives, for a foot(i, p, r) of the same point.
   [[nodiscard]] double arc_of(int i, const geometry::PolylineProjection& foot, geometry::Vec2 p) const;
   /// detail::end_direction of lane i's centreline (cached).
@@ -96,8 +100,14 @@ class LaneIndex {
  private:
   void build_grid() const;
   void find_junction_lanes() const;
-  [[nodiscard]] std::optional<geometry::PolylineProjection> nearest(int i, geometry::Vec2 p, double r,
-                                                                    bool with_arc) const;
+  struct Nearest {
+    int segment = -1;  ///< -1: none within r
+    double distance = std::numeric_limits<double>::infinity();
+  };
+  [[nodiscard]] Nearest nearest(int i, geometry::Vec2 p, double r) const;
+  [[nodiscard]] Nearest search_nearest(int i, geometry::Vec2 p, double r) const;
+  [[nodiscard]] std::optional<geometry::PolylineProjection> projection(int i, geometry::Vec2 p, double r,
+                                                                       unsigned fields) const;
 
   scene::LaneTable table_;  // ids, lane and chunk boxes, arc tables
   LaneSearch search_;
@@ -105,6 +115,14 @@ class LaneIndex {
   mutable std::vector<int8_t> ends_known_;
   mutable std::vector<int8_t> ends_ok_;  // bit 0: front, bit 1: back
   mutable std::vector<geometry::Vec2> front_dir_, back_dir_;
+  // kIndexed: each lane's last nearest() query (the point's bits, r) and its answer. Found within
+  // r, it is the nearest segment for any r (within r or not); none within r, none for a smaller r.
+  struct Memo {
+    uint64_t px = 0, py = 0;
+    double r = -1.0;  // < 0: no query yet
+    Nearest answer;
+  };
+  mutable std::vector<Memo> memo_;
   mutable bool grid_built_ = false;
   mutable double grid_x0_ = 0.0, grid_y0_ = 0.0, grid_cell_ = kGridCellM;
   mutable int grid_nx_ = 0, grid_ny_ = 0;
