@@ -778,6 +778,16 @@ LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& a, const 
   const double d0 = lane_offset(index, m.lane, s0.position());
   std::vector<int> visited = {m.lane};
   int cur = m.lane;
+  // beyond_end(index, cur, p), with the route lane's last point and end direction looked up once
+  // per lane.
+  Vec2 end_point, end_dir;
+  bool has_end = false;
+  auto enter = [&](int lane) {
+    cur = lane;
+    has_end = index.end_direction(cur, false, &end_dir);
+    end_point = index.lane(cur).centerline.back();
+  };
+  enter(m.lane);
   // The offset change and the route's direction at the start, middle and end of the last
   // sample interval (one projection each; the last is the final offset).
   const int32_t probe[3] = {std::max(tr.first, tr.last - gap), std::max(tr.first, tr.last - gap / 2), tr.last};
@@ -787,10 +797,10 @@ LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& a, const 
   for (int32_t t = tr.first; t <= tr.last; ++t) {
     if (!tr.valid(t)) continue;
     const Vec2 p = tr.p(t);
-    for (int hop = 0; t > tr.first && hop < kMaxRouteHops && beyond_end(index, cur, p); ++hop) {
+    for (int hop = 0; t > tr.first && hop < kMaxRouteHops && has_end && dot(p - end_point, end_dir) > 0; ++hop) {
       const int next = route_exit(index, cur, tr, t, o, horizon);
       if (next < 0) break;  // the lane ends (or leaves the map): use its extension
-      cur = next;
+      enter(next);
       visited.push_back(cur);
     }
     if (t != probe[0] && t != probe[1] && t != probe[2]) continue;
