@@ -58,6 +58,7 @@
 
 #include "interacttraj/codes/code_book.h"
 #include "interacttraj/io/shard.h"
+#include "interacttraj/model/batched_matmul.h"
 #include "interacttraj/model/decoder.h"
 #include "interacttraj/model/loss.h"
 #include "interacttraj/tensor/batch.h"
@@ -554,8 +555,21 @@ struct Product {
   std::vector<std::vector<int64_t>> shapes;
 };
 
+// model::batched_matmul's products (a [B, M, K] or [M, K], b [B, K, N]) and the summed gradient of
+// its shared operand (g [B, M, K], c [B, K, N]: the same products, added over the items).
+bool is_own_product(const std::string& name) {
+  return name == "itraj::batched_matmul" || name == "itraj::batched_matmul_sum";
+}
+
 bool is_product(const std::string& name) {
-  return name == "aten::mm" || name == "aten::addmm" || name == "aten::bmm" || name == "aten::baddbmm";
+  return name == "aten::mm" || name == "aten::addmm" || name == "aten::bmm" || name == "aten::baddbmm" ||
+         is_own_product(name);
+}
+
+// 2 M K N (times B when batched) for the operand shapes a, b of a product.
+double product_flop(const std::vector<int64_t>& a, const std::vector<int64_t>& b) {
+  if (b.size() == 3) return 2.0 * static_cast<double>(b[0] * a[a.size() - 2] * a.back() * b[2]);
+  return 2.0 * static_cast<double>(a[0] * a[1] * b[1]);
 }
 
 // Runs every product of the step again, alone, on fresh contiguous operands of the same shapes
@@ -565,23 +579,26 @@ void replay_products(const std::vector<Product>& products, double mm_gflops, dou
   std::vector<std::vector<Tensor>> args;
   double flop = 0;
   for (const Product& p : products) {
-    const bool batched = p.name == "aten::bmm" || p.name == "aten::baddbmm";
-    const size_t first = p.name == "aten::mm" || p.name == "aten::bmm" ? 0 : 1;  // addmm / baddbmm: self first
+    const bool own = is_own_product(p.name);
+    const bool batched = own || p.name == "aten::bmm" || p.name == "aten::baddbmm";
+    const size_t first = own || p.name == "aten::mm" || p.name == "aten::bmm" ? 0 : 1;  // addmm / baddbmm: self first
     if (p.shapes.size() < first + 2) continue;
     const auto& a = p.shapes[first];
     const auto& bm = p.shapes[first + 1];
-    if (a.size() != (batched ? 3u : 2u) || bm.size() != a.size()) continue;
+    if (own ? !(bm.size() == 3 && (a.size() == 2 || a.size() == 3))
+            : a.size() != (batched ? 3u : 2u) || bm.size() != a.size())
+      continue;
     std::vector<Tensor> t;
     if (first == 1) t.push_back(torch::randn(p.shapes[0].empty() ? std::vector<int64_t>{1} : p.shapes[0]));
     t.push_back(torch::randn(a));
     t.push_back(torch::randn(bm));
     args.push_back(std::move(t));
-    flop += 2.0 * static_cast<double>(batched ? a[0] * a[1] * a[2] * bm[2] : a[0] * a[1] * bm[1]);
+    flop += product_flop(a, bm);
   }
   auto run_all = [&] {
     for (const auto& t : args) {
       if (t.size() == 2) {
-        Tensor r = t[0].dim() == 3 ? torch::bmm(t[0], t[1]) : torch::mm(t[0], t[1]);
+        Tensor r = t[1].dim() == 3 ? model::batched_matmul(t[0], t[1]) : torch::mm(t[0], t[1]);
       } else {
         Tensor r = t[1].dim() == 3 ? torch::baddbmm(t[0], t[1], t[2]) : torch::addmm(t[0], t[1], t[2]);
       }
@@ -605,13 +622,14 @@ void replay_products(const std::vector<Product>& products, double mm_gflops, dou
   {
     size_t k = 0;
     for (const auto& t : args) {
-      std::string key = t.size() == 2 ? (t[0].dim() == 3 ? "bmm" : "mm") : (t[1].dim() == 3 ? "baddbmm" : "addmm");
+      std::string key =
+          t.size() == 2 ? (t[1].dim() == 3 ? "batched_matmul" : "mm") : (t[1].dim() == 3 ? "baddbmm" : "addmm");
       for (size_t j = t.size() - 2; j < t.size(); ++j) key += " " + c10::str(t[j].sizes());
       const Tensor& a = t[t.size() - 2];
       const Tensor& bm = t.back();
       Group& g = groups[key];
       g.items.push_back(k++);
-      g.flop += 2.0 * static_cast<double>(a.numel() * bm.size(-1));
+      g.flop += product_flop(a.sizes().vec(), bm.sizes().vec());
     }
   }
   for (auto& [key, g] : groups) {
@@ -621,7 +639,7 @@ void replay_products(const std::vector<Product>& products, double mm_gflops, dou
       for (size_t i : g.items) {
         const auto& t = args[i];
         Tensor r = t.size() == 2
-                       ? (t[0].dim() == 3 ? torch::bmm(t[0], t[1]) : torch::mm(t[0], t[1]))
+                       ? (t[1].dim() == 3 ? model::batched_matmul(t[0], t[1]) : torch::mm(t[0], t[1]))
                        : (t[1].dim() == 3 ? torch::baddbmm(t[0], t[1], t[2]) : torch::addmm(t[0], t[1], t[2]));
       }
       if (rep > 0) g.seconds = std::min(g.seconds, seconds(t0, Clock::now()));
@@ -683,7 +701,7 @@ void profile_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor:
           products.push_back({name, start->shapes()});
         }
         if (name == "aten::copy_" || name == "aten::cat" || name == "aten::mul" || name == "aten::add" ||
-            name == "aten::mm" || name == "aten::addmm" || name == "aten::bmm" || name == "aten::baddbmm") {
+            is_product(name)) {
           std::string key = name;
           for (const auto& shape : start->shapes()) {
             key += " [";
@@ -697,6 +715,9 @@ void profile_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor:
         if (name == "aten::mm" || name == "aten::addmm" || name == "aten::bmm") {
           gemm_flops += static_cast<double>(start->flops());
           gemm_us += us;
+        } else if (is_own_product(name) && start->shapes().size() >= 2) {  // no FLOPs from the profiler
+          gemm_flops += product_flop(start->shapes()[0], start->shapes()[1]);
+          gemm_us += us;
         }
         if (!stack.empty()) stack.back().second += us;
       }
@@ -704,7 +725,8 @@ void profile_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor:
   }
   std::printf("  profile of one step (legacy autograd profiler, %.3f s under the profiler):\n", wall);
   std::printf(
-      "    matrix products (aten::mm, addmm, bmm): %.2f GFLOP by the profiler vs %.2f GFLOP analytic (%.3fx),"
+      "    matrix products (aten::mm, addmm, bmm, itraj::batched_matmul): %.2f GFLOP by the profiler vs %.2f GFLOP "
+      "analytic (%.3fx),"
       " %.3f s = %.0f%% of the step, %.1f GFLOP/s while in them\n",
       gemm_flops / 1e9, analytic.step / 1e9, gemm_flops / std::max(1.0, analytic.step), gemm_us / 1e6,
       100 * gemm_us / 1e6 / wall, gemm_flops / std::max(1e-9, gemm_us / 1e6) / 1e9);

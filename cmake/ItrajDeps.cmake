@@ -30,4 +30,9 @@ pkg_check_modules(GD REQUIRED IMPORTED_TARGET gdlib)
 
 if(ITRAJ_WITH_TORCH)
   find_package(Torch REQUIRED)
+  # at::parallel_for is a header template: in a file compiled without -fopenmp its
+  # `#pragma omp parallel` is ignored and the loop runs on one thread. The project's own parallel
+  # kernels (model: dropout masks, batched products; train: the fused AdamW) are compiled with it,
+  # on the same libgomp as Debian's LibTorch (so at::set_num_threads sets their thread count too).
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
 endif()

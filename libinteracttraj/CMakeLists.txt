@@ -54,9 +54,10 @@ if(ITRAJ_WITH_TORCH)
   # Window -> tensors (sample.h, torch-free types), padded batches and the multi-shard loader.
   itraj_add_module(tensor    USES core geometry scene io codes DEPS ${TORCH_LIBRARIES})
   # The decoder network, its mixtures, losses and the decoding of outputs into agents.
-  itraj_add_module(model     USES core codes tensor)
+  itraj_add_module(model     USES core codes tensor PRIVATE_DEPS OpenMP::OpenMP_CXX)
   # The training loop, checkpoints, logs, loss curves; data-parallel on c10d (docs/distributed.md).
-  itraj_add_module(train     USES core codes config viz tensor model PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  itraj_add_module(train     USES core codes config viz tensor model
+                             PRIVATE_DEPS nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
   # The trained decoder behind the generator registry ("decoder") and the shipped model.
   itraj_add_module(inference USES core scene codes generate tensor model train)
 endif()

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "interacttraj/core/error.h"
+#include "interacttraj/model/batched_matmul.h"
 #include "interacttraj/model/dropout.h"
 
 namespace itraj::model {
@@ -83,10 +84,10 @@ Tensor attention_core(const nn::MultiheadAttentionImpl& mha, const Tensor& q, co
   // q is scaled before the product, as in the stock module: scaling the product instead (baddbmm's
   // alpha) would scale its gradients, the size of the scores, in the backward pass.
   const Tensor qs = q * (1.0 / std::sqrt(static_cast<double>(q.size(2))));
-  Tensor w = bias.defined() ? torch::baddbmm(bias, qs, k.transpose(1, 2)) : torch::bmm(qs, k.transpose(1, 2));
+  Tensor w = batched_matmul(qs, k.transpose(1, 2), bias);
   w = torch::softmax(w, -1);
   w = apply_dropout(w, mha.options.dropout(), mha.is_training());
-  return linear(merge_heads(torch::bmm(w, v), H), *mha.out_proj);
+  return linear(merge_heads(batched_matmul(w, v), H), *mha.out_proj);
 }
 
 }  // namespace
@@ -114,8 +115,8 @@ std::vector<KeyValue> project_key_values(const Tensor& memory,
     const int64_t H = a->options.num_heads(), hd = E / H;
     const Tensor w = a->in_proj_weight.narrow(0, E, 2 * E).view({2, H, hd, E}).transpose(0, 1).reshape({2 * E, E});
     const Tensor bias = a->in_proj_bias.narrow(0, E, 2 * E).view({2, H, hd}).transpose(0, 1).reshape({1, 2 * E, 1});
-    const Tensor kv = torch::baddbmm(bias, w.unsqueeze(0).expand({B, 2 * E, E}), memory_t);  // [B, 2E, S]
-    const std::vector<Tensor> parts = kv.view({B * H, 2, hd, S}).unbind(1);                  // k^T, v^T
+    const Tensor kv = batched_matmul(w, memory_t, bias);                     // [B, 2E, S]
+    const std::vector<Tensor> parts = kv.view({B * H, 2, hd, S}).unbind(1);  // k^T, v^T
     out.push_back({parts[0].transpose(1, 2), parts[1].transpose(1, 2)});
   }
   return out;

@@ -9,6 +9,7 @@
 #include "interacttraj/codes/code_book.h"
 #include "interacttraj/core/error.h"
 #include "interacttraj/model/attention.h"
+#include "interacttraj/model/batched_matmul.h"
 
 namespace itraj::model {
 
@@ -254,7 +255,7 @@ DecoderOutput DecoderImpl::forward(const tensor::DecoderInput& in) {
   // (k q^T)^T rather than q k^T: the same products, but the gradient of the segment keys (the
   // map tokens' MLP, [B, S, D]) comes out of the backward contiguous, not transposed (a strided
   // copy of it in the MLP's backward otherwise). The scaling and the mask in place on the copy.
-  out.segment_logits = torch::bmm(k, q.transpose(1, 2))
+  out.segment_logits = batched_matmul(k, q.transpose(1, 2))
                            .transpose(1, 2)
                            .contiguous()
                            .div_(std::sqrt(static_cast<double>(o.d_model)))
