@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -146,6 +147,27 @@ TEST(Bounds, DistancesToAPoint) {
   EXPECT_TRUE(b.near(c, 1.0));  // touching counts
   b.add(c);
   EXPECT_EQ(b.x1, 5.0);
+}
+
+// distance_to is std::hypot of the two axis gaps bit for bit, also where it skips the call (a
+// gap of 0): points level with the box on either axis, inside, on its edges, off its corners, at
+// -0, far away and at subnormal gaps.
+TEST(Bounds, DistanceIsTheHypotOfTheGaps) {
+  const Bounds b{-0.0, -2.5, 3.0, 1e-310};
+  std::vector<double> xs = {-1e300, -7.25, -1e-310, -0.0, 0.0, 1.5, 3.0, 3.0 + 1e-12, 9.0, 1e300};
+  std::vector<double> ys = {-1e300, -6.0, -2.5, -2.5 - 1e-300, -1.0, 0.0, 1e-310, 2e-310, 4.0, 1e300};
+  int skipped = 0;
+  for (const double x : xs) {
+    for (const double y : ys) {
+      const Vec2 p{x, y};
+      const double dx = std::max({b.x0 - p.x, 0.0, p.x - b.x1}), dy = std::max({b.y0 - p.y, 0.0, p.y - b.y1});
+      const double want = std::hypot(dx, dy), got = b.distance_to(p);
+      EXPECT_EQ(std::signbit(got), std::signbit(want)) << x << ", " << y;
+      EXPECT_EQ(got, want) << x << ", " << y;
+      skipped += dx == 0 || dy == 0;
+    }
+  }
+  EXPECT_GT(skipped, 20);  // the shortcut was taken
 }
 
 }  // namespace

@@ -40,13 +40,44 @@ double speed_at(const Agent& a, int32_t t, double dt_s, bool from_positions) {
   return distance(a1.position(), a0.position()) / span;
 }
 
-// max over pairs of valid steps of |s_j - s_i|^2, the same value as the all-pairs loop: a step
-// whose squared distance to the farthest corner of the positions' bounding box is below the
-// largest value found so far (by a margin far above rounding) cannot be in a larger pair, so
-// its pairs are skipped. Steps are visited farthest-bound first.
+// The smallest and the largest norm (std::hypot) of the vectors added: the same values as
+// std::min and std::max over every d.norm() (vectors without NaN, as differences and velocities
+// of finite states are), with the norm computed only for a vector that may be a new extreme.
+// Squared norms order the norms up to rounding (a few ulps): a vector whose squared norm is more
+// than 1e-9 (relative) above the smallest one whose norm was taken, and as far below the largest,
+// is neither. Squared norms that may have underflowed or overflowed are not compared (their
+// norms are taken); a zero vector's norm is +0.
+class NormExtremes {
+ public:
+  void add(Vec2 d) {
+    constexpr double kSlack = 1e-9, kTiny = 1e-200, kHuge = 1e200;
+    const double q = d.squared_norm();
+    if (q >= kTiny && q <= kHuge && q > qlo_ * (1 + kSlack) && q < qhi_ * (1 - kSlack)) return;
+    const double v = d.x == 0 && d.y == 0 ? 0.0 : d.norm();
+    lo_ = std::min(lo_, v);
+    hi_ = std::max(hi_, v);
+    qlo_ = std::min(qlo_, q);
+    qhi_ = std::max(qhi_, q);
+  }
+  /// +inf and -inf when nothing was added.
+  [[nodiscard]] double lo() const { return lo_; }
+  [[nodiscard]] double hi() const { return hi_; }
+
+ private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  double lo_ = kInf, hi_ = -kInf, qlo_ = kInf, qhi_ = -kInf;
+};
+
+// max over pairs of valid steps of |s_j - s_i|^2, the same value as the all-pairs loop. It starts
+// from an actual pair (the step farthest from the first step, then the step farthest from that
+// one: on a track that does not double back, already the answer). A step whose squared distance
+// to the farthest corner of the positions' bounding box is below the largest value found so far
+// (by a margin far above rounding) cannot be in a larger pair, so only the others take part,
+// farthest-bound first, and their pairs are skipped as the largest value grows.
 double max_squared_distance(const Agent& a, const std::vector<int32_t>& steps) {
   const size_t n = steps.size();
   if (n < 2) return 0.0;
+  auto pos = [&](size_t i) { return a.states[static_cast<size_t>(steps[i])].position(); };
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   for (int32_t t : steps) {
     const Vec2 p = a.states[static_cast<size_t>(t)].position();
@@ -55,17 +86,38 @@ double max_squared_distance(const Agent& a, const std::vector<int32_t>& steps) {
     y0 = std::min(y0, p.y);
     y1 = std::max(y1, p.y);
   }
-  std::vector<std::pair<double, int32_t>> order(n);  // (bound, step)
+  // The all-pairs loop computes s_later - s_earlier; a negated difference squares the same, so
+  // every pair below gives the value the loop gives it.
+  double best = 0.0;
+  size_t far = 0;
+  const Vec2 p0 = pos(0);
+  for (size_t i = 1; i < n; ++i) {
+    const double d2 = (pos(i) - p0).squared_norm();
+    if (d2 > best) {
+      best = d2;
+      far = i;
+    }
+  }
+  const Vec2 pf = pos(far);
+  for (size_t i = 0; i < n; ++i) best = std::max(best, (pos(i) - pf).squared_norm());
+  if (best == 0 && std::all_of(steps.begin(), steps.end(), [&](int32_t t) {
+        const Vec2 p = a.states[static_cast<size_t>(t)].position();
+        return p.x == p0.x && p.y == p0.y;
+      })) {
+    return 0.0;  // one position throughout: every difference is 0
+  }
+  thread_local std::vector<std::pair<double, int32_t>> order;  // (bound, step)
+  order.clear();
   for (size_t i = 0; i < n; ++i) {
-    const Vec2 p = a.states[static_cast<size_t>(steps[i])].position();
+    const Vec2 p = pos(i);
     const double dx = std::max(p.x - x0, x1 - p.x), dy = std::max(p.y - y0, y1 - p.y);
-    order[i] = {dx * dx + dy * dy, steps[i]};
+    const double bound = dx * dx + dy * dy;
+    if (!(bound * (1 + 1e-9) + 1e-12 < best)) order.emplace_back(bound, steps[i]);
   }
   std::sort(order.begin(), order.end(), [](const auto& u, const auto& v) { return u.first > v.first; });
   // A pair larger than `best` needs both bounds above it: only steps before `end` (the first
   // whose bound is certainly below best) take part, and end only moves down as best grows.
-  double best = 0.0;
-  size_t end = n;
+  size_t end = order.size();
   auto shrink = [&] {
     while (end > 0 && order[end - 1].first * (1 + 1e-9) + 1e-12 < best) --end;
   };
@@ -73,7 +125,6 @@ double max_squared_distance(const Agent& a, const std::vector<int32_t>& steps) {
     const Vec2 pi = a.states[static_cast<size_t>(order[i].second)].position();
     for (size_t j = i + 1; j < end; ++j) {
       const Vec2 pj = a.states[static_cast<size_t>(order[j].second)].position();
-      // The all-pairs loop computes s_later - s_earlier; a negated difference squares the same.
       const double d2 = (pj - pi).squared_norm();
       if (d2 > best) {
         best = d2;
@@ -101,6 +152,7 @@ TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOption
   const bool speed_from_positions = o.speed_from_positions;
   TrajectoryFeatures f;
   std::vector<int32_t> steps;
+  steps.reserve(agent.states.size());
   for (int32_t t = 0; t < static_cast<int32_t>(agent.states.size()); ++t) {
     if (agent.states[static_cast<size_t>(t)].valid) steps.push_back(t);
   }
@@ -111,28 +163,57 @@ TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOption
   const AgentState& s0 = agent.states[static_cast<size_t>(f.first_step)];
   const AgentState& s1 = agent.states[static_cast<size_t>(f.last_step)];
 
-  f.min_speed_mps = f.max_speed_mps = speed_at(agent, f.first_step, dt_s, speed_from_positions);
   double dh = 0.0;
-  for (size_t i = 0; i < steps.size(); ++i) {
+  for (size_t i = 1; i < steps.size(); ++i) {
     const AgentState& si = agent.states[static_cast<size_t>(steps[i])];
-    const double v = speed_at(agent, steps[i], dt_s, speed_from_positions);
-    f.min_speed_mps = std::min(f.min_speed_mps, v);
-    f.max_speed_mps = std::max(f.max_speed_mps, v);
-    if (i > 0) dh += geometry::wrap_angle(si.heading_rad - agent.states[static_cast<size_t>(steps[i - 1])].heading_rad);
+    dh += geometry::wrap_angle(si.heading_rad - agent.states[static_cast<size_t>(steps[i - 1])].heading_rad);
+  }
+  // min and max of speed_at over the valid steps.
+  if (!speed_from_positions) {
+    NormExtremes speeds;  // of the velocities: speed_at is their norm
+    for (const int32_t t : steps) speeds.add(agent.states[static_cast<size_t>(t)].velocity());
+    f.min_speed_mps = speeds.lo();
+    f.max_speed_mps = speeds.hi();
+  } else {
+    f.min_speed_mps = f.max_speed_mps = speed_at(agent, f.first_step, dt_s, speed_from_positions);
+    for (const int32_t t : steps) {
+      const double v = speed_at(agent, t, dt_s, speed_from_positions);
+      f.min_speed_mps = std::min(f.min_speed_mps, v);
+      f.max_speed_mps = std::max(f.max_speed_mps, v);
+    }
   }
   f.diameter_m = std::sqrt(max_squared_distance(agent, steps));
   f.heading_change_rad = dh;
 
   const int32_t gap = std::max<int32_t>(1, o.sample_step(1, dt_s));
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  // min and max of distance(s_t+gap, s_t) / (gap * dt) over the pairs of valid states: the
+  // extremes of the distances divided by the span (a division by a finite span > 0 keeps their
+  // order, rounding included).
   const int32_t n = static_cast<int32_t>(agent.states.size());
+  const double span = gap * dt_s;
+  NormExtremes moves;
   for (int32_t t = 0; t + gap < n; ++t) {
     const AgentState& a0 = agent.states[static_cast<size_t>(t)];
     const AgentState& a1 = agent.states[static_cast<size_t>(t + gap)];
-    if (!a0.valid || !a1.valid) continue;
-    const double v = distance(a1.position(), a0.position()) / (gap * dt_s);
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
+    if (a0.valid && a1.valid) moves.add(a1.position() - a0.position());
+  }
+  double lo = moves.lo(), hi = moves.hi();
+  if (hi >= lo) {
+    if (std::isfinite(span)) {
+      lo /= span;
+      hi /= span;
+    } else {  // x / inf is 0 or NaN: every quotient in order
+      lo = std::numeric_limits<double>::infinity();
+      hi = -lo;
+      for (int32_t t = 0; t + gap < n; ++t) {
+        const AgentState& a0 = agent.states[static_cast<size_t>(t)];
+        const AgentState& a1 = agent.states[static_cast<size_t>(t + gap)];
+        if (!a0.valid || !a1.valid) continue;
+        const double v = distance(a1.position(), a0.position()) / span;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+    }
   }
   f.stop_speed_range_mps = hi >= lo ? hi - lo : f.max_speed_mps - f.min_speed_mps;
   if (lanes) {

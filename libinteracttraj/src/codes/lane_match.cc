@@ -52,19 +52,22 @@ std::vector<Vec2> coarsen(const std::vector<Vec2>& pts) {
   // distance(pts[i], last kept) >= kCoarseSpacingM, decided on the squared distance unless it is
   // within rounding of the spacing squared (then exactly as distance() computes it).
   const double m2 = kCoarseSpacingM * kCoarseSpacingM, above = m2 * (1 + 1e-9), below = m2 * (1 - 1e-9);
-  std::vector<Vec2> out(pts.size());
-  size_t m = 0;
-  Vec2 last = pts.front();
-  out[m++] = last;
-  for (size_t i = 1; i + 1 < pts.size(); ++i) {
-    const double d2 = (pts[i] - last).squared_norm();
-    if (d2 > above || (d2 >= below && distance(pts[i], last) >= kCoarseSpacingM)) {
-      last = pts[i];
-      out[m++] = last;
+  std::vector<Vec2> out;
+  out.reserve(pts.size());
+  out.push_back(pts.front());
+  double lx = pts.front().x, ly = pts.front().y;
+  const size_t end = pts.size() - 1;
+  for (size_t i = 1; i < end; ++i) {
+    const double dx = pts[i].x - lx, dy = pts[i].y - ly;
+    const double d2 = dx * dx + dy * dy;  // (pts[i] - last).squared_norm()
+    if (!(d2 >= below)) continue;         // most points: closer than the spacing
+    if (d2 > above || distance(pts[i], {lx, ly}) >= kCoarseSpacingM) {
+      lx = pts[i].x;
+      ly = pts[i].y;
+      out.push_back(pts[i]);
     }
   }
-  out[m++] = pts.back();
-  out.resize(m);
+  out.push_back(pts.back());
   return out;
 }
 
@@ -476,8 +479,11 @@ void LaneIndex::find_junction_lanes() const {
           const int k1e = std::min(seg_begin[i1 + 1], k1 + kCrossingChunk);
           const int k2 = seg_begin[i2] + (c2 - chunk_begin[i2]) * kCrossingChunk;
           const int k2e = std::min(seg_begin[i2 + 1], k2 + kCrossingChunk);
+          const geometry::Bounds& b2 = chunk_box[static_cast<size_t>(c2)];
           for (int u = k1; u < k1e; ++u) {
-            for (int v = k2; v < k2e; ++v) test(i1, segs[static_cast<size_t>(u)], i2, segs[static_cast<size_t>(v)]);
+            const Seg& s1 = segs[static_cast<size_t>(u)];
+            if (!overlap(s1.box, b2)) continue;  // then it overlaps none of the chunk's segments either
+            for (int v = k2; v < k2e; ++v) test(i1, s1, i2, segs[static_cast<size_t>(v)]);
           }
         }
       }

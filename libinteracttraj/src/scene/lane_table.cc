@@ -1,6 +1,7 @@
 #include "interacttraj/scene/lane_table.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "interacttraj/geometry/polyline.h"
 
@@ -9,19 +10,8 @@ namespace itraj::scene {
 LaneTable::LaneTable(const Map& map) : map_(&map) {
   const size_t n = map.lanes.size();
   by_id_.reserve(n);
-  bool repeated = false;
-  for (size_t i = 0; i < n; ++i) repeated |= !by_id_.emplace(map.lanes[i].id, static_cast<int>(i)).second;
-  if (repeated) {
-    next_same_id_.assign(n, -1);
-    std::unordered_map<int64_t, int> last;
-    for (size_t i = 0; i < n; ++i) {
-      const auto [it, first] = last.emplace(map.lanes[i].id, static_cast<int>(i));
-      if (!first) {
-        next_same_id_[static_cast<size_t>(it->second)] = static_cast<int>(i);
-        it->second = static_cast<int>(i);
-      }
-    }
-  }
+  for (size_t i = 0; i < n; ++i) by_id_.emplace_back(map.lanes[i].id, static_cast<int>(i));
+  std::sort(by_id_.begin(), by_id_.end());
   // The chunk boxes, and each lane's box as their union (the same box as adding every point:
   // min and max are exact).
   boxes_.resize(n);
@@ -29,14 +19,23 @@ LaneTable::LaneTable(const Map& map) : map_(&map) {
   size_t points = 0;
   for (const Lane& l : map.lanes) points += l.centerline.size();
   chunk_boxes_.reserve(points / kChunkSegments + n);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < n; ++i) {
     chunk_begin_[i] = static_cast<int>(chunk_boxes_.size());
     const auto& cl = map.lanes[i].centerline;
     geometry::Bounds lane_box;
     for (size_t k0 = 0; k0 + 1 < cl.size(); k0 += kChunkSegments) {
-      geometry::Bounds b;
+      // Bounds::add of points k0 .. k1, on locals.
+      double x0 = kInf, y0 = kInf, x1 = -kInf, y1 = -kInf;
       const size_t k1 = std::min(cl.size() - 1, k0 + kChunkSegments);
-      for (size_t k = k0; k <= k1; ++k) b.add(cl[k]);
+      for (size_t k = k0; k <= k1; ++k) {
+        const double x = cl[k].x, y = cl[k].y;
+        x0 = std::min(x0, x);
+        y0 = std::min(y0, y);
+        x1 = std::max(x1, x);
+        y1 = std::max(y1, y);
+      }
+      const geometry::Bounds b{x0, y0, x1, y1};
       chunk_boxes_.push_back(b);
       lane_box.add(b);
     }
@@ -49,8 +48,14 @@ LaneTable::LaneTable(const Map& map) : map_(&map) {
 }
 
 int LaneTable::index_of(int64_t id) const {
-  const auto it = by_id_.find(id);
-  return it == by_id_.end() ? -1 : it->second;
+  const auto it = std::lower_bound(by_id_.begin(), by_id_.end(), std::pair<int64_t, int>{id, -1});
+  return it != by_id_.end() && it->first == id ? it->second : -1;
+}
+
+int LaneTable::next_with_same_id(int i) const {
+  const std::pair<int64_t, int> key{lane(i).id, i};
+  const auto it = std::lower_bound(by_id_.begin(), by_id_.end(), key);
+  return it + 1 != by_id_.end() && (it + 1)->first == key.first ? (it + 1)->second : -1;
 }
 
 void LaneTable::fill_arc(int i) const {

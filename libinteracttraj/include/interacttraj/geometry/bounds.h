@@ -32,10 +32,14 @@ struct Bounds {
   [[nodiscard]] bool near(const Bounds& b, double m) const {
     return x0 - m <= b.x1 && b.x0 - m <= x1 && y0 - m <= b.y1 && b.y0 - m <= y1;
   }
-  /// Distance from p to the bounds (0 inside): std::hypot of the two axis gaps.
+  /// Distance from p to the bounds (0 inside): std::hypot of the two axis gaps. With a gap of 0
+  /// (p level with the bounds on one axis, or inside) hypot is the other gap's magnitude (C
+  /// Annex F: hypot(x, +-0) = |x|), given without the call.
   [[nodiscard]] double distance_to(Vec2 p) const {
     const double dx = std::max({x0 - p.x, 0.0, p.x - x1});
     const double dy = std::max({y0 - p.y, 0.0, p.y - y1});
+    if (dx == 0) return std::fabs(dy);
+    if (dy == 0) return std::fabs(dx);
     return std::hypot(dx, dy);
   }
   /// Squared distance from p to the bounds (dx * dx + dy * dy; its square root may differ from

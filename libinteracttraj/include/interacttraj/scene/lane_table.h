@@ -5,7 +5,7 @@
 #pragma once
 
 #include <cstdint>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "interacttraj/geometry/bounds.h"
@@ -39,9 +39,7 @@ class LaneTable {
   /// The first lane with the id; -1 when no lane has it.
   [[nodiscard]] int index_of(int64_t id) const;
   /// The next lane after i with lane i's id (a map with duplicate ids); -1 when there is none.
-  [[nodiscard]] int next_with_same_id(int i) const {
-    return next_same_id_.empty() ? -1 : next_same_id_[static_cast<size_t>(i)];
-  }
+  [[nodiscard]] int next_with_same_id(int i) const;
 
   /// The bounding box of lane i's centreline (empty for no points).
   [[nodiscard]] const geometry::Bounds& box(int i) const { return boxes_[static_cast<size_t>(i)]; }
@@ -79,10 +77,9 @@ class LaneTable {
   void fill_headings(int i) const;
 
   const Map* map_;
-  std::unordered_map<int64_t, int> by_id_;  // the first lane with each id
-  std::vector<int> next_same_id_;           // [lanes] when some id repeats; empty otherwise
-  std::vector<geometry::Bounds> boxes_;     // [lanes]
-  std::vector<int> chunk_begin_;            // [lanes + 1] into chunk_boxes_
+  std::vector<std::pair<int64_t, int>> by_id_;  // [lanes] (id, lane), sorted: an id's lanes in map order
+  std::vector<geometry::Bounds> boxes_;         // [lanes]
+  std::vector<int> chunk_begin_;                // [lanes + 1] into chunk_boxes_
   std::vector<geometry::Bounds> chunk_boxes_;
   mutable std::vector<uint8_t> known_;  // [lanes] kArc | kHeadings once computed
   mutable std::vector<std::vector<double>> arcs_, headings_;
