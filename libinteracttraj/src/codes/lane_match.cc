@@ -47,6 +47,15 @@ constexpr double kCrossingCellM = 8.0;
 /// coarse line is within 3^2 / (8 * 10) = 0.11 m of the original.
 constexpr double kCoarseSpacingM = 3.0;
 
+// The first i in [from, end) with (p[i] - l).squared_norm() >= m2 (end when there is none).
+inline size_t first_at_least(const Vec2* p, size_t from, size_t end, Vec2 l, double m2) {
+  for (size_t i = from; i < end; ++i) {
+    const double dx = p[i].x - l.x, dy = p[i].y - l.y;
+    if (dx * dx + dy * dy >= m2) return i;
+  }
+  return end;
+}
+
 std::vector<Vec2> coarsen(const std::vector<Vec2>& pts) {
   if (pts.size() <= 2) return pts;
   // distance(pts[i], last kept) >= kCoarseSpacingM, decided on the squared distance unless it is
@@ -55,16 +64,14 @@ std::vector<Vec2> coarsen(const std::vector<Vec2>& pts) {
   std::vector<Vec2> out;
   out.reserve(pts.size());
   out.push_back(pts.front());
-  double lx = pts.front().x, ly = pts.front().y;
+  const Vec2* p = pts.data();
   const size_t end = pts.size() - 1;
-  for (size_t i = 1; i < end; ++i) {
-    const double dx = pts[i].x - lx, dy = pts[i].y - ly;
-    const double d2 = dx * dx + dy * dy;  // (pts[i] - last).squared_norm()
-    if (!(d2 >= below)) continue;         // most points: closer than the spacing
-    if (d2 > above || distance(pts[i], {lx, ly}) >= kCoarseSpacingM) {
-      lx = pts[i].x;
-      ly = pts[i].y;
-      out.push_back(pts[i]);
+  Vec2 last = p[0];
+  // Points closer than `below` (most) are dropped without a decision.
+  for (size_t i = first_at_least(p, 1, end, last, below); i < end; i = first_at_least(p, i + 1, end, last, below)) {
+    if ((p[i] - last).squared_norm() > above || distance(p[i], last) >= kCoarseSpacingM) {
+      last = p[i];
+      out.push_back(last);
     }
   }
   out.push_back(pts.back());
@@ -409,16 +416,24 @@ void LaneIndex::find_junction_lanes() const {
     seg_begin[i] = static_cast<int>(segs.size());
     chunk_begin[i] = static_cast<int>(chunk_box.size());
     const auto& cl = coarse(static_cast<int>(i));
+    int in_chunk = 0;  // segments of the lane's last chunk
     for (size_t k = 0; k + 1 < cl.size(); ++k) {
-      if (cl[k] == cl[k + 1]) continue;
-      Seg g{cl[k], cl[k + 1], {}};
-      g.box.add(g.a);
-      g.box.add(g.b);
-      if ((segs.size() - static_cast<size_t>(seg_begin[i])) % kCrossingChunk == 0) chunk_box.emplace_back();
-      chunk_box.back().add(g.box);
-      lane_box[i].add(g.box);
+      const Vec2 a = cl[k], b = cl[k + 1];
+      if (a == b) continue;
+      // The box Bounds::add gives a, then b.
+      const Seg g{a, b, {std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)}};
+      if (in_chunk == kCrossingChunk || in_chunk == 0) {
+        chunk_box.push_back(g.box);
+        in_chunk = 1;
+      } else {
+        chunk_box.back().add(g.box);
+        ++in_chunk;
+      }
       segs.push_back(g);
     }
+    // The union of the chunk boxes: the box of every segment's, added in order (min and max
+    // keep the first of equal values either way).
+    for (size_t c = static_cast<size_t>(chunk_begin[i]); c < chunk_box.size(); ++c) lane_box[i].add(chunk_box[c]);
   }
   seg_begin[n] = static_cast<int>(segs.size());
   chunk_begin[n] = static_cast<int>(chunk_box.size());
