@@ -127,7 +127,9 @@ int region_of(double bearing_rad, int num_regions) {
   ITRAJ_ASSERT(num_regions >= 1);
   const double w = 2.0 * kPi / num_regions;
   // a: counter-clockwise angle from the lower (clockwise) edge of the front sector, in [0, 2 pi).
-  double a = std::fmod(bearing_rad + 0.5 * w + kBoundaryToleranceRad, 2.0 * kPi);
+  // fmod returns an x with |x| < 2 pi unchanged (most bearings): it is called for the others.
+  double a = bearing_rad + 0.5 * w + kBoundaryToleranceRad;
+  if (!(a > -2.0 * kPi && a < 2.0 * kPi)) a = std::fmod(a, 2.0 * kPi);
   if (a < 0) a += 2.0 * kPi;
   int j = static_cast<int>(std::floor(a / w));  // sectors counted counter-clockwise
   if (j >= num_regions) j = num_regions - 1;
@@ -136,7 +138,11 @@ int region_of(double bearing_rad, int num_regions) {
 }
 
 int region_of_offset(geometry::Vec2 offset, double ego_heading_rad, int num_regions) {
-  if (offset.norm() < kCoincidentM) return 0;
+  // offset.norm() < kCoincidentM, decided on the squared norm unless it is within rounding of
+  // the bound squared (then with the norm); a squared norm that underflowed is below it either way.
+  const double q = offset.squared_norm(), q0 = kCoincidentM * kCoincidentM;
+  if (q < q0 * (1 - 1e-9)) return 0;
+  if (!(q > q0 * (1 + 1e-9)) && offset.norm() < kCoincidentM) return 0;
   return region_of(std::atan2(offset.y, offset.x) - ego_heading_rad, num_regions);
 }
 

@@ -1,11 +1,44 @@
 #include "interacttraj/scene/lane_table.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "interacttraj/geometry/polyline.h"
 
 namespace itraj::scene {
+
+namespace {
+
+// The bounds of the points first .. last (inclusive) as Bounds::add gives them (x0 = std::min(x0,
+// x), that is x < x0 ? x : x0, and so on). With SSE2 both coordinates at once: _mm_min_pd(a, b) is
+// a < b ? a : b in each lane and _mm_max_pd(a, b) is a > b ? a : b, the same choices.
+geometry::Bounds bounds_of(const geometry::Vec2* first, const geometry::Vec2* last) {
+#if defined(__SSE2__)
+  static_assert(sizeof(geometry::Vec2) == 2 * sizeof(double) && offsetof(geometry::Vec2, y) == sizeof(double),
+                "a Vec2 is loaded as two adjacent doubles");
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  __m128d lo = _mm_set1_pd(kInf), hi = _mm_set1_pd(-kInf);
+  for (const geometry::Vec2* p = first; p <= last; ++p) {
+    const __m128d v = _mm_loadu_pd(&p->x);  // (x, y)
+    lo = _mm_min_pd(v, lo);
+    hi = _mm_max_pd(v, hi);
+  }
+  double l[2], h[2];
+  _mm_storeu_pd(l, lo);
+  _mm_storeu_pd(h, hi);
+  return {l[0], l[1], h[0], h[1]};
+#else
+  geometry::Bounds b;
+  for (const geometry::Vec2* p = first; p <= last; ++p) b.add(*p);
+  return b;
+#endif
+}
+
+}  // namespace
 
 LaneTable::LaneTable(const Map& map) : map_(&map) {
   const size_t n = map.lanes.size();
@@ -19,23 +52,13 @@ LaneTable::LaneTable(const Map& map) : map_(&map) {
   size_t points = 0;
   for (const Lane& l : map.lanes) points += l.centerline.size();
   chunk_boxes_.reserve(points / kChunkSegments + n);
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < n; ++i) {
     chunk_begin_[i] = static_cast<int>(chunk_boxes_.size());
     const auto& cl = map.lanes[i].centerline;
     geometry::Bounds lane_box;
     for (size_t k0 = 0; k0 + 1 < cl.size(); k0 += kChunkSegments) {
-      // Bounds::add of points k0 .. k1, on locals.
-      double x0 = kInf, y0 = kInf, x1 = -kInf, y1 = -kInf;
       const size_t k1 = std::min(cl.size() - 1, k0 + kChunkSegments);
-      for (size_t k = k0; k <= k1; ++k) {
-        const double x = cl[k].x, y = cl[k].y;
-        x0 = std::min(x0, x);
-        y0 = std::min(y0, y);
-        x1 = std::max(x1, x);
-        y1 = std::max(y1, y);
-      }
-      const geometry::Bounds b{x0, y0, x1, y1};
+      const geometry::Bounds b = bounds_of(&cl[k0], &cl[k1]);
       chunk_boxes_.push_back(b);
       lane_box.add(b);
     }
