@@ -1,27 +1,50 @@
 #include "interacttraj/scene/lane_table.h"
 
 #include <algorithm>
+#include <cstddef>
+#include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "interacttraj/geometry/polyline.h"
 
 namespace itraj::scene {
 
+namespace {
+
+// The bounds of the points first .. last (inclusive) as Bounds::add gives them (x0 = std::min(x0,
+// x), that is x < x0 ? x : x0, and so on). With SSE2 both coordinates at once: _mm_min_pd(a, b) is
+// a < b ? a : b in each lane and _mm_max_pd(a, b) is a > b ? a : b, the same choices.
+geometry::Bounds bounds_of(const geometry::Vec2* first, const geometry::Vec2* last) {
+#if defined(__SSE2__)
+  static_assert(sizeof(geometry::Vec2) == 2 * sizeof(double) && offsetof(geometry::Vec2, y) == sizeof(double),
+                "a Vec2 is loaded as two adjacent doubles");
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  __m128d lo = _mm_set1_pd(kInf), hi = _mm_set1_pd(-kInf);
+  for (const geometry::Vec2* p = first; p <= last; ++p) {
+    const __m128d v = _mm_loadu_pd(&p->x);  // (x, y)
+    lo = _mm_min_pd(v, lo);
+    hi = _mm_max_pd(v, hi);
+  }
+  double l[2], h[2];
+  _mm_storeu_pd(l, lo);
+  _mm_storeu_pd(h, hi);
+  return {l[0], l[1], h[0], h[1]};
+#else
+  geometry::Bounds b;
+  for (const geometry::Vec2* p = first; p <= last; ++p) b.add(*p);
+  return b;
+#endif
+}
+
+}  // namespace
+
 LaneTable::LaneTable(const Map& map) : map_(&map) {
   const size_t n = map.lanes.size();
   by_id_.reserve(n);
-  bool repeated = false;
-  for (size_t i = 0; i < n; ++i) repeated |= !by_id_.emplace(map.lanes[i].id, static_cast<int>(i)).second;
-  if (repeated) {
-    next_same_id_.assign(n, -1);
-    std::unordered_map<int64_t, int> last;
-    for (size_t i = 0; i < n; ++i) {
-      const auto [it, first] = last.emplace(map.lanes[i].id, static_cast<int>(i));
-      if (!first) {
-        next_same_id_[static_cast<size_t>(it->second)] = static_cast<int>(i);
-        it->second = static_cast<int>(i);
-      }
-    }
-  }
+  for (size_t i = 0; i < n; ++i) by_id_.emplace_back(map.lanes[i].id, static_cast<int>(i));
+  std::sort(by_id_.begin(), by_id_.end());
   // The chunk boxes, and each lane's box as their union (the same box as adding every point:
   // min and max are exact).
   boxes_.resize(n);
@@ -34,9 +57,8 @@ LaneTable::LaneTable(const Map& map) : map_(&map) {
     const auto& cl = map.lanes[i].centerline;
     geometry::Bounds lane_box;
     for (size_t k0 = 0; k0 + 1 < cl.size(); k0 += kChunkSegments) {
-      geometry::Bounds b;
       const size_t k1 = std::min(cl.size() - 1, k0 + kChunkSegments);
-      for (size_t k = k0; k <= k1; ++k) b.add(cl[k]);
+      const geometry::Bounds b = bounds_of(&cl[k0], &cl[k1]);
       chunk_boxes_.push_back(b);
       lane_box.add(b);
     }
@@ -49,8 +71,14 @@ LaneTable::LaneTable(const Map& map) : map_(&map) {
 }
 
 int LaneTable::index_of(int64_t id) const {
-  const auto it = by_id_.find(id);
-  return it == by_id_.end() ? -1 : it->second;
+  const auto it = std::lower_bound(by_id_.begin(), by_id_.end(), std::pair<int64_t, int>{id, -1});
+  return it != by_id_.end() && it->first == id ? it->second : -1;
+}
+
+int LaneTable::next_with_same_id(int i) const {
+  const std::pair<int64_t, int> key{lane(i).id, i};
+  const auto it = std::lower_bound(by_id_.begin(), by_id_.end(), key);
+  return it + 1 != by_id_.end() && (it + 1)->first == key.first ? (it + 1)->second : -1;
 }
 
 void LaneTable::fill_arc(int i) const {
