@@ -292,3 +292,51 @@ TEST(Phrasings, StandingQueuesAndVehiclesAtTheJunction) {
        {R"({"ego": {"type": 1, "initial_speed_bin": 4}})", R"({"exists": {"type": 0}})"}},
   });
 }
+
+// The kinds of description blind set 6 showed missing (issue 14, sixth round); sentences of their own.
+TEST(Phrasings, LaneCountsOfCarriagewaysAndLanesNamedByOne) {
+  expect_all({
+      // A carriageway is one direction's half of the road.
+      {"The host vehicle drives in the right lane of a 3-lane carriageway.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 1}})"}},
+      {"A dual carriageway with two lanes our way; we are in the left one.",
+       {R"({"map": {"same_direction_lanes": 2, "ego_lane_from_right": 2}})"}},
+      // "one" after lanes were named is a lane, not a vehicle.
+      {"Four lanes heading our way; we're in the second one from the left.",
+       {R"({"num_vehicles": 1})", R"({"map": {"same_direction_lanes": 4, "ego_lane_from_right": 3}})"}},
+      {"The road has three lanes in our direction and we use the middle one.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 2}})"}},
+      // "N more lanes to its left": that many beside the lane named.
+      {"The SUT is in the rightmost lane with two more lanes to its left.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 1}})"}},
+      // A bare "two lanes" whose left and right lanes both carry our traffic.
+      {"Two lanes, nothing else around, we drive at 50 km/h in the right one.",
+       {R"({"map": {"same_direction_lanes": 2, "ego_lane_from_right": 1}})"}},
+      {"A van sits at 15 m/s in the left lane of a two-lane road and the AV, at 10 m/s, is in the right lane.",
+       {R"({"map": {"same_direction_lanes": 2}})"}},
+  });
+}
+
+TEST(Phrasings, CountsSharedOutExactAndTheEgoAmongThem) {
+  expect_all({
+      // The parts after a comma or a colon that add up to the group are the group's vehicles.
+      {"Two trucks follow us, one right behind and one further back.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 3}}})"}},
+      {"Four cars wait ahead of us: two in our lane and two in the right lane.", {R"({"num_vehicles": 5})"}},
+      {"Three vans are parked on the right, one ahead of us and two behind.",
+       {R"({"num_vehicles": 4})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": [2, 3]}}})"}},
+      {"We see two cars, one on each side.", {R"({"num_vehicles": 3})"}},
+      // Parts that do not add up to the group are more vehicles.
+      {"Four cars ahead of us and two behind.", {R"({"num_vehicles": 7})"}},
+      // "exactly", a speaker before the count, "at least" after a vague count.
+      {"We want exactly three vehicles: us, a bus ahead and a van behind.", {R"({"num_vehicles": 3})"}},
+      {"A group of cars, at least five, pass us in the opposite direction.",
+       {R"({"count": {"min": 5, "where": {"direction": 1}}})"}},
+      {"A line of cars, at least three, waits ahead of us.", {R"({"num_vehicles": 4})"}},
+      // The ego among a group named before it, and the SUT as the ego.
+      {"Four cars stopped at the lights, the host vehicle among them.",
+       {R"({"num_vehicles": 4})", R"({"ego": {"type": 0}})"}},
+      {"Two cars ahead of the SUT and one behind it, nothing else around.",
+       {R"({"num_vehicles": 4})", R"({"exists": {"start_region": 3}})"}},
+  });
+}

@@ -606,6 +606,7 @@ bool is_filler(const std::string& w) {
                                                     "spawn",       "put",
                                                     "place",       "present",
                                                     "roughly",     "approximately",
+                                                    "exactly",     "precisely",
                                                     "former",      "latter"};
   return k.count(w) > 0;
 }

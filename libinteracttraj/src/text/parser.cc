@@ -286,6 +286,7 @@ class Attacher {
   std::vector<Clause>& clauses_;
   std::vector<int> last_mention_;  // entities of the last mention
   std::vector<int> last_group_;    // the last plural mention
+  std::vector<int> share_pool_;    // the members of a group not yet given to its parts ("two ... and two ...")
   std::vector<int> recency_;       // entity indices, most recent last
   int next_group_ = 0;
   bool ego_candidate_open_ = false;
@@ -358,6 +359,21 @@ class Attacher {
                            bool as_object, bool have_mode) {
     std::vector<int> out;
     auto note = [&](const std::string& s) { d_.notes.push_back(s); };
+    // "Four cars wait ahead of us: two in our lane and two in the left lane": the parts of the group.
+    if (m.share) {
+      if (share_pool_.empty()) {
+        share_pool_ = last_group_;
+        share_pool_.erase(std::remove(share_pool_.begin(), share_pool_.end(), kEgo), share_pool_.end());
+        if (static_cast<int>(share_pool_.size()) != m.share_of) share_pool_.clear();
+      }
+      if (static_cast<int>(share_pool_.size()) >= m.count) {
+        out.assign(share_pool_.begin(), share_pool_.begin() + m.count);
+        share_pool_.erase(share_pool_.begin(), share_pool_.begin() + m.count);
+        note(format("'%s' read as %d of the vehicles named before it", m.phrase.c_str(), m.count));
+        return out;
+      }
+      share_pool_.clear();
+    }
     switch (m.pron) {
       case Pron::kEgo:
         out = {kEgo};
@@ -1264,6 +1280,20 @@ bool ego_changes_lanes(const Description& d) {
   const Maneuver m = d.entities[kEgo].maneuver;
   return m == Maneuver::kChangeLeft || m == Maneuver::kChangeRight || m == Maneuver::kChangeAny;
 }
+// Whether the text needs two lanes in the ego's direction: the ego changes lanes, is in "the left /
+// right lane", or another vehicle going our way is in a lane beside the ego's ("a lorry in the left
+// lane ... we overtake it in the right lane").
+bool needs_two_same_lanes(const Description& d) {
+  if (ego_changes_lanes(d) || d.map.ego_lane_side_stated) return true;
+  for (size_t i = 1; i < d.entities.size(); ++i) {
+    const Entity& e = d.entities[i];
+    if (e.opposite_lane || e.heading == Heading::kOpposite || e.heading == Heading::kCrossing ||
+        e.heading == Heading::kCrossFromLeft || e.heading == Heading::kCrossFromRight)
+      continue;
+    if (e.lane_offset && *e.lane_offset != 0) return true;
+  }
+  return false;
+}
 }  // namespace
 
 Description parse_description(const std::string& text) {
@@ -1277,7 +1307,7 @@ Description parse_description(const std::string& text) {
   for (const Token& t : stoks) {
     possessive_ego = possessive_ego || t.lemma == "our" || t.lemma == "my" || t.lemma == "ours" || t.lemma == "mine";
     // "into the ego's lane" read by a phrase rule: the ego is named all the same.
-    possessive_ego = possessive_ego || t.lemma == "ego" || t.lemma == "av";
+    possessive_ego = possessive_ego || t.lemma == "ego" || t.lemma == "av" || t.lemma == "sut";
   }
   Attacher attacher(d, clauses, possessive_ego);
   attacher.run();
@@ -1323,7 +1353,7 @@ Description parse_description(const std::string& text) {
       d.notes.push_back(
           format("'%d-lane motorway' read as %d lanes in the ego's direction (a carriageway's lanes)", n, n));
     } else if (n % 2 == 0 && !(m.ego_lane && *m.ego_lane > n / 2) && !m.opposite_lanes &&
-               !(n / 2 == 1 && ego_changes_lanes(d))) {
+               !(n / 2 == 1 && needs_two_same_lanes(d))) {
       m.same_lanes = n / 2;
       m.opposite_lanes = n / 2;
       d.notes.push_back(format("'%d-lane road' read as %d lane(s) in each direction", n, n / 2));

@@ -642,6 +642,18 @@ void Scanner::build_rules() {
     e.ival = side_of(T, m);
     s.emit(e);
   });
+  // "five lanes heading our way; we're in the middle one", "the second one from the left": "one" is a lane
+  // when the text has named lanes before it.
+  auto lanes_named_before = [&T](size_t b) {
+    for (size_t k = 0; k < b; ++k)
+      if (T[k].lemma == "lane") return true;
+    return false;
+  };
+  add("in|on|from|occupy|use|take @det? leftmost|rightmost|middle|center|central|inner|outer one",
+      [&T, lane_word, lanes_named_before](Scanner& s, const Match& m) {
+        if (!lanes_named_before(m.begin)) return;
+        lane_word(s, m);
+      });
   add("in|on|from @det? left|right one", [&T](Scanner& s, const Match& m) {  // "two lanes ... we're in the left one"
     Event e = s.ev(Ev::kLane, m);
     e.mode = kLaneOffset;
@@ -676,6 +688,11 @@ void Scanner::build_rules() {
   add("in|on|occupy|use|take @det? first|second|third|fourth|fifth|sixth|1st|2nd|3rd|4th|5th|6th lane "
       "counting|counted|numbered|from? from? @det? left|right?",
       ordinal_lane);
+  add("in|on|occupy|use|take @det? first|second|third|fourth|fifth|sixth|1st|2nd|3rd|4th|5th|6th one "
+      "counting|counted|numbered|from? from? @det? left|right",
+      [ordinal_lane, lanes_named_before](Scanner& s, const Match& m) {
+        if (lanes_named_before(m.begin)) ordinal_lane(s, m);
+      });
 
   // -- Heading --
   add("oncoming|opposing", heading(Heading::kOpposite));
@@ -916,8 +933,13 @@ void Scanner::build_rules() {
       return x == "direction" || x == "way" || x == "side" || x == "street" || x == "road" || x == "traffic" ||
              x == "carriageway";
     };
+    // "two lanes our way", "three lanes the other way": the direction with no preposition.
+    const bool bare_way =
+        (w(q) == "our" || w(q) == "my" || w(q) == "the" || w(q) == "this" || w(q) == "its") &&
+        (w(q + 1) == "way" || w(q + 1) == "direction" || w(q + 2) == "way" || w(q + 2) == "direction");
     if (w(q) == "in" || w(q) == "on" || w(q) == "for" || w(q) == "per" || w(q) == "each" || w(q) == "go" ||
-        w(q) == "head" || w(q) == "travel" || w(q) == "move" || w(q) == "run" || w(q) == "flow" || w(q) == "of") {
+        w(q) == "head" || w(q) == "travel" || w(q) == "move" || w(q) == "run" || w(q) == "flow" || w(q) == "of" ||
+        bare_way) {
       std::vector<size_t> span;
       while (q < T.size() && q < k + 6 && T[q].kind == TokenKind::kWord && !T[q].used) {
         span.push_back(q);
@@ -946,6 +968,22 @@ void Scanner::build_rules() {
         e.mode = mode;
         for (size_t z : span) T[z].used = true;
         s.extra_end = span.back() + 1;
+      }
+    }
+    // "a 2-lane carriageway": a carriageway is one direction's half of the road.
+    if (e.mode == kLanesPlain && w(k) == "carriageway" && n.kind == TokenKind::kNumber) e.mode = kLanesSame;
+    // "the leftmost lane, two more lanes to its right": the lanes beside one lane of the ego's direction.
+    if (e.mode == kLanesPlain && n.kind == TokenKind::kNumber && m.end - m.begin == 3) {
+      const std::string& more = T[m.begin + 1].lemma;
+      size_t r = k;
+      if (w(r) == "to" || w(r) == "on") ++r;
+      if (w(r) == "the" || w(r) == "its" || w(r) == "our" || w(r) == "my" || w(r) == "their") ++r;
+      if ((more == "more" || more == "further" || more == "additional" || more == "extra") &&
+          (w(r) == "left" || w(r) == "right") && r > k) {
+        e.mode = kLanesSame;
+        e.ival += 1;
+        for (size_t z = k; z <= r; ++z) T[z].used = true;
+        s.extra_end = r + 1;
       }
     }
     // "the cross street has two lanes (each way)": the cross street's lanes.
@@ -1175,6 +1213,29 @@ void Scanner::build_rules() {
       e.ival = 0;
     s.emit(e);
   });
+  // "Several cars, at least four, ...": the count of the mention before (a bare "at least" before a
+  // number is a word of the count: "at least five cars" is five).
+  add("at least|most", [&T](Scanner& s, const Match& m) {
+    const size_t q = m.end;
+    if (q < T.size() && T[q].kind == TokenKind::kNumber && !T[q].used && m.begin > 0 && T[m.begin - 1].text == "," &&
+        (q + 1 >= T.size() || T[q + 1].kind == TokenKind::kPunct)) {
+      T[q].used = true;
+      s.extra_end = q + 1;
+      // A count the text left vague ("several cars", "a line of cars") is the one stated here.
+      Mention* before = s.last_mention_item();
+      auto vague = [](const Event& x) { return x.kind == Ev::kUnsupported && x.word == "count"; };
+      if (before && std::any_of(before->modifiers.begin(), before->modifiers.end(), vague)) {
+        before->modifiers.erase(std::remove_if(before->modifiers.begin(), before->modifiers.end(), vague),
+                                before->modifiers.end());
+        before->count = static_cast<int>(T[q].number);
+        before->plural = before->count > 1;
+        return;
+      }
+      Event e = s.ev(Ev::kGroupCount, m);
+      e.ival = static_cast<int>(T[q].number);
+      s.emit(e);
+    }
+  });
   // "every vehicle ahead of us, four in total,": the same.
   add("# in total|all", [&T](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kGroupCount, m);
@@ -1266,7 +1327,7 @@ void Scanner::build_rules() {
     s.emit(e);
   };
   add("@shift out|over|across|back? left|right? into|in|to our|my|ours|mine lane?", into_ego_lane);
-  add("@shift out|over|across|back? left|right? into|in|to @det? ego|av 's lane", into_ego_lane);
+  add("@shift out|over|across|back? left|right? into|in|to @det? ego|av|sut 's lane", into_ego_lane);
   add("@shift out|over|across|back? left|right? into|in|to @det? host|test vehicle|car 's lane", into_ego_lane);
 
   // "drives straight past it (a parked car)": going by without an overtake; the vehicle passed is an object.

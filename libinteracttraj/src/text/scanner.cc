@@ -203,14 +203,14 @@ size_t Scanner::mention(size_t i) {
     m.pron = Pron::kEgo;
     return finish(end);
   };
-  if (w == "ego" || w == "av") {
+  if (w == "ego" || w == "av" || w == "sut") {
     size_t e = i + 1;
     if (word(e) && (word(e)->lemma == "car" || word(e)->lemma == "vehicle")) ++e;
     return ego(e);
   }
   if ((w == "the" || w == "our" || w == "my") && word(i + 1)) {
     const std::string& n1 = word(i + 1)->lemma;
-    if (n1 == "ego" || n1 == "av") {
+    if (n1 == "ego" || n1 == "av" || n1 == "sut") {
       size_t e = i + 2;
       if (word(e) && (word(e)->lemma == "car" || word(e)->lemma == "vehicle")) ++e;
       return ego(e);
@@ -588,6 +588,17 @@ size_t Scanner::mention(size_t i) {
   }
   if (elided && m.count_given && k == (m.definite || m.indefinite ? start + 2 : start + 1)) {
     m.noun = "vehicle";
+    if (share_left_ == 0) share_left_ = share_group_ = shared_group_count(start);
+    const int part = shared_part_count(start);
+    if (share_left_ >= part) {
+      m.count = part;
+      m.plural = part > 1;
+      m.share = true;
+      m.share_of = share_group_;
+      share_left_ -= part;
+    } else {
+      share_left_ = 0;
+    }
     return finish(k);
   }
   const Token* n = word(k);
@@ -704,10 +715,16 @@ size_t Scanner::mention(size_t i) {
       const std::string& l = a->lemma;
       if (l == "ours" || l == "us" || l == "me" || l == "mine" || l == "we") return 1;
       const Token* b = word(q + 1);
-      if ((l == "the" || l == "our" || l == "my") && b && (b->lemma == "ego" || b->lemma == "av")) {
+      if ((l == "the" || l == "our" || l == "my") && b &&
+          (b->lemma == "ego" || b->lemma == "av" || b->lemma == "sut")) {
         return word(q + 2) && (word(q + 2)->lemma == "car" || word(q + 2)->lemma == "vehicle") ? 3 : 2;
       }
       if (l == "ego") return word(q + 1) && (word(q + 1)->lemma == "car" || word(q + 1)->lemma == "vehicle") ? 2 : 1;
+      if (l == "sut") return 1;
+      if ((l == "the" || l == "our") && b &&
+          (b->lemma == "host" || b->lemma == "subject" || b->lemma == "test" || b->lemma == "autonomous") &&
+          word(q + 2) && (word(q + 2)->lemma == "car" || word(q + 2)->lemma == "vehicle"))
+        return 3;
       if ((l == "our" || l == "my") && b && (b->lemma == "car" || b->lemma == "vehicle")) return 2;
       if (l == "the" && b && b->lemma == "self" && word(q + 2) && word(q + 3) &&
           (word(q + 3)->lemma == "car" || word(q + 3)->lemma == "vehicle")) {
@@ -773,6 +790,87 @@ size_t Scanner::mention(size_t i) {
     }
   }
   return finish(k);
+}
+
+size_t Scanner::ego_among_group(size_t i) {
+  auto& items = clauses_.back().items;
+  if (items.empty() || items.back().type != ItemType::kMention || items.back().m.pron != Pron::kEgo ||
+      items.back().m.plural)
+    return 0;
+  auto lemma = [&](size_t k) { return k < toks_.size() && !toks_[k].used ? toks_[k].lemma : std::string(); };
+  size_t n = 0;
+  if ((lemma(i) == "among" || lemma(i) == "amongst") && (lemma(i + 1) == "them" || lemma(i + 1) == "those")) {
+    n = 2;
+  } else if (i < toks_.size() && !toks_[i].used && toks_[i].text == "included") {
+    n = 1;
+  } else if (lemma(i) == "one" && lemma(i + 1) == "of" && lemma(i + 2) == "them") {
+    n = 3;
+  } else if ((lemma(i) == "be" || lemma(i) == "being") && lemma(i + 1) == "one" && lemma(i + 2) == "of" &&
+             lemma(i + 3) == "them") {
+    n = 4;
+  }
+  if (n == 0) return 0;
+  Mention* group = nullptr;
+  for (size_t ci = clauses_.size(); ci > sentence_clause_ && !group; --ci) {
+    auto& its = clauses_[ci - 1].items;
+    for (size_t k = its.size(); k > 0 && !group; --k) {
+      Mention& m = its[k - 1].m;
+      if (its[k - 1].type == ItemType::kMention && m.pron == Pron::kNone && m.count_given && m.count >= 2 &&
+          !m.includes_ego && !m.share)
+        group = &m;
+    }
+  }
+  if (!group) return 0;
+  group->includes_ego = true;
+  items.pop_back();
+  for (size_t z = i; z < i + n; ++z) toks_[z].used = true;
+  return n;
+}
+
+int Scanner::shared_group_count(size_t q) const {
+  if (q == 0 || toks_[q - 1].kind != TokenKind::kPunct || (toks_[q - 1].text != "," && toks_[q - 1].text != ":"))
+    return 0;
+  // The last plural mention with a count in this sentence.
+  int group = 0;
+  for (size_t ci = clauses_.size(); ci > sentence_clause_ && group == 0; --ci) {
+    const auto& items = clauses_[ci - 1].items;
+    for (size_t k = items.size(); k > 0; --k) {
+      const Item& it = items[k - 1];
+      if (it.type != ItemType::kMention) continue;
+      if (it.m.share || it.m.pron != Pron::kNone) continue;
+      if (it.m.count_given && it.m.count >= 2 && !it.m.none) group = it.m.count;
+      break;
+    }
+  }
+  if (group == 0) return 0;
+  // The number words that start the parts, to the end of the sentence.
+  static const std::set<std::string> kNotVehicles = {"m",      "meter", "metre", "foot",   "yard",     "lane",
+                                                     "km",     "mph",   "kph",   "second", "s",        "time",
+                                                     "minute", "way",   "lanes", "mile",   "kilometer"};
+  int sum = 0;
+  for (size_t z = q; z < toks_.size(); ++z) {
+    const Token& t = toks_[z];
+    if (t.kind == TokenKind::kPunct && t.text != "," && t.text != ":") break;
+    if (t.kind != TokenKind::kNumber || !std::isalpha(static_cast<unsigned char>(t.text[0]))) continue;
+    const bool starts = z == q || toks_[z - 1].lemma == "and" || toks_[z - 1].text == "," ||
+                        toks_[z - 1].lemma == "with" || toks_[z - 1].lemma == "while";
+    if (!starts) continue;
+    if (z + 1 < toks_.size() && kNotVehicles.count(toks_[z + 1].lemma)) continue;
+    sum += shared_part_count(z);
+  }
+  return sum == group ? group : 0;
+}
+
+int Scanner::shared_part_count(size_t q) const {
+  int n = static_cast<int>(toks_[q].number);
+  // "one on each side": one per side.
+  for (size_t z = q + 1; z + 1 < toks_.size() && z < q + 6; ++z) {
+    if (toks_[z].kind == TokenKind::kPunct || toks_[z].lemma == "and") break;
+    if ((toks_[z].lemma == "each" || toks_[z].lemma == "either" || toks_[z].lemma == "both") &&
+        (toks_[z + 1].lemma == "side" || toks_[z + 1].text == "sides"))
+      return 2 * n;
+  }
+  return n;
 }
 
 size_t Scanner::rule(size_t i) {

@@ -100,6 +100,10 @@ struct Mention {
   bool includes_ego = false;  ///< "four cars, including ours": the ego is one of the count
   int ego_in_group = 0;       ///< "ours at the back" +1 (the others ahead), "at the front" -1
   bool none = false;          ///< "no other vehicles": no vehicle at all
+  /// "Four cars wait ahead: two in our lane and two in the left lane": a number with its noun left
+  /// out that is a part of the group named before (the parts add up to it), not more vehicles.
+  bool share = false;
+  int share_of = 0;  ///< the count of that group
   std::string noun;
   std::vector<std::string> adjectives;
   int number = 0;
@@ -177,14 +181,25 @@ class Scanner {
         } else {
           // "Three vehicles: us, a bus and a motorbike." A bare count of vehicles before a colon
           // is the scene's count, the ego included.
+          // Also after the ego as the speaker ("I need exactly two vehicles: the AV and a truck").
           auto& items = clauses_.back().items;
           size_t mentions = 0;
-          for (const Item& x : items) mentions += x.type == ItemType::kMention ? 1 : 0;
-          if (t.text == ":" && mentions == 1 && items[0].type == ItemType::kMention && items[0].m.count_given &&
-              items[0].m.count >= 2 && (items[0].m.noun == "vehicle" || items[0].m.noun == "car")) {
-            items[0].m.total_hint = true;
+          Item* count = nullptr;
+          for (Item& x : items) {
+            if (x.type != ItemType::kMention) continue;
+            if (x.m.pron == Pron::kEgo && !x.m.plural && !count) continue;
+            ++mentions;
+            if (!count) count = &x;
+          }
+          if (t.text == ":" && mentions == 1 && count->m.count_given && count->m.count >= 2 &&
+              (count->m.noun == "vehicle" || count->m.noun == "car")) {
+            count->m.total_hint = true;
           }
           new_clause(0);
+          if (t.text != ":") {
+            sentence_clause_ = clauses_.size() - 1;
+            share_left_ = 0;
+          }
         }
         ++i;
         continue;
@@ -195,6 +210,7 @@ class Scanner {
       }
       if (size_t n = mention(i)) {
         i += n;
+        i += ego_among_group(i);
         continue;
       }
       if (size_t n = rule(i)) {
@@ -238,6 +254,13 @@ class Scanner {
     return s;
   }
   const Token& tok(int i) const { return toks_[static_cast<size_t>(i)]; }
+  /// The last mention of the current clause, or nullptr.
+  Mention* last_mention_item() {
+    auto& items = clauses_.back().items;
+    for (size_t k = items.size(); k > 0; --k)
+      if (items[k - 1].type == ItemType::kMention) return &items[k - 1].m;
+    return nullptr;
+  }
   bool in_range(size_t i) const { return i < toks_.size(); }
   size_t extra_end = 0;  // a handler may consume tokens past the match (e.g. "to pass")
 
@@ -245,6 +268,16 @@ class Scanner {
   std::vector<Token> toks_;
   std::vector<Clause> clauses_;
   std::vector<Rule> rules_;
+  size_t sentence_clause_ = 0;  ///< the first clause of the current sentence
+  int share_left_ = 0;          ///< vehicles of a group still to be shared out by its parts
+  int share_group_ = 0;         ///< that group's count
+
+  /// Whether the number word at q (its noun left out, after a comma or a colon) begins parts that
+  /// share out the last group of the sentence: the number words that start its parts ("two ...
+  /// and two ...") add up to the group's count. Returns that count, or 0.
+  int shared_group_count(size_t q) const;
+  /// The vehicles of the part that starts with the number word at q ("one on each side": two).
+  int shared_part_count(size_t q) const;
 
   void push_item(ItemType type) {
     Item it;
@@ -262,6 +295,10 @@ class Scanner {
   /// A vehicle mention ("three red cars", "vehicle 2", "V3", "it", "the ego", "there is a ...").
   /// Returns the tokens consumed (0 = not a mention).
   size_t mention(size_t i);
+  /// "Four cars stopped at the lights, the host vehicle among them": after a mention of the ego at
+  /// i, "among them" / "included" / "(is) one of them" makes the ego one of the last group with a
+  /// count in the sentence (and drops the ego's own mention). Returns the tokens consumed.
+  size_t ego_among_group(size_t i);
   /// The longest phrase rule matching at i; its handler emits the events. Returns the tokens
   /// consumed (0 = none matched).
   size_t rule(size_t i);
