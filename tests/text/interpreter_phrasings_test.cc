@@ -340,3 +340,18 @@ TEST(Phrasings, CountsSharedOutExactAndTheEgoAmongThem) {
        {R"({"num_vehicles": 4})", R"({"exists": {"start_region": 3}})"}},
   });
 }
+
+TEST(Phrasings, OffRampsAndLaneNumbersWithTheirSide) {
+  expect_all({
+      // Taking an exit ramp is a lane change to its side (the right unless the text says).
+      {"The AV takes the exit ramp on the right.", {R"({"ego": {"type": 5}})"}},
+      {"We leave the motorway by the off-ramp on the left.", {R"({"ego": {"type": 4}})"}},
+      {"A truck ahead takes the offramp while we continue straight.",
+       {R"({"ego": {"type": 1}})", R"({"exists": {"type": 5, "start_region": 0}})"}},
+      // "lane 1 (the leftmost / rightmost)" says which side the numbers count from.
+      {"On a three-lane one-way road, we move from lane 1 (the rightmost) to lane 2.",
+       {R"({"ego": {"type": 4}})", R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 1}})"}},
+      {"On a one-way street with four lanes the host vehicle shifts from lane 1 (the leftmost one) to lane 2.",
+       {R"({"ego": {"type": 5}})", R"({"map": {"same_direction_lanes": 4, "ego_lane_from_right": 4}})"}},
+  });
+}

@@ -248,9 +248,12 @@ void Scanner::build_rules() {
       "left|right lane",
       change);
   // "from lane 3 to lane 2" (lanes counted from the right unless the text says from the left).
-  add("from lane # to lane #", [&T](Scanner& s, const Match& m) {
+  // "from lane 1 (the rightmost) to lane 2": the lane word says which side lane 1 is on.
+  add("from lane # @det? leftmost|rightmost? lane|one? to lane #", [&T](Scanner& s, const Match& m) {
     const int a = static_cast<int>(T[m.begin + 2].number), b = static_cast<int>(T[m.end - 1].number);
     bool from_left = false;
+    for (size_t k = m.begin + 3; k + 3 < m.end; ++k)
+      if (T[k].lemma == "leftmost" && a == 1) from_left = true;
     for (size_t k = m.end; k < std::min(T.size(), m.end + 6); ++k) {
       if (T[k].lemma == "left" && k > 0 && (T[k - 1].lemma == "the" || T[k - 1].lemma == "from")) from_left = true;
     }
@@ -263,6 +266,30 @@ void Scanner::build_rules() {
       s.emit(maneuver_event(s, m, left ? Maneuver::kChangeLeft : Maneuver::kChangeRight));
     }
   });
+  // "takes the off-ramp (on the left)", "leaves the motorway by the exit ramp": a lane change onto the
+  // ramp, to its side (the right unless the text says).
+  auto off_ramp = [&T](Scanner& s, const Match& m) {
+    int side = -1;
+    for (size_t k = m.end; k + 2 < T.size() && k < m.end + 2; ++k) {
+      if ((T[k].lemma == "on" || T[k].lemma == "to") && T[k + 1].lemma == "the" &&
+          (T[k + 2].lemma == "left" || T[k + 2].lemma == "right") && !T[k].used) {
+        side = T[k + 2].lemma == "left" ? 1 : -1;
+        for (size_t z = k; z <= k + 2; ++z) T[z].used = true;
+        s.extra_end = k + 3;
+        break;
+      }
+    }
+    for (size_t k = m.begin; k < m.end; ++k)
+      if (T[k].lemma == "left") side = 1;
+    s.emit(maneuver_event(s, m, side > 0 ? Maneuver::kChangeLeft : Maneuver::kChangeRight));
+  };
+  for (const char* ramp : {"off|exit ramp|road|lane", "offramp"}) {
+    add(std::string("take|use|enter|follow|exit|leave|head|go|move|pull|steer|drive|turn|peel by|via|onto|into|at|"
+                    "down|for|towards|toward|off|along? @det? left|right? ") +
+            ramp,
+        off_ramp);
+    add(std::string("by|via @det? left|right? ") + ramp, off_ramp);
+  }
   add("stay|keep|remain|hold|sit in @det? left|right lane", [&T](Scanner& s, const Match& m) {
     s.emit(maneuver_event(s, m, Maneuver::kStraight));
     Event e = s.ev(Ev::kLane, m);
