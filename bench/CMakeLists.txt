@@ -14,6 +14,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/bench_interpret.cmake)
 # The decoder's training step against torch::mm, the PyTorch peer and the loader (LibTorch layers only).
 if(ITRAJ_WITH_TORCH)
   itraj_add_bench(bench_train_step DEPS interacttraj::train interacttraj::io)
+  # model::batched_matmul against torch::bmm at the step's batched-product shapes.
+  itraj_add_bench(bench_batched_matmul DEPS interacttraj::model)
   target_compile_definitions(bench_train_step PRIVATE ITRAJ_BENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   # Text -> scene with the trained decoder: stage latencies and controllability (docs/results.md).
   itraj_add_bench(bench_generate DEPS interacttraj::inference interacttraj::pipeline)
