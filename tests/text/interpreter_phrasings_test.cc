@@ -355,3 +355,102 @@ TEST(Phrasings, OffRampsAndLaneNumbersWithTheirSide) {
        {R"({"ego": {"type": 5}})", R"({"map": {"same_direction_lanes": 4, "ego_lane_from_right": 4}})"}},
   });
 }
+
+// ---- Kinds still missed after the fixes after set 6 (issue 14, seventh round); sentences of their own.
+TEST(Phrasings, LaneDropsAndMergesIntoOurLane) {
+  expect_all({
+      // A lane that ends: its vehicles ("the cars in it") merge into the ego's lane from that side.
+      {"The left lane ends ahead and the two vans in it merge right into our lane.",
+       {R"({"count": {"min": 2, "where": {"type": 5}}})", R"({"ego": {"type": 1}})"}},
+      {"Lane closure: the lane on our right closes, so the three cars in it have to merge into our lane.",
+       {R"({"count": {"min": 3, "where": {"type": 4}}})"}},
+      {"Roadworks close the right lane and both lorries travelling in it squeeze into the ego's lane.",
+       {R"({"count": {"min": 2, "where": {"type": 4}}})"}},
+      {"Zipper merge: where the left lane closes, a hatchback from it slots in ahead of us.",
+       {R"({"exists": {"type": 5, "final_region": 0}})"}},
+      // Ramps: the ego merging behind a lorry, several vehicles merging at a speed.
+      {"We are on the on-ramp and merge onto the motorway behind a lorry.",
+       {R"({"ego": {"type": 4}})", R"({"exists": {"start_region": [0, 5], "final_region": 0}})"}},
+      {"Three vehicles merge onto the highway from the on-ramp, one after the other, at roughly 70 km/h.",
+       {R"({"count": {"min": 3, "where": {"type": [4, 5], "initial_speed_bin": {"min": 6, "max": 8}}}})"}},
+  });
+}
+
+TEST(Phrasings, OvertakesOfGroupsAndPassedThenCutIn) {
+  expect_all({
+      // Every vehicle of a plural object is passed (a row in the lane, the ego past the last).
+      {"The ego overtakes two slow lorries.", {R"({"count": {"min": 2, "where": {"final_region": [2, 3, 4]}}})"}},
+      {"We pass a row of four parked cars on a quiet street.",
+       {R"({"count": {"min": 4, "where": {"type": 0, "final_region": [2, 3, 4]}}})"}},
+      {"My car overtakes three stationary vans.",
+       {R"({"count": {"min": 3, "where": {"type": 0, "final_region": [2, 3, 4]}}})"}},
+      // Passed on one side, then cutting in ahead: one overtake that ends in the ego's lane.
+      {"We are overtaken on the right by a sports car, which then pulls in ahead of us.",
+       {R"({"exists": {"start_region": [1, 2, 3], "final_region": 0, "type": 4}})"}},
+      {"The test vehicle is passed by a taxi, which cuts in front of the test vehicle.",
+       {R"({"exists": {"start_region": [3, 4, 5], "final_region": 0, "type": 5}})"}},
+      // "passed by X" is the passive, not "passes by".
+      {"We get passed by a motorbike.", {R"({"ego": {"type": 1}})", R"({"exists": {"final_region": [0, 1, 5]}})"}},
+  });
+}
+
+TEST(Phrasings, TrafficNamedByItsCountAndQueuesAtARedLight) {
+  expect_all({
+      // "the oncoming traffic, three cars": one group of that traffic.
+      {"All the oncoming traffic, four vans, is waiting at the junction.",
+       {R"({"count": {"min": 4, "max": 4, "where": {"direction": 1, "type": 0}}})"}},
+      {"The oncoming traffic, two buses, drives past us.",
+       {R"({"count": {"min": 2, "max": 2, "where": {"direction": 1}}})"}},
+      {"Several trucks, at least four, are parked ahead of us.", {R"({"count": {"min": 4, "where": {"type": 0}}})"}},
+      // A red light stands the ego and the cars queued ahead of it.
+      {"There are two cars ahead of us at the red light.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 2, "max": 2, "where": {"type": 0, "start_region": 0}}})"}},
+      {"My car is fourth in line at the stop sign.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 3, "where": {"type": 0, "start_region": 0}}})"}},
+  });
+}
+
+TEST(Phrasings, SpeedWordsAndUTurns) {
+  expect_all({
+      {"The ego drives at a moderate speed behind a van.", {R"({"ego": {"initial_speed_bin": {"min": 3, "max": 5}}})"}},
+      {"A hatchback ahead of us is going at a normal pace.",
+       {R"({"exists": {"start_region": 0, "initial_speed_bin": {"min": 3, "max": 5}}})"}},
+      {"A lorry moves at walking pace ahead of us.",
+       {R"({"exists": {"initial_speed_bin": {"max": 1}, "start_region": 0}})"}},
+      {"A tractor is crawling along in front of us.",
+       {R"({"exists": {"initial_speed_bin": {"max": 2}, "start_region": 0}})"}},
+      {"We drive at motorway speed in the left lane.", {R"({"ego": {"initial_speed_bin": {"min": 6}}})"}},
+      {"A sports car goes flat out past us.", {R"({"exists": {"initial_speed_bin": {"min": 6}}})"}},
+      // A U-turn is the turn it starts with (the left unless stated), and still reported.
+      {"The ego makes a U-turn at the intersection.", {R"({"ego": {"type": 2}})"}},
+      {"A taxi ahead of us does a U-turn at the lights.", {R"({"exists": {"type": 2}})"}},
+  });
+  EXPECT_FALSE(text::interpret_offline("A taxi ahead of us does a U-turn at the lights.").not_understood.empty());
+}
+
+TEST(Phrasings, RequestsNotesAndTheEgoThatStays) {
+  expect_all({
+      // The lane change belongs to the vehicle that makes it when the ego stays in its lane.
+      {"A van in front of us moves into the right lane while we stay in our lane.",
+       {R"({"ego": {"type": 1}})", R"({"exists": {"type": 5, "start_region": 0}})"}},
+      {"On a three-lane road, a bus ahead of the ego indicates, changes to the left lane and drives on, while the "
+       "ego keeps its lane and carries on straight.",
+       {R"({"ego": {"type": 1}})", R"({"exists": {"type": 4, "start_region": 0}})"}},
+      // Terse notes.
+      {"ego 50 kph, lead truck brakes hard, van cuts in from left",
+       {R"({"ego": {"initial_speed_bin": 5}})", R"({"exists": {"start_region": 0}})", R"({"exists": {"type": 5}})"}},
+      {"ego 30 mph; car behind tailgating; bus oncoming",
+       {R"({"ego": {"initial_speed_bin": 5}})", R"({"exists": {"start_region": 3}})",
+        R"({"exists": {"direction": 1}})"}},
+      // Polite requests, "my car" and "the test vehicle" as the ego.
+      {"Could you generate a scene where a bus overtakes us on the left?",
+       {R"({"exists": {"start_region": [3, 4], "final_region": [0, 5]}})"}},
+      {"Please create a scenario in which the ego turns right at a junction.", {R"({"ego": {"type": 3}})"}},
+      {"Can you make a scene where my car follows a truck?",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0}})"}},
+      {"Would you please simulate a situation where a car crosses in front of us from the left?",
+       {R"({"exists": {"direction": 3}})"}},
+      {"The test vehicle follows a van at 40 km/h.",
+       {R"({"ego": {"initial_speed_bin": 4}})", R"({"exists": {"start_region": 0}})"}},
+  });
+}

@@ -28,7 +28,7 @@ enum class Maneuver {
   kChangeAny
 };
 enum class Trend { kUnknown, kConstant, kSlowDown, kSpeedUp, kStopping, kSuddenBrake, kStopAndGo, kFromRest };
-enum class SpeedClass { kUnknown, kSlow, kFast, kVerySlow, kHighway };
+enum class SpeedClass { kUnknown, kSlow, kFast, kVerySlow, kHighway, kModerate };
 enum class Interaction { kOvertake, kFollow, kMerge, kCutIn, kYield, kRearEnd, kCross };
 
 [[nodiscard]] const char* to_string(Rel r);

@@ -643,6 +643,9 @@ class Attacher {
         d_.map.queue_position = e.ival;
         d_.map.intersection = d_.map.intersection || e.mode == 1;
         return;
+      case Ev::kLaneDrop:
+        d_.map.ramp_side = e.ival;
+        return;
       case Ev::kRampSide:
         d_.map.ramp_side = e.ival;
         for (int t : targets) ents(t).ramp_side = e.ival;
@@ -911,7 +914,8 @@ class Attacher {
             im.actor = t;
             im.other = obj_override >= 0 ? obj_override : obj;
             if (e.mode == 3 && obj < 0 && t != kEgo) im.other = kEgo;  // "moves into our lane"
-            if (object.size() > 1 && im.kind == Interaction::kYield) {
+            // "yields to two cars", "overtakes three parked cars": one interaction per vehicle.
+            if (object.size() > 1 && (im.kind == Interaction::kYield || im.kind == Interaction::kOvertake)) {
               for (int o : object) {
                 InteractionMention p = im;
                 p.other = o;
@@ -965,7 +969,7 @@ class Attacher {
     if (e.word == "non-vehicle") {
       d_.not_understood.push_back(e.phrase + " (not a vehicle: the codes describe vehicles only)");
     } else if (e.word == "u-turn") {
-      d_.not_understood.push_back(e.phrase + " (no trajectory type for a U-turn)");
+      d_.not_understood.push_back(e.phrase + " (no trajectory type for a U-turn: coded as the turn it starts with)");
     } else if (e.word == "reverse") {
       d_.not_understood.push_back(e.phrase + " (no trajectory type for reversing)");
     } else if (e.word == "roundabout") {

@@ -16,6 +16,7 @@ double Planner::context_speed(const Entity& e) {
   if (e.speed_class == SpeedClass::kFast) return st_.rng.uniform(15.5, 19.5);
   if (e.speed_class == SpeedClass::kVerySlow) return st_.rng.uniform(0.8, 2.2);
   if (e.speed_class == SpeedClass::kHighway) return st_.rng.uniform(17.8, 19.8);
+  if (e.speed_class == SpeedClass::kModerate) return st_.rng.uniform(8.5, 12.0);
   if (st_.text.map.jam) return st_.rng.uniform(1.5, 4.0);
   if (st_.text.map.highway) return st_.rng.uniform(16.0, 19.5);
   return st_.rng.uniform(8.0, 11.5);
@@ -547,7 +548,15 @@ bool Planner::apply_other_template(int i, const InteractionMention& im) {
       if (a != kEgo || v.dir != Direction::kParallelSame) return false;
       // The ego overtakes v: v ahead in the ego's lane, slow enough that the ego ends 6-10 m
       // ahead of it.
-      const double start = e.distance_m ? *e.distance_m : (e.close ? st_.rng.uniform(8, 11) : st_.rng.uniform(10, 18));
+      // Several vehicles overtaken ("three parked cars"): a row in that lane, 7-9 m apart, the ego
+      // passing the last one too.
+      int row = 0;
+      for (const auto& o : st_.interactions) {
+        if (&o == &im) break;
+        if (o.actor == kEgo && o.kind == Interaction::kOvertake && o.other > 0 && o.other != i) ++row;
+      }
+      double start = e.distance_m ? *e.distance_m : (e.close ? st_.rng.uniform(8, 11) : st_.rng.uniform(10, 18));
+      if (row > 0 && !e.distance_m) start = st_.rng.uniform(8, 11) + row * st_.rng.uniform(7, 9);
       const double end = st_.rng.uniform(6, 10);
       v.x = start;
       v.y = lane_y(v.lane);
@@ -565,6 +574,14 @@ bool Planner::apply_other_template(int i, const InteractionMention& im) {
         v.speeds_done = true;
       } else {
         profile(i);
+        if (row > 0 && !A.e.speed_mps) {
+          // A parked or slowing one further along the row: the ego still gets past it.
+          const double got = travelled(A.v, st_.last_sample_s);
+          const double want = start + end + travelled(v.v, st_.last_sample_s);
+          if (got < want) {
+            for (double& x : A.v) x = clip_speed(x + (want - got) / st_.last_sample_s);
+          }
+        }
       }
       return true;
     }

@@ -206,16 +206,18 @@ void Scanner::build_rules() {
   add("turn|turning to? @det? left|right", turn);
   add("take|hang @det? left|right", turn);
   add("turn", turn);
-  add("u turn|turning", [](Scanner& s, const Match& m) {
+  // A U-turn has no type of its own; Psi reads its heading change as a turn to its side (the left
+  // unless the text says), so it is that turn, and still reported as not understood.
+  auto u_turn = [&T](Scanner& s, const Match& m) {
+    s.emit(maneuver_event(s, m, side_of(T, m) < 0 ? Maneuver::kTurnRight : Maneuver::kTurnLeft));
     Event e = s.ev(Ev::kUnsupported, m);
     e.word = "u-turn";
     s.emit(e);
-  });
-  add("turn around", [](Scanner& s, const Match& m) {
-    Event e = s.ev(Ev::kUnsupported, m);
-    e.word = "u-turn";
-    s.emit(e);
-  });
+  };
+  add("u turn|turning", u_turn);
+  add("u turn|turning to|towards @det? left|right", u_turn);
+  add("left|right u turn", u_turn);
+  add("turn around", u_turn);
 
   // -- Lane changes --
   add("change|switch lane further|over|back? to|toward|towards? @det? left|right", change);
@@ -470,7 +472,14 @@ void Scanner::build_rules() {
   add("inch forward|along?", speed_class(SpeedClass::kVerySlow));
   add("barely|hardly move|moving|crawl|creep", speed_class(SpeedClass::kVerySlow));
   add("at|doing? @det? walking|snail 's? pace|speed", speed_class(SpeedClass::kVerySlow));
-  add("at|doing? @det? leisurely|gentle|relaxed|moderate|sedate pace|speed", speed_class(SpeedClass::kSlow));
+  add("at|doing? @det? leisurely|gentle|relaxed|sedate pace|speed", speed_class(SpeedClass::kSlow));
+  // "at a moderate / normal / medium / average speed": a town's ordinary speed (8.5-12 m/s).
+  add("at|doing? @det? moderate|normal|medium|average|middling|regular|ordinary|reasonable pace|speed",
+      speed_class(SpeedClass::kModerate));
+  add("at @det? crawl|snail pace?", speed_class(SpeedClass::kVerySlow));
+  add("flat out", speed_class(SpeedClass::kFast));
+  add("at? full pelt|throttle|tilt", speed_class(SpeedClass::kFast));
+  add("at @det? breakneck|top|maximum|reckless|excessive speed", speed_class(SpeedClass::kFast));
   add("at|doing? @det? highway|motorway|freeway|cruising speed|speeds", speed_class(SpeedClass::kHighway));
   add("match|matching @det? its|their|his|her|our speed|pace",
       [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kSameSpeedAs, m)); });
@@ -802,7 +811,20 @@ void Scanner::build_rules() {
   // -- Interactions --
   add("overtake|overtaking|pass|passing", interaction(Interaction::kOvertake, true));
   add("pass|go|drive|move|get|speed|filter|squeeze|weave|nip|breeze past|by",
-      interaction(Interaction::kOvertake, true));
+      [&T, interaction](Scanner& s, const Match& m) {
+        // "we are (being) passed by a van": the passive, not "passes by".
+        if (T[m.begin].lemma == "pass" && T[m.end - 1].lemma == "by" && m.begin > 0 &&
+            (T[m.begin - 1].lemma == "be" || T[m.begin - 1].lemma == "get" || T[m.begin - 1].lemma == "being") &&
+            T[m.begin].text != "pass" && T[m.begin].text != "passes" && T[m.begin].text != "passing") {
+          Event e = s.ev(Ev::kInteraction, m);
+          e.ival = static_cast<int>(Interaction::kOvertake);
+          e.wants_object = true;
+          e.passive = true;
+          s.emit(e);
+          return;
+        }
+        interaction(Interaction::kOvertake, true)(s, m);
+      });
   // "accelerates past us": an overtake that speeds up.
   add("accelerate past", [](Scanner& s, const Match& m) {
     Event t = s.ev(Ev::kTrend, m);
@@ -862,6 +884,10 @@ void Scanner::build_rules() {
     (void)T;
     (void)m;
   });
+  // "slots in ahead of us", "tucks in in front of the van", "noses into our lane".
+  add("slot|tuck|nose|dive in|into", interaction(Interaction::kMerge, true));
+  add("slot|tuck|nose|dive in ahead of", interaction(Interaction::kMerge, true));
+  add("slot|tuck|nose|dive in in? front of", interaction(Interaction::kMerge, true));
   add("merge|merging behind", [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kInteraction, m);
     e.ival = static_cast<int>(Interaction::kMerge);
@@ -879,6 +905,38 @@ void Scanner::build_rules() {
         Event h = s.ev(Ev::kMapHighway, m);
         s.emit(h);
       });
+  // A lane drop: "the left lane ends", "the lane on our right closes", "the right lane is closed
+  // ahead". Merges in the scene come from that side; "the cars in it" are in that lane. The lane is
+  // not the ego's.
+  auto lane_drop = [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kLaneDrop, m);
+    e.ival = side_of(T, m);
+    s.lane_drop_side = e.ival;
+    s.emit(e);
+  };
+  add("@det? left|right|leftmost|rightmost|left-hand|right-hand lane be? end|close|closed|drop|finish|disappear|"
+      "vanish|terminate|shut|narrow",
+      lane_drop);
+  add("@det? lane on|to @det? left|right be? end|close|closed|drop|finish|disappear|vanish|terminate|shut", lane_drop);
+  add("lane drop|closure on|in @det? left|right lane?", lane_drop);
+  add("close|shut @det? left|right|leftmost|rightmost lane", lane_drop);
+  add("close|shut|block|cone off @det? left|right|leftmost|rightmost lane", lane_drop);
+  auto place = [](Scanner& s, const Match& m) {  // words of a place that carry nothing for the codes
+    (void)s;
+    (void)m;
+  };
+  add("lane drop|closure|reduction", place);
+  add("roadworks|roadwork|construction|works zone|area|site?", place);
+  add("road works", place);
+  // "zipper merge", "zip merging" name the kind of merge; "zipper" alone ("merge zipper-style").
+  add("zipper|zip merge|merging|style|fashion?", place);
+  add("in|from @det? closing|ending|closed|dropping|disappearing lane", [](Scanner& s, const Match& m) {
+    if (s.lane_drop_side == 0) return;
+    Event e = s.ev(Ev::kLane, m);
+    e.mode = kLaneOffset;
+    e.ival = s.lane_drop_side;
+    s.emit(e);
+  });
   // On a ramp, its side not given (Event::mode 2; mode 1: a ramp on the side the text gives).
   add("down|on|along|from|in|via|of @det? on? ramp|onramp|sliproad", [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kSideFrom, m);
@@ -1073,6 +1131,16 @@ void Scanner::build_rules() {
   add("traffic light|signal", map_event(Ev::kMapIntersection, 0));
   add("stoplight|signalized", map_event(Ev::kMapIntersection, 0));
   add("red|green|yellow|amber light|signal", map_event(Ev::kMapIntersection, 0));
+  // "two cars ahead of us at the red light": a red light stands the ego (unless the text gives it an
+  // action of its own), and with it the vehicles queued in its lane.
+  add("at|before @det? red light|lights|signal", [](Scanner& s, const Match& m) {
+    s.emit(s.ev(Ev::kMapIntersection, m));
+    s.emit(s.ev(Ev::kEgoRed, m));
+  });
+  add("at|before @det? red", [](Scanner& s, const Match& m) {
+    s.emit(s.ev(Ev::kMapIntersection, m));
+    s.emit(s.ev(Ev::kEgoRed, m));
+  });
   add("stop sign", map_event(Ev::kMapIntersection, 0));
   add("traffic circle", [](Scanner& s, const Match& m) {
     s.emit(s.ev(Ev::kMapIntersection, m));
@@ -1192,6 +1260,9 @@ void Scanner::build_rules() {
   });
   // "swerves / darts / pulls in front of us": a cut-in.
   add("swerve|veer|dart|dive|nip|duck|pull|jump|barge|slip|squeeze|move|lurch in? in front of",
+      interaction(Interaction::kCutIn, true));
+  // "pulls in ahead of us", "tucks back in ahead of the van": a cut-in.
+  add("swerve|veer|dart|dive|nip|duck|pull|jump|barge|slip|squeeze|move|lurch|swing|tuck|cut back? in ahead of",
       interaction(Interaction::kCutIn, true));
   // "riding my bumper", "is on our tail", "sits on my tail": following the ego closely.
   add("ride|sit|stay|be on? @det? bumper|tail", [](Scanner& s, const Match& m) {

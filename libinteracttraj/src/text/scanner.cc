@@ -171,7 +171,61 @@ size_t Scanner::conjunction(size_t i) {
     new_clause(2);
     return 1;
   }
+  // "We are passed by a van, which then cuts in": after a comma too, when the mention before it is
+  // another vehicle (not "us" / "me").
+  if (w == "which" && i > 0 && clauses_.back().items.size() >= 2 &&
+      clauses_.back().items.back().type == ItemType::kComma) {
+    const Item& before = clauses_.back().items[clauses_.back().items.size() - 2];
+    if (before.type == ItemType::kMention && before.m.pron == Pron::kNone) {
+      toks_[i].used = true;
+      clauses_.back().items.pop_back();
+      new_clause(2);
+      // "which then pulls in": the "then" starts no clause of its own.
+      if (i + 1 < toks_.size() && toks_[i + 1].lemma == "then" && !toks_[i + 1].used) {
+        toks_[i + 1].used = true;
+        return 2;
+      }
+      return 1;
+    }
+  }
   return 0;
+}
+
+void Scanner::traffic_apposition() {
+  auto& items = clauses_.back().items;
+  if (items.size() < 3) return;
+  Item& cur = items[items.size() - 1];
+  const Item& comma = items[items.size() - 2];
+  const Item& traffic = items[items.size() - 3];
+  if (cur.type != ItemType::kMention || comma.type != ItemType::kComma || traffic.type != ItemType::kMention) return;
+  if (!cur.m.count_given || cur.m.count < 1 || traffic.m.count_given) return;
+  const std::string& tp = traffic.m.phrase;
+  if (tp.size() < 7 || tp.compare(tp.size() - 7, 7, "traffic") != 0) return;
+  for (const Event& e : traffic.m.modifiers) cur.m.modifiers.push_back(e);
+  cur.m.phrase = traffic.m.phrase + ", " + cur.m.phrase;
+  Item keep = cur;
+  items.erase(items.end() - 3, items.end());
+  items.push_back(std::move(keep));
+}
+
+size_t Scanner::lane_drop_reference(size_t i) {
+  if (lane_drop_side == 0 || i + 1 >= toks_.size() || toks_[i].used || toks_[i + 1].used) return 0;
+  const std::string& w = toks_[i].lemma;
+  if (w != "in" && w != "from") return 0;
+  size_t end = 0;
+  if (toks_[i + 1].lemma == "it") end = i + 2;
+  if ((toks_[i + 1].lemma == "that" || toks_[i + 1].lemma == "this") && i + 2 < toks_.size() &&
+      toks_[i + 2].lemma == "lane")
+    end = i + 3;
+  if (end == 0) return 0;
+  for (size_t k = i; k < end; ++k) toks_[k].used = true;
+  Event e;
+  e.kind = Ev::kLane;
+  e.mode = kLaneOffset;
+  e.ival = lane_drop_side;
+  e.phrase = phrase(i, end);
+  emit(e);
+  return end - i;
 }
 
 size_t Scanner::mention(size_t i) {

@@ -57,6 +57,7 @@ enum class Ev {
   kRampSide,
   kGroupMark,
   kGroupCount,  ///< "- four of them -": the mention before is that many vehicles
+  kLaneDrop,    ///< "the left lane ends": merges in the scene come from that side (ival)
 };
 
 // kRel event modes: where the vehicle starts (the default) or where it ends up.
@@ -208,8 +209,13 @@ class Scanner {
         i += n;
         continue;
       }
+      if (size_t n = lane_drop_reference(i)) {
+        i += n;
+        continue;
+      }
       if (size_t n = mention(i)) {
         i += n;
+        traffic_apposition();
         i += ego_among_group(i);
         continue;
       }
@@ -262,7 +268,8 @@ class Scanner {
     return nullptr;
   }
   bool in_range(size_t i) const { return i < toks_.size(); }
-  size_t extra_end = 0;  // a handler may consume tokens past the match (e.g. "to pass")
+  size_t extra_end = 0;    // a handler may consume tokens past the match (e.g. "to pass")
+  int lane_drop_side = 0;  // "the left lane ends": +1 left / -1 right; "the cars in it" are in that lane
 
  private:
   std::vector<Token> toks_;
@@ -299,6 +306,12 @@ class Scanner {
   /// i, "among them" / "included" / "(is) one of them" makes the ego one of the last group with a
   /// count in the sentence (and drops the ego's own mention). Returns the tokens consumed.
   size_t ego_among_group(size_t i);
+  /// After a lane drop ("the left lane ends"), "in it" / "in that lane" is the lane that ends: a lane
+  /// event for the mention before, not the pronoun "it". Returns the tokens consumed.
+  size_t lane_drop_reference(size_t i);
+  /// "All the oncoming traffic, three cars, ...": a counted mention right after "traffic" and a comma
+  /// is that traffic (it takes the traffic's modifiers, and the traffic is no vehicle of its own).
+  void traffic_apposition();
   /// The longest phrase rule matching at i; its handler emits the events. Returns the tokens
   /// consumed (0 = none matched).
   size_t rule(size_t i);
