@@ -384,6 +384,9 @@ TEST(Phrasings, OvertakesOfGroupsAndPassedThenCutIn) {
        {R"({"count": {"min": 4, "where": {"type": 0, "final_region": [2, 3, 4]}}})"}},
       {"My car overtakes three stationary vans.",
        {R"({"count": {"min": 3, "where": {"type": 0, "final_region": [2, 3, 4]}}})"}},
+      // Objects joined by "and" are all passed (not when the last one has a verb of its own).
+      {"Our car overtakes two trucks and a bus on the motorway.",
+       {R"({"count": {"min": 3, "where": {"final_region": [2, 3, 4]}}})"}},
       // Passed on one side, then cutting in ahead: one overtake that ends in the ego's lane.
       {"We are overtaken on the right by a sports car, which then pulls in ahead of us.",
        {R"({"exists": {"start_region": [1, 2, 3], "final_region": 0, "type": 4}})"}},
@@ -394,6 +397,14 @@ TEST(Phrasings, OvertakesOfGroupsAndPassedThenCutIn) {
   });
 }
 
+TEST(Phrasings, OvertakeObjectsJoinedByAndStopAtAVerb) {
+  // "a lorry slows down" has a verb of its own: only the van is overtaken.
+  const auto r = text::interpret_offline("We overtake a van and a lorry slows down.");
+  int overtakes = 0;
+  for (const auto& n : r.notes) overtakes += n.rfind("overtake:", 0) == 0 ? 1 : 0;
+  EXPECT_EQ(overtakes, 1);
+}
+
 TEST(Phrasings, TrafficNamedByItsCountAndQueuesAtARedLight) {
   expect_all({
       // "the oncoming traffic, three cars": one group of that traffic.
@@ -402,6 +413,12 @@ TEST(Phrasings, TrafficNamedByItsCountAndQueuesAtARedLight) {
       {"The oncoming traffic, two buses, drives past us.",
        {R"({"count": {"min": 2, "max": 2, "where": {"direction": 1}}})"}},
       {"Several trucks, at least four, are parked ahead of us.", {R"({"count": {"min": 4, "where": {"type": 0}}})"}},
+      {"The oncoming traffic - three lorries - is held at the lights.",
+       {R"({"count": {"min": 3, "max": 3, "where": {"direction": 1, "type": 0}}})"}},
+      {"Opposite traffic heading towards us: three vans, all at high speed.",
+       {R"({"count": {"min": 3, "max": 3, "where": {"direction": 1, "initial_speed_bin": {"min": 6}}}})"}},
+      {"Two cars are ahead of us in the queue at the lights.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 2, "max": 2, "where": {"type": 0, "start_region": 0}}})"}},
       // A red light stands the ego and the cars queued ahead of it.
       {"There are two cars ahead of us at the red light.",
        {R"({"ego": {"type": 0}})", R"({"count": {"min": 2, "max": 2, "where": {"type": 0, "start_region": 0}}})"}},
@@ -432,6 +449,8 @@ TEST(Phrasings, RequestsNotesAndTheEgoThatStays) {
   expect_all({
       // The lane change belongs to the vehicle that makes it when the ego stays in its lane.
       {"A van in front of us moves into the right lane while we stay in our lane.",
+       {R"({"ego": {"type": 1}})", R"({"exists": {"type": 5, "start_region": 0}})"}},
+      {"While the AV holds its lane, a car in front changes lanes to the right.",
        {R"({"ego": {"type": 1}})", R"({"exists": {"type": 5, "start_region": 0}})"}},
       {"On a three-lane road, a bus ahead of the ego indicates, changes to the left lane and drives on, while the "
        "ego keeps its lane and carries on straight.",

@@ -1196,11 +1196,34 @@ class Attacher {
           bool neg = false;
           apply(mod, object, {}, neg, subject);
         }
+        ++k;
+        // "overtakes two trucks and a bus": new vehicles joined by "and" are objects too (unless the one
+        // after "and" has a verb of its own).
+        if (e.kind == Ev::kInteraction && static_cast<Interaction>(e.ival) == Interaction::kOvertake && !e.passive) {
+          while (k + 2 < n && (c.items[k + 1].type == ItemType::kAnd || c.items[k + 1].type == ItemType::kComma) &&
+                 c.items[k + 2].type == ItemType::kMention && c.items[k + 2].m.pron == Pron::kNone &&
+                 !c.items[k + 2].m.definite) {
+            if (k + 3 < n && c.items[k + 3].type == ItemType::kEvent) {
+              const Ev v = c.items[k + 3].e.kind;
+              if (v == Ev::kManeuver || v == Ev::kInteraction || v == Ev::kTrend || v == Ev::kStopVerb ||
+                  v == Ev::kMoves || v == Ev::kSpeed || v == Ev::kSpeedClass)
+                break;
+            }
+            Item& more = c.items[k + 2];
+            const std::vector<int> extra = resolve(more.m, c, k + 2, subject, true, have_mode);
+            for (int x : extra) touch(x);
+            for (const Event& mod : more.m.modifiers) {
+              bool neg = false;
+              apply(mod, extra, {}, neg, subject);
+            }
+            object.insert(object.end(), extra.begin(), extra.end());
+            k += 2;
+          }
+        }
         last_mention = object;
         last_mention_ = object;
         last_mention_is_object = true;
         if (object.size() > 1) last_group_ = object;
-        ++k;
       }
       // Placements right after a mention belong to that mention ("a truck 20 m ahead").
       const bool speed = e.kind == Ev::kSpeed || e.kind == Ev::kSpeedClass;

@@ -345,7 +345,8 @@ void Scanner::build_rules() {
   add("go|drive|continue|keep|proceed|head|move|travel|cruise|ride|run|carry straight ahead|on?",
       emit_maneuver(Maneuver::kStraight));
   add("straight ahead|on|through?", emit_maneuver(Maneuver::kStraight));
-  add("keep|stay|remain|maintain in? @det? current|own|same|original? lane", emit_maneuver(Maneuver::kStraight));
+  add("keep|stay|remain|maintain|hold|stick in|to|within? @det? current|own|same|original|present? lane|course",
+      emit_maneuver(Maneuver::kStraight));
   add("go|drive|pass|continue|proceed|cross|move|travel|head|cruise straight? through|across|into @det? "
       "intersection|junction|crossroad",
       [](Scanner& s, const Match& m) {
@@ -415,7 +416,8 @@ void Scanner::build_rules() {
   add("hold|held at|back", emit_maneuver(Maneuver::kStationary));
   add("stay put", emit_maneuver(Maneuver::kStationary));
   // "stuck at the lights", "queued at the signal": waiting there.
-  add("stuck|queued|queuing|waiting|sitting at @det? red? light|lights|signal|signals|stoplight|stoplights",
+  add("stuck|queued|queuing|waiting|sitting|held|stopped|stationary|idling|idle at @det? red? "
+      "light|lights|signal|signals|stoplight|stoplights",
       [](Scanner& s, const Match& m) {
         s.emit(maneuver_event(s, m, Maneuver::kStationary));
         s.emit(s.ev(Ev::kMapIntersection, m));
@@ -1137,6 +1139,13 @@ void Scanner::build_rules() {
     s.emit(s.ev(Ev::kMapIntersection, m));
     s.emit(s.ev(Ev::kEgoRed, m));
   });
+  // "two cars ahead of us in the queue at the lights": a queue standing at a junction.
+  add("in @det? queue|tailback|line at|for|before @det? light|lights|signal|signals|junction|intersection|crossroads|"
+      "red|stop",
+      [](Scanner& s, const Match& m) {
+        s.emit(s.ev(Ev::kMapIntersection, m));
+        s.emit(s.ev(Ev::kEgoRed, m));
+      });
   add("at|before @det? red", [](Scanner& s, const Match& m) {
     s.emit(s.ev(Ev::kMapIntersection, m));
     s.emit(s.ev(Ev::kEgoRed, m));

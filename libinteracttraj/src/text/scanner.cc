@@ -192,20 +192,42 @@ size_t Scanner::conjunction(size_t i) {
 }
 
 void Scanner::traffic_apposition() {
+  auto is_traffic = [](const Item& x) {
+    const std::string& tp = x.m.phrase;
+    return x.type == ItemType::kMention && !x.m.count_given && tp.size() >= 7 &&
+           tp.compare(tp.size() - 7, 7, "traffic") == 0;
+  };
   auto& items = clauses_.back().items;
-  if (items.size() < 3) return;
-  Item& cur = items[items.size() - 1];
-  const Item& comma = items[items.size() - 2];
-  const Item& traffic = items[items.size() - 3];
-  if (cur.type != ItemType::kMention || comma.type != ItemType::kComma || traffic.type != ItemType::kMention) return;
-  if (!cur.m.count_given || cur.m.count < 1 || traffic.m.count_given) return;
-  const std::string& tp = traffic.m.phrase;
-  if (tp.size() < 7 || tp.compare(tp.size() - 7, 7, "traffic") != 0) return;
-  for (const Event& e : traffic.m.modifiers) cur.m.modifiers.push_back(e);
-  cur.m.phrase = traffic.m.phrase + ", " + cur.m.phrase;
+  if (items.empty()) return;
+  Item& cur = items.back();
+  if (cur.type != ItemType::kMention || !cur.m.count_given || cur.m.count < 1) return;
+  // "the oncoming traffic, four vans, ..." / "the oncoming traffic - four vans - ...".
+  size_t t = items.size();
+  if (items.size() >= 3 && items[items.size() - 2].type == ItemType::kComma && is_traffic(items[items.size() - 3]))
+    t = items.size() - 3;
+  if (items.size() >= 2 && is_traffic(items[items.size() - 2])) t = items.size() - 2;
+  if (t < items.size()) {
+    for (const Event& e : items[t].m.modifiers) cur.m.modifiers.push_back(e);
+    cur.m.phrase = items[t].m.phrase + ", " + cur.m.phrase;
+    Item keep = cur;
+    items.erase(items.begin() + static_cast<long>(t), items.end());
+    items.push_back(std::move(keep));
+    return;
+  }
+  // "Oncoming traffic heading towards us: three vans, ...": the count after the colon is that traffic,
+  // in its clause.
+  if (items.size() != 1 || !after_colon_ || clauses_.size() < 2) return;
+  auto& prev = clauses_[clauses_.size() - 2].items;
+  size_t mentions = 0, at = prev.size();
+  for (size_t k = 0; k < prev.size(); ++k) {
+    if (prev[k].type == ItemType::kMention && prev[k].m.pron != Pron::kEgo) ++mentions, at = at == prev.size() ? k : at;
+  }
+  if (mentions != 1 || !is_traffic(prev[at])) return;
   Item keep = cur;
-  items.erase(items.end() - 3, items.end());
-  items.push_back(std::move(keep));
+  for (const Event& e : prev[at].m.modifiers) keep.m.modifiers.push_back(e);
+  keep.m.phrase = prev[at].m.phrase + ": " + keep.m.phrase;
+  prev[at] = std::move(keep);
+  items.clear();
 }
 
 size_t Scanner::lane_drop_reference(size_t i) {
@@ -433,7 +455,7 @@ size_t Scanner::mention(size_t i) {
     return n ? n + 2 : 2;
   }
   // "cross traffic", "oncoming traffic": a vehicle of that traffic.
-  if ((w == "cross" || w == "crossing" || w == "oncoming" || w == "opposing") && word(i + 1) &&
+  if ((w == "cross" || w == "crossing" || w == "oncoming" || w == "opposing" || w == "opposite") && word(i + 1) &&
       word(i + 1)->lemma == "traffic") {
     Event e;
     e.kind = Ev::kHeading;

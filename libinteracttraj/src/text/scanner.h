@@ -197,6 +197,7 @@ class Scanner {
             count->m.total_hint = true;
           }
           new_clause(0);
+          after_colon_ = t.text == ":";
           if (t.text != ":") {
             sentence_clause_ = clauses_.size() - 1;
             share_left_ = 0;
@@ -216,6 +217,7 @@ class Scanner {
       if (size_t n = mention(i)) {
         i += n;
         traffic_apposition();
+        after_colon_ = false;
         i += ego_among_group(i);
         continue;
       }
@@ -277,6 +279,7 @@ class Scanner {
   std::vector<Rule> rules_;
   size_t sentence_clause_ = 0;  ///< the first clause of the current sentence
   int share_left_ = 0;          ///< vehicles of a group still to be shared out by its parts
+  bool after_colon_ = false;    ///< no mention yet since the last colon
   int share_group_ = 0;         ///< that group's count
 
   /// Whether the number word at q (its noun left out, after a comma or a colon) begins parts that
