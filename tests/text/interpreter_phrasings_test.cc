@@ -371,6 +371,14 @@ TEST(Phrasings, LaneDropsAndMergesIntoOurLane) {
       // Ramps: the ego merging behind a lorry, several vehicles merging at a speed.
       {"We are on the on-ramp and merge onto the motorway behind a lorry.",
        {R"({"ego": {"type": 4}})", R"({"exists": {"start_region": [0, 5], "final_region": 0}})"}},
+      // The ego from a ramp merges behind a vehicle on the side away from its ramp.
+      {"Coming down the on-ramp, the ego merges behind a truck.", {R"({"ego": {"type": 4}})"}},
+      {"The AV joins the motorway from the slip road, slotting in behind a lorry.",
+       {R"({"ego": {"type": 4}})", R"({"exists": {"start_region": [0, 5]}})"}},
+      {"Where the right lane drops, a lorry in it merges into our lane ahead of us.",
+       {R"({"exists": {"type": 4, "start_region": [0, 1]}})"}},
+      {"Several vehicles join from the slip road at around 30 km/h.",
+       {R"({"count": {"min": 3, "where": {"type": [4, 5], "initial_speed_bin": {"min": 2, "max": 4}}}})"}},
       {"Three vehicles merge onto the highway from the on-ramp, one after the other, at roughly 70 km/h.",
        {R"({"count": {"min": 3, "where": {"type": [4, 5], "initial_speed_bin": {"min": 6, "max": 8}}}})"}},
   });
@@ -392,6 +400,11 @@ TEST(Phrasings, OvertakesOfGroupsAndPassedThenCutIn) {
        {R"({"exists": {"start_region": [1, 2, 3], "final_region": 0, "type": 4}})"}},
       {"The test vehicle is passed by a taxi, which cuts in front of the test vehicle.",
        {R"({"exists": {"start_region": [3, 4, 5], "final_region": 0, "type": 5}})"}},
+      // "undertakes": an overtake on the right; makes of car are vehicles.
+      {"A BMW undertakes us and then swerves in front of us.",
+       {R"({"exists": {"start_region": [1, 2, 3], "final_region": 0, "type": 4}})"}},
+      {"Two Teslas overtake us.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "where": {"final_region": [0, 1, 5]}}})"}},
       // "passed by X" is the passive, not "passes by".
       {"We get passed by a motorbike.", {R"({"ego": {"type": 1}})", R"({"exists": {"final_region": [0, 1, 5]}})"}},
   });
@@ -458,6 +471,7 @@ TEST(Phrasings, RequestsNotesAndTheEgoThatStays) {
       // Terse notes.
       {"ego 50 kph, lead truck brakes hard, van cuts in from left",
        {R"({"ego": {"initial_speed_bin": 5}})", R"({"exists": {"start_region": 0}})", R"({"exists": {"type": 5}})"}},
+      {"ego 40 km/h, lead veh slows", {R"({"ego": {"initial_speed_bin": 4}})", R"({"exists": {"start_region": 0}})"}},
       {"ego 30 mph; car behind tailgating; bus oncoming",
        {R"({"ego": {"initial_speed_bin": 5}})", R"({"exists": {"start_region": 3}})",
         R"({"exists": {"direction": 1}})"}},

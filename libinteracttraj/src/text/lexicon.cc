@@ -193,6 +193,9 @@ struct Lemmas {
     verb("force");
     verb("box");
     // Nouns.
+    for (const char* n : {"bmw", "audi", "tesla", "volvo", "porsche", "ferrari", "toyota", "honda", "nissan", "lexus",
+                          "fiat", "renault", "peugeot", "skoda", "hyundai", "subaru", "mazda", "chevy", "prius"})
+      noun(n);
     for (const char* n :
          {"car",     "vehicle",   "truck",     "van",        "suv",          "sedan",       "motorcycle", "motorbike",
           "taxi",    "cab",       "ambulance", "firetruck",  "pickup",       "jeep",        "coupe",      "hatchback",
@@ -653,7 +656,7 @@ std::vector<std::string> correct_spelling(std::vector<Token>& tokens, const std:
       {"rigt", "right"},     {"lite", "light"},    {"lites", "lights"},     {"thru", "through"},
       {"gonna", "going to"}, {"wanna", "want to"}, {"dont", "do not"},      {"doesnt", "does not"},
       {"cant", "can not"},   {"isnt", "is not"},   {"infront", "in front"}, {"aint", "is not"},
-      {"b4", "before"}};
+      {"b4", "before"},      {"veh", "vehicle"},   {"vehs", "vehicles"}};
   for (size_t i = 0; i < tokens.size(); ++i) {
     if (tokens[i].kind != TokenKind::kWord) continue;
     auto it = kShortForms.find(tokens[i].text);
@@ -758,7 +761,11 @@ bool is_vehicle_noun(const std::string& w) {
       "minibus", "tanker", "saloon", "coach", "hgv",
       // Vehicles named by their kind of work or body, and the driver for the vehicle.
       "mixer", "camper", "campervan", "caravan", "motorhome", "roadster", "digger", "bulldozer", "tipper", "dumper",
-      "transporter", "artic", "lgv", "4x4", "moped", "motorist", "driver"};
+      "transporter", "artic", "lgv", "4x4", "moped", "motorist", "driver",
+      // Makes and models ("a BMW", "two Teslas").
+      "bmw", "audi", "tesla", "volvo", "mercedes", "porsche", "ferrari", "toyota", "honda", "nissan", "volkswagen",
+      "vw", "lexus", "fiat", "renault", "peugeot", "skoda", "hyundai", "kia", "subaru", "mazda", "chevrolet", "chevy",
+      "lamborghini", "prius", "landrover", "citroen"};
   return k.count(w) > 0;
 }
 

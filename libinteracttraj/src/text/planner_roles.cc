@@ -134,11 +134,15 @@ void Planner::roles() {
           break;
         }
         Entity& B = st_.vehicles[static_cast<size_t>(b)].e;
-        int side = im.side != 0 ? im.side : A.side_from;
+        // `side`: where A comes from, seen from B; for the ego as A, where B is, seen from the ego (so the
+        // side the ego comes from, its ramp's, is the other one: "we come down the on-ramp and merge
+        // behind a truck" puts the truck on the left).
+        const int from = a == kEgo ? -1 : 1;
+        int side = im.side != 0 ? im.side : from * A.side_from;
         if (side == 0 && A.lane_offset && *A.lane_offset != 0) side = *A.lane_offset > 0 ? 1 : -1;
         if (side == 0 && rel_left(A.rel)) side = 1;
         if (side == 0 && rel_right(A.rel)) side = -1;
-        if (side == 0 && st_.text.map.ramp_side != 0) side = st_.text.map.ramp_side;
+        if (side == 0 && st_.text.map.ramp_side != 0) side = from * st_.text.map.ramp_side;
         if (side == 0) {
           side = cut ? 1 : -1;
           note(format("%s %s from the %s (the text does not say which side)", A.label.c_str(),

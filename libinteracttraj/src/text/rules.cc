@@ -827,6 +827,27 @@ void Scanner::build_rules() {
         }
         interaction(Interaction::kOvertake, true)(s, m);
       });
+  // "undertakes us": an overtake on the right (the inside).
+  add("undertake|undertaking|undertakes|undertook|undertaken", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kInteraction, m);
+    e.ival = static_cast<int>(Interaction::kOvertake);
+    e.wants_object = true;
+    e.mode = 11;
+    if (s.in_range(m.end) && T[m.end].lemma == "by" && !T[m.end].used) {
+      T[m.end].used = true;
+      s.extra_end = m.end + 1;
+      e.passive = true;
+    }
+    s.emit(e);
+  });
+  // "join from the slip road": a merge onto the road from its ramp.
+  add("join|joining|joins|joined", [&T](Scanner& s, const Match& m) {
+    if (!s.in_range(m.end) || (T[m.end].lemma != "from" && T[m.end].lemma != "via")) return;
+    Event e = s.ev(Ev::kInteraction, m);
+    e.ival = static_cast<int>(Interaction::kMerge);
+    e.mode = 2;
+    s.emit(e);
+  });
   // "accelerates past us": an overtake that speeds up.
   add("accelerate past", [](Scanner& s, const Match& m) {
     Event t = s.ev(Ev::kTrend, m);
@@ -888,6 +909,13 @@ void Scanner::build_rules() {
   });
   // "slots in ahead of us", "tucks in in front of the van", "noses into our lane".
   add("slot|tuck|nose|dive in|into", interaction(Interaction::kMerge, true));
+  add("slot|slotting|tuck|tucking|nose|nosing|slip|slipping in behind", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kInteraction, m);
+    e.ival = static_cast<int>(Interaction::kMerge);
+    e.mode = 1;  // behind
+    e.wants_object = true;
+    s.emit(e);
+  });
   add("slot|tuck|nose|dive in ahead of", interaction(Interaction::kMerge, true));
   add("slot|tuck|nose|dive in in? front of", interaction(Interaction::kMerge, true));
   add("merge|merging behind", [](Scanner& s, const Match& m) {
@@ -917,9 +945,11 @@ void Scanner::build_rules() {
     s.emit(e);
   };
   add("@det? left|right|leftmost|rightmost|left-hand|right-hand lane be? end|close|closed|drop|finish|disappear|"
-      "vanish|terminate|shut|narrow",
+      "vanish|terminate|shut|narrow|ends|closes|drops|finishes|disappears|vanishes|terminates|narrows",
       lane_drop);
-  add("@det? lane on|to @det? left|right be? end|close|closed|drop|finish|disappear|vanish|terminate|shut", lane_drop);
+  add("@det? lane on|to @det? left|right be? end|close|closed|drop|finish|disappear|vanish|terminate|shut|ends|closes|"
+      "drops|finishes|disappears|vanishes|terminates",
+      lane_drop);
   add("lane drop|closure on|in @det? left|right lane?", lane_drop);
   add("close|shut @det? left|right|leftmost|rightmost lane", lane_drop);
   add("close|shut|block|cone off @det? left|right|leftmost|rightmost lane", lane_drop);
