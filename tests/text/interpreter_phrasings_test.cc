@@ -435,6 +435,10 @@ TEST(Phrasings, TrafficNamedByItsCountAndQueuesAtARedLight) {
       // A red light stands the ego and the cars queued ahead of it.
       {"There are two cars ahead of us at the red light.",
        {R"({"ego": {"type": 0}})", R"({"count": {"min": 2, "max": 2, "where": {"type": 0, "start_region": 0}}})"}},
+      {"We're the third car waiting at the red light.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 2, "where": {"type": 0, "start_region": 0}}})"}},
+      // "waiting to turn": standing within the window.
+      {"oncoming bus, stopped, waiting to turn left", {R"({"exists": {"direction": 1, "type": 0}})"}},
       {"My car is fourth in line at the stop sign.",
        {R"({"ego": {"type": 0}})", R"({"count": {"min": 3, "where": {"type": 0, "start_region": 0}}})"}},
   });
@@ -447,6 +451,8 @@ TEST(Phrasings, SpeedWordsAndUTurns) {
        {R"({"exists": {"start_region": 0, "initial_speed_bin": {"min": 3, "max": 5}}})"}},
       {"A lorry moves at walking pace ahead of us.",
        {R"({"exists": {"initial_speed_bin": {"max": 1}, "start_region": 0}})"}},
+      {"A tractor trundling up the lane ahead of us.",
+       {R"({"exists": {"initial_speed_bin": {"max": 2}, "start_region": 0}})"}},
       {"A tractor is crawling along in front of us.",
        {R"({"exists": {"initial_speed_bin": {"max": 2}, "start_region": 0}})"}},
       {"We drive at motorway speed in the left lane.", {R"({"ego": {"initial_speed_bin": {"min": 6}}})"}},
@@ -463,6 +469,9 @@ TEST(Phrasings, RequestsNotesAndTheEgoThatStays) {
       // The lane change belongs to the vehicle that makes it when the ego stays in its lane.
       {"A van in front of us moves into the right lane while we stay in our lane.",
        {R"({"ego": {"type": 1}})", R"({"exists": {"type": 5, "start_region": 0}})"}},
+      {"The truck ahead moves into the left lane and our vehicle stays put in its lane, maintaining 60 km/h.",
+       {R"({"ego": {"type": 1, "initial_speed_bin": 6, "final_speed_bin": 6}})",
+        R"({"exists": {"type": 4, "start_region": 0}})"}},
       {"While the AV holds its lane, a car in front changes lanes to the right.",
        {R"({"ego": {"type": 1}})", R"({"exists": {"type": 5, "start_region": 0}})"}},
       {"On a three-lane road, a bus ahead of the ego indicates, changes to the left lane and drives on, while the "

@@ -431,6 +431,17 @@ void Scanner::build_rules() {
         for (size_t k = m.begin; k < m.end; ++k) e.ival = std::max(e.ival, T[k].ordinal);
         s.emit(e);
       });
+  // "we're the third car waiting at the red light": a queue position at a junction.
+  add("be @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth car|vehicle|one "
+      "waiting|stopped|queued|queuing|standing|stationary|sitting at|in|before",
+      [&T](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kQueuePos, m);
+        for (size_t k = m.begin; k < m.end; ++k) e.ival = std::max(e.ival, T[k].ordinal);
+        e.mode = 1;
+        s.emit(e);
+        s.emit(maneuver_event(s, m, Maneuver::kStationary));
+      });
+  add("stay|stays|stayed|staying put in|within @det? own|current|same? lane", emit_maneuver(Maneuver::kStraight));
   add("wait", emit_maneuver(Maneuver::kStationary));
   add("stop and go", trend(Trend::kStopAndGo));
 
@@ -464,13 +475,26 @@ void Scanner::build_rules() {
   add("at? @det? constant|steady|stable|uniform|consistent|fixed|unchanged speed|velocity|pace",
       trend(Trend::kConstant));
   add("maintain|keep|hold @det? speed|velocity|pace", trend(Trend::kConstant));
+  // "maintaining 60 km/h", "holding 50 mph": a constant speed (the speed is read by its own rule).
+  add("maintain|maintaining|maintains|maintained|holding|sustain|sustaining", [&T](Scanner& s, const Match& m) {
+    if (!s.in_range(m.end) || T[m.end].kind != TokenKind::kNumber) return;
+    Event e = s.ev(Ev::kTrend, m);
+    e.ival = static_cast<int>(Trend::kConstant);
+    s.emit(e);
+  });
   add("cruise", trend(Trend::kConstant));
   add("at? @det? same speed|velocity|pace as", [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kSameSpeedAs, m);
     e.wants_object = true;
     s.emit(e);
   });
-  add("crawl|creep|dawdle", speed_class(SpeedClass::kSlow));
+  add("crawl|creep|dawdle|trundle|trundles|trundling|trundled|amble|plod|plods|plodding|potter|pottering",
+      speed_class(SpeedClass::kSlow));
+  // "waiting to turn right": standing (the turn is after the window); at a junction.
+  add("wait|waiting|waits|waited to turn|make|take @det? left|right turn?", [](Scanner& s, const Match& m) {
+    s.emit(maneuver_event(s, m, Maneuver::kStationary));
+    s.emit(s.ev(Ev::kMapIntersection, m));
+  });
   add("inch forward|along?", speed_class(SpeedClass::kVerySlow));
   add("barely|hardly move|moving|crawl|creep", speed_class(SpeedClass::kVerySlow));
   add("at|doing? @det? walking|snail 's? pace|speed", speed_class(SpeedClass::kVerySlow));
