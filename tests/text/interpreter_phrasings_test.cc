@@ -377,6 +377,10 @@ TEST(Phrasings, LaneDropsAndMergesIntoOurLane) {
        {R"({"ego": {"type": 4}})", R"({"exists": {"start_region": [0, 5]}})"}},
       {"Where the right lane drops, a lorry in it merges into our lane ahead of us.",
        {R"({"exists": {"type": 4, "start_region": [0, 1]}})"}},
+      {
+          "A pair of vans merge from the access ramp at roughly 40 mph.",
+          {R"({"count": {"min": 2, "where": {"type": [4, 5], "initial_speed_bin": {"min": 6, "max": 8}}}})"},
+      },
       {"Several vehicles join from the slip road at around 30 km/h.",
        {R"({"count": {"min": 3, "where": {"type": [4, 5], "initial_speed_bin": {"min": 2, "max": 4}}}})"}},
       {"Three vehicles merge onto the highway from the on-ramp, one after the other, at roughly 70 km/h.",
@@ -472,6 +476,9 @@ TEST(Phrasings, RequestsNotesAndTheEgoThatStays) {
       {"The truck ahead moves into the left lane and our vehicle stays put in its lane, maintaining 60 km/h.",
        {R"({"ego": {"type": 1, "initial_speed_bin": 6, "final_speed_bin": 6}})",
         R"({"exists": {"type": 4, "start_region": 0}})"}},
+      {"A van ahead of us signals, moves over into the left lane and carries on, while the ego simply stays in the "
+       "right lane.",
+       {R"({"ego": {"type": 1}})", R"({"exists": {"type": 4, "start_region": 0}})"}},
       {"While the AV holds its lane, a car in front changes lanes to the right.",
        {R"({"ego": {"type": 1}})", R"({"exists": {"type": 5, "start_region": 0}})"}},
       {"On a three-lane road, a bus ahead of the ego indicates, changes to the left lane and drives on, while the "

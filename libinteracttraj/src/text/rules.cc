@@ -982,6 +982,8 @@ void Scanner::build_rules() {
     (void)m;
   };
   add("lane drop|closure|reduction", place);
+  // Adverbs of manner that carry nothing for the codes ("the ego simply stays in its lane").
+  add("simply|merely|calmly|patiently|casually|happily|dutifully|obediently|politely|courteously", place);
   add("roadworks|roadwork|construction|works zone|area|site?", place);
   add("road works", place);
   // "zipper merge", "zip merging" name the kind of merge; "zipper" alone ("merge zipper-style").
@@ -994,21 +996,24 @@ void Scanner::build_rules() {
     s.emit(e);
   });
   // On a ramp, its side not given (Event::mode 2; mode 1: a ramp on the side the text gives).
-  add("down|on|along|from|in|via|of @det? on? ramp|onramp|sliproad", [](Scanner& s, const Match& m) {
-    Event e = s.ev(Ev::kSideFrom, m);
-    e.ival = -1;
-    e.mode = 2;
-    s.emit(e);
-  });
-  add("from|down|on|along|via|of|in @det? slip|entry|access|acceleration road|lane", [](Scanner& s, const Match& m) {
-    Event e = s.ev(Ev::kSideFrom, m);
-    e.ival = -1;
-    e.mode = 2;
-    s.emit(e);
-  });
+  add("down|on|along|from|in|via|of|off @det? on|entry|entrance|access|merge|merging|joining? ramp|onramp|sliproad",
+      [](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kSideFrom, m);
+        e.ival = -1;
+        e.mode = 2;
+        s.emit(e);
+      });
+  add("from|down|on|along|via|of|in @det? slip|entry|entrance|access|acceleration|merge|merging road|lane",
+      [](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kSideFrom, m);
+        e.ival = -1;
+        e.mode = 2;
+        s.emit(e);
+      });
   // "joining from a slip road on the left": merges in this scene come from that side.
   // Also "on / down the slip road to our left", "the on-ramp on the left".
-  add("from|on|down|along|via|in @det? slip|entry|access|on? road|ramp|lane|onramp|sliproad on|to @det? left|right",
+  add("from|on|down|along|via|in @det? slip|entry|entrance|access|on? road|ramp|lane|onramp|sliproad on|to @det? "
+      "left|right",
       [&T](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kRampSide, m);
         e.ival = side_of(T, m);
