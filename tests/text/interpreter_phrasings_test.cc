@@ -434,6 +434,12 @@ TEST(Phrasings, TrafficNamedByItsCountAndQueuesAtARedLight) {
        {R"({"count": {"min": 3, "max": 3, "where": {"direction": 1, "type": 0}}})"}},
       {"Opposite traffic heading towards us: three vans, all at high speed.",
        {R"({"count": {"min": 3, "max": 3, "where": {"direction": 1, "initial_speed_bin": {"min": 6}}}})"}},
+      // "traffic" at a place is vehicles there (two, as a bare plural); "heavy traffic" stays a jam.
+      {"Traffic ahead is stationary.", {R"({"count": {"min": 2, "where": {"type": 0, "start_region": 0}}})"}},
+      {"Traffic in the left lane merges into ours.",
+       {R"({"ego": {"type": 1}})", R"({"count": {"min": 1, "where": {"type": 5}}})"}},
+      {"We're sat behind a bus at the lights.",
+       {R"({"ego": {"type": 0}})", R"({"exists": {"type": 0, "start_region": 0}})"}},
       {"Two cars are ahead of us in the queue at the lights.",
        {R"({"ego": {"type": 0}})", R"({"count": {"min": 2, "max": 2, "where": {"type": 0, "start_region": 0}}})"}},
       // A red light stands the ego and the cars queued ahead of it.

@@ -415,6 +415,8 @@ void Scanner::build_rules() {
   add("not move|moving", emit_maneuver(Maneuver::kStationary));
   add("hold|held at|back", emit_maneuver(Maneuver::kStationary));
   add("stay put", emit_maneuver(Maneuver::kStationary));
+  // "we're sat behind a bus", "a van is stood in the road": the British state forms.
+  add("be sat|stood", emit_maneuver(Maneuver::kStationary));
   // "stuck at the lights", "queued at the signal": waiting there.
   add("stuck|queued|queuing|waiting|sitting|held|stopped|stationary|idling|idle at @det? red? "
       "light|lights|signal|signals|stoplight|stoplights",

@@ -454,6 +454,30 @@ size_t Scanner::mention(size_t i) {
     }
     return n ? n + 2 : 2;
   }
+  // "traffic ahead is stationary", "the traffic in front of us moves off": vehicles (two, as a bare
+  // plural) at that place; not "heavy traffic", "in traffic", "traffic light".
+  if (w == "traffic" && word(i + 1)) {
+    static const std::set<std::string> kPlace = {"ahead", "behind", "in", "beside", "alongside", "around"};
+    static const std::set<std::string> kNotBefore = {"heavy",    "light", "busy", "dense", "congested", "rush",
+                                                     "moderate", "much",  "lot",  "of",    "in",        "into",
+                                                     "through",  "with",  "no",   "other", "little",    "thick"};
+    const bool place_next =
+        kPlace.count(word(i + 1)->lemma) > 0 &&
+        !(word(i + 1)->lemma == "in" && word(i + 2) && word(i + 2)->lemma != "front" &&
+          !(word(i + 3) && word(i + 3)->lemma == "lane") && !(word(i + 4) && word(i + 4)->lemma == "lane"));
+    const bool before_ok = i == 0 || toks_[i - 1].kind != TokenKind::kWord || !kNotBefore.count(toks_[i - 1].lemma);
+    if (place_next && before_ok) {
+      m.plural = true;
+      m.count = 2;
+      m.noun = "vehicle";
+      Event e;
+      e.kind = Ev::kUnsupported;
+      e.word = "bare-plural";
+      e.phrase = "traffic";
+      m.modifiers.push_back(e);
+      return finish(i + 1);
+    }
+  }
   // "cross traffic", "oncoming traffic": a vehicle of that traffic.
   if ((w == "cross" || w == "crossing" || w == "oncoming" || w == "opposing" || w == "opposite") && word(i + 1) &&
       word(i + 1)->lemma == "traffic") {
