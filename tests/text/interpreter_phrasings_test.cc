@@ -402,8 +402,10 @@ TEST(Phrasings, OvertakesOfGroupsAndPassedThenCutIn) {
       // Passed on one side, then cutting in ahead: one overtake that ends in the ego's lane.
       {"We are overtaken on the right by a sports car, which then pulls in ahead of us.",
        {R"({"exists": {"start_region": [1, 2, 3], "final_region": 0, "type": 4}})"}},
-      {"The test vehicle is passed by a taxi, which cuts in front of the test vehicle.",
+      {"The test vehicle is passed by a taxi, which cuts in front of it.",
        {R"({"exists": {"start_region": [3, 4, 5], "final_region": 0, "type": 5}})"}},
+      {"The host vehicle is passed by a taxi which then cuts in front of it.",
+       {R"({"ego": {"type": 1}})", R"({"exists": {"start_region": [3, 4, 5], "final_region": 0, "type": 5}})"}},
       // "undertakes": an overtake on the right; makes of car are vehicles.
       {"A BMW undertakes us and then swerves in front of us.",
        {R"({"exists": {"start_region": [1, 2, 3], "final_region": 0, "type": 4}})"}},

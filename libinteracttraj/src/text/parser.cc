@@ -1008,6 +1008,10 @@ class Attacher {
     for (const Item& it : c.items) has_mention = has_mention || it.type == ItemType::kMention;
     if (!has_mention) subject = inherited.empty() ? std::vector<int>{kEgo} : inherited;
     if (c.start == 3 && !inherited.empty()) subject = inherited;
+    // "a taxi, which cuts in front of it": the relative pronoun is the subject when a verb follows it
+    // (so "it" after the verb is an object); "a van that we overtake" keeps its own subject.
+    if (c.start == 2 && !inherited.empty() && !c.items.empty() && c.items[0].type == ItemType::kEvent)
+      subject = inherited;
 
     for (size_t k = 0; k < n; ++k) {
       Item& it = c.items[k];

@@ -169,6 +169,11 @@ size_t Scanner::conjunction(size_t i) {
       clauses_.back().items.back().type == ItemType::kMention) {
     toks_[i].used = true;
     new_clause(2);
+    // "a taxi which then cuts in": the "then" starts no clause of its own.
+    if (i + 1 < toks_.size() && toks_[i + 1].lemma == "then" && !toks_[i + 1].used) {
+      toks_[i + 1].used = true;
+      return 2;
+    }
     return 1;
   }
   // "We are passed by a van, which then cuts in": after a comma too, when the mention before it is
