@@ -511,3 +511,22 @@ TEST(Phrasings, RequestsNotesAndTheEgoThatStays) {
        {R"({"ego": {"initial_speed_bin": 4}})", R"({"exists": {"start_region": 0}})"}},
   });
 }
+
+TEST(Phrasings, OpeningPlacesBritishLaneNamesAndTurnIdioms) {
+  expect_all({
+      // A placement that opens the sentence, before a comma, is the first vehicle's (not the ego's).
+      {"Ahead, a lorry swings right into a side road.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"type": 3, "start_region": 0}})"}},
+      {"About 30 m ahead, a car waits.", {R"({"num_vehicles": 2})", R"({"exists": {"type": 0, "start_region": 0}})"}},
+      // The outside / offside lane is the fast one, the nearside / inside lane the slow one.
+      {"We're in the outside lane of a three-lane motorway.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 3}})"}},
+      {"The ego is in the nearside lane of a dual carriageway.", {R"({"map": {"ego_lane_from_right": 1}})"}},
+      // Turn idioms and a move across several lanes.
+      {"The car in front of us takes the first right.", {R"({"exists": {"type": 3, "start_region": 0}})"}},
+      {"The ego hangs a left at the crossroads.", {R"({"ego": {"type": 2}})"}},
+      {"The ego moves across two lanes to the left.", {R"({"ego": {"type": 4}})"}},
+      // The passive with a place between the verb and "by".
+      {"We are hit from behind by a van.", {R"({"exists": {"start_region": 3}})"}},
+  });
+}

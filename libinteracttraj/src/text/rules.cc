@@ -120,6 +120,16 @@ void Scanner::build_rules() {
           q = r + 1;
         }
       }
+      // "hit from behind by a van", "struck from the rear by X".
+      if (side == 0 && s.in_range(q + 2) && T[q].lemma == "from" && !T[q].used) {
+        size_t r = q + 1;
+        if (T[r].lemma == "the") ++r;
+        if (s.in_range(r + 1) && (T[r].lemma == "behind" || T[r].lemma == "rear" || T[r].lemma == "back") &&
+            T[r + 1].lemma == "by" && !T[r + 1].used) {
+          for (size_t z = q; z <= r; ++z) T[z].used = true;
+          q = r + 1;
+        }
+      }
       if (s.in_range(q) && T[q].lemma == "by" && !T[q].used) {
         T[q].used = true;
         s.extra_end = q + 1;
@@ -205,6 +215,11 @@ void Scanner::build_rules() {
   add("left|right turn|turning", turn);
   add("turn|turning to? @det? left|right", turn);
   add("take|hang @det? left|right", turn);
+  // "swings right into a side road", "pulls left onto the cross street": a turn there.
+  add("swing|pull|veer|head|cut|go|swerve|dart|nip|turn left|right? into|onto @det? side|cross road|street", turn);
+  add("swing|pull|veer|head|cut|go|swerve|dart|nip|turn left|right? into|onto @det? driveway|sidestreet", turn);
+  add("take|hang|hangs|hung|hanging|make @det? first|second|third|next left|right", turn);
+  add("hangs|hung|hanging @det? left|right", turn);
   add("turn", turn);
   // A U-turn has no type of its own; Psi reads its heading change as a turn to its side (the left
   // unless the text says), so it is that turn, and still reported as not understood.
@@ -221,6 +236,9 @@ void Scanner::build_rules() {
 
   // -- Lane changes --
   add("change|switch lane further|over|back? to|toward|towards? @det? left|right", change);
+  // "moves across two lanes to the left": one lane change in the code book (its side).
+  add("change|move|shift|switch|cut|go|swing|drift|veer|swerve across|over # lane to|toward|towards @det? left|right",
+      change);
   // "moves one lane left", "swings one lane right"; "... one lane over to the right" after its verb.
   add("change|switch|move|shift|swerve|veer|drift|steer|pull|cut|go|get|step|swing one|a lane over|further|farther? "
       "left|right",
@@ -687,15 +705,21 @@ void Scanner::build_rules() {
     if (e.mode == kLaneAbs && lanes_from_left(T, m.begin, m.end)) e.mode = kLaneFromLeft;
     s.emit(e);
   });
-  add("in|on|from @det? leftmost|rightmost|middle|center|central|inner|outer|fast|slow|passing|overtaking lane",
+  // British: the outside / offside lane is the fast one (next to the oncoming traffic), the nearside /
+  // inside / kerb lane the slow one.
+  add("in|on|from|into|to @det? leftmost|rightmost|middle|center|central|inner|outer|fast|slow|passing|overtaking|"
+      "outside|offside|nearside|inside|kerbside|curbside|kerb|curb lane",
       [&T](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kLane, m);
         e.mode = kLaneWord;
         for (size_t k = m.begin; k < m.end; ++k) {
           const std::string& w = T[k].lemma;
-          if (w == "leftmost" || w == "inner" || w == "fast" || w == "passing" || w == "overtaking")
+          if (w == "leftmost" || w == "inner" || w == "fast" || w == "passing" || w == "overtaking" || w == "outside" ||
+              w == "offside")
             e.word = "leftmost";
-          if (w == "rightmost" || w == "outer" || w == "slow") e.word = "rightmost";
+          if (w == "rightmost" || w == "outer" || w == "slow" || w == "nearside" || w == "inside" || w == "kerbside" ||
+              w == "curbside" || w == "kerb" || w == "curb")
+            e.word = "rightmost";
           if (w == "middle" || w == "center" || w == "central") e.word = "middle";
         }
         s.emit(e);

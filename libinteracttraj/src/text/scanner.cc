@@ -205,7 +205,26 @@ void Scanner::traffic_apposition() {
   auto& items = clauses_.back().items;
   if (items.empty()) return;
   Item& cur = items.back();
-  if (cur.type != ItemType::kMention || !cur.m.count_given || cur.m.count < 1) return;
+  if (cur.type != ItemType::kMention) return;
+  // "Ahead, a lorry swings right", "Behind us, two vans wait": a placement that opens the sentence
+  // before a comma is the first mention's.
+  if (clauses_.back().start == 0 && items.size() >= 3 && items[items.size() - 2].type == ItemType::kComma) {
+    bool places = true;
+    for (size_t k = 0; k + 2 < items.size(); ++k) {
+      const Item& x = items[k];
+      places = places && x.type == ItemType::kEvent &&
+               (x.e.kind == Ev::kRel || x.e.kind == Ev::kDistance || x.e.kind == Ev::kClose || x.e.kind == Ev::kFar);
+    }
+    if (places && cur.m.pron == Pron::kNone) {
+      std::vector<Item> moved(items.begin(), items.end() - 2);
+      Item keep = cur;
+      items.clear();
+      items.push_back(std::move(keep));
+      for (Item& x : moved) items.push_back(std::move(x));
+      return;
+    }
+  }
+  if (!cur.m.count_given || cur.m.count < 1) return;
   // "the oncoming traffic, four vans, ..." / "the oncoming traffic - four vans - ...".
   size_t t = items.size();
   if (items.size() >= 3 && items[items.size() - 2].type == ItemType::kComma && is_traffic(items[items.size() - 3]))
