@@ -526,6 +526,10 @@ TEST(Phrasings, OpeningPlacesBritishLaneNamesAndTurnIdioms) {
       {"The car in front of us takes the first right.", {R"({"exists": {"type": 3, "start_region": 0}})"}},
       {"The ego hangs a left at the crossroads.", {R"({"ego": {"type": 2}})"}},
       {"The ego moves across two lanes to the left.", {R"({"ego": {"type": 4}})"}},
+      // "blocking our lane" stands; a motorcyclist is a vehicle (a cyclist is not).
+      {"A lorry is blocking our lane, so we stop behind it.",
+       {R"({"ego": {"stopped_at_end": true}})", R"({"exists": {"type": 0, "start_region": 0}})"}},
+      {"A motorcyclist rides ahead of us.", {R"({"num_vehicles": 2})"}},
       // The passive with a place between the verb and "by".
       {"We are hit from behind by a van.", {R"({"exists": {"start_region": 3}})"}},
   });

@@ -765,7 +765,7 @@ bool is_vehicle_noun(const std::string& w) {
       // Makes and models ("a BMW", "two Teslas").
       "bmw", "audi", "tesla", "volvo", "mercedes", "porsche", "ferrari", "toyota", "honda", "nissan", "volkswagen",
       "vw", "lexus", "fiat", "renault", "peugeot", "skoda", "hyundai", "kia", "subaru", "mazda", "chevrolet", "chevy",
-      "lamborghini", "prius", "landrover", "citroen"};
+      "lamborghini", "prius", "landrover", "citroen", "motorcyclist"};
   return k.count(w) > 0;
 }
 

@@ -433,6 +433,9 @@ void Scanner::build_rules() {
   add("not move|moving", emit_maneuver(Maneuver::kStationary));
   add("hold|held at|back", emit_maneuver(Maneuver::kStationary));
   add("stay put", emit_maneuver(Maneuver::kStationary));
+  // "a lorry is blocking our lane": standing in it.
+  add("block|blocks|blocking|blocked @det? lane|road|way|carriageway|street|junction",
+      emit_maneuver(Maneuver::kStationary));
   // "we're sat behind a bus", "a van is stood in the road": the British state forms.
   add("be sat|stood", emit_maneuver(Maneuver::kStationary));
   // "stuck at the lights", "queued at the signal": waiting there.
