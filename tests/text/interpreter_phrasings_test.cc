@@ -355,3 +355,182 @@ TEST(Phrasings, OffRampsAndLaneNumbersWithTheirSide) {
        {R"({"ego": {"type": 5}})", R"({"map": {"same_direction_lanes": 4, "ego_lane_from_right": 4}})"}},
   });
 }
+
+// ---- Kinds still missed after the fixes after set 6 (issue 14, seventh round); sentences of their own.
+TEST(Phrasings, LaneDropsAndMergesIntoOurLane) {
+  expect_all({
+      // A lane that ends: its vehicles ("the cars in it") merge into the ego's lane from that side.
+      {"The left lane ends ahead and the two vans in it merge right into our lane.",
+       {R"({"count": {"min": 2, "where": {"type": 5}}})", R"({"ego": {"type": 1}})"}},
+      {"Lane closure: the lane on our right closes, so the three cars in it have to merge into our lane.",
+       {R"({"count": {"min": 3, "where": {"type": 4}}})"}},
+      {"Roadworks close the right lane and both lorries travelling in it squeeze into the ego's lane.",
+       {R"({"count": {"min": 2, "where": {"type": 4}}})"}},
+      {"Zipper merge: where the left lane closes, a hatchback from it slots in ahead of us.",
+       {R"({"exists": {"type": 5, "final_region": 0}})"}},
+      // Ramps: the ego merging behind a lorry, several vehicles merging at a speed.
+      {"We are on the on-ramp and merge onto the motorway behind a lorry.",
+       {R"({"ego": {"type": 4}})", R"({"exists": {"start_region": [0, 5], "final_region": 0}})"}},
+      // The ego from a ramp merges behind a vehicle on the side away from its ramp.
+      {"Coming down the on-ramp, the ego merges behind a truck.", {R"({"ego": {"type": 4}})"}},
+      {"The AV joins the motorway from the slip road, slotting in behind a lorry.",
+       {R"({"ego": {"type": 4}})", R"({"exists": {"start_region": [0, 5]}})"}},
+      {"Where the right lane drops, a lorry in it merges into our lane ahead of us.",
+       {R"({"exists": {"type": 4, "start_region": [0, 1]}})"}},
+      {
+          "A pair of vans merge from the access ramp at roughly 40 mph.",
+          {R"({"count": {"min": 2, "where": {"type": [4, 5], "initial_speed_bin": {"min": 6, "max": 8}}}})"},
+      },
+      {"Several vehicles join from the slip road at around 30 km/h.",
+       {R"({"count": {"min": 3, "where": {"type": [4, 5], "initial_speed_bin": {"min": 2, "max": 4}}}})"}},
+      {"Three vehicles merge onto the highway from the on-ramp, one after the other, at roughly 70 km/h.",
+       {R"({"count": {"min": 3, "where": {"type": [4, 5], "initial_speed_bin": {"min": 6, "max": 8}}}})"}},
+  });
+}
+
+TEST(Phrasings, OvertakesOfGroupsAndPassedThenCutIn) {
+  expect_all({
+      // Every vehicle of a plural object is passed (a row in the lane, the ego past the last).
+      {"The ego overtakes two slow lorries.", {R"({"count": {"min": 2, "where": {"final_region": [2, 3, 4]}}})"}},
+      {"We pass a row of four parked cars on a quiet street.",
+       {R"({"count": {"min": 4, "where": {"type": 0, "final_region": [2, 3, 4]}}})"}},
+      {"My car overtakes three stationary vans.",
+       {R"({"count": {"min": 3, "where": {"type": 0, "final_region": [2, 3, 4]}}})"}},
+      // Objects joined by "and" are all passed (not when the last one has a verb of its own).
+      {"Our car overtakes two trucks and a bus on the motorway.",
+       {R"({"count": {"min": 3, "where": {"final_region": [2, 3, 4]}}})"}},
+      // Passed on one side, then cutting in ahead: one overtake that ends in the ego's lane.
+      {"We are overtaken on the right by a sports car, which then pulls in ahead of us.",
+       {R"({"exists": {"start_region": [1, 2, 3], "final_region": 0, "type": 4}})"}},
+      {"The test vehicle is passed by a taxi, which cuts in front of it.",
+       {R"({"exists": {"start_region": [3, 4, 5], "final_region": 0, "type": 5}})"}},
+      {"The host vehicle is passed by a taxi which then cuts in front of it.",
+       {R"({"ego": {"type": 1}})", R"({"exists": {"start_region": [3, 4, 5], "final_region": 0, "type": 5}})"}},
+      // "undertakes": an overtake on the right; makes of car are vehicles.
+      {"A BMW undertakes us and then swerves in front of us.",
+       {R"({"exists": {"start_region": [1, 2, 3], "final_region": 0, "type": 4}})"}},
+      {"Two Teslas overtake us.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "where": {"final_region": [0, 1, 5]}}})"}},
+      // "passed by X" is the passive, not "passes by".
+      {"We get passed by a motorbike.", {R"({"ego": {"type": 1}})", R"({"exists": {"final_region": [0, 1, 5]}})"}},
+  });
+}
+
+TEST(Phrasings, OvertakeObjectsJoinedByAndStopAtAVerb) {
+  // "a lorry slows down" has a verb of its own: only the van is overtaken.
+  const auto r = text::interpret_offline("We overtake a van and a lorry slows down.");
+  int overtakes = 0;
+  for (const auto& n : r.notes) overtakes += n.rfind("overtake:", 0) == 0 ? 1 : 0;
+  EXPECT_EQ(overtakes, 1);
+}
+
+TEST(Phrasings, TrafficNamedByItsCountAndQueuesAtARedLight) {
+  expect_all({
+      // "the oncoming traffic, three cars": one group of that traffic.
+      {"All the oncoming traffic, four vans, is waiting at the junction.",
+       {R"({"count": {"min": 4, "max": 4, "where": {"direction": 1, "type": 0}}})"}},
+      {"The oncoming traffic, two buses, drives past us.",
+       {R"({"count": {"min": 2, "max": 2, "where": {"direction": 1}}})"}},
+      {"Several trucks, at least four, are parked ahead of us.", {R"({"count": {"min": 4, "where": {"type": 0}}})"}},
+      {"The oncoming traffic - three lorries - is held at the lights.",
+       {R"({"count": {"min": 3, "max": 3, "where": {"direction": 1, "type": 0}}})"}},
+      {"Opposite traffic heading towards us: three vans, all at high speed.",
+       {R"({"count": {"min": 3, "max": 3, "where": {"direction": 1, "initial_speed_bin": {"min": 6}}}})"}},
+      // "traffic" at a place is vehicles there (two, as a bare plural); "heavy traffic" stays a jam.
+      {"Traffic ahead is stationary.", {R"({"count": {"min": 2, "where": {"type": 0, "start_region": 0}}})"}},
+      {"Traffic in the left lane merges into ours.",
+       {R"({"ego": {"type": 1}})", R"({"count": {"min": 1, "where": {"type": 5}}})"}},
+      {"We're sat behind a bus at the lights.",
+       {R"({"ego": {"type": 0}})", R"({"exists": {"type": 0, "start_region": 0}})"}},
+      {"Two cars are ahead of us in the queue at the lights.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 2, "max": 2, "where": {"type": 0, "start_region": 0}}})"}},
+      // A red light stands the ego and the cars queued ahead of it.
+      {"There are two cars ahead of us at the red light.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 2, "max": 2, "where": {"type": 0, "start_region": 0}}})"}},
+      {"We're the third car waiting at the red light.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 2, "where": {"type": 0, "start_region": 0}}})"}},
+      // "waiting to turn": standing within the window.
+      {"oncoming bus, stopped, waiting to turn left", {R"({"exists": {"direction": 1, "type": 0}})"}},
+      {"My car is fourth in line at the stop sign.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 3, "where": {"type": 0, "start_region": 0}}})"}},
+  });
+}
+
+TEST(Phrasings, SpeedWordsAndUTurns) {
+  expect_all({
+      {"The ego drives at a moderate speed behind a van.", {R"({"ego": {"initial_speed_bin": {"min": 3, "max": 5}}})"}},
+      {"A hatchback ahead of us is going at a normal pace.",
+       {R"({"exists": {"start_region": 0, "initial_speed_bin": {"min": 3, "max": 5}}})"}},
+      {"A lorry moves at walking pace ahead of us.",
+       {R"({"exists": {"initial_speed_bin": {"max": 1}, "start_region": 0}})"}},
+      {"A tractor trundling up the lane ahead of us.",
+       {R"({"exists": {"initial_speed_bin": {"max": 2}, "start_region": 0}})"}},
+      {"A tractor is crawling along in front of us.",
+       {R"({"exists": {"initial_speed_bin": {"max": 2}, "start_region": 0}})"}},
+      {"We drive at motorway speed in the left lane.", {R"({"ego": {"initial_speed_bin": {"min": 6}}})"}},
+      {"A sports car goes flat out past us.", {R"({"exists": {"initial_speed_bin": {"min": 6}}})"}},
+      // A U-turn is the turn it starts with (the left unless stated), and still reported.
+      {"The ego makes a U-turn at the intersection.", {R"({"ego": {"type": 2}})"}},
+      {"A taxi ahead of us does a U-turn at the lights.", {R"({"exists": {"type": 2}})"}},
+  });
+  EXPECT_FALSE(text::interpret_offline("A taxi ahead of us does a U-turn at the lights.").not_understood.empty());
+}
+
+TEST(Phrasings, RequestsNotesAndTheEgoThatStays) {
+  expect_all({
+      // The lane change belongs to the vehicle that makes it when the ego stays in its lane.
+      {"A van in front of us moves into the right lane while we stay in our lane.",
+       {R"({"ego": {"type": 1}})", R"({"exists": {"type": 5, "start_region": 0}})"}},
+      {"The truck ahead moves into the left lane and our vehicle stays put in its lane, maintaining 60 km/h.",
+       {R"({"ego": {"type": 1, "initial_speed_bin": 6, "final_speed_bin": 6}})",
+        R"({"exists": {"type": 4, "start_region": 0}})"}},
+      {"A van ahead of us signals, moves over into the left lane and carries on, while the ego simply stays in the "
+       "right lane.",
+       {R"({"ego": {"type": 1}})", R"({"exists": {"type": 4, "start_region": 0}})"}},
+      {"While the AV holds its lane, a car in front changes lanes to the right.",
+       {R"({"ego": {"type": 1}})", R"({"exists": {"type": 5, "start_region": 0}})"}},
+      {"On a three-lane road, a bus ahead of the ego indicates, changes to the left lane and drives on, while the "
+       "ego keeps its lane and carries on straight.",
+       {R"({"ego": {"type": 1}})", R"({"exists": {"type": 4, "start_region": 0}})"}},
+      // Terse notes.
+      {"ego 50 kph, lead truck brakes hard, van cuts in from left",
+       {R"({"ego": {"initial_speed_bin": 5}})", R"({"exists": {"start_region": 0}})", R"({"exists": {"type": 5}})"}},
+      {"ego 40 km/h, lead veh slows", {R"({"ego": {"initial_speed_bin": 4}})", R"({"exists": {"start_region": 0}})"}},
+      {"ego 30 mph; car behind tailgating; bus oncoming",
+       {R"({"ego": {"initial_speed_bin": 5}})", R"({"exists": {"start_region": 3}})",
+        R"({"exists": {"direction": 1}})"}},
+      // Polite requests, "my car" and "the test vehicle" as the ego.
+      {"Could you generate a scene where a bus overtakes us on the left?",
+       {R"({"exists": {"start_region": [3, 4], "final_region": [0, 5]}})"}},
+      {"Please create a scenario in which the ego turns right at a junction.", {R"({"ego": {"type": 3}})"}},
+      {"Can you make a scene where my car follows a truck?",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0}})"}},
+      {"Would you please simulate a situation where a car crosses in front of us from the left?",
+       {R"({"exists": {"direction": 3}})"}},
+      {"The test vehicle follows a van at 40 km/h.",
+       {R"({"ego": {"initial_speed_bin": 4}})", R"({"exists": {"start_region": 0}})"}},
+  });
+}
+
+TEST(Phrasings, OpeningPlacesBritishLaneNamesAndTurnIdioms) {
+  expect_all({
+      // A placement that opens the sentence, before a comma, is the first vehicle's (not the ego's).
+      {"Ahead, a lorry swings right into a side road.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"type": 3, "start_region": 0}})"}},
+      {"About 30 m ahead, a car waits.", {R"({"num_vehicles": 2})", R"({"exists": {"type": 0, "start_region": 0}})"}},
+      // The outside / offside lane is the fast one, the nearside / inside lane the slow one.
+      {"We're in the outside lane of a three-lane motorway.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 3}})"}},
+      {"The ego is in the nearside lane of a dual carriageway.", {R"({"map": {"ego_lane_from_right": 1}})"}},
+      // Turn idioms and a move across several lanes.
+      {"The car in front of us takes the first right.", {R"({"exists": {"type": 3, "start_region": 0}})"}},
+      {"The ego hangs a left at the crossroads.", {R"({"ego": {"type": 2}})"}},
+      {"The ego moves across two lanes to the left.", {R"({"ego": {"type": 4}})"}},
+      // "blocking our lane" stands; a motorcyclist is a vehicle (a cyclist is not).
+      {"A lorry is blocking our lane, so we stop behind it.",
+       {R"({"ego": {"stopped_at_end": true}})", R"({"exists": {"type": 0, "start_region": 0}})"}},
+      {"A motorcyclist rides ahead of us.", {R"({"num_vehicles": 2})"}},
+      // The passive with a place between the verb and "by".
+      {"We are hit from behind by a van.", {R"({"exists": {"start_region": 3}})"}},
+  });
+}

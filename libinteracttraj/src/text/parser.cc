@@ -643,6 +643,9 @@ class Attacher {
         d_.map.queue_position = e.ival;
         d_.map.intersection = d_.map.intersection || e.mode == 1;
         return;
+      case Ev::kLaneDrop:
+        d_.map.ramp_side = e.ival;
+        return;
       case Ev::kRampSide:
         d_.map.ramp_side = e.ival;
         for (int t : targets) ents(t).ramp_side = e.ival;
@@ -911,7 +914,8 @@ class Attacher {
             im.actor = t;
             im.other = obj_override >= 0 ? obj_override : obj;
             if (e.mode == 3 && obj < 0 && t != kEgo) im.other = kEgo;  // "moves into our lane"
-            if (object.size() > 1 && im.kind == Interaction::kYield) {
+            // "yields to two cars", "overtakes three parked cars": one interaction per vehicle.
+            if (object.size() > 1 && (im.kind == Interaction::kYield || im.kind == Interaction::kOvertake)) {
               for (int o : object) {
                 InteractionMention p = im;
                 p.other = o;
@@ -965,7 +969,7 @@ class Attacher {
     if (e.word == "non-vehicle") {
       d_.not_understood.push_back(e.phrase + " (not a vehicle: the codes describe vehicles only)");
     } else if (e.word == "u-turn") {
-      d_.not_understood.push_back(e.phrase + " (no trajectory type for a U-turn)");
+      d_.not_understood.push_back(e.phrase + " (no trajectory type for a U-turn: coded as the turn it starts with)");
     } else if (e.word == "reverse") {
       d_.not_understood.push_back(e.phrase + " (no trajectory type for reversing)");
     } else if (e.word == "roundabout") {
@@ -1004,6 +1008,10 @@ class Attacher {
     for (const Item& it : c.items) has_mention = has_mention || it.type == ItemType::kMention;
     if (!has_mention) subject = inherited.empty() ? std::vector<int>{kEgo} : inherited;
     if (c.start == 3 && !inherited.empty()) subject = inherited;
+    // "a taxi, which cuts in front of it": the relative pronoun is the subject when a verb follows it
+    // (so "it" after the verb is an object); "a van that we overtake" keeps its own subject.
+    if (c.start == 2 && !inherited.empty() && !c.items.empty() && c.items[0].type == ItemType::kEvent)
+      subject = inherited;
 
     for (size_t k = 0; k < n; ++k) {
       Item& it = c.items[k];
@@ -1192,11 +1200,34 @@ class Attacher {
           bool neg = false;
           apply(mod, object, {}, neg, subject);
         }
+        ++k;
+        // "overtakes two trucks and a bus": new vehicles joined by "and" are objects too (unless the one
+        // after "and" has a verb of its own).
+        if (e.kind == Ev::kInteraction && static_cast<Interaction>(e.ival) == Interaction::kOvertake && !e.passive) {
+          while (k + 2 < n && (c.items[k + 1].type == ItemType::kAnd || c.items[k + 1].type == ItemType::kComma) &&
+                 c.items[k + 2].type == ItemType::kMention && c.items[k + 2].m.pron == Pron::kNone &&
+                 !c.items[k + 2].m.definite) {
+            if (k + 3 < n && c.items[k + 3].type == ItemType::kEvent) {
+              const Ev v = c.items[k + 3].e.kind;
+              if (v == Ev::kManeuver || v == Ev::kInteraction || v == Ev::kTrend || v == Ev::kStopVerb ||
+                  v == Ev::kMoves || v == Ev::kSpeed || v == Ev::kSpeedClass)
+                break;
+            }
+            Item& more = c.items[k + 2];
+            const std::vector<int> extra = resolve(more.m, c, k + 2, subject, true, have_mode);
+            for (int x : extra) touch(x);
+            for (const Event& mod : more.m.modifiers) {
+              bool neg = false;
+              apply(mod, extra, {}, neg, subject);
+            }
+            object.insert(object.end(), extra.begin(), extra.end());
+            k += 2;
+          }
+        }
         last_mention = object;
         last_mention_ = object;
         last_mention_is_object = true;
         if (object.size() > 1) last_group_ = object;
-        ++k;
       }
       // Placements right after a mention belong to that mention ("a truck 20 m ahead").
       const bool speed = e.kind == Ev::kSpeed || e.kind == Ev::kSpeedClass;

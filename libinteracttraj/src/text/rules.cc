@@ -120,6 +120,16 @@ void Scanner::build_rules() {
           q = r + 1;
         }
       }
+      // "hit from behind by a van", "struck from the rear by X".
+      if (side == 0 && s.in_range(q + 2) && T[q].lemma == "from" && !T[q].used) {
+        size_t r = q + 1;
+        if (T[r].lemma == "the") ++r;
+        if (s.in_range(r + 1) && (T[r].lemma == "behind" || T[r].lemma == "rear" || T[r].lemma == "back") &&
+            T[r + 1].lemma == "by" && !T[r + 1].used) {
+          for (size_t z = q; z <= r; ++z) T[z].used = true;
+          q = r + 1;
+        }
+      }
       if (s.in_range(q) && T[q].lemma == "by" && !T[q].used) {
         T[q].used = true;
         s.extra_end = q + 1;
@@ -205,20 +215,30 @@ void Scanner::build_rules() {
   add("left|right turn|turning", turn);
   add("turn|turning to? @det? left|right", turn);
   add("take|hang @det? left|right", turn);
+  // "swings right into a side road", "pulls left onto the cross street": a turn there.
+  add("swing|pull|veer|head|cut|go|swerve|dart|nip|turn left|right? into|onto @det? side|cross road|street", turn);
+  add("swing|pull|veer|head|cut|go|swerve|dart|nip|turn left|right? into|onto @det? driveway|sidestreet", turn);
+  add("take|hang|hangs|hung|hanging|make @det? first|second|third|next left|right", turn);
+  add("hangs|hung|hanging @det? left|right", turn);
   add("turn", turn);
-  add("u turn|turning", [](Scanner& s, const Match& m) {
+  // A U-turn has no type of its own; Psi reads its heading change as a turn to its side (the left
+  // unless the text says), so it is that turn, and still reported as not understood.
+  auto u_turn = [&T](Scanner& s, const Match& m) {
+    s.emit(maneuver_event(s, m, side_of(T, m) < 0 ? Maneuver::kTurnRight : Maneuver::kTurnLeft));
     Event e = s.ev(Ev::kUnsupported, m);
     e.word = "u-turn";
     s.emit(e);
-  });
-  add("turn around", [](Scanner& s, const Match& m) {
-    Event e = s.ev(Ev::kUnsupported, m);
-    e.word = "u-turn";
-    s.emit(e);
-  });
+  };
+  add("u turn|turning", u_turn);
+  add("u turn|turning to|towards @det? left|right", u_turn);
+  add("left|right u turn", u_turn);
+  add("turn around", u_turn);
 
   // -- Lane changes --
   add("change|switch lane further|over|back? to|toward|towards? @det? left|right", change);
+  // "moves across two lanes to the left": one lane change in the code book (its side).
+  add("change|move|shift|switch|cut|go|swing|drift|veer|swerve across|over # lane to|toward|towards @det? left|right",
+      change);
   // "moves one lane left", "swings one lane right"; "... one lane over to the right" after its verb.
   add("change|switch|move|shift|swerve|veer|drift|steer|pull|cut|go|get|step|swing one|a lane over|further|farther? "
       "left|right",
@@ -343,7 +363,8 @@ void Scanner::build_rules() {
   add("go|drive|continue|keep|proceed|head|move|travel|cruise|ride|run|carry straight ahead|on?",
       emit_maneuver(Maneuver::kStraight));
   add("straight ahead|on|through?", emit_maneuver(Maneuver::kStraight));
-  add("keep|stay|remain|maintain in? @det? current|own|same|original? lane", emit_maneuver(Maneuver::kStraight));
+  add("keep|stay|remain|maintain|hold|stick in|to|within? @det? current|own|same|original|present? lane|course",
+      emit_maneuver(Maneuver::kStraight));
   add("go|drive|pass|continue|proceed|cross|move|travel|head|cruise straight? through|across|into @det? "
       "intersection|junction|crossroad",
       [](Scanner& s, const Match& m) {
@@ -412,8 +433,14 @@ void Scanner::build_rules() {
   add("not move|moving", emit_maneuver(Maneuver::kStationary));
   add("hold|held at|back", emit_maneuver(Maneuver::kStationary));
   add("stay put", emit_maneuver(Maneuver::kStationary));
+  // "a lorry is blocking our lane": standing in it.
+  add("block|blocks|blocking|blocked @det? lane|road|way|carriageway|street|junction",
+      emit_maneuver(Maneuver::kStationary));
+  // "we're sat behind a bus", "a van is stood in the road": the British state forms.
+  add("be sat|stood", emit_maneuver(Maneuver::kStationary));
   // "stuck at the lights", "queued at the signal": waiting there.
-  add("stuck|queued|queuing|waiting|sitting at @det? red? light|lights|signal|signals|stoplight|stoplights",
+  add("stuck|queued|queuing|waiting|sitting|held|stopped|stationary|idling|idle at @det? red? "
+      "light|lights|signal|signals|stoplight|stoplights",
       [](Scanner& s, const Match& m) {
         s.emit(maneuver_event(s, m, Maneuver::kStationary));
         s.emit(s.ev(Ev::kMapIntersection, m));
@@ -427,6 +454,17 @@ void Scanner::build_rules() {
         for (size_t k = m.begin; k < m.end; ++k) e.ival = std::max(e.ival, T[k].ordinal);
         s.emit(e);
       });
+  // "we're the third car waiting at the red light": a queue position at a junction.
+  add("be @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth car|vehicle|one "
+      "waiting|stopped|queued|queuing|standing|stationary|sitting at|in|before",
+      [&T](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kQueuePos, m);
+        for (size_t k = m.begin; k < m.end; ++k) e.ival = std::max(e.ival, T[k].ordinal);
+        e.mode = 1;
+        s.emit(e);
+        s.emit(maneuver_event(s, m, Maneuver::kStationary));
+      });
+  add("stay|stays|stayed|staying put in|within @det? own|current|same? lane", emit_maneuver(Maneuver::kStraight));
   add("wait", emit_maneuver(Maneuver::kStationary));
   add("stop and go", trend(Trend::kStopAndGo));
 
@@ -460,17 +498,37 @@ void Scanner::build_rules() {
   add("at? @det? constant|steady|stable|uniform|consistent|fixed|unchanged speed|velocity|pace",
       trend(Trend::kConstant));
   add("maintain|keep|hold @det? speed|velocity|pace", trend(Trend::kConstant));
+  // "maintaining 60 km/h", "holding 50 mph": a constant speed (the speed is read by its own rule).
+  add("maintain|maintaining|maintains|maintained|holding|sustain|sustaining", [&T](Scanner& s, const Match& m) {
+    if (!s.in_range(m.end) || T[m.end].kind != TokenKind::kNumber) return;
+    Event e = s.ev(Ev::kTrend, m);
+    e.ival = static_cast<int>(Trend::kConstant);
+    s.emit(e);
+  });
   add("cruise", trend(Trend::kConstant));
   add("at? @det? same speed|velocity|pace as", [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kSameSpeedAs, m);
     e.wants_object = true;
     s.emit(e);
   });
-  add("crawl|creep|dawdle", speed_class(SpeedClass::kSlow));
+  add("crawl|creep|dawdle|trundle|trundles|trundling|trundled|amble|plod|plods|plodding|potter|pottering",
+      speed_class(SpeedClass::kSlow));
+  // "waiting to turn right": standing (the turn is after the window); at a junction.
+  add("wait|waiting|waits|waited to turn|make|take @det? left|right turn?", [](Scanner& s, const Match& m) {
+    s.emit(maneuver_event(s, m, Maneuver::kStationary));
+    s.emit(s.ev(Ev::kMapIntersection, m));
+  });
   add("inch forward|along?", speed_class(SpeedClass::kVerySlow));
   add("barely|hardly move|moving|crawl|creep", speed_class(SpeedClass::kVerySlow));
   add("at|doing? @det? walking|snail 's? pace|speed", speed_class(SpeedClass::kVerySlow));
-  add("at|doing? @det? leisurely|gentle|relaxed|moderate|sedate pace|speed", speed_class(SpeedClass::kSlow));
+  add("at|doing? @det? leisurely|gentle|relaxed|sedate pace|speed", speed_class(SpeedClass::kSlow));
+  // "at a moderate / normal / medium / average speed": a town's ordinary speed (8.5-12 m/s).
+  add("at|doing? @det? moderate|normal|medium|average|middling|regular|ordinary|reasonable pace|speed",
+      speed_class(SpeedClass::kModerate));
+  add("at @det? crawl|snail pace?", speed_class(SpeedClass::kVerySlow));
+  add("flat out", speed_class(SpeedClass::kFast));
+  add("at? full pelt|throttle|tilt", speed_class(SpeedClass::kFast));
+  add("at @det? breakneck|top|maximum|reckless|excessive speed", speed_class(SpeedClass::kFast));
   add("at|doing? @det? highway|motorway|freeway|cruising speed|speeds", speed_class(SpeedClass::kHighway));
   add("match|matching @det? its|their|his|her|our speed|pace",
       [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kSameSpeedAs, m)); });
@@ -650,15 +708,21 @@ void Scanner::build_rules() {
     if (e.mode == kLaneAbs && lanes_from_left(T, m.begin, m.end)) e.mode = kLaneFromLeft;
     s.emit(e);
   });
-  add("in|on|from @det? leftmost|rightmost|middle|center|central|inner|outer|fast|slow|passing|overtaking lane",
+  // British: the outside / offside lane is the fast one (next to the oncoming traffic), the nearside /
+  // inside / kerb lane the slow one.
+  add("in|on|from|into|to @det? leftmost|rightmost|middle|center|central|inner|outer|fast|slow|passing|overtaking|"
+      "outside|offside|nearside|inside|kerbside|curbside|kerb|curb lane",
       [&T](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kLane, m);
         e.mode = kLaneWord;
         for (size_t k = m.begin; k < m.end; ++k) {
           const std::string& w = T[k].lemma;
-          if (w == "leftmost" || w == "inner" || w == "fast" || w == "passing" || w == "overtaking")
+          if (w == "leftmost" || w == "inner" || w == "fast" || w == "passing" || w == "overtaking" || w == "outside" ||
+              w == "offside")
             e.word = "leftmost";
-          if (w == "rightmost" || w == "outer" || w == "slow") e.word = "rightmost";
+          if (w == "rightmost" || w == "outer" || w == "slow" || w == "nearside" || w == "inside" || w == "kerbside" ||
+              w == "curbside" || w == "kerb" || w == "curb")
+            e.word = "rightmost";
           if (w == "middle" || w == "center" || w == "central") e.word = "middle";
         }
         s.emit(e);
@@ -802,7 +866,41 @@ void Scanner::build_rules() {
   // -- Interactions --
   add("overtake|overtaking|pass|passing", interaction(Interaction::kOvertake, true));
   add("pass|go|drive|move|get|speed|filter|squeeze|weave|nip|breeze past|by",
-      interaction(Interaction::kOvertake, true));
+      [&T, interaction](Scanner& s, const Match& m) {
+        // "we are (being) passed by a van": the passive, not "passes by".
+        if (T[m.begin].lemma == "pass" && T[m.end - 1].lemma == "by" && m.begin > 0 &&
+            (T[m.begin - 1].lemma == "be" || T[m.begin - 1].lemma == "get" || T[m.begin - 1].lemma == "being") &&
+            T[m.begin].text != "pass" && T[m.begin].text != "passes" && T[m.begin].text != "passing") {
+          Event e = s.ev(Ev::kInteraction, m);
+          e.ival = static_cast<int>(Interaction::kOvertake);
+          e.wants_object = true;
+          e.passive = true;
+          s.emit(e);
+          return;
+        }
+        interaction(Interaction::kOvertake, true)(s, m);
+      });
+  // "undertakes us": an overtake on the right (the inside).
+  add("undertake|undertaking|undertakes|undertook|undertaken", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kInteraction, m);
+    e.ival = static_cast<int>(Interaction::kOvertake);
+    e.wants_object = true;
+    e.mode = 11;
+    if (s.in_range(m.end) && T[m.end].lemma == "by" && !T[m.end].used) {
+      T[m.end].used = true;
+      s.extra_end = m.end + 1;
+      e.passive = true;
+    }
+    s.emit(e);
+  });
+  // "join from the slip road": a merge onto the road from its ramp.
+  add("join|joining|joins|joined", [&T](Scanner& s, const Match& m) {
+    if (!s.in_range(m.end) || (T[m.end].lemma != "from" && T[m.end].lemma != "via")) return;
+    Event e = s.ev(Ev::kInteraction, m);
+    e.ival = static_cast<int>(Interaction::kMerge);
+    e.mode = 2;
+    s.emit(e);
+  });
   // "accelerates past us": an overtake that speeds up.
   add("accelerate past", [](Scanner& s, const Match& m) {
     Event t = s.ev(Ev::kTrend, m);
@@ -862,6 +960,17 @@ void Scanner::build_rules() {
     (void)T;
     (void)m;
   });
+  // "slots in ahead of us", "tucks in in front of the van", "noses into our lane".
+  add("slot|tuck|nose|dive in|into", interaction(Interaction::kMerge, true));
+  add("slot|slotting|tuck|tucking|nose|nosing|slip|slipping in behind", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kInteraction, m);
+    e.ival = static_cast<int>(Interaction::kMerge);
+    e.mode = 1;  // behind
+    e.wants_object = true;
+    s.emit(e);
+  });
+  add("slot|tuck|nose|dive in ahead of", interaction(Interaction::kMerge, true));
+  add("slot|tuck|nose|dive in in? front of", interaction(Interaction::kMerge, true));
   add("merge|merging behind", [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kInteraction, m);
     e.ival = static_cast<int>(Interaction::kMerge);
@@ -879,22 +988,61 @@ void Scanner::build_rules() {
         Event h = s.ev(Ev::kMapHighway, m);
         s.emit(h);
       });
+  // A lane drop: "the left lane ends", "the lane on our right closes", "the right lane is closed
+  // ahead". Merges in the scene come from that side; "the cars in it" are in that lane. The lane is
+  // not the ego's.
+  auto lane_drop = [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kLaneDrop, m);
+    e.ival = side_of(T, m);
+    s.lane_drop_side = e.ival;
+    s.emit(e);
+  };
+  add("@det? left|right|leftmost|rightmost|left-hand|right-hand lane be? end|close|closed|drop|finish|disappear|"
+      "vanish|terminate|shut|narrow|ends|closes|drops|finishes|disappears|vanishes|terminates|narrows",
+      lane_drop);
+  add("@det? lane on|to @det? left|right be? end|close|closed|drop|finish|disappear|vanish|terminate|shut|ends|closes|"
+      "drops|finishes|disappears|vanishes|terminates",
+      lane_drop);
+  add("lane drop|closure on|in @det? left|right lane?", lane_drop);
+  add("close|shut @det? left|right|leftmost|rightmost lane", lane_drop);
+  add("close|shut|block|cone off @det? left|right|leftmost|rightmost lane", lane_drop);
+  auto place = [](Scanner& s, const Match& m) {  // words of a place that carry nothing for the codes
+    (void)s;
+    (void)m;
+  };
+  add("lane drop|closure|reduction", place);
+  // Adverbs of manner that carry nothing for the codes ("the ego simply stays in its lane").
+  add("simply|merely|calmly|patiently|casually|happily|dutifully|obediently|politely|courteously", place);
+  add("roadworks|roadwork|construction|works zone|area|site?", place);
+  add("road works", place);
+  // "zipper merge", "zip merging" name the kind of merge; "zipper" alone ("merge zipper-style").
+  add("zipper|zip merge|merging|style|fashion?", place);
+  add("in|from @det? closing|ending|closed|dropping|disappearing lane", [](Scanner& s, const Match& m) {
+    if (s.lane_drop_side == 0) return;
+    Event e = s.ev(Ev::kLane, m);
+    e.mode = kLaneOffset;
+    e.ival = s.lane_drop_side;
+    s.emit(e);
+  });
   // On a ramp, its side not given (Event::mode 2; mode 1: a ramp on the side the text gives).
-  add("down|on|along|from|in|via|of @det? on? ramp|onramp|sliproad", [](Scanner& s, const Match& m) {
-    Event e = s.ev(Ev::kSideFrom, m);
-    e.ival = -1;
-    e.mode = 2;
-    s.emit(e);
-  });
-  add("from|down|on|along|via|of|in @det? slip|entry|access|acceleration road|lane", [](Scanner& s, const Match& m) {
-    Event e = s.ev(Ev::kSideFrom, m);
-    e.ival = -1;
-    e.mode = 2;
-    s.emit(e);
-  });
+  add("down|on|along|from|in|via|of|off @det? on|entry|entrance|access|merge|merging|joining? ramp|onramp|sliproad",
+      [](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kSideFrom, m);
+        e.ival = -1;
+        e.mode = 2;
+        s.emit(e);
+      });
+  add("from|down|on|along|via|of|in @det? slip|entry|entrance|access|acceleration|merge|merging road|lane",
+      [](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kSideFrom, m);
+        e.ival = -1;
+        e.mode = 2;
+        s.emit(e);
+      });
   // "joining from a slip road on the left": merges in this scene come from that side.
   // Also "on / down the slip road to our left", "the on-ramp on the left".
-  add("from|on|down|along|via|in @det? slip|entry|access|on? road|ramp|lane|onramp|sliproad on|to @det? left|right",
+  add("from|on|down|along|via|in @det? slip|entry|entrance|access|on? road|ramp|lane|onramp|sliproad on|to @det? "
+      "left|right",
       [&T](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kRampSide, m);
         e.ival = side_of(T, m);
@@ -1073,6 +1221,23 @@ void Scanner::build_rules() {
   add("traffic light|signal", map_event(Ev::kMapIntersection, 0));
   add("stoplight|signalized", map_event(Ev::kMapIntersection, 0));
   add("red|green|yellow|amber light|signal", map_event(Ev::kMapIntersection, 0));
+  // "two cars ahead of us at the red light": a red light stands the ego (unless the text gives it an
+  // action of its own), and with it the vehicles queued in its lane.
+  add("at|before @det? red light|lights|signal", [](Scanner& s, const Match& m) {
+    s.emit(s.ev(Ev::kMapIntersection, m));
+    s.emit(s.ev(Ev::kEgoRed, m));
+  });
+  // "two cars ahead of us in the queue at the lights": a queue standing at a junction.
+  add("in @det? queue|tailback|line at|for|before @det? light|lights|signal|signals|junction|intersection|crossroads|"
+      "red|stop",
+      [](Scanner& s, const Match& m) {
+        s.emit(s.ev(Ev::kMapIntersection, m));
+        s.emit(s.ev(Ev::kEgoRed, m));
+      });
+  add("at|before @det? red", [](Scanner& s, const Match& m) {
+    s.emit(s.ev(Ev::kMapIntersection, m));
+    s.emit(s.ev(Ev::kEgoRed, m));
+  });
   add("stop sign", map_event(Ev::kMapIntersection, 0));
   add("traffic circle", [](Scanner& s, const Match& m) {
     s.emit(s.ev(Ev::kMapIntersection, m));
@@ -1192,6 +1357,9 @@ void Scanner::build_rules() {
   });
   // "swerves / darts / pulls in front of us": a cut-in.
   add("swerve|veer|dart|dive|nip|duck|pull|jump|barge|slip|squeeze|move|lurch in? in front of",
+      interaction(Interaction::kCutIn, true));
+  // "pulls in ahead of us", "tucks back in ahead of the van": a cut-in.
+  add("swerve|veer|dart|dive|nip|duck|pull|jump|barge|slip|squeeze|move|lurch|swing|tuck|cut back? in ahead of",
       interaction(Interaction::kCutIn, true));
   // "riding my bumper", "is on our tail", "sits on my tail": following the ego closely.
   add("ride|sit|stay|be on? @det? bumper|tail", [](Scanner& s, const Match& m) {

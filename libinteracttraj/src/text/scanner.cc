@@ -169,9 +169,109 @@ size_t Scanner::conjunction(size_t i) {
       clauses_.back().items.back().type == ItemType::kMention) {
     toks_[i].used = true;
     new_clause(2);
+    // "a taxi which then cuts in": the "then" starts no clause of its own.
+    if (i + 1 < toks_.size() && toks_[i + 1].lemma == "then" && !toks_[i + 1].used) {
+      toks_[i + 1].used = true;
+      return 2;
+    }
     return 1;
   }
+  // "We are passed by a van, which then cuts in": after a comma too, when the mention before it is
+  // another vehicle (not "us" / "me").
+  if (w == "which" && i > 0 && clauses_.back().items.size() >= 2 &&
+      clauses_.back().items.back().type == ItemType::kComma) {
+    const Item& before = clauses_.back().items[clauses_.back().items.size() - 2];
+    if (before.type == ItemType::kMention && before.m.pron == Pron::kNone) {
+      toks_[i].used = true;
+      clauses_.back().items.pop_back();
+      new_clause(2);
+      // "which then pulls in": the "then" starts no clause of its own.
+      if (i + 1 < toks_.size() && toks_[i + 1].lemma == "then" && !toks_[i + 1].used) {
+        toks_[i + 1].used = true;
+        return 2;
+      }
+      return 1;
+    }
+  }
   return 0;
+}
+
+void Scanner::traffic_apposition() {
+  auto is_traffic = [](const Item& x) {
+    const std::string& tp = x.m.phrase;
+    return x.type == ItemType::kMention && !x.m.count_given && tp.size() >= 7 &&
+           tp.compare(tp.size() - 7, 7, "traffic") == 0;
+  };
+  auto& items = clauses_.back().items;
+  if (items.empty()) return;
+  Item& cur = items.back();
+  if (cur.type != ItemType::kMention) return;
+  // "Ahead, a lorry swings right", "Behind us, two vans wait": a placement that opens the sentence
+  // before a comma is the first mention's.
+  if (clauses_.back().start == 0 && items.size() >= 3 && items[items.size() - 2].type == ItemType::kComma) {
+    bool places = true;
+    for (size_t k = 0; k + 2 < items.size(); ++k) {
+      const Item& x = items[k];
+      places = places && x.type == ItemType::kEvent &&
+               (x.e.kind == Ev::kRel || x.e.kind == Ev::kDistance || x.e.kind == Ev::kClose || x.e.kind == Ev::kFar);
+    }
+    if (places && cur.m.pron == Pron::kNone) {
+      std::vector<Item> moved(items.begin(), items.end() - 2);
+      Item keep = cur;
+      items.clear();
+      items.push_back(std::move(keep));
+      for (Item& x : moved) items.push_back(std::move(x));
+      return;
+    }
+  }
+  if (!cur.m.count_given || cur.m.count < 1) return;
+  // "the oncoming traffic, four vans, ..." / "the oncoming traffic - four vans - ...".
+  size_t t = items.size();
+  if (items.size() >= 3 && items[items.size() - 2].type == ItemType::kComma && is_traffic(items[items.size() - 3]))
+    t = items.size() - 3;
+  if (items.size() >= 2 && is_traffic(items[items.size() - 2])) t = items.size() - 2;
+  if (t < items.size()) {
+    for (const Event& e : items[t].m.modifiers) cur.m.modifiers.push_back(e);
+    cur.m.phrase = items[t].m.phrase + ", " + cur.m.phrase;
+    Item keep = cur;
+    items.erase(items.begin() + static_cast<long>(t), items.end());
+    items.push_back(std::move(keep));
+    return;
+  }
+  // "Oncoming traffic heading towards us: three vans, ...": the count after the colon is that traffic,
+  // in its clause.
+  if (items.size() != 1 || !after_colon_ || clauses_.size() < 2) return;
+  auto& prev = clauses_[clauses_.size() - 2].items;
+  size_t mentions = 0, at = prev.size();
+  for (size_t k = 0; k < prev.size(); ++k) {
+    if (prev[k].type == ItemType::kMention && prev[k].m.pron != Pron::kEgo) ++mentions, at = at == prev.size() ? k : at;
+  }
+  if (mentions != 1 || !is_traffic(prev[at])) return;
+  Item keep = cur;
+  for (const Event& e : prev[at].m.modifiers) keep.m.modifiers.push_back(e);
+  keep.m.phrase = prev[at].m.phrase + ": " + keep.m.phrase;
+  prev[at] = std::move(keep);
+  items.clear();
+}
+
+size_t Scanner::lane_drop_reference(size_t i) {
+  if (lane_drop_side == 0 || i + 1 >= toks_.size() || toks_[i].used || toks_[i + 1].used) return 0;
+  const std::string& w = toks_[i].lemma;
+  if (w != "in" && w != "from") return 0;
+  size_t end = 0;
+  if (toks_[i + 1].lemma == "it") end = i + 2;
+  if ((toks_[i + 1].lemma == "that" || toks_[i + 1].lemma == "this") && i + 2 < toks_.size() &&
+      toks_[i + 2].lemma == "lane")
+    end = i + 3;
+  if (end == 0) return 0;
+  for (size_t k = i; k < end; ++k) toks_[k].used = true;
+  Event e;
+  e.kind = Ev::kLane;
+  e.mode = kLaneOffset;
+  e.ival = lane_drop_side;
+  e.phrase = phrase(i, end);
+  emit(e);
+  return end - i;
 }
 
 size_t Scanner::mention(size_t i) {
@@ -378,8 +478,32 @@ size_t Scanner::mention(size_t i) {
     }
     return n ? n + 2 : 2;
   }
+  // "traffic ahead is stationary", "the traffic in front of us moves off": vehicles (two, as a bare
+  // plural) at that place; not "heavy traffic", "in traffic", "traffic light".
+  if (w == "traffic" && word(i + 1)) {
+    static const std::set<std::string> kPlace = {"ahead", "behind", "in", "beside", "alongside", "around"};
+    static const std::set<std::string> kNotBefore = {"heavy",    "light", "busy", "dense", "congested", "rush",
+                                                     "moderate", "much",  "lot",  "of",    "in",        "into",
+                                                     "through",  "with",  "no",   "other", "little",    "thick"};
+    const bool place_next =
+        kPlace.count(word(i + 1)->lemma) > 0 &&
+        !(word(i + 1)->lemma == "in" && word(i + 2) && word(i + 2)->lemma != "front" &&
+          !(word(i + 3) && word(i + 3)->lemma == "lane") && !(word(i + 4) && word(i + 4)->lemma == "lane"));
+    const bool before_ok = i == 0 || toks_[i - 1].kind != TokenKind::kWord || !kNotBefore.count(toks_[i - 1].lemma);
+    if (place_next && before_ok) {
+      m.plural = true;
+      m.count = 2;
+      m.noun = "vehicle";
+      Event e;
+      e.kind = Ev::kUnsupported;
+      e.word = "bare-plural";
+      e.phrase = "traffic";
+      m.modifiers.push_back(e);
+      return finish(i + 1);
+    }
+  }
   // "cross traffic", "oncoming traffic": a vehicle of that traffic.
-  if ((w == "cross" || w == "crossing" || w == "oncoming" || w == "opposing") && word(i + 1) &&
+  if ((w == "cross" || w == "crossing" || w == "oncoming" || w == "opposing" || w == "opposite") && word(i + 1) &&
       word(i + 1)->lemma == "traffic") {
     Event e;
     e.kind = Ev::kHeading;

@@ -57,6 +57,7 @@ enum class Ev {
   kRampSide,
   kGroupMark,
   kGroupCount,  ///< "- four of them -": the mention before is that many vehicles
+  kLaneDrop,    ///< "the left lane ends": merges in the scene come from that side (ival)
 };
 
 // kRel event modes: where the vehicle starts (the default) or where it ends up.
@@ -196,6 +197,7 @@ class Scanner {
             count->m.total_hint = true;
           }
           new_clause(0);
+          after_colon_ = t.text == ":";
           if (t.text != ":") {
             sentence_clause_ = clauses_.size() - 1;
             share_left_ = 0;
@@ -208,8 +210,14 @@ class Scanner {
         i += n;
         continue;
       }
+      if (size_t n = lane_drop_reference(i)) {
+        i += n;
+        continue;
+      }
       if (size_t n = mention(i)) {
         i += n;
+        traffic_apposition();
+        after_colon_ = false;
         i += ego_among_group(i);
         continue;
       }
@@ -262,7 +270,8 @@ class Scanner {
     return nullptr;
   }
   bool in_range(size_t i) const { return i < toks_.size(); }
-  size_t extra_end = 0;  // a handler may consume tokens past the match (e.g. "to pass")
+  size_t extra_end = 0;    // a handler may consume tokens past the match (e.g. "to pass")
+  int lane_drop_side = 0;  // "the left lane ends": +1 left / -1 right; "the cars in it" are in that lane
 
  private:
   std::vector<Token> toks_;
@@ -270,6 +279,7 @@ class Scanner {
   std::vector<Rule> rules_;
   size_t sentence_clause_ = 0;  ///< the first clause of the current sentence
   int share_left_ = 0;          ///< vehicles of a group still to be shared out by its parts
+  bool after_colon_ = false;    ///< no mention yet since the last colon
   int share_group_ = 0;         ///< that group's count
 
   /// Whether the number word at q (its noun left out, after a comma or a colon) begins parts that
@@ -299,6 +309,12 @@ class Scanner {
   /// i, "among them" / "included" / "(is) one of them" makes the ego one of the last group with a
   /// count in the sentence (and drops the ego's own mention). Returns the tokens consumed.
   size_t ego_among_group(size_t i);
+  /// After a lane drop ("the left lane ends"), "in it" / "in that lane" is the lane that ends: a lane
+  /// event for the mention before, not the pronoun "it". Returns the tokens consumed.
+  size_t lane_drop_reference(size_t i);
+  /// "All the oncoming traffic, three cars, ...": a counted mention right after "traffic" and a comma
+  /// is that traffic (it takes the traffic's modifiers, and the traffic is no vehicle of its own).
+  void traffic_apposition();
   /// The longest phrase rule matching at i; its handler emits the events. Returns the tokens
   /// consumed (0 = none matched).
   size_t rule(size_t i);
