@@ -181,13 +181,19 @@ void LaneIndex::build_grid() const {
   }
 }
 
-void LaneIndex::lanes_near(Vec2 p, double r, std::vector<int>* out) const {
+void LaneIndex::lanes_near(Vec2 p, double r, std::vector<std::pair<double, int>>* out) const {
   out->clear();
+  // box_distance(i, p) <= r, decided on the squared distance unless it is within rounding of r
+  // (the square root of the squared distance and hypot differ by an ulp or so).
+  const double hi2 = (r + kPruneSlackM) * (r + kPruneSlackM);
+  const double lo2 = r > kPruneSlackM ? (r - kPruneSlackM) * (r - kPruneSlackM) : -1.0;
+  auto consider = [&](int i) {
+    const double d2 = box(i).squared_distance_to(p);
+    if (d2 > hi2 || (d2 > lo2 && box_distance(i, p) > r) || lane(i).centerline.size() < 2) return;
+    out->emplace_back(d2, i);
+  };
   if (search_ == LaneSearch::kScan) {
-    for (int i = 0; i < size(); ++i) {
-      if (lane(i).centerline.size() < 2 || box_distance(i, p) > r) continue;
-      out->push_back(i);
-    }
+    for (int i = 0; i < size(); ++i) consider(i);
     return;
   }
   build_grid();
@@ -209,12 +215,11 @@ void LaneIndex::lanes_near(Vec2 p, double r, std::vector<int>* out) const {
         const int i = cell_lanes_[static_cast<size_t>(k)];
         if (stamp_[static_cast<size_t>(i)] == query_) continue;
         stamp_[static_cast<size_t>(i)] = query_;
-        if (lane(i).centerline.size() < 2 || box_distance(i, p) > r) continue;
-        out->push_back(i);
+        consider(i);
       }
     }
   }
-  std::sort(out->begin(), out->end());
+  std::sort(out->begin(), out->end(), [](const auto& u, const auto& v) { return u.second < v.second; });
 }
 
 // The nearest segment of lane i to p (the lowest index among equally near ones, as
@@ -339,7 +344,7 @@ std::optional<PolylineProjection> LaneIndex::projection(int i, Vec2 p, double r,
       left = (len > 0 ? cr / len : 0.0) >= 0;
     }
     out.lateral_m = left ? n.distance : -n.distance;
-    if (fields & kArc) out.arc_length_m = table_.arc(i)[k] + s.t * len;
+    if (fields & kArc) out.arc_length_m = table_.arc_prefix(i, k + 1)[k] + s.t * len;
   }
   return out;
 }
@@ -358,7 +363,8 @@ std::optional<PolylineProjection> LaneIndex::foot(int i, Vec2 p, double r, unsig
 
 double LaneIndex::arc_of(int i, const PolylineProjection& pr, Vec2 p) const {
   const SegmentFoot s = segment_foot(lane(i).centerline, static_cast<size_t>(pr.segment), p);
-  return table_.arc(i)[static_cast<size_t>(pr.segment)] + s.t * s.d.norm();
+  const size_t k = static_cast<size_t>(pr.segment);
+  return table_.arc_prefix(i, k + 1)[k] + s.t * s.d.norm();
 }
 
 const std::vector<Vec2>& LaneIndex::coarse(int i) const {
@@ -514,18 +520,15 @@ LaneMatch match_lane(const LaneIndex& index, Vec2 p, double heading_rad, const C
   PolylineProjection best_foot;
   double best_score = kInf;
   const double r = o.lane_match_max_distance_m;
-  thread_local std::vector<int> near;
-  thread_local std::vector<std::pair<double, int>> order;
-  index.lanes_near(p, r, &near);
-  order.clear();
+  thread_local std::vector<std::pair<double, int>> order;  // (squared box distance, lane)
+  index.lanes_near(p, r, &order);
   const bool indexed = index.search() == LaneSearch::kIndexed;
-  for (int i : near) order.emplace_back(indexed ? index.box_distance(i, p) : 0.0, i);
   // kIndexed: nearest boxes first, and a lane whose box is farther than the best score so far
-  // cannot score better (score >= distance >= box distance); ties go to the lower index, as in
-  // the scan's index order.
+  // (by more than rounding) cannot score better (score >= distance >= box distance); ties go to
+  // the lower index, as in the scan's index order.
   if (indexed) std::sort(order.begin(), order.end());
-  for (const auto& [box_d, i] : order) {
-    if (box_d > best_score) break;
+  for (const auto& [box_d2, i] : order) {
+    if (indexed && box_d2 > (best_score + kPruneSlackM) * (best_score + kPruneSlackM)) break;
     const auto pr = index.foot(i, p, indexed ? std::min(r, best_score) : r, LaneIndex::kHeading);
     if (!pr) continue;
     const double dh = std::fabs(geometry::wrap_angle(pr->heading_rad - heading_rad));
@@ -683,9 +686,7 @@ void offset_and_direction(const LaneIndex& index, int lane, Vec2 p, double* off,
   *off = pr ? pr->lateral_m : 0.0;
   *dir = 0.0;
   if (!pr) return;
-  const double len = index.arc_length(lane);
-  const double s0 = std::clamp(pr->arc_length_m - 0.5 * kBendChordM, 0.0, std::max(0.0, len - kBendChordM));
-  const Vec2 c = index.point_at(lane, std::min(len, s0 + kBendChordM)) - index.point_at(lane, s0);
+  const Vec2 c = index.chord_around(lane, pr->arc_length_m, kBendChordM);
   *dir = c.squared_norm() > 0 ? std::atan2(c.y, c.x) : pr->heading_rad;
 }
 
@@ -765,15 +766,46 @@ double junction_exit_heading(const LaneIndex& index, int j_lane, int entry, Vec2
 
 }  // namespace
 
+namespace {
+
+// The point at arc length s of pts (s > 0, and below a[n - 1]: the first n entries of its arc table
+// reach past s), as point_at computes it.
+Vec2 point_within(const std::vector<Vec2>& pts, const double* a, size_t n, double s) {
+  const size_t k = static_cast<size_t>(std::upper_bound(a, a + n, s) - a);  // 1..n-1
+  const double seg = a[k] - a[k - 1];
+  const double t = seg > 0 ? (s - a[k - 1]) / seg : 0.0;
+  return pts[k - 1] + (pts[k] - pts[k - 1]) * t;
+}
+
+}  // namespace
+
 Vec2 LaneIndex::point_at(int i, double s) const {
   const auto& pts = lane(i).centerline;
   const auto& a = table_.arc(i);
   if (s <= 0) return pts.front();
   if (s >= a.back()) return pts.back();
-  const size_t k = static_cast<size_t>(std::upper_bound(a.begin(), a.end(), s) - a.begin());  // 1..n-1
-  const double seg = a[k] - a[k - 1];
-  const double t = seg > 0 ? (s - a[k - 1]) / seg : 0.0;
-  return pts[k - 1] + (pts[k] - pts[k - 1]) * t;
+  return point_within(pts, a.data(), a.size(), s);
+}
+
+Vec2 LaneIndex::chord_around(int i, double arc_m, double chord_m) const {
+  const auto& pts = lane(i).centerline;
+  // s0 = v clamped to [0, len - chord_m] and s1 = s0 + chord_m: when the lane goes on past s1 (by
+  // more than rounding), len - chord_m > v and s1 < len (so neither the clamp's upper end nor
+  // min(len, .) decides), and the arc table is summed only as far as the first entry past s1.
+  const double v = arc_m - 0.5 * chord_m;
+  const double s0 = v < 0.0 ? 0.0 : v;
+  const double s1 = s0 + chord_m;
+  const double past = s1 * (1 + 1e-9) + 1e-9;
+  const size_t n = table_.arc_until(i, past);
+  const double* a = table_.arc_prefix(i, n);
+  if (n >= 2 && a[n - 1] > past) {
+    const Vec2 p0 = s0 <= 0 ? pts.front() : point_within(pts, a, n, s0);
+    return point_within(pts, a, n, s1) - p0;
+  }
+  // The lane ends about s1 or before (the table is complete): with its length.
+  const double len = arc_length(i);
+  const double t0 = std::clamp(v, 0.0, std::max(0.0, len - chord_m));
+  return point_at(i, std::min(len, t0 + chord_m)) - point_at(i, t0);
 }
 
 LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& a, const CodeOptions& o, double dt_s,

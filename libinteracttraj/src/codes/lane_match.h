@@ -56,9 +56,10 @@ class LaneIndex {
   /// Distance from p to lane i's bounding box (a lower bound of the distance to the lane).
   [[nodiscard]] double box_distance(int i, geometry::Vec2 p) const { return box(i).distance_to(p); }
 
-  /// Lanes with at least two points whose bounding box is within r of p, ascending (the same
-  /// list in both modes).
-  void lanes_near(geometry::Vec2 p, double r, std::vector<int>* out) const;
+  /// Lanes with at least two points whose bounding box is within r of p (box_distance <= r),
+  /// ascending, each as (its box's squared distance from p, Bounds::squared_distance_to; lane): the
+  /// same list in both modes.
+  void lanes_near(geometry::Vec2 p, double r, std::vector<std::pair<double, int>>* out) const;
 
   /// geometry::project_onto(lane(i).centerline, p), the same value bit for bit.
   [[nodiscard]] std::optional<geometry::PolylineProjection> project(int i, geometry::Vec2 p) const;
@@ -80,6 +81,10 @@ class LaneIndex {
   [[nodiscard]] double arc_length(int i) const { return table_.arc(i).back(); }
   /// The centreline point at arc length s (clamped to the lane); lane i needs >= 2 points.
   [[nodiscard]] geometry::Vec2 point_at(int i, double s) const;
+  /// point_at(i, min(len, s0 + chord_m)) - point_at(i, s0) for s0 = arc_m - chord_m / 2 clamped to
+  /// [0, max(0, len - chord_m)] (len = length(i), metres), the same vector bit for bit; the arc
+  /// table is summed only as far as the chord reaches when the lane goes on past it.
+  [[nodiscard]] geometry::Vec2 chord_around(int i, double arc_m, double chord_m) const;
 
   /// Calls f(k) for every segment k (in order) of lane i that may cross the line through `origin`
   /// perpendicular to the unit vector u at a point within `reach` of `origin`: every segment

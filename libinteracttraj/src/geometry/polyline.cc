@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "interacttraj/core/error.h"
 
@@ -15,9 +19,26 @@ double polyline_length(const std::vector<Vec2>& pts) {
 }
 
 bool all_finite(const std::vector<Vec2>& pts) {
-  // v - v is +0 for a finite v and NaN otherwise: the sum stays 0 exactly when every one is.
+  // v - v is +0 for a finite v and NaN otherwise: the sums stay 0 exactly when every one is
+  // (with SSE2, two points a pass into two sums of (x, y) pairs).
+  const Vec2* p = pts.data();
+  const size_t n = pts.size();
+  size_t i = 0;
   double z = 0.0;
-  for (const Vec2& p : pts) z += (p.x - p.x) + (p.y - p.y);
+#if defined(__SSE2__)
+  static_assert(sizeof(Vec2) == 2 * sizeof(double) && offsetof(Vec2, y) == sizeof(double),
+                "a Vec2 is loaded as two adjacent doubles");
+  __m128d za = _mm_setzero_pd(), zb = _mm_setzero_pd();
+  for (; i + 2 <= n; i += 2) {
+    const __m128d a = _mm_loadu_pd(&p[i].x), b = _mm_loadu_pd(&p[i + 1].x);
+    za = _mm_add_pd(za, _mm_sub_pd(a, a));
+    zb = _mm_add_pd(zb, _mm_sub_pd(b, b));
+  }
+  double zs[2];
+  _mm_storeu_pd(zs, _mm_add_pd(za, zb));
+  z = zs[0] + zs[1];
+#endif
+  for (; i < n; ++i) z += (p[i].x - p[i].x) + (p[i].y - p[i].y);
   return z == 0.0;
 }
 

@@ -22,8 +22,14 @@ geometry::Bounds bounds_of(const geometry::Vec2* first, const geometry::Vec2* la
                 "a Vec2 is loaded as two adjacent doubles");
   constexpr double kInf = std::numeric_limits<double>::infinity();
   __m128d lo = _mm_set1_pd(kInf), hi = _mm_set1_pd(-kInf);
-  for (const geometry::Vec2* p = first; p <= last; ++p) {
-    const __m128d v = _mm_loadu_pd(&p->x);  // (x, y)
+  const geometry::Vec2* p = first;
+  for (; p < last; p += 2) {                                           // two points per pass, still in order
+    const __m128d v = _mm_loadu_pd(&p->x), w = _mm_loadu_pd(&p[1].x);  // (x, y)
+    lo = _mm_min_pd(w, _mm_min_pd(v, lo));
+    hi = _mm_max_pd(w, _mm_max_pd(v, hi));
+  }
+  if (p == last) {
+    const __m128d v = _mm_loadu_pd(&p->x);
     lo = _mm_min_pd(v, lo);
     hi = _mm_max_pd(v, hi);
   }
@@ -67,6 +73,7 @@ LaneTable::LaneTable(const Map& map) : map_(&map) {
   }
   chunk_begin_[n] = static_cast<int>(chunk_boxes_.size());
   known_.assign(n, 0);
+  arc_filled_.assign(n, 0);
   arcs_.resize(n);
 }
 
@@ -81,10 +88,41 @@ int LaneTable::next_with_same_id(int i) const {
   return it + 1 != by_id_.end() && (it + 1)->first == key.first ? (it + 1)->second : -1;
 }
 
-void LaneTable::fill_arc(int i) const {
+// The entries as geometry::arc_lengths sums them (arc[0] = 0, arc[j] = arc[j - 1] +
+// distance(pts[j - 1], pts[j])), continued from where the last call stopped.
+void LaneTable::fill_arc(int i, size_t count) const {
   const size_t k = static_cast<size_t>(i);
-  arcs_[k] = geometry::arc_lengths(lane(i).centerline);
-  known_[k] |= kArc;
+  const auto& pts = lane(i).centerline;
+  std::vector<double>& a = arcs_[k];
+  const size_t n = std::min(count, pts.size());
+  if (a.size() != pts.size()) a.assign(pts.size(), 0.0);
+  size_t j = arc_filled_[k];
+  if (j == 0 && n > 0) j = 1;  // arc[0] = 0
+  for (; j < n; ++j) a[j] = a[j - 1] + distance(pts[j - 1], pts[j]);
+  arc_filled_[k] = std::max(arc_filled_[k], n);
+}
+
+size_t LaneTable::arc_until(int i, double s_m) const {
+  const size_t k = static_cast<size_t>(i);
+  const auto& pts = lane(i).centerline;
+  std::vector<double>& a = arcs_[k];
+  if (a.size() != pts.size()) a.assign(pts.size(), 0.0);
+  size_t j = arc_filled_[k];
+  if (j == 0) {
+    if (pts.empty()) return 0;
+    j = 1;  // arc[0] = 0
+  }
+  if (!(a[j - 1] > s_m)) {
+    for (; j < pts.size(); ++j) {
+      a[j] = a[j - 1] + distance(pts[j - 1], pts[j]);
+      if (a[j] > s_m) {
+        ++j;
+        break;
+      }
+    }
+  }
+  arc_filled_[k] = j;
+  return j;
 }
 
 void LaneTable::fill_headings(int i) const {

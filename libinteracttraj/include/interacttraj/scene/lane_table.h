@@ -19,7 +19,8 @@ namespace itraj::scene {
 ///
 /// The ids and the boxes are computed by the constructor (one pass over the points); a lane's
 /// arc-length table and its segment headings on first use, per lane, so that a reader that needs
-/// them for a few lanes pays for those only. References returned stay valid as long as the table.
+/// them for a few lanes pays for those only (and the arc table only as far along the lane as it
+/// was asked for: arc_prefix, arc_until). References returned stay valid as long as the table.
 /// The lazily computed tables are filled in by const calls: one table must not be used by two
 /// threads at once (each reader builds its own, per map).
 class LaneTable {
@@ -52,9 +53,20 @@ class LaneTable {
   /// geometry::arc_lengths of lane i's centreline (computed on first use).
   [[nodiscard]] const std::vector<double>& arc(int i) const {
     const size_t k = static_cast<size_t>(i);
-    if (!(known_[k] & kArc)) fill_arc(i);
+    if (arc_filled_[k] < lane(i).centerline.size()) fill_arc(i, kAll);
     return arcs_[k];
   }
+  /// The first `count` entries of arc(i) (count <= the lane's points), the same values bit for
+  /// bit; a table is summed along the lane only as far as it has been asked for. The pointer stays
+  /// valid as long as the table.
+  [[nodiscard]] const double* arc_prefix(int i, size_t count) const {
+    const size_t k = static_cast<size_t>(i);
+    if (arc_filled_[k] < count) fill_arc(i, count);
+    return arcs_[k].data();
+  }
+  /// The number of entries of arc(i) summed so far, extended until the last of them is > s_m or
+  /// the table is complete (then the last may be <= s_m). Its entries are read with arc_prefix.
+  [[nodiscard]] size_t arc_until(int i, double s_m) const;
   /// arc(i).back() (== geometry::polyline_length bit for bit); 0 for no points.
   [[nodiscard]] double length(int i) const {
     const std::vector<double>& a = arc(i);
@@ -72,8 +84,9 @@ class LaneTable {
   }
 
  private:
-  static constexpr uint8_t kArc = 1, kHeadings = 2;
-  void fill_arc(int i) const;
+  static constexpr uint8_t kHeadings = 2;
+  static constexpr size_t kAll = static_cast<size_t>(-1);
+  void fill_arc(int i, size_t count) const;  // arc(i)'s first min(count, points) entries
   void fill_headings(int i) const;
 
   const Map* map_;
@@ -81,7 +94,8 @@ class LaneTable {
   std::vector<geometry::Bounds> boxes_;         // [lanes]
   std::vector<int> chunk_begin_;                // [lanes + 1] into chunk_boxes_
   std::vector<geometry::Bounds> chunk_boxes_;
-  mutable std::vector<uint8_t> known_;  // [lanes] kArc | kHeadings once computed
+  mutable std::vector<uint8_t> known_;      // [lanes] kHeadings once computed
+  mutable std::vector<size_t> arc_filled_;  // [lanes] entries of arcs_[i] summed so far
   mutable std::vector<std::vector<double>> arcs_, headings_;
 };
 
