@@ -151,8 +151,8 @@ namespace {
 TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOptions& o, const detail::LaneIndex* lanes) {
   const bool speed_from_positions = o.speed_from_positions;
   TrajectoryFeatures f;
-  std::vector<int32_t> steps;
-  steps.reserve(agent.states.size());
+  thread_local std::vector<int32_t> steps;  // the valid steps (kept for its capacity)
+  steps.clear();
   for (int32_t t = 0; t < static_cast<int32_t>(agent.states.size()); ++t) {
     if (agent.states[static_cast<size_t>(t)].valid) steps.push_back(t);
   }
@@ -218,7 +218,8 @@ TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOption
   f.stop_speed_range_mps = hi >= lo ? hi - lo : f.max_speed_mps - f.min_speed_mps;
   if (lanes) {
     const bool junction_turn = std::fabs(dh) >= o.lane_change_max_heading_change_rad;
-    const detail::LaneEvidence ev = detail::lane_evidence(*lanes, agent, o, dt_s, junction_turn);
+    const detail::LaneEvidence ev =
+        detail::lane_evidence(*lanes, agent, o, dt_s, junction_turn, f.first_step, f.last_step);
     auto id = [&](int i) { return i >= 0 ? lanes->lane(i).id : int64_t{-1}; };
     f.lane_lateral_m = ev.lateral_m;
     f.lane_lateral_held_m = ev.held_m;
@@ -400,6 +401,9 @@ ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o, 
 
   const Agent& ego = s.ego();
   const detail::LaneIndex lanes(s.map, search);  // shared by the features and the map code
+  out.codes.vehicles.reserve(out.agent_indices.size());
+  out.codes.interactions.reserve(out.agent_indices.size());
+  out.features.reserve(out.agent_indices.size());
   for (size_t row = 0; row < out.agent_indices.size(); ++row) {
     const Agent& a = s.agents[static_cast<size_t>(out.agent_indices[row])];
     const bool is_ego = row == 0;

@@ -56,13 +56,15 @@ inline size_t first_at_least(const Vec2* p, size_t from, size_t end, Vec2 l, dou
   return end;
 }
 
-std::vector<Vec2> coarsen(const std::vector<Vec2>& pts) {
-  if (pts.size() <= 2) return pts;
+// Appends the coarse polyline of pts to out.
+void coarsen(const std::vector<Vec2>& pts, std::vector<Vec2>& out) {
+  if (pts.size() <= 2) {
+    out.insert(out.end(), pts.begin(), pts.end());
+    return;
+  }
   // distance(pts[i], last kept) >= kCoarseSpacingM, decided on the squared distance unless it is
   // within rounding of the spacing squared (then exactly as distance() computes it).
   const double m2 = kCoarseSpacingM * kCoarseSpacingM, above = m2 * (1 + 1e-9), below = m2 * (1 - 1e-9);
-  std::vector<Vec2> out;
-  out.reserve(pts.size());
   out.push_back(pts.front());
   const Vec2* p = pts.data();
   const size_t end = pts.size() - 1;
@@ -75,7 +77,6 @@ std::vector<Vec2> coarsen(const std::vector<Vec2>& pts) {
     }
   }
   out.push_back(pts.back());
-  return out;
 }
 
 // floor(v) as an integer, for |v| < 2^62 (std::floor is a library call on baseline x86-64).
@@ -349,8 +350,8 @@ std::optional<PolylineProjection> LaneIndex::projection(int i, Vec2 p, double r,
   return out;
 }
 
-std::optional<PolylineProjection> LaneIndex::project(int i, Vec2 p) const {
-  return projection(i, p, kInf, kLateral | kHeading | kArc);
+std::optional<PolylineProjection> LaneIndex::project(int i, Vec2 p, unsigned fields) const {
+  return projection(i, p, kInf, fields);
 }
 
 std::optional<PolylineProjection> LaneIndex::project_within(int i, Vec2 p, double r) const {
@@ -367,13 +368,20 @@ double LaneIndex::arc_of(int i, const PolylineProjection& pr, Vec2 p) const {
   return table_.arc_prefix(i, k + 1)[k] + s.t * s.d.norm();
 }
 
-const std::vector<Vec2>& LaneIndex::coarse(int i) const {
+PointSpan LaneIndex::coarse(int i) const {
   if (!coarse_built_) {
     coarse_built_ = true;
-    coarse_.resize(static_cast<size_t>(size()));
-    for (int k = 0; k < size(); ++k) coarse_[static_cast<size_t>(k)] = coarsen(lane(k).centerline);
+    size_t points = 0;
+    for (int k = 0; k < size(); ++k) points += lane(k).centerline.size();
+    coarse_.reserve(points);  // at most every point (one allocation for the map)
+    coarse_begin_.assign(static_cast<size_t>(size()) + 1, 0);
+    for (int k = 0; k < size(); ++k) {
+      coarsen(lane(k).centerline, coarse_);
+      coarse_begin_[static_cast<size_t>(k) + 1] = coarse_.size();
+    }
   }
-  return coarse_[static_cast<size_t>(i)];
+  const size_t b = coarse_begin_[static_cast<size_t>(i)];
+  return {coarse_.data() + b, coarse_begin_[static_cast<size_t>(i) + 1] - b};
 }
 
 const std::vector<bool>& LaneIndex::junction_flags() const {
@@ -421,7 +429,7 @@ void LaneIndex::find_junction_lanes() const {
   for (size_t i = 0; i < n; ++i) {
     seg_begin[i] = static_cast<int>(segs.size());
     chunk_begin[i] = static_cast<int>(chunk_box.size());
-    const auto& cl = coarse(static_cast<int>(i));
+    const PointSpan cl = coarse(static_cast<int>(i));
     int in_chunk = 0;  // segments of the lane's last chunk
     for (size_t k = 0; k + 1 < cl.size(); ++k) {
       const Vec2 a = cl[k], b = cl[k + 1];
@@ -682,12 +690,17 @@ void offset_and_direction(const LaneIndex& index, int lane, Vec2 p, double* off,
     *dir = std::atan2(d.y, d.x);
     return;
   }
-  const auto pr = index.project(lane, p);
+  const auto pr = index.project(lane, p, LaneIndex::kLateral | LaneIndex::kArc);
   *off = pr ? pr->lateral_m : 0.0;
   *dir = 0.0;
   if (!pr) return;
   const Vec2 c = index.chord_around(lane, pr->arc_length_m, kBendChordM);
-  *dir = c.squared_norm() > 0 ? std::atan2(c.y, c.x) : pr->heading_rad;
+  if (c.squared_norm() > 0) {
+    *dir = std::atan2(c.y, c.x);
+  } else {  // the foot segment's heading, as the projection gives it
+    const Vec2 d = cl[static_cast<size_t>(pr->segment) + 1] - cl[static_cast<size_t>(pr->segment)];
+    *dir = std::atan2(d.y, d.x);
+  }
 }
 
 double lane_direction(const LaneIndex& index, int lane, Vec2 p) {
@@ -809,14 +822,9 @@ Vec2 LaneIndex::chord_around(int i, double arc_m, double chord_m) const {
 }
 
 LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& a, const CodeOptions& o, double dt_s,
-                           bool junction_turn) {
+                           bool junction_turn, int32_t first, int32_t last) {
   LaneEvidence ev;
-  Track tr{a.states};
-  for (int32_t t = 0; t < static_cast<int32_t>(a.states.size()); ++t) {
-    if (!tr.valid(t)) continue;
-    if (tr.first < 0) tr.first = t;
-    tr.last = t;
-  }
+  Track tr{a.states, first, last};
   if (tr.first < 0) return ev;
   const auto& s0 = a.states[static_cast<size_t>(tr.first)];
   const auto& s1 = a.states[static_cast<size_t>(tr.last)];
@@ -829,7 +837,8 @@ LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& a, const 
   const int32_t gap = std::max<int32_t>(1, o.sample_step(1, dt_s));
   const int32_t horizon = std::max<int32_t>(1, static_cast<int32_t>(std::lround(kForkLookaheadS / dt_s)));
   const double d0 = lane_offset(index, m.lane, s0.position());
-  std::vector<int> visited = {m.lane};
+  thread_local std::vector<int> visited;  // the route's lanes in order (kept for its capacity)
+  visited.assign(1, m.lane);
   int cur = m.lane;
   // beyond_end(index, cur, p), with the route lane's last point and end direction looked up once
   // per lane.
@@ -848,15 +857,18 @@ LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& a, const 
   int held_sign = 0, probes = 0;
   bool held_mixed = false;
   for (int32_t t = tr.first; t <= tr.last; ++t) {
-    if (!tr.valid(t)) continue;
-    const Vec2 p = tr.p(t);
-    for (int hop = 0; t > tr.first && hop < kMaxRouteHops && has_end && dot(p - end_point, end_dir) > 0; ++hop) {
-      const int next = route_exit(index, cur, tr, t, o, horizon);
-      if (next < 0) break;  // the lane ends (or leaves the map): use its extension
-      enter(next);
-      visited.push_back(cur);
+    const scene::AgentState& st = a.states[static_cast<size_t>(t)];
+    if (!st.valid) continue;
+    const Vec2 p = st.position();
+    if (t > tr.first) {
+      for (int hop = 0; hop < kMaxRouteHops && has_end && dot(p - end_point, end_dir) > 0; ++hop) {
+        const int next = route_exit(index, cur, tr, t, o, horizon);
+        if (next < 0) break;  // the lane ends (or leaves the map): use its extension
+        enter(next);
+        visited.push_back(cur);
+      }
     }
-    if (t != probe[0] && t != probe[1] && t != probe[2]) continue;
+    if (t < probe[0] || (t != probe[0] && t != probe[1] && t != probe[2])) continue;  // probe[0] is the first
     double off = 0.0, dir = 0.0;
     offset_and_direction(index, cur, p, &off, &dir);
     off_route = off;

@@ -22,6 +22,17 @@ namespace itraj::codes::detail {
 /// Flagged by the source as inside a junction (WOMD interpolating, SUMO/nuPlan internal).
 [[nodiscard]] inline bool junction_flagged(const scene::Lane& l) { return l.interpolating || l.is_junction_internal; }
 
+/// Points stored elsewhere (a coarse polyline of a LaneIndex), read like a const vector.
+struct PointSpan {
+  const geometry::Vec2* first = nullptr;
+  size_t n = 0;
+  [[nodiscard]] size_t size() const { return n; }
+  [[nodiscard]] bool empty() const { return n == 0; }
+  [[nodiscard]] const geometry::Vec2& operator[](size_t k) const { return first[k]; }
+  [[nodiscard]] const geometry::Vec2* begin() const { return first; }
+  [[nodiscard]] const geometry::Vec2* end() const { return first + n; }
+};
+
 /// The lanes of one map and everything Psi asks of them, built once per scene (the map must
 /// outlive it). The per-lane tables (ids, lane and chunk boxes, arc lengths) are a
 /// scene::LaneTable's, shared with the baseline's lane graph; what only Psi asks for (end
@@ -61,12 +72,14 @@ class LaneIndex {
   /// same list in both modes.
   void lanes_near(geometry::Vec2 p, double r, std::vector<std::pair<double, int>>* out) const;
 
-  /// geometry::project_onto(lane(i).centerline, p), the same value bit for bit.
-  [[nodiscard]] std::optional<geometry::PolylineProjection> project(int i, geometry::Vec2 p) const;
+  /// The fields of a projection besides its distance and segment, for project() and foot().
+  enum Fields : unsigned { kLateral = 1u, kHeading = 2u, kArc = 4u };
+  /// geometry::project_onto(lane(i).centerline, p), the same value bit for bit; the fields not in
+  /// `fields` are NaN (and are not computed).
+  [[nodiscard]] std::optional<geometry::PolylineProjection> project(int i, geometry::Vec2 p,
+                                                                    unsigned fields = kLateral | kHeading | kArc) const;
   /// project(i, p) when its distance_m <= r; nullopt otherwise (and for fewer than 2 points).
   [[nodiscard]] std::optional<geometry::PolylineProjection> project_within(int i, geometry::Vec2 p, double r) const;
-  /// The fields of a projection besides its distance and segment, for foot().
-  enum Fields : unsigned { kLateral = 1u, kHeading = 2u, kArc = 4u };
   /// project_within(i, p, r) with only the distance, the segment and the fields asked for (kLateral
   /// and/or kHeading); the others are NaN (the lane's arc table is not built for it, no atan2 or
   /// segment length is computed for a field not asked for). The same values as project_within.
@@ -100,7 +113,7 @@ class LaneIndex {
   /// The lane pairs found crossing (each pair once per grid cell it was found in).
   [[nodiscard]] const std::vector<std::pair<int, int>>& crossing_pairs() const;
   /// Lane i's centreline with interior points dropped to >= 3 m spacing (ends kept).
-  [[nodiscard]] const std::vector<geometry::Vec2>& coarse(int i) const;
+  [[nodiscard]] PointSpan coarse(int i) const;
 
  private:
   void build_grid() const;
@@ -139,7 +152,8 @@ class LaneIndex {
   mutable std::vector<bool> junction_;
   mutable std::vector<std::pair<int, int>> crossing_pairs_;
   mutable bool coarse_built_ = false;
-  mutable std::vector<std::vector<geometry::Vec2>> coarse_;
+  mutable std::vector<geometry::Vec2> coarse_;  // every lane's coarse points, lane after lane
+  mutable std::vector<size_t> coarse_begin_;    // [lanes + 1]: lane i's are [coarse_begin_[i], ..[i + 1])
 };
 
 template <typename F>
@@ -218,10 +232,11 @@ struct LaneEvidence {
   double junction_turn_rad = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// The lane evidence of an agent's valid states (none valid: everything empty) on a grid of dt_s.
+/// The lane evidence of an agent's valid states (none valid: everything empty) on a grid of dt_s;
+/// first and last: its first and last valid steps (-1 when it has none).
 /// `junction_turn`: also look for a junction movement (reads the index's junction flags).
 [[nodiscard]] LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& agent, const CodeOptions& options,
-                                         double dt_s, bool junction_turn);
+                                         double dt_s, bool junction_turn, int32_t first, int32_t last);
 
 /// The map code with a prepared index (extract_codes_detailed shares one with the features).
 /// The window must have its ego at the origin heading +x at step 0 (not checked here).

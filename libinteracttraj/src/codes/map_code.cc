@@ -36,7 +36,7 @@ using geometry::segment_distance;
 
 using geometry::Bounds;
 
-double polyline_distance(const std::vector<Vec2>& p, const std::vector<Vec2>& q) {
+double polyline_distance(detail::PointSpan p, detail::PointSpan q) {
   double best = kInf;
   if (p.size() == 1 && q.size() == 1) return distance(p[0], q[0]);
   if (p.size() == 1) {
@@ -55,7 +55,7 @@ double polyline_distance(const std::vector<Vec2>& p, const std::vector<Vec2>& q)
 
 // polyline_distance(p, q) <= m, the same answer with an early exit and with segment pairs whose
 // boxes are certainly more than m apart skipped.
-bool polylines_within(const std::vector<Vec2>& p, const std::vector<Vec2>& q, double m) {
+bool polylines_within(detail::PointSpan p, detail::PointSpan q, double m) {
   if (p.size() < 2 || q.size() < 2) return polyline_distance(p, q) <= m;
   const double lim = m + 1e-6;
   for (size_t i = 0; i + 1 < p.size(); ++i) {
@@ -464,7 +464,8 @@ class MapCoder {
   int linked_end(int l, int ci) {
     if (!links_built_) build_links();
     int best = -1, end = -1;
-    for (const Link& k : links_[static_cast<size_t>(l)]) {
+    for (int e = link_begin_[static_cast<size_t>(l)]; e < link_begin_[static_cast<size_t>(l) + 1]; ++e) {
+      const Link& k = links_[static_cast<size_t>(e)];
       if (cluster_of_[static_cast<size_t>(k.junction_lane)] != ci) continue;
       if (best >= 0 && k.junction_lane > best) continue;
       if (k.junction_lane != best) {
@@ -479,7 +480,13 @@ class MapCoder {
   void build_links() {
     links_built_ = true;
     const size_t n = map_.lanes.size();
-    links_.assign(n, {});
+    // (lane, link) in the order found; then grouped by lane (in that order within a lane), one
+    // link per junction lane with the bits of all its occurrences.
+    struct Found {
+      int l;
+      Link k;
+    };
+    std::vector<Found> found;
     std::vector<std::pair<int64_t, int>> ids;  // every lane by id (ids may repeat)
     for (size_t i = 0; i < n; ++i) ids.emplace_back(map_.lanes[i].id, static_cast<int>(i));
     std::sort(ids.begin(), ids.end());
@@ -489,13 +496,7 @@ class MapCoder {
     };
     auto add = [&](int l, int j, int8_t bit) {
       if (junction(l) || !junction(j)) return;
-      for (Link& k : links_[static_cast<size_t>(l)]) {
-        if (k.junction_lane == j) {
-          k.enters = static_cast<int8_t>(k.enters | bit);
-          return;
-        }
-      }
-      links_[static_cast<size_t>(l)].push_back({j, bit});
+      found.push_back({l, {j, bit}});
     };
     for (size_t i = 0; i < n; ++i) {
       const Lane& x = map_.lanes[i];
@@ -508,6 +509,26 @@ class MapCoder {
         for (int64_t id : x.exit_lanes) for_id(id, [&](int l) { add(l, xi, 2); });
       }
     }
+    std::stable_sort(found.begin(), found.end(), [](const Found& u, const Found& v) { return u.l < v.l; });
+    link_begin_.assign(n + 1, 0);
+    links_.clear();
+    links_.reserve(found.size());
+    for (size_t f = 0; f < found.size();) {
+      const int l = found[f].l;
+      const size_t first = links_.size();
+      for (; f < found.size() && found[f].l == l; ++f) {
+        bool merged = false;
+        for (size_t e = first; e < links_.size() && !merged; ++e) {
+          if (links_[e].junction_lane == found[f].k.junction_lane) {
+            links_[e].enters = static_cast<int8_t>(links_[e].enters | found[f].k.enters);
+            merged = true;
+          }
+        }
+        if (!merged) links_.push_back(found[f].k);
+      }
+      link_begin_[static_cast<size_t>(l) + 1] = static_cast<int>(links_.size() - first);
+    }
+    for (size_t i = 0; i < n; ++i) link_begin_[i + 1] += link_begin_[i];
   }
 
   bool is_intersection(int ci) const {
@@ -579,7 +600,8 @@ class MapCoder {
   double heading_ = 0.0;
   std::vector<Cluster> clusters_;
   std::vector<int> cluster_of_;
-  std::vector<std::vector<Link>> links_;  // per lane (non-junction lanes only)
+  std::vector<Link> links_;      // lane l's (non-junction lanes only): [link_begin_[l], link_begin_[l + 1])
+  std::vector<int> link_begin_;  // [lanes + 1]
   bool links_built_ = false;
 };
 
