@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "interacttraj/geometry/polyline.h"
 
@@ -272,10 +276,13 @@ LaneIndex::Nearest LaneIndex::search_nearest(int i, Vec2 p, double r) const {
     const int c0 = table_.chunk_begin(i), c1 = table_.chunk_begin(i + 1);
     const double rr = std::isinf(r) ? kInf : (r + kPruneSlackM) * (r + kPruneSlackM);
     double best2 = kInf, bound = rr;
+    // The segments taken (at most every one: near[0 .. taken)) and the chunks' squared box
+    // distances, in per-thread buffers grown to the longest lane seen.
     thread_local std::vector<std::pair<size_t, double>> near;
     thread_local std::vector<double> chunk_d2;
-    near.clear();
+    if (near.size() < nseg) near.resize(nseg);
     if (chunk_d2.size() < static_cast<size_t>(c1 - c0)) chunk_d2.resize(static_cast<size_t>(c1 - c0));
+    size_t taken = 0;
     int first = c0;
     double first_d2 = kInf;
     for (int c = c0; c < c1; ++c) {
@@ -286,25 +293,57 @@ LaneIndex::Nearest LaneIndex::search_nearest(int i, Vec2 p, double r) const {
         first = c;
       }
     }
+    auto take = [&](size_t k, double d2) {
+      if (d2 > bound) return;
+      near[taken++] = {k, d2};
+      if (d2 < best2) {
+        best2 = d2;
+        bound = std::min(rr, best2 * (1 + 1e-9) + 1e-12);
+      }
+    };
+#if defined(__SSE2__)
+    static_assert(sizeof(Vec2) == 2 * sizeof(double) && offsetof(Vec2, y) == sizeof(double),
+                  "a Vec2 is loaded as two adjacent doubles");
+    const __m128d px = _mm_set1_pd(p.x), py = _mm_set1_pd(p.y);
+    const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0);
+#endif
     auto visit = [&](int c) {
       if (chunk_d2[static_cast<size_t>(c - c0)] > bound) return;
       const size_t k0 = static_cast<size_t>(c - c0) * kChunkSegments;
       const size_t k1 = std::min(nseg, k0 + kChunkSegments);
-      for (size_t k = k0; k < k1; ++k) {
-        const double d2 = (p - segment_foot(pts, k, p).foot).squared_norm();
-        if (d2 > bound) continue;
-        near.emplace_back(k, d2);
-        if (d2 < best2) {
-          best2 = d2;
-          bound = std::min(rr, best2 * (1 + 1e-9) + 1e-12);
-        }
+      size_t k = k0;
+#if defined(__SSE2__)
+      // Segments k and k + 1 at once, each with segment_foot's arithmetic in its own lane: len2 =
+      // dx * dx + dy * dy, t = len2 > 0 ? clamp(dot(p - a, d) / len2, 0, 1) : 0 (clamp as
+      // _mm_max_pd(0, v) then _mm_min_pd(1, v): v < 0 ? 0 : v, then 1 < v ? 1 : v), foot = a + d * t,
+      // and the squared distance of p - foot. Both are looked at in order unless both are > bound.
+      for (; k + 1 < k1; k += 2) {
+        const __m128d q0 = _mm_loadu_pd(&pts[k].x), q1 = _mm_loadu_pd(&pts[k + 1].x);
+        const __m128d q2 = _mm_loadu_pd(&pts[k + 2].x);
+        const __m128d ax = _mm_unpacklo_pd(q0, q1), ay = _mm_unpackhi_pd(q0, q1);  // segment starts
+        const __m128d dx = _mm_sub_pd(_mm_unpacklo_pd(q1, q2), ax), dy = _mm_sub_pd(_mm_unpackhi_pd(q1, q2), ay);
+        const __m128d len2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
+        const __m128d num = _mm_add_pd(_mm_mul_pd(_mm_sub_pd(px, ax), dx), _mm_mul_pd(_mm_sub_pd(py, ay), dy));
+        const __m128d v = _mm_min_pd(one, _mm_max_pd(zero, _mm_div_pd(num, len2)));
+        const __m128d t = _mm_and_pd(_mm_cmpgt_pd(len2, zero), v);
+        const __m128d ex = _mm_sub_pd(px, _mm_add_pd(ax, _mm_mul_pd(dx, t)));
+        const __m128d ey = _mm_sub_pd(py, _mm_add_pd(ay, _mm_mul_pd(dy, t)));
+        const __m128d d2 = _mm_add_pd(_mm_mul_pd(ex, ex), _mm_mul_pd(ey, ey));
+        if (_mm_movemask_pd(_mm_cmpgt_pd(d2, _mm_set1_pd(bound))) == 3) continue;
+        double q[2];
+        _mm_storeu_pd(q, d2);
+        take(k, q[0]);
+        take(k + 1, q[1]);
       }
+#endif
+      for (; k < k1; ++k) take(k, (p - segment_foot(pts, k, p).foot).squared_norm());
     };
     visit(first);
     for (int c = c0; c < c1; ++c) {
       if (c != first) visit(c);
     }
-    for (const auto& [k, d2] : near) {
+    for (size_t e = 0; e < taken; ++e) {
+      const auto [k, d2] = near[e];
       if (d2 > bound) continue;
       const double dist = distance(p, segment_foot(pts, k, p).foot);
       if (!found || dist < best || (dist == best && k < best_k)) {
