@@ -68,36 +68,31 @@ class NormExtremes {
   double lo_ = kInf, hi_ = -kInf, qlo_ = kInf, qhi_ = -kInf;
 };
 
+// The first pass over an agent's valid steps (in order) that max_squared_distance continues: the
+// positions' bounding box and the step farthest from the first one.
+struct TrackSpan {
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  double best = 0.0;  // max over i of |s_i - s_0|^2
+  size_t far = 0;     // the first i that reaches it (0 when every one is 0)
+};
+
 // max over pairs of valid steps of |s_j - s_i|^2, the same value as the all-pairs loop. It starts
 // from an actual pair (the step farthest from the first step, then the step farthest from that
 // one: on a track that does not double back, already the answer). A step whose squared distance
 // to the farthest corner of the positions' bounding box is below the largest value found so far
 // (by a margin far above rounding) cannot be in a larger pair, so only the others take part,
-// farthest-bound first, and their pairs are skipped as the largest value grows.
-double max_squared_distance(const Agent& a, const std::vector<int32_t>& steps) {
+// farthest-bound first, and their pairs are skipped as the largest value grows. `track`: the
+// first pass over `steps`.
+double max_squared_distance(const Agent& a, const std::vector<int32_t>& steps, const TrackSpan& track) {
   const size_t n = steps.size();
   if (n < 2) return 0.0;
   auto pos = [&](size_t i) { return a.states[static_cast<size_t>(steps[i])].position(); };
-  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
-  for (int32_t t : steps) {
-    const Vec2 p = a.states[static_cast<size_t>(t)].position();
-    x0 = std::min(x0, p.x);
-    x1 = std::max(x1, p.x);
-    y0 = std::min(y0, p.y);
-    y1 = std::max(y1, p.y);
-  }
+  const double x0 = track.x0, y0 = track.y0, x1 = track.x1, y1 = track.y1;
   // The all-pairs loop computes s_later - s_earlier; a negated difference squares the same, so
   // every pair below gives the value the loop gives it.
-  double best = 0.0;
-  size_t far = 0;
+  double best = track.best;
+  const size_t far = track.far;
   const Vec2 p0 = pos(0);
-  for (size_t i = 1; i < n; ++i) {
-    const double d2 = (pos(i) - p0).squared_norm();
-    if (d2 > best) {
-      best = d2;
-      far = i;
-    }
-  }
   const Vec2 pf = pos(far);
   for (size_t i = 0; i < n; ++i) best = std::max(best, (pos(i) - pf).squared_norm());
   if (best == 0 && std::all_of(steps.begin(), steps.end(), [&](int32_t t) {
@@ -153,8 +148,42 @@ TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOption
   TrajectoryFeatures f;
   thread_local std::vector<int32_t> steps;  // the valid steps (kept for its capacity)
   steps.clear();
-  for (int32_t t = 0; t < static_cast<int32_t>(agent.states.size()); ++t) {
-    if (agent.states[static_cast<size_t>(t)].valid) steps.push_back(t);
+  // One pass over the valid steps, in order: the heading change (the wrapped differences of
+  // consecutive valid headings, summed in order), the velocities' norm extremes, the first pass
+  // of the diameter (TrackSpan) and the displacements over `gap` steps between valid states (each
+  // pair (t, t + gap) met at t + gap, so in the order of t).
+  const int32_t gap = std::max<int32_t>(1, o.sample_step(1, dt_s));
+  const int32_t n = static_cast<int32_t>(agent.states.size());
+  double dh = 0.0, prev_heading = 0.0;
+  NormExtremes speeds;  // of the velocities: speed_at is their norm (without speed_from_positions)
+  NormExtremes moves;
+  TrackSpan track;
+  Vec2 p0;
+  for (int32_t t = 0; t < n; ++t) {
+    const AgentState& st = agent.states[static_cast<size_t>(t)];
+    if (!st.valid) continue;
+    const Vec2 p = st.position();
+    if (steps.empty()) {
+      p0 = p;
+    } else {
+      dh += geometry::wrap_angle(st.heading_rad - prev_heading);
+      const double d2 = (p - p0).squared_norm();
+      if (d2 > track.best) {
+        track.best = d2;
+        track.far = steps.size();
+      }
+    }
+    prev_heading = st.heading_rad;
+    track.x0 = std::min(track.x0, p.x);
+    track.x1 = std::max(track.x1, p.x);
+    track.y0 = std::min(track.y0, p.y);
+    track.y1 = std::max(track.y1, p.y);
+    if (!speed_from_positions) speeds.add(st.velocity());
+    if (t >= gap) {
+      const AgentState& a0 = agent.states[static_cast<size_t>(t - gap)];
+      if (a0.valid) moves.add(p - a0.position());
+    }
+    steps.push_back(t);
   }
   f.valid_steps = static_cast<int>(steps.size());
   if (steps.empty()) return f;
@@ -163,15 +192,8 @@ TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOption
   const AgentState& s0 = agent.states[static_cast<size_t>(f.first_step)];
   const AgentState& s1 = agent.states[static_cast<size_t>(f.last_step)];
 
-  double dh = 0.0;
-  for (size_t i = 1; i < steps.size(); ++i) {
-    const AgentState& si = agent.states[static_cast<size_t>(steps[i])];
-    dh += geometry::wrap_angle(si.heading_rad - agent.states[static_cast<size_t>(steps[i - 1])].heading_rad);
-  }
   // min and max of speed_at over the valid steps.
   if (!speed_from_positions) {
-    NormExtremes speeds;  // of the velocities: speed_at is their norm
-    for (const int32_t t : steps) speeds.add(agent.states[static_cast<size_t>(t)].velocity());
     f.min_speed_mps = speeds.lo();
     f.max_speed_mps = speeds.hi();
   } else {
@@ -182,21 +204,13 @@ TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOption
       f.max_speed_mps = std::max(f.max_speed_mps, v);
     }
   }
-  f.diameter_m = std::sqrt(max_squared_distance(agent, steps));
+  f.diameter_m = std::sqrt(max_squared_distance(agent, steps, track));
   f.heading_change_rad = dh;
 
-  const int32_t gap = std::max<int32_t>(1, o.sample_step(1, dt_s));
   // min and max of distance(s_t+gap, s_t) / (gap * dt) over the pairs of valid states: the
   // extremes of the distances divided by the span (a division by a finite span > 0 keeps their
   // order, rounding included).
-  const int32_t n = static_cast<int32_t>(agent.states.size());
   const double span = gap * dt_s;
-  NormExtremes moves;
-  for (int32_t t = 0; t + gap < n; ++t) {
-    const AgentState& a0 = agent.states[static_cast<size_t>(t)];
-    const AgentState& a1 = agent.states[static_cast<size_t>(t + gap)];
-    if (a0.valid && a1.valid) moves.add(a1.position() - a0.position());
-  }
   double lo = moves.lo(), hi = moves.hi();
   if (hi >= lo) {
     if (std::isfinite(span)) {

@@ -627,6 +627,10 @@ constexpr int kMaxJunctionHops = 8;
 constexpr double kOffLanesLaneWidths = 1.5;
 constexpr int kMaxLinkHops = 2;
 
+// Bit for bit the same value (== would also take -0 for +0).
+inline bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+inline bool same_bits(Vec2 a, Vec2 b) { return same_bits(a.x, b.x) && same_bits(a.y, b.y); }
+
 struct Track {
   const std::vector<scene::AgentState>& st;
   int32_t first = -1, last = -1;
@@ -895,6 +899,9 @@ LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& a, const 
   double held = kInf, dir0 = 0.0, dir_lo = 0.0, dir_hi = 0.0, off_route = 0.0;
   int held_sign = 0, probes = 0;
   bool held_mixed = false;
+  int probe_lane = -1;  // the last probe's lane, point and answer
+  Vec2 probe_p;
+  double probe_off = 0.0, probe_dir = 0.0;
   for (int32_t t = tr.first; t <= tr.last; ++t) {
     const scene::AgentState& st = a.states[static_cast<size_t>(t)];
     if (!st.valid) continue;
@@ -909,7 +916,16 @@ LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& a, const 
     }
     if (t < probe[0] || (t != probe[0] && t != probe[1] && t != probe[2])) continue;  // probe[0] is the first
     double off = 0.0, dir = 0.0;
-    offset_and_direction(index, cur, p, &off, &dir);
+    if (probes > 0 && cur == probe_lane && same_bits(p, probe_p)) {  // a standing agent: the same answer
+      off = probe_off;
+      dir = probe_dir;
+    } else {
+      offset_and_direction(index, cur, p, &off, &dir);
+      probe_lane = cur;
+      probe_p = p;
+      probe_off = off;
+      probe_dir = dir;
+    }
     off_route = off;
     off -= d0;
     const int sign = off > 0 ? 1 : (off < 0 ? -1 : 0);
@@ -929,7 +945,10 @@ LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& a, const 
   ev.lateral_m = off_route - d0;
   ev.held_m = held_mixed ? 0.0 : held_sign * held;
   ev.bend_rad = dir_hi - dir_lo;
-  const LaneMatch e = match_lane(index, p1, s1.heading_rad, o);
+  // The same pose as at the first valid state (a standing agent): the same lane.
+  const LaneMatch e = same_bits(p1, s0.position()) && same_bits(s1.heading_rad, s0.heading_rad)
+                          ? m
+                          : match_lane(index, p1, s1.heading_rad, o);
   ev.end_lane = e.lane;
   if (e.lane < 0) {
     // No lane here: off the lanes when it is also far from its route lane (else a lane of the

@@ -48,7 +48,7 @@ struct PointSpan {
 class LaneIndex {
  public:
   static constexpr int kChunkSegments = scene::LaneTable::kChunkSegments;
-  static constexpr double kGridCellM = 8.0;
+  static constexpr double kGridCellM = 12.0;
 
   explicit LaneIndex(const scene::Map& map, LaneSearch search = LaneSearch::kIndexed);
   LaneIndex(const LaneIndex&) = delete;

@@ -20,7 +20,7 @@ double polyline_length(const std::vector<Vec2>& pts) {
 
 bool all_finite(const std::vector<Vec2>& pts) {
   // v - v is +0 for a finite v and NaN otherwise: the sums stay 0 exactly when every one is
-  // (with SSE2, two points a pass into two sums of (x, y) pairs).
+  // (with SSE2, four points a pass into two sums of (x, y) pairs).
   const Vec2* p = pts.data();
   const size_t n = pts.size();
   size_t i = 0;
@@ -29,10 +29,11 @@ bool all_finite(const std::vector<Vec2>& pts) {
   static_assert(sizeof(Vec2) == 2 * sizeof(double) && offsetof(Vec2, y) == sizeof(double),
                 "a Vec2 is loaded as two adjacent doubles");
   __m128d za = _mm_setzero_pd(), zb = _mm_setzero_pd();
-  for (; i + 2 <= n; i += 2) {
+  for (; i + 4 <= n; i += 4) {
     const __m128d a = _mm_loadu_pd(&p[i].x), b = _mm_loadu_pd(&p[i + 1].x);
-    za = _mm_add_pd(za, _mm_sub_pd(a, a));
-    zb = _mm_add_pd(zb, _mm_sub_pd(b, b));
+    const __m128d c = _mm_loadu_pd(&p[i + 2].x), d = _mm_loadu_pd(&p[i + 3].x);
+    za = _mm_add_pd(za, _mm_add_pd(_mm_sub_pd(a, a), _mm_sub_pd(c, c)));
+    zb = _mm_add_pd(zb, _mm_add_pd(_mm_sub_pd(b, b), _mm_sub_pd(d, d)));
   }
   double zs[2];
   _mm_storeu_pd(zs, _mm_add_pd(za, zb));
