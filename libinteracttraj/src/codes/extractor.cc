@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "interacttraj/core/error.h"
 #include "interacttraj/scene/window.h"
@@ -42,30 +43,74 @@ double speed_at(const Agent& a, int32_t t, double dt_s, bool from_positions) {
 
 // The smallest and the largest norm (std::hypot) of the vectors added: the same values as
 // std::min and std::max over every d.norm() (vectors without NaN, as differences and velocities
-// of finite states are), with the norm computed only for a vector that may be a new extreme.
-// Squared norms order the norms up to rounding (a few ulps): a vector whose squared norm is more
-// than 1e-9 (relative) above the smallest one whose norm was taken, and as far below the largest,
-// is neither. Squared norms that may have underflowed or overflowed are not compared (their
-// norms are taken); a zero vector's norm is +0.
+// of finite states are), with the norm computed only for the few vectors that may be an extreme,
+// when asked. Squared norms order the norms up to rounding (a few ulps): a vector whose squared
+// norm is more than 1e-9 (relative) above the smallest squared norm, and as far below the largest,
+// is neither extreme, and one more than that beyond every candidate so far replaces them all.
+// Squared norms that may have underflowed or overflowed are not compared (their norms are taken
+// at once); a zero vector's norm is +0.
 class NormExtremes {
  public:
   void add(Vec2 d) {
-    constexpr double kSlack = 1e-9, kTiny = 1e-200, kHuge = 1e200;
     const double q = d.squared_norm();
-    if (q >= kTiny && q <= kHuge && q > qlo_ * (1 + kSlack) && q < qhi_ * (1 - kSlack)) return;
-    const double v = d.x == 0 && d.y == 0 ? 0.0 : d.norm();
-    lo_ = std::min(lo_, v);
-    hi_ = std::max(hi_, v);
-    qlo_ = std::min(qlo_, q);
-    qhi_ = std::max(qhi_, q);
+    if (!(q >= kTiny && q <= kHuge)) {
+      const double v = norm_of(d);
+      lo_ = std::min(lo_, v);
+      hi_ = std::max(hi_, v);
+      return;
+    }
+    if (q > qhi_ * (1 + kSlack)) {  // above every candidate for the largest
+      qhi_ = q;
+      n_hi_ = 0;
+      push(hi_cand_, n_hi_, d, true);
+    } else if (q >= qhi_ * (1 - kSlack)) {
+      qhi_ = std::max(qhi_, q);
+      push(hi_cand_, n_hi_, d, true);
+    }
+    if (q < qlo_ * (1 - kSlack)) {  // below every candidate for the smallest
+      qlo_ = q;
+      n_lo_ = 0;
+      push(lo_cand_, n_lo_, d, false);
+    } else if (q <= qlo_ * (1 + kSlack)) {
+      qlo_ = std::min(qlo_, q);
+      push(lo_cand_, n_lo_, d, false);
+    }
   }
   /// +inf and -inf when nothing was added.
-  [[nodiscard]] double lo() const { return lo_; }
-  [[nodiscard]] double hi() const { return hi_; }
+  [[nodiscard]] double lo() const {
+    double v = lo_;
+    for (int k = 0; k < n_lo_; ++k) v = std::min(v, norm_of(lo_cand_[k]));
+    return v;
+  }
+  [[nodiscard]] double hi() const {
+    double v = hi_;
+    for (int k = 0; k < n_hi_; ++k) v = std::max(v, norm_of(hi_cand_[k]));
+    return v;
+  }
 
  private:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
-  double lo_ = kInf, hi_ = -kInf, qlo_ = kInf, qhi_ = -kInf;
+  static constexpr double kSlack = 1e-9, kTiny = 1e-200, kHuge = 1e200;
+  static constexpr int kCandidates = 4;
+  static double norm_of(Vec2 d) { return d.x == 0 && d.y == 0 ? 0.0 : d.norm(); }
+  // Adds a candidate; a full list is first folded into lo_ or hi_ (with the norms).
+  void push(Vec2* cand, int& n, Vec2 d, bool high) {
+    if (n == kCandidates) {
+      for (int k = 0; k < n; ++k) {
+        if (high) {
+          hi_ = std::max(hi_, norm_of(cand[k]));
+        } else {
+          lo_ = std::min(lo_, norm_of(cand[k]));
+        }
+      }
+      n = 0;
+    }
+    cand[n++] = d;
+  }
+  double lo_ = kInf, hi_ = -kInf;  // extremes of the norms taken
+  double qlo_ = kInf, qhi_ = -kInf;
+  Vec2 lo_cand_[kCandidates], hi_cand_[kCandidates];
+  int n_lo_ = 0, n_hi_ = 0;
 };
 
 // The first pass over an agent's valid steps (in order) that max_squared_distance continues: the
@@ -338,10 +383,16 @@ void check_finite_lanes(const Scene& s) {
   }
 }
 
+// Is the ego at the origin heading +x at step 0 (the scene is in the frame in_ego_frame gives)?
+bool in_ego_frame_already(const Scene& s) {
+  const AgentState& e0 = s.ego().states[0];
+  return e0.x_m == 0.0 && e0.y_m == 0.0 && e0.heading_rad == 0.0;
+}
+
 // The scene in the frame of the ego's step-0 pose (a copy only when it is not already there).
 const Scene& in_ego_frame(const Scene& s, Scene& storage) {
   const AgentState& e0 = s.ego().states[0];
-  if (e0.x_m == 0.0 && e0.y_m == 0.0 && e0.heading_rad == 0.0) return s;
+  if (in_ego_frame_already(s)) return s;
   storage = scene::transform_scene(s, geometry::Transform2d::into_frame(e0.position(), e0.heading_rad));
   AgentState& z = storage.agents[static_cast<size_t>(storage.ego_index)].states[0];
   z.x_m = z.y_m = z.heading_rad = 0.0;
@@ -379,9 +430,19 @@ ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o, 
     const Agent& a = input.agents[static_cast<size_t>(i)];
     if (i != input.ego_index && a.is_vehicle() && a.states[0].valid) check_finite_states(input, i, 1);
   }
-  check_finite_lanes(input);
+  // The lane index, built here on the input's map when the input is already in the ego's frame
+  // (then its table tells whether every lane point is finite, without a pass of its own).
+  std::optional<detail::LaneIndex> lane_index;
+  if (in_ego_frame_already(input)) {
+    lane_index.emplace(input.map, search);
+    if (!lane_index->all_finite()) check_finite_lanes(input);  // throws, naming the first one
+  } else {
+    check_finite_lanes(input);
+  }
   Scene storage;
   const Scene& s = in_ego_frame(input, storage);
+  if (!lane_index) lane_index.emplace(s.map, search);
+  const detail::LaneIndex& lanes = *lane_index;  // shared by the features and the map code
   const int32_t T = s.num_steps;
 
   ExtractedCodes out;
@@ -414,7 +475,6 @@ ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o, 
   speed_steps[kNumSamples] = T - 1;
 
   const Agent& ego = s.ego();
-  const detail::LaneIndex lanes(s.map, search);  // shared by the features and the map code
   out.codes.vehicles.reserve(out.agent_indices.size());
   out.codes.interactions.reserve(out.agent_indices.size());
   out.features.reserve(out.agent_indices.size());

@@ -58,6 +58,8 @@ class LaneIndex {
   [[nodiscard]] LaneSearch search() const { return search_; }
   [[nodiscard]] const scene::Lane& lane(int i) const { return table_.lane(i); }
   [[nodiscard]] int size() const { return table_.size(); }
+  /// Is every lane's every centreline point finite?
+  [[nodiscard]] bool all_finite() const { return table_.all_finite(); }
   /// -1 when the id is not in the map (the first lane with the id otherwise).
   [[nodiscard]] int index_of(int64_t id) const { return table_.index_of(id); }
   /// geometry::polyline_length of lane i (the last entry of its arc table).

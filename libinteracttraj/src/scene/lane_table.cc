@@ -14,32 +14,40 @@ namespace itraj::scene {
 namespace {
 
 // The bounds of the points first .. last (inclusive) as Bounds::add gives them (x0 = std::min(x0,
-// x), that is x < x0 ? x : x0, and so on). With SSE2 both coordinates at once: _mm_min_pd(a, b) is
-// a < b ? a : b in each lane and _mm_max_pd(a, b) is a > b ? a : b, the same choices.
-geometry::Bounds bounds_of(const geometry::Vec2* first, const geometry::Vec2* last) {
+// x), that is x < x0 ? x : x0, and so on), and *z += the sum of v - v over their coordinates (+0
+// for a finite v, NaN otherwise). With SSE2 both coordinates at once: _mm_min_pd(a, b) is a < b ?
+// a : b in each lane and _mm_max_pd(a, b) is a > b ? a : b, the same choices.
+geometry::Bounds bounds_of(const geometry::Vec2* first, const geometry::Vec2* last, double* z) {
 #if defined(__SSE2__)
   static_assert(sizeof(geometry::Vec2) == 2 * sizeof(double) && offsetof(geometry::Vec2, y) == sizeof(double),
                 "a Vec2 is loaded as two adjacent doubles");
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  __m128d lo = _mm_set1_pd(kInf), hi = _mm_set1_pd(-kInf);
+  __m128d lo = _mm_set1_pd(kInf), hi = _mm_set1_pd(-kInf), zs = _mm_setzero_pd();
   const geometry::Vec2* p = first;
   for (; p < last; p += 2) {                                           // two points per pass, still in order
     const __m128d v = _mm_loadu_pd(&p->x), w = _mm_loadu_pd(&p[1].x);  // (x, y)
     lo = _mm_min_pd(w, _mm_min_pd(v, lo));
     hi = _mm_max_pd(w, _mm_max_pd(v, hi));
+    zs = _mm_add_pd(zs, _mm_add_pd(_mm_sub_pd(v, v), _mm_sub_pd(w, w)));
   }
   if (p == last) {
     const __m128d v = _mm_loadu_pd(&p->x);
     lo = _mm_min_pd(v, lo);
     hi = _mm_max_pd(v, hi);
+    zs = _mm_add_pd(zs, _mm_sub_pd(v, v));
   }
-  double l[2], h[2];
+  double l[2], h[2], zz[2];
   _mm_storeu_pd(l, lo);
   _mm_storeu_pd(h, hi);
+  _mm_storeu_pd(zz, zs);
+  *z += zz[0] + zz[1];
   return {l[0], l[1], h[0], h[1]};
 #else
   geometry::Bounds b;
-  for (const geometry::Vec2* p = first; p <= last; ++p) b.add(*p);
+  for (const geometry::Vec2* p = first; p <= last; ++p) {
+    b.add(*p);
+    *z += (p->x - p->x) + (p->y - p->y);
+  }
   return b;
 #endif
 }
@@ -58,20 +66,25 @@ LaneTable::LaneTable(const Map& map) : map_(&map) {
   size_t points = 0;
   for (const Lane& l : map.lanes) points += l.centerline.size();
   chunk_boxes_.reserve(points / kChunkSegments + n);
+  double z = 0.0;  // 0 exactly when every coordinate is finite (see bounds_of)
   for (size_t i = 0; i < n; ++i) {
     chunk_begin_[i] = static_cast<int>(chunk_boxes_.size());
     const auto& cl = map.lanes[i].centerline;
     geometry::Bounds lane_box;
     for (size_t k0 = 0; k0 + 1 < cl.size(); k0 += kChunkSegments) {
       const size_t k1 = std::min(cl.size() - 1, k0 + kChunkSegments);
-      const geometry::Bounds b = bounds_of(&cl[k0], &cl[k1]);
+      const geometry::Bounds b = bounds_of(&cl[k0], &cl[k1], &z);
       chunk_boxes_.push_back(b);
       lane_box.add(b);
     }
-    if (cl.size() == 1) lane_box.add(cl[0]);
+    if (cl.size() == 1) {
+      lane_box.add(cl[0]);
+      z += (cl[0].x - cl[0].x) + (cl[0].y - cl[0].y);
+    }
     boxes_[i] = lane_box;
   }
   chunk_begin_[n] = static_cast<int>(chunk_boxes_.size());
+  all_finite_ = z == 0.0;
   known_.assign(n, 0);
   arc_filled_.assign(n, 0);
   arcs_.resize(n);

@@ -42,6 +42,9 @@ class LaneTable {
   /// The next lane after i with lane i's id (a map with duplicate ids); -1 when there is none.
   [[nodiscard]] int next_with_same_id(int i) const;
 
+  /// Is every coordinate of every centreline point finite (geometry::all_finite of each lane)?
+  [[nodiscard]] bool all_finite() const { return all_finite_; }
+
   /// The bounding box of lane i's centreline (empty for no points).
   [[nodiscard]] const geometry::Bounds& box(int i) const { return boxes_[static_cast<size_t>(i)]; }
   /// Lane i's chunks are [chunk_begin(i), chunk_begin(i + 1)) (none for fewer than 2 points);
@@ -90,6 +93,7 @@ class LaneTable {
   void fill_headings(int i) const;
 
   const Map* map_;
+  bool all_finite_ = true;
   std::vector<std::pair<int64_t, int>> by_id_;  // [lanes] (id, lane), sorted: an id's lanes in map order
   std::vector<geometry::Bounds> boxes_;         // [lanes]
   std::vector<int> chunk_begin_;                // [lanes + 1] into chunk_boxes_
