@@ -97,7 +97,8 @@ int max_distance_bin(double gap_m, double range_m) {
 int distance_bin(double distance_m, double gap_m, double range_m) {
   const int top = max_distance_bin(gap_m, range_m);
   if (!(distance_m > 0)) return 0;  // also NaN
-  const double b = std::floor(distance_m / gap_m + kBinTolerance);
+  // floor(b) >= top exactly when b >= top; below, b > 0 and the cast truncates as floor does.
+  const double b = distance_m / gap_m + kBinTolerance;
   return b >= top ? top : static_cast<int>(b);
 }
 
@@ -119,7 +120,7 @@ int32_t CodeOptions::sample_step(int k, double dt_s) const {
 int speed_bin(double speed_mps, const CodeOptions& options) {
   const int top = options.max_speed_bin();
   if (!(speed_mps > 0)) return 0;
-  const double b = std::floor(speed_mps / options.speed_gap_mps + kBinTolerance);
+  const double b = speed_mps / options.speed_gap_mps + kBinTolerance;  // as in distance_bin
   return b >= top ? top : static_cast<int>(b);
 }
 
@@ -131,7 +132,7 @@ int region_of(double bearing_rad, int num_regions) {
   double a = bearing_rad + 0.5 * w + kBoundaryToleranceRad;
   if (!(a > -2.0 * kPi && a < 2.0 * kPi)) a = std::fmod(a, 2.0 * kPi);
   if (a < 0) a += 2.0 * kPi;
-  int j = static_cast<int>(std::floor(a / w));  // sectors counted counter-clockwise
+  int j = static_cast<int>(a / w);  // sectors counted counter-clockwise (a >= 0: the cast floors)
   if (j >= num_regions) j = num_regions - 1;
   if (j < 0) j = 0;
   return (num_regions - j) % num_regions;  // the prompt counts clockwise

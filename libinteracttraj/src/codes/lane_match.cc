@@ -117,19 +117,14 @@ LaneIndex::LaneIndex(const scene::Map& map, LaneSearch search) : table_(map), se
   back_dir_.resize(n);
 }
 
-bool LaneIndex::end_direction(int i, bool front, Vec2* dir) const {
+void LaneIndex::fill_ends(int i) const {
   const size_t k = static_cast<size_t>(i);
-  if (!ends_known_[k]) {
-    const auto& cl = lane(i).centerline;
-    int8_t ok = 0;
-    if (detail::end_direction(cl, true, &front_dir_[k])) ok |= 1;
-    if (detail::end_direction(cl, false, &back_dir_[k])) ok |= 2;
-    ends_ok_[k] = ok;
-    ends_known_[k] = 1;
-  }
-  if (!(ends_ok_[k] & (front ? 1 : 2))) return false;
-  *dir = front ? front_dir_[k] : back_dir_[k];
-  return true;
+  const auto& cl = lane(i).centerline;
+  int8_t ok = 0;
+  if (detail::end_direction(cl, true, &front_dir_[k])) ok |= 1;
+  if (detail::end_direction(cl, false, &back_dir_[k])) ok |= 2;
+  ends_ok_[k] = ok;
+  ends_known_[k] = 1;
 }
 
 void LaneIndex::build_grid() const {
@@ -423,7 +418,7 @@ PointSpan LaneIndex::coarse(int i) const {
   return {coarse_.data() + b, coarse_begin_[static_cast<size_t>(i) + 1] - b};
 }
 
-const std::vector<bool>& LaneIndex::junction_flags() const {
+const std::vector<uint8_t>& LaneIndex::junction_flags() const {
   find_junction_lanes();
   return junction_;
 }
@@ -450,8 +445,8 @@ void LaneIndex::find_junction_lanes() const {
   junctions_built_ = true;
   const scene::Map& map = table_.map();
   const size_t n = map.lanes.size();
-  junction_.assign(n, false);
-  for (size_t i = 0; i < n; ++i) junction_[i] = junction_flagged(map.lanes[i]);
+  junction_.assign(n, 0);
+  for (size_t i = 0; i < n; ++i) junction_[i] = junction_flagged(map.lanes[i]) ? 1 : 0;
   const double min_sin = std::sin(kMinCrossingAngleRad);
   struct Seg {
     Vec2 a, b;
@@ -518,8 +513,8 @@ void LaneIndex::find_junction_lanes() const {
     const int64_t cx = cell_of(x.x), cy = cell_of(x.y);
     if (!placed_in(s1, cx, cy) || !placed_in(s2, cx, cy)) return;
     if (!junction_[i1] || !junction_[i2]) crossing_pairs_.emplace_back(static_cast<int>(i1), static_cast<int>(i2));
-    junction_[i1] = true;
-    junction_[i2] = true;
+    junction_[i1] = 1;
+    junction_[i2] = 1;
   };
   std::vector<int> by_x;
   for (size_t i = 0; i < n; ++i) {
@@ -562,7 +557,7 @@ void LaneIndex::find_junction_lanes() const {
 // ---- Matching and offsets -----------------------------------------------------------------------
 
 LaneMatch match_lane(const LaneIndex& index, Vec2 p, double heading_rad, const CodeOptions& o,
-                     const std::vector<bool>* junction, bool with_arc) {
+                     const std::vector<uint8_t>* junction, bool with_arc) {
   LaneMatch best;
   PolylineProjection best_foot;
   double best_score = kInf;
@@ -766,7 +761,7 @@ bool linked(const LaneIndex& index, int from, int to, int hops) {
 // j_lane: the junction lane it is on; entry: the last non-junction lane of its route (-1: none).
 double junction_exit_heading(const LaneIndex& index, int j_lane, int entry, Vec2 p, double heading,
                              const CodeOptions& o, bool* ok) {
-  const std::vector<bool>& junction = index.junction_flags();
+  const std::vector<uint8_t>& junction = index.junction_flags();
   int movement = j_lane;
   if (entry >= 0) {
     // The junction lanes reachable from the entry lane, the one that fits the last pose best.
@@ -965,7 +960,7 @@ LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& a, const 
                            std::fabs(off_route - off_end) >= o.lane_change_min_lateral_lane_widths * o.lane_width_m;
   }
   if (junction_turn) {
-    const std::vector<bool>& junction = index.junction_flags();
+    const std::vector<uint8_t>& junction = index.junction_flags();
     int j_lane = -1;
     if (junction[static_cast<size_t>(cur)] && !beyond_end(index, cur, p1))
       j_lane = cur;

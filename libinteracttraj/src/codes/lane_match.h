@@ -91,7 +91,13 @@ class LaneIndex {
   /// The arc_length_m that project(i, p) gives, for a foot(i, p, r) of the same point.
   [[nodiscard]] double arc_of(int i, const geometry::PolylineProjection& foot, geometry::Vec2 p) const;
   /// detail::end_direction of lane i's centreline (cached).
-  bool end_direction(int i, bool front, geometry::Vec2* dir) const;
+  bool end_direction(int i, bool front, geometry::Vec2* dir) const {
+    const size_t k = static_cast<size_t>(i);
+    if (!ends_known_[k]) fill_ends(i);
+    if (!(ends_ok_[k] & (front ? 1 : 2))) return false;
+    *dir = front ? front_dir_[k] : back_dir_[k];
+    return true;
+  }
   /// length(i), from the arc table (lane i needs >= 1 point).
   [[nodiscard]] double arc_length(int i) const { return table_.arc(i).back(); }
   /// The centreline point at arc length s (clamped to the lane); lane i needs >= 2 points.
@@ -110,7 +116,7 @@ class LaneIndex {
 
   /// Junction lanes (docs/codes.md, "Map code algorithm", step 0): flagged by the source, or
   /// crossing another lane's centreline at 20..160 degrees. Per lane.
-  [[nodiscard]] const std::vector<bool>& junction_flags() const;
+  [[nodiscard]] const std::vector<uint8_t>& junction_flags() const;  // 1 for a junction lane
   [[nodiscard]] bool junction(int i) const { return junction_flags()[static_cast<size_t>(i)]; }
   /// The lane pairs found crossing (each pair once per grid cell it was found in).
   [[nodiscard]] const std::vector<std::pair<int, int>>& crossing_pairs() const;
@@ -119,6 +125,7 @@ class LaneIndex {
 
  private:
   void build_grid() const;
+  void fill_ends(int i) const;  // both end directions of lane i
   void find_junction_lanes() const;
   struct Nearest {
     int segment = -1;  ///< -1: none within r
@@ -151,7 +158,7 @@ class LaneIndex {
   mutable std::vector<int> stamp_;  // per lane: the query that last listed it
   mutable int query_ = 0;
   mutable bool junctions_built_ = false;
-  mutable std::vector<bool> junction_;
+  mutable std::vector<uint8_t> junction_;
   mutable std::vector<std::pair<int, int>> crossing_pairs_;
   mutable bool coarse_built_ = false;
   mutable std::vector<geometry::Vec2> coarse_;  // every lane's coarse points, lane after lane
@@ -196,7 +203,7 @@ struct LaneMatch {
 /// nullptr: the source's flags). Ties: the lower lane index. `with_arc`: also the foot's arc length
 /// (builds the lane's arc table).
 [[nodiscard]] LaneMatch match_lane(const LaneIndex& index, geometry::Vec2 p, double heading_rad,
-                                   const CodeOptions& options, const std::vector<bool>* junction = nullptr,
+                                   const CodeOptions& options, const std::vector<uint8_t>* junction = nullptr,
                                    bool with_arc = false);
 
 /// Signed perpendicular offset of p from lane i (> 0 to the left of its direction); beyond either

@@ -592,7 +592,7 @@ class MapCoder {
   const Map& map_;
   const CodeOptions& o_;
   const detail::LaneIndex& index_;
-  const std::vector<bool>& junction_;
+  const std::vector<uint8_t>& junction_;  // per lane: 1 for a junction lane
   int ego_lane_ = -1;
   double ego_arc_ = 0.0;
   int ref_lane_ = -1;
