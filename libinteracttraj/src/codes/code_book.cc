@@ -90,7 +90,11 @@ void CodeOptions::validate() const {
 
 int max_distance_bin(double gap_m, double range_m) {
   // kBinTolerance keeps 60 / 15 = 4 bins exact under rounding.
-  const int n = static_cast<int>(std::ceil(range_m / gap_m - kBinTolerance));
+  // ceil without the library call: the truncation toward zero, plus one when it is below the
+  // quotient (the same integer wherever the cast of ceil is defined).
+  const double q = range_m / gap_m - kBinTolerance;
+  const int t = static_cast<int>(q);
+  const int n = static_cast<double>(t) < q ? t + 1 : t;
   return n >= 1 ? n - 1 : 0;
 }
 
@@ -110,7 +114,10 @@ int CodeOptions::max_intersection_distance_bin() const {
   return max_distance_bin(intersection_distance_gap_m, distance_range_m);
 }
 int CodeOptions::max_speed_bin() const {
-  return static_cast<int>(std::floor(speed_range_mps / speed_gap_mps + kBinTolerance));
+  // floor without the library call: the truncation toward zero, minus one when it is above.
+  const double q = speed_range_mps / speed_gap_mps + kBinTolerance;
+  const int t = static_cast<int>(q);
+  return static_cast<double>(t) > q ? t - 1 : t;
 }
 
 int32_t CodeOptions::sample_step(int k, double dt_s) const {
@@ -138,12 +145,48 @@ int region_of(double bearing_rad, int num_regions) {
   return (num_regions - j) % num_regions;  // the prompt counts clockwise
 }
 
+namespace {
+
+// atan2(y, x) within 1.2e-5 rad, for x != 0 and y != 0: the polynomial of Abramowitz & Stegun
+// 4.4.49 for arctan z on [0, 1] (its error is at most 1.15e-5 there, on a grid of 2e6 points) on
+// the octant's ratio, then placed by the signs.
+double rough_atan2(double y, double x) {
+  const double ax = std::fabs(x), ay = std::fabs(y);
+  const bool steep = ay > ax;
+  const double z = steep ? ax / ay : ay / ax, z2 = z * z;
+  double r = z * (0.9998660 + z2 * (-0.3302995 + z2 * (0.1801410 + z2 * (-0.0851330 + z2 * 0.0208351))));
+  if (steep) r = 0.5 * kPi - r;
+  if (x < 0) r = kPi - r;
+  return y < 0 ? -r : r;
+}
+
+// region_of(bearing_rad, num_regions) when `rough`, a bearing within 1.2e-5 rad of it, decides it
+// with room to spare: it is more than 1e-4 rad from every sector edge, from 0 and from +-2 pi (so
+// that region_of's fmod and its wrap below 0 act on both alike); -1 otherwise.
+int region_of_rough(double rough, int num_regions) {
+  constexpr double kMargin = 1e-4;
+  const double w = 2.0 * kPi / num_regions;
+  double a = rough + 0.5 * w + kBoundaryToleranceRad;
+  if (!(std::fabs(a) < 2.0 * kPi - kMargin) || std::fabs(a) < kMargin) return -1;
+  if (a < 0) a += 2.0 * kPi;
+  const int j = static_cast<int>(a / w);
+  if (j < 0 || j >= num_regions || !(a - j * w > kMargin) || !((j + 1) * w - a > kMargin)) return -1;
+  return (num_regions - j) % num_regions;
+}
+
+}  // namespace
+
 int region_of_offset(geometry::Vec2 offset, double ego_heading_rad, int num_regions) {
   // offset.norm() < kCoincidentM, decided on the squared norm unless it is within rounding of
   // the bound squared (then with the norm); a squared norm that underflowed is below it either way.
   const double q = offset.squared_norm(), q0 = kCoincidentM * kCoincidentM;
   if (q < q0 * (1 - 1e-9)) return 0;
   if (!(q > q0 * (1 + 1e-9)) && offset.norm() < kCoincidentM) return 0;
+  // Most offsets are far from a sector edge: a rough bearing (no atan2) settles them.
+  if (offset.x != 0 && offset.y != 0 && num_regions >= 1 && std::fabs(ego_heading_rad) < 1e3) {
+    const int r = region_of_rough(rough_atan2(offset.y, offset.x) - ego_heading_rad, num_regions);
+    if (r >= 0) return r;
+  }
   return region_of(std::atan2(offset.y, offset.x) - ego_heading_rad, num_regions);
 }
 
