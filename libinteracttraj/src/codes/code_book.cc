@@ -4,6 +4,7 @@
 
 #include "interacttraj/core/error.h"
 #include "interacttraj/codes/codes.h"
+#include "rough_angle.h"
 
 namespace itraj::codes {
 
@@ -147,24 +148,11 @@ int region_of(double bearing_rad, int num_regions) {
 
 namespace {
 
-// atan2(y, x) within 1.2e-5 rad, for x != 0 and y != 0: the polynomial of Abramowitz & Stegun
-// 4.4.49 for arctan z on [0, 1] (its error is at most 1.15e-5 there, on a grid of 2e6 points) on
-// the octant's ratio, then placed by the signs.
-double rough_atan2(double y, double x) {
-  const double ax = std::fabs(x), ay = std::fabs(y);
-  const bool steep = ay > ax;
-  const double z = steep ? ax / ay : ay / ax, z2 = z * z;
-  double r = z * (0.9998660 + z2 * (-0.3302995 + z2 * (0.1801410 + z2 * (-0.0851330 + z2 * 0.0208351))));
-  if (steep) r = 0.5 * kPi - r;
-  if (x < 0) r = kPi - r;
-  return y < 0 ? -r : r;
-}
-
-// region_of(bearing_rad, num_regions) when `rough`, a bearing within 1.2e-5 rad of it, decides it
-// with room to spare: it is more than 1e-4 rad from every sector edge, from 0 and from +-2 pi (so
-// that region_of's fmod and its wrap below 0 act on both alike); -1 otherwise.
+// region_of(bearing_rad, num_regions) when `rough`, a bearing within kRoughAtan2ErrorRad of it,
+// decides it with room to spare: it is more than kRoughMarginRad from every sector edge, from 0
+// and from +-2 pi (so that region_of's fmod and its wrap below 0 act on both alike); -1 otherwise.
 int region_of_rough(double rough, int num_regions) {
-  constexpr double kMargin = 1e-4;
+  constexpr double kMargin = detail::kRoughMarginRad;
   const double w = 2.0 * kPi / num_regions;
   double a = rough + 0.5 * w + kBoundaryToleranceRad;
   if (!(std::fabs(a) < 2.0 * kPi - kMargin) || std::fabs(a) < kMargin) return -1;
@@ -184,7 +172,7 @@ int region_of_offset(geometry::Vec2 offset, double ego_heading_rad, int num_regi
   if (!(q > q0 * (1 + 1e-9)) && offset.norm() < kCoincidentM) return 0;
   // Most offsets are far from a sector edge: a rough bearing (no atan2) settles them.
   if (offset.x != 0 && offset.y != 0 && num_regions >= 1 && std::fabs(ego_heading_rad) < 1e3) {
-    const int r = region_of_rough(rough_atan2(offset.y, offset.x) - ego_heading_rad, num_regions);
+    const int r = region_of_rough(detail::rough_atan2(offset.y, offset.x) - ego_heading_rad, num_regions);
     if (r >= 0) return r;
   }
   return region_of(std::atan2(offset.y, offset.x) - ego_heading_rad, num_regions);

@@ -113,6 +113,25 @@ class NormExtremes {
   int n_lo_ = 0, n_hi_ = 0;
 };
 
+// The bin of v.norm() (std::hypot) with bins of gap and the last one `top`, as distance_bin and
+// speed_bin give it (floor(d / gap + kBinTolerance), at most top, 0 for d = 0), taken from the
+// square root of the squared norm where that decides it: it is within a few ulps of hypot's, so
+// unless d / gap + kBinTolerance is within 1e-9 (relative) of an integer the floor and the
+// comparison with top are the same. `exact`: the bin of a norm, for the others.
+template <typename Exact>
+int norm_bin(Vec2 v, double gap, int top, Exact exact) {
+  const double q = v.squared_norm();
+  if (q >= 1e-200 && q <= 1e200) {  // no underflow or overflow; d > 0
+    const double b = std::sqrt(q) / gap + kBinTolerance, m = 1e-9 * (b + 1);
+    if (b >= top + m) return top;
+    if (b < top) {
+      const int k = static_cast<int>(b);  // floor (b > 0)
+      if (b - k > m && k + 1 - b > m) return k;
+    }
+  }
+  return exact(v.norm());
+}
+
 // The first pass over an agent's valid steps (in order) that max_squared_distance continues: the
 // positions' bounding box and the step farthest from the first one.
 struct TrackSpan {
@@ -140,6 +159,11 @@ double max_squared_distance(const Agent& a, const std::vector<int32_t>& steps, c
   const Vec2 p0 = pos(0);
   const Vec2 pf = pos(far);
   for (size_t i = 0; i < n; ++i) best = std::max(best, (pos(i) - pf).squared_norm());
+  // No pair is farther apart than the bounding box's extents: each coordinate difference is at
+  // most the extent in magnitude and rounding is monotone, so no pair's squared distance, as the
+  // loop computes it, exceeds the box's as computed here.
+  const double ex = x1 - x0, ey = y1 - y0;
+  if (best >= ex * ex + ey * ey) return best;
   if (best == 0 && std::all_of(steps.begin(), steps.end(), [&](int32_t t) {
         const Vec2 p = a.states[static_cast<size_t>(t)].position();
         return p.x == p0.x && p.y == p0.y;
@@ -475,6 +499,8 @@ ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o, 
   speed_steps[kNumSamples] = T - 1;
 
   const Agent& ego = s.ego();
+  const int vehicle_top = o.max_vehicle_distance_bin(), interaction_top = o.max_interaction_distance_bin();
+  const int speed_top = o.max_speed_bin();
   out.codes.vehicles.reserve(out.agent_indices.size());
   out.codes.interactions.reserve(out.agent_indices.size());
   out.features.reserve(out.agent_indices.size());
@@ -490,14 +516,18 @@ ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o, 
       v.direction = 0;
     } else {
       v.region = region_of_offset(a0.position(), 0.0, o.num_regions);
-      v.distance = distance_bin(a0.position().norm(), o.vehicle_distance_gap_m, o.distance_range_m);
+      v.distance = norm_bin(a0.position(), o.vehicle_distance_gap_m, vehicle_top,
+                            [&](double d) { return distance_bin(d, o.vehicle_distance_gap_m, o.distance_range_m); });
       v.direction = static_cast<int>(direction_of(a0.heading_rad));
     }
     for (size_t k = 0; k < kNumSpeedSamples; ++k) {
       const int32_t t = speed_steps[k];
-      v.speed[k] = (t >= 0 && t < T && a.states[static_cast<size_t>(t)].valid)
-                       ? speed_bin(speed_at(a, t, s.dt_s, o.speed_from_positions), o)
-                       : kMissing;
+      v.speed[k] =
+          (t >= 0 && t < T && a.states[static_cast<size_t>(t)].valid)
+              ? (o.speed_from_positions ? speed_bin(speed_at(a, t, s.dt_s, true), o)
+                                        : norm_bin(a.states[static_cast<size_t>(t)].velocity(), o.speed_gap_mps,
+                                                   speed_top, [&](double v) { return speed_bin(v, o); }))
+              : kMissing;
     }
     v.type = static_cast<int>(classify_trajectory(f, o));
 
@@ -513,7 +543,9 @@ ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o, 
         }
         const AgentState& e = ego.states[static_cast<size_t>(t)];
         const Vec2 rel = a.states[static_cast<size_t>(t)].position() - e.position();
-        ic.distance[k] = distance_bin(rel.norm(), o.interaction_distance_gap_m, o.distance_range_m);
+        ic.distance[k] = norm_bin(rel, o.interaction_distance_gap_m, interaction_top, [&](double d) {
+          return distance_bin(d, o.interaction_distance_gap_m, o.distance_range_m);
+        });
         ic.region[k] = region_of_offset(rel, e.heading_rad, o.num_regions);
       }
     }

@@ -10,6 +10,7 @@
 #include "interacttraj/core/error.h"
 #include "interacttraj/geometry/polyline.h"
 #include "lane_match.h"
+#include "rough_angle.h"
 
 namespace itraj::codes {
 
@@ -430,13 +431,30 @@ class MapCoder {
         end = df <= db ? 0 : 1;
       }
       Vec2 dir;
-      if (!end_direction(l.centerline, end == 0, &dir)) continue;
-      const double rel = geometry::wrap_angle(std::atan2(dir.y, dir.x) - heading_);
-      const double a = std::fabs(rel);
-      if (a <= 0.25 * kPi || a >= 0.75 * kPi) continue;  // not perpendicular
+      if (!index_.end_direction(static_cast<int>(i), end == 0, &dir)) continue;  // cached end_direction
+      // Perpendicular (45..135 degrees to the reference heading, exclusive) and on which side:
+      // decided on a rough bearing unless it is near 45 or 135 degrees (then with atan2); between
+      // them the rough and the exact angle have the same sign.
+      int up = -1;  // -1: not perpendicular
+      bool decided = false;
+      if (dir.x != 0 && dir.y != 0) {
+        const double rr = geometry::wrap_angle(detail::rough_atan2(dir.y, dir.x) - heading_), r = std::fabs(rr);
+        const double m = detail::kRoughMarginRad;
+        if (r < 0.25 * kPi - m || r > 0.75 * kPi + m) {
+          decided = true;
+        } else if (r > 0.25 * kPi + m && r < 0.75 * kPi - m) {
+          up = rr > 0 ? 1 : 0;
+          decided = true;
+        }
+      }
+      if (!decided) {
+        const double rel = geometry::wrap_angle(std::atan2(dir.y, dir.x) - heading_);
+        const double a = std::fabs(rel);
+        if (a > 0.25 * kPi && a < 0.75 * kPi) up = rel > 0 ? 1 : 0;
+      }
+      if (up < 0) continue;  // not perpendicular
       const Vec2 q = end == 0 ? l.centerline.front() : l.centerline.back();
       const int left_arm = dot(q - centre, n) > 0 ? 1 : 0;
-      const int up = rel > 0 ? 1 : 0;
       buckets[left_arm][up].push_back(dot(q - centre, u));
     }
     int count[2][2] = {{0, 0}, {0, 0}};

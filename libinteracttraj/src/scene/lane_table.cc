@@ -14,9 +14,10 @@ namespace itraj::scene {
 namespace {
 
 // The bounds of the points first .. last (inclusive) as Bounds::add gives them (x0 = std::min(x0,
-// x), that is x < x0 ? x : x0, and so on), and *z += the sum of v - v over their coordinates (+0
-// for a finite v, NaN otherwise). With SSE2 both coordinates at once: _mm_min_pd(a, b) is a < b ?
-// a : b in each lane and _mm_max_pd(a, b) is a > b ? a : b, the same choices.
+// x), that is x < x0 ? x : x0, and so on), and *z += the sum of their coordinates (NaN or
+// infinite when one of them is; a sum of finite ones may overflow too, which the caller clears).
+// With SSE2 both coordinates at once: _mm_min_pd(a, b) is a < b ? a : b in each lane and
+// _mm_max_pd(a, b) is a > b ? a : b, the same choices.
 geometry::Bounds bounds_of(const geometry::Vec2* first, const geometry::Vec2* last, double* z) {
 #if defined(__SSE2__)
   static_assert(sizeof(geometry::Vec2) == 2 * sizeof(double) && offsetof(geometry::Vec2, y) == sizeof(double),
@@ -28,13 +29,13 @@ geometry::Bounds bounds_of(const geometry::Vec2* first, const geometry::Vec2* la
     const __m128d v = _mm_loadu_pd(&p->x), w = _mm_loadu_pd(&p[1].x);  // (x, y)
     lo = _mm_min_pd(w, _mm_min_pd(v, lo));
     hi = _mm_max_pd(w, _mm_max_pd(v, hi));
-    zs = _mm_add_pd(zs, _mm_add_pd(_mm_sub_pd(v, v), _mm_sub_pd(w, w)));
+    zs = _mm_add_pd(zs, _mm_add_pd(v, w));
   }
   if (p == last) {
     const __m128d v = _mm_loadu_pd(&p->x);
     lo = _mm_min_pd(v, lo);
     hi = _mm_max_pd(v, hi);
-    zs = _mm_add_pd(zs, _mm_sub_pd(v, v));
+    zs = _mm_add_pd(zs, v);
   }
   double l[2], h[2], zz[2];
   _mm_storeu_pd(l, lo);
@@ -46,7 +47,7 @@ geometry::Bounds bounds_of(const geometry::Vec2* first, const geometry::Vec2* la
   geometry::Bounds b;
   for (const geometry::Vec2* p = first; p <= last; ++p) {
     b.add(*p);
-    *z += (p->x - p->x) + (p->y - p->y);
+    *z += p->x + p->y;
   }
   return b;
 #endif
@@ -66,7 +67,7 @@ LaneTable::LaneTable(const Map& map) : map_(&map) {
   size_t points = 0;
   for (const Lane& l : map.lanes) points += l.centerline.size();
   chunk_boxes_.reserve(points / kChunkSegments + n);
-  double z = 0.0;  // 0 exactly when every coordinate is finite (see bounds_of)
+  double z = 0.0;  // finite when every coordinate is (see bounds_of)
   for (size_t i = 0; i < n; ++i) {
     chunk_begin_[i] = static_cast<int>(chunk_boxes_.size());
     const auto& cl = map.lanes[i].centerline;
@@ -79,12 +80,14 @@ LaneTable::LaneTable(const Map& map) : map_(&map) {
     }
     if (cl.size() == 1) {
       lane_box.add(cl[0]);
-      z += (cl[0].x - cl[0].x) + (cl[0].y - cl[0].y);
+      z += cl[0].x + cl[0].y;
     }
     boxes_[i] = lane_box;
   }
   chunk_begin_[n] = static_cast<int>(chunk_boxes_.size());
-  all_finite_ = z == 0.0;
+  // z - z is 0 exactly when z is finite; otherwise a point is not, or a sum overflowed.
+  all_finite_ = z - z == 0.0 || std::all_of(map.lanes.begin(), map.lanes.end(),
+                                            [](const Lane& l) { return geometry::all_finite(l.centerline); });
   known_.assign(n, 0);
   arc_filled_.assign(n, 0);
   arcs_.resize(n);
