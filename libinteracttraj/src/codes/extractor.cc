@@ -3,8 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <optional>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "interacttraj/core/error.h"
 #include "interacttraj/scene/window.h"
@@ -378,14 +382,39 @@ TrajectoryType classify_trajectory(const TrajectoryFeatures& f, const CodeOption
 namespace {
 
 // Throws when a valid state of agent `index` in steps [0, end) holds a non-finite value (the
-// first one found, naming the step and the field). Invalid states are never read.
+// first one found, naming the step and the field). Invalid states are never read. First one pass
+// summing v - v over every value of the valid states (0 exactly when every one is finite; with
+// SSE2 x, y and heading, vx two at a time); only a sum that is not 0 looks for the first.
 void check_finite_states(const Scene& s, int32_t index, int32_t end) {
   const Agent& a = s.agents[static_cast<size_t>(index)];
+  const AgentState* st = a.states.data();
+  double z = 0.0;
+#if defined(__SSE2__)
+  static_assert(offsetof(AgentState, y_m) == offsetof(AgentState, x_m) + sizeof(double) &&
+                    offsetof(AgentState, heading_rad) == offsetof(AgentState, x_m) + 2 * sizeof(double) &&
+                    offsetof(AgentState, vx_mps) == offsetof(AgentState, x_m) + 3 * sizeof(double),
+                "x, y, heading and vx are loaded as two pairs of adjacent doubles");
+  __m128d zv = _mm_setzero_pd();
   for (int32_t t = 0; t < end; ++t) {
-    const AgentState& st = a.states[static_cast<size_t>(t)];
-    if (!st.valid || scene::all_finite(st)) continue;
+    if (!st[t].valid) continue;
+    const __m128d xy = _mm_loadu_pd(&st[t].x_m), hv = _mm_loadu_pd(&st[t].heading_rad);
+    zv = _mm_add_pd(zv, _mm_add_pd(_mm_sub_pd(xy, xy), _mm_sub_pd(hv, hv)));
+    z += st[t].vy_mps - st[t].vy_mps;
+  }
+  double zs[2];
+  _mm_storeu_pd(zs, zv);
+  z += zs[0] + zs[1];
+#else
+  for (int32_t t = 0; t < end; ++t) {
+    if (st[t].valid) z += scene::all_finite(st[t]) ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+  }
+#endif
+  if (z == 0.0) return;
+  for (int32_t t = 0; t < end; ++t) {
+    const AgentState& state = st[t];
+    if (!state.valid || scene::all_finite(state)) continue;
     double value = 0.0;
-    const char* field = scene::first_non_finite_field(st, &value);
+    const char* field = scene::first_non_finite_field(state, &value);
     ITRAJ_CHECK(field == nullptr,
                 "scenario '%s': agent %d has a non-finite %s (%g) in its valid state at step %d; "
                 "codes need finite values in every valid state they read",
