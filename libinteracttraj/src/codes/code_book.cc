@@ -4,6 +4,7 @@
 
 #include "interacttraj/core/error.h"
 #include "interacttraj/codes/codes.h"
+#include "rough_angle.h"
 
 namespace itraj::codes {
 
@@ -90,14 +91,19 @@ void CodeOptions::validate() const {
 
 int max_distance_bin(double gap_m, double range_m) {
   // kBinTolerance keeps 60 / 15 = 4 bins exact under rounding.
-  const int n = static_cast<int>(std::ceil(range_m / gap_m - kBinTolerance));
+  // ceil without the library call: the truncation toward zero, plus one when it is below the
+  // quotient (the same integer wherever the cast of ceil is defined).
+  const double q = range_m / gap_m - kBinTolerance;
+  const int t = static_cast<int>(q);
+  const int n = static_cast<double>(t) < q ? t + 1 : t;
   return n >= 1 ? n - 1 : 0;
 }
 
 int distance_bin(double distance_m, double gap_m, double range_m) {
   const int top = max_distance_bin(gap_m, range_m);
   if (!(distance_m > 0)) return 0;  // also NaN
-  const double b = std::floor(distance_m / gap_m + kBinTolerance);
+  // floor(b) >= top exactly when b >= top; below, b > 0 and the cast truncates as floor does.
+  const double b = distance_m / gap_m + kBinTolerance;
   return b >= top ? top : static_cast<int>(b);
 }
 
@@ -109,7 +115,10 @@ int CodeOptions::max_intersection_distance_bin() const {
   return max_distance_bin(intersection_distance_gap_m, distance_range_m);
 }
 int CodeOptions::max_speed_bin() const {
-  return static_cast<int>(std::floor(speed_range_mps / speed_gap_mps + kBinTolerance));
+  // floor without the library call: the truncation toward zero, minus one when it is above.
+  const double q = speed_range_mps / speed_gap_mps + kBinTolerance;
+  const int t = static_cast<int>(q);
+  return static_cast<double>(t) > q ? t - 1 : t;
 }
 
 int32_t CodeOptions::sample_step(int k, double dt_s) const {
@@ -119,7 +128,7 @@ int32_t CodeOptions::sample_step(int k, double dt_s) const {
 int speed_bin(double speed_mps, const CodeOptions& options) {
   const int top = options.max_speed_bin();
   if (!(speed_mps > 0)) return 0;
-  const double b = std::floor(speed_mps / options.speed_gap_mps + kBinTolerance);
+  const double b = speed_mps / options.speed_gap_mps + kBinTolerance;  // as in distance_bin
   return b >= top ? top : static_cast<int>(b);
 }
 
@@ -131,11 +140,29 @@ int region_of(double bearing_rad, int num_regions) {
   double a = bearing_rad + 0.5 * w + kBoundaryToleranceRad;
   if (!(a > -2.0 * kPi && a < 2.0 * kPi)) a = std::fmod(a, 2.0 * kPi);
   if (a < 0) a += 2.0 * kPi;
-  int j = static_cast<int>(std::floor(a / w));  // sectors counted counter-clockwise
+  int j = static_cast<int>(a / w);  // sectors counted counter-clockwise (a >= 0: the cast floors)
   if (j >= num_regions) j = num_regions - 1;
   if (j < 0) j = 0;
   return (num_regions - j) % num_regions;  // the prompt counts clockwise
 }
+
+namespace {
+
+// region_of(bearing_rad, num_regions) when `rough`, a bearing within kRoughAtan2ErrorRad of it,
+// decides it with room to spare: it is more than kRoughMarginRad from every sector edge, from 0
+// and from +-2 pi (so that region_of's fmod and its wrap below 0 act on both alike); -1 otherwise.
+int region_of_rough(double rough, int num_regions) {
+  constexpr double kMargin = detail::kRoughMarginRad;
+  const double w = 2.0 * kPi / num_regions;
+  double a = rough + 0.5 * w + kBoundaryToleranceRad;
+  if (!(std::fabs(a) < 2.0 * kPi - kMargin) || std::fabs(a) < kMargin) return -1;
+  if (a < 0) a += 2.0 * kPi;
+  const int j = static_cast<int>(a / w);
+  if (j < 0 || j >= num_regions || !(a - j * w > kMargin) || !((j + 1) * w - a > kMargin)) return -1;
+  return (num_regions - j) % num_regions;
+}
+
+}  // namespace
 
 int region_of_offset(geometry::Vec2 offset, double ego_heading_rad, int num_regions) {
   // offset.norm() < kCoincidentM, decided on the squared norm unless it is within rounding of
@@ -143,6 +170,11 @@ int region_of_offset(geometry::Vec2 offset, double ego_heading_rad, int num_regi
   const double q = offset.squared_norm(), q0 = kCoincidentM * kCoincidentM;
   if (q < q0 * (1 - 1e-9)) return 0;
   if (!(q > q0 * (1 + 1e-9)) && offset.norm() < kCoincidentM) return 0;
+  // Most offsets are far from a sector edge: a rough bearing (no atan2) settles them.
+  if (offset.x != 0 && offset.y != 0 && num_regions >= 1 && std::fabs(ego_heading_rad) < 1e3) {
+    const int r = region_of_rough(detail::rough_atan2(offset.y, offset.x) - ego_heading_rad, num_regions);
+    if (r >= 0) return r;
+  }
   return region_of(std::atan2(offset.y, offset.x) - ego_heading_rad, num_regions);
 }
 

@@ -3,7 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <optional>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "interacttraj/core/error.h"
 #include "interacttraj/scene/window.h"
@@ -42,30 +47,101 @@ double speed_at(const Agent& a, int32_t t, double dt_s, bool from_positions) {
 
 // The smallest and the largest norm (std::hypot) of the vectors added: the same values as
 // std::min and std::max over every d.norm() (vectors without NaN, as differences and velocities
-// of finite states are), with the norm computed only for a vector that may be a new extreme.
-// Squared norms order the norms up to rounding (a few ulps): a vector whose squared norm is more
-// than 1e-9 (relative) above the smallest one whose norm was taken, and as far below the largest,
-// is neither. Squared norms that may have underflowed or overflowed are not compared (their
-// norms are taken); a zero vector's norm is +0.
+// of finite states are), with the norm computed only for the few vectors that may be an extreme,
+// when asked. Squared norms order the norms up to rounding (a few ulps): a vector whose squared
+// norm is more than 1e-9 (relative) above the smallest squared norm, and as far below the largest,
+// is neither extreme, and one more than that beyond every candidate so far replaces them all.
+// Squared norms that may have underflowed or overflowed are not compared (their norms are taken
+// at once); a zero vector's norm is +0.
 class NormExtremes {
  public:
   void add(Vec2 d) {
-    constexpr double kSlack = 1e-9, kTiny = 1e-200, kHuge = 1e200;
     const double q = d.squared_norm();
-    if (q >= kTiny && q <= kHuge && q > qlo_ * (1 + kSlack) && q < qhi_ * (1 - kSlack)) return;
-    const double v = d.x == 0 && d.y == 0 ? 0.0 : d.norm();
-    lo_ = std::min(lo_, v);
-    hi_ = std::max(hi_, v);
-    qlo_ = std::min(qlo_, q);
-    qhi_ = std::max(qhi_, q);
+    if (!(q >= kTiny && q <= kHuge)) {
+      const double v = norm_of(d);
+      lo_ = std::min(lo_, v);
+      hi_ = std::max(hi_, v);
+      return;
+    }
+    if (q > qhi_ * (1 + kSlack)) {  // above every candidate for the largest
+      qhi_ = q;
+      n_hi_ = 0;
+      push(hi_cand_, n_hi_, d, true);
+    } else if (q >= qhi_ * (1 - kSlack)) {
+      qhi_ = std::max(qhi_, q);
+      push(hi_cand_, n_hi_, d, true);
+    }
+    if (q < qlo_ * (1 - kSlack)) {  // below every candidate for the smallest
+      qlo_ = q;
+      n_lo_ = 0;
+      push(lo_cand_, n_lo_, d, false);
+    } else if (q <= qlo_ * (1 + kSlack)) {
+      qlo_ = std::min(qlo_, q);
+      push(lo_cand_, n_lo_, d, false);
+    }
   }
   /// +inf and -inf when nothing was added.
-  [[nodiscard]] double lo() const { return lo_; }
-  [[nodiscard]] double hi() const { return hi_; }
+  [[nodiscard]] double lo() const {
+    double v = lo_;
+    for (int k = 0; k < n_lo_; ++k) v = std::min(v, norm_of(lo_cand_[k]));
+    return v;
+  }
+  [[nodiscard]] double hi() const {
+    double v = hi_;
+    for (int k = 0; k < n_hi_; ++k) v = std::max(v, norm_of(hi_cand_[k]));
+    return v;
+  }
 
  private:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
-  double lo_ = kInf, hi_ = -kInf, qlo_ = kInf, qhi_ = -kInf;
+  static constexpr double kSlack = 1e-9, kTiny = 1e-200, kHuge = 1e200;
+  static constexpr int kCandidates = 4;
+  static double norm_of(Vec2 d) { return d.x == 0 && d.y == 0 ? 0.0 : d.norm(); }
+  // Adds a candidate; a full list is first folded into lo_ or hi_ (with the norms).
+  void push(Vec2* cand, int& n, Vec2 d, bool high) {
+    if (n == kCandidates) {
+      for (int k = 0; k < n; ++k) {
+        if (high) {
+          hi_ = std::max(hi_, norm_of(cand[k]));
+        } else {
+          lo_ = std::min(lo_, norm_of(cand[k]));
+        }
+      }
+      n = 0;
+    }
+    cand[n++] = d;
+  }
+  double lo_ = kInf, hi_ = -kInf;  // extremes of the norms taken
+  double qlo_ = kInf, qhi_ = -kInf;
+  Vec2 lo_cand_[kCandidates], hi_cand_[kCandidates];
+  int n_lo_ = 0, n_hi_ = 0;
+};
+
+// The bin of v.norm() (std::hypot) with bins of gap and the last one `top`, as distance_bin and
+// speed_bin give it (floor(d / gap + kBinTolerance), at most top, 0 for d = 0), taken from the
+// square root of the squared norm where that decides it: it is within a few ulps of hypot's, so
+// unless d / gap + kBinTolerance is within 1e-9 (relative) of an integer the floor and the
+// comparison with top are the same. `exact`: the bin of a norm, for the others.
+template <typename Exact>
+int norm_bin(Vec2 v, double gap, int top, Exact exact) {
+  const double q = v.squared_norm();
+  if (q >= 1e-200 && q <= 1e200) {  // no underflow or overflow; d > 0
+    const double b = std::sqrt(q) / gap + kBinTolerance, m = 1e-9 * (b + 1);
+    if (b >= top + m) return top;
+    if (b < top) {
+      const int k = static_cast<int>(b);  // floor (b > 0)
+      if (b - k > m && k + 1 - b > m) return k;
+    }
+  }
+  return exact(v.norm());
+}
+
+// The first pass over an agent's valid steps (in order) that max_squared_distance continues: the
+// positions' bounding box and the step farthest from the first one.
+struct TrackSpan {
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  double best = 0.0;  // max over i of |s_i - s_0|^2
+  size_t far = 0;     // the first i that reaches it (0 when every one is 0)
 };
 
 // max over pairs of valid steps of |s_j - s_i|^2, the same value as the all-pairs loop. It starts
@@ -73,33 +149,25 @@ class NormExtremes {
 // one: on a track that does not double back, already the answer). A step whose squared distance
 // to the farthest corner of the positions' bounding box is below the largest value found so far
 // (by a margin far above rounding) cannot be in a larger pair, so only the others take part,
-// farthest-bound first, and their pairs are skipped as the largest value grows.
-double max_squared_distance(const Agent& a, const std::vector<int32_t>& steps) {
+// farthest-bound first, and their pairs are skipped as the largest value grows. `track`: the
+// first pass over `steps`.
+double max_squared_distance(const Agent& a, const std::vector<int32_t>& steps, const TrackSpan& track) {
   const size_t n = steps.size();
   if (n < 2) return 0.0;
   auto pos = [&](size_t i) { return a.states[static_cast<size_t>(steps[i])].position(); };
-  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
-  for (int32_t t : steps) {
-    const Vec2 p = a.states[static_cast<size_t>(t)].position();
-    x0 = std::min(x0, p.x);
-    x1 = std::max(x1, p.x);
-    y0 = std::min(y0, p.y);
-    y1 = std::max(y1, p.y);
-  }
+  const double x0 = track.x0, y0 = track.y0, x1 = track.x1, y1 = track.y1;
   // The all-pairs loop computes s_later - s_earlier; a negated difference squares the same, so
   // every pair below gives the value the loop gives it.
-  double best = 0.0;
-  size_t far = 0;
+  double best = track.best;
+  const size_t far = track.far;
   const Vec2 p0 = pos(0);
-  for (size_t i = 1; i < n; ++i) {
-    const double d2 = (pos(i) - p0).squared_norm();
-    if (d2 > best) {
-      best = d2;
-      far = i;
-    }
-  }
   const Vec2 pf = pos(far);
   for (size_t i = 0; i < n; ++i) best = std::max(best, (pos(i) - pf).squared_norm());
+  // No pair is farther apart than the bounding box's extents: each coordinate difference is at
+  // most the extent in magnitude and rounding is monotone, so no pair's squared distance, as the
+  // loop computes it, exceeds the box's as computed here.
+  const double ex = x1 - x0, ey = y1 - y0;
+  if (best >= ex * ex + ey * ey) return best;
   if (best == 0 && std::all_of(steps.begin(), steps.end(), [&](int32_t t) {
         const Vec2 p = a.states[static_cast<size_t>(t)].position();
         return p.x == p0.x && p.y == p0.y;
@@ -151,10 +219,44 @@ namespace {
 TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOptions& o, const detail::LaneIndex* lanes) {
   const bool speed_from_positions = o.speed_from_positions;
   TrajectoryFeatures f;
-  std::vector<int32_t> steps;
-  steps.reserve(agent.states.size());
-  for (int32_t t = 0; t < static_cast<int32_t>(agent.states.size()); ++t) {
-    if (agent.states[static_cast<size_t>(t)].valid) steps.push_back(t);
+  thread_local std::vector<int32_t> steps;  // the valid steps (kept for its capacity)
+  steps.clear();
+  // One pass over the valid steps, in order: the heading change (the wrapped differences of
+  // consecutive valid headings, summed in order), the velocities' norm extremes, the first pass
+  // of the diameter (TrackSpan) and the displacements over `gap` steps between valid states (each
+  // pair (t, t + gap) met at t + gap, so in the order of t).
+  const int32_t gap = std::max<int32_t>(1, o.sample_step(1, dt_s));
+  const int32_t n = static_cast<int32_t>(agent.states.size());
+  double dh = 0.0, prev_heading = 0.0;
+  NormExtremes speeds;  // of the velocities: speed_at is their norm (without speed_from_positions)
+  NormExtremes moves;
+  TrackSpan track;
+  Vec2 p0;
+  for (int32_t t = 0; t < n; ++t) {
+    const AgentState& st = agent.states[static_cast<size_t>(t)];
+    if (!st.valid) continue;
+    const Vec2 p = st.position();
+    if (steps.empty()) {
+      p0 = p;
+    } else {
+      dh += geometry::wrap_angle(st.heading_rad - prev_heading);
+      const double d2 = (p - p0).squared_norm();
+      if (d2 > track.best) {
+        track.best = d2;
+        track.far = steps.size();
+      }
+    }
+    prev_heading = st.heading_rad;
+    track.x0 = std::min(track.x0, p.x);
+    track.x1 = std::max(track.x1, p.x);
+    track.y0 = std::min(track.y0, p.y);
+    track.y1 = std::max(track.y1, p.y);
+    if (!speed_from_positions) speeds.add(st.velocity());
+    if (t >= gap) {
+      const AgentState& a0 = agent.states[static_cast<size_t>(t - gap)];
+      if (a0.valid) moves.add(p - a0.position());
+    }
+    steps.push_back(t);
   }
   f.valid_steps = static_cast<int>(steps.size());
   if (steps.empty()) return f;
@@ -163,15 +265,8 @@ TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOption
   const AgentState& s0 = agent.states[static_cast<size_t>(f.first_step)];
   const AgentState& s1 = agent.states[static_cast<size_t>(f.last_step)];
 
-  double dh = 0.0;
-  for (size_t i = 1; i < steps.size(); ++i) {
-    const AgentState& si = agent.states[static_cast<size_t>(steps[i])];
-    dh += geometry::wrap_angle(si.heading_rad - agent.states[static_cast<size_t>(steps[i - 1])].heading_rad);
-  }
   // min and max of speed_at over the valid steps.
   if (!speed_from_positions) {
-    NormExtremes speeds;  // of the velocities: speed_at is their norm
-    for (const int32_t t : steps) speeds.add(agent.states[static_cast<size_t>(t)].velocity());
     f.min_speed_mps = speeds.lo();
     f.max_speed_mps = speeds.hi();
   } else {
@@ -182,21 +277,13 @@ TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOption
       f.max_speed_mps = std::max(f.max_speed_mps, v);
     }
   }
-  f.diameter_m = std::sqrt(max_squared_distance(agent, steps));
+  f.diameter_m = std::sqrt(max_squared_distance(agent, steps, track));
   f.heading_change_rad = dh;
 
-  const int32_t gap = std::max<int32_t>(1, o.sample_step(1, dt_s));
   // min and max of distance(s_t+gap, s_t) / (gap * dt) over the pairs of valid states: the
   // extremes of the distances divided by the span (a division by a finite span > 0 keeps their
   // order, rounding included).
-  const int32_t n = static_cast<int32_t>(agent.states.size());
   const double span = gap * dt_s;
-  NormExtremes moves;
-  for (int32_t t = 0; t + gap < n; ++t) {
-    const AgentState& a0 = agent.states[static_cast<size_t>(t)];
-    const AgentState& a1 = agent.states[static_cast<size_t>(t + gap)];
-    if (a0.valid && a1.valid) moves.add(a1.position() - a0.position());
-  }
   double lo = moves.lo(), hi = moves.hi();
   if (hi >= lo) {
     if (std::isfinite(span)) {
@@ -218,7 +305,8 @@ TrajectoryFeatures features_of(const Agent& agent, double dt_s, const CodeOption
   f.stop_speed_range_mps = hi >= lo ? hi - lo : f.max_speed_mps - f.min_speed_mps;
   if (lanes) {
     const bool junction_turn = std::fabs(dh) >= o.lane_change_max_heading_change_rad;
-    const detail::LaneEvidence ev = detail::lane_evidence(*lanes, agent, o, dt_s, junction_turn);
+    const detail::LaneEvidence ev =
+        detail::lane_evidence(*lanes, agent, o, dt_s, junction_turn, f.first_step, f.last_step);
     auto id = [&](int i) { return i >= 0 ? lanes->lane(i).id : int64_t{-1}; };
     f.lane_lateral_m = ev.lateral_m;
     f.lane_lateral_held_m = ev.held_m;
@@ -294,14 +382,39 @@ TrajectoryType classify_trajectory(const TrajectoryFeatures& f, const CodeOption
 namespace {
 
 // Throws when a valid state of agent `index` in steps [0, end) holds a non-finite value (the
-// first one found, naming the step and the field). Invalid states are never read.
+// first one found, naming the step and the field). Invalid states are never read. First one pass
+// summing v - v over every value of the valid states (0 exactly when every one is finite; with
+// SSE2 x, y and heading, vx two at a time); only a sum that is not 0 looks for the first.
 void check_finite_states(const Scene& s, int32_t index, int32_t end) {
   const Agent& a = s.agents[static_cast<size_t>(index)];
+  const AgentState* st = a.states.data();
+  double z = 0.0;
+#if defined(__SSE2__)
+  static_assert(offsetof(AgentState, y_m) == offsetof(AgentState, x_m) + sizeof(double) &&
+                    offsetof(AgentState, heading_rad) == offsetof(AgentState, x_m) + 2 * sizeof(double) &&
+                    offsetof(AgentState, vx_mps) == offsetof(AgentState, x_m) + 3 * sizeof(double),
+                "x, y, heading and vx are loaded as two pairs of adjacent doubles");
+  __m128d zv = _mm_setzero_pd();
   for (int32_t t = 0; t < end; ++t) {
-    const AgentState& st = a.states[static_cast<size_t>(t)];
-    if (!st.valid || scene::all_finite(st)) continue;
+    if (!st[t].valid) continue;
+    const __m128d xy = _mm_loadu_pd(&st[t].x_m), hv = _mm_loadu_pd(&st[t].heading_rad);
+    zv = _mm_add_pd(zv, _mm_add_pd(_mm_sub_pd(xy, xy), _mm_sub_pd(hv, hv)));
+    z += st[t].vy_mps - st[t].vy_mps;
+  }
+  double zs[2];
+  _mm_storeu_pd(zs, zv);
+  z += zs[0] + zs[1];
+#else
+  for (int32_t t = 0; t < end; ++t) {
+    if (st[t].valid) z += scene::all_finite(st[t]) ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+  }
+#endif
+  if (z == 0.0) return;
+  for (int32_t t = 0; t < end; ++t) {
+    const AgentState& state = st[t];
+    if (!state.valid || scene::all_finite(state)) continue;
     double value = 0.0;
-    const char* field = scene::first_non_finite_field(st, &value);
+    const char* field = scene::first_non_finite_field(state, &value);
     ITRAJ_CHECK(field == nullptr,
                 "scenario '%s': agent %d has a non-finite %s (%g) in its valid state at step %d; "
                 "codes need finite values in every valid state they read",
@@ -323,10 +436,16 @@ void check_finite_lanes(const Scene& s) {
   }
 }
 
+// Is the ego at the origin heading +x at step 0 (the scene is in the frame in_ego_frame gives)?
+bool in_ego_frame_already(const Scene& s) {
+  const AgentState& e0 = s.ego().states[0];
+  return e0.x_m == 0.0 && e0.y_m == 0.0 && e0.heading_rad == 0.0;
+}
+
 // The scene in the frame of the ego's step-0 pose (a copy only when it is not already there).
 const Scene& in_ego_frame(const Scene& s, Scene& storage) {
   const AgentState& e0 = s.ego().states[0];
-  if (e0.x_m == 0.0 && e0.y_m == 0.0 && e0.heading_rad == 0.0) return s;
+  if (in_ego_frame_already(s)) return s;
   storage = scene::transform_scene(s, geometry::Transform2d::into_frame(e0.position(), e0.heading_rad));
   AgentState& z = storage.agents[static_cast<size_t>(storage.ego_index)].states[0];
   z.x_m = z.y_m = z.heading_rad = 0.0;
@@ -364,9 +483,19 @@ ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o, 
     const Agent& a = input.agents[static_cast<size_t>(i)];
     if (i != input.ego_index && a.is_vehicle() && a.states[0].valid) check_finite_states(input, i, 1);
   }
-  check_finite_lanes(input);
+  // The lane index, built here on the input's map when the input is already in the ego's frame
+  // (then its table tells whether every lane point is finite, without a pass of its own).
+  std::optional<detail::LaneIndex> lane_index;
+  if (in_ego_frame_already(input)) {
+    lane_index.emplace(input.map, search);
+    if (!lane_index->all_finite()) check_finite_lanes(input);  // throws, naming the first one
+  } else {
+    check_finite_lanes(input);
+  }
   Scene storage;
   const Scene& s = in_ego_frame(input, storage);
+  if (!lane_index) lane_index.emplace(s.map, search);
+  const detail::LaneIndex& lanes = *lane_index;  // shared by the features and the map code
   const int32_t T = s.num_steps;
 
   ExtractedCodes out;
@@ -399,7 +528,11 @@ ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o, 
   speed_steps[kNumSamples] = T - 1;
 
   const Agent& ego = s.ego();
-  const detail::LaneIndex lanes(s.map, search);  // shared by the features and the map code
+  const int vehicle_top = o.max_vehicle_distance_bin(), interaction_top = o.max_interaction_distance_bin();
+  const int speed_top = o.max_speed_bin();
+  out.codes.vehicles.reserve(out.agent_indices.size());
+  out.codes.interactions.reserve(out.agent_indices.size());
+  out.features.reserve(out.agent_indices.size());
   for (size_t row = 0; row < out.agent_indices.size(); ++row) {
     const Agent& a = s.agents[static_cast<size_t>(out.agent_indices[row])];
     const bool is_ego = row == 0;
@@ -412,14 +545,18 @@ ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o, 
       v.direction = 0;
     } else {
       v.region = region_of_offset(a0.position(), 0.0, o.num_regions);
-      v.distance = distance_bin(a0.position().norm(), o.vehicle_distance_gap_m, o.distance_range_m);
+      v.distance = norm_bin(a0.position(), o.vehicle_distance_gap_m, vehicle_top,
+                            [&](double d) { return distance_bin(d, o.vehicle_distance_gap_m, o.distance_range_m); });
       v.direction = static_cast<int>(direction_of(a0.heading_rad));
     }
     for (size_t k = 0; k < kNumSpeedSamples; ++k) {
       const int32_t t = speed_steps[k];
-      v.speed[k] = (t >= 0 && t < T && a.states[static_cast<size_t>(t)].valid)
-                       ? speed_bin(speed_at(a, t, s.dt_s, o.speed_from_positions), o)
-                       : kMissing;
+      v.speed[k] =
+          (t >= 0 && t < T && a.states[static_cast<size_t>(t)].valid)
+              ? (o.speed_from_positions ? speed_bin(speed_at(a, t, s.dt_s, true), o)
+                                        : norm_bin(a.states[static_cast<size_t>(t)].velocity(), o.speed_gap_mps,
+                                                   speed_top, [&](double v) { return speed_bin(v, o); }))
+              : kMissing;
     }
     v.type = static_cast<int>(classify_trajectory(f, o));
 
@@ -435,7 +572,9 @@ ExtractedCodes extract_codes_detailed(const Scene& input, const CodeOptions& o, 
         }
         const AgentState& e = ego.states[static_cast<size_t>(t)];
         const Vec2 rel = a.states[static_cast<size_t>(t)].position() - e.position();
-        ic.distance[k] = distance_bin(rel.norm(), o.interaction_distance_gap_m, o.distance_range_m);
+        ic.distance[k] = norm_bin(rel, o.interaction_distance_gap_m, interaction_top, [&](double d) {
+          return distance_bin(d, o.interaction_distance_gap_m, o.distance_range_m);
+        });
         ic.region[k] = region_of_offset(rel, e.heading_rad, o.num_regions);
       }
     }

@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "interacttraj/geometry/polyline.h"
 
@@ -56,13 +60,15 @@ inline size_t first_at_least(const Vec2* p, size_t from, size_t end, Vec2 l, dou
   return end;
 }
 
-std::vector<Vec2> coarsen(const std::vector<Vec2>& pts) {
-  if (pts.size() <= 2) return pts;
+// Appends the coarse polyline of pts to out.
+void coarsen(const std::vector<Vec2>& pts, std::vector<Vec2>& out) {
+  if (pts.size() <= 2) {
+    out.insert(out.end(), pts.begin(), pts.end());
+    return;
+  }
   // distance(pts[i], last kept) >= kCoarseSpacingM, decided on the squared distance unless it is
   // within rounding of the spacing squared (then exactly as distance() computes it).
   const double m2 = kCoarseSpacingM * kCoarseSpacingM, above = m2 * (1 + 1e-9), below = m2 * (1 - 1e-9);
-  std::vector<Vec2> out;
-  out.reserve(pts.size());
   out.push_back(pts.front());
   const Vec2* p = pts.data();
   const size_t end = pts.size() - 1;
@@ -75,7 +81,6 @@ std::vector<Vec2> coarsen(const std::vector<Vec2>& pts) {
     }
   }
   out.push_back(pts.back());
-  return out;
 }
 
 // floor(v) as an integer, for |v| < 2^62 (std::floor is a library call on baseline x86-64).
@@ -112,19 +117,14 @@ LaneIndex::LaneIndex(const scene::Map& map, LaneSearch search) : table_(map), se
   back_dir_.resize(n);
 }
 
-bool LaneIndex::end_direction(int i, bool front, Vec2* dir) const {
+void LaneIndex::fill_ends(int i) const {
   const size_t k = static_cast<size_t>(i);
-  if (!ends_known_[k]) {
-    const auto& cl = lane(i).centerline;
-    int8_t ok = 0;
-    if (detail::end_direction(cl, true, &front_dir_[k])) ok |= 1;
-    if (detail::end_direction(cl, false, &back_dir_[k])) ok |= 2;
-    ends_ok_[k] = ok;
-    ends_known_[k] = 1;
-  }
-  if (!(ends_ok_[k] & (front ? 1 : 2))) return false;
-  *dir = front ? front_dir_[k] : back_dir_[k];
-  return true;
+  const auto& cl = lane(i).centerline;
+  int8_t ok = 0;
+  if (detail::end_direction(cl, true, &front_dir_[k])) ok |= 1;
+  if (detail::end_direction(cl, false, &back_dir_[k])) ok |= 2;
+  ends_ok_[k] = ok;
+  ends_known_[k] = 1;
 }
 
 void LaneIndex::build_grid() const {
@@ -181,13 +181,19 @@ void LaneIndex::build_grid() const {
   }
 }
 
-void LaneIndex::lanes_near(Vec2 p, double r, std::vector<int>* out) const {
+void LaneIndex::lanes_near(Vec2 p, double r, std::vector<std::pair<double, int>>* out) const {
   out->clear();
+  // box_distance(i, p) <= r, decided on the squared distance unless it is within rounding of r
+  // (the square root of the squared distance and hypot differ by an ulp or so).
+  const double hi2 = (r + kPruneSlackM) * (r + kPruneSlackM);
+  const double lo2 = r > kPruneSlackM ? (r - kPruneSlackM) * (r - kPruneSlackM) : -1.0;
+  auto consider = [&](int i) {
+    const double d2 = box(i).squared_distance_to(p);
+    if (d2 > hi2 || (d2 > lo2 && box_distance(i, p) > r) || lane(i).centerline.size() < 2) return;
+    out->emplace_back(d2, i);
+  };
   if (search_ == LaneSearch::kScan) {
-    for (int i = 0; i < size(); ++i) {
-      if (lane(i).centerline.size() < 2 || box_distance(i, p) > r) continue;
-      out->push_back(i);
-    }
+    for (int i = 0; i < size(); ++i) consider(i);
     return;
   }
   build_grid();
@@ -209,12 +215,11 @@ void LaneIndex::lanes_near(Vec2 p, double r, std::vector<int>* out) const {
         const int i = cell_lanes_[static_cast<size_t>(k)];
         if (stamp_[static_cast<size_t>(i)] == query_) continue;
         stamp_[static_cast<size_t>(i)] = query_;
-        if (lane(i).centerline.size() < 2 || box_distance(i, p) > r) continue;
-        out->push_back(i);
+        consider(i);
       }
     }
   }
-  std::sort(out->begin(), out->end());
+  std::sort(out->begin(), out->end(), [](const auto& u, const auto& v) { return u.second < v.second; });
 }
 
 // The nearest segment of lane i to p (the lowest index among equally near ones, as
@@ -266,10 +271,13 @@ LaneIndex::Nearest LaneIndex::search_nearest(int i, Vec2 p, double r) const {
     const int c0 = table_.chunk_begin(i), c1 = table_.chunk_begin(i + 1);
     const double rr = std::isinf(r) ? kInf : (r + kPruneSlackM) * (r + kPruneSlackM);
     double best2 = kInf, bound = rr;
+    // The segments taken (at most every one: near[0 .. taken)) and the chunks' squared box
+    // distances, in per-thread buffers grown to the longest lane seen.
     thread_local std::vector<std::pair<size_t, double>> near;
     thread_local std::vector<double> chunk_d2;
-    near.clear();
+    if (near.size() < nseg) near.resize(nseg);
     if (chunk_d2.size() < static_cast<size_t>(c1 - c0)) chunk_d2.resize(static_cast<size_t>(c1 - c0));
+    size_t taken = 0;
     int first = c0;
     double first_d2 = kInf;
     for (int c = c0; c < c1; ++c) {
@@ -280,25 +288,57 @@ LaneIndex::Nearest LaneIndex::search_nearest(int i, Vec2 p, double r) const {
         first = c;
       }
     }
+    auto take = [&](size_t k, double d2) {
+      if (d2 > bound) return;
+      near[taken++] = {k, d2};
+      if (d2 < best2) {
+        best2 = d2;
+        bound = std::min(rr, best2 * (1 + 1e-9) + 1e-12);
+      }
+    };
+#if defined(__SSE2__)
+    static_assert(sizeof(Vec2) == 2 * sizeof(double) && offsetof(Vec2, y) == sizeof(double),
+                  "a Vec2 is loaded as two adjacent doubles");
+    const __m128d px = _mm_set1_pd(p.x), py = _mm_set1_pd(p.y);
+    const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0);
+#endif
     auto visit = [&](int c) {
       if (chunk_d2[static_cast<size_t>(c - c0)] > bound) return;
       const size_t k0 = static_cast<size_t>(c - c0) * kChunkSegments;
       const size_t k1 = std::min(nseg, k0 + kChunkSegments);
-      for (size_t k = k0; k < k1; ++k) {
-        const double d2 = (p - segment_foot(pts, k, p).foot).squared_norm();
-        if (d2 > bound) continue;
-        near.emplace_back(k, d2);
-        if (d2 < best2) {
-          best2 = d2;
-          bound = std::min(rr, best2 * (1 + 1e-9) + 1e-12);
-        }
+      size_t k = k0;
+#if defined(__SSE2__)
+      // Segments k and k + 1 at once, each with segment_foot's arithmetic in its own lane: len2 =
+      // dx * dx + dy * dy, t = len2 > 0 ? clamp(dot(p - a, d) / len2, 0, 1) : 0 (clamp as
+      // _mm_max_pd(0, v) then _mm_min_pd(1, v): v < 0 ? 0 : v, then 1 < v ? 1 : v), foot = a + d * t,
+      // and the squared distance of p - foot. Both are looked at in order unless both are > bound.
+      for (; k + 1 < k1; k += 2) {
+        const __m128d q0 = _mm_loadu_pd(&pts[k].x), q1 = _mm_loadu_pd(&pts[k + 1].x);
+        const __m128d q2 = _mm_loadu_pd(&pts[k + 2].x);
+        const __m128d ax = _mm_unpacklo_pd(q0, q1), ay = _mm_unpackhi_pd(q0, q1);  // segment starts
+        const __m128d dx = _mm_sub_pd(_mm_unpacklo_pd(q1, q2), ax), dy = _mm_sub_pd(_mm_unpackhi_pd(q1, q2), ay);
+        const __m128d len2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
+        const __m128d num = _mm_add_pd(_mm_mul_pd(_mm_sub_pd(px, ax), dx), _mm_mul_pd(_mm_sub_pd(py, ay), dy));
+        const __m128d v = _mm_min_pd(one, _mm_max_pd(zero, _mm_div_pd(num, len2)));
+        const __m128d t = _mm_and_pd(_mm_cmpgt_pd(len2, zero), v);
+        const __m128d ex = _mm_sub_pd(px, _mm_add_pd(ax, _mm_mul_pd(dx, t)));
+        const __m128d ey = _mm_sub_pd(py, _mm_add_pd(ay, _mm_mul_pd(dy, t)));
+        const __m128d d2 = _mm_add_pd(_mm_mul_pd(ex, ex), _mm_mul_pd(ey, ey));
+        if (_mm_movemask_pd(_mm_cmpgt_pd(d2, _mm_set1_pd(bound))) == 3) continue;
+        double q[2];
+        _mm_storeu_pd(q, d2);
+        take(k, q[0]);
+        take(k + 1, q[1]);
       }
+#endif
+      for (; k < k1; ++k) take(k, (p - segment_foot(pts, k, p).foot).squared_norm());
     };
     visit(first);
     for (int c = c0; c < c1; ++c) {
       if (c != first) visit(c);
     }
-    for (const auto& [k, d2] : near) {
+    for (size_t e = 0; e < taken; ++e) {
+      const auto [k, d2] = near[e];
       if (d2 > bound) continue;
       const double dist = distance(p, segment_foot(pts, k, p).foot);
       if (!found || dist < best || (dist == best && k < best_k)) {
@@ -339,13 +379,13 @@ std::optional<PolylineProjection> LaneIndex::projection(int i, Vec2 p, double r,
       left = (len > 0 ? cr / len : 0.0) >= 0;
     }
     out.lateral_m = left ? n.distance : -n.distance;
-    if (fields & kArc) out.arc_length_m = table_.arc(i)[k] + s.t * len;
+    if (fields & kArc) out.arc_length_m = table_.arc_prefix(i, k + 1)[k] + s.t * len;
   }
   return out;
 }
 
-std::optional<PolylineProjection> LaneIndex::project(int i, Vec2 p) const {
-  return projection(i, p, kInf, kLateral | kHeading | kArc);
+std::optional<PolylineProjection> LaneIndex::project(int i, Vec2 p, unsigned fields) const {
+  return projection(i, p, kInf, fields);
 }
 
 std::optional<PolylineProjection> LaneIndex::project_within(int i, Vec2 p, double r) const {
@@ -358,19 +398,27 @@ std::optional<PolylineProjection> LaneIndex::foot(int i, Vec2 p, double r, unsig
 
 double LaneIndex::arc_of(int i, const PolylineProjection& pr, Vec2 p) const {
   const SegmentFoot s = segment_foot(lane(i).centerline, static_cast<size_t>(pr.segment), p);
-  return table_.arc(i)[static_cast<size_t>(pr.segment)] + s.t * s.d.norm();
+  const size_t k = static_cast<size_t>(pr.segment);
+  return table_.arc_prefix(i, k + 1)[k] + s.t * s.d.norm();
 }
 
-const std::vector<Vec2>& LaneIndex::coarse(int i) const {
+PointSpan LaneIndex::coarse(int i) const {
   if (!coarse_built_) {
     coarse_built_ = true;
-    coarse_.resize(static_cast<size_t>(size()));
-    for (int k = 0; k < size(); ++k) coarse_[static_cast<size_t>(k)] = coarsen(lane(k).centerline);
+    size_t points = 0;
+    for (int k = 0; k < size(); ++k) points += lane(k).centerline.size();
+    coarse_.reserve(points);  // at most every point (one allocation for the map)
+    coarse_begin_.assign(static_cast<size_t>(size()) + 1, 0);
+    for (int k = 0; k < size(); ++k) {
+      coarsen(lane(k).centerline, coarse_);
+      coarse_begin_[static_cast<size_t>(k) + 1] = coarse_.size();
+    }
   }
-  return coarse_[static_cast<size_t>(i)];
+  const size_t b = coarse_begin_[static_cast<size_t>(i)];
+  return {coarse_.data() + b, coarse_begin_[static_cast<size_t>(i) + 1] - b};
 }
 
-const std::vector<bool>& LaneIndex::junction_flags() const {
+const std::vector<uint8_t>& LaneIndex::junction_flags() const {
   find_junction_lanes();
   return junction_;
 }
@@ -397,8 +445,8 @@ void LaneIndex::find_junction_lanes() const {
   junctions_built_ = true;
   const scene::Map& map = table_.map();
   const size_t n = map.lanes.size();
-  junction_.assign(n, false);
-  for (size_t i = 0; i < n; ++i) junction_[i] = junction_flagged(map.lanes[i]);
+  junction_.assign(n, 0);
+  for (size_t i = 0; i < n; ++i) junction_[i] = junction_flagged(map.lanes[i]) ? 1 : 0;
   const double min_sin = std::sin(kMinCrossingAngleRad);
   struct Seg {
     Vec2 a, b;
@@ -415,7 +463,7 @@ void LaneIndex::find_junction_lanes() const {
   for (size_t i = 0; i < n; ++i) {
     seg_begin[i] = static_cast<int>(segs.size());
     chunk_begin[i] = static_cast<int>(chunk_box.size());
-    const auto& cl = coarse(static_cast<int>(i));
+    const PointSpan cl = coarse(static_cast<int>(i));
     int in_chunk = 0;  // segments of the lane's last chunk
     for (size_t k = 0; k + 1 < cl.size(); ++k) {
       const Vec2 a = cl[k], b = cl[k + 1];
@@ -465,8 +513,8 @@ void LaneIndex::find_junction_lanes() const {
     const int64_t cx = cell_of(x.x), cy = cell_of(x.y);
     if (!placed_in(s1, cx, cy) || !placed_in(s2, cx, cy)) return;
     if (!junction_[i1] || !junction_[i2]) crossing_pairs_.emplace_back(static_cast<int>(i1), static_cast<int>(i2));
-    junction_[i1] = true;
-    junction_[i2] = true;
+    junction_[i1] = 1;
+    junction_[i2] = 1;
   };
   std::vector<int> by_x;
   for (size_t i = 0; i < n; ++i) {
@@ -509,23 +557,20 @@ void LaneIndex::find_junction_lanes() const {
 // ---- Matching and offsets -----------------------------------------------------------------------
 
 LaneMatch match_lane(const LaneIndex& index, Vec2 p, double heading_rad, const CodeOptions& o,
-                     const std::vector<bool>* junction, bool with_arc) {
+                     const std::vector<uint8_t>* junction, bool with_arc) {
   LaneMatch best;
   PolylineProjection best_foot;
   double best_score = kInf;
   const double r = o.lane_match_max_distance_m;
-  thread_local std::vector<int> near;
-  thread_local std::vector<std::pair<double, int>> order;
-  index.lanes_near(p, r, &near);
-  order.clear();
+  thread_local std::vector<std::pair<double, int>> order;  // (squared box distance, lane)
+  index.lanes_near(p, r, &order);
   const bool indexed = index.search() == LaneSearch::kIndexed;
-  for (int i : near) order.emplace_back(indexed ? index.box_distance(i, p) : 0.0, i);
   // kIndexed: nearest boxes first, and a lane whose box is farther than the best score so far
-  // cannot score better (score >= distance >= box distance); ties go to the lower index, as in
-  // the scan's index order.
+  // (by more than rounding) cannot score better (score >= distance >= box distance); ties go to
+  // the lower index, as in the scan's index order.
   if (indexed) std::sort(order.begin(), order.end());
-  for (const auto& [box_d, i] : order) {
-    if (box_d > best_score) break;
+  for (const auto& [box_d2, i] : order) {
+    if (indexed && box_d2 > (best_score + kPruneSlackM) * (best_score + kPruneSlackM)) break;
     const auto pr = index.foot(i, p, indexed ? std::min(r, best_score) : r, LaneIndex::kHeading);
     if (!pr) continue;
     const double dh = std::fabs(geometry::wrap_angle(pr->heading_rad - heading_rad));
@@ -576,6 +621,10 @@ constexpr int kMaxJunctionHops = 8;
 /// has left the lanes.
 constexpr double kOffLanesLaneWidths = 1.5;
 constexpr int kMaxLinkHops = 2;
+
+// Bit for bit the same value (== would also take -0 for +0).
+inline bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+inline bool same_bits(Vec2 a, Vec2 b) { return same_bits(a.x, b.x) && same_bits(a.y, b.y); }
 
 struct Track {
   const std::vector<scene::AgentState>& st;
@@ -679,14 +728,17 @@ void offset_and_direction(const LaneIndex& index, int lane, Vec2 p, double* off,
     *dir = std::atan2(d.y, d.x);
     return;
   }
-  const auto pr = index.project(lane, p);
+  const auto pr = index.project(lane, p, LaneIndex::kLateral | LaneIndex::kArc);
   *off = pr ? pr->lateral_m : 0.0;
   *dir = 0.0;
   if (!pr) return;
-  const double len = index.arc_length(lane);
-  const double s0 = std::clamp(pr->arc_length_m - 0.5 * kBendChordM, 0.0, std::max(0.0, len - kBendChordM));
-  const Vec2 c = index.point_at(lane, std::min(len, s0 + kBendChordM)) - index.point_at(lane, s0);
-  *dir = c.squared_norm() > 0 ? std::atan2(c.y, c.x) : pr->heading_rad;
+  const Vec2 c = index.chord_around(lane, pr->arc_length_m, kBendChordM);
+  if (c.squared_norm() > 0) {
+    *dir = std::atan2(c.y, c.x);
+  } else {  // the foot segment's heading, as the projection gives it
+    const Vec2 d = cl[static_cast<size_t>(pr->segment) + 1] - cl[static_cast<size_t>(pr->segment)];
+    *dir = std::atan2(d.y, d.x);
+  }
 }
 
 double lane_direction(const LaneIndex& index, int lane, Vec2 p) {
@@ -709,7 +761,7 @@ bool linked(const LaneIndex& index, int from, int to, int hops) {
 // j_lane: the junction lane it is on; entry: the last non-junction lane of its route (-1: none).
 double junction_exit_heading(const LaneIndex& index, int j_lane, int entry, Vec2 p, double heading,
                              const CodeOptions& o, bool* ok) {
-  const std::vector<bool>& junction = index.junction_flags();
+  const std::vector<uint8_t>& junction = index.junction_flags();
   int movement = j_lane;
   if (entry >= 0) {
     // The junction lanes reachable from the entry lane, the one that fits the last pose best.
@@ -765,26 +817,52 @@ double junction_exit_heading(const LaneIndex& index, int j_lane, int entry, Vec2
 
 }  // namespace
 
-Vec2 LaneIndex::point_at(int i, double s) const {
-  const auto& pts = lane(i).centerline;
-  const auto& a = table_.arc(i);
-  if (s <= 0) return pts.front();
-  if (s >= a.back()) return pts.back();
-  const size_t k = static_cast<size_t>(std::upper_bound(a.begin(), a.end(), s) - a.begin());  // 1..n-1
+namespace {
+
+// The point at arc length s of pts (s > 0, and below a[n - 1]: the first n entries of its arc table
+// reach past s), as point_at computes it.
+Vec2 point_within(const std::vector<Vec2>& pts, const double* a, size_t n, double s) {
+  const size_t k = static_cast<size_t>(std::upper_bound(a, a + n, s) - a);  // 1..n-1
   const double seg = a[k] - a[k - 1];
   const double t = seg > 0 ? (s - a[k - 1]) / seg : 0.0;
   return pts[k - 1] + (pts[k] - pts[k - 1]) * t;
 }
 
-LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& a, const CodeOptions& o, double dt_s,
-                           bool junction_turn) {
-  LaneEvidence ev;
-  Track tr{a.states};
-  for (int32_t t = 0; t < static_cast<int32_t>(a.states.size()); ++t) {
-    if (!tr.valid(t)) continue;
-    if (tr.first < 0) tr.first = t;
-    tr.last = t;
+}  // namespace
+
+Vec2 LaneIndex::point_at(int i, double s) const {
+  const auto& pts = lane(i).centerline;
+  const auto& a = table_.arc(i);
+  if (s <= 0) return pts.front();
+  if (s >= a.back()) return pts.back();
+  return point_within(pts, a.data(), a.size(), s);
+}
+
+Vec2 LaneIndex::chord_around(int i, double arc_m, double chord_m) const {
+  const auto& pts = lane(i).centerline;
+  // s0 = v clamped to [0, len - chord_m] and s1 = s0 + chord_m: when the lane goes on past s1 (by
+  // more than rounding), len - chord_m > v and s1 < len (so neither the clamp's upper end nor
+  // min(len, .) decides), and the arc table is summed only as far as the first entry past s1.
+  const double v = arc_m - 0.5 * chord_m;
+  const double s0 = v < 0.0 ? 0.0 : v;
+  const double s1 = s0 + chord_m;
+  const double past = s1 * (1 + 1e-9) + 1e-9;
+  const size_t n = table_.arc_until(i, past);
+  const double* a = table_.arc_prefix(i, n);
+  if (n >= 2 && a[n - 1] > past) {
+    const Vec2 p0 = s0 <= 0 ? pts.front() : point_within(pts, a, n, s0);
+    return point_within(pts, a, n, s1) - p0;
   }
+  // The lane ends about s1 or before (the table is complete): with its length.
+  const double len = arc_length(i);
+  const double t0 = std::clamp(v, 0.0, std::max(0.0, len - chord_m));
+  return point_at(i, std::min(len, t0 + chord_m)) - point_at(i, t0);
+}
+
+LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& a, const CodeOptions& o, double dt_s,
+                           bool junction_turn, int32_t first, int32_t last) {
+  LaneEvidence ev;
+  Track tr{a.states, first, last};
   if (tr.first < 0) return ev;
   const auto& s0 = a.states[static_cast<size_t>(tr.first)];
   const auto& s1 = a.states[static_cast<size_t>(tr.last)];
@@ -797,7 +875,8 @@ LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& a, const 
   const int32_t gap = std::max<int32_t>(1, o.sample_step(1, dt_s));
   const int32_t horizon = std::max<int32_t>(1, static_cast<int32_t>(std::lround(kForkLookaheadS / dt_s)));
   const double d0 = lane_offset(index, m.lane, s0.position());
-  std::vector<int> visited = {m.lane};
+  thread_local std::vector<int> visited;  // the route's lanes in order (kept for its capacity)
+  visited.assign(1, m.lane);
   int cur = m.lane;
   // beyond_end(index, cur, p), with the route lane's last point and end direction looked up once
   // per lane.
@@ -815,18 +894,33 @@ LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& a, const 
   double held = kInf, dir0 = 0.0, dir_lo = 0.0, dir_hi = 0.0, off_route = 0.0;
   int held_sign = 0, probes = 0;
   bool held_mixed = false;
+  int probe_lane = -1;  // the last probe's lane, point and answer
+  Vec2 probe_p;
+  double probe_off = 0.0, probe_dir = 0.0;
   for (int32_t t = tr.first; t <= tr.last; ++t) {
-    if (!tr.valid(t)) continue;
-    const Vec2 p = tr.p(t);
-    for (int hop = 0; t > tr.first && hop < kMaxRouteHops && has_end && dot(p - end_point, end_dir) > 0; ++hop) {
-      const int next = route_exit(index, cur, tr, t, o, horizon);
-      if (next < 0) break;  // the lane ends (or leaves the map): use its extension
-      enter(next);
-      visited.push_back(cur);
+    const scene::AgentState& st = a.states[static_cast<size_t>(t)];
+    if (!st.valid) continue;
+    const Vec2 p = st.position();
+    if (t > tr.first) {
+      for (int hop = 0; hop < kMaxRouteHops && has_end && dot(p - end_point, end_dir) > 0; ++hop) {
+        const int next = route_exit(index, cur, tr, t, o, horizon);
+        if (next < 0) break;  // the lane ends (or leaves the map): use its extension
+        enter(next);
+        visited.push_back(cur);
+      }
     }
-    if (t != probe[0] && t != probe[1] && t != probe[2]) continue;
+    if (t < probe[0] || (t != probe[0] && t != probe[1] && t != probe[2])) continue;  // probe[0] is the first
     double off = 0.0, dir = 0.0;
-    offset_and_direction(index, cur, p, &off, &dir);
+    if (probes > 0 && cur == probe_lane && same_bits(p, probe_p)) {  // a standing agent: the same answer
+      off = probe_off;
+      dir = probe_dir;
+    } else {
+      offset_and_direction(index, cur, p, &off, &dir);
+      probe_lane = cur;
+      probe_p = p;
+      probe_off = off;
+      probe_dir = dir;
+    }
     off_route = off;
     off -= d0;
     const int sign = off > 0 ? 1 : (off < 0 ? -1 : 0);
@@ -846,7 +940,10 @@ LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& a, const 
   ev.lateral_m = off_route - d0;
   ev.held_m = held_mixed ? 0.0 : held_sign * held;
   ev.bend_rad = dir_hi - dir_lo;
-  const LaneMatch e = match_lane(index, p1, s1.heading_rad, o);
+  // The same pose as at the first valid state (a standing agent): the same lane.
+  const LaneMatch e = same_bits(p1, s0.position()) && same_bits(s1.heading_rad, s0.heading_rad)
+                          ? m
+                          : match_lane(index, p1, s1.heading_rad, o);
   ev.end_lane = e.lane;
   if (e.lane < 0) {
     // No lane here: off the lanes when it is also far from its route lane (else a lane of the
@@ -863,7 +960,7 @@ LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& a, const 
                            std::fabs(off_route - off_end) >= o.lane_change_min_lateral_lane_widths * o.lane_width_m;
   }
   if (junction_turn) {
-    const std::vector<bool>& junction = index.junction_flags();
+    const std::vector<uint8_t>& junction = index.junction_flags();
     int j_lane = -1;
     if (junction[static_cast<size_t>(cur)] && !beyond_end(index, cur, p1))
       j_lane = cur;

@@ -22,6 +22,17 @@ namespace itraj::codes::detail {
 /// Flagged by the source as inside a junction (WOMD interpolating, SUMO/nuPlan internal).
 [[nodiscard]] inline bool junction_flagged(const scene::Lane& l) { return l.interpolating || l.is_junction_internal; }
 
+/// Points stored elsewhere (a coarse polyline of a LaneIndex), read like a const vector.
+struct PointSpan {
+  const geometry::Vec2* first = nullptr;
+  size_t n = 0;
+  [[nodiscard]] size_t size() const { return n; }
+  [[nodiscard]] bool empty() const { return n == 0; }
+  [[nodiscard]] const geometry::Vec2& operator[](size_t k) const { return first[k]; }
+  [[nodiscard]] const geometry::Vec2* begin() const { return first; }
+  [[nodiscard]] const geometry::Vec2* end() const { return first + n; }
+};
+
 /// The lanes of one map and everything Psi asks of them, built once per scene (the map must
 /// outlive it). The per-lane tables (ids, lane and chunk boxes, arc lengths) are a
 /// scene::LaneTable's, shared with the baseline's lane graph; what only Psi asks for (end
@@ -37,7 +48,7 @@ namespace itraj::codes::detail {
 class LaneIndex {
  public:
   static constexpr int kChunkSegments = scene::LaneTable::kChunkSegments;
-  static constexpr double kGridCellM = 8.0;
+  static constexpr double kGridCellM = 12.0;
 
   explicit LaneIndex(const scene::Map& map, LaneSearch search = LaneSearch::kIndexed);
   LaneIndex(const LaneIndex&) = delete;
@@ -47,6 +58,8 @@ class LaneIndex {
   [[nodiscard]] LaneSearch search() const { return search_; }
   [[nodiscard]] const scene::Lane& lane(int i) const { return table_.lane(i); }
   [[nodiscard]] int size() const { return table_.size(); }
+  /// Is every lane's every centreline point finite?
+  [[nodiscard]] bool all_finite() const { return table_.all_finite(); }
   /// -1 when the id is not in the map (the first lane with the id otherwise).
   [[nodiscard]] int index_of(int64_t id) const { return table_.index_of(id); }
   /// geometry::polyline_length of lane i (the last entry of its arc table).
@@ -56,16 +69,19 @@ class LaneIndex {
   /// Distance from p to lane i's bounding box (a lower bound of the distance to the lane).
   [[nodiscard]] double box_distance(int i, geometry::Vec2 p) const { return box(i).distance_to(p); }
 
-  /// Lanes with at least two points whose bounding box is within r of p, ascending (the same
-  /// list in both modes).
-  void lanes_near(geometry::Vec2 p, double r, std::vector<int>* out) const;
+  /// Lanes with at least two points whose bounding box is within r of p (box_distance <= r),
+  /// ascending, each as (its box's squared distance from p, Bounds::squared_distance_to; lane): the
+  /// same list in both modes.
+  void lanes_near(geometry::Vec2 p, double r, std::vector<std::pair<double, int>>* out) const;
 
-  /// geometry::project_onto(lane(i).centerline, p), the same value bit for bit.
-  [[nodiscard]] std::optional<geometry::PolylineProjection> project(int i, geometry::Vec2 p) const;
+  /// The fields of a projection besides its distance and segment, for project() and foot().
+  enum Fields : unsigned { kLateral = 1u, kHeading = 2u, kArc = 4u };
+  /// geometry::project_onto(lane(i).centerline, p), the same value bit for bit; the fields not in
+  /// `fields` are NaN (and are not computed).
+  [[nodiscard]] std::optional<geometry::PolylineProjection> project(int i, geometry::Vec2 p,
+                                                                    unsigned fields = kLateral | kHeading | kArc) const;
   /// project(i, p) when its distance_m <= r; nullopt otherwise (and for fewer than 2 points).
   [[nodiscard]] std::optional<geometry::PolylineProjection> project_within(int i, geometry::Vec2 p, double r) const;
-  /// The fields of a projection besides its distance and segment, for foot().
-  enum Fields : unsigned { kLateral = 1u, kHeading = 2u, kArc = 4u };
   /// project_within(i, p, r) with only the distance, the segment and the fields asked for (kLateral
   /// and/or kHeading); the others are NaN (the lane's arc table is not built for it, no atan2 or
   /// segment length is computed for a field not asked for). The same values as project_within.
@@ -75,11 +91,21 @@ class LaneIndex {
   /// The arc_length_m that project(i, p) gives, for a foot(i, p, r) of the same point.
   [[nodiscard]] double arc_of(int i, const geometry::PolylineProjection& foot, geometry::Vec2 p) const;
   /// detail::end_direction of lane i's centreline (cached).
-  bool end_direction(int i, bool front, geometry::Vec2* dir) const;
+  bool end_direction(int i, bool front, geometry::Vec2* dir) const {
+    const size_t k = static_cast<size_t>(i);
+    if (!ends_known_[k]) fill_ends(i);
+    if (!(ends_ok_[k] & (front ? 1 : 2))) return false;
+    *dir = front ? front_dir_[k] : back_dir_[k];
+    return true;
+  }
   /// length(i), from the arc table (lane i needs >= 1 point).
   [[nodiscard]] double arc_length(int i) const { return table_.arc(i).back(); }
   /// The centreline point at arc length s (clamped to the lane); lane i needs >= 2 points.
   [[nodiscard]] geometry::Vec2 point_at(int i, double s) const;
+  /// point_at(i, min(len, s0 + chord_m)) - point_at(i, s0) for s0 = arc_m - chord_m / 2 clamped to
+  /// [0, max(0, len - chord_m)] (len = length(i), metres), the same vector bit for bit; the arc
+  /// table is summed only as far as the chord reaches when the lane goes on past it.
+  [[nodiscard]] geometry::Vec2 chord_around(int i, double arc_m, double chord_m) const;
 
   /// Calls f(k) for every segment k (in order) of lane i that may cross the line through `origin`
   /// perpendicular to the unit vector u at a point within `reach` of `origin`: every segment
@@ -90,15 +116,16 @@ class LaneIndex {
 
   /// Junction lanes (docs/codes.md, "Map code algorithm", step 0): flagged by the source, or
   /// crossing another lane's centreline at 20..160 degrees. Per lane.
-  [[nodiscard]] const std::vector<bool>& junction_flags() const;
+  [[nodiscard]] const std::vector<uint8_t>& junction_flags() const;  // 1 for a junction lane
   [[nodiscard]] bool junction(int i) const { return junction_flags()[static_cast<size_t>(i)]; }
   /// The lane pairs found crossing (each pair once per grid cell it was found in).
   [[nodiscard]] const std::vector<std::pair<int, int>>& crossing_pairs() const;
   /// Lane i's centreline with interior points dropped to >= 3 m spacing (ends kept).
-  [[nodiscard]] const std::vector<geometry::Vec2>& coarse(int i) const;
+  [[nodiscard]] PointSpan coarse(int i) const;
 
  private:
   void build_grid() const;
+  void fill_ends(int i) const;  // both end directions of lane i
   void find_junction_lanes() const;
   struct Nearest {
     int segment = -1;  ///< -1: none within r
@@ -131,10 +158,11 @@ class LaneIndex {
   mutable std::vector<int> stamp_;  // per lane: the query that last listed it
   mutable int query_ = 0;
   mutable bool junctions_built_ = false;
-  mutable std::vector<bool> junction_;
+  mutable std::vector<uint8_t> junction_;
   mutable std::vector<std::pair<int, int>> crossing_pairs_;
   mutable bool coarse_built_ = false;
-  mutable std::vector<std::vector<geometry::Vec2>> coarse_;
+  mutable std::vector<geometry::Vec2> coarse_;  // every lane's coarse points, lane after lane
+  mutable std::vector<size_t> coarse_begin_;    // [lanes + 1]: lane i's are [coarse_begin_[i], ..[i + 1])
 };
 
 template <typename F>
@@ -175,7 +203,7 @@ struct LaneMatch {
 /// nullptr: the source's flags). Ties: the lower lane index. `with_arc`: also the foot's arc length
 /// (builds the lane's arc table).
 [[nodiscard]] LaneMatch match_lane(const LaneIndex& index, geometry::Vec2 p, double heading_rad,
-                                   const CodeOptions& options, const std::vector<bool>* junction = nullptr,
+                                   const CodeOptions& options, const std::vector<uint8_t>* junction = nullptr,
                                    bool with_arc = false);
 
 /// Signed perpendicular offset of p from lane i (> 0 to the left of its direction); beyond either
@@ -213,10 +241,11 @@ struct LaneEvidence {
   double junction_turn_rad = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// The lane evidence of an agent's valid states (none valid: everything empty) on a grid of dt_s.
+/// The lane evidence of an agent's valid states (none valid: everything empty) on a grid of dt_s;
+/// first and last: its first and last valid steps (-1 when it has none).
 /// `junction_turn`: also look for a junction movement (reads the index's junction flags).
 [[nodiscard]] LaneEvidence lane_evidence(const LaneIndex& index, const scene::Agent& agent, const CodeOptions& options,
-                                         double dt_s, bool junction_turn);
+                                         double dt_s, bool junction_turn, int32_t first, int32_t last);
 
 /// The map code with a prepared index (extract_codes_detailed shares one with the features).
 /// The window must have its ego at the origin heading +x at step 0 (not checked here).

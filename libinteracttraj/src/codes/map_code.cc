@@ -10,6 +10,7 @@
 #include "interacttraj/core/error.h"
 #include "interacttraj/geometry/polyline.h"
 #include "lane_match.h"
+#include "rough_angle.h"
 
 namespace itraj::codes {
 
@@ -36,7 +37,7 @@ using geometry::segment_distance;
 
 using geometry::Bounds;
 
-double polyline_distance(const std::vector<Vec2>& p, const std::vector<Vec2>& q) {
+double polyline_distance(detail::PointSpan p, detail::PointSpan q) {
   double best = kInf;
   if (p.size() == 1 && q.size() == 1) return distance(p[0], q[0]);
   if (p.size() == 1) {
@@ -55,7 +56,7 @@ double polyline_distance(const std::vector<Vec2>& p, const std::vector<Vec2>& q)
 
 // polyline_distance(p, q) <= m, the same answer with an early exit and with segment pairs whose
 // boxes are certainly more than m apart skipped.
-bool polylines_within(const std::vector<Vec2>& p, const std::vector<Vec2>& q, double m) {
+bool polylines_within(detail::PointSpan p, detail::PointSpan q, double m) {
   if (p.size() < 2 || q.size() < 2) return polyline_distance(p, q) <= m;
   const double lim = m + 1e-6;
   for (size_t i = 0; i + 1 < p.size(); ++i) {
@@ -430,13 +431,30 @@ class MapCoder {
         end = df <= db ? 0 : 1;
       }
       Vec2 dir;
-      if (!end_direction(l.centerline, end == 0, &dir)) continue;
-      const double rel = geometry::wrap_angle(std::atan2(dir.y, dir.x) - heading_);
-      const double a = std::fabs(rel);
-      if (a <= 0.25 * kPi || a >= 0.75 * kPi) continue;  // not perpendicular
+      if (!index_.end_direction(static_cast<int>(i), end == 0, &dir)) continue;  // cached end_direction
+      // Perpendicular (45..135 degrees to the reference heading, exclusive) and on which side:
+      // decided on a rough bearing unless it is near 45 or 135 degrees (then with atan2); between
+      // them the rough and the exact angle have the same sign.
+      int up = -1;  // -1: not perpendicular
+      bool decided = false;
+      if (dir.x != 0 && dir.y != 0) {
+        const double rr = geometry::wrap_angle(detail::rough_atan2(dir.y, dir.x) - heading_), r = std::fabs(rr);
+        const double m = detail::kRoughMarginRad;
+        if (r < 0.25 * kPi - m || r > 0.75 * kPi + m) {
+          decided = true;
+        } else if (r > 0.25 * kPi + m && r < 0.75 * kPi - m) {
+          up = rr > 0 ? 1 : 0;
+          decided = true;
+        }
+      }
+      if (!decided) {
+        const double rel = geometry::wrap_angle(std::atan2(dir.y, dir.x) - heading_);
+        const double a = std::fabs(rel);
+        if (a > 0.25 * kPi && a < 0.75 * kPi) up = rel > 0 ? 1 : 0;
+      }
+      if (up < 0) continue;  // not perpendicular
       const Vec2 q = end == 0 ? l.centerline.front() : l.centerline.back();
       const int left_arm = dot(q - centre, n) > 0 ? 1 : 0;
-      const int up = rel > 0 ? 1 : 0;
       buckets[left_arm][up].push_back(dot(q - centre, u));
     }
     int count[2][2] = {{0, 0}, {0, 0}};
@@ -464,7 +482,8 @@ class MapCoder {
   int linked_end(int l, int ci) {
     if (!links_built_) build_links();
     int best = -1, end = -1;
-    for (const Link& k : links_[static_cast<size_t>(l)]) {
+    for (int e = link_begin_[static_cast<size_t>(l)]; e < link_begin_[static_cast<size_t>(l) + 1]; ++e) {
+      const Link& k = links_[static_cast<size_t>(e)];
       if (cluster_of_[static_cast<size_t>(k.junction_lane)] != ci) continue;
       if (best >= 0 && k.junction_lane > best) continue;
       if (k.junction_lane != best) {
@@ -479,7 +498,13 @@ class MapCoder {
   void build_links() {
     links_built_ = true;
     const size_t n = map_.lanes.size();
-    links_.assign(n, {});
+    // (lane, link) in the order found; then grouped by lane (in that order within a lane), one
+    // link per junction lane with the bits of all its occurrences.
+    struct Found {
+      int l;
+      Link k;
+    };
+    std::vector<Found> found;
     std::vector<std::pair<int64_t, int>> ids;  // every lane by id (ids may repeat)
     for (size_t i = 0; i < n; ++i) ids.emplace_back(map_.lanes[i].id, static_cast<int>(i));
     std::sort(ids.begin(), ids.end());
@@ -489,13 +514,7 @@ class MapCoder {
     };
     auto add = [&](int l, int j, int8_t bit) {
       if (junction(l) || !junction(j)) return;
-      for (Link& k : links_[static_cast<size_t>(l)]) {
-        if (k.junction_lane == j) {
-          k.enters = static_cast<int8_t>(k.enters | bit);
-          return;
-        }
-      }
-      links_[static_cast<size_t>(l)].push_back({j, bit});
+      found.push_back({l, {j, bit}});
     };
     for (size_t i = 0; i < n; ++i) {
       const Lane& x = map_.lanes[i];
@@ -508,6 +527,26 @@ class MapCoder {
         for (int64_t id : x.exit_lanes) for_id(id, [&](int l) { add(l, xi, 2); });
       }
     }
+    std::stable_sort(found.begin(), found.end(), [](const Found& u, const Found& v) { return u.l < v.l; });
+    link_begin_.assign(n + 1, 0);
+    links_.clear();
+    links_.reserve(found.size());
+    for (size_t f = 0; f < found.size();) {
+      const int l = found[f].l;
+      const size_t first = links_.size();
+      for (; f < found.size() && found[f].l == l; ++f) {
+        bool merged = false;
+        for (size_t e = first; e < links_.size() && !merged; ++e) {
+          if (links_[e].junction_lane == found[f].k.junction_lane) {
+            links_[e].enters = static_cast<int8_t>(links_[e].enters | found[f].k.enters);
+            merged = true;
+          }
+        }
+        if (!merged) links_.push_back(found[f].k);
+      }
+      link_begin_[static_cast<size_t>(l) + 1] = static_cast<int>(links_.size() - first);
+    }
+    for (size_t i = 0; i < n; ++i) link_begin_[i + 1] += link_begin_[i];
   }
 
   bool is_intersection(int ci) const {
@@ -571,7 +610,7 @@ class MapCoder {
   const Map& map_;
   const CodeOptions& o_;
   const detail::LaneIndex& index_;
-  const std::vector<bool>& junction_;
+  const std::vector<uint8_t>& junction_;  // per lane: 1 for a junction lane
   int ego_lane_ = -1;
   double ego_arc_ = 0.0;
   int ref_lane_ = -1;
@@ -579,7 +618,8 @@ class MapCoder {
   double heading_ = 0.0;
   std::vector<Cluster> clusters_;
   std::vector<int> cluster_of_;
-  std::vector<std::vector<Link>> links_;  // per lane (non-junction lanes only)
+  std::vector<Link> links_;      // lane l's (non-junction lanes only): [link_begin_[l], link_begin_[l + 1])
+  std::vector<int> link_begin_;  // [lanes + 1]
   bool links_built_ = false;
 };
 
