@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 
 #include "interacttraj/core/error.h"
 
@@ -132,4 +133,58 @@ TEST(CodeBook, ValidateNamesTheBadField) {
   o.speed_gap_mps = std::nan("");
   EXPECT_THROW(o.validate(), Error);
   EXPECT_NO_THROW(CodeOptions{}.validate());
+}
+
+// region_of_offset decides most offsets with a rough bearing instead of atan2, and falls back to
+// atan2 near a sector edge: it must give region_of(atan2(y, x) - heading) for every offset, above
+// all for those right at an edge (both sides, from rounding distance out to beyond the rough
+// bearing's margin), for several region counts and ego headings, and on random offsets.
+TEST(Regions, OffsetRegionIsTheRegionOfItsExactBearing) {
+  auto reference = [](geometry::Vec2 d, double heading, int n) {
+    if (d.norm() < kCoincidentM) return 0;
+    return region_of(std::atan2(d.y, d.x) - heading, n);
+  };
+  uint64_t state = 0x9e3779b97f4a7c15ULL;
+  auto uniform = [&state] {  // splitmix64 -> [0, 1)
+    uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  const double deltas[] = {0.0, 1e-15, 1e-12, 1e-9, 2e-9, 1e-7, 1e-5, 5e-5, 1e-4, 1.2e-4, 1e-3};
+  int64_t checked = 0, differing = 0;
+  for (int n : {4, 5, 6, 8, 12}) {
+    const double w = 2 * geometry::kPi / n;
+    for (double heading : {0.0, 0.3, -1.7, geometry::kPi, -geometry::kPi, 2.9, 6.5, -12.0}) {
+      for (int j = 0; j < n; ++j) {
+        const double edge = heading + (j + 0.5) * w;
+        for (double delta : deltas) {
+          for (double sign : {-1.0, 1.0}) {
+            for (double r : {0.002, 0.5, 12.0, 3e3}) {
+              const double a = edge + sign * delta;
+              const geometry::Vec2 d{r * std::cos(a), r * std::sin(a)};
+              ++checked;
+              differing += region_of_offset(d, heading, n) != reference(d, heading, n);
+            }
+          }
+        }
+      }
+      for (int k = 0; k < 20000; ++k) {
+        const double a = 2 * geometry::kPi * uniform(), r = 100 * uniform() + 1e-4;
+        const geometry::Vec2 d{r * std::cos(a), r * std::sin(a)};
+        ++checked;
+        differing += region_of_offset(d, heading, n) != reference(d, heading, n);
+      }
+    }
+  }
+  // Offsets on the axes and the ego's own position.
+  for (const geometry::Vec2 d : {geometry::Vec2{1, 0}, geometry::Vec2{0, 1}, geometry::Vec2{-1, 0},
+                                 geometry::Vec2{0, -1}, geometry::Vec2{0, 0}, geometry::Vec2{5e-4, 0}}) {
+    for (int n : {4, 5, 6, 8}) {
+      ++checked;
+      differing += region_of_offset(d, 0.25, n) != reference(d, 0.25, n);
+    }
+  }
+  EXPECT_EQ(differing, 0) << "of " << checked << " offsets";
+  EXPECT_GT(checked, 800000);
 }
