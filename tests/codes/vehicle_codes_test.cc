@@ -513,3 +513,54 @@ TEST(TrajectoryType, MergeFromACurvedRampIsALaneChange) {
   s.map = scene::Map{};
   EXPECT_EQ(extract_codes(s).vehicles[1].type, static_cast<int>(TrajectoryType::kStraight));
 }
+
+// Psi bins a distance or a speed from the square root of the squared norm where that decides the
+// bin, and from the norm (std::hypot) within 1e-9 of a bin edge. The codes must be the bins of the
+// norm for every offset and velocity, above all those at an edge: distances k * 15 m and speeds
+// k * 2.5 m/s (and the edges shifted by kBinTolerance), from rounding distance out to 1e-4 on both
+// sides, along several directions, beyond the last bin, and with 10 and 20 m interaction bins.
+TEST(Bins, DistanceAndSpeedBinsAreThoseOfTheNorm) {
+  int64_t checked = 0;
+  for (double gap : {15.0, 10.0, 20.0}) {
+    CodeOptions o;
+    o.interaction_distance_gap_m = gap;
+    std::vector<double> probes;
+    for (int k = 0; k <= 6; ++k) {
+      for (double base : {k * gap, k * gap * (1 - kBinTolerance)}) {
+        for (double d : {0.0, 1e-14, 1e-12, 1e-10, 1e-8, 1e-6, 1e-4}) {
+          probes.push_back(base + d);
+          probes.push_back(base - d);
+        }
+      }
+    }
+    std::vector<double> speeds;
+    for (int k = 0; k <= 10; ++k) {
+      for (double base : {k * 2.5, k * 2.5 * (1 - kBinTolerance)}) {
+        for (double d : {0.0, 1e-14, 1e-11, 1e-8, 1e-5}) {
+          speeds.push_back(base + d);
+          speeds.push_back(base - d);
+        }
+      }
+    }
+    for (double angle : {0.0, 0.3, 1.1, 2.6, -2.2}) {
+      for (size_t i = 0; i < probes.size(); ++i) {  // one vehicle a window: rows are ordered by distance
+        const double r = std::fabs(probes[i]), v = speeds[i % speeds.size()];
+        const double x = r * std::cos(angle), y = r * std::sin(angle);
+        const double vx = v * std::cos(angle + 0.7), vy = v * std::sin(angle + 0.7);
+        SceneBuilder b(50, 0.1);
+        b.agent_from([](double) { return state(0, 0, 0); });  // the ego, standing at the origin
+        b.agent_from([=](double) { return state(x, y, 0, vx, vy); });
+        const SceneCodes c = extract_codes(as_window(b), o);
+        ASSERT_EQ(c.vehicles.size(), 2u);
+        const double d = std::hypot(x, y), speed = std::hypot(vx, vy);
+        EXPECT_EQ(c.vehicles[1].distance, distance_bin(d, o.vehicle_distance_gap_m, o.distance_range_m)) << d;
+        for (int sb : c.vehicles[1].speed) EXPECT_EQ(sb, speed_bin(speed, o)) << speed;
+        for (int id : c.interactions[1].distance) {
+          EXPECT_EQ(id, distance_bin(d, o.interaction_distance_gap_m, o.distance_range_m)) << d << " gap " << gap;
+        }
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 2500);
+}
