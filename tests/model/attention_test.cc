@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "expect_close.h"
 #include "interacttraj/model/attention.h"
 #include "interacttraj/model/dropout.h"
 
@@ -19,17 +20,7 @@ namespace {
 namespace nn = torch::nn;
 using torch::Tensor;
 
-constexpr double kRelTol = 1e-5;
-
-// max |a - b| <= kRelTol * max |b| (and the shapes equal).
-void expect_close(const Tensor& a, const Tensor& b, const std::string& what) {
-  ASSERT_TRUE(a.defined() && b.defined()) << what;
-  ASSERT_EQ(a.sizes(), b.sizes()) << what;
-  const double scale = b.abs().max().item<double>();
-  const double diff = (a - b).abs().max().item<double>();
-  EXPECT_GT(scale, 0.0) << what << ": the reference is all zeros, the comparison would prove nothing";
-  EXPECT_LE(diff, kRelTol * scale) << what << ": max |diff| " << diff << ", max |reference| " << scale;
-}
+using test::expect_close;  // max |a - b| <= 1e-5 * max |b|
 
 // Runs f on fresh leaf copies of `inputs`, backpropagates sum(f(...) * upstream) and returns the
 // output, then the gradients of the inputs and of `params` (in that order).

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "interacttraj/core/error.h"
+#include "expect_close.h"
 #include "interacttraj/model/batched_matmul.h"
 
 namespace itraj::model {
@@ -19,15 +20,7 @@ namespace {
 
 using torch::Tensor;
 
-// max |a - b| <= 1e-5 * max |b| (and the shapes equal).
-void expect_close(const Tensor& a, const Tensor& b, const std::string& what) {
-  ASSERT_TRUE(a.defined() && b.defined()) << what;
-  ASSERT_EQ(a.sizes(), b.sizes()) << what;
-  const double scale = b.abs().max().item<double>();
-  const double diff = (a - b).abs().max().item<double>();
-  EXPECT_GT(scale, 0.0) << what << ": the reference is all zeros, the comparison would prove nothing";
-  EXPECT_LE(diff, 1e-5 * scale) << what << ": max |diff| " << diff << ", max |reference| " << scale;
-}
+using test::expect_close;  // max |a - b| <= 1e-5 * max |b|
 
 struct Case {
   std::string name;
