@@ -534,3 +534,34 @@ TEST(Phrasings, OpeningPlacesBritishLaneNamesAndTurnIdioms) {
       {"We are hit from behind by a van.", {R"({"exists": {"start_region": 3}})"}},
   });
 }
+
+TEST(Phrasings, StandingAtLinesPerfectStopsAndBareSpeeds) {
+  expect_all({
+      // Standing at a stop line or a junction; "the host" alone is the ego.
+      {"Our vehicle, sitting at the stop line, is passed by a bus from the left.", {R"({"ego": {"type": 0}})"}},
+      {"The host waits behind a parked lorry.",
+       {R"({"num_vehicles": 2})", R"({"ego": {"type": 0}})", R"({"exists": {"type": 0, "start_region": 0}})"}},
+      // "has stopped" is the state; "has to stop" is a stop to come.
+      {"We drive on; a lorry ahead has stopped.", {R"({"exists": {"type": 0, "initial_speed_bin": 0}})"}},
+      {"Cross traffic from the left has stopped, and we drive straight on.",
+       {R"({"exists": {"direction": 3, "type": 0}})"}},
+      // A vehicle "opposite" faces us.
+      {"We turn left; the van opposite is stopped.", {R"({"exists": {"direction": 1, "type": 0}})"}},
+      {"A truck opposite us waits at its stop line while we turn right.",
+       {R"({"ego": {"type": 3}})", R"({"exists": {"direction": 1, "type": 0}})"}},
+      // A bare speed in the unit the text states elsewhere.
+      {"A bus comes towards us at 40 mph, we drive at 30.",
+       {R"({"ego": {"initial_speed_bin": 5}})", R"({"exists": {"direction": 1, "initial_speed_bin": 7}})"}},
+      {"The lead car does 20 mph and we follow at about 25.", {R"({"ego": {"initial_speed_bin": 4}})"}},
+      // Town speeds and the top bin.
+      {"We drive at normal city speed behind a taxi.", {R"({"ego": {"initial_speed_bin": [3, 4]}})"}},
+      {"The ego goes flat out on an empty motorway.", {R"({"ego": {"initial_speed_bin": 8}})"}},
+  });
+}
+
+TEST(Phrasings, TheEgoAsOneOfACountedGroup) {
+  expect_all({
+      {"Ten cars in a jam and we're one of them.", {R"({"num_vehicles": 10})"}},
+      {"Six cars, the AV being one of them, cruise along.", {R"({"num_vehicles": 6})"}},
+  });
+}

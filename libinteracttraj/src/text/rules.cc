@@ -389,7 +389,9 @@ void Scanner::build_rules() {
     e.ival = static_cast<int>(Trend::kStopping);
     s.emit(e);
   };
-  add("have|need|must to? stop|halt|brake", stopping);
+  // "has to stop", "must stop" (a stop to come); "has stopped" is the state (below).
+  add("have|need|must to stop|halt|brake", stopping);
+  add("need|must stop|halt|brake", stopping);
   add("stop|halt behind", [&T](Scanner& s, const Match& m) {
     // "three cars stopped behind us": a state of the vehicles just named; "we stop behind it": a halt.
     const std::string& w = T[m.begin].text;
@@ -446,6 +448,23 @@ void Scanner::build_rules() {
         s.emit(s.ev(Ev::kMapIntersection, m));
       });
   add("not move|moving at all", emit_maneuver(Maneuver::kStationary));
+  // "sitting at the stop line", "waits at its give-way line", "idling at the junction": standing
+  // there, at a junction.
+  add("stuck|queued|queuing|waiting|wait|waits|waited|sitting|sits|sit|held|stopped|stationary|idling|idles|idle "
+      "at|on|behind @det? stop|give|giveway? way? line|junction|crossroad|crossroads|intersection",
+      [](Scanner& s, const Match& m) {
+        s.emit(maneuver_event(s, m, Maneuver::kStationary));
+        s.emit(s.ev(Ev::kMapIntersection, m));
+      });
+  // "cross traffic has stopped", "the queue had stopped": the perfect is the state (standing).
+  add("have|has|had already? stopped|halted|stalled", emit_maneuver(Maneuver::kStationary));
+  // "a van opposite", "the lorry opposite us": a vehicle facing us (oncoming).
+  add("opposite", [&T](Scanner& s, const Match& m) {
+    if (m.begin == 0 || !is_vehicle_noun(T[m.begin - 1].lemma)) return;
+    Event e = s.ev(Ev::kHeading, m);
+    e.ival = static_cast<int>(Heading::kOpposite);
+    s.emit(e);
+  });
   add("light|lights|signal|signals|stoplight be red", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kEgoRed, m)); });
   // "we are the fourth car in the queue", "is first in line".
   add("be? @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth car|vehicle|one? in @det? queue|line",
@@ -525,10 +544,21 @@ void Scanner::build_rules() {
   // "at a moderate / normal / medium / average speed": a town's ordinary speed (8.5-12 m/s).
   add("at|doing? @det? moderate|normal|medium|average|middling|regular|ordinary|reasonable pace|speed",
       speed_class(SpeedClass::kModerate));
+  // "at normal city speed", "at a typical town pace", "at urban speed": a town's ordinary speed.
+  add("at|doing? @det? moderate|normal|usual|typical|regular|ordinary? city|town|urban|suburban|residential "
+      "pace|speed|speeds",
+      speed_class(SpeedClass::kModerate));
   add("at @det? crawl|snail pace?", speed_class(SpeedClass::kVerySlow));
-  add("flat out", speed_class(SpeedClass::kFast));
+  // "flat out", "at top speed": the top speed bin (at least 20 m/s).
+  auto top_speed = [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kSpeed, m);
+    e.dval = 22.5;
+    s.emit(e);
+  };
+  add("flat out", top_speed);
+  add("at @det? top|maximum speed", top_speed);
   add("at? full pelt|throttle|tilt", speed_class(SpeedClass::kFast));
-  add("at @det? breakneck|top|maximum|reckless|excessive speed", speed_class(SpeedClass::kFast));
+  add("at @det? breakneck|reckless|excessive speed", speed_class(SpeedClass::kFast));
   add("at|doing? @det? highway|motorway|freeway|cruising speed|speeds", speed_class(SpeedClass::kHighway));
   add("match|matching @det? its|their|his|her|our speed|pace",
       [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kSameSpeedAs, m)); });
@@ -569,6 +599,29 @@ void Scanner::build_rules() {
     Event e = s.ev(to ? Ev::kFinalSpeed : Ev::kSpeed, m);
     e.dval = to_mps(T[m.begin].number, T[m.begin + 1].lemma);
     e.participle = !to && after_participle(m.begin);
+    s.emit(e);
+  });
+  // "an oncoming lorry at 60 km/h, ego at 50": a bare speed after "at" / "doing" is in the unit
+  // the text states for the other speeds (the one unit it uses; none or two: not a speed).
+  add("#", [&T](Scanner& s, const Match& m) {
+    const size_t n = m.begin;
+    T[n].used = false;  // only the speed below takes the number
+    if (n == 0 || T[n].number <= 0 || T[n].number > 200) return;
+    const std::string& b = T[n - 1].lemma;
+    if (b != "at" && b != "doing" && b != "going" && b != "about" && b != "around") return;
+    if (n + 1 < T.size() && T[n + 1].kind == TokenKind::kWord) return;  // "at 50 m", "at 30 degrees"
+    std::string unit;
+    for (size_t k = 0; k + 1 < T.size(); ++k) {
+      if (T[k].kind != TokenKind::kNumber) continue;
+      const std::string& u = T[k + 1].lemma;
+      if (u != "mps" && u != "kmh" && u != "kph" && u != "mph") continue;
+      if (!unit.empty() && unit != u) return;
+      unit = u;
+    }
+    if (unit.empty()) return;
+    T[n].used = true;
+    Event e = s.ev(Ev::kSpeed, m);
+    e.dval = to_mps(T[n].number, unit);
     s.emit(e);
   });
   add("# meter|kilometer|km|mile per|an|a second|hour", [&T](Scanner& s, const Match& m) {

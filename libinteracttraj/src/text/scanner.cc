@@ -324,6 +324,8 @@ size_t Scanner::mention(size_t i) {
         (word(i + 2)->lemma == "car" || word(i + 2)->lemma == "vehicle")) {
       return ego(i + 3);
     }
+    // "the host waits": the host vehicle.
+    if (w == "the" && n1 == "host") return ego(i + 2);
   }
   // "we both", "both of us": the ego and the vehicle just mentioned.
   if (w == "we" && word(i + 1) && (word(i + 1)->lemma == "both" || word(i + 1)->lemma == "all")) {
@@ -921,7 +923,10 @@ size_t Scanner::ego_among_group(size_t i) {
   if (items.empty() || items.back().type != ItemType::kMention || items.back().m.pron != Pron::kEgo ||
       items.back().m.plural)
     return 0;
-  auto lemma = [&](size_t k) { return k < toks_.size() && !toks_[k].used ? toks_[k].lemma : std::string(); };
+  auto lemma = [&](size_t k) {
+    if (k >= toks_.size() || toks_[k].used) return std::string();
+    return toks_[k].kind == TokenKind::kNumber ? toks_[k].text : toks_[k].lemma;  // "one" is a number
+  };
   size_t n = 0;
   if ((lemma(i) == "among" || lemma(i) == "amongst") && (lemma(i + 1) == "them" || lemma(i + 1) == "those")) {
     n = 2;
