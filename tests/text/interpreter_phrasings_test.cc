@@ -565,3 +565,16 @@ TEST(Phrasings, TheEgoAsOneOfACountedGroup) {
       {"Six cars, the AV being one of them, cruise along.", {R"({"num_vehicles": 6})"}},
   });
 }
+
+TEST(Phrasings, LaneChangesNamedByTheirLanesAndByTheirEffect) {
+  expect_all({
+      // The lane it leaves and the lane it goes to.
+      {"The ego moves from the middle lane into the left lane.",
+       {R"({"ego": {"type": 4}})", R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 2}})"}},
+      {"We switch from the right lane to the middle lane at 50 mph.",
+       {R"({"ego": {"type": 4}})", R"({"map": {"ego_lane_from_right": 1}})"}},
+      // "cut up by" (British) is a cut-in; a start from the kerb moves into the lane beside it.
+      {"Our car is cut up by a lorry coming from the right.", {R"({"exists": {"type": 4, "start_region": 1}})"}},
+      {"A parked van pulls out from the curb into our lane ahead of us.", {R"({"exists": {"type": 4}})"}},
+  });
+}

@@ -337,6 +337,31 @@ void Scanner::build_rules() {
   add("left|right lane change|changing", change);
   add("change|switch lane", change);
   add("lane change|changing", change);
+  // "changes from the middle lane into the right lane", "moves from the left lane over to the middle
+  // one": the lane it starts in and a change towards the other.
+  add("from @det? middle|centre|center|central|left|right|leftmost|rightmost lane into|to|onto|over|across to? @det? "
+      "middle|centre|center|central|left|right|leftmost|rightmost lane|one",
+      [&T](Scanner& s, const Match& m) {
+        auto word = [](const std::string& w) {
+          if (w == "left" || w == "leftmost") return std::string("leftmost");
+          if (w == "right" || w == "rightmost") return std::string("rightmost");
+          return std::string("middle");
+        };
+        std::vector<std::string> lanes;
+        for (size_t k = m.begin; k < m.end; ++k) {
+          const std::string& w = T[k].lemma;
+          if (w == "middle" || w == "centre" || w == "center" || w == "central" || w == "left" || w == "right" ||
+              w == "leftmost" || w == "rightmost")
+            lanes.push_back(word(w));
+        }
+        if (lanes.size() != 2 || lanes[0] == lanes[1]) return;
+        const bool left = lanes[1] == "leftmost" || (lanes[1] == "middle" && lanes[0] == "rightmost");
+        Event e = s.ev(Ev::kLane, m);
+        e.mode = kLaneWord;
+        e.word = lanes[0];
+        s.emit(e);
+        s.emit(maneuver_event(s, m, left ? Maneuver::kChangeLeft : Maneuver::kChangeRight));
+      });
   add("pull over", [](Scanner& s, const Match& m) {
     s.emit(maneuver_event(s, m, Maneuver::kChangeRight));
     Event e = s.ev(Ev::kTrend, m);
@@ -1113,6 +1138,7 @@ void Scanner::build_rules() {
   add("cut|cutting in front of", interaction(Interaction::kCutIn, true));
   add("cut|cutting|squeeze in|into", interaction(Interaction::kCutIn, true));
   add("cut|cutting off?", interaction(Interaction::kCutIn, true));
+  add("cut|cutting up", interaction(Interaction::kCutIn, true));  // British: "we're cut up by a van"
   add("cut in", interaction(Interaction::kCutIn, true));
   add("yield|yielding to?", interaction(Interaction::kYield, true));
   add("give|make way for|to", interaction(Interaction::kYield, true));
@@ -1328,6 +1354,14 @@ void Scanner::build_rules() {
   add("no longer", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });
   // A start from a standstill.
   add("pull out", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kMoves, m)); });
+  // "pulls out from the kerb into our lane", "noses out of a parking bay on the left": a start from
+  // the kerb (the right unless the text says left) into the lane beside it, towards the road.
+  add("pull|nose|edge out from|of|off @det? kerb|curb|kerbside|curbside|verge|shoulder|bay|layby|lay|parking|space "
+      "by|bay|space? on|to? @det? left|right?",
+      [&T](Scanner& s, const Match& m) {
+        s.emit(s.ev(Ev::kMoves, m));
+        s.emit(maneuver_event(s, m, side_of(T, m) > 0 ? Maneuver::kChangeRight : Maneuver::kChangeLeft));
+      });
   for (const char* spec : {"pull away|off", "set off|out", "take off", "start|begin moving|off|up|driving|rolling",
                            "start|begin to move|drive|roll", "move|drive off|away", "get going|moving",
                            "from @det? standstill|rest|stop|halt", "from @det? stationary position|start"}) {
