@@ -578,3 +578,13 @@ TEST(Phrasings, LaneChangesNamedByTheirLanesAndByTheirEffect) {
       {"A parked van pulls out from the curb into our lane ahead of us.", {R"({"exists": {"type": 4}})"}},
   });
 }
+
+TEST(Phrasings, SignalsThatChangeAndQueuesThatMoveOff) {
+  expect_all({
+      // "turns green" is the light's (no vehicle turns); the queue that moves off starts from a standstill.
+      {"We wait behind two vans at a red light. The light turns green and the queue moves off.",
+       {R"({"ego": {"type": 1, "initial_speed_bin": 0, "speed_trend": "increasing"}})",
+        R"({"count": {"min": 2, "where": {"start_region": 0, "initial_speed_bin": 0, "speed_trend": "increasing"}}})"}},
+      {"The signal changes to green and we turn left.", {R"({"ego": {"type": 2}})"}},
+  });
+}

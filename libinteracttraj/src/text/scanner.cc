@@ -439,6 +439,20 @@ size_t Scanner::mention(size_t i) {
       }
     }
   }
+  // "the queue moves off", "the whole line starts moving": every vehicle (the queue the text set up,
+  // the ego in it), when a verb of starting follows.
+  if (w == "the" && word(i + 1)) {
+    size_t q = i + 1;
+    if (word(q)->lemma == "whole" || word(q)->lemma == "entire") ++q;
+    static const std::set<std::string> kStart = {"move", "start", "pull", "set",  "get",  "begin",
+                                                 "roll", "creep", "inch", "edge", "crawl"};
+    if (word(q) && (word(q)->lemma == "queue" || word(q)->lemma == "line") && word(q + 1) &&
+        kStart.count(word(q + 1)->lemma)) {
+      m.pron = Pron::kAll;
+      m.plural = true;
+      return finish(q + 1);
+    }
+  }
   // "everyone keeps driving straight": every vehicle, the ego included.
   if (w == "everyone" || w == "everybody") {
     m.pron = Pron::kAll;
