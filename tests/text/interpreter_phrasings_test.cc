@@ -588,3 +588,16 @@ TEST(Phrasings, SignalsThatChangeAndQueuesThatMoveOff) {
       {"The signal changes to green and we turn left.", {R"({"ego": {"type": 2}})"}},
   });
 }
+
+TEST(Phrasings, CompoundNamesAndLightsThatStayRed) {
+  expect_all({
+      // "the pickup" after "a pickup truck" is the same vehicle.
+      {"A pickup truck drives ahead of us. The pickup brakes.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0, "speed_trend": "decreasing"}})"}},
+      // ... but "the car" is not the ego because the ego is "our car".
+      {"Our car waits. The car in front doesn't move.", {R"({"num_vehicles": 2})"}},
+      // A light that stays red: a junction, and we stand.
+      {"The lights stay red the entire time; we wait behind a bus.",
+       {R"({"ego": {"type": 0}})", R"({"map": {"has_intersection": true}})"}},
+  });
+}

@@ -9,6 +9,7 @@
 //      the mention it directly follows, for placements), resolving coreference on the way.
 // Unused content words are reported in Description::not_understood.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <set>
 
@@ -263,6 +264,18 @@ bool noun_matches(const std::string& wanted, const std::string& have) {
   return false;
 }
 
+// `word` is a whole word of `phrase` ("pickup" in "a pickup truck").
+bool names_word(const std::string& phrase, const std::string& word) {
+  if (word.empty()) return false;
+  for (size_t p = phrase.find(word); p != std::string::npos; p = phrase.find(word, p + 1)) {
+    const size_t q = p + word.size();
+    const bool start = p == 0 || !std::isalpha(static_cast<unsigned char>(phrase[p - 1]));
+    const bool end = q == phrase.size() || !std::isalpha(static_cast<unsigned char>(phrase[q]));
+    if (start && end) return true;
+  }
+  return false;
+}
+
 class Attacher {
  public:
   Attacher(Description& d, std::vector<Clause>& clauses, bool possessive_ego)
@@ -455,7 +468,10 @@ class Attacher {
       std::vector<int> cands;
       for (auto it = recency_.rbegin(); it != recency_.rend(); ++it) {
         const Entity& e = d_.entities[static_cast<size_t>(*it)];
-        if (!noun_matches(m.noun, e.noun)) continue;
+        // "a pickup truck ... the pickup": a noun of the first mention's compound names it too.
+        const bool compound =
+            *it != kEgo && m.noun != "car" && m.noun != "vehicle" && m.noun != "one" && names_word(e.label, m.noun);
+        if (!noun_matches(m.noun, e.noun) && !compound) continue;
         bool adj_ok = true;
         for (const auto& a : m.adjectives) {
           if (std::find(e.adjectives.begin(), e.adjectives.end(), a) == e.adjectives.end()) adj_ok = false;

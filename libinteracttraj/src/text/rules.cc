@@ -492,7 +492,8 @@ void Scanner::build_rules() {
   });
   // "the light turns green", "it goes amber": the signal changes (no vehicle turns); a junction.
   add("turn|go|change|switch|flick to? green|amber|yellow|red", map_event(Ev::kMapIntersection));
-  add("light|lights|signal|signals|stoplight be red", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kEgoRed, m)); });
+  add("light|lights|signal|signals|stoplight be|stay|remain|stays|remains red",
+      [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kEgoRed, m)); });
   // "we are the fourth car in the queue", "is first in line".
   add("be? @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth car|vehicle|one? in @det? queue|line",
       [&T](Scanner& s, const Match& m) {
