@@ -601,3 +601,18 @@ TEST(Phrasings, CompoundNamesAndLightsThatStayRed) {
        {R"({"ego": {"type": 0}})", R"({"map": {"has_intersection": true}})"}},
   });
 }
+
+TEST(Phrasings, NearsideAndOffsideWhenDrivingOnTheLeft) {
+  expect_all({
+      // Driving on the left the nearside lane is the left one, and out to the offside is a change right.
+      {"On a British dual carriageway, where we drive on the left, our car sits in the nearside lane behind a "
+       "lorry and pulls out into the offside lane to pass it.",
+       {R"({"ego": {"type": 5}})", R"({"exists": {"start_region": 0}})"}},
+      {"Driving on the left: the ego is in the offside lane of a three-lane motorway.",
+       {R"({"map": {"ego_lane_from_right": 1}})"}},
+      // With no word of the side of the road, the offside lane is still the left one.
+      {"We're in the offside lane of a three-lane motorway.", {R"({"map": {"ego_lane_from_right": 3}})"}},
+      {"On a dual carriageway our car sits in the slow lane behind a lorry and moves into the fast lane to pass it.",
+       {R"({"ego": {"type": 4}})"}},
+  });
+}

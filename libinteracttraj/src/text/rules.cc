@@ -58,6 +58,22 @@ bool lanes_from_left(std::vector<Token>& T, size_t b, size_t e) {
 
 }  // namespace
 
+// The text says its traffic drives on the left ("driving on the left", "left-hand traffic", a UK
+// road).
+static bool left_hand_traffic(const std::vector<Token>& T) {
+  for (size_t k = 0; k < T.size(); ++k) {
+    const std::string& w = T[k].lemma;
+    if (w == "uk" || w == "britain" || w == "british" || w == "england" || w == "scotland" || w == "wales") return true;
+    if ((w == "drive" || w == "keep" || T[k].text == "driving") && k + 3 < T.size() && T[k + 1].lemma == "on" &&
+        T[k + 2].lemma == "the" && T[k + 3].lemma == "left")
+      return true;
+    if (w == "left" && k + 2 < T.size() && T[k + 1].lemma == "hand" &&
+        (T[k + 2].lemma == "traffic" || T[k + 2].lemma == "drive"))
+      return true;
+  }
+  return false;
+}
+
 void Scanner::build_rules() {
   auto& T = toks_;
   auto emit_maneuver = [](Maneuver man) {
@@ -796,14 +812,18 @@ void Scanner::build_rules() {
       [&T](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kLane, m);
         e.mode = kLaneWord;
+        // Driving on the left (a UK road), the kerb is on the left: the nearside lane is the leftmost.
+        const bool lht = left_hand_traffic(T);
+        const char* kerb = lht ? "leftmost" : "rightmost";
+        const char* off = lht ? "rightmost" : "leftmost";
         for (size_t k = m.begin; k < m.end; ++k) {
           const std::string& w = T[k].lemma;
-          if (w == "leftmost" || w == "inner" || w == "fast" || w == "passing" || w == "overtaking" || w == "outside" ||
-              w == "offside")
-            e.word = "leftmost";
-          if (w == "rightmost" || w == "outer" || w == "slow" || w == "nearside" || w == "inside" || w == "kerbside" ||
-              w == "curbside" || w == "kerb" || w == "curb")
-            e.word = "rightmost";
+          if (w == "leftmost" || w == "inner") e.word = "leftmost";
+          if (w == "rightmost" || w == "outer") e.word = "rightmost";
+          if (w == "fast" || w == "passing" || w == "overtaking" || w == "outside" || w == "offside") e.word = off;
+          if (w == "slow" || w == "nearside" || w == "inside" || w == "kerbside" || w == "curbside" || w == "kerb" ||
+              w == "curb")
+            e.word = kerb;
           if (w == "middle" || w == "center" || w == "central") e.word = "middle";
         }
         s.emit(e);
@@ -1592,12 +1612,17 @@ void Scanner::build_rules() {
     change(s, m);
   });
   // "changes to the rightmost lane", "moves over into the fast lane": a lane change towards that edge.
-  add("@shift lane? out|over|across? to|into|onto @det? leftmost|rightmost|fast|slow|overtaking|passing lane",
+  // Driving on the left the fast (offside) lane is on the right and the nearside lane on the left.
+  add("@shift lane? out|over|across? to|into|onto @det? leftmost|rightmost|fast|slow|overtaking|passing|offside|"
+      "outside|nearside|inside|kerbside|curbside lane",
       [&T](Scanner& s, const Match& m) {
+        const bool lht = left_hand_traffic(T);
         bool left = false;
         for (size_t k = m.begin; k < m.end; ++k) {
           const std::string& w = T[k].lemma;
-          left = left || w == "leftmost" || w == "fast" || w == "overtaking" || w == "passing";
+          const bool fast = w == "fast" || w == "overtaking" || w == "passing" || w == "offside" || w == "outside";
+          const bool slow = w == "nearside" || w == "inside" || w == "kerbside" || w == "curbside";
+          left = left || w == "leftmost" || (fast && !lht) || (slow && lht);
         }
         s.emit(maneuver_event(s, m, left ? Maneuver::kChangeLeft : Maneuver::kChangeRight));
       });
