@@ -616,3 +616,15 @@ TEST(Phrasings, NearsideAndOffsideWhenDrivingOnTheLeft) {
        {R"({"ego": {"type": 4}})"}},
   });
 }
+
+TEST(Phrasings, TheEgosPlaceInALineOfACount) {
+  expect_all({
+      // The count of the line is the ego and the others, ahead and behind it in its lane.
+      {"The ego is third in a line of four cars.",
+       {R"({"num_vehicles": 4})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})",
+        R"({"exists": {"start_region": 3}})"}},
+      {"On the motorway we are the second vehicle in a platoon of four lorries, all at 80 km/h.",
+       {R"({"num_vehicles": 4})", R"({"ego": {"initial_speed_bin": 8}})"}},
+      {"We are the fourth car in the queue.", {R"({"num_vehicles": 4})"}},
+  });
+}

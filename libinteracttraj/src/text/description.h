@@ -113,6 +113,7 @@ struct MapRequest {
   std::optional<int> total_vehicles;  ///< "a scene with four vehicles"
   bool no_other_vehicles = false;     ///< "there are no other vehicles"
   int queue_position = 0;             ///< "we are the fourth car in the queue"
+  int queue_length = 0;               ///< "second in a line of three cars": the queue's vehicles, the ego included
   int ramp_side = 0;                  ///< "joining from a slip road on the left": +1 / -1
   bool ego_red_light = false;         ///< "our light is red"
   bool ego_lane_side_stated = false;  ///< "we're in the left lane": at least two lanes

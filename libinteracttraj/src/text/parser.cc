@@ -657,6 +657,7 @@ class Attacher {
         return;
       case Ev::kQueuePos:
         d_.map.queue_position = e.ival;
+        if (e.dval > 0) d_.map.queue_length = static_cast<int>(e.dval);
         d_.map.intersection = d_.map.intersection || e.mode == 1;
         return;
       case Ev::kLaneDrop:

@@ -42,6 +42,21 @@ void Planner::vehicles() {
     }
     note(format("the ego is car %d of a queue: added %d ahead of it", m.queue_position, m.queue_position - 1));
   }
+  if (m.queue_position >= 1 && m.queue_length > m.queue_position) {
+    // "second in a line of three cars": the rest of the line behind the ego.
+    for (int k = m.queue_position + 1; k <= m.queue_length && static_cast<int>(st_.vehicles.size()) < cap; ++k) {
+      const int j = add_vehicle(format("vehicle %d of the queue, behind the ego (added)", k));
+      Entity& e = st_.vehicles[static_cast<size_t>(j)].e;
+      e.rel = Rel::kBehind;
+      e.ref = kEgo;
+      e.lane_offset = 0;
+      e.group = 1001;
+      e.group_rank = k - m.queue_position - 1;
+      if (st_.text.entities[kEgo].maneuver == Maneuver::kStationary) e.maneuver = Maneuver::kStationary;
+    }
+    note(format("the ego is car %d of a queue of %d: added %d behind it", m.queue_position, m.queue_length,
+                m.queue_length - m.queue_position));
+  }
   if (m.jam) {
     int others = static_cast<int>(st_.vehicles.size()) - 1;
     if (others < 3 && !m.total_vehicles) {

@@ -510,6 +510,19 @@ void Scanner::build_rules() {
   add("turn|go|change|switch|flick to? green|amber|yellow|red", map_event(Ev::kMapIntersection));
   add("light|lights|signal|signals|stoplight be|stay|remain|stays|remains red",
       [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kEgoRed, m)); });
+  // "ego second in a line of three cars", "we're the third vehicle in a queue of five": the position
+  // and the queue's length (the ego one of them).
+  add("be? @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth car|vehicle|one? in @det? "
+      "queue|line|row|convoy|column|string|platoon of # car|vehicle|truck|lorry|van|bus|suv|taxi|one?",
+      [&T](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kQueuePos, m);
+        for (size_t k = m.begin; k < m.end; ++k) {
+          e.ival = std::max(e.ival, T[k].ordinal);
+          if (T[k].kind == TokenKind::kNumber) e.dval = T[k].number;
+        }
+        if (e.dval < e.ival) e.dval = 0;
+        s.emit(e);
+      });
   // "we are the fourth car in the queue", "is first in line".
   add("be? @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth car|vehicle|one? in @det? queue|line",
       [&T](Scanner& s, const Match& m) {
