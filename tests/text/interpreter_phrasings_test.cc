@@ -563,6 +563,9 @@ TEST(Phrasings, TheEgoAsOneOfACountedGroup) {
   expect_all({
       {"Ten cars in a jam and we're one of them.", {R"({"num_vehicles": 10})"}},
       {"Six cars, the AV being one of them, cruise along.", {R"({"num_vehicles": 6})"}},
+      {"Seven cars on a ring road (the AV counts as one), every one of them cruising.", {R"({"num_vehicles": 7})"}},
+      {"Three vehicles, and ours counts as one, wait at the stop line.",
+       {R"({"num_vehicles": 3})", R"({"ego": {"type": 0}})", R"({"count": {"min": 2, "where": {"type": 0}}})"}},
   });
 }
 

@@ -946,6 +946,8 @@ size_t Scanner::ego_among_group(size_t i) {
     n = 2;
   } else if (i < toks_.size() && !toks_[i].used && toks_[i].text == "included") {
     n = 1;
+  } else if ((lemma(i) == "count" || lemma(i) == "counts") && lemma(i + 1) == "as" && lemma(i + 2) == "one") {
+    n = 3;  // "seven cars (ours counts as one)"
   } else if (lemma(i) == "one" && lemma(i + 1) == "of" && lemma(i + 2) == "them") {
     n = 3;
   } else if ((lemma(i) == "be" || lemma(i) == "being") && lemma(i + 1) == "one" && lemma(i + 2) == "of" &&
