@@ -553,6 +553,9 @@ TEST(Phrasings, StandingAtLinesPerfectStopsAndBareSpeeds) {
       {"A bus comes towards us at 40 mph, we drive at 30.",
        {R"({"ego": {"initial_speed_bin": 5}})", R"({"exists": {"direction": 1, "initial_speed_bin": 7}})"}},
       {"The lead car does 20 mph and we follow at about 25.", {R"({"ego": {"initial_speed_bin": 4}})"}},
+      // Two speeds in a terse note: a number before "kph" is a speed, not the vehicle's number.
+      {"ego 40 kph; lorry 20 kph ahead",
+       {R"({"ego": {"initial_speed_bin": 4}})", R"({"exists": {"start_region": 0, "initial_speed_bin": 2}})"}},
       // Town speeds and the top bin.
       {"We drive at normal city speed behind a taxi.", {R"({"ego": {"initial_speed_bin": [3, 4]}})"}},
       {"The ego goes flat out on an empty motorway.", {R"({"ego": {"initial_speed_bin": 8}})"}},

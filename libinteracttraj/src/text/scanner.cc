@@ -815,8 +815,11 @@ size_t Scanner::mention(size_t i) {
   // "vehicle 2", "car number 3".
   if (word(k) && word(k)->lemma == "number" && word(k + 1) && word(k + 1)->kind == TokenKind::kNumber) ++k;
   if (word(k) && word(k)->kind == TokenKind::kNumber && !word(k)->number_word && !m.count_given &&
-      !(word(k + 1) && (word(k + 1)->lemma == "m" || word(k + 1)->lemma == "meter" || word(k + 1)->lemma == "foot" ||
-                        word(k + 1)->lemma == "mps" || word(k + 1)->lemma == "kmh" || word(k + 1)->lemma == "mph"))) {
+      !(word(k + 1) &&
+        (word(k + 1)->lemma == "m" || word(k + 1)->lemma == "meter" || word(k + 1)->lemma == "foot" ||
+         word(k + 1)->lemma == "mps" || word(k + 1)->lemma == "kmh" || word(k + 1)->lemma == "mph" ||
+         word(k + 1)->lemma == "kph" || word(k + 1)->lemma == "km" || word(k + 1)->lemma == "kilometer" ||
+         word(k + 1)->lemma == "mile" || word(k + 1)->lemma == "yard"))) {
     m.number = static_cast<int>(word(k)->number);
     m.definite = true;
     ++k;
