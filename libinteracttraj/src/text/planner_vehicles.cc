@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <string>
 
 #include "interacttraj/core/error.h"
 #include "planner_state.h"
@@ -28,31 +29,29 @@ void Planner::vehicles() {
   } else if (m.total_vehicles && *m.total_vehicles < n) {
     note(format("the text says %d vehicles but describes %d; kept all %d", *m.total_vehicles, n, n));
   }
+  // A vehicle of the ego's queue, in the ego's lane, `rel` the ego; standing when the ego stands.
+  const auto add_queued = [&](const std::string& label, Rel rel, int group, int rank) {
+    const int j = add_vehicle(label);
+    Entity& e = st_.vehicles[static_cast<size_t>(j)].e;
+    e.rel = rel;
+    e.ref = kEgo;
+    e.lane_offset = 0;
+    e.group = group;
+    e.group_rank = rank;
+    if (st_.text.entities[kEgo].maneuver == Maneuver::kStationary) e.maneuver = Maneuver::kStationary;
+  };
   if (m.queue_position > 1) {
     // "we are the fourth car in the queue": three vehicles ahead of the ego in its lane.
     for (int k = 1; k < m.queue_position && static_cast<int>(st_.vehicles.size()) < cap; ++k) {
-      const int j = add_vehicle(format("vehicle %d of the queue ahead of the ego (added)", k));
-      Entity& e = st_.vehicles[static_cast<size_t>(j)].e;
-      e.rel = Rel::kAhead;
-      e.ref = kEgo;
-      e.lane_offset = 0;
-      e.group = 1000;
-      e.group_rank = k - 1;
-      if (st_.text.entities[kEgo].maneuver == Maneuver::kStationary) e.maneuver = Maneuver::kStationary;
+      add_queued(format("vehicle %d of the queue ahead of the ego (added)", k), Rel::kAhead, 1000, k - 1);
     }
     note(format("the ego is car %d of a queue: added %d ahead of it", m.queue_position, m.queue_position - 1));
   }
   if (m.queue_position >= 1 && m.queue_length > m.queue_position) {
     // "second in a line of three cars": the rest of the line behind the ego.
     for (int k = m.queue_position + 1; k <= m.queue_length && static_cast<int>(st_.vehicles.size()) < cap; ++k) {
-      const int j = add_vehicle(format("vehicle %d of the queue, behind the ego (added)", k));
-      Entity& e = st_.vehicles[static_cast<size_t>(j)].e;
-      e.rel = Rel::kBehind;
-      e.ref = kEgo;
-      e.lane_offset = 0;
-      e.group = 1001;
-      e.group_rank = k - m.queue_position - 1;
-      if (st_.text.entities[kEgo].maneuver == Maneuver::kStationary) e.maneuver = Maneuver::kStationary;
+      add_queued(format("vehicle %d of the queue, behind the ego (added)", k), Rel::kBehind, 1001,
+                 k - m.queue_position - 1);
     }
     note(format("the ego is car %d of a queue of %d: added %d behind it", m.queue_position, m.queue_length,
                 m.queue_length - m.queue_position));

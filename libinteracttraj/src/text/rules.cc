@@ -79,6 +79,11 @@ void Scanner::build_rules() {
   auto emit_maneuver = [](Maneuver man) {
     return [man](Scanner& s, const Match& m) { s.emit(maneuver_event(s, m, man)); };
   };
+  // Standing, at a junction ("stuck at the lights", "waiting at the stop line", "waiting to turn").
+  auto standing_at_junction = [](Scanner& s, const Match& m) {
+    s.emit(maneuver_event(s, m, Maneuver::kStationary));
+    s.emit(s.ev(Ev::kMapIntersection, m));
+  };
   auto turn = [&T](Scanner& s, const Match& m) {
     const int side = side_of(T, m);
     s.emit(maneuver_event(s, m, side > 0 ? Maneuver::kTurnLeft : side < 0 ? Maneuver::kTurnRight : Maneuver::kTurnAny));
@@ -484,19 +489,13 @@ void Scanner::build_rules() {
   // "stuck at the lights", "queued at the signal": waiting there.
   add("stuck|queued|queuing|waiting|sitting|held|stopped|stationary|idling|idle at @det? red? "
       "light|lights|signal|signals|stoplight|stoplights",
-      [](Scanner& s, const Match& m) {
-        s.emit(maneuver_event(s, m, Maneuver::kStationary));
-        s.emit(s.ev(Ev::kMapIntersection, m));
-      });
+      standing_at_junction);
   add("not move|moving at all", emit_maneuver(Maneuver::kStationary));
   // "sitting at the stop line", "waits at its give-way line", "idling at the junction": standing
   // there, at a junction.
   add("stuck|queued|queuing|waiting|wait|waits|waited|sitting|sits|sit|held|stopped|stationary|idling|idles|idle "
       "at|on|behind @det? stop|give|giveway? way? line|junction|crossroad|crossroads|intersection",
-      [](Scanner& s, const Match& m) {
-        s.emit(maneuver_event(s, m, Maneuver::kStationary));
-        s.emit(s.ev(Ev::kMapIntersection, m));
-      });
+      standing_at_junction);
   // "cross traffic has stopped", "the queue had stopped": the perfect is the state (standing).
   add("have|has|had already? stopped|halted|stalled", emit_maneuver(Maneuver::kStationary));
   // "a van opposite", "the lorry opposite us": a vehicle facing us (oncoming).
@@ -590,10 +589,7 @@ void Scanner::build_rules() {
   add("crawl|creep|dawdle|trundle|trundles|trundling|trundled|amble|plod|plods|plodding|potter|pottering",
       speed_class(SpeedClass::kSlow));
   // "waiting to turn right": standing (the turn is after the window); at a junction.
-  add("wait|waiting|waits|waited to turn|make|take @det? left|right turn?", [](Scanner& s, const Match& m) {
-    s.emit(maneuver_event(s, m, Maneuver::kStationary));
-    s.emit(s.ev(Ev::kMapIntersection, m));
-  });
+  add("wait|waiting|waits|waited to turn|make|take @det? left|right turn?", standing_at_junction);
   add("inch forward|along?", speed_class(SpeedClass::kVerySlow));
   add("barely|hardly move|moving|crawl|creep", speed_class(SpeedClass::kVerySlow));
   add("at|doing? @det? walking|snail 's? pace|speed", speed_class(SpeedClass::kVerySlow));
