@@ -634,3 +634,55 @@ TEST(Phrasings, TheEgosPlaceInALineOfACount) {
       {"We are the fourth car in the queue.", {R"({"num_vehicles": 4})"}},
   });
 }
+
+TEST(Phrasings, BareSpeedsInASpelledOutUnit) {
+  expect_all({
+      // A unit written out ("metres per second", "kilometres an hour") is the unit of a bare number
+      // after "at" / "doing", also with a word or two between ("at roughly", "a steady").
+      {"We cruise at twenty metres per second; the truck ahead is doing about ten.",
+       {R"({"ego": {"initial_speed_bin": 8}})", R"({"exists": {"start_region": 0, "initial_speed_bin": 4}})"}},
+      {"My car drives at sixty kilometres an hour and an oncoming bus at roughly forty.",
+       {R"({"ego": {"initial_speed_bin": 6}})", R"({"exists": {"direction": 1, "initial_speed_bin": 4}})"}},
+      {"We are going 15 miles per hour behind a van doing a steady ten.",
+       {R"({"ego": {"initial_speed_bin": 2}})",
+        R"({"exists": {"start_region": 0, "initial_speed_bin": 1, "speed_trend": "constant"}})"}},
+  });
+}
+
+TEST(Phrasings, SpeedsOfTheVehicleCloseBehind) {
+  expect_all({
+      // "close / right / directly behind us" takes its object like "behind": the speed after it is the
+      // follower's, not the ego's.
+      {"We drive at 9 m/s and the lorry close behind us at 13 m/s.",
+       {R"({"ego": {"initial_speed_bin": 3}})", R"({"exists": {"start_region": 3, "initial_speed_bin": 5}})"}},
+      {"Our car does 30 km/h, and a taxi right behind it goes 50 km/h.",
+       {R"({"ego": {"initial_speed_bin": 3}})", R"({"exists": {"start_region": 3, "initial_speed_bin": 5}})"}},
+      {"The ego moves at 5 m/s with a bus immediately behind it at 9 m/s.",
+       {R"({"ego": {"initial_speed_bin": 2}})", R"({"exists": {"start_region": 3, "initial_speed_bin": 3}})"}},
+  });
+}
+
+TEST(Phrasings, TheSameSpeedWithAnApproximation) {
+  expect_all({
+      // "doing the same speed", "at about the same speed (as us)": the ego's speed.
+      {"A coach in the next lane is going about the same speed as us; we do 50 km/h.",
+       {R"({"ego": {"initial_speed_bin": 5}})", R"({"exists": {"start_region": [4, 5], "initial_speed_bin": 5}})"}},
+      {"We drive at 15 m/s behind a van doing the same speed.",
+       {R"({"exists": {"start_region": 0, "initial_speed_bin": 6}})"}},
+      {"Our car is at 60 km/h and an oncoming lorry approaches at roughly the same speed.",
+       {R"({"exists": {"direction": 1, "initial_speed_bin": 6}})"}},
+  });
+}
+
+TEST(Phrasings, PassingAVehicleThatIsInTheNextLane) {
+  expect_all({
+      // The vehicle passed is already in the next lane (or at the kerb): the ego passes it in its own lane.
+      {"Driving in the left lane at 60 km/h, we pass a lorry parked in the right lane.",
+       {R"({"ego": {"type": 1, "initial_speed_bin": 6}})",
+        R"({"exists": {"type": 0, "start_region": [0, 1], "final_region": [2, 3]}})"}},
+      {"A minibus is stationary by the kerb ahead; the ego drives past it at 35 km/h.",
+       {R"({"ego": {"type": 1}})", R"({"exists": {"type": 0, "final_region": [2, 3]}})"}},
+      {"My car overtakes three slow trucks in the right lane while staying in the left lane.",
+       {R"({"ego": {"type": 1}})", R"({"count": {"min": 3, "where": {"final_region": [2, 3]}}})"}},
+  });
+}

@@ -1014,6 +1014,7 @@ class Attacher {
     bool any_event = false;  // an event was applied to the subject
     have_ref_ = -1;
     bool have_mode = false;
+    std::vector<int> have_ents;  // "with a bus behind it at 9 m/s": the vehicles "with" / "has" names
     bool after_yield = false;
     bool last_mention_is_object = false;
     const Event* last_object_event = nullptr;  // the last event that took an object, and whom it applied to
@@ -1128,6 +1129,7 @@ class Attacher {
             if (std::find(subject.begin(), subject.end(), e) == subject.end()) subject.push_back(e);
         } else if (have_mode) {
           // "the ego has a truck behind it": placements that follow refer to the truck.
+          if (!last_mention_is_object) have_ents = ents;
         } else if (!any_event || joined || (!after_yield && acts_next(c, k))) {
           // "... and a truck on the right merges": a new subject ("... does the same": the old one's action);
           // also with no "and" ("when we change lanes it follows us": a run-on clause).
@@ -1252,7 +1254,14 @@ class Attacher {
       const bool have_state =
           have_mode && (e.kind == Ev::kStopVerb ||
                         (e.kind == Ev::kManeuver && static_cast<Maneuver>(e.ival) == Maneuver::kStationary));
-      const bool placement = e.kind == Ev::kRel || e.kind == Ev::kDistance || e.kind == Ev::kLane ||
+      // "passes a van parked in the right lane", "overtakes a bus stationary at the stop": a state
+      // participle right after the object describes the object.
+      const std::string first_word = e.phrase.substr(0, e.phrase.find(' '));
+      const bool object_state = mention_before_is_object && e.kind == Ev::kManeuver &&
+                                static_cast<Maneuver>(e.ival) == Maneuver::kStationary &&
+                                (first_word == "parked" || first_word == "stationary" || first_word == "stopped" ||
+                                 first_word == "idle" || first_word == "motionless" || first_word == "immobile");
+      const bool placement = e.kind == Ev::kRel || e.kind == Ev::kDistance || e.kind == Ev::kLane || object_state ||
                              e.kind == Ev::kHeading || e.kind == Ev::kSideFrom || e.kind == Ev::kCompass ||
                              (speed && (!mention_before_is_object || e.participle)) || have_state;
       std::vector<int> target = subject;
@@ -1288,6 +1297,12 @@ class Attacher {
       if (placement && prev_is_mention && !mention_before.empty() && mention_before != subject && !ego_object &&
           !part_of_subject && !same_lane_pair) {
         target = mention_before;
+      }
+      // "... with a bus right behind it at 9 m/s": the speed after the placement's object is the speed of
+      // the vehicle "with" names.
+      if (speed && have_mode && mention_before_is_object && !have_ents.empty() && !e.participle && target == subject &&
+          prev_is_mention) {
+        target = have_ents;
       }
       // "flanked by two cars, one on each side": the group just named.
       if (e.kind == Ev::kEachSide && (mention_before.size() > 1 || (e.mode == 1 && !mention_before.empty())))

@@ -46,7 +46,19 @@ void Planner::roles() {
           // An oncoming vehicle "passes": nothing to overtake; it just goes by.
           break;
         }
-        if (a == kEgo) {
+        // "passes a van parked in the right lane", "overtakes two slower cars in the right lane",
+        // "drives past a saloon stopped on the right": the overtaken vehicle is already in the next lane,
+        // so the ego passes it in its own lane (no lane change), on the side away from it.
+        const bool b_in_other_lane = a == kEgo && !is_change(A.maneuver) &&
+                                     ((B.lane_offset && *B.lane_offset != 0 && !is_outermost_lane(*B.lane_offset)) ||
+                                      ((rel_left(B.rel) || rel_right(B.rel)) && B.ref == kEgo && !B.lane_offset));
+        if (b_in_other_lane) {
+          set_man(A, Maneuver::kStraight);
+          if (B.speed_class == SpeedClass::kUnknown && !B.speed_mps && B.maneuver != Maneuver::kStationary)
+            B.speed_class = SpeedClass::kSlow;
+          note(format("overtake: %s passes %s, which is in the next lane, without changing lanes", A.label.c_str(),
+                      B.label.c_str()));
+        } else if (a == kEgo) {
           set_man(A, side > 0 ? Maneuver::kChangeLeft : Maneuver::kChangeRight);
           set_trend(A, Trend::kSpeedUp);
           st_.vehicles[0].accelerating_lc = true;

@@ -119,6 +119,8 @@ void Scanner::build_rules() {
       e.far = !close;
       e.wants_object = s.in_range(m.end) && s.tokens()[m.end].lemma == "of";
       if (e.wants_object) s.tokens()[m.end].used = true, s.extra_end = m.end + 1;
+      // "directly behind it", "right behind the bus": like "behind", the next mention when there is one.
+      if (s.tokens()[m.end - 1].lemma == "behind") e.wants_object = true;
       s.emit(e);
     };
   };
@@ -616,6 +618,15 @@ void Scanner::build_rules() {
   add("match|matching @det? its|their|his|her|our speed|pace",
       [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kSameSpeedAs, m)); });
   add("at @det? same speed|velocity|pace", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kSameSpeedAs, m)); });
+  // "doing the same speed", "at about the same speed (as us)", "going roughly the same speed": the same
+  // speed with an approximation or a motion verb before it (with "as": its object).
+  add("at|doing|going|travelling|traveling|driving|moving|cruising about|roughly|approximately|nearly|almost|"
+      "around|much|pretty|more|basically? @det? same speed|velocity|pace as?",
+      [&T](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kSameSpeedAs, m);
+        e.wants_object = T[m.end - 1].lemma == "as";
+        s.emit(e);
+      });
   add("do|does|did", [&T](Scanner& s, const Match& m) {  // "so do I" ("so" starts the clause)
     if (m.begin > 0 && T[m.begin - 1].lemma == "so") s.emit(s.ev(Ev::kSameAction, m));
   });
@@ -660,14 +671,37 @@ void Scanner::build_rules() {
     const size_t n = m.begin;
     T[n].used = false;  // only the speed below takes the number
     if (n == 0 || T[n].number <= 0 || T[n].number > 200) return;
-    const std::string& b = T[n - 1].lemma;
-    if (b != "at" && b != "doing" && b != "going" && b != "about" && b != "around") return;
+    // "at 50", "doing about 50", "at a sluggish six", "at roughly 60": up to two words of a
+    // determiner, an approximation or an adjective between the verb and the number.
+    auto is_lead = [](const Token& t) {
+      const std::string& w = t.lemma;
+      return w == "at" || w == "doing" || w == "going" || w == "about" || w == "around" || t.text == "doing" ||
+             t.text == "going";
+    };
+    size_t q = n - 1;
+    for (int skip = 0; skip < 2 && !is_lead(T[q]) && q > 0; ++skip) {
+      const Token& w = T[q];
+      if (w.kind != TokenKind::kWord || is_vehicle_noun(w.lemma) || w.lemma == "and" || w.lemma == "than" ||
+          w.lemma == "lane" || w.lemma == "exit" || w.lemma == "junction" || w.lemma == "intersection" ||
+          w.lemma == "road" || w.lemma == "street" || w.lemma == "number" || w.lemma == "row") {
+        return;
+      }
+      --q;
+    }
+    if (!is_lead(T[q])) return;
     if (n + 1 < T.size() && T[n + 1].kind == TokenKind::kWord) return;  // "at 50 m", "at 30 degrees"
     std::string unit;
     for (size_t k = 0; k + 1 < T.size(); ++k) {
       if (T[k].kind != TokenKind::kNumber) continue;
-      const std::string& u = T[k + 1].lemma;
-      if (u != "mps" && u != "kmh" && u != "kph" && u != "mph") continue;
+      std::string u = T[k + 1].lemma;
+      // A unit written out: "thirty miles an hour", "12 metres per second", "40 km per hour".
+      if ((u == "meter" || u == "kilometer" || u == "km" || u == "mile") && k + 3 < T.size() &&
+          (T[k + 2].lemma == "per" || T[k + 2].lemma == "an" || T[k + 2].lemma == "a") &&
+          (T[k + 3].lemma == "second" || T[k + 3].lemma == "hour")) {
+        u = u == "meter" ? "mps" : u == "mile" ? "mph" : "kmh";
+      }
+      if (u == "kph") u = "kmh";
+      if (u != "mps" && u != "kmh" && u != "mph") continue;
       if (!unit.empty() && unit != u) return;
       unit = u;
     }
@@ -675,7 +709,17 @@ void Scanner::build_rules() {
     T[n].used = true;
     Event e = s.ev(Ev::kSpeed, m);
     e.dval = to_mps(T[n].number, unit);
+    // "a van doing a steady 40": the speed of the noun before the participle.
+    e.participle = T[q].text == "doing" || T[q].text == "going" ||
+                   (q > 0 && (T[q - 1].text == "doing" || T[q - 1].text == "going"));
     s.emit(e);
+    for (size_t k = q + 1; k < n; ++k) {
+      if (T[k].lemma != "steady" && T[k].lemma != "constant") continue;
+      T[k].used = true;  // "a steady 40": a constant speed
+      Event c = s.ev(Ev::kTrend, m);
+      c.ival = static_cast<int>(Trend::kConstant);
+      s.emit(c);
+    }
   });
   add("# meter|kilometer|km|mile per|an|a second|hour", [&T](Scanner& s, const Match& m) {
     const bool to = m.begin > 0 && (T[m.begin - 1].lemma == "to" || T[m.begin - 1].lemma == "until");
@@ -733,6 +777,21 @@ void Scanner::build_rules() {
   add("left|right of", rel_side(Rel::kLeft, Rel::kRight, true));
   add("to|on|at|by @det? left|right side?", rel_side(Rel::kLeft, Rel::kRight, false));
   add("on|to its|his|her|their left|right side?", rel_side(Rel::kLeft, Rel::kRight, false));
+  // "parked along the right kerb", "stopped at the kerb", "a row of cars by the curb": beside the road's
+  // edge, the side stated, else the kerb's (the right; the left when the traffic drives on the left).
+  auto at_kerb = [&T](Scanner& s, const Match& m) {
+    int side = 0;
+    for (size_t k = m.begin; k < m.end; ++k) {
+      if (T[k].lemma == "left") side = 1;
+      if (T[k].lemma == "right") side = -1;
+    }
+    if (side == 0) side = left_hand_traffic(T) ? 1 : -1;
+    Event e = s.ev(Ev::kRel, m);
+    e.ival = static_cast<int>(side > 0 ? Rel::kLeft : Rel::kRight);
+    s.emit(e);
+  };
+  add("along|at|by|against|beside|alongside|on @det? left|right? curb|roadside|verge|shoulder side?", at_kerb);
+  add("next to @det? left|right? curb|roadside|verge|shoulder side?", at_kerb);
   add("beside|alongside", rel(Rel::kBeside, true));
   add("flank by?", rel(Rel::kBeside, true));
   add("next to", rel(Rel::kBeside, true));
