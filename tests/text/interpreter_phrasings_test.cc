@@ -686,3 +686,37 @@ TEST(Phrasings, PassingAVehicleThatIsInTheNextLane) {
        {R"({"ego": {"type": 1}})", R"({"count": {"min": 3, "where": {"final_region": [2, 3]}}})"}},
   });
 }
+
+TEST(Phrasings, TheSideOfACrossingVehicleWithAheadOrBehind) {
+  expect_all({
+      // The side a crossing vehicle is on stays when "ahead of us" / "in front of us" follows: from the
+      // right it moves up (2), from the left down (3).
+      {"At the crossroads a van on the side street to our left turns left onto our road in front of us.",
+       {R"({"exists": {"direction": 3, "type": 2}})"}},
+      {"A bus waiting on the cross street on our right turns left ahead of us.",
+       {R"({"exists": {"direction": 2, "type": 2}})"}},
+      {"At the junction a taxi on our right drives straight across.", {R"({"exists": {"direction": 2, "type": 1}})"}},
+      {"At the lights a motorbike from a side road on our left shoots across in front of us.",
+       {R"({"exists": {"direction": 3}})"}},
+  });
+}
+
+TEST(Phrasings, ATurnWithNoSideKeepsTheSideGivenBefore) {
+  expect_all({
+      {"We reach the crossroads and turn right. As we turn, a bus waits on the other side.",
+       {R"({"ego": {"type": 3}})"}},
+      {"My car will turn right at the junction; before turning it lets a van go by.", {R"({"ego": {"type": 3}})"}},
+      {"The ego changes lanes to the right. While it changes lanes a car behind keeps its speed.",
+       {R"({"ego": {"type": 5}})"}},
+  });
+}
+
+TEST(Phrasings, TheDistanceOfAnIntersectionAManoeuvreNames) {
+  expect_all({
+      {"We drive straight through a junction 20 m ahead.",
+       {R"({"map": {"has_intersection": true, "intersection_distance": 1}})"}},
+      {"The ego continues through the crossroads 40 metres ahead at 40 km/h.",
+       {R"({"map": {"intersection_distance": 2}})"}},
+      {"Our car passes through an intersection 35 m away.", {R"({"map": {"intersection_distance": 2}})"}},
+  });
+}

@@ -118,7 +118,8 @@ void tidy(Clause& c) {
       --k;
       continue;
     }
-    if (k > 0 && is_ev(k - 1, Ev::kMapIntersection) && !is_ev(k + 1, Ev::kRel) && !it[k - 1].e.distance_m) {
+    if (k > 0 && (is_ev(k - 1, Ev::kMapIntersection) || is_ev(k - 1, Ev::kAtIntersection)) && !is_ev(k + 1, Ev::kRel) &&
+        !it[k - 1].e.distance_m) {
       it[k - 1].e.distance_m = d;  // "an intersection 45 meters away"
       it.erase(it.begin() + static_cast<long>(k));
       --k;
@@ -138,7 +139,9 @@ void tidy(Clause& c) {
     }
   }
   for (size_t k = 0; k + 1 < it.size(); ++k) {
-    if (is_ev(k, Ev::kMapIntersection) && is_ev(k + 1, Ev::kRel) && static_cast<Rel>(it[k + 1].e.ival) == Rel::kAhead) {
+    // ("drives through an intersection 20 m ahead": the same for the intersection a manoeuvre names.)
+    if ((is_ev(k, Ev::kMapIntersection) || is_ev(k, Ev::kAtIntersection)) && is_ev(k + 1, Ev::kRel) &&
+        static_cast<Rel>(it[k + 1].e.ival) == Rel::kAhead) {
       // "the junction is 10 m ahead (of me)": the ego's distance to it.
       const bool of_ego = it[k + 1].e.wants_object && it[k + 1].e.distance_m && k + 2 < it.size() &&
                           it[k + 2].type == ItemType::kMention && it[k + 2].m.pron == Pron::kEgo;
@@ -711,6 +714,13 @@ class Attacher {
               a.maneuver != Maneuver::kStraight) {
             break;  // "turns left and waits": the turn is the action; the wait shows in the speeds
           }
+          // "It turns right. Before it turns, ...": a turn or lane change with no side names the one the
+          // vehicle already has; it does not replace its side.
+          if ((m == Maneuver::kTurnAny && (a.maneuver == Maneuver::kTurnLeft || a.maneuver == Maneuver::kTurnRight)) ||
+              (m == Maneuver::kChangeAny &&
+               (a.maneuver == Maneuver::kChangeLeft || a.maneuver == Maneuver::kChangeRight))) {
+            break;
+          }
           if (a.maneuver == Maneuver::kStationary && m != Maneuver::kStationary) a.proceeds_after = true;
           if (!(m == Maneuver::kStraight && a.maneuver != Maneuver::kUnknown && a.maneuver != Maneuver::kStationary)) {
             a.maneuver = m;
@@ -802,6 +812,18 @@ class Attacher {
             break;
           }
           if (r == Rel::kBeside && a.rel != Rel::kNone && a.ref == ref) break;
+          // "a car on the cross street to our right turns ... ahead of us", "a truck on our left, 20 m
+          // ahead": the side stays, with ahead / behind a diagonal.
+          if ((r == Rel::kAhead || r == Rel::kBehind) && a.ref == ref &&
+              (a.rel == Rel::kLeft || a.rel == Rel::kRight)) {
+            const bool left = a.rel == Rel::kLeft;
+            a.rel = r == Rel::kAhead ? (left ? Rel::kFrontLeft : Rel::kFrontRight)
+                                     : (left ? Rel::kBackLeft : Rel::kBackRight);
+            if (e.distance_m) a.distance_m = e.distance_m;
+            a.close = a.close || e.close;
+            a.far = a.far || e.far;
+            break;
+          }
           a.rel = r;
           a.ref = ref;
           if (e.distance_m) a.distance_m = e.distance_m;
@@ -971,6 +993,7 @@ class Attacher {
         case Ev::kAtIntersection:
           a.at_intersection = true;
           d_.map.intersection = true;
+          if (e.distance_m) d_.map.intersection_distance_m = e.distance_m;
           break;
         default:
           break;

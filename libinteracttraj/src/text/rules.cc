@@ -1004,6 +1004,22 @@ void Scanner::build_rules() {
     e.wants_object = true;
     s.emit(e);
   });
+  // "drives straight across", "pulls across in front of the ego", "shoots across the junction": a
+  // motion across the ego's road is a crossing (in front of X: a crossing of X's path).
+  add("go|goes|drive|drives|driving|drove|pull|pulls|pulling|shoot|dart|nip|roll|come|move|head|proceed|continue "
+      "straight|right? across",
+      heading(Heading::kCrossing));
+  add("go|goes|drive|drives|driving|drove|pull|pulls|pulling|shoot|dart|nip|roll|come|move|head|proceed|continue "
+      "straight|right? across in front of",
+      [](Scanner& s, const Match& m) {
+        Event h = s.ev(Ev::kHeading, m);
+        h.ival = static_cast<int>(Heading::kCrossing);
+        s.emit(h);
+        Event e = s.ev(Ev::kInteraction, m);
+        e.ival = static_cast<int>(Interaction::kCross);
+        e.wants_object = true;
+        s.emit(e);
+      });
   add("from|on @det? left|right side?", [&T](Scanner& s, const Match& m) {
     if (T[m.begin].lemma == "on") {  // "on the left" without "from": a placement
       Event e = s.ev(Ev::kRel, m);
