@@ -720,3 +720,29 @@ TEST(Phrasings, TheDistanceOfAnIntersectionAManoeuvreNames) {
       {"Our car passes through an intersection 35 m away.", {R"({"map": {"intersection_distance": 2}})"}},
   });
 }
+
+TEST(Phrasings, HowTheTextNumbersItsLanes) {
+  expect_all({
+      // The numbering the text states: from the median / central reservation (the left), lane 1 named by its
+      // side, and on a road that drives on the left lane 1 is the nearside (leftmost) one.
+      {"Our car is in lane 1 of 4; lanes are counted from the centre line.",
+       {R"({"map": {"same_direction_lanes": 4, "ego_lane_from_right": 4}})"}},
+      {"Lane 1 is the leftmost. We drive in lane 2 of 3.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 2}})"}},
+      {"On this British motorway (driving on the left) the host is in lane 1 of 3.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 3}})"}},
+      {"Lane 1 = rightmost. The ego is in lane 3 of 3.", {R"({"map": {"ego_lane_from_right": 3}})"}},
+  });
+}
+
+TEST(Phrasings, LaneCountsOfEachDirection) {
+  expect_all({
+      {"We are in the left one of three lanes.", {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 3}})"}},
+      {"The ego drives along a 3+3 motorway in the middle lane.",
+       {R"({"map": {"same_direction_lanes": 3, "opposite_lanes": 3, "ego_lane_from_right": 2}})"}},
+      {"Two lanes go our way and three lanes are coming the other way; we're in the right lane.",
+       {R"({"map": {"same_direction_lanes": 2, "opposite_lanes": 3}})"}},
+      {"Leftmost lane of a two-lane street, with no opposing lanes.",
+       {R"({"map": {"same_direction_lanes": 2, "opposite_lanes": 0, "ego_lane_from_right": 2}})"}},
+  });
+}

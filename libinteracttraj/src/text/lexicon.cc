@@ -310,6 +310,13 @@ std::string normalise(const std::string& in) {
   replace_all("m/s", " mps ");
   replace_all("m / s", " mps ");
   replace_all("mi/h", " mph ");
+  // "a 2+2 road": the lanes of the two directions.
+  for (size_t p = s.find('+'); p != std::string::npos; p = s.find('+', p + 1)) {
+    if (p > 0 && p + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[p - 1])) &&
+        std::isdigit(static_cast<unsigned char>(s[p + 1]))) {
+      s.replace(p, 1, " plus ");
+    }
+  }
   return s;
 }
 

@@ -20,6 +20,8 @@ Event maneuver_event(Scanner& s, const Match& m, Maneuver man) {
   return e;
 }
 
+int lane_numbering_side(std::vector<Token>& T);
+
 // Whether the sentence around tokens [b, e) numbers its lanes from the left: "from the left" right after
 // the lane ("lane three, numbering lanes from the left,") or after a word of counting anywhere in the
 // sentence ("Numbering the lanes from the left, we are in lane 2"). Marks the words it read.
@@ -53,7 +55,7 @@ bool lanes_from_left(std::vector<Token>& T, size_t b, size_t e) {
     }
     return T[k + 2].lemma == "left";
   }
-  return false;
+  return lane_numbering_side(T) > 0;
 }
 
 }  // namespace
@@ -73,6 +75,75 @@ static bool left_hand_traffic(const std::vector<Token>& T) {
   }
   return false;
 }
+
+namespace {
+
+// The side lane 1 is on when the text says how its lanes are numbered: +1 the left, -1 the right, 0 not
+// said. "numbered / counted from the median / the central reservation / the kerb / the left", "lane 1
+// is next to the central reservation", "lane 1, the nearside lane", "lane 1 = rightmost", "(lane 1 on
+// the right)"; the median, the centre line and the offside / fast lane are on the left (on the right
+// when driving on the left), the kerb, the nearside and the slow lane on the right (the left). With no
+// such words, a text that drives on the left numbers from the kerb (lane 1 the leftmost, as on UK
+// motorways). Marks the words it read.
+int lane_numbering_side(std::vector<Token>& T) {
+  const bool lht = left_hand_traffic(T);
+  auto side_word = [lht](const std::string& w) {
+    if (w == "left" || w == "leftmost") return 1;
+    if (w == "right" || w == "rightmost") return -1;
+    if (w == "median" || w == "central" || w == "centre" || w == "center" || w == "middle" || w == "offside" ||
+        w == "outside" || w == "fast" || w == "passing" || w == "overtaking" || w == "reservation")
+      return lht ? -1 : 1;
+    if (w == "curb" || w == "kerbside" || w == "curbside" || w == "nearside" || w == "inside" || w == "slow" ||
+        w == "shoulder" || w == "verge" || w == "edge")
+      return lht ? 1 : -1;
+    return 0;
+  };
+  auto filler = [](const Token& t) {
+    const std::string& w = t.lemma;
+    return w == "be" || w == "the" || w == "," || w == "being" || w == "on" || w == "at" || w == "next" || w == "to" ||
+           w == "nearest" || w == "closest" || w == "adjacent" || w == "beside" || w == "by" || w == "of" || w == "a" ||
+           t.kind == TokenKind::kNumber;
+  };
+  int side = 0;
+  for (size_t k = 0; k + 2 < T.size(); ++k) {
+    const std::string& w = T[k].lemma;
+    const bool counting = w == "numbered" || w == "counted" || T[k].text == "numbered" || T[k].text == "counted" ||
+                          T[k].text == "counting" || T[k].text == "numbering";
+    if (counting) {
+      size_t q = k + 1;
+      while (q < T.size() && q < k + 4 &&
+             (T[q].lemma == "from" || T[q].lemma == "the" || T[q].lemma == "lane" || T[q].lemma == "outward" ||
+              T[q].lemma == "up"))
+        ++q;
+      if (q < T.size() && q > k + 1 && T[q - 1].lemma != "lane" && side_word(T[q].lemma) != 0 && T[q].lemma != "left" &&
+          T[q].lemma != "right") {  // "from the left": lanes_from_left's own
+        for (size_t z = k; z <= q; ++z) T[z].used = true;
+        if (q + 1 < T.size() && T[q + 1].lemma == "reservation") T[q + 1].used = true;
+        if (side == 0) side = side_word(T[q].lemma);
+      }
+    }
+    // "lane 1 is next to the central reservation", "lane 1, the nearside lane", "lane 1 = rightmost".
+    if (w == "lane" && T[k + 1].kind == TokenKind::kNumber && T[k + 1].number == 1) {
+      size_t q = k + 2;
+      // "lane 1 of 2 (rightmost)": "of" and its count, then the word.
+      while (q < T.size() && q < k + 9 && T[q].kind != TokenKind::kPunct && filler(T[q]) &&
+             !(T[q].kind == TokenKind::kNumber && T[q - 1].lemma != "of"))
+        ++q;
+      while (q < T.size() && q < k + 9 && T[q].text == ",") ++q;
+      while (q < T.size() && q < k + 9 && filler(T[q]) && T[q].kind != TokenKind::kNumber) ++q;
+      if (q < T.size() && side_word(T[q].lemma) != 0 && T[q].lemma != "middle") {
+        for (size_t z = k; z <= q; ++z) T[z].used = true;
+        // "the nearside (leftmost) lane": the second word says the same.
+        if (q + 1 < T.size() && side_word(T[q + 1].lemma) != 0) T[q + 1].used = true;
+        if (q + 1 < T.size() && T[q + 1].lemma == "reservation") T[q + 1].used = true;
+        if (side == 0) side = side_word(T[q].lemma);
+      }
+    }
+  }
+  return side != 0 ? side : lht ? 1 : 0;
+}
+
+}  // namespace
 
 void Scanner::build_rules() {
   auto& T = toks_;
@@ -1300,7 +1371,7 @@ void Scanner::build_rules() {
         (w(q + 1) == "way" || w(q + 1) == "direction" || w(q + 2) == "way" || w(q + 2) == "direction");
     if (w(q) == "in" || w(q) == "on" || w(q) == "for" || w(q) == "per" || w(q) == "each" || w(q) == "go" ||
         w(q) == "head" || w(q) == "travel" || w(q) == "move" || w(q) == "run" || w(q) == "flow" || w(q) == "of" ||
-        bare_way) {
+        w(q) == "come" || w(q) == "going" || w(q) == "coming" || w(q) == "be" || bare_way) {
       std::vector<size_t> span;
       while (q < T.size() && q < k + 6 && T[q].kind == TokenKind::kWord && !T[q].used) {
         span.push_back(q);
@@ -1315,7 +1386,7 @@ void Scanner::build_rules() {
         mode = kLanesEach;
       } else if (joined.find(" opposite") != std::string::npos ||
                  joined.find(" other direction") != std::string::npos ||
-                 joined.find(" oncoming") != std::string::npos) {
+                 joined.find(" other way") != std::string::npos || joined.find(" oncoming") != std::string::npos) {
         mode = kLanesOpposite;
       } else if (joined.find(" cross") != std::string::npos || joined.find(" side road") != std::string::npos ||
                  joined.find(" perpendicular") != std::string::npos) {
@@ -1768,6 +1839,50 @@ void Scanner::build_rules() {
   add("# lane opposite|oncoming|opposing carriageway|road|roadway|side|direction", lanes_of(kLanesOpposite));
   // "occupies the rightmost lane", "uses the middle lane": the lane by its word after a verb of place.
   add("occupy|use|take|sit|be in? @det? leftmost|rightmost|middle|center|central|inner|outer lane", lane_word);
+  // "the rightmost of two lanes", "in the left one of three lanes": the lane and the lanes in the ego's
+  // direction (not a two-lane road).
+  add("in|on|occupy|use|take? @det? leftmost|rightmost|middle|center|central|inner|outer|left|right one? of @det? # "
+      "lane",
+      [&T](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kLane, m);
+        e.mode = kLaneWord;
+        int n = 0;
+        for (size_t k = m.begin; k < m.end; ++k) {
+          const std::string& w = T[k].lemma;
+          if (w == "leftmost" || w == "inner" || w == "left") e.word = "leftmost";
+          if (w == "rightmost" || w == "outer" || w == "right") e.word = "rightmost";
+          if (w == "middle" || w == "center" || w == "central") e.word = "middle";
+          if (T[k].kind == TokenKind::kNumber) n = static_cast<int>(T[k].number);
+        }
+        s.emit(e);
+        Event l = s.ev(Ev::kMapLanes, m);
+        l.ival = n;
+        l.mode = kLanesSame;
+        s.emit(l);
+      });
+  // "Middle lane of a three-lane street" (a terse note with no verb): the lane of the one it describes.
+  add("leftmost|rightmost|middle|center|central|inner|outer lane of", lane_word);
+  // "no oncoming lanes", "no opposing traffic lanes": a one-way road.
+  add("no oncoming|opposite|opposing|contraflow traffic? lane", map_event(Ev::kMapOneWay));
+  // "a 2+2 road", "a 3+3 motorway": the lanes of each direction, the ego's first.
+  add("# plus # lane? road|carriageway|highway|motorway|freeway|expressway|street|dual|layout|configuration|cross|"
+      "section",
+      [&T](Scanner& s, const Match& m) {
+        if (T[m.begin].number < 1 || T[m.begin].number > 6 || T[m.begin + 2].number > 6) return;
+        Event a = s.ev(Ev::kMapLanes, m);
+        a.ival = static_cast<int>(T[m.begin].number);
+        a.mode = kLanesSame;
+        s.emit(a);
+        Event b = s.ev(Ev::kMapLanes, m);
+        b.ival = static_cast<int>(T[m.begin + 2].number);
+        b.mode = kLanesOpposite;
+        s.emit(b);
+      });
+  // "(right-hand traffic)": the side traffic drives on; right-hand is what the codes assume.
+  add("right traffic|drive|driving", [](Scanner& s, const Match& m) {
+    (void)s;
+    (void)m;
+  });
 }
 
 }  // namespace itraj::text::detail
