@@ -746,3 +746,15 @@ TEST(Phrasings, LaneCountsOfEachDirection) {
        {R"({"map": {"same_direction_lanes": 2, "opposite_lanes": 0, "ego_lane_from_right": 2}})"}},
   });
 }
+
+TEST(Phrasings, FamiliesOfVehicleNames) {
+  expect_all({
+      // Two-word names, a number that counts wheels, and working vehicles, trams and cars by body.
+      {"A fire appliance approaches from the opposite direction.", {R"({"exists": {"direction": 1}})"}},
+      {"Two eighteen-wheelers drive ahead of us.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
+      {"A double-decker waits ahead, a tram is in the lane to our left and a gritter is behind us.",
+       {R"({"num_vehicles": 4})", R"({"exists": {"start_region": 3}})"}},
+      {"A police cruiser and a tow truck follow a crossover.", {R"({"num_vehicles": 4})"}},
+  });
+}

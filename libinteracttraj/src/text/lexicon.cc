@@ -210,6 +210,19 @@ struct Lemmas {
           "moped"}) {
       noun(n);
     }
+    // Families of vehicle names (is_vehicle_noun): heavy and working vehicles, buses and trams, cars by
+    // body or service, two- and three-wheelers.
+    for (const char* n :
+         {"wheeler",   "semitruck",  "juggernaut",   "hauler",      "dumptruck", "towtruck",   "wrecker",
+          "gritter",   "snowplow",   "sweeper",      "forklift",    "excavator", "roadroller", "tram",
+          "streetcar", "trolleybus", "doubledecker", "shuttle",     "hatch",     "crossover",  "mpv",
+          "ute",       "robotaxi",   "rideshare",    "cabriolet",   "motorcar",  "minicab",    "cruiser",
+          "superbike", "dirtbike",   "trike",        "quad",        "atv",       "hearse",     "humvee",
+          "harvester", "camper",     "campervan",    "motorhome",   "caravan",   "digger",     "bulldozer",
+          "tipper",    "dumper",     "mixer",        "transporter", "roadster",  "racer",      "runabout",
+          "supermini", "hotrod",     "sportscar"}) {
+      noun(n);
+    }
     noun("bus", "buses");
     noun("lorry", "lorries");
     noun("person", "people");
@@ -310,6 +323,30 @@ std::string normalise(const std::string& in) {
   replace_all("m/s", " mps ");
   replace_all("m / s", " mps ");
   replace_all("mi/h", " mph ");
+  // Vehicle names of two words: "fire engine", "fire appliance" (a fire truck).
+  replace_all("fire engine", "firetruck");
+  replace_all("fire appliance", "firetruck");
+  replace_all("fire-engine", "firetruck");
+  replace_all("double-decker", "doubledecker");
+  replace_all("double decker", "doubledecker");
+  replace_all("snowplough", "snowplow");
+  replace_all("snow plough", "snowplow");
+  replace_all("snow plow", "snowplow");
+  replace_all("road roller", "roadroller");
+  // "an 18-wheeler", "a two-wheeler": the number counts wheels, not vehicles.
+  for (size_t p = s.find("wheeler"); p != std::string::npos; p = s.find("wheeler", p + 1)) {
+    size_t b = p;
+    if (b > 0 && (s[b - 1] == '-' || s[b - 1] == ' ')) --b;
+    size_t a = b;
+    while (a > 0 && std::isalnum(static_cast<unsigned char>(s[a - 1]))) --a;
+    const std::string w = s.substr(a, b - a);
+    const bool digits = !w.empty() && std::all_of(w.begin(), w.end(),
+                                                  [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+    if (a < b && (digits || number_word(w) > 0)) {
+      s.erase(a, p - a);
+      p = a;
+    }
+  }
   // "a 2+2 road": the lanes of the two directions.
   for (size_t p = s.find('+'); p != std::string::npos; p = s.find('+', p + 1)) {
     if (p > 0 && p + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[p - 1])) &&
@@ -769,6 +806,13 @@ bool is_vehicle_noun(const std::string& w) {
       // Vehicles named by their kind of work or body, and the driver for the vehicle.
       "mixer", "camper", "campervan", "caravan", "motorhome", "roadster", "digger", "bulldozer", "tipper", "dumper",
       "transporter", "artic", "lgv", "4x4", "moped", "motorist", "driver",
+      // ... and their families: heavy and working vehicles, buses and trams, cars by body or service, two-
+      // and three-wheelers ("an 18-wheeler", "a fire engine" = firetruck, "a tram", "a police cruiser").
+      "wheeler", "semitruck", "juggernaut", "hauler", "dumptruck", "towtruck", "wrecker", "gritter", "snowplow",
+      "sweeper", "forklift", "excavator", "roadroller", "tram", "streetcar", "trolleybus", "doubledecker", "shuttle",
+      "hatch", "crossover", "mpv", "ute", "robotaxi", "rideshare", "cabriolet", "motorcar", "minicab", "cruiser",
+      "superbike", "dirtbike", "trike", "quad", "atv", "hearse", "humvee", "harvester", "racer", "runabout",
+      "supermini", "hotrod",
       // Makes and models ("a BMW", "two Teslas").
       "bmw", "audi", "tesla", "volvo", "mercedes", "porsche", "ferrari", "toyota", "honda", "nissan", "volkswagen",
       "vw", "lexus", "fiat", "renault", "peugeot", "skoda", "hyundai", "kia", "subaru", "mazda", "chevrolet", "chevy",
