@@ -758,3 +758,16 @@ TEST(Phrasings, FamiliesOfVehicleNames) {
       {"A police cruiser and a tow truck follow a crossover.", {R"({"num_vehicles": 4})"}},
   });
 }
+
+TEST(Phrasings, SpecLinesWithArrowsAndRoles) {
+  expect_all({
+      // An arrow is a change ("30 -> 45 km/h", "lane 2 -> 1 of 3"); a role before a colon is a vehicle.
+      {"ego: 30 km/h -> 45 km/h, straight", {R"({"ego": {"initial_speed_bin": 3, "speed_trend": "increasing"}})"}},
+      {"host: lane 2 -> 1 of 3, 50 kph", {R"({"ego": {"type": 5}})", R"({"map": {"same_direction_lanes": 3}})"}},
+      {"ego: 60 kph; follower: 15 m behind at 70 kph",
+       {R"({"ego": {"initial_speed_bin": 6}})", R"({"exists": {"start_region": 3, "initial_speed_bin": 7}})"}},
+      {"AV: 12 m/s; leader: 25 m ahead, decelerating to a stop",
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      {"SUT performs a lane change right at 40 km/h", {R"({"ego": {"type": 5}})"}},
+  });
+}

@@ -323,6 +323,23 @@ std::string normalise(const std::string& in) {
   replace_all("m/s", " mps ");
   replace_all("m / s", " mps ");
   replace_all("mi/h", " mph ");
+  // Arrows of a spec line: "50 km/h -> 60 km/h", "lane 1 => 2".
+  replace_all("->", " to ");
+  replace_all("=>", " to ");
+  replace_all("\xe2\x86\x92", " to ");
+  // The roles of a spec line: "lead: braking", "follower: 20 m behind".
+  for (const char* role :
+       {"lead", "leader", "follower", "oncoming", "target", "adjacent", "crossing", "merging", "cut-in", "cutter"}) {
+    const std::string r = role;
+    for (size_t p = s.find(r + ":"); p != std::string::npos; p = s.find(r + ":", p + 1)) {
+      if (p > 0 && std::isalnum(static_cast<unsigned char>(s[p - 1]))) continue;
+      const std::string with = r == "leader"                    ? "lead vehicle"
+                               : r == "follower"                ? "following vehicle"
+                               : r == "cutter" || r == "cut-in" ? "cutting-in vehicle"
+                                                                : r + " vehicle";
+      s.replace(p, r.size(), with);
+    }
+  }
   // Vehicle names of two words: "fire engine", "fire appliance" (a fire truck).
   replace_all("fire engine", "firetruck");
   replace_all("fire appliance", "firetruck");

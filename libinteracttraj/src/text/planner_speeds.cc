@@ -260,8 +260,10 @@ void Planner::ego_intersection() {
   }
   if (st_.road.intersection_x_m < 0) st_.road.intersection_x_m = st_.rng.uniform(12, 40);
   // Rule: slow down when approaching an intersection (going straight, nothing else said).
-  if (e.e.trend == Trend::kUnknown && e.e.maneuver != Maneuver::kStationary && !is_turn(e.e.maneuver) &&
-      st_.road.intersection_x_m < travelled(e.v, st_.knot_times.back()) && !st_.text.map.jam && e.v[0] > 0.5) {
+  // (Not when the text gives the speed it ends at: "from 30 km/h to 45 km/h".)
+  if (e.e.trend == Trend::kUnknown && !e.e.final_speed_mps && e.e.maneuver != Maneuver::kStationary &&
+      !is_turn(e.e.maneuver) && st_.road.intersection_x_m < travelled(e.v, st_.knot_times.back()) &&
+      !st_.text.map.jam && e.v[0] > 0.5) {
     const SpeedKnots dip{1, 0.85, 0.75, 0.8, 0.9, 1};
     const double v0 = e.v[0];
     for (size_t k = 0; k < e.v.size(); ++k) e.v[k] = clip_speed(v0 * dip[k]);

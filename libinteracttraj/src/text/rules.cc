@@ -380,6 +380,28 @@ void Scanner::build_rules() {
       s.emit(maneuver_event(s, m, left ? Maneuver::kChangeLeft : Maneuver::kChangeRight));
     }
   });
+  // "lane 1 -> 2 of 2", "from lane 2 to lane 3 of 3": the lane it starts in, the change and the lanes (numbered
+  // as the text says, else from the right).
+  add("from? lane # to lane? # out? of #", [&T](Scanner& s, const Match& m) {
+    std::vector<int> nums;
+    for (size_t k = m.begin; k < m.end; ++k)
+      if (T[k].kind == TokenKind::kNumber) nums.push_back(static_cast<int>(T[k].number));
+    if (nums.size() != 3) return;
+    const int a = nums[0], b = nums[1];
+    const bool from_left = lanes_from_left(T, m.begin, m.end);
+    Event e = s.ev(Ev::kLane, m);
+    e.mode = from_left ? kLaneFromLeft : kLaneAbs;
+    e.ival = a;
+    s.emit(e);
+    if (a != b) {
+      const bool left = from_left ? b < a : b > a;
+      s.emit(maneuver_event(s, m, left ? Maneuver::kChangeLeft : Maneuver::kChangeRight));
+    }
+    Event l = s.ev(Ev::kMapLanes, m);
+    l.ival = nums[2];
+    l.mode = kLanesSame;
+    s.emit(l);
+  });
   // "takes the off-ramp (on the left)", "leaves the motorway by the exit ramp": a lane change onto the
   // ramp, to its side (the right unless the text says).
   auto off_ramp = [&T](Scanner& s, const Match& m) {
@@ -431,6 +453,7 @@ void Scanner::build_rules() {
   add("left|right lane change|changing", change);
   add("change|switch lane", change);
   add("lane change|changing", change);
+  add("lane change|changing to|towards? @det? left|right", change);  // "SUT: lane change left"
   // "changes from the middle lane into the right lane", "moves from the left lane over to the middle
   // one": the lane it starts in and a change towards the other.
   add("from @det? middle|centre|center|central|left|right|leftmost|rightmost lane into|to|onto|over|across to? @det? "
