@@ -771,3 +771,17 @@ TEST(Phrasings, SpecLinesWithArrowsAndRoles) {
       {"SUT performs a lane change right at 40 km/h", {R"({"ego": {"type": 5}})"}},
   });
 }
+
+TEST(Phrasings, SpeedsRelativeByAnAmountOrAMultiple) {
+  expect_all({
+      // "N km/h faster / slower than X" by that much; "twice / half our speed" a multiple of the ego's.
+      {"We drive at 40 km/h; a van behind us goes 20 km/h faster than us.",
+       {R"({"ego": {"initial_speed_bin": 4}})", R"({"exists": {"start_region": 3, "initial_speed_bin": 6}})"}},
+      {"The ego cruises at 15 m/s and a lorry ahead is 6 m/s slower than the ego.",
+       {R"({"exists": {"start_region": 0, "initial_speed_bin": 3}})"}},
+      {"An oncoming coach travels at about half our speed of 60 km/h.",
+       {R"({"ego": {"initial_speed_bin": 6}})", R"({"exists": {"direction": 1, "initial_speed_bin": 3}})"}},
+      {"We are doing 8 m/s; a motorbike behind us rides at double our speed.",
+       {R"({"exists": {"start_region": 3, "initial_speed_bin": 6}})"}},
+  });
+}

@@ -77,6 +77,8 @@ struct Entity {
   std::optional<double> speed_mps;                             ///< initial speed
   std::optional<double> final_speed_mps;                       ///< "slows down to 20 km/h"
   int faster_than = -1, slower_than = -1, same_speed_as = -1;  ///< entity indices
+  std::optional<double> speed_delta_mps;                       ///< "10 km/h faster than X": by how much (else 3-5 m/s)
+  double speed_factor = 1;                                     ///< "twice our speed": same_speed_as's speed times this
   bool moves = false;                                          ///< a motion verb was used (so not a parked vehicle)
   bool proceeds_after = false;                                 ///< "waits ..., then goes"
   bool returns_to_lane = false;                                ///< "... and returns to its lane" / "cuts back in"

@@ -761,6 +761,11 @@ class Attacher {
           if (!negate) a.speed_class = static_cast<SpeedClass>(e.ival);
           break;
         case Ev::kSpeed:
+          if (e.mode == kSpeedOfEgo) {  // "twice our speed of 30 km/h": the ego's
+            ents(kEgo).speed_mps = e.dval;
+            ents(kEgo).moves = ents(kEgo).moves || e.dval > 0;
+            break;
+          }
           a.speed_mps = e.dval;
           a.moves = a.moves || e.dval > 0;
           break;
@@ -769,11 +774,20 @@ class Attacher {
           break;
         case Ev::kFasterThan:
           a.faster_than = obj >= 0 ? obj : (t == kEgo ? -1 : kEgo);
+          if (e.dval > 0) a.speed_delta_mps = e.dval;
           break;
         case Ev::kSlowerThan:
           a.slower_than = obj >= 0 ? obj : (t == kEgo ? -1 : kEgo);
+          if (e.dval > 0) a.speed_delta_mps = e.dval;
           break;
         case Ev::kSameSpeedAs:
+          if (e.dval > 0 && t != kEgo) {  // "twice our speed", "half its speed"
+            a.speed_factor = e.dval;
+            if (e.mode == kSpeedOfEgo) {
+              a.same_speed_as = kEgo;
+              break;
+            }
+          }
           if (obj >= 0) {
             a.same_speed_as = obj;
           } else if (t == kEgo && !last_mention_.empty() && last_mention_.front() != kEgo) {

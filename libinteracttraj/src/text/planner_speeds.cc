@@ -125,14 +125,17 @@ void Planner::profile(int i) {
     return st_.vehicles[static_cast<size_t>(r)].v[0];
   };
   if (!v.e.speed_mps) {
-    if (v.e.same_speed_as >= 0 && rel_base(v.e.same_speed_as) >= 0) {
+    if (v.e.same_speed_as >= 0 && rel_base(v.e.same_speed_as) >= 0 && v.e.speed_factor != 1) {
+      v0 = clip_speed(rel_base(v.e.same_speed_as) * v.e.speed_factor);  // "twice our speed"
+    } else if (v.e.same_speed_as >= 0 && rel_base(v.e.same_speed_as) >= 0) {
       v.v = st_.vehicles[static_cast<size_t>(v.e.same_speed_as)].v;
       return;
     }
+    const auto& d = v.e.speed_delta_mps;  // "10 km/h faster": that much, else 3-5 m/s
     if (v.e.faster_than >= 0 && rel_base(v.e.faster_than) >= 0)
-      v0 = clip_speed(rel_base(v.e.faster_than) + st_.rng.uniform(3, 5));
+      v0 = clip_speed(rel_base(v.e.faster_than) + (d ? *d : st_.rng.uniform(3, 5)));
     if (v.e.slower_than >= 0 && rel_base(v.e.slower_than) >= 0) {
-      v0 = std::max(1.5, rel_base(v.e.slower_than) - st_.rng.uniform(3, 5));
+      v0 = std::max(1.5, rel_base(v.e.slower_than) - (d ? *d : st_.rng.uniform(3, 5)));
     }
   }
   v.v = own_profile(v, v0);

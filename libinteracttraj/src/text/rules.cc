@@ -730,16 +730,41 @@ void Scanner::build_rules() {
   add("at? @det? low|slow|reduced speed", speed_class(SpeedClass::kSlow));
   add("fast|rapidly|speeding|speedily", speed_class(SpeedClass::kFast));
   add("at? @det? high|great|full speed", speed_class(SpeedClass::kFast));
-  add("faster|quicker than?", [](Scanner& s, const Match& m) {
+  // "10 km/h faster than the ego": the difference before it.
+  auto speed_difference = [&T](size_t b) -> double {
+    if (b < 2 || T[b - 2].kind != TokenKind::kNumber) return 0;
+    const std::string& u = T[b - 1].lemma;
+    if (u != "mps" && u != "kmh" && u != "kph" && u != "mph") return 0;
+    return to_mps(T[b - 2].number, u);
+  };
+  add("faster|quicker than?", [speed_difference](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kFasterThan, m);
     e.wants_object = true;
+    e.dval = speed_difference(m.begin);
     s.emit(e);
   });
-  add("slower than?", [](Scanner& s, const Match& m) {
+  add("slower than?", [speed_difference](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kSlowerThan, m);
     e.wants_object = true;
+    e.dval = speed_difference(m.begin);
     s.emit(e);
   });
+  // "twice our speed", "nearly double its speed", "half the ego's speed": a multiple of another's speed
+  // (ours: the ego's).
+  add("nearly|almost|about|roughly|approximately|around|over|more? than? twice|double|triple|half @det? our|my|its|"
+      "their|ego|av 's? speed|pace|velocity",
+      [&T](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kSameSpeedAs, m);
+        for (size_t k = m.begin; k < m.end; ++k) {
+          const std::string& w = T[k].lemma;
+          if (w == "twice" || w == "double") e.dval = 2;
+          if (w == "triple") e.dval = 3;
+          if (w == "half") e.dval = 0.5;
+          if (w == "our" || w == "my" || w == "ego" || w == "av") e.mode = kSpeedOfEgo;
+        }
+        if (T[m.begin].lemma == "nearly" || T[m.begin].lemma == "almost") e.dval *= 0.9;
+        s.emit(e);
+      });
   // Numeric speeds.
   // "a van doing 60 km/h", "a sedan going 30 mph", "an ambulance travelling at 90 km/h": the speed
   // of the noun before the participle, also when that noun is an object ("overtakes a van doing
@@ -752,11 +777,21 @@ void Scanner::build_rules() {
     return w == "doing" || w == "going" || w == "travelling" || w == "traveling" || w == "driving" || w == "moving" ||
            w == "cruising" || w == "running";
   };
-  add("# @vunit", [&T, after_participle](Scanner& s, const Match& m) {
+  // "our speed of 30 km/h": the ego's speed, in any clause.
+  auto of_ego_speed = [&T](size_t b) {
+    return b >= 3 && T[b - 1].lemma == "of" &&
+           (T[b - 2].lemma == "speed" || T[b - 2].lemma == "pace" || T[b - 2].lemma == "velocity") &&
+           (T[b - 3].lemma == "our" || T[b - 3].lemma == "my");
+  };
+  add("# @vunit", [&T, after_participle, of_ego_speed](Scanner& s, const Match& m) {
+    // "10 km/h faster than X": the difference, read by "faster".
+    if (s.in_range(m.end) && (T[m.end].lemma == "faster" || T[m.end].lemma == "quicker" || T[m.end].lemma == "slower"))
+      return;
     const bool to = m.begin > 0 && (T[m.begin - 1].lemma == "to" || T[m.begin - 1].lemma == "until");
     Event e = s.ev(to ? Ev::kFinalSpeed : Ev::kSpeed, m);
     e.dval = to_mps(T[m.begin].number, T[m.begin + 1].lemma);
     e.participle = !to && after_participle(m.begin);
+    if (!to && of_ego_speed(m.begin)) e.mode = kSpeedOfEgo;
     s.emit(e);
   });
   // "an oncoming lorry at 60 km/h, ego at 50": a bare speed after "at" / "doing" is in the unit
@@ -815,10 +850,11 @@ void Scanner::build_rules() {
       s.emit(c);
     }
   });
-  add("# meter|kilometer|km|mile per|an|a second|hour", [&T](Scanner& s, const Match& m) {
+  add("# meter|kilometer|km|mile per|an|a second|hour", [&T, of_ego_speed](Scanner& s, const Match& m) {
     const bool to = m.begin > 0 && (T[m.begin - 1].lemma == "to" || T[m.begin - 1].lemma == "until");
     Event e = s.ev(to ? Ev::kFinalSpeed : Ev::kSpeed, m);
     const std::string u = T[m.begin + 1].lemma;
+    if (!to && of_ego_speed(m.begin)) e.mode = kSpeedOfEgo;
     e.dval = u == "meter" ? T[m.begin].number : to_mps(T[m.begin].number, u == "mile" ? "mph" : "kmh");
     s.emit(e);
   });

@@ -62,6 +62,8 @@ enum class Ev {
 
 // kRel event modes: where the vehicle starts (the default) or where it ends up.
 enum RelMode { kRelStart = 0, kRelFinal = 1 };
+// Event::mode of a kSpeed: the ego's speed named in another vehicle's clause ("twice our speed of 30 km/h").
+enum SpeedMode { kSpeedOfEgo = 7 };
 // Lane event modes.
 enum LaneMode { kLaneOffset, kLaneBesideUnknown, kLaneSame, kLaneOpposite, kLaneAbs, kLaneFromLeft, kLaneWord };
 // kMapLanes modes.
