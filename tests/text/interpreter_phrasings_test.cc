@@ -785,3 +785,17 @@ TEST(Phrasings, SpeedsRelativeByAnAmountOrAMultiple) {
        {R"({"exists": {"start_region": 3, "initial_speed_bin": 6}})"}},
   });
 }
+
+TEST(Phrasings, NumberedLanesOfOtherVehicles) {
+  expect_all({
+      // Another vehicle's lane number is read against the ego's numbered lane; "moves into lane N" is a lane
+      // change towards that lane.
+      {"We are in lane 2 of 3; a bus in lane 3 moves into lane 2 ahead of us.",
+       {R"({"exists": {"type": 5, "start_region": [0, 5]}})"}},
+      {"Counting from the left, we are in lane 1 of 3; a van in lane 2 changes into lane 1 behind us.",
+       {R"({"exists": {"type": 4, "start_region": [2, 3]}})"}},
+      {"Our car is in lane 1 of 2 and a pickup 15 m behind it in lane 2 switches to lane 1.",
+       {R"({"exists": {"type": 5, "start_region": [3, 4]}})"}},
+      {"We are in lane 1 of 3 and a truck is in lane 3.", {R"({"exists": {"start_region": [4, 5, 0]}})"}},
+  });
+}

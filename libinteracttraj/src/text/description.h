@@ -79,10 +79,15 @@ struct Entity {
   int faster_than = -1, slower_than = -1, same_speed_as = -1;  ///< entity indices
   std::optional<double> speed_delta_mps;                       ///< "10 km/h faster than X": by how much (else 3-5 m/s)
   double speed_factor = 1;                                     ///< "twice our speed": same_speed_as's speed times this
-  bool moves = false;                                          ///< a motion verb was used (so not a parked vehicle)
-  bool proceeds_after = false;                                 ///< "waits ..., then goes"
-  bool returns_to_lane = false;                                ///< "... and returns to its lane" / "cuts back in"
-  bool at_intersection = false;                                ///< its action happens at the intersection
+  /// "a car in lane 3", "moves into lane 2": the lane by its number (from the right, or from the left), read
+  /// against the ego's numbered lane once the text is read; the target is where a lane change ends.
+  std::optional<int> lane_number, target_lane_number;
+  bool lane_number_from_left = false, target_lane_from_left = false;
+  std::string lane_number_phrase;
+  bool moves = false;               ///< a motion verb was used (so not a parked vehicle)
+  bool proceeds_after = false;      ///< "waits ..., then goes"
+  bool returns_to_lane = false;     ///< "... and returns to its lane" / "cuts back in"
+  bool at_intersection = false;     ///< its action happens at the intersection
   int side_hint = 0;                ///< "one on each side": +1 left / -1 right for this member of a group
   bool in_group_with_ego = false;   ///< "four cars, including ours"
   int ramp_side = 0;                ///< on a ramp on that side ("on the on-ramp on the right": -1)

@@ -860,6 +860,11 @@ class Attacher {
           if (e.word == "stay" && (a.maneuver == Maneuver::kChangeLeft || a.maneuver == Maneuver::kChangeRight ||
                                    a.maneuver == Maneuver::kChangeAny))
             break;
+          if (e.word == "target") {  // "moves into lane 2": where its lane change ends
+            a.target_lane_number = e.ival;
+            a.target_lane_from_left = e.mode == kLaneFromLeft;
+            break;
+          }
           if (t == kEgo) {
             switch (e.mode) {
               case kLaneOffset:
@@ -903,9 +908,11 @@ class Attacher {
                 break;
               case kLaneAbs:
               case kLaneFromLeft:
-                d_.notes.push_back(
-                    format("'%s' for %s: lanes of other vehicles are read relative to the ego's lane; ignored",
-                           e.phrase.c_str(), a.label.c_str()));
+                // Read against the ego's numbered lane after the text (parse_description); noted there
+                // when the ego's lane has no number.
+                a.lane_number = e.ival;
+                a.lane_number_from_left = e.mode == kLaneFromLeft;
+                a.lane_number_phrase = e.phrase;
                 break;
               default:
                 break;
@@ -1460,6 +1467,59 @@ Description parse_description(const std::string& text) {
     } else {
       m.same_lanes = n;
       d.notes.push_back(format("'%d-lane road' read as %d lanes in the ego's direction (an odd count)", n, n));
+    }
+  }
+  // Numbered lanes of other vehicles ("a car in lane 3", "moves into lane 2"): relative to the ego's lane when
+  // the ego's lane has a number (or is the rightmost / leftmost of a known count); a target lane gives the
+  // side of the lane change.
+  {
+    const MapRequest& m = d.map;
+    auto from_right = [&](int n, bool from_left) -> std::optional<int> {
+      if (!from_left) return n;
+      if (m.same_lanes) return *m.same_lanes + 1 - n;
+      return std::nullopt;
+    };
+    std::optional<int> ego;
+    if (m.ego_lane) {
+      ego = *m.ego_lane;
+    } else if (m.ego_lane_from_left && m.same_lanes) {
+      ego = *m.same_lanes + 1 - *m.ego_lane_from_left;
+    } else if (m.ego_lane_word == "rightmost") {
+      ego = 1;
+    } else if (m.ego_lane_word == "leftmost" && m.same_lanes) {
+      ego = *m.same_lanes;
+    }
+    for (size_t i = 0; i < d.entities.size(); ++i) {
+      Entity& e = d.entities[i];
+      std::optional<int> start;  // from the right
+      if (i == static_cast<size_t>(kEgo)) {
+        start = ego;
+      } else if (e.lane_number) {
+        start = from_right(*e.lane_number, e.lane_number_from_left);
+        if (start && ego && !e.lane_offset) {
+          e.lane_offset = *start - *ego;
+        } else if (!e.lane_offset) {
+          d.notes.push_back(format("'%s' for %s: lanes of other vehicles are read relative to the ego's lane; ignored",
+                                   e.lane_number_phrase.c_str(), e.label.c_str()));
+        }
+      } else if (ego && e.lane_offset && !is_outermost_lane(*e.lane_offset)) {
+        start = *ego + *e.lane_offset;
+      } else if (e.lane_offset && *e.lane_offset == kOutermostRightLane) {
+        start = 1;
+      } else if (e.lane_offset && *e.lane_offset == kOutermostLeftLane && m.same_lanes) {
+        start = *m.same_lanes;
+      } else if (ego && !e.lane_offset && (e.rel == Rel::kAhead || e.rel == Rel::kBehind) && e.ref == kEgo) {
+        start = ego;  // ahead or behind the ego: in its lane
+      }
+      if (!e.target_lane_number) continue;
+      const std::optional<int> target = from_right(*e.target_lane_number, e.target_lane_from_left);
+      if (!start || !target || *start == *target) continue;
+      if (e.maneuver != Maneuver::kUnknown && e.maneuver != Maneuver::kChangeAny && e.maneuver != Maneuver::kStraight)
+        continue;
+      e.maneuver = *target > *start ? Maneuver::kChangeLeft : Maneuver::kChangeRight;
+      if (i != static_cast<size_t>(kEgo) && !e.lane_offset && ego) e.lane_offset = *start - *ego;
+      d.notes.push_back(format("%s moves from lane %d to lane %d (from the right): a lane change to the %s",
+                               e.label.c_str(), *start, *target, *target > *start ? "left" : "right"));
     }
   }
   if (d.entities[kEgo].label.empty()) d.entities[kEgo].label = "the ego";

@@ -115,8 +115,8 @@ int lane_numbering_side(std::vector<Token>& T) {
              (T[q].lemma == "from" || T[q].lemma == "the" || T[q].lemma == "lane" || T[q].lemma == "outward" ||
               T[q].lemma == "up"))
         ++q;
-      if (q < T.size() && q > k + 1 && T[q - 1].lemma != "lane" && side_word(T[q].lemma) != 0 && T[q].lemma != "left" &&
-          T[q].lemma != "right") {  // "from the left": lanes_from_left's own
+      // ("from the left" in another sentence or clause: "Counting from the left, ...; a van in lane 2 ...")
+      if (q < T.size() && q > k + 1 && T[q - 1].lemma != "lane" && side_word(T[q].lemma) != 0) {
         for (size_t z = k; z <= q; ++z) T[z].used = true;
         if (q + 1 < T.size() && T[q + 1].lemma == "reservation") T[q + 1].used = true;
         if (side == 0) side = side_word(T[q].lemma);
@@ -1840,6 +1840,16 @@ void Scanner::build_rules() {
         }
         s.emit(maneuver_event(s, m, left ? Maneuver::kChangeLeft : Maneuver::kChangeRight));
       });
+  // "moves into lane 2", "changes to lane 3 (counted from the left)": a lane change that ends in that lane
+  // (its side from the lane it starts in, read after the text).
+  add("@shift lane? out|over|across|back? into|to|onto lane #", [&T](Scanner& s, const Match& m) {
+    s.emit(maneuver_event(s, m, Maneuver::kChangeAny));
+    Event e = s.ev(Ev::kLane, m);
+    e.word = "target";
+    e.ival = static_cast<int>(T[m.end - 1].number);
+    e.mode = lanes_from_left(T, m.begin, m.end) ? kLaneFromLeft : kLaneAbs;
+    s.emit(e);
+  });
   // "moves left into our lane", "pulls out right into the ego's lane": a merge next to the ego from the
   // other side.
   const auto into_ego_lane = [&T](Scanner& s, const Match& m) {
