@@ -799,3 +799,14 @@ TEST(Phrasings, NumberedLanesOfOtherVehicles) {
       {"We are in lane 1 of 3 and a truck is in lane 3.", {R"({"exists": {"start_region": [4, 5, 0]}})"}},
   });
 }
+
+TEST(Phrasings, ExitsOntoAnOffRamp) {
+  expect_all({
+      // Leaving the road by an exit is a lane change onto the ramp; from a stated outermost lane the ramp is
+      // the lane beside it.
+      {"Our car exits the interstate at 25 m/s.", {R"({"ego": {"type": 5, "initial_speed_bin": 8}})"}},
+      {"We take the next exit, braking gently.", {R"({"ego": {"type": 5, "speed_trend": "decreasing"}})"}},
+      {"The AV pulls from the rightmost lane into the exit lane on the right.", {R"({"ego": {"type": 5}})"}},
+      {"Driving in the left lane, the ego heads onto an off-ramp on the left.", {R"({"ego": {"type": 4}})"}},
+  });
+}

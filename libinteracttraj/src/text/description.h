@@ -124,7 +124,8 @@ struct MapRequest {
   int ramp_side = 0;                  ///< "joining from a slip road on the left": +1 / -1
   bool ego_red_light = false;         ///< "our light is red"
   bool ego_lane_side_stated = false;  ///< "we're in the left lane": at least two lanes
-  bool ego_at_line = false;           ///< "first in line", "at the stop line": the ego waits right at the junction
+  int ego_exit_ramp_side = 0;  ///< the ego leaves onto an off-ramp on the left (+1) / right (-1): the ramp is a lane
+  bool ego_at_line = false;    ///< "first in line", "at the stop line": the ego waits right at the junction
 };
 
 struct Description {

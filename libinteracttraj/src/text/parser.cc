@@ -701,6 +701,13 @@ class Attacher {
       switch (e.kind) {
         case Ev::kManeuver: {
           auto m = static_cast<Maneuver>(e.ival);
+          // "moves left onto the slip road to leave the motorway": an exit with no side keeps the lane change
+          // the vehicle has.
+          if (e.word == "ramp?" && (a.maneuver == Maneuver::kChangeLeft || a.maneuver == Maneuver::kChangeRight)) {
+            m = a.maneuver;
+          }
+          if ((e.word == "ramp" || e.word == "ramp?") && t == kEgo && !negate)
+            d_.map.ego_exit_ramp_side = m == Maneuver::kChangeLeft ? 1 : -1;
           if (negate) {
             if (m == Maneuver::kStationary) {
               a.moves = true;

@@ -405,7 +405,7 @@ void Scanner::build_rules() {
   // "takes the off-ramp (on the left)", "leaves the motorway by the exit ramp": a lane change onto the
   // ramp, to its side (the right unless the text says).
   auto off_ramp = [&T](Scanner& s, const Match& m) {
-    int side = -1;
+    int side = 0;
     for (size_t k = m.end; k + 2 < T.size() && k < m.end + 2; ++k) {
       if ((T[k].lemma == "on" || T[k].lemma == "to") && T[k + 1].lemma == "the" &&
           (T[k + 2].lemma == "left" || T[k + 2].lemma == "right") && !T[k].used) {
@@ -415,9 +415,13 @@ void Scanner::build_rules() {
         break;
       }
     }
-    for (size_t k = m.begin; k < m.end; ++k)
+    for (size_t k = m.begin; k < m.end; ++k) {
       if (T[k].lemma == "left") side = 1;
-    s.emit(maneuver_event(s, m, side > 0 ? Maneuver::kChangeLeft : Maneuver::kChangeRight));
+      if (T[k].lemma == "right") side = -1;
+    }
+    Event e = maneuver_event(s, m, side > 0 ? Maneuver::kChangeLeft : Maneuver::kChangeRight);
+    e.word = side != 0 ? "ramp" : "ramp?";  // onto a ramp (parser: the ego's ramp side; "?": the side a default)
+    s.emit(e);
   };
   for (const char* ramp : {"off|exit ramp|road|lane", "offramp"}) {
     add(std::string("take|use|enter|follow|exit|leave|head|go|move|pull|steer|drive|turn|peel by|via|onto|into|at|"
@@ -425,7 +429,17 @@ void Scanner::build_rules() {
             ramp,
         off_ramp);
     add(std::string("by|via @det? left|right? ") + ramp, off_ramp);
+    // "moves from the right lane onto the off-ramp": the ramp after the lane it leaves.
+    add(std::string("onto|into|toward|towards @det? left|right? ") + ramp, off_ramp);
   }
+  // "exits the freeway (to the right)", "leaves the motorway", "takes the (next) exit": onto an off-ramp.
+  add("exit|exits|exiting|exited|leave|leaves|leaving|left @det? highway|freeway|motorway|interstate|expressway|"
+      "carriageway|turnpike|parkway",
+      [off_ramp](Scanner& s, const Match& m) {
+        off_ramp(s, m);
+        s.emit(s.ev(Ev::kMapHighway, m));
+      });
+  add("take|takes|taking|took|taken @det? next|first|second? exit", off_ramp);
   add("stay|keep|remain|hold|sit in @det? left|right lane", [&T](Scanner& s, const Match& m) {
     s.emit(maneuver_event(s, m, Maneuver::kStraight));
     Event e = s.ev(Ev::kLane, m);
