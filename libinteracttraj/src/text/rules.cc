@@ -728,7 +728,8 @@ void Scanner::build_rules() {
   add("at @det? same speed|velocity|pace", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kSameSpeedAs, m)); });
   // "doing the same speed", "at about the same speed (as us)", "going roughly the same speed": the same
   // speed with an approximation or a motion verb before it (with "as": its object).
-  add("at|doing|going|travelling|traveling|driving|moving|cruising about|roughly|approximately|nearly|almost|"
+  add("at|doing|going|travelling|traveling|driving|moving|cruising|go|do|drive|travel|move|cruise "
+      "about|roughly|approximately|nearly|almost|"
       "around|much|pretty|more|basically? @det? same speed|velocity|pace as?",
       [&T](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kSameSpeedAs, m);
