@@ -812,3 +812,32 @@ TEST(Phrasings, ExitsOntoAnOffRamp) {
       {"The ego leaves the turnpike at 20 m/s.", {R"({"ego": {"type": 5, "initial_speed_bin": 8}})"}},
   });
 }
+
+TEST(Phrasings, APassiveByAfterAnApposition) {
+  expect_all({
+      // The "by" of a passive verb after an apposition between commas; the side in the apposition is the verb's.
+      {"Our car is overtaken, on the right, by a motorbike.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": [2, 3], "final_region": [0, 1]}})"}},
+      {"The host gets passed, rather quickly, by a sports car.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": [3, 4], "final_region": [0, 5]}})"}},
+      {"My car is undertaken, overtaken on the inside, by an estate car.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": [2, 3], "final_region": [0, 1]}})"}},
+  });
+}
+
+TEST(Phrasings, StuckBehindAVehicleThenOvertakingIt) {
+  expect_all({
+      // "stuck / held up behind X at N": following X, which drives at N; a later bare "overtakes" is of X.
+      {"We are held up behind a tractor at 15 km/h; then we pull out and overtake, speeding up to 40 km/h.",
+       {R"({"num_vehicles": 2})", R"({"ego": {"type": 4}})",
+        R"({"exists": {"start_region": 0, "initial_speed_bin": 1, "final_region": [2, 3]}})"}},
+      {"The AV is trapped behind a bin lorry doing 10 mph until it overtakes on the left, accelerating to 25 mph.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0, "initial_speed_bin": 1}})"}},
+      {"Our car, stuck behind a van at 6 m/s, moves into the left lane and overtakes, accelerating to 12 m/s.",
+       {R"({"num_vehicles": 2})",
+        R"({"exists": {"start_region": 0, "initial_speed_bin": 2, "final_region": [2, 3]}})"}},
+      // "Car-following" names the scenario, not a vehicle.
+      {"Car-following on a highway: the ego at 20 m/s keeps pace with the lead truck.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0}})"}},
+  });
+}

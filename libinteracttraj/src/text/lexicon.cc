@@ -323,6 +323,9 @@ std::string normalise(const std::string& in) {
   replace_all("m/s", " mps ");
   replace_all("m / s", " mps ");
   replace_all("mi/h", " mph ");
+  // "Car-following on a freeway:": the kind of scenario, not a car (the sentence says who follows whom).
+  replace_all("car-following", "carfollowing");
+  replace_all("car following scenario", "carfollowing scenario");
   // Arrows of a spec line: "50 km/h -> 60 km/h", "lane 1 => 2".
   replace_all("->", " to ");
   replace_all("=>", " to ");

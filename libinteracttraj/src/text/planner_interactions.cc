@@ -26,7 +26,15 @@ void Planner::interactions() {
         // The ego overtakes / follows / yields to someone unnamed: the most recent other
         // vehicle that has no interaction yet, else a new one.
         int pick = -1;
-        for (int i = n - 1; i >= 1; --i) {
+        // "stuck behind a learner ...; it overtakes": the vehicle it follows is the one it overtakes.
+        if (im.kind == Interaction::kOvertake) {
+          for (const auto& x : st_.interactions)
+            if (x.kind == Interaction::kFollow && x.actor == im.actor && x.other > 0) pick = x.other;
+          for (const auto& x : st_.text.interactions)
+            if (pick < 0 && x.kind == Interaction::kFollow && x.actor == im.actor && x.other > 0 && x.other < n)
+              pick = x.other;
+        }
+        for (int i = n - 1; i >= 1 && pick < 0; --i) {
           bool busy = false;
           for (const auto& x : st_.interactions) busy = busy || x.actor == i || x.other == i;
           if (!busy) {

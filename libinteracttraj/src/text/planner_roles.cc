@@ -98,11 +98,17 @@ void Planner::roles() {
         // "I tail a truck at 50 km/h": the leader, with no speed of its own, drives at the follower's
         // steady speed (not at one that changes: "slows from 50 to 20 km/h" says nothing of the
         // leader's speed).
-        if (b != kEgo && A.speed_mps && (A.trend == Trend::kUnknown || A.trend == Trend::kConstant) && !B.speed_mps &&
+        // ("stuck behind a learner at 20 mph; it overtakes, accelerating to 35 mph": a follower that then
+        // overtakes shares the leader's speed until it pulls out.)
+        bool overtakes_after = false;
+        for (const auto& o : st_.interactions)
+          overtakes_after = overtakes_after || (o.kind == Interaction::kOvertake && o.actor == a && o.other == b);
+        if (b != kEgo && A.speed_mps &&
+            (A.trend == Trend::kUnknown || A.trend == Trend::kConstant || overtakes_after) && !B.speed_mps &&
             B.speed_class == SpeedClass::kUnknown && (B.trend == Trend::kUnknown || B.trend == Trend::kConstant) &&
             B.same_speed_as < 0 && B.maneuver != Maneuver::kStationary) {
           B.speed_mps = A.speed_mps;
-          if (A.trend == Trend::kConstant) B.trend = Trend::kConstant;
+          if (A.trend == Trend::kConstant || overtakes_after) B.trend = Trend::kConstant;
         }
         // "... it follows us into the new lane": the follower changes lanes as the leader does.
         if (A.copies_lane_change && is_change(B.maneuver) &&

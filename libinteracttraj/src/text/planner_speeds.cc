@@ -463,6 +463,8 @@ bool Planner::apply_actor_template(int i, const InteractionMention& im) {
     }
     case Interaction::kFollow: {
       if (v.dir != B.dir) return false;
+      for (const auto& o : st_.interactions)  // follows, then overtakes: the overtake's template
+        if (o.kind == Interaction::kOvertake && o.actor == i && o.other == b) return false;
       const double gap = e.distance_m ? *e.distance_m : (e.close ? st_.rng.uniform(6, 9.5) : st_.rng.uniform(10, 18));
       if (v.dir == Direction::kParallelSame) {
         v.x = B.x - gap;
@@ -579,6 +581,13 @@ bool Planner::apply_other_template(int i, const InteractionMention& im) {
         v.speeds_done = true;
       } else {
         profile(i);
+        // Both speeds given ("stuck behind a learner at 20 mph ... accelerating to 35 mph"): start close
+        // enough that the ego's gain on it still puts it 6-10 m ahead.
+        const double gain = travelled(A.v, st_.last_sample_s) - travelled(v.v, st_.last_sample_s);
+        if (row == 0 && !e.distance_m && A.e.speed_mps && gain - end < start && gain - end >= 5) {
+          start = gain - end;
+          v.x = start;
+        }
         if (row > 0 && !A.e.speed_mps) {
           // A parked or slowing one further along the row: the ego still gets past it.
           const double got = travelled(A.v, st_.last_sample_s);
@@ -592,6 +601,9 @@ bool Planner::apply_other_template(int i, const InteractionMention& im) {
     }
     case Interaction::kFollow: {
       if (a != kEgo || v.dir != Direction::kParallelSame) return false;
+      // "stuck behind it ...; then overtakes it": the overtake places and times both.
+      for (const auto& o : st_.interactions)
+        if (o.kind == Interaction::kOvertake && o.actor == a && o.other == i) return false;
       // The ego follows v: v ahead in the ego's lane at the ego's speed.
       const double gap =
           e.distance_m ? *e.distance_m : (A.e.close || e.close ? st_.rng.uniform(6, 9.5) : st_.rng.uniform(10, 18));

@@ -195,15 +195,32 @@ void Scanner::build_rules() {
       s.emit(e);
     };
   };
-  auto interaction = [&T](Interaction k, bool wants_object) {
-    return [&T, k, wants_object](Scanner& s, const Match& m) {
+  // "gets undertaken, passed on the right, by X", "is overtaken, on the left, by X": a passive verb's "by" after
+  // an apposition between commas (no vehicle in it); its side is the verb's. Returns where "by" is (else q).
+  auto apposition_by = [&T](Scanner& s, size_t q, int& side) -> size_t {
+    if (!s.in_range(q) || T[q].text != ",") return q;
+    for (size_t r = q + 1; r < q + 8 && s.in_range(r + 1); ++r) {
+      if (T[r].kind == TokenKind::kPunct && T[r].text != ",") return q;
+      if (T[r].kind == TokenKind::kWord && is_vehicle_noun(T[r].lemma)) return q;
+      if (T[r].text != "," || T[r + 1].lemma != "by" || T[r + 1].used) continue;
+      for (size_t z = q + 1; z < r; ++z) {
+        if (T[z].lemma == "left") side = 1;
+        if (T[z].lemma == "right") side = -1;
+      }
+      for (size_t z = q; z <= r; ++z) T[z].used = true;
+      return r + 1;
+    }
+    return q;
+  };
+  auto interaction = [&T, apposition_by](Interaction k, bool wants_object) {
+    return [&T, k, wants_object, apposition_by](Scanner& s, const Match& m) {
       Event e = s.ev(Ev::kInteraction, m);
       e.ival = static_cast<int>(k);
       e.wants_object = wants_object;
       // Passive: "is overtaken by X", "followed by X"; also with the side between ("gets
       // overtaken on the left by X", "passed on the right by X").
-      size_t q = m.end;
       int side = 0;
+      size_t q = apposition_by(s, m.end, side);
       if (s.in_range(q + 2) && T[q].lemma == "on" && !T[q].used) {
         size_t r = q + 1;
         if (T[r].lemma == "the" || T[r].lemma == "our" || T[r].lemma == "my" || T[r].lemma == "its") ++r;
@@ -1211,14 +1228,16 @@ void Scanner::build_rules() {
         interaction(Interaction::kOvertake, true)(s, m);
       });
   // "undertakes us": an overtake on the right (the inside).
-  add("undertake|undertaking|undertakes|undertook|undertaken", [&T](Scanner& s, const Match& m) {
+  add("undertake|undertaking|undertakes|undertook|undertaken", [&T, apposition_by](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kInteraction, m);
     e.ival = static_cast<int>(Interaction::kOvertake);
     e.wants_object = true;
     e.mode = 11;
-    if (s.in_range(m.end) && T[m.end].lemma == "by" && !T[m.end].used) {
-      T[m.end].used = true;
-      s.extra_end = m.end + 1;
+    int side = 0;
+    const size_t q = apposition_by(s, m.end, side);  // "gets undertaken, passed on the right, by X"
+    if (s.in_range(q) && T[q].lemma == "by" && !T[q].used) {
+      T[q].used = true;
+      s.extra_end = q + 1;
       e.passive = true;
     }
     s.emit(e);
@@ -1254,6 +1273,8 @@ void Scanner::build_rules() {
       });
   add("go|drive|steer|move|get|swing|pull around|round", interaction(Interaction::kOvertake, true));
   add("stick|stay|remain|keep behind", interaction(Interaction::kFollow, true));
+  // "stuck behind a learner", "held up behind a tractor", "trapped behind a bus": following it, at its speed.
+  add("stuck|trapped|caught|boxed|held up? behind", interaction(Interaction::kFollow, true));
   add("follow|tailgate|trail|tail", interaction(Interaction::kFollow, true));
   add("queue|line up? behind?", [&T, interaction](Scanner& s, const Match& m) {
     // "there's a long queue at the light": the noun, a place (the vehicles in it are named apart).
@@ -1962,6 +1983,11 @@ void Scanner::build_rules() {
         b.mode = kLanesOpposite;
         s.emit(b);
       });
+  // "Car-following on a freeway:" names the kind of scenario; who follows whom is in the sentence.
+  add("carfollowing", [](Scanner& s, const Match& m) {
+    (void)s;
+    (void)m;
+  });
   // "(right-hand traffic)": the side traffic drives on; right-hand is what the codes assume.
   add("right traffic|drive|driving", [](Scanner& s, const Match& m) {
     (void)s;
