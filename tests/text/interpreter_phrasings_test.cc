@@ -841,3 +841,17 @@ TEST(Phrasings, StuckBehindAVehicleThenOvertakingIt) {
        {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0}})"}},
   });
 }
+
+TEST(Phrasings, PullingOutToPass) {
+  expect_all({
+      // "pulls out to go around X", "swings out and passes X": the overtaker changes lanes.
+      {"A lorry is parked 25 m ahead in the right lane. A van behind it swings out and passes it. We drive in the "
+       "left lane.",
+       {R"({"exists": {"type": 4, "start_region": [0, 1, 2]}})"}},
+      {"A taxi is stopped ahead of a minibus in the right lane; the minibus pulls out to get around it. We are in "
+       "the left lane.",
+       {R"({"exists": {"type": 4}})"}},
+      {"A delivery truck waits 20 m ahead of us; a motorbike between us and the truck eases out to overtake it.",
+       {R"({"exists": {"type": 4}})"}},
+  });
+}

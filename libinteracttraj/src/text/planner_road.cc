@@ -75,17 +75,18 @@ void Planner::road() {
   }
   // "moves from the right lane onto the off-ramp": the ramp is coded as the lane beside the ego's stated
   // outermost lane (the map code has no ramps), when the text does not count the lanes.
-  const bool ramp_lane = !m.same_lanes && !m.ego_lane && !m.ego_lane_from_left &&
-                         ((m.ego_exit_ramp_side < 0 && m.ego_lane_word == "rightmost") ||
-                          (m.ego_exit_ramp_side > 0 && m.ego_lane_word == "leftmost"));
+  const int ramp_side = m.ego_exit_ramp_side;
+  const bool ramp_lane =
+      !m.same_lanes && !m.ego_lane && !m.ego_lane_from_left &&
+      ((ramp_side < 0 && m.ego_lane_word == "rightmost") || (ramp_side > 0 && m.ego_lane_word == "leftmost"));
   if (ramp_lane) {
     st_.road.same_lanes = std::min(std::max(st_.road.same_lanes, 2), st_.options.max_lane_count);
-    note(format("the off-ramp on the %s is coded as the lane beside the ego's %s lane",
-                m.ego_exit_ramp_side > 0 ? "left" : "right", m.ego_lane_word.c_str()));
+    note(format("the ramp on the %s is coded as the lane beside the ego's %s lane", ramp_side > 0 ? "left" : "right",
+                m.ego_lane_word.c_str()));
   }
   // The ego's lane.
   if (ramp_lane) {
-    st_.road.ego_lane = m.ego_exit_ramp_side < 0 ? 2 : st_.road.same_lanes - 1;
+    st_.road.ego_lane = ramp_side < 0 ? 2 : st_.road.same_lanes - 1;
   } else if (m.ego_lane) {
     st_.road.ego_lane = *m.ego_lane;
   } else if (m.ego_lane_from_left) {

@@ -1273,6 +1273,17 @@ void Scanner::build_rules() {
       });
   add("go|drive|steer|move|get|swing|pull around|round", interaction(Interaction::kOvertake, true));
   add("stick|stay|remain|keep behind", interaction(Interaction::kFollow, true));
+  // "pulls out to go around it", "swings out and overtakes": the lane change of an overtake (its side the
+  // overtake's); the overtake is read by its own rule.
+  auto out_to_pass = [&T](Scanner& s, const Match& m) {
+    size_t k = m.begin;
+    while (k < m.end && T[k].lemma != "to" && T[k].lemma != "and") ++k;
+    for (size_t z = k; z < m.end; ++z) T[z].used = false;
+    s.extra_end = k;
+    s.emit(maneuver_event(s, m, Maneuver::kChangeAny));
+  };
+  add("pull|swing|move|nose|edge|ease|steer out to|and overtake|pass|overtaking|passing", out_to_pass);
+  add("pull|swing|move|nose|edge|ease|steer out to|and go|get|drive|move|steer|swing around|round|past", out_to_pass);
   // "stuck behind a learner", "held up behind a tractor", "trapped behind a bus": following it, at its speed.
   add("stuck|trapped|caught|boxed|held up? behind", interaction(Interaction::kFollow, true));
   add("follow|tailgate|trail|tail", interaction(Interaction::kFollow, true));
