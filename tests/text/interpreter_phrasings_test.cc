@@ -855,3 +855,15 @@ TEST(Phrasings, PullingOutToPass) {
        {R"({"exists": {"type": 4}})"}},
   });
 }
+
+TEST(Phrasings, ComingAlongsideFromTheEgosLane) {
+  expect_all({
+      // Ending beside the ego ("comes alongside on the left", "draws level on our right") from its lane is a
+      // lane change to that side.
+      {"A taxi behind us moves out and draws level on our right.", {R"({"exists": {"start_region": 3, "type": 5}})"}},
+      {"The van following us pulls out and comes alongside on our left.",
+       {R"({"exists": {"start_region": 3, "type": 4}})"}},
+      {"We are followed by a motorbike, which then gets alongside on the left.",
+       {R"({"exists": {"start_region": 3, "type": 4}})"}},
+  });
+}

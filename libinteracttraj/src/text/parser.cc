@@ -1410,6 +1410,14 @@ bool needs_two_same_lanes(const Description& d) {
 }
 }  // namespace
 
+namespace {
+bool rel_back_of(Rel r) { return r == Rel::kBehind || r == Rel::kBackLeft || r == Rel::kBackRight; }
+bool rel_side_of(Rel r) {
+  return r == Rel::kLeft || r == Rel::kRight || r == Rel::kFrontLeft || r == Rel::kFrontRight || r == Rel::kBackLeft ||
+         r == Rel::kBackRight || r == Rel::kBeside;
+}
+}  // namespace
+
 Description parse_description(const std::string& text) {
   Scanner scanner(tokenize(text));
   Description d;
@@ -1517,6 +1525,25 @@ Description parse_description(const std::string& text) {
         start = *m.same_lanes;
       } else if (ego && !e.lane_offset && (e.rel == Rel::kAhead || e.rel == Rel::kBehind) && e.ref == kEgo) {
         start = ego;  // ahead or behind the ego: in its lane
+      }
+      // "a police car behind us pulls out and comes alongside on the left": it starts in the ego's lane and
+      // ends beside it, so it changes lanes to that side.
+      if (i != static_cast<size_t>(kEgo) && (e.end_rel == Rel::kLeft || e.end_rel == Rel::kRight) &&
+          e.end_ref == kEgo && (e.maneuver == Maneuver::kUnknown || e.maneuver == Maneuver::kChangeAny) &&
+          (!e.lane_offset || *e.lane_offset == 0) && !rel_side_of(e.rel)) {
+        e.maneuver = e.end_rel == Rel::kLeft ? Maneuver::kChangeLeft : Maneuver::kChangeRight;
+        e.lane_offset = 0;
+        // From behind it catches up to come level.
+        bool follows = false;
+        for (const InteractionMention& im : d.interactions)
+          follows = follows || (im.kind == Interaction::kFollow && im.actor == static_cast<int>(i) && im.other == kEgo);
+        if ((rel_back_of(e.rel) || follows) && e.trend == Trend::kUnknown && !e.speed_mps &&
+            e.speed_class == SpeedClass::kUnknown) {
+          e.trend = Trend::kSpeedUp;
+        }
+        d.notes.push_back(format("%s ends beside the ego on the %s: a lane change to the %s", e.label.c_str(),
+                                 e.end_rel == Rel::kLeft ? "left" : "right",
+                                 e.end_rel == Rel::kLeft ? "left" : "right"));
       }
       if (!e.target_lane_number) continue;
       const std::optional<int> target = from_right(*e.target_lane_number, e.target_lane_from_left);

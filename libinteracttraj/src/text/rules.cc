@@ -923,6 +923,16 @@ void Scanner::build_rules() {
       s.emit(e);
     };
   };
+  // "comes alongside on the left", "draws level on our right": where it ends, beside (the parser makes a
+  // vehicle that starts in the ego's lane change lanes to that side).
+  add("come|comes|came|coming|draw|draws|drew|drawing|pull|move|get|gets|got up? alongside|level|beside on|to @det? "
+      "left|right",
+      [&T](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kRel, m);
+        e.ival = static_cast<int>(side_of(T, m) > 0 ? Rel::kLeft : Rel::kRight);
+        e.mode = kRelFinal;
+        s.emit(e);
+      });
   add("end|ends|ended|ending|finish|finishes|finished|finishing up? in front of", final_rel(Rel::kAhead));
   add("end|ends|ended|ending|finish|finishes|finished|finishing up? ahead of", final_rel(Rel::kAhead));
   add("end|ends|ended|ending|finish|finishes|finished|finishing up? behind", final_rel(Rel::kBehind));
