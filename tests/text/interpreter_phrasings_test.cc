@@ -867,3 +867,14 @@ TEST(Phrasings, ComingAlongsideFromTheEgosLane) {
        {R"({"exists": {"start_region": 3, "type": 4}})"}},
   });
 }
+
+TEST(Phrasings, VerbsOfGoingFast) {
+  expect_all({
+      // "hurtles along", "races down the road", "belting along": fast (15.5-19.5 m/s), nothing passed.
+      {"A truck hurtles along behind us.", {R"({"num_vehicles": 2})", R"({"exists": {"initial_speed_bin": [6, 7]}})"}},
+      {"A van is racing down the road ahead of us.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0, "initial_speed_bin": [6, 7]}})"}},
+      {"An estate car comes belting along in the lane to our left.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"initial_speed_bin": [6, 7]}})"}},
+  });
+}

@@ -1281,6 +1281,12 @@ void Scanner::build_rules() {
         (void)T;
         s.emit(e);
       });
+  // "hurtling along", "zooms down the road", "races along": fast, with no vehicle passed.
+  add("hurtle|hurtles|hurtling|hurtled|barrel|barrels|barrelling|barreling|zoom|zooms|zooming|streak|streaks|"
+      "streaking|rocket|rockets|rocketing|bomb|bombs|bombing along|down|on?",
+      speed_class(SpeedClass::kFast));
+  add("race|races|racing|raced|tear|tears|tearing|tore|fly|flies|flying|belt|belts|belting|speed|speeds along|down",
+      speed_class(SpeedClass::kFast));
   add("go|drive|steer|move|get|swing|pull around|round", interaction(Interaction::kOvertake, true));
   add("stick|stay|remain|keep behind", interaction(Interaction::kFollow, true));
   // "pulls out to go around it", "swings out and overtakes": the lane change of an overtake (its side the
