@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <iterator>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 
 namespace itraj::text::detail {
 
@@ -282,8 +284,60 @@ int ordinal_word(const std::string& w) {
 
 bool is_word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '\''; }
 
+// "Vehicle A", "car B" (as accident reports name them): the upper-case letter A-H right after a
+// vehicle noun becomes a number, as in "vehicle 1", "car 2". Vehicle 1 is the ego, so A is 1 unless
+// the text names the ego otherwise ("the ego", "we", "our car", ...); then A is 2, B 3, ...
+std::string number_letter_labels(const std::string& in) {
+  static const char* const kNouns[] = {"vehicle", "car", "truck", "van", "bus", "lorry", "motorcycle", "taxi"};
+  auto lower = [](const std::string& w) {
+    std::string r;
+    for (char c : w) r += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return r;
+  };
+  // The words of the text, lower case, with where each ends.
+  std::vector<std::pair<std::string, size_t>> words;
+  for (size_t i = 0; i < in.size();) {
+    if (!std::isalpha(static_cast<unsigned char>(in[i]))) {
+      ++i;
+      continue;
+    }
+    size_t j = i;
+    while (j < in.size() && std::isalpha(static_cast<unsigned char>(in[j]))) ++j;
+    words.emplace_back(lower(in.substr(i, j - i)), j);
+    i = j;
+  }
+  std::vector<size_t> letters;  // positions in `in` of the label letters
+  bool ego_named = false;
+  for (size_t k = 0; k < words.size(); ++k) {
+    const std::string& w = words[k].first;
+    if (w == "ego" || w == "av" || w == "sut" || w == "vut" || w == "we" || w == "us" || w == "our" || w == "ours" ||
+        w == "my" || w == "me" || (w == "i" && in[words[k].second - 1] == 'I') || w == "host" || w == "subject" ||
+        w == "automated" || w == "autonomous" ||
+        (w == "under" && k + 1 < words.size() && words[k + 1].first == "test")) {
+      ego_named = true;
+    }
+    if (k + 1 >= words.size() || words[k + 1].first.size() != 1) continue;
+    if (std::find(std::begin(kNouns), std::end(kNouns), w) == std::end(kNouns)) continue;
+    const size_t pos = words[k + 1].second - 1;
+    const char c = in[pos];
+    if (c < 'A' || c > 'H') continue;
+    // Only spaces between the noun and the letter, and no apostrophe-word after it ("Car A's" is fine).
+    bool spaces = true;
+    for (size_t p = words[k].second; p < pos; ++p) spaces = spaces && in[p] == ' ';
+    if (spaces) letters.push_back(pos);
+  }
+  if (letters.empty()) return in;
+  std::string out = in;
+  for (auto it = letters.rbegin(); it != letters.rend(); ++it) {
+    const int n = (in[*it] - 'A') + (ego_named ? 2 : 1);
+    out.replace(*it, 1, std::to_string(n));
+  }
+  return out;
+}
+
 // Text-level rewrites before splitting: units with slashes, and "V2" style labels stay whole.
-std::string normalise(const std::string& in) {
+std::string normalise(const std::string& text) {
+  const std::string in = number_letter_labels(text);
   std::string s;
   s.reserve(in.size() + 16);
   for (char c : in) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

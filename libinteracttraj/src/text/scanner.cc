@@ -303,30 +303,7 @@ size_t Scanner::mention(size_t i) {
     m.pron = Pron::kEgo;
     return finish(end);
   };
-  if (w == "ego" || w == "av" || w == "sut") {
-    size_t e = i + 1;
-    if (word(e) && (word(e)->lemma == "car" || word(e)->lemma == "vehicle")) ++e;
-    return ego(e);
-  }
-  if ((w == "the" || w == "our" || w == "my") && word(i + 1)) {
-    const std::string& n1 = word(i + 1)->lemma;
-    if (n1 == "ego" || n1 == "av" || n1 == "sut") {
-      size_t e = i + 2;
-      if (word(e) && (word(e)->lemma == "car" || word(e)->lemma == "vehicle")) ++e;
-      return ego(e);
-    }
-    if ((w == "our" || w == "my") && (n1 == "car" || n1 == "vehicle")) return ego(i + 2);
-    if (n1 == "self" && word(i + 2) && (word(i + 2)->text == "driving" || word(i + 2)->lemma == "drive") &&
-        word(i + 3) && (word(i + 3)->lemma == "car" || word(i + 3)->lemma == "vehicle")) {
-      return ego(i + 4);
-    }
-    if ((n1 == "autonomous" || n1 == "host" || n1 == "subject" || n1 == "test") && word(i + 2) &&
-        (word(i + 2)->lemma == "car" || word(i + 2)->lemma == "vehicle")) {
-      return ego(i + 3);
-    }
-    // "the host waits": the host vehicle.
-    if (w == "the" && n1 == "host") return ego(i + 2);
-  }
+  if (const size_t n = ego_phrase_length(i, false)) return ego(i + n);
   // "we both", "both of us": the ego and the vehicle just mentioned.
   if (w == "we" && word(i + 1) && (word(i + 1)->lemma == "both" || word(i + 1)->lemma == "all")) {
     m.pron = Pron::kEgo;
@@ -852,29 +829,7 @@ size_t Scanner::mention(size_t i) {
   if (m.count_given && m.count >= 2) {
     size_t p = k;
     if (p < toks_.size() && toks_[p].kind == TokenKind::kPunct && toks_[p].text == ",") ++p;
-    auto ego_len = [&](size_t q) -> size_t {
-      const Token* a = word(q);
-      if (!a) return 0;
-      const std::string& l = a->lemma;
-      if (l == "ours" || l == "us" || l == "me" || l == "mine" || l == "we") return 1;
-      const Token* b = word(q + 1);
-      if ((l == "the" || l == "our" || l == "my") && b &&
-          (b->lemma == "ego" || b->lemma == "av" || b->lemma == "sut")) {
-        return word(q + 2) && (word(q + 2)->lemma == "car" || word(q + 2)->lemma == "vehicle") ? 3 : 2;
-      }
-      if (l == "ego") return word(q + 1) && (word(q + 1)->lemma == "car" || word(q + 1)->lemma == "vehicle") ? 2 : 1;
-      if (l == "sut") return 1;
-      if ((l == "the" || l == "our") && b &&
-          (b->lemma == "host" || b->lemma == "subject" || b->lemma == "test" || b->lemma == "autonomous") &&
-          word(q + 2) && (word(q + 2)->lemma == "car" || word(q + 2)->lemma == "vehicle"))
-        return 3;
-      if ((l == "our" || l == "my") && b && (b->lemma == "car" || b->lemma == "vehicle")) return 2;
-      if (l == "the" && b && b->lemma == "self" && word(q + 2) && word(q + 3) &&
-          (word(q + 3)->lemma == "car" || word(q + 3)->lemma == "vehicle")) {
-        return 4;
-      }
-      return 0;
-    };
+    auto ego_len = [&](size_t q) -> size_t { return ego_phrase_length(q, true); };
     const Token* a = word(p);
     size_t end = 0;
     // "two cars besides ours", "three trucks apart from us": others, the ego not among them.
@@ -933,6 +888,51 @@ size_t Scanner::mention(size_t i) {
     }
   }
   return finish(k);
+}
+
+size_t Scanner::ego_phrase_length(size_t q, bool pronouns) const {
+  auto word = [&](size_t k) -> const Token* { return k < toks_.size() && !toks_[k].used ? &toks_[k] : nullptr; };
+  const Token* a = word(q);
+  if (!a) return 0;
+  const std::string& l = a->lemma;
+  if (pronouns && (l == "ours" || l == "us" || l == "me" || l == "mine" || l == "we")) return 1;
+  auto lemma_at = [&](size_t z) -> const std::string& {
+    static const std::string none;
+    return word(z) ? word(z)->lemma : none;
+  };
+  auto car_or_vehicle = [&](size_t z) { return lemma_at(z) == "car" || lemma_at(z) == "vehicle"; };
+  // "ego", "AV", "SUT", "VUT" (the vehicle under test of test protocols), optionally "car" or "vehicle".
+  auto acronym = [&](const std::string& w) { return w == "ego" || w == "av" || w == "sut" || w == "vut"; };
+  size_t k = q;
+  const bool det = l == "the" || l == "our" || l == "my";
+  if (det) ++k;
+  if (acronym(lemma_at(k))) return k + 1 + (car_or_vehicle(k + 1) ? 1 : 0) - q;
+  if (!det) return 0;
+  // "the vehicle under test", "our car under test".
+  if (car_or_vehicle(k) && lemma_at(k + 1) == "under" && lemma_at(k + 2) == "test") return k + 3 - q;
+  // Words that make a vehicle the ego: "the automated test vehicle", "our own car", "the self-driving
+  // car", "the host vehicle". After "our" / "my" any vehicle noun, with colours and such between,
+  // is the ego ("my blue hatchback", "our truck").
+  size_t z = k;
+  bool marked = false;
+  for (;; ++z) {
+    const std::string& w = lemma_at(z);
+    if (w == "autonomous" || w == "automated" || w == "driverless" || w == "host" || w == "subject" || w == "test" ||
+        w == "instrumented" || w == "robotic" || w == "own") {
+      marked = true;
+    } else if (w == "self" && (lemma_at(z + 1) == "drive" || (word(z + 1) && word(z + 1)->text == "driving"))) {
+      marked = true;
+      ++z;
+    } else if (!is_descriptive_adjective(w)) {
+      break;
+    }
+  }
+  if (marked && z > k && car_or_vehicle(z)) return z + 1 - q;
+  if (l != "the" && word(z) && is_vehicle_noun(word(z)->lemma) && !word(z)->plural && word(z)->lemma != "driver")
+    return z + 1 - q;
+  // "the host waits": the host vehicle.
+  if (l == "the" && lemma_at(k) == "host" && z == k + 1) return 2;
+  return 0;
 }
 
 size_t Scanner::ego_among_group(size_t i) {

@@ -288,6 +288,11 @@ class Scanner {
   int shared_group_count(size_t q) const;
   /// The vehicles of the part that starts with the number word at q ("one on each side": two).
   int shared_part_count(size_t q) const;
+  /// The length of a phrase naming the ego that starts at q, or 0: "the ego (car)", "the AV",
+  /// "the SUT", "the VUT", "we", "ours", "our (own) car", "my blue hatchback", "the automated test
+  /// vehicle", "the self-driving car", "the host (vehicle)", "the vehicle under test". Pronouns
+  /// ("we", "us", ...) count only when `pronouns` is set.
+  size_t ego_phrase_length(size_t q, bool pronouns) const;
 
   void push_item(ItemType type) {
     Item it;
