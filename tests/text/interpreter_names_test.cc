@@ -45,5 +45,34 @@ TEST(Names, VehiclesLabelledByLetter) {
   });
 }
 
+TEST(Names, TestProtocolNames) {
+  expect_all({
+      // "SV" / "HV": the ego; "POV", "target", "GVT": another vehicle; bare nouns are names.
+      {"SV follows POV; POV decelerates to a stop.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0, "stopped_at_end": true}})"}},
+      {"The target brakes in front of the HV.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0, "speed_trend": "decreasing"}})"}},
+      {"GVT stationary in lane, VUT approaching at 40 km/h.", {R"({"num_vehicles": 2})"}},
+      // ... but "the target speed" is no vehicle.
+      {"We keep to the target speed of 50 km/h behind a bus.", {R"({"num_vehicles": 2})"}},
+  });
+}
+
+TEST(Names, AVehicleNamedByItsPlaceInALine) {
+  expect_all({
+      {"The leader slows down.", {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0}})"}},
+      {"A tailgater sits close behind us.", {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3}})"}},
+      {"Our follower brakes late.", {R"({"exists": {"start_region": 3}})"}},
+  });
+}
+
+TEST(Names, BareNounsInTerseNotesAreNames) {
+  expect_all({
+      {"Truck ahead brakes. Truck stops. Ego stops behind truck.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0, "stopped_at_end": true}})"}},
+      {"Lead car slows; ego follows lead car.", {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0}})"}},
+  });
+}
+
 }  // namespace
 }  // namespace itraj::test

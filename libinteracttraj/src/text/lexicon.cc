@@ -310,9 +310,9 @@ std::string number_letter_labels(const std::string& in) {
   bool ego_named = false;
   for (size_t k = 0; k < words.size(); ++k) {
     const std::string& w = words[k].first;
-    if (w == "ego" || w == "av" || w == "sut" || w == "vut" || w == "we" || w == "us" || w == "our" || w == "ours" ||
-        w == "my" || w == "me" || (w == "i" && in[words[k].second - 1] == 'I') || w == "host" || w == "subject" ||
-        w == "automated" || w == "autonomous" ||
+    if (w == "ego" || w == "av" || w == "sut" || w == "vut" || w == "sv" || w == "hv" || w == "we" || w == "us" ||
+        w == "our" || w == "ours" || w == "my" || w == "me" || (w == "i" && in[words[k].second - 1] == 'I') ||
+        w == "host" || w == "subject" || w == "automated" || w == "autonomous" ||
         (w == "under" && k + 1 < words.size() && words[k + 1].first == "test")) {
       ego_named = true;
     }
@@ -816,6 +816,8 @@ bool is_vehicle_noun(const std::string& w) {
       // Vehicles named by their kind of work or body, and the driver for the vehicle.
       "mixer", "camper", "campervan", "caravan", "motorhome", "roadster", "digger", "bulldozer", "tipper", "dumper",
       "transporter", "artic", "lgv", "4x4", "moped", "motorist", "driver",
+      // Names in test protocols and for a vehicle by its place in a line.
+      "target", "pov", "gvt", "leader", "follower", "tailgater",
       // Makes and models ("a BMW", "two Teslas").
       "bmw", "audi", "tesla", "volvo", "mercedes", "porsche", "ferrari", "toyota", "honda", "nissan", "volkswagen",
       "vw", "lexus", "fiat", "renault", "peugeot", "skoda", "hyundai", "kia", "subaru", "mazda", "chevrolet", "chevy",

@@ -472,6 +472,7 @@ class Attacher {
         const bool compound =
             *it != kEgo && m.noun != "car" && m.noun != "vehicle" && m.noun != "one" && names_word(e.label, m.noun);
         if (!noun_matches(m.noun, e.noun) && !compound) continue;
+        if (m.bare_name && *it == kEgo) continue;  // "lead vehicle brakes": another vehicle
         bool adj_ok = true;
         for (const auto& a : m.adjectives) {
           if (std::find(e.adjectives.begin(), e.adjectives.end(), a) == e.adjectives.end()) adj_ok = false;
@@ -1355,7 +1356,8 @@ Description parse_description(const std::string& text) {
   for (const Token& t : stoks) {
     possessive_ego = possessive_ego || t.lemma == "our" || t.lemma == "my" || t.lemma == "ours" || t.lemma == "mine";
     // "into the ego's lane" read by a phrase rule: the ego is named all the same.
-    possessive_ego = possessive_ego || t.lemma == "ego" || t.lemma == "av" || t.lemma == "sut";
+    possessive_ego = possessive_ego || t.lemma == "ego" || t.lemma == "av" || t.lemma == "sut" || t.lemma == "vut" ||
+                     t.lemma == "sv" || t.lemma == "hv";
   }
   Attacher attacher(d, clauses, possessive_ego);
   attacher.run();

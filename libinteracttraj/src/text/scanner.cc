@@ -539,6 +539,10 @@ size_t Scanner::mention(size_t i) {
 
   // Noun phrase: [det] [quantity] [adjectives] noun [number].
   size_t k = i;
+  const bool no_determiner =
+      !(word(k) && (word(k)->lemma == "the" || word(k)->lemma == "this" || word(k)->lemma == "these" ||
+                    word(k)->lemma == "those" || word(k)->lemma == "both" || word(k)->lemma == "a" ||
+                    word(k)->lemma == "an" || word(k)->lemma == "another"));
   if (word(k) && (word(k)->lemma == "the" || word(k)->lemma == "this" || word(k)->lemma == "these" ||
                   word(k)->lemma == "those" || word(k)->lemma == "both")) {
     m.definite = true;
@@ -742,6 +746,25 @@ size_t Scanner::mention(size_t i) {
   if (is_vehicle_noun(n->lemma)) {
     noun = n->lemma;
     if (noun == "agent" || noun == "actor" || noun == "participant") noun = "vehicle";
+    // Test-protocol names: "the target (vehicle)", "the POV" (principal other vehicle), "the GVT"; not
+    // "the target speed", "the target lane".
+    if (noun == "target" || noun == "pov" || noun == "gvt") {
+      const Token* after = word(k + 1);
+      if (after && (after->lemma == "speed" || after->lemma == "lane" || after->lemma == "gap" ||
+                    after->lemma == "distance" || after->lemma == "velocity" || after->lemma == "position" ||
+                    after->lemma == "point" || after->lemma == "headway" || after->lemma == "time"))
+        return 0;
+      noun = "vehicle";
+    }
+    // "the leader", "a follower", "a tailgater": a vehicle, and where it is (ahead, behind).
+    if (noun == "leader" || noun == "follower" || noun == "tailgater") {
+      Event e;
+      e.kind = Ev::kRel;
+      e.ival = static_cast<int>(noun == "leader" ? Rel::kAhead : Rel::kBehind);
+      e.phrase = n->text;
+      m.modifiers.push_back(e);
+      noun = "vehicle";
+    }
     // "an impatient driver behind us": the driver's vehicle; "the driver of the van", "its driver": not a
     // vehicle of its own.
     if (noun == "driver" || noun == "motorist") {
@@ -788,6 +811,10 @@ size_t Scanner::mention(size_t i) {
     }
   }
   m.noun = noun;
+  // A singular noun with no determiner is a name, as terse notes and spec lines write them ("SV follows
+  // POV; POV brakes", "Lead car brakes. Ego stops."): the vehicle of that name if there is one.
+  if (no_determiner && !m.plural && !m.count_given && !m.other && !m.indefinite && noun != "one")
+    m.definite = m.bare_name = true;
   ++k;
   // "vehicle 2", "car number 3".
   if (word(k) && word(k)->lemma == "number" && word(k + 1) && word(k + 1)->kind == TokenKind::kNumber) ++k;
@@ -901,8 +928,11 @@ size_t Scanner::ego_phrase_length(size_t q, bool pronouns) const {
     return word(z) ? word(z)->lemma : none;
   };
   auto car_or_vehicle = [&](size_t z) { return lemma_at(z) == "car" || lemma_at(z) == "vehicle"; };
-  // "ego", "AV", "SUT", "VUT" (the vehicle under test of test protocols), optionally "car" or "vehicle".
-  auto acronym = [&](const std::string& w) { return w == "ego" || w == "av" || w == "sut" || w == "vut"; };
+  // "ego", "AV", "SUT", "VUT" (the vehicle under test of test protocols), "SV" (subject vehicle), "HV" (host
+  // vehicle), optionally "car" or "vehicle".
+  auto acronym = [&](const std::string& w) {
+    return w == "ego" || w == "av" || w == "sut" || w == "vut" || w == "sv" || w == "hv";
+  };
   size_t k = q;
   const bool det = l == "the" || l == "our" || l == "my";
   if (det) ++k;
@@ -928,7 +958,9 @@ size_t Scanner::ego_phrase_length(size_t q, bool pronouns) const {
     }
   }
   if (marked && z > k && car_or_vehicle(z)) return z + 1 - q;
-  if (l != "the" && word(z) && is_vehicle_noun(word(z)->lemma) && !word(z)->plural && word(z)->lemma != "driver")
+  if (l != "the" && word(z) && is_vehicle_noun(word(z)->lemma) && !word(z)->plural && word(z)->lemma != "driver" &&
+      word(z)->lemma != "leader" && word(z)->lemma != "follower" && word(z)->lemma != "tailgater" &&
+      word(z)->lemma != "target")
     return z + 1 - q;
   // "the host waits": the host vehicle.
   if (l == "the" && lemma_at(k) == "host" && z == k + 1) return 2;

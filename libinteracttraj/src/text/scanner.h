@@ -95,6 +95,7 @@ struct Mention {
   bool plural = false;
   bool definite = false;
   bool indefinite = false;
+  bool bare_name = false;     ///< a singular noun with no determiner ("POV brakes"): definite, never the ego
   bool other = false;         ///< "another", "the other"
   bool existential = false;   ///< "there is/are ...", "a scene with ..."
   bool total_hint = false;    ///< "... in total", "a scene with N vehicles"
