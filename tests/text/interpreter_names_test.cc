@@ -74,5 +74,18 @@ TEST(Names, BareNounsInTerseNotesAreNames) {
   });
 }
 
+TEST(Names, IrregularVerbsAreReadNotCorrected) {
+  expect_all({
+      // "struck" is strike (a collision from behind), not "stuck".
+      {"V2 struck V1 from behind.", {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3}})"}},
+      {"A van struck our car in the rear.", {R"({"exists": {"start_region": 3}})"}},
+      // "broke down": standing still.
+      {"A truck broke down in our lane ahead.", {R"({"exists": {"start_region": 0, "type": 0}})"}},
+      {"The bus ahead of us breaks down.", {R"({"exists": {"start_region": 0, "type": 0}})"}},
+      // "drew level with": beside.
+      {"A car drew level with us.", {R"({"exists": {"start_region": [1, 2, 4, 5]}})"}},
+  });
+}
+
 }  // namespace
 }  // namespace itraj::test

@@ -194,6 +194,63 @@ struct Lemmas {
     verb("surround");
     verb("force");
     verb("box");
+    // Other verbs with irregular forms, so that "struck", "broke" or "drew" are read as what they are and
+    // not "corrected" into another word ("struck" -> "stuck"). Forms that are also common words of
+    // traffic text ("left", "lay", "ground", "bound") are left out.
+    verb("strike", {"struck", "stricken"});
+    verb("break", {"broke", "broken"});
+    verb("draw", {"drew", "drawn"});
+    verb("fall", {"fell", "fallen"});
+    verb("blow", {"blew", "blown"});
+    verb("throw", {"threw", "thrown"});
+    verb("freeze", {"froze", "frozen"});
+    verb("spin", {"spun", "spinning"});
+    verb("sweep", {"swept"});
+    verb("lose", {"lost"});
+    verb("meet", {"met", "meeting"});
+    verb("leave", {"leaving"});
+    verb("bring", {"brought"});
+    verb("build", {"built"});
+    verb("choose", {"chose", "chosen"});
+    verb("feel", {"felt"});
+    verb("find", {"found"});
+    verb("forget", {"forgot", "forgotten", "forgetting"});
+    verb("grow", {"grew", "grown"});
+    verb("hear", {"heard"});
+    verb("hide", {"hid", "hidden"});
+    verb("know", {"knew", "known"});
+    verb("lend", {"lent"});
+    verb("light", {"lit"});
+    verb("mean", {"meant"});
+    verb("pay", {"paid"});
+    verb("put", {"putting"});
+    verb("rise", {"rose", "risen"});
+    verb("say", {"said"});
+    verb("sell", {"sold"});
+    verb("send", {"sent"});
+    verb("set", {"setting"});
+    verb("shake", {"shook", "shaken"});
+    verb("show", {"shown"});
+    verb("shut", {"shutting"});
+    verb("sink", {"sank", "sunk"});
+    verb("spend", {"spent"});
+    verb("spring", {"sprang", "sprung"});
+    verb("steal", {"stole", "stolen"});
+    verb("stride", {"strode"});
+    verb("swear", {"swore", "sworn"});
+    verb("teach", {"taught"});
+    verb("tear", {"tore", "torn"});
+    verb("tell", {"told"});
+    verb("think", {"thought"});
+    verb("understand", {"understood"});
+    verb("wake", {"woke", "woken"});
+    verb("wear", {"wore", "worn"});
+    verb("win", {"won", "winning"});
+    verb("withdraw", {"withdrew", "withdrawn"});
+    verb("write", {"wrote", "written"});
+    verb("become", {"became"});
+    verb("overrun", {"overran", "overrunning"});
+    verb("mistake", {"mistook", "mistaken"});
     // Nouns.
     for (const char* n : {"bmw", "audi", "tesla", "volvo", "porsche", "ferrari", "toyota", "honda", "nissan", "lexus",
                           "fiat", "renault", "peugeot", "skoda", "hyundai", "subaru", "mazda", "chevy", "prius"})
@@ -209,7 +266,7 @@ struct Lemmas {
           "hour",    "meter",     "km",        "rider",      "motorcyclist", "bicyclist",   "truck",      "way",
           "arm",     "ego",       "friend",    "neighbor",   "neighbour",    "participant", "automobile", "auto",
           "rig",     "sportscar", "minibus",   "tanker",     "saloon",       "coach",       "hgv",        "lorry",
-          "moped"}) {
+          "moped",   "target",    "leader",    "follower",   "tailgater"}) {
       noun(n);
     }
     noun("bus", "buses");

@@ -481,6 +481,7 @@ void Scanner::build_rules() {
   add("not move|moving", emit_maneuver(Maneuver::kStationary));
   add("hold|held at|back", emit_maneuver(Maneuver::kStationary));
   add("stay put", emit_maneuver(Maneuver::kStationary));
+  add("break down", emit_maneuver(Maneuver::kStationary));  // "a lorry broke down ahead", "has broken down"
   // "a lorry is blocking our lane": standing in it.
   add("block|blocks|blocking|blocked @det? lane|road|way|carriageway|street|junction",
       emit_maneuver(Maneuver::kStationary));
@@ -737,6 +738,7 @@ void Scanner::build_rules() {
   add("flank by?", rel(Rel::kBeside, true));
   add("next to", rel(Rel::kBeside, true));
   add("adjacent to", rel(Rel::kBeside, true));
+  add("level|abreast with|of", rel(Rel::kBeside, true));  // "drew level with us", "abreast of the truck"
   add("side by side with?", rel(Rel::kBeside, true));
   add("right behind", close_rel(Rel::kBehind, true));
   add("right ahead", close_rel(Rel::kAhead, true));
