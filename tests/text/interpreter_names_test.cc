@@ -1,5 +1,5 @@
-// How the interpreter names vehicles: the ego's many names, and vehicles labelled by letter as
-// accident reports write them ("Vehicle A", "car B").
+// How the interpreter names vehicles (the ego's many names, vehicles labelled by letter as accident
+// reports write them, test-protocol names, words of a name no list knows), and the side a signal gives.
 #include <gtest/gtest.h>
 
 #include "phrasing_check.h"
@@ -84,6 +84,27 @@ TEST(Names, IrregularVerbsAreReadNotCorrected) {
       {"The bus ahead of us breaks down.", {R"({"exists": {"start_region": 0, "type": 0}})"}},
       // "drew level with": beside.
       {"A car drew level with us.", {R"({"exists": {"start_region": [1, 2, 4, 5]}})"}},
+  });
+}
+
+TEST(Names, WordsOfAVehiclesNameThatNoListKnows) {
+  // Unknown words between a determiner and a vehicle noun are part of its name: one vehicle, placed as said.
+  expect_all({
+      {"We're behind a bin lorry that keeps stopping.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0}})"}},
+      {"An ice cream van is parked on our left.", {R"({"num_vehicles": 2})", R"({"exists": {"type": 0}})"}},
+      {"Two removals lorries follow us.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "where": {"start_region": 3}}})"}},
+  });
+}
+
+TEST(Signals, TheIndicatedSideIsTheSideOfATurnOrLaneChangeLeftOpen) {
+  expect_all({
+      {"The vehicle ahead signals right and turns into a side road; we carry straight on.",
+       {R"({"exists": {"start_region": 0, "type": 3}})", R"({"ego": {"type": 1}})"}},
+      {"A car in front indicates right and changes lanes.", {R"({"exists": {"type": 5}})"}},
+      {"With its right indicator on, the truck ahead turns at the junction.", {R"({"exists": {"type": 3}})"}},
+      {"The bus in front puts its right blinker on and moves over.", {R"({"exists": {"type": 5}})"}},
   });
 }
 

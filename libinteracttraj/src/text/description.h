@@ -70,6 +70,7 @@ struct Entity {
   Heading heading = Heading::kUnknown;
   std::optional<double> compass_rad;  ///< "northbound": CCW from east
   int side_from = 0;                  ///< "from the left" = +1, "from the right" = -1
+  int signal_side = 0;  ///< "signals left": +1 / -1, the side of a turn or lane change the text leaves open
 
   Maneuver maneuver = Maneuver::kUnknown;
   Trend trend = Trend::kUnknown;

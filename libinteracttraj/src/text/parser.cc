@@ -896,6 +896,9 @@ class Attacher {
         case Ev::kCompass:
           a.compass_rad = e.dval;
           break;
+        case Ev::kSignalSide:
+          a.signal_side = e.ival;
+          break;
         case Ev::kInteraction: {
           // "Following a motorbike ..., we both go straight": the object does not act on itself.
           if (std::find(object.begin(), object.end(), t) != object.end()) break;
@@ -1361,6 +1364,14 @@ Description parse_description(const std::string& text) {
   }
   Attacher attacher(d, clauses, possessive_ego);
   attacher.run();
+  // "signals right and turns", "indicates left, then changes lanes": the side of a turn or lane change the
+  // text leaves open.
+  for (Entity& e : d.entities) {
+    if (e.signal_side == 0) continue;
+    if (e.maneuver == Maneuver::kTurnAny) e.maneuver = e.signal_side > 0 ? Maneuver::kTurnLeft : Maneuver::kTurnRight;
+    if (e.maneuver == Maneuver::kChangeAny)
+      e.maneuver = e.signal_side > 0 ? Maneuver::kChangeLeft : Maneuver::kChangeRight;
+  }
   // Ramps. A merge onto the road comes from the side of the actor's ramp, else of the scene's ("joining
   // from a slip road on the left"); a vehicle on a ramp that "merges into the right lane" from a ramp on
   // the right moves away from the ramp, into the road's outermost lane on that side.

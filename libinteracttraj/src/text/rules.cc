@@ -356,6 +356,7 @@ void Scanner::build_rules() {
       change);
   add("change|switch|move|shift|swerve|veer|drift|steer over? to|toward @det? left|right side?", change);
   add("left|right lane change|changing", change);
+  add("move|moves|moved|moving over|across", change);  // "moves over" (the side from the text, a signal or the road)
   add("change|switch lane", change);
   add("lane change|changing", change);
   // "changes from the middle lane into the right lane", "moves from the left lane over to the middle
@@ -739,6 +740,17 @@ void Scanner::build_rules() {
   add("next to", rel(Rel::kBeside, true));
   add("adjacent to", rel(Rel::kBeside, true));
   add("level|abreast with|of", rel(Rel::kBeside, true));  // "drew level with us", "abreast of the truck"
+  // "signals left and turns", "indicating right, it moves over", "with its left indicator on": the side of
+  // the vehicle's turn or lane change when the text does not give it there.
+  auto signal_side = [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kSignalSide, m);
+    e.ival = side_of(T, m);
+    s.emit(e);
+  };
+  add("signal|indicate|blink left|right", signal_side);
+  add("with|put|puts|putting|switch|switches @det? left|right indicator|blinker|indicators|blinkers|signal on?",
+      signal_side);
+  add("@det? left|right indicator|blinker|indicators|blinkers on|flash|flashing|blinking|blink|come", signal_side);
   add("side by side with?", rel(Rel::kBeside, true));
   add("right behind", close_rel(Rel::kBehind, true));
   add("right ahead", close_rel(Rel::kAhead, true));

@@ -649,6 +649,12 @@ size_t Scanner::mention(size_t i) {
     m.ordinal = word(k)->ordinal;
     ++k;
   }
+  // A word no list or rule knows, in a vehicle's name ("bin" of "a bin lorry").
+  auto name_word = [&](size_t q) {
+    const Token* a = word(q);
+    return a && a->kind == TokenKind::kWord && !is_filler(a->lemma) && !is_vehicle_noun(a->lemma) &&
+           !is_non_vehicle_noun(a->lemma) && !is_descriptive_adjective(a->lemma) && !starts_rule(q);
+  };
   // Adjectives: descriptive (kept for coreference) and meaningful ones (events).
   while (word(k)) {
     const Token& a = *word(k);
@@ -696,6 +702,10 @@ size_t Scanner::mention(size_t i) {
       e.ival = static_cast<int>(Maneuver::kTurnAny);
     } else if (is_descriptive_adjective(l)) {
       semantic = false;
+    } else if ((m.definite || m.indefinite || m.count_given) && name_word(k) &&
+               ((word(k + 1) && is_vehicle_noun(word(k + 1)->lemma)) ||
+                (name_word(k + 1) && word(k + 2) && is_vehicle_noun(word(k + 2)->lemma)))) {
+      semantic = false;  // "a bin lorry", "the ice cream van": a word of the vehicle's name
     } else {
       break;
     }
@@ -1051,6 +1061,14 @@ int Scanner::shared_part_count(size_t q) const {
       return 2 * n;
   }
   return n;
+}
+
+bool Scanner::starts_rule(size_t i) const {
+  for (const Rule& r : rules_) {
+    std::vector<int> at(r.elems.size(), -1);
+    if (match_from(r.elems, 0, toks_, i, at) > static_cast<int>(i)) return true;
+  }
+  return false;
 }
 
 size_t Scanner::rule(size_t i) {

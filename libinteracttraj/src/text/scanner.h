@@ -33,6 +33,7 @@ enum class Ev {
   kHeading,
   kSideFrom,
   kCompass,
+  kSignalSide,  ///< "indicates left": the side (+1 left / -1 right) of a turn or lane change left open
   kInteraction,
   kHave,
   kNegate,
@@ -294,6 +295,8 @@ class Scanner {
   /// vehicle", "the self-driving car", "the host (vehicle)", "the vehicle under test". Pronouns
   /// ("we", "us", ...) count only when `pronouns` is set.
   size_t ego_phrase_length(size_t q, bool pronouns) const;
+  /// Whether a phrase rule matches at token i.
+  bool starts_rule(size_t i) const;
 
   void push_item(ItemType type) {
     Item it;
