@@ -82,6 +82,8 @@ TEST(Names, IrregularVerbsAreReadNotCorrected) {
       // "broke down": standing still.
       {"A truck broke down in our lane ahead.", {R"({"exists": {"start_region": 0, "type": 0}})"}},
       {"The bus ahead of us breaks down.", {R"({"exists": {"start_region": 0, "type": 0}})"}},
+      // "stalls": stands.
+      {"A learner driver stalls at the green light in front of us.", {R"({"exists": {"start_region": 0, "type": 0}})"}},
       // "drew level with": beside.
       {"A car drew level with us.", {R"({"exists": {"start_region": [1, 2, 4, 5]}})"}},
   });

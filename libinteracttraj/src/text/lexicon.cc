@@ -249,6 +249,7 @@ struct Lemmas {
     verb("withdraw", {"withdrew", "withdrawn"});
     verb("write", {"wrote", "written"});
     verb("become", {"became"});
+    verb("stall");
     verb("overrun", {"overran", "overrunning"});
     verb("mistake", {"mistook", "mistaken"});
     // Nouns.
