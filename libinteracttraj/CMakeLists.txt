@@ -31,6 +31,24 @@ itraj_add_module(metrics  USES core geometry scene)
 # ---- L5: language -> codes -> map -> trajectories --------------------------------------------
 # Text -> codes: the prompt (from codes::CodeOptions), the offline interpreter, answer checking.
 itraj_add_module(text     USES core geometry codes PRIVATE_DEPS nlohmann_json::nlohmann_json)
+# The English words the spelling corrector never "corrects" ("fails" is not a typo of "falls"), from
+# Debian's word lists (wamerican, wbritish; scripts/install-deps.sh installs them), built in.
+set(ITRAJ_WORD_LISTS /usr/share/dict/american-english /usr/share/dict/british-english)
+foreach(_list IN LISTS ITRAJ_WORD_LISTS)
+  if(NOT EXISTS ${_list})
+    message(FATAL_ERROR "interacttraj: ${_list} not found; the interpreter needs Debian's English word "
+                        "lists: apt-get install wamerican wbritish (scripts/install-deps.sh installs them)")
+  endif()
+endforeach()
+set(_words_cc ${CMAKE_CURRENT_BINARY_DIR}/generated/english_words.cc)
+add_custom_command(OUTPUT ${_words_cc}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+  COMMAND ${CMAKE_COMMAND} -DOUT=${_words_cc} "-DWORD_LISTS=${ITRAJ_WORD_LISTS}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/make_english_words.cmake
+  DEPENDS ${ITRAJ_WORD_LISTS} ${PROJECT_SOURCE_DIR}/cmake/make_english_words.cmake
+  COMMENT "English word list for the interpreter's spelling corrector"
+  VERBATIM)
+target_sources(itraj_text PRIVATE ${_words_cc})
 if(ITRAJ_WITH_LLM)
   # The LLM path, ITRAJ_WITH_LLM=ON only: "messages in, text out", an OpenAI-compatible client
   # over libcurl (private), the repair round, a scripted fake, and text -> codes through a model.

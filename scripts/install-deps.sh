@@ -12,6 +12,7 @@ PACKAGES=(
   sumo sumo-tools
   python3-h5py python3-numpy python3-torch python3-matplotlib
   clang libclang-rt-14-dev
+  wamerican wbritish
 )
 
 missing=()

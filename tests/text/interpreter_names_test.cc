@@ -2,6 +2,10 @@
 // reports write them, test-protocol names, words of a name no list knows), and the side a signal gives.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
+#include "interacttraj/text/interpreter.h"
 #include "phrasing_check.h"
 
 namespace itraj::test {
@@ -108,6 +112,24 @@ TEST(Signals, TheIndicatedSideIsTheSideOfATurnOrLaneChangeLeftOpen) {
       {"With its right indicator on, the truck ahead turns at the junction.", {R"({"exists": {"type": 3}})"}},
       {"The bus in front puts its right blinker on and moves over.", {R"({"exists": {"type": 5}})"}},
   });
+}
+
+TEST(Spelling, EnglishWordsAreNeverCorrected) {
+  // Each was "corrected" into a rule word one edit away ("fails" -> "falls", "carrier" -> "carried").
+  for (const char* text : {"The car ahead fails to stop.", "A people carrier is parked ahead.",
+                           "There is no chance of a gap; we follow the bus.", "A couple of cars pass us.",
+                           "Two streams of traffic merge ahead.", "The lorry rejoins the carriageway ahead of us.",
+                           "A van pulls out of a loading bay on our left."}) {
+    const auto r = text::interpret_offline(text, {}, {});
+    EXPECT_TRUE(r.corrected.empty()) << text << ": " << (r.corrected.empty() ? "" : r.corrected[0]);
+  }
+  // Typos are still corrected.
+  const auto t = text::interpret_offline("The vehical turnes left at the intersecton.", {}, {});
+  const std::vector<std::string> want = {"'vehical' read as 'vehicle'", "'turnes' read as 'turns'",
+                                         "'intersecton' read as 'intersection'"};
+  EXPECT_EQ(t.corrected, want);
+  // "fails to stop": it does not stop.
+  expect_all({{"The car ahead fails to stop.", {R"({"exists": {"start_region": 0, "stopped_at_end": false}})"}}});
 }
 
 }  // namespace

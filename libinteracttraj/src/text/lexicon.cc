@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cstdlib>
 #include <iterator>
+#include <string_view>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -250,6 +251,7 @@ struct Lemmas {
     verb("write", {"wrote", "written"});
     verb("become", {"became"});
     verb("stall");
+    verb("fail");
     verb("overrun", {"overran", "overrunning"});
     verb("mistake", {"mistook", "mistaken"});
     // Nouns.
@@ -758,6 +760,27 @@ bool all_letters(const std::string& w) {
 
 }  // namespace
 
+// The generated word list (english_words.cc, from Debian's wamerican and wbritish): the lower-case
+// words of 5 letters or more, one per line.
+extern const char kEnglishWords[];
+extern const size_t kEnglishWordCount;
+
+bool is_english_word(const std::string& word) {
+  static const std::unordered_set<std::string_view> words = [] {
+    std::unordered_set<std::string_view> w;
+    w.reserve(kEnglishWordCount);
+    const std::string_view all(kEnglishWords);
+    for (size_t b = 0; b < all.size();) {
+      size_t e = all.find('\n', b);
+      if (e == std::string_view::npos) e = all.size();
+      if (e > b) w.insert(all.substr(b, e - b));
+      b = e + 1;
+    }
+    return w;
+  }();
+  return words.count(word) > 0;
+}
+
 std::vector<std::string> correct_spelling(std::vector<Token>& tokens, const std::vector<std::string>& known) {
   const Lemmas& L = lemmas();
   std::vector<std::string> out;
@@ -817,7 +840,7 @@ std::vector<std::string> correct_spelling(std::vector<Token>& tokens, const std:
   };
   for (Token& t : tokens) {
     if (t.kind != TokenKind::kWord || t.text.size() < 5 || !all_letters(t.text) || is_known(t)) continue;
-    if (kCommon.count(t.text)) continue;
+    if (kCommon.count(t.text) || is_english_word(t.text)) continue;  // "fails" is no typo of "falls"
     if (const std::string form = misinflected_verb(t.text); !form.empty()) {
       out.push_back("'" + t.text + "' read as '" + form + "'");
       t.text = form;

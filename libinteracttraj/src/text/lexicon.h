@@ -39,11 +39,15 @@ struct Token {
 /// Descriptive adjectives kept on a mention for coreference ("red", "big", "police", ...).
 [[nodiscard]] bool is_descriptive_adjective(const std::string& lemma);
 
+/// Whether `word` (lower case, 5 letters or more) is an English word of Debian's wamerican or wbritish
+/// lists, built into the library: such a word is never corrected.
+[[nodiscard]] bool is_english_word(const std::string& word);
+
 /// Misspelt words: every word token of at least 5 letters that no list knows (not a lemma form,
 /// filler, noun, adjective or one of `known`, the phrase rules' words) and that is within edit
 /// distance 1 (optimal string alignment: an insertion, deletion, substitution or swap of two
 /// neighbours; 2 for words of 7 letters or more) of exactly one known word (or of forms of one
-/// lemma) with the same first letter is replaced by it. Returns "'vehicel' read as 'vehicle'"
+/// lemma) with the same first letter, and that is not an English word (is_english_word), is replaced by it. Returns "'vehicel' read as 'vehicle'"
 /// per correction, in text order (the interpreter reports them; nothing is corrected silently).
 [[nodiscard]] std::vector<std::string> correct_spelling(std::vector<Token>& tokens,
                                                         const std::vector<std::string>& known);

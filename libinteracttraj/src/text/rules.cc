@@ -1399,6 +1399,7 @@ void Scanner::build_rules() {
   });
   add("not|never|without", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });
   add("no longer", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });
+  add("fail to", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });  // "fails to stop"
   // A start from a standstill.
   add("pull out", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kMoves, m)); });
   // "pulls out from the kerb into our lane", "noses out of a parking bay on the left": a start from
