@@ -482,8 +482,8 @@ void Scanner::build_rules() {
   add("not move|moving", emit_maneuver(Maneuver::kStationary));
   add("hold|held at|back", emit_maneuver(Maneuver::kStationary));
   add("stay put", emit_maneuver(Maneuver::kStationary));
-  add("break down", emit_maneuver(Maneuver::kStationary));      // "a lorry broke down ahead", "has broken down"
-  add("stall", emit_maneuver(Maneuver::kStationary));  // "stalls at the green light"
+  add("break down", emit_maneuver(Maneuver::kStationary));  // "a lorry broke down ahead", "has broken down"
+  add("stall", emit_maneuver(Maneuver::kStationary));       // "stalls at the green light"
   // "a lorry is blocking our lane": standing in it.
   add("block|blocks|blocking|blocked @det? lane|road|way|carriageway|street|junction",
       emit_maneuver(Maneuver::kStationary));
