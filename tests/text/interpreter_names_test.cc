@@ -132,5 +132,14 @@ TEST(Spelling, EnglishWordsAreNeverCorrected) {
   expect_all({{"The car ahead fails to stop.", {R"({"exists": {"start_region": 0, "stopped_at_end": false}})"}}});
 }
 
+TEST(Moves, TowardsTheEgoIsIntoItsLane) {
+  expect_all({
+      {"The truck in the lane to our right drifts towards us, so we brake.",
+       {R"({"exists": {"start_region": [1, 2], "type": 4}})"}},
+      {"A car on our left veers toward the ego.", {R"({"exists": {"start_region": [4, 5], "type": 5}})"}},
+      {"A van on the left wanders towards our lane.", {R"({"exists": {"start_region": [4, 5], "type": 5}})"}},
+  });
+}
+
 }  // namespace
 }  // namespace itraj::test

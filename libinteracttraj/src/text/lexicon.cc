@@ -252,6 +252,7 @@ struct Lemmas {
     verb("become", {"became"});
     verb("stall");
     verb("fail");
+    verb("wander");
     verb("overrun", {"overran", "overrunning"});
     verb("mistake", {"mistook", "mistaken"});
     // Nouns.

@@ -1664,6 +1664,9 @@ void Scanner::build_rules() {
   add("@shift out|over|across|back? left|right? into|in|to our|my|ours|mine lane?", into_ego_lane);
   add("@shift out|over|across|back? left|right? into|in|to @det? ego|av|sut 's lane", into_ego_lane);
   add("@shift out|over|across|back? left|right? into|in|to @det? host|test vehicle|car 's lane", into_ego_lane);
+  // "drifts towards us", "veers toward our lane": the same.
+  add("drift|veer|swerve|wander|edge|lurch|move|creep toward|towards us|me|our|my lane?", into_ego_lane);
+  add("drift|veer|swerve|wander|edge|lurch|move|creep toward|towards @det? ego|av 's? lane?", into_ego_lane);
 
   // "drives straight past it (a parked car)": going by without an overtake; the vehicle passed is an object.
   const auto moves_by = [](Scanner& s, const Match& m) {
