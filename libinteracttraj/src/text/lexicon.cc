@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <iterator>
+#include <string_view>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 
 namespace itraj::text::detail {
 
@@ -192,6 +195,66 @@ struct Lemmas {
     verb("surround");
     verb("force");
     verb("box");
+    // Other verbs with irregular forms, so that "struck", "broke" or "drew" are read as what they are and
+    // not "corrected" into another word ("struck" -> "stuck"). Forms that are also common words of
+    // traffic text ("left", "lay", "ground", "bound") are left out.
+    verb("strike", {"struck", "stricken"});
+    verb("break", {"broke", "broken"});
+    verb("draw", {"drew", "drawn"});
+    verb("fall", {"fell", "fallen"});
+    verb("blow", {"blew", "blown"});
+    verb("throw", {"threw", "thrown"});
+    verb("freeze", {"froze", "frozen"});
+    verb("spin", {"spun", "spinning"});
+    verb("sweep", {"swept"});
+    verb("lose", {"lost"});
+    verb("meet", {"met", "meeting"});
+    verb("leave", {"leaving"});
+    verb("bring", {"brought"});
+    verb("build", {"built"});
+    verb("choose", {"chose", "chosen"});
+    verb("feel", {"felt"});
+    verb("find", {"found"});
+    verb("forget", {"forgot", "forgotten", "forgetting"});
+    verb("grow", {"grew", "grown"});
+    verb("hear", {"heard"});
+    verb("hide", {"hid", "hidden"});
+    verb("know", {"knew", "known"});
+    verb("lend", {"lent"});
+    verb("light", {"lit"});
+    verb("mean", {"meant"});
+    verb("pay", {"paid"});
+    verb("put", {"putting"});
+    verb("rise", {"rose", "risen"});
+    verb("say", {"said"});
+    verb("sell", {"sold"});
+    verb("send", {"sent"});
+    verb("set", {"setting"});
+    verb("shake", {"shook", "shaken"});
+    verb("show", {"shown"});
+    verb("shut", {"shutting"});
+    verb("sink", {"sank", "sunk"});
+    verb("spend", {"spent"});
+    verb("spring", {"sprang", "sprung"});
+    verb("steal", {"stole", "stolen"});
+    verb("stride", {"strode"});
+    verb("swear", {"swore", "sworn"});
+    verb("teach", {"taught"});
+    verb("tear", {"tore", "torn"});
+    verb("tell", {"told"});
+    verb("think", {"thought"});
+    verb("understand", {"understood"});
+    verb("wake", {"woke", "woken"});
+    verb("wear", {"wore", "worn"});
+    verb("win", {"won", "winning"});
+    verb("withdraw", {"withdrew", "withdrawn"});
+    verb("write", {"wrote", "written"});
+    verb("become", {"became"});
+    verb("stall");
+    verb("fail");
+    verb("wander");
+    verb("overrun", {"overran", "overrunning"});
+    verb("mistake", {"mistook", "mistaken"});
     // Nouns.
     for (const char* n : {"bmw", "audi", "tesla", "volvo", "porsche", "ferrari", "toyota", "honda", "nissan", "lexus",
                           "fiat", "renault", "peugeot", "skoda", "hyundai", "subaru", "mazda", "chevy", "prius"})
@@ -207,7 +270,7 @@ struct Lemmas {
           "hour",    "meter",     "km",        "rider",      "motorcyclist", "bicyclist",   "truck",      "way",
           "arm",     "ego",       "friend",    "neighbor",   "neighbour",    "participant", "automobile", "auto",
           "rig",     "sportscar", "minibus",   "tanker",     "saloon",       "coach",       "hgv",        "lorry",
-          "moped"}) {
+          "moped",   "target",    "leader",    "follower",   "tailgater"}) {
       noun(n);
     }
     // Families of vehicle names (is_vehicle_noun): heavy and working vehicles, buses and trams, cars by
@@ -295,8 +358,60 @@ int ordinal_word(const std::string& w) {
 
 bool is_word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '\''; }
 
+// "Vehicle A", "car B" (as accident reports name them): the upper-case letter A-H right after a
+// vehicle noun becomes a number, as in "vehicle 1", "car 2". Vehicle 1 is the ego, so A is 1 unless
+// the text names the ego otherwise ("the ego", "we", "our car", ...); then A is 2, B 3, ...
+std::string number_letter_labels(const std::string& in) {
+  static const char* const kNouns[] = {"vehicle", "car", "truck", "van", "bus", "lorry", "motorcycle", "taxi"};
+  auto lower = [](const std::string& w) {
+    std::string r;
+    for (char c : w) r += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return r;
+  };
+  // The words of the text, lower case, with where each ends.
+  std::vector<std::pair<std::string, size_t>> words;
+  for (size_t i = 0; i < in.size();) {
+    if (!std::isalpha(static_cast<unsigned char>(in[i]))) {
+      ++i;
+      continue;
+    }
+    size_t j = i;
+    while (j < in.size() && std::isalpha(static_cast<unsigned char>(in[j]))) ++j;
+    words.emplace_back(lower(in.substr(i, j - i)), j);
+    i = j;
+  }
+  std::vector<size_t> letters;  // positions in `in` of the label letters
+  bool ego_named = false;
+  for (size_t k = 0; k < words.size(); ++k) {
+    const std::string& w = words[k].first;
+    if (w == "ego" || w == "av" || w == "sut" || w == "vut" || w == "sv" || w == "hv" || w == "we" || w == "us" ||
+        w == "our" || w == "ours" || w == "my" || w == "me" || (w == "i" && in[words[k].second - 1] == 'I') ||
+        w == "host" || w == "subject" || w == "automated" || w == "autonomous" ||
+        (w == "under" && k + 1 < words.size() && words[k + 1].first == "test")) {
+      ego_named = true;
+    }
+    if (k + 1 >= words.size() || words[k + 1].first.size() != 1) continue;
+    if (std::find(std::begin(kNouns), std::end(kNouns), w) == std::end(kNouns)) continue;
+    const size_t pos = words[k + 1].second - 1;
+    const char c = in[pos];
+    if (c < 'A' || c > 'H') continue;
+    // Only spaces between the noun and the letter, and no apostrophe-word after it ("Car A's" is fine).
+    bool spaces = true;
+    for (size_t p = words[k].second; p < pos; ++p) spaces = spaces && in[p] == ' ';
+    if (spaces) letters.push_back(pos);
+  }
+  if (letters.empty()) return in;
+  std::string out = in;
+  for (auto it = letters.rbegin(); it != letters.rend(); ++it) {
+    const int n = (in[*it] - 'A') + (ego_named ? 2 : 1);
+    out.replace(*it, 1, std::to_string(n));
+  }
+  return out;
+}
+
 // Text-level rewrites before splitting: units with slashes, and "V2" style labels stay whole.
-std::string normalise(const std::string& in) {
+std::string normalise(const std::string& text) {
+  const std::string in = number_letter_labels(text);
   std::string s;
   s.reserve(in.size() + 16);
   for (char c : in) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -710,6 +825,27 @@ bool all_letters(const std::string& w) {
 
 }  // namespace
 
+// The generated word list (english_words.cc, from Debian's wamerican and wbritish): the lower-case
+// words of 5 letters or more, one per line.
+extern const char kEnglishWords[];
+extern const size_t kEnglishWordCount;
+
+bool is_english_word(const std::string& word) {
+  static const std::unordered_set<std::string_view> words = [] {
+    std::unordered_set<std::string_view> w;
+    w.reserve(kEnglishWordCount);
+    const std::string_view all(kEnglishWords);
+    for (size_t b = 0; b < all.size();) {
+      size_t e = all.find('\n', b);
+      if (e == std::string_view::npos) e = all.size();
+      if (e > b) w.insert(all.substr(b, e - b));
+      b = e + 1;
+    }
+    return w;
+  }();
+  return words.count(word) > 0;
+}
+
 std::vector<std::string> correct_spelling(std::vector<Token>& tokens, const std::vector<std::string>& known) {
   const Lemmas& L = lemmas();
   std::vector<std::string> out;
@@ -769,7 +905,7 @@ std::vector<std::string> correct_spelling(std::vector<Token>& tokens, const std:
   };
   for (Token& t : tokens) {
     if (t.kind != TokenKind::kWord || t.text.size() < 5 || !all_letters(t.text) || is_known(t)) continue;
-    if (kCommon.count(t.text)) continue;
+    if (kCommon.count(t.text) || is_english_word(t.text)) continue;  // "fails" is no typo of "falls"
     if (const std::string form = misinflected_verb(t.text); !form.empty()) {
       out.push_back("'" + t.text + "' read as '" + form + "'");
       t.text = form;
@@ -833,6 +969,8 @@ bool is_vehicle_noun(const std::string& w) {
       "hatch", "crossover", "mpv", "ute", "robotaxi", "rideshare", "cabriolet", "motorcar", "minicab", "cruiser",
       "superbike", "dirtbike", "trike", "quad", "atv", "hearse", "humvee", "harvester", "racer", "runabout",
       "supermini", "hotrod",
+      // Names in test protocols and for a vehicle by its place in a line.
+      "target", "pov", "gvt", "leader", "follower", "tailgater",
       // Makes and models ("a BMW", "two Teslas").
       "bmw", "audi", "tesla", "volvo", "mercedes", "porsche", "ferrari", "toyota", "honda", "nissan", "volkswagen",
       "vw", "lexus", "fiat", "renault", "peugeot", "skoda", "hyundai", "kia", "subaru", "mazda", "chevrolet", "chevy",

@@ -475,6 +475,7 @@ class Attacher {
         const bool compound =
             *it != kEgo && m.noun != "car" && m.noun != "vehicle" && m.noun != "one" && names_word(e.label, m.noun);
         if (!noun_matches(m.noun, e.noun) && !compound) continue;
+        if (m.bare_name && *it == kEgo) continue;  // "lead vehicle brakes": another vehicle
         bool adj_ok = true;
         for (const auto& a : m.adjectives) {
           if (std::find(e.adjectives.begin(), e.adjectives.end(), a) == e.adjectives.end()) adj_ok = false;
@@ -944,6 +945,9 @@ class Attacher {
           break;
         case Ev::kCompass:
           a.compass_rad = e.dval;
+          break;
+        case Ev::kSignalSide:
+          a.signal_side = e.ival;
           break;
         case Ev::kInteraction: {
           // "Following a motorbike ..., we both go straight": the object does not act on itself.
@@ -1429,10 +1433,19 @@ Description parse_description(const std::string& text) {
   for (const Token& t : stoks) {
     possessive_ego = possessive_ego || t.lemma == "our" || t.lemma == "my" || t.lemma == "ours" || t.lemma == "mine";
     // "into the ego's lane" read by a phrase rule: the ego is named all the same.
-    possessive_ego = possessive_ego || t.lemma == "ego" || t.lemma == "av" || t.lemma == "sut";
+    possessive_ego = possessive_ego || t.lemma == "ego" || t.lemma == "av" || t.lemma == "sut" || t.lemma == "vut" ||
+                     t.lemma == "sv" || t.lemma == "hv";
   }
   Attacher attacher(d, clauses, possessive_ego);
   attacher.run();
+  // "signals right and turns", "indicates left, then changes lanes": the side of a turn or lane change the
+  // text leaves open.
+  for (Entity& e : d.entities) {
+    if (e.signal_side == 0) continue;
+    if (e.maneuver == Maneuver::kTurnAny) e.maneuver = e.signal_side > 0 ? Maneuver::kTurnLeft : Maneuver::kTurnRight;
+    if (e.maneuver == Maneuver::kChangeAny)
+      e.maneuver = e.signal_side > 0 ? Maneuver::kChangeLeft : Maneuver::kChangeRight;
+  }
   // Ramps. A merge onto the road comes from the side of the actor's ramp, else of the scene's ("joining
   // from a slip road on the left"); a vehicle on a ramp that "merges into the right lane" from a ramp on
   // the right moves away from the ramp, into the road's outermost lane on that side.

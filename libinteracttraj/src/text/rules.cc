@@ -482,6 +482,7 @@ void Scanner::build_rules() {
       change);
   add("change|switch|move|shift|swerve|veer|drift|steer over? to|toward @det? left|right side?", change);
   add("left|right lane change|changing", change);
+  add("move|moves|moved|moving over|across", change);  // "moves over" (the side from the text, a signal or the road)
   add("change|switch lane", change);
   add("lane change|changing", change);
   add("lane change|changing to|towards? @det? left|right", change);  // "SUT: lane change left"
@@ -608,6 +609,8 @@ void Scanner::build_rules() {
   add("not move|moving", emit_maneuver(Maneuver::kStationary));
   add("hold|held at|back", emit_maneuver(Maneuver::kStationary));
   add("stay put", emit_maneuver(Maneuver::kStationary));
+  add("break down", emit_maneuver(Maneuver::kStationary));  // "a lorry broke down ahead", "has broken down"
+  add("stall", emit_maneuver(Maneuver::kStationary));       // "stalls at the green light"
   // "a lorry is blocking our lane": standing in it.
   add("block|blocks|blocking|blocked @det? lane|road|way|carriageway|street|junction",
       emit_maneuver(Maneuver::kStationary));
@@ -968,6 +971,18 @@ void Scanner::build_rules() {
   add("flank by?", rel(Rel::kBeside, true));
   add("next to", rel(Rel::kBeside, true));
   add("adjacent to", rel(Rel::kBeside, true));
+  add("level|abreast with|of", rel(Rel::kBeside, true));  // "drew level with us", "abreast of the truck"
+  // "signals left and turns", "indicating right, it moves over", "with its left indicator on": the side of
+  // the vehicle's turn or lane change when the text does not give it there.
+  auto signal_side = [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kSignalSide, m);
+    e.ival = side_of(T, m);
+    s.emit(e);
+  };
+  add("signal|indicate|blink left|right", signal_side);
+  add("with|put|puts|putting|switch|switches @det? left|right indicator|blinker|indicators|blinkers|signal on?",
+      signal_side);
+  add("@det? left|right indicator|blinker|indicators|blinkers on|flash|flashing|blinking|blink|come", signal_side);
   add("side by side with?", rel(Rel::kBeside, true));
   add("right behind", close_rel(Rel::kBehind, true));
   add("right ahead", close_rel(Rel::kAhead, true));
@@ -1652,6 +1667,7 @@ void Scanner::build_rules() {
   });
   add("not|never|without", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });
   add("no longer", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });
+  add("fail to", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });  // "fails to stop"
   // A start from a standstill.
   add("pull out", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kMoves, m)); });
   // "pulls out from the kerb into our lane", "noses out of a parking bay on the left": a start from
@@ -1926,6 +1942,9 @@ void Scanner::build_rules() {
   add("@shift out|over|across|back? left|right? into|in|to our|my|ours|mine lane?", into_ego_lane);
   add("@shift out|over|across|back? left|right? into|in|to @det? ego|av|sut 's lane", into_ego_lane);
   add("@shift out|over|across|back? left|right? into|in|to @det? host|test vehicle|car 's lane", into_ego_lane);
+  // "drifts towards us", "veers toward our lane": the same.
+  add("drift|veer|swerve|wander|edge|lurch|move|creep toward|towards us|me|our|my lane?", into_ego_lane);
+  add("drift|veer|swerve|wander|edge|lurch|move|creep toward|towards @det? ego|av 's? lane?", into_ego_lane);
 
   // "drives straight past it (a parked car)": going by without an overtake; the vehicle passed is an object.
   const auto moves_by = [](Scanner& s, const Match& m) {

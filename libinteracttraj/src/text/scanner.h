@@ -33,6 +33,7 @@ enum class Ev {
   kHeading,
   kSideFrom,
   kCompass,
+  kSignalSide,  ///< "indicates left": the side (+1 left / -1 right) of a turn or lane change left open
   kInteraction,
   kHave,
   kNegate,
@@ -97,6 +98,7 @@ struct Mention {
   bool plural = false;
   bool definite = false;
   bool indefinite = false;
+  bool bare_name = false;     ///< a singular noun with no determiner ("POV brakes"): definite, never the ego
   bool other = false;         ///< "another", "the other"
   bool existential = false;   ///< "there is/are ...", "a scene with ..."
   bool total_hint = false;    ///< "... in total", "a scene with N vehicles"
@@ -290,6 +292,13 @@ class Scanner {
   int shared_group_count(size_t q) const;
   /// The vehicles of the part that starts with the number word at q ("one on each side": two).
   int shared_part_count(size_t q) const;
+  /// The length of a phrase naming the ego that starts at q, or 0: "the ego (car)", "the AV",
+  /// "the SUT", "the VUT", "we", "ours", "our (own) car", "my blue hatchback", "the automated test
+  /// vehicle", "the self-driving car", "the host (vehicle)", "the vehicle under test". Pronouns
+  /// ("we", "us", ...) count only when `pronouns` is set.
+  size_t ego_phrase_length(size_t q, bool pronouns) const;
+  /// Whether a phrase rule matches at token i.
+  bool starts_rule(size_t i) const;
 
   void push_item(ItemType type) {
     Item it;
