@@ -634,3 +634,23 @@ TEST(Phrasings, TheEgosPlaceInALineOfACount) {
       {"We are the fourth car in the queue.", {R"({"num_vehicles": 4})"}},
   });
 }
+
+TEST(Phrasings, GroupReferencesToVehiclesNamedBefore) {
+  expect_all({
+      // "all three" after a chain of followers: the ego and its two leaders (ahead, in one lane), not three more.
+      {"We tail a van, which tails a lorry; all three stay in the left lane.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
+      {"My car trails a minibus that trails a coach. All three travel at 50 km/h.",
+       {R"({"num_vehicles": 3})", R"({"ego": {"initial_speed_bin": 5}})",
+        R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0, "initial_speed_bin": 5}}})"}},
+      {"The ego and two trucks are on the road. All three are doing 50 km/h.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"initial_speed_bin": 5}}})"}},
+      // "the last of them" / "the others": members of the group named before.
+      {"Four taxis are parked on the right. The last of them pulls out; the others stay put.",
+       {R"({"num_vehicles": 5})", R"({"count": {"min": 3, "max": 3, "where": {"type": 0}}})"}},
+      // "One of them is a truck": the vehicle of the count, named again.
+      {"Five vehicles in total, ours among them. One of them is a truck parked on the left ahead of us.",
+       {R"({"num_vehicles": 5})"}},
+      {"Three lorries approach. The second of them is a tanker which slows down.", {R"({"num_vehicles": 4})"}},
+  });
+}

@@ -421,6 +421,15 @@ class Attacher {
         for (size_t e = 0; e < d_.entities.size(); ++e) out.push_back(static_cast<int>(e));
         return out;
       case Pron::kThey:
+        if (m.member != 0 && !last_group_.empty()) {  // "the first of them", "the last of them"
+          std::vector<int> g = last_group_;
+          g.erase(std::remove(g.begin(), g.end(), kEgo), g.end());
+          std::stable_sort(g.begin(), g.end(), [&](int a, int b) {
+            return d_.entities[static_cast<size_t>(a)].group_rank < d_.entities[static_cast<size_t>(b)].group_rank;
+          });
+          if (!g.empty() && (m.member < 0 || m.member <= static_cast<int>(g.size())))
+            return {m.member < 0 ? g.back() : g[static_cast<size_t>(m.member - 1)]};
+        }
         if (!last_group_.empty()) return last_group_;
         for (size_t e = 1; e < d_.entities.size(); ++e) out.push_back(static_cast<int>(e));
         return out.empty() ? std::vector<int>{kEgo} : out;
@@ -479,6 +488,40 @@ class Attacher {
         if (!adj_ok) continue;
         if (m.other && (std::find(subject.begin(), subject.end(), *it) != subject.end() || *it == kEgo)) continue;
         cands.push_back(*it);
+      }
+      // "the others", "the other two": the last group but the vehicles just singled out of it.
+      if (m.other && m.plural && !last_group_.empty()) {
+        std::vector<int> rest;
+        for (int e : last_group_) {
+          if (e != kEgo && std::find(subject.begin(), subject.end(), e) == subject.end() &&
+              std::find(prev_clause_subject_.begin(), prev_clause_subject_.end(), e) == prev_clause_subject_.end())
+            rest.push_back(e);
+        }
+        if (!rest.empty() && rest.size() < last_group_.size() &&
+            (!m.count_given || static_cast<int>(rest.size()) == m.count))
+          return rest;
+      }
+      // "all three", "the two trucks", "both cars": a group of that size named before, else the vehicles
+      // named last (the ego among them for "all three" after "we follow a van, which follows a bus").
+      if (m.plural && m.count_given && m.count >= 2 && !m.other) {
+        const size_t want = static_cast<size_t>(m.count);
+        if (last_group_.size() == want &&
+            noun_matches(m.noun, d_.entities[static_cast<size_t>(last_group_.back())].noun))
+          return last_group_;
+        std::vector<int> recent;
+        for (auto it = recency_.rbegin(); it != recency_.rend() && recent.size() < want; ++it) {
+          if (*it == kEgo && !m.group_ref) continue;
+          const Entity& e = d_.entities[static_cast<size_t>(*it)];
+          const bool ok = *it == kEgo ? (m.noun == "vehicle" || m.noun == "one" || m.noun == "car" ||
+                                         (!e.noun.empty() && noun_matches(m.noun, e.noun)))
+                                      : noun_matches(m.noun, e.noun);
+          if (ok) recent.push_back(*it);
+        }
+        if (recent.size() == want) {
+          std::sort(recent.begin(), recent.end());
+          note(format("'%s' read as the %d vehicles named before", m.phrase.c_str(), m.count));
+          return recent;
+        }
       }
       if (m.plural) {
         // "the cars", "both trucks": the last group of that noun, else all of them.
@@ -824,6 +867,13 @@ class Attacher {
           if (e.word == "stay" && (a.maneuver == Maneuver::kChangeLeft || a.maneuver == Maneuver::kChangeRight ||
                                    a.maneuver == Maneuver::kChangeAny))
             break;
+          // "we and the truck ahead are both in the right lane", "all three are in lane 2": the others in the
+          // ego's lane.
+          if (t != kEgo && targets.size() > 1 && std::find(targets.begin(), targets.end(), kEgo) != targets.end() &&
+              (e.mode == kLaneOffset || e.mode == kLaneWord || e.mode == kLaneAbs || e.mode == kLaneFromLeft)) {
+            a.lane_offset = 0;
+            break;
+          }
           if (t == kEgo) {
             switch (e.mode) {
               case kLaneOffset:
@@ -1082,6 +1132,23 @@ class Attacher {
             joined = false;
             continue;
           }
+        }
+        // "One of them is a bus", "the car ahead is a taxi": the subject named again, not another vehicle.
+        if (it.m.predicate && subject.size() == 1 && !any_event && !have_mode && !joined && k > 0 &&
+            (c.items[k - 1].type == ItemType::kMention ||
+             (c.items[k - 1].type == ItemType::kEvent && c.items[k - 1].e.kind == Ev::kGroupCount))) {
+          Entity& x = d_.entities[static_cast<size_t>(subject[0])];
+          if (x.noun.empty() || x.noun == "vehicle") x.noun = it.m.noun;
+          for (const auto& a : it.m.adjectives) x.adjectives.push_back(a);
+          for (const Event& mod : it.m.modifiers) {
+            bool neg = false;
+            apply(mod, subject, {}, neg, subject);
+          }
+          d_.notes.push_back(format("'%s' read as %s itself", it.m.phrase.c_str(), x.label.c_str()));
+          last_mention = subject;
+          last_mention_ = subject;
+          last_mention_is_object = false;
+          continue;
         }
         bool as_object = !subject.empty() && (any_event || have_mode);
         // "As it reaches the junction(,) it slows down", "When they arrive, they stop": a pronoun with a

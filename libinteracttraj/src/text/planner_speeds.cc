@@ -290,6 +290,7 @@ void Planner::place(int i) {
   profile(i);
   if (v.dir == Direction::kParallelSame) {
     Rel rel = e.rel;
+    int lead_depth = 0;  // the ego's leader's leader: 2, ...
     if (rel == Rel::kNone) {
       if (v.jam) {
         jam_slot(i);
@@ -297,9 +298,24 @@ void Planner::place(int i) {
       }
       rel = v.lane == 0 ? (st_.rng.chance(0.65) ? Rel::kAhead : Rel::kBehind) : (v.lane > 0 ? Rel::kLeft : Rel::kRight);
       // "a car waiting at the lights (ahead of us)": the junction is ahead of the ego, so is a vehicle at it.
+      // "we follow a truck, which follows a bus": a vehicle at the head of the ego's chain of leaders is ahead.
+      bool leads_ego = false;
+      lead_depth = 0;
+      for (int cur = kEgo, step = 0; step < 16 && !leads_ego; ++step) {
+        int next = -1;
+        for (const auto& im : st_.interactions)
+          if (im.kind == Interaction::kFollow && im.actor == cur && im.other >= 0 && im.other != cur) next = im.other;
+        if (next < 0) break;
+        leads_ego = next == i;
+        if (leads_ego) lead_depth = step + 1;
+        cur = next;
+      }
       if (v.lane == 0 && e.at_intersection && st_.text.map.intersection && i != kEgo) {
         rel = Rel::kAhead;
         note(format("%s: at the intersection, so ahead of the ego", e.label.c_str()));
+      } else if (v.lane == 0 && leads_ego) {
+        rel = Rel::kAhead;
+        note(format("%s: the ego follows it (through the vehicles between them), so ahead", e.label.c_str()));
       } else if (v.lane == 0) {
         note(format("%s: the text does not say where it is: %s", e.label.c_str(),
                     rel == Rel::kAhead ? "ahead" : "behind"));
@@ -308,6 +324,7 @@ void Planner::place(int i) {
     const int rank = e.rel == Rel::kBeside ? 0 : stack_rank(i);
     const double gap = default_gap(e) + rank * st_.rng.uniform(8, 12);
     v.x = r.x + x_of_rel(e, rel, v.lane - (ref == kEgo ? 0 : r.lane), gap);
+    if (lead_depth > 1) v.x += (lead_depth - 1) * 16.0;  // room for the leaders between it and the ego
     // A group side by side, or a group at one stated distance, forms a queue.
     const bool beside = rel == Rel::kLeft || rel == Rel::kRight || rel == Rel::kBeside;
     if ((e.distance_m || beside) && rank > 0) v.x += (rel_back(rel) ? -1 : 1) * rank * st_.rng.uniform(7, 10);

@@ -1180,11 +1180,12 @@ void Scanner::build_rules() {
     e.ival = static_cast<int>(Interaction::kYield);
     e.wants_object = true;
     e.object_becomes_subject = true;
-    s.emit(e);
-    // The waiting vehicle is stationary when it "waits"; "stops for" comes to a stop.
+    // The waiting vehicle is stationary when it "waits"; "stops for" comes to a stop. (Emitted first: the
+    // vehicle waited for follows the yield as its object.)
     Event st = s.ev(T[m.begin].lemma == "wait" ? Ev::kManeuver : Ev::kTrend, m);
     st.ival = T[m.begin].lemma == "wait" ? static_cast<int>(Maneuver::kStationary) : static_cast<int>(Trend::kStopping);
     s.emit(st);
+    s.emit(e);
   });
   add("let|allow|letting|allowing", [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kInteraction, m);

@@ -543,6 +543,32 @@ size_t Scanner::mention(size_t i) {
     if (word(e) && (is_vehicle_noun(word(e)->lemma) || word(e)->text == "one") && !word(e)->plural) ++e;
     return finish(e);
   }
+  // "all of them", "both of those", "each of them": the last group.
+  if ((w == "all" || w == "both" || w == "each") && word(i + 1) && word(i + 1)->lemma == "of" && word(i + 2) &&
+      (word(i + 2)->lemma == "them" || word(i + 2)->lemma == "those" || word(i + 2)->lemma == "these")) {
+    m.pron = Pron::kThey;
+    m.plural = true;
+    return finish(i + 3);
+  }
+  // "the first of them", "the second of those", "the last of them": one member of the last group.
+  if (w == "the" && word(i + 1) && (word(i + 1)->ordinal > 0 || word(i + 1)->lemma == "last") && word(i + 2) &&
+      word(i + 2)->lemma == "of" && word(i + 3) &&
+      (word(i + 3)->lemma == "them" || word(i + 3)->lemma == "those" || word(i + 3)->lemma == "these")) {
+    m.pron = Pron::kThey;
+    m.member = word(i + 1)->lemma == "last" ? -1 : word(i + 1)->ordinal;
+    return finish(i + 4);
+  }
+  // "...; all stopped", "all are stationary": "all" as the subject of its clause is every vehicle.
+  static const std::set<std::string> kAllVerbs = {"be",   "stop",  "wait",  "stay",   "remain", "turn",      "go",
+                                                  "move", "slow",  "brake", "drive",  "keep",   "sit",       "stand",
+                                                  "halt", "start", "pull",  "cruise", "travel", "accelerate"};
+  if (w == "all" && word(i + 1) && word(i + 1)->kind == TokenKind::kWord && clauses_.back().items.empty() &&
+      (kAllVerbs.count(word(i + 1)->lemma) ||
+       (word(i + 1)->text.size() > 3 && word(i + 1)->text.compare(word(i + 1)->text.size() - 2, 2, "ed") == 0))) {
+    m.pron = Pron::kAll;
+    m.plural = true;
+    return finish(i + 1);
+  }
   if (w == "it" && !(word(i + 1) && word(i + 1)->lemma == "'s")) {
     m.pron = Pron::kIt;
     return finish(i + 1);
@@ -562,8 +588,17 @@ size_t Scanner::mention(size_t i) {
 
   // Noun phrase: [det] [quantity] [adjectives] noun [number].
   size_t k = i;
-  if (word(k) && (word(k)->lemma == "the" || word(k)->lemma == "this" || word(k)->lemma == "these" ||
-                  word(k)->lemma == "those" || word(k)->lemma == "both")) {
+  // "all three (cars)", "all 4 of the vehicles": that many named before.
+  const bool all_count = w == "all" && word(i + 1) && word(i + 1)->kind == TokenKind::kNumber &&
+                         !(word(i + 2) && (word(i + 2)->lemma == "lane" || word(i + 2)->lemma == "way" ||
+                                           word(i + 2)->lemma == "side" || word(i + 2)->lemma == "direction" ||
+                                           word(i + 2)->lemma == "road" || word(i + 2)->lemma == "second"));
+  if (all_count) {
+    m.definite = true;
+    m.group_ref = true;
+    ++k;
+  } else if (word(k) && (word(k)->lemma == "the" || word(k)->lemma == "this" || word(k)->lemma == "these" ||
+                         word(k)->lemma == "those" || word(k)->lemma == "both")) {
     m.definite = true;
     if (word(k)->lemma == "both") {
       m.count = 2;
@@ -604,7 +639,11 @@ size_t Scanner::mention(size_t i) {
            t == "coming" || t == "parked" || t == "stopped" || t == "waiting" || t == "approaching" ||
            t == "following" || t == "driving" || t == "travelling" || t == "traveling";
   };
-  const bool elided = elided_noun_after(k) && m.adjectives.empty();
+  const bool elided =
+      (elided_noun_after(k) ||
+       (all_count && !(word(k + 1) && (is_vehicle_noun(word(k + 1)->lemma) || word(k + 1)->lemma == "other" ||
+                                       is_descriptive_adjective(word(k + 1)->lemma))))) &&
+      m.adjectives.empty();
   // Quantities.
   auto quantity = [&](int n, size_t len, bool note) {
     m.count = n;
@@ -660,6 +699,24 @@ size_t Scanner::mention(size_t i) {
   if (word(k) && word(k)->lemma == "other") {
     m.other = true;
     ++k;
+    // "the others stay put", "the rest": the rest of the last group.
+    if (toks_[k - 1].text == "others" && m.definite && !m.count_given) {
+      m.noun = "vehicle";
+      m.plural = true;
+      m.count = 0;
+      return finish(k);
+    }
+  }
+  if (w == "the" && k == i + 1 && word(k) && word(k)->lemma == "rest" && !m.count_given) {
+    size_t e = k + 1;
+    if (word(e) && word(e)->lemma == "of" && word(e + 1) &&
+        (word(e + 1)->lemma == "them" || word(e + 1)->lemma == "those"))
+      e += 2;
+    m.other = true;
+    m.noun = "vehicle";
+    m.plural = true;
+    m.count = 0;
+    return finish(e);
   }
   if (word(k) && word(k)->kind == TokenKind::kNumber && !m.count_given && word(k)->text != "one") {
     quantity(static_cast<int>(word(k)->number), 1, false);  // "the other two cars"
@@ -674,6 +731,11 @@ size_t Scanner::mention(size_t i) {
     const std::string& l = a.lemma;
     Event e;
     bool semantic = true;
+    if (l == "other" && !m.other && a.text == "other" && k > start) {  // "a single other car"
+      m.other = true;
+      ++k;
+      continue;
+    }
     if (l == "slow" && a.text != "slows" && a.text != "slowed" && a.text != "slowing") {
       e.kind = Ev::kSpeedClass;
       e.ival = static_cast<int>(SpeedClass::kSlow);
@@ -725,6 +787,10 @@ size_t Scanner::mention(size_t i) {
       m.adjectives.push_back(l);
     }
     ++k;
+  }
+  if (elided && m.count_given && all_count && k == start + 2) {
+    m.noun = "vehicle";  // "all three": no part of a group being shared out
+    return finish(k);
   }
   if (elided && m.count_given && k == (m.definite || m.indefinite ? start + 2 : start + 1)) {
     m.noun = "vehicle";
@@ -932,6 +998,10 @@ size_t Scanner::mention(size_t i) {
       k = end;
     }
   }
+  // "One of them is a bus", "the car ahead is a taxi": a vehicle right after "is" names the subject.
+  m.predicate = m.indefinite && !m.plural && !m.other && start > 0 && toks_[start - 1].lemma == "be" &&
+                (toks_[start - 1].text == "is" || toks_[start - 1].text == "was") &&
+                !(start > 1 && toks_[start - 2].lemma == "there");
   return finish(k);
 }
 

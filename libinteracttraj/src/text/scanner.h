@@ -105,6 +105,12 @@ struct Mention {
   /// out that is a part of the group named before (the parts add up to it), not more vehicles.
   bool share = false;
   int share_of = 0;  ///< the count of that group
+  /// "the first of them", "the last of them": that member (1, 2, ...; -1 the last) of the last group.
+  int member = 0;
+  /// "All three are ...": a count of vehicles named before (the ego among them when the count needs it).
+  bool group_ref = false;
+  /// "One of them is a bus": a mention right after "is" / "are" that names the subject, not another vehicle.
+  bool predicate = false;
   std::string noun;
   std::vector<std::string> adjectives;
   int number = 0;
