@@ -654,3 +654,48 @@ TEST(Phrasings, GroupReferencesToVehiclesNamedBefore) {
       {"Three lorries approach. The second of them is a tanker which slows down.", {R"({"num_vehicles": 4})"}},
   });
 }
+
+TEST(Phrasings, CountedVehiclesWithWordsNoListKnows) {
+  expect_all({
+      // A word no list knows right before the vehicle noun keeps the count (and is still reported).
+      {"A caravan of four rusty trucks comes toward us on the other side of the road.",
+       {R"({"num_vehicles": 5})", R"({"count": {"min": 4, "max": 4, "where": {"direction": 1}}})"}},
+      {"There are three vintage sedans behind us, all at 30 km/h.", {R"({"num_vehicles": 4})"}},
+      {"Two camouflaged jeeps drive ahead of us.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
+      // A group with no count, named again by a list between commas, is the vehicles of the list.
+      {"The entire line of vehicles ahead of us at the lights, two vans and a taxi, moves off when it turns green.",
+       {R"({"num_vehicles": 4})",
+        R"({"count": {"min": 3, "max": 3, "where": {"start_region": 0, "initial_speed_bin": 0, "speed_trend": "increasing"}}})"}},
+      {"A group of cars beside us on the left, a sedan and two SUVs, slows down.",
+       {R"({"num_vehicles": 4})", R"({"count": {"min": 3, "max": 3, "where": {"speed_trend": "decreasing"}}})"}},
+  });
+  const auto r = text::interpret_offline("Two camouflaged jeeps drive ahead of us.", {}, {});
+  EXPECT_FALSE(r.not_understood.empty());
+}
+
+TEST(Phrasings, SceneCountsThatAreAListAndPassivesWithAPlacement) {
+  expect_all({
+      // "a scene with N Xs and ...": the first of a list, or a count with words of its own, is those vehicles.
+      {"A scenario with four crossing cars and one car behind the ego, please.", {R"({"num_vehicles": 6})"}},
+      {"Make a scene with two parked vans and a truck overtaking us.", {R"({"num_vehicles": 4})"}},
+      {"Create a scene with three cars and no other traffic.", {R"({"num_vehicles": 3})"}},
+      // "is followed at 30 m by X": the passive, with the placement between the verb and "by".
+      {"We are being followed at about 30 metres by a lorry.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3}})"}},
+      {"Our car is closely followed from 5 metres by a motorbike.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3, "direction": 0}})"}},
+      {"We are followed closely by an SUV.", {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3}})"}},
+  });
+}
+
+TEST(Phrasings, TheEgoUnderTestAndWithItsState) {
+  expect_all({
+      {"The car under test and one other vehicle, which overtakes it on the left.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": [3, 4], "final_region": [0, 5]}})"}},
+      {"Two vans cross in front of the waiting AV from the right.",
+       {R"({"num_vehicles": 3})", R"({"ego": {"type": 0}})"}},
+      {"Our stopped test vehicle is passed by a van on the right.",
+       {R"({"num_vehicles": 2})", R"({"ego": {"type": 0}})"}},
+  });
+}

@@ -147,6 +147,22 @@ void tidy(Clause& c) {
       it.erase(it.begin() + static_cast<long>(k + 1), it.begin() + static_cast<long>(k + (of_ego ? 3 : 2)));
     }
   }
+  // "is followed at 10 m by a pickup": the vehicle after "by" is the passive's object; the placement
+  // between them is that vehicle's.
+  for (size_t k = 0; k + 2 < it.size(); ++k) {
+    if (!is_ev(k, Ev::kInteraction) || !it[k].e.passive || !it[k].e.wants_object ||
+        it[k + 1].type == ItemType::kMention)
+      continue;
+    size_t j = k + 1;
+    while (j < it.size() && j <= k + 3 &&
+           (is_ev(j, Ev::kDistance) || is_ev(j, Ev::kClose) || is_ev(j, Ev::kFar) ||
+            (is_ev(j, Ev::kRel) && !it[j].e.wants_object)))
+      ++j;
+    if (j == k + 1 || j >= it.size() || it[j].type != ItemType::kMention) continue;
+    Item mention = it[j];
+    it.erase(it.begin() + static_cast<long>(j));
+    it.insert(it.begin() + static_cast<long>(k + 1), std::move(mention));
+  }
   // "30 m ahead on the left": one diagonal placement.
   for (size_t k = 0; k + 1 < it.size(); ++k) {
     if (!is_ev(k, Ev::kRel) || !is_ev(k + 1, Ev::kRel) || it[k].e.wants_object || it[k + 1].e.wants_object) continue;
@@ -221,6 +237,57 @@ void tidy(Clause& c) {
         it.erase(it.begin() + static_cast<long>(j));
       }
     }
+  }
+}
+
+// "The whole column of traffic ahead of us, a bus and three cars, pulls away": a group with no count of
+// its own, named again by a list between commas, is the vehicles of the list (which take its placement
+// and what it does).
+void appositive_members(Clause& c) {
+  auto& it = c.items;
+  const size_t n = it.size();
+  for (size_t i = 0; i < n; ++i) {
+    if (it[i].type != ItemType::kMention || it[i].m.pron != Pron::kNone) continue;
+    const auto& mods = it[i].m.modifiers;
+    const bool vague = std::any_of(mods.begin(), mods.end(),
+                                   [](const Event& e) { return e.kind == Ev::kUnsupported && e.word == "count"; });
+    if (!vague) continue;
+    // Its own words up to a comma: events, and the objects of those that take one.
+    size_t j = i + 1;
+    while (j < n && it[j].type != ItemType::kComma) {
+      const bool object =
+          it[j].type == ItemType::kMention && it[j - 1].type == ItemType::kEvent && it[j - 1].e.wants_object;
+      if (it[j].type != ItemType::kEvent && !object) break;
+      ++j;
+    }
+    if (j >= n || it[j].type != ItemType::kComma) continue;
+    // The list: new vehicles joined by "and" / commas, closed by a comma (or the clause's end).
+    size_t e = j + 1;
+    size_t members = 0;
+    while (e < n && it[e].type == ItemType::kMention && it[e].m.pron == Pron::kNone && !it[e].m.definite &&
+           !it[e].m.none) {
+      ++members;
+      ++e;
+      if (e + 1 < n && (it[e].type == ItemType::kAnd || it[e].type == ItemType::kComma) &&
+          it[e + 1].type == ItemType::kMention)
+        ++e;
+      else
+        break;
+    }
+    if (members < 2 || (e < n && it[e].type != ItemType::kComma)) continue;
+    std::vector<Item> out(it.begin(), it.begin() + static_cast<long>(i));
+    for (size_t k = j + 1; k < e; ++k) {
+      Item x = it[k];
+      if (x.type == ItemType::kMention) {
+        for (const Event& mod : mods)
+          if (!(mod.kind == Ev::kUnsupported && mod.word == "count")) x.m.modifiers.push_back(mod);
+      }
+      out.push_back(std::move(x));
+    }
+    for (size_t k = i + 1; k < j; ++k) out.push_back(it[k]);
+    for (size_t k = e < n ? e + 1 : n; k < n; ++k) out.push_back(it[k]);
+    it = std::move(out);
+    return;
   }
 }
 
@@ -1057,6 +1124,7 @@ class Attacher {
  private:
   std::vector<int> attach_clause(Clause& c, const std::vector<int>& inherited) {
     tidy(c);
+    appositive_members(c);
     std::vector<int> subject;
     std::vector<std::pair<const Event*, std::vector<int>>> pending;  // events before the subject, with their objects
     bool negate = false;

@@ -151,7 +151,30 @@ void Scanner::build_rules() {
           q = r + 1;
         }
       }
-      if (s.in_range(q) && T[q].lemma == "by" && !T[q].used) {
+      // "is (itself) followed at 10 m by X", "gets closely tailed from 5 metres by X": a placement between
+      // the participle and "by" (the placement stays the scanner's, for X).
+      size_t by = q;
+      if (side == 0 && s.in_range(q) && T[q].lemma != "by" && m.begin >= 1) {
+        const size_t b1 = m.begin - 1;
+        const bool aux =
+            T[b1].lemma == "be" || T[b1].lemma == "get" || T[b1].lemma == "being" ||
+            (b1 >= 1 && (T[b1 - 1].lemma == "be" || T[b1 - 1].lemma == "get") && T[b1].kind == TokenKind::kWord);
+        static const std::set<std::string> kBetween = {
+            "at", "a",     "an",   "distance", "of",      "about", "around", "some",   "roughly", "just", "only",
+            "m",  "meter", "foot", "yard",     "closely", "close", "from",   "behind", "the",     "rear", "#"};
+        for (size_t r = q; aux && r < q + 6 && s.in_range(r) && T[r].kind != TokenKind::kPunct; ++r) {
+          if (T[r].lemma == "by") {
+            by = r;
+            break;
+          }
+          if (T[r].used || !(T[r].kind == TokenKind::kNumber || kBetween.count(T[r].lemma))) break;
+        }
+      }
+      if (by != q && !T[by].used) {
+        T[by].used = true;
+        e.passive = true;
+        e.wants_object = true;
+      } else if (s.in_range(q) && T[q].lemma == "by" && !T[q].used) {
         T[q].used = true;
         s.extra_end = q + 1;
         e.passive = true;

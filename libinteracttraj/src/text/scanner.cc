@@ -278,8 +278,10 @@ size_t Scanner::mention(size_t i) {
   Mention m;
   const size_t start = i;
   auto word = [&](size_t k) -> const Token* { return k < toks_.size() && !toks_[k].used ? &toks_[k] : nullptr; };
+  std::vector<size_t> unknown_words;  // words of the noun phrase no list knows ("three army trucks"): reported
   auto finish = [&](size_t end) {
     for (size_t k = start; k < end; ++k) toks_[k].used = true;
+    for (size_t k : unknown_words) toks_[k].used = false;
     m.phrase = phrase(start, end);
     Item it;
     it.type = ItemType::kMention;
@@ -307,6 +309,38 @@ size_t Scanner::mention(size_t i) {
     size_t e = i + 1;
     if (word(e) && (word(e)->lemma == "car" || word(e)->lemma == "vehicle")) ++e;
     return ego(e);
+  }
+  // "the vehicle under test", "the car under test": the ego.
+  if (w == "the" && word(i + 1) && (word(i + 1)->lemma == "vehicle" || word(i + 1)->lemma == "car") && word(i + 2) &&
+      word(i + 2)->lemma == "under" && word(i + 3) && word(i + 3)->lemma == "test")
+    return ego(i + 4);
+  // "the stopped ego", "the waiting AV", "our slow test vehicle": the ego with its state.
+  if ((w == "the" || w == "our" || w == "my") && word(i + 1) && word(i + 2)) {
+    const Token& a = *word(i + 1);
+    const std::string& n2 = word(i + 2)->lemma;
+    size_t end = 0;
+    if (n2 == "ego" || n2 == "av" || n2 == "sut") {
+      end = i + 3;
+      if (word(end) && (word(end)->lemma == "car" || word(end)->lemma == "vehicle")) ++end;
+    } else if ((n2 == "test" || n2 == "host" || n2 == "subject") && word(i + 3) &&
+               (word(i + 3)->lemma == "car" || word(i + 3)->lemma == "vehicle")) {
+      end = i + 4;
+    }
+    Event st;
+    st.phrase = a.text;
+    st.kind = Ev::kUnsupported;
+    if (a.text == "stopped" || a.text == "waiting" || a.text == "stationary" || a.text == "parked" ||
+        a.text == "standing" || a.text == "idling") {
+      st.kind = Ev::kManeuver;
+      st.ival = static_cast<int>(Maneuver::kStationary);
+    } else if (a.text == "slow") {
+      st.kind = Ev::kSpeedClass;
+      st.ival = static_cast<int>(SpeedClass::kSlow);
+    }
+    if (end && st.kind != Ev::kUnsupported) {
+      m.modifiers.push_back(st);
+      return ego(end);
+    }
   }
   if ((w == "the" || w == "our" || w == "my") && word(i + 1)) {
     const std::string& n1 = word(i + 1)->lemma;
@@ -488,9 +522,18 @@ size_t Scanner::mention(size_t i) {
     const size_t n = mention(i + 2);
     // "the scenario contains four vehicles": the scene's count; "... has two sedans, one SUV and a van":
     // those vehicles.
+    // Not "a scenario with three oncoming cars and two cars following us": a count with its own words
+    // ("oncoming"), or the first of a list, is those vehicles.
     if (n && !clauses_.back().items.empty()) {
       Mention& x = clauses_.back().items.back().m;
-      if (x.noun == "vehicle" || x.noun == "car" || x.other) x.total_hint = true;
+      const bool described =
+          !x.adjectives.empty() || std::any_of(x.modifiers.begin(), x.modifiers.end(),
+                                               [](const Event& e) { return e.kind != Ev::kUnsupported; });
+      const size_t after = i + 2 + n;
+      const bool listed = after + 1 < toks_.size() && toks_[after].lemma == "and" && !toks_[after].used &&
+                          toks_[after + 1].lemma != "no" && toks_[after + 1].lemma != "nothing" &&
+                          toks_[after + 1].lemma != "nobody";
+      if ((x.noun == "vehicle" || x.noun == "car" || x.other) && !described && !listed) x.total_hint = true;
     }
     return n ? n + 2 : 2;
   }
@@ -664,8 +707,10 @@ size_t Scanner::mention(size_t i) {
       !(word(k + 1) && (word(k + 1)->lemma == "m" || word(k + 1)->lemma == "meter"))) {
     quantity(static_cast<int>(word(k)->number), 1, false);
     if (m.indefinite) m.indefinite = false;  // "a 3 ..." is odd; keep the number
-  } else if (word(k) && word(k)->text == "one" && word(k + 1) && is_vehicle_noun(word(k + 1)->lemma)) {
-    quantity(1, 1, false);
+  } else if (word(k) && word(k)->text == "one" && word(k + 1) &&
+             (is_vehicle_noun(word(k + 1)->lemma) ||
+              (word(k + 1)->text == "other" && word(k + 2) && is_vehicle_noun(word(k + 2)->lemma)))) {
+    quantity(1, 1, false);  // "one car", "one other car"
   } else if (elided && word(k)->text == "one") {
     quantity(1, 1, false);
   } else if (word(k) && word(k)->lemma == "couple" && word(k + 1) && word(k + 1)->lemma == "of") {
@@ -681,7 +726,10 @@ size_t Scanner::mention(size_t i) {
   } else if (word(k) &&
              (word(k)->lemma == "group" || word(k)->lemma == "line" || word(k)->lemma == "queue" ||
               word(k)->lemma == "row" || word(k)->lemma == "column" || word(k)->lemma == "platoon" ||
-              word(k)->lemma == "convoy" || word(k)->lemma == "stream" || word(k)->lemma == "string") &&
+              word(k)->lemma == "convoy" || word(k)->lemma == "stream" || word(k)->lemma == "string" ||
+              word(k)->lemma == "pack" || word(k)->lemma == "fleet" || word(k)->lemma == "procession" ||
+              word(k)->lemma == "caravan" || word(k)->lemma == "bunch" || word(k)->lemma == "cluster" ||
+              word(k)->lemma == "tailback") &&
              word(k + 1) && word(k + 1)->lemma == "of") {
     const bool queue = word(k)->lemma != "group";
     if (word(k + 2) && word(k + 2)->kind == TokenKind::kNumber) {
@@ -777,6 +825,14 @@ size_t Scanner::mention(size_t i) {
       e.ival = static_cast<int>(Maneuver::kTurnAny);
     } else if (is_descriptive_adjective(l)) {
       semantic = false;
+    } else if (k > start && (m.definite || m.indefinite || m.count_given || m.other) && unknown_word(a) &&
+               word(k + 1) &&
+               (is_vehicle_noun(word(k + 1)->lemma) ||
+                (unknown_word(*word(k + 1)) && word(k + 2) && is_vehicle_noun(word(k + 2)->lemma)))) {
+      // "three military trucks", "a bright orange taxi": a word no list knows, right before the vehicle
+      // noun, is a descriptive one (the count and the noun are kept; the word is still reported).
+      unknown_words.push_back(k);
+      semantic = false;
     } else {
       break;
     }
@@ -828,7 +884,10 @@ size_t Scanner::mention(size_t i) {
     m.plural = m.count > 1;
     return finish(k);
   }
-  if (is_vehicle_noun(n->lemma)) {
+  if (n && !is_vehicle_noun(n->lemma) && m.count_given && k >= start + 2 && toks_[k - 1].lemma == "of" &&
+      (n->lemma == "traffic" || n->lemma == "vehicle")) {
+    noun = "vehicle";  // "a column of traffic"
+  } else if (is_vehicle_noun(n->lemma)) {
     noun = n->lemma;
     if (noun == "agent" || noun == "actor" || noun == "participant") noun = "vehicle";
     // "an impatient driver behind us": the driver's vehicle; "the driver of the van", "its driver": not a

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -324,6 +325,17 @@ class Scanner {
   /// The longest phrase rule matching at i; its handler emits the events. Returns the tokens
   /// consumed (0 = none matched).
   size_t rule(size_t i);
+
+  std::set<std::string> rule_word_set_;
+  /// A word no list or phrase rule knows (not a filler, noun, adjective, number or rule word).
+  bool unknown_word(const Token& t) {
+    if (rule_word_set_.empty()) {
+      for (const std::string& w : rule_words()) rule_word_set_.insert(w);
+    }
+    return t.kind == TokenKind::kWord && !t.used && !is_filler(t.lemma) && !is_vehicle_noun(t.lemma) &&
+           !is_non_vehicle_noun(t.lemma) && !is_descriptive_adjective(t.lemma) && t.ordinal == 0 &&
+           !rule_word_set_.count(t.lemma) && !rule_word_set_.count(t.text);
+  }
 
   void add(const std::string& spec, Handler fn) { rules_.push_back({compile(spec), std::move(fn), spec}); }
 
