@@ -699,3 +699,35 @@ TEST(Phrasings, TheEgoUnderTestAndWithItsState) {
        {R"({"num_vehicles": 2})", R"({"ego": {"type": 0}})"}},
   });
 }
+
+TEST(Phrasings, TheEgosQueueAsVehiclesTheTextNames) {
+  expect_all({
+      // "the Nth of M cars": the ego's place and the queue's count, standing when they wait.
+      {"Lights are red. We are the second of four cars waiting in the left lane.",
+       {R"({"num_vehicles": 4})", R"({"ego": {"type": 0}})",
+        R"({"count": {"min": 1, "max": 1, "where": {"start_region": 0, "type": 0}}})",
+        R"({"count": {"min": 2, "max": 2, "where": {"start_region": 3, "type": 0}}})"}},
+      {"I am the last of three vans stopped at the crossing.",
+       {R"({"num_vehicles": 3})", R"({"ego": {"type": 0}})",
+        R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0, "type": 0}}})"}},
+      // The vehicles of the ego's queue are the ones the text names next.
+      {"The ego, third in the queue at the junction, pulls away along with the two vehicles ahead of it once the "
+       "signal turns green.",
+       {R"({"num_vehicles": 3})",
+        R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0, "initial_speed_bin": 0, "speed_trend": "increasing"}}})"}},
+      {"Our car is fourth in line at the lights and then the whole line starts to move.",
+       {R"({"num_vehicles": 4})",
+        R"({"count": {"min": 3, "max": 3, "where": {"start_region": 0, "initial_speed_bin": 0, "speed_trend": "increasing"}}})"}},
+  });
+}
+
+TEST(Phrasings, ParticiplesOfTheVehiclesWithOrHasNames) {
+  expect_all({
+      {"Our car waits at the stop line with a taxi queued behind it.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3, "type": 0}})"}},
+      {"The ego has a van tailgating it on the motorway.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3}})"}},
+      {"The AV is stopped at the lights with two buses queuing behind it.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 3, "type": 0}}})"}},
+  });
+}

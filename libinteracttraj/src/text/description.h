@@ -114,6 +114,7 @@ struct MapRequest {
   bool no_other_vehicles = false;     ///< "there are no other vehicles"
   int queue_position = 0;             ///< "we are the fourth car in the queue"
   int queue_length = 0;               ///< "second in a line of three cars": the queue's vehicles, the ego included
+  bool queue_in_text = false;         ///< the parser made the queue's vehicles (entities the text can name)
   int ramp_side = 0;                  ///< "joining from a slip road on the left": +1 / -1
   bool ego_red_light = false;         ///< "our light is red"
   bool ego_lane_side_stated = false;  ///< "we're in the left lane": at least two lanes

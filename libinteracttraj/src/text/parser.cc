@@ -769,6 +769,7 @@ class Attacher {
         d_.map.queue_position = e.ival;
         if (e.dval > 0) d_.map.queue_length = static_cast<int>(e.dval);
         d_.map.intersection = d_.map.intersection || e.mode == 1;
+        if (!d_.map.queue_in_text && std::find(targets.begin(), targets.end(), kEgo) != targets.end()) queue_vehicles();
         return;
       case Ev::kLaneDrop:
         d_.map.ramp_side = e.ival;
@@ -1099,6 +1100,43 @@ class Attacher {
     (void)subject;
   }
 
+  /// "We're fourth in the queue", "third of five cars": the vehicles of the ego's queue ahead of and behind
+  /// it, in its lane, as vehicles the text can name afterwards ("the three cars in front of it", "the queue
+  /// moves off").
+  void queue_vehicles() {
+    const MapRequest& m = d_.map;
+    d_.map.queue_in_text = true;
+    const auto add = [&](int k, Rel rel, int group, int rank, int count) {
+      Mention q;
+      q.noun = "car";
+      q.phrase = format("vehicle %d of the queue %s the ego", k, rel == Rel::kAhead ? "ahead of" : "behind");
+      const int e = create(q, 0, 1);
+      Entity& x = d_.entities[static_cast<size_t>(e)];
+      x.rel = rel;
+      x.ref = kEgo;
+      x.lane_offset = 0;
+      x.group = count > 1 ? group : -1;
+      x.group_rank = rank;
+      touch(e);
+      return e;
+    };
+    std::vector<int> ahead, behind;
+    if (m.queue_position > 1) {
+      const int g = next_group_++;
+      for (int k = 1; k < m.queue_position; ++k) ahead.push_back(add(k, Rel::kAhead, g, k - 1, m.queue_position - 1));
+      d_.notes.push_back(
+          format("the ego is car %d of a queue: %d ahead of it", m.queue_position, m.queue_position - 1));
+    }
+    if (m.queue_position >= 1 && m.queue_length > m.queue_position) {
+      const int g = next_group_++;
+      for (int k = m.queue_position + 1; k <= m.queue_length; ++k)
+        behind.push_back(add(k, Rel::kBehind, g, k - m.queue_position - 1, m.queue_length - m.queue_position));
+      d_.notes.push_back(format("the ego is car %d of a queue of %d: %d behind it", m.queue_position, m.queue_length,
+                                m.queue_length - m.queue_position));
+    }
+    if (ahead.size() > 1) last_group_ = ahead;
+  }
+
   void unsupported(const Event& e) {
     if (e.word == "non-vehicle") {
       d_.not_understood.push_back(e.phrase + " (not a vehicle: the codes describe vehicles only)");
@@ -1263,6 +1301,19 @@ class Attacher {
             if (std::find(subject.begin(), subject.end(), e) == subject.end()) subject.push_back(e);
         } else if (have_mode) {
           // "the ego has a truck behind it": placements that follow refer to the truck.
+          // "moves off together with the cars in front of it": they do what the subject does.
+          if (k >= 2 && c.items[k - 1].type == ItemType::kEvent && c.items[k - 1].e.kind == Ev::kHave &&
+              c.items[k - 2].type == ItemType::kEvent && c.items[k - 2].e.kind == Ev::kGroupMark &&
+              (c.items[k - 2].e.phrase == "together" || c.items[k - 2].e.phrase == "along")) {
+            const Entity src = d_.entities[static_cast<size_t>(subject.front())];
+            for (int x : ents) {
+              Entity& a = d_.entities[static_cast<size_t>(x)];
+              if (a.trend == Trend::kUnknown) a.trend = src.trend;
+              if (a.maneuver == Maneuver::kUnknown) a.maneuver = src.maneuver;
+              if (a.speed_class == SpeedClass::kUnknown) a.speed_class = src.speed_class;
+              a.moves = a.moves || src.moves;
+            }
+          }
         } else if (!any_event || joined || (!after_yield && acts_next(c, k))) {
           // "... and a truck on the right merges": a new subject ("... does the same": the old one's action);
           // also with no "and" ("when we change lanes it follows us": a run-on clause).
@@ -1423,6 +1474,17 @@ class Attacher {
       if (placement && prev_is_mention && !mention_before.empty() && mention_before != subject && !ego_object &&
           !part_of_subject && !same_lane_pair) {
         target = mention_before;
+      }
+      // "with two cars queued behind it", "has a van tailgating it": a participle after the vehicles that
+      // "with" / "has" names is theirs.
+      if (have_mode && !placement && prev_is_mention && !mention_before.empty() && mention_before != subject &&
+          (e.kind == Ev::kInteraction || e.kind == Ev::kManeuver || e.kind == Ev::kTrend || e.kind == Ev::kStopVerb)) {
+        const std::string w = e.phrase.substr(0, e.phrase.find(' '));
+        const auto ends = [&](const char* x) {
+          const std::string t(x);
+          return w.size() > t.size() + 2 && w.compare(w.size() - t.size(), t.size(), t) == 0;
+        };
+        if (ends("ing") || ends("ed")) target = mention_before;
       }
       // "flanked by two cars, one on each side": the group just named.
       if (e.kind == Ev::kEachSide && (mention_before.size() > 1 || (e.mode == 1 && !mention_before.empty())))

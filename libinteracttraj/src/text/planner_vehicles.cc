@@ -40,14 +40,14 @@ void Planner::vehicles() {
     e.group_rank = rank;
     if (st_.text.entities[kEgo].maneuver == Maneuver::kStationary) e.maneuver = Maneuver::kStationary;
   };
-  if (m.queue_position > 1) {
+  if (m.queue_position > 1 && !m.queue_in_text) {
     // "we are the fourth car in the queue": three vehicles ahead of the ego in its lane.
     for (int k = 1; k < m.queue_position && static_cast<int>(st_.vehicles.size()) < cap; ++k) {
       add_queued(format("vehicle %d of the queue ahead of the ego (added)", k), Rel::kAhead, 1000, k - 1);
     }
     note(format("the ego is car %d of a queue: added %d ahead of it", m.queue_position, m.queue_position - 1));
   }
-  if (m.queue_position >= 1 && m.queue_length > m.queue_position) {
+  if (m.queue_position >= 1 && m.queue_length > m.queue_position && !m.queue_in_text) {
     // "second in a line of three cars": the rest of the line behind the ego.
     for (int k = m.queue_position + 1; k <= m.queue_length && static_cast<int>(st_.vehicles.size()) < cap; ++k) {
       add_queued(format("vehicle %d of the queue, behind the ego (added)", k), Rel::kBehind, 1001,

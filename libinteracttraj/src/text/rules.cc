@@ -545,6 +545,30 @@ void Scanner::build_rules() {
         if (e.dval < e.ival) e.dval = 0;
         s.emit(e);
       });
+  // "our car is the third of five cars queued", "we're the second of four vehicles waiting at the light":
+  // the ego's place in a queue of that many (the ego one of them); standing when they wait.
+  add("be? @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth|last of # "
+      "car|vehicle|truck|lorry|van|bus|suv|taxi queued|queuing|queueing|waiting|stopped|stationary|standing|lined?",
+      [&T](Scanner& s, const Match& m) {
+        Mention* who = s.last_mention_item();
+        if (!who || who->pron != Pron::kEgo) {
+          for (size_t k = m.begin; k < m.end; ++k) T[k].used = false;
+          s.extra_end = m.begin;
+          return;
+        }
+        Event e = s.ev(Ev::kQueuePos, m);
+        for (size_t k = m.begin; k < m.end; ++k) {
+          e.ival = std::max(e.ival, T[k].ordinal);
+          if (T[k].kind == TokenKind::kNumber) e.dval = T[k].number;
+        }
+        for (size_t k = m.begin; k < m.end; ++k)
+          if (T[k].lemma == "last") e.ival = static_cast<int>(e.dval);
+        if (e.dval < e.ival || e.ival < 1) return;
+        s.emit(e);
+        const std::string& state = T[m.end - 1].text;
+        if (state != "car" && T[m.end - 1].kind == TokenKind::kWord && !is_vehicle_noun(T[m.end - 1].lemma))
+          s.emit(maneuver_event(s, m, Maneuver::kStationary));
+      });
   // "we are the fourth car in the queue", "is first in line".
   add("be? @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth car|vehicle|one? in @det? queue|line",
       [&T](Scanner& s, const Match& m) {
@@ -644,7 +668,11 @@ void Scanner::build_rules() {
   });
   add("too|also|likewise|as well", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kSameAction, m)); });
   // "the lorry in the next lane and our car both wait": every vehicle joined by "and" acts.
-  add("both|all|together", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kGroupMark, m)); });
+  add("both|all|together|along", [&T](Scanner& s, const Match& m) {
+    // "along" only before "with" ("moves off along with the cars ahead").
+    if (T[m.begin].lemma == "along" && !(s.in_range(m.end) && T[m.end].lemma == "with")) return;
+    s.emit(s.ev(Ev::kGroupMark, m));
+  });
   add("at? @det? low|slow|reduced speed", speed_class(SpeedClass::kSlow));
   add("fast|rapidly|speeding|speedily", speed_class(SpeedClass::kFast));
   add("at? @det? high|great|full speed", speed_class(SpeedClass::kFast));
