@@ -731,3 +731,17 @@ TEST(Phrasings, ParticiplesOfTheVehiclesWithOrHasNames) {
        {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 3, "type": 0}}})"}},
   });
 }
+
+TEST(Phrasings, WordsThatNameNoVehicleOrMotion) {
+  expect_all({
+      // "car-following" is the kind of scenario, not a vehicle.
+      {"Car-following test: the ego follows a bus at 40 km/h.", {R"({"num_vehicles": 2})"}},
+      {"Motorway car-following with a lorry ahead of us.", {R"({"num_vehicles": 2})"}},
+      {"A car-following scenario where we trail a van.", {R"({"num_vehicles": 2})"}},
+      // "an approach" (of a junction) is a place: the vehicles standing on it do not move off.
+      {"Four vehicles including ours are stopped on the approach to a red light.",
+       {R"({"num_vehicles": 4})", R"({"ego": {"type": 0}})", R"({"count": {"min": 3, "where": {"type": 0}}})"}},
+      {"Two trucks wait on a two-lane approach at the lights, and we are stopped behind them.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 2, "where": {"type": 0}}})"}},
+  });
+}

@@ -1458,6 +1458,11 @@ void Scanner::build_rules() {
   }
   add("drive|travel|move|go|head|proceed|continue|cruise|ride|run|resume|approach|enter|leave|exit|depart|come",
       [&T](Scanner& s, const Match& m) {
+        // "queued on a single-lane approach", "on the approach to the junction": the noun (a place).
+        if ((T[m.begin].text == "approach" || T[m.begin].text == "approaches") && m.begin > 0 &&
+            (T[m.begin - 1].lemma == "a" || T[m.begin - 1].lemma == "the" || T[m.begin - 1].lemma == "lane" ||
+             T[m.begin - 1].lemma == "our" || T[m.begin - 1].lemma == "its" || T[m.begin - 1].lemma == "each"))
+          return;
         Event e = s.ev(Ev::kMoves, m);
         // "approaches the intersection", "enters the junction"
         if (T[m.begin].lemma == "approach" || T[m.begin].lemma == "enter") e.mode = 1;
