@@ -745,3 +745,16 @@ TEST(Phrasings, WordsThatNameNoVehicleOrMotion) {
        {R"({"ego": {"type": 0}})", R"({"count": {"min": 2, "where": {"type": 0}}})"}},
   });
 }
+
+TEST(Phrasings, PassedByCrossTrafficWhileStanding) {
+  expect_all({
+      // "is passed by" a vehicle on the crossing road: it crosses in front; the participle after it is its
+      // own, so the standing ego stays standing.
+      {"We are stationary at the junction and get passed by a crossing bus coming from the right.",
+       {R"({"ego": {"type": 0}})", R"({"exists": {"direction": 2}})"}},
+      {"Our car waits at the stop line and is passed by a lorry coming along the cross street.",
+       {R"({"ego": {"type": 0}})", R"({"exists": {"direction": [2, 3]}})"}},
+      {"The ego is halted at the stop sign and is passed by a taxi coming from the left.",
+       {R"({"ego": {"type": 0}})", R"({"exists": {"direction": 3}})"}},
+  });
+}

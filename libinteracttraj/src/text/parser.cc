@@ -1486,6 +1486,15 @@ class Attacher {
         };
         if (ends("ing") || ends("ed")) target = mention_before;
       }
+      // "is passed by cross traffic coming from the right": a motion participle right after the object is
+      // the object's (the subject's own state stays).
+      if (e.kind == Ev::kMoves && k > 0 && c.items[k - 1].type == ItemType::kMention &&
+          c.items[k - 1].m.pron == Pron::kNone && mention_before_is_object && !mention_before.empty() &&
+          mention_before != subject &&
+          std::find(mention_before.begin(), mention_before.end(), kEgo) == mention_before.end()) {
+        const std::string w = e.phrase.substr(0, e.phrase.find(' '));
+        if (w.size() > 5 && w.compare(w.size() - 3, 3, "ing") == 0) target = mention_before;
+      }
       // "flanked by two cars, one on each side": the group just named.
       if (e.kind == Ev::kEachSide && (mention_before.size() > 1 || (e.mode == 1 && !mention_before.empty())))
         target = mention_before;

@@ -16,6 +16,13 @@ void Planner::interactions() {
   for (InteractionMention im : st_.text.interactions) {
     if (im.actor >= n || im.other >= n) continue;
     if (im.other == im.actor) im.other = -1;
+    // "is passed by cross traffic": a vehicle on the crossing road passes in front, it does not overtake.
+    const Heading h = st_.vehicles[static_cast<size_t>(im.actor)].e.heading;
+    if (im.kind == Interaction::kOvertake &&
+        (h == Heading::kCrossing || h == Heading::kCrossFromLeft || h == Heading::kCrossFromRight)) {
+      im.kind = Interaction::kCross;
+      note(format("'%s' by %s, on the crossing road: it crosses in front", im.phrase.c_str(), label(im.actor).c_str()));
+    }
     const bool onto_road = im.kind == Interaction::kMerge && im.other < 0 && im.side == -1;
     if (im.other < 0 && !onto_road) {
       if (im.actor != kEgo) {
