@@ -758,3 +758,15 @@ TEST(Phrasings, PassedByCrossTrafficWhileStanding) {
        {R"({"ego": {"type": 0}})", R"({"exists": {"direction": 3}})"}},
   });
 }
+
+TEST(Phrasings, AStopAfterComingUpBehindAVehicle) {
+  expect_all({
+      // A stop after the subject comes up behind a vehicle in the same clause is a halt from motion.
+      {"The van in front is stationary, so I creep in behind it and halt.",
+       {R"({"ego": {"speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      {"Three cars wait at the red light and the AV glides in behind them and stops.",
+       {R"({"ego": {"speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      {"A tractor has stopped on the road; our car tucks in behind it and stops as well.",
+       {R"({"ego": {"speed_trend": "decreasing", "stopped_at_end": true}})"}},
+  });
+}

@@ -343,6 +343,10 @@ bool names_word(const std::string& phrase, const std::string& word) {
   return false;
 }
 
+bool is_rel(const Item& x, Rel r) {
+  return x.type == ItemType::kEvent && x.e.kind == Ev::kRel && static_cast<Rel>(x.e.ival) == r;
+}
+
 class Attacher {
  public:
   Attacher(Description& d, std::vector<Clause>& clauses, bool possessive_ego)
@@ -1507,7 +1511,24 @@ class Attacher {
         pending.emplace_back(&e, object);  // "Following a motorbike ..., we ..."
         continue;
       }
-      apply(e, target, object, negate, subject);
+      // "we roll up behind them and stop", "pulls in behind the bus and stops": a stop after coming up
+      // behind a vehicle is a halt from motion.
+      // (Not "the bus behind us stops": a placement right after the noun describes it.)
+      bool behind_before = false;
+      for (size_t q = 1; q < k && e.kind == Ev::kStopVerb && !e.sudden; ++q) {
+        if (!is_rel(c.items[q], Rel::kBehind) || !c.items[q].e.wants_object || c.items[q].e.after_noun) continue;
+        size_t p = q - 1;
+        while (p > 0 && c.items[p].type == ItemType::kEvent) --p;
+        behind_before = behind_before || c.items[p].type == ItemType::kMention;
+      }
+      if (behind_before && target == subject && subject.size() == 1) {
+        Event halt = e;
+        halt.kind = Ev::kTrend;
+        halt.ival = static_cast<int>(Trend::kStopping);
+        apply(halt, target, object, negate, subject);
+      } else {
+        apply(e, target, object, negate, subject);
+      }
       last_object_event = object.empty() ? nullptr : &e;
       last_object_targets = target;
       if (e.object_becomes_subject && !object.empty()) {

@@ -282,6 +282,7 @@ size_t Scanner::mention(size_t i) {
   auto finish = [&](size_t end) {
     for (size_t k = start; k < end; ++k) toks_[k].used = true;
     for (size_t k : unknown_words) toks_[k].used = false;
+    mention_end_ = end;
     m.phrase = phrase(start, end);
     Item it;
     it.type = ItemType::kMention;
@@ -1171,7 +1172,11 @@ size_t Scanner::rule(size_t i) {
   m.at = best_at;
   for (size_t k = m.begin; k < m.end; ++k) toks_[k].used = true;
   extra_end = m.end;
+  const size_t before = clauses_.back().items.size();
   best->fn(*this, m);
+  auto& items = clauses_.back().items;
+  for (size_t k = before; k < items.size() && i == mention_end_ && i > 0; ++k)
+    if (items[k].type == ItemType::kEvent) items[k].e.after_noun = true;
   return extra_end - i;
 }
 

@@ -80,6 +80,7 @@ struct Event {
   bool merge_behind = false;         ///< a merge "... behind X" (its side stays in mode)
   bool participle = false;           ///< a speed after "doing" / "going" / "travelling": its noun's
   bool to_last_group = false;        ///< applies to (or takes as its object) the last group named ("none of them")
+  bool after_noun = false;           ///< its phrase starts right after a vehicle mention ("the bus behind us")
   std::optional<double> distance_m;  ///< a Rel with its distance ("20 m ahead")
   bool close = false, far = false;
   std::string word;  ///< kLaneWord: "leftmost", ...; kUnsupported: the reason
@@ -285,6 +286,7 @@ class Scanner {
   std::vector<Clause> clauses_;
   std::vector<Rule> rules_;
   size_t sentence_clause_ = 0;  ///< the first clause of the current sentence
+  size_t mention_end_ = 0;      ///< the token after the last vehicle mention
   int share_left_ = 0;          ///< vehicles of a group still to be shared out by its parts
   bool after_colon_ = false;    ///< no mention yet since the last colon
   int share_group_ = 0;         ///< that group's count
