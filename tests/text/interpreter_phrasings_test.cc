@@ -770,3 +770,17 @@ TEST(Phrasings, AStopAfterComingUpBehindAVehicle) {
        {R"({"ego": {"speed_trend": "decreasing", "stopped_at_end": true}})"}},
   });
 }
+
+TEST(Phrasings, OneInEachNeighbouringLaneSharesTheGroup) {
+  expect_all({
+      // "one in each neighbouring lane" after a group: its vehicles, one per lane beside, not one more.
+      {"We drive in the centre lane of three. Two lorries follow behind us, one in each adjacent lane.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": [2, 3, 4]}}})"}},
+      {"The ego is in the middle lane with three vans ahead, one in each neighbouring lane and one in ours.",
+       {R"({"num_vehicles": 4})", R"({"count": {"min": 3, "max": 3, "where": {"start_region": [0, 1, 5]}}})"}},
+      {"On a three-lane road we are in the middle lane; two buses travel ahead of us, one in either neighbouring "
+       "lane.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": [0, 1, 5]}}})",
+        R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 2}})"}},
+  });
+}

@@ -758,6 +758,7 @@ class Attacher {
         for (size_t r = 0; r < targets.size(); ++r) {
           Entity& x = ents(targets[r]);
           x.side_hint = r % 2 == 0 ? +1 : -1;
+          if (e.mode == 2 && targets[r] != kEgo) x.lane_offset = x.side_hint;  // "one in each neighbouring lane"
           if (e.mode == 1 && e.phrase.rfind("from", 0) != 0 && x.rel == Rel::kNone && x.heading == Heading::kUnknown &&
               targets[r] != kEgo) {
             x.rel = Rel::kBeside;
@@ -1224,7 +1225,7 @@ class Attacher {
         }
         // "stuck behind a bus and a taxi": a second object of the same event (the clause ends, or a
         // comma or a place follows), not a new subject.
-        if (joined && last_mention_is_object && last_object_event && !subject.empty()) {
+        if (joined && last_mention_is_object && last_object_event && !subject.empty() && !it.m.share) {
           const bool ends =
               k + 1 >= n || c.items[k + 1].type == ItemType::kComma ||
               (c.items[k + 1].type == ItemType::kEvent &&
@@ -1500,7 +1501,7 @@ class Attacher {
         if (w.size() > 5 && w.compare(w.size() - 3, 3, "ing") == 0) target = mention_before;
       }
       // "flanked by two cars, one on each side": the group just named.
-      if (e.kind == Ev::kEachSide && (mention_before.size() > 1 || (e.mode == 1 && !mention_before.empty())))
+      if (e.kind == Ev::kEachSide && (mention_before.size() > 1 || (e.mode >= 1 && !mention_before.empty())))
         target = mention_before;
       // "follows the ego closely": closeness describes the subject, or the ego's partner.
       if ((e.kind == Ev::kClose || e.kind == Ev::kFar) && target.size() == 1 && target[0] == kEgo &&

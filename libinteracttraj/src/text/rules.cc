@@ -981,6 +981,13 @@ void Scanner::build_rules() {
     s.emit(e);
   });
   add("one from|on each|either side|direction", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kEachSide, m)); });
+  // "(two cars ahead,) one in each neighbouring lane": the group's vehicles in the lanes on either side.
+  add("in|on each|either|both neighbouring|neighboring|adjacent|next|neighbour|neighbor|side|flanking lane|lanes",
+      [](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kEachSide, m);
+        e.mode = 2;
+        s.emit(e);
+      });
   add("one on|at each|either side", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kEachSide, m)); });
   add("cross|crossing|perpendicular|crosswise", heading(Heading::kCrossing));
   add("cross traffic", heading(Heading::kCrossing));

@@ -1139,6 +1139,11 @@ int Scanner::shared_group_count(size_t q) const {
   return sum == group ? group : 0;
 }
 
+bool is_neighbour_word(const std::string& w) {
+  return w == "neighbouring" || w == "neighboring" || w == "adjacent" || w == "next" || w == "neighbour" ||
+         w == "neighbor" || w == "side" || w == "flanking";
+}
+
 int Scanner::shared_part_count(size_t q) const {
   int n = static_cast<int>(toks_[q].number);
   // "one on each side": one per side.
@@ -1146,6 +1151,10 @@ int Scanner::shared_part_count(size_t q) const {
     if (toks_[z].kind == TokenKind::kPunct || toks_[z].lemma == "and") break;
     if ((toks_[z].lemma == "each" || toks_[z].lemma == "either" || toks_[z].lemma == "both") &&
         (toks_[z + 1].lemma == "side" || toks_[z + 1].text == "sides"))
+      return 2 * n;
+    // "one in each neighbouring lane", "one in either adjacent lane": one per lane beside.
+    if ((toks_[z].lemma == "each" || toks_[z].lemma == "either" || toks_[z].lemma == "both") && z + 2 < toks_.size() &&
+        is_neighbour_word(toks_[z + 1].lemma) && toks_[z + 2].lemma == "lane")
       return 2 * n;
   }
   return n;

@@ -170,6 +170,8 @@ struct Rule {
 [[nodiscard]] double to_m(double v, const std::string& unit);
 /// +1 when the matched tokens say "left", -1 for "right", 0 for neither.
 [[nodiscard]] int side_of(const std::vector<Token>& t, const Match& m);
+/// "neighbouring", "adjacent", "next", ...: a lane beside ("one in each neighbouring lane").
+[[nodiscard]] bool is_neighbour_word(const std::string& w);
 
 // ---- The scanner ---------------------------------------------------------------------------------
 
