@@ -784,3 +784,15 @@ TEST(Phrasings, OneInEachNeighbouringLaneSharesTheGroup) {
         R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 2}})"}},
   });
 }
+
+TEST(Phrasings, CompoundVehicleNames) {
+  expect_all({
+      // "an 18-wheeler" is one lorry (not 18 vehicles), "a fire engine" a fire truck.
+      {"Two 18-wheelers drive ahead of us on the interstate.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
+      {"A fire engine overtakes us on the left.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": [3, 4]}})"}},
+      {"An eighteen wheeler is parked behind us.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3, "type": 0}})"}},
+  });
+}

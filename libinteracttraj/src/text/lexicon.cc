@@ -302,6 +302,14 @@ std::string normalise(const std::string& in) {
   replace_all("left hand ", "left ");
   replace_all("right hand ", "right ");
   replace_all("pick-up", "pickup");
+  // Vehicles named by a compound whose parts mean something else: "an 18-wheeler" is one lorry (not 18
+  // vehicles), "a fire engine" a fire truck.
+  replace_all("eighteen-wheeler", "semi");
+  replace_all("eighteen wheeler", "semi");
+  replace_all("18-wheeler", "semi");
+  replace_all("18 wheeler", "semi");
+  replace_all("fire engine", "firetruck");
+  replace_all("fire-engine", "firetruck");
   // "car-following" (the kind of scenario) names no vehicle of its own.
   replace_all("car-following", "carfollowing");
   replace_all("half a dozen", "six");
