@@ -796,3 +796,18 @@ TEST(Phrasings, CompoundVehicleNames) {
        {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3, "type": 0}})"}},
   });
 }
+
+TEST(Phrasings, TheEgoLastInTheQueueNamedBefore) {
+  expect_all({
+      // "the last one in line" after a queue: behind that queue, standing with it (no vehicles added).
+      {"Four lorries are stopped at the red light, and our car is the last vehicle in the queue.",
+       {R"({"num_vehicles": 5})", R"({"ego": {"type": 0}})",
+        R"({"count": {"min": 4, "max": 4, "where": {"start_region": 0, "type": 0}}})"}},
+      {"Two buses stand at the junction; we are the last one in line.",
+       {R"({"num_vehicles": 3})", R"({"ego": {"type": 0}})",
+        R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
+      {"There is a line of three taxis waiting at the lights and the AV is the last car in line.",
+       {R"({"num_vehicles": 4})", R"({"ego": {"type": 0}})",
+        R"({"count": {"min": 3, "max": 3, "where": {"start_region": 0, "type": 0}}})"}},
+  });
+}

@@ -569,6 +569,15 @@ void Scanner::build_rules() {
         if (state != "car" && T[m.end - 1].kind == TokenKind::kWord && !is_vehicle_noun(T[m.end - 1].lemma))
           s.emit(maneuver_event(s, m, Maneuver::kStationary));
       });
+  // "(a queue of six waits at the lights and) the ego is the last one in line": at the back of the queue
+  // named before, standing with it.
+  add("be? @det? last car|vehicle|one? in @det? queue|line", [](Scanner& s, const Match& m) {
+    Event r = s.ev(Ev::kRel, m);
+    r.ival = static_cast<int>(Rel::kBehind);
+    r.to_last_group = true;
+    s.emit(r);
+    s.emit(maneuver_event(s, m, Maneuver::kStationary));
+  });
   // "we are the fourth car in the queue", "is first in line".
   add("be? @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth car|vehicle|one? in @det? queue|line",
       [&T](Scanner& s, const Match& m) {
