@@ -811,3 +811,16 @@ TEST(Phrasings, TheEgoLastInTheQueueNamedBefore) {
         R"({"count": {"min": 3, "max": 3, "where": {"start_region": 0, "type": 0}}})"}},
   });
 }
+
+TEST(Phrasings, AQueueStandingBehindTheEgoAtAJunction) {
+  expect_all({
+      // A standing queue right behind the ego at a junction: the ego waits at its head ...
+      {"Three vans wait behind the ego at the junction.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 3, "max": 3, "where": {"start_region": 3, "type": 0}}})"}},
+      {"At the junction two lorries are stopped behind our car.", {R"({"ego": {"type": 0}})"}},
+      {"Four motorbikes sit stationary behind the SUT at the crossroads.",
+       {R"({"ego": {"type": 0}})", R"({"num_vehicles": 5})"}},
+      // ... unless the text gives it its own action.
+      {"Three vans wait behind the ego at the red light; the ego turns left.", {R"({"ego": {"type": 2}})"}},
+  });
+}

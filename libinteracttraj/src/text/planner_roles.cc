@@ -3,6 +3,7 @@
 #include "planner.h"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <functional>
 
@@ -258,6 +259,24 @@ void Planner::roles() {
       !E0.speed_mps && !E0.moves) {
     E0.maneuver = Maneuver::kStationary;
     note("the ego is in a queue: it waits");
+  }
+  // "A queue of five cars waits behind the AV at the lights": a standing queue (two or more of one group)
+  // right behind the ego in its lane at a junction has the ego at its head, waiting too, unless the text
+  // gives the ego its own action.
+  if (st_.text.map.intersection && E0.maneuver == Maneuver::kUnknown && E0.trend == Trend::kUnknown && !E0.speed_mps &&
+      !E0.moves && E0.speed_class == SpeedClass::kUnknown) {
+    std::map<int, int> standing_behind;  // group -> members standing right behind the ego
+    for (size_t i = 1; i < st_.vehicles.size(); ++i) {
+      const Entity& e = st_.vehicles[i].e;
+      if (e.group >= 0 && e.maneuver == Maneuver::kStationary && e.rel == Rel::kBehind && e.ref == kEgo &&
+          (!e.lane_offset || *e.lane_offset == 0) && st_.vehicles[i].dir == Direction::kParallelSame)
+        ++standing_behind[e.group];
+    }
+    for (const auto& [group, members] : standing_behind) {
+      if (members < 2 || E0.maneuver == Maneuver::kStationary) continue;
+      E0.maneuver = Maneuver::kStationary;
+      note("a queue stands behind the ego at the junction: the ego waits at its head");
+    }
   }
   // A queue at a light: vehicles just ahead of or behind a waiting ego, in its lane, with nothing
   // said about their own motion, wait too.
