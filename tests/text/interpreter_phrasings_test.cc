@@ -824,3 +824,17 @@ TEST(Phrasings, AQueueStandingBehindTheEgoAtAJunction) {
       {"Three vans wait behind the ego at the red light; the ego turns left.", {R"({"ego": {"type": 2}})"}},
   });
 }
+
+TEST(Phrasings, TheEgoJoiningAGroupAtOneEnd) {
+  expect_all({
+      // "..., plus us at the back": the ego at that end of the group's queue, doing what the group does.
+      {"Five cars wait at the stop line, plus the ego at the back.",
+       {R"({"num_vehicles": 6})", R"({"ego": {"type": 0}})",
+        R"({"count": {"min": 5, "max": 5, "where": {"start_region": 0}}})"}},
+      {"Two buses pull away from the light, plus us at the rear.",
+       {R"({"num_vehicles": 3})", R"({"ego": {"initial_speed_bin": 0, "speed_trend": "increasing"}})"}},
+      {"A group of three vans speeds up on the motorway, plus our car at the front.",
+       {R"({"num_vehicles": 4})", R"({"ego": {"speed_trend": "increasing"}})",
+        R"({"count": {"min": 3, "max": 3, "where": {"start_region": 3}}})"}},
+  });
+}

@@ -461,6 +461,22 @@ class Attacher {
     switch (m.pron) {
       case Pron::kEgo:
         out = {kEgo};
+        if (m.joins_group != 0 && !last_group_.empty()) {  // "plus us at the back": the group's queue, and its action
+          const Entity src = d_.entities[static_cast<size_t>(last_group_.front())];
+          Entity& ego = d_.entities[kEgo];
+          for (int x : last_group_) {
+            if (x == kEgo) continue;
+            Entity& a = d_.entities[static_cast<size_t>(x)];
+            a.rel = m.joins_group > 0 ? Rel::kAhead : Rel::kBehind;
+            a.ref = kEgo;
+            a.lane_offset = 0;
+          }
+          if (ego.trend == Trend::kUnknown) ego.trend = src.trend;
+          if (ego.maneuver == Maneuver::kUnknown) ego.maneuver = src.maneuver;
+          ego.moves = ego.moves || src.moves;
+          note(format("'%s': the ego at the %s of the group named before (%s)", m.phrase.c_str(),
+                      m.joins_group > 0 ? "back" : "front", src.label.c_str()));
+        }
         if (m.plural) {  // "we both": the ego and the vehicle mentioned last
           for (auto it = recency_.rbegin(); it != recency_.rend(); ++it) {
             if (*it != kEgo) {

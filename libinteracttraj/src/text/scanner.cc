@@ -1070,6 +1070,25 @@ size_t Scanner::ego_among_group(size_t i) {
   if (items.empty() || items.back().type != ItemType::kMention || items.back().m.pron != Pron::kEgo ||
       items.back().m.plural)
     return 0;
+  // "four of them, plus us at the back", "and the ego at the front": the ego at that end of the last group.
+  {
+    Mention& ego = items.back().m;
+    const size_t start = i - std::count(ego.phrase.begin(), ego.phrase.end(), ' ') - 1;
+    const bool plus = start > 0 && !toks_[start - 1].used && toks_[start - 1].text == "plus";
+    if (plus && i + 2 < toks_.size() && !toks_[i].used && (toks_[i].lemma == "at" || toks_[i].lemma == "in") &&
+        toks_[i + 1].lemma == "the") {
+      const std::string& end = toks_[i + 2].lemma;
+      const int side = end == "back" || end == "rear" || end == "end" || end == "tail" ? +1
+                       : end == "front" || end == "head"                               ? -1
+                                                                                       : 0;
+      if (side != 0) {
+        ego.joins_group = side;
+        for (size_t z = start - 1; z < start; ++z) toks_[z].used = true;
+        for (size_t z = i; z < i + 3; ++z) toks_[z].used = true;
+        return 3;
+      }
+    }
+  }
   auto lemma = [&](size_t k) {
     if (k >= toks_.size() || toks_[k].used) return std::string();
     return toks_[k].kind == TokenKind::kNumber ? toks_[k].text : toks_[k].lemma;  // "one" is a number

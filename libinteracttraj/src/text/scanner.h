@@ -113,6 +113,8 @@ struct Mention {
   bool group_ref = false;
   /// "One of them is a bus": a mention right after "is" / "are" that names the subject, not another vehicle.
   bool predicate = false;
+  /// "(four of them,) plus us at the back": the ego joins the last group, at its back (+1) or front (-1).
+  int joins_group = 0;
   std::string noun;
   std::vector<std::string> adjectives;
   int number = 0;
