@@ -838,3 +838,14 @@ TEST(Phrasings, TheEgoJoiningAGroupAtOneEnd) {
         R"({"count": {"min": 3, "max": 3, "where": {"start_region": 3}}})"}},
   });
 }
+
+TEST(Phrasings, FollowingAVehicleRoundItsTurn) {
+  expect_all({
+      // "follows X round (the corner) / through the turn": the follower makes X's turn too.
+      {"Two vans ahead of us turn right at the junction and we follow them round the corner.",
+       {R"({"ego": {"type": 3}})"}},
+      {"The lorry in front turns left; our car follows it round.", {R"({"ego": {"type": 2}})"}},
+      {"A taxi ahead of the AV turns right at the crossroads, and the AV follows it through the turn.",
+       {R"({"ego": {"type": 3}})"}},
+  });
+}

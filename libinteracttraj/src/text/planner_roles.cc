@@ -94,6 +94,11 @@ void Planner::roles() {
           if (A.trend == Trend::kConstant) B.trend = Trend::kConstant;
         }
         // "... it follows us into the new lane": the follower changes lanes as the leader does.
+        if (A.copies_lane_change && is_turn(B.maneuver) &&
+            (A.maneuver == Maneuver::kUnknown || A.maneuver == Maneuver::kStraight)) {
+          A.maneuver = B.maneuver;  // "follows them round the corner"
+          note(format("%s follows %s round its turn: the same turn", A.label.c_str(), B.label.c_str()));
+        }
         if (A.copies_lane_change && is_change(B.maneuver) &&
             (A.maneuver == Maneuver::kUnknown || A.maneuver == Maneuver::kStraight)) {
           A.maneuver = B.maneuver;

@@ -1547,6 +1547,23 @@ void Scanner::build_rules() {
     e.mode = 1;
     s.emit(e);
   });
+  // "follows them round (the corner)", "follows it through the turn": the follower makes the followed
+  // vehicle's turn too (a bare "round" only at the end of its clause).
+  add("round|around|through @det? corner|turn|bend", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kSameAction, m);
+    e.mode = 1;
+    s.emit(e);
+  });
+  add("round", [&T](Scanner& s, const Match& m) {
+    if (s.in_range(m.end) && T[m.end].kind != TokenKind::kPunct) {
+      T[m.begin].used = false;
+      s.extra_end = m.begin;
+      return;
+    }
+    Event e = s.ev(Ev::kSameAction, m);
+    e.mode = 1;
+    s.emit(e);
+  });
   // "swerves / darts / pulls in front of us": a cut-in.
   add("swerve|veer|dart|dive|nip|duck|pull|jump|barge|slip|squeeze|move|lurch in? in front of",
       interaction(Interaction::kCutIn, true));
