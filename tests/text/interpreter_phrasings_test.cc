@@ -849,3 +849,15 @@ TEST(Phrasings, FollowingAVehicleRoundItsTurn) {
        {R"({"ego": {"type": 3}})"}},
   });
 }
+
+TEST(Phrasings, TheStraightThroughLaneIsALane) {
+  expect_all({
+      // "the straight-ahead / straight-on / straight-through lane" names a lane, not a manoeuvre of the
+      // vehicle in it.
+      {"At the lights we wait in the straight-ahead lane while a van turns left beside us.",
+       {R"({"ego": {"type": 0}})"}},
+      {"Our car is stopped in the straight-on lane behind a bus.", {R"({"ego": {"type": 0}})"}},
+      {"Three trucks and the AV are in the straight-through lanes; all stopped.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 3, "where": {"type": 0}}})"}},
+  });
+}

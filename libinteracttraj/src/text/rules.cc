@@ -485,6 +485,11 @@ void Scanner::build_rules() {
         s.emit(s.ev(Ev::kMapIntersection, m));
       });
   add("pull|draw up", stopping);
+  // "the straight-through lane", "the straight-ahead lane": a lane's name, not a manoeuvre.
+  add("straight through|ahead|on lane|lanes", [](Scanner& s, const Match& m) {
+    (void)s;
+    (void)m;
+  });
   add("bus stop|shelter|lane", [&T](Scanner& s, const Match& m) {  // a place, not a vehicle
     (void)s;
     (void)T;
