@@ -861,3 +861,14 @@ TEST(Phrasings, TheStraightThroughLaneIsALane) {
        {R"({"ego": {"type": 0}})", R"({"count": {"min": 3, "where": {"type": 0}}})"}},
   });
 }
+
+TEST(Phrasings, ItAfterAGroupIsNoneOfTheGroup) {
+  expect_all({
+      // "They ..., and so does it": "it" is not one of the group the clause before was about.
+      {"Three vans are parked ahead of the AV. They all stay put and so does it.", {R"({"ego": {"type": 0}})"}},
+      {"Two buses wait at the lights in front of the host vehicle. They pull away, and then it pulls away as well.",
+       {R"({"num_vehicles": 3})", R"({"ego": {"initial_speed_bin": 0, "speed_trend": "increasing"}})"}},
+      {"Four lorries are stopped ahead of the test vehicle. They start moving; after that it starts moving too.",
+       {R"({"num_vehicles": 5})", R"({"ego": {"initial_speed_bin": 0, "speed_trend": "increasing"}})"}},
+  });
+}

@@ -494,10 +494,18 @@ class Attacher {
         const bool first_person_subject =
             last_subject_single_.size() == 1 && last_subject_single_[0] == kEgo && first_person_ego_;
         if (!as_object && !last_subject_single_.empty() && !first_person_subject) return last_subject_single_;
+        // "They all move off, and so does it": "it" is none of the group the clause before was about.
+        std::vector<int> skip = subject;
+        if (prev_clause_subject_.size() > 1)
+          skip.insert(skip.end(), prev_clause_subject_.begin(), prev_clause_subject_.end());
+        const auto free = [&](int e) { return std::find(skip.begin(), skip.end(), e) == skip.end(); };
         if (first_person_ego_) {
           for (auto it = recency_.rbegin(); it != recency_.rend(); ++it) {
-            if (*it != kEgo && std::find(subject.begin(), subject.end(), *it) == subject.end()) return {*it};
+            if (*it != kEgo && free(*it)) return {*it};
           }
+        }
+        for (auto it = recency_.rbegin(); it != recency_.rend(); ++it) {
+          if (free(*it)) return {*it};
         }
         for (auto it = recency_.rbegin(); it != recency_.rend(); ++it) {
           if (std::find(subject.begin(), subject.end(), *it) == subject.end()) return {*it};
