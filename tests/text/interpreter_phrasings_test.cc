@@ -872,3 +872,15 @@ TEST(Phrasings, ItAfterAGroupIsNoneOfTheGroup) {
        {R"({"num_vehicles": 5})", R"({"ego": {"initial_speed_bin": 0, "speed_trend": "increasing"}})"}},
   });
 }
+
+TEST(Phrasings, ABareNounInATerseNoteNamesTheVehicleAgain) {
+  expect_all({
+      // In a terse note a bare noun with no place of its own names the vehicle of that noun named before.
+      {"ego 30 mph behind slow van, van turns left at the junction",
+       {R"({"num_vehicles": 2})", R"({"exists": {"type": 2, "start_region": 0}})"}},
+      {"AV in the left lane; bus ahead in the right lane; bus brakes hard",
+       {R"({"num_vehicles": 2})", R"({"exists": {"speed_trend": "decreasing"}})"}},
+      {"SUT overtakes tractor on the left, tractor stops",
+       {R"({"num_vehicles": 2})", R"({"exists": {"stopped_at_end": true}})"}},
+  });
+}
