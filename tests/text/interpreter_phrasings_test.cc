@@ -884,3 +884,17 @@ TEST(Phrasings, ABareNounInATerseNoteNamesTheVehicleAgain) {
        {R"({"num_vehicles": 2})", R"({"exists": {"stopped_at_end": true}})"}},
   });
 }
+
+TEST(Phrasings, ATurnThatWaitsForOncomingTrafficFirst) {
+  expect_all({
+      // "waits for X (to pass) first" after a turn: the wait comes first, the turn from it.
+      {"The AV turns left at the junction; it waits for an oncoming bus to pass first.",
+       {R"({"num_vehicles": 2})", R"({"ego": {"type": 2, "initial_speed_bin": [0, 1, 2]}})"}},
+      {"Our car makes a left turn at the lights, but it waits for three oncoming vans to go by first.",
+       {R"({"num_vehicles": 4})", R"({"ego": {"type": 2, "initial_speed_bin": [0, 1, 2]}})"}},
+      {"We turn left at the crossroads; we wait for the oncoming lorry first.",
+       {R"({"num_vehicles": 2})", R"({"ego": {"type": 2, "initial_speed_bin": [0, 1, 2]}})"}},
+      // Without "first" the turn stays the action (the wait shows in its speeds).
+      {"The AV turns left at the junction and waits for an oncoming bus.", {R"({"ego": {"type": 2}})"}},
+  });
+}

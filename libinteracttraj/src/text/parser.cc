@@ -343,6 +343,11 @@ bool names_word(const std::string& phrase, const std::string& word) {
   return false;
 }
 
+bool is_turn_or_change(Maneuver m) {
+  return m == Maneuver::kTurnLeft || m == Maneuver::kTurnRight || m == Maneuver::kTurnAny ||
+         m == Maneuver::kChangeLeft || m == Maneuver::kChangeRight || m == Maneuver::kChangeAny;
+}
+
 bool is_rel(const Item& x, Rel r) {
   return x.type == ItemType::kEvent && x.e.kind == Ev::kRel && static_cast<Rel>(x.e.ival) == r;
 }
@@ -856,6 +861,10 @@ class Attacher {
               d_.notes.push_back(format("'not %s': %s keeps going straight", e.phrase.c_str(), a.label.c_str()));
               a.maneuver = Maneuver::kStraight;
             }
+            break;
+          }
+          if (m == Maneuver::kStationary && e.mode == 1 && is_turn_or_change(a.maneuver)) {
+            a.proceeds_after = true;  // "turns left ...; it waits for them to pass first": waits, then turns
             break;
           }
           if (m == Maneuver::kStationary && a.maneuver != Maneuver::kUnknown && a.maneuver != Maneuver::kStationary &&

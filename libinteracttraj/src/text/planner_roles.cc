@@ -191,7 +191,8 @@ void Planner::roles() {
           st_.vehicles[static_cast<size_t>(a)].role = "yield";
           note(format("yield: %s stops before the intersection while %s crosses", A.label.c_str(), label(b).c_str()));
         } else if (vb.dir == Direction::kParallelOpposite) {
-          if (A.maneuver != Maneuver::kStationary)
+          // (A turn that waits first, "waits for them to pass first", starts from its wait.)
+          if (A.maneuver != Maneuver::kStationary && !(is_turn(A.maneuver) && A.proceeds_after))
             set_trend(A, is_turn(A.maneuver) ? Trend::kSlowDown : Trend::kStopping);
           st_.vehicles[static_cast<size_t>(a)].role = "yield";
           note(format("yield: %s slows down and waits while %s passes on the other side", A.label.c_str(),

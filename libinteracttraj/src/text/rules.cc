@@ -1256,6 +1256,13 @@ void Scanner::build_rules() {
     // vehicle waited for follows the yield as its object.)
     Event st = s.ev(T[m.begin].lemma == "wait" ? Ev::kManeuver : Ev::kTrend, m);
     st.ival = T[m.begin].lemma == "wait" ? static_cast<int>(Maneuver::kStationary) : static_cast<int>(Trend::kStopping);
+    // "(turns left ...;) it waits for them to pass first": the wait comes before its manoeuvre.
+    for (size_t k = m.end; k < T.size() && k < m.end + 8 && T[k].kind != TokenKind::kPunct; ++k) {
+      if (T[k].text == "first" && !T[k].used && (k + 1 >= T.size() || T[k + 1].kind == TokenKind::kPunct)) {
+        T[k].used = true;
+        st.mode = 1;
+      }
+    }
     s.emit(st);
     s.emit(e);
   });
