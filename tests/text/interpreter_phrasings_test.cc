@@ -898,3 +898,14 @@ TEST(Phrasings, ATurnThatWaitsForOncomingTrafficFirst) {
       {"The AV turns left at the junction and waits for an oncoming bus.", {R"({"ego": {"type": 2}})"}},
   });
 }
+
+TEST(Phrasings, AManoeuvreNamedAgainWithoutItsSide) {
+  expect_all({
+      // "Before it turns", "as it changes lanes": the manoeuvre already named, its side kept.
+      {"Our car turns right at the lights. Just before it turns, a lorry passes it going the other way.",
+       {R"({"ego": {"type": 3}})"}},
+      {"The van ahead changes lanes to the right. As it changes lanes, we brake.", {R"({"exists": {"type": 5}})"}},
+      {"The AV will turn right at the junction. While it turns, a bus waits on the cross street.",
+       {R"({"ego": {"type": 3}})"}},
+  });
+}

@@ -871,6 +871,11 @@ class Attacher {
               a.maneuver != Maneuver::kStraight) {
             break;  // "turns left and waits": the turn is the action; the wait shows in the speeds
           }
+          // "It turns right. Before it turns, ...": a turn (lane change) with no side names the one already known.
+          if ((m == Maneuver::kTurnAny && (a.maneuver == Maneuver::kTurnLeft || a.maneuver == Maneuver::kTurnRight)) ||
+              (m == Maneuver::kChangeAny &&
+               (a.maneuver == Maneuver::kChangeLeft || a.maneuver == Maneuver::kChangeRight)))
+            break;
           if (a.maneuver == Maneuver::kStationary && m != Maneuver::kStationary) a.proceeds_after = true;
           if (!(m == Maneuver::kStraight && a.maneuver != Maneuver::kUnknown && a.maneuver != Maneuver::kStationary)) {
             a.maneuver = m;
