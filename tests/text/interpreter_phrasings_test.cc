@@ -909,3 +909,13 @@ TEST(Phrasings, AManoeuvreNamedAgainWithoutItsSide) {
        {R"({"ego": {"type": 3}})"}},
   });
 }
+
+TEST(Phrasings, ItIsAVehicleWithNothingNamedBefore) {
+  expect_all({
+      // "It is a bus that ...": with nothing named before, "it" names no vehicle, so the bus is one more.
+      {"It is a bus that stops ahead of us.", {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0}})"}},
+      // ... and after a vehicle, "it is a police car" names that vehicle again.
+      {"A vehicle approaches from behind. It is a police car.", {R"({"num_vehicles": 2})"}},
+      {"Our car is a taxi, and a van follows it.", {R"({"num_vehicles": 2})"}},
+  });
+}

@@ -1294,8 +1294,10 @@ class Attacher {
           }
         }
         // "One of them is a bus", "the car ahead is a taxi": the subject named again, not another vehicle.
+        // (Not "it is a bus that ..." with nothing named before: "it" is then no vehicle of the text.)
         if (it.m.predicate && subject.size() == 1 && !any_event && !have_mode && !joined && k > 0 &&
-            (c.items[k - 1].type == ItemType::kMention ||
+            ((c.items[k - 1].type == ItemType::kMention &&
+              !(c.items[k - 1].m.pron == Pron::kIt && subject[0] == kEgo)) ||
              (c.items[k - 1].type == ItemType::kEvent && c.items[k - 1].e.kind == Ev::kGroupCount))) {
           Entity& x = d_.entities[static_cast<size_t>(subject[0])];
           if (x.noun.empty() || x.noun == "vehicle") x.noun = it.m.noun;
