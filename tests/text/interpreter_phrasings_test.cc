@@ -919,3 +919,17 @@ TEST(Phrasings, ItIsAVehicleWithNothingNamedBefore) {
       {"Our car is a taxi, and a van follows it.", {R"({"num_vehicles": 2})"}},
   });
 }
+
+TEST(Phrasings, AQueueTheTextNamesNoVehiclesOf) {
+  expect_all({
+      // "the queue" with no vehicle of it named is a few vehicles (standing when it stands) ...
+      {"The ego slows to a halt because the queue ahead is stationary.",
+       {R"({"count": {"min": 2, "where": {"start_region": 0, "type": 0}}})", R"({"ego": {"stopped_at_end": true}})"}},
+      {"We stop behind the tailback, which is not moving.",
+       {R"({"count": {"min": 2, "where": {"start_region": 0, "type": 0}}})"}},
+      {"As the queue in front of us is standing still, we brake to a stop.",
+       {R"({"count": {"min": 2, "where": {"start_region": 0, "type": 0}}})", R"({"ego": {"stopped_at_end": true}})"}},
+      // ... but a queue whose vehicles the text names is those vehicles.
+      {"There is a long queue at the lights: four cars and a van.", {R"({"num_vehicles": 6})"}},
+  });
+}

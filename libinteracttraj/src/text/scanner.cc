@@ -488,6 +488,31 @@ size_t Scanner::mention(size_t i) {
       return finish(q + 1);
     }
   }
+  // "brakes to a stop because the queue ahead is stopped": a queue the text names no vehicles of (none
+  // before it, no vehicle noun after it in the sentence) is a few vehicles (three, noted).
+  if (w == "the" && word(i + 1) && (word(i + 1)->lemma == "queue" || word(i + 1)->lemma == "tailback")) {
+    bool named = false;
+    for (const Clause& c : clauses_)
+      for (const Item& x : c.items) named = named || (x.type == ItemType::kMention && x.m.pron == Pron::kNone);
+    for (size_t z = i + 2; z < toks_.size() && !named; ++z) {
+      if (toks_[z].kind == TokenKind::kPunct && toks_[z].text != ",") break;
+      named = is_vehicle_noun(toks_[z].lemma) || toks_[z].kind == TokenKind::kNumber || toks_[z].lemma == "traffic";
+    }
+    if (!named) {
+      m.count = 3;
+      m.count_given = true;
+      m.plural = true;
+      m.definite = false;
+      m.noun = "vehicle";
+      Event e;
+      e.kind = Ev::kUnsupported;
+      e.word = "count";
+      e.ival = 3;
+      e.phrase = phrase(i, i + 2);
+      m.modifiers.push_back(e);
+      return finish(i + 2);
+    }
+  }
   // "everyone keeps driving straight": every vehicle, the ego included.
   if (w == "everyone" || w == "everybody") {
     m.pron = Pron::kAll;
