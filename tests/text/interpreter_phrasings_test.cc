@@ -878,3 +878,302 @@ TEST(Phrasings, VerbsOfGoingFast) {
        {R"({"num_vehicles": 2})", R"({"exists": {"initial_speed_bin": [6, 7]}})"}},
   });
 }
+
+TEST(Phrasings, GroupReferencesToVehiclesNamedBefore) {
+  expect_all({
+      // "all three" after a chain of followers: the ego and its two leaders (ahead, in one lane), not three more.
+      {"We tail a van, which tails a lorry; all three stay in the left lane.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
+      {"My car trails a minibus that trails a coach. All three travel at 50 km/h.",
+       {R"({"num_vehicles": 3})", R"({"ego": {"initial_speed_bin": 5}})",
+        R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0, "initial_speed_bin": 5}}})"}},
+      {"The ego and two trucks are on the road. All three are doing 50 km/h.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"initial_speed_bin": 5}}})"}},
+      // "the last of them" / "the others": members of the group named before.
+      {"Four taxis are parked on the right. The last of them pulls out; the others stay put.",
+       {R"({"num_vehicles": 5})", R"({"count": {"min": 3, "max": 3, "where": {"type": 0}}})"}},
+      // "One of them is a truck": the vehicle of the count, named again.
+      {"Five vehicles in total, ours among them. One of them is a truck parked on the left ahead of us.",
+       {R"({"num_vehicles": 5})"}},
+      {"Three lorries approach. The second of them is a tanker which slows down.", {R"({"num_vehicles": 4})"}},
+  });
+}
+
+TEST(Phrasings, CountedVehiclesWithWordsNoListKnows) {
+  expect_all({
+      // A word no list knows right before the vehicle noun keeps the count (and is still reported).
+      {"A caravan of four rusty trucks comes toward us on the other side of the road.",
+       {R"({"num_vehicles": 5})", R"({"count": {"min": 4, "max": 4, "where": {"direction": 1}}})"}},
+      {"There are three vintage sedans behind us, all at 30 km/h.", {R"({"num_vehicles": 4})"}},
+      {"Two camouflaged jeeps drive ahead of us.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
+      // A group with no count, named again by a list between commas, is the vehicles of the list.
+      {"The entire line of vehicles ahead of us at the lights, two vans and a taxi, moves off when it turns green.",
+       {R"({"num_vehicles": 4})",
+        R"({"count": {"min": 3, "max": 3, "where": {"start_region": 0, "initial_speed_bin": 0, "speed_trend": "increasing"}}})"}},
+      {"A group of cars beside us on the left, a sedan and two SUVs, slows down.",
+       {R"({"num_vehicles": 4})", R"({"count": {"min": 3, "max": 3, "where": {"speed_trend": "decreasing"}}})"}},
+  });
+  const auto r = text::interpret_offline("Two camouflaged jeeps drive ahead of us.", {}, {});
+  EXPECT_FALSE(r.not_understood.empty());
+}
+
+TEST(Phrasings, SceneCountsThatAreAListAndPassivesWithAPlacement) {
+  expect_all({
+      // "a scene with N Xs and ...": the first of a list, or a count with words of its own, is those vehicles.
+      {"A scenario with four crossing cars and one car behind the ego, please.", {R"({"num_vehicles": 6})"}},
+      {"Make a scene with two parked vans and a truck overtaking us.", {R"({"num_vehicles": 4})"}},
+      {"Create a scene with three cars and no other traffic.", {R"({"num_vehicles": 3})"}},
+      // "is followed at 30 m by X": the passive, with the placement between the verb and "by".
+      {"We are being followed at about 30 metres by a lorry.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3}})"}},
+      {"Our car is closely followed from 5 metres by a motorbike.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3, "direction": 0}})"}},
+      {"We are followed closely by an SUV.", {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3}})"}},
+  });
+}
+
+TEST(Phrasings, TheEgoUnderTestAndWithItsState) {
+  expect_all({
+      {"The car under test and one other vehicle, which overtakes it on the left.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": [3, 4], "final_region": [0, 5]}})"}},
+      {"Two vans cross in front of the waiting AV from the right.",
+       {R"({"num_vehicles": 3})", R"({"ego": {"type": 0}})"}},
+      {"Our stopped test vehicle is passed by a van on the right.",
+       {R"({"num_vehicles": 2})", R"({"ego": {"type": 0}})"}},
+  });
+}
+
+TEST(Phrasings, TheEgosQueueAsVehiclesTheTextNames) {
+  expect_all({
+      // "the Nth of M cars": the ego's place and the queue's count, standing when they wait.
+      {"Lights are red. We are the second of four cars waiting in the left lane.",
+       {R"({"num_vehicles": 4})", R"({"ego": {"type": 0}})",
+        R"({"count": {"min": 1, "max": 1, "where": {"start_region": 0, "type": 0}}})",
+        R"({"count": {"min": 2, "max": 2, "where": {"start_region": 3, "type": 0}}})"}},
+      {"I am the last of three vans stopped at the crossing.",
+       {R"({"num_vehicles": 3})", R"({"ego": {"type": 0}})",
+        R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0, "type": 0}}})"}},
+      // The vehicles of the ego's queue are the ones the text names next.
+      {"The ego, third in the queue at the junction, pulls away along with the two vehicles ahead of it once the "
+       "signal turns green.",
+       {R"({"num_vehicles": 3})",
+        R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0, "initial_speed_bin": 0, "speed_trend": "increasing"}}})"}},
+      {"Our car is fourth in line at the lights and then the whole line starts to move.",
+       {R"({"num_vehicles": 4})",
+        R"({"count": {"min": 3, "max": 3, "where": {"start_region": 0, "initial_speed_bin": 0, "speed_trend": "increasing"}}})"}},
+  });
+}
+
+TEST(Phrasings, ParticiplesOfTheVehiclesWithOrHasNames) {
+  expect_all({
+      {"Our car waits at the stop line with a taxi queued behind it.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3, "type": 0}})"}},
+      {"The ego has a van tailgating it on the motorway.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3}})"}},
+      {"The AV is stopped at the lights with two buses queuing behind it.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 3, "type": 0}}})"}},
+  });
+}
+
+TEST(Phrasings, WordsThatNameNoVehicleOrMotion) {
+  expect_all({
+      // "car-following" is the kind of scenario, not a vehicle.
+      {"Car-following test: the ego follows a bus at 40 km/h.", {R"({"num_vehicles": 2})"}},
+      {"Motorway car-following with a lorry ahead of us.", {R"({"num_vehicles": 2})"}},
+      {"A car-following scenario where we trail a van.", {R"({"num_vehicles": 2})"}},
+      // "an approach" (of a junction) is a place: the vehicles standing on it do not move off.
+      {"Four vehicles including ours are stopped on the approach to a red light.",
+       {R"({"num_vehicles": 4})", R"({"ego": {"type": 0}})", R"({"count": {"min": 3, "where": {"type": 0}}})"}},
+      {"Two trucks wait on a two-lane approach at the lights, and we are stopped behind them.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 2, "where": {"type": 0}}})"}},
+  });
+}
+
+TEST(Phrasings, PassedByCrossTrafficWhileStanding) {
+  expect_all({
+      // "is passed by" a vehicle on the crossing road: it crosses in front; the participle after it is its
+      // own, so the standing ego stays standing.
+      {"We are stationary at the junction and get passed by a crossing bus coming from the right.",
+       {R"({"ego": {"type": 0}})", R"({"exists": {"direction": 2}})"}},
+      {"Our car waits at the stop line and is passed by a lorry coming along the cross street.",
+       {R"({"ego": {"type": 0}})", R"({"exists": {"direction": [2, 3]}})"}},
+      {"The ego is halted at the stop sign and is passed by a taxi coming from the left.",
+       {R"({"ego": {"type": 0}})", R"({"exists": {"direction": 3}})"}},
+  });
+}
+
+TEST(Phrasings, AStopAfterComingUpBehindAVehicle) {
+  expect_all({
+      // A stop after the subject comes up behind a vehicle in the same clause is a halt from motion.
+      {"The van in front is stationary, so I creep in behind it and halt.",
+       {R"({"ego": {"speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      {"Three cars wait at the red light and the AV glides in behind them and stops.",
+       {R"({"ego": {"speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      {"A tractor has stopped on the road; our car tucks in behind it and stops as well.",
+       {R"({"ego": {"speed_trend": "decreasing", "stopped_at_end": true}})"}},
+  });
+}
+
+TEST(Phrasings, OneInEachNeighbouringLaneSharesTheGroup) {
+  expect_all({
+      // "one in each neighbouring lane" after a group: its vehicles, one per lane beside, not one more.
+      {"We drive in the centre lane of three. Two lorries follow behind us, one in each adjacent lane.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": [2, 3, 4]}}})"}},
+      {"The ego is in the middle lane with three vans ahead, one in each neighbouring lane and one in ours.",
+       {R"({"num_vehicles": 4})", R"({"count": {"min": 3, "max": 3, "where": {"start_region": [0, 1, 5]}}})"}},
+      {"On a three-lane road we are in the middle lane; two buses travel ahead of us, one in either neighbouring "
+       "lane.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": [0, 1, 5]}}})",
+        R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 2}})"}},
+  });
+}
+
+TEST(Phrasings, CompoundVehicleNames) {
+  expect_all({
+      // "an 18-wheeler" is one lorry (not 18 vehicles), "a fire engine" a fire truck.
+      {"Two 18-wheelers drive ahead of us on the interstate.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
+      {"A fire engine overtakes us on the left.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": [3, 4]}})"}},
+      {"An eighteen wheeler is parked behind us.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3, "type": 0}})"}},
+  });
+}
+
+TEST(Phrasings, TheEgoLastInTheQueueNamedBefore) {
+  expect_all({
+      // "the last one in line" after a queue: behind that queue, standing with it (no vehicles added).
+      {"Four lorries are stopped at the red light, and our car is the last vehicle in the queue.",
+       {R"({"num_vehicles": 5})", R"({"ego": {"type": 0}})",
+        R"({"count": {"min": 4, "max": 4, "where": {"start_region": 0, "type": 0}}})"}},
+      {"Two buses stand at the junction; we are the last one in line.",
+       {R"({"num_vehicles": 3})", R"({"ego": {"type": 0}})",
+        R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
+      {"There is a line of three taxis waiting at the lights and the AV is the last car in line.",
+       {R"({"num_vehicles": 4})", R"({"ego": {"type": 0}})",
+        R"({"count": {"min": 3, "max": 3, "where": {"start_region": 0, "type": 0}}})"}},
+  });
+}
+
+TEST(Phrasings, AQueueStandingBehindTheEgoAtAJunction) {
+  expect_all({
+      // A standing queue right behind the ego at a junction: the ego waits at its head ...
+      {"Three vans wait behind the ego at the junction.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 3, "max": 3, "where": {"start_region": 3, "type": 0}}})"}},
+      {"At the junction two lorries are stopped behind our car.", {R"({"ego": {"type": 0}})"}},
+      {"Four motorbikes sit stationary behind the SUT at the crossroads.",
+       {R"({"ego": {"type": 0}})", R"({"num_vehicles": 5})"}},
+      // ... unless the text gives it its own action.
+      {"Three vans wait behind the ego at the red light; the ego turns left.", {R"({"ego": {"type": 2}})"}},
+  });
+}
+
+TEST(Phrasings, TheEgoJoiningAGroupAtOneEnd) {
+  expect_all({
+      // "..., plus us at the back": the ego at that end of the group's queue, doing what the group does.
+      {"Five cars wait at the stop line, plus the ego at the back.",
+       {R"({"num_vehicles": 6})", R"({"ego": {"type": 0}})",
+        R"({"count": {"min": 5, "max": 5, "where": {"start_region": 0}}})"}},
+      {"Two buses pull away from the light, plus us at the rear.",
+       {R"({"num_vehicles": 3})", R"({"ego": {"initial_speed_bin": 0, "speed_trend": "increasing"}})"}},
+      {"A group of three vans speeds up on the motorway, plus our car at the front.",
+       {R"({"num_vehicles": 4})", R"({"ego": {"speed_trend": "increasing"}})",
+        R"({"count": {"min": 3, "max": 3, "where": {"start_region": 3}}})"}},
+  });
+}
+
+TEST(Phrasings, FollowingAVehicleRoundItsTurn) {
+  expect_all({
+      // "follows X round (the corner) / through the turn": the follower makes X's turn too.
+      {"Two vans ahead of us turn right at the junction and we follow them round the corner.",
+       {R"({"ego": {"type": 3}})"}},
+      {"The lorry in front turns left; our car follows it round.", {R"({"ego": {"type": 2}})"}},
+      {"A taxi ahead of the AV turns right at the crossroads, and the AV follows it through the turn.",
+       {R"({"ego": {"type": 3}})"}},
+  });
+}
+
+TEST(Phrasings, TheStraightThroughLaneIsALane) {
+  expect_all({
+      // "the straight-ahead / straight-on / straight-through lane" names a lane, not a manoeuvre of the
+      // vehicle in it.
+      {"At the lights we wait in the straight-ahead lane while a van turns left beside us.",
+       {R"({"ego": {"type": 0}})"}},
+      {"Our car is stopped in the straight-on lane behind a bus.", {R"({"ego": {"type": 0}})"}},
+      {"Three trucks and the AV are in the straight-through lanes; all stopped.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 3, "where": {"type": 0}}})"}},
+  });
+}
+
+TEST(Phrasings, ItAfterAGroupIsNoneOfTheGroup) {
+  expect_all({
+      // "They ..., and so does it": "it" is not one of the group the clause before was about.
+      {"Three vans are parked ahead of the AV. They all stay put and so does it.", {R"({"ego": {"type": 0}})"}},
+      {"Two buses wait at the lights in front of the host vehicle. They pull away, and then it pulls away as well.",
+       {R"({"num_vehicles": 3})", R"({"ego": {"initial_speed_bin": 0, "speed_trend": "increasing"}})"}},
+      {"Four lorries are stopped ahead of the test vehicle. They start moving; after that it starts moving too.",
+       {R"({"num_vehicles": 5})", R"({"ego": {"initial_speed_bin": 0, "speed_trend": "increasing"}})"}},
+  });
+}
+
+TEST(Phrasings, ABareNounInATerseNoteNamesTheVehicleAgain) {
+  expect_all({
+      // In a terse note a bare noun with no place of its own names the vehicle of that noun named before.
+      {"ego 30 mph behind slow van, van turns left at the junction",
+       {R"({"num_vehicles": 2})", R"({"exists": {"type": 2, "start_region": 0}})"}},
+      {"AV in the left lane; bus ahead in the right lane; bus brakes hard",
+       {R"({"num_vehicles": 2})", R"({"exists": {"speed_trend": "decreasing"}})"}},
+      {"SUT overtakes tractor on the left, tractor stops",
+       {R"({"num_vehicles": 2})", R"({"exists": {"stopped_at_end": true}})"}},
+  });
+}
+
+TEST(Phrasings, ATurnThatWaitsForOncomingTrafficFirst) {
+  expect_all({
+      // "waits for X (to pass) first" after a turn: the wait comes first, the turn from it.
+      {"The AV turns left at the junction; it waits for an oncoming bus to pass first.",
+       {R"({"num_vehicles": 2})", R"({"ego": {"type": 2, "initial_speed_bin": [0, 1, 2]}})"}},
+      {"Our car makes a left turn at the lights, but it waits for three oncoming vans to go by first.",
+       {R"({"num_vehicles": 4})", R"({"ego": {"type": 2, "initial_speed_bin": [0, 1, 2]}})"}},
+      {"We turn left at the crossroads; we wait for the oncoming lorry first.",
+       {R"({"num_vehicles": 2})", R"({"ego": {"type": 2, "initial_speed_bin": [0, 1, 2]}})"}},
+      // Without "first" the turn stays the action (the wait shows in its speeds).
+      {"The AV turns left at the junction and waits for an oncoming bus.", {R"({"ego": {"type": 2}})"}},
+  });
+}
+
+TEST(Phrasings, AManoeuvreNamedAgainWithoutItsSide) {
+  expect_all({
+      // "Before it turns", "as it changes lanes": the manoeuvre already named, its side kept.
+      {"Our car turns right at the lights. Just before it turns, a lorry passes it going the other way.",
+       {R"({"ego": {"type": 3}})"}},
+      {"The van ahead changes lanes to the right. As it changes lanes, we brake.", {R"({"exists": {"type": 5}})"}},
+      {"The AV will turn right at the junction. While it turns, a bus waits on the cross street.",
+       {R"({"ego": {"type": 3}})"}},
+  });
+}
+
+TEST(Phrasings, ItIsAVehicleWithNothingNamedBefore) {
+  expect_all({
+      // "It is a bus that ...": with nothing named before, "it" names no vehicle, so the bus is one more.
+      {"It is a bus that stops ahead of us.", {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0}})"}},
+      // ... and after a vehicle, "it is a police car" names that vehicle again.
+      {"A vehicle approaches from behind. It is a police car.", {R"({"num_vehicles": 2})"}},
+      {"Our car is a taxi, and a van follows it.", {R"({"num_vehicles": 2})"}},
+  });
+}
+
+TEST(Phrasings, AQueueTheTextNamesNoVehiclesOf) {
+  expect_all({
+      // "the queue" with no vehicle of it named is a few vehicles (standing when it stands) ...
+      {"The ego slows to a halt because the queue ahead is stationary.",
+       {R"({"count": {"min": 2, "where": {"start_region": 0, "type": 0}}})", R"({"ego": {"stopped_at_end": true}})"}},
+      {"We stop behind the tailback, which is not moving.",
+       {R"({"count": {"min": 2, "where": {"start_region": 0, "type": 0}}})"}},
+      {"As the queue in front of us is standing still, we brake to a stop.",
+       {R"({"count": {"min": 2, "where": {"start_region": 0, "type": 0}}})", R"({"ego": {"stopped_at_end": true}})"}},
+      // ... but a queue whose vehicles the text names is those vehicles.
+      {"There is a long queue at the lights: four cars and a van.", {R"({"num_vehicles": 6})"}},
+  });
+}

@@ -150,6 +150,22 @@ void tidy(Clause& c) {
       it.erase(it.begin() + static_cast<long>(k + 1), it.begin() + static_cast<long>(k + (of_ego ? 3 : 2)));
     }
   }
+  // "is followed at 10 m by a pickup": the vehicle after "by" is the passive's object; the placement
+  // between them is that vehicle's.
+  for (size_t k = 0; k + 2 < it.size(); ++k) {
+    if (!is_ev(k, Ev::kInteraction) || !it[k].e.passive || !it[k].e.wants_object ||
+        it[k + 1].type == ItemType::kMention)
+      continue;
+    size_t j = k + 1;
+    while (j < it.size() && j <= k + 3 &&
+           (is_ev(j, Ev::kDistance) || is_ev(j, Ev::kClose) || is_ev(j, Ev::kFar) ||
+            (is_ev(j, Ev::kRel) && !it[j].e.wants_object)))
+      ++j;
+    if (j == k + 1 || j >= it.size() || it[j].type != ItemType::kMention) continue;
+    Item mention = it[j];
+    it.erase(it.begin() + static_cast<long>(j));
+    it.insert(it.begin() + static_cast<long>(k + 1), std::move(mention));
+  }
   // "30 m ahead on the left": one diagonal placement.
   for (size_t k = 0; k + 1 < it.size(); ++k) {
     if (!is_ev(k, Ev::kRel) || !is_ev(k + 1, Ev::kRel) || it[k].e.wants_object || it[k + 1].e.wants_object) continue;
@@ -227,6 +243,57 @@ void tidy(Clause& c) {
   }
 }
 
+// "The whole column of traffic ahead of us, a bus and three cars, pulls away": a group with no count of
+// its own, named again by a list between commas, is the vehicles of the list (which take its placement
+// and what it does).
+void appositive_members(Clause& c) {
+  auto& it = c.items;
+  const size_t n = it.size();
+  for (size_t i = 0; i < n; ++i) {
+    if (it[i].type != ItemType::kMention || it[i].m.pron != Pron::kNone) continue;
+    const auto& mods = it[i].m.modifiers;
+    const bool vague = std::any_of(mods.begin(), mods.end(),
+                                   [](const Event& e) { return e.kind == Ev::kUnsupported && e.word == "count"; });
+    if (!vague) continue;
+    // Its own words up to a comma: events, and the objects of those that take one.
+    size_t j = i + 1;
+    while (j < n && it[j].type != ItemType::kComma) {
+      const bool object =
+          it[j].type == ItemType::kMention && it[j - 1].type == ItemType::kEvent && it[j - 1].e.wants_object;
+      if (it[j].type != ItemType::kEvent && !object) break;
+      ++j;
+    }
+    if (j >= n || it[j].type != ItemType::kComma) continue;
+    // The list: new vehicles joined by "and" / commas, closed by a comma (or the clause's end).
+    size_t e = j + 1;
+    size_t members = 0;
+    while (e < n && it[e].type == ItemType::kMention && it[e].m.pron == Pron::kNone && !it[e].m.definite &&
+           !it[e].m.none) {
+      ++members;
+      ++e;
+      if (e + 1 < n && (it[e].type == ItemType::kAnd || it[e].type == ItemType::kComma) &&
+          it[e + 1].type == ItemType::kMention)
+        ++e;
+      else
+        break;
+    }
+    if (members < 2 || (e < n && it[e].type != ItemType::kComma)) continue;
+    std::vector<Item> out(it.begin(), it.begin() + static_cast<long>(i));
+    for (size_t k = j + 1; k < e; ++k) {
+      Item x = it[k];
+      if (x.type == ItemType::kMention) {
+        for (const Event& mod : mods)
+          if (!(mod.kind == Ev::kUnsupported && mod.word == "count")) x.m.modifiers.push_back(mod);
+      }
+      out.push_back(std::move(x));
+    }
+    for (size_t k = i + 1; k < j; ++k) out.push_back(it[k]);
+    for (size_t k = e < n ? e + 1 : n; k < n; ++k) out.push_back(it[k]);
+    it = std::move(out);
+    return;
+  }
+}
+
 // ---- Pass 3: attach ---------------------------------------------------------------------------------
 
 Rel inverse(Rel r) {
@@ -277,6 +344,15 @@ bool names_word(const std::string& phrase, const std::string& word) {
     if (start && end) return true;
   }
   return false;
+}
+
+bool is_turn_or_change(Maneuver m) {
+  return m == Maneuver::kTurnLeft || m == Maneuver::kTurnRight || m == Maneuver::kTurnAny ||
+         m == Maneuver::kChangeLeft || m == Maneuver::kChangeRight || m == Maneuver::kChangeAny;
+}
+
+bool is_rel(const Item& x, Rel r) {
+  return x.type == ItemType::kEvent && x.e.kind == Ev::kRel && static_cast<Rel>(x.e.ival) == r;
 }
 
 class Attacher {
@@ -393,6 +469,22 @@ class Attacher {
     switch (m.pron) {
       case Pron::kEgo:
         out = {kEgo};
+        if (m.joins_group != 0 && !last_group_.empty()) {  // "plus us at the back": the group's queue, and its action
+          const Entity src = d_.entities[static_cast<size_t>(last_group_.front())];
+          Entity& ego = d_.entities[kEgo];
+          for (int x : last_group_) {
+            if (x == kEgo) continue;
+            Entity& a = d_.entities[static_cast<size_t>(x)];
+            a.rel = m.joins_group > 0 ? Rel::kAhead : Rel::kBehind;
+            a.ref = kEgo;
+            a.lane_offset = 0;
+          }
+          if (ego.trend == Trend::kUnknown) ego.trend = src.trend;
+          if (ego.maneuver == Maneuver::kUnknown) ego.maneuver = src.maneuver;
+          ego.moves = ego.moves || src.moves;
+          note(format("'%s': the ego at the %s of the group named before (%s)", m.phrase.c_str(),
+                      m.joins_group > 0 ? "back" : "front", src.label.c_str()));
+        }
         if (m.plural) {  // "we both": the ego and the vehicle mentioned last
           for (auto it = recency_.rbegin(); it != recency_.rend(); ++it) {
             if (*it != kEgo) {
@@ -410,10 +502,18 @@ class Attacher {
         const bool first_person_subject =
             last_subject_single_.size() == 1 && last_subject_single_[0] == kEgo && first_person_ego_;
         if (!as_object && !last_subject_single_.empty() && !first_person_subject) return last_subject_single_;
+        // "They all move off, and so does it": "it" is none of the group the clause before was about.
+        std::vector<int> skip = subject;
+        if (prev_clause_subject_.size() > 1)
+          skip.insert(skip.end(), prev_clause_subject_.begin(), prev_clause_subject_.end());
+        const auto free = [&](int e) { return std::find(skip.begin(), skip.end(), e) == skip.end(); };
         if (first_person_ego_) {
           for (auto it = recency_.rbegin(); it != recency_.rend(); ++it) {
-            if (*it != kEgo && std::find(subject.begin(), subject.end(), *it) == subject.end()) return {*it};
+            if (*it != kEgo && free(*it)) return {*it};
           }
+        }
+        for (auto it = recency_.rbegin(); it != recency_.rend(); ++it) {
+          if (free(*it)) return {*it};
         }
         for (auto it = recency_.rbegin(); it != recency_.rend(); ++it) {
           if (std::find(subject.begin(), subject.end(), *it) == subject.end()) return {*it};
@@ -424,6 +524,15 @@ class Attacher {
         for (size_t e = 0; e < d_.entities.size(); ++e) out.push_back(static_cast<int>(e));
         return out;
       case Pron::kThey:
+        if (m.member != 0 && !last_group_.empty()) {  // "the first of them", "the last of them"
+          std::vector<int> g = last_group_;
+          g.erase(std::remove(g.begin(), g.end(), kEgo), g.end());
+          std::stable_sort(g.begin(), g.end(), [&](int a, int b) {
+            return d_.entities[static_cast<size_t>(a)].group_rank < d_.entities[static_cast<size_t>(b)].group_rank;
+          });
+          if (!g.empty() && (m.member < 0 || m.member <= static_cast<int>(g.size())))
+            return {m.member < 0 ? g.back() : g[static_cast<size_t>(m.member - 1)]};
+        }
         if (!last_group_.empty()) return last_group_;
         for (size_t e = 1; e < d_.entities.size(); ++e) out.push_back(static_cast<int>(e));
         return out.empty() ? std::vector<int>{kEgo} : out;
@@ -466,8 +575,19 @@ class Attacher {
       return {kEgo};
     }
     ego_candidate_open_ = false;
+    // "lead truck, truck brakes hard": in a terse note a bare noun (no article, count or place of its own)
+    // names the vehicle of that noun mentioned before.
+    bool bare_again = false;
+    if (!m.definite && !m.indefinite && !m.count_given && !m.plural && !m.other && m.number == 0 &&
+        m.noun != "vehicle" && m.noun != "car" && m.noun != "one" && m.modifiers.empty() && m.adjectives.empty() &&
+        !(idx + 1 < c.items.size() && c.items[idx + 1].type == ItemType::kEvent &&
+          (c.items[idx + 1].e.kind == Ev::kRel || c.items[idx + 1].e.kind == Ev::kLane ||
+           c.items[idx + 1].e.kind == Ev::kDistance || c.items[idx + 1].e.kind == Ev::kHeading))) {
+      for (int e : recency_)
+        bare_again = bare_again || (e != kEgo && d_.entities[static_cast<size_t>(e)].noun == m.noun);
+    }
     // Definite: someone already mentioned.
-    if (m.definite && !m.indefinite) {
+    if ((m.definite && !m.indefinite) || bare_again) {
       std::vector<int> cands;
       for (auto it = recency_.rbegin(); it != recency_.rend(); ++it) {
         const Entity& e = d_.entities[static_cast<size_t>(*it)];
@@ -483,6 +603,40 @@ class Attacher {
         if (!adj_ok) continue;
         if (m.other && (std::find(subject.begin(), subject.end(), *it) != subject.end() || *it == kEgo)) continue;
         cands.push_back(*it);
+      }
+      // "the others", "the other two": the last group but the vehicles just singled out of it.
+      if (m.other && m.plural && !last_group_.empty()) {
+        std::vector<int> rest;
+        for (int e : last_group_) {
+          if (e != kEgo && std::find(subject.begin(), subject.end(), e) == subject.end() &&
+              std::find(prev_clause_subject_.begin(), prev_clause_subject_.end(), e) == prev_clause_subject_.end())
+            rest.push_back(e);
+        }
+        if (!rest.empty() && rest.size() < last_group_.size() &&
+            (!m.count_given || static_cast<int>(rest.size()) == m.count))
+          return rest;
+      }
+      // "all three", "the two trucks", "both cars": a group of that size named before, else the vehicles
+      // named last (the ego among them for "all three" after "we follow a van, which follows a bus").
+      if (m.plural && m.count_given && m.count >= 2 && !m.other) {
+        const size_t want = static_cast<size_t>(m.count);
+        if (last_group_.size() == want &&
+            noun_matches(m.noun, d_.entities[static_cast<size_t>(last_group_.back())].noun))
+          return last_group_;
+        std::vector<int> recent;
+        for (auto it = recency_.rbegin(); it != recency_.rend() && recent.size() < want; ++it) {
+          if (*it == kEgo && !m.group_ref) continue;
+          const Entity& e = d_.entities[static_cast<size_t>(*it)];
+          const bool ok = *it == kEgo ? (m.noun == "vehicle" || m.noun == "one" || m.noun == "car" ||
+                                         (!e.noun.empty() && noun_matches(m.noun, e.noun)))
+                                      : noun_matches(m.noun, e.noun);
+          if (ok) recent.push_back(*it);
+        }
+        if (recent.size() == want) {
+          std::sort(recent.begin(), recent.end());
+          note(format("'%s' read as the %d vehicles named before", m.phrase.c_str(), m.count));
+          return recent;
+        }
       }
       if (m.plural) {
         // "the cars", "both trucks": the last group of that noun, else all of them.
@@ -648,6 +802,7 @@ class Attacher {
         for (size_t r = 0; r < targets.size(); ++r) {
           Entity& x = ents(targets[r]);
           x.side_hint = r % 2 == 0 ? +1 : -1;
+          if (e.mode == 2 && targets[r] != kEgo) x.lane_offset = x.side_hint;  // "one in each neighbouring lane"
           if (e.mode == 1 && e.phrase.rfind("from", 0) != 0 && x.rel == Rel::kNone && x.heading == Heading::kUnknown &&
               targets[r] != kEgo) {
             x.rel = Rel::kBeside;
@@ -663,6 +818,7 @@ class Attacher {
         d_.map.queue_position = e.ival;
         if (e.dval > 0) d_.map.queue_length = static_cast<int>(e.dval);
         d_.map.intersection = d_.map.intersection || e.mode == 1;
+        if (!d_.map.queue_in_text && std::find(targets.begin(), targets.end(), kEgo) != targets.end()) queue_vehicles();
         return;
       case Ev::kLaneDrop:
         d_.map.ramp_side = e.ival;
@@ -716,6 +872,10 @@ class Attacher {
               d_.notes.push_back(format("'not %s': %s keeps going straight", e.phrase.c_str(), a.label.c_str()));
               a.maneuver = Maneuver::kStraight;
             }
+            break;
+          }
+          if (m == Maneuver::kStationary && e.mode == 1 && is_turn_or_change(a.maneuver)) {
+            a.proceeds_after = true;  // "turns left ...; it waits for them to pass first": waits, then turns
             break;
           }
           if (m == Maneuver::kStationary && a.maneuver != Maneuver::kUnknown && a.maneuver != Maneuver::kStationary &&
@@ -871,6 +1031,13 @@ class Attacher {
           if (e.word == "target") {  // "moves into lane 2": where its lane change ends
             a.target_lane_number = e.ival;
             a.target_lane_from_left = e.mode == kLaneFromLeft;
+            break;
+          }
+          // "we and the truck ahead are both in the right lane", "all three are in lane 2": the others in the
+          // ego's lane.
+          if (t != kEgo && targets.size() > 1 && std::find(targets.begin(), targets.end(), kEgo) != targets.end() &&
+              (e.mode == kLaneOffset || e.mode == kLaneWord || e.mode == kLaneAbs || e.mode == kLaneFromLeft)) {
+            a.lane_offset = 0;
             break;
           }
           if (t == kEgo) {
@@ -1037,6 +1204,43 @@ class Attacher {
     (void)subject;
   }
 
+  /// "We're fourth in the queue", "third of five cars": the vehicles of the ego's queue ahead of and behind
+  /// it, in its lane, as vehicles the text can name afterwards ("the three cars in front of it", "the queue
+  /// moves off").
+  void queue_vehicles() {
+    const MapRequest& m = d_.map;
+    d_.map.queue_in_text = true;
+    const auto add = [&](int k, Rel rel, int group, int rank, int count) {
+      Mention q;
+      q.noun = "car";
+      q.phrase = format("vehicle %d of the queue %s the ego", k, rel == Rel::kAhead ? "ahead of" : "behind");
+      const int e = create(q, 0, 1);
+      Entity& x = d_.entities[static_cast<size_t>(e)];
+      x.rel = rel;
+      x.ref = kEgo;
+      x.lane_offset = 0;
+      x.group = count > 1 ? group : -1;
+      x.group_rank = rank;
+      touch(e);
+      return e;
+    };
+    std::vector<int> ahead, behind;
+    if (m.queue_position > 1) {
+      const int g = next_group_++;
+      for (int k = 1; k < m.queue_position; ++k) ahead.push_back(add(k, Rel::kAhead, g, k - 1, m.queue_position - 1));
+      d_.notes.push_back(
+          format("the ego is car %d of a queue: %d ahead of it", m.queue_position, m.queue_position - 1));
+    }
+    if (m.queue_position >= 1 && m.queue_length > m.queue_position) {
+      const int g = next_group_++;
+      for (int k = m.queue_position + 1; k <= m.queue_length; ++k)
+        behind.push_back(add(k, Rel::kBehind, g, k - m.queue_position - 1, m.queue_length - m.queue_position));
+      d_.notes.push_back(format("the ego is car %d of a queue of %d: %d behind it", m.queue_position, m.queue_length,
+                                m.queue_length - m.queue_position));
+    }
+    if (ahead.size() > 1) last_group_ = ahead;
+  }
+
   void unsupported(const Event& e) {
     if (e.word == "non-vehicle") {
       d_.not_understood.push_back(e.phrase + " (not a vehicle: the codes describe vehicles only)");
@@ -1062,6 +1266,7 @@ class Attacher {
  private:
   std::vector<int> attach_clause(Clause& c, const std::vector<int>& inherited) {
     tidy(c);
+    appositive_members(c);
     std::vector<int> subject;
     std::vector<std::pair<const Event*, std::vector<int>>> pending;  // events before the subject, with their objects
     bool negate = false;
@@ -1120,7 +1325,7 @@ class Attacher {
         }
         // "stuck behind a bus and a taxi": a second object of the same event (the clause ends, or a
         // comma or a place follows), not a new subject.
-        if (joined && last_mention_is_object && last_object_event && !subject.empty()) {
+        if (joined && last_mention_is_object && last_object_event && !subject.empty() && !it.m.share) {
           const bool ends =
               k + 1 >= n || c.items[k + 1].type == ItemType::kComma ||
               (c.items[k + 1].type == ItemType::kEvent &&
@@ -1138,6 +1343,25 @@ class Attacher {
             joined = false;
             continue;
           }
+        }
+        // "One of them is a bus", "the car ahead is a taxi": the subject named again, not another vehicle.
+        // (Not "it is a bus that ..." with nothing named before: "it" is then no vehicle of the text.)
+        if (it.m.predicate && subject.size() == 1 && !any_event && !have_mode && !joined && k > 0 &&
+            ((c.items[k - 1].type == ItemType::kMention &&
+              !(c.items[k - 1].m.pron == Pron::kIt && subject[0] == kEgo)) ||
+             (c.items[k - 1].type == ItemType::kEvent && c.items[k - 1].e.kind == Ev::kGroupCount))) {
+          Entity& x = d_.entities[static_cast<size_t>(subject[0])];
+          if (x.noun.empty() || x.noun == "vehicle") x.noun = it.m.noun;
+          for (const auto& a : it.m.adjectives) x.adjectives.push_back(a);
+          for (const Event& mod : it.m.modifiers) {
+            bool neg = false;
+            apply(mod, subject, {}, neg, subject);
+          }
+          d_.notes.push_back(format("'%s' read as %s itself", it.m.phrase.c_str(), x.label.c_str()));
+          last_mention = subject;
+          last_mention_ = subject;
+          last_mention_is_object = false;
+          continue;
         }
         bool as_object = !subject.empty() && (any_event || have_mode);
         // "As it reaches the junction(,) it slows down", "When they arrive, they stop": a pronoun with a
@@ -1185,6 +1409,19 @@ class Attacher {
         } else if (have_mode) {
           // "the ego has a truck behind it": placements that follow refer to the truck.
           if (!last_mention_is_object) have_ents = ents;
+          // "moves off together with the cars in front of it": they do what the subject does.
+          if (k >= 2 && c.items[k - 1].type == ItemType::kEvent && c.items[k - 1].e.kind == Ev::kHave &&
+              c.items[k - 2].type == ItemType::kEvent && c.items[k - 2].e.kind == Ev::kGroupMark &&
+              (c.items[k - 2].e.phrase == "together" || c.items[k - 2].e.phrase == "along")) {
+            const Entity src = d_.entities[static_cast<size_t>(subject.front())];
+            for (int x : ents) {
+              Entity& a = d_.entities[static_cast<size_t>(x)];
+              if (a.trend == Trend::kUnknown) a.trend = src.trend;
+              if (a.maneuver == Maneuver::kUnknown) a.maneuver = src.maneuver;
+              if (a.speed_class == SpeedClass::kUnknown) a.speed_class = src.speed_class;
+              a.moves = a.moves || src.moves;
+            }
+          }
         } else if (!any_event || joined || (!after_yield && acts_next(c, k))) {
           // "... and a truck on the right merges": a new subject ("... does the same": the old one's action);
           // also with no "and" ("when we change lanes it follows us": a run-on clause).
@@ -1359,8 +1596,28 @@ class Attacher {
           prev_is_mention) {
         target = have_ents;
       }
+      // "with two cars queued behind it", "has a van tailgating it": a participle after the vehicles that
+      // "with" / "has" names is theirs.
+      if (have_mode && !placement && prev_is_mention && !mention_before.empty() && mention_before != subject &&
+          (e.kind == Ev::kInteraction || e.kind == Ev::kManeuver || e.kind == Ev::kTrend || e.kind == Ev::kStopVerb)) {
+        const std::string w = e.phrase.substr(0, e.phrase.find(' '));
+        const auto ends = [&](const char* x) {
+          const std::string t(x);
+          return w.size() > t.size() + 2 && w.compare(w.size() - t.size(), t.size(), t) == 0;
+        };
+        if (ends("ing") || ends("ed")) target = mention_before;
+      }
+      // "is passed by cross traffic coming from the right": a motion participle right after the object is
+      // the object's (the subject's own state stays).
+      if (e.kind == Ev::kMoves && k > 0 && c.items[k - 1].type == ItemType::kMention &&
+          c.items[k - 1].m.pron == Pron::kNone && mention_before_is_object && !mention_before.empty() &&
+          mention_before != subject &&
+          std::find(mention_before.begin(), mention_before.end(), kEgo) == mention_before.end()) {
+        const std::string w = e.phrase.substr(0, e.phrase.find(' '));
+        if (w.size() > 5 && w.compare(w.size() - 3, 3, "ing") == 0) target = mention_before;
+      }
       // "flanked by two cars, one on each side": the group just named.
-      if (e.kind == Ev::kEachSide && (mention_before.size() > 1 || (e.mode == 1 && !mention_before.empty())))
+      if (e.kind == Ev::kEachSide && (mention_before.size() > 1 || (e.mode >= 1 && !mention_before.empty())))
         target = mention_before;
       // "follows the ego closely": closeness describes the subject, or the ego's partner.
       if ((e.kind == Ev::kClose || e.kind == Ev::kFar) && target.size() == 1 && target[0] == kEgo &&
@@ -1371,7 +1628,24 @@ class Attacher {
         pending.emplace_back(&e, object);  // "Following a motorbike ..., we ..."
         continue;
       }
-      apply(e, target, object, negate, subject);
+      // "we roll up behind them and stop", "pulls in behind the bus and stops": a stop after coming up
+      // behind a vehicle is a halt from motion.
+      // (Not "the bus behind us stops": a placement right after the noun describes it.)
+      bool behind_before = false;
+      for (size_t q = 1; q < k && e.kind == Ev::kStopVerb && !e.sudden; ++q) {
+        if (!is_rel(c.items[q], Rel::kBehind) || !c.items[q].e.wants_object || c.items[q].e.after_noun) continue;
+        size_t p = q - 1;
+        while (p > 0 && c.items[p].type == ItemType::kEvent) --p;
+        behind_before = behind_before || c.items[p].type == ItemType::kMention;
+      }
+      if (behind_before && target == subject && subject.size() == 1) {
+        Event halt = e;
+        halt.kind = Ev::kTrend;
+        halt.ival = static_cast<int>(Trend::kStopping);
+        apply(halt, target, object, negate, subject);
+      } else {
+        apply(e, target, object, negate, subject);
+      }
       last_object_event = object.empty() ? nullptr : &e;
       last_object_targets = target;
       if (e.object_becomes_subject && !object.empty()) {

@@ -241,7 +241,30 @@ void Scanner::build_rules() {
           q = r + 1;
         }
       }
-      if (s.in_range(q) && T[q].lemma == "by" && !T[q].used) {
+      // "is (itself) followed at 10 m by X", "gets closely tailed from 5 metres by X": a placement between
+      // the participle and "by" (the placement stays the scanner's, for X).
+      size_t by = q;
+      if (side == 0 && s.in_range(q) && T[q].lemma != "by" && m.begin >= 1) {
+        const size_t b1 = m.begin - 1;
+        const bool aux =
+            T[b1].lemma == "be" || T[b1].lemma == "get" || T[b1].lemma == "being" ||
+            (b1 >= 1 && (T[b1 - 1].lemma == "be" || T[b1 - 1].lemma == "get") && T[b1].kind == TokenKind::kWord);
+        static const std::set<std::string> kBetween = {
+            "at", "a",     "an",   "distance", "of",      "about", "around", "some",   "roughly", "just", "only",
+            "m",  "meter", "foot", "yard",     "closely", "close", "from",   "behind", "the",     "rear", "#"};
+        for (size_t r = q; aux && r < q + 6 && s.in_range(r) && T[r].kind != TokenKind::kPunct; ++r) {
+          if (T[r].lemma == "by") {
+            by = r;
+            break;
+          }
+          if (T[r].used || !(T[r].kind == TokenKind::kNumber || kBetween.count(T[r].lemma))) break;
+        }
+      }
+      if (by != q && !T[by].used) {
+        T[by].used = true;
+        e.passive = true;
+        e.wants_object = true;
+      } else if (s.in_range(q) && T[q].lemma == "by" && !T[q].used) {
         T[q].used = true;
         s.extra_end = q + 1;
         e.passive = true;
@@ -590,6 +613,11 @@ void Scanner::build_rules() {
         s.emit(s.ev(Ev::kMapIntersection, m));
       });
   add("pull|draw up", stopping);
+  // "the straight-through lane", "the straight-ahead lane": a lane's name, not a manoeuvre.
+  add("straight through|ahead|on lane|lanes", [](Scanner& s, const Match& m) {
+    (void)s;
+    (void)m;
+  });
   add("bus stop|shelter|lane", [&T](Scanner& s, const Match& m) {  // a place, not a vehicle
     (void)s;
     (void)T;
@@ -652,6 +680,39 @@ void Scanner::build_rules() {
         if (e.dval < e.ival) e.dval = 0;
         s.emit(e);
       });
+  // "our car is the third of five cars queued", "we're the second of four vehicles waiting at the light":
+  // the ego's place in a queue of that many (the ego one of them); standing when they wait.
+  add("be? @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth|last of # "
+      "car|vehicle|truck|lorry|van|bus|suv|taxi queued|queuing|queueing|waiting|stopped|stationary|standing|lined?",
+      [&T](Scanner& s, const Match& m) {
+        Mention* who = s.last_mention_item();
+        if (!who || who->pron != Pron::kEgo) {
+          for (size_t k = m.begin; k < m.end; ++k) T[k].used = false;
+          s.extra_end = m.begin;
+          return;
+        }
+        Event e = s.ev(Ev::kQueuePos, m);
+        for (size_t k = m.begin; k < m.end; ++k) {
+          e.ival = std::max(e.ival, T[k].ordinal);
+          if (T[k].kind == TokenKind::kNumber) e.dval = T[k].number;
+        }
+        for (size_t k = m.begin; k < m.end; ++k)
+          if (T[k].lemma == "last") e.ival = static_cast<int>(e.dval);
+        if (e.dval < e.ival || e.ival < 1) return;
+        s.emit(e);
+        const std::string& state = T[m.end - 1].text;
+        if (state != "car" && T[m.end - 1].kind == TokenKind::kWord && !is_vehicle_noun(T[m.end - 1].lemma))
+          s.emit(maneuver_event(s, m, Maneuver::kStationary));
+      });
+  // "(a queue of six waits at the lights and) the ego is the last one in line": at the back of the queue
+  // named before, standing with it.
+  add("be? @det? last car|vehicle|one? in @det? queue|line", [](Scanner& s, const Match& m) {
+    Event r = s.ev(Ev::kRel, m);
+    r.ival = static_cast<int>(Rel::kBehind);
+    r.to_last_group = true;
+    s.emit(r);
+    s.emit(maneuver_event(s, m, Maneuver::kStationary));
+  });
   // "we are the fourth car in the queue", "is first in line".
   add("be? @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth car|vehicle|one? in @det? queue|line",
       [&T](Scanner& s, const Match& m) {
@@ -761,7 +822,11 @@ void Scanner::build_rules() {
   });
   add("too|also|likewise|as well", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kSameAction, m)); });
   // "the lorry in the next lane and our car both wait": every vehicle joined by "and" acts.
-  add("both|all|together", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kGroupMark, m)); });
+  add("both|all|together|along", [&T](Scanner& s, const Match& m) {
+    // "along" only before "with" ("moves off along with the cars ahead").
+    if (T[m.begin].lemma == "along" && !(s.in_range(m.end) && T[m.end].lemma == "with")) return;
+    s.emit(s.ev(Ev::kGroupMark, m));
+  });
   add("at? @det? low|slow|reduced speed", speed_class(SpeedClass::kSlow));
   add("fast|rapidly|speeding|speedily", speed_class(SpeedClass::kFast));
   add("at? @det? high|great|full speed", speed_class(SpeedClass::kFast));
@@ -1176,6 +1241,13 @@ void Scanner::build_rules() {
     s.emit(e);
   });
   add("one from|on each|either side|direction", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kEachSide, m)); });
+  // "(two cars ahead,) one in each neighbouring lane": the group's vehicles in the lanes on either side.
+  add("in|on each|either|both neighbouring|neighboring|adjacent|next|neighbour|neighbor|side|flanking lane|lanes",
+      [](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kEachSide, m);
+        e.mode = 2;
+        s.emit(e);
+      });
   add("one on|at each|either side", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kEachSide, m)); });
   add("cross|crossing|perpendicular|crosswise", heading(Heading::kCrossing));
   add("cross traffic", heading(Heading::kCrossing));
@@ -1463,11 +1535,19 @@ void Scanner::build_rules() {
     e.ival = static_cast<int>(Interaction::kYield);
     e.wants_object = true;
     e.object_becomes_subject = true;
-    s.emit(e);
-    // The waiting vehicle is stationary when it "waits"; "stops for" comes to a stop.
+    // The waiting vehicle is stationary when it "waits"; "stops for" comes to a stop. (Emitted first: the
+    // vehicle waited for follows the yield as its object.)
     Event st = s.ev(T[m.begin].lemma == "wait" ? Ev::kManeuver : Ev::kTrend, m);
     st.ival = T[m.begin].lemma == "wait" ? static_cast<int>(Maneuver::kStationary) : static_cast<int>(Trend::kStopping);
+    // "(turns left ...;) it waits for them to pass first": the wait comes before its manoeuvre.
+    for (size_t k = m.end; k < T.size() && k < m.end + 8 && T[k].kind != TokenKind::kPunct; ++k) {
+      if (T[k].text == "first" && !T[k].used && (k + 1 >= T.size() || T[k + 1].kind == TokenKind::kPunct)) {
+        T[k].used = true;
+        st.mode = 1;
+      }
+    }
     s.emit(st);
+    s.emit(e);
   });
   add("let|allow|letting|allowing", [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kInteraction, m);
@@ -1690,6 +1770,11 @@ void Scanner::build_rules() {
   }
   add("drive|travel|move|go|head|proceed|continue|cruise|ride|run|resume|approach|enter|leave|exit|depart|come",
       [&T](Scanner& s, const Match& m) {
+        // "queued on a single-lane approach", "on the approach to the junction": the noun (a place).
+        if ((T[m.begin].text == "approach" || T[m.begin].text == "approaches") && m.begin > 0 &&
+            (T[m.begin - 1].lemma == "a" || T[m.begin - 1].lemma == "the" || T[m.begin - 1].lemma == "lane" ||
+             T[m.begin - 1].lemma == "our" || T[m.begin - 1].lemma == "its" || T[m.begin - 1].lemma == "each"))
+          return;
         Event e = s.ev(Ev::kMoves, m);
         // "approaches the intersection", "enters the junction"
         if (T[m.begin].lemma == "approach" || T[m.begin].lemma == "enter") e.mode = 1;
@@ -1754,6 +1839,23 @@ void Scanner::build_rules() {
   add("follow suit", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kSameAction, m)); });
   // "it follows us into the new lane": the follower makes the followed vehicle's lane change too.
   add("into|to @det? new lane", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kSameAction, m);
+    e.mode = 1;
+    s.emit(e);
+  });
+  // "follows them round (the corner)", "follows it through the turn": the follower makes the followed
+  // vehicle's turn too (a bare "round" only at the end of its clause).
+  add("round|around|through @det? corner|turn|bend", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kSameAction, m);
+    e.mode = 1;
+    s.emit(e);
+  });
+  add("round", [&T](Scanner& s, const Match& m) {
+    if (s.in_range(m.end) && T[m.end].kind != TokenKind::kPunct) {
+      T[m.begin].used = false;
+      s.extra_end = m.begin;
+      return;
+    }
     Event e = s.ev(Ev::kSameAction, m);
     e.mode = 1;
     s.emit(e);

@@ -278,8 +278,11 @@ size_t Scanner::mention(size_t i) {
   Mention m;
   const size_t start = i;
   auto word = [&](size_t k) -> const Token* { return k < toks_.size() && !toks_[k].used ? &toks_[k] : nullptr; };
+  std::vector<size_t> unknown_words;  // words of the noun phrase no list knows ("three army trucks"): reported
   auto finish = [&](size_t end) {
     for (size_t k = start; k < end; ++k) toks_[k].used = true;
+    for (size_t k : unknown_words) toks_[k].used = false;
+    mention_end_ = end;
     m.phrase = phrase(start, end);
     Item it;
     it.type = ItemType::kMention;
@@ -303,6 +306,34 @@ size_t Scanner::mention(size_t i) {
     m.pron = Pron::kEgo;
     return finish(end);
   };
+  // "the stopped ego", "the waiting AV", "our slow test vehicle": the ego with its state.
+  if ((w == "the" || w == "our" || w == "my") && word(i + 1) && word(i + 2)) {
+    const Token& a = *word(i + 1);
+    const std::string& n2 = word(i + 2)->lemma;
+    size_t end = 0;
+    if (n2 == "ego" || n2 == "av" || n2 == "sut") {
+      end = i + 3;
+      if (word(end) && (word(end)->lemma == "car" || word(end)->lemma == "vehicle")) ++end;
+    } else if ((n2 == "test" || n2 == "host" || n2 == "subject") && word(i + 3) &&
+               (word(i + 3)->lemma == "car" || word(i + 3)->lemma == "vehicle")) {
+      end = i + 4;
+    }
+    Event st;
+    st.phrase = a.text;
+    st.kind = Ev::kUnsupported;
+    if (a.text == "stopped" || a.text == "waiting" || a.text == "stationary" || a.text == "parked" ||
+        a.text == "standing" || a.text == "idling") {
+      st.kind = Ev::kManeuver;
+      st.ival = static_cast<int>(Maneuver::kStationary);
+    } else if (a.text == "slow") {
+      st.kind = Ev::kSpeedClass;
+      st.ival = static_cast<int>(SpeedClass::kSlow);
+    }
+    if (end && st.kind != Ev::kUnsupported) {
+      m.modifiers.push_back(st);
+      return ego(end);
+    }
+  }
   if (const size_t n = ego_phrase_length(i, false)) return ego(i + n);
   // "we both", "both of us": the ego and the vehicle just mentioned.
   if (w == "we" && word(i + 1) && (word(i + 1)->lemma == "both" || word(i + 1)->lemma == "all")) {
@@ -430,6 +461,31 @@ size_t Scanner::mention(size_t i) {
       return finish(q + 1);
     }
   }
+  // "brakes to a stop because the queue ahead is stopped": a queue the text names no vehicles of (none
+  // before it, no vehicle noun after it in the sentence) is a few vehicles (three, noted).
+  if (w == "the" && word(i + 1) && (word(i + 1)->lemma == "queue" || word(i + 1)->lemma == "tailback")) {
+    bool named = false;
+    for (const Clause& c : clauses_)
+      for (const Item& x : c.items) named = named || (x.type == ItemType::kMention && x.m.pron == Pron::kNone);
+    for (size_t z = i + 2; z < toks_.size() && !named; ++z) {
+      if (toks_[z].kind == TokenKind::kPunct && toks_[z].text != ",") break;
+      named = is_vehicle_noun(toks_[z].lemma) || toks_[z].kind == TokenKind::kNumber || toks_[z].lemma == "traffic";
+    }
+    if (!named) {
+      m.count = 3;
+      m.count_given = true;
+      m.plural = true;
+      m.definite = false;
+      m.noun = "vehicle";
+      Event e;
+      e.kind = Ev::kUnsupported;
+      e.word = "count";
+      e.ival = 3;
+      e.phrase = phrase(i, i + 2);
+      m.modifiers.push_back(e);
+      return finish(i + 2);
+    }
+  }
   // "everyone keeps driving straight": every vehicle, the ego included.
   if (w == "everyone" || w == "everybody") {
     m.pron = Pron::kAll;
@@ -465,9 +521,18 @@ size_t Scanner::mention(size_t i) {
     const size_t n = mention(i + 2);
     // "the scenario contains four vehicles": the scene's count; "... has two sedans, one SUV and a van":
     // those vehicles.
+    // Not "a scenario with three oncoming cars and two cars following us": a count with its own words
+    // ("oncoming"), or the first of a list, is those vehicles.
     if (n && !clauses_.back().items.empty()) {
       Mention& x = clauses_.back().items.back().m;
-      if (x.noun == "vehicle" || x.noun == "car" || x.other) x.total_hint = true;
+      const bool described =
+          !x.adjectives.empty() || std::any_of(x.modifiers.begin(), x.modifiers.end(),
+                                               [](const Event& e) { return e.kind != Ev::kUnsupported; });
+      const size_t after = i + 2 + n;
+      const bool listed = after + 1 < toks_.size() && toks_[after].lemma == "and" && !toks_[after].used &&
+                          toks_[after + 1].lemma != "no" && toks_[after + 1].lemma != "nothing" &&
+                          toks_[after + 1].lemma != "nobody";
+      if ((x.noun == "vehicle" || x.noun == "car" || x.other) && !described && !listed) x.total_hint = true;
     }
     return n ? n + 2 : 2;
   }
@@ -520,6 +585,32 @@ size_t Scanner::mention(size_t i) {
     if (word(e) && (is_vehicle_noun(word(e)->lemma) || word(e)->text == "one") && !word(e)->plural) ++e;
     return finish(e);
   }
+  // "all of them", "both of those", "each of them": the last group.
+  if ((w == "all" || w == "both" || w == "each") && word(i + 1) && word(i + 1)->lemma == "of" && word(i + 2) &&
+      (word(i + 2)->lemma == "them" || word(i + 2)->lemma == "those" || word(i + 2)->lemma == "these")) {
+    m.pron = Pron::kThey;
+    m.plural = true;
+    return finish(i + 3);
+  }
+  // "the first of them", "the second of those", "the last of them": one member of the last group.
+  if (w == "the" && word(i + 1) && (word(i + 1)->ordinal > 0 || word(i + 1)->lemma == "last") && word(i + 2) &&
+      word(i + 2)->lemma == "of" && word(i + 3) &&
+      (word(i + 3)->lemma == "them" || word(i + 3)->lemma == "those" || word(i + 3)->lemma == "these")) {
+    m.pron = Pron::kThey;
+    m.member = word(i + 1)->lemma == "last" ? -1 : word(i + 1)->ordinal;
+    return finish(i + 4);
+  }
+  // "...; all stopped", "all are stationary": "all" as the subject of its clause is every vehicle.
+  static const std::set<std::string> kAllVerbs = {"be",   "stop",  "wait",  "stay",   "remain", "turn",      "go",
+                                                  "move", "slow",  "brake", "drive",  "keep",   "sit",       "stand",
+                                                  "halt", "start", "pull",  "cruise", "travel", "accelerate"};
+  if (w == "all" && word(i + 1) && word(i + 1)->kind == TokenKind::kWord && clauses_.back().items.empty() &&
+      (kAllVerbs.count(word(i + 1)->lemma) ||
+       (word(i + 1)->text.size() > 3 && word(i + 1)->text.compare(word(i + 1)->text.size() - 2, 2, "ed") == 0))) {
+    m.pron = Pron::kAll;
+    m.plural = true;
+    return finish(i + 1);
+  }
   if (w == "it" && !(word(i + 1) && word(i + 1)->lemma == "'s")) {
     m.pron = Pron::kIt;
     return finish(i + 1);
@@ -543,8 +634,17 @@ size_t Scanner::mention(size_t i) {
       !(word(k) && (word(k)->lemma == "the" || word(k)->lemma == "this" || word(k)->lemma == "these" ||
                     word(k)->lemma == "those" || word(k)->lemma == "both" || word(k)->lemma == "a" ||
                     word(k)->lemma == "an" || word(k)->lemma == "another"));
-  if (word(k) && (word(k)->lemma == "the" || word(k)->lemma == "this" || word(k)->lemma == "these" ||
-                  word(k)->lemma == "those" || word(k)->lemma == "both")) {
+  // "all three (cars)", "all 4 of the vehicles": that many named before.
+  const bool all_count = w == "all" && word(i + 1) && word(i + 1)->kind == TokenKind::kNumber &&
+                         !(word(i + 2) && (word(i + 2)->lemma == "lane" || word(i + 2)->lemma == "way" ||
+                                           word(i + 2)->lemma == "side" || word(i + 2)->lemma == "direction" ||
+                                           word(i + 2)->lemma == "road" || word(i + 2)->lemma == "second"));
+  if (all_count) {
+    m.definite = true;
+    m.group_ref = true;
+    ++k;
+  } else if (word(k) && (word(k)->lemma == "the" || word(k)->lemma == "this" || word(k)->lemma == "these" ||
+                         word(k)->lemma == "those" || word(k)->lemma == "both")) {
     m.definite = true;
     if (word(k)->lemma == "both") {
       m.count = 2;
@@ -585,7 +685,11 @@ size_t Scanner::mention(size_t i) {
            t == "coming" || t == "parked" || t == "stopped" || t == "waiting" || t == "approaching" ||
            t == "following" || t == "driving" || t == "travelling" || t == "traveling";
   };
-  const bool elided = elided_noun_after(k) && m.adjectives.empty();
+  const bool elided =
+      (elided_noun_after(k) ||
+       (all_count && !(word(k + 1) && (is_vehicle_noun(word(k + 1)->lemma) || word(k + 1)->lemma == "other" ||
+                                       is_descriptive_adjective(word(k + 1)->lemma))))) &&
+      m.adjectives.empty();
   // Quantities.
   auto quantity = [&](int n, size_t len, bool note) {
     m.count = n;
@@ -606,8 +710,10 @@ size_t Scanner::mention(size_t i) {
       !(word(k + 1) && (word(k + 1)->lemma == "m" || word(k + 1)->lemma == "meter"))) {
     quantity(static_cast<int>(word(k)->number), 1, false);
     if (m.indefinite) m.indefinite = false;  // "a 3 ..." is odd; keep the number
-  } else if (word(k) && word(k)->text == "one" && word(k + 1) && is_vehicle_noun(word(k + 1)->lemma)) {
-    quantity(1, 1, false);
+  } else if (word(k) && word(k)->text == "one" && word(k + 1) &&
+             (is_vehicle_noun(word(k + 1)->lemma) ||
+              (word(k + 1)->text == "other" && word(k + 2) && is_vehicle_noun(word(k + 2)->lemma)))) {
+    quantity(1, 1, false);  // "one car", "one other car"
   } else if (elided && word(k)->text == "one") {
     quantity(1, 1, false);
   } else if (word(k) && word(k)->lemma == "couple" && word(k + 1) && word(k + 1)->lemma == "of") {
@@ -623,7 +729,10 @@ size_t Scanner::mention(size_t i) {
   } else if (word(k) &&
              (word(k)->lemma == "group" || word(k)->lemma == "line" || word(k)->lemma == "queue" ||
               word(k)->lemma == "row" || word(k)->lemma == "column" || word(k)->lemma == "platoon" ||
-              word(k)->lemma == "convoy" || word(k)->lemma == "stream" || word(k)->lemma == "string") &&
+              word(k)->lemma == "convoy" || word(k)->lemma == "stream" || word(k)->lemma == "string" ||
+              word(k)->lemma == "pack" || word(k)->lemma == "fleet" || word(k)->lemma == "procession" ||
+              word(k)->lemma == "caravan" || word(k)->lemma == "bunch" || word(k)->lemma == "cluster" ||
+              word(k)->lemma == "tailback") &&
              word(k + 1) && word(k + 1)->lemma == "of") {
     const bool queue = word(k)->lemma != "group";
     if (word(k + 2) && word(k + 2)->kind == TokenKind::kNumber) {
@@ -641,6 +750,24 @@ size_t Scanner::mention(size_t i) {
   if (word(k) && word(k)->lemma == "other") {
     m.other = true;
     ++k;
+    // "the others stay put", "the rest": the rest of the last group.
+    if (toks_[k - 1].text == "others" && m.definite && !m.count_given) {
+      m.noun = "vehicle";
+      m.plural = true;
+      m.count = 0;
+      return finish(k);
+    }
+  }
+  if (w == "the" && k == i + 1 && word(k) && word(k)->lemma == "rest" && !m.count_given) {
+    size_t e = k + 1;
+    if (word(e) && word(e)->lemma == "of" && word(e + 1) &&
+        (word(e + 1)->lemma == "them" || word(e + 1)->lemma == "those"))
+      e += 2;
+    m.other = true;
+    m.noun = "vehicle";
+    m.plural = true;
+    m.count = 0;
+    return finish(e);
   }
   if (word(k) && word(k)->kind == TokenKind::kNumber && !m.count_given && word(k)->text != "one") {
     quantity(static_cast<int>(word(k)->number), 1, false);  // "the other two cars"
@@ -649,18 +776,17 @@ size_t Scanner::mention(size_t i) {
     m.ordinal = word(k)->ordinal;
     ++k;
   }
-  // A word no list or rule knows, in a vehicle's name ("bin" of "a bin lorry").
-  auto name_word = [&](size_t q) {
-    const Token* a = word(q);
-    return a && a->kind == TokenKind::kWord && !is_filler(a->lemma) && !is_vehicle_noun(a->lemma) &&
-           !is_non_vehicle_noun(a->lemma) && !is_descriptive_adjective(a->lemma) && !starts_rule(q);
-  };
   // Adjectives: descriptive (kept for coreference) and meaningful ones (events).
   while (word(k)) {
     const Token& a = *word(k);
     const std::string& l = a.lemma;
     Event e;
     bool semantic = true;
+    if (l == "other" && !m.other && a.text == "other" && k > start) {  // "a single other car"
+      m.other = true;
+      ++k;
+      continue;
+    }
     if (l == "slow" && a.text != "slows" && a.text != "slowed" && a.text != "slowing") {
       e.kind = Ev::kSpeedClass;
       e.ival = static_cast<int>(SpeedClass::kSlow);
@@ -702,10 +828,14 @@ size_t Scanner::mention(size_t i) {
       e.ival = static_cast<int>(Maneuver::kTurnAny);
     } else if (is_descriptive_adjective(l)) {
       semantic = false;
-    } else if ((m.definite || m.indefinite || m.count_given) && name_word(k) &&
-               ((word(k + 1) && is_vehicle_noun(word(k + 1)->lemma)) ||
-                (name_word(k + 1) && word(k + 2) && is_vehicle_noun(word(k + 2)->lemma)))) {
-      semantic = false;  // "a bin lorry", "the ice cream van": a word of the vehicle's name
+    } else if (k > start && (m.definite || m.indefinite || m.count_given || m.other) && unknown_word(a) &&
+               word(k + 1) &&
+               (is_vehicle_noun(word(k + 1)->lemma) ||
+                (unknown_word(*word(k + 1)) && word(k + 2) && is_vehicle_noun(word(k + 2)->lemma)))) {
+      // "three military trucks", "a bright orange taxi": a word no list knows, right before the vehicle
+      // noun, is a descriptive one (the count and the noun are kept; the word is still reported).
+      unknown_words.push_back(k);
+      semantic = false;
     } else {
       break;
     }
@@ -716,6 +846,10 @@ size_t Scanner::mention(size_t i) {
       m.adjectives.push_back(l);
     }
     ++k;
+  }
+  if (elided && m.count_given && all_count && k == start + 2) {
+    m.noun = "vehicle";  // "all three": no part of a group being shared out
+    return finish(k);
   }
   if (elided && m.count_given && k == (m.definite || m.indefinite ? start + 2 : start + 1)) {
     m.noun = "vehicle";
@@ -753,7 +887,10 @@ size_t Scanner::mention(size_t i) {
     m.plural = m.count > 1;
     return finish(k);
   }
-  if (is_vehicle_noun(n->lemma)) {
+  if (n && !is_vehicle_noun(n->lemma) && m.count_given && k >= start + 2 && toks_[k - 1].lemma == "of" &&
+      (n->lemma == "traffic" || n->lemma == "vehicle")) {
+    noun = "vehicle";  // "a column of traffic"
+  } else if (is_vehicle_noun(n->lemma)) {
     noun = n->lemma;
     if (noun == "agent" || noun == "actor" || noun == "participant") noun = "vehicle";
     // Test-protocol names: "the target (vehicle)", "the POV" (principal other vehicle), "the GVT"; not
@@ -924,6 +1061,10 @@ size_t Scanner::mention(size_t i) {
       k = end;
     }
   }
+  // "One of them is a bus", "the car ahead is a taxi": a vehicle right after "is" names the subject.
+  m.predicate = m.indefinite && !m.plural && !m.other && start > 0 && toks_[start - 1].lemma == "be" &&
+                (toks_[start - 1].text == "is" || toks_[start - 1].text == "was") &&
+                !(start > 1 && toks_[start - 2].lemma == "there");
   return finish(k);
 }
 
@@ -982,6 +1123,25 @@ size_t Scanner::ego_among_group(size_t i) {
   if (items.empty() || items.back().type != ItemType::kMention || items.back().m.pron != Pron::kEgo ||
       items.back().m.plural)
     return 0;
+  // "four of them, plus us at the back", "and the ego at the front": the ego at that end of the last group.
+  {
+    Mention& ego = items.back().m;
+    const size_t start = i - std::count(ego.phrase.begin(), ego.phrase.end(), ' ') - 1;
+    const bool plus = start > 0 && !toks_[start - 1].used && toks_[start - 1].text == "plus";
+    if (plus && i + 2 < toks_.size() && !toks_[i].used && (toks_[i].lemma == "at" || toks_[i].lemma == "in") &&
+        toks_[i + 1].lemma == "the") {
+      const std::string& end = toks_[i + 2].lemma;
+      const int side = end == "back" || end == "rear" || end == "end" || end == "tail" ? +1
+                       : end == "front" || end == "head"                               ? -1
+                                                                                       : 0;
+      if (side != 0) {
+        ego.joins_group = side;
+        for (size_t z = start - 1; z < start; ++z) toks_[z].used = true;
+        for (size_t z = i; z < i + 3; ++z) toks_[z].used = true;
+        return 3;
+      }
+    }
+  }
   auto lemma = [&](size_t k) {
     if (k >= toks_.size() || toks_[k].used) return std::string();
     return toks_[k].kind == TokenKind::kNumber ? toks_[k].text : toks_[k].lemma;  // "one" is a number
@@ -1051,6 +1211,11 @@ int Scanner::shared_group_count(size_t q) const {
   return sum == group ? group : 0;
 }
 
+bool is_neighbour_word(const std::string& w) {
+  return w == "neighbouring" || w == "neighboring" || w == "adjacent" || w == "next" || w == "neighbour" ||
+         w == "neighbor" || w == "side" || w == "flanking";
+}
+
 int Scanner::shared_part_count(size_t q) const {
   int n = static_cast<int>(toks_[q].number);
   // "one on each side": one per side.
@@ -1059,16 +1224,12 @@ int Scanner::shared_part_count(size_t q) const {
     if ((toks_[z].lemma == "each" || toks_[z].lemma == "either" || toks_[z].lemma == "both") &&
         (toks_[z + 1].lemma == "side" || toks_[z + 1].text == "sides"))
       return 2 * n;
+    // "one in each neighbouring lane", "one in either adjacent lane": one per lane beside.
+    if ((toks_[z].lemma == "each" || toks_[z].lemma == "either" || toks_[z].lemma == "both") && z + 2 < toks_.size() &&
+        is_neighbour_word(toks_[z + 1].lemma) && toks_[z + 2].lemma == "lane")
+      return 2 * n;
   }
   return n;
-}
-
-bool Scanner::starts_rule(size_t i) const {
-  for (const Rule& r : rules_) {
-    std::vector<int> at(r.elems.size(), -1);
-    if (match_from(r.elems, 0, toks_, i, at) > static_cast<int>(i)) return true;
-  }
-  return false;
 }
 
 size_t Scanner::rule(size_t i) {
@@ -1092,7 +1253,11 @@ size_t Scanner::rule(size_t i) {
   m.at = best_at;
   for (size_t k = m.begin; k < m.end; ++k) toks_[k].used = true;
   extra_end = m.end;
+  const size_t before = clauses_.back().items.size();
   best->fn(*this, m);
+  auto& items = clauses_.back().items;
+  for (size_t k = before; k < items.size() && i == mention_end_ && i > 0; ++k)
+    if (items[k].type == ItemType::kEvent) items[k].e.after_noun = true;
   return extra_end - i;
 }
 

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,7 @@ struct Event {
   bool merge_behind = false;         ///< a merge "... behind X" (its side stays in mode)
   bool participle = false;           ///< a speed after "doing" / "going" / "travelling": its noun's
   bool to_last_group = false;        ///< applies to (or takes as its object) the last group named ("none of them")
+  bool after_noun = false;           ///< its phrase starts right after a vehicle mention ("the bus behind us")
   std::optional<double> distance_m;  ///< a Rel with its distance ("20 m ahead")
   bool close = false, far = false;
   std::string word;  ///< kLaneWord: "leftmost", ...; kUnsupported: the reason
@@ -109,6 +111,14 @@ struct Mention {
   /// out that is a part of the group named before (the parts add up to it), not more vehicles.
   bool share = false;
   int share_of = 0;  ///< the count of that group
+  /// "the first of them", "the last of them": that member (1, 2, ...; -1 the last) of the last group.
+  int member = 0;
+  /// "All three are ...": a count of vehicles named before (the ego among them when the count needs it).
+  bool group_ref = false;
+  /// "One of them is a bus": a mention right after "is" / "are" that names the subject, not another vehicle.
+  bool predicate = false;
+  /// "(four of them,) plus us at the back": the ego joins the last group, at its back (+1) or front (-1).
+  int joins_group = 0;
   std::string noun;
   std::vector<std::string> adjectives;
   int number = 0;
@@ -166,6 +176,8 @@ struct Rule {
 [[nodiscard]] double to_m(double v, const std::string& unit);
 /// +1 when the matched tokens say "left", -1 for "right", 0 for neither.
 [[nodiscard]] int side_of(const std::vector<Token>& t, const Match& m);
+/// "neighbouring", "adjacent", "next", ...: a lane beside ("one in each neighbouring lane").
+[[nodiscard]] bool is_neighbour_word(const std::string& w);
 
 // ---- The scanner ---------------------------------------------------------------------------------
 
@@ -282,6 +294,7 @@ class Scanner {
   std::vector<Clause> clauses_;
   std::vector<Rule> rules_;
   size_t sentence_clause_ = 0;  ///< the first clause of the current sentence
+  size_t mention_end_ = 0;      ///< the token after the last vehicle mention
   int share_left_ = 0;          ///< vehicles of a group still to be shared out by its parts
   bool after_colon_ = false;    ///< no mention yet since the last colon
   int share_group_ = 0;         ///< that group's count
@@ -297,8 +310,6 @@ class Scanner {
   /// vehicle", "the self-driving car", "the host (vehicle)", "the vehicle under test". Pronouns
   /// ("we", "us", ...) count only when `pronouns` is set.
   size_t ego_phrase_length(size_t q, bool pronouns) const;
-  /// Whether a phrase rule matches at token i.
-  bool starts_rule(size_t i) const;
 
   void push_item(ItemType type) {
     Item it;
@@ -329,6 +340,17 @@ class Scanner {
   /// The longest phrase rule matching at i; its handler emits the events. Returns the tokens
   /// consumed (0 = none matched).
   size_t rule(size_t i);
+
+  std::set<std::string> rule_word_set_;
+  /// A word no list or phrase rule knows (not a filler, noun, adjective, number or rule word).
+  bool unknown_word(const Token& t) {
+    if (rule_word_set_.empty()) {
+      for (const std::string& w : rule_words()) rule_word_set_.insert(w);
+    }
+    return t.kind == TokenKind::kWord && !t.used && !is_filler(t.lemma) && !is_vehicle_noun(t.lemma) &&
+           !is_non_vehicle_noun(t.lemma) && !is_descriptive_adjective(t.lemma) && t.ordinal == 0 &&
+           !rule_word_set_.count(t.lemma) && !rule_word_set_.count(t.text);
+  }
 
   void add(const std::string& spec, Handler fn) { rules_.push_back({compile(spec), std::move(fn), spec}); }
 
