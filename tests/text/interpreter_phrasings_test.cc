@@ -1177,3 +1177,45 @@ TEST(Phrasings, AQueueTheTextNamesNoVehiclesOf) {
       {"There is a long queue at the lights: four cars and a van.", {R"({"num_vehicles": 6})"}},
   });
 }
+
+TEST(Phrasings, EachSideGroupCutsInFromItsOwnSide) {
+  expect_all({
+      // "one on each side" after a group: each member cuts in from the side it was given.
+      {"Two vans beside us, one on either side, squeeze in ahead of us.",
+       {R"({"exists": {"type": 5, "start_region": [0, 4, 5]}})",
+        R"({"exists": {"type": 4, "start_region": [0, 1, 2]}})"}},
+      {"Two cars, one on each side of the ego, cut in front of it.",
+       {R"({"exists": {"type": 5, "start_region": [0, 4, 5]}})",
+        R"({"exists": {"type": 4, "start_region": [0, 1, 2]}})"}},
+      {"There are two trucks alongside me, one at each side, and both cut in ahead of me.",
+       {R"({"exists": {"type": 5, "start_region": [0, 4, 5]}})",
+        R"({"exists": {"type": 4, "start_region": [0, 1, 2]}})"}},
+  });
+}
+
+TEST(Phrasings, WhichAfterTheEgoNamedByANoun) {
+  expect_all({
+      // ", which ..." after the ego named by a noun ("the ego", "our car") is the ego's clause.
+      {"A van tails the ego, which tails a bus.",
+       {R"({"exists": {"start_region": 3, "direction": 0}})", R"({"exists": {"start_region": 0, "direction": 0}})"}},
+      {"A pickup sits right behind our car, which is following a tractor.",
+       {R"({"exists": {"start_region": 3, "direction": 0}})", R"({"exists": {"start_region": 0, "direction": 0}})"}},
+      {"A taxi is close behind the AV, which is stuck behind a slow bus.",
+       {R"({"exists": {"start_region": 3, "direction": 0}})", R"({"exists": {"start_region": 0, "direction": 0}})"}},
+  });
+}
+
+TEST(Phrasings, PullingUpBesideIsAPlaceNotAStop) {
+  expect_all({
+      // "pulls up beside / alongside / next to X": comes alongside; it stops only at a light or line.
+      {"We drive in the left lane. A van draws up alongside us on the right, then accelerates and cuts in front of "
+       "us.",
+       {R"({"exists": {"start_region": [1, 2], "final_region": 0, "speed_trend": "increasing"}})"}},
+      {"The AV keeps to the left lane. A taxi comes up next to it on its right; that taxi then speeds up and pulls in "
+       "ahead of the AV.",
+       {R"({"exists": {"start_region": [1, 2], "final_region": 0, "speed_trend": "increasing"}})"}},
+      {"Our car is in the left lane. A bus rolls up beside us on the right and then speeds up.",
+       {R"({"exists": {"start_region": [1, 2], "speed_trend": "increasing"}})"}},
+      {"A car pulls up beside us at the red light.", {R"({"exists": {"stopped_at_end": true}})"}},
+  });
+}

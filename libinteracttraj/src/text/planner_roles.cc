@@ -166,6 +166,8 @@ void Planner::roles() {
         if (side == 0 && A.lane_offset && *A.lane_offset != 0) side = *A.lane_offset > 0 ? 1 : -1;
         if (side == 0 && rel_left(A.rel)) side = 1;
         if (side == 0 && rel_right(A.rel)) side = -1;
+        // "two cars, one on each side, both cut in": each from the side it was given.
+        if (side == 0 && a != kEgo && A.side_hint != 0) side = A.side_hint;
         if (side == 0 && st_.text.map.ramp_side != 0) side = from * st_.text.map.ramp_side;
         if (side == 0) {
           side = cut ? 1 : -1;

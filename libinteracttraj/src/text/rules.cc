@@ -1035,6 +1035,26 @@ void Scanner::build_rules() {
   add("beside|alongside", rel(Rel::kBeside, true));
   add("flank by?", rel(Rel::kBeside, true));
   add("next to", rel(Rel::kBeside, true));
+  // "pulls up beside us", "draws up alongside the bus": comes alongside (a place), not a stop.
+  // At a light or line later in the clause it still stops there ("pulls up beside us at the lights").
+  auto up_beside = [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kRel, m);
+    e.ival = static_cast<int>(Rel::kBeside);
+    e.wants_object = true;
+    s.emit(e);
+    for (size_t k = m.end; k < T.size() && T[k].kind != TokenKind::kPunct && T[k].lemma != "then"; ++k) {
+      const std::string& w = T[k].lemma;
+      if (w == "light" || w == "lights" || w == "signal" || w == "line" || w == "junction" || w == "intersection" ||
+          w == "kerb" || w == "curb" || w == "crossroad") {
+        Event t = s.ev(Ev::kTrend, m);
+        t.ival = static_cast<int>(Trend::kStopping);
+        s.emit(t);
+        break;
+      }
+    }
+  };
+  add("pull|draw|come|roll up beside|alongside", up_beside);
+  add("pull|draw|come|roll up next to", up_beside);
   add("adjacent to", rel(Rel::kBeside, true));
   add("level|abreast with|of", rel(Rel::kBeside, true));  // "drew level with us", "abreast of the truck"
   // "signals left and turns", "indicating right, it moves over", "with its left indicator on": the side of

@@ -181,7 +181,11 @@ size_t Scanner::conjunction(size_t i) {
   if (w == "which" && i > 0 && clauses_.back().items.size() >= 2 &&
       clauses_.back().items.back().type == ItemType::kComma) {
     const Item& before = clauses_.back().items[clauses_.back().items.size() - 2];
-    if (before.type == ItemType::kMention && before.m.pron == Pron::kNone) {
+    // "A van tails the test car, which follows a bus": the ego by a noun ("the ego", "our car") too.
+    const std::string& bp = before.m.phrase;
+    const bool ego_noun = before.m.pron == Pron::kEgo && bp != "we" && bp != "us" && bp != "me" && bp != "i" &&
+                          bp != "ourselves" && bp != "myself";
+    if (before.type == ItemType::kMention && (before.m.pron == Pron::kNone || ego_noun)) {
       toks_[i].used = true;
       clauses_.back().items.pop_back();
       new_clause(2);
