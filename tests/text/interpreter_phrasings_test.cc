@@ -1219,3 +1219,15 @@ TEST(Phrasings, PullingUpBesideIsAPlaceNotAStop) {
       {"A car pulls up beside us at the red light.", {R"({"exists": {"stopped_at_end": true}})"}},
   });
 }
+
+TEST(Phrasings, WithTheEgoAtOneEndOfTheGroup) {
+  expect_all({
+      // "..., with the ego at the front / (very) back" later in the sentence: the ego is one of the count.
+      {"Five trucks queue at the lights, with the ego at the front.",
+       {R"({"num_vehicles": 5})", R"({"count": {"min": 4, "where": {"start_region": 3}}})"}},
+      {"A convoy of four vans drives down the lane, with us at the rear.",
+       {R"({"num_vehicles": 4})", R"({"count": {"min": 3, "where": {"start_region": 0}}})"}},
+      {"Seven vehicles are stuck in a jam on a one-lane road with my car at the far end.",
+       {R"({"num_vehicles": 7})", R"({"count": {"min": 6, "where": {"start_region": 0}}})"}},
+  });
+}

@@ -1151,7 +1151,23 @@ size_t Scanner::ego_among_group(size_t i) {
     return toks_[k].kind == TokenKind::kNumber ? toks_[k].text : toks_[k].lemma;  // "one" is a number
   };
   size_t n = 0;
-  if ((lemma(i) == "among" || lemma(i) == "amongst") && (lemma(i + 1) == "them" || lemma(i + 1) == "those")) {
+  int ego_end = 0;  // "(a column of six cars ...), with our car at the (very) back": the ego at that end of the group
+  {
+    const Mention& ego = items.back().m;
+    const size_t start = i - std::count(ego.phrase.begin(), ego.phrase.end(), ' ') - 1;
+    if (start > 0 && toks_[start - 1].lemma == "with" && (lemma(i) == "at" || lemma(i) == "in") &&
+        lemma(i + 1) == "the") {
+      size_t z = i + 2;
+      if (lemma(z) == "very" || lemma(z) == "far") ++z;
+      const std::string end = lemma(z);
+      ego_end = end == "back" || end == "rear" || end == "end" || end == "tail" ? +1
+                : end == "front" || end == "head"                               ? -1
+                                                                                : 0;
+      if (ego_end != 0) n = z + 1 - i;
+    }
+  }
+  if (n != 0) {
+  } else if ((lemma(i) == "among" || lemma(i) == "amongst") && (lemma(i + 1) == "them" || lemma(i + 1) == "those")) {
     n = 2;
   } else if (i < toks_.size() && !toks_[i].used && toks_[i].text == "included") {
     n = 1;
@@ -1176,6 +1192,11 @@ size_t Scanner::ego_among_group(size_t i) {
   }
   if (!group) return 0;
   group->includes_ego = true;
+  if (ego_end != 0) {
+    group->ego_in_group = ego_end;
+    const Mention& ego = items.back().m;
+    toks_[i - std::count(ego.phrase.begin(), ego.phrase.end(), ' ') - 2].used = true;  // "with"
+  }
   items.pop_back();
   for (size_t z = i; z < i + n; ++z) toks_[z].used = true;
   return n;
