@@ -1231,3 +1231,14 @@ TEST(Phrasings, WithTheEgoAtOneEndOfTheGroup) {
        {R"({"num_vehicles": 7})", R"({"count": {"min": 6, "where": {"start_region": 0}}})"}},
   });
 }
+
+TEST(Phrasings, LanesTheVehiclesAreSpreadOver) {
+  expect_all({
+      // "N lanes" the vehicles are spread over / occupy: lanes of one direction, not a two-way road's total.
+      {"Five trucks are distributed across three lanes ahead of us.", {R"({"map": {"same_direction_lanes": 3}})"}},
+      {"Six cars ahead of the ego, split between two lanes, all at 40 km/h.",
+       {R"({"map": {"same_direction_lanes": 2}})"}},
+      {"Heavy traffic fills two lanes on a two-way street.",
+       {R"({"map": {"same_direction_lanes": 2, "opposite_lanes": {"min": 1}}})"}},
+  });
+}

@@ -1655,6 +1655,25 @@ void Scanner::build_rules() {
         s.extra_end = r + 1;
       }
     }
+    // "four cars spread over two lanes", "traffic occupies three lanes": the lanes the vehicles share, so
+    // lanes of one direction (not a two-way road's total).
+    if (e.mode == kLanesPlain && n.kind == TokenKind::kNumber && m.begin >= 1 && w(k) != "road" && w(k) != "street" &&
+        w(k) != "highway") {
+      const std::string& p1 = T[m.begin - 1].lemma;
+      const std::string& t1 = T[m.begin - 1].text;
+      if (t1 == "fills" || t1 == "filling" || t1 == "occupies" || t1 == "occupying" || t1 == "spans" ||
+          t1 == "spanning" || p1 == "across" || p1 == "over" || p1 == "between" || p1 == "among" || p1 == "occupy" ||
+          p1 == "fill" || p1 == "span" || p1 == "straddle") {
+        e.mode = kLanesSame;
+        T[m.begin - 1].used = true;
+        if (m.begin >= 2) {
+          const std::string& p2 = T[m.begin - 2].lemma;
+          if (p2 == "spread" || p2 == "distribute" || p2 == "distributed" || p2 == "split" || p2 == "scatter" ||
+              p2 == "scattered" || p2 == "space" || p2 == "spaced")
+            T[m.begin - 2].used = true;
+        }
+      }
+    }
     // "the cross street has two lanes (each way)": the cross street's lanes.
     const size_t b = m.begin;
     if (b >= 3 && (T[b - 1].lemma == "have" || T[b - 1].lemma == "with") &&
