@@ -1242,3 +1242,18 @@ TEST(Phrasings, LanesTheVehiclesAreSpreadOver) {
        {R"({"map": {"same_direction_lanes": 2, "opposite_lanes": {"min": 1}}})"}},
   });
 }
+
+TEST(Phrasings, PassivesOfTheEgoWhoseVerbNoRuleInverts) {
+  expect_all({
+      // "the ego is approached from behind by X (at 80 km/h) and ...": X approaches the ego from behind, and
+      // what follows "and" is still the ego's; a vehicle the ego lets by from behind is no crossing one.
+      {"Our car is approached from behind by a motorbike at 80 km/h.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3, "direction": 0, "initial_speed_bin": 8}})"}},
+      {"The ego was approached from behind by a lorry and slowed down.",
+       {R"({"exists": {"start_region": 3, "direction": 0}})", R"({"ego": {"speed_trend": "decreasing"}})"}},
+      {"I am approached from behind by a speeding van and change to the right lane.",
+       {R"({"exists": {"start_region": 3, "direction": 0}})", R"({"ego": {"type": 5}})"}},
+      {"We are approached from behind by a fire engine and move to the left to let it pass.",
+       {R"({"exists": {"start_region": [2, 3, 4], "direction": 0}})", R"({"ego": {"type": 4}})"}},
+  });
+}

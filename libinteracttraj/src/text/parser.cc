@@ -90,6 +90,57 @@ const char* to_string(Interaction k) {
 
 namespace {
 
+// "The ego is approached from behind by an ambulance (at 90 km/h) and moves over": a passive whose verb no
+// rule inverts is its active ("an ambulance at 90 km/h approaches the ego from behind"), and what follows
+// "and" is a clause of the subject's, which stays the subject of the clauses after it.
+void invert_passives(std::vector<Clause>& clauses) {
+  for (size_t ci = 0; ci < clauses.size(); ++ci) {
+    auto& it = clauses[ci].items;
+    auto is_ev = [&](size_t k, Ev kind) {
+      return k < it.size() && it[k].type == ItemType::kEvent && it[k].e.kind == kind;
+    };
+    size_t p = 0;
+    while (p < it.size() && !is_ev(p, Ev::kPassiveBy)) ++p;
+    if (p >= it.size()) continue;
+    size_t s0 = 0;
+    while (s0 < p && it[s0].type != ItemType::kMention) ++s0;
+    // (Only for the ego or a vehicle named before as the subject: the first vehicle named stays the ego.)
+    const bool known = s0 < p && it[s0].m.pron == Pron::kEgo && !it[s0].m.plural;
+    if (!known || p + 1 >= it.size() || it[p + 1].type != ItemType::kMention || s0 + 1 >= p ||
+        !(is_ev(s0 + 1, Ev::kMoves) || is_ev(s0 + 1, Ev::kHeading)))
+      continue;
+    const Item subject = it[s0];
+    size_t q = p + 2;  // the agent's own words, to "and"
+    while (q < it.size() && it[q].type != ItemType::kAnd && it[q].type != ItemType::kComma) ++q;
+    std::vector<Item> out(it.begin(), it.begin() + static_cast<long>(s0));
+    out.insert(out.end(), it.begin() + static_cast<long>(p + 1), it.begin() + static_cast<long>(q));
+    out.push_back(it[s0 + 1]);
+    out.back().e.wants_object = true;
+    out.push_back(subject);
+    out.insert(out.end(), it.begin() + static_cast<long>(s0 + 2), it.begin() + static_cast<long>(p));
+    // The agent named again last, so that it stays the vehicle named last ("... and is then overtaken by it").
+    Item agent = it[p + 1];
+    if (agent.m.pron == Pron::kNone && !agent.m.plural) {
+      agent.m.definite = true;
+      agent.m.indefinite = agent.m.existential = agent.m.count_given = agent.m.total_hint = agent.m.other = false;
+      agent.m.modifiers.clear();
+      agent.m.adjectives.clear();
+      out.push_back(agent);
+    }
+    Clause rest;
+    rest.start = 1;
+    Item again = subject;
+    again.m.modifiers.clear();
+    rest.items.push_back(again);
+    if (q + 1 < it.size()) rest.items.insert(rest.items.end(), it.begin() + static_cast<long>(q + 1), it.end());
+    it = std::move(out);
+    clauses[ci].ego_passive = true;
+    if (rest.items.size() < 2) continue;
+    clauses.insert(clauses.begin() + static_cast<long>(ci + 1), std::move(rest));
+    ++ci;
+  }
+}
+
 // ---- Pass 2: tidy each clause ----------------------------------------------------------------------
 
 void tidy(Clause& c) {
@@ -106,6 +157,11 @@ void tidy(Clause& c) {
   auto is_ev = [&](size_t k, Ev kind) {
     return k < it.size() && it[k].type == ItemType::kEvent && it[k].e.kind == kind;
   };
+  for (size_t p = 0; p < it.size(); ++p) {  // (a passive's "by" that invert_passives left)
+    if (!is_ev(p, Ev::kPassiveBy)) continue;
+    it.erase(it.begin() + static_cast<long>(p));
+    --p;
+  }
   // A distance joins the relation right after or right before it; one right before an
   // intersection, or one whose "ahead" follows an intersection, is the intersection's distance.
   for (size_t k = 0; k < it.size(); ++k) {
@@ -361,6 +417,7 @@ class Attacher {
       : d_(d), clauses_(clauses), possessive_ego_(possessive_ego) {}
 
   void run() {
+    invert_passives(clauses_);
     decide_ego_naming();
     std::vector<int> prev_subject;
     for (size_t ci = 0; ci < clauses_.size(); ++ci) {
@@ -369,6 +426,7 @@ class Attacher {
       if (c.start == 2 && !last_mention_.empty()) inherited = last_mention_;
       prev_clause_subject_ = prev_subject;
       std::vector<int> subject = attach_clause(c, inherited);
+      if (c.ego_passive) subject = last_subject_single_ = {kEgo};
       if (!subject.empty()) prev_subject = subject;
     }
   }

@@ -58,7 +58,10 @@ void Planner::directions() {
     // A yield partner with no heading: crossing at an intersection, unless it merges or follows.
     if (h == Heading::kUnknown) {
       for (const auto& im : st_.interactions) {
-        if (im.kind == Interaction::kYield && im.other == static_cast<int>(i) && !im.behind) h = Heading::kCrossing;
+        // (Not one that comes up from behind: "moves over to let the ambulance behind it by".)
+        const bool from_behind = v.e.rel == Rel::kBehind || v.e.rel == Rel::kBackLeft || v.e.rel == Rel::kBackRight;
+        if (im.kind == Interaction::kYield && im.other == static_cast<int>(i) && !im.behind && !from_behind)
+          h = Heading::kCrossing;
         if (im.kind == Interaction::kYield && im.actor == static_cast<int>(i) && im.other == kEgo && !im.behind &&
             (st_.text.map.intersection || v.e.at_intersection)) {
           h = Heading::kCrossing;

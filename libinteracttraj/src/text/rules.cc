@@ -1035,6 +1035,18 @@ void Scanner::build_rules() {
   add("beside|alongside", rel(Rel::kBeside, true));
   add("flank by?", rel(Rel::kBeside, true));
   add("next to", rel(Rel::kBeside, true));
+  // "(we are) approached from behind by X": the agent of a passive (the parser makes it the active).
+  add("by", [&T](Scanner& s, const Match& m) {
+    for (size_t r = m.begin; r >= 2 && r + 7 > m.begin; --r) {
+      const Token& v = T[r - 1];
+      if (v.kind != TokenKind::kWord || v.lemma == "and" || is_vehicle_noun(v.lemma)) return;
+      const std::string& aux = T[r - 2].lemma;
+      if (aux == "be" || aux == "get" || aux == "being" || aux == "been") {
+        s.emit(s.ev(Ev::kPassiveBy, m));
+        return;
+      }
+    }
+  });
   // "pulls up beside us", "draws up alongside the bus": comes alongside (a place), not a stop.
   // At a light or line later in the clause it still stops there ("pulls up beside us at the lights").
   auto up_beside = [&T](Scanner& s, const Match& m) {

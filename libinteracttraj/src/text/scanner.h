@@ -60,6 +60,7 @@ enum class Ev {
   kGroupMark,
   kGroupCount,  ///< "- four of them -": the mention before is that many vehicles
   kLaneDrop,    ///< "the left lane ends": merges in the scene come from that side (ival)
+  kPassiveBy,   ///< "(we are approached from behind) by (X)": the agent of a passive no rule inverts
 };
 
 // kRel event modes: where the vehicle starts (the default) or where it ends up.
@@ -141,6 +142,8 @@ struct Clause {
   /// How it started: 0 text start / sentence, 1 a conjunction ("while", "then"), 2 a relative
   /// pronoun ("which", "that": the subject is the last mention), 3 "lets X ..." (object -> subject).
   int start = 0;
+  /// An inverted passive of the ego's ("the ego is approached by X"): the ego stays the subject after it.
+  bool ego_passive = false;
 };
 
 // ---- Phrase patterns ---------------------------------------------------------------------------
