@@ -1257,3 +1257,15 @@ TEST(Phrasings, PassivesOfTheEgoWhoseVerbNoRuleInverts) {
        {R"({"exists": {"start_region": [2, 3, 4], "direction": 0}})", R"({"ego": {"type": 4}})"}},
   });
 }
+
+TEST(Phrasings, HitOnOneSideByACrossingVehicle) {
+  expect_all({
+      // "hit on its right side / on the left side by a crossing X": a passive with its side; X crosses from there.
+      {"Our car is hit on the left side by a van crossing the junction.",
+       {R"({"map": {"has_intersection": true}})", R"({"exists": {"direction": 3, "start_region": [0, 4, 5]}})"}},
+      {"We were hit on the right by a crossing bus at the intersection.",
+       {R"({"exists": {"direction": 2, "start_region": [0, 1, 2]}})"}},
+      {"The test car gets struck on its left side by a lorry crossing the crossroads.",
+       {R"({"exists": {"direction": 3, "start_region": [0, 4, 5]}})"}},
+  });
+}

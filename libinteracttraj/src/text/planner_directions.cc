@@ -82,6 +82,13 @@ void Planner::directions() {
         v.side = -1;
         break;
       case Heading::kCrossing:
+        // "struck on its right side by a car crossing": a crossing vehicle that hits the ego on one side
+        // comes from that side.
+        if (v.e.side_from == 0) {
+          for (const auto& im : st_.interactions)
+            if (im.kind == Interaction::kRearEnd && im.actor == static_cast<int>(i) && im.other == kEgo && im.side != 0)
+              v.e.side_from = im.side;
+        }
         v.side = v.e.side_from != 0 ? v.e.side_from : 1;
         if (v.e.side_from == 0)
           note(format("%s crosses; the text does not say from which side: from the left", v.e.label.c_str()));

@@ -224,11 +224,13 @@ void Scanner::build_rules() {
       if (s.in_range(q + 2) && T[q].lemma == "on" && !T[q].used) {
         size_t r = q + 1;
         if (T[r].lemma == "the" || T[r].lemma == "our" || T[r].lemma == "my" || T[r].lemma == "its") ++r;
-        if (s.in_range(r + 1) && (T[r].lemma == "left" || T[r].lemma == "right") && T[r + 1].lemma == "by" &&
-            !T[r + 1].used) {
+        // "on its right side by", "on the left flank by": the side named with its noun.
+        const size_t n = s.in_range(r + 2) && (T[r + 1].lemma == "side" || T[r + 1].lemma == "flank") ? 1 : 0;
+        if (s.in_range(r + 1 + n) && (T[r].lemma == "left" || T[r].lemma == "right") && T[r + 1 + n].lemma == "by" &&
+            !T[r + 1 + n].used) {
           side = T[r].lemma == "left" ? 1 : -1;
-          for (size_t z = q; z <= r; ++z) T[z].used = true;
-          q = r + 1;
+          for (size_t z = q; z <= r + n; ++z) T[z].used = true;
+          q = r + 1 + n;
         }
       }
       // "hit from behind by a van", "struck from the rear by X".
