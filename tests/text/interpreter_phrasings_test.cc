@@ -1269,3 +1269,17 @@ TEST(Phrasings, HitOnOneSideByACrossingVehicle) {
        {R"({"exists": {"direction": 3, "start_region": [0, 4, 5]}})"}},
   });
 }
+
+TEST(Phrasings, BehindAVehicleAheadIsBetweenItAndTheEgo) {
+  expect_all({
+      // Behind a vehicle that is ahead in the ego's lane: between the two, not behind the ego.
+      {"A lorry and a van are ahead of us. The lorry is slow. The van is behind the lorry.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "where": {"start_region": [0, 1, 5]}}})"}},
+      {"Ahead of the AV are a tractor and a pickup. The pickup sits behind the tractor and then moves into the left "
+       "lane.",
+       {R"({"exists": {"type": 4, "start_region": [0, 1, 5]}})",
+        R"({"count": {"min": 2, "where": {"start_region": [0, 1, 5]}}})"}},
+      {"A bus and a taxi are in front of the ego. The former crawls along; the latter waits behind it.",
+       {R"({"count": {"min": 2, "where": {"start_region": [0, 1, 5]}}})"}},
+  });
+}

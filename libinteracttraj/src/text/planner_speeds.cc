@@ -333,6 +333,17 @@ void Planner::place(int i) {
     // A group side by side, or a group at one stated distance, forms a queue.
     const bool beside = rel == Rel::kLeft || rel == Rel::kRight || rel == Rel::kBeside;
     if ((e.distance_m || beside) && rank > 0) v.x += (rel_back(rel) ? -1 : 1) * rank * st_.rng.uniform(7, 10);
+    // "A bus is ahead of us ... the taxi is stuck behind it": behind a vehicle ahead in the ego's lane is
+    // between the two (the one ahead moved on when there is no room and the text gives it no distance).
+    if (ref != kEgo && rel == Rel::kBehind && v.lane == 0 && r.lane == 0 && r.dir == Direction::kParallelSame &&
+        r.x > 0 && !e.distance_m && v.x < 9.0 && st_.vehicles[0].e.maneuver != Maneuver::kChangeAny &&
+        change_dir(st_.vehicles[0].e.maneuver) == 0 &&
+        std::none_of(st_.interactions.begin(), st_.interactions.end(), [](const auto& im) {
+          return im.actor == kEgo && (im.kind == Interaction::kMerge || im.kind == Interaction::kCutIn);
+        })) {
+      v.x = 9.0;
+      if (r.x < v.x + 9.0 && !r.e.distance_m) r.x = v.x + st_.rng.uniform(9, 12);
+    }
     v.y = lane_y(v.lane);
     keep_clear(i, rel_back(rel) ? -1.0 : 1.0);
   } else if (v.dir == Direction::kParallelOpposite) {
