@@ -1283,3 +1283,15 @@ TEST(Phrasings, BehindAVehicleAheadIsBetweenItAndTheEgo) {
        {R"({"count": {"min": 2, "where": {"start_region": [0, 1, 5]}}})"}},
   });
 }
+
+TEST(Phrasings, FollowingAVehicleAheadIsBetweenItAndTheEgo) {
+  expect_all({
+      // One that follows a vehicle ahead in the ego's lane is between the two, not behind the ego.
+      {"Two trucks are ahead of us. The first one brakes, and the second one follows it.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "where": {"start_region": [0, 1, 5]}}})"}},
+      {"I see a bus and a van ahead; the van follows the bus through the junction.",
+       {R"({"count": {"min": 2, "where": {"start_region": [0, 1, 5]}}})"}},
+      {"We are behind a taxi and a lorry; the lorry follows the taxi at the same speed.",
+       {R"({"count": {"min": 2, "where": {"start_region": [0, 1, 5]}}})"}},
+  });
+}

@@ -497,6 +497,20 @@ bool Planner::apply_actor_template(int i, const InteractionMention& im) {
       if (v.dir == Direction::kParallelSame) {
         v.x = B.x - gap;
         v.y = lane_y(v.lane);
+        // "two cars ahead; the second one follows the first": following one that is ahead in the ego's lane is
+        // between the two (as for a vehicle placed behind it, in the generic placement).
+        if (b != kEgo && v.lane == 0 && B.lane == 0 && B.x > 0 && v.x < 9.0 && !e.distance_m &&
+            change_dir(st_.vehicles[0].e.maneuver) == 0 && st_.vehicles[0].e.maneuver != Maneuver::kChangeAny &&
+            std::none_of(st_.interactions.begin(), st_.interactions.end(),
+                         [i](const auto& x) {
+                           return (x.actor == kEgo &&
+                                   (x.kind == Interaction::kMerge || x.kind == Interaction::kCutIn)) ||
+                                  (x.actor == kEgo && x.other == i);
+                         }) &&
+            (e.rel == Rel::kNone || e.rel == Rel::kAhead || (e.rel == Rel::kBehind && e.ref != kEgo))) {
+          v.x = 9.0;
+          if (B.x < v.x + gap && !B.e.distance_m) B.x = v.x + gap;
+        }
       } else {
         v.x = B.x + gap;
         v.y = B.y;
