@@ -1177,3 +1177,121 @@ TEST(Phrasings, AQueueTheTextNamesNoVehiclesOf) {
       {"There is a long queue at the lights: four cars and a van.", {R"({"num_vehicles": 6})"}},
   });
 }
+
+TEST(Phrasings, EachSideGroupCutsInFromItsOwnSide) {
+  expect_all({
+      // "one on each side" after a group: each member cuts in from the side it was given.
+      {"Two vans beside us, one on either side, squeeze in ahead of us.",
+       {R"({"exists": {"type": 5, "start_region": [0, 4, 5]}})",
+        R"({"exists": {"type": 4, "start_region": [0, 1, 2]}})"}},
+      {"Two cars, one on each side of the ego, cut in front of it.",
+       {R"({"exists": {"type": 5, "start_region": [0, 4, 5]}})",
+        R"({"exists": {"type": 4, "start_region": [0, 1, 2]}})"}},
+      {"There are two trucks alongside me, one at each side, and both cut in ahead of me.",
+       {R"({"exists": {"type": 5, "start_region": [0, 4, 5]}})",
+        R"({"exists": {"type": 4, "start_region": [0, 1, 2]}})"}},
+  });
+}
+
+TEST(Phrasings, WhichAfterTheEgoNamedByANoun) {
+  expect_all({
+      // ", which ..." after the ego named by a noun ("the ego", "our car") is the ego's clause.
+      {"A van tails the ego, which tails a bus.",
+       {R"({"exists": {"start_region": 3, "direction": 0}})", R"({"exists": {"start_region": 0, "direction": 0}})"}},
+      {"A pickup sits right behind our car, which is following a tractor.",
+       {R"({"exists": {"start_region": 3, "direction": 0}})", R"({"exists": {"start_region": 0, "direction": 0}})"}},
+      {"A taxi is close behind the AV, which is stuck behind a slow bus.",
+       {R"({"exists": {"start_region": 3, "direction": 0}})", R"({"exists": {"start_region": 0, "direction": 0}})"}},
+  });
+}
+
+TEST(Phrasings, PullingUpBesideIsAPlaceNotAStop) {
+  expect_all({
+      // "pulls up beside / alongside / next to X": comes alongside; it stops only at a light or line.
+      {"We drive in the left lane. A van draws up alongside us on the right, then accelerates and cuts in front of "
+       "us.",
+       {R"({"exists": {"start_region": [1, 2], "final_region": 0, "speed_trend": "increasing"}})"}},
+      {"The AV keeps to the left lane. A taxi comes up next to it on its right; that taxi then speeds up and pulls in "
+       "ahead of the AV.",
+       {R"({"exists": {"start_region": [1, 2], "final_region": 0, "speed_trend": "increasing"}})"}},
+      {"Our car is in the left lane. A bus rolls up beside us on the right and then speeds up.",
+       {R"({"exists": {"start_region": [1, 2], "speed_trend": "increasing"}})"}},
+      {"A car pulls up beside us at the red light.", {R"({"exists": {"stopped_at_end": true}})"}},
+  });
+}
+
+TEST(Phrasings, WithTheEgoAtOneEndOfTheGroup) {
+  expect_all({
+      // "..., with the ego at the front / (very) back" later in the sentence: the ego is one of the count.
+      {"Five trucks queue at the lights, with the ego at the front.",
+       {R"({"num_vehicles": 5})", R"({"count": {"min": 4, "where": {"start_region": 3}}})"}},
+      {"A convoy of four vans drives down the lane, with us at the rear.",
+       {R"({"num_vehicles": 4})", R"({"count": {"min": 3, "where": {"start_region": 0}}})"}},
+      {"Seven vehicles are stuck in a jam on a one-lane road with my car at the far end.",
+       {R"({"num_vehicles": 7})", R"({"count": {"min": 6, "where": {"start_region": 0}}})"}},
+  });
+}
+
+TEST(Phrasings, LanesTheVehiclesAreSpreadOver) {
+  expect_all({
+      // "N lanes" the vehicles are spread over / occupy: lanes of one direction, not a two-way road's total.
+      {"Five trucks are distributed across three lanes ahead of us.", {R"({"map": {"same_direction_lanes": 3}})"}},
+      {"Six cars ahead of the ego, split between two lanes, all at 40 km/h.",
+       {R"({"map": {"same_direction_lanes": 2}})"}},
+      {"Heavy traffic fills two lanes on a two-way street.",
+       {R"({"map": {"same_direction_lanes": 2, "opposite_lanes": {"min": 1}}})"}},
+  });
+}
+
+TEST(Phrasings, PassivesOfTheEgoWhoseVerbNoRuleInverts) {
+  expect_all({
+      // "the ego is approached from behind by X (at 80 km/h) and ...": X approaches the ego from behind, and
+      // what follows "and" is still the ego's; a vehicle the ego lets by from behind is no crossing one.
+      {"Our car is approached from behind by a motorbike at 80 km/h.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3, "direction": 0, "initial_speed_bin": 8}})"}},
+      {"The ego was approached from behind by a lorry and slowed down.",
+       {R"({"exists": {"start_region": 3, "direction": 0}})", R"({"ego": {"speed_trend": "decreasing"}})"}},
+      {"I am approached from behind by a speeding van and change to the right lane.",
+       {R"({"exists": {"start_region": 3, "direction": 0}})", R"({"ego": {"type": 5}})"}},
+      {"We are approached from behind by a fire engine and move to the left to let it pass.",
+       {R"({"exists": {"start_region": [2, 3, 4], "direction": 0}})", R"({"ego": {"type": 4}})"}},
+  });
+}
+
+TEST(Phrasings, HitOnOneSideByACrossingVehicle) {
+  expect_all({
+      // "hit on its right side / on the left side by a crossing X": a passive with its side; X crosses from there.
+      {"Our car is hit on the left side by a van crossing the junction.",
+       {R"({"map": {"has_intersection": true}})", R"({"exists": {"direction": 3, "start_region": [0, 4, 5]}})"}},
+      {"We were hit on the right by a crossing bus at the intersection.",
+       {R"({"exists": {"direction": 2, "start_region": [0, 1, 2]}})"}},
+      {"The test car gets struck on its left side by a lorry crossing the crossroads.",
+       {R"({"exists": {"direction": 3, "start_region": [0, 4, 5]}})"}},
+  });
+}
+
+TEST(Phrasings, BehindAVehicleAheadIsBetweenItAndTheEgo) {
+  expect_all({
+      // Behind a vehicle that is ahead in the ego's lane: between the two, not behind the ego.
+      {"A lorry and a van are ahead of us. The lorry is slow. The van is behind the lorry.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "where": {"start_region": [0, 1, 5]}}})"}},
+      {"Ahead of the AV are a tractor and a pickup. The pickup sits behind the tractor and then moves into the left "
+       "lane.",
+       {R"({"exists": {"type": 4, "start_region": [0, 1, 5]}})",
+        R"({"count": {"min": 2, "where": {"start_region": [0, 1, 5]}}})"}},
+      {"A bus and a taxi are in front of the ego. The former crawls along; the latter waits behind it.",
+       {R"({"count": {"min": 2, "where": {"start_region": [0, 1, 5]}}})"}},
+  });
+}
+
+TEST(Phrasings, FollowingAVehicleAheadIsBetweenItAndTheEgo) {
+  expect_all({
+      // One that follows a vehicle ahead in the ego's lane is between the two, not behind the ego.
+      {"Two trucks are ahead of us. The first one brakes, and the second one follows it.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "where": {"start_region": [0, 1, 5]}}})"}},
+      {"I see a bus and a van ahead; the van follows the bus through the junction.",
+       {R"({"count": {"min": 2, "where": {"start_region": [0, 1, 5]}}})"}},
+      {"We are behind a taxi and a lorry; the lorry follows the taxi at the same speed.",
+       {R"({"count": {"min": 2, "where": {"start_region": [0, 1, 5]}}})"}},
+  });
+}

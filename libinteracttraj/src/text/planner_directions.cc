@@ -58,7 +58,10 @@ void Planner::directions() {
     // A yield partner with no heading: crossing at an intersection, unless it merges or follows.
     if (h == Heading::kUnknown) {
       for (const auto& im : st_.interactions) {
-        if (im.kind == Interaction::kYield && im.other == static_cast<int>(i) && !im.behind) h = Heading::kCrossing;
+        // (Not one that comes up from behind: "moves over to let the ambulance behind it by".)
+        const bool from_behind = v.e.rel == Rel::kBehind || v.e.rel == Rel::kBackLeft || v.e.rel == Rel::kBackRight;
+        if (im.kind == Interaction::kYield && im.other == static_cast<int>(i) && !im.behind && !from_behind)
+          h = Heading::kCrossing;
         if (im.kind == Interaction::kYield && im.actor == static_cast<int>(i) && im.other == kEgo && !im.behind &&
             (st_.text.map.intersection || v.e.at_intersection)) {
           h = Heading::kCrossing;
@@ -79,6 +82,13 @@ void Planner::directions() {
         v.side = -1;
         break;
       case Heading::kCrossing:
+        // "struck on its right side by a car crossing": a crossing vehicle that hits the ego on one side
+        // comes from that side.
+        if (v.e.side_from == 0) {
+          for (const auto& im : st_.interactions)
+            if (im.kind == Interaction::kRearEnd && im.actor == static_cast<int>(i) && im.other == kEgo && im.side != 0)
+              v.e.side_from = im.side;
+        }
         v.side = v.e.side_from != 0 ? v.e.side_from : 1;
         if (v.e.side_from == 0)
           note(format("%s crosses; the text does not say from which side: from the left", v.e.label.c_str()));

@@ -224,11 +224,13 @@ void Scanner::build_rules() {
       if (s.in_range(q + 2) && T[q].lemma == "on" && !T[q].used) {
         size_t r = q + 1;
         if (T[r].lemma == "the" || T[r].lemma == "our" || T[r].lemma == "my" || T[r].lemma == "its") ++r;
-        if (s.in_range(r + 1) && (T[r].lemma == "left" || T[r].lemma == "right") && T[r + 1].lemma == "by" &&
-            !T[r + 1].used) {
+        // "on its right side by", "on the left flank by": the side named with its noun.
+        const size_t n = s.in_range(r + 2) && (T[r + 1].lemma == "side" || T[r + 1].lemma == "flank") ? 1 : 0;
+        if (s.in_range(r + 1 + n) && (T[r].lemma == "left" || T[r].lemma == "right") && T[r + 1 + n].lemma == "by" &&
+            !T[r + 1 + n].used) {
           side = T[r].lemma == "left" ? 1 : -1;
-          for (size_t z = q; z <= r; ++z) T[z].used = true;
-          q = r + 1;
+          for (size_t z = q; z <= r + n; ++z) T[z].used = true;
+          q = r + 1 + n;
         }
       }
       // "hit from behind by a van", "struck from the rear by X".
@@ -1035,6 +1037,38 @@ void Scanner::build_rules() {
   add("beside|alongside", rel(Rel::kBeside, true));
   add("flank by?", rel(Rel::kBeside, true));
   add("next to", rel(Rel::kBeside, true));
+  // "(we are) approached from behind by X": the agent of a passive (the parser makes it the active).
+  add("by", [&T](Scanner& s, const Match& m) {
+    for (size_t r = m.begin; r >= 2 && r + 7 > m.begin; --r) {
+      const Token& v = T[r - 1];
+      if (v.kind != TokenKind::kWord || v.lemma == "and" || is_vehicle_noun(v.lemma)) return;
+      const std::string& aux = T[r - 2].lemma;
+      if (aux == "be" || aux == "get" || aux == "being" || aux == "been") {
+        s.emit(s.ev(Ev::kPassiveBy, m));
+        return;
+      }
+    }
+  });
+  // "pulls up beside us", "draws up alongside the bus": comes alongside (a place), not a stop.
+  // At a light or line later in the clause it still stops there ("pulls up beside us at the lights").
+  auto up_beside = [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kRel, m);
+    e.ival = static_cast<int>(Rel::kBeside);
+    e.wants_object = true;
+    s.emit(e);
+    for (size_t k = m.end; k < T.size() && T[k].kind != TokenKind::kPunct && T[k].lemma != "then"; ++k) {
+      const std::string& w = T[k].lemma;
+      if (w == "light" || w == "lights" || w == "signal" || w == "line" || w == "junction" || w == "intersection" ||
+          w == "kerb" || w == "curb" || w == "crossroad") {
+        Event t = s.ev(Ev::kTrend, m);
+        t.ival = static_cast<int>(Trend::kStopping);
+        s.emit(t);
+        break;
+      }
+    }
+  };
+  add("pull|draw|come|roll up beside|alongside", up_beside);
+  add("pull|draw|come|roll up next to", up_beside);
   add("adjacent to", rel(Rel::kBeside, true));
   add("level|abreast with|of", rel(Rel::kBeside, true));  // "drew level with us", "abreast of the truck"
   // "signals left and turns", "indicating right, it moves over", "with its left indicator on": the side of
@@ -1633,6 +1667,25 @@ void Scanner::build_rules() {
         e.ival += 1;
         for (size_t z = k; z <= r; ++z) T[z].used = true;
         s.extra_end = r + 1;
+      }
+    }
+    // "four cars spread over two lanes", "traffic occupies three lanes": the lanes the vehicles share, so
+    // lanes of one direction (not a two-way road's total).
+    if (e.mode == kLanesPlain && n.kind == TokenKind::kNumber && m.begin >= 1 && w(k) != "road" && w(k) != "street" &&
+        w(k) != "highway") {
+      const std::string& p1 = T[m.begin - 1].lemma;
+      const std::string& t1 = T[m.begin - 1].text;
+      if (t1 == "fills" || t1 == "filling" || t1 == "occupies" || t1 == "occupying" || t1 == "spans" ||
+          t1 == "spanning" || p1 == "across" || p1 == "over" || p1 == "between" || p1 == "among" || p1 == "occupy" ||
+          p1 == "fill" || p1 == "span" || p1 == "straddle") {
+        e.mode = kLanesSame;
+        T[m.begin - 1].used = true;
+        if (m.begin >= 2) {
+          const std::string& p2 = T[m.begin - 2].lemma;
+          if (p2 == "spread" || p2 == "distribute" || p2 == "distributed" || p2 == "split" || p2 == "scatter" ||
+              p2 == "scattered" || p2 == "space" || p2 == "spaced")
+            T[m.begin - 2].used = true;
+        }
       }
     }
     // "the cross street has two lanes (each way)": the cross street's lanes.
