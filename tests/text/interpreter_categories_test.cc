@@ -101,7 +101,7 @@ TEST(Categories, SpeedsInUnitsAndWords) {
       {"We're doing 36 km/h.", {R"({"ego": {"initial_speed_bin": 4}})"}},
       {"I'm driving at 20 mph behind a bus.", {R"({"ego": {"initial_speed_bin": 3}})"}},
       {"A truck ahead moves at a walking pace.", {R"({"exists": {"initial_speed_bin": 0}})"}},
-      {"We cruise at motorway speed.", {R"({"ego": {"initial_speed_bin": 7}})"}},
+      {"We cruise at motorway speed.", {R"({"ego": {"initial_speed_bin": 8}})"}},
       {"The van ahead is doing 9 m/s and we match its speed.", {R"({"ego": {"initial_speed_bin": 3}})"}},
       {"The car in front of us barely moves.", {R"({"exists": {"initial_speed_bin": 0}})"}},
   });

@@ -1177,3 +1177,28 @@ TEST(Phrasings, AQueueTheTextNamesNoVehiclesOf) {
       {"There is a long queue at the lights: four cars and a van.", {R"({"num_vehicles": 6})"}},
   });
 }
+
+TEST(Phrasings, HighwaySpeedIsTheTopSpeedBin) {
+  expect_all({
+      // "at highway / motorway / freeway speed" is at least 20 m/s (the top bin), also for a vehicle
+      // that passes a standing ego.
+      {"We sit parked on the shoulder as a van races past at freeway speed.",
+       {R"({"ego": {"type": 0}})", R"({"exists": {"initial_speed_bin": 8}})"}},
+      {"Our car is stopped; a coach whizzes by on the left at highway speeds.",
+       {R"({"exists": {"initial_speed_bin": 8}})"}},
+      {"The ego travels behind a bus at motorway speed.", {R"({"ego": {"initial_speed_bin": 8}})"}},
+  });
+}
+
+TEST(Phrasings, ACrossingParticipleKeepsItsSideAndSpeed) {
+  expect_all({
+      // "with a car crossing from left to right at 9 m/s": the side and the speed after the
+      // participle are the crossing vehicle's, not the subject's.
+      {"We approach the crossroads at 12 m/s with a truck crossing from right to left at 4 m/s.",
+       {R"({"ego": {"initial_speed_bin": 4}})", R"({"exists": {"direction": 2, "initial_speed_bin": 1}})"}},
+      {"Our car drives towards the junction at 5 m/s, with a van crossing from the right at 11 m/s.",
+       {R"({"ego": {"initial_speed_bin": 2}})", R"({"exists": {"direction": 2, "initial_speed_bin": 4}})"}},
+      {"At the intersection there is a bus crossing from left to right at 6 m/s, and we drive at 14 m/s.",
+       {R"({"ego": {"initial_speed_bin": 5}})", R"({"exists": {"direction": 3, "initial_speed_bin": 2}})"}},
+  });
+}

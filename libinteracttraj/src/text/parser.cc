@@ -1560,9 +1560,16 @@ class Attacher {
       // "a bus coming from the right": a motion participle between the mention and its placement.
       size_t back = k >= (object.empty() ? 1u : 2u) ? k - (object.empty() ? 1 : 2) : 0;
       // ... or a state or manoeuvre participle ("a van waiting behind me", "three cars stopped behind us").
+      // ... or a crossing participle and its side ("a car crossing from left to right at 9 m/s").
+      const auto crossing_participle = [](const Event& x) {
+        const std::string w = x.phrase.substr(0, x.phrase.find(' '));
+        if (x.kind == Ev::kSideFrom) return true;  // "... crossing from the left at 9 m/s"
+        return w == "crossing" && (x.kind == Ev::kHeading || (x.kind == Ev::kInteraction &&
+                                                              static_cast<Interaction>(x.ival) == Interaction::kCross));
+      };
       while (back > 0 && c.items[back].type == ItemType::kEvent &&
              (c.items[back].e.kind == Ev::kMoves || c.items[back].e.kind == Ev::kStopVerb ||
-              c.items[back].e.kind == Ev::kManeuver))
+              c.items[back].e.kind == Ev::kManeuver || crossing_participle(c.items[back].e)))
         --back;
       const bool prev_is_mention = k > 0 && c.items[back].type == ItemType::kMention;
       // ... unless that mention is the ego as the object of a placement ("an SUV beside us on the

@@ -15,7 +15,8 @@ double Planner::context_speed(const Entity& e) {
   if (e.speed_class == SpeedClass::kSlow) return st_.rng.uniform(2.5, 4.8);
   if (e.speed_class == SpeedClass::kFast) return st_.rng.uniform(15.5, 19.5);
   if (e.speed_class == SpeedClass::kVerySlow) return st_.rng.uniform(0.8, 2.2);
-  if (e.speed_class == SpeedClass::kHighway) return st_.rng.uniform(17.8, 19.8);
+  // "at highway / motorway speed": the code book's top speed bin (at least 20 m/s, 72 km/h).
+  if (e.speed_class == SpeedClass::kHighway) return clip_speed(st_.rng.uniform(20.5, 30.0));
   if (e.speed_class == SpeedClass::kModerate) return st_.rng.uniform(8.5, 12.0);
   if (st_.text.map.jam) return st_.rng.uniform(1.5, 4.0);
   if (st_.text.map.highway) return st_.rng.uniform(16.0, 19.5);
@@ -442,8 +443,12 @@ bool Planner::apply_actor_template(int i, const InteractionMention& im) {
         double need = travelled(B.v, st_.last_sample_s) + start + end;
         // "rockets past us at very high speed": a fast overtaker keeps a fast speed (15.5-19.5 m/s, as
         // "fast" anywhere) and starts further back, so that it still ends 7-11 m ahead.
-        if (e.speed_class == SpeedClass::kFast && !e.distance_m && need / st_.last_sample_s < 15.5) {
-          const double vf = std::min(st_.rng.uniform(15.5, 19.5), st_.options.speed_range_mps - 0.3);
+        // "zooms past at highway speed": the same with the top speed bin.
+        const bool highway = e.speed_class == SpeedClass::kHighway;
+        if ((e.speed_class == SpeedClass::kFast || highway) && !e.distance_m &&
+            need / st_.last_sample_s < (highway ? 20.0 : 15.5)) {
+          const double vf = highway ? st_.options.speed_range_mps
+                                    : std::min(st_.rng.uniform(15.5, 19.5), st_.options.speed_range_mps - 0.3);
           start += vf * st_.last_sample_s - need;
           v.x = B.x - start;
           need = vf * st_.last_sample_s;
