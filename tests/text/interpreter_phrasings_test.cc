@@ -1202,3 +1202,35 @@ TEST(Phrasings, ACrossingParticipleKeepsItsSideAndSpeed) {
        {R"({"ego": {"initial_speed_bin": 5}})", R"({"exists": {"direction": 3, "initial_speed_bin": 2}})"}},
   });
 }
+
+TEST(Phrasings, LaneCountsByCompassAndByCrossingSide) {
+  expect_all({
+      // Lanes named by compass: the heading opposite the ego's (or the first lanes named) is the
+      // opposite direction's.
+      {"We drive north. There are three southbound lanes and two northbound lanes.",
+       {R"({"map": {"same_direction_lanes": 2, "opposite_lanes": 3}})"}},
+      {"Three westbound lanes and one eastbound lane; the ego heads west in the right lane.",
+       {R"({"map": {"same_direction_lanes": 3, "opposite_lanes": 1}})"}},
+      {"The truck is in one of two southbound lanes, and there are four northbound lanes; we drive south.",
+       {R"({"map": {"same_direction_lanes": 2, "opposite_lanes": 4}})"}},
+      // The cross street's lanes by the side they come from.
+      {"At the crossroads, three lanes run from left to right and one from right to left; we go straight.",
+       {R"({"map": {"has_intersection": true, "perpendicular_up_lanes": 1, "perpendicular_down_lanes": 3}})"}},
+      {"The cross street has one lane coming from the right, and two from the left. We turn right.",
+       {R"({"map": {"has_intersection": true, "perpendicular_up_lanes": 1, "perpendicular_down_lanes": 2}})"}},
+      {"At the junction, two lanes flow from right to left and three from left to right.",
+       {R"({"map": {"has_intersection": true, "perpendicular_up_lanes": 2, "perpendicular_down_lanes": 3}})"}},
+  });
+}
+
+TEST(Phrasings, ABareTwoLaneHighwayHasBothLanesOurWay) {
+  expect_all({
+      // "a two-lane highway" with no oncoming traffic: both lanes in the ego's direction.
+      {"AV at 25 m/s on a two-lane highway, going straight.", {R"({"map": {"same_direction_lanes": 2}})"}},
+      {"A bus drives ahead of us on a 2-lane interstate.", {R"({"map": {"same_direction_lanes": 2}})"}},
+      {"We follow a van along a two lane highway.", {R"({"map": {"same_direction_lanes": 2}})"}},
+      // ... an oncoming vehicle makes it one lane each way.
+      {"On a two-lane highway an oncoming bus passes us.",
+       {R"({"map": {"same_direction_lanes": 1, "opposite_lanes": 1}})"}},
+  });
+}

@@ -770,6 +770,17 @@ class Attacher {
         d_.map.jam = true;
         return;
       case Ev::kMapLanes: {
+        // "two eastbound lanes": the ego's direction, unless the ego (or the lanes named first) head
+        // the other way.
+        if (e.word == "compass" && e.mode == kLanesSame) {
+          const std::optional<double> ref =
+              d_.entities.empty() || !d_.entities[0].compass_rad ? lane_compass_ : d_.entities[0].compass_rad;
+          if (!ref) lane_compass_ = e.dval;
+          if (ref && std::cos(e.dval - *ref) < -0.5) {
+            d_.map.opposite_lanes = e.ival;
+            return;
+          }
+        }
         switch (e.mode) {
           case kLanesEach:
             d_.map.same_lanes = d_.map.opposite_lanes = e.ival;
@@ -781,6 +792,11 @@ class Attacher {
             d_.map.opposite_lanes = e.ival;
             break;
           case kLanesCross:
+            if (e.word == "up" || e.word == "down") {
+              (e.word == "up" ? d_.map.up_lanes : d_.map.down_lanes) = e.ival;
+              d_.map.intersection = true;
+              break;
+            }
             d_.map.cross_lanes = e.ival;
             break;
           case kLanesMulti:
@@ -1259,6 +1275,7 @@ class Attacher {
 
   int have_ref_ = -1;
   std::vector<int> plain_lanes_;
+  std::optional<double> lane_compass_;  ///< the heading of the first lanes named by compass
 
  public:
   const std::vector<int>& plain_lanes() const { return plain_lanes_; }
@@ -1768,6 +1785,13 @@ Description parse_description(const std::string& text) {
       m.same_lanes = n;
       d.notes.push_back(
           format("'%d-lane motorway' read as %d lanes in the ego's direction (a carriageway's lanes)", n, n));
+    } else if (n == 2 && m.highway && !m.two_way && !m.opposite_lanes &&
+               std::none_of(d.entities.begin() + 1, d.entities.end(),
+                            [](const Entity& e) { return e.opposite_lane || e.heading == Heading::kOpposite; })) {
+      // "ego 22 m/s, two-lane highway": a highway with no oncoming traffic named has both lanes our way
+      // (a rural road with one lane each way says so: "undivided", "one lane each way").
+      m.same_lanes = n;
+      d.notes.push_back(format("'%d-lane highway' read as %d lanes in the ego's direction", n, n));
     } else if (n % 2 == 0 && !(m.ego_lane && *m.ego_lane > n / 2) && !m.opposite_lanes &&
                !(n / 2 == 1 && needs_two_same_lanes(d))) {
       m.same_lanes = n / 2;

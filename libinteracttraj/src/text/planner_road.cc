@@ -263,6 +263,9 @@ void Planner::road() {
       st_.road.cross_up_lanes = st_.road.cross_down_lanes =
           std::min(std::max(1, st_.rng.chance(0.5) ? st_.road.same_lanes : 1), 2);
     }
+    // "two lanes crossing from right to left": the cross street's lanes by their side.
+    if (m.up_lanes) st_.road.cross_up_lanes = *m.up_lanes;
+    if (m.down_lanes) st_.road.cross_down_lanes = *m.down_lanes;
     for (size_t i = 1; i < st_.vehicles.size(); ++i) {
       if (st_.vehicles[i].dir == Direction::kPerpendicularUp && st_.road.cross_up_lanes == 0)
         st_.road.cross_up_lanes = 1;

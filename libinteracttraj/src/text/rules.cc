@@ -1660,6 +1660,36 @@ void Scanner::build_rules() {
       s.extra_end = r + 3;
     }
   });
+  // "two lanes crossing from right to left (and two from left to right)": the cross street's lanes by the
+  // side they come from (from the right: moving to the ego's left, up).
+  auto cross_lanes_from = [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kMapLanes, m);
+    e.ival = static_cast<int>(T[m.begin].number);
+    e.mode = kLanesCross;
+    for (size_t k = m.begin; k < m.end; ++k) {
+      if (T[k].lemma == "left" || T[k].lemma == "right") {
+        e.word = T[k].lemma == "right" ? "up" : "down";
+        break;
+      }
+    }
+    s.emit(e);
+  };
+  add("# lane cross|crossing|run|running|go|going|move|moving|flow|flowing|come|coming|head|heading|travel|"
+      "travelling|traveling from @det? left|right to? @det? left|right?",
+      cross_lanes_from);
+  add("# from @det? left|right to? @det? left|right?", [&T, cross_lanes_from](Scanner& s, const Match& m) {
+    // "... and two from left to right": only after lanes of the cross street named just before.
+    bool after_cross = false;
+    for (size_t k = m.begin >= 12 ? m.begin - 12 : 0; k + 1 < m.begin; ++k) {
+      const std::string& v = T[k + 1].lemma;
+      after_cross = after_cross || (T[k].lemma == "lane" &&
+                                    (v == "cross" || v == "crossing" || v == "from" || v == "run" || v == "go" ||
+                                     v == "flow" || v == "come" || v == "move" || v == "head" || v == "travel"));
+    }
+    if (after_cross && m.begin > 0 && (T[m.begin - 1].lemma == "and" || T[m.begin - 1].text == ",")) {
+      cross_lanes_from(s, m);
+    }
+  });
   // "where two lanes become one": a lane drop; the road has that many lanes in our direction.
   add("# lane become|merge into? one|single lane?", [&T](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kMapLanes, m);
@@ -1828,7 +1858,20 @@ void Scanner::build_rules() {
       "left|right",
       ordinal_lane);
   // "the four northbound lanes": all in one direction, the ego's.
-  add("# northbound|southbound|eastbound|westbound lane", lanes_of(kLanesSame));
+  // With another compass direction named for lanes ("two eastbound lanes ... two westbound lanes"), the
+  // parser compares the two: the opposite heading is the opposite direction's lanes.
+  add("# northbound|southbound|eastbound|westbound lane", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kMapLanes, m);
+    e.ival = static_cast<int>(T[m.begin].number);
+    e.mode = kLanesSame;
+    const std::string& w = T[m.begin + 1].lemma;
+    e.dval = w.rfind("north", 0) == 0   ? kPi / 2
+             : w.rfind("south", 0) == 0 ? -kPi / 2
+             : w.rfind("east", 0) == 0  ? 0.0
+                                        : kPi;
+    e.word = "compass";
+    s.emit(e);
+  });
   // "Traffic is light": no jam, nothing to place.
   add("traffic be light|sparse|thin|moderate|normal|flowing", [](Scanner& s, const Match& m) {
     (void)s;
