@@ -1234,3 +1234,31 @@ TEST(Phrasings, ABareTwoLaneHighwayHasBothLanesOurWay) {
        {R"({"map": {"same_direction_lanes": 1, "opposite_lanes": 1}})"}},
   });
 }
+
+TEST(Phrasings, LanesCountedFromTheRoadsEdges) {
+  expect_all({
+      // The kerb / shoulder is on the right, the median / central reservation on the left (the other
+      // way round when driving on the left).
+      {"On a four-lane motorway we are in the third lane from the kerb.",
+       {R"({"map": {"same_direction_lanes": 4, "ego_lane_from_right": 3}})"}},
+      {"We drive in the second lane from the central reservation of a four-lane motorway.",
+       {R"({"map": {"same_direction_lanes": 4, "ego_lane_from_right": 3}})"}},
+      {"Left-hand traffic: the ego is in the first lane from the kerb on a three-lane motorway.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 3}})"}},
+      {"The AV drives in the lane closest to the median on a three-lane interstate.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 3}})"}},
+      {"eight-lane road, four each way; ego: 3rd lane from the shoulder",
+       {R"({"map": {"same_direction_lanes": 4, "opposite_lanes": 4, "ego_lane_from_right": 3}})"}},
+  });
+}
+
+TEST(Phrasings, JoiningOurLaneFromASlipRoad) {
+  expect_all({
+      // "joins / enters our lane" is a merge next to the ego, from the side of the slip road it comes off.
+      {"Driving on the left: a car comes off the slip road to our left and enters our lane in front of us.",
+       {R"({"exists": {"type": 5, "start_region": [0, 5]}})"}},
+      {"A lorry from the on-ramp on our right joins our lane ahead of us.",
+       {R"({"exists": {"type": 4, "start_region": [0, 1]}})"}},
+      {"A bus in the lane to our left joins our lane behind us.", {R"({"exists": {"type": 5}})"}},
+  });
+}

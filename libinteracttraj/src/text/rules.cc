@@ -69,6 +69,9 @@ static bool left_hand_traffic(const std::vector<Token>& T) {
     if ((w == "drive" || w == "keep" || T[k].text == "driving") && k + 3 < T.size() && T[k + 1].lemma == "on" &&
         T[k + 2].lemma == "the" && T[k + 3].lemma == "left")
       return true;
+    // "left-hand traffic" (the tokenizer reads "left-hand" as "left").
+    if (w == "left" && k + 1 < T.size() && T[k + 1].lemma == "traffic" && (k == 0 || T[k - 1].lemma != "the"))
+      return true;
     if (w == "left" && k + 2 < T.size() && T[k + 1].lemma == "hand" &&
         (T[k + 2].lemma == "traffic" || T[k + 2].lemma == "drive"))
       return true;
@@ -1506,7 +1509,7 @@ void Scanner::build_rules() {
       });
   // "joining from a slip road on the left": merges in this scene come from that side.
   // Also "on / down the slip road to our left", "the on-ramp on the left".
-  add("from|on|down|along|via|in @det? slip|entry|entrance|access|on? road|ramp|lane|onramp|sliproad on|to @det? "
+  add("from|on|down|along|via|in|off @det? slip|entry|entrance|access|on? road|ramp|lane|onramp|sliproad on|to @det? "
       "left|right",
       [&T](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kRampSide, m);
@@ -1853,6 +1856,58 @@ void Scanner::build_rules() {
     l.mode = kLanesSame;
     s.emit(l);
   });
+  // Lanes by the road's edges: the kerb / curb / shoulder / verge on the right, the median / central
+  // reservation / barrier / centre line on the left (the other way round when driving on the left).
+  const auto edge_side = [&T](size_t b, size_t e) {
+    for (size_t k = b; k < e; ++k) {
+      const std::string& w = T[k].lemma;
+      if (w == "curb" || w == "kerb" || w == "shoulder" || w == "verge" || w == "roadside" || w == "pavement" ||
+          w == "sidewalk")
+        return left_hand_traffic(T) ? 1 : -1;
+      if (w == "median" || w == "reservation" || w == "barrier" || w == "divider" || w == "centre" || w == "center" ||
+          w == "centreline" || w == "centerline")
+        return left_hand_traffic(T) ? -1 : 1;
+    }
+    return 0;
+  };
+  // "2nd lane from the curb", "the third lane from the median": the ordinal from that edge.
+  add("in|on|occupy|use|take? @det? first|second|third|fourth|fifth|sixth|1st|2nd|3rd|4th|5th|6th lane|one "
+      "from|counting|counted|numbered "
+      "from? @det? right|left? curb|kerb|shoulder|verge|roadside|median|central|centre|center|barrier|divider "
+      "reservation|barrier|line|strip?",
+      [&T, edge_side](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kLane, m);
+        int ord = 0;
+        for (size_t k = m.begin; k < m.end; ++k) ord = std::max(ord, T[k].ordinal);
+        e.ival = ord;
+        e.mode = edge_side(m.begin, m.end) > 0 ? kLaneFromLeft : kLaneAbs;
+        s.emit(e);
+      });
+  // "the lane next to the median barrier", "the lane nearest the kerb": the lane at that edge.
+  add("in|on|occupy|use|take? @det? lane next|closest|nearest|adjacent|beside|by|along to? @det? right|left? "
+      "curb|kerb|shoulder|verge|roadside|"
+      "median|central|centre|center|barrier|divider reservation|barrier|line|strip?",
+      [&T, edge_side](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kLane, m);
+        e.mode = kLaneWord;
+        e.word = edge_side(m.begin, m.end) > 0 ? "leftmost" : "rightmost";
+        s.emit(e);
+      });
+  // "left-hand traffic" / "right-hand traffic": the side the traffic keeps to (left_hand_traffic reads it).
+  add("left|right traffic", [&T](Scanner& s, const Match& m) {
+    (void)s;
+    if (m.begin > 0 && T[m.begin - 1].lemma == "the") return;  // "the left traffic lane"
+  });
+  // "six-lane road, three each way": the count of each direction, after lanes named just before.
+  add("# each|per way|direction", [&T](Scanner& s, const Match& m) {
+    bool lanes = false;
+    for (size_t k = m.begin >= 8 ? m.begin - 8 : 0; k < m.begin; ++k) lanes = lanes || T[k].lemma == "lane";
+    if (!lanes) return;
+    Event e = s.ev(Ev::kMapLanes, m);
+    e.ival = static_cast<int>(T[m.begin].number);
+    e.mode = kLanesEach;
+    s.emit(e);
+  });
   // "I'm second from the right", "in the third from the left": a lane without the word.
   add("be|in|on @det? first|second|third|fourth|fifth|sixth|1st|2nd|3rd|4th|5th|6th from|counting|counted from? @det? "
       "left|right",
@@ -2087,6 +2142,9 @@ void Scanner::build_rules() {
   add("@shift out|over|across|back? left|right? into|in|to our|my|ours|mine lane?", into_ego_lane);
   add("@shift out|over|across|back? left|right? into|in|to @det? ego|av|sut 's lane", into_ego_lane);
   add("@shift out|over|across|back? left|right? into|in|to @det? host|test vehicle|car 's lane", into_ego_lane);
+  // "joins our lane", "enters the ego's lane": the same (from the side of its ramp or lane).
+  add("join|joining|enter|entering our|my lane", into_ego_lane);
+  add("join|joining|enter|entering @det? ego|av|sut 's lane", into_ego_lane);
   // "drifts towards us", "veers toward our lane": the same.
   add("drift|veer|swerve|wander|edge|lurch|move|creep toward|towards us|me|our|my lane?", into_ego_lane);
   add("drift|veer|swerve|wander|edge|lurch|move|creep toward|towards @det? ego|av 's? lane?", into_ego_lane);
