@@ -1262,3 +1262,24 @@ TEST(Phrasings, JoiningOurLaneFromASlipRoad) {
       {"A bus in the lane to our left joins our lane behind us.", {R"({"exists": {"type": 5}})"}},
   });
 }
+
+TEST(Phrasings, ALeftOrARightAsANounIsATurn) {
+  expect_all({
+      // "makes a right (on red)", "does a quick left": a turn; "a right lane change" stays a lane change.
+      {"We make a right on red while a van waits behind us.",
+       {R"({"ego": {"type": 3}})", R"({"map": {"has_intersection": true}})"}},
+      {"The bus in front of us does a quick left at the junction.", {R"({"exists": {"type": 2, "start_region": 0}})"}},
+      {"At the lights the taxi ahead of the AV makes a left.", {R"({"exists": {"type": 2, "start_region": 0}})"}},
+      {"A taxi makes a right lane change.", {R"({"ego": {"type": 5}})"}},
+  });
+}
+
+TEST(Phrasings, ADriverNamedByWhatTheWriterThinksIsAVehicle) {
+  expect_all({
+      // "some idiot", "a speeder": the driver's vehicle.
+      {"On the interstate, a speeder undertook the AV.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": [1, 2], "final_region": [0, 1]}})"}},
+      {"A maniac overtakes us on the left.", {R"({"num_vehicles": 2})", R"({"exists": {"start_region": [4, 5]}})"}},
+      {"Some lunatic tailgates the ego.", {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3}})"}},
+  });
+}

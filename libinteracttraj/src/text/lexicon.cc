@@ -1117,6 +1117,8 @@ bool is_vehicle_noun(const std::string& w) {
       // Vehicles named by their kind of work or body, and the driver for the vehicle.
       "mixer", "camper", "campervan", "caravan", "motorhome", "roadster", "digger", "bulldozer", "tipper", "dumper",
       "transporter", "artic", "lgv", "4x4", "moped", "motorist", "driver",
+      // A driver by what the writer thinks of them ("some idiot undertook us"): the driver's vehicle.
+      "idiot", "maniac", "lunatic", "moron", "nutter", "speeder", "hothead", "roadhog",
       // ... and their families: heavy and working vehicles, buses and trams, cars by body or service, two-
       // and three-wheelers ("an 18-wheeler", "a fire engine" = firetruck, "a tram", "a police cruiser").
       "wheeler", "semitruck", "juggernaut", "hauler", "dumptruck", "towtruck", "wrecker", "gritter", "snowplow",

@@ -352,6 +352,20 @@ void Scanner::build_rules() {
   add("left|right turn|turning", turn);
   add("turn|turning to? @det? left|right", turn);
   add("take|hang @det? left|right", turn);
+  // "makes a right on red", "did a quick left": the noun "a left / a right" is a turn (not "a right lane").
+  add("make|do @det? quick|sharp|wide|hard|tight|fast|slow? left|right", [&T, turn](Scanner& s, const Match& m) {
+    if (m.end < T.size() && (T[m.end].lemma == "lane" || T[m.end].lemma == "side" || T[m.end].lemma == "turn")) {
+      for (size_t k = m.begin + 1; k < m.end; ++k) T[k].used = false;  // "makes a right lane change"
+      s.extra_end = m.begin + 1;
+      return;
+    }
+    turn(s, m);
+  });
+  // "a right on red": at a red light.
+  add("on red", [&T](Scanner& s, const Match& m) {
+    const std::string& w = m.begin > 0 ? T[m.begin - 1].lemma : std::string();
+    if (w == "left" || w == "right" || w == "turn") s.emit(s.ev(Ev::kMapIntersection, m));
+  });
   // "swings right into a side road", "pulls left onto the cross street": a turn there.
   add("swing|pull|veer|head|cut|go|swerve|dart|nip|turn left|right? into|onto @det? side|cross road|street", turn);
   add("swing|pull|veer|head|cut|go|swerve|dart|nip|turn left|right? into|onto @det? driveway|sidestreet", turn);

@@ -914,7 +914,8 @@ size_t Scanner::mention(size_t i) {
     }
     // "an impatient driver behind us": the driver's vehicle; "the driver of the van", "its driver": not a
     // vehicle of its own.
-    if (noun == "driver" || noun == "motorist") {
+    if (noun == "driver" || noun == "motorist" || noun == "idiot" || noun == "maniac" || noun == "lunatic" ||
+        noun == "moron" || noun == "nutter" || noun == "speeder" || noun == "hothead" || noun == "roadhog") {
       if ((word(k + 1) && word(k + 1)->lemma == "of") ||
           (k > 0 && (toks_[k - 1].lemma == "'s" || toks_[k - 1].lemma == "its" || toks_[k - 1].lemma == "their" ||
                      toks_[k - 1].lemma == "his" || toks_[k - 1].lemma == "her")))
