@@ -1283,3 +1283,41 @@ TEST(Phrasings, ADriverNamedByWhatTheWriterThinksIsAVehicle) {
       {"Some lunatic tailgates the ego.", {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3}})"}},
   });
 }
+
+TEST(Phrasings, NeitherOfUsIsEveryVehicleNegated) {
+  expect_all({
+      // "neither of us / none of them / neither vehicle" + action: the action negated for every vehicle.
+      {"We drive next to a bus on the left; neither of us changes lanes.",
+       {R"({"ego": {"type": 1}})", R"({"count": {"where": {"type": [4, 5]}, "max": 0}})"}},
+      {"A van follows the ego and none of them turns at the junction.",
+       {R"({"ego": {"type": 1}})", R"({"count": {"where": {"type": [2, 3]}, "max": 0}})"}},
+      {"The AV trails a coach along the dual carriageway, neither vehicle changing lane.",
+       {R"({"ego": {"type": 1}})", R"({"count": {"where": {"type": [4, 5]}, "max": 0}})"}},
+  });
+}
+
+TEST(Phrasings, DoingTheSameAfterASpeedIsThatSpeed) {
+  expect_all({
+      // "... doing the same" after a speed is the same speed; after an action, the same action.
+      {"We travel at 40 km/h; the van beside us is going the same.",
+       {R"({"exists": {"initial_speed_bin": 4, "start_region": [1, 4, 5]}})"}},
+      {"A bus ahead of us does 12 m/s and the truck behind it does the same.",
+       {R"({"count": {"min": 2, "where": {"initial_speed_bin": 4}}})"}},
+      {"Our car was doing 25 mph and the pickup in front was doing the same.",
+       {R"({"exists": {"initial_speed_bin": 4, "start_region": 0}})"}},
+      {"We change lanes to the left and the truck behind us does the same.", {R"({"exists": {"type": 4}})"}},
+  });
+}
+
+TEST(Phrasings, AStandstillAfterADecelerationIsAStopThatFollowsMotion) {
+  expect_all({
+      // "decelerates until it stands still": a deceleration to 0 (not a vehicle standing all along).
+      {"A van ahead slows down until it is stationary.",
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      {"The bus in front of us at 12 m/s brakes until it is standing still.",
+       {R"({"exists": {"initial_speed_bin": 4, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      {"The lead car travels in the subject vehicle's lane at 14 m/s and then decelerates until it stands still.",
+       {R"({"num_vehicles": 2})",
+        R"({"exists": {"start_region": 0, "initial_speed_bin": 5, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
+  });
+}

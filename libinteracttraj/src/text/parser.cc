@@ -890,6 +890,13 @@ class Attacher {
             }
             break;
           }
+          // "decelerates until it stands still", "slows down until it is stationary": a standstill after
+          // a deceleration is a stop that follows motion (as "slows down and stops").
+          if (m == Maneuver::kStationary && a.trend == Trend::kSlowDown && e.phrase.rfind("wait", 0) != 0 &&
+              a.maneuver == Maneuver::kUnknown) {
+            a.trend = Trend::kStopping;
+            break;
+          }
           if (m == Maneuver::kStationary && e.mode == 1 && is_turn_or_change(a.maneuver)) {
             a.proceeds_after = true;  // "turns left ...; it waits for them to pass first": waits, then turns
             break;
@@ -1733,6 +1740,13 @@ Description parse_description(const std::string& text) {
     // "into the ego's lane" read by a phrase rule: the ego is named all the same.
     possessive_ego = possessive_ego || t.lemma == "ego" || t.lemma == "av" || t.lemma == "sut" || t.lemma == "vut" ||
                      t.lemma == "sv" || t.lemma == "hv";
+  }
+  // "in the host vehicle's lane" read by a phrase rule: the same.
+  for (size_t k = 0; k + 2 < stoks.size(); ++k) {
+    const std::string& w = stoks[k].lemma;
+    possessive_ego = possessive_ego ||
+                     ((w == "host" || w == "subject" || w == "test" || w == "autonomous" || w == "automated") &&
+                      (stoks[k + 1].lemma == "vehicle" || stoks[k + 1].lemma == "car") && stoks[k + 2].text == "'s");
   }
   Attacher attacher(d, clauses, possessive_ego);
   attacher.run();

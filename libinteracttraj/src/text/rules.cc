@@ -788,6 +788,39 @@ void Scanner::build_rules() {
     e.ival = static_cast<int>(Trend::kConstant);
     s.emit(e);
   });
+  // "I was doing 10 mph, and the car in front was doing the same": the same speed as the vehicle before
+  // (only after a speed in the text: "the bus does the same" after a turn is not a speed).
+  add("be? do|doing|go|going|travel|travelling|traveling|drive|driving the same|likewise",
+      [&T](Scanner& s, const Match& m) {
+        bool speed_before = false;
+        for (size_t k = m.begin >= 30 ? m.begin - 30 : 0; k + 1 < m.begin; ++k) {
+          const std::string& u = T[k + 1].lemma;
+          speed_before = speed_before || (T[k].kind == TokenKind::kNumber && (u == "mps" || u == "kmh" || u == "kph" ||
+                                                                              u == "mph" || u == "km" || u == "mile"));
+        }
+        // "going the same way", "doing the same speed": other rules read those; the same action without a
+        // speed before it ("the truck behind us does the same").
+        const std::string next = m.end < T.size() ? T[m.end].lemma : std::string();
+        const bool noun_after = next == "way" || next == "direction" || next == "route" || next == "lane" ||
+                                next == "speed" || next == "pace" || next == "velocity" || next == "road" ||
+                                next == "thing" || next == "manoeuvre" || next == "maneuver";
+        if (!speed_before || noun_after) {
+          size_t verb = m.begin;
+          if (T[verb].lemma == "be" && verb + 1 < m.end) ++verb;
+          if (!noun_after && T[verb].lemma == "do") {
+            s.emit(s.ev(Ev::kSameAction, m));
+            return;
+          }
+          for (size_t k = verb; k < m.end; ++k) T[k].used = false;
+          s.extra_end = verb > m.begin ? verb : m.begin;
+          if (s.extra_end == m.begin) {
+            T[m.begin].used = true;  // consume at least the first word; the rest is read again
+            s.extra_end = m.begin + 1;
+          }
+          return;
+        }
+        s.emit(s.ev(Ev::kSameSpeedAs, m));
+      });
   add("cruise", trend(Trend::kConstant));
   add("at? @det? same speed|velocity|pace as", [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kSameSpeedAs, m);
@@ -1123,6 +1156,10 @@ void Scanner::build_rules() {
   });
   add("in|on our|my lane", lane(kLaneSame));
   add("in|on @det? ego 's? lane", lane(kLaneSame));
+  // "in the subject vehicle's lane at 16 m/s": the ego's other names; the lane is a place (what follows
+  // is the subject's).
+  add("in|on|into @det? av|sut|vut|sv|hv 's lane", lane(kLaneSame));
+  add("in|on|into @det? host|subject|test|autonomous|automated vehicle|car 's lane", lane(kLaneSame));
   add("in|on|into @det? opposite|oncoming|opposing|other lane", lane(kLaneOpposite));
   add("in|on @det? opposite|oncoming|opposing lane of @det? road", lane(kLaneOpposite));
   add("in|on|occupy|use lane #", [&T](Scanner& s, const Match& m) {

@@ -388,6 +388,17 @@ size_t Scanner::mention(size_t i) {
     size_t k = 0;
     if (w == "nobody" || w == "noone") k = i + 1;
     if (w == "no" && word(i + 1) && word(i + 1)->text == "one") k = i + 2;
+    // "neither of us changing lane", "none of them turns", "neither vehicle brakes": all of them.
+    if ((w == "neither" || w == "none") && word(i + 1) && word(i + 1)->lemma == "of" && word(i + 2) &&
+        (word(i + 2)->lemma == "us" || word(i + 2)->lemma == "them" || word(i + 2)->lemma == "we" ||
+         word(i + 2)->lemma == "they"))
+      k = i + 3;
+    if ((w == "neither" || w == "none") && word(i + 1) && word(i + 1)->lemma == "of" && word(i + 2) &&
+        word(i + 2)->lemma == "the" && word(i + 3) &&
+        (word(i + 3)->lemma == "two" || word(i + 3)->lemma == "vehicle" || word(i + 3)->lemma == "car") &&
+        word(i + 3)->plural == (word(i + 3)->lemma != "two"))
+      k = i + 4;
+    if (w == "neither" && word(i + 1) && (word(i + 1)->lemma == "vehicle" || word(i + 1)->lemma == "car")) k = i + 2;
     if (w == "no" && word(i + 1) && (word(i + 1)->lemma == "vehicle" || word(i + 1)->lemma == "car") &&
         !(word(i + 2) && (word(i + 2)->lemma == "else" || word(i + 2)->lemma == "other")))
       k = i + 2;
