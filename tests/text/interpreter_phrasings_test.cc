@@ -1321,3 +1321,28 @@ TEST(Phrasings, AStandstillAfterADecelerationIsAStopThatFollowsMotion) {
         R"({"exists": {"start_region": 0, "initial_speed_bin": 5, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
   });
 }
+
+TEST(Phrasings, WhereAVehicleEndsByTheMotionThatTakesItThere) {
+  expect_all({
+      // "pulls / draws ahead of us", "drops back behind us": the end placement; the start stays where the
+      // text puts it.
+      {"A car in the right lane accelerates from 20 km/h to 60 km/h and pulls ahead of us.",
+       {R"({"exists": {"start_region": [1, 2], "initial_speed_bin": 2, "final_speed_bin": 6}})"}},
+      {"The van on our left speeds up and draws ahead of the ego.", {R"({"exists": {"start_region": [4, 5]}})"}},
+      {"A motorbike beside us on the right slows and drops back behind us.",
+       {R"({"exists": {"start_region": [1, 2], "speed_trend": "decreasing"}})"}},
+  });
+}
+
+TEST(Phrasings, AWrongWayVehicleIsOncoming) {
+  expect_all({
+      // "wrong-way", "the wrong way", "coming straight at us": oncoming; "driving straight at a constant
+      // speed" is not.
+      {"A truck drives the wrong way down our lane, heading right at us.",
+       {R"({"exists": {"direction": 1, "start_region": 0}})"}},
+      {"There is a wrong-way motorist on the motorway ahead of the ego.", {R"({"exists": {"direction": 1}})"}},
+      {"A van comes straight at the AV in its lane.", {R"({"exists": {"direction": 1, "start_region": 0}})"}},
+      {"A lorry ahead of us keeps driving straight at a constant speed.",
+       {R"({"exists": {"direction": 0, "start_region": 0}})"}},
+  });
+}

@@ -1054,6 +1054,35 @@ void Scanner::build_rules() {
   add("end|ends|ended|ending|finish|finishes|finished|finishing up? in front of", final_rel(Rel::kAhead));
   add("end|ends|ended|ending|finish|finishes|finished|finishing up? ahead of", final_rel(Rel::kAhead));
   add("end|ends|ended|ending|finish|finishes|finished|finishing up? behind", final_rel(Rel::kBehind));
+  // "accelerates and pulls ahead of us", "draws ahead of the truck", "drops back behind us": where it
+  // ends, by the motion that takes it there.
+  add("pull|pulls|pulled|pulling|draw|draws|drew|drawing|edge|edges|edged|edging|surge|surges|surged|surging "
+      "ahead of|past",
+      final_rel(Rel::kAhead));
+  add("drop|drops|dropped|dropping|fall|falls|fell|falling back behind", final_rel(Rel::kBehind));
+  // "a wrong-way driver", "going the wrong way", "on the wrong side of the road": oncoming.
+  add("wrong way|direction", heading(Heading::kOpposite));
+  add("on @det? wrong side of? @det? road|carriageway?", heading(Heading::kOpposite));
+  add("come|comes|came|coming|head|heads|headed|heading|drive|drives|drove|driving straight|directly|right? at",
+      [&T](Scanner& s, const Match& m) {
+        // Only at a vehicle ("straight at us"), not "at a constant speed" / "at 50 km/h" / "at the lights".
+        const std::string n1 = m.end < T.size() ? T[m.end].lemma : std::string();
+        const bool pron = n1 == "us" || n1 == "me" || n1 == "it" || n1 == "them" || n1 == "him" || n1 == "her";
+        bool vehicle = false;
+        for (size_t k = m.end; k < T.size() && k < m.end + 3 && !vehicle; ++k) {
+          const std::string& w = T[k].lemma;
+          vehicle = is_vehicle_noun(w) || w == "ego" || w == "av" || w == "sut";
+        }
+        if (!pron && !vehicle) {
+          for (size_t k = m.begin + 1; k < m.end; ++k) T[k].used = false;
+          s.extra_end = m.begin + 1;
+          return;
+        }
+        Event e = s.ev(Ev::kHeading, m);
+        e.ival = static_cast<int>(Heading::kOpposite);
+        e.wants_object = true;
+        s.emit(e);
+      });
   add("in front of", rel(Rel::kAhead, true));
   add("ahead of", rel(Rel::kAhead, true));
   add("ahead|forward", rel(Rel::kAhead, false));
