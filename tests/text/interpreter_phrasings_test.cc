@@ -1346,3 +1346,15 @@ TEST(Phrasings, AWrongWayVehicleIsOncoming) {
        {R"({"exists": {"direction": 0, "start_region": 0}})"}},
   });
 }
+
+TEST(Phrasings, ItAfterATrafficLightIsTheLight) {
+  expect_all({
+      // "the light turns amber; the car ahead runs it at 60 km/h": "it" is the light, the speed the car's.
+      {"The signal changes to red, but the van in front of us jumps it at 50 km/h and we stop.",
+       {R"({"exists": {"start_region": 0, "initial_speed_bin": 5}})", R"({"map": {"has_intersection": true}})"}},
+      {"As the lights go yellow, a taxi ahead of the ego runs them at 14 m/s.",
+       {R"({"exists": {"start_region": 0, "initial_speed_bin": 5}})", R"({"map": {"has_intersection": true}})"}},
+      {"The light turns red. A lorry in front of us runs it at 40 km/h.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0, "initial_speed_bin": 4}})"}},
+  });
+}

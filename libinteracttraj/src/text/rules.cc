@@ -1806,6 +1806,21 @@ void Scanner::build_rules() {
       });
   add("crossing|side|perpendicular road|street", map_event(Ev::kMapIntersection, 0));
   add("traffic light|signal", map_event(Ev::kMapIntersection, 0));
+  // "the light turns amber", "the signal changes to red": a traffic light.
+  add("light|lights|signal|signals turn|change|go|switch to? amber|yellow|red|green",
+      map_event(Ev::kMapIntersection, 0));
+  // "(the light turns amber;) the car ahead runs it": "it" is the light just named, not a vehicle.
+  add("run|jump|ignore|beat it|them", [&T](Scanner& s, const Match& m) {
+    bool light = false;
+    for (size_t k = m.begin >= 15 ? m.begin - 15 : 0; k < m.begin; ++k)
+      light = light || T[k].lemma == "light" || T[k].lemma == "signal" || T[k].lemma == "stoplight";
+    if (!light) {
+      for (size_t k = m.begin + 1; k < m.end; ++k) T[k].used = false;
+      s.extra_end = m.begin + 1;
+      return;
+    }
+    s.emit(s.ev(Ev::kMapIntersection, m));
+  });
   add("stoplight|signalized", map_event(Ev::kMapIntersection, 0));
   add("red|green|yellow|amber light|signal", map_event(Ev::kMapIntersection, 0));
   // "two cars ahead of us at the red light": a red light stands the ego (unless the text gives it an
