@@ -1358,3 +1358,16 @@ TEST(Phrasings, ItAfterATrafficLightIsTheLight) {
        {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0, "initial_speed_bin": 4}})"}},
   });
 }
+
+TEST(Phrasings, AnOvertakerAtAStatedTopSpeedStillPasses) {
+  expect_all({
+      // The overtaker's stated speed clipped to the top bin: the ego (no speed of its own) drives slower,
+      // so that the overtaker ends ahead.
+      {"On the motorway a van overtakes us on the left at 80 mph.",
+       {R"({"exists": {"start_region": [3, 4], "final_region": [0, 5], "initial_speed_bin": 8}})"}},
+      {"A coach passes the ego on the highway at 25 m/s.",
+       {R"({"exists": {"start_region": [3, 4], "final_region": [0, 5]}})"}},
+      {"A sports car at 130 km/h overtakes the AV on the freeway.",
+       {R"({"exists": {"start_region": [3, 4], "final_region": [0, 5]}})"}},
+  });
+}

@@ -480,6 +480,16 @@ bool Planner::apply_actor_template(int i, const InteractionMention& im) {
         e.speed_mps.reset();
       } else {
         profile(i);
+        // "comes up behind us at 120 km/h and passes": with its speed stated (and clipped to the code book's
+        // top), the ego with no speed of its own drives slower, so that the overtaker still ends ahead.
+        const double run = travelled(v.v, st_.last_sample_s);
+        const double b_run = travelled(B.v, st_.last_sample_s);
+        if (b == kEgo && !B.e.speed_mps && B.e.speed_class == SpeedClass::kUnknown && !B.e.final_speed_mps &&
+            B.e.trend == Trend::kUnknown && b_run > 1.0 && run < b_run + start + end) {
+          const double f = std::clamp((run - start - end) / b_run, 0.3, 1.0);
+          for (double& x : B.v) x *= f;
+          note(format("overtake: %s at its stated speed passes only if the ego drives slower", e.label.c_str()));
+        }
       }
       return true;
     }
