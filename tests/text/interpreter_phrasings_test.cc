@@ -1371,3 +1371,16 @@ TEST(Phrasings, AnOvertakerAtAStatedTopSpeedStillPasses) {
        {R"({"exists": {"start_region": [3, 4], "final_region": [0, 5]}})"}},
   });
 }
+
+TEST(Phrasings, WhereAMergeEndsAcrossAComma) {
+  expect_all({
+      // "moves left into our lane, behind us": the merge ends behind the ego (the comma does not make
+      // it a start placement).
+      {"A white saloon in the lane to our right pulls left into our lane, behind us.",
+       {R"({"exists": {"type": 4, "start_region": [1, 2, 3]}})"}},
+      {"A van on our left merges into our lane, in front of us.",
+       {R"({"exists": {"type": 5, "start_region": [0, 5]}})"}},
+      {"The lorry to our left moves right into our lane, behind the ego.",
+       {R"({"exists": {"type": 5, "start_region": [3, 4]}})"}},
+  });
+}

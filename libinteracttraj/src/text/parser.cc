@@ -189,6 +189,12 @@ void tidy(Clause& c) {
     if (!is_ev(k, Ev::kInteraction)) continue;
     const auto kind = static_cast<Interaction>(it[k].e.ival);
     if (kind != Interaction::kMerge && kind != Interaction::kCutIn) continue;
+    // "moves left into our lane, behind us": the same across a comma.
+    if (it[k + 1].type == ItemType::kComma && k + 3 < it.size() && is_ev(k + 2, Ev::kRel) && it[k + 2].e.wants_object &&
+        it[k + 3].type == ItemType::kMention) {
+      const Rel rc = static_cast<Rel>(it[k + 2].e.ival);
+      if (rc == Rel::kAhead || rc == Rel::kBehind) it.erase(it.begin() + static_cast<long>(k + 1));
+    }
     if (!is_ev(k + 1, Ev::kRel) || !it[k + 1].e.wants_object || it[k + 2].type != ItemType::kMention) continue;
     const Rel r = static_cast<Rel>(it[k + 1].e.ival);
     if (r != Rel::kAhead && r != Rel::kBehind) continue;
