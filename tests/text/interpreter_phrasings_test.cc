@@ -1295,3 +1295,210 @@ TEST(Phrasings, FollowingAVehicleAheadIsBetweenItAndTheEgo) {
        {R"({"count": {"min": 2, "where": {"start_region": [0, 1, 5]}}})"}},
   });
 }
+
+TEST(Phrasings, HighwaySpeedIsTheTopSpeedBin) {
+  expect_all({
+      // "at highway / motorway / freeway speed" is at least 20 m/s (the top bin), also for a vehicle
+      // that passes a standing ego.
+      {"We sit parked on the shoulder as a van races past at freeway speed.",
+       {R"({"ego": {"type": 0}})", R"({"exists": {"initial_speed_bin": 8}})"}},
+      {"Our car is stopped; a coach whizzes by on the left at highway speeds.",
+       {R"({"exists": {"initial_speed_bin": 8}})"}},
+      {"The ego travels behind a bus at motorway speed.", {R"({"ego": {"initial_speed_bin": 8}})"}},
+  });
+}
+
+TEST(Phrasings, ACrossingParticipleKeepsItsSideAndSpeed) {
+  expect_all({
+      // "with a car crossing from left to right at 9 m/s": the side and the speed after the
+      // participle are the crossing vehicle's, not the subject's.
+      {"We approach the crossroads at 12 m/s with a truck crossing from right to left at 4 m/s.",
+       {R"({"ego": {"initial_speed_bin": 4}})", R"({"exists": {"direction": 2, "initial_speed_bin": 1}})"}},
+      {"Our car drives towards the junction at 5 m/s, with a van crossing from the right at 11 m/s.",
+       {R"({"ego": {"initial_speed_bin": 2}})", R"({"exists": {"direction": 2, "initial_speed_bin": 4}})"}},
+      {"At the intersection there is a bus crossing from left to right at 6 m/s, and we drive at 14 m/s.",
+       {R"({"ego": {"initial_speed_bin": 5}})", R"({"exists": {"direction": 3, "initial_speed_bin": 2}})"}},
+  });
+}
+
+TEST(Phrasings, LaneCountsByCompassAndByCrossingSide) {
+  expect_all({
+      // Lanes named by compass: the heading opposite the ego's (or the first lanes named) is the
+      // opposite direction's.
+      {"We drive north. There are three southbound lanes and two northbound lanes.",
+       {R"({"map": {"same_direction_lanes": 2, "opposite_lanes": 3}})"}},
+      {"Three westbound lanes and one eastbound lane; the ego heads west in the right lane.",
+       {R"({"map": {"same_direction_lanes": 3, "opposite_lanes": 1}})"}},
+      {"The truck is in one of two southbound lanes, and there are four northbound lanes; we drive south.",
+       {R"({"map": {"same_direction_lanes": 2, "opposite_lanes": 4}})"}},
+      // The cross street's lanes by the side they come from.
+      {"At the crossroads, three lanes run from left to right and one from right to left; we go straight.",
+       {R"({"map": {"has_intersection": true, "perpendicular_up_lanes": 1, "perpendicular_down_lanes": 3}})"}},
+      {"The cross street has one lane coming from the right, and two from the left. We turn right.",
+       {R"({"map": {"has_intersection": true, "perpendicular_up_lanes": 1, "perpendicular_down_lanes": 2}})"}},
+      {"At the junction, two lanes flow from right to left and three from left to right.",
+       {R"({"map": {"has_intersection": true, "perpendicular_up_lanes": 2, "perpendicular_down_lanes": 3}})"}},
+  });
+}
+
+TEST(Phrasings, ABareTwoLaneHighwayHasBothLanesOurWay) {
+  expect_all({
+      // "a two-lane highway" with no oncoming traffic: both lanes in the ego's direction.
+      {"AV at 25 m/s on a two-lane highway, going straight.", {R"({"map": {"same_direction_lanes": 2}})"}},
+      {"A bus drives ahead of us on a 2-lane interstate.", {R"({"map": {"same_direction_lanes": 2}})"}},
+      {"We follow a van along a two lane highway.", {R"({"map": {"same_direction_lanes": 2}})"}},
+      // ... an oncoming vehicle makes it one lane each way.
+      {"On a two-lane highway an oncoming bus passes us.",
+       {R"({"map": {"same_direction_lanes": 1, "opposite_lanes": 1}})"}},
+  });
+}
+
+TEST(Phrasings, LanesCountedFromTheRoadsEdges) {
+  expect_all({
+      // The kerb / shoulder is on the right, the median / central reservation on the left (the other
+      // way round when driving on the left).
+      {"On a four-lane motorway we are in the third lane from the kerb.",
+       {R"({"map": {"same_direction_lanes": 4, "ego_lane_from_right": 3}})"}},
+      {"We drive in the second lane from the central reservation of a four-lane motorway.",
+       {R"({"map": {"same_direction_lanes": 4, "ego_lane_from_right": 3}})"}},
+      {"Left-hand traffic: the ego is in the first lane from the kerb on a three-lane motorway.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 3}})"}},
+      {"The AV drives in the lane closest to the median on a three-lane interstate.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 3}})"}},
+      {"eight-lane road, four each way; ego: 3rd lane from the shoulder",
+       {R"({"map": {"same_direction_lanes": 4, "opposite_lanes": 4, "ego_lane_from_right": 3}})"}},
+  });
+}
+
+TEST(Phrasings, JoiningOurLaneFromASlipRoad) {
+  expect_all({
+      // "joins / enters our lane" is a merge next to the ego, from the side of the slip road it comes off.
+      {"Driving on the left: a car comes off the slip road to our left and enters our lane in front of us.",
+       {R"({"exists": {"type": 5, "start_region": [0, 5]}})"}},
+      {"A lorry from the on-ramp on our right joins our lane ahead of us.",
+       {R"({"exists": {"type": 4, "start_region": [0, 1]}})"}},
+      {"A bus in the lane to our left joins our lane behind us.", {R"({"exists": {"type": 5}})"}},
+  });
+}
+
+TEST(Phrasings, ALeftOrARightAsANounIsATurn) {
+  expect_all({
+      // "makes a right (on red)", "does a quick left": a turn; "a right lane change" stays a lane change.
+      {"We make a right on red while a van waits behind us.",
+       {R"({"ego": {"type": 3}})", R"({"map": {"has_intersection": true}})"}},
+      {"The bus in front of us does a quick left at the junction.", {R"({"exists": {"type": 2, "start_region": 0}})"}},
+      {"At the lights the taxi ahead of the AV makes a left.", {R"({"exists": {"type": 2, "start_region": 0}})"}},
+      {"A taxi makes a right lane change.", {R"({"ego": {"type": 5}})"}},
+  });
+}
+
+TEST(Phrasings, ADriverNamedByWhatTheWriterThinksIsAVehicle) {
+  expect_all({
+      // "some idiot", "a speeder": the driver's vehicle.
+      {"On the interstate, a speeder undertook the AV.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": [1, 2], "final_region": [0, 1]}})"}},
+      {"A maniac overtakes us on the left.", {R"({"num_vehicles": 2})", R"({"exists": {"start_region": [4, 5]}})"}},
+      {"Some lunatic tailgates the ego.", {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3}})"}},
+  });
+}
+
+TEST(Phrasings, NeitherOfUsIsEveryVehicleNegated) {
+  expect_all({
+      // "neither of us / none of them / neither vehicle" + action: the action negated for every vehicle.
+      {"We drive next to a bus on the left; neither of us changes lanes.",
+       {R"({"ego": {"type": 1}})", R"({"count": {"where": {"type": [4, 5]}, "max": 0}})"}},
+      {"A van follows the ego and none of them turns at the junction.",
+       {R"({"ego": {"type": 1}})", R"({"count": {"where": {"type": [2, 3]}, "max": 0}})"}},
+      {"The AV trails a coach along the dual carriageway, neither vehicle changing lane.",
+       {R"({"ego": {"type": 1}})", R"({"count": {"where": {"type": [4, 5]}, "max": 0}})"}},
+  });
+}
+
+TEST(Phrasings, DoingTheSameAfterASpeedIsThatSpeed) {
+  expect_all({
+      // "... doing the same" after a speed is the same speed; after an action, the same action.
+      {"We travel at 40 km/h; the van beside us is going the same.",
+       {R"({"exists": {"initial_speed_bin": 4, "start_region": [1, 4, 5]}})"}},
+      {"A bus ahead of us does 12 m/s and the truck behind it does the same.",
+       {R"({"count": {"min": 2, "where": {"initial_speed_bin": 4}}})"}},
+      {"Our car was doing 25 mph and the pickup in front was doing the same.",
+       {R"({"exists": {"initial_speed_bin": 4, "start_region": 0}})"}},
+      {"We change lanes to the left and the truck behind us does the same.", {R"({"exists": {"type": 4}})"}},
+  });
+}
+
+TEST(Phrasings, AStandstillAfterADecelerationIsAStopThatFollowsMotion) {
+  expect_all({
+      // "decelerates until it stands still": a deceleration to 0 (not a vehicle standing all along).
+      {"A van ahead slows down until it is stationary.",
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      {"The bus in front of us at 12 m/s brakes until it is standing still.",
+       {R"({"exists": {"initial_speed_bin": 4, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      {"The lead car travels in the subject vehicle's lane at 14 m/s and then decelerates until it stands still.",
+       {R"({"num_vehicles": 2})",
+        R"({"exists": {"start_region": 0, "initial_speed_bin": 5, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
+  });
+}
+
+TEST(Phrasings, WhereAVehicleEndsByTheMotionThatTakesItThere) {
+  expect_all({
+      // "pulls / draws ahead of us", "drops back behind us": the end placement; the start stays where the
+      // text puts it.
+      {"A car in the right lane accelerates from 20 km/h to 60 km/h and pulls ahead of us.",
+       {R"({"exists": {"start_region": [1, 2], "initial_speed_bin": 2, "final_speed_bin": 6}})"}},
+      {"The van on our left speeds up and draws ahead of the ego.", {R"({"exists": {"start_region": [4, 5]}})"}},
+      {"A motorbike beside us on the right slows and drops back behind us.",
+       {R"({"exists": {"start_region": [1, 2], "speed_trend": "decreasing"}})"}},
+  });
+}
+
+TEST(Phrasings, AWrongWayVehicleIsOncoming) {
+  expect_all({
+      // "wrong-way", "the wrong way", "coming straight at us": oncoming; "driving straight at a constant
+      // speed" is not.
+      {"A truck drives the wrong way down our lane, heading right at us.",
+       {R"({"exists": {"direction": 1, "start_region": 0}})"}},
+      {"There is a wrong-way motorist on the motorway ahead of the ego.", {R"({"exists": {"direction": 1}})"}},
+      {"A van comes straight at the AV in its lane.", {R"({"exists": {"direction": 1, "start_region": 0}})"}},
+      {"A lorry ahead of us keeps driving straight at a constant speed.",
+       {R"({"exists": {"direction": 0, "start_region": 0}})"}},
+  });
+}
+
+TEST(Phrasings, ItAfterATrafficLightIsTheLight) {
+  expect_all({
+      // "the light turns amber; the car ahead runs it at 60 km/h": "it" is the light, the speed the car's.
+      {"The signal changes to red, but the van in front of us jumps it at 50 km/h and we stop.",
+       {R"({"exists": {"start_region": 0, "initial_speed_bin": 5}})", R"({"map": {"has_intersection": true}})"}},
+      {"As the lights go yellow, a taxi ahead of the ego runs them at 14 m/s.",
+       {R"({"exists": {"start_region": 0, "initial_speed_bin": 5}})", R"({"map": {"has_intersection": true}})"}},
+      {"The light turns red. A lorry in front of us runs it at 40 km/h.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0, "initial_speed_bin": 4}})"}},
+  });
+}
+
+TEST(Phrasings, AnOvertakerAtAStatedTopSpeedStillPasses) {
+  expect_all({
+      // The overtaker's stated speed clipped to the top bin: the ego (no speed of its own) drives slower,
+      // so that the overtaker ends ahead.
+      {"On the motorway a van overtakes us on the left at 80 mph.",
+       {R"({"exists": {"start_region": [3, 4], "final_region": [0, 5], "initial_speed_bin": 8}})"}},
+      {"A coach passes the ego on the highway at 25 m/s.",
+       {R"({"exists": {"start_region": [3, 4], "final_region": [0, 5]}})"}},
+      {"A sports car at 130 km/h overtakes the AV on the freeway.",
+       {R"({"exists": {"start_region": [3, 4], "final_region": [0, 5]}})"}},
+  });
+}
+
+TEST(Phrasings, WhereAMergeEndsAcrossAComma) {
+  expect_all({
+      // "moves left into our lane, behind us": the merge ends behind the ego (the comma does not make
+      // it a start placement).
+      {"A white saloon in the lane to our right pulls left into our lane, behind us.",
+       {R"({"exists": {"type": 4, "start_region": [1, 2, 3]}})"}},
+      {"A van on our left merges into our lane, in front of us.",
+       {R"({"exists": {"type": 5, "start_region": [0, 5]}})"}},
+      {"The lorry to our left moves right into our lane, behind the ego.",
+       {R"({"exists": {"type": 5, "start_region": [3, 4]}})"}},
+  });
+}

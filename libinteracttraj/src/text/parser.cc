@@ -245,6 +245,12 @@ void tidy(Clause& c) {
     if (!is_ev(k, Ev::kInteraction)) continue;
     const auto kind = static_cast<Interaction>(it[k].e.ival);
     if (kind != Interaction::kMerge && kind != Interaction::kCutIn) continue;
+    // "moves left into our lane, behind us": the same across a comma.
+    if (it[k + 1].type == ItemType::kComma && k + 3 < it.size() && is_ev(k + 2, Ev::kRel) && it[k + 2].e.wants_object &&
+        it[k + 3].type == ItemType::kMention) {
+      const Rel rc = static_cast<Rel>(it[k + 2].e.ival);
+      if (rc == Rel::kAhead || rc == Rel::kBehind) it.erase(it.begin() + static_cast<long>(k + 1));
+    }
     if (!is_ev(k + 1, Ev::kRel) || !it[k + 1].e.wants_object || it[k + 2].type != ItemType::kMention) continue;
     const Rel r = static_cast<Rel>(it[k + 1].e.ival);
     if (r != Rel::kAhead && r != Rel::kBehind) continue;
@@ -828,6 +834,17 @@ class Attacher {
         d_.map.jam = true;
         return;
       case Ev::kMapLanes: {
+        // "two eastbound lanes": the ego's direction, unless the ego (or the lanes named first) head
+        // the other way.
+        if (e.word == "compass" && e.mode == kLanesSame) {
+          const std::optional<double> ref =
+              d_.entities.empty() || !d_.entities[0].compass_rad ? lane_compass_ : d_.entities[0].compass_rad;
+          if (!ref) lane_compass_ = e.dval;
+          if (ref && std::cos(e.dval - *ref) < -0.5) {
+            d_.map.opposite_lanes = e.ival;
+            return;
+          }
+        }
         switch (e.mode) {
           case kLanesEach:
             d_.map.same_lanes = d_.map.opposite_lanes = e.ival;
@@ -839,6 +856,11 @@ class Attacher {
             d_.map.opposite_lanes = e.ival;
             break;
           case kLanesCross:
+            if (e.word == "up" || e.word == "down") {
+              (e.word == "up" ? d_.map.up_lanes : d_.map.down_lanes) = e.ival;
+              d_.map.intersection = true;
+              break;
+            }
             d_.map.cross_lanes = e.ival;
             break;
           case kLanesMulti:
@@ -930,6 +952,13 @@ class Attacher {
               d_.notes.push_back(format("'not %s': %s keeps going straight", e.phrase.c_str(), a.label.c_str()));
               a.maneuver = Maneuver::kStraight;
             }
+            break;
+          }
+          // "decelerates until it stands still", "slows down until it is stationary": a standstill after
+          // a deceleration is a stop that follows motion (as "slows down and stops").
+          if (m == Maneuver::kStationary && a.trend == Trend::kSlowDown && e.phrase.rfind("wait", 0) != 0 &&
+              a.maneuver == Maneuver::kUnknown) {
+            a.trend = Trend::kStopping;
             break;
           }
           if (m == Maneuver::kStationary && e.mode == 1 && is_turn_or_change(a.maneuver)) {
@@ -1317,6 +1346,7 @@ class Attacher {
 
   int have_ref_ = -1;
   std::vector<int> plain_lanes_;
+  std::optional<double> lane_compass_;  ///< the heading of the first lanes named by compass
 
  public:
   const std::vector<int>& plain_lanes() const { return plain_lanes_; }
@@ -1618,9 +1648,16 @@ class Attacher {
       // "a bus coming from the right": a motion participle between the mention and its placement.
       size_t back = k >= (object.empty() ? 1u : 2u) ? k - (object.empty() ? 1 : 2) : 0;
       // ... or a state or manoeuvre participle ("a van waiting behind me", "three cars stopped behind us").
+      // ... or a crossing participle and its side ("a car crossing from left to right at 9 m/s").
+      const auto crossing_participle = [](const Event& x) {
+        const std::string w = x.phrase.substr(0, x.phrase.find(' '));
+        if (x.kind == Ev::kSideFrom) return true;  // "... crossing from the left at 9 m/s"
+        return w == "crossing" && (x.kind == Ev::kHeading || (x.kind == Ev::kInteraction &&
+                                                              static_cast<Interaction>(x.ival) == Interaction::kCross));
+      };
       while (back > 0 && c.items[back].type == ItemType::kEvent &&
              (c.items[back].e.kind == Ev::kMoves || c.items[back].e.kind == Ev::kStopVerb ||
-              c.items[back].e.kind == Ev::kManeuver))
+              c.items[back].e.kind == Ev::kManeuver || crossing_participle(c.items[back].e)))
         --back;
       const bool prev_is_mention = k > 0 && c.items[back].type == ItemType::kMention;
       // ... unless that mention is the ego as the object of a placement ("an SUV beside us on the
@@ -1768,6 +1805,13 @@ Description parse_description(const std::string& text) {
     possessive_ego = possessive_ego || t.lemma == "ego" || t.lemma == "av" || t.lemma == "sut" || t.lemma == "vut" ||
                      t.lemma == "sv" || t.lemma == "hv";
   }
+  // "in the host vehicle's lane" read by a phrase rule: the same.
+  for (size_t k = 0; k + 2 < stoks.size(); ++k) {
+    const std::string& w = stoks[k].lemma;
+    possessive_ego = possessive_ego ||
+                     ((w == "host" || w == "subject" || w == "test" || w == "autonomous" || w == "automated") &&
+                      (stoks[k + 1].lemma == "vehicle" || stoks[k + 1].lemma == "car") && stoks[k + 2].text == "'s");
+  }
   Attacher attacher(d, clauses, possessive_ego);
   attacher.run();
   // "signals right and turns", "indicates left, then changes lanes": the side of a turn or lane change the
@@ -1819,6 +1863,13 @@ Description parse_description(const std::string& text) {
       m.same_lanes = n;
       d.notes.push_back(
           format("'%d-lane motorway' read as %d lanes in the ego's direction (a carriageway's lanes)", n, n));
+    } else if (n == 2 && m.highway && !m.two_way && !m.opposite_lanes &&
+               std::none_of(d.entities.begin() + 1, d.entities.end(),
+                            [](const Entity& e) { return e.opposite_lane || e.heading == Heading::kOpposite; })) {
+      // "ego 22 m/s, two-lane highway": a highway with no oncoming traffic named has both lanes our way
+      // (a rural road with one lane each way says so: "undivided", "one lane each way").
+      m.same_lanes = n;
+      d.notes.push_back(format("'%d-lane highway' read as %d lanes in the ego's direction", n, n));
     } else if (n % 2 == 0 && !(m.ego_lane && *m.ego_lane > n / 2) && !m.opposite_lanes &&
                !(n / 2 == 1 && needs_two_same_lanes(d))) {
       m.same_lanes = n / 2;

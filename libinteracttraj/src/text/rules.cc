@@ -69,6 +69,9 @@ static bool left_hand_traffic(const std::vector<Token>& T) {
     if ((w == "drive" || w == "keep" || T[k].text == "driving") && k + 3 < T.size() && T[k + 1].lemma == "on" &&
         T[k + 2].lemma == "the" && T[k + 3].lemma == "left")
       return true;
+    // "left-hand traffic" (the tokenizer reads "left-hand" as "left").
+    if (w == "left" && k + 1 < T.size() && T[k + 1].lemma == "traffic" && (k == 0 || T[k - 1].lemma != "the"))
+      return true;
     if (w == "left" && k + 2 < T.size() && T[k + 1].lemma == "hand" &&
         (T[k + 2].lemma == "traffic" || T[k + 2].lemma == "drive"))
       return true;
@@ -351,6 +354,20 @@ void Scanner::build_rules() {
   add("left|right turn|turning", turn);
   add("turn|turning to? @det? left|right", turn);
   add("take|hang @det? left|right", turn);
+  // "makes a right on red", "did a quick left": the noun "a left / a right" is a turn (not "a right lane").
+  add("make|do @det? quick|sharp|wide|hard|tight|fast|slow? left|right", [&T, turn](Scanner& s, const Match& m) {
+    if (m.end < T.size() && (T[m.end].lemma == "lane" || T[m.end].lemma == "side" || T[m.end].lemma == "turn")) {
+      for (size_t k = m.begin + 1; k < m.end; ++k) T[k].used = false;  // "makes a right lane change"
+      s.extra_end = m.begin + 1;
+      return;
+    }
+    turn(s, m);
+  });
+  // "a right on red": at a red light.
+  add("on red", [&T](Scanner& s, const Match& m) {
+    const std::string& w = m.begin > 0 ? T[m.begin - 1].lemma : std::string();
+    if (w == "left" || w == "right" || w == "turn") s.emit(s.ev(Ev::kMapIntersection, m));
+  });
   // "swings right into a side road", "pulls left onto the cross street": a turn there.
   add("swing|pull|veer|head|cut|go|swerve|dart|nip|turn left|right? into|onto @det? side|cross road|street", turn);
   add("swing|pull|veer|head|cut|go|swerve|dart|nip|turn left|right? into|onto @det? driveway|sidestreet", turn);
@@ -773,6 +790,39 @@ void Scanner::build_rules() {
     e.ival = static_cast<int>(Trend::kConstant);
     s.emit(e);
   });
+  // "I was doing 10 mph, and the car in front was doing the same": the same speed as the vehicle before
+  // (only after a speed in the text: "the bus does the same" after a turn is not a speed).
+  add("be? do|doing|go|going|travel|travelling|traveling|drive|driving the same|likewise",
+      [&T](Scanner& s, const Match& m) {
+        bool speed_before = false;
+        for (size_t k = m.begin >= 30 ? m.begin - 30 : 0; k + 1 < m.begin; ++k) {
+          const std::string& u = T[k + 1].lemma;
+          speed_before = speed_before || (T[k].kind == TokenKind::kNumber && (u == "mps" || u == "kmh" || u == "kph" ||
+                                                                              u == "mph" || u == "km" || u == "mile"));
+        }
+        // "going the same way", "doing the same speed": other rules read those; the same action without a
+        // speed before it ("the truck behind us does the same").
+        const std::string next = m.end < T.size() ? T[m.end].lemma : std::string();
+        const bool noun_after = next == "way" || next == "direction" || next == "route" || next == "lane" ||
+                                next == "speed" || next == "pace" || next == "velocity" || next == "road" ||
+                                next == "thing" || next == "manoeuvre" || next == "maneuver";
+        if (!speed_before || noun_after) {
+          size_t verb = m.begin;
+          if (T[verb].lemma == "be" && verb + 1 < m.end) ++verb;
+          if (!noun_after && T[verb].lemma == "do") {
+            s.emit(s.ev(Ev::kSameAction, m));
+            return;
+          }
+          for (size_t k = verb; k < m.end; ++k) T[k].used = false;
+          s.extra_end = verb > m.begin ? verb : m.begin;
+          if (s.extra_end == m.begin) {
+            T[m.begin].used = true;  // consume at least the first word; the rest is read again
+            s.extra_end = m.begin + 1;
+          }
+          return;
+        }
+        s.emit(s.ev(Ev::kSameSpeedAs, m));
+      });
   add("cruise", trend(Trend::kConstant));
   add("at? @det? same speed|velocity|pace as", [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kSameSpeedAs, m);
@@ -1006,6 +1056,35 @@ void Scanner::build_rules() {
   add("end|ends|ended|ending|finish|finishes|finished|finishing up? in front of", final_rel(Rel::kAhead));
   add("end|ends|ended|ending|finish|finishes|finished|finishing up? ahead of", final_rel(Rel::kAhead));
   add("end|ends|ended|ending|finish|finishes|finished|finishing up? behind", final_rel(Rel::kBehind));
+  // "accelerates and pulls ahead of us", "draws ahead of the truck", "drops back behind us": where it
+  // ends, by the motion that takes it there.
+  add("pull|pulls|pulled|pulling|draw|draws|drew|drawing|edge|edges|edged|edging|surge|surges|surged|surging "
+      "ahead of|past",
+      final_rel(Rel::kAhead));
+  add("drop|drops|dropped|dropping|fall|falls|fell|falling back behind", final_rel(Rel::kBehind));
+  // "a wrong-way driver", "going the wrong way", "on the wrong side of the road": oncoming.
+  add("wrong way|direction", heading(Heading::kOpposite));
+  add("on @det? wrong side of? @det? road|carriageway?", heading(Heading::kOpposite));
+  add("come|comes|came|coming|head|heads|headed|heading|drive|drives|drove|driving straight|directly|right? at",
+      [&T](Scanner& s, const Match& m) {
+        // Only at a vehicle ("straight at us"), not "at a constant speed" / "at 50 km/h" / "at the lights".
+        const std::string n1 = m.end < T.size() ? T[m.end].lemma : std::string();
+        const bool pron = n1 == "us" || n1 == "me" || n1 == "it" || n1 == "them" || n1 == "him" || n1 == "her";
+        bool vehicle = false;
+        for (size_t k = m.end; k < T.size() && k < m.end + 3 && !vehicle; ++k) {
+          const std::string& w = T[k].lemma;
+          vehicle = is_vehicle_noun(w) || w == "ego" || w == "av" || w == "sut";
+        }
+        if (!pron && !vehicle) {
+          for (size_t k = m.begin + 1; k < m.end; ++k) T[k].used = false;
+          s.extra_end = m.begin + 1;
+          return;
+        }
+        Event e = s.ev(Ev::kHeading, m);
+        e.ival = static_cast<int>(Heading::kOpposite);
+        e.wants_object = true;
+        s.emit(e);
+      });
   add("in front of", rel(Rel::kAhead, true));
   add("ahead of", rel(Rel::kAhead, true));
   add("ahead|forward", rel(Rel::kAhead, false));
@@ -1140,6 +1219,10 @@ void Scanner::build_rules() {
   });
   add("in|on our|my lane", lane(kLaneSame));
   add("in|on @det? ego 's? lane", lane(kLaneSame));
+  // "in the subject vehicle's lane at 16 m/s": the ego's other names; the lane is a place (what follows
+  // is the subject's).
+  add("in|on|into @det? av|sut|vut|sv|hv 's lane", lane(kLaneSame));
+  add("in|on|into @det? host|subject|test|autonomous|automated vehicle|car 's lane", lane(kLaneSame));
   add("in|on|into @det? opposite|oncoming|opposing|other lane", lane(kLaneOpposite));
   add("in|on @det? opposite|oncoming|opposing lane of @det? road", lane(kLaneOpposite));
   add("in|on|occupy|use lane #", [&T](Scanner& s, const Match& m) {
@@ -1540,7 +1623,7 @@ void Scanner::build_rules() {
       });
   // "joining from a slip road on the left": merges in this scene come from that side.
   // Also "on / down the slip road to our left", "the on-ramp on the left".
-  add("from|on|down|along|via|in @det? slip|entry|entrance|access|on? road|ramp|lane|onramp|sliproad on|to @det? "
+  add("from|on|down|along|via|in|off @det? slip|entry|entrance|access|on? road|ramp|lane|onramp|sliproad on|to @det? "
       "left|right",
       [&T](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kRampSide, m);
@@ -1713,6 +1796,36 @@ void Scanner::build_rules() {
       s.extra_end = r + 3;
     }
   });
+  // "two lanes crossing from right to left (and two from left to right)": the cross street's lanes by the
+  // side they come from (from the right: moving to the ego's left, up).
+  auto cross_lanes_from = [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kMapLanes, m);
+    e.ival = static_cast<int>(T[m.begin].number);
+    e.mode = kLanesCross;
+    for (size_t k = m.begin; k < m.end; ++k) {
+      if (T[k].lemma == "left" || T[k].lemma == "right") {
+        e.word = T[k].lemma == "right" ? "up" : "down";
+        break;
+      }
+    }
+    s.emit(e);
+  };
+  add("# lane cross|crossing|run|running|go|going|move|moving|flow|flowing|come|coming|head|heading|travel|"
+      "travelling|traveling from @det? left|right to? @det? left|right?",
+      cross_lanes_from);
+  add("# from @det? left|right to? @det? left|right?", [&T, cross_lanes_from](Scanner& s, const Match& m) {
+    // "... and two from left to right": only after lanes of the cross street named just before.
+    bool after_cross = false;
+    for (size_t k = m.begin >= 12 ? m.begin - 12 : 0; k + 1 < m.begin; ++k) {
+      const std::string& v = T[k + 1].lemma;
+      after_cross = after_cross || (T[k].lemma == "lane" &&
+                                    (v == "cross" || v == "crossing" || v == "from" || v == "run" || v == "go" ||
+                                     v == "flow" || v == "come" || v == "move" || v == "head" || v == "travel"));
+    }
+    if (after_cross && m.begin > 0 && (T[m.begin - 1].lemma == "and" || T[m.begin - 1].text == ",")) {
+      cross_lanes_from(s, m);
+    }
+  });
   // "where two lanes become one": a lane drop; the road has that many lanes in our direction.
   add("# lane become|merge into? one|single lane?", [&T](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kMapLanes, m);
@@ -1746,6 +1859,21 @@ void Scanner::build_rules() {
       });
   add("crossing|side|perpendicular road|street", map_event(Ev::kMapIntersection, 0));
   add("traffic light|signal", map_event(Ev::kMapIntersection, 0));
+  // "the light turns amber", "the signal changes to red": a traffic light.
+  add("light|lights|signal|signals turn|change|go|switch to? amber|yellow|red|green",
+      map_event(Ev::kMapIntersection, 0));
+  // "(the light turns amber;) the car ahead runs it": "it" is the light just named, not a vehicle.
+  add("run|jump|ignore|beat it|them", [&T](Scanner& s, const Match& m) {
+    bool light = false;
+    for (size_t k = m.begin >= 15 ? m.begin - 15 : 0; k < m.begin; ++k)
+      light = light || T[k].lemma == "light" || T[k].lemma == "signal" || T[k].lemma == "stoplight";
+    if (!light) {
+      for (size_t k = m.begin + 1; k < m.end; ++k) T[k].used = false;
+      s.extra_end = m.begin + 1;
+      return;
+    }
+    s.emit(s.ev(Ev::kMapIntersection, m));
+  });
   add("stoplight|signalized", map_event(Ev::kMapIntersection, 0));
   add("red|green|yellow|amber light|signal", map_event(Ev::kMapIntersection, 0));
   // "two cars ahead of us at the red light": a red light stands the ego (unless the text gives it an
@@ -1876,12 +2004,77 @@ void Scanner::build_rules() {
     l.mode = kLanesSame;
     s.emit(l);
   });
+  // Lanes by the road's edges: the kerb / curb / shoulder / verge on the right, the median / central
+  // reservation / barrier / centre line on the left (the other way round when driving on the left).
+  const auto edge_side = [&T](size_t b, size_t e) {
+    for (size_t k = b; k < e; ++k) {
+      const std::string& w = T[k].lemma;
+      if (w == "curb" || w == "kerb" || w == "shoulder" || w == "verge" || w == "roadside" || w == "pavement" ||
+          w == "sidewalk")
+        return left_hand_traffic(T) ? 1 : -1;
+      if (w == "median" || w == "reservation" || w == "barrier" || w == "divider" || w == "centre" || w == "center" ||
+          w == "centreline" || w == "centerline")
+        return left_hand_traffic(T) ? -1 : 1;
+    }
+    return 0;
+  };
+  // "2nd lane from the curb", "the third lane from the median": the ordinal from that edge.
+  add("in|on|occupy|use|take? @det? first|second|third|fourth|fifth|sixth|1st|2nd|3rd|4th|5th|6th lane|one "
+      "from|counting|counted|numbered "
+      "from? @det? right|left? curb|kerb|shoulder|verge|roadside|median|central|centre|center|barrier|divider "
+      "reservation|barrier|line|strip?",
+      [&T, edge_side](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kLane, m);
+        int ord = 0;
+        for (size_t k = m.begin; k < m.end; ++k) ord = std::max(ord, T[k].ordinal);
+        e.ival = ord;
+        e.mode = edge_side(m.begin, m.end) > 0 ? kLaneFromLeft : kLaneAbs;
+        s.emit(e);
+      });
+  // "the lane next to the median barrier", "the lane nearest the kerb": the lane at that edge.
+  add("in|on|occupy|use|take? @det? lane next|closest|nearest|adjacent|beside|by|along to? @det? right|left? "
+      "curb|kerb|shoulder|verge|roadside|"
+      "median|central|centre|center|barrier|divider reservation|barrier|line|strip?",
+      [&T, edge_side](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kLane, m);
+        e.mode = kLaneWord;
+        e.word = edge_side(m.begin, m.end) > 0 ? "leftmost" : "rightmost";
+        s.emit(e);
+      });
+  // "left-hand traffic" / "right-hand traffic": the side the traffic keeps to (left_hand_traffic reads it).
+  add("left|right traffic", [&T](Scanner& s, const Match& m) {
+    (void)s;
+    if (m.begin > 0 && T[m.begin - 1].lemma == "the") return;  // "the left traffic lane"
+  });
+  // "six-lane road, three each way": the count of each direction, after lanes named just before.
+  add("# each|per way|direction", [&T](Scanner& s, const Match& m) {
+    bool lanes = false;
+    for (size_t k = m.begin >= 8 ? m.begin - 8 : 0; k < m.begin; ++k) lanes = lanes || T[k].lemma == "lane";
+    if (!lanes) return;
+    Event e = s.ev(Ev::kMapLanes, m);
+    e.ival = static_cast<int>(T[m.begin].number);
+    e.mode = kLanesEach;
+    s.emit(e);
+  });
   // "I'm second from the right", "in the third from the left": a lane without the word.
   add("be|in|on @det? first|second|third|fourth|fifth|sixth|1st|2nd|3rd|4th|5th|6th from|counting|counted from? @det? "
       "left|right",
       ordinal_lane);
   // "the four northbound lanes": all in one direction, the ego's.
-  add("# northbound|southbound|eastbound|westbound lane", lanes_of(kLanesSame));
+  // With another compass direction named for lanes ("two eastbound lanes ... two westbound lanes"), the
+  // parser compares the two: the opposite heading is the opposite direction's lanes.
+  add("# northbound|southbound|eastbound|westbound lane", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kMapLanes, m);
+    e.ival = static_cast<int>(T[m.begin].number);
+    e.mode = kLanesSame;
+    const std::string& w = T[m.begin + 1].lemma;
+    e.dval = w.rfind("north", 0) == 0   ? kPi / 2
+             : w.rfind("south", 0) == 0 ? -kPi / 2
+             : w.rfind("east", 0) == 0  ? 0.0
+                                        : kPi;
+    e.word = "compass";
+    s.emit(e);
+  });
   // "Traffic is light": no jam, nothing to place.
   add("traffic be light|sparse|thin|moderate|normal|flowing", [](Scanner& s, const Match& m) {
     (void)s;
@@ -2097,6 +2290,9 @@ void Scanner::build_rules() {
   add("@shift out|over|across|back? left|right? into|in|to our|my|ours|mine lane?", into_ego_lane);
   add("@shift out|over|across|back? left|right? into|in|to @det? ego|av|sut 's lane", into_ego_lane);
   add("@shift out|over|across|back? left|right? into|in|to @det? host|test vehicle|car 's lane", into_ego_lane);
+  // "joins our lane", "enters the ego's lane": the same (from the side of its ramp or lane).
+  add("join|joining|enter|entering our|my lane", into_ego_lane);
+  add("join|joining|enter|entering @det? ego|av|sut 's lane", into_ego_lane);
   // "drifts towards us", "veers toward our lane": the same.
   add("drift|veer|swerve|wander|edge|lurch|move|creep toward|towards us|me|our|my lane?", into_ego_lane);
   add("drift|veer|swerve|wander|edge|lurch|move|creep toward|towards @det? ego|av 's? lane?", into_ego_lane);

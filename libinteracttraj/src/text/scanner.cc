@@ -392,6 +392,17 @@ size_t Scanner::mention(size_t i) {
     size_t k = 0;
     if (w == "nobody" || w == "noone") k = i + 1;
     if (w == "no" && word(i + 1) && word(i + 1)->text == "one") k = i + 2;
+    // "neither of us changing lane", "none of them turns", "neither vehicle brakes": all of them.
+    if ((w == "neither" || w == "none") && word(i + 1) && word(i + 1)->lemma == "of" && word(i + 2) &&
+        (word(i + 2)->lemma == "us" || word(i + 2)->lemma == "them" || word(i + 2)->lemma == "we" ||
+         word(i + 2)->lemma == "they"))
+      k = i + 3;
+    if ((w == "neither" || w == "none") && word(i + 1) && word(i + 1)->lemma == "of" && word(i + 2) &&
+        word(i + 2)->lemma == "the" && word(i + 3) &&
+        (word(i + 3)->lemma == "two" || word(i + 3)->lemma == "vehicle" || word(i + 3)->lemma == "car") &&
+        word(i + 3)->plural == (word(i + 3)->lemma != "two"))
+      k = i + 4;
+    if (w == "neither" && word(i + 1) && (word(i + 1)->lemma == "vehicle" || word(i + 1)->lemma == "car")) k = i + 2;
     if (w == "no" && word(i + 1) && (word(i + 1)->lemma == "vehicle" || word(i + 1)->lemma == "car") &&
         !(word(i + 2) && (word(i + 2)->lemma == "else" || word(i + 2)->lemma == "other")))
       k = i + 2;
@@ -918,7 +929,8 @@ size_t Scanner::mention(size_t i) {
     }
     // "an impatient driver behind us": the driver's vehicle; "the driver of the van", "its driver": not a
     // vehicle of its own.
-    if (noun == "driver" || noun == "motorist") {
+    if (noun == "driver" || noun == "motorist" || noun == "idiot" || noun == "maniac" || noun == "lunatic" ||
+        noun == "moron" || noun == "nutter" || noun == "speeder" || noun == "hothead" || noun == "roadhog") {
       if ((word(k + 1) && word(k + 1)->lemma == "of") ||
           (k > 0 && (toks_[k - 1].lemma == "'s" || toks_[k - 1].lemma == "its" || toks_[k - 1].lemma == "their" ||
                      toks_[k - 1].lemma == "his" || toks_[k - 1].lemma == "her")))
