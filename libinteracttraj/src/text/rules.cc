@@ -420,9 +420,20 @@ void Scanner::build_rules() {
   add("change|switch|move|shift|swerve|veer|pull|go|steer|drift|get|swing|duck|nip over|out|across into|to|onto @det? "
       "left|right lane",
       change);
+  // The lane a vehicle starts in (lane a, numbered from the left or the right) and its change to lane b.
+  auto from_lane_to_lane = [](Scanner& s, const Match& m, int a, int b, bool from_left) {
+    Event e = s.ev(Ev::kLane, m);
+    e.mode = from_left ? kLaneFromLeft : kLaneAbs;
+    e.ival = a;
+    s.emit(e);
+    if (a != b) {
+      const bool left = from_left ? b < a : b > a;
+      s.emit(maneuver_event(s, m, left ? Maneuver::kChangeLeft : Maneuver::kChangeRight));
+    }
+  };
   // "from lane 3 to lane 2" (lanes counted from the right unless the text says from the left).
   // "from lane 1 (the rightmost) to lane 2": the lane word says which side lane 1 is on.
-  add("from lane # @det? leftmost|rightmost? lane|one? to lane #", [&T](Scanner& s, const Match& m) {
+  add("from lane # @det? leftmost|rightmost? lane|one? to lane #", [&T, from_lane_to_lane](Scanner& s, const Match& m) {
     const int a = static_cast<int>(T[m.begin + 2].number), b = static_cast<int>(T[m.end - 1].number);
     bool from_left = false;
     for (size_t k = m.begin + 3; k + 3 < m.end; ++k)
@@ -430,32 +441,18 @@ void Scanner::build_rules() {
     for (size_t k = m.end; k < std::min(T.size(), m.end + 6); ++k) {
       if (T[k].lemma == "left" && k > 0 && (T[k - 1].lemma == "the" || T[k - 1].lemma == "from")) from_left = true;
     }
-    Event e = s.ev(Ev::kLane, m);
-    e.mode = from_left ? kLaneFromLeft : kLaneAbs;
-    e.ival = a;
-    s.emit(e);
-    if (a != b) {
-      const bool left = from_left ? b < a : b > a;
-      s.emit(maneuver_event(s, m, left ? Maneuver::kChangeLeft : Maneuver::kChangeRight));
-    }
+    from_lane_to_lane(s, m, a, b, from_left);
   });
   // "lane 1 -> 2 of 2", "from lane 2 to lane 3 of 3": the lane it starts in, the change and the lanes (numbered
   // as the text says, else from the right).
-  add("from? lane # to lane? # out? of #", [&T](Scanner& s, const Match& m) {
+  add("from? lane # to lane? # out? of #", [&T, from_lane_to_lane](Scanner& s, const Match& m) {
     std::vector<int> nums;
     for (size_t k = m.begin; k < m.end; ++k)
       if (T[k].kind == TokenKind::kNumber) nums.push_back(static_cast<int>(T[k].number));
     if (nums.size() != 3) return;
     const int a = nums[0], b = nums[1];
     const bool from_left = lanes_from_left(T, m.begin, m.end);
-    Event e = s.ev(Ev::kLane, m);
-    e.mode = from_left ? kLaneFromLeft : kLaneAbs;
-    e.ival = a;
-    s.emit(e);
-    if (a != b) {
-      const bool left = from_left ? b < a : b > a;
-      s.emit(maneuver_event(s, m, left ? Maneuver::kChangeLeft : Maneuver::kChangeRight));
-    }
+    from_lane_to_lane(s, m, a, b, from_left);
     Event l = s.ev(Ev::kMapLanes, m);
     l.ival = nums[2];
     l.mode = kLanesSame;
