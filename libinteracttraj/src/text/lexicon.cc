@@ -15,6 +15,18 @@ namespace {
 
 // ---- Lemmas ---------------------------------------------------------------------------------
 
+// Families of vehicle names, beyond the words every text uses (is_vehicle_noun): heavy and working
+// vehicles, buses and trams, cars by body or service, two- and three-wheelers ("an 18-wheeler", "a fire
+// engine" = firetruck, "a tram", "a police cruiser"). Their plurals are lemma forms (Lemmas).
+const char* const kVehicleFamilies[] = {
+    "wheeler",      "semitruck", "juggernaut", "hauler",    "dumptruck",  "towtruck",    "wrecker",   "gritter",
+    "snowplow",     "sweeper",   "forklift",   "excavator", "roadroller", "tram",        "streetcar", "trolleybus",
+    "doubledecker", "shuttle",   "hatch",      "crossover", "mpv",        "ute",         "robotaxi",  "rideshare",
+    "cabriolet",    "motorcar",  "minicab",    "cruiser",   "superbike",  "dirtbike",    "trike",     "quad",
+    "atv",          "hearse",    "humvee",     "harvester", "camper",     "campervan",   "motorhome", "caravan",
+    "digger",       "bulldozer", "tipper",     "dumper",    "mixer",      "transporter", "roadster",  "racer",
+    "runabout",     "supermini", "hotrod",     "sportscar"};
+
 struct Lemmas {
   std::unordered_map<std::string, std::string> form_to_lemma;
   std::unordered_set<std::string> plural_forms;
@@ -273,19 +285,7 @@ struct Lemmas {
           "moped",   "target",    "leader",    "follower",   "tailgater"}) {
       noun(n);
     }
-    // Families of vehicle names (is_vehicle_noun): heavy and working vehicles, buses and trams, cars by
-    // body or service, two- and three-wheelers.
-    for (const char* n :
-         {"wheeler",   "semitruck",  "juggernaut",   "hauler",      "dumptruck", "towtruck",   "wrecker",
-          "gritter",   "snowplow",   "sweeper",      "forklift",    "excavator", "roadroller", "tram",
-          "streetcar", "trolleybus", "doubledecker", "shuttle",     "hatch",     "crossover",  "mpv",
-          "ute",       "robotaxi",   "rideshare",    "cabriolet",   "motorcar",  "minicab",    "cruiser",
-          "superbike", "dirtbike",   "trike",        "quad",        "atv",       "hearse",     "humvee",
-          "harvester", "camper",     "campervan",    "motorhome",   "caravan",   "digger",     "bulldozer",
-          "tipper",    "dumper",     "mixer",        "transporter", "roadster",  "racer",      "runabout",
-          "supermini", "hotrod",     "sportscar"}) {
-      noun(n);
-    }
+    for (const char* n : kVehicleFamilies) noun(n);  // their plurals ("trams", "MPVs")
     noun("bus", "buses");
     noun("lorry", "lorries");
     noun("person", "people");
@@ -1109,29 +1109,26 @@ std::vector<std::string> correct_spelling(std::vector<Token>& tokens, const std:
 }
 
 bool is_vehicle_noun(const std::string& w) {
-  static const std::unordered_set<std::string> k = {
-      "car", "vehicle", "truck", "lorry", "bus", "van", "suv", "sedan", "motorcycle", "motorbike", "taxi", "cab",
-      "ambulance", "firetruck", "pickup", "jeep", "coupe", "hatchback", "minivan", "trailer", "tractor", "semi", "limo",
-      "limousine", "wagon", "convertible", "automobile", "auto", "rig", "sportscar", "agent", "actor", "participant",
-      "minibus", "tanker", "saloon", "coach", "hgv",
-      // Vehicles named by their kind of work or body, and the driver for the vehicle.
-      "mixer", "camper", "campervan", "caravan", "motorhome", "roadster", "digger", "bulldozer", "tipper", "dumper",
-      "transporter", "artic", "lgv", "4x4", "moped", "motorist", "driver",
-      // A driver by what the writer thinks of them ("some idiot undertook us"): the driver's vehicle.
-      "idiot", "maniac", "lunatic", "moron", "nutter", "speeder", "hothead", "roadhog",
-      // ... and their families: heavy and working vehicles, buses and trams, cars by body or service, two-
-      // and three-wheelers ("an 18-wheeler", "a fire engine" = firetruck, "a tram", "a police cruiser").
-      "wheeler", "semitruck", "juggernaut", "hauler", "dumptruck", "towtruck", "wrecker", "gritter", "snowplow",
-      "sweeper", "forklift", "excavator", "roadroller", "tram", "streetcar", "trolleybus", "doubledecker", "shuttle",
-      "hatch", "crossover", "mpv", "ute", "robotaxi", "rideshare", "cabriolet", "motorcar", "minicab", "cruiser",
-      "superbike", "dirtbike", "trike", "quad", "atv", "hearse", "humvee", "harvester", "racer", "runabout",
-      "supermini", "hotrod",
-      // Names in test protocols and for a vehicle by its place in a line.
-      "target", "pov", "gvt", "leader", "follower", "tailgater",
-      // Makes and models ("a BMW", "two Teslas").
-      "bmw", "audi", "tesla", "volvo", "mercedes", "porsche", "ferrari", "toyota", "honda", "nissan", "volkswagen",
-      "vw", "lexus", "fiat", "renault", "peugeot", "skoda", "hyundai", "kia", "subaru", "mazda", "chevrolet", "chevy",
-      "lamborghini", "prius", "landrover", "citroen", "motorcyclist"};
+  static const std::unordered_set<std::string> k = [] {
+    std::unordered_set<std::string> nouns = {
+        "car", "vehicle", "truck", "lorry", "bus", "van", "suv", "sedan", "motorcycle", "motorbike", "taxi", "cab",
+        "ambulance", "firetruck", "pickup", "jeep", "coupe", "hatchback", "minivan", "trailer", "tractor", "semi",
+        "limo", "limousine", "wagon", "convertible", "automobile", "auto", "rig", "sportscar", "agent", "actor",
+        "participant", "minibus", "tanker", "saloon", "coach", "hgv",
+        // Vehicles named by their kind of work or body, and the driver for the vehicle.
+        "mixer", "camper", "campervan", "caravan", "motorhome", "roadster", "digger", "bulldozer", "tipper", "dumper",
+        "transporter", "artic", "lgv", "4x4", "moped", "motorist", "driver",
+        // A driver by what the writer thinks of them ("some idiot undertook us"): the driver's vehicle.
+        "idiot", "maniac", "lunatic", "moron", "nutter", "speeder", "hothead", "roadhog",
+        // Names in test protocols and for a vehicle by its place in a line.
+        "target", "pov", "gvt", "leader", "follower", "tailgater",
+        // Makes and models ("a BMW", "two Teslas").
+        "bmw", "audi", "tesla", "volvo", "mercedes", "porsche", "ferrari", "toyota", "honda", "nissan", "volkswagen",
+        "vw", "lexus", "fiat", "renault", "peugeot", "skoda", "hyundai", "kia", "subaru", "mazda", "chevrolet", "chevy",
+        "lamborghini", "prius", "landrover", "citroen", "motorcyclist"};
+    nouns.insert(std::begin(kVehicleFamilies), std::end(kVehicleFamilies));
+    return nouns;
+  }();
   return k.count(w) > 0;
 }
 
