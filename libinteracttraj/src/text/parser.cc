@@ -639,19 +639,8 @@ class Attacher {
       return {kEgo};
     }
     ego_candidate_open_ = false;
-    // "lead truck, truck brakes hard": in a terse note a bare noun (no article, count or place of its own)
-    // names the vehicle of that noun mentioned before.
-    bool bare_again = false;
-    if (!m.definite && !m.indefinite && !m.count_given && !m.plural && !m.other && m.number == 0 &&
-        m.noun != "vehicle" && m.noun != "car" && m.noun != "one" && m.modifiers.empty() && m.adjectives.empty() &&
-        !(idx + 1 < c.items.size() && c.items[idx + 1].type == ItemType::kEvent &&
-          (c.items[idx + 1].e.kind == Ev::kRel || c.items[idx + 1].e.kind == Ev::kLane ||
-           c.items[idx + 1].e.kind == Ev::kDistance || c.items[idx + 1].e.kind == Ev::kHeading))) {
-      for (int e : recency_)
-        bare_again = bare_again || (e != kEgo && d_.entities[static_cast<size_t>(e)].noun == m.noun);
-    }
     // Definite: someone already mentioned.
-    if ((m.definite && !m.indefinite) || bare_again) {
+    if (m.definite && !m.indefinite) {
       std::vector<int> cands;
       for (auto it = recency_.rbegin(); it != recency_.rend(); ++it) {
         const Entity& e = d_.entities[static_cast<size_t>(*it)];
