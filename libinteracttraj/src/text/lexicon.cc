@@ -384,10 +384,9 @@ std::string number_letter_labels(const std::string& in) {
   bool ego_named = false;
   for (size_t k = 0; k < words.size(); ++k) {
     const std::string& w = words[k].first;
-    if (w == "ego" || w == "av" || w == "sut" || w == "vut" || w == "sv" || w == "hv" || w == "we" || w == "us" ||
-        w == "our" || w == "ours" || w == "my" || w == "me" || (w == "i" && in[words[k].second - 1] == 'I') ||
-        w == "host" || w == "subject" || w == "automated" || w == "autonomous" ||
-        (w == "under" && k + 1 < words.size() && words[k + 1].first == "test")) {
+    if (is_ego_acronym(w) || w == "we" || w == "us" || w == "our" || w == "ours" || w == "my" || w == "me" ||
+        (w == "i" && in[words[k].second - 1] == 'I') || w == "host" || w == "subject" || w == "automated" ||
+        w == "autonomous" || (w == "under" && k + 1 < words.size() && words[k + 1].first == "test")) {
       ego_named = true;
     }
     if (k + 1 >= words.size() || words[k + 1].first.size() != 1) continue;

@@ -32,6 +32,12 @@ struct Token {
 /// generic motion verbs such as "drive" or "travel"): never reported as not understood.
 [[nodiscard]] bool is_filler(const std::string& lemma);
 
+/// The ego's acronyms (lemmas): "ego", "av", "sut", "vut" (vehicle under test), "sv" (subject vehicle),
+/// "hv" (host vehicle).
+[[nodiscard]] inline bool is_ego_acronym(const std::string& w) {
+  return w == "ego" || w == "av" || w == "sut" || w == "vut" || w == "sv" || w == "hv";
+}
+
 /// Vehicle nouns (lemmas): "car", "truck", "bus", "motorcycle", "ambulance", ...
 [[nodiscard]] bool is_vehicle_noun(const std::string& lemma);
 /// Road users the codes cannot describe (pedestrian, cyclist, ...).

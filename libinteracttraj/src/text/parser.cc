@@ -1791,8 +1791,7 @@ Description parse_description(const std::string& text) {
   for (const Token& t : stoks) {
     possessive_ego = possessive_ego || t.lemma == "our" || t.lemma == "my" || t.lemma == "ours" || t.lemma == "mine";
     // "into the ego's lane" read by a phrase rule: the ego is named all the same.
-    possessive_ego = possessive_ego || t.lemma == "ego" || t.lemma == "av" || t.lemma == "sut" || t.lemma == "vut" ||
-                     t.lemma == "sv" || t.lemma == "hv";
+    possessive_ego = possessive_ego || is_ego_acronym(t.lemma);
   }
   // "in the host vehicle's lane" read by a phrase rule: the same.
   for (size_t k = 0; k + 2 < stoks.size(); ++k) {

@@ -1095,15 +1095,11 @@ size_t Scanner::ego_phrase_length(size_t q, bool pronouns) const {
     return word(z) ? word(z)->lemma : none;
   };
   auto car_or_vehicle = [&](size_t z) { return lemma_at(z) == "car" || lemma_at(z) == "vehicle"; };
-  // "ego", "AV", "SUT", "VUT" (the vehicle under test of test protocols), "SV" (subject vehicle), "HV" (host
-  // vehicle), optionally "car" or "vehicle".
-  auto acronym = [&](const std::string& w) {
-    return w == "ego" || w == "av" || w == "sut" || w == "vut" || w == "sv" || w == "hv";
-  };
+  // An acronym of the ego ("AV", "SUT", "VUT", ...: is_ego_acronym), optionally "car" or "vehicle".
   size_t k = q;
   const bool det = l == "the" || l == "our" || l == "my";
   if (det) ++k;
-  if (acronym(lemma_at(k))) return k + 1 + (car_or_vehicle(k + 1) ? 1 : 0) - q;
+  if (is_ego_acronym(lemma_at(k))) return k + 1 + (car_or_vehicle(k + 1) ? 1 : 0) - q;
   if (!det) return 0;
   // "the vehicle under test", "our car under test".
   if (car_or_vehicle(k) && lemma_at(k + 1) == "under" && lemma_at(k + 2) == "test") return k + 3 - q;
