@@ -18,19 +18,12 @@
 #include <string>
 #include <vector>
 
+#include "bench_args.h"
 #include "interacttraj/model/batched_matmul.h"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::vector<int> parse_list(const char* s) {
-  std::vector<int> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(std::atoi(item.c_str()));
-  return out;
-}
 
 // Best GFLOP/s of f over `rounds` rounds of `reps` calls.
 template <typename F>
@@ -59,7 +52,7 @@ int main(int argc, char** argv) {
       return argv[++i];
     };
     if (!std::strcmp(argv[i], "--threads-list")) {
-      threads_list = parse_list(next("--threads-list"));
+      threads_list = itraj::bench::parse_int_list(next("--threads-list"));
     } else if (!std::strcmp(argv[i], "--reps")) {
       reps = std::atoi(next("--reps"));
     } else if (!std::strcmp(argv[i], "--rounds")) {

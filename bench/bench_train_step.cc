@@ -56,6 +56,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_args.h"
 #include "interacttraj/codes/code_book.h"
 #include "interacttraj/io/shard.h"
 #include "interacttraj/model/batched_matmul.h"
@@ -759,16 +760,6 @@ void profile_step(model::Decoder& m, torch::optim::Optimizer& opt, const tensor:
   replay_products(products, mm_gflops, step_gflops);
 }
 
-std::vector<int> parse_list(const char* s) {
-  std::vector<int> out;
-  std::stringstream in(s);
-  std::string tok;
-  while (std::getline(in, tok, ',')) {
-    if (!tok.empty()) out.push_back(std::atoi(tok.c_str()));
-  }
-  return out;
-}
-
 void print_phases(const char* indent, const Phases& p) {
   const double t = std::max(1e-12, p.total());
   std::printf(
@@ -799,7 +790,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--warmup"))
       warmup = std::atoi(next("--warmup"));
     else if (!std::strcmp(argv[i], "--threads-list"))
-      threads_list = parse_list(next("--threads-list"));
+      threads_list = itraj::bench::parse_int_list(next("--threads-list"));
     else if (!std::strcmp(argv[i], "--batch"))
       batch = std::atoi(next("--batch"));
     else if (!std::strcmp(argv[i], "--seed"))
