@@ -43,26 +43,19 @@ double gflops(double flop, int reps, int rounds, const F& f) {
 int main(int argc, char** argv) {
   std::vector<int> threads_list = {1, 2};
   int reps = 10, rounds = 5;
-  for (int i = 1; i < argc; ++i) {
-    auto next = [&](const char* flag) -> const char* {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "bench_batched_matmul: %s needs a value\n", flag);
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (!std::strcmp(argv[i], "--threads-list")) {
-      threads_list = itraj::bench::parse_int_list(next("--threads-list"));
-    } else if (!std::strcmp(argv[i], "--reps")) {
-      reps = std::atoi(next("--reps"));
-    } else if (!std::strcmp(argv[i], "--rounds")) {
-      rounds = std::atoi(next("--rounds"));
-    } else if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+  itraj::bench::Args args("bench_batched_matmul", argc, argv);
+  for (; args.more(); args.step()) {
+    if (args.is("--threads-list")) {
+      threads_list = args.int_list(1);
+    } else if (args.is("--reps")) {
+      reps = args.int_value(1);
+    } else if (args.is("--rounds")) {
+      rounds = args.int_value(1);
+    } else if (args.is("--help") || args.is("-h")) {
       std::printf("usage: bench_batched_matmul [--threads-list 1,2] [--reps 10] [--rounds 5]\n");
       return 0;
     } else {
-      std::fprintf(stderr, "bench_batched_matmul: unknown argument %s (see --help)\n", argv[i]);
-      return 2;
+      args.unknown("see --help");
     }
   }
   if (threads_list.empty() || reps < 1 || rounds < 1 ||

@@ -28,6 +28,7 @@
 #include "interacttraj/metrics/suite.h"
 #include "interacttraj/metrics/variants.h"
 #include "../tests/codes/town_map.h"
+#include "bench_args.h"
 
 using namespace itraj;
 using Clock = std::chrono::steady_clock;
@@ -155,28 +156,28 @@ int main(int argc, char** argv) {
   int psi_reps = 50, rounds = 7;
   bool psi_only = false;
   std::string shard, write_town;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--scenes") && i + 1 < argc)
-      n = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--shard") && i + 1 < argc)
-      shard = argv[++i];
-    else if (!std::strcmp(argv[i], "--psi-reps") && i + 1 < argc)
-      psi_reps = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc)
-      rounds = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--psi-only"))
+  itraj::bench::Args args("bench_codes_metrics", argc, argv);
+  for (; args.more(); args.step()) {
+    if (args.is("--scenes"))
+      n = args.int_value(1);
+    else if (args.is("--shard"))
+      shard = args.value();
+    else if (args.is("--psi-reps"))
+      psi_reps = args.int_value(1);
+    else if (args.is("--rounds"))
+      rounds = args.int_value(1);
+    else if (args.is("--psi-only"))
       psi_only = true;
-    else if (!std::strcmp(argv[i], "--write-town") && i + 1 < argc)
-      write_town = argv[++i];
-    else if (!std::strcmp(argv[i], "--help")) {
+    else if (args.is("--write-town"))
+      write_town = args.value();
+    else if (args.is("--help")) {
       std::printf(
           "usage: bench_codes_metrics [--scenes N] [--shard FILE.h5] [--psi-only] [--psi-reps N] [--rounds N]\n"
           "       bench_codes_metrics --write-town FILE.h5   (the synthetic town window as a one-window shard,\n"
           "                                                  for bench/bench_psi_before_after.sh)\n");
       return 0;
     } else {
-      std::fprintf(stderr, "bench_codes_metrics: unknown or incomplete argument '%s' (see --help)\n", argv[i]);
-      return 2;
+      args.unknown("see --help");
     }
   }
   if (!write_town.empty()) {

@@ -32,6 +32,7 @@
 #include "interacttraj/train/trainer.h"
 #include "test_util/process.h"
 #include "test_util/synthetic_windows.h"
+#include "bench_args.h"
 
 namespace fs = std::filesystem;
 
@@ -99,34 +100,29 @@ struct Figures {
 int main(int argc, char** argv) {
   int steps = 20, log_every = 5, batch = 32, rounds = 2, windows = 512;
   std::string data, keep;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "bench_distributed: %s needs a value\n", a.c_str());
-        std::exit(1);
-      }
-      return argv[++i];
-    };
-    if (a == "--steps")
-      steps = std::atoi(next().c_str());
-    else if (a == "--log-every")
-      log_every = std::atoi(next().c_str());
-    else if (a == "--batch")
-      batch = std::atoi(next().c_str());
-    else if (a == "--rounds")
-      rounds = std::atoi(next().c_str());
-    else if (a == "--windows")
-      windows = std::atoi(next().c_str());
-    else if (a == "--data")
-      data = next();
-    else if (a == "--keep")
-      keep = next();
-    else {
-      std::fprintf(stderr,
-                   "usage: bench_distributed [--steps N] [--log-every N] [--batch N] [--rounds N] [--data DIR] "
-                   "[--windows N] [--keep DIR]\n");
-      return a == "--help" ? 0 : 1;
+  itraj::bench::Args args("bench_distributed", argc, argv);
+  for (; args.more(); args.step()) {
+    if (args.is("--steps"))
+      steps = args.int_value(1);
+    else if (args.is("--log-every"))
+      log_every = args.int_value(1);
+    else if (args.is("--batch"))
+      batch = args.int_value(2);
+    else if (args.is("--rounds"))
+      rounds = args.int_value(1);
+    else if (args.is("--windows"))
+      windows = args.int_value(1);
+    else if (args.is("--data"))
+      data = args.value();
+    else if (args.is("--keep"))
+      keep = args.value();
+    else if (args.is("--help")) {
+      std::printf(
+          "usage: bench_distributed [--steps N] [--log-every N] [--batch N] [--rounds N] [--data DIR] "
+          "[--windows N] [--keep DIR]\n");
+      return 0;
+    } else {
+      args.unknown("see --help");
     }
   }
   if (batch % 2 != 0 || steps < 2 * log_every) {

@@ -29,6 +29,7 @@
 #include "interacttraj/mapgen/builder.h"
 #include "interacttraj/pipeline/pipeline.h"
 #include "interacttraj/text/interpreter.h"
+#include "bench_args.h"
 
 using namespace itraj;
 using Clock = std::chrono::steady_clock;
@@ -65,29 +66,29 @@ int main(int argc, char** argv) {
   std::string suite = "tests/text/descriptions.json", checkpoint;
   int seeds = 3, threads = 1, batch = 16;
   bool verbose = false, constrain = true;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--suite") && i + 1 < argc)
-      suite = argv[++i];
-    else if (!std::strcmp(argv[i], "--checkpoint") && i + 1 < argc)
-      checkpoint = argv[++i];
-    else if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc)
-      seeds = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
-      threads = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--batch") && i + 1 < argc)
-      batch = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--verbose"))
+  itraj::bench::Args args("bench_generate", argc, argv);
+  for (; args.more(); args.step()) {
+    if (args.is("--suite"))
+      suite = args.value();
+    else if (args.is("--checkpoint"))
+      checkpoint = args.value();
+    else if (args.is("--seeds"))
+      seeds = args.int_value(1);
+    else if (args.is("--threads"))
+      threads = args.int_value(1);
+    else if (args.is("--batch"))
+      batch = args.int_value(1);
+    else if (args.is("--verbose"))
       verbose = true;
-    else if (!std::strcmp(argv[i], "--no-constrain"))
+    else if (args.is("--no-constrain"))
       constrain = false;
-    else if (!std::strcmp(argv[i], "--help")) {
+    else if (args.is("--help")) {
       std::printf(
           "usage: bench_generate [--suite FILE.json] [--checkpoint DIR] [--seeds K] [--threads N] "
           "[--batch B] [--no-constrain] [--verbose]\n");
       return 0;
     } else {
-      std::fprintf(stderr, "bench_generate: unknown argument '%s' (see --help)\n", argv[i]);
-      return 2;
+      args.unknown("see --help");
     }
   }
   std::vector<std::string> texts;

@@ -24,6 +24,7 @@
 #include "interacttraj/text/blind_suite.h"
 #include "interacttraj/text/interpreter.h"
 #include "interacttraj/viz/render.h"
+#include "bench_args.h"
 
 using namespace itraj;
 using Clock = std::chrono::steady_clock;
@@ -37,24 +38,27 @@ int main(int argc, char** argv) {
   std::string blind;
   int repeat = 3, seeds = 5;
   bool verbose = false, quiet = false;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--suite") && i + 1 < argc)
-      suite = argv[++i];
-    else if (!std::strcmp(argv[i], "--blind") && i + 1 < argc)
-      blind = argv[++i];
-    else if (!std::strcmp(argv[i], "--quiet"))
+  itraj::bench::Args args("bench_interpret", argc, argv);
+  for (; args.more(); args.step()) {
+    if (args.is("--suite"))
+      suite = args.value();
+    else if (args.is("--blind"))
+      blind = args.value();
+    else if (args.is("--quiet"))
       quiet = true;
-    else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc)
-      repeat = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc)
-      seeds = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--verbose"))
+    else if (args.is("--repeat"))
+      repeat = args.int_value(1);
+    else if (args.is("--seeds"))
+      seeds = args.int_value(1);
+    else if (args.is("--verbose"))
       verbose = true;
-    else if (!std::strcmp(argv[i], "--help")) {
+    else if (args.is("--help")) {
       std::printf(
           "usage: bench_interpret [--suite FILE.json] [--repeat N] [--seeds K] [--verbose]\n"
           "       bench_interpret --blind FILE.json [--seeds K] [--quiet]\n");
       return 0;
+    } else {
+      args.unknown("see --help");
     }
   }
   if (!blind.empty()) {

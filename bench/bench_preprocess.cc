@@ -24,6 +24,7 @@
 #include "interacttraj/dataprep/preprocess.h"
 #include "interacttraj/sources/tfrecord.h"
 #include "interacttraj/sources/womd_reader.h"
+#include "bench_args.h"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -32,20 +33,23 @@ int main(int argc, char** argv) {
   int repeat = 20, copies = 1, level = 4;
   double stride_s = 5.0;
   std::vector<std::string> files;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) {
-      repeat = std::atoi(argv[++i]);
-    } else if (std::strcmp(argv[i], "--copies") == 0 && i + 1 < argc) {
-      copies = std::atoi(argv[++i]);
-    } else if (std::strcmp(argv[i], "--level") == 0 && i + 1 < argc) {
-      level = std::atoi(argv[++i]);
-    } else if (std::strcmp(argv[i], "--stride-s") == 0 && i + 1 < argc) {
-      stride_s = std::atof(argv[++i]);
-    } else if (std::strcmp(argv[i], "--help") == 0) {
+  itraj::bench::Args args("bench_preprocess", argc, argv);
+  for (; args.more(); args.step()) {
+    if (args.is("--repeat")) {
+      repeat = args.int_value(1);
+    } else if (args.is("--copies")) {
+      copies = args.int_value(1);
+    } else if (args.is("--level")) {
+      level = args.int_value(0);
+    } else if (args.is("--stride-s")) {
+      stride_s = args.double_value();
+    } else if (args.is("--help")) {
       std::printf("usage: bench_preprocess [--repeat N] [--copies K] [--stride-s S] [--level L] FILE.tfrecord...\n");
       return 0;
+    } else if (args.arg()[0] == '-') {
+      args.unknown("see --help");
     } else {
-      files.emplace_back(argv[i]);
+      files.emplace_back(args.arg());
     }
   }
   if (files.empty()) {

@@ -777,51 +777,47 @@ int main(int argc, char** argv) {
   bool python_peer = false, profile = false, default_malloc = false, stock_adamw = false;
   std::string python = "/usr/bin/python3", script = std::string(ITRAJ_BENCH_SOURCE_DIR) + "/decoder_reference.py";
   std::string data;
-  for (int i = 1; i < argc; ++i) {
-    auto next = [&](const char* flag) -> const char* {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "bench_train_step: %s needs a value\n", flag);
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (!std::strcmp(argv[i], "--steps"))
-      steps = std::atoi(next("--steps"));
-    else if (!std::strcmp(argv[i], "--warmup"))
-      warmup = std::atoi(next("--warmup"));
-    else if (!std::strcmp(argv[i], "--threads-list"))
-      threads_list = itraj::bench::parse_int_list(next("--threads-list"));
-    else if (!std::strcmp(argv[i], "--batch"))
-      batch = std::atoi(next("--batch"));
-    else if (!std::strcmp(argv[i], "--seed"))
-      seed = std::strtoull(next("--seed"), nullptr, 10);
-    else if (!std::strcmp(argv[i], "--python-peer"))
+  itraj::bench::Args args("bench_train_step", argc, argv);
+  for (; args.more(); args.step()) {
+    if (args.is("--steps"))
+      steps = args.int_value(0);
+    else if (args.is("--warmup"))
+      warmup = args.int_value(0);
+    else if (args.is("--threads-list"))
+      threads_list = args.int_list(1);
+    else if (args.is("--batch"))
+      batch = args.int_value(1);
+    else if (args.is("--seed"))
+      seed = args.u64_value();
+    else if (args.is("--python-peer"))
       python_peer = true;
-    else if (!std::strcmp(argv[i], "--python"))
-      python = next("--python");
-    else if (!std::strcmp(argv[i], "--script"))
-      script = next("--script");
-    else if (!std::strcmp(argv[i], "--data"))
-      data = next("--data");
-    else if (!std::strcmp(argv[i], "--real-batches"))
-      real_batches = std::atoi(next("--real-batches"));
-    else if (!std::strcmp(argv[i], "--loader-batches"))
-      loader_batches = std::atoi(next("--loader-batches"));
-    else if (!std::strcmp(argv[i], "--real-threads"))
-      real_threads = std::atoi(next("--real-threads"));
-    else if (!std::strcmp(argv[i], "--profile"))
+    else if (args.is("--python"))
+      python = args.value();
+    else if (args.is("--script"))
+      script = args.value();
+    else if (args.is("--data"))
+      data = args.value();
+    else if (args.is("--real-batches"))
+      real_batches = args.int_value(1);
+    else if (args.is("--loader-batches"))
+      loader_batches = args.int_value(1);
+    else if (args.is("--real-threads"))
+      real_threads = args.int_value(1);
+    else if (args.is("--profile"))
       profile = true;
-    else if (!std::strcmp(argv[i], "--default-malloc"))
+    else if (args.is("--default-malloc"))
       default_malloc = true;
-    else if (!std::strcmp(argv[i], "--stock-adamw"))
+    else if (args.is("--stock-adamw"))
       stock_adamw = true;
-    else {
+    else if (args.is("--help")) {
       std::printf(
           "usage: bench_train_step [--steps N] [--warmup N] [--threads-list 1,2] [--batch 16] [--seed S]\n"
           "         [--python-peer] [--python /usr/bin/python3] [--script bench/decoder_reference.py]\n"
           "         [--data DIR] [--real-batches 8] [--loader-batches 40] [--real-threads 2] [--profile]\n"
           "         [--default-malloc] [--stock-adamw]\n");
-      return std::strcmp(argv[i], "--help") ? 2 : 0;
+      return 0;
+    } else {
+      args.unknown("see --help");
     }
   }
   if (steps < 0 || warmup < 0 || batch < 1 || threads_list.empty()) {
