@@ -1502,3 +1502,19 @@ TEST(Phrasings, WhereAMergeEndsAcrossAComma) {
        {R"({"exists": {"type": 5, "start_region": [3, 4]}})"}},
   });
 }
+
+TEST(Phrasings, CollectiveNounsAreCounts) {
+  expect_all({
+      // "a pair / couple / trio / quartet (of)": that many vehicles, the noun after "of" or left out; a
+      // count placed in the scene ("a scene with a pair of cars ahead") is those vehicles, not the total.
+      {"A trio of lorries is ahead of us and a couple of vans follow behind.",
+       {R"({"num_vehicles": 6})", R"({"count": {"min": 3, "max": 3, "where": {"start_region": 0}}})",
+        R"({"count": {"min": 2, "max": 2, "where": {"start_region": 3}}})"}},
+      {"Two cars drive in front of the ego and a trio behind it.",
+       {R"({"num_vehicles": 6})", R"({"count": {"min": 3, "max": 3, "where": {"start_region": 3}}})"}},
+      {"Build a scene with a quartet of vehicles ahead of the AV, all in one lane.",
+       {R"({"num_vehicles": 5})", R"({"count": {"min": 4, "max": 4, "where": {"start_region": 0}}})"}},
+      {"We have a pair ahead of us on a single-lane road.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
+  });
+}

@@ -111,6 +111,15 @@ double to_m(double v, const std::string& unit) {
   return v;
 }
 
+// A noun that is a count: "a pair / couple (of)" 2, "a trio (of)" 3, "a quartet" 4, "a quintet" 5; 0 otherwise.
+static int collective_count(const std::string& lemma) {
+  if (lemma == "pair" || lemma == "couple" || lemma == "duo") return 2;
+  if (lemma == "trio" || lemma == "threesome") return 3;
+  if (lemma == "quartet" || lemma == "foursome") return 4;
+  if (lemma == "quintet") return 5;
+  return 0;
+}
+
 int side_of(const std::vector<Token>& t, const Match& m) {
   for (size_t i = m.begin; i < m.end; ++i) {
     if (t[i].lemma == "left") return +1;
@@ -547,7 +556,13 @@ size_t Scanner::mention(size_t i) {
       const bool listed = after + 1 < toks_.size() && toks_[after].lemma == "and" && !toks_[after].used &&
                           toks_[after + 1].lemma != "no" && toks_[after + 1].lemma != "nothing" &&
                           toks_[after + 1].lemma != "nobody";
-      if ((x.noun == "vehicle" || x.noun == "car" || x.other) && !described && !listed) x.total_hint = true;
+      // "a scenario with a pair of vehicles in front of the ego and a trio behind it": placed, those vehicles.
+      static const std::set<std::string> kPlace = {"ahead", "behind", "beside", "alongside", "front", "following"};
+      const bool placed =
+          after < toks_.size() &&
+          (kPlace.count(toks_[after].lemma) || kPlace.count(toks_[after].text) ||
+           (toks_[after].lemma == "in" && after + 1 < toks_.size() && toks_[after + 1].lemma == "front"));
+      if ((x.noun == "vehicle" || x.noun == "car" || x.other) && !described && !listed && !placed) x.total_hint = true;
     }
     return n ? n + 2 : 2;
   }
@@ -681,7 +696,12 @@ size_t Scanner::mention(size_t i) {
   auto elided_noun_after = [&](size_t q) {
     const Token* num = word(q);
     const Token* nx = word(q + 1);
-    if (!num || num->kind != TokenKind::kNumber || !std::isalpha(static_cast<unsigned char>(num->text[0])) || !nx)
+    // "a trio behind it", "a pair ahead": a collective noun counts as a number word.
+    const bool collective =
+        num && collective_count(num->lemma) > 0 && q > 0 && word(q - 1) &&
+        (word(q - 1)->lemma == "a" || word(q - 1)->lemma == "the" || word(q - 1)->lemma == "another");
+    if (!num || (num->kind != TokenKind::kNumber && !collective) ||
+        !std::isalpha(static_cast<unsigned char>(num->text[0])) || !nx)
       return false;
     if (q > 0 && word(q - 1) &&
         (word(q - 1)->lemma == "lane" || word(q - 1)->lemma == "number" || word(q - 1)->lemma == "exit" ||
@@ -735,6 +755,10 @@ size_t Scanner::mention(size_t i) {
     quantity(2, 2, false);
   } else if (word(k) && word(k)->lemma == "pair" && word(k + 1) && word(k + 1)->lemma == "of") {
     quantity(2, 2, false);
+  } else if (word(k) && collective_count(word(k)->lemma) > 0 && word(k + 1) && word(k + 1)->lemma == "of") {
+    quantity(collective_count(word(k)->lemma), 2, false);  // "a trio of vans"
+  } else if (elided && collective_count(word(k)->lemma) > 0) {
+    quantity(collective_count(word(k)->lemma), 1, false);  // "a trio behind it"
   } else if (word(k) && (word(k)->lemma == "few" || word(k)->lemma == "several" || word(k)->lemma == "multiple")) {
     quantity(3, 1, true);
   } else if (word(k) && (word(k)->lemma == "many" || word(k)->lemma == "numerous")) {
@@ -868,6 +892,7 @@ size_t Scanner::mention(size_t i) {
   }
   if (elided && m.count_given && k == (m.definite || m.indefinite ? start + 2 : start + 1)) {
     m.noun = "vehicle";
+    if (toks_[k - 1].kind != TokenKind::kNumber) return finish(k);  // "a trio behind": no share of a group
     if (share_left_ == 0) share_left_ = share_group_ = shared_group_count(start);
     const int part = shared_part_count(start);
     if (share_left_ >= part) {
