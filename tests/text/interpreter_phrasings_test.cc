@@ -1518,3 +1518,16 @@ TEST(Phrasings, CollectiveNounsAreCounts) {
        {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
   });
 }
+
+TEST(Phrasings, AbbreviationsByTheirSkeleton) {
+  expect_all({
+      // A word no list knows whose letters are a traffic word's, in order ("trns", "bhnd", "jct", "intersxn",
+      // "rndbt", "brks"), is read as that word (and reported as corrected).
+      {"The car ahd of us trns rt at the jct.", {R"({"exists": {"start_region": 0, "type": 3}})"}},
+      {"We go strt through the intersxn while a bus on our lt waits.",
+       {R"({"ego": {"type": 1}})", R"({"exists": {"start_region": [4, 5], "type": 0}})",
+        R"({"map": {"has_intersection": true}})"}},
+      {"Near the rndbt, the truck in front brks hard.",
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing"}})"}},
+  });
+}

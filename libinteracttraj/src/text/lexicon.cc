@@ -1104,6 +1104,64 @@ std::vector<std::string> correct_spelling(std::vector<Token>& tokens, const std:
     t.lemma = lemma_of(pick);
     t.plural = L.plural_forms.count(pick) > 0;
   }
+  // Abbreviations of the words of traffic by their skeleton ("strt", "bhnd", "intersxn", "jct", "accel"): a
+  // word no list knows, of 3 to 9 letters, with the first letter of a domain word, its letters in that word's
+  // order, at least 35% of its length, and either no vowel after its first letter (one in words of five letters
+  // or more) or the word's first four letters or more; "xn" is "ction" and a leading "x" is "cross" ("xing").
+  // Two-letter ones are few and fixed ("rt", "lt", "ln", "rd"). The shortest such word; none if two tie.
+  static const std::vector<std::string> kDomain = {
+      "right",      "left",     "straight", "intersection", "junction",  "crossroads", "crossing",   "roundabout",
+      "vehicle",    "vehicles", "lane",     "lanes",        "ahead",     "behind",     "traffic",    "highway",
+      "motorway",   "freeway",  "road",     "avenue",       "boulevard", "accelerate", "decelerate", "brake",
+      "speed",      "slowly",   "quickly",  "distance",     "between",   "towards",    "approach",   "oncoming",
+      "opposite",   "signal",   "overtake", "following",    "merge",     "turn",       "turns",      "brakes",
+      "stationary", "front",    "back",     "feet",         "seconds",   "meters",     "metres",     "approximately"};
+  static const std::unordered_map<std::string, std::string> kTwoLetters = {
+      {"rt", "right"}, {"lt", "left"}, {"ln", "lane"}, {"rd", "road"}};
+  auto is_vowel = [](char c) { return c == 'a' || c == 'e' || c == 'i' || c == 'o' || c == 'u'; };
+  auto subsequence = [](const std::string& a, const std::string& w) {
+    size_t j = 0;
+    for (size_t q = 0; q < w.size() && j < a.size(); ++q) j += w[q] == a[j];
+    return j == a.size();
+  };
+  for (Token& t : tokens) {
+    if (t.kind != TokenKind::kWord || t.text.size() < 2 || t.text.size() > 9 || !all_letters(t.text)) continue;
+    if (is_known(t) || kCommon.count(t.text) || is_ego_acronym(t.text)) continue;
+    if (t.text.size() >= 5 && is_english_word(t.text)) continue;
+    std::string pick;
+    if (t.text.size() == 2) {
+      auto it = kTwoLetters.find(t.text);
+      if (it != kTwoLetters.end()) pick = it->second;
+    } else {
+      std::string a = t.text;
+      if (a.size() > 2 && a.compare(a.size() - 2, 2, "xn") == 0) a = a.substr(0, a.size() - 2) + "ction";
+      if (a[0] == 'x') a = "cross" + a.substr(1);
+      int vowels = 0;
+      for (size_t q = 1; q < t.text.size(); ++q) vowels += is_vowel(t.text[q]);
+      const bool x_form = t.text.find('x') != std::string::npos;
+      bool tie = false;
+      for (const std::string& w : kDomain) {
+        if (w[0] != a[0] || a.size() > w.size() || (a.size() == w.size() && a == t.text) || !subsequence(a, w))
+          continue;
+        if (static_cast<double>(t.text.size()) < 0.35 * static_cast<double>(w.size())) continue;  // "army"
+        const bool prefix = a.size() >= 4 && w.compare(0, a.size(), a) == 0;
+        if (vowels > (t.text.size() <= 4 ? 0 : 1) && !prefix && !x_form) continue;  // not "few"
+        if (pick.empty() || w.size() < pick.size()) {
+          pick = w;
+          tie = false;
+        } else if (w.size() == pick.size()) {
+          tie = true;
+        }
+      }
+      if (tie) pick.clear();
+    }
+    if (pick.empty()) continue;
+    out.push_back("'" + t.text + "' read as '" + pick + "'");
+    auto it = L.form_to_lemma.find(pick);
+    t.text = pick;
+    t.lemma = it == L.form_to_lemma.end() ? pick : it->second;
+    t.plural = L.plural_forms.count(pick) > 0;
+  }
   return out;
 }
 
