@@ -1531,3 +1531,18 @@ TEST(Phrasings, AbbreviationsByTheirSkeleton) {
        {R"({"exists": {"start_region": 0, "speed_trend": "decreasing"}})"}},
   });
 }
+
+TEST(Phrasings, CannotNegatesAndSoItIsTheSubjectACauseExplains) {
+  expect_all({
+      // "cannot / unable to" + action negates it; in "X cannot ... because Y ..., so it ...", "it" is X (the
+      // subject the cause explains), not Y (the cause's subject).
+      {"The AV is unable to turn left because an oncoming lorry is in the way, so it stops.",
+       {R"({"ego": {"type": 1, "speed_trend": "decreasing"}})"}},
+      {"The test vehicle cannot merge because a coach sits beside it in the right lane, so it slows down.",
+       {R"({"ego": {"type": 1, "speed_trend": "decreasing"}})",
+        R"({"exists": {"start_region": [1, 2], "speed_trend": "constant"}})"}},
+      {"The test car cannot change lanes since a motorbike is alongside on the left, so it brakes.",
+       {R"({"ego": {"type": 1, "speed_trend": "decreasing"}})",
+        R"({"exists": {"start_region": [4, 5], "speed_trend": "constant"}})"}},
+  });
+}

@@ -565,6 +565,9 @@ class Attacher {
         // "I'm behind a truck; it slows down": when the ego speaks as I / we, "it" is another vehicle.
         const bool first_person_subject =
             last_subject_single_.size() == 1 && last_subject_single_[0] == kEgo && first_person_ego_;
+        // "The ego cannot merge because a van is beside it, so it brakes": after a cause, "so it" is the
+        // subject the cause explains, not the cause's own subject.
+        if (!as_object && c.opener == "so" && !before_cause_subject_.empty()) return before_cause_subject_;
         if (!as_object && !last_subject_single_.empty() && !first_person_subject) return last_subject_single_;
         // "They all move off, and so does it": "it" is none of the group the clause before was about.
         std::vector<int> skip = subject;
@@ -752,6 +755,7 @@ class Attacher {
   }
 
   std::vector<int> last_subject_single_;
+  std::vector<int> before_cause_subject_;  ///< the single subject before a "because / since" clause
 
   /// Is the mention at item k followed by a verb of its own (a manoeuvre, interaction, trend or stop)?
   /// Only for "it", "they" and a new vehicle ("the ego to pass" after "waits for" is an object).
@@ -1743,7 +1747,13 @@ class Attacher {
     for (const auto& p : pending) {
       apply(*p.first, inherited.empty() ? std::vector<int>{kEgo} : inherited, p.second, negate, subject);
     }
-    if (subject.size() == 1) last_subject_single_ = subject;
+    if (subject.size() == 1) {
+      if (c.opener == "because" || c.opener == "since")
+        before_cause_subject_ = last_subject_single_;
+      else
+        before_cause_subject_.clear();
+      last_subject_single_ = subject;
+    }
     return subject;
   }
 };

@@ -1926,6 +1926,8 @@ void Scanner::build_rules() {
   add("not|never|without", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });
   add("no longer", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });
   add("fail to", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });  // "fails to stop"
+  add("cannot", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });   // "cannot merge"
+  add("unable to", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });
   // A start from a standstill.
   add("pull out", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kMoves, m)); });
   // "pulls out from the kerb into our lane", "noses out of a parking bay on the left": a start from

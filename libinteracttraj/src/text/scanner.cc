@@ -165,6 +165,7 @@ size_t Scanner::conjunction(size_t i) {
     }
     toks_[i].used = true;
     new_clause(1);
+    clauses_.back().opener = w;
     return 1;
   }
   // "we see the oncoming cars held at the light": what is seen is a clause of its own.

@@ -144,6 +144,8 @@ struct Clause {
   int start = 0;
   /// An inverted passive of the ego's ("the ego is approached by X"): the ego stays the subject after it.
   bool ego_passive = false;
+  /// The conjunction that opened it ("because", "so", "while", ...; empty for none).
+  std::string opener;
 };
 
 // ---- Phrase patterns ---------------------------------------------------------------------------
