@@ -1546,3 +1546,29 @@ TEST(Phrasings, CannotNegatesAndSoItIsTheSubjectACauseExplains) {
         R"({"exists": {"start_region": [4, 5], "speed_trend": "constant"}})"}},
   });
 }
+
+TEST(Phrasings, ATurnNamingAPlaceIsNoTurn) {
+  expect_all({
+      // "left-turn / right-turn" before a queue, an arrow, a signal, a pocket ...: a place at a junction, no
+      // turn of the vehicle's.
+      {"We wait at the left-turn signal behind a taxi.",
+       {R"({"ego": {"type": 0}})", R"({"map": {"has_intersection": true}})"}},
+      {"A right-turn queue has formed and the ego waits at the back of it, everyone stationary.",
+       {R"({"ego": {"type": 0}})", R"({"exists": {"start_region": 0, "type": 0}})"}},
+      {"The AV sits in a left-turn pocket behind two stopped vans.",
+       {R"({"ego": {"type": [0, 1]}})", R"({"count": {"min": 2, "where": {"start_region": 0, "type": 0}}})"}},
+  });
+}
+
+TEST(Phrasings, TheEgosPlaceInTheLineOfItsLane) {
+  expect_all({
+      // "the ego is the Nth car / vehicle in the <...> lane": N - 1 vehicles ahead of it in its lane (the lane
+      // read by the lane rules).
+      {"I am the fourth car in the right-hand lane at the red light.",
+       {R"({"count": {"min": 3, "max": 3, "where": {"start_region": 0, "type": 0}}})"}},
+      {"Our car is the third vehicle in the middle lane of three, everyone waiting.",
+       {R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
+      {"The test car is the sixth vehicle in the bus lane.",
+       {R"({"num_vehicles": 6})", R"({"count": {"min": 5, "where": {"start_region": 0}}})"}},
+  });
+}

@@ -351,7 +351,18 @@ void Scanner::build_rules() {
 
   // -- Turns --
   add("turn|make|take|do|perform|execute|complete @det? left|right turn", turn);
-  add("left|right turn|turning", turn);
+  // "a left-turn queue / arrow / signal": a turn naming a place or a signal (a noun's modifier) is no turn
+  // of its own; a junction.
+  auto turn_unless_modifier = [&T, turn](Scanner& s, const Match& m) {
+    static const std::set<std::string> kPlaces = {"queue", "arrow",  "signal", "light", "pocket", "bay",
+                                                  "phase", "filter", "line",   "only",  "box"};
+    if (m.end < T.size() && kPlaces.count(T[m.end].lemma)) {
+      s.emit(s.ev(Ev::kMapIntersection, m));
+      return;
+    }
+    turn(s, m);
+  };
+  add("left|right turn|turning", turn_unless_modifier);
   add("turn|turning to? @det? left|right", turn);
   add("take|hang @det? left|right", turn);
   // "makes a right on red", "did a quick left": the noun "a left / a right" is a turn (not "a right lane").
@@ -373,7 +384,7 @@ void Scanner::build_rules() {
   add("swing|pull|veer|head|cut|go|swerve|dart|nip|turn left|right? into|onto @det? driveway|sidestreet", turn);
   add("take|hang|hangs|hung|hanging|make @det? first|second|third|next left|right", turn);
   add("hangs|hung|hanging @det? left|right", turn);
-  add("turn", turn);
+  add("turn", turn_unless_modifier);
   // A U-turn has no type of its own; Psi reads its heading change as a turn to its side (the left
   // unless the text says), so it is that turn, and still reported as not understood.
   auto u_turn = [&T](Scanner& s, const Match& m) {
@@ -732,6 +743,23 @@ void Scanner::build_rules() {
   // "we are the fourth car in the queue", "is first in line".
   add("be? @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth car|vehicle|one? in @det? queue|line",
       [&T](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kQueuePos, m);
+        for (size_t k = m.begin; k < m.end; ++k) e.ival = std::max(e.ival, T[k].ordinal);
+        s.emit(e);
+      });
+  // "the ego is the fifth vehicle in the left-turn lane", "I'm the third car in the right lane": the ego's place
+  // in the line of its lane (the lane left to the lane rules).
+  add("be @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth car|vehicle|one",
+      [&T](Scanner& s, const Match& m) {
+        Mention* who = s.last_mention_item();
+        bool lane = false;
+        for (size_t k = m.end + 1; k < T.size() && k < m.end + 6 && T[k].kind == TokenKind::kWord; ++k)
+          lane = lane || T[k].lemma == "lane";
+        if (!who || who->pron != Pron::kEgo || m.end >= T.size() || T[m.end].lemma != "in" || !lane) {
+          for (size_t k = m.begin; k < m.end; ++k) T[k].used = false;
+          s.extra_end = m.begin;
+          return;
+        }
         Event e = s.ev(Ev::kQueuePos, m);
         for (size_t k = m.begin; k < m.end; ++k) e.ival = std::max(e.ival, T[k].ordinal);
         s.emit(e);
