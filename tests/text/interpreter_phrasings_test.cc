@@ -1572,3 +1572,16 @@ TEST(Phrasings, TheEgosPlaceInTheLineOfItsLane) {
        {R"({"num_vehicles": 6})", R"({"count": {"min": 5, "where": {"start_region": 0}}})"}},
   });
 }
+
+TEST(Phrasings, VehiclesNamedWhereAQueuePositionPutsThemAreThoseVehicles) {
+  expect_all({
+      // "third in line ..., with two cars ahead of us": the cars named ahead of the ego are the ones its place in
+      // the queue implies, not more.
+      {"The SUT is fourth in line at the junction, three cars in front of the SUT and a bus behind it.",
+       {R"({"num_vehicles": 5})", R"({"count": {"min": 3, "max": 3, "where": {"start_region": 0}}})"}},
+      {"I am second in the queue at the red light with one car ahead of me.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0, "type": 0}})"}},
+      {"Our car is second in line at the stop line with a bus ahead of us and two vans behind.",
+       {R"({"num_vehicles": 4})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 3}}})"}},
+  });
+}

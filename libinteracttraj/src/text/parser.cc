@@ -435,6 +435,8 @@ class Attacher {
       if (c.ego_passive) subject = last_subject_single_ = {kEgo};
       if (!subject.empty()) prev_subject = subject;
     }
+    merge_queue_restatements(queue_ahead_, Rel::kAhead);
+    merge_queue_restatements(queue_behind_, Rel::kBehind);
   }
 
  private:
@@ -449,6 +451,59 @@ class Attacher {
   bool possessive_ego_ = false;    // "our lane", "my car": the text speaks as the ego
   bool first_person_ego_ = false;  // the ego is "we" / "I" / "us" / "our car"
   std::vector<int> prev_clause_subject_;
+
+  std::vector<int> queue_ahead_, queue_behind_;  // the vehicles a queue position made (queue_vehicles)
+
+  // "We are third in line ..., with two cars ahead of us and one behind": vehicles the text names later at the
+  // place of those a queue position made (ahead of / behind the ego, in its lane or no lane given, no other
+  // reference) are those vehicles, not more: as many of the made ones are dropped (none when the text names
+  // more than were made, or when anything refers to a made one).
+  void merge_queue_restatements(const std::vector<int>& made, Rel rel) {
+    if (made.empty()) return;
+    const int first_after = *std::max_element(made.begin(), made.end()) + 1;
+    std::vector<int> named;
+    for (int e = first_after; e < static_cast<int>(d_.entities.size()); ++e) {
+      const Entity& x = d_.entities[static_cast<size_t>(e)];
+      if (x.rel == rel && x.ref == kEgo && (!x.lane_offset || *x.lane_offset == 0) && !x.opposite_lane &&
+          !x.beside_unknown_side && x.number == 0)
+        named.push_back(e);
+    }
+    if (named.empty() || named.size() > made.size()) return;
+    const auto refers = [&](int t) {
+      for (const Entity& x : d_.entities)
+        if ((x.ref == t && x.rel != Rel::kNone) || (x.end_ref == t && x.end_rel != Rel::kNone) || x.faster_than == t ||
+            x.slower_than == t || x.same_speed_as == t)
+          return true;
+      for (const InteractionMention& im : d_.interactions)
+        if (im.actor == t || im.other == t) return true;
+      return false;
+    };
+    for (int t : made)
+      if (refers(t)) return;
+    std::vector<int> drop(made.end() - static_cast<long>(named.size()), made.end());
+    std::sort(drop.rbegin(), drop.rend());
+    for (int t : drop) {
+      d_.entities.erase(d_.entities.begin() + t);
+      const auto shift = [t](int& r) {
+        if (r > t) --r;
+      };
+      for (Entity& x : d_.entities) {
+        shift(x.ref);
+        shift(x.end_ref);
+        shift(x.faster_than);
+        shift(x.slower_than);
+        shift(x.same_speed_as);
+      }
+      for (InteractionMention& im : d_.interactions) {
+        shift(im.actor);
+        shift(im.other);
+      }
+    }
+    d_.notes.push_back(
+        format("the %zu vehicle(s) named %s the ego are of its queue: dropped as many of those its "
+               "place made",
+               named.size(), rel == Rel::kAhead ? "ahead of" : "behind"));
+  }
 
   void decide_ego_naming() {
     for (size_t ci = 0; ci < clauses_.size(); ++ci) {
@@ -1319,6 +1374,8 @@ class Attacher {
                                 m.queue_length - m.queue_position));
     }
     if (ahead.size() > 1) last_group_ = ahead;
+    queue_ahead_ = ahead;
+    queue_behind_ = behind;
   }
 
   void unsupported(const Event& e) {
