@@ -1585,3 +1585,16 @@ TEST(Phrasings, VehiclesNamedWhereAQueuePositionPutsThemAreThoseVehicles) {
        {R"({"num_vehicles": 4})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 3}}})"}},
   });
 }
+
+TEST(Phrasings, ARoadKindBeforeTheVehicleNounKeepsTheCount) {
+  expect_all({
+      // "three motorway vehicles", "four highway trucks": the road's kind between a count and the vehicle noun
+      // is the road (a motorway / highway), the count and the noun kept.
+      {"Four highway trucks ahead of us slow down.",
+       {R"({"num_vehicles": 5})",
+        R"({"count": {"min": 4, "where": {"start_region": 0, "speed_trend": "decreasing"}}})"}},
+      {"Two freeway coaches pass us on the left.", {R"({"num_vehicles": 3})"}},
+      {"Three motorway lorries are in front of us.",
+       {R"({"num_vehicles": 4})", R"({"count": {"min": 3, "max": 3, "where": {"start_region": 0}}})"}},
+  });
+}

@@ -868,6 +868,12 @@ size_t Scanner::mention(size_t i) {
       e.ival = static_cast<int>(Maneuver::kTurnAny);
     } else if (is_descriptive_adjective(l)) {
       semantic = false;
+    } else if ((l == "motorway" || l == "freeway" || l == "expressway" || l == "autobahn" || l == "highway") &&
+               k > start && word(k + 1) && is_vehicle_noun(word(k + 1)->lemma)) {
+      // "three motorway vehicles", "two highway patrol cars": the road's kind, before the vehicle noun (the count
+      // and the noun kept).
+      e.kind = Ev::kMapHighway;
+      e.ival = l == "highway" ? 0 : 1;
     } else if (k > start && (m.definite || m.indefinite || m.count_given || m.other) && unknown_word(a) &&
                word(k + 1) &&
                (is_vehicle_noun(word(k + 1)->lemma) ||
