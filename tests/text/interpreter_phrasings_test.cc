@@ -1598,3 +1598,15 @@ TEST(Phrasings, ARoadKindBeforeTheVehicleNounKeepsTheCount) {
        {R"({"num_vehicles": 4})", R"({"count": {"min": 3, "max": 3, "where": {"start_region": 0}}})"}},
   });
 }
+
+TEST(Phrasings, AVehicleNamedByItsPlaceIsNeverTheEgo) {
+  expect_all({
+      // "the lead / front / following vehicle" after the ego is named: another vehicle (it was read as the ego when
+      // its noun matched the ego's, so no vehicle was made).
+      {"We stay 20 m behind the lead vehicle.", {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0}})"}},
+      {"Our car is ahead of the following vehicle by 10 m.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3}})"}},
+      {"The SUT keeps pace with the front vehicle, both doing 50 km/h.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0}})"}},
+  });
+}

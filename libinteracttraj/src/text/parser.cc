@@ -707,6 +707,10 @@ class Attacher {
             *it != kEgo && m.noun != "car" && m.noun != "vehicle" && m.noun != "one" && names_word(e.label, m.noun);
         if (!noun_matches(m.noun, e.noun) && !compound) continue;
         if (m.bare_name && *it == kEgo) continue;  // "lead vehicle brakes": another vehicle
+        // "(the ego drives behind) the lead / following vehicle": named by its place, never the ego.
+        if (*it == kEgo &&
+            std::any_of(m.modifiers.begin(), m.modifiers.end(), [](const Event& x) { return x.kind == Ev::kRel; }))
+          continue;
         bool adj_ok = true;
         for (const auto& a : m.adjectives) {
           if (std::find(e.adjectives.begin(), e.adjectives.end(), a) == e.adjectives.end()) adj_ok = false;
