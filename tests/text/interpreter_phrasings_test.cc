@@ -1610,3 +1610,17 @@ TEST(Phrasings, AVehicleNamedByItsPlaceIsNeverTheEgo) {
        {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0}})"}},
   });
 }
+
+TEST(Phrasings, SlowingInAJamShowsInTheSpeedBins) {
+  expect_all({
+      // A vehicle that slows down in a jam starts in the jam's upper speeds (4.2-4.9 m/s), so that its slowing
+      // crosses a 2.5 m/s bin (from 1.5-4 m/s, half the speed stayed in bin 0).
+      {"We are stuck in a traffic jam and the car ahead of us slows down.",
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing"}})"}},
+      {"In rush-hour traffic the ego and four other cars all slow down.",
+       {R"({"ego": {"speed_trend": "decreasing"}})",
+        R"({"count": {"min": 4, "where": {"speed_trend": "decreasing"}}})"}},
+      {"During a traffic jam the lorry in front of us gradually slows.",
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing"}})"}},
+  });
+}

@@ -18,7 +18,9 @@ double Planner::context_speed(const Entity& e) {
   // "at highway / motorway speed": the code book's top speed bin (at least 20 m/s, 72 km/h).
   if (e.speed_class == SpeedClass::kHighway) return clip_speed(st_.rng.uniform(20.5, 30.0));
   if (e.speed_class == SpeedClass::kModerate) return st_.rng.uniform(8.5, 12.0);
-  if (st_.text.map.jam) return st_.rng.uniform(1.5, 4.0);
+  // In a jam, one that slows down starts in the jam's upper speeds, so that its slowing shows in the bins
+  // (2.5 m/s wide: from 1.5-4 m/s a slowing to half stays in bin 0).
+  if (st_.text.map.jam) return e.trend == Trend::kSlowDown ? st_.rng.uniform(4.2, 4.9) : st_.rng.uniform(1.5, 4.0);
   if (st_.text.map.highway) return st_.rng.uniform(16.0, 19.5);
   return st_.rng.uniform(8.0, 11.5);
 }
