@@ -1624,3 +1624,16 @@ TEST(Phrasings, SlowingInAJamShowsInTheSpeedBins) {
        {R"({"exists": {"start_region": 0, "speed_trend": "decreasing"}})"}},
   });
 }
+
+TEST(Phrasings, AVehicleOnASideRoadIsOnTheCrossingRoad) {
+  expect_all({
+      // "at the junction / crossroads on our right", "out of / in a side road / street on the left": a vehicle
+      // there is on the crossing road, coming from that side (it was placed beside us, going our way).
+      {"The delivery truck pulls out of a side road on the left in front of the ego.",
+       {R"({"exists": {"direction": 3}})", R"({"map": {"has_intersection": true}})"}},
+      {"An SUV is stopped at the crossroads to my right, then pulls out in front of me.",
+       {R"({"exists": {"direction": 2, "initial_speed_bin": 0}})"}},
+      {"A hatchback is waiting at the junction on the left.", {R"({"exists": {"direction": 3, "type": 0}})"}},
+      {"A pickup is parked at the junction on our right and then drives off.", {R"({"exists": {"direction": 2}})"}},
+  });
+}

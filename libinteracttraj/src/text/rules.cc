@@ -1432,6 +1432,35 @@ void Scanner::build_rules() {
     e.ival = side_of(T, m);
     s.emit(e);
   });
+  // "waits at the junction on our right", "pulls out of a side road on the left": a vehicle on a side road of a
+  // junction is on the crossing road, coming from that side (the ego there: only the junction).
+  auto on_side_road = [&T](Scanner& s, const Match& m) {
+    s.emit(s.ev(Ev::kAtIntersection, m));
+    const Mention* who = s.last_mention_item();
+    if (who && who->pron == Pron::kEgo) return;
+    Event h = s.ev(Ev::kHeading, m);
+    h.ival = static_cast<int>(Heading::kCrossing);
+    s.emit(h);
+    Event f = s.ev(Ev::kSideFrom, m);
+    f.ival = T[m.end - 1].lemma == "left" ? 1 : -1;
+    s.emit(f);
+  };
+  add("at|in|from|of|out @det? side|cross road|street on|to @det? our|my|its? left|right", on_side_road);
+  add("at|in|from|of|out @det? junction|crossroad|crossroads|intersection|sideroad|sidestreet on|to @det? our|my|its? "
+      "left|right",
+      on_side_road);
+  // "waits at the junction on our right": standing there, and on the side road (read from the verb, which the
+  // standing rule would take with the junction).
+  auto standing_on_side_road = [standing_at_junction, on_side_road](Scanner& s, const Match& m) {
+    standing_at_junction(s, m);
+    on_side_road(s, m);
+  };
+  add("stuck|queued|queuing|waiting|wait|waits|waited|sitting|sits|sit|held|stopped|stationary|idling|idles|idle "
+      "at|in @det? junction|crossroad|crossroads|intersection|sideroad|sidestreet on|to @det? our|my|its? left|right",
+      standing_on_side_road);
+  add("stuck|queued|queuing|waiting|wait|waits|waited|sitting|sits|sit|held|stopped|stationary|idling|idles|idle "
+      "at|in @det? side|cross road|street on|to @det? our|my|its? left|right",
+      standing_on_side_road);
   add("from @det? north|south|east|west", [&T](Scanner& s, const Match& m) {
     const std::string& w = T[m.end - 1].lemma;  // coming from the north = heading south
     Event e = s.ev(Ev::kCompass, m);
