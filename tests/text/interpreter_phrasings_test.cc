@@ -1637,3 +1637,14 @@ TEST(Phrasings, AVehicleOnASideRoadIsOnTheCrossingRoad) {
       {"A pickup is parked at the junction on our right and then drives off.", {R"({"exists": {"direction": 2}})"}},
   });
 }
+
+TEST(Phrasings, ASidewaysVerbWithASideAtAJunctionIsATurn) {
+  expect_all({
+      // "swings / veers / bears / cuts left at the junction / crossroads / lights": a turn there, not a lane change.
+      {"The van ahead veers right at the junction.",
+       {R"({"exists": {"start_region": 0, "type": 3}})", R"({"map": {"has_intersection": true}})"}},
+      {"A taxi in front of us bears right at the intersection.", {R"({"exists": {"start_region": 0, "type": 3}})"}},
+      {"The coach ahead of the AV swung left at the lights while we carried straight on.",
+       {R"({"exists": {"start_region": 0, "type": 2}})"}},
+  });
+}

@@ -382,6 +382,14 @@ void Scanner::build_rules() {
   // "swings right into a side road", "pulls left onto the cross street": a turn there.
   add("swing|pull|veer|head|cut|go|swerve|dart|nip|turn left|right? into|onto @det? side|cross road|street", turn);
   add("swing|pull|veer|head|cut|go|swerve|dart|nip|turn left|right? into|onto @det? driveway|sidestreet", turn);
+  // "swings left at the crossroads", "veers right at the junction", "bears left at the lights": a sideways verb
+  // with a side at a junction is a turn there (not a lane change).
+  add("swing|swings|swung|swinging|pull|veer|head|cut|swerve|bear|bears|bore|bearing|go|hang left|right "
+      "at|into|through @det? junction|crossroad|crossroads|intersection|corner|light|lights|signal|signals",
+      [turn](Scanner& s, const Match& m) {
+        turn(s, m);
+        s.emit(s.ev(Ev::kAtIntersection, m));
+      });
   add("take|hang|hangs|hung|hanging|make @det? first|second|third|next left|right", turn);
   add("hangs|hung|hanging @det? left|right", turn);
   add("turn", turn_unless_modifier);
