@@ -1648,3 +1648,15 @@ TEST(Phrasings, ASidewaysVerbWithASideAtAJunctionIsATurn) {
        {R"({"exists": {"start_region": 0, "type": 2}})"}},
   });
 }
+
+TEST(Phrasings, AProtectedOrUnprotectedTurnIsATurnAtAJunction) {
+  expect_all({
+      // "an unprotected left", "a protected right": the turn, at a junction (the words were not read).
+      {"Our car attempts an unprotected left across the oncoming traffic.",
+       {R"({"ego": {"type": 2}})", R"({"map": {"has_intersection": true}})"}},
+      {"The AV has a protected left on a green arrow.",
+       {R"({"ego": {"type": 2}})", R"({"map": {"has_intersection": true}})"}},
+      {"Protected right for the test car, nobody else around.",
+       {R"({"ego": {"type": 3}})", R"({"map": {"has_intersection": true}})"}},
+  });
+}

@@ -390,6 +390,11 @@ void Scanner::build_rules() {
         turn(s, m);
         s.emit(s.ev(Ev::kAtIntersection, m));
       });
+  // "an unprotected left (across oncoming traffic)", "a protected right turn": a turn at a junction.
+  add("unprotected|protected left|right turn?", [turn](Scanner& s, const Match& m) {
+    turn(s, m);
+    s.emit(s.ev(Ev::kMapIntersection, m));
+  });
   add("take|hang|hangs|hung|hanging|make @det? first|second|third|next left|right", turn);
   add("hangs|hung|hanging @det? left|right", turn);
   add("turn", turn_unless_modifier);
