@@ -1660,3 +1660,16 @@ TEST(Phrasings, AProtectedOrUnprotectedTurnIsATurnAtAJunction) {
        {R"({"ego": {"type": 3}})", R"({"map": {"has_intersection": true}})"}},
   });
 }
+
+TEST(Phrasings, TheEgoBeingAtOneEndOfTheGroup) {
+  expect_all({
+      // "(a group of N), <the ego> being / is the last / first one": the ego is one of the N, at that end; "the
+      // host / test / subject <vehicle noun>" is the ego.
+      {"A convoy of four lorries on the motorway, the test lorry being the last one.",
+       {R"({"num_vehicles": 4})", R"({"count": {"min": 3, "max": 3, "where": {"start_region": 0}}})"}},
+      {"Five cars drive in a column, the ego being the first one.",
+       {R"({"num_vehicles": 5})", R"({"count": {"min": 4, "max": 4, "where": {"start_region": 3}}})"}},
+      {"Three vans travel in a line, the subject van being the rearmost one.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
+  });
+}

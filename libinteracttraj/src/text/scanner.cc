@@ -1153,6 +1153,10 @@ size_t Scanner::ego_phrase_length(size_t q, bool pronouns) const {
     }
   }
   if (marked && z > k && car_or_vehicle(z)) return z + 1 - q;
+  // "the host truck", "the test lorry": a word that makes a vehicle the ego, before any vehicle noun.
+  if (marked && z > k && word(z) && is_vehicle_noun(word(z)->lemma) && !word(z)->plural && word(z)->lemma != "driver" &&
+      word(z)->lemma != "target")
+    return z + 1 - q;
   if (l != "the" && word(z) && is_vehicle_noun(word(z)->lemma) && !word(z)->plural && word(z)->lemma != "driver" &&
       word(z)->lemma != "leader" && word(z)->lemma != "follower" && word(z)->lemma != "tailgater" &&
       word(z)->lemma != "target")
@@ -1206,6 +1210,19 @@ size_t Scanner::ego_among_group(size_t i) {
       if (ego_end != 0) n = z + 1 - i;
     }
   }
+  // "(a platoon of three trucks), the host truck being the last one", "..., the ego is the first car": the ego at
+  // that end of the group.
+  if (n == 0 && (lemma(i) == "be" || lemma(i) == "being") && lemma(i + 1) == "the") {
+    const std::string end = lemma(i + 2);
+    const int e = end == "last" || end == "rearmost"                      ? +1
+                  : end == "first" || end == "lead" || end == "frontmost" ? -1
+                                                                          : 0;
+    const std::string noun = lemma(i + 3);
+    if (e != 0 && (noun == "one" || is_vehicle_noun(noun)) && !(lemma(i + 4) == "in" || lemma(i + 4) == "of")) {
+      ego_end = e;
+      n = 4;
+    }
+  }
   if (n != 0) {
   } else if ((lemma(i) == "among" || lemma(i) == "amongst") && (lemma(i + 1) == "them" || lemma(i + 1) == "those")) {
     n = 2;
@@ -1235,7 +1252,8 @@ size_t Scanner::ego_among_group(size_t i) {
   if (ego_end != 0) {
     group->ego_in_group = ego_end;
     const Mention& ego = items.back().m;
-    toks_[i - std::count(ego.phrase.begin(), ego.phrase.end(), ' ') - 2].used = true;  // "with"
+    const size_t with = i - std::count(ego.phrase.begin(), ego.phrase.end(), ' ') - 2;
+    if (toks_[with].lemma == "with") toks_[with].used = true;  // "with"
   }
   items.pop_back();
   for (size_t z = i; z < i + n; ++z) toks_[z].used = true;
