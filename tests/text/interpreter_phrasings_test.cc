@@ -1502,3 +1502,174 @@ TEST(Phrasings, WhereAMergeEndsAcrossAComma) {
        {R"({"exists": {"type": 5, "start_region": [3, 4]}})"}},
   });
 }
+
+TEST(Phrasings, CollectiveNounsAreCounts) {
+  expect_all({
+      // "a pair / couple / trio / quartet (of)": that many vehicles, the noun after "of" or left out; a
+      // count placed in the scene ("a scene with a pair of cars ahead") is those vehicles, not the total.
+      {"A trio of lorries is ahead of us and a couple of vans follow behind.",
+       {R"({"num_vehicles": 6})", R"({"count": {"min": 3, "max": 3, "where": {"start_region": 0}}})",
+        R"({"count": {"min": 2, "max": 2, "where": {"start_region": 3}}})"}},
+      {"Two cars drive in front of the ego and a trio behind it.",
+       {R"({"num_vehicles": 6})", R"({"count": {"min": 3, "max": 3, "where": {"start_region": 3}}})"}},
+      {"Build a scene with a quartet of vehicles ahead of the AV, all in one lane.",
+       {R"({"num_vehicles": 5})", R"({"count": {"min": 4, "max": 4, "where": {"start_region": 0}}})"}},
+      {"We have a pair ahead of us on a single-lane road.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
+  });
+}
+
+TEST(Phrasings, AbbreviationsByTheirSkeleton) {
+  expect_all({
+      // A word no list knows whose letters are a traffic word's, in order ("trns", "bhnd", "jct", "intersxn",
+      // "rndbt", "brks"), is read as that word (and reported as corrected).
+      {"The car ahd of us trns rt at the jct.", {R"({"exists": {"start_region": 0, "type": 3}})"}},
+      {"We go strt through the intersxn while a bus on our lt waits.",
+       {R"({"ego": {"type": 1}})", R"({"exists": {"start_region": [4, 5], "type": 0}})",
+        R"({"map": {"has_intersection": true}})"}},
+      {"Near the rndbt, the truck in front brks hard.",
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing"}})"}},
+  });
+}
+
+TEST(Phrasings, CannotNegatesAndSoItIsTheSubjectACauseExplains) {
+  expect_all({
+      // "cannot / unable to" + action negates it; in "X cannot ... because Y ..., so it ...", "it" is X (the
+      // subject the cause explains), not Y (the cause's subject).
+      {"The AV is unable to turn left because an oncoming lorry is in the way, so it stops.",
+       {R"({"ego": {"type": 1, "speed_trend": "decreasing"}})"}},
+      {"The test vehicle cannot merge because a coach sits beside it in the right lane, so it slows down.",
+       {R"({"ego": {"type": 1, "speed_trend": "decreasing"}})",
+        R"({"exists": {"start_region": [1, 2], "speed_trend": "constant"}})"}},
+      {"The test car cannot change lanes since a motorbike is alongside on the left, so it brakes.",
+       {R"({"ego": {"type": 1, "speed_trend": "decreasing"}})",
+        R"({"exists": {"start_region": [4, 5], "speed_trend": "constant"}})"}},
+  });
+}
+
+TEST(Phrasings, ATurnNamingAPlaceIsNoTurn) {
+  expect_all({
+      // "left-turn / right-turn" before a queue, an arrow, a signal, a pocket ...: a place at a junction, no
+      // turn of the vehicle's.
+      {"We wait at the left-turn signal behind a taxi.",
+       {R"({"ego": {"type": 0}})", R"({"map": {"has_intersection": true}})"}},
+      {"A right-turn queue has formed and the ego waits at the back of it, everyone stationary.",
+       {R"({"ego": {"type": 0}})", R"({"exists": {"start_region": 0, "type": 0}})"}},
+      {"The AV sits in a left-turn pocket behind two stopped vans.",
+       {R"({"ego": {"type": [0, 1]}})", R"({"count": {"min": 2, "where": {"start_region": 0, "type": 0}}})"}},
+  });
+}
+
+TEST(Phrasings, TheEgosPlaceInTheLineOfItsLane) {
+  expect_all({
+      // "the ego is the Nth car / vehicle in the <...> lane": N - 1 vehicles ahead of it in its lane (the lane
+      // read by the lane rules).
+      {"I am the fourth car in the right-hand lane at the red light.",
+       {R"({"count": {"min": 3, "max": 3, "where": {"start_region": 0, "type": 0}}})"}},
+      {"Our car is the third vehicle in the middle lane of three, everyone waiting.",
+       {R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
+      {"The test car is the sixth vehicle in the bus lane.",
+       {R"({"num_vehicles": 6})", R"({"count": {"min": 5, "where": {"start_region": 0}}})"}},
+  });
+}
+
+TEST(Phrasings, VehiclesNamedWhereAQueuePositionPutsThemAreThoseVehicles) {
+  expect_all({
+      // "third in line ..., with two cars ahead of us": the cars named ahead of the ego are the ones its place in
+      // the queue implies, not more.
+      {"The SUT is fourth in line at the junction, three cars in front of the SUT and a bus behind it.",
+       {R"({"num_vehicles": 5})", R"({"count": {"min": 3, "max": 3, "where": {"start_region": 0}}})"}},
+      {"I am second in the queue at the red light with one car ahead of me.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0, "type": 0}})"}},
+      {"Our car is second in line at the stop line with a bus ahead of us and two vans behind.",
+       {R"({"num_vehicles": 4})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 3}}})"}},
+  });
+}
+
+TEST(Phrasings, ARoadKindBeforeTheVehicleNounKeepsTheCount) {
+  expect_all({
+      // "three motorway vehicles", "four highway trucks": the road's kind between a count and the vehicle noun
+      // is the road (a motorway / highway), the count and the noun kept.
+      {"Four highway trucks ahead of us slow down.",
+       {R"({"num_vehicles": 5})",
+        R"({"count": {"min": 4, "where": {"start_region": 0, "speed_trend": "decreasing"}}})"}},
+      {"Two freeway coaches pass us on the left.", {R"({"num_vehicles": 3})"}},
+      {"Three motorway lorries are in front of us.",
+       {R"({"num_vehicles": 4})", R"({"count": {"min": 3, "max": 3, "where": {"start_region": 0}}})"}},
+  });
+}
+
+TEST(Phrasings, AVehicleNamedByItsPlaceIsNeverTheEgo) {
+  expect_all({
+      // "the lead / front / following vehicle" after the ego is named: another vehicle (it was read as the ego when
+      // its noun matched the ego's, so no vehicle was made).
+      {"We stay 20 m behind the lead vehicle.", {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0}})"}},
+      {"Our car is ahead of the following vehicle by 10 m.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3}})"}},
+      {"The SUT keeps pace with the front vehicle, both doing 50 km/h.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0}})"}},
+  });
+}
+
+TEST(Phrasings, SlowingInAJamShowsInTheSpeedBins) {
+  expect_all({
+      // A vehicle that slows down in a jam starts in the jam's upper speeds (4.2-4.9 m/s), so that its slowing
+      // crosses a 2.5 m/s bin (from 1.5-4 m/s, half the speed stayed in bin 0).
+      {"We are stuck in a traffic jam and the car ahead of us slows down.",
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing"}})"}},
+      {"In rush-hour traffic the ego and four other cars all slow down.",
+       {R"({"ego": {"speed_trend": "decreasing"}})",
+        R"({"count": {"min": 4, "where": {"speed_trend": "decreasing"}}})"}},
+      {"During a traffic jam the lorry in front of us gradually slows.",
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing"}})"}},
+  });
+}
+
+TEST(Phrasings, AVehicleOnASideRoadIsOnTheCrossingRoad) {
+  expect_all({
+      // "at the junction / crossroads on our right", "out of / in a side road / street on the left": a vehicle
+      // there is on the crossing road, coming from that side (it was placed beside us, going our way).
+      {"The delivery truck pulls out of a side road on the left in front of the ego.",
+       {R"({"exists": {"direction": 3}})", R"({"map": {"has_intersection": true}})"}},
+      {"An SUV is stopped at the crossroads to my right, then pulls out in front of me.",
+       {R"({"exists": {"direction": 2, "initial_speed_bin": 0}})"}},
+      {"A hatchback is waiting at the junction on the left.", {R"({"exists": {"direction": 3, "type": 0}})"}},
+      {"A pickup is parked at the junction on our right and then drives off.", {R"({"exists": {"direction": 2}})"}},
+  });
+}
+
+TEST(Phrasings, ASidewaysVerbWithASideAtAJunctionIsATurn) {
+  expect_all({
+      // "swings / veers / bears / cuts left at the junction / crossroads / lights": a turn there, not a lane change.
+      {"The van ahead veers right at the junction.",
+       {R"({"exists": {"start_region": 0, "type": 3}})", R"({"map": {"has_intersection": true}})"}},
+      {"A taxi in front of us bears right at the intersection.", {R"({"exists": {"start_region": 0, "type": 3}})"}},
+      {"The coach ahead of the AV swung left at the lights while we carried straight on.",
+       {R"({"exists": {"start_region": 0, "type": 2}})"}},
+  });
+}
+
+TEST(Phrasings, AProtectedOrUnprotectedTurnIsATurnAtAJunction) {
+  expect_all({
+      // "an unprotected left", "a protected right": the turn, at a junction (the words were not read).
+      {"Our car attempts an unprotected left across the oncoming traffic.",
+       {R"({"ego": {"type": 2}})", R"({"map": {"has_intersection": true}})"}},
+      {"The AV has a protected left on a green arrow.",
+       {R"({"ego": {"type": 2}})", R"({"map": {"has_intersection": true}})"}},
+      {"Protected right for the test car, nobody else around.",
+       {R"({"ego": {"type": 3}})", R"({"map": {"has_intersection": true}})"}},
+  });
+}
+
+TEST(Phrasings, TheEgoBeingAtOneEndOfTheGroup) {
+  expect_all({
+      // "(a group of N), <the ego> being / is the last / first one": the ego is one of the N, at that end; "the
+      // host / test / subject <vehicle noun>" is the ego.
+      {"A convoy of four lorries on the motorway, the test lorry being the last one.",
+       {R"({"num_vehicles": 4})", R"({"count": {"min": 3, "max": 3, "where": {"start_region": 0}}})"}},
+      {"Five cars drive in a column, the ego being the first one.",
+       {R"({"num_vehicles": 5})", R"({"count": {"min": 4, "max": 4, "where": {"start_region": 3}}})"}},
+      {"Three vans travel in a line, the subject van being the rearmost one.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
+  });
+}

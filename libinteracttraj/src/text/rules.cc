@@ -351,7 +351,18 @@ void Scanner::build_rules() {
 
   // -- Turns --
   add("turn|make|take|do|perform|execute|complete @det? left|right turn", turn);
-  add("left|right turn|turning", turn);
+  // "a left-turn queue / arrow / signal": a turn naming a place or a signal (a noun's modifier) is no turn
+  // of its own; a junction.
+  auto turn_unless_modifier = [&T, turn](Scanner& s, const Match& m) {
+    static const std::set<std::string> kPlaces = {"queue", "arrow",  "signal", "light", "pocket", "bay",
+                                                  "phase", "filter", "line",   "only",  "box"};
+    if (m.end < T.size() && kPlaces.count(T[m.end].lemma)) {
+      s.emit(s.ev(Ev::kMapIntersection, m));
+      return;
+    }
+    turn(s, m);
+  };
+  add("left|right turn|turning", turn_unless_modifier);
   add("turn|turning to? @det? left|right", turn);
   add("take|hang @det? left|right", turn);
   // "makes a right on red", "did a quick left": the noun "a left / a right" is a turn (not "a right lane").
@@ -371,9 +382,22 @@ void Scanner::build_rules() {
   // "swings right into a side road", "pulls left onto the cross street": a turn there.
   add("swing|pull|veer|head|cut|go|swerve|dart|nip|turn left|right? into|onto @det? side|cross road|street", turn);
   add("swing|pull|veer|head|cut|go|swerve|dart|nip|turn left|right? into|onto @det? driveway|sidestreet", turn);
+  // "swings left at the crossroads", "veers right at the junction", "bears left at the lights": a sideways verb
+  // with a side at a junction is a turn there (not a lane change).
+  add("swing|swings|swung|swinging|pull|veer|head|cut|swerve|bear|bears|bore|bearing|go|hang left|right "
+      "at|into|through @det? junction|crossroad|crossroads|intersection|corner|light|lights|signal|signals",
+      [turn](Scanner& s, const Match& m) {
+        turn(s, m);
+        s.emit(s.ev(Ev::kAtIntersection, m));
+      });
+  // "an unprotected left (across oncoming traffic)", "a protected right turn": a turn at a junction.
+  add("unprotected|protected left|right turn?", [turn](Scanner& s, const Match& m) {
+    turn(s, m);
+    s.emit(s.ev(Ev::kMapIntersection, m));
+  });
   add("take|hang|hangs|hung|hanging|make @det? first|second|third|next left|right", turn);
   add("hangs|hung|hanging @det? left|right", turn);
-  add("turn", turn);
+  add("turn", turn_unless_modifier);
   // A U-turn has no type of its own; Psi reads its heading change as a turn to its side (the left
   // unless the text says), so it is that turn, and still reported as not understood.
   auto u_turn = [&T](Scanner& s, const Match& m) {
@@ -732,6 +756,23 @@ void Scanner::build_rules() {
   // "we are the fourth car in the queue", "is first in line".
   add("be? @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth car|vehicle|one? in @det? queue|line",
       [&T](Scanner& s, const Match& m) {
+        Event e = s.ev(Ev::kQueuePos, m);
+        for (size_t k = m.begin; k < m.end; ++k) e.ival = std::max(e.ival, T[k].ordinal);
+        s.emit(e);
+      });
+  // "the ego is the fifth vehicle in the left-turn lane", "I'm the third car in the right lane": the ego's place
+  // in the line of its lane (the lane left to the lane rules).
+  add("be @det? first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth car|vehicle|one",
+      [&T](Scanner& s, const Match& m) {
+        Mention* who = s.last_mention_item();
+        bool lane = false;
+        for (size_t k = m.end + 1; k < T.size() && k < m.end + 6 && T[k].kind == TokenKind::kWord; ++k)
+          lane = lane || T[k].lemma == "lane";
+        if (!who || who->pron != Pron::kEgo || m.end >= T.size() || T[m.end].lemma != "in" || !lane) {
+          for (size_t k = m.begin; k < m.end; ++k) T[k].used = false;
+          s.extra_end = m.begin;
+          return;
+        }
         Event e = s.ev(Ev::kQueuePos, m);
         for (size_t k = m.begin; k < m.end; ++k) e.ival = std::max(e.ival, T[k].ordinal);
         s.emit(e);
@@ -1404,6 +1445,35 @@ void Scanner::build_rules() {
     e.ival = side_of(T, m);
     s.emit(e);
   });
+  // "waits at the junction on our right", "pulls out of a side road on the left": a vehicle on a side road of a
+  // junction is on the crossing road, coming from that side (the ego there: only the junction).
+  auto on_side_road = [&T](Scanner& s, const Match& m) {
+    s.emit(s.ev(Ev::kAtIntersection, m));
+    const Mention* who = s.last_mention_item();
+    if (who && who->pron == Pron::kEgo) return;
+    Event h = s.ev(Ev::kHeading, m);
+    h.ival = static_cast<int>(Heading::kCrossing);
+    s.emit(h);
+    Event f = s.ev(Ev::kSideFrom, m);
+    f.ival = T[m.end - 1].lemma == "left" ? 1 : -1;
+    s.emit(f);
+  };
+  add("at|in|from|of|out @det? side|cross road|street on|to @det? our|my|its? left|right", on_side_road);
+  add("at|in|from|of|out @det? junction|crossroad|crossroads|intersection|sideroad|sidestreet on|to @det? our|my|its? "
+      "left|right",
+      on_side_road);
+  // "waits at the junction on our right": standing there, and on the side road (read from the verb, which the
+  // standing rule would take with the junction).
+  auto standing_on_side_road = [standing_at_junction, on_side_road](Scanner& s, const Match& m) {
+    standing_at_junction(s, m);
+    on_side_road(s, m);
+  };
+  add("stuck|queued|queuing|waiting|wait|waits|waited|sitting|sits|sit|held|stopped|stationary|idling|idles|idle "
+      "at|in @det? junction|crossroad|crossroads|intersection|sideroad|sidestreet on|to @det? our|my|its? left|right",
+      standing_on_side_road);
+  add("stuck|queued|queuing|waiting|wait|waits|waited|sitting|sits|sit|held|stopped|stationary|idling|idles|idle "
+      "at|in @det? side|cross road|street on|to @det? our|my|its? left|right",
+      standing_on_side_road);
   add("from @det? north|south|east|west", [&T](Scanner& s, const Match& m) {
     const std::string& w = T[m.end - 1].lemma;  // coming from the north = heading south
     Event e = s.ev(Ev::kCompass, m);
@@ -1926,6 +1996,8 @@ void Scanner::build_rules() {
   add("not|never|without", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });
   add("no longer", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });
   add("fail to", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });  // "fails to stop"
+  add("cannot", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });   // "cannot merge"
+  add("unable to", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });
   // A start from a standstill.
   add("pull out", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kMoves, m)); });
   // "pulls out from the kerb into our lane", "noses out of a parking bay on the left": a start from
