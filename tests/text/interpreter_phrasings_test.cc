@@ -1502,3 +1502,53 @@ TEST(Phrasings, WhereAMergeEndsAcrossAComma) {
        {R"({"exists": {"type": 5, "start_region": [3, 4]}})"}},
   });
 }
+
+TEST(Phrasings, OfACountAfterALaneIsTheLanesOfOurDirection) {
+  expect_all({
+      // "the rightmost lane of three", "lane 1, the nearside lane, of three": "of N" after a lane (an
+      // appositive between them or not) counts the lanes of the ego's direction.
+      {"The ego drives in the leftmost lane of four.",
+       {R"({"map": {"same_direction_lanes": 4, "ego_lane_from_right": 4}})"}},
+      {"My car is in the middle lane of 3, and a bus is ahead of us.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 2}})"}},
+      {"Driving on the left, the test vehicle is in lane 2, the offside lane, of two.",
+       {R"({"map": {"same_direction_lanes": 2}})"}},
+      {"Rightmost lane of five, that's where we are.",
+       {R"({"map": {"same_direction_lanes": 5, "ego_lane_from_right": 1}})"}},
+  });
+}
+
+TEST(Phrasings, PassingAndOvertakingLanesAreTheFastLane) {
+  expect_all({
+      // "passing" and "overtaking" read as lane words (their lemmas are the verbs "pass", "overtake").
+      {"We cruise in the overtaking lane of a three-lane motorway.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 3}})"}},
+      {"The AV is in the passing lane; the road has two lanes in our direction.",
+       {R"({"map": {"same_direction_lanes": 2, "ego_lane_from_right": 2}})"}},
+      {"Keep the subject vehicle in the passing lane of a highway with three lanes each way.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 3}})"}},
+  });
+}
+
+TEST(Phrasings, AVehicleInEachNeighbouringLaneIsTwo) {
+  expect_all({
+      // "a car in each neighbouring lane": one per lane beside, two in all, as "a car on each side".
+      {"We are in the centre lane with a lorry in each adjacent lane.",
+       {R"({"num_vehicles": 3})", R"({"exists": {"start_region": [0, 1, 2]}})",
+        R"({"exists": {"start_region": [3, 4, 5]}})"}},
+      {"A motorbike rides in either neighbouring lane while the AV holds the middle lane.", {R"({"num_vehicles": 3})"}},
+      {"The host vehicle is in the middle of three lanes, one van in each flanking lane.", {R"({"num_vehicles": 3})"}},
+  });
+}
+
+TEST(Phrasings, TheObjectOfAVerbIsNotItsSubject) {
+  expect_all({
+      // "the vehicle" names the last vehicle of that noun, but the object of the subject's own verb or
+      // placement is another one ("the ego follows the vehicle ahead": two vehicles).
+      {"The ego follows the vehicle ahead at 15 m/s.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0}})"}},
+      {"We drove 25 metres behind the leading vehicle.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0}})"}},
+      {"The test car is tailing the front vehicle on a motorway.", {R"({"num_vehicles": 2})"}},
+  });
+}

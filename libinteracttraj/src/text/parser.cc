@@ -649,6 +649,12 @@ class Attacher {
             *it != kEgo && m.noun != "car" && m.noun != "vehicle" && m.noun != "one" && names_word(e.label, m.noun);
         if (!noun_matches(m.noun, e.noun) && !compound) continue;
         if (m.bare_name && *it == kEgo) continue;  // "lead vehicle brakes": another vehicle
+        // "the ego follows the vehicle ahead", "the test car drives behind the lead vehicle": the object
+        // of the subject's verb is another vehicle than the subject.
+        // (Not "our car", "my vehicle": the ego's own.)
+        if (as_object && m.phrase.rfind("the ", 0) == 0 &&
+            std::find(subject.begin(), subject.end(), *it) != subject.end())
+          continue;
         bool adj_ok = true;
         for (const auto& a : m.adjectives) {
           if (std::find(e.adjectives.begin(), e.adjectives.end(), a) == e.adjectives.end()) adj_ok = false;
@@ -1522,7 +1528,10 @@ class Attacher {
         if (chain.size() > 1) subject = chain;  // "X and Y both wait"
         continue;
       }
-      if (e.kind == Ev::kGroupCount || (e.kind == Ev::kEachSide && e.mode == 1 && last_mention.size() == 1)) {
+      // ("a car in each neighbouring lane": one per lane, two in all, as "a car on each side")
+      if (e.kind == Ev::kGroupCount ||
+          (e.kind == Ev::kEachSide && (e.mode == 1 || (e.mode == 2 && last_mention != std::vector<int>{kEgo})) &&
+           last_mention.size() == 1)) {
         // "- four of them -", "a car on each side of it": the mention before is that many.
         std::vector<int> before = last_mention;
         if (before.size() == 1 && before[0] == kEgo) before = subject;  // "every car around us - three of them"

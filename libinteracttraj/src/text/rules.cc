@@ -307,6 +307,17 @@ void Scanner::build_rules() {
       if (w == "middle" || w == "center" || w == "central") e.word = "middle";
     }
     s.emit(e);
+    // "Rightmost lane of five,": the lanes of the ego's direction, the word "lanes" left out.
+    const size_t n = m.end;
+    if (T[n - 1].lemma == "of" && s.in_range(n) && T[n].kind == TokenKind::kNumber && T[n].number >= 1 &&
+        T[n].number <= 8 && (n + 1 >= T.size() || T[n + 1].kind == TokenKind::kPunct)) {
+      Event l = s.ev(Ev::kMapLanes, m);
+      l.ival = static_cast<int>(T[n].number);
+      l.mode = kLanesSame;
+      s.emit(l);
+      T[n].used = true;
+      s.extra_end = n + 1;
+    }
   };
   auto trend = [](Trend t) {
     return [t](Scanner& s, const Match& m) {
@@ -1254,7 +1265,9 @@ void Scanner::build_rules() {
           const std::string& w = T[k].lemma;
           if (w == "leftmost" || w == "inner") e.word = "leftmost";
           if (w == "rightmost" || w == "outer") e.word = "rightmost";
-          if (w == "fast" || w == "passing" || w == "overtaking" || w == "outside" || w == "offside") e.word = off;
+          // ("passing", "overtaking": participles, their lemmas "pass" and "overtake")
+          const std::string& x = T[k].text;
+          if (w == "fast" || x == "passing" || x == "overtaking" || w == "outside" || w == "offside") e.word = off;
           if (w == "slow" || w == "nearside" || w == "inside" || w == "kerbside" || w == "curbside" || w == "kerb" ||
               w == "curb")
             e.word = kerb;
@@ -2043,6 +2056,35 @@ void Scanner::build_rules() {
     (void)s;
     if (m.begin > 0 && T[m.begin - 1].lemma == "the") return;  // "the left traffic lane"
   });
+  // "the rightmost lane of three", "lane 1, the nearside lane, of three": "of N" after a lane (an
+  // appositive between them or not) is the lanes of the ego's direction, the word "lanes" left out.
+  add("of? #", [&T](Scanner& s, const Match& m) {
+    const size_t n = m.end - 1;
+    // Anything else: the words are left to the other rules (or reported).
+    const auto reject = [&]() {
+      for (size_t k = m.begin; k < m.end; ++k) T[k].used = false;
+      s.extra_end = m.begin;
+    };
+    if (n < 2 || T[n - 1].lemma != "of" || T[n].number < 1 || T[n].number > 8 ||
+        T[n].number != static_cast<int>(T[n].number))
+      return reject();
+    if (n + 1 < T.size() && T[n + 1].kind != TokenKind::kPunct && T[n + 1].lemma != "and" && T[n + 1].lemma != "all" &&
+        T[n + 1].lemma != "with")
+      return reject();
+    size_t j = n - 2;  // the word before "of"
+    if (T[j].text == ",") {
+      size_t q = j;
+      while (q > 0 && q + 8 > j && T[q - 1].text != "," && T[q - 1].kind != TokenKind::kPunct) --q;
+      if (q == 0 || T[q - 1].text != "," || q < 2) return reject();
+      j = q - 2;
+    }
+    if (T[j].kind == TokenKind::kNumber && j > 0) --j;  // "lane 1, the nearside lane, of three"
+    if (T[j].lemma != "lane" || T[j].plural) return reject();
+    Event e = s.ev(Ev::kMapLanes, m);
+    e.ival = static_cast<int>(T[n].number);
+    e.mode = kLanesSame;
+    s.emit(e);
+  });
   // "six-lane road, three each way": the count of each direction, after lanes named just before.
   add("# each|per way|direction", [&T](Scanner& s, const Match& m) {
     bool lanes = false;
@@ -2258,7 +2300,8 @@ void Scanner::build_rules() {
         bool left = false;
         for (size_t k = m.begin; k < m.end; ++k) {
           const std::string& w = T[k].lemma;
-          const bool fast = w == "fast" || w == "overtaking" || w == "passing" || w == "offside" || w == "outside";
+          const bool fast =
+              w == "fast" || T[k].text == "overtaking" || T[k].text == "passing" || w == "offside" || w == "outside";
           const bool slow = w == "nearside" || w == "inside" || w == "kerbside" || w == "curbside";
           left = left || w == "leftmost" || (fast && !lht) || (slow && lht);
         }
