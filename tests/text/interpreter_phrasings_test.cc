@@ -1552,3 +1552,54 @@ TEST(Phrasings, TheObjectOfAVerbIsNotItsSubject) {
       {"The test car is tailing the front vehicle on a motorway.", {R"({"num_vehicles": 2})"}},
   });
 }
+
+TEST(Phrasings, ABareSpeedAfterDoInTheTextsUnit) {
+  expect_all({
+      // "while we do 70": a bare number after "do" (any form) is a speed in the unit the text uses.
+      {"A bus passes us in the other direction at 60 km/h while we do 40.", {R"({"ego": {"initial_speed_bin": 4}})"}},
+      {"I did about 30 mph and the taxi in front did 20.",
+       {R"({"exists": {"start_region": 0, "initial_speed_bin": 3}})"}},
+      {"The truck ahead does 15 m/s; the ego does 12.", {R"({"ego": {"initial_speed_bin": 4}})"}},
+  });
+}
+
+TEST(Phrasings, SpeedLostAndCoasting) {
+  expect_all({
+      // Speed as a thing lost ("loses / sheds / bleeds off speed") and coasting are a deceleration.
+      {"The ego slowly loses speed on the incline.", {R"({"ego": {"speed_trend": "decreasing"}})"}},
+      {"Our car freewheels down the road, shedding momentum.", {R"({"ego": {"speed_trend": "decreasing"}})"}},
+      {"The test vehicle coasts towards the junction while a bus waits on the right.",
+       {R"({"ego": {"speed_trend": "decreasing"}})"}},
+      {"A lorry ahead of us bleeds off speed.", {R"({"exists": {"start_region": 0, "speed_trend": "decreasing"}})"}},
+  });
+}
+
+TEST(Phrasings, KeepingPaceIsTheSameSpeed) {
+  expect_all({
+      // "keeps pace with / stays level with X at S": the same speed as X; the speed stated for one is the
+      // other's too.
+      {"A taxi to our right stays level with us at 50 km/h.",
+       {R"({"ego": {"initial_speed_bin": 5}})", R"({"exists": {"start_region": [1, 2], "initial_speed_bin": 5}})"}},
+      {"The motorbike on our left keeps abreast of the ego at 12 m/s.", {R"({"ego": {"initial_speed_bin": 4}})"}},
+      {"The ego keeps pace with the bus in front of it.",
+       {R"({"exists": {"start_region": 0}})", R"({"num_vehicles": 2})"}},
+  });
+}
+
+TEST(Phrasings, ItInAPlacementOfTheObjectIsTheSubject) {
+  expect_all({
+      // "(the subject) ... the sedan in front of it": "it" is the subject, not the sedan itself.
+      {"The test vehicle drives at the same speed as the sedan in front of it.",
+       {R"({"exists": {"start_region": 0}})"}},
+      {"The AV is at the same speed as the van ahead of it.", {R"({"exists": {"start_region": 0}})"}},
+      {"Our car goes at the same pace as a coach directly in front of it.", {R"({"exists": {"start_region": 0}})"}},
+  });
+}
+
+TEST(Phrasings, DoingATonIsAHundredMph) {
+  expect_all({
+      {"A sports car doing a ton flies past us on the motorway.", {R"({"exists": {"initial_speed_bin": 8}})"}},
+      {"We were at a ton in the outside lane when a van pulled out.", {R"({"ego": {"initial_speed_bin": 8}})"}},
+      {"The BMW behind is doing well over a ton.", {R"({"exists": {"initial_speed_bin": 8, "start_region": 3}})"}},
+  });
+}

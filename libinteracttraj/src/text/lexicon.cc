@@ -220,6 +220,10 @@ struct Lemmas {
     verb("spin", {"spun", "spinning"});
     verb("sweep", {"swept"});
     verb("lose", {"lost"});
+    verb("shed", {"shedding"});
+    verb("bleed", {"bled"});
+    verb("scrub", {}, true);
+    verb("freewheel");
     verb("meet", {"met", "meeting"});
     verb("leave", {"leaving"});
     verb("bring", {"brought"});

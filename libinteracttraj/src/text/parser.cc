@@ -1055,7 +1055,9 @@ class Attacher {
         case Ev::kRel: {
           const Rel r = static_cast<Rel>(e.ival);
           if (r == Rel::kNone) break;  // "around us": near, no side (the planner places it)
-          const int ref = obj >= 0 ? obj : (have_ref_ >= 0 ? have_ref_ : kEgo);
+          int ref = obj >= 0 ? obj : (have_ref_ >= 0 ? have_ref_ : kEgo);
+          // "keeps pace with the sedan in front of it": "it" is not the sedan itself but the subject.
+          if (t == ref && subject.size() == 1 && subject[0] != t) ref = subject[0];
           if (t == ref) break;
           if (e.mode == kRelFinal) {  // "ends up in front of it": not where it starts
             a.end_rel = r;

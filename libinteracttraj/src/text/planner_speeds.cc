@@ -119,6 +119,15 @@ void Planner::profile(int i) {
     v0 = clip_speed(st_.vehicles[0].v[0] *
                     (rel_back(v.e.rel) ? st_.rng.uniform(0.85, 1.0) : st_.rng.uniform(1.0, 1.15)));
   }
+  // "a van keeps pace with us at 70 km/h": a speed stated for a vehicle that matches this one's is this
+  // one's too, when this one has none of its own.
+  if (!v.e.speed_mps && v.e.speed_class == SpeedClass::kUnknown && v.e.same_speed_as < 0) {
+    for (size_t j = 0; j < st_.vehicles.size(); ++j) {
+      const Entity& o = st_.vehicles[j].e;
+      if (static_cast<int>(j) != i && o.same_speed_as == i && o.speed_mps && o.speed_factor == 1)
+        v0 = clip_speed(*o.speed_mps);
+    }
+  }
   // Relative speeds: faster / slower than / same as another vehicle.
   auto rel_base = [&](int r) -> double {
     if (r < 0 || r >= static_cast<int>(st_.vehicles.size()) || r == i) return -1;

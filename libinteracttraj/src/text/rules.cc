@@ -776,6 +776,17 @@ void Scanner::build_rules() {
     s.emit(e);
   });
   add("reduce|lower|drop|decrease @det? speed|velocity", trend(Trend::kSlowDown));
+  // Speed as a thing lost: "loses speed", "shedding pace", "bleeds off momentum", "scrubs off speed".
+  add("lose|shed|bleed|scrub off|away? @det? speed|velocity|pace|momentum", trend(Trend::kSlowDown));
+  // "the AV coasts", "freewheeling": rolling off the throttle, so losing speed (not "to a stop": a stop;
+  // not "the coast road").
+  add("coast|freewheel|freewheels|freewheeling|freewheeled", [&T](Scanner& s, const Match& m) {
+    if (m.begin > 0 && (T[m.begin - 1].lemma == "the" || T[m.begin - 1].lemma == "a")) return;
+    if (s.in_range(m.end) && (T[m.end].lemma == "road" || is_vehicle_noun(T[m.end].lemma))) return;
+    Event e = s.ev(Ev::kTrend, m);
+    e.ival = static_cast<int>(Trend::kSlowDown);
+    s.emit(e);
+  });
   add("hit|slam|apply on? @det? brake", [mark_sudden](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kTrend, m);
     mark_sudden(s, m, e);
@@ -832,6 +843,13 @@ void Scanner::build_rules() {
         s.emit(s.ev(Ev::kSameSpeedAs, m));
       });
   add("cruise", trend(Trend::kConstant));
+  // "keeps pace with us", "stays level with the bus", "keeping abreast of the truck": the same speed as
+  // the object.
+  add("keep|stay|remain|hold|hang pace|level|abreast|even with|of|alongside", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kSameSpeedAs, m);
+    e.wants_object = true;
+    s.emit(e);
+  });
   add("at? @det? same speed|velocity|pace as", [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kSameSpeedAs, m);
     e.wants_object = true;
@@ -860,6 +878,13 @@ void Scanner::build_rules() {
     s.emit(e);
   };
   add("flat out", top_speed);
+  // "doing a ton", "at over a ton": a hundred miles an hour (British).
+  add("do|doing|at|over|past a|the ton", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kSpeed, m);
+    e.dval = to_mps(100, "mph");
+    e.participle = T[m.begin].text == "doing";
+    s.emit(e);
+  });
   add("at @det? top|maximum speed", top_speed);
   add("at? full pelt|throttle|tilt", speed_class(SpeedClass::kFast));
   add("at @det? breakneck|reckless|excessive speed", speed_class(SpeedClass::kFast));
@@ -964,8 +989,9 @@ void Scanner::build_rules() {
     // determiner, an approximation or an adjective between the verb and the number.
     auto is_lead = [](const Token& t) {
       const std::string& w = t.lemma;
+      // ("do": "while we do 70", "I did about 50", "the truck does 60")
       return w == "at" || w == "doing" || w == "going" || w == "about" || w == "around" || t.text == "doing" ||
-             t.text == "going";
+             t.text == "going" || w == "do";
     };
     size_t q = n - 1;
     for (int skip = 0; skip < 2 && !is_lead(T[q]) && q > 0; ++skip) {
