@@ -1603,3 +1603,16 @@ TEST(Phrasings, DoingATonIsAHundredMph) {
       {"The BMW behind is doing well over a ton.", {R"({"exists": {"initial_speed_bin": 8, "start_region": 3}})"}},
   });
 }
+
+TEST(Phrasings, GettingAheadFromBehindIsAPass) {
+  expect_all({
+      // "gets ahead of / noses in front of X" is where the vehicle ends; from behind or beside the ego it
+      // passes the ego (an overtake).
+      {"A motorbike behind us swings into the right lane and gets ahead of the ego.",
+       {R"({"exists": {"start_region": [2, 3, 4], "final_region": [0, 1, 5]}})"}},
+      {"A sports car comes up behind the AV, pulls out to the left and gets in front of it.",
+       {R"({"exists": {"start_region": [2, 3, 4], "final_region": [0, 1, 5]}})"}},
+      {"The taxi behind me moves into the left lane and noses ahead of me.",
+       {R"({"exists": {"start_region": [3, 4], "final_region": [0, 5]}})"}},
+  });
+}

@@ -1940,6 +1940,27 @@ Description parse_description(const std::string& text) {
                                  e.end_rel == Rel::kLeft ? "left" : "right",
                                  e.end_rel == Rel::kLeft ? "left" : "right"));
       }
+      // "approaches from behind, changes into the left lane and gets ahead of us": a vehicle that starts
+      // behind or beside the ego and ends ahead of it passes it, an overtake (its side the lane change's).
+      if (i != static_cast<size_t>(kEgo) && e.end_rel == Rel::kAhead && e.end_ref == kEgo &&
+          (rel_back_of(e.rel) || e.rel == Rel::kLeft || e.rel == Rel::kRight) && e.heading != Heading::kOpposite &&
+          e.heading != Heading::kCrossing) {
+        bool passes = false;
+        for (const InteractionMention& im : d.interactions)
+          passes = passes || (im.kind == Interaction::kOvertake &&
+                              (im.actor == static_cast<int>(i) || im.other == static_cast<int>(i)));
+        if (!passes) {
+          InteractionMention im;
+          im.kind = Interaction::kOvertake;
+          im.actor = static_cast<int>(i);
+          im.other = kEgo;
+          im.side = e.maneuver == Maneuver::kChangeLeft ? 1 : e.maneuver == Maneuver::kChangeRight ? -1 : 0;
+          im.phrase = "ends ahead of the ego";
+          d.interactions.push_back(im);
+          d.notes.push_back(
+              format("%s starts behind or beside the ego and ends ahead of it: it overtakes the ego", e.label.c_str()));
+        }
+      }
       if (!e.target_lane_number) continue;
       const std::optional<int> target = from_right(*e.target_lane_number, e.target_lane_from_left);
       if (!start || !target || *start == *target) continue;

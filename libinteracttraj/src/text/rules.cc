@@ -1096,6 +1096,11 @@ void Scanner::build_rules() {
       "ahead of|past",
       final_rel(Rel::kAhead));
   add("drop|drops|dropped|dropping|fall|falls|fell|falling back behind", final_rel(Rel::kBehind));
+  // "gets ahead of us", "noses in front of the bus", "slips behind the lorry": a verb of getting somewhere
+  // with a placement is where the vehicle ends.
+  add("get|gets|got|getting|nose|noses|nosed|nosing|slip|slips|slipped|slipping ahead of", final_rel(Rel::kAhead));
+  add("get|gets|got|getting|nose|noses|nosed|nosing|slip|slips|slipped|slipping in front of", final_rel(Rel::kAhead));
+  add("get|gets|got|getting|slip|slips|slipped|slipping behind", final_rel(Rel::kBehind));
   // "a wrong-way driver", "going the wrong way", "on the wrong side of the road": oncoming.
   add("wrong way|direction", heading(Heading::kOpposite));
   add("on @det? wrong side of? @det? road|carriageway?", heading(Heading::kOpposite));
