@@ -1616,3 +1616,15 @@ TEST(Phrasings, GettingAheadFromBehindIsAPass) {
        {R"({"exists": {"start_region": [3, 4], "final_region": [0, 5]}})"}},
   });
 }
+
+TEST(Phrasings, ASpeedSetIsNotASpeedReached) {
+  expect_all({
+      // "set X's initial speed to S", "its starting speed to S": the speed X starts at, not one it reaches.
+      {"Set the ego's starting speed to 14 m/s and the truck ahead's to 8 m/s.",
+       {R"({"ego": {"initial_speed_bin": 5, "speed_trend": "constant"}})",
+        R"({"exists": {"start_region": 0, "initial_speed_bin": 3}})"}},
+      {"The test vehicle's initial velocity is set to 20 km/h; a van is behind it.",
+       {R"({"ego": {"initial_speed_bin": 2, "speed_trend": "constant"}})"}},
+      {"We set the AV's speed to 40 km/h on an empty road.", {R"({"ego": {"initial_speed_bin": 4}})"}},
+  });
+}

@@ -972,7 +972,26 @@ void Scanner::build_rules() {
     // "10 km/h faster than X": the difference, read by "faster".
     if (s.in_range(m.end) && (T[m.end].lemma == "faster" || T[m.end].lemma == "quicker" || T[m.end].lemma == "slower"))
       return;
-    const bool to = m.begin > 0 && (T[m.begin - 1].lemma == "to" || T[m.begin - 1].lemma == "until");
+    bool to = m.begin > 0 && (T[m.begin - 1].lemma == "to" || T[m.begin - 1].lemma == "until");
+    // "set its initial speed to 9 m/s (and the lead vehicle's to 6 m/s)": a speed given, not reached.
+    if (to && T[m.begin - 1].lemma == "to") {
+      for (size_t k = m.begin - 1; k > 0 && k + 20 > m.begin && T[k - 1].text != "." && T[k - 1].text != ";"; --k) {
+        const std::string& w = T[k - 1].lemma;
+        const bool speed_noun = w == "speed" || w == "velocity";
+        if (speed_noun && k >= 2 &&
+            (T[k - 2].lemma == "initial" || T[k - 2].lemma == "starting" || T[k - 2].lemma == "start")) {
+          to = false;
+          T[k - 2].used = true;
+        }
+        if (T[k - 1].text == "set" || T[k - 1].text == "sets" || T[k - 1].text == "setting") {
+          to = false;
+          T[k - 1].used = true;
+        }
+        if (w == "accelerate" || w == "decelerate" || w == "slow" || w == "increase" || w == "reduce" || w == "drop" ||
+            w == "raise" || w == "lower" || w == "brake" || w == "up" || w == "down")
+          break;  // "accelerates to", "speeds up to", "raises its speed to": a speed reached
+      }
+    }
     Event e = s.ev(to ? Ev::kFinalSpeed : Ev::kSpeed, m);
     e.dval = to_mps(T[m.begin].number, T[m.begin + 1].lemma);
     e.participle = !to && after_participle(m.begin);
