@@ -1628,3 +1628,35 @@ TEST(Phrasings, ASpeedSetIsNotASpeedReached) {
       {"We set the AV's speed to 40 km/h on an empty road.", {R"({"ego": {"initial_speed_bin": 4}})"}},
   });
 }
+
+TEST(Phrasings, FromOneTrafficLaneIntoAnother) {
+  expect_all({
+      // "from the slow lane into the fast lane": the lanes by their traffic words, swapped when driving on
+      // the left.
+      {"The ego moves from the slow lane to the fast lane of a two-lane expressway.",
+       {R"({"ego": {"type": 4}})", R"({"map": {"ego_lane_from_right": 1}})"}},
+      {"In the UK we went from the nearside lane into the offside lane on a two-lane dual carriageway.",
+       {R"({"ego": {"type": 5}})", R"({"map": {"ego_lane_from_right": 2}})"}},
+      {"The AV shifts from the passing lane over to the curb lane.", {R"({"ego": {"type": 5}})"}},
+  });
+}
+
+TEST(Phrasings, SidesWrittenWithWard) {
+  expect_all({
+      // "leftward(s)", "rightward(s)": the side.
+      {"A coach ahead of us makes a rightward lane change.", {R"({"exists": {"type": 5, "start_region": 0}})"}},
+      {"The ego drifts leftwards into the next lane.", {R"({"ego": {"type": 4}})"}},
+      {"The test car swerves rightward to avoid a pothole.", {R"({"ego": {"type": 5}})"}},
+  });
+}
+
+TEST(Phrasings, ARegionOfTheEgoByThePossessive) {
+  expect_all({
+      // "at the ego's front-right", "in our rear left": the region of the ego named by the possessive;
+      // "ends directly / right ahead of": where it ends.
+      {"A delivery van at the AV's rear left keeps going.", {R"({"exists": {"start_region": 4}})"}},
+      {"There is a taxi at our front left.", {R"({"exists": {"start_region": 5}})"}},
+      {"A bus at the ego's front-right moves over and ends right in front of the ego.",
+       {R"({"exists": {"start_region": 1, "type": 4}})"}},
+  });
+}

@@ -300,6 +300,9 @@ struct Lemmas {
     noun("pedestrian");
     // Adverb / adjective forms that name the same idea.
     form_to_lemma["slowly"] = "slow";
+    // "a leftward lane change", "swerves rightwards": the side.
+    form_to_lemma["leftward"] = form_to_lemma["leftwards"] = "left";
+    form_to_lemma["rightward"] = form_to_lemma["rightwards"] = "right";
     form_to_lemma["quickly"] = "quick";
     form_to_lemma["metres"] = "meter";
     form_to_lemma["metre"] = "meter";

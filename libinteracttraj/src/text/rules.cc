@@ -538,19 +538,33 @@ void Scanner::build_rules() {
   add("lane change|changing to|towards? @det? left|right", change);  // "SUT: lane change left"
   // "changes from the middle lane into the right lane", "moves from the left lane over to the middle
   // one": the lane it starts in and a change towards the other.
-  add("from @det? middle|centre|center|central|left|right|leftmost|rightmost lane into|to|onto|over|across to? @det? "
-      "middle|centre|center|central|left|right|leftmost|rightmost lane|one",
+  // The lanes by their traffic words too ("from the inside lane into the outside lane", "from the slow lane to
+  // the fast one"): the fast / overtaking / offside / outside lane is next to the oncoming traffic (the
+  // left, the right when driving on the left), the slow / inside / nearside / kerb lane at the kerb.
+  add("from @det? middle|centre|center|central|left|right|leftmost|rightmost|fast|slow|passing|overtaking|outside|"
+      "offside|nearside|inside|kerb|curb lane into|to|onto|over|across to? @det? "
+      "middle|centre|center|central|left|right|leftmost|rightmost|fast|slow|passing|overtaking|outside|offside|"
+      "nearside|inside|kerb|curb lane|one",
       [&T](Scanner& s, const Match& m) {
-        auto word = [](const std::string& w) {
+        const bool lht = left_hand_traffic(T);
+        auto word = [lht](const std::string& w) {
           if (w == "left" || w == "leftmost") return std::string("leftmost");
           if (w == "right" || w == "rightmost") return std::string("rightmost");
+          if (w == "fast" || w == "passing" || w == "overtaking" || w == "outside" || w == "offside")
+            return std::string(lht ? "rightmost" : "leftmost");
+          if (w == "slow" || w == "nearside" || w == "inside" || w == "kerb" || w == "curb")
+            return std::string(lht ? "leftmost" : "rightmost");
           return std::string("middle");
         };
         std::vector<std::string> lanes;
         for (size_t k = m.begin; k < m.end; ++k) {
-          const std::string& w = T[k].lemma;
+          // ("passing", "overtaking": by their text, the lemmas are the verbs)
+          const std::string& w =
+              T[k].text == "passing" || T[k].text == "overtaking" || T[k].text == "inside" ? T[k].text : T[k].lemma;
           if (w == "middle" || w == "centre" || w == "center" || w == "central" || w == "left" || w == "right" ||
-              w == "leftmost" || w == "rightmost")
+              w == "leftmost" || w == "rightmost" || w == "fast" || w == "slow" || w == "passing" ||
+              w == "overtaking" || w == "outside" || w == "offside" || w == "nearside" || w == "inside" ||
+              w == "kerb" || w == "curb")
             lanes.push_back(word(w));
         }
         if (lanes.size() != 2 || lanes[0] == lanes[1]) return;
@@ -1084,6 +1098,14 @@ void Scanner::build_rules() {
   add("behind on|to|and @det? left|right side?", rel_side(Rel::kBackLeft, Rel::kBackRight, false));
   add("behind and to @det? left|right", rel_side(Rel::kBackLeft, Rel::kBackRight, false));
   add("to|on|in? @det? front left|right of", rel_side(Rel::kFrontLeft, Rel::kFrontRight, true));
+  // "at the ego's front-right", "in our rear left", "on the AV's back right": a region of the ego named by
+  // the possessive (the ego the reference).
+  add("at|to|on|in|off @det? ego|av|sut|vut|sv|hv 's? front left|right",
+      rel_side(Rel::kFrontLeft, Rel::kFrontRight, false));
+  add("at|to|on|in|off our|my front left|right", rel_side(Rel::kFrontLeft, Rel::kFrontRight, false));
+  add("at|to|on|in|off @det? ego|av|sut|vut|sv|hv 's? rear|back left|right",
+      rel_side(Rel::kBackLeft, Rel::kBackRight, false));
+  add("at|to|on|in|off our|my rear|back left|right", rel_side(Rel::kBackLeft, Rel::kBackRight, false));
   add("to|on|in|at? @det? back|rear left|right of", rel_side(Rel::kBackLeft, Rel::kBackRight, true));
   // "... and ends up in front of it": where the vehicle is at the END of the window, not where it
   // starts (Event::mode kRelFinal; Entity::end_rel).
@@ -1106,9 +1128,13 @@ void Scanner::build_rules() {
         e.mode = kRelFinal;
         s.emit(e);
       });
-  add("end|ends|ended|ending|finish|finishes|finished|finishing up? in front of", final_rel(Rel::kAhead));
-  add("end|ends|ended|ending|finish|finishes|finished|finishing up? ahead of", final_rel(Rel::kAhead));
-  add("end|ends|ended|ending|finish|finishes|finished|finishing up? behind", final_rel(Rel::kBehind));
+  add("end|ends|ended|ending|finish|finishes|finished|finishing up? directly|right|just|immediately|squarely? in front "
+      "of",
+      final_rel(Rel::kAhead));
+  add("end|ends|ended|ending|finish|finishes|finished|finishing up? directly|right|just|immediately|squarely? ahead of",
+      final_rel(Rel::kAhead));
+  add("end|ends|ended|ending|finish|finishes|finished|finishing up? directly|right|just|immediately|squarely? behind",
+      final_rel(Rel::kBehind));
   // "accelerates and pulls ahead of us", "draws ahead of the truck", "drops back behind us": where it
   // ends, by the motion that takes it there.
   add("pull|pulls|pulled|pulling|draw|draws|drew|drawing|edge|edges|edged|edging|surge|surges|surged|surging "
