@@ -1660,3 +1660,14 @@ TEST(Phrasings, ARegionOfTheEgoByThePossessive) {
        {R"({"exists": {"start_region": 1, "type": 4}})"}},
   });
 }
+
+TEST(Phrasings, AnOrdinalLaneWithNoVerbOfPlace) {
+  expect_all({
+      // "Second lane from the left, that's where the AV is": the ordinal lane in a note with no "in" / "on".
+      {"Third lane from the right of a four-lane one-way street: that is our car.",
+       {R"({"map": {"ego_lane_from_right": 3}})"}},
+      {"Second lane counted from the left, five lanes our way: the SUT.",
+       {R"({"map": {"ego_lane_from_right": 4, "same_direction_lanes": 5}})"}},
+      {"Ego: 2nd lane from the right, four lanes one way.", {R"({"map": {"ego_lane_from_right": 2}})"}},
+  });
+}

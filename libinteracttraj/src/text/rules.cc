@@ -1403,6 +1403,11 @@ void Scanner::build_rules() {
   add("in|on|occupy|use|take @det? first|second|third|fourth|fifth|sixth|1st|2nd|3rd|4th|5th|6th lane "
       "counting|counted|numbered|from? from? @det? left|right?",
       ordinal_lane);
+  // "Second lane from the left, that's where the AV is", "the third lane from the right is ours": the
+  // lane with no verb of place before it (the side said).
+  add("@det? first|second|third|fourth|fifth|sixth|1st|2nd|3rd|4th|5th|6th lane counting|counted|numbered? from "
+      "@det? left|right",
+      ordinal_lane);
   add("in|on|occupy|use|take @det? first|second|third|fourth|fifth|sixth|1st|2nd|3rd|4th|5th|6th one "
       "counting|counted|numbered|from? from? @det? left|right",
       [ordinal_lane, lanes_named_before](Scanner& s, const Match& m) {
