@@ -1671,3 +1671,15 @@ TEST(Phrasings, AnOrdinalLaneWithNoVerbOfPlace) {
       {"Ego: 2nd lane from the right, four lanes one way.", {R"({"map": {"ego_lane_from_right": 2}})"}},
   });
 }
+
+TEST(Phrasings, LanesEachWayOnTheCrossStreet) {
+  expect_all({
+      // "N lanes in each direction / each way on the cross street": the cross street's lanes, both ways.
+      {"We turn left at a junction that has three lanes each way on the side road.",
+       {R"({"map": {"has_intersection": true, "perpendicular_up_lanes": 3, "perpendicular_down_lanes": 3}})"}},
+      {"The ego goes straight over a junction with two lanes each way on the intersecting road.",
+       {R"({"map": {"has_intersection": true, "perpendicular_up_lanes": 2, "perpendicular_down_lanes": 2}})"}},
+      {"The AV waits at a red light, two lanes in both directions on the cross road.",
+       {R"({"map": {"has_intersection": true, "perpendicular_up_lanes": 2, "perpendicular_down_lanes": 2}})"}},
+  });
+}

@@ -1872,6 +1872,23 @@ void Scanner::build_rules() {
       e.ival = e.mode == kLanesEach ? 2 * e.ival : e.ival;
       e.mode = kLanesCross;
     }
+    // "two lanes in each direction on the cross street", "one lane each way on the side road": the cross
+    // street's lanes, both directions.
+    {
+      size_t r = s.extra_end;
+      if (e.mode == kLanesEach && (w(r) == "on" || w(r) == "of" || w(r) == "for" || w(r) == "in") &&
+          (w(r + 1) == "the" || w(r + 1) == "a")) {
+        const std::string& a = w(r + 2);
+        const std::string& b2 = w(r + 3);
+        if ((a == "cross" || a == "crossing" || a == "side" || a == "perpendicular" || a == "intersecting") &&
+            (b2 == "street" || b2 == "road" || b2 == "roadway")) {
+          e.mode = kLanesCross;
+          e.ival = 2 * e.ival;
+          for (size_t z = r; z < r + 4; ++z) T[z].used = true;
+          s.extra_end = r + 4;
+        }
+      }
+    }
     s.emit(e);
     // "two lanes each way on both roads", "... on all approaches": the cross street has them too.
     size_t r = s.extra_end;
