@@ -1683,3 +1683,15 @@ TEST(Phrasings, LanesEachWayOnTheCrossStreet) {
        {R"({"map": {"has_intersection": true, "perpendicular_up_lanes": 2, "perpendicular_down_lanes": 2}})"}},
   });
 }
+
+TEST(Phrasings, TheEgoLaneAsACompound) {
+  expect_all({
+      // "into the ego lane" (no "'s"): the ego's lane; a speed after it is the mover's, not the ego's.
+      {"A lorry on our right makes a left lane change into the ego lane at 50 km/h.",
+       {R"({"exists": {"type": 4, "initial_speed_bin": 5}})", R"({"num_vehicles": 2})"}},
+      {"From the left, a white van performs a lane change into the AV lane at 12 m/s.",
+       {R"({"exists": {"initial_speed_bin": 4}})", R"({"num_vehicles": 2})"}},
+      {"Target car moves over into the SUT lane at 30 mph, ahead of it.",
+       {R"({"exists": {"initial_speed_bin": 5}})", R"({"num_vehicles": 2})"}},
+  });
+}

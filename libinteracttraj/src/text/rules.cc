@@ -2431,6 +2431,10 @@ void Scanner::build_rules() {
   // "joins our lane", "enters the ego's lane": the same (from the side of its ramp or lane).
   add("join|joining|enter|entering our|my lane", into_ego_lane);
   add("join|joining|enter|entering @det? ego|av|sut 's lane", into_ego_lane);
+  // "(performs a right lane change) into the ego lane", "into the AV lane": the ego's lane named as a compound
+  // (no "'s"), after the change that takes it there.
+  add("into|onto @det? ego|av|sut|vut lane", into_ego_lane);
+  add("@shift out|over|across|back? left|right? into|in|to @det? ego|av|sut|vut lane", into_ego_lane);
   // "drifts towards us", "veers toward our lane": the same.
   add("drift|veer|swerve|wander|edge|lurch|move|creep toward|towards us|me|our|my lane?", into_ego_lane);
   add("drift|veer|swerve|wander|edge|lurch|move|creep toward|towards @det? ego|av 's? lane?", into_ego_lane);
