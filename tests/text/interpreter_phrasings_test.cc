@@ -1695,3 +1695,16 @@ TEST(Phrasings, TheEgoLaneAsACompound) {
        {R"({"exists": {"initial_speed_bin": 5}})", R"({"num_vehicles": 2})"}},
   });
 }
+
+TEST(Phrasings, DriftingOverALineTowardsUs) {
+  expect_all({
+      // "drifts over the centre line towards us": towards the ego's lane across the marking; an oncoming
+      // vehicle stays oncoming, ahead (the merge is reported as ignored).
+      {"A van in the lane to our left drifts across the white line towards us.",
+       {R"({"exists": {"type": 5, "start_region": [0, 4, 5]}})"}},
+      {"The lorry on our right veers over the dividing line toward our lane.",
+       {R"({"exists": {"type": 4, "start_region": [0, 1, 2]}})"}},
+      {"An oncoming bus wanders over the center line towards me.",
+       {R"({"exists": {"direction": 1, "start_region": [0, 5]}})"}},
+  });
+}

@@ -2437,6 +2437,11 @@ void Scanner::build_rules() {
   add("@shift out|over|across|back? left|right? into|in|to @det? ego|av|sut|vut lane", into_ego_lane);
   // "drifts towards us", "veers toward our lane": the same.
   add("drift|veer|swerve|wander|edge|lurch|move|creep toward|towards us|me|our|my lane?", into_ego_lane);
+  // "drifts over the centre line towards us", "veers across the white line toward me": the same, the road
+  // marking crossed on the way (an oncoming vehicle stays oncoming: the parser notes the merge ignored).
+  add("drift|veer|swerve|wander|edge|lurch|move|creep|stray over|across|onto @det? centre|center|central|middle|white|"
+      "yellow|dividing line toward|towards us|me|our|my lane?",
+      into_ego_lane);
   add("drift|veer|swerve|wander|edge|lurch|move|creep toward|towards @det? ego|av 's? lane?", into_ego_lane);
 
   // "drives straight past it (a parked car)": going by without an overtake; the vehicle passed is an object.
