@@ -1673,3 +1673,209 @@ TEST(Phrasings, TheEgoBeingAtOneEndOfTheGroup) {
        {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
   });
 }
+
+TEST(Phrasings, OfACountAfterALaneIsTheLanesOfOurDirection) {
+  expect_all({
+      // "the rightmost lane of three", "lane 1, the nearside lane, of three": "of N" after a lane (an
+      // appositive between them or not) counts the lanes of the ego's direction.
+      {"The ego drives in the leftmost lane of four.",
+       {R"({"map": {"same_direction_lanes": 4, "ego_lane_from_right": 4}})"}},
+      {"My car is in the middle lane of 3, and a bus is ahead of us.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 2}})"}},
+      {"Driving on the left, the test vehicle is in lane 2, the offside lane, of two.",
+       {R"({"map": {"same_direction_lanes": 2}})"}},
+      {"Rightmost lane of five, that's where we are.",
+       {R"({"map": {"same_direction_lanes": 5, "ego_lane_from_right": 1}})"}},
+  });
+}
+
+TEST(Phrasings, PassingAndOvertakingLanesAreTheFastLane) {
+  expect_all({
+      // "passing" and "overtaking" read as lane words (their lemmas are the verbs "pass", "overtake").
+      {"We cruise in the overtaking lane of a three-lane motorway.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 3}})"}},
+      {"The AV is in the passing lane; the road has two lanes in our direction.",
+       {R"({"map": {"same_direction_lanes": 2, "ego_lane_from_right": 2}})"}},
+      {"Keep the subject vehicle in the passing lane of a highway with three lanes each way.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 3}})"}},
+  });
+}
+
+TEST(Phrasings, AVehicleInEachNeighbouringLaneIsTwo) {
+  expect_all({
+      // "a car in each neighbouring lane": one per lane beside, two in all, as "a car on each side".
+      {"We are in the centre lane with a lorry in each adjacent lane.",
+       {R"({"num_vehicles": 3})", R"({"exists": {"start_region": [0, 1, 2]}})",
+        R"({"exists": {"start_region": [3, 4, 5]}})"}},
+      {"A motorbike rides in either neighbouring lane while the AV holds the middle lane.", {R"({"num_vehicles": 3})"}},
+      {"The host vehicle is in the middle of three lanes, one van in each flanking lane.", {R"({"num_vehicles": 3})"}},
+  });
+}
+
+TEST(Phrasings, TheObjectOfAVerbIsNotItsSubject) {
+  expect_all({
+      // "the vehicle" names the last vehicle of that noun, but the object of the subject's own verb or
+      // placement is another one ("the ego follows the vehicle ahead": two vehicles).
+      {"The ego follows the vehicle ahead at 15 m/s.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0}})"}},
+      {"We drove 25 metres behind the leading vehicle.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0}})"}},
+      {"The test car is tailing the front vehicle on a motorway.", {R"({"num_vehicles": 2})"}},
+  });
+}
+
+TEST(Phrasings, ABareSpeedAfterDoInTheTextsUnit) {
+  expect_all({
+      // "while we do 70": a bare number after "do" (any form) is a speed in the unit the text uses.
+      {"A bus passes us in the other direction at 60 km/h while we do 40.", {R"({"ego": {"initial_speed_bin": 4}})"}},
+      {"I did about 30 mph and the taxi in front did 20.",
+       {R"({"exists": {"start_region": 0, "initial_speed_bin": 3}})"}},
+      {"The truck ahead does 15 m/s; the ego does 12.", {R"({"ego": {"initial_speed_bin": 4}})"}},
+  });
+}
+
+TEST(Phrasings, SpeedLostAndCoasting) {
+  expect_all({
+      // Speed as a thing lost ("loses / sheds / bleeds off speed") and coasting are a deceleration.
+      {"The ego slowly loses speed on the incline.", {R"({"ego": {"speed_trend": "decreasing"}})"}},
+      {"Our car freewheels down the road, shedding momentum.", {R"({"ego": {"speed_trend": "decreasing"}})"}},
+      {"The test vehicle coasts towards the junction while a bus waits on the right.",
+       {R"({"ego": {"speed_trend": "decreasing"}})"}},
+      {"A lorry ahead of us bleeds off speed.", {R"({"exists": {"start_region": 0, "speed_trend": "decreasing"}})"}},
+  });
+}
+
+TEST(Phrasings, KeepingPaceIsTheSameSpeed) {
+  expect_all({
+      // "keeps pace with / stays level with X at S": the same speed as X; the speed stated for one is the
+      // other's too.
+      {"A taxi to our right stays level with us at 50 km/h.",
+       {R"({"ego": {"initial_speed_bin": 5}})", R"({"exists": {"start_region": [1, 2], "initial_speed_bin": 5}})"}},
+      {"The motorbike on our left keeps abreast of the ego at 12 m/s.", {R"({"ego": {"initial_speed_bin": 4}})"}},
+      {"The ego keeps pace with the bus in front of it.",
+       {R"({"exists": {"start_region": 0}})", R"({"num_vehicles": 2})"}},
+  });
+}
+
+TEST(Phrasings, ItInAPlacementOfTheObjectIsTheSubject) {
+  expect_all({
+      // "(the subject) ... the sedan in front of it": "it" is the subject, not the sedan itself.
+      {"The test vehicle drives at the same speed as the sedan in front of it.",
+       {R"({"exists": {"start_region": 0}})"}},
+      {"The AV is at the same speed as the van ahead of it.", {R"({"exists": {"start_region": 0}})"}},
+      {"Our car goes at the same pace as a coach directly in front of it.", {R"({"exists": {"start_region": 0}})"}},
+  });
+}
+
+TEST(Phrasings, DoingATonIsAHundredMph) {
+  expect_all({
+      {"A sports car doing a ton flies past us on the motorway.", {R"({"exists": {"initial_speed_bin": 8}})"}},
+      {"We were at a ton in the outside lane when a van pulled out.", {R"({"ego": {"initial_speed_bin": 8}})"}},
+      {"The BMW behind is doing well over a ton.", {R"({"exists": {"initial_speed_bin": 8, "start_region": 3}})"}},
+  });
+}
+
+TEST(Phrasings, GettingAheadFromBehindIsAPass) {
+  expect_all({
+      // "gets ahead of / noses in front of X" is where the vehicle ends; from behind or beside the ego it
+      // passes the ego (an overtake).
+      {"A motorbike behind us swings into the right lane and gets ahead of the ego.",
+       {R"({"exists": {"start_region": [2, 3, 4], "final_region": [0, 1, 5]}})"}},
+      {"A sports car comes up behind the AV, pulls out to the left and gets in front of it.",
+       {R"({"exists": {"start_region": [2, 3, 4], "final_region": [0, 1, 5]}})"}},
+      {"The taxi behind me moves into the left lane and noses ahead of me.",
+       {R"({"exists": {"start_region": [3, 4], "final_region": [0, 5]}})"}},
+  });
+}
+
+TEST(Phrasings, ASpeedSetIsNotASpeedReached) {
+  expect_all({
+      // "set X's initial speed to S", "its starting speed to S": the speed X starts at, not one it reaches.
+      {"Set the ego's starting speed to 14 m/s and the truck ahead's to 8 m/s.",
+       {R"({"ego": {"initial_speed_bin": 5, "speed_trend": "constant"}})",
+        R"({"exists": {"start_region": 0, "initial_speed_bin": 3}})"}},
+      {"The test vehicle's initial velocity is set to 20 km/h; a van is behind it.",
+       {R"({"ego": {"initial_speed_bin": 2, "speed_trend": "constant"}})"}},
+      {"We set the AV's speed to 40 km/h on an empty road.", {R"({"ego": {"initial_speed_bin": 4}})"}},
+  });
+}
+
+TEST(Phrasings, FromOneTrafficLaneIntoAnother) {
+  expect_all({
+      // "from the slow lane into the fast lane": the lanes by their traffic words, swapped when driving on
+      // the left.
+      {"The ego moves from the slow lane to the fast lane of a two-lane expressway.",
+       {R"({"ego": {"type": 4}})", R"({"map": {"ego_lane_from_right": 1}})"}},
+      {"In the UK we went from the nearside lane into the offside lane on a two-lane dual carriageway.",
+       {R"({"ego": {"type": 5}})", R"({"map": {"ego_lane_from_right": 2}})"}},
+      {"The AV shifts from the passing lane over to the curb lane.", {R"({"ego": {"type": 5}})"}},
+  });
+}
+
+TEST(Phrasings, SidesWrittenWithWard) {
+  expect_all({
+      // "leftward(s)", "rightward(s)": the side.
+      {"A coach ahead of us makes a rightward lane change.", {R"({"exists": {"type": 5, "start_region": 0}})"}},
+      {"The ego drifts leftwards into the next lane.", {R"({"ego": {"type": 4}})"}},
+      {"The test car swerves rightward to avoid a pothole.", {R"({"ego": {"type": 5}})"}},
+  });
+}
+
+TEST(Phrasings, ARegionOfTheEgoByThePossessive) {
+  expect_all({
+      // "at the ego's front-right", "in our rear left": the region of the ego named by the possessive;
+      // "ends directly / right ahead of": where it ends.
+      {"A delivery van at the AV's rear left keeps going.", {R"({"exists": {"start_region": 4}})"}},
+      {"There is a taxi at our front left.", {R"({"exists": {"start_region": 5}})"}},
+      {"A bus at the ego's front-right moves over and ends right in front of the ego.",
+       {R"({"exists": {"start_region": 1, "type": 4}})"}},
+  });
+}
+
+TEST(Phrasings, AnOrdinalLaneWithNoVerbOfPlace) {
+  expect_all({
+      // "Second lane from the left, that's where the AV is": the ordinal lane in a note with no "in" / "on".
+      {"Third lane from the right of a four-lane one-way street: that is our car.",
+       {R"({"map": {"ego_lane_from_right": 3}})"}},
+      {"Second lane counted from the left, five lanes our way: the SUT.",
+       {R"({"map": {"ego_lane_from_right": 4, "same_direction_lanes": 5}})"}},
+      {"Ego: 2nd lane from the right, four lanes one way.", {R"({"map": {"ego_lane_from_right": 2}})"}},
+  });
+}
+
+TEST(Phrasings, LanesEachWayOnTheCrossStreet) {
+  expect_all({
+      // "N lanes in each direction / each way on the cross street": the cross street's lanes, both ways.
+      {"We turn left at a junction that has three lanes each way on the side road.",
+       {R"({"map": {"has_intersection": true, "perpendicular_up_lanes": 3, "perpendicular_down_lanes": 3}})"}},
+      {"The ego goes straight over a junction with two lanes each way on the intersecting road.",
+       {R"({"map": {"has_intersection": true, "perpendicular_up_lanes": 2, "perpendicular_down_lanes": 2}})"}},
+      {"The AV waits at a red light, two lanes in both directions on the cross road.",
+       {R"({"map": {"has_intersection": true, "perpendicular_up_lanes": 2, "perpendicular_down_lanes": 2}})"}},
+  });
+}
+
+TEST(Phrasings, TheEgoLaneAsACompound) {
+  expect_all({
+      // "into the ego lane" (no "'s"): the ego's lane; a speed after it is the mover's, not the ego's.
+      {"A lorry on our right makes a left lane change into the ego lane at 50 km/h.",
+       {R"({"exists": {"type": 4, "initial_speed_bin": 5}})", R"({"num_vehicles": 2})"}},
+      {"From the left, a white van performs a lane change into the AV lane at 12 m/s.",
+       {R"({"exists": {"initial_speed_bin": 4}})", R"({"num_vehicles": 2})"}},
+      {"Target car moves over into the SUT lane at 30 mph, ahead of it.",
+       {R"({"exists": {"initial_speed_bin": 5}})", R"({"num_vehicles": 2})"}},
+  });
+}
+
+TEST(Phrasings, DriftingOverALineTowardsUs) {
+  expect_all({
+      // "drifts over the centre line towards us": towards the ego's lane across the marking; an oncoming
+      // vehicle stays oncoming, ahead (the merge is reported as ignored).
+      {"A van in the lane to our left drifts across the white line towards us.",
+       {R"({"exists": {"type": 5, "start_region": [0, 4, 5]}})"}},
+      {"The lorry on our right veers over the dividing line toward our lane.",
+       {R"({"exists": {"type": 4, "start_region": [0, 1, 2]}})"}},
+      {"An oncoming bus wanders over the center line towards me.",
+       {R"({"exists": {"direction": 1, "start_region": [0, 5]}})"}},
+  });
+}

@@ -711,6 +711,12 @@ class Attacher {
         if (*it == kEgo &&
             std::any_of(m.modifiers.begin(), m.modifiers.end(), [](const Event& x) { return x.kind == Ev::kRel; }))
           continue;
+        // "the ego follows the vehicle ahead", "the test car drives behind the lead vehicle": the object
+        // of the subject's verb is another vehicle than the subject.
+        // (Not "our car", "my vehicle": the ego's own.)
+        if (as_object && m.phrase.rfind("the ", 0) == 0 &&
+            std::find(subject.begin(), subject.end(), *it) != subject.end())
+          continue;
         bool adj_ok = true;
         for (const auto& a : m.adjectives) {
           if (std::find(e.adjectives.begin(), e.adjectives.end(), a) == e.adjectives.end()) adj_ok = false;
@@ -1112,7 +1118,9 @@ class Attacher {
         case Ev::kRel: {
           const Rel r = static_cast<Rel>(e.ival);
           if (r == Rel::kNone) break;  // "around us": near, no side (the planner places it)
-          const int ref = obj >= 0 ? obj : (have_ref_ >= 0 ? have_ref_ : kEgo);
+          int ref = obj >= 0 ? obj : (have_ref_ >= 0 ? have_ref_ : kEgo);
+          // "keeps pace with the sedan in front of it": "it" is not the sedan itself but the subject.
+          if (t == ref && subject.size() == 1 && subject[0] != t) ref = subject[0];
           if (t == ref) break;
           if (e.mode == kRelFinal) {  // "ends up in front of it": not where it starts
             a.end_rel = r;
@@ -1587,7 +1595,10 @@ class Attacher {
         if (chain.size() > 1) subject = chain;  // "X and Y both wait"
         continue;
       }
-      if (e.kind == Ev::kGroupCount || (e.kind == Ev::kEachSide && e.mode == 1 && last_mention.size() == 1)) {
+      // ("a car in each neighbouring lane": one per lane, two in all, as "a car on each side")
+      if (e.kind == Ev::kGroupCount ||
+          (e.kind == Ev::kEachSide && (e.mode == 1 || (e.mode == 2 && last_mention != std::vector<int>{kEgo})) &&
+           last_mention.size() == 1)) {
         // "- four of them -", "a car on each side of it": the mention before is that many.
         std::vector<int> before = last_mention;
         if (before.size() == 1 && before[0] == kEgo) before = subject;  // "every car around us - three of them"
@@ -1999,6 +2010,27 @@ Description parse_description(const std::string& text) {
         d.notes.push_back(format("%s ends beside the ego on the %s: a lane change to the %s", e.label.c_str(),
                                  e.end_rel == Rel::kLeft ? "left" : "right",
                                  e.end_rel == Rel::kLeft ? "left" : "right"));
+      }
+      // "approaches from behind, changes into the left lane and gets ahead of us": a vehicle that starts
+      // behind or beside the ego and ends ahead of it passes it, an overtake (its side the lane change's).
+      if (i != static_cast<size_t>(kEgo) && e.end_rel == Rel::kAhead && e.end_ref == kEgo &&
+          (rel_back_of(e.rel) || e.rel == Rel::kLeft || e.rel == Rel::kRight) && e.heading != Heading::kOpposite &&
+          e.heading != Heading::kCrossing) {
+        bool passes = false;
+        for (const InteractionMention& im : d.interactions)
+          passes = passes || (im.kind == Interaction::kOvertake &&
+                              (im.actor == static_cast<int>(i) || im.other == static_cast<int>(i)));
+        if (!passes) {
+          InteractionMention im;
+          im.kind = Interaction::kOvertake;
+          im.actor = static_cast<int>(i);
+          im.other = kEgo;
+          im.side = e.maneuver == Maneuver::kChangeLeft ? 1 : e.maneuver == Maneuver::kChangeRight ? -1 : 0;
+          im.phrase = "ends ahead of the ego";
+          d.interactions.push_back(im);
+          d.notes.push_back(
+              format("%s starts behind or beside the ego and ends ahead of it: it overtakes the ego", e.label.c_str()));
+        }
       }
       if (!e.target_lane_number) continue;
       const std::optional<int> target = from_right(*e.target_lane_number, e.target_lane_from_left);

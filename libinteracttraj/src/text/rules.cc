@@ -307,6 +307,17 @@ void Scanner::build_rules() {
       if (w == "middle" || w == "center" || w == "central") e.word = "middle";
     }
     s.emit(e);
+    // "Rightmost lane of five,": the lanes of the ego's direction, the word "lanes" left out.
+    const size_t n = m.end;
+    if (T[n - 1].lemma == "of" && s.in_range(n) && T[n].kind == TokenKind::kNumber && T[n].number >= 1 &&
+        T[n].number <= 8 && (n + 1 >= T.size() || T[n + 1].kind == TokenKind::kPunct)) {
+      Event l = s.ev(Ev::kMapLanes, m);
+      l.ival = static_cast<int>(T[n].number);
+      l.mode = kLanesSame;
+      s.emit(l);
+      T[n].used = true;
+      s.extra_end = n + 1;
+    }
   };
   auto trend = [](Trend t) {
     return [t](Scanner& s, const Match& m) {
@@ -551,19 +562,33 @@ void Scanner::build_rules() {
   add("lane change|changing to|towards? @det? left|right", change);  // "SUT: lane change left"
   // "changes from the middle lane into the right lane", "moves from the left lane over to the middle
   // one": the lane it starts in and a change towards the other.
-  add("from @det? middle|centre|center|central|left|right|leftmost|rightmost lane into|to|onto|over|across to? @det? "
-      "middle|centre|center|central|left|right|leftmost|rightmost lane|one",
+  // The lanes by their traffic words too ("from the inside lane into the outside lane", "from the slow lane to
+  // the fast one"): the fast / overtaking / offside / outside lane is next to the oncoming traffic (the
+  // left, the right when driving on the left), the slow / inside / nearside / kerb lane at the kerb.
+  add("from @det? middle|centre|center|central|left|right|leftmost|rightmost|fast|slow|passing|overtaking|outside|"
+      "offside|nearside|inside|kerb|curb lane into|to|onto|over|across to? @det? "
+      "middle|centre|center|central|left|right|leftmost|rightmost|fast|slow|passing|overtaking|outside|offside|"
+      "nearside|inside|kerb|curb lane|one",
       [&T](Scanner& s, const Match& m) {
-        auto word = [](const std::string& w) {
+        const bool lht = left_hand_traffic(T);
+        auto word = [lht](const std::string& w) {
           if (w == "left" || w == "leftmost") return std::string("leftmost");
           if (w == "right" || w == "rightmost") return std::string("rightmost");
+          if (w == "fast" || w == "passing" || w == "overtaking" || w == "outside" || w == "offside")
+            return std::string(lht ? "rightmost" : "leftmost");
+          if (w == "slow" || w == "nearside" || w == "inside" || w == "kerb" || w == "curb")
+            return std::string(lht ? "leftmost" : "rightmost");
           return std::string("middle");
         };
         std::vector<std::string> lanes;
         for (size_t k = m.begin; k < m.end; ++k) {
-          const std::string& w = T[k].lemma;
+          // ("passing", "overtaking": by their text, the lemmas are the verbs)
+          const std::string& w =
+              T[k].text == "passing" || T[k].text == "overtaking" || T[k].text == "inside" ? T[k].text : T[k].lemma;
           if (w == "middle" || w == "centre" || w == "center" || w == "central" || w == "left" || w == "right" ||
-              w == "leftmost" || w == "rightmost")
+              w == "leftmost" || w == "rightmost" || w == "fast" || w == "slow" || w == "passing" ||
+              w == "overtaking" || w == "outside" || w == "offside" || w == "nearside" || w == "inside" ||
+              w == "kerb" || w == "curb")
             lanes.push_back(word(w));
         }
         if (lanes.size() != 2 || lanes[0] == lanes[1]) return;
@@ -806,6 +831,17 @@ void Scanner::build_rules() {
     s.emit(e);
   });
   add("reduce|lower|drop|decrease @det? speed|velocity", trend(Trend::kSlowDown));
+  // Speed as a thing lost: "loses speed", "shedding pace", "bleeds off momentum", "scrubs off speed".
+  add("lose|shed|bleed|scrub off|away? @det? speed|velocity|pace|momentum", trend(Trend::kSlowDown));
+  // "the AV coasts", "freewheeling": rolling off the throttle, so losing speed (not "to a stop": a stop;
+  // not "the coast road").
+  add("coast|freewheel|freewheels|freewheeling|freewheeled", [&T](Scanner& s, const Match& m) {
+    if (m.begin > 0 && (T[m.begin - 1].lemma == "the" || T[m.begin - 1].lemma == "a")) return;
+    if (s.in_range(m.end) && (T[m.end].lemma == "road" || is_vehicle_noun(T[m.end].lemma))) return;
+    Event e = s.ev(Ev::kTrend, m);
+    e.ival = static_cast<int>(Trend::kSlowDown);
+    s.emit(e);
+  });
   add("hit|slam|apply on? @det? brake", [mark_sudden](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kTrend, m);
     mark_sudden(s, m, e);
@@ -862,6 +898,13 @@ void Scanner::build_rules() {
         s.emit(s.ev(Ev::kSameSpeedAs, m));
       });
   add("cruise", trend(Trend::kConstant));
+  // "keeps pace with us", "stays level with the bus", "keeping abreast of the truck": the same speed as
+  // the object.
+  add("keep|stay|remain|hold|hang pace|level|abreast|even with|of|alongside", [](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kSameSpeedAs, m);
+    e.wants_object = true;
+    s.emit(e);
+  });
   add("at? @det? same speed|velocity|pace as", [](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kSameSpeedAs, m);
     e.wants_object = true;
@@ -890,6 +933,13 @@ void Scanner::build_rules() {
     s.emit(e);
   };
   add("flat out", top_speed);
+  // "doing a ton", "at over a ton": a hundred miles an hour (British).
+  add("do|doing|at|over|past a|the ton", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kSpeed, m);
+    e.dval = to_mps(100, "mph");
+    e.participle = T[m.begin].text == "doing";
+    s.emit(e);
+  });
   add("at @det? top|maximum speed", top_speed);
   add("at? full pelt|throttle|tilt", speed_class(SpeedClass::kFast));
   add("at @det? breakneck|reckless|excessive speed", speed_class(SpeedClass::kFast));
@@ -977,7 +1027,26 @@ void Scanner::build_rules() {
     // "10 km/h faster than X": the difference, read by "faster".
     if (s.in_range(m.end) && (T[m.end].lemma == "faster" || T[m.end].lemma == "quicker" || T[m.end].lemma == "slower"))
       return;
-    const bool to = m.begin > 0 && (T[m.begin - 1].lemma == "to" || T[m.begin - 1].lemma == "until");
+    bool to = m.begin > 0 && (T[m.begin - 1].lemma == "to" || T[m.begin - 1].lemma == "until");
+    // "set its initial speed to 9 m/s (and the lead vehicle's to 6 m/s)": a speed given, not reached.
+    if (to && T[m.begin - 1].lemma == "to") {
+      for (size_t k = m.begin - 1; k > 0 && k + 20 > m.begin && T[k - 1].text != "." && T[k - 1].text != ";"; --k) {
+        const std::string& w = T[k - 1].lemma;
+        const bool speed_noun = w == "speed" || w == "velocity";
+        if (speed_noun && k >= 2 &&
+            (T[k - 2].lemma == "initial" || T[k - 2].lemma == "starting" || T[k - 2].lemma == "start")) {
+          to = false;
+          T[k - 2].used = true;
+        }
+        if (T[k - 1].text == "set" || T[k - 1].text == "sets" || T[k - 1].text == "setting") {
+          to = false;
+          T[k - 1].used = true;
+        }
+        if (w == "accelerate" || w == "decelerate" || w == "slow" || w == "increase" || w == "reduce" || w == "drop" ||
+            w == "raise" || w == "lower" || w == "brake" || w == "up" || w == "down")
+          break;  // "accelerates to", "speeds up to", "raises its speed to": a speed reached
+      }
+    }
     Event e = s.ev(to ? Ev::kFinalSpeed : Ev::kSpeed, m);
     e.dval = to_mps(T[m.begin].number, T[m.begin + 1].lemma);
     e.participle = !to && after_participle(m.begin);
@@ -994,8 +1063,9 @@ void Scanner::build_rules() {
     // determiner, an approximation or an adjective between the verb and the number.
     auto is_lead = [](const Token& t) {
       const std::string& w = t.lemma;
+      // ("do": "while we do 70", "I did about 50", "the truck does 60")
       return w == "at" || w == "doing" || w == "going" || w == "about" || w == "around" || t.text == "doing" ||
-             t.text == "going";
+             t.text == "going" || w == "do";
     };
     size_t q = n - 1;
     for (int skip = 0; skip < 2 && !is_lead(T[q]) && q > 0; ++skip) {
@@ -1069,6 +1139,14 @@ void Scanner::build_rules() {
   add("behind on|to|and @det? left|right side?", rel_side(Rel::kBackLeft, Rel::kBackRight, false));
   add("behind and to @det? left|right", rel_side(Rel::kBackLeft, Rel::kBackRight, false));
   add("to|on|in? @det? front left|right of", rel_side(Rel::kFrontLeft, Rel::kFrontRight, true));
+  // "at the ego's front-right", "in our rear left", "on the AV's back right": a region of the ego named by
+  // the possessive (the ego the reference).
+  add("at|to|on|in|off @det? ego|av|sut|vut|sv|hv 's? front left|right",
+      rel_side(Rel::kFrontLeft, Rel::kFrontRight, false));
+  add("at|to|on|in|off our|my front left|right", rel_side(Rel::kFrontLeft, Rel::kFrontRight, false));
+  add("at|to|on|in|off @det? ego|av|sut|vut|sv|hv 's? rear|back left|right",
+      rel_side(Rel::kBackLeft, Rel::kBackRight, false));
+  add("at|to|on|in|off our|my rear|back left|right", rel_side(Rel::kBackLeft, Rel::kBackRight, false));
   add("to|on|in|at? @det? back|rear left|right of", rel_side(Rel::kBackLeft, Rel::kBackRight, true));
   // "... and ends up in front of it": where the vehicle is at the END of the window, not where it
   // starts (Event::mode kRelFinal; Entity::end_rel).
@@ -1091,15 +1169,24 @@ void Scanner::build_rules() {
         e.mode = kRelFinal;
         s.emit(e);
       });
-  add("end|ends|ended|ending|finish|finishes|finished|finishing up? in front of", final_rel(Rel::kAhead));
-  add("end|ends|ended|ending|finish|finishes|finished|finishing up? ahead of", final_rel(Rel::kAhead));
-  add("end|ends|ended|ending|finish|finishes|finished|finishing up? behind", final_rel(Rel::kBehind));
+  add("end|ends|ended|ending|finish|finishes|finished|finishing up? directly|right|just|immediately|squarely? in front "
+      "of",
+      final_rel(Rel::kAhead));
+  add("end|ends|ended|ending|finish|finishes|finished|finishing up? directly|right|just|immediately|squarely? ahead of",
+      final_rel(Rel::kAhead));
+  add("end|ends|ended|ending|finish|finishes|finished|finishing up? directly|right|just|immediately|squarely? behind",
+      final_rel(Rel::kBehind));
   // "accelerates and pulls ahead of us", "draws ahead of the truck", "drops back behind us": where it
   // ends, by the motion that takes it there.
   add("pull|pulls|pulled|pulling|draw|draws|drew|drawing|edge|edges|edged|edging|surge|surges|surged|surging "
       "ahead of|past",
       final_rel(Rel::kAhead));
   add("drop|drops|dropped|dropping|fall|falls|fell|falling back behind", final_rel(Rel::kBehind));
+  // "gets ahead of us", "noses in front of the bus", "slips behind the lorry": a verb of getting somewhere
+  // with a placement is where the vehicle ends.
+  add("get|gets|got|getting|nose|noses|nosed|nosing|slip|slips|slipped|slipping ahead of", final_rel(Rel::kAhead));
+  add("get|gets|got|getting|nose|noses|nosed|nosing|slip|slips|slipped|slipping in front of", final_rel(Rel::kAhead));
+  add("get|gets|got|getting|slip|slips|slipped|slipping behind", final_rel(Rel::kBehind));
   // "a wrong-way driver", "going the wrong way", "on the wrong side of the road": oncoming.
   add("wrong way|direction", heading(Heading::kOpposite));
   add("on @det? wrong side of? @det? road|carriageway?", heading(Heading::kOpposite));
@@ -1295,7 +1382,9 @@ void Scanner::build_rules() {
           const std::string& w = T[k].lemma;
           if (w == "leftmost" || w == "inner") e.word = "leftmost";
           if (w == "rightmost" || w == "outer") e.word = "rightmost";
-          if (w == "fast" || w == "passing" || w == "overtaking" || w == "outside" || w == "offside") e.word = off;
+          // ("passing", "overtaking": participles, their lemmas "pass" and "overtake")
+          const std::string& x = T[k].text;
+          if (w == "fast" || x == "passing" || x == "overtaking" || w == "outside" || w == "offside") e.word = off;
           if (w == "slow" || w == "nearside" || w == "inside" || w == "kerbside" || w == "curbside" || w == "kerb" ||
               w == "curb")
             e.word = kerb;
@@ -1354,6 +1443,11 @@ void Scanner::build_rules() {
   };
   add("in|on|occupy|use|take @det? first|second|third|fourth|fifth|sixth|1st|2nd|3rd|4th|5th|6th lane "
       "counting|counted|numbered|from? from? @det? left|right?",
+      ordinal_lane);
+  // "Second lane from the left, that's where the AV is", "the third lane from the right is ours": the
+  // lane with no verb of place before it (the side said).
+  add("@det? first|second|third|fourth|fifth|sixth|1st|2nd|3rd|4th|5th|6th lane counting|counted|numbered? from "
+      "@det? left|right",
       ordinal_lane);
   add("in|on|occupy|use|take @det? first|second|third|fourth|fifth|sixth|1st|2nd|3rd|4th|5th|6th one "
       "counting|counted|numbered|from? from? @det? left|right",
@@ -1848,6 +1942,23 @@ void Scanner::build_rules() {
       e.ival = e.mode == kLanesEach ? 2 * e.ival : e.ival;
       e.mode = kLanesCross;
     }
+    // "two lanes in each direction on the cross street", "one lane each way on the side road": the cross
+    // street's lanes, both directions.
+    {
+      size_t r = s.extra_end;
+      if (e.mode == kLanesEach && (w(r) == "on" || w(r) == "of" || w(r) == "for" || w(r) == "in") &&
+          (w(r + 1) == "the" || w(r + 1) == "a")) {
+        const std::string& a = w(r + 2);
+        const std::string& b2 = w(r + 3);
+        if ((a == "cross" || a == "crossing" || a == "side" || a == "perpendicular" || a == "intersecting") &&
+            (b2 == "street" || b2 == "road" || b2 == "roadway")) {
+          e.mode = kLanesCross;
+          e.ival = 2 * e.ival;
+          for (size_t z = r; z < r + 4; ++z) T[z].used = true;
+          s.extra_end = r + 4;
+        }
+      }
+    }
     s.emit(e);
     // "two lanes each way on both roads", "... on all approaches": the cross street has them too.
     size_t r = s.extra_end;
@@ -2115,6 +2226,35 @@ void Scanner::build_rules() {
     (void)s;
     if (m.begin > 0 && T[m.begin - 1].lemma == "the") return;  // "the left traffic lane"
   });
+  // "the rightmost lane of three", "lane 1, the nearside lane, of three": "of N" after a lane (an
+  // appositive between them or not) is the lanes of the ego's direction, the word "lanes" left out.
+  add("of? #", [&T](Scanner& s, const Match& m) {
+    const size_t n = m.end - 1;
+    // Anything else: the words are left to the other rules (or reported).
+    const auto reject = [&]() {
+      for (size_t k = m.begin; k < m.end; ++k) T[k].used = false;
+      s.extra_end = m.begin;
+    };
+    if (n < 2 || T[n - 1].lemma != "of" || T[n].number < 1 || T[n].number > 8 ||
+        T[n].number != static_cast<int>(T[n].number))
+      return reject();
+    if (n + 1 < T.size() && T[n + 1].kind != TokenKind::kPunct && T[n + 1].lemma != "and" && T[n + 1].lemma != "all" &&
+        T[n + 1].lemma != "with")
+      return reject();
+    size_t j = n - 2;  // the word before "of"
+    if (T[j].text == ",") {
+      size_t q = j;
+      while (q > 0 && q + 8 > j && T[q - 1].text != "," && T[q - 1].kind != TokenKind::kPunct) --q;
+      if (q == 0 || T[q - 1].text != "," || q < 2) return reject();
+      j = q - 2;
+    }
+    if (T[j].kind == TokenKind::kNumber && j > 0) --j;  // "lane 1, the nearside lane, of three"
+    if (T[j].lemma != "lane" || T[j].plural) return reject();
+    Event e = s.ev(Ev::kMapLanes, m);
+    e.ival = static_cast<int>(T[n].number);
+    e.mode = kLanesSame;
+    s.emit(e);
+  });
   // "six-lane road, three each way": the count of each direction, after lanes named just before.
   add("# each|per way|direction", [&T](Scanner& s, const Match& m) {
     bool lanes = false;
@@ -2330,7 +2470,8 @@ void Scanner::build_rules() {
         bool left = false;
         for (size_t k = m.begin; k < m.end; ++k) {
           const std::string& w = T[k].lemma;
-          const bool fast = w == "fast" || w == "overtaking" || w == "passing" || w == "offside" || w == "outside";
+          const bool fast =
+              w == "fast" || T[k].text == "overtaking" || T[k].text == "passing" || w == "offside" || w == "outside";
           const bool slow = w == "nearside" || w == "inside" || w == "kerbside" || w == "curbside";
           left = left || w == "leftmost" || (fast && !lht) || (slow && lht);
         }
@@ -2362,8 +2503,17 @@ void Scanner::build_rules() {
   // "joins our lane", "enters the ego's lane": the same (from the side of its ramp or lane).
   add("join|joining|enter|entering our|my lane", into_ego_lane);
   add("join|joining|enter|entering @det? ego|av|sut 's lane", into_ego_lane);
+  // "(performs a right lane change) into the ego lane", "into the AV lane": the ego's lane named as a compound
+  // (no "'s"), after the change that takes it there.
+  add("into|onto @det? ego|av|sut|vut lane", into_ego_lane);
+  add("@shift out|over|across|back? left|right? into|in|to @det? ego|av|sut|vut lane", into_ego_lane);
   // "drifts towards us", "veers toward our lane": the same.
   add("drift|veer|swerve|wander|edge|lurch|move|creep toward|towards us|me|our|my lane?", into_ego_lane);
+  // "drifts over the centre line towards us", "veers across the white line toward me": the same, the road
+  // marking crossed on the way (an oncoming vehicle stays oncoming: the parser notes the merge ignored).
+  add("drift|veer|swerve|wander|edge|lurch|move|creep|stray over|across|onto @det? centre|center|central|middle|white|"
+      "yellow|dividing line toward|towards us|me|our|my lane?",
+      into_ego_lane);
   add("drift|veer|swerve|wander|edge|lurch|move|creep toward|towards @det? ego|av 's? lane?", into_ego_lane);
 
   // "drives straight past it (a parked car)": going by without an overtake; the vehicle passed is an object.
