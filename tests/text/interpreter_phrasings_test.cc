@@ -1708,3 +1708,16 @@ TEST(Phrasings, DriftingOverALineTowardsUs) {
        {R"({"exists": {"direction": 1, "start_region": [0, 5]}})"}},
   });
 }
+
+TEST(Phrasings, PullingAwayAtAStatedSpeed) {
+  expect_all({
+      // "a coach doing 25 km/h pulls away": moving at its stated speed, it draws away (a speed-up from that
+      // speed), not a start from rest; "pulls away at 20 km/h" from the lights stays a start.
+      {"The taxi ahead, doing 30 mph, drives off and leaves us behind.",
+       {R"({"exists": {"start_region": 0, "initial_speed_bin": 5}})"}},
+      {"A motorbike travelling at 10 m/s in front of the ego pulls away.",
+       {R"({"exists": {"start_region": 0, "initial_speed_bin": 4}})"}},
+      {"Doing 40 km/h, the lorry in front of us moves off into the distance.",
+       {R"({"exists": {"start_region": 0, "initial_speed_bin": 4}})"}},
+  });
+}

@@ -996,7 +996,12 @@ class Attacher {
           break;
         case Ev::kTrend: {
           if (negate) break;
-          const auto tr = static_cast<Trend>(e.ival);
+          auto tr = static_cast<Trend>(e.ival);
+          // "a coach doing 25 km/h pulls away (from us)": moving at a stated speed, not stopped, it draws
+          // away, a speed-up from that speed (not a start from rest).
+          if (tr == Trend::kFromRest && a.speed_mps && *a.speed_mps > 0.5 && a.maneuver != Maneuver::kStationary &&
+              a.trend != Trend::kStopping && a.trend != Trend::kSuddenBrake)
+            tr = Trend::kSpeedUp;
           if (a.maneuver == Maneuver::kStationary && tr != Trend::kConstant) a.maneuver = Maneuver::kUnknown;
           // "speeds up from a standstill": the speed-up starts at rest.
           if (a.trend == Trend::kUnknown || tr == Trend::kStopping || tr == Trend::kSuddenBrake ||
