@@ -1673,3 +1673,18 @@ TEST(Phrasings, TheEgoBeingAtOneEndOfTheGroup) {
        {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
   });
 }
+
+TEST(Phrasings, AtTheFrontOfAQueueAndAChangingSignal) {
+  expect_all({
+      // "at the front / head of the queue": ahead of it (as "at the back of" is behind it); "when the lights /
+      // signal change(s)": a signal, so a junction.
+      {"The ego waits at the front of the queue.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 3, "where": {"start_region": 3}}})"}},
+      {"The AV sits at the head of a queue of four cars.", {R"({"count": {"min": 3, "where": {"start_region": 3}}})"}},
+      {"The test car is at the front of a line of three lorries.",
+       {R"({"count": {"min": 2, "where": {"start_region": 3}}})"}},
+      {"When the signal changes, the van ahead of us moves off.", {R"({"map": {"has_intersection": true}})"}},
+      {"As the lights change, we pull away.",
+       {R"({"map": {"has_intersection": true}})", R"({"ego": {"initial_speed_bin": 0, "speed_trend": "increasing"}})"}},
+  });
+}

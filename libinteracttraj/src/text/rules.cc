@@ -705,6 +705,8 @@ void Scanner::build_rules() {
   });
   // "the light turns green", "it goes amber": the signal changes (no vehicle turns); a junction.
   add("turn|go|change|switch|flick to? green|amber|yellow|red", map_event(Ev::kMapIntersection));
+  // "when the lights change", "as the signal changes": a signal, so a junction.
+  add("light|lights|signal|signals|stoplight change|changes|changed|changing", map_event(Ev::kMapIntersection));
   add("light|lights|signal|signals|stoplight be|stay|remain|stays|remains red",
       [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kEgoRed, m)); });
   // "ego second in a line of three cars", "we're the third vehicle in a queue of five": the position
@@ -1130,6 +1132,8 @@ void Scanner::build_rules() {
   add("in|at @det? front", rel(Rel::kAhead, false));
   add("behind", rel(Rel::kBehind, true));  // takes the next mention when there is one
   add("in|at|to @det? back|rear of", rel(Rel::kBehind, true));
+  // "waiting at the front / head of the queue": ahead of it (the counterpart of "at the back of").
+  add("at|in @det? front|head of", rel(Rel::kAhead, true));
   add("at|in|to @det? back|rear", rel(Rel::kBehind, false));
   add("from behind", rel(Rel::kBehind, false));
   add("to|on|at|by @det? left|right side? of", rel_side(Rel::kLeft, Rel::kRight, true));
