@@ -99,7 +99,7 @@ TEST(BlindChecker, MalformedPredicatesThrow) {
 }
 
 TEST(BlindSuite, TheLaterSetsLoadWithTheirSizes) {
-  // Every predicate of sets 2 to 10 passes the loader's checks (keys, value ranges), so a typo in
+  // Every predicate of sets 2 to 11 passes the loader's checks (keys, value ranges), so a typo in
   // a set cannot silently turn a predicate off; the issue asks for at least 100 cases each.
   const auto two = text::load_blind_suite(test::source_dir() + "/tests/text/blind/set2.json");
   const auto three = text::load_blind_suite(test::source_dir() + "/tests/text/blind/set3.json");
@@ -110,6 +110,7 @@ TEST(BlindSuite, TheLaterSetsLoadWithTheirSizes) {
   const auto eight = text::load_blind_suite(test::source_dir() + "/tests/text/blind/set8.json");
   const auto nine = text::load_blind_suite(test::source_dir() + "/tests/text/blind/set9.json");
   const auto ten = text::load_blind_suite(test::source_dir() + "/tests/text/blind/set10.json");
+  const auto eleven = text::load_blind_suite(test::source_dir() + "/tests/text/blind/set11.json");
   EXPECT_EQ(two.size(), 137u);
   EXPECT_EQ(three.size(), 119u);
   EXPECT_EQ(four.size(), 135u);
@@ -119,6 +120,7 @@ TEST(BlindSuite, TheLaterSetsLoadWithTheirSizes) {
   EXPECT_EQ(eight.size(), 135u);
   EXPECT_EQ(nine.size(), 150u);
   EXPECT_EQ(ten.size(), 150u);
+  EXPECT_EQ(eleven.size(), 150u);
 }
 
 TEST(BlindSuite, SetOneLoadsAndTheRunnerReports) {
