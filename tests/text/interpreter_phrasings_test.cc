@@ -1907,3 +1907,49 @@ TEST(Phrasings, AtTheFrontOfAQueueAndAChangingSignal) {
        {R"({"map": {"has_intersection": true}})", R"({"ego": {"initial_speed_bin": 0, "speed_trend": "increasing"}})"}},
   });
 }
+
+TEST(Phrasings, ASidewaysMoveByAnUnknownVerb) {
+  expect_all({
+      // "over / across (a lane) to the left / right" right after a verb no rule knows: a lane change to that
+      // side (the verb is still reported).
+      {"The ego scoots over to the left.", {R"({"ego": {"type": 4}})"}},
+      {"A taxi ahead of us wriggles across one lane to the right.", {R"({"exists": {"type": 5, "start_region": 0}})"}},
+      {"We jink over a lane towards the right.", {R"({"ego": {"type": 5}})"}},
+  });
+}
+
+TEST(Phrasings, ALaneAfterIntoIsWhereTheVehicleGoes) {
+  expect_all({
+      // "into / onto the left lane", "into the fast lane", "into the leftmost of three lanes": where the
+      // vehicle goes, whatever the verb (a lane change), when its clause has no action of its own.
+      {"The ego eventually squirms into the right lane.", {R"({"ego": {"type": 5}})"}},
+      {"A motorbike behind us zips onto the fast lane.", {R"({"exists": {"type": 4, "start_region": 3}})"}},
+      {"We glide from the centre lane into the rightmost of the three lanes.",
+       {R"({"ego": {"type": 5}})", R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 2}})"}},
+      {"A bus in front of us lurches into the lane to its left.", {R"({"exists": {"type": 4, "start_region": 0}})"}},
+  });
+}
+
+TEST(Phrasings, ChangingIntoTheEgosLaneToEndAheadIsAMerge) {
+  expect_all({
+      // A vehicle in a lane beside the ego that changes lanes towards it and ends ahead of it merges in front
+      // of the ego (it was read as an overtake on the other side, and could end behind).
+      {"A sedan in the lane to our left changes lanes to the right, finishing ahead of us.",
+       {R"({"exists": {"type": 5, "start_region": [0, 4, 5], "final_region": 0}})"}},
+      {"The lorry in the left lane changes lanes to the right and ends up in front of the ego.",
+       {R"({"exists": {"type": 5, "start_region": [0, 4, 5], "final_region": 0}})"}},
+      {"A pickup in the lane on my right switches lanes to the left, ending up just ahead of me.",
+       {R"({"exists": {"type": 4, "start_region": [0, 1, 2], "final_region": 0}})"}},
+  });
+}
+
+TEST(Phrasings, AMergeIntoANamedLaneIsALaneChange) {
+  expect_all({
+      // "merges left / right into the <named> lane" (not the ego's): a lane change to that side out of the
+      // vehicle's own lane (it was a merge into the ego's lane from the other side).
+      {"The van in front of us merges left into the fast lane.", {R"({"exists": {"type": 4, "start_region": 0}})"}},
+      {"Just ahead, a coach cuts right into the nearside lane.", {R"({"exists": {"type": 5, "start_region": 0}})"}},
+      {"A hatchback 15 m ahead of the ego merges rightwards onto the exit lane.",
+       {R"({"exists": {"type": 5, "start_region": 0}})"}},
+  });
+}

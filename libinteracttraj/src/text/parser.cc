@@ -2016,6 +2016,35 @@ Description parse_description(const std::string& text) {
                                  e.end_rel == Rel::kLeft ? "left" : "right",
                                  e.end_rel == Rel::kLeft ? "left" : "right"));
       }
+      // "the van in the lane to our right moves over to the left, ending up ahead of us": a vehicle in a lane
+      // beside the ego that changes lanes towards the ego's lane and ends ahead of it merges in front of the
+      // ego (from its side), not an overtake.
+      if (i != static_cast<size_t>(kEgo) && e.end_rel == Rel::kAhead && e.end_ref == kEgo &&
+          e.heading != Heading::kOpposite && e.heading != Heading::kCrossing) {
+        int side = 0;  // the side of the ego it starts on
+        if (e.lane_offset && (*e.lane_offset == 1 || *e.lane_offset == -1)) side = *e.lane_offset;
+        if (!e.lane_offset && (e.rel == Rel::kLeft || e.rel == Rel::kFrontLeft || e.rel == Rel::kBackLeft)) side = 1;
+        if (!e.lane_offset && (e.rel == Rel::kRight || e.rel == Rel::kFrontRight || e.rel == Rel::kBackRight))
+          side = -1;
+        const bool towards =
+            (side > 0 && e.maneuver == Maneuver::kChangeRight) || (side < 0 && e.maneuver == Maneuver::kChangeLeft);
+        bool named = false;
+        for (const InteractionMention& im : d.interactions)
+          named = named || im.actor == static_cast<int>(i) || im.other == static_cast<int>(i);
+        if (towards && !named) {
+          InteractionMention im;
+          im.kind = Interaction::kMerge;
+          im.actor = static_cast<int>(i);
+          im.other = kEgo;
+          im.side = side;
+          im.phrase = "ends ahead of the ego";
+          d.interactions.push_back(im);
+          d.notes.push_back(
+              format("%s changes lanes from the ego's %s into its lane and ends ahead of it: it merges "
+                     "in front of the ego",
+                     e.label.c_str(), side > 0 ? "left" : "right"));
+        }
+      }
       // "approaches from behind, changes into the left lane and gets ahead of us": a vehicle that starts
       // behind or beside the ego and ends ahead of it passes it, an overtake (its side the lane change's).
       if (i != static_cast<size_t>(kEgo) && e.end_rel == Rel::kAhead && e.end_ref == kEgo &&

@@ -1315,7 +1315,21 @@ void Scanner::build_rules() {
   });
 
   // -- Lanes (of the ego: absolute; of the others: relative to the ego's lane) --
-  add("in|into|on|from? @det? left|right lane", [&T](Scanner& s, const Match& m) {
+  // A lane after "into" / "onto" in a clause whose vehicle has no action yet is where it goes, whatever
+  // the verb ("ducks into the right lane", "hops onto the fast lane", "eases into the leftmost of the three
+  // lanes"): a lane change towards it (side +1 left / -1 right / 0 unknown), not the lane it starts in.
+  auto lane_word_side = [](const std::string& w) { return w == "leftmost" ? 1 : w == "rightmost" ? -1 : 0; };
+  auto into_lane = [&T](Scanner& s, const Match& m, int side) {
+    if (T[m.begin].lemma != "into" && T[m.begin].lemma != "onto") return false;
+    if (!s.clause_has_mention() || s.clause_has_action()) return false;
+    s.emit(maneuver_event(s, m,
+                          side > 0   ? Maneuver::kChangeLeft
+                          : side < 0 ? Maneuver::kChangeRight
+                                     : Maneuver::kChangeAny));
+    return true;
+  };
+  add("in|into|on|from? @det? left|right lane", [&T, into_lane](Scanner& s, const Match& m) {
+    if (into_lane(s, m, side_of(T, m))) return;
     Event e = s.ev(Ev::kLane, m);
     e.mode = kLaneOffset;
     e.ival = side_of(T, m);
@@ -1325,6 +1339,40 @@ void Scanner::build_rules() {
       s.emit(f);
     }
     s.emit(e);
+  });
+  // "into the lane to its left": where a lane change ends (into_lane); otherwise the lane it is in.
+  add("into|onto @det? lane to|on @det? left|right", [&T, into_lane](Scanner& s, const Match& m) {
+    if (into_lane(s, m, side_of(T, m))) return;
+    Event e = s.ev(Ev::kLane, m);
+    e.mode = kLaneOffset;
+    e.ival = side_of(T, m);
+    s.emit(e);
+  });
+  // A sideways move whose verb no rule knows ("hops over to the left", "shuffles over one lane to the right",
+  // "scoots across a lane"): "over" / "across" / "out" with a side or a lane right after a word no rule read
+  // is a lane change (the verb itself is still reported as not understood).
+  auto after_unknown_verb = [&T](Scanner& s, const Match& m) {
+    if (m.begin == 0 || !s.clause_has_mention() || s.clause_has_action()) return false;
+    const Token& v = T[m.begin - 1];
+    return v.kind == TokenKind::kWord && !v.used && !is_filler(v.lemma) && !is_vehicle_noun(v.lemma);
+  };
+  add("out|over|across one|a? lane? to|toward|towards @det? left|right side|lane?",
+      [&T, after_unknown_verb](Scanner& s, const Match& m) {
+        if (!after_unknown_verb(s, m)) {
+          for (size_t k = m.begin; k < m.end; ++k) T[k].used = false;
+          s.extra_end = m.begin + 1;
+          return;
+        }
+        const int side = side_of(T, m);
+        s.emit(maneuver_event(s, m, side > 0 ? Maneuver::kChangeLeft : Maneuver::kChangeRight));
+      });
+  add("over|across one|a lane", [&T, after_unknown_verb](Scanner& s, const Match& m) {
+    if (!after_unknown_verb(s, m)) {
+      for (size_t k = m.begin; k < m.end; ++k) T[k].used = false;
+      s.extra_end = m.begin + 1;
+      return;
+    }
+    s.emit(maneuver_event(s, m, Maneuver::kChangeAny));
   });
   add("in|on @det? lane to|on @det? left|right", [&T](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kLane, m);
@@ -1373,9 +1421,9 @@ void Scanner::build_rules() {
   });
   // British: the outside / offside lane is the fast one (next to the oncoming traffic), the nearside /
   // inside / kerb lane the slow one.
-  add("in|on|from|into|to @det? leftmost|rightmost|middle|center|central|inner|outer|fast|slow|passing|overtaking|"
-      "outside|offside|nearside|inside|kerbside|curbside|kerb|curb lane",
-      [&T](Scanner& s, const Match& m) {
+  add("in|on|from|into|onto|to @det? leftmost|rightmost|middle|center|central|inner|outer|fast|slow|passing|"
+      "overtaking|outside|offside|nearside|inside|kerbside|curbside|kerb|curb lane",
+      [&T, into_lane, lane_word_side](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kLane, m);
         e.mode = kLaneWord;
         // Driving on the left (a UK road), the kerb is on the left: the nearside lane is the leftmost.
@@ -1394,6 +1442,7 @@ void Scanner::build_rules() {
             e.word = kerb;
           if (w == "middle" || w == "center" || w == "central") e.word = "middle";
         }
+        if (into_lane(s, m, lane_word_side(e.word))) return;
         s.emit(e);
       });
   add("in|on|into @det? left|right turn|turning lane", [&T](Scanner& s, const Match& m) {
@@ -1696,6 +1745,22 @@ void Scanner::build_rules() {
   add("merge|merging into|in", interaction(Interaction::kMerge, true));
   add("merge|merging into|in @det? space|gap|spot|traffic", interaction(Interaction::kMerge, false));
   add("merge|merging|squeeze|cut left|right into|onto|over|across|in", [&T](Scanner& s, const Match& m) {
+    // "merges rightward into the slow lane", "cuts left into the next lane": a lane the text names (not the ego's)
+    // is where it goes, a lane change to that side (it merges into nobody's lane).
+    size_t q = m.end;
+    if (s.in_range(q) && (T[q].lemma == "the" || T[q].lemma == "a" || T[q].lemma == "its")) ++q;
+    static const std::set<std::string> kLaneWords = {
+        "left",         "right",       "leftmost", "rightmost", "slow",   "fast",  "outside",  "inside",
+        "nearside",     "offside",     "kerb",     "curb",      "middle", "next",  "adjacent", "other",
+        "neighbouring", "neighboring", "exit",     "centre",    "center", "inner", "outer",    "far"};
+    if (s.in_range(q + 1) && q > m.end &&
+        (kLaneWords.count(T[q].lemma) || T[q].text == "passing" || T[q].text == "overtaking") &&
+        T[q + 1].lemma == "lane" && !T[q].used && !T[q + 1].used) {
+      for (size_t k = m.end; k <= q + 1; ++k) T[k].used = true;
+      s.extra_end = q + 2;
+      s.emit(maneuver_event(s, m, side_of(T, m) > 0 ? Maneuver::kChangeLeft : Maneuver::kChangeRight));
+      return;
+    }
     Event e = s.ev(Ev::kInteraction, m);
     e.ival = static_cast<int>(T[m.begin].lemma == "merge" ? Interaction::kMerge : Interaction::kCutIn);
     e.mode = side_of(T, m) > 0 ? 20 : 21;  // the direction of the move
@@ -2166,6 +2231,16 @@ void Scanner::build_rules() {
   add("@det? left|right lane change|changing|switch", change);
   // "the leftmost of two lanes", "the middle one of three lanes": the ego's lane (the count follows).
   add("in|on|from|occupy @det? leftmost|rightmost|middle|center|central|inner|outer one? of", lane_word);
+  // "into the leftmost of the three lanes": where a lane change ends (into_lane).
+  add("into|onto @det? leftmost|rightmost|middle|center|central|inner|outer one? of",
+      [&T, lane_word, into_lane](Scanner& s, const Match& m) {
+        int side = 0;
+        for (size_t k = m.begin; k < m.end; ++k) {
+          if (T[k].lemma == "leftmost" || T[k].lemma == "inner") side = 1;
+          if (T[k].lemma == "rightmost" || T[k].lemma == "outer") side = -1;
+        }
+        if (!into_lane(s, m, side)) lane_word(s, m);
+      });
   // "in the left lane of two", "the middle lane of three": the lane and the lanes in that direction.
   add("in|on|from @det? left|right|leftmost|rightmost|middle|center lane of # lane?", [&T](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kLane, m);

@@ -291,6 +291,22 @@ class Scanner {
     return nullptr;
   }
   bool in_range(size_t i) const { return i < toks_.size(); }
+  /// Whether the current clause already has an action of its own (a manoeuvre, an interaction, a
+  /// return to a lane): then a lane named after "into" is a place, not the end of a lane change.
+  bool clause_has_action() const {
+    for (const Item& x : clauses_.back().items) {
+      if (x.type != ItemType::kEvent) continue;
+      const Ev k = x.e.kind;
+      if (k == Ev::kManeuver || k == Ev::kInteraction || k == Ev::kReturnLane || k == Ev::kStopVerb) return true;
+    }
+    return false;
+  }
+  /// Whether the current clause names a vehicle before token i.
+  bool clause_has_mention() const {
+    for (const Item& x : clauses_.back().items)
+      if (x.type == ItemType::kMention) return true;
+    return false;
+  }
   size_t extra_end = 0;    // a handler may consume tokens past the match (e.g. "to pass")
   int lane_drop_side = 0;  // "the left lane ends": +1 left / -1 right; "the cars in it" are in that lane
 
