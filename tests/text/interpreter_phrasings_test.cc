@@ -1953,3 +1953,29 @@ TEST(Phrasings, AMergeIntoANamedLaneIsALaneChange) {
        {R"({"exists": {"type": 5, "start_region": 0}})"}},
   });
 }
+
+TEST(Phrasings, VerbsOfMannerOfMotionGiveTheSpeed) {
+  expect_all({
+      // Verbs of fast or slow motion with "along / down / through", every form: a speed class.
+      {"A BMW behind us is pelting along.", {R"({"exists": {"start_region": 3, "initial_speed_bin": {"min": 6}}})"}},
+      {"We are in the left lane and a saloon car in the right lane tanks down the dual carriageway.",
+       {R"({"exists": {"start_region": [0, 1, 2], "initial_speed_bin": {"min": 6}}})"}},
+      {"In front of us a camper van pootles along.",
+       {R"({"exists": {"start_region": 0, "initial_speed_bin": {"max": 1}}})"}},
+      {"Ahead, a tractor moseyed down the lane.",
+       {R"({"exists": {"start_region": 0, "initial_speed_bin": {"max": 1}}})"}},
+  });
+}
+
+TEST(Phrasings, PullingOutOfAStopIsAStartIntoTheLaneBeside) {
+  expect_all({
+      // "pulls out of / from the (bus / tram / taxi) stop, rank, stand": a start from rest at the kerb, into the
+      // lane beside it (towards the road).
+      {"A coach ahead of us eases out of the bus stop.",
+       {R"({"exists": {"start_region": [0, 1], "initial_speed_bin": {"max": 1}, "type": 4}})"}},
+      {"Ahead of us a minibus pulls out of the tram stop on the left.",
+       {R"({"exists": {"start_region": [0, 5], "initial_speed_bin": {"max": 1}, "type": 5}})"}},
+      {"A taxi in front of the ego edges out from the taxi rank.",
+       {R"({"exists": {"start_region": [0, 1], "initial_speed_bin": {"max": 1}, "type": 4}})"}},
+  });
+}

@@ -1705,6 +1705,31 @@ void Scanner::build_rules() {
       speed_class(SpeedClass::kFast));
   add("race|races|racing|raced|tear|tears|tearing|tore|fly|flies|flying|belt|belts|belting|speed|speeds along|down",
       speed_class(SpeedClass::kFast));
+  // Verbs of manner of motion with "along / down / through" (a word class, every form): the fast ones
+  // ("hammering along", "tanks down the motorway", "pelts through the junction") and the slow ones
+  // ("pootles along", "moseys down the lane").
+  {
+    auto forms = [](std::initializer_list<const char*> verbs) {
+      std::string alts;
+      for (const char* v : verbs) {
+        const std::string b = v;
+        const bool e = b.back() == 'e';
+        const std::string stem = e ? b.substr(0, b.size() - 1) : b;
+        for (const std::string& f : {b, b + "s", stem + "ing", stem + (e ? "d" : "ed")})
+          alts += (alts.empty() ? "" : "|") + f;
+      }
+      return alts;
+    };
+    add(forms({"hammer", "pelt",   "tank",  "storm", "thunder", "power",  "scorch", "blast", "career", "hare",
+               "bowl",   "motor",  "whizz", "whiz",  "roar",    "scream", "zip",    "dash",  "bolt",   "rush",
+               "hurry",  "charge", "leg",   "fly",   "shoot",   "whip",   "rip",    "steam", "cane"}) +
+            " along|down|through",
+        speed_class(SpeedClass::kFast));
+    add(forms({"pootle", "mosey", "toddle", "dribble", "limp", "meander", "saunter", "bimble", "tootle", "putter",
+               "potter", "amble", "plod", "trundle", "dawdle", "crawl", "creep", "inch", "wander"}) +
+            " along|down|through",
+        speed_class(SpeedClass::kSlow));
+  }
   add("go|drive|steer|move|get|swing|pull around|round", interaction(Interaction::kOvertake, true));
   add("stick|stay|remain|keep behind", interaction(Interaction::kFollow, true));
   // "pulls out to go around it", "swings out and overtakes": the lane change of an overtake (its side the
@@ -2187,6 +2212,18 @@ void Scanner::build_rules() {
       [&T](Scanner& s, const Match& m) {
         s.emit(s.ev(Ev::kMoves, m));
         s.emit(maneuver_event(s, m, side_of(T, m) > 0 ? Maneuver::kChangeRight : Maneuver::kChangeLeft));
+      });
+  // "pulls out from the (bus) stop on our right", "noses out of the taxi rank": a stop at the kerb, so a start
+  // from rest into the lane beside it (towards the road: the left unless the stop is on the left).
+  add("pull|nose|edge|ease out from|of|off @det? bus|taxi|tram? stop|rank|stand on|to? @det? left|right?",
+      [&T](Scanner& s, const Match& m) {
+        s.emit(s.ev(Ev::kMoves, m));
+        Event e = s.ev(Ev::kTrend, m);
+        e.ival = static_cast<int>(Trend::kFromRest);
+        s.emit(e);
+        int side = side_of(T, m);
+        if (side == 0) side = left_hand_traffic(T) ? 1 : -1;
+        s.emit(maneuver_event(s, m, side > 0 ? Maneuver::kChangeRight : Maneuver::kChangeLeft));
       });
   for (const char* spec : {"pull away|off", "set off|out", "take off", "start|begin moving|off|up|driving|rolling",
                            "start|begin to move|drive|roll", "move|drive off|away", "get going|moving",
