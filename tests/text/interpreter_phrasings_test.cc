@@ -1979,3 +1979,32 @@ TEST(Phrasings, PullingOutOfAStopIsAStartIntoTheLaneBeside) {
        {R"({"exists": {"start_region": [0, 1], "initial_speed_bin": {"max": 1}, "type": 4}})"}},
   });
 }
+
+TEST(Phrasings, ALaneCountWithTheWordLanesLeftOut) {
+  expect_all({
+      // After "N lanes <direction>", a number with the direction words "N lanes" takes ("one the other way",
+      // "three going the opposite way", "two heading our way") is lanes too.
+      {"A two-way street with three lanes heading north and two going the opposite way.",
+       {R"({"map": {"same_direction_lanes": 3, "opposite_lanes": 2}})"}},
+      {"There are two lanes in the oncoming direction and three our way.",
+       {R"({"map": {"same_direction_lanes": 3, "opposite_lanes": 2}})"}},
+      {"Undivided street: four lanes our way, one the other way, and a taxi ahead.",
+       {R"({"map": {"same_direction_lanes": 4, "opposite_lanes": 1}})"}},
+  });
+}
+
+TEST(Phrasings, LanesNumberedByAListAndOccupied) {
+  expect_all({
+      // A list of lane numbers from 1 ("lanes numbered 1, 2, 3") is the lanes of the ego's direction; "left to
+      // right" / "right to left" after a numbering word is the side numbered from; "all one direction" is a
+      // one-way road; "occupies / uses the <lane word> lane" is the lane it is in.
+      {"Lanes are numbered right to left: 1, 2 and 3. The AV sits in lane 1.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 1}})"}},
+      {"Lanes numbered left to right: 1, 2, 3, 4, 5, all one direction; we are in lane 2.",
+       {R"({"map": {"same_direction_lanes": 5, "ego_lane_from_right": 4, "opposite_lanes": 0}})"}},
+      {"The ego uses the kerb lane of a road with three lanes our way.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 1}})"}},
+      {"We occupy the outside lane; two lanes each way.",
+       {R"({"map": {"same_direction_lanes": 2, "ego_lane_from_right": 2}})"}},
+  });
+}

@@ -119,7 +119,11 @@ int lane_numbering_side(std::vector<Token>& T) {
               T[q].lemma == "up"))
         ++q;
       // ("from the left" in another sentence or clause: "Counting from the left, ...; a van in lane 2 ...")
-      if (q < T.size() && q > k + 1 && T[q - 1].lemma != "lane" && side_word(T[q].lemma) != 0) {
+      // "numbered left to right", "numbering right-to-left": the side it starts from, with no "from the".
+      const bool to_side = q == k + 1 && q + 2 < T.size() && T[q + 1].lemma == "to" && side_word(T[q].lemma) != 0 &&
+                           side_word(T[q + 2].lemma) == -side_word(T[q].lemma);
+      if (to_side) T[q + 1].used = T[q + 2].used = true;
+      if (q < T.size() && (q > k + 1 || to_side) && T[q - 1].lemma != "lane" && side_word(T[q].lemma) != 0) {
         for (size_t z = k; z <= q; ++z) T[z].used = true;
         if (q + 1 < T.size() && T[q + 1].lemma == "reservation") T[q + 1].used = true;
         if (side == 0) side = side_word(T[q].lemma);
@@ -1057,7 +1061,35 @@ void Scanner::build_rules() {
   });
   // "an oncoming lorry at 60 km/h, ego at 50": a bare speed after "at" / "doing" is in the unit
   // the text states for the other speeds (the one unit it uses; none or two: not a speed).
-  add("#", [&T](Scanner& s, const Match& m) {
+  // "Lane numbering left to right: 1, 2, 3, 4", "lanes numbered 1, 2 and 3": the numbers of the lanes, listed
+  // from 1, are the lanes of the ego's direction (when the text names lanes just before the list).
+  auto lane_list = [&T](Scanner& s, const Match& m) {
+    if (T[m.begin].number != 1 || !s.in_range(m.begin + 2) || T[m.begin + 1].text != ",") return false;
+    size_t k = m.begin, end = m.begin + 1;
+    int n = 0;
+    while (s.in_range(k) && T[k].kind == TokenKind::kNumber && (!T[k].used || k == m.begin) && T[k].number == n + 1 &&
+           n < 8) {
+      ++n;
+      end = k + 1;
+      if (!s.in_range(k + 2) || (T[k + 1].text != "," && T[k + 1].lemma != "and")) break;
+      k += 2;
+    }
+    bool lanes_before = false;
+    for (size_t q = m.begin; q > 0 && q + 8 > m.begin; --q) {
+      if (T[q - 1].text == "." || T[q - 1].text == ";") break;
+      lanes_before = lanes_before || T[q - 1].lemma == "lane";
+    }
+    if (n < 2 || !lanes_before) return false;
+    for (size_t q = m.begin; q < end; ++q) T[q].used = true;
+    s.extra_end = end;
+    Event l = s.ev(Ev::kMapLanes, m);
+    l.ival = n;
+    l.mode = kLanesSame;
+    s.emit(l);
+    return true;
+  };
+  add("#", [&T, lane_list](Scanner& s, const Match& m) {
+    if (lane_list(s, m)) return;
     const size_t n = m.begin;
     T[n].used = false;  // only the speed below takes the number
     if (n == 0 || T[n].number <= 0 || T[n].number > 200) return;
@@ -1421,8 +1453,9 @@ void Scanner::build_rules() {
   });
   // British: the outside / offside lane is the fast one (next to the oncoming traffic), the nearside /
   // inside / kerb lane the slow one.
-  add("in|on|from|into|onto|to @det? leftmost|rightmost|middle|center|central|inner|outer|fast|slow|passing|"
-      "overtaking|outside|offside|nearside|inside|kerbside|curbside|kerb|curb lane",
+  add("in|on|from|into|onto|to|occupy|use|uses|using @det? "
+      "leftmost|rightmost|middle|center|central|inner|outer|fast|slow|"
+      "passing|overtaking|outside|offside|nearside|inside|kerbside|curbside|kerb|curb lane",
       [&T, into_lane, lane_word_side](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kLane, m);
         e.mode = kLaneWord;
@@ -2106,6 +2139,26 @@ void Scanner::build_rules() {
     s.emit(e);
   });
   add("one way", map_event(Ev::kMapOneWay));
+  // "(the lanes are) all one direction", "all in the same direction", "all going one way": no opposite lanes.
+  add("all? in|going|heading|run|running|flow|flowing? one|@det? same? direction|way",
+      [&T](Scanner& s, const Match& m) {
+        bool lanes_before = false;  // (in the sentence)
+        for (size_t q = m.begin; q > 0; --q) {
+          if (T[q - 1].text == "." || T[q - 1].text == ";") break;
+          lanes_before = lanes_before || T[q - 1].lemma == "lane";
+        }
+        // "one direction"; "the same direction" only after "all" ("a car in the left lane going the same way"
+        // is the car's direction).
+        const bool all = T[m.begin].lemma == "all" || (m.begin > 0 && T[m.begin - 1].lemma == "all");
+        bool one = false;
+        for (size_t k = m.begin; k < m.end; ++k) one = one || (T[k].lemma == "same" && all) || T[k].text == "one";
+        if (!lanes_before || !one) {
+          for (size_t k = m.begin; k < m.end; ++k) T[k].used = false;
+          s.extra_end = m.begin + 1;
+          return;
+        }
+        s.emit(s.ev(Ev::kMapOneWay, m));
+      });
   add("two way", map_event(Ev::kMapTwoWay));
   add("divided|undivided", map_event(Ev::kMapTwoWay));
   add("dual carriageway", map_event(Ev::kMapTwoWay));
@@ -2531,6 +2584,37 @@ void Scanner::build_rules() {
     e.mode = kLanesOpposite;
     s.emit(e);
   });
+  // The same with the word "lanes" left out and any of the qualifiers "N lanes" takes: "two lanes our way and
+  // one the other way", "three heading north and two going the opposite way", "..., two in ours": a count of
+  // lanes when the last noun before it is "lane(s)" (not a vehicle).
+  add("# going|heading|travelling|traveling|running|flowing|coming|for|in? @det? "
+      "oncoming|opposite|opposing|other|our|my|same|ego|reverse traffic|direction|way|side|ones?",
+      [&T](Scanner& s, const Match& m) {
+        bool lanes_before = false;
+        for (size_t k = m.begin; k > 0 && k + 8 > m.begin; --k) {
+          const Token& b = T[k - 1];
+          if (is_vehicle_noun(b.lemma) || b.text == "." || b.text == ";") break;
+          if (b.lemma == "lane") {
+            lanes_before = true;
+            break;
+          }
+        }
+        bool same = false, dir = false;
+        for (size_t k = m.begin + 1; k < m.end; ++k) {
+          const std::string& w = T[k].lemma;
+          same = same || w == "our" || w == "my" || w == "same" || w == "ego";
+          dir = dir || w == "traffic" || w == "direction" || w == "way" || w == "side";
+        }
+        if (!lanes_before || !dir) {
+          for (size_t k = m.begin; k < m.end; ++k) T[k].used = false;
+          s.extra_end = m.begin + 1;
+          return;
+        }
+        Event e = s.ev(Ev::kMapLanes, m);
+        e.ival = static_cast<int>(T[m.begin].number);
+        e.mode = same ? kLanesSame : kLanesOpposite;
+        s.emit(e);
+      });
   // "at the lights": a signalised junction.
   add("at|to|approach|approaching|toward|near|before @det? traffic? light|lights|signal|signals|stoplight",
       map_event(Ev::kMapIntersection, 0));
