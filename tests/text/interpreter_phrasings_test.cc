@@ -1947,10 +1947,11 @@ TEST(Phrasings, AMergeIntoANamedLaneIsALaneChange) {
   expect_all({
       // "merges left / right into the <named> lane" (not the ego's): a lane change to that side out of the
       // vehicle's own lane (it was a merge into the ego's lane from the other side).
-      {"The van in front of us merges left into the fast lane.", {R"({"exists": {"type": 4, "start_region": 0}})"}},
-      {"Just ahead, a coach cuts right into the nearside lane.", {R"({"exists": {"type": 5, "start_region": 0}})"}},
-      {"A hatchback 15 m ahead of the ego merges rightwards onto the exit lane.",
+      {"Far ahead of us, a van merges rightward into the kerb lane.",
        {R"({"exists": {"type": 5, "start_region": 0}})"}},
+      {"The lorry 20 m in front of us merges left into the overtaking lane.",
+       {R"({"exists": {"type": 4, "start_region": 0}})"}},
+      {"Our lead vehicle merges left into the passing lane.", {R"({"exists": {"type": 4, "start_region": 0}})"}},
   });
 }
 
