@@ -2009,3 +2009,18 @@ TEST(Phrasings, LanesNumberedByAListAndOccupied) {
        {R"({"map": {"same_direction_lanes": 2, "ego_lane_from_right": 2}})"}},
   });
 }
+
+TEST(Phrasings, IntoTheOncomingLaneIsTheOvertakersWay) {
+  expect_all({
+      // "overtakes / passes X by <any verb> into the oncoming lane": the way the overtaker goes, not the lane X
+      // is in (X was put in the oncoming lane, driving towards us).
+      {"The ego overtakes a stopped bin lorry by pulling briefly into the opposite lane.",
+       {R"({"exists": {"type": 0, "start_region": 0, "final_region": [2, 3]}})", R"({"num_vehicles": 2})"}},
+      {"A taxi behind us passes us by nipping out into the oncoming lane.",
+       {R"({"exists": {"start_region": [3, 4], "final_region": [0, 1, 5], "direction": 0}})"}},
+      {"The AV passes a parked car by edging into the oncoming lane.",
+       {R"({"exists": {"type": 0, "start_region": 0, "final_region": [2, 3], "direction": 0}})"}},
+      {"I overtook the stationary bus by weaving into the opposing lane.",
+       {R"({"exists": {"type": 0, "start_region": 0, "final_region": [2, 3], "direction": 0}})"}},
+  });
+}

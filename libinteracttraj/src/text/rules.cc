@@ -1432,7 +1432,16 @@ void Scanner::build_rules() {
   // is the subject's).
   add("in|on|into @det? av|sut|vut|sv|hv 's lane", lane(kLaneSame));
   add("in|on|into @det? host|subject|test|autonomous|automated vehicle|car 's lane", lane(kLaneSame));
-  add("in|on|into @det? opposite|oncoming|opposing|other lane", lane(kLaneOpposite));
+  add("in|on|into @det? opposite|oncoming|opposing|other lane", [&T](Scanner& s, const Match& m) {
+    // "passes the parked van by swinging into the oncoming lane": the way the overtaker goes (round on the
+    // side of the oncoming traffic, as an overtake does), not a place of the vehicle passed.
+    if ((T[m.begin].lemma == "into" || T[m.begin].lemma == "onto") && T[m.end - 2].lemma != "other" &&
+        s.clause_has_interaction(Interaction::kOvertake))
+      return;
+    Event e = s.ev(Ev::kLane, m);
+    e.mode = kLaneOpposite;
+    s.emit(e);
+  });
   add("in|on @det? opposite|oncoming|opposing lane of @det? road", lane(kLaneOpposite));
   add("in|on|occupy|use lane #", [&T](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kLane, m);

@@ -301,7 +301,13 @@ class Scanner {
     }
     return false;
   }
-  /// Whether the current clause names a vehicle before token i.
+  /// Whether the current clause has an interaction of that kind.
+  bool clause_has_interaction(Interaction kind) const {
+    for (const Item& x : clauses_.back().items)
+      if (x.type == ItemType::kEvent && x.e.kind == Ev::kInteraction && x.e.ival == static_cast<int>(kind)) return true;
+    return false;
+  }
+  /// Whether the current clause names a vehicle.
   bool clause_has_mention() const {
     for (const Item& x : clauses_.back().items)
       if (x.type == ItemType::kMention) return true;
