@@ -1907,3 +1907,19 @@ TEST(Phrasings, AtTheFrontOfAQueueAndAChangingSignal) {
        {R"({"map": {"has_intersection": true}})", R"({"ego": {"initial_speed_bin": 0, "speed_trend": "increasing"}})"}},
   });
 }
+
+TEST(Phrasings, ANegatedMotionOfEveryoneIsAStandstill) {
+  expect_all({
+      // "nobody is moving", "nobody moving", "no one moves": every vehicle (the ego among them) stands
+      // still; after "with ... and", the clause about everyone is a new subject, not one more vehicle "with"
+      // names.
+      {"Three vans sit in front of us. Nobody is moving.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 3, "where": {"type": 0, "start_region": 0}}})"}},
+      {"We are boxed in on a motorway with four lorries around us and nobody is moving.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 4, "where": {"type": 0}}})"}},
+      {"Five cars ahead of me at the lights, nobody moving.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 5, "where": {"type": 0}}})"}},
+      {"The ego is behind two buses, and no one moves.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 2, "where": {"type": 0}}})"}},
+  });
+}

@@ -1321,6 +1321,11 @@ class Attacher {
           break;
         }
         case Ev::kMoves:
+          // "nobody is moving", "none of them moves", "no car drives on": a negated motion is a standstill.
+          if (negate && !e.wants_object && (a.maneuver == Maneuver::kUnknown || a.maneuver == Maneuver::kStraight)) {
+            a.maneuver = Maneuver::kStationary;
+            break;
+          }
           if (a.maneuver == Maneuver::kStationary && !negate) a.proceeds_after = true;
           a.moves = true;
           break;
@@ -1558,6 +1563,13 @@ class Attacher {
           for (const auto& p : pending) apply(*p.first, subject, p.second, negate, subject);
           if (!pending.empty()) any_event = true;
           pending.clear();
+        } else if (it.m.pron == Pron::kAll && joined && have_mode) {
+          // "with six cars around me and nobody is moving", "with a queue ahead and everyone stopped": a
+          // clause about every vehicle after "and" is a new subject, not one more vehicle "with" names.
+          if (any_event) prev_clause_subject_ = subject;
+          subject = ents;
+          have_mode = false;
+          any_event = false;
         } else if (joined && !any_event && !have_mode) {
           for (int e : ents)
             if (std::find(subject.begin(), subject.end(), e) == subject.end()) subject.push_back(e);

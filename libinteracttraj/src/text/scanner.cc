@@ -417,7 +417,11 @@ size_t Scanner::mention(size_t i) {
         !(word(i + 2) && (word(i + 2)->lemma == "else" || word(i + 2)->lemma == "other")))
       k = i + 2;
     const Token* v = k ? word(k) : nullptr;
-    if (v && v->lemma != "else" && !is_filler(v->lemma) && !is_vehicle_noun(v->lemma)) {
+    // "nobody is moving", "no one moving": everyone, with the verb of motion (the filler words "be", "move").
+    const bool anyone = w == "nobody" || w == "noone" || (w == "no" && k == i + 2 && word(i + 1)->text == "one");
+    if (v && v->lemma != "else" &&
+        (!is_filler(v->lemma) || (anyone && (v->lemma == "be" || v->lemma == "move" || v->lemma == "keep"))) &&
+        !is_vehicle_noun(v->lemma)) {
       m.pron = Pron::kAll;
       m.plural = true;
       const size_t r = finish(k);
