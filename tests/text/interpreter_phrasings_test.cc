@@ -1923,3 +1923,48 @@ TEST(Phrasings, ANegatedMotionOfEveryoneIsAStandstill) {
        {R"({"ego": {"type": 0}})", R"({"count": {"min": 2, "where": {"type": 0}}})"}},
   });
 }
+
+TEST(Phrasings, CountsAsRangesPartsAndParticiples) {
+  expect_all({
+      // A range of counts ("two or three", "four to six") is read as its lower end (the range's words read).
+      {"Two or three lorries are parked ahead.", {R"({"num_vehicles": [3, 4]})"}},
+      {"We are followed by four to six cars.", {R"({"num_vehicles": [5, 7]})"}},
+      {"Five or six vans wait at the lights in front of us.", {R"({"num_vehicles": [6, 7]})"}},
+      // "two of which / whom / them": a part of the group named last, a subject of its own.
+      {"We drive with six lorries around us, three of which are parked.",
+       {R"({"num_vehicles": 7})", R"({"count": {"min": 3, "max": 3, "where": {"type": 0}}})",
+        R"({"ego": {"type": 1}})"}},
+      {"Seven vehicles share the road with us, four of whom are coming the other way.",
+       {R"({"num_vehicles": 8})", R"({"count": {"min": 4, "max": 4, "where": {"direction": 1}}})"}},
+      {"Our car and five others, two of which are parked, are on a two-lane road.",
+       {R"({"num_vehicles": 6})", R"({"count": {"min": 2, "max": 2, "where": {"type": 0}}})"}},
+      // A number with its noun left out before a participle and a place: the participle is the vehicles' verb.
+      {"We have a van ahead and two trailing behind us.",
+       {R"({"num_vehicles": 4})", R"({"count": {"min": 2, "where": {"start_region": 3}}})"}},
+      {"One car sits ahead, three following close behind.",
+       {R"({"num_vehicles": 5})", R"({"count": {"min": 3, "where": {"start_region": 3}}})"}},
+      {"Four vehicles around us: two cruising ahead and two idling behind.",
+       {R"({"num_vehicles": 5})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
+      // "N vehicles on the road / in the scene counting / including ours": the ego one of them.
+      {"Four cars on the road counting ours.", {R"({"num_vehicles": 4})"}},
+      {"Three trucks on the road, counting us, wait at the lights.", {R"({"num_vehicles": 3})"}},
+      {"Five cars on the street, including ours, wait at the red light.", {R"({"num_vehicles": 5})"}},
+  });
+}
+
+TEST(Phrasings, HedgedCountsAndOthersBesidesTheEgoAreRead) {
+  // "maybe ten", "perhaps six", "roughly 8": the hedge is part of the count; "N others besides us / apart
+  // from me": the ego not among them. Nothing of either is left unread.
+  for (const char* t :
+       {"Perhaps six vans sit behind the ego.", "Possibly seven cars queue ahead of us.",
+        "There are maybe four trucks in front.", "There are two others besides me: one ahead and one behind.",
+        "Four others apart from us are on the road.", "We see three others besides us, all parked."}) {
+    const auto r = text::interpret_offline(t, {}, {});
+    EXPECT_TRUE(r.not_understood.empty()) << t << ": " << (r.not_understood.empty() ? "" : r.not_understood[0]);
+  }
+  expect_all({
+      {"Perhaps six vans sit behind the ego.", {R"({"num_vehicles": 7})"}},
+      {"There are two others besides me: one ahead and one behind.",
+       {R"({"num_vehicles": 3})", R"({"exists": {"start_region": 0}})", R"({"exists": {"start_region": 3}})"}},
+  });
+}

@@ -1570,6 +1570,9 @@ class Attacher {
           subject = ents;
           have_mode = false;
           any_event = false;
+        } else if (it.m.partitive && joined) {
+          subject = ents;  // "the ego and seven others, two of which are oncoming": the part, a subject of its own
+          any_event = false;
         } else if (joined && !any_event && !have_mode) {
           for (int e : ents)
             if (std::find(subject.begin(), subject.end(), e) == subject.end()) subject.push_back(e);

@@ -695,6 +695,25 @@ size_t Scanner::mention(size_t i) {
     m.other = true;
     ++k;
   }
+  // "maybe ten cars", "about six trucks", "roughly 8 vehicles": a hedged count is that count (the hedge
+  // part of the mention).
+  static const std::set<std::string> kHedge = {"maybe",    "perhaps", "about",         "around",   "roughly", "approx",
+                                               "nearly",   "almost",  "approximately", "possibly", "circa",   "some",
+                                               "probably", "say"};
+  auto unit_after = [&](size_t q) {
+    static const std::set<std::string> kUnits = {"m",  "meter", "foot", "yard", "mps",    "kmh",   "mph",
+                                                 "km", "kph",   "mile", "s",    "second", "minute"};
+    return word(q) && kUnits.count(word(q)->lemma) > 0;
+  };
+  if (word(k) && kHedge.count(word(k)->lemma) && word(k + 1) && word(k + 1)->kind == TokenKind::kNumber &&
+      !unit_after(k + 2) && !unit_after(k + 4))
+    ++k;
+  // "four or five cars", "two to three trucks", "six or seven ahead": a range of counts, read as its lower end.
+  size_t range = 0;
+  if (word(k) && word(k)->kind == TokenKind::kNumber && word(k + 1) &&
+      (word(k + 1)->lemma == "or" || word(k + 1)->lemma == "to") && word(k + 2) &&
+      word(k + 2)->kind == TokenKind::kNumber && word(k + 2)->number > word(k)->number && !unit_after(k + 3))
+    range = 2;
   // "one is behind us", "four cars ahead and two behind", "one on each side": after a number word
   // (not a digit: "20 m", "lane 2"), a verb, a place or a participle and not a noun; the number is
   // that many vehicles, the noun left out.
@@ -723,10 +742,14 @@ size_t Scanner::mention(size_t i) {
     return l == "be" || l == "behind" || l == "ahead" || l == "in" || l == "on" || l == "beside" || l == "alongside" ||
            l == "next" || l == "coming" || l == "parked" || l == "stopped" || l == "waiting" || l == "approaching" ||
            t == "coming" || t == "parked" || t == "stopped" || t == "waiting" || t == "approaching" ||
-           t == "following" || t == "driving" || t == "travelling" || t == "traveling";
+           t == "following" || t == "driving" || t == "travelling" || t == "traveling" ||
+           // "two trailing behind", "one sitting ahead", "three idling alongside": a participle before a place.
+           (t.size() > 5 && t.compare(t.size() - 3, 3, "ing") == 0 && word(q + 2) &&
+            (kDegree.count(word(q + 2)->lemma) || word(q + 2)->lemma == "behind" || word(q + 2)->lemma == "ahead" ||
+             word(q + 2)->lemma == "beside" || word(q + 2)->lemma == "alongside" || word(q + 2)->lemma == "next"));
   };
   const bool elided =
-      (elided_noun_after(k) ||
+      (elided_noun_after(k + range) ||
        (all_count && !(word(k + 1) && (is_vehicle_noun(word(k + 1)->lemma) || word(k + 1)->lemma == "other" ||
                                        is_descriptive_adjective(word(k + 1)->lemma))))) &&
       m.adjectives.empty();
@@ -746,8 +769,37 @@ size_t Scanner::mention(size_t i) {
       }());
     k += len;
   };
-  if (word(k) && word(k)->kind == TokenKind::kNumber && word(k)->text != "one" &&
-      !(word(k + 1) && (word(k + 1)->lemma == "m" || word(k + 1)->lemma == "meter"))) {
+  // "seven others, two of which are oncoming", "five cars; three of them are vans": a part of the group named
+  // last, not more vehicles.
+  const Token* of_which = word(k + 2);
+  if (word(k) && word(k)->kind == TokenKind::kNumber && std::isalpha(static_cast<unsigned char>(word(k)->text[0])) &&
+      word(k)->number >= 2 && word(k + 1) && word(k + 1)->lemma == "of" && of_which &&
+      (of_which->lemma == "which" || of_which->lemma == "whom" || of_which->lemma == "them" ||
+       of_which->lemma == "those" || of_which->lemma == "these")) {
+    int group = 0;
+    for (size_t ci = clauses_.size(); ci > 0 && group == 0; --ci) {
+      const auto& items = clauses_[ci - 1].items;
+      for (size_t z = items.size(); z > 0 && group == 0; --z) {
+        const Mention& x = items[z - 1].m;
+        if (items[z - 1].type != ItemType::kMention || x.pron != Pron::kNone || x.share) continue;
+        group = x.count_given && x.count >= 2 && !x.none && !x.total_hint ? x.count - (x.includes_ego ? 1 : 0) : -1;
+      }
+    }
+    if (group > static_cast<int>(word(k)->number)) {
+      m.count = static_cast<int>(word(k)->number);
+      m.count_given = true;
+      m.plural = m.count > 1;
+      m.share = true;
+      m.share_of = group;
+      m.partitive = true;
+      m.noun = "vehicle";
+      return finish(k + 3);
+    }
+  }
+  if (range) {
+    quantity(static_cast<int>(word(k)->number), 1 + range, false);
+  } else if (word(k) && word(k)->kind == TokenKind::kNumber && word(k)->text != "one" &&
+             !(word(k + 1) && (word(k + 1)->lemma == "m" || word(k + 1)->lemma == "meter"))) {
     quantity(static_cast<int>(word(k)->number), 1, false);
     if (m.indefinite) m.indefinite = false;  // "a 3 ..." is odd; keep the number
   } else if (word(k) && word(k)->text == "one" && word(k + 1) &&
@@ -822,6 +874,11 @@ size_t Scanner::mention(size_t i) {
   }
   // Adjectives: descriptive (kept for coreference) and meaningful ones (events).
   while (word(k)) {
+    // "two trailing behind", "one following close behind": with the noun left out the participle is the
+    // vehicles' verb, not an adjective of theirs.
+    if (elided && m.count_given && k == (m.definite || m.indefinite ? start + 2 : start + 1) &&
+        !(word(k + 1) && is_vehicle_noun(word(k + 1)->lemma)))
+      break;
     const Token& a = *word(k);
     const std::string& l = a.lemma;
     Event e;
@@ -936,6 +993,15 @@ size_t Scanner::mention(size_t i) {
     // "the ego and six others": vehicles.
     m.noun = "vehicle";
     m.plural = m.count > 1;
+    // "three others besides us", "five others apart from me": the ego not among them, as after a noun.
+    size_t p = k;
+    if (word(p) && (word(p)->text == "besides" || word(p)->text == "except" || word(p)->text == "excluding"))
+      ++p;
+    else if (word(p) && (word(p)->text == "apart" || word(p)->text == "other") && word(p + 1) &&
+             (word(p + 1)->lemma == "from" || word(p + 1)->lemma == "than"))
+      p += 2;
+    if (p > k)
+      if (const size_t n2 = ego_phrase_length(p, true)) k = p + n2;
     return finish(k);
   }
   if (n && !is_vehicle_noun(n->lemma) && m.count_given && k >= start + 2 && toks_[k - 1].lemma == "of" &&
@@ -1055,6 +1121,18 @@ size_t Scanner::mention(size_t i) {
   if (m.count_given && m.count >= 2) {
     size_t p = k;
     if (p < toks_.size() && toks_[p].kind == TokenKind::kPunct && toks_[p].text == ",") ++p;
+    // "three vehicles on the road counting mine", "four cars in the scene, including us": the place of the
+    // whole scene before the ego's part in the count.
+    if (word(p) && (word(p)->lemma == "on" || word(p)->lemma == "in") && word(p + 1) && word(p + 1)->lemma == "the" &&
+        word(p + 2) &&
+        (word(p + 2)->lemma == "road" || word(p + 2)->lemma == "scene" || word(p + 2)->lemma == "scenario" ||
+         word(p + 2)->lemma == "street" || word(p + 2)->lemma == "picture")) {
+      size_t q = p + 3;
+      if (q < toks_.size() && toks_[q].text == ",") ++q;
+      if (word(q) && (word(q)->text == "including" || word(q)->text == "counting" || word(q)->text == "incl") &&
+          ego_phrase_length(q + 1, true))
+        p = q;
+    }
     auto ego_len = [&](size_t q) -> size_t { return ego_phrase_length(q, true); };
     const Token* a = word(p);
     size_t end = 0;

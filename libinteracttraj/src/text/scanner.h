@@ -111,7 +111,8 @@ struct Mention {
   /// "Four cars wait ahead: two in our lane and two in the left lane": a number with its noun left
   /// out that is a part of the group named before (the parts add up to it), not more vehicles.
   bool share = false;
-  int share_of = 0;  ///< the count of that group
+  int share_of = 0;        ///< the count of that group
+  bool partitive = false;  ///< "two of which", "three of them": a share named as a part of the group
   /// "the first of them", "the last of them": that member (1, 2, ...; -1 the last) of the last group.
   int member = 0;
   /// "All three are ...": a count of vehicles named before (the ego among them when the count needs it).
