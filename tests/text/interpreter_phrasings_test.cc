@@ -1968,3 +1968,16 @@ TEST(Phrasings, HedgedCountsAndOthersBesidesTheEgoAreRead) {
        {R"({"num_vehicles": 3})", R"({"exists": {"start_region": 0}})", R"({"exists": {"start_region": 3}})"}},
   });
 }
+
+TEST(Phrasings, NoBeforeAnActionNounAndTheEgoPlusACount) {
+  expect_all({
+      // "no turns", "no turning", "no overtaking": "no" before an action noun negates the action (it was the action).
+      {"The van ahead drives straight on; no turns.", {R"({"count": {"max": 0, "where": {"type": [2, 3]}}})"}},
+      {"We follow the bus ahead with no overtaking.", {R"({"ego": {"type": 1}})"}},
+      {"A car ahead of us at the junction, no turning.", {R"({"count": {"max": 0, "where": {"type": [2, 3]}}})"}},
+      // "ego + 5", "ego plus 4", "the AV + 2": that many vehicles besides the ego.
+      {"Test setup: ego plus 4, all in one lane.", {R"({"num_vehicles": 5})"}},
+      {"The AV + 2 behind it.", {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "where": {"start_region": 3}}})"}},
+      {"Ego + 3, all parked behind it.", {R"({"num_vehicles": 4})", R"({"count": {"min": 3, "where": {"type": 0}}})"}},
+  });
+}

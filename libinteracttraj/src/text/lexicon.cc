@@ -498,6 +498,16 @@ std::string normalise(const std::string& text) {
       p = a;
     }
   }
+  // "ego + 5", "us +2": "plus" after a word.
+  for (size_t p = s.find('+'); p != std::string::npos; p = s.find('+', p + 1)) {
+    size_t a = p, b = p + 1;
+    while (a > 0 && s[a - 1] == ' ') --a;
+    while (b < s.size() && s[b] == ' ') ++b;
+    if (a > 0 && b < s.size() && std::isalpha(static_cast<unsigned char>(s[a - 1])) &&
+        std::isalnum(static_cast<unsigned char>(s[b]))) {
+      s.replace(p, 1, " plus ");
+    }
+  }
   // "a 2+2 road": the lanes of the two directions.
   for (size_t p = s.find('+'); p != std::string::npos; p = s.find('+', p + 1)) {
     if (p > 0 && p + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[p - 1])) &&

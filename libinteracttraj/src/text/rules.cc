@@ -2109,6 +2109,15 @@ void Scanner::build_rules() {
     s.emit(e);
   });
   add("not|never|without", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });
+  // "no lane changes, no turns", "no overtaking": "no" before an action noun negates that action (the noun is
+  // read again as the action).
+  add("no lane|lanes? change|changes|changing|turn|turns|turning|overtake|overtakes|overtaking|merge|merging|"
+      "braking|stop|stops|stopping",
+      [&T](Scanner& s, const Match& m) {
+        for (size_t k = m.begin + 1; k < m.end; ++k) T[k].used = false;
+        s.extra_end = m.begin + 1;
+        s.emit(s.ev(Ev::kNegate, m));
+      });
   add("no longer", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });
   add("fail to", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });  // "fails to stop"
   add("cannot", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });   // "cannot merge"

@@ -663,6 +663,20 @@ size_t Scanner::mention(size_t i) {
     return finish(i + 1);
   }
 
+  // "ego + 5", "us plus four", "the AV plus 3": that many vehicles besides the ego.
+  if (t->kind == TokenKind::kNumber && t->text != "one" && i >= 2 && toks_[i - 1].lemma == "plus" &&
+      (toks_[i - 2].lemma == "ego" || toks_[i - 2].lemma == "us" || toks_[i - 2].lemma == "me" ||
+       toks_[i - 2].lemma == "av" || toks_[i - 2].lemma == "we" || toks_[i - 2].lemma == "i") &&
+      !(word(i + 1) && (is_vehicle_noun(word(i + 1)->lemma) || word(i + 1)->lemma == "other" ||
+                        word(i + 1)->lemma == "m" || word(i + 1)->lemma == "meter"))) {
+    m.count = static_cast<int>(t->number);
+    m.count_given = true;
+    m.plural = m.count > 1;
+    m.other = true;
+    m.noun = "vehicle";
+    toks_[i - 1].used = true;
+    return finish(i + 1);
+  }
   // Noun phrase: [det] [quantity] [adjectives] noun [number].
   size_t k = i;
   const bool no_determiner =
