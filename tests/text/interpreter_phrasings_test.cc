@@ -1981,3 +1981,13 @@ TEST(Phrasings, NoBeforeAnActionNounAndTheEgoPlusACount) {
       {"Ego + 3, all parked behind it.", {R"({"num_vehicles": 4})", R"({"count": {"min": 3, "where": {"type": 0}}})"}},
   });
 }
+
+TEST(Phrasings, AGenericCountWithTheEgoAfterNamedVehiclesIsTheTotal) {
+  expect_all({
+      // After other vehicles are named, "N vehicles / cars, ours included / counting mine" with nothing of its
+      // own after it is the scene's total (it added N - 1 more vehicles).
+      {"A bus is behind us; four vehicles in total, ours included.", {R"({"num_vehicles": 4})"}},
+      {"Two vans ahead of the ego. Five cars including ours.", {R"({"num_vehicles": 5})"}},
+      {"One lorry in front of me, so two vehicles on the road counting mine.", {R"({"num_vehicles": 2})"}},
+  });
+}

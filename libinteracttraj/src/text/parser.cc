@@ -1483,6 +1483,17 @@ class Attacher {
             continue;
           }
         }
+        // "A couple of trucks ahead of me and that's it, three vehicles counting mine": a generic count with the
+        // ego in it, after other vehicles were named and with nothing of its own after it, is the scene's total.
+        if (it.m.includes_ego && (it.m.noun == "vehicle" || it.m.noun == "car") && it.m.count >= 2 &&
+            it.m.pron == Pron::kNone && it.m.modifiers.empty() && it.m.adjectives.empty() && d_.entities.size() > 1 &&
+            static_cast<int>(d_.entities.size()) <= it.m.count &&
+            (k + 1 >= n || c.items[k + 1].type == ItemType::kComma)) {
+          d_.map.total_vehicles = it.m.count;
+          d_.notes.push_back(format("'%s': %d vehicles in all, the ego included", it.m.phrase.c_str(), it.m.count));
+          joined = false;
+          continue;
+        }
         // "stuck behind a bus and a taxi": a second object of the same event (the clause ends, or a
         // comma or a place follows), not a new subject.
         if (joined && last_mention_is_object && last_object_event && !subject.empty() && !it.m.share) {
