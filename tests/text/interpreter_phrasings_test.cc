@@ -1991,3 +1991,19 @@ TEST(Phrasings, AGenericCountWithTheEgoAfterNamedVehiclesIsTheTotal) {
       {"One lorry in front of me, so two vehicles on the road counting mine.", {R"({"num_vehicles": 2})"}},
   });
 }
+
+TEST(Phrasings, JoiningTheBackOfAStandingQueue) {
+  expect_all({
+      // A vehicle that joins the back of a queue that stands comes up behind it and stops; "with X joining the
+      // back" puts X (not the queue) behind the queue.
+      {"Three trucks are stopped ahead. We join the end of the line.",
+       {R"({"ego": {"speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      {"Two buses wait at the red light and we join the back of the queue.",
+       {R"({"ego": {"speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      {"Four vans stand at the lights, with our car joining the back.",
+       {R"({"count": {"min": 4, "where": {"start_region": 0}}})"}},
+      {"A queue of four cars is parked ahead, with the ego joining the back.",
+       {R"({"count": {"min": 4, "where": {"start_region": 0, "type": 0}}})",
+        R"({"ego": {"speed_trend": "decreasing", "stopped_at_end": true}})"}},
+  });
+}

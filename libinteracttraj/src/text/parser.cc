@@ -1424,6 +1424,21 @@ class Attacher {
   const std::vector<int>& plain_lanes() const { return plain_lanes_; }
 
  private:
+  // "joins the back of a queue that stands": a vehicle with no motion of its own comes up behind it and stops.
+  void join_standing_group(const std::vector<int>& who) {
+    bool standing = !last_group_.empty();
+    for (int x : last_group_)
+      standing = standing && (x == kEgo || d_.entities[static_cast<size_t>(x)].maneuver == Maneuver::kStationary);
+    if (!standing) return;
+    for (int x : who) {
+      Entity& a = d_.entities[static_cast<size_t>(x)];
+      if (a.trend == Trend::kUnknown && (a.maneuver == Maneuver::kUnknown || a.maneuver == Maneuver::kStationary)) {
+        a.trend = Trend::kStopping;
+        a.maneuver = Maneuver::kUnknown;
+      }
+    }
+  }
+
   std::vector<int> attach_clause(Clause& c, const std::vector<int>& inherited) {
     tidy(c);
     appositive_members(c);
@@ -1656,9 +1671,15 @@ class Attacher {
         if (e.kind == Ev::kGroupCount) continue;
       }
       if (e.to_last_group && !last_group_.empty()) {
-        if (e.kind == Ev::kRel) {
+        if (e.kind == Ev::kRel && have_mode && !last_mention.empty() && last_mention != last_group_ &&
+            last_mention != subject && k > 0 && c.items[k - 1].type == ItemType::kMention) {
+          // "a queue of five cars, with the ego joining the back": the vehicle "with" names joins the group.
+          apply(e, last_mention, last_group_, negate, subject);
+          join_standing_group(last_mention);
+        } else if (e.kind == Ev::kRel) {
           // "slows down to join the back of it": behind the group (it ahead of the subject).
           apply(e, subject.empty() ? std::vector<int>{kEgo} : subject, last_group_, negate, subject);
+          join_standing_group(subject.empty() ? std::vector<int>{kEgo} : subject);
         } else {
           apply(e, last_group_, {}, negate, subject);  // "none of them moving"
         }
