@@ -2007,3 +2007,18 @@ TEST(Phrasings, JoiningTheBackOfAStandingQueue) {
         R"({"ego": {"speed_trend": "decreasing", "stopped_at_end": true}})"}},
   });
 }
+
+TEST(Phrasings, AGroupPlacedByTheEgoIsNotTheEgos) {
+  expect_all({
+      // "N cars in front of us ..., us included": a group placed by the ego does not count the ego; the ego joins
+      // it at that end and does what it does.
+      {"Three trucks behind me slow down, me included.",
+       {R"({"num_vehicles": 4})", R"({"count": {"min": 3, "where": {"start_region": 3}}})",
+        R"({"ego": {"speed_trend": "decreasing"}})"}},
+      {"Two vans ahead of the ego brake hard, the ego included.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "where": {"start_region": 0}}})"}},
+      {"The line of five cars in front of me pulls away from the lights, mine included.",
+       {R"({"num_vehicles": 6})", R"({"count": {"min": 5, "where": {"start_region": 0, "speed_trend": "increasing"}}})",
+        R"({"ego": {"speed_trend": "increasing"}})"}},
+  });
+}

@@ -1344,6 +1344,23 @@ size_t Scanner::ego_among_group(size_t i) {
     }
   }
   if (!group) return 0;
+  // "the queue of four cars in front of us moves off, us included": a group placed by the ego is not the ego's;
+  // the ego then joins it at that end (behind a group ahead of it), doing what it does.
+  for (size_t ci = sentence_clause_; ci < clauses_.size() && ego_end == 0; ++ci) {
+    const auto& its = clauses_[ci].items;
+    for (size_t k = 0; k + 2 < its.size(); ++k) {
+      if (its[k].type != ItemType::kMention || &its[k].m != group) continue;
+      const Item& r = its[k + 1];
+      const Item& o = its[k + 2];
+      if (r.type == ItemType::kEvent && r.e.kind == Ev::kRel && r.e.wants_object && o.type == ItemType::kMention &&
+          o.m.pron == Pron::kEgo &&
+          (r.e.ival == static_cast<int>(Rel::kAhead) || r.e.ival == static_cast<int>(Rel::kBehind))) {
+        items.back().m.joins_group = r.e.ival == static_cast<int>(Rel::kAhead) ? +1 : -1;
+        for (size_t z = i; z < i + n; ++z) toks_[z].used = true;
+        return n;
+      }
+    }
+  }
   group->includes_ego = true;
   if (ego_end != 0) {
     group->ego_in_group = ego_end;
