@@ -2022,3 +2022,19 @@ TEST(Phrasings, AGroupPlacedByTheEgoIsNotTheEgos) {
         R"({"ego": {"speed_trend": "increasing"}})"}},
   });
 }
+
+TEST(Phrasings, StopLinesAndBoundedJunctionDistances) {
+  expect_all({
+      // Standing at / on a stop or give-way line: right at the junction (the longer waiting rule lost it).
+      {"Two lorries cross ahead of us as we sit at the stop line.",
+       {R"({"map": {"has_intersection": true, "intersection_distance": [0, 1]}})"}},
+      {"The ego waits on the give way line while a bus crosses from the left.",
+       {R"({"map": {"has_intersection": true, "intersection_distance": [0, 1]}})"}},
+      {"Our car idles at the stop line as three vans pass across from the right.",
+       {R"({"map": {"has_intersection": true, "intersection_distance": [0, 1]}})"}},
+      // "under / less than / within N m": inside the bound; after a comma it is still the junction's distance.
+      {"An intersection less than 30 m ahead.", {R"({"map": {"has_intersection": true, "intersection_distance": 1}})"}},
+      {"Junction ahead, under 15 m away.", {R"({"map": {"has_intersection": true, "intersection_distance": 0}})"}},
+      {"The crossroads, within 20 m.", {R"({"map": {"has_intersection": true, "intersection_distance": 0}})"}},
+  });
+}

@@ -181,6 +181,20 @@ void tidy(Clause& c) {
       --k;
       continue;
     }
+    // "Junction just ahead, under 15 m away": the same after a comma, when no vehicle is named before it.
+    size_t j = k;  // back over the comma and an "ahead" ("junction just ahead, ...")
+    if (j > 0 && it[j - 1].type == ItemType::kComma) --j;
+    if (j > 0 && is_ev(j - 1, Ev::kRel) && static_cast<Rel>(it[j - 1].e.ival) == Rel::kAhead &&
+        !it[j - 1].e.wants_object)
+      --j;
+    if (j < k && j > 0 && is_ev(j - 1, Ev::kMapIntersection) && !is_ev(k + 1, Ev::kRel) && !it[j - 1].e.distance_m &&
+        std::none_of(it.begin(), it.begin() + static_cast<long>(k),
+                     [](const Item& x) { return x.type == ItemType::kMention; })) {
+      it[j - 1].e.distance_m = d;
+      it.erase(it.begin() + static_cast<long>(k));
+      --k;
+      continue;
+    }
     if (is_ev(k + 1, Ev::kRel) && !it[k + 1].e.distance_m) {
       it[k + 1].e.distance_m = d;
       it.erase(it.begin() + static_cast<long>(k));

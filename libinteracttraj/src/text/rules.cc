@@ -154,9 +154,17 @@ void Scanner::build_rules() {
     return [man](Scanner& s, const Match& m) { s.emit(maneuver_event(s, m, man)); };
   };
   // Standing, at a junction ("stuck at the lights", "waiting at the stop line", "waiting to turn").
-  auto standing_at_junction = [](Scanner& s, const Match& m) {
+  auto standing_at_junction = [&T](Scanner& s, const Match& m) {
     s.emit(maneuver_event(s, m, Maneuver::kStationary));
-    s.emit(s.ev(Ev::kMapIntersection, m));
+    Event e = s.ev(Ev::kMapIntersection, m);
+    // "waits at / on the stop line", "sits at its give-way line": right at the junction (as "at the stop line").
+    bool at = false, line = false;
+    for (size_t k = m.begin; k < m.end; ++k) {
+      at = at || T[k].lemma == "at" || T[k].lemma == "on";
+      line = line || T[k].lemma == "line";
+    }
+    if (at && line) e.mode = 1;
+    s.emit(e);
   };
   auto turn = [&T](Scanner& s, const Match& m) {
     const int side = side_of(T, m);
@@ -1306,6 +1314,15 @@ void Scanner::build_rules() {
   add("# @dunit", [&T](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kDistance, m);
     e.dval = to_m(T[m.begin].number, T[m.begin + 1].lemma);
+    s.emit(e);
+  });
+  // "under 15 m", "less than 20 metres", "within 30 ft": a distance inside the bound; "more than / over 40 m":
+  // beyond it.
+  add("under|below|within|inside|less|fewer|more|over|beyond than? # @dunit", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kDistance, m);
+    const std::string& b = T[m.begin].lemma;
+    const bool above = b == "more" || b == "over" || b == "beyond";
+    e.dval = to_m(T[m.end - 2].number, T[m.end - 1].lemma) * (above ? 1.2 : 0.7);
     s.emit(e);
   });
   add("a|an|some? distance of # @dunit", [&T](Scanner& s, const Match& m) {
