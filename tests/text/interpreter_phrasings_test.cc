@@ -2038,3 +2038,14 @@ TEST(Phrasings, StopLinesAndBoundedJunctionDistances) {
       {"The crossroads, within 20 m.", {R"({"map": {"has_intersection": true, "intersection_distance": 0}})"}},
   });
 }
+
+TEST(Phrasings, BothAfterACommaIsTheEgoAndTheVehicleNamed) {
+  expect_all({
+      // "(a vehicle placed by the ego), both at / doing / going <speed>": the speed of both of them.
+      {"A van is 30 m in front of us, both doing 50 km/h.",
+       {R"({"ego": {"initial_speed_bin": 5}})", R"({"exists": {"start_region": 0, "initial_speed_bin": 5}})"}},
+      {"The truck is ahead of the ego by 25 m, both cruising at 90 km/h.", {R"({"ego": {"initial_speed_bin": 8}})"}},
+      {"A hatchback sits 15 m behind us, both going 40 mph.",
+       {R"({"ego": {"initial_speed_bin": 7}})", R"({"exists": {"start_region": 3, "initial_speed_bin": 7}})"}},
+  });
+}

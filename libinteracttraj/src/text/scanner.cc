@@ -356,6 +356,17 @@ size_t Scanner::mention(size_t i) {
     m.count = 2;
     return finish(i + 2);
   }
+  // "(the target 20 m ahead of the ego), both at 16 m/s": "both" after a comma, before a speed or a verb of
+  // motion, is the ego and the vehicle just named.
+  if (w == "both" && i > 0 && toks_[i - 1].text == "," && word(i + 1) &&
+      (word(i + 1)->lemma == "at" || word(i + 1)->text == "doing" || word(i + 1)->text == "travelling" ||
+       word(i + 1)->text == "traveling" || word(i + 1)->text == "going" || word(i + 1)->text == "driving" ||
+       word(i + 1)->text == "moving" || word(i + 1)->text == "cruising")) {
+    m.pron = Pron::kEgo;
+    m.plural = true;
+    m.count = 2;
+    return finish(i + 1);
+  }
   if (w == "both" && word(i + 1) && word(i + 1)->lemma == "of" && word(i + 2) &&
       (word(i + 2)->lemma == "us" || word(i + 2)->lemma == "we")) {
     m.pron = Pron::kEgo;
