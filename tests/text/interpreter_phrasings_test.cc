@@ -2049,3 +2049,14 @@ TEST(Phrasings, BothAfterACommaIsTheEgoAndTheVehicleNamed) {
        {R"({"ego": {"initial_speed_bin": 7}})", R"({"exists": {"start_region": 3, "initial_speed_bin": 7}})"}},
   });
 }
+
+TEST(Phrasings, SoIsTheOtherAndTheSameSpeed) {
+  expect_all({
+      // "So is / are / does X", "X is too": what the clause before said, the stated speed among it.
+      {"We are doing 50 mph. So is the van behind.", {R"({"exists": {"start_region": 3, "initial_speed_bin": 8}})"}},
+      {"The bus ahead travels at 40 km/h; so does the taxi behind us.",
+       {R"({"exists": {"start_region": 3, "initial_speed_bin": 4}})"}},
+      {"The taxi in front goes at 12 m/s. So does the motorbike behind us.",
+       {R"({"exists": {"start_region": 3, "initial_speed_bin": 4}})"}},
+  });
+}

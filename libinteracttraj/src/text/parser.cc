@@ -995,6 +995,7 @@ class Attacher {
           if (src.maneuver != Maneuver::kUnknown && a.maneuver == Maneuver::kUnknown) a.maneuver = src.maneuver;
           if (src.speed_class != SpeedClass::kUnknown && a.speed_class == SpeedClass::kUnknown)
             a.speed_class = src.speed_class;
+          if (src.speed_mps && !a.speed_mps) a.speed_mps = src.speed_mps;  // "We're doing 60 km/h. So is the van."
         }
         return;
       }

@@ -967,7 +967,7 @@ void Scanner::build_rules() {
         e.wants_object = T[m.end - 1].lemma == "as";
         s.emit(e);
       });
-  add("do|does|did", [&T](Scanner& s, const Match& m) {  // "so do I" ("so" starts the clause)
+  add("do|does|did|is|are|was|were|am", [&T](Scanner& s, const Match& m) {  // "so do I", "so is the car on our left"
     if (m.begin > 0 && T[m.begin - 1].lemma == "so") s.emit(s.ev(Ev::kSameAction, m));
   });
   add("too|also|likewise|as well", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kSameAction, m)); });
