@@ -2024,3 +2024,156 @@ TEST(Phrasings, IntoTheOncomingLaneIsTheOvertakersWay) {
        {R"({"exists": {"type": 0, "start_region": 0, "final_region": [2, 3], "direction": 0}})"}},
   });
 }
+
+TEST(Phrasings, ANegatedMotionOfEveryoneIsAStandstill) {
+  expect_all({
+      // "nobody is moving", "nobody moving", "no one moves": every vehicle (the ego among them) stands
+      // still; after "with ... and", the clause about everyone is a new subject, not one more vehicle "with"
+      // names.
+      {"Three vans sit in front of us. Nobody is moving.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 3, "where": {"type": 0, "start_region": 0}}})"}},
+      {"We are boxed in on a motorway with four lorries around us and nobody is moving.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 4, "where": {"type": 0}}})"}},
+      {"Five cars ahead of me at the lights, nobody moving.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 5, "where": {"type": 0}}})"}},
+      {"The ego is behind two buses, and no one moves.",
+       {R"({"ego": {"type": 0}})", R"({"count": {"min": 2, "where": {"type": 0}}})"}},
+  });
+}
+
+TEST(Phrasings, CountsAsRangesPartsAndParticiples) {
+  expect_all({
+      // A range of counts ("two or three", "four to six") is read as its lower end (the range's words read).
+      {"Two or three lorries are parked ahead.", {R"({"num_vehicles": [3, 4]})"}},
+      {"We are followed by four to six cars.", {R"({"num_vehicles": [5, 7]})"}},
+      {"Five or six vans wait at the lights in front of us.", {R"({"num_vehicles": [6, 7]})"}},
+      // "two of which / whom / them": a part of the group named last, a subject of its own.
+      {"We drive with six lorries around us, three of which are parked.",
+       {R"({"num_vehicles": 7})", R"({"count": {"min": 3, "max": 3, "where": {"type": 0}}})",
+        R"({"ego": {"type": 1}})"}},
+      {"Seven vehicles share the road with us, four of whom are coming the other way.",
+       {R"({"num_vehicles": 8})", R"({"count": {"min": 4, "max": 4, "where": {"direction": 1}}})"}},
+      {"Our car and five others, two of which are parked, are on a two-lane road.",
+       {R"({"num_vehicles": 6})", R"({"count": {"min": 2, "max": 2, "where": {"type": 0}}})"}},
+      // A number with its noun left out before a participle and a place: the participle is the vehicles' verb.
+      {"We have a van ahead and two trailing behind us.",
+       {R"({"num_vehicles": 4})", R"({"count": {"min": 2, "where": {"start_region": 3}}})"}},
+      {"One car sits ahead, three following close behind.",
+       {R"({"num_vehicles": 5})", R"({"count": {"min": 3, "where": {"start_region": 3}}})"}},
+      {"Four vehicles around us: two cruising ahead and two idling behind.",
+       {R"({"num_vehicles": 5})", R"({"count": {"min": 2, "max": 2, "where": {"start_region": 0}}})"}},
+      // "N vehicles on the road / in the scene counting / including ours": the ego one of them.
+      {"Four cars on the road counting ours.", {R"({"num_vehicles": 4})"}},
+      {"Three trucks on the road, counting us, wait at the lights.", {R"({"num_vehicles": 3})"}},
+      {"Five cars on the street, including ours, wait at the red light.", {R"({"num_vehicles": 5})"}},
+  });
+}
+
+TEST(Phrasings, HedgedCountsAndOthersBesidesTheEgoAreRead) {
+  // "maybe ten", "perhaps six", "roughly 8": the hedge is part of the count; "N others besides us / apart
+  // from me": the ego not among them. Nothing of either is left unread.
+  for (const char* t :
+       {"Perhaps six vans sit behind the ego.", "Possibly seven cars queue ahead of us.",
+        "There are maybe four trucks in front.", "There are two others besides me: one ahead and one behind.",
+        "Four others apart from us are on the road.", "We see three others besides us, all parked."}) {
+    const auto r = text::interpret_offline(t, {}, {});
+    EXPECT_TRUE(r.not_understood.empty()) << t << ": " << (r.not_understood.empty() ? "" : r.not_understood[0]);
+  }
+  expect_all({
+      {"Perhaps six vans sit behind the ego.", {R"({"num_vehicles": 7})"}},
+      {"There are two others besides me: one ahead and one behind.",
+       {R"({"num_vehicles": 3})", R"({"exists": {"start_region": 0}})", R"({"exists": {"start_region": 3}})"}},
+  });
+}
+
+TEST(Phrasings, NoBeforeAnActionNounAndTheEgoPlusACount) {
+  expect_all({
+      // "no turns", "no turning", "no overtaking": "no" before an action noun negates the action (it was the action).
+      {"The van ahead drives straight on; no turns.", {R"({"count": {"max": 0, "where": {"type": [2, 3]}}})"}},
+      {"We follow the bus ahead with no overtaking.", {R"({"ego": {"type": 1}})"}},
+      {"A car ahead of us at the junction, no turning.", {R"({"count": {"max": 0, "where": {"type": [2, 3]}}})"}},
+      // "ego + 5", "ego plus 4", "the AV + 2": that many vehicles besides the ego.
+      {"Test setup: ego plus 4, all in one lane.", {R"({"num_vehicles": 5})"}},
+      {"The AV + 2 behind it.", {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "where": {"start_region": 3}}})"}},
+      {"Ego + 3, all parked behind it.", {R"({"num_vehicles": 4})", R"({"count": {"min": 3, "where": {"type": 0}}})"}},
+  });
+}
+
+TEST(Phrasings, AGenericCountWithTheEgoAfterNamedVehiclesIsTheTotal) {
+  expect_all({
+      // After other vehicles are named, "N vehicles / cars, ours included / counting mine" with nothing of its
+      // own after it is the scene's total (it added N - 1 more vehicles).
+      {"A bus is behind us; four vehicles in total, ours included.", {R"({"num_vehicles": 4})"}},
+      {"Two vans ahead of the ego. Five cars including ours.", {R"({"num_vehicles": 5})"}},
+      {"One lorry in front of me, so two vehicles on the road counting mine.", {R"({"num_vehicles": 2})"}},
+  });
+}
+
+TEST(Phrasings, JoiningTheBackOfAStandingQueue) {
+  expect_all({
+      // A vehicle that joins the back of a queue that stands comes up behind it and stops; "with X joining the
+      // back" puts X (not the queue) behind the queue.
+      {"Three trucks are stopped ahead. We join the end of the line.",
+       {R"({"ego": {"speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      {"Two buses wait at the red light and we join the back of the queue.",
+       {R"({"ego": {"speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      {"Four vans stand at the lights, with our car joining the back.",
+       {R"({"count": {"min": 4, "where": {"start_region": 0}}})"}},
+      {"A queue of four cars is parked ahead, with the ego joining the back.",
+       {R"({"count": {"min": 4, "where": {"start_region": 0, "type": 0}}})",
+        R"({"ego": {"speed_trend": "decreasing", "stopped_at_end": true}})"}},
+  });
+}
+
+TEST(Phrasings, AGroupPlacedByTheEgoIsNotTheEgos) {
+  expect_all({
+      // "N cars in front of us ..., us included": a group placed by the ego does not count the ego; the ego joins
+      // it at that end and does what it does.
+      {"Three trucks behind me slow down, me included.",
+       {R"({"num_vehicles": 4})", R"({"count": {"min": 3, "where": {"start_region": 3}}})",
+        R"({"ego": {"speed_trend": "decreasing"}})"}},
+      {"Two vans ahead of the ego brake hard, the ego included.",
+       {R"({"num_vehicles": 3})", R"({"count": {"min": 2, "where": {"start_region": 0}}})"}},
+      {"The line of five cars in front of me pulls away from the lights, mine included.",
+       {R"({"num_vehicles": 6})", R"({"count": {"min": 5, "where": {"start_region": 0, "speed_trend": "increasing"}}})",
+        R"({"ego": {"speed_trend": "increasing"}})"}},
+  });
+}
+
+TEST(Phrasings, StopLinesAndBoundedJunctionDistances) {
+  expect_all({
+      // Standing at / on a stop or give-way line: right at the junction (the longer waiting rule lost it).
+      {"Two lorries cross ahead of us as we sit at the stop line.",
+       {R"({"map": {"has_intersection": true, "intersection_distance": [0, 1]}})"}},
+      {"The ego waits on the give way line while a bus crosses from the left.",
+       {R"({"map": {"has_intersection": true, "intersection_distance": [0, 1]}})"}},
+      {"Our car idles at the stop line as three vans pass across from the right.",
+       {R"({"map": {"has_intersection": true, "intersection_distance": [0, 1]}})"}},
+      // "under / less than / within N m": inside the bound; after a comma it is still the junction's distance.
+      {"An intersection less than 30 m ahead.", {R"({"map": {"has_intersection": true, "intersection_distance": 1}})"}},
+      {"Junction ahead, under 15 m away.", {R"({"map": {"has_intersection": true, "intersection_distance": 0}})"}},
+      {"The crossroads, within 20 m.", {R"({"map": {"has_intersection": true, "intersection_distance": 0}})"}},
+  });
+}
+
+TEST(Phrasings, BothAfterACommaIsTheEgoAndTheVehicleNamed) {
+  expect_all({
+      // "(a vehicle placed by the ego), both at / doing / going <speed>": the speed of both of them.
+      {"A van is 30 m in front of us, both doing 50 km/h.",
+       {R"({"ego": {"initial_speed_bin": 5}})", R"({"exists": {"start_region": 0, "initial_speed_bin": 5}})"}},
+      {"The truck is ahead of the ego by 25 m, both cruising at 90 km/h.", {R"({"ego": {"initial_speed_bin": 8}})"}},
+      {"A hatchback sits 15 m behind us, both going 40 mph.",
+       {R"({"ego": {"initial_speed_bin": 7}})", R"({"exists": {"start_region": 3, "initial_speed_bin": 7}})"}},
+  });
+}
+
+TEST(Phrasings, SoIsTheOtherAndTheSameSpeed) {
+  expect_all({
+      // "So is / are / does X", "X is too": what the clause before said, the stated speed among it.
+      {"We are doing 50 mph. So is the van behind.", {R"({"exists": {"start_region": 3, "initial_speed_bin": 8}})"}},
+      {"The bus ahead travels at 40 km/h; so does the taxi behind us.",
+       {R"({"exists": {"start_region": 3, "initial_speed_bin": 4}})"}},
+      {"The taxi in front goes at 12 m/s. So does the motorbike behind us.",
+       {R"({"exists": {"start_region": 3, "initial_speed_bin": 4}})"}},
+  });
+}

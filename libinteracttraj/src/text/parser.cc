@@ -181,6 +181,20 @@ void tidy(Clause& c) {
       --k;
       continue;
     }
+    // "Junction just ahead, under 15 m away": the same after a comma, when no vehicle is named before it.
+    size_t j = k;  // back over the comma and an "ahead" ("junction just ahead, ...")
+    if (j > 0 && it[j - 1].type == ItemType::kComma) --j;
+    if (j > 0 && is_ev(j - 1, Ev::kRel) && static_cast<Rel>(it[j - 1].e.ival) == Rel::kAhead &&
+        !it[j - 1].e.wants_object)
+      --j;
+    if (j < k && j > 0 && is_ev(j - 1, Ev::kMapIntersection) && !is_ev(k + 1, Ev::kRel) && !it[j - 1].e.distance_m &&
+        std::none_of(it.begin(), it.begin() + static_cast<long>(k),
+                     [](const Item& x) { return x.type == ItemType::kMention; })) {
+      it[j - 1].e.distance_m = d;
+      it.erase(it.begin() + static_cast<long>(k));
+      --k;
+      continue;
+    }
     if (is_ev(k + 1, Ev::kRel) && !it[k + 1].e.distance_m) {
       it[k + 1].e.distance_m = d;
       it.erase(it.begin() + static_cast<long>(k));
@@ -981,6 +995,7 @@ class Attacher {
           if (src.maneuver != Maneuver::kUnknown && a.maneuver == Maneuver::kUnknown) a.maneuver = src.maneuver;
           if (src.speed_class != SpeedClass::kUnknown && a.speed_class == SpeedClass::kUnknown)
             a.speed_class = src.speed_class;
+          if (src.speed_mps && !a.speed_mps) a.speed_mps = src.speed_mps;  // "We're doing 60 km/h. So is the van."
         }
         return;
       }
@@ -1321,6 +1336,11 @@ class Attacher {
           break;
         }
         case Ev::kMoves:
+          // "nobody is moving", "none of them moves", "no car drives on": a negated motion is a standstill.
+          if (negate && !e.wants_object && (a.maneuver == Maneuver::kUnknown || a.maneuver == Maneuver::kStraight)) {
+            a.maneuver = Maneuver::kStationary;
+            break;
+          }
           if (a.maneuver == Maneuver::kStationary && !negate) a.proceeds_after = true;
           a.moves = true;
           break;
@@ -1419,6 +1439,21 @@ class Attacher {
   const std::vector<int>& plain_lanes() const { return plain_lanes_; }
 
  private:
+  // "joins the back of a queue that stands": a vehicle with no motion of its own comes up behind it and stops.
+  void join_standing_group(const std::vector<int>& who) {
+    bool standing = !last_group_.empty();
+    for (int x : last_group_)
+      standing = standing && (x == kEgo || d_.entities[static_cast<size_t>(x)].maneuver == Maneuver::kStationary);
+    if (!standing) return;
+    for (int x : who) {
+      Entity& a = d_.entities[static_cast<size_t>(x)];
+      if (a.trend == Trend::kUnknown && (a.maneuver == Maneuver::kUnknown || a.maneuver == Maneuver::kStationary)) {
+        a.trend = Trend::kStopping;
+        a.maneuver = Maneuver::kUnknown;
+      }
+    }
+  }
+
   std::vector<int> attach_clause(Clause& c, const std::vector<int>& inherited) {
     tidy(c);
     appositive_members(c);
@@ -1477,6 +1512,17 @@ class Attacher {
             joined = false;
             continue;
           }
+        }
+        // "A couple of trucks ahead of me and that's it, three vehicles counting mine": a generic count with the
+        // ego in it, after other vehicles were named and with nothing of its own after it, is the scene's total.
+        if (it.m.includes_ego && (it.m.noun == "vehicle" || it.m.noun == "car") && it.m.count >= 2 &&
+            it.m.pron == Pron::kNone && it.m.modifiers.empty() && it.m.adjectives.empty() && d_.entities.size() > 1 &&
+            static_cast<int>(d_.entities.size()) <= it.m.count &&
+            (k + 1 >= n || c.items[k + 1].type == ItemType::kComma)) {
+          d_.map.total_vehicles = it.m.count;
+          d_.notes.push_back(format("'%s': %d vehicles in all, the ego included", it.m.phrase.c_str(), it.m.count));
+          joined = false;
+          continue;
         }
         // "stuck behind a bus and a taxi": a second object of the same event (the clause ends, or a
         // comma or a place follows), not a new subject.
@@ -1558,6 +1604,16 @@ class Attacher {
           for (const auto& p : pending) apply(*p.first, subject, p.second, negate, subject);
           if (!pending.empty()) any_event = true;
           pending.clear();
+        } else if (it.m.pron == Pron::kAll && joined && have_mode) {
+          // "with six cars around me and nobody is moving", "with a queue ahead and everyone stopped": a
+          // clause about every vehicle after "and" is a new subject, not one more vehicle "with" names.
+          if (any_event) prev_clause_subject_ = subject;
+          subject = ents;
+          have_mode = false;
+          any_event = false;
+        } else if (it.m.partitive && joined) {
+          subject = ents;  // "the ego and seven others, two of which are oncoming": the part, a subject of its own
+          any_event = false;
         } else if (joined && !any_event && !have_mode) {
           for (int e : ents)
             if (std::find(subject.begin(), subject.end(), e) == subject.end()) subject.push_back(e);
@@ -1630,9 +1686,15 @@ class Attacher {
         if (e.kind == Ev::kGroupCount) continue;
       }
       if (e.to_last_group && !last_group_.empty()) {
-        if (e.kind == Ev::kRel) {
+        if (e.kind == Ev::kRel && have_mode && !last_mention.empty() && last_mention != last_group_ &&
+            last_mention != subject && k > 0 && c.items[k - 1].type == ItemType::kMention) {
+          // "a queue of five cars, with the ego joining the back": the vehicle "with" names joins the group.
+          apply(e, last_mention, last_group_, negate, subject);
+          join_standing_group(last_mention);
+        } else if (e.kind == Ev::kRel) {
           // "slows down to join the back of it": behind the group (it ahead of the subject).
           apply(e, subject.empty() ? std::vector<int>{kEgo} : subject, last_group_, negate, subject);
+          join_standing_group(subject.empty() ? std::vector<int>{kEgo} : subject);
         } else {
           apply(e, last_group_, {}, negate, subject);  // "none of them moving"
         }

@@ -158,9 +158,17 @@ void Scanner::build_rules() {
     return [man](Scanner& s, const Match& m) { s.emit(maneuver_event(s, m, man)); };
   };
   // Standing, at a junction ("stuck at the lights", "waiting at the stop line", "waiting to turn").
-  auto standing_at_junction = [](Scanner& s, const Match& m) {
+  auto standing_at_junction = [&T](Scanner& s, const Match& m) {
     s.emit(maneuver_event(s, m, Maneuver::kStationary));
-    s.emit(s.ev(Ev::kMapIntersection, m));
+    Event e = s.ev(Ev::kMapIntersection, m);
+    // "waits at / on the stop line", "sits at its give-way line": right at the junction (as "at the stop line").
+    bool at = false, line = false;
+    for (size_t k = m.begin; k < m.end; ++k) {
+      at = at || T[k].lemma == "at" || T[k].lemma == "on";
+      line = line || T[k].lemma == "line";
+    }
+    if (at && line) e.mode = 1;
+    s.emit(e);
   };
   auto turn = [&T](Scanner& s, const Match& m) {
     const int side = side_of(T, m);
@@ -963,7 +971,7 @@ void Scanner::build_rules() {
         e.wants_object = T[m.end - 1].lemma == "as";
         s.emit(e);
       });
-  add("do|does|did", [&T](Scanner& s, const Match& m) {  // "so do I" ("so" starts the clause)
+  add("do|does|did|is|are|was|were|am", [&T](Scanner& s, const Match& m) {  // "so do I", "so is the car on our left"
     if (m.begin > 0 && T[m.begin - 1].lemma == "so") s.emit(s.ev(Ev::kSameAction, m));
   });
   add("too|also|likewise|as well", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kSameAction, m)); });
@@ -1338,6 +1346,15 @@ void Scanner::build_rules() {
   add("# @dunit", [&T](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kDistance, m);
     e.dval = to_m(T[m.begin].number, T[m.begin + 1].lemma);
+    s.emit(e);
+  });
+  // "under 15 m", "less than 20 metres", "within 30 ft": a distance inside the bound; "more than / over 40 m":
+  // beyond it.
+  add("under|below|within|inside|less|fewer|more|over|beyond than? # @dunit", [&T](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kDistance, m);
+    const std::string& b = T[m.begin].lemma;
+    const bool above = b == "more" || b == "over" || b == "beyond";
+    e.dval = to_m(T[m.end - 2].number, T[m.end - 1].lemma) * (above ? 1.2 : 0.7);
     s.emit(e);
   });
   add("a|an|some? distance of # @dunit", [&T](Scanner& s, const Match& m) {
@@ -2261,6 +2278,15 @@ void Scanner::build_rules() {
     s.emit(e);
   });
   add("not|never|without", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });
+  // "no lane changes, no turns", "no overtaking": "no" before an action noun negates that action (the noun is
+  // read again as the action).
+  add("no lane|lanes? change|changes|changing|turn|turns|turning|overtake|overtakes|overtaking|merge|merging|"
+      "braking|stop|stops|stopping",
+      [&T](Scanner& s, const Match& m) {
+        for (size_t k = m.begin + 1; k < m.end; ++k) T[k].used = false;
+        s.extra_end = m.begin + 1;
+        s.emit(s.ev(Ev::kNegate, m));
+      });
   add("no longer", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });
   add("fail to", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });  // "fails to stop"
   add("cannot", [](Scanner& s, const Match& m) { s.emit(s.ev(Ev::kNegate, m)); });   // "cannot merge"

@@ -356,6 +356,17 @@ size_t Scanner::mention(size_t i) {
     m.count = 2;
     return finish(i + 2);
   }
+  // "(the target 20 m ahead of the ego), both at 16 m/s": "both" after a comma, before a speed or a verb of
+  // motion, is the ego and the vehicle just named.
+  if (w == "both" && i > 0 && toks_[i - 1].text == "," && word(i + 1) &&
+      (word(i + 1)->lemma == "at" || word(i + 1)->text == "doing" || word(i + 1)->text == "travelling" ||
+       word(i + 1)->text == "traveling" || word(i + 1)->text == "going" || word(i + 1)->text == "driving" ||
+       word(i + 1)->text == "moving" || word(i + 1)->text == "cruising")) {
+    m.pron = Pron::kEgo;
+    m.plural = true;
+    m.count = 2;
+    return finish(i + 1);
+  }
   if (w == "both" && word(i + 1) && word(i + 1)->lemma == "of" && word(i + 2) &&
       (word(i + 2)->lemma == "us" || word(i + 2)->lemma == "we")) {
     m.pron = Pron::kEgo;
@@ -417,7 +428,11 @@ size_t Scanner::mention(size_t i) {
         !(word(i + 2) && (word(i + 2)->lemma == "else" || word(i + 2)->lemma == "other")))
       k = i + 2;
     const Token* v = k ? word(k) : nullptr;
-    if (v && v->lemma != "else" && !is_filler(v->lemma) && !is_vehicle_noun(v->lemma)) {
+    // "nobody is moving", "no one moving": everyone, with the verb of motion (the filler words "be", "move").
+    const bool anyone = w == "nobody" || w == "noone" || (w == "no" && k == i + 2 && word(i + 1)->text == "one");
+    if (v && v->lemma != "else" &&
+        (!is_filler(v->lemma) || (anyone && (v->lemma == "be" || v->lemma == "move" || v->lemma == "keep"))) &&
+        !is_vehicle_noun(v->lemma)) {
       m.pron = Pron::kAll;
       m.plural = true;
       const size_t r = finish(k);
@@ -659,6 +674,20 @@ size_t Scanner::mention(size_t i) {
     return finish(i + 1);
   }
 
+  // "ego + 5", "us plus four", "the AV plus 3": that many vehicles besides the ego.
+  if (t->kind == TokenKind::kNumber && t->text != "one" && i >= 2 && toks_[i - 1].lemma == "plus" &&
+      (toks_[i - 2].lemma == "ego" || toks_[i - 2].lemma == "us" || toks_[i - 2].lemma == "me" ||
+       toks_[i - 2].lemma == "av" || toks_[i - 2].lemma == "we" || toks_[i - 2].lemma == "i") &&
+      !(word(i + 1) && (is_vehicle_noun(word(i + 1)->lemma) || word(i + 1)->lemma == "other" ||
+                        word(i + 1)->lemma == "m" || word(i + 1)->lemma == "meter"))) {
+    m.count = static_cast<int>(t->number);
+    m.count_given = true;
+    m.plural = m.count > 1;
+    m.other = true;
+    m.noun = "vehicle";
+    toks_[i - 1].used = true;
+    return finish(i + 1);
+  }
   // Noun phrase: [det] [quantity] [adjectives] noun [number].
   size_t k = i;
   const bool no_determiner =
@@ -691,6 +720,25 @@ size_t Scanner::mention(size_t i) {
     m.other = true;
     ++k;
   }
+  // "maybe ten cars", "about six trucks", "roughly 8 vehicles": a hedged count is that count (the hedge
+  // part of the mention).
+  static const std::set<std::string> kHedge = {"maybe",    "perhaps", "about",         "around",   "roughly", "approx",
+                                               "nearly",   "almost",  "approximately", "possibly", "circa",   "some",
+                                               "probably", "say"};
+  auto unit_after = [&](size_t q) {
+    static const std::set<std::string> kUnits = {"m",  "meter", "foot", "yard", "mps",    "kmh",   "mph",
+                                                 "km", "kph",   "mile", "s",    "second", "minute"};
+    return word(q) && kUnits.count(word(q)->lemma) > 0;
+  };
+  if (word(k) && kHedge.count(word(k)->lemma) && word(k + 1) && word(k + 1)->kind == TokenKind::kNumber &&
+      !unit_after(k + 2) && !unit_after(k + 4))
+    ++k;
+  // "four or five cars", "two to three trucks", "six or seven ahead": a range of counts, read as its lower end.
+  size_t range = 0;
+  if (word(k) && word(k)->kind == TokenKind::kNumber && word(k + 1) &&
+      (word(k + 1)->lemma == "or" || word(k + 1)->lemma == "to") && word(k + 2) &&
+      word(k + 2)->kind == TokenKind::kNumber && word(k + 2)->number > word(k)->number && !unit_after(k + 3))
+    range = 2;
   // "one is behind us", "four cars ahead and two behind", "one on each side": after a number word
   // (not a digit: "20 m", "lane 2"), a verb, a place or a participle and not a noun; the number is
   // that many vehicles, the noun left out.
@@ -719,10 +767,14 @@ size_t Scanner::mention(size_t i) {
     return l == "be" || l == "behind" || l == "ahead" || l == "in" || l == "on" || l == "beside" || l == "alongside" ||
            l == "next" || l == "coming" || l == "parked" || l == "stopped" || l == "waiting" || l == "approaching" ||
            t == "coming" || t == "parked" || t == "stopped" || t == "waiting" || t == "approaching" ||
-           t == "following" || t == "driving" || t == "travelling" || t == "traveling";
+           t == "following" || t == "driving" || t == "travelling" || t == "traveling" ||
+           // "two trailing behind", "one sitting ahead", "three idling alongside": a participle before a place.
+           (t.size() > 5 && t.compare(t.size() - 3, 3, "ing") == 0 && word(q + 2) &&
+            (kDegree.count(word(q + 2)->lemma) || word(q + 2)->lemma == "behind" || word(q + 2)->lemma == "ahead" ||
+             word(q + 2)->lemma == "beside" || word(q + 2)->lemma == "alongside" || word(q + 2)->lemma == "next"));
   };
   const bool elided =
-      (elided_noun_after(k) ||
+      (elided_noun_after(k + range) ||
        (all_count && !(word(k + 1) && (is_vehicle_noun(word(k + 1)->lemma) || word(k + 1)->lemma == "other" ||
                                        is_descriptive_adjective(word(k + 1)->lemma))))) &&
       m.adjectives.empty();
@@ -742,8 +794,37 @@ size_t Scanner::mention(size_t i) {
       }());
     k += len;
   };
-  if (word(k) && word(k)->kind == TokenKind::kNumber && word(k)->text != "one" &&
-      !(word(k + 1) && (word(k + 1)->lemma == "m" || word(k + 1)->lemma == "meter"))) {
+  // "seven others, two of which are oncoming", "five cars; three of them are vans": a part of the group named
+  // last, not more vehicles.
+  const Token* of_which = word(k + 2);
+  if (word(k) && word(k)->kind == TokenKind::kNumber && std::isalpha(static_cast<unsigned char>(word(k)->text[0])) &&
+      word(k)->number >= 2 && word(k + 1) && word(k + 1)->lemma == "of" && of_which &&
+      (of_which->lemma == "which" || of_which->lemma == "whom" || of_which->lemma == "them" ||
+       of_which->lemma == "those" || of_which->lemma == "these")) {
+    int group = 0;
+    for (size_t ci = clauses_.size(); ci > 0 && group == 0; --ci) {
+      const auto& items = clauses_[ci - 1].items;
+      for (size_t z = items.size(); z > 0 && group == 0; --z) {
+        const Mention& x = items[z - 1].m;
+        if (items[z - 1].type != ItemType::kMention || x.pron != Pron::kNone || x.share) continue;
+        group = x.count_given && x.count >= 2 && !x.none && !x.total_hint ? x.count - (x.includes_ego ? 1 : 0) : -1;
+      }
+    }
+    if (group > static_cast<int>(word(k)->number)) {
+      m.count = static_cast<int>(word(k)->number);
+      m.count_given = true;
+      m.plural = m.count > 1;
+      m.share = true;
+      m.share_of = group;
+      m.partitive = true;
+      m.noun = "vehicle";
+      return finish(k + 3);
+    }
+  }
+  if (range) {
+    quantity(static_cast<int>(word(k)->number), 1 + range, false);
+  } else if (word(k) && word(k)->kind == TokenKind::kNumber && word(k)->text != "one" &&
+             !(word(k + 1) && (word(k + 1)->lemma == "m" || word(k + 1)->lemma == "meter"))) {
     quantity(static_cast<int>(word(k)->number), 1, false);
     if (m.indefinite) m.indefinite = false;  // "a 3 ..." is odd; keep the number
   } else if (word(k) && word(k)->text == "one" && word(k + 1) &&
@@ -818,6 +899,11 @@ size_t Scanner::mention(size_t i) {
   }
   // Adjectives: descriptive (kept for coreference) and meaningful ones (events).
   while (word(k)) {
+    // "two trailing behind", "one following close behind": with the noun left out the participle is the
+    // vehicles' verb, not an adjective of theirs.
+    if (elided && m.count_given && k == (m.definite || m.indefinite ? start + 2 : start + 1) &&
+        !(word(k + 1) && is_vehicle_noun(word(k + 1)->lemma)))
+      break;
     const Token& a = *word(k);
     const std::string& l = a.lemma;
     Event e;
@@ -932,6 +1018,15 @@ size_t Scanner::mention(size_t i) {
     // "the ego and six others": vehicles.
     m.noun = "vehicle";
     m.plural = m.count > 1;
+    // "three others besides us", "five others apart from me": the ego not among them, as after a noun.
+    size_t p = k;
+    if (word(p) && (word(p)->text == "besides" || word(p)->text == "except" || word(p)->text == "excluding"))
+      ++p;
+    else if (word(p) && (word(p)->text == "apart" || word(p)->text == "other") && word(p + 1) &&
+             (word(p + 1)->lemma == "from" || word(p + 1)->lemma == "than"))
+      p += 2;
+    if (p > k)
+      if (const size_t n2 = ego_phrase_length(p, true)) k = p + n2;
     return finish(k);
   }
   if (n && !is_vehicle_noun(n->lemma) && m.count_given && k >= start + 2 && toks_[k - 1].lemma == "of" &&
@@ -1051,6 +1146,18 @@ size_t Scanner::mention(size_t i) {
   if (m.count_given && m.count >= 2) {
     size_t p = k;
     if (p < toks_.size() && toks_[p].kind == TokenKind::kPunct && toks_[p].text == ",") ++p;
+    // "three vehicles on the road counting mine", "four cars in the scene, including us": the place of the
+    // whole scene before the ego's part in the count.
+    if (word(p) && (word(p)->lemma == "on" || word(p)->lemma == "in") && word(p + 1) && word(p + 1)->lemma == "the" &&
+        word(p + 2) &&
+        (word(p + 2)->lemma == "road" || word(p + 2)->lemma == "scene" || word(p + 2)->lemma == "scenario" ||
+         word(p + 2)->lemma == "street" || word(p + 2)->lemma == "picture")) {
+      size_t q = p + 3;
+      if (q < toks_.size() && toks_[q].text == ",") ++q;
+      if (word(q) && (word(q)->text == "including" || word(q)->text == "counting" || word(q)->text == "incl") &&
+          ego_phrase_length(q + 1, true))
+        p = q;
+    }
     auto ego_len = [&](size_t q) -> size_t { return ego_phrase_length(q, true); };
     const Token* a = word(p);
     size_t end = 0;
@@ -1248,6 +1355,23 @@ size_t Scanner::ego_among_group(size_t i) {
     }
   }
   if (!group) return 0;
+  // "the queue of four cars in front of us moves off, us included": a group placed by the ego is not the ego's;
+  // the ego then joins it at that end (behind a group ahead of it), doing what it does.
+  for (size_t ci = sentence_clause_; ci < clauses_.size() && ego_end == 0; ++ci) {
+    const auto& its = clauses_[ci].items;
+    for (size_t k = 0; k + 2 < its.size(); ++k) {
+      if (its[k].type != ItemType::kMention || &its[k].m != group) continue;
+      const Item& r = its[k + 1];
+      const Item& o = its[k + 2];
+      if (r.type == ItemType::kEvent && r.e.kind == Ev::kRel && r.e.wants_object && o.type == ItemType::kMention &&
+          o.m.pron == Pron::kEgo &&
+          (r.e.ival == static_cast<int>(Rel::kAhead) || r.e.ival == static_cast<int>(Rel::kBehind))) {
+        items.back().m.joins_group = r.e.ival == static_cast<int>(Rel::kAhead) ? +1 : -1;
+        for (size_t z = i; z < i + n; ++z) toks_[z].used = true;
+        return n;
+      }
+    }
+  }
   group->includes_ego = true;
   if (ego_end != 0) {
     group->ego_in_group = ego_end;
