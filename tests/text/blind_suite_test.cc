@@ -99,7 +99,7 @@ TEST(BlindChecker, MalformedPredicatesThrow) {
 }
 
 TEST(BlindSuite, TheLaterSetsLoadWithTheirSizes) {
-  // Every predicate of sets 2 to 11 passes the loader's checks (keys, value ranges), so a typo in
+  // Every predicate of sets 2 to 12 passes the loader's checks (keys, value ranges), so a typo in
   // a set cannot silently turn a predicate off; the issue asks for at least 100 cases each.
   const auto two = text::load_blind_suite(test::source_dir() + "/tests/text/blind/set2.json");
   const auto three = text::load_blind_suite(test::source_dir() + "/tests/text/blind/set3.json");
@@ -111,6 +111,7 @@ TEST(BlindSuite, TheLaterSetsLoadWithTheirSizes) {
   const auto nine = text::load_blind_suite(test::source_dir() + "/tests/text/blind/set9.json");
   const auto ten = text::load_blind_suite(test::source_dir() + "/tests/text/blind/set10.json");
   const auto eleven = text::load_blind_suite(test::source_dir() + "/tests/text/blind/set11.json");
+  const auto twelve = text::load_blind_suite(test::source_dir() + "/tests/text/blind/set12.json");
   EXPECT_EQ(two.size(), 137u);
   EXPECT_EQ(three.size(), 119u);
   EXPECT_EQ(four.size(), 135u);
@@ -121,6 +122,7 @@ TEST(BlindSuite, TheLaterSetsLoadWithTheirSizes) {
   EXPECT_EQ(nine.size(), 150u);
   EXPECT_EQ(ten.size(), 150u);
   EXPECT_EQ(eleven.size(), 150u);
+  EXPECT_EQ(twelve.size(), 150u);
 }
 
 TEST(BlindSuite, SetOneLoadsAndTheRunnerReports) {
