@@ -2177,3 +2177,29 @@ TEST(Phrasings, SoIsTheOtherAndTheSameSpeed) {
        {R"({"exists": {"start_region": 3, "initial_speed_bin": 4}})"}},
   });
 }
+
+TEST(Phrasings, PartiesNamedByTheirRole) {
+  expect_all({
+      // The ego's names in reports and lessons ("the insured", "my pupil"); another party's ("the claimant");
+      // a party's vehicle is the party, a party's side the side of it.
+      {"The claimant's van overtook our insured on the left.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 4, "final_region": [0, 5]}})"}},
+      {"Our insured's white hatchback was doing 30 mph when the claimant's truck came up behind it.",
+       {R"({"num_vehicles": 2})", R"({"ego": {"initial_speed_bin": 5}})"}},
+      {"My pupil stopped at the red light; a bus waited to the learner's left.",
+       {R"({"num_vehicles": 2})", R"({"ego": {"stopped_at_end": true}})"}},
+      {"POV2 is parked to the right of the ego.", {R"({"num_vehicles": 2})"}},
+  });
+}
+
+TEST(Phrasings, PassiveWithNoAgent) {
+  expect_all({
+      // "we were overtaken", "the ego got rear-ended": someone unnamed acts on the subject.
+      {"We were overtaken on the motorway.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": [2, 3, 4], "final_region": [0, 1, 5]}})"}},
+      {"Our van was passed on the left while cruising.",
+       {R"({"exists": {"start_region": 4, "final_region": [0, 5]}})"}},
+      {"The ego got rear-ended at the lights.", {R"({"exists": {"start_region": 3}})"}},
+      {"My car was hit from behind as it slowed.", {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3}})"}},
+  });
+}

@@ -104,6 +104,7 @@ struct InteractionMention {
   bool behind = false;     ///< "merges behind"
   bool onto_road = false;  ///< "joins the motorway": from a ramp (its side: the actor's, else the scene's, else right)
   int move_dir = 0;        ///< "merges right": +1 left / -1 right, the direction of the actor's move when stated
+  bool no_agent = false;   ///< a passive with no "by X": the partner the planner picks acts on `actor`
   std::string phrase;
 };
 

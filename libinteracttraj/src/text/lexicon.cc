@@ -286,7 +286,7 @@ struct Lemmas {
           "hour",    "meter",     "km",        "rider",      "motorcyclist", "bicyclist",   "truck",      "way",
           "arm",     "ego",       "friend",    "neighbor",   "neighbour",    "participant", "automobile", "auto",
           "rig",     "sportscar", "minibus",   "tanker",     "saloon",       "coach",       "hgv",        "lorry",
-          "moped",   "target",    "leader",    "follower",   "tailgater"}) {
+          "moped",   "target",    "leader",    "follower",   "tailgater",    "claimant"}) {
       noun(n);
     }
     for (const char* n : kVehicleFamilies) noun(n);  // their plurals ("trams", "MPVs")
@@ -520,6 +520,80 @@ std::string normalise(const std::string& text) {
 
 }  // namespace
 
+// Parties named by their role rather than by a vehicle noun. The ego's names: an insurance report's
+// "the insured" / "our insured", a driving instructor's "my pupil" / "the learner" / "my student"; they
+// become "ego". Another party's names ("the claimant", "the other party") are vehicle nouns. A party's
+// vehicle is the party: "the insured's sedan" is the ego, "the claimant's white SUV" the SUV; a party's
+// side is the side of it: "to the claimant's right" is "to the right of the claimant". "POV1", "POV2"
+// (principal other vehicles) are the first, second vehicle after the ego.
+static void rewrite_party_names(std::vector<Token>& toks) {
+  auto word_at = [&](size_t k, const char* w) { return k < toks.size() && toks[k].lemma == w; };
+  auto make_word = [](const std::string& w) {
+    Token t;
+    t.text = w;
+    t.lemma = w;
+    return t;
+  };
+  for (size_t k = 0; k < toks.size(); ++k) {
+    Token& t = toks[k];
+    if (t.kind != TokenKind::kWord) continue;
+    const std::string prev = k > 0 ? toks[k - 1].lemma : std::string(".");
+    const bool owner_det = prev == "my" || prev == "our";
+    if (t.text == "insured" && prev != "be" && prev != "not" && prev != "fully") {
+      t.text = t.lemma = "ego";
+    } else if ((t.text == "pupil" || t.text == "learner" || t.text == "student") &&
+               (owner_det || (prev == "the" && !(k + 1 < toks.size() && is_vehicle_noun(toks[k + 1].lemma))))) {
+      t.text = t.lemma = "ego";
+    } else if (t.text.size() == 4 && t.text.compare(0, 3, "pov") == 0 &&
+               std::isdigit(static_cast<unsigned char>(t.text[3]))) {
+      Token num;
+      num.kind = TokenKind::kNumber;
+      num.text = std::to_string(t.text[3] - '0' + 1);
+      num.lemma = "#";
+      num.number = t.text[3] - '0' + 1;
+      t.text = t.lemma = "vehicle";
+      toks.insert(toks.begin() + static_cast<long>(k) + 1, num);
+      continue;
+    }
+  }
+  for (size_t k = 0; k + 2 < toks.size(); ++k) {
+    const std::string& owner = toks[k].lemma;
+    if (toks[k].kind != TokenKind::kWord || toks[k + 1].text != "'s") continue;
+    const bool ego = is_ego_acronym(owner);
+    const bool person =
+        owner == "claimant" || owner == "driver" || owner == "motorist" || owner == "party" || owner == "owner";
+    if (!ego && !person && !is_vehicle_noun(owner)) continue;
+    // "the claimant's right" -> "the right of the claimant".
+    const std::string& side = toks[k + 2].lemma;
+    if ((side == "left" || side == "right") && k > 0 &&
+        (toks[k - 1].lemma == "the" || toks[k - 1].lemma == "our" || toks[k - 1].lemma == "my")) {
+      const Token det = toks[k - 1];
+      const Token o = toks[k];
+      const Token sd = toks[k + 2];
+      toks[k - 1] = make_word("the");
+      toks[k] = sd;
+      toks[k + 1] = make_word("of");
+      toks[k + 2] = det;
+      toks.insert(toks.begin() + static_cast<long>(k) + 3, o);
+      continue;
+    }
+    if (!ego && !person) continue;
+    size_t z = k + 2;
+    while (z < toks.size() && toks[z].kind == TokenKind::kWord && is_descriptive_adjective(toks[z].lemma)) ++z;
+    if (z >= toks.size() || !is_vehicle_noun(toks[z].lemma) || toks[z].plural || word_at(z, "driver")) continue;
+    if (ego) {
+      toks.erase(toks.begin() + static_cast<long>(k) + 1, toks.begin() + static_cast<long>(z) + 1);
+    } else {
+      // Another party's vehicle: "the other SUV" (not one named before, not the ego).
+      const bool det = k > 0 && toks[k - 1].lemma == "the";
+      toks[k] = make_word("other");
+      toks[k + 1] = make_word("the");
+      if (det) toks.erase(toks.begin() + static_cast<long>(k) + 1);
+      if (!det) std::swap(toks[k], toks[k + 1]);
+    }
+  }
+}
+
 std::vector<Token> tokenize(const std::string& text) {
   const std::string s = normalise(text);
   std::vector<Token> raw;
@@ -668,6 +742,7 @@ std::vector<Token> tokenize(const std::string& text) {
     }
     out.push_back(t);
   }
+  rewrite_party_names(out);
   return out;
 }
 
@@ -1195,7 +1270,7 @@ bool is_vehicle_noun(const std::string& w) {
         // A driver by what the writer thinks of them ("some idiot undertook us"): the driver's vehicle.
         "idiot", "maniac", "lunatic", "moron", "nutter", "speeder", "hothead", "roadhog",
         // Names in test protocols and for a vehicle by its place in a line.
-        "target", "pov", "gvt", "leader", "follower", "tailgater",
+        "target", "pov", "gvt", "leader", "follower", "tailgater", "claimant",
         // Makes and models ("a BMW", "two Teslas").
         "bmw", "audi", "tesla", "volvo", "mercedes", "porsche", "ferrari", "toyota", "honda", "nissan", "volkswagen",
         "vw", "lexus", "fiat", "renault", "peugeot", "skoda", "hyundai", "kia", "subaru", "mazda", "chevrolet", "chevy",

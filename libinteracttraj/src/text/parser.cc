@@ -1308,7 +1308,11 @@ class Attacher {
             im.onto_road = true;
             im.side = a.ramp_side != 0 ? a.ramp_side : a.side_from != 0 ? a.side_from : -1;
           }
-          if (e.passive) {
+          if (e.passive && e.no_agent && object.empty()) {
+            im.actor = t;
+            im.no_agent = true;  // the planner picks who acts on t
+            d_.interactions.push_back(im);
+          } else if (e.passive) {
             for (int o : object) {
               InteractionMention p = im;
               p.actor = o;

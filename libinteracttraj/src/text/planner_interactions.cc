@@ -56,6 +56,8 @@ void Planner::interactions() {
         im.other = pick;
       }
     }
+    // "we were overtaken": the partner acts on the vehicle named.
+    if (im.no_agent && im.other >= 0) std::swap(im.actor, im.other);
     st_.interactions.push_back(im);
   }
   // "lets the motorcycle merge": the merge carries the geometry; the yield makes the yielding

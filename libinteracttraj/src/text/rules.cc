@@ -287,6 +287,42 @@ void Scanner::build_rules() {
         e.passive = true;
         e.wants_object = true;
         if (side != 0) e.mode = side > 0 ? 10 : 11;
+      } else if (m.begin >= 1) {
+        // "we were overtaken", "the ego got rear-ended", "it was struck from behind": a participle after
+        // "be" / "get" with no "by X"; someone not named acts on the subject.
+        const size_t b1 = m.begin - 1;
+        const bool aux = T[b1].lemma == "be" || T[b1].lemma == "get" ||
+                         (b1 >= 1 && (T[b1 - 1].lemma == "be" || T[b1 - 1].lemma == "get") &&
+                          T[b1].kind == TokenKind::kWord && !T[b1].used);
+        bool participle = false;
+        for (size_t z = m.begin; z < m.end; ++z) {
+          const std::string& w = T[z].text;
+          const bool ed =
+              w.size() > 3 && (w.compare(w.size() - 2, 2, "ed") == 0 || w.compare(w.size() - 2, 2, "en") == 0);
+          participle = participle || ed || w == "hit" || w == "struck" || w == "cut";
+        }
+        // (", by us,": a "by" the parser inverts later.)
+        bool by_later = false;
+        for (size_t z = q; z < q + 3 && s.in_range(z); ++z) by_later = by_later || T[z].lemma == "by";
+        // ("is trapped behind a lorry", "got stuck in front of us": the participle has its object after it.)
+        static const std::set<std::string> kObjectStart = {
+            "behind", "a",  "an",   "the",  "our", "my",   "his",    "her",       "their", "its",     "us", "me",
+            "him",    "it", "them", "into", "to",  "with", "beside", "alongside", "next",  "between", "#"};
+        const bool object_after =
+            s.in_range(q) && (kObjectStart.count(T[q].lemma) > 0 || is_vehicle_noun(T[q].lemma) ||
+                              (T[q].lemma == "in" && s.in_range(q + 1) && T[q + 1].lemma == "front"));
+        if (aux && participle && !by_later && !object_after) {
+          e.passive = true;
+          e.no_agent = true;
+          e.wants_object = false;
+          // "struck from behind", "hit from the rear": where the one who acts comes from (it is behind).
+          if (side == 0 && s.in_range(q + 1) && T[q].lemma == "from" && !T[q].used) {
+            size_t r = q + 1;
+            if (T[r].lemma == "the") ++r;
+            if (s.in_range(r) && (T[r].lemma == "behind" || T[r].lemma == "rear" || T[r].lemma == "back"))
+              for (size_t z = q; z <= r; ++z) T[z].used = true;
+          }
+        }
       }
       s.emit(e);
     };

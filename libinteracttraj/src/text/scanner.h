@@ -80,6 +80,7 @@ struct Event {
   bool wants_object = false;            ///< a mention right after it is its object
   bool object_becomes_subject = false;  ///< "lets X merge": X is the subject of what follows
   bool passive = false;                 ///< "is overtaken by X"
+  bool no_agent = false;                ///< a passive without "by X": "we were overtaken", "it got rear-ended"
   bool sudden = false;
   bool merge_behind = false;         ///< a merge "... behind X" (its side stays in mode)
   bool participle = false;           ///< a speed after "doing" / "going" / "travelling": its noun's
