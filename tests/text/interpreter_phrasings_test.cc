@@ -2203,3 +2203,16 @@ TEST(Phrasings, PassiveWithNoAgent) {
       {"My car was hit from behind as it slowed.", {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3}})"}},
   });
 }
+
+TEST(Phrasings, DriversAsPronounsAndTheWaiterActsNext) {
+  expect_all({
+      // "she" / "he": the driver named before ("my pupil", "a learner"), its vehicle; "a learner" is a vehicle.
+      {"My pupil followed a learner for a mile. She then overtook it.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0, "final_region": [2, 3, 4]}})"}},
+      {"My student sat at the give way line. He waited for a gap in the traffic and then turned left.",
+       {R"({"ego": {"type": 2}})"}},
+      // "X waited for / let Y ..., then <verb>": the clause after is X's again.
+      {"We waited for the lorry to pass, then turned right.", {R"({"ego": {"type": 3}})"}},
+      {"The ego let a taxi go first and then turned left.", {R"({"ego": {"type": 2}})"}},
+  });
+}

@@ -534,15 +534,19 @@ static void rewrite_party_names(std::vector<Token>& toks) {
     t.lemma = w;
     return t;
   };
+  bool learner_named = false;  // "a learner (in front)": another car; "the learner" after it is that one
   for (size_t k = 0; k < toks.size(); ++k) {
     Token& t = toks[k];
     if (t.kind != TokenKind::kWord) continue;
     const std::string prev = k > 0 ? toks[k - 1].lemma : std::string(".");
+    if ((t.text == "learner" || t.text == "learners") && (prev == "a" || prev == "another" || t.plural))
+      learner_named = true;
     const bool owner_det = prev == "my" || prev == "our";
     if (t.text == "insured" && prev != "be" && prev != "not" && prev != "fully") {
       t.text = t.lemma = "ego";
     } else if ((t.text == "pupil" || t.text == "learner" || t.text == "student") &&
-               (owner_det || (prev == "the" && !(k + 1 < toks.size() && is_vehicle_noun(toks[k + 1].lemma))))) {
+               (owner_det ||
+                (prev == "the" && !learner_named && !(k + 1 < toks.size() && is_vehicle_noun(toks[k + 1].lemma))))) {
       t.text = t.lemma = "ego";
     } else if (t.text.size() == 4 && t.text.compare(0, 3, "pov") == 0 &&
                std::isdigit(static_cast<unsigned char>(t.text[3]))) {
@@ -1270,7 +1274,7 @@ bool is_vehicle_noun(const std::string& w) {
         // A driver by what the writer thinks of them ("some idiot undertook us"): the driver's vehicle.
         "idiot", "maniac", "lunatic", "moron", "nutter", "speeder", "hothead", "roadhog",
         // Names in test protocols and for a vehicle by its place in a line.
-        "target", "pov", "gvt", "leader", "follower", "tailgater", "claimant",
+        "target", "pov", "gvt", "leader", "follower", "tailgater", "claimant", "learner",
         // Makes and models ("a BMW", "two Teslas").
         "bmw", "audi", "tesla", "volvo", "mercedes", "porsche", "ferrari", "toyota", "honda", "nissan", "volkswagen",
         "vw", "lexus", "fiat", "renault", "peugeot", "skoda", "hyundai", "kia", "subaru", "mazda", "chevrolet", "chevy",

@@ -1474,7 +1474,8 @@ class Attacher {
     const Event* last_object_event = nullptr;  // the last event that took an object, and whom it applied to
     std::vector<int> last_object_targets;
     std::vector<int> last_mention;
-    std::vector<int> chain;  // the mentions of the clause joined by "and" / ","
+    std::vector<int> chain;   // the mentions of the clause joined by "and" / ","
+    std::vector<int> waiter;  // the subject before a yield's object became the subject ("waits for X to pass")
     const size_t n = c.items.size();
     bool has_mention = false;
     for (const Item& it : c.items) has_mention = has_mention || it.type == ItemType::kMention;
@@ -1880,6 +1881,7 @@ class Attacher {
       last_object_event = object.empty() ? nullptr : &e;
       last_object_targets = target;
       if (e.object_becomes_subject && !object.empty()) {
+        if (e.kind == Ev::kInteraction && waiter.empty()) waiter = subject;
         subject = object;  // "lets the truck merge": what follows is the truck's
         any_event = false;
         after_yield = e.kind == Ev::kInteraction || e.kind == Ev::kFor;
@@ -1897,6 +1899,9 @@ class Attacher {
         before_cause_subject_.clear();
       last_subject_single_ = subject;
     }
+    // "She waited for a gap, then turned", "we let the bus go and then pulled out": the clauses after are the
+    // waiter's again.
+    if (!waiter.empty()) return waiter;
     return subject;
   }
 };

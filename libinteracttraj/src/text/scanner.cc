@@ -661,6 +661,11 @@ size_t Scanner::mention(size_t i) {
     m.pron = Pron::kIt;
     return finish(i + 1);
   }
+  // "she got it restarted", "he braked": a driver named before ("my pupil", "a learner"), its vehicle.
+  if (w == "she" || w == "he" || w == "him") {
+    m.pron = Pron::kIt;
+    return finish(i + 1);
+  }
   if (w == "they" || w == "them") {
     m.pron = Pron::kThey;
     m.plural = true;
@@ -952,7 +957,9 @@ size_t Scanner::mention(size_t i) {
     } else if (a.text == "turning" && word(k + 1) && is_vehicle_noun(word(k + 1)->lemma)) {
       e.kind = Ev::kManeuver;
       e.ival = static_cast<int>(Maneuver::kTurnAny);
-    } else if (is_descriptive_adjective(l)) {
+    } else if (is_descriptive_adjective(l) &&
+               !(is_vehicle_noun(l) && !(word(k + 1) && is_vehicle_noun(word(k + 1)->lemma)))) {
+      // ("a learner in front": a word of both kinds with no vehicle noun after it is the noun.)
       semantic = false;
     } else if ((l == "motorway" || l == "freeway" || l == "expressway" || l == "autobahn" || l == "highway") &&
                k > start && word(k + 1) && is_vehicle_noun(word(k + 1)->lemma)) {
