@@ -2216,3 +2216,17 @@ TEST(Phrasings, DriversAsPronounsAndTheWaiterActsNext) {
       {"The ego let a taxi go first and then turned left.", {R"({"ego": {"type": 2}})"}},
   });
 }
+
+TEST(Phrasings, CountsBesidesTheEgoAndAllOfThem) {
+  expect_all({
+      // "ego plus N <describing words> vehicles": N besides the ego.
+      {"Us plus five waiting cars at the lights.", {R"({"num_vehicles": 6})"}},
+      {"The ego plus 3 red trucks on a motorway.", {R"({"num_vehicles": 4})"}},
+      // "a scene with N vehicles around / behind the ego": placed by the ego, so N besides it.
+      {"Build a scene with eight vehicles surrounding us.", {R"({"num_vehicles": 9})"}},
+      {"Make a scenario with six cars behind the ego.", {R"({"num_vehicles": 7})"}},
+      // "all cars" / "all the vehicles" after vehicles were named: every one of them, no more.
+      {"Four vans sit ahead of us; all vehicles are stationary.", {R"({"num_vehicles": 5})"}},
+      {"There are six cars, ours among them. All the cars head north.", {R"({"num_vehicles": 6})"}},
+  });
+}

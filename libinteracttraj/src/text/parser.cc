@@ -1509,7 +1509,10 @@ class Attacher {
                                c.items[k + 1].e.kind == Ev::kDistance || c.items[k + 1].e.kind == Ev::kInteraction ||
                                c.items[k + 1].e.kind == Ev::kManeuver || c.items[k + 1].e.kind == Ev::kStopVerb ||
                                c.items[k + 1].e.kind == Ev::kClose || c.items[k + 1].e.kind == Ev::kFar);
-          if (!placed || it.m.total_hint) {
+          // "a scene with ten vehicles around / behind the ego": placed by the ego, so besides it.
+          const bool by_ego = placed && c.items[k + 1].e.kind == Ev::kRel && k + 2 < n &&
+                              c.items[k + 2].type == ItemType::kMention && c.items[k + 2].m.pron == Pron::kEgo;
+          if (!placed || (it.m.total_hint && !by_ego)) {
             // "three other vehicles": three besides the ego.
             const int total = it.m.count + (it.m.other ? 1 : 0);
             d_.map.total_vehicles = total;

@@ -292,6 +292,17 @@ size_t Scanner::mention(size_t i) {
   Mention m;
   const size_t start = i;
   auto word = [&](size_t k) -> const Token* { return k < toks_.size() && !toks_[k].used ? &toks_[k] : nullptr; };
+  // A vehicle noun after words that describe it ("four surrounding vehicles", "3 additional cars").
+  auto noun_after_words = [&](size_t z) {
+    for (size_t e = z + 3; z < e && word(z) && word(z)->kind == TokenKind::kWord; ++z) {
+      if (is_vehicle_noun(word(z)->lemma)) return true;
+      const std::string& x = word(z)->text;
+      const bool ing = x.size() > 4 && x.compare(x.size() - 3, 3, "ing") == 0;
+      if (!is_descriptive_adjective(word(z)->lemma) && !ing && x != "additional" && x != "more" && x != "extra")
+        return false;
+    }
+    return false;
+  };
   std::vector<size_t> unknown_words;  // words of the noun phrase no list knows ("three army trucks"): reported
   auto finish = [&](size_t end) {
     for (size_t k = start; k < end; ++k) toks_[k].used = true;
@@ -657,6 +668,22 @@ size_t Scanner::mention(size_t i) {
     m.plural = true;
     return finish(i + 1);
   }
+  // "seven cars ... All cars drive north", "all the vehicles then stop": "all" with a generic noun and no number,
+  // after vehicles were named, is every vehicle named, not more of them.
+  if (w == "all") {
+    size_t z = i + 1;
+    if (word(z) && (word(z)->lemma == "the" || word(z)->lemma == "of")) ++z;
+    if (word(z) && word(z)->lemma == "the") ++z;
+    bool named = false;
+    for (const Clause& c : clauses_)
+      for (const Item& x : c.items) named = named || (x.type == ItemType::kMention && x.m.pron != Pron::kEgo);
+    if (named && word(z) && word(z)->plural &&
+        (word(z)->lemma == "car" || word(z)->lemma == "vehicle" || word(z)->lemma == "participant")) {
+      m.pron = Pron::kAll;
+      m.plural = true;
+      return finish(z + 1);
+    }
+  }
   if (w == "it" && !(word(i + 1) && word(i + 1)->lemma == "'s")) {
     m.pron = Pron::kIt;
     return finish(i + 1);
@@ -684,7 +711,8 @@ size_t Scanner::mention(size_t i) {
       (toks_[i - 2].lemma == "ego" || toks_[i - 2].lemma == "us" || toks_[i - 2].lemma == "me" ||
        toks_[i - 2].lemma == "av" || toks_[i - 2].lemma == "we" || toks_[i - 2].lemma == "i") &&
       !(word(i + 1) && (is_vehicle_noun(word(i + 1)->lemma) || word(i + 1)->lemma == "other" ||
-                        word(i + 1)->lemma == "m" || word(i + 1)->lemma == "meter"))) {
+                        word(i + 1)->lemma == "m" || word(i + 1)->lemma == "meter")) &&
+      !noun_after_words(i + 1)) {
     m.count = static_cast<int>(t->number);
     m.count_given = true;
     m.plural = m.count > 1;
@@ -693,6 +721,11 @@ size_t Scanner::mention(size_t i) {
     toks_[i - 1].used = true;
     return finish(i + 1);
   }
+  // "ego plus four surrounding vehicles": the count's noun phrase, besides the ego ("plus" read).
+  if (t->kind == TokenKind::kNumber && i >= 2 && !toks_[i - 1].used && toks_[i - 1].lemma == "plus" &&
+      (is_ego_acronym(toks_[i - 2].lemma) || toks_[i - 2].lemma == "us" || toks_[i - 2].lemma == "me" ||
+       toks_[i - 2].lemma == "we" || toks_[i - 2].lemma == "i"))
+    toks_[i - 1].used = true;
   // Noun phrase: [det] [quantity] [adjectives] noun [number].
   size_t k = i;
   const bool no_determiner =
