@@ -2230,3 +2230,13 @@ TEST(Phrasings, CountsBesidesTheEgoAndAllOfThem) {
       {"There are six cars, ours among them. All the cars head north.", {R"({"num_vehicles": 6})"}},
   });
 }
+
+TEST(Phrasings, CountsOfUsAndIncludingTheEgo) {
+  expect_all({
+      // "N of us", "the N of us", "N including ego" (no noun): N vehicles, the ego one of them.
+      {"The four of us queued at the lights.", {R"({"num_vehicles": 4})"}},
+      {"All three of us turned left at the junction.", {R"({"num_vehicles": 3})"}},
+      {"Five including us travel on the motorway.", {R"({"num_vehicles": 5})"}},
+      {"Six of us were crawling along in the rain.", {R"({"num_vehicles": 6})"}},
+  });
+}

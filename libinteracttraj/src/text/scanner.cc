@@ -706,6 +706,31 @@ size_t Scanner::mention(size_t i) {
     return finish(i + 1);
   }
 
+  // "four of us", "the three of us", "3 including ego": that many vehicles, the ego one of them.
+  {
+    size_t j = i;
+    if ((w == "the" || w == "all" || w == "just" || w == "only") && word(i + 1) &&
+        word(i + 1)->kind == TokenKind::kNumber)
+      ++j;
+    const Token* num = word(j);
+    size_t end = 0;
+    if (num && num->kind == TokenKind::kNumber && num->number >= 2 && num->number < 100 && word(j + 1)) {
+      if (word(j + 1)->lemma == "of" && word(j + 2) && (word(j + 2)->lemma == "us" || word(j + 2)->lemma == "we")) {
+        end = j + 3;
+      } else if (word(j + 1)->text == "including" || word(j + 1)->text == "incl") {
+        const size_t n = ego_phrase_length(j + 2, true);
+        if (n > 0) end = j + 2 + n;
+      }
+    }
+    if (end) {
+      m.count = static_cast<int>(num->number);
+      m.count_given = true;
+      m.plural = true;
+      m.noun = "vehicle";
+      m.includes_ego = true;
+      return finish(end);
+    }
+  }
   // "ego + 5", "us plus four", "the AV plus 3": that many vehicles besides the ego.
   if (t->kind == TokenKind::kNumber && t->text != "one" && i >= 2 && toks_[i - 1].lemma == "plus" &&
       (toks_[i - 2].lemma == "ego" || toks_[i - 2].lemma == "us" || toks_[i - 2].lemma == "me" ||
