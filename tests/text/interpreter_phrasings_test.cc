@@ -2177,3 +2177,66 @@ TEST(Phrasings, SoIsTheOtherAndTheSameSpeed) {
        {R"({"exists": {"start_region": 3, "initial_speed_bin": 4}})"}},
   });
 }
+
+TEST(Phrasings, PartiesNamedByTheirRole) {
+  expect_all({
+      // The ego's names in reports and lessons ("the insured", "my pupil"); another party's ("the claimant");
+      // a party's vehicle is the party, a party's side the side of it.
+      {"The claimant's van overtook our insured on the left.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 4, "final_region": [0, 5]}})"}},
+      {"Our insured's white hatchback was doing 30 mph when the claimant's truck came up behind it.",
+       {R"({"num_vehicles": 2})", R"({"ego": {"initial_speed_bin": 5}})"}},
+      {"My pupil stopped at the red light; a bus waited to the learner's left.",
+       {R"({"num_vehicles": 2})", R"({"ego": {"stopped_at_end": true}})"}},
+      {"POV2 is parked to the right of the ego.", {R"({"num_vehicles": 2})"}},
+  });
+}
+
+TEST(Phrasings, PassiveWithNoAgent) {
+  expect_all({
+      // "we were overtaken", "the ego got rear-ended": someone unnamed acts on the subject.
+      {"We were overtaken on the motorway.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": [2, 3, 4], "final_region": [0, 1, 5]}})"}},
+      {"Our van was passed on the left while cruising.",
+       {R"({"exists": {"start_region": 4, "final_region": [0, 5]}})"}},
+      {"The ego got rear-ended at the lights.", {R"({"exists": {"start_region": 3}})"}},
+      {"My car was hit from behind as it slowed.", {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3}})"}},
+  });
+}
+
+TEST(Phrasings, DriversAsPronounsAndTheWaiterActsNext) {
+  expect_all({
+      // "she" / "he": the driver named before ("my pupil", "a learner"), its vehicle; "a learner" is a vehicle.
+      {"My pupil followed a learner for a mile. She then overtook it.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 0, "final_region": [2, 3, 4]}})"}},
+      {"My student sat at the give way line. He waited for a gap in the traffic and then turned left.",
+       {R"({"ego": {"type": 2}})"}},
+      // "X waited for / let Y ..., then <verb>": the clause after is X's again.
+      {"We waited for the lorry to pass, then turned right.", {R"({"ego": {"type": 3}})"}},
+      {"The ego let a taxi go first and then turned left.", {R"({"ego": {"type": 2}})"}},
+  });
+}
+
+TEST(Phrasings, CountsBesidesTheEgoAndAllOfThem) {
+  expect_all({
+      // "ego plus N <describing words> vehicles": N besides the ego.
+      {"Us plus five waiting cars at the lights.", {R"({"num_vehicles": 6})"}},
+      {"The ego plus 3 red trucks on a motorway.", {R"({"num_vehicles": 4})"}},
+      // "a scene with N vehicles around / behind the ego": placed by the ego, so N besides it.
+      {"Build a scene with eight vehicles surrounding us.", {R"({"num_vehicles": 9})"}},
+      {"Make a scenario with six cars behind the ego.", {R"({"num_vehicles": 7})"}},
+      // "all cars" / "all the vehicles" after vehicles were named: every one of them, no more.
+      {"Four vans sit ahead of us; all vehicles are stationary.", {R"({"num_vehicles": 5})"}},
+      {"There are six cars, ours among them. All the cars head north.", {R"({"num_vehicles": 6})"}},
+  });
+}
+
+TEST(Phrasings, CountsOfUsAndIncludingTheEgo) {
+  expect_all({
+      // "N of us", "the N of us", "N including ego" (no noun): N vehicles, the ego one of them.
+      {"The four of us queued at the lights.", {R"({"num_vehicles": 4})"}},
+      {"All three of us turned left at the junction.", {R"({"num_vehicles": 3})"}},
+      {"Five including us travel on the motorway.", {R"({"num_vehicles": 5})"}},
+      {"Six of us were crawling along in the rain.", {R"({"num_vehicles": 6})"}},
+  });
+}

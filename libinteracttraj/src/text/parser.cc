@@ -1308,7 +1308,11 @@ class Attacher {
             im.onto_road = true;
             im.side = a.ramp_side != 0 ? a.ramp_side : a.side_from != 0 ? a.side_from : -1;
           }
-          if (e.passive) {
+          if (e.passive && e.no_agent && object.empty()) {
+            im.actor = t;
+            im.no_agent = true;  // the planner picks who acts on t
+            d_.interactions.push_back(im);
+          } else if (e.passive) {
             for (int o : object) {
               InteractionMention p = im;
               p.actor = o;
@@ -1470,7 +1474,8 @@ class Attacher {
     const Event* last_object_event = nullptr;  // the last event that took an object, and whom it applied to
     std::vector<int> last_object_targets;
     std::vector<int> last_mention;
-    std::vector<int> chain;  // the mentions of the clause joined by "and" / ","
+    std::vector<int> chain;   // the mentions of the clause joined by "and" / ","
+    std::vector<int> waiter;  // the subject before a yield's object became the subject ("waits for X to pass")
     const size_t n = c.items.size();
     bool has_mention = false;
     for (const Item& it : c.items) has_mention = has_mention || it.type == ItemType::kMention;
@@ -1504,7 +1509,10 @@ class Attacher {
                                c.items[k + 1].e.kind == Ev::kDistance || c.items[k + 1].e.kind == Ev::kInteraction ||
                                c.items[k + 1].e.kind == Ev::kManeuver || c.items[k + 1].e.kind == Ev::kStopVerb ||
                                c.items[k + 1].e.kind == Ev::kClose || c.items[k + 1].e.kind == Ev::kFar);
-          if (!placed || it.m.total_hint) {
+          // "a scene with ten vehicles around / behind the ego": placed by the ego, so besides it.
+          const bool by_ego = placed && c.items[k + 1].e.kind == Ev::kRel && k + 2 < n &&
+                              c.items[k + 2].type == ItemType::kMention && c.items[k + 2].m.pron == Pron::kEgo;
+          if (!placed || (it.m.total_hint && !by_ego)) {
             // "three other vehicles": three besides the ego.
             const int total = it.m.count + (it.m.other ? 1 : 0);
             d_.map.total_vehicles = total;
@@ -1876,6 +1884,7 @@ class Attacher {
       last_object_event = object.empty() ? nullptr : &e;
       last_object_targets = target;
       if (e.object_becomes_subject && !object.empty()) {
+        if (e.kind == Ev::kInteraction && waiter.empty()) waiter = subject;
         subject = object;  // "lets the truck merge": what follows is the truck's
         any_event = false;
         after_yield = e.kind == Ev::kInteraction || e.kind == Ev::kFor;
@@ -1893,6 +1902,9 @@ class Attacher {
         before_cause_subject_.clear();
       last_subject_single_ = subject;
     }
+    // "She waited for a gap, then turned", "we let the bus go and then pulled out": the clauses after are the
+    // waiter's again.
+    if (!waiter.empty()) return waiter;
     return subject;
   }
 };
