@@ -2177,3 +2177,15 @@ TEST(Phrasings, SoIsTheOtherAndTheSameSpeed) {
        {R"({"exists": {"start_region": 3, "initial_speed_bin": 4}})"}},
   });
 }
+
+TEST(Phrasings, BareSpeedNumbersOnMilesAnHourRoadsAreMph) {
+  expect_all({
+      // No unit in the text, but a road (or vehicle) named where speeds are in mph: a bare speed is in mph.
+      {"We cruise along the freeway at sixty.", {R"({"ego": {"initial_speed_bin": 8}})"}},
+      {"On the dual carriageway the lorry ahead of us sits at forty.",
+       {R"({"exists": {"start_region": 0, "initial_speed_bin": 7}})"}},
+      {"A coach behind us on the motorway is doing roughly 30.",
+       {R"({"exists": {"start_region": 3, "initial_speed_bin": 5}})"}},
+      {"The interstate is empty and I am going about 25.", {R"({"ego": {"initial_speed_bin": 4}})"}},
+  });
+}

@@ -1136,6 +1136,16 @@ void Scanner::build_rules() {
       if (!unit.empty() && unit != u) return;
       unit = u;
     }
+    // No unit anywhere: "sitting at a steady seventy" on a motorway, "doing well over eighty" on the
+    // interstate. Roads (and vehicles) named only where speeds are in miles an hour say the unit: mph.
+    if (unit.empty()) {
+      for (size_t k = 0; k < T.size() && unit.empty(); ++k) {
+        const std::string& w = T[k].lemma;
+        if (w == "motorway" || w == "carriageway" || w == "lorry" || w == "freeway" || w == "interstate" ||
+            (w == "slip" && k + 1 < T.size() && T[k + 1].lemma == "road"))
+          unit = "mph";
+      }
+    }
     if (unit.empty()) return;
     T[n].used = true;
     Event e = s.ev(Ev::kSpeed, m);
