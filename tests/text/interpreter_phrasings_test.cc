@@ -2189,3 +2189,18 @@ TEST(Phrasings, BareSpeedNumbersOnMilesAnHourRoadsAreMph) {
       {"The interstate is empty and I am going about 25.", {R"({"ego": {"initial_speed_bin": 4}})"}},
   });
 }
+
+TEST(Phrasings, BareSpeedAfterAChangeVerbAndToIsTheSpeedReached) {
+  expect_all({
+      // "<verb of a speed change> ... to (about) N": the speed at the end, in the text's unit, and a
+      // linking word after the number ("as", "when", "because") is no unit.
+      {"On the motorway we slow down to 30 because of fog.",
+       {R"({"ego": {"final_speed_bin": 5, "speed_trend": "decreasing"}})"}},
+      {"Doing 30 mph, I accelerate to 50 and then hold it.",
+       {R"({"ego": {"final_speed_bin": 8, "speed_trend": "increasing"}})"}},
+      {"On the freeway the truck ahead of us slows to 25 as the lanes narrow.",
+       {R"({"exists": {"start_region": 0, "final_speed_bin": 4, "speed_trend": "decreasing"}})"}},
+      {"The lorry in front, doing 40, brakes to about 10 when the lights change.",
+       {R"({"exists": {"start_region": 0, "final_speed_bin": 1, "speed_trend": "decreasing"}})"}},
+  });
+}

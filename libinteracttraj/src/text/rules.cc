@@ -1107,7 +1107,7 @@ void Scanner::build_rules() {
       const std::string& w = t.lemma;
       // ("do": "while we do 70", "I did about 50", "the truck does 60")
       return w == "at" || w == "doing" || w == "going" || w == "about" || w == "around" || t.text == "doing" ||
-             t.text == "going" || w == "do";
+             t.text == "going" || w == "do" || w == "to";
     };
     size_t q = n - 1;
     for (int skip = 0; skip < 2 && !is_lead(T[q]) && q > 0; ++skip) {
@@ -1120,7 +1120,12 @@ void Scanner::build_rules() {
       --q;
     }
     if (!is_lead(T[q])) return;
-    if (n + 1 < T.size() && T[n + 1].kind == TokenKind::kWord) return;  // "at 50 m", "at 30 degrees"
+    if (n + 1 < T.size() && T[n + 1].kind == TokenKind::kWord) {  // "at 50 m", "at 30 degrees"
+      // (A linking word after it is no unit: "drop to 20 for the roadworks", "up to about 60 and ...".)
+      static const std::set<std::string> kLinks = {"and", "but", "then", "for",   "when",   "while", "as",
+                                                   "so",  "in",  "on",   "until", "before", "after", "because"};
+      if (!kLinks.count(T[n + 1].lemma)) return;
+    }
     std::string unit;
     for (size_t k = 0; k + 1 < T.size(); ++k) {
       if (T[k].kind != TokenKind::kNumber) continue;
@@ -1147,8 +1152,25 @@ void Scanner::build_rules() {
       }
     }
     if (unit.empty()) return;
+    // "had to drop to 20", "built my speed up to about 60": a speed reached, after a verb of a speed
+    // change in the clause ("to" alone is no speed: "lane 2 to 3", "close to 40").
+    const size_t to_at = T[q].lemma == "to" ? q : q > 0 && T[q - 1].lemma == "to" ? q - 1 : T.size();
+    bool to = false;
+    if (to_at < T.size()) {
+      for (size_t k = to_at; k > 0 && k + 8 > to_at && T[k - 1].text != "." && T[k - 1].text != ";"; --k) {
+        const std::string& w = T[k - 1].lemma;
+        if (w == "accelerate" || w == "decelerate" || w == "slow" || w == "increase" || w == "reduce" || w == "drop" ||
+            w == "raise" || w == "lower" || w == "brake" || w == "up" || w == "down" || w == "build" || w == "built" ||
+            w == "speed" || w == "fall" || w == "ease") {
+          to = true;
+          if (w == "drop" || w == "build" || w == "built" || w == "fall" || w == "ease") T[k - 1].used = true;
+          break;
+        }
+      }
+      if (!to && T[q].lemma == "to") return;
+    }
     T[n].used = true;
-    Event e = s.ev(Ev::kSpeed, m);
+    Event e = s.ev(to ? Ev::kFinalSpeed : Ev::kSpeed, m);
     e.dval = to_mps(T[n].number, unit);
     // "a van doing a steady 40": the speed of the noun before the participle.
     e.participle = T[q].text == "doing" || T[q].text == "going" ||
