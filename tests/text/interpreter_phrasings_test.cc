@@ -2204,3 +2204,18 @@ TEST(Phrasings, BareSpeedAfterAChangeVerbAndToIsTheSpeedReached) {
        {R"({"exists": {"start_region": 0, "final_speed_bin": 1, "speed_trend": "decreasing"}})"}},
   });
 }
+
+TEST(Phrasings, ProgressiveStopsAndAdverbsBeforeToAStandstill) {
+  expect_all({
+      // "is stopping": a stop under way (moving, then at rest), not a vehicle stopped all along.
+      {"The van ahead of us is stopping quickly.",
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      {"A taxi in front of the ego is halting.",
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      // "<verb> <adverb> to a standstill / halt / stop": the adverb does not break the stop.
+      {"The bus in front slows sharply to a standstill.",
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      {"The lorry ahead comes gradually to a halt.",
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
+  });
+}

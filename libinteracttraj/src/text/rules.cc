@@ -647,7 +647,8 @@ void Scanner::build_rules() {
       });
 
   // -- Stops --
-  add("come|bring|slow|brake|decelerate|roll|coast|glide|ease|drift down? to @det? "
+  add("come|bring|slow|brake|decelerate|roll|coast|glide|ease|drift down? "
+      "hard|sharply|suddenly|quickly|abruptly|heavily|gently|gentle|gradually|slowly|smoothly|smooth? to @det? "
       "complete|full|gradual|gentle|smooth|sudden? stop|halt|standstill",
       [mark_sudden](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kTrend, m);
@@ -704,6 +705,14 @@ void Scanner::build_rules() {
   add("stop|halt", [mark_sudden](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kStopVerb, m);
     mark_sudden(s, m, e);
+    s.emit(e);
+  });
+  // "the car in front is stopping (suddenly)", "we are halting": a progressive is a stop under way, not the state.
+  add("be stopping|halting", [mark_sudden](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kTrend, m);
+    e.ival = static_cast<int>(Trend::kStopping);
+    mark_sudden(s, m, e);
+    if (e.sudden) e.ival = static_cast<int>(Trend::kSuddenBrake);
     s.emit(e);
   });
   add("be|remain|stay|sit|stand stop|park|stationary|idle|still|motionless|immobile|waiting|standing",
