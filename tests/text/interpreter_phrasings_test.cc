@@ -2219,3 +2219,15 @@ TEST(Phrasings, ProgressiveStopsAndAdverbsBeforeToAStandstill) {
        {R"({"exists": {"start_region": 0, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
   });
 }
+
+TEST(Phrasings, MostLeftOrRightAfterTheLaneIsTheOuterLane) {
+  expect_all({
+      // "the lane most left / (the) most right": the superlative after its noun is leftmost / rightmost.
+      {"Our car is in the lane most left of four.",
+       {R"({"map": {"same_direction_lanes": 4, "ego_lane_from_right": 4}})"}},
+      {"Three lanes go our way and the ego takes the lane most left.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 3}})"}},
+      {"On a four-lane motorway we sit in the lane the most right.",
+       {R"({"map": {"same_direction_lanes": 4, "ego_lane_from_right": 1}})"}},
+  });
+}

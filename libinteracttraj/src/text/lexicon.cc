@@ -454,6 +454,12 @@ std::string normalise(const std::string& text) {
   replace_all("m/s", " mps ");
   replace_all("m / s", " mps ");
   replace_all("mi/h", " mph ");
+  // "the lane most left", "lane most right": a superlative written after its noun is the lane's
+  // "leftmost" / "rightmost".
+  replace_all("lane most left", "leftmost lane");
+  replace_all("lane most right", "rightmost lane");
+  replace_all("lane the most left", "leftmost lane");
+  replace_all("lane the most right", "rightmost lane");
   // "Car-following on a freeway:": the kind of scenario, not a car (the sentence says who follows whom).
   replace_all("car-following", "carfollowing");
   replace_all("car following scenario", "carfollowing scenario");
