@@ -2240,3 +2240,57 @@ TEST(Phrasings, CountsOfUsAndIncludingTheEgo) {
       {"Six of us were crawling along in the rain.", {R"({"num_vehicles": 6})"}},
   });
 }
+
+TEST(Phrasings, BareSpeedNumbersOnMilesAnHourRoadsAreMph) {
+  expect_all({
+      // No unit in the text, but a road (or vehicle) named where speeds are in mph: a bare speed is in mph.
+      {"We cruise along the freeway at sixty.", {R"({"ego": {"initial_speed_bin": 8}})"}},
+      {"On the dual carriageway the lorry ahead of us sits at forty.",
+       {R"({"exists": {"start_region": 0, "initial_speed_bin": 7}})"}},
+      {"A coach behind us on the motorway is doing roughly 30.",
+       {R"({"exists": {"start_region": 3, "initial_speed_bin": 5}})"}},
+      {"The interstate is empty and I am going about 25.", {R"({"ego": {"initial_speed_bin": 4}})"}},
+  });
+}
+
+TEST(Phrasings, BareSpeedAfterAChangeVerbAndToIsTheSpeedReached) {
+  expect_all({
+      // "<verb of a speed change> ... to (about) N": the speed at the end, in the text's unit, and a
+      // linking word after the number ("as", "when", "because") is no unit.
+      {"On the motorway we slow down to 30 because of fog.",
+       {R"({"ego": {"final_speed_bin": 5, "speed_trend": "decreasing"}})"}},
+      {"Doing 30 mph, I accelerate to 50 and then hold it.",
+       {R"({"ego": {"final_speed_bin": 8, "speed_trend": "increasing"}})"}},
+      {"On the freeway the truck ahead of us slows to 25 as the lanes narrow.",
+       {R"({"exists": {"start_region": 0, "final_speed_bin": 4, "speed_trend": "decreasing"}})"}},
+      {"The lorry in front, doing 40, brakes to about 10 when the lights change.",
+       {R"({"exists": {"start_region": 0, "final_speed_bin": 1, "speed_trend": "decreasing"}})"}},
+  });
+}
+
+TEST(Phrasings, ProgressiveStopsAndAdverbsBeforeToAStandstill) {
+  expect_all({
+      // "is stopping": a stop under way (moving, then at rest), not a vehicle stopped all along.
+      {"The van ahead of us is stopping quickly.",
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      {"A taxi in front of the ego is halting.",
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      // "<verb> <adverb> to a standstill / halt / stop": the adverb does not break the stop.
+      {"The bus in front slows sharply to a standstill.",
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      {"The lorry ahead comes gradually to a halt.",
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
+  });
+}
+
+TEST(Phrasings, MostLeftOrRightAfterTheLaneIsTheOuterLane) {
+  expect_all({
+      // "the lane most left / (the) most right": the superlative after its noun is leftmost / rightmost.
+      {"Our car is in the lane most left of four.",
+       {R"({"map": {"same_direction_lanes": 4, "ego_lane_from_right": 4}})"}},
+      {"Three lanes go our way and the ego takes the lane most left.",
+       {R"({"map": {"same_direction_lanes": 3, "ego_lane_from_right": 3}})"}},
+      {"On a four-lane motorway we sit in the lane the most right.",
+       {R"({"map": {"same_direction_lanes": 4, "ego_lane_from_right": 1}})"}},
+  });
+}

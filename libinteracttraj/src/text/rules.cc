@@ -683,7 +683,8 @@ void Scanner::build_rules() {
       });
 
   // -- Stops --
-  add("come|bring|slow|brake|decelerate|roll|coast|glide|ease|drift down? to @det? "
+  add("come|bring|slow|brake|decelerate|roll|coast|glide|ease|drift down? "
+      "hard|sharply|suddenly|quickly|abruptly|heavily|gently|gentle|gradually|slowly|smoothly|smooth? to @det? "
       "complete|full|gradual|gentle|smooth|sudden? stop|halt|standstill",
       [mark_sudden](Scanner& s, const Match& m) {
         Event e = s.ev(Ev::kTrend, m);
@@ -740,6 +741,14 @@ void Scanner::build_rules() {
   add("stop|halt", [mark_sudden](Scanner& s, const Match& m) {
     Event e = s.ev(Ev::kStopVerb, m);
     mark_sudden(s, m, e);
+    s.emit(e);
+  });
+  // "the car in front is stopping (suddenly)", "we are halting": a progressive is a stop under way, not the state.
+  add("be stopping|halting", [mark_sudden](Scanner& s, const Match& m) {
+    Event e = s.ev(Ev::kTrend, m);
+    e.ival = static_cast<int>(Trend::kStopping);
+    mark_sudden(s, m, e);
+    if (e.sudden) e.ival = static_cast<int>(Trend::kSuddenBrake);
     s.emit(e);
   });
   add("be|remain|stay|sit|stand stop|park|stationary|idle|still|motionless|immobile|waiting|standing",
@@ -1143,7 +1152,7 @@ void Scanner::build_rules() {
       const std::string& w = t.lemma;
       // ("do": "while we do 70", "I did about 50", "the truck does 60")
       return w == "at" || w == "doing" || w == "going" || w == "about" || w == "around" || t.text == "doing" ||
-             t.text == "going" || w == "do";
+             t.text == "going" || w == "do" || w == "to";
     };
     size_t q = n - 1;
     for (int skip = 0; skip < 2 && !is_lead(T[q]) && q > 0; ++skip) {
@@ -1156,7 +1165,12 @@ void Scanner::build_rules() {
       --q;
     }
     if (!is_lead(T[q])) return;
-    if (n + 1 < T.size() && T[n + 1].kind == TokenKind::kWord) return;  // "at 50 m", "at 30 degrees"
+    if (n + 1 < T.size() && T[n + 1].kind == TokenKind::kWord) {  // "at 50 m", "at 30 degrees"
+      // (A linking word after it is no unit: "drop to 20 for the roadworks", "up to about 60 and ...".)
+      static const std::set<std::string> kLinks = {"and", "but", "then", "for",   "when",   "while", "as",
+                                                   "so",  "in",  "on",   "until", "before", "after", "because"};
+      if (!kLinks.count(T[n + 1].lemma)) return;
+    }
     std::string unit;
     for (size_t k = 0; k + 1 < T.size(); ++k) {
       if (T[k].kind != TokenKind::kNumber) continue;
@@ -1172,9 +1186,36 @@ void Scanner::build_rules() {
       if (!unit.empty() && unit != u) return;
       unit = u;
     }
+    // No unit anywhere: "sitting at a steady seventy" on a motorway, "doing well over eighty" on the
+    // interstate. Roads (and vehicles) named only where speeds are in miles an hour say the unit: mph.
+    if (unit.empty()) {
+      for (size_t k = 0; k < T.size() && unit.empty(); ++k) {
+        const std::string& w = T[k].lemma;
+        if (w == "motorway" || w == "carriageway" || w == "lorry" || w == "freeway" || w == "interstate" ||
+            (w == "slip" && k + 1 < T.size() && T[k + 1].lemma == "road"))
+          unit = "mph";
+      }
+    }
     if (unit.empty()) return;
+    // "had to drop to 20", "built my speed up to about 60": a speed reached, after a verb of a speed
+    // change in the clause ("to" alone is no speed: "lane 2 to 3", "close to 40").
+    const size_t to_at = T[q].lemma == "to" ? q : q > 0 && T[q - 1].lemma == "to" ? q - 1 : T.size();
+    bool to = false;
+    if (to_at < T.size()) {
+      for (size_t k = to_at; k > 0 && k + 8 > to_at && T[k - 1].text != "." && T[k - 1].text != ";"; --k) {
+        const std::string& w = T[k - 1].lemma;
+        if (w == "accelerate" || w == "decelerate" || w == "slow" || w == "increase" || w == "reduce" || w == "drop" ||
+            w == "raise" || w == "lower" || w == "brake" || w == "up" || w == "down" || w == "build" || w == "built" ||
+            w == "speed" || w == "fall" || w == "ease") {
+          to = true;
+          if (w == "drop" || w == "build" || w == "built" || w == "fall" || w == "ease") T[k - 1].used = true;
+          break;
+        }
+      }
+      if (!to && T[q].lemma == "to") return;
+    }
     T[n].used = true;
-    Event e = s.ev(Ev::kSpeed, m);
+    Event e = s.ev(to ? Ev::kFinalSpeed : Ev::kSpeed, m);
     e.dval = to_mps(T[n].number, unit);
     // "a van doing a steady 40": the speed of the noun before the participle.
     e.participle = T[q].text == "doing" || T[q].text == "going" ||
