@@ -2189,6 +2189,10 @@ TEST(Phrasings, PartiesNamedByTheirRole) {
       {"My pupil stopped at the red light; a bus waited to the learner's left.",
        {R"({"num_vehicles": 2})", R"({"ego": {"stopped_at_end": true}})"}},
       {"POV2 is parked to the right of the ego.", {R"({"num_vehicles": 2})"}},
+      {"The insured was stopped at the lights when the claimant's pickup hit it from behind.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": 3}})"}},
+      {"Our insured drove at 40 mph; the claimant's sedan was parked to the insured's right.",
+       {R"({"num_vehicles": 2})", R"({"exists": {"start_region": [1, 2], "type": 0}})"}},
   });
 }
 
@@ -2279,6 +2283,10 @@ TEST(Phrasings, ProgressiveStopsAndAdverbsBeforeToAStandstill) {
       {"The bus in front slows sharply to a standstill.",
        {R"({"exists": {"start_region": 0, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
       {"The lorry ahead comes gradually to a halt.",
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      {"The car ahead is stopping.",
+       {R"({"exists": {"start_region": 0, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
+      {"The pickup in front eases gently to a standstill.",
        {R"({"exists": {"start_region": 0, "speed_trend": "decreasing", "stopped_at_end": true}})"}},
   });
 }
